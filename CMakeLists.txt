@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.22)
+project(alphred VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the control cycle's timing is part of what we ship.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings are errors in CI (CI=true in the environment) and for anyone who asks.
+if(DEFINED ENV{CI})
+  set(_werror_default ON)
+else()
+  set(_werror_default OFF)
+endif()
+option(ALPHRED_WERROR "Treat warnings as errors" ${_werror_default})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+find_package(glfw3 QUIET)
+find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
+
+include(cmake/alphred_module.cmake)
+enable_testing()
+
+add_subdirectory(src)
+add_subdirectory(tests)

@@ -1,0 +1,28 @@
+# alphred_module(<name> SOURCES ... [DEPS ...]): library alphred_<name>, alias alphred::<name>.
+function(alphred_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(alphred_${name} ${ARG_SOURCES})
+  add_library(alphred::${name} ALIAS alphred_${name})
+  target_include_directories(alphred_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(alphred_${name} PUBLIC ${ARG_DEPS})
+  alphred_warnings(alphred_${name})
+endfunction()
+
+# alphred_test(<name> SOURCES ... DEPS ...): a GoogleTest binary registered with ctest.
+function(alphred_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  alphred_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+function(alphred_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(ALPHRED_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+include(GoogleTest)

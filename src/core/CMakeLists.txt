@@ -1,0 +1,1 @@
+alphred_module(core SOURCES check.cc yaml_reader.cc DEPS Eigen3::Eigen yaml-cpp)

@@ -1,0 +1,1 @@
+alphred_test(core_test SOURCES yaml_reader_test.cc DEPS alphred::core)
