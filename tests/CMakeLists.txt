@@ -1,1 +1,5 @@
-add_subdirectory(core)
+foreach(module core model hal qp sim render gait estimate plan control behavior runtime app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

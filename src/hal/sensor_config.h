@@ -1,0 +1,24 @@
+// What the sensors of a robot look like, for the simulated HAL (scenario `sensors:` block).
+// Defaults are realistic (noise on); a scenario switches parts off.
+#pragma once
+
+namespace alphred::hal {
+
+struct SensorConfig {
+  // IMU: white noise densities and bias random walk of a typical MEMS IMU (BMI088 class).
+  bool imu_noise = true;
+  double gyro_noise_radps = 0.003;          // white noise std per sample at 1 kHz
+  double accel_noise_mps2 = 0.03;           // white noise std per sample at 1 kHz
+  double gyro_bias_walk_radps = 2e-5;       // bias random-walk std per sample
+  double accel_bias_walk_mps2 = 2e-4;
+  double gyro_bias_init_radps = 0.002;      // std of the initial bias
+  double accel_bias_init_mps2 = 0.02;
+  // Joint encoders: 14-bit absolute on the output (2 pi / 16384 rad steps).
+  bool encoder_quantization = true;
+  double encoder_resolution_rad = 6.283185307179586 / 16384.0;
+  // Foot contact switch: closes above threshold_n (D 4.3.5, ~10 N), reported after delay_s.
+  double contact_threshold_n = 10.0;
+  double contact_delay_s = 0.005;
+};
+
+}  // namespace alphred::hal

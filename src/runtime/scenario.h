@@ -1,0 +1,86 @@
+// A scenario: everything `alphred run` needs, loaded from YAML (DESIGN.md "Scenario file").
+// SI units; commands are in the body frame. LoadScenario() rejects unknown keys, wrong types
+// and out-of-range values with a ConfigError naming the file and the key.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hal/sensor_config.h"
+#include "sim/disturbance.h"
+#include "sim/terrain.h"
+
+namespace alphred {
+
+enum class Mode { kOmni, kDynamic, kCaster, kTripod, kBiped, kPronk };
+enum class GaitName { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyingTrot };
+enum class ControllerKind { kStand, kMpc, kPd };
+enum class PdOutput { kPosition, kTorque };
+enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
+enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
+enum class MpcForm { kDirect, kIndirect };
+enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
+
+const char* ToString(Mode m);
+const char* ToString(GaitName g);
+const char* ToString(ControllerKind c);
+const char* ToString(PlannerKind p);
+const char* ToString(EstimatorKind e);
+
+struct GaitConfig {
+  GaitName name = GaitName::kStand;
+  double stance_s = 0.25;
+  double swing_s = 0.25;
+};
+
+struct MpcConfig {
+  int horizon = 10;
+  double dt_s = 0.03;
+  MpcForm form = MpcForm::kDirect;
+  bool swing_dynamics = true;
+  double rate_hz = 250.0;
+};
+
+struct PdConfig {
+  PdOutput mode = PdOutput::kTorque;
+  double rate_hz = 700.0;
+};
+
+// Desired body velocity, piecewise constant from t_s until the next entry.
+struct Command {
+  double t_s = 0.0;
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+struct Scenario {
+  std::string file;          // where it was loaded from, for messages
+  std::string name;
+  std::string robot;         // as written in the file
+  std::string robot_dir;     // resolved folder holding robot.yaml and the MJCF
+  double duration_s = 5.0;
+  unsigned seed = 1;
+  StartPose start = StartPose::kStanding;
+  sim::GroundConfig ground;
+  std::vector<sim::TerrainItem> terrain;
+  Mode mode = Mode::kOmni;
+  GaitConfig gait;
+  ControllerKind controller = ControllerKind::kStand;
+  MpcConfig mpc;
+  PdConfig pd;
+  PlannerKind planner = PlannerKind::kStraightLine;
+  EstimatorKind estimator = EstimatorKind::kGroundTruth;
+  hal::SensorConfig sensors;
+  std::vector<Command> commands;       // sorted by t_s, first at t = 0
+  std::vector<sim::Disturbance> disturbances;
+  double estimator_rate_hz = 400.0;    // D 2.3
+  double planner_rate_hz = 700.0;      // D 2.3
+  double log_rate_hz = 200.0;          // rows per simulated second in the time-series log
+};
+
+// Loads and validates `path`. Relative robot names resolve to <repo>/robots/<name> first,
+// then relative to the scenario's folder. Throws ConfigError on any problem.
+Scenario LoadScenario(const std::string& path);
+
+}  // namespace alphred

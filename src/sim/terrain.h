@@ -1,0 +1,38 @@
+// Terrain items of a scenario's `terrain:` list (DESIGN.md), in the world frame W, metres.
+// A ground plane is always present; items are boxes so that ray casts stay exact (MuJoCo
+// 2.2.2 height fields give false hits from outside the field).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace alphred::sim {
+
+enum class TerrainType { kBox, kStep, kSlope, kRandomBlocks };
+
+struct TerrainItem {
+  TerrainType type = TerrainType::kBox;
+  // kBox: centre and full sizes.
+  std::array<double, 3> pos_W_m{0, 0, 0};
+  std::array<double, 3> size_m{0.1, 0.1, 0.1};
+  // kStep: plateau of `height_m` from x = x_m on. kSlope: incline of angle_deg rising from
+  // x = x_m (down again if angle_deg < 0), up to `length_m` long, then a plateau.
+  double x_m = 0.0;
+  double height_m = 0.0;
+  double angle_deg = 0.0;
+  double length_m = 2.0;
+  // kRandomBlocks: square blocks of edge size_m[0] with heights drawn uniformly from
+  // [height_range_m[0], height_range_m[1]] on a grid covering [min_xy_m, max_xy_m].
+  std::array<double, 2> min_xy_m{0, 0};
+  std::array<double, 2> max_xy_m{0, 0};
+  std::array<double, 2> height_range_m{0.02, 0.04};
+  std::uint32_t seed = 1;
+};
+
+struct GroundConfig {
+  double friction = 1.0;   // Coulomb coefficient of the plane and every terrain item
+};
+
+}  // namespace alphred::sim
