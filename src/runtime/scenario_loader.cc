@@ -1,0 +1,417 @@
+// LoadScenario: the scenario file of DESIGN.md "Public contracts" into a validated Scenario.
+//
+// Order matters for the messages: every map's keys are read (types checked) and the map is
+// Finish()ed before checks that combine keys of different maps (times against duration_s) and
+// before the robot is looked up, so a misspelled `durration_s` is reported as the unknown key
+// it is, not as a command "after the end" of the 5 s default duration.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "core/check.h"
+#include "core/config_error.h"
+#include "core/yaml_reader.h"
+#include "runtime/scenario.h"
+
+namespace alphred {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scenario longer than an hour of simulated time is a typo (ms for s), not an experiment.
+constexpr double kMaxDurationS = 3600.0;
+// The robot every scenario of this project drives, when the file does not say.
+constexpr const char* kDefaultRobot = "alphred2";
+
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Spellings of the enums scenario.h gives no ToString for; they only ever appear in files.
+const char* Name(PdOutput p) { return p == PdOutput::kPosition ? "position" : "torque"; }
+const char* Name(MpcForm f) { return f == MpcForm::kDirect ? "direct" : "indirect"; }
+const char* Name(StartPose s) { return s == StartPose::kStanding ? "standing" : "lying"; }
+const char* Name(sim::TerrainType t) {
+  switch (t) {
+    case sim::TerrainType::kBox: return "box";
+    case sim::TerrainType::kStep: return "step";
+    case sim::TerrainType::kSlope: return "slope";
+    case sim::TerrainType::kRandomBlocks: return "random_blocks";
+  }
+  FailCheck("valid TerrainType", __FILE__, __LINE__, std::to_string(static_cast<int>(t)));
+}
+const char* Name(sim::DisturbanceType t) {
+  return t == sim::DisturbanceType::kImpulse ? "impulse" : "push";
+}
+// The rest are spelled by scenario_names.cc, the one place logs and summaries also use.
+const char* Name(Mode m) { return ToString(m); }
+const char* Name(GaitName g) { return ToString(g); }
+const char* Name(ControllerKind c) { return ToString(c); }
+const char* Name(PlannerKind p) { return ToString(p); }
+const char* Name(EstimatorKind e) { return ToString(e); }
+
+// Reads `key` as one of `values`; an unknown word is an error listing the allowed ones.
+template <class E>
+E ReadEnum(const YamlMap& m, const std::string& key, std::initializer_list<E> values, E fallback) {
+  std::vector<std::string> names;
+  for (E v : values) names.emplace_back(Name(v));
+  const std::string word = m.Choice(key, names, Name(fallback));
+  // Choice() has thrown unless `word` is one of `names`.
+  const auto index = std::find(names.begin(), names.end(), word) - names.begin();
+  return *(values.begin() + index);
+}
+
+// Same, for keys without a sensible default (a terrain item's or disturbance's type).
+template <class E>
+E ReadRequiredEnum(const YamlMap& m, const std::string& key, std::initializer_list<E> values) {
+  if (!m.Has(key)) {
+    std::string list;
+    for (E v : values) list += (list.empty() ? "" : " | ") + std::string(Name(v));
+    m.Fail(key, "missing required key (" + list + ")");
+  }
+  return ReadEnum(m, key, values, *values.begin());
+}
+
+double Positive(const YamlMap& m, const std::string& key, double fallback) {
+  const double v = m.Double(key, fallback);
+  m.CheckPositive(key, v);
+  return v;
+}
+
+double RequiredPositive(const YamlMap& m, const std::string& key) {
+  const double v = m.RequiredDouble(key);
+  m.CheckPositive(key, v);
+  return v;
+}
+
+double NonNegative(const YamlMap& m, const std::string& key, double fallback) {
+  const double v = m.Double(key, fallback);
+  if (!(v >= 0.0)) m.Fail(key, "must not be negative, got " + Num(v));
+  return v;
+}
+
+// Seeds are non-negative so that one written seed means one random stream on every machine.
+std::uint32_t Seed(const YamlMap& m, const std::string& key, std::uint32_t fallback) {
+  if (!m.Has(key)) return fallback;
+  const int v = m.RequiredInt(key);
+  if (v < 0) m.Fail(key, "expected a non-negative integer, got " + std::to_string(v));
+  return static_cast<std::uint32_t>(v);
+}
+
+template <std::size_t N>
+std::array<double, N> RequiredDoubles(const YamlMap& m, const std::string& key) {
+  const std::vector<double> v = m.DoubleList(key, N);
+  std::array<double, N> out{};
+  std::copy(v.begin(), v.end(), out.begin());
+  return out;
+}
+
+// For items whose keys depend on their `type`: marks the type's keys as read and rejects the
+// rest first, so `{type: box, sise: ...}` is reported as the unknown key `sise`, not as a
+// missing `size`.
+void OnlyKeys(const YamlMap& m, std::initializer_list<const char*> keys) {
+  for (const char* k : keys) m.Has(k);
+  m.Finish();
+}
+
+sim::TerrainItem ReadTerrainItem(const YamlMap& m) {
+  sim::TerrainItem item;
+  item.type = ReadRequiredEnum(m, "type",
+                               {sim::TerrainType::kBox, sim::TerrainType::kStep,
+                                sim::TerrainType::kSlope, sim::TerrainType::kRandomBlocks});
+  switch (item.type) {
+    case sim::TerrainType::kBox: {
+      OnlyKeys(m, {"type", "pos", "size"});
+      item.pos_W_m = RequiredDoubles<3>(m, "pos");
+      item.size_m = RequiredDoubles<3>(m, "size");
+      for (double s : item.size_m)
+        if (!(s > 0.0)) m.Fail("size", "every size must be positive, got " + Num(s));
+      break;
+    }
+    case sim::TerrainType::kStep: {
+      OnlyKeys(m, {"type", "x", "height"});
+      item.x_m = m.RequiredDouble("x");
+      item.height_m = RequiredPositive(m, "height");
+      break;
+    }
+    case sim::TerrainType::kSlope: {
+      OnlyKeys(m, {"type", "x", "angle_deg", "length_m"});
+      item.x_m = m.RequiredDouble("x");
+      item.angle_deg = m.RequiredDouble("angle_deg");
+      // A vertical face is a step; beyond it the incline would fold back on itself.
+      if (!(item.angle_deg > -90.0 && item.angle_deg < 90.0))
+        m.Fail("angle_deg", "must be between -90 and 90 degrees, got " + Num(item.angle_deg));
+      item.length_m = Positive(m, "length_m", item.length_m);
+      break;
+    }
+    case sim::TerrainType::kRandomBlocks: {
+      OnlyKeys(m, {"type", "min", "max", "size", "height", "seed"});
+      item.min_xy_m = RequiredDoubles<2>(m, "min");
+      item.max_xy_m = RequiredDoubles<2>(m, "max");
+      for (int i = 0; i < 2; ++i)
+        if (!(item.max_xy_m[i] > item.min_xy_m[i]))
+          m.Fail("max", "must exceed min in x and y, got max " + Num(item.max_xy_m[i]) +
+                            " <= min " + Num(item.min_xy_m[i]));
+      const double edge = RequiredPositive(m, "size");
+      item.height_range_m = RequiredDoubles<2>(m, "height");
+      const auto [lo, hi] = item.height_range_m;
+      if (!(lo > 0.0 && hi >= lo))
+        m.Fail("height", "expected [lo, hi] with 0 < lo <= hi, got [" + Num(lo) + ", " + Num(hi) + "]");
+      // The simulator reads the edge from size_m[0]; the rest bounds each block for others.
+      item.size_m = {edge, edge, hi};
+      item.seed = Seed(m, "seed", item.seed);
+      break;
+    }
+  }
+  return item;
+}
+
+GaitConfig ReadGait(const YamlMap& m) {
+  GaitConfig g;
+  g.name = ReadEnum(m, "name",
+                    {GaitName::kStand, GaitName::kWalk, GaitName::kTrot, GaitName::kPace,
+                     GaitName::kBound, GaitName::kAmble, GaitName::kPronk, GaitName::kFlyingTrot},
+                    g.name);
+  g.stance_s = m.Double("stance_s", g.stance_s);
+  g.swing_s = m.Double("swing_s", g.swing_s);
+  // Standing has no phases, so its times are ignored rather than judged.
+  if (g.name != GaitName::kStand) {
+    m.CheckPositive("stance_s", g.stance_s);
+    m.CheckPositive("swing_s", g.swing_s);
+  }
+  m.Finish();
+  return g;
+}
+
+MpcConfig ReadMpc(const YamlMap& m) {
+  MpcConfig c;
+  c.horizon = m.Int("horizon", c.horizon);
+  // The MPC's matrices are sized for at most 20 stages at compile time (STYLE 10).
+  m.CheckRange("horizon", c.horizon, 1, 20);
+  c.dt_s = Positive(m, "dt_s", c.dt_s);
+  c.form = ReadEnum(m, "form", {MpcForm::kDirect, MpcForm::kIndirect}, c.form);
+  c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
+  c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  m.Finish();
+  return c;
+}
+
+PdConfig ReadPd(const YamlMap& m) {
+  PdConfig c;
+  c.mode = ReadEnum(m, "mode", {PdOutput::kPosition, PdOutput::kTorque}, c.mode);
+  c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  m.Finish();
+  return c;
+}
+
+hal::SensorConfig ReadSensors(const YamlMap& m) {
+  hal::SensorConfig c;
+  c.imu_noise = m.Bool("imu_noise", c.imu_noise);
+  c.gyro_noise_radps = NonNegative(m, "gyro_noise_radps", c.gyro_noise_radps);
+  c.accel_noise_mps2 = NonNegative(m, "accel_noise_mps2", c.accel_noise_mps2);
+  c.gyro_bias_walk_radps = NonNegative(m, "gyro_bias_walk_radps", c.gyro_bias_walk_radps);
+  c.accel_bias_walk_mps2 = NonNegative(m, "accel_bias_walk_mps2", c.accel_bias_walk_mps2);
+  c.gyro_bias_init_radps = NonNegative(m, "gyro_bias_init_radps", c.gyro_bias_init_radps);
+  c.accel_bias_init_mps2 = NonNegative(m, "accel_bias_init_mps2", c.accel_bias_init_mps2);
+  c.encoder_quantization = m.Bool("encoder_quantization", c.encoder_quantization);
+  c.encoder_resolution_rad = Positive(m, "encoder_resolution_rad", c.encoder_resolution_rad);
+  c.contact_threshold_n = Positive(m, "contact_threshold_n", c.contact_threshold_n);
+  c.contact_delay_s = NonNegative(m, "contact_delay_s", c.contact_delay_s);
+  m.Finish();
+  return c;
+}
+
+// Each entry holds the previous entry's values for the keys it leaves out: the file says only
+// what changes, as "piecewise constant, held until the next entry" reads.
+std::vector<Command> ReadCommands(const YamlMap& top) {
+  const std::vector<YamlMap> items = top.MapList("commands");
+  // No timeline (or an empty one) means standing still for the whole run.
+  if (items.empty()) return {Command{}};
+  std::vector<Command> out;
+  Command held;
+  for (const YamlMap& m : items) {
+    Command c = held;
+    c.t_s = m.RequiredDouble("t");
+    c.vx_mps = m.Double("vx", held.vx_mps);
+    c.vy_mps = m.Double("vy", held.vy_mps);
+    c.yaw_rate_radps = m.Double("yaw_rate", held.yaw_rate_radps);
+    m.Finish();
+    out.push_back(c);
+    held = c;
+  }
+  return out;
+}
+
+sim::Disturbance ReadDisturbance(const YamlMap& m) {
+  sim::Disturbance d;
+  d.type = ReadRequiredEnum(m, "type", {sim::DisturbanceType::kImpulse, sim::DisturbanceType::kPush});
+  if (d.type == sim::DisturbanceType::kImpulse) {
+    OnlyKeys(m, {"t", "type", "delta_v"});
+    d.t_s = m.RequiredDouble("t");
+    d.delta_v_W_mps = RequiredDoubles<3>(m, "delta_v");
+  } else {
+    OnlyKeys(m, {"t", "type", "force", "duration_s"});
+    d.t_s = m.RequiredDouble("t");
+    d.force_W_n = RequiredDoubles<3>(m, "force");
+    d.duration_s = RequiredPositive(m, "duration_s");
+  }
+  return d;
+}
+
+// Times are checked once the whole file has been read (see the top of this file).
+void CheckTimeline(const Scenario& s) {
+  for (std::size_t i = 0; i < s.commands.size(); ++i) {
+    const std::string key = "commands[" + std::to_string(i) + "].t";
+    const double t = s.commands[i].t_s;
+    if (i == 0 && t != 0.0)
+      throw ConfigError(s.file, key, "the first command must be at t = 0, got " + Num(t));
+    if (i > 0 && !(t > s.commands[i - 1].t_s))
+      throw ConfigError(s.file, key,
+                        Num(t) + " is not after commands[" + std::to_string(i - 1) +
+                            "].t = " + Num(s.commands[i - 1].t_s));
+    if (t > s.duration_s)
+      throw ConfigError(s.file, key,
+                        Num(t) + " is after the end of the scenario (duration_s = " +
+                            Num(s.duration_s) + ")");
+  }
+  for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
+    const double t = s.disturbances[i].t_s;
+    if (!(t >= 0.0 && t <= s.duration_s))
+      throw ConfigError(s.file, "disturbances[" + std::to_string(i) + "].t",
+                        Num(t) + " is outside the scenario's [0, " + Num(s.duration_s) + "] s");
+  }
+}
+
+bool HasRobotYaml(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "robot.yaml", ec);
+}
+
+// The robots/ folder of the checkout the scenario lives in: the nearest one above its folder.
+fs::path RobotsAbove(fs::path dir) {
+  std::error_code ec;
+  for (; !dir.empty(); dir = dir.parent_path()) {
+    if (fs::is_directory(dir / "robots", ec)) return dir / "robots";
+    if (dir == dir.root_path()) break;
+  }
+  return {};
+}
+
+// `robot` is a folder name under robots/ (of the scenario's checkout, else of the working
+// directory, else beside the scenario) or, when it has a '/', a path relative to the
+// scenario's folder or absolute. Returns the folder, absolute and canonical.
+std::string ResolveRobot(const YamlMap& top, const std::string& robot) {
+  const fs::path scenario_dir = fs::absolute(top.file()).parent_path();
+  std::vector<fs::path> candidates;
+  std::vector<fs::path> robots_dirs;
+  if (robot.find('/') != std::string::npos) {
+    const fs::path p(robot);
+    candidates.push_back(p.is_absolute() ? p : scenario_dir / p);
+  } else {
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec);
+    for (const fs::path& r : {RobotsAbove(scenario_dir), cwd.empty() ? cwd : cwd / "robots"}) {
+      if (!r.empty() && fs::is_directory(r, ec) &&
+          std::find(robots_dirs.begin(), robots_dirs.end(), r) == robots_dirs.end()) {
+        robots_dirs.push_back(r);
+        candidates.push_back(r / robot);
+      }
+    }
+    candidates.push_back(scenario_dir / robot);
+  }
+  for (const fs::path& c : candidates)
+    if (HasRobotYaml(c)) return fs::canonical(c).string();
+
+  std::string tried;
+  for (const fs::path& c : candidates)
+    tried += (tried.empty() ? "" : " or ") + c.lexically_normal().string();
+  // Naming what does exist turns a typo into a one-look fix.
+  std::vector<std::string> known;
+  for (const fs::path& r : robots_dirs) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(r, ec))
+      if (HasRobotYaml(e.path())) known.push_back(e.path().filename().string());
+  }
+  std::sort(known.begin(), known.end());
+  known.erase(std::unique(known.begin(), known.end()), known.end());
+  std::string known_list;
+  for (const std::string& k : known) known_list += (known_list.empty() ? "" : ", ") + k;
+  top.Fail("robot", "unknown robot '" + robot + "' (no robot.yaml in " + tried + ")" +
+                        (known.empty() ? "" : "; known robots: " + known_list));
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path) {
+  {
+    // LoadFile would report a folder as "not a mapping"; say what is really wrong.
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw ConfigError(path, "", "no such file");
+    if (fs::is_directory(path, ec)) throw ConfigError(path, "", "is a folder, not a scenario file");
+  }
+  const YamlMap top = YamlMap::LoadFile(path);
+
+  Scenario s;
+  s.file = path;
+  s.name = top.String("name", fs::path(path).stem().string());
+  if (s.name.empty()) top.Fail("name", "must not be empty");
+  s.robot = top.String("robot", kDefaultRobot);
+  if (s.robot.empty()) top.Fail("robot", "must not be empty");
+  s.duration_s = top.Double("duration_s", s.duration_s);
+  top.CheckPositive("duration_s", s.duration_s);
+  if (s.duration_s > kMaxDurationS)
+    top.Fail("duration_s", "at most " + Num(kMaxDurationS) + " s, got " + Num(s.duration_s));
+  s.seed = Seed(top, "seed", s.seed);
+  s.start = ReadEnum(top, "start", {StartPose::kStanding, StartPose::kLying}, s.start);
+
+  if (const auto ground = top.Map("ground")) {
+    s.ground.friction = Positive(*ground, "friction", s.ground.friction);
+    ground->Finish();
+  }
+  for (const YamlMap& item : top.MapList("terrain")) s.terrain.push_back(ReadTerrainItem(item));
+
+  s.mode = ReadEnum(top, "mode",
+                    {Mode::kOmni, Mode::kDynamic, Mode::kCaster, Mode::kTripod, Mode::kBiped,
+                     Mode::kPronk},
+                    s.mode);
+  if (const auto gait = top.Map("gait")) s.gait = ReadGait(*gait);
+  s.controller = ReadEnum(top, "controller",
+                          {ControllerKind::kStand, ControllerKind::kMpc, ControllerKind::kPd},
+                          s.controller);
+  if (const auto mpc = top.Map("mpc")) s.mpc = ReadMpc(*mpc);
+  if (const auto pd = top.Map("pd")) s.pd = ReadPd(*pd);
+  s.planner = ReadEnum(top, "planner",
+                       {PlannerKind::kStraightLine, PlannerKind::kZmpQp, PlannerKind::kNlp},
+                       s.planner);
+  s.estimator = ReadEnum(top, "estimator",
+                         {EstimatorKind::kGroundTruth, EstimatorKind::kEkf, EstimatorKind::kUkf},
+                         s.estimator);
+  if (const auto sensors = top.Map("sensors")) s.sensors = ReadSensors(*sensors);
+
+  s.commands = ReadCommands(top);
+  for (const YamlMap& item : top.MapList("disturbances"))
+    s.disturbances.push_back(ReadDisturbance(item));
+
+  s.estimator_rate_hz = Positive(top, "estimator_rate_hz", s.estimator_rate_hz);
+  s.planner_rate_hz = Positive(top, "planner_rate_hz", s.planner_rate_hz);
+  s.log_rate_hz = Positive(top, "log_rate_hz", s.log_rate_hz);
+  top.Finish();
+
+  CheckTimeline(s);
+  // The simulator applies disturbances with a cursor, so hand them over in time order
+  // (stable, so equal times keep the file's order); messages above used the file's indices.
+  std::stable_sort(s.disturbances.begin(), s.disturbances.end(),
+                   [](const sim::Disturbance& a, const sim::Disturbance& b) { return a.t_s < b.t_s; });
+  s.robot_dir = ResolveRobot(top, s.robot);
+  return s;
+}
+
+}  // namespace alphred

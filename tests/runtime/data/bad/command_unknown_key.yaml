@@ -1,0 +1,3 @@
+robot: alphred2
+commands:
+  - {t: 0, vz: 0.2}

@@ -1,0 +1,2 @@
+robot: alphred2
+duration_s: abc

@@ -1,0 +1,2 @@
+robot: alphred2
+ground: {friction: 0}

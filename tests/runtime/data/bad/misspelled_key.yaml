@@ -1,0 +1,2 @@
+robot: alphred2
+durration_s: 8.0

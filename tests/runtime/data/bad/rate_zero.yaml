@@ -1,0 +1,2 @@
+robot: alphred2
+planner_rate_hz: 0

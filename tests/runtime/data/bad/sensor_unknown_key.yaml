@@ -1,0 +1,2 @@
+robot: alphred2
+sensors: {imu_nosie: false}

@@ -1,0 +1,3 @@
+robot: alphred2
+terrain:
+  - box

@@ -1,0 +1,1 @@
+robot: ./no_such_robot

@@ -1,0 +1,39 @@
+# Every key the loader accepts, each at a value other than its default, so a key read into
+# the wrong field shows. The robot is given as a path relative to this file's folder.
+name: every_key
+robot: ../../../robots/alphred2_heavy_feet
+duration_s: 12.5
+seed: 42
+start: lying
+ground: {friction: 0.6}
+terrain:
+  - {type: slope, x: -1.0, angle_deg: -10, length_m: 1.5}
+mode: tripod
+gait: {name: flying_trot, stance_s: 0.2, swing_s: 0.3}
+controller: pd
+mpc: {horizon: 20, dt_s: 0.02, form: indirect, swing_dynamics: false, rate_hz: 300}
+pd: {mode: position, rate_hz: 500}
+planner: nlp
+estimator: ukf
+sensors:
+  imu_noise: false
+  gyro_noise_radps: 0.01
+  accel_noise_mps2: 0.1
+  gyro_bias_walk_radps: 1e-4
+  accel_bias_walk_mps2: 1e-3
+  gyro_bias_init_radps: 0.005
+  accel_bias_init_mps2: 0.05
+  encoder_quantization: false
+  encoder_resolution_rad: 0.001
+  contact_threshold_n: 12.5
+  contact_delay_s: 0.0
+commands:
+  - {t: 0, vx: 0.1, vy: 0.2, yaw_rate: 0.3}
+  - {t: 1.5, vx: 0.4}
+  - {t: 3, yaw_rate: -0.5}
+disturbances:
+  - {t: 9.0, type: push, force: [10, 20, 30], duration_s: 0.25}
+  - {t: 2.0, type: impulse, delta_v: [0.1, 0.2, 0.3]}
+estimator_rate_hz: 500
+planner_rate_hz: 350
+log_rate_hz: 100
