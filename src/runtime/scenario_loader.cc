@@ -148,7 +148,7 @@ sim::TerrainItem ReadTerrainItem(const YamlMap& m) {
       item.angle_deg = m.RequiredDouble("angle_deg");
       // A vertical face is a step; beyond it the incline would fold back on itself.
       if (!(item.angle_deg > -90.0 && item.angle_deg < 90.0))
-        m.Fail("angle_deg", "must be between -90 and 90 degrees, got " + Num(item.angle_deg));
+        m.Fail("angle_deg", "must be strictly between -90 and 90 degrees, got " + Num(item.angle_deg));
       item.length_m = Positive(m, "length_m", item.length_m);
       break;
     }

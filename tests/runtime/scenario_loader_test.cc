@@ -298,6 +298,14 @@ TEST_F(ScratchDir, RobotNameFallsBackToWorkingDirectory) {
   EXPECT_EQ(LoadScenario(path).robot_dir, fs::canonical(kSource + "/robots/alphred2").string());
 }
 
+TEST_F(ScratchDir, RobotDefaultsToAlphred2) {
+  const std::string path = Write("d.yaml", "duration_s: 1\n");
+  fs::current_path(kSource);
+  const Scenario s = LoadScenario(path);
+  EXPECT_EQ(s.robot, "alphred2");
+  EXPECT_EQ(s.robot_dir, fs::canonical(kSource + "/robots/alphred2").string());
+}
+
 TEST_F(ScratchDir, RobotNameBesideTheScenario) {
   fs::create_directories(dir_ / "my_bot");
   std::ofstream(dir_ / "my_bot" / "robot.yaml") << "name: my_bot\n";
@@ -381,6 +389,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "unknown value 'crawl' (expected omni | dynamic | caster | tripod | biped | pronk)"},
         BadCase{"gait_zero_stance", "gait.stance_s", "must be positive, got 0"},
         BadCase{"commands_out_of_order", "commands[2].t", "1 is not after commands[1].t = 1.5"},
+        BadCase{"commands_same_time", "commands[2].t", "1 is not after commands[1].t = 1"},
         BadCase{"first_command_not_at_0", "commands[0].t",
                 "the first command must be at t = 0, got 0.5"},
         BadCase{"command_after_end", "commands[1].t",
@@ -402,6 +411,19 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"rate_zero", "planner_rate_hz", "must be positive, got 0"},
         BadCase{"sensor_unknown_key", "sensors.imu_nosie", "unknown key"},
         BadCase{"sensor_wrong_type", "sensors.imu_noise", "expected true or false, got 'maybe'"},
+        BadCase{"slope_vertical", "terrain[0].angle_deg",
+                "must be strictly between -90 and 90 degrees, got 90"},
+        BadCase{"blocks_max_below_min", "terrain[0].max",
+                "must exceed min in x and y, got max -1 <= min 1"},
+        BadCase{"blocks_heights_inverted", "terrain[0].height",
+                "expected [lo, hi] with 0 < lo <= hi, got [0.04, 0.02]"},
+        BadCase{"box_missing_size", "terrain[0].size", "missing required key"},
+        BadCase{"terrain_missing_type", "terrain[0].type",
+                "missing required key (box | step | slope | random_blocks)"},
+        BadCase{"sensor_negative_noise", "sensors.gyro_noise_radps", "must not be negative, got -0.1"},
+        BadCase{"unknown_controller", "controller", "unknown value 'lqr' (expected stand | mpc | pd)"},
+        BadCase{"unknown_start", "start", "unknown value 'sitting' (expected standing | lying)"},
+        BadCase{"point_not_3d", "disturbances[0].delta_v", "expected 3 numbers, got 2"},
         BadCase{"not_yaml", "", "not valid YAML (line 3): end of sequence flow not found"},
         BadCase{"not_a_mapping", "", "expected a mapping at the top level"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.file); });

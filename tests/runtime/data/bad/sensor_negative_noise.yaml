@@ -1,0 +1,2 @@
+robot: alphred2
+sensors: {gyro_noise_radps: -0.1}

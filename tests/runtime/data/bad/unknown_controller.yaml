@@ -1,0 +1,2 @@
+robot: alphred2
+controller: lqr
