@@ -1,0 +1,63 @@
+#include "app/bench_command.h"
+
+#include <cstdio>
+#include <string>
+
+#include "app/bench_sim.h"
+#include "core/json_writer.h"
+
+namespace alphred::app {
+namespace {
+
+const char* kHelp =
+    "usage: alphred bench PART [--json] [--scenario FILE]\n"
+    "\n"
+    "parts:\n"
+    "  sim    physics plus the HAL at 1 kHz on the standing scenario, no controller:\n"
+    "         per-tick median / p99 (us) and simulated seconds per wall second\n"
+    "\n"
+    "--json prints one JSON object with a `cases` list instead of the table.\n"
+    "Times are wall-clock on this machine: run on an idle machine and compare medians.\n";
+
+}  // namespace
+
+int BenchCommand(int argc, char** argv) {
+  std::string part, scenario;
+  bool as_json = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--json") {
+      as_json = true;
+    } else if (a == "--scenario") {
+      if (++i >= argc) {
+        std::fputs("alphred bench: --scenario needs a file\n", stderr);
+        return 2;
+      }
+      scenario = argv[i];
+    } else if (part.empty() && !a.empty() && a[0] != '-') {
+      part = a;
+    } else {
+      std::fprintf(stderr, "alphred bench: unexpected argument '%s' (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  JsonWriter json;
+  json.BeginObject().Key("part").String(part).Key("cases").BeginArray();
+  int status = 0;
+  if (part == "sim") {
+    BenchSimOptions o;
+    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/stand.yaml" : scenario;
+    status = BenchSim(o, &json, as_json);
+  } else {
+    std::fprintf(stderr, "alphred bench: unknown part '%s' (see --help)\n", part.c_str());
+    return 2;
+  }
+  json.EndArray().EndObject();
+  if (status == 0 && as_json) std::printf("%s\n", json.str().c_str());
+  return status;
+}
+
+}  // namespace alphred::app

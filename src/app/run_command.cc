@@ -1,0 +1,196 @@
+#include "app/run_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "app/summary_json.h"
+#include "core/config_error.h"
+#include "core/json_writer.h"
+#include "render/offscreen_renderer.h"
+#include "render/plot.h"
+#include "render/video_writer.h"
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
+
+namespace alphred::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kHelp =
+    "usage: alphred run SCENARIO.yaml [--out DIR] [--video] [--plots] [--quiet]\n"
+    "\n"
+    "Simulates the scenario and writes into DIR (default out/<scenario name>):\n"
+    "  summary.json   scores of the run (DESIGN.md), written last and atomically\n"
+    "  log.csv        time series (docs/log_format.md), deterministic for a scenario and seed\n"
+    "  timing.csv     wall-clock time of every controller cycle\n"
+    "  video.mp4      with --video: the run rendered offscreen on the CPU, 30 fps\n"
+    "  plots/*.png    with --plots: desired vs actual position, velocity, attitude, contacts\n"
+    "\n"
+    "Exit status: 0 the run completed and the robot did not fall; 1 it fell or the simulation\n"
+    "failed; 2 bad input (the message names the file, the key and the problem; nothing is\n"
+    "written).\n";
+
+struct Options {
+  std::string scenario;
+  std::string out_dir;
+  bool video = false;
+  bool plots = false;
+  bool quiet = false;
+};
+
+int BadUsage(const std::string& what) {
+  std::fprintf(stderr, "alphred run: %s\n(see alphred run --help)\n", what.c_str());
+  return 2;
+}
+
+void Progress(double t, double duration, double wall_s) {
+  const int width = 30;
+  const double f = duration > 0 ? std::min(1.0, t / duration) : 1.0;
+  const int filled = static_cast<int>(f * width);
+  char bar[width + 1];
+  for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '.';
+  bar[width] = '\0';
+  std::fprintf(stderr, "\r[%s] %3.0f%%  t = %6.2f / %.2f s  (%.1fx real time)", bar, 100 * f, t,
+               duration, wall_s > 0 ? t / wall_s : 0.0);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int RunCommand(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--out") {
+      if (++i >= argc) return BadUsage("--out needs a folder");
+      o.out_dir = argv[i];
+    } else if (a == "--video") {
+      o.video = true;
+    } else if (a == "--plots") {
+      o.plots = true;
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return BadUsage("unknown option '" + a + "'");
+    } else if (o.scenario.empty()) {
+      o.scenario = a;
+    } else {
+      return BadUsage("more than one scenario given ('" + o.scenario + "', '" + a + "')");
+    }
+  }
+  if (o.scenario.empty()) return BadUsage("no scenario file given");
+
+  // Everything that can reject the input happens before the output folder is touched.
+  std::unique_ptr<Simulation> sim;
+  try {
+    const Scenario scenario = LoadScenario(o.scenario);
+    sim = std::make_unique<Simulation>(scenario);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "alphred run: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "alphred run: %s: cannot set up the simulation: %s\n", o.scenario.c_str(), e.what());
+    return 1;
+  }
+  const Scenario& s = sim->scenario();
+  if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "alphred run: --out: cannot create folder '%s': %s\n", o.out_dir.c_str(), ec.message().c_str());
+    return 2;
+  }
+
+  std::unique_ptr<render::OffscreenRenderer> renderer;
+  std::unique_ptr<render::VideoWriter> video;
+  constexpr double kVideoFps = 30.0;
+  if (o.video) {
+    try {
+      renderer = std::make_unique<render::OffscreenRenderer>(sim->robot().model(), 640, 480);
+      video = std::make_unique<render::VideoWriter>((fs::path(o.out_dir) / "video.mp4").string(), 640, 480, kVideoFps);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "alphred run: --video: %s\n", e.what());
+      return 1;
+    }
+  }
+
+  const bool progress = !o.quiet && isatty(fileno(stderr));
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+  double next_progress = 0.0, next_frame = 0.0;
+  try {
+    while (!sim->Done()) {
+      if (video && sim->time_s() >= next_frame - 1e-9) {
+        const render::VideoStatus vs = video->AddFrame(renderer->Render(sim->robot().data()));
+        if (vs != render::VideoStatus::kOk) {
+          std::fprintf(stderr, "\nalphred run: video: %s (see %s)\n", std::string(render::to_string(vs)).c_str(), video->log_path().c_str());
+          return 1;
+        }
+        next_frame += 1.0 / kVideoFps;
+      }
+      sim->Tick();
+      if (progress && sim->time_s() >= next_progress) {
+        Progress(sim->time_s(), s.duration_s, wall_s());
+        next_progress += s.duration_s / 100.0;
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nalphred run: simulation failed at t = %.3f s: %s\n", sim->time_s(), e.what());
+    return 1;
+  }
+  const double wall = wall_s();
+  if (progress) {
+    Progress(sim->time_s(), s.duration_s, wall);
+    std::fputc('\n', stderr);
+  }
+
+  const fs::path dir(o.out_dir);
+  bool ok = sim->log().WriteCsv((dir / "log.csv").string()) && sim->WriteTimingCsv((dir / "timing.csv").string());
+  if (video) {
+    const render::VideoStatus vs = video->Finish();
+    if (vs != render::VideoStatus::kOk) {
+      std::fprintf(stderr, "alphred run: video: %s (see %s)\n", std::string(render::to_string(vs)).c_str(), video->log_path().c_str());
+      ok = false;
+    }
+  }
+  if (o.plots) {
+    const render::PlotResult pr = render::PlotLog((dir / "log.csv").string(), (dir / "plots").string());
+    if (!pr.ok()) {
+      std::fprintf(stderr, "alphred run: plots: %s\n", pr.error.c_str());
+      ok = false;
+    }
+  }
+  ok = ok && WriteFileAtomic((dir / "summary.json").string(), SummaryJson(*sim, wall));
+  if (!ok) {
+    std::fprintf(stderr, "alphred run: cannot write the results into '%s'\n", o.out_dir.c_str());
+    return 1;
+  }
+
+  const RunMetrics m = sim->metrics();
+  double median = 0, p99 = 0, max = 0;
+  sim->controller_timings().Stats(&median, &p99, &max);
+  std::printf("%s: %.2f s simulated in %.2f s (%.1fx real time)\n", s.name.c_str(), m.sim_time_s, wall,
+              wall > 0 ? m.sim_time_s / wall : 0.0);
+  if (m.fell) std::printf("  FELL at %.2f s: %s\n", m.fall_time_s, m.fall_reason);
+  else std::printf("  no fall; final base height %.3f m, max |roll| %.3f rad, max |pitch| %.3f rad\n",
+                   m.final_base_height_m, m.max_abs_roll_rad, m.max_abs_pitch_rad);
+  std::printf("  distance %.2f m, mean speed %.3f m/s, velocity RMSE %.3f m/s, yaw-rate RMSE %.3f rad/s\n",
+              m.distance_m, m.mean_speed_mps, m.velocity_tracking_rmse_mps, m.yaw_rate_tracking_rmse_radps);
+  std::printf("  controller %s: cycle median %.1f us, p99 %.1f us, max %.1f us; %d solver failures\n",
+              sim->controller().name(), median, p99, max, sim->controller().solver_failures());
+  std::printf("  results in %s/\n", o.out_dir.c_str());
+  return m.fell ? 1 : 0;
+}
+
+}  // namespace alphred::app

@@ -1,0 +1,61 @@
+#include "app/summary_json.h"
+
+#include "core/json_writer.h"
+#include "sim/mujoco_errors.h"
+
+namespace alphred::app {
+
+std::string SummaryJson(const Simulation& sim, double wall_time_s) {
+  const RunMetrics m = sim.metrics();
+  const Scenario& s = sim.scenario();
+  double median = 0, p99 = 0, max = 0;
+  sim.controller_timings().Stats(&median, &p99, &max);
+  const double calls = static_cast<double>(sim.controller_timings().count);
+  JsonWriter j;
+  j.BeginObject();
+  j.Key("scenario").String(s.name);
+  j.Key("scenario_file").String(s.file);
+  j.Key("robot").String(sim.params().name);
+  j.Key("seed").Int(s.seed);
+  j.Key("sim_time_s").Number(m.sim_time_s);
+  j.Key("wall_time_s").Number(wall_time_s);
+  j.Key("real_time_factor").Number(wall_time_s > 0 ? m.sim_time_s / wall_time_s : 0.0);
+  j.Key("fell").Bool(m.fell);
+  if (m.fell) j.Key("fall_time_s").Number(m.fall_time_s);
+  else j.Key("fall_time_s").Null();
+  j.Key("fall_reason").String(m.fall_reason);
+  j.Key("distance_m").Number(m.distance_m);
+  j.Key("displacement_m").Number(m.displacement_m);
+  j.Key("mean_speed_mps").Number(m.mean_speed_mps);
+  j.Key("velocity_tracking_rmse_mps").Number(m.velocity_tracking_rmse_mps);
+  j.Key("yaw_rate_tracking_rmse_radps").Number(m.yaw_rate_tracking_rmse_radps);
+  j.Key("max_abs_roll_rad").Number(m.max_abs_roll_rad);
+  j.Key("max_abs_pitch_rad").Number(m.max_abs_pitch_rad);
+  j.Key("min_base_height_m").Number(m.min_base_height_m);
+  j.Key("final_base_height_m").Number(m.final_base_height_m);
+  j.Key("cost_of_transport").Number(m.cost_of_transport);
+  j.Key("cost_of_transport_formula").String("sum_joints integral max(tau*qd, 0) dt / (m g distance)");
+  j.Key("peak_torque_fraction").BeginObject();
+  j.Key("hip_yaw").Number(m.peak_torque_fraction[0]);
+  j.Key("hip_pitch").Number(m.peak_torque_fraction[1]);
+  j.Key("knee").Number(m.peak_torque_fraction[2]);
+  j.EndObject();
+  j.Key("controller").BeginObject();
+  j.Key("name").String(sim.controller().name());
+  j.Key("configured_rate_hz").Number(sim.controller_rate_hz());
+  j.Key("achieved_rate_hz").Number(m.sim_time_s > 0 ? calls / m.sim_time_s : 0.0);
+  j.Key("cycle_us").BeginObject();
+  j.Key("median").Number(median);
+  j.Key("p99").Number(p99);
+  j.Key("max").Number(max);
+  j.EndObject();
+  j.Key("solver_failures").Int(sim.controller().solver_failures());
+  j.EndObject();
+  j.Key("estimator").String(ToString(s.estimator));
+  j.Key("rejected_commands").Int(const_cast<Simulation&>(sim).robot().rejected_commands());
+  j.Key("mujoco_warnings").Int(sim::MujocoWarningCount());
+  j.EndObject();
+  return j.str() + "\n";
+}
+
+}  // namespace alphred::app

@@ -1,0 +1,1 @@
+alphred_module(control SOURCES stand_controller.cc DEPS alphred::model alphred::estimate alphred::hal)

@@ -1,0 +1,44 @@
+// Motion controllers share one interface: at their own rate they turn the state estimate,
+// the sensors and the user's command into a joint command for the HAL.
+#pragma once
+
+#include "core/types.h"
+#include "estimate/body_state.h"
+#include "hal/robot_io.h"
+
+namespace alphred {
+
+// What the controller is trying to achieve now, for logs and plots (D Fig. 4.9-4.12).
+struct BodyReference {
+  Vec3 p_WB_m = Vec3::Zero();
+  Vec3 rpy_rad = Vec3::Zero();       // ZYX Euler angles (roll, pitch, yaw)
+  Vec3 v_WB_mps = Vec3::Zero();
+  Vec3 w_B_radps = Vec3::Zero();
+  std::array<bool, kNumLimbs> contact{};   // desired contact per limb
+};
+
+// Desired body velocity from the user (body frame, D 2.3).
+struct VelocityCommand {
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
+};
+
+struct ControlInput {
+  double t_s = 0.0;
+  const hal::SensorFrame* sensors = nullptr;
+  const BodyState* state = nullptr;
+  VelocityCommand command;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual const char* name() const = 0;
+  // Never allocates, never throws; writes a finite command.
+  virtual void Update(const ControlInput& in, hal::JointCommand& out) = 0;
+  virtual const BodyReference& reference() const = 0;
+  virtual int solver_failures() const { return 0; }
+};
+
+}  // namespace alphred

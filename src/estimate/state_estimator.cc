@@ -1,0 +1,17 @@
+#include "estimate/state_estimator.h"
+
+#include "core/check.h"
+
+namespace alphred {
+
+void GroundTruthEstimator::Update(const hal::SensorFrame& sensors, const hal::GroundTruth* truth) {
+  ALPHRED_CHECK(truth != nullptr, "the ground-truth estimator needs a simulated robot");
+  state_.t_s = sensors.t_s;
+  state_.p_WB_m = truth->p_WB_m;
+  state_.q_WB = truth->q_WB;
+  state_.v_WB_mps = truth->v_WB_mps;
+  state_.w_B_radps = truth->w_B_radps;
+  state_.valid = true;
+}
+
+}  // namespace alphred

@@ -1,0 +1,197 @@
+#include "runtime/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "control/stand_controller.h"
+#include "core/config_error.h"
+#include "core/json_writer.h"
+
+namespace alphred {
+namespace {
+
+constexpr double kRunOnAfterFallS = 1.0;   // keep simulating a little after a fall, for the log
+
+Vec3 RollPitchYaw(const Quat& q) {
+  const Mat3 R = q.toRotationMatrix();
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+}
+
+const char* ModePoseName(Mode mode) {
+  switch (mode) {
+    case Mode::kOmni: return "omni";
+    case Mode::kDynamic: return "dynamic";
+    case Mode::kCaster: return "caster";
+    case Mode::kTripod: return "tripod";
+    case Mode::kBiped: return "biped";
+    case Mode::kPronk: return "dynamic";   // pronking starts from the dynamic stance
+  }
+  return "omni";
+}
+
+sim::SimConfig MakeSimConfig(const Scenario& s) {
+  sim::SimConfig c;
+  c.terrain = s.terrain;
+  c.ground = s.ground;
+  c.sensors = s.sensors;
+  c.disturbances = s.disturbances;
+  c.seed = s.seed;
+  c.start_mode = ModePoseName(s.mode);
+  c.start_lying = s.start == StartPose::kLying;
+  return c;
+}
+
+std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s) {
+  if (s.estimator == EstimatorKind::kGroundTruth) return std::make_unique<GroundTruthEstimator>();
+  throw ConfigError(s.file, "estimator", std::string("'") + ToString(s.estimator) +
+                                             "' is not available in this build yet (use ground_truth)");
+}
+
+std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams& p, double* rate_hz) {
+  if (s.controller == ControllerKind::kStand) {
+    *rate_hz = s.pd.rate_hz;   // joint PD runs at the position controller's rate (D 2.3)
+    return std::make_unique<StandController>(p, ModePoseName(s.mode));
+  }
+  throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) +
+                                              "' is not available in this build yet (use stand)");
+}
+
+}  // namespace
+
+void LoopTimings::Stats(double* median, double* p99, double* max) const {
+  const std::size_t n = std::min(count, us.size());
+  if (n == 0) {
+    *median = *p99 = *max = 0.0;
+    return;
+  }
+  std::vector<float> v(us.begin(), us.begin() + static_cast<long>(n));
+  std::sort(v.begin(), v.end());
+  *median = v[n / 2];
+  *p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1)];
+  *max = v.back();
+}
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario),
+      params_(LoadRobotParams(scenario.robot_dir)),
+      robot_(std::make_unique<sim::MujocoRobot>(params_, MakeSimConfig(scenario))),
+      estimator_(MakeEstimator(scenario)),
+      controller_(MakeController(scenario, params_, &controller_rate_hz_)),
+      estimator_div_(scenario.estimator_rate_hz, robot_->tick_s()),
+      controller_div_(controller_rate_hz_, robot_->tick_s()),
+      log_div_(scenario.log_rate_hz, robot_->tick_s()),
+      metrics_(FallCriteria{params_.ModePoseByName(ModePoseName(scenario.mode)).base_height_m, 1.0,
+                            scenario.mode == Mode::kCaster, 3.0},
+               params_.total_mass_kg, params_.actuator.peak_torque_nm),
+      log_(StandardLogColumns(),
+           static_cast<std::size_t>(std::ceil(scenario.duration_s * std::min(scenario.log_rate_hz, 1.0 / robot_->tick_s()))) + 2) {
+  const std::size_t calls = static_cast<std::size_t>(std::ceil(scenario.duration_s * controller_rate_hz_)) + 2;
+  ctrl_timing_.us.assign(calls, 0.0f);
+  ctrl_timing_t_.assign(calls, 0.0f);
+  est_timing_.us.assign(static_cast<std::size_t>(std::ceil(scenario.duration_s * scenario.estimator_rate_hz)) + 2, 0.0f);
+  velocity_command_ = CommandAt(0.0);
+  // Start from a consistent state: the estimator has seen the first readings.
+  estimator_->Update(robot_->sensors(), robot_->ground_truth());
+}
+
+VelocityCommand Simulation::CommandAt(double t) const {
+  VelocityCommand v;
+  for (const Command& c : scenario_.commands) {
+    if (c.t_s > t + 1e-12) break;
+    v = {c.vx_mps, c.vy_mps, c.yaw_rate_radps};
+  }
+  return v;
+}
+
+void Simulation::Tick() {
+  using Clock = std::chrono::steady_clock;
+  const double t = robot_->sensors().t_s;
+  while (next_command_ < scenario_.commands.size() && scenario_.commands[next_command_].t_s <= t + 1e-12) {
+    const Command& c = scenario_.commands[next_command_++];
+    velocity_command_ = {c.vx_mps, c.vy_mps, c.yaw_rate_radps};
+  }
+  if (estimator_div_.Due(tick_)) {
+    const auto t0 = Clock::now();
+    estimator_->Update(robot_->sensors(), robot_->ground_truth());
+    est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  if (controller_div_.Due(tick_)) {
+    ControlInput in;
+    in.t_s = t;
+    in.sensors = &robot_->sensors();
+    in.state = &estimator_->state();
+    in.command = velocity_command_;
+    const auto t0 = Clock::now();
+    controller_->Update(in, command_);
+    const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    if (ctrl_timing_.count < ctrl_timing_t_.size()) ctrl_timing_t_[ctrl_timing_.count] = static_cast<float>(t);
+    ctrl_timing_.Record(us);
+    robot_->Write(command_);
+  }
+  if (log_div_.Due(tick_)) LogRow();
+  robot_->Step();
+  ++tick_;
+  metrics_.Add(*robot_->ground_truth(), velocity_command_, robot_->motor_torque_nm(),
+               robot_->positive_power_w(), robot_->tick_s());
+}
+
+bool Simulation::Done() const {
+  const double t = robot_->sensors().t_s;
+  if (t >= scenario_.duration_s - 1e-9) return true;
+  return metrics_.fell() && t >= metrics_.fall_time_s() + kRunOnAfterFallS;
+}
+
+void Simulation::LogRow() {
+  double* r = log_.NewRow();
+  if (!r) return;
+  const hal::GroundTruth& x = *robot_->ground_truth();
+  const hal::SensorFrame& s = robot_->sensors();
+  const BodyReference& ref = controller_->reference();
+  std::size_t k = 0;
+  r[k++] = s.t_s;
+  const Vec3 rpy = RollPitchYaw(x.q_WB);
+  for (int a = 0; a < 3; ++a) r[k++] = x.p_WB_m[a];
+  for (int a = 0; a < 3; ++a) r[k++] = rpy[a];
+  for (int a = 0; a < 3; ++a) r[k++] = x.v_WB_mps[a];
+  for (int a = 0; a < 3; ++a) r[k++] = x.w_B_radps[a];
+  for (int a = 0; a < 3; ++a) r[k++] = ref.p_WB_m[a];
+  for (int a = 0; a < 3; ++a) r[k++] = ref.rpy_rad[a];
+  for (int a = 0; a < 3; ++a) r[k++] = ref.v_WB_mps[a];
+  for (int a = 0; a < 3; ++a) r[k++] = ref.w_B_radps[a];
+  r[k++] = velocity_command_.vx_mps;
+  r[k++] = velocity_command_.vy_mps;
+  r[k++] = velocity_command_.yaw_rate_radps;
+  const JointVector& tau = robot_->applied_torque_nm();
+  for (int j = 0; j < kNumJoints; ++j) {
+    r[k++] = command_.q_des_rad[j];
+    r[k++] = s.q_rad[j];
+    r[k++] = command_.qd_des_radps[j];
+    r[k++] = s.qd_radps[j];
+    r[k++] = command_.tau_ff_nm[j];
+    r[k++] = tau[j];
+  }
+  for (int i = 0; i < kNumLimbs; ++i) {
+    r[k++] = ref.contact[i] ? 1.0 : 0.0;
+    r[k++] = s.contact[i] ? 1.0 : 0.0;
+    for (int a = 0; a < 3; ++a) r[k++] = x.f_WF_n[i][a];
+    for (int a = 0; a < 3; ++a) r[k++] = x.p_WF_m[i][a];
+  }
+  r[k++] = controller_->solver_failures();
+  r[k++] = robot_->rejected_commands();
+}
+
+bool Simulation::WriteTimingCsv(const std::string& path) const {
+  std::string text = "t_s,controller_us\n";
+  char buf[64];
+  const std::size_t n = std::min(ctrl_timing_.count, ctrl_timing_.us.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof(buf), "%.6f,%.3f\n", ctrl_timing_t_[i], ctrl_timing_.us[i]);
+    text += buf;
+  }
+  return WriteFileAtomic(path, text);
+}
+
+}  // namespace alphred

@@ -1,0 +1,76 @@
+// Simulation: one scenario wired end to end — the MuJoCo robot behind the HAL, the state
+// estimator, the controller and the scoring — advanced one HAL tick at a time in simulated
+// time with every loop at its own rate (DESIGN.md "Rates"). Construction loads and allocates
+// everything; Tick() allocates nothing.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+#include "estimate/state_estimator.h"
+#include "model/robot_params.h"
+#include "runtime/log_buffer.h"
+#include "runtime/rate_divider.h"
+#include "runtime/run_metrics.h"
+#include "runtime/scenario.h"
+#include "sim/mujoco_robot.h"
+
+namespace alphred {
+
+// Wall-clock time of one loop's calls, preallocated for the whole run.
+struct LoopTimings {
+  std::vector<float> us;
+  std::size_t count = 0;
+  void Record(double v) {
+    if (count < us.size()) us[count] = static_cast<float>(v);
+    ++count;
+  }
+  // Median, p99 and max in microseconds of the recorded calls.
+  void Stats(double* median, double* p99, double* max) const;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+
+  // One HAL tick: due loops run (estimator, controller, log), then the HAL steps.
+  void Tick();
+  bool Done() const;             // duration reached, or 1 s after a fall
+  double time_s() const { return robot_->sensors().t_s; }
+
+  const Scenario& scenario() const { return scenario_; }
+  const RobotParams& params() const { return params_; }
+  sim::MujocoRobot& robot() { return *robot_; }
+  const Controller& controller() const { return *controller_; }
+  const LogBuffer& log() const { return log_; }
+  const LoopTimings& controller_timings() const { return ctrl_timing_; }
+  const LoopTimings& estimator_timings() const { return est_timing_; }
+  double controller_rate_hz() const { return controller_rate_hz_; }
+  RunMetrics metrics() const { return metrics_.Finish(); }
+  // timing.csv rows: t_s, controller_us (one per controller call).
+  bool WriteTimingCsv(const std::string& path) const;
+
+ private:
+  void LogRow();
+  VelocityCommand CommandAt(double t) const;
+
+  Scenario scenario_;
+  RobotParams params_;
+  std::unique_ptr<sim::MujocoRobot> robot_;
+  std::unique_ptr<StateEstimator> estimator_;
+  std::unique_ptr<Controller> controller_;
+  double controller_rate_hz_ = 700.0;
+  RateDivider estimator_div_, controller_div_, log_div_;
+  hal::JointCommand command_;
+  VelocityCommand velocity_command_;
+  std::size_t next_command_ = 0;
+  MetricsAccumulator metrics_;
+  LogBuffer log_;
+  LoopTimings ctrl_timing_, est_timing_;
+  std::vector<float> ctrl_timing_t_;
+  long tick_ = 0;
+};
+
+}  // namespace alphred

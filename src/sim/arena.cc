@@ -1,0 +1,129 @@
+#include "sim/arena.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/mujoco_errors.h"
+
+namespace alphred::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kFarM = 50.0;   // plateaus and slopes extend this far in x and y
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read robot model " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void AddToVfs(mjVFS* vfs, const std::string& name, const std::string& text) {
+  if (mj_makeEmptyFileVFS(vfs, name.c_str(), static_cast<int>(text.size())) != 0)
+    throw std::runtime_error("MuJoCo VFS: cannot add " + name);
+  int index = mj_findFileVFS(vfs, name.c_str());
+  std::memcpy(vfs->filedata[index], text.data(), text.size());
+}
+
+}  // namespace
+
+std::vector<TerrainBox> ExpandTerrain(const std::vector<TerrainItem>& items) {
+  std::vector<TerrainBox> boxes;
+  for (const TerrainItem& t : items) {
+    switch (t.type) {
+      case TerrainType::kBox:
+        boxes.push_back({{t.pos_W_m[0], t.pos_W_m[1], t.pos_W_m[2]},
+                         {t.size_m[0] / 2, t.size_m[1] / 2, t.size_m[2] / 2}});
+        break;
+      case TerrainType::kStep:
+        boxes.push_back({{t.x_m + kFarM / 2, 0.0, t.height_m / 2}, {kFarM / 2, kFarM, t.height_m / 2}});
+        break;
+      case TerrainType::kSlope: {
+        // A thick slab pitched by angle_deg whose top surface starts at (x_m, 0) and rises
+        // over length_m, then a plateau at the reached height.
+        const double a = t.angle_deg * kPi / 180.0;
+        const double thick = 0.2;
+        const double half_len = t.length_m / 2;
+        const double rise = t.length_m * std::sin(a);
+        // Centre of the slab: midpoint of its top surface moved down by half the thickness
+        // along the surface normal (-sin a, 0, cos a).
+        const double top_mid_x = t.x_m + half_len * std::cos(a);
+        const double top_mid_z = half_len * std::sin(a);
+        boxes.push_back({{top_mid_x + std::sin(a) * thick / 2, 0.0, top_mid_z - std::cos(a) * thick / 2},
+                         {half_len, kFarM, thick / 2},
+                         -a});   // MuJoCo: positive rotation about +y lowers +x; slope rises
+        if (rise > 0) {
+          const double x_end = t.x_m + t.length_m * std::cos(a);
+          boxes.push_back({{x_end + kFarM / 2, 0.0, rise / 2}, {kFarM / 2, kFarM, rise / 2}});
+        }
+        break;
+      }
+      case TerrainType::kRandomBlocks: {
+        std::mt19937 rng(t.seed);
+        std::uniform_real_distribution<double> height(t.height_range_m[0], t.height_range_m[1]);
+        const double edge = t.size_m[0];
+        // Blocks on a grid with one edge of gap between them: scattered, not a floor.
+        for (double x = t.min_xy_m[0] + edge / 2; x <= t.max_xy_m[0] - edge / 2 + 1e-9; x += 2 * edge) {
+          for (double y = t.min_xy_m[1] + edge / 2; y <= t.max_xy_m[1] - edge / 2 + 1e-9; y += 2 * edge) {
+            const double h = height(rng);
+            boxes.push_back({{x, y, h / 2}, {edge / 2, edge / 2, h / 2}});
+          }
+        }
+        break;
+      }
+    }
+  }
+  return boxes;
+}
+
+std::string ArenaXml(const std::string& robot_file_name, const std::vector<TerrainBox>& boxes,
+                     const GroundConfig& ground) {
+  std::ostringstream x;
+  x.precision(17);
+  // Terrain geoms: contype 0 / conaffinity 1 so they touch the robot but not each other;
+  // priority 1 so their friction (the scenario's) is used against robot geoms.
+  x << "<mujoco model=\"arena\">\n"
+    << "  <include file=\"" << robot_file_name << "\"/>\n"
+    << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/><quality shadowsize=\"2048\"/></visual>\n"
+    << "  <asset>\n"
+    << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\".35 .4 .45\" rgb2=\".25 .3 .35\" width=\"512\" height=\"512\"/>\n"
+    << "    <material name=\"grid\" texture=\"grid\" texrepeat=\"1 1\" texuniform=\"true\" reflectance=\"0.1\"/>\n"
+    << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\".55 .7 .9\" rgb2=\".95 .97 1\" width=\"256\" height=\"256\"/>\n"
+    << "  </asset>\n"
+    << "  <worldbody>\n"
+    << "    <light name=\"sun\" pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\" diffuse=\".8 .8 .8\"/>\n"
+    << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 0.05\" material=\"grid\" contype=\"0\" conaffinity=\"1\""
+    << " priority=\"1\" friction=\"" << ground.friction << " 0.005 0.0001\"/>\n";
+  int i = 0;
+  for (const TerrainBox& b : boxes) {
+    x << "    <geom name=\"terrain" << i++ << "\" type=\"box\" pos=\"" << b.pos_W_m[0] << " " << b.pos_W_m[1]
+      << " " << b.pos_W_m[2] << "\" size=\"" << b.half_size_m[0] << " " << b.half_size_m[1] << " "
+      << b.half_size_m[2] << "\" euler=\"0 " << b.pitch_rad << " 0\" contype=\"0\" conaffinity=\"1\""
+      << " priority=\"1\" friction=\"" << ground.friction << " 0.005 0.0001\" rgba=\".55 .5 .45 1\"/>\n";
+  }
+  x << "  </worldbody>\n</mujoco>\n";
+  return x.str();
+}
+
+mjModel* LoadArena(const std::string& mjcf_path, const std::vector<TerrainItem>& terrain,
+                   const GroundConfig& ground) {
+  InstallMujocoHandlers();
+  const std::string robot_name = "robot.xml";
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  AddToVfs(vfs.get(), robot_name, ReadFile(mjcf_path));
+  AddToVfs(vfs.get(), "arena.xml", ArenaXml(robot_name, ExpandTerrain(terrain), ground));
+  char error[1000] = "";
+  mjModel* m = mj_loadXML("arena.xml", vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error("MuJoCo cannot load " + mjcf_path + ": " + error);
+  return m;
+}
+
+}  // namespace alphred::sim

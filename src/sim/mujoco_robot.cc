@@ -1,0 +1,281 @@
+#include "sim/mujoco_robot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "model/leg_kinematics.h"
+#include "sim/mujoco_errors.h"
+
+namespace alphred::sim {
+namespace {
+
+constexpr const char* kJointSuffix[kJointsPerLimb] = {"hip_yaw", "hip_pitch", "knee"};
+constexpr double kRejectDampingNms = 2.0;   // damping command that replaces a non-finite one
+
+int IdOrThrow(const mjModel* m, mjtObj type, const std::string& name) {
+  int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::runtime_error("robot model has no " + std::string(mju_type2Str(type)) + " '" + name + "'");
+  return id;
+}
+
+bool AllFinite(const hal::JointCommand& c) {
+  bool ok = c.tau_ff_nm.allFinite() && c.q_des_rad.allFinite() && c.qd_des_radps.allFinite() &&
+            c.kp_nm_per_rad.allFinite() && c.kd_nms_per_rad.allFinite();
+  for (double w : c.wing_des_rad) ok = ok && std::isfinite(w);
+  return ok;
+}
+
+}  // namespace
+
+MujocoRobot::MujocoRobot(const RobotParams& params, const SimConfig& config)
+    : params_(params),
+      sensor_config_(config.sensors),
+      disturbances_(config.disturbances),
+      m_(LoadArena(params.mjcf_path, config.terrain, config.ground)),
+      d_(mj_makeData(m_.get())),
+      rng_(config.seed) {
+  const mjModel* m = m_.get();
+  substeps_ = std::max(1, static_cast<int>(std::lround(tick_s_ / m->opt.timestep)));
+  tick_s_ = substeps_ * m->opt.timestep;
+  body_id_ = IdOrThrow(m, mjOBJ_BODY, "body");
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const std::string limb = params.limbs[i].name;
+    for (int j = 0; j < kJointsPerLimb; ++j) {
+      const std::string name = limb + "_" + kJointSuffix[j];
+      const int jid = IdOrThrow(m, mjOBJ_JOINT, name);
+      qpos_adr_[3 * i + j] = m->jnt_qposadr[jid];
+      dof_adr_[3 * i + j] = m->jnt_dofadr[jid];
+      actuator_id_[3 * i + j] = IdOrThrow(m, mjOBJ_ACTUATOR, name);
+    }
+    const char* wings[2] = {"_wing_a", "_wing_b"};
+    for (int w = 0; w < 2; ++w) {
+      wing_qpos_adr_[i][w] = m->jnt_qposadr[IdOrThrow(m, mjOBJ_JOINT, limb + wings[w])];
+      wing_actuator_[i][w] = IdOrThrow(m, mjOBJ_ACTUATOR, limb + wings[w]);
+    }
+    foot_site_[i] = IdOrThrow(m, mjOBJ_SITE, limb + "_foot");
+    foot_geom_[i] = IdOrThrow(m, mjOBJ_GEOM, limb + "_foot");
+    touch_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_contact")];
+    range_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_ir")];
+  }
+  accel_adr_ = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, "imu_acc")];
+  gyro_adr_ = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, "imu_gyro")];
+
+  // Classify geoms once: terrain (world body), robot body and hips, casters.
+  geom_is_body_.assign(m->ngeom, 0);
+  geom_is_caster_.assign(m->ngeom, 0);
+  geom_is_terrain_.assign(m->ngeom, 0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    geom_is_terrain_[g] = m->geom_bodyid[g] == 0;
+    geom_is_caster_[g] = n.rfind("caster", 0) == 0;
+    geom_is_body_[g] = n == "body" || n.find("_yaw_link") != std::string::npos;
+  }
+
+  if (sensor_config_.contact_delay_s < 0 || sensor_config_.contact_delay_s > (kMaxDelayTicks - 1) * tick_s_)
+    throw std::runtime_error("contact delay must be within [0, " + std::to_string((kMaxDelayTicks - 1) * tick_s_) + "] s");
+  delay_ticks_ = static_cast<int>(std::lround(sensor_config_.contact_delay_s / tick_s_));
+  if (sensor_config_.imu_noise) {
+    for (int k = 0; k < 3; ++k) {
+      gyro_bias_[k] = sensor_config_.gyro_bias_init_radps * normal_(rng_);
+      accel_bias_[k] = sensor_config_.accel_bias_init_mps2 * normal_(rng_);
+    }
+  }
+  SetInitialState(config);
+}
+
+MujocoRobot::~MujocoRobot() = default;
+
+void MujocoRobot::SetInitialState(const SimConfig& config) {
+  const mjModel* m = m_.get();
+  mjData* d = d_.get();
+  mj_resetData(m, d);
+  const ModePose& pose = params_.ModePoseByName(config.start_lying ? "omni" : config.start_mode);
+  double height = pose.base_height_m;
+  LimbArray3 feet = pose.foot_pos_B_m;
+  if (config.start_lying) {
+    // On the belly casters, feet on the ground where the omni stance puts them in x-y.
+    const ModePose& caster = params_.ModePoseByName("caster");
+    height = caster.base_height_m;
+    for (auto& p : feet) p.z() = caster.foot_pos_B_m[0].z();
+  }
+  const int root = m->jnt_qposadr[m->body_jntadr[body_id_]];
+  d->qpos[root + 0] = config.start_pos_W_m.x();
+  d->qpos[root + 1] = config.start_pos_W_m.y();
+  d->qpos[root + 2] = height;
+  d->qpos[root + 3] = 1.0;
+  d->qpos[root + 4] = d->qpos[root + 5] = d->qpos[root + 6] = 0.0;
+  LegKinematics kin(params_);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    Vec3 q;
+    if (kin.InverseKinematics(i, feet[i], &q) != IkStatus::kOk)
+      throw std::runtime_error("initial foot position of " + params_.limbs[i].name + " is not reachable");
+    for (int j = 0; j < kJointsPerLimb; ++j) d->qpos[qpos_adr_[3 * i + j]] = q[j];
+    command_.q_des_rad.segment<3>(3 * i) = q;
+  }
+  mj_forward(m, d);
+  // Seed the contact-switch history with the initial contact state.
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const bool closed = d->sensordata[touch_adr_[i]] > sensor_config_.contact_threshold_n;
+    contact_history_[i].fill(closed);
+  }
+  ReadSensors();
+  ReadGroundTruth();
+}
+
+void MujocoRobot::Write(const hal::JointCommand& command) {
+  if (AllFinite(command)) {
+    command_ = command;
+    return;
+  }
+  ++rejected_;
+  command_ = hal::JointCommand{};
+  command_.mode = hal::CommandMode::kPositionPd;
+  command_.kd_nms_per_rad.setConstant(kRejectDampingNms);
+}
+
+void MujocoRobot::ComputeActuation() {
+  const mjModel* m = m_.get();
+  mjData* d = d_.get();
+  const bool pd = command_.mode == hal::CommandMode::kPositionPd;
+  positive_power_w_ = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    Vec3 q, qd;
+    for (int j = 0; j < kJointsPerLimb; ++j) {
+      q[j] = d->qpos[qpos_adr_[3 * i + j]];
+      qd[j] = d->qvel[dof_adr_[3 * i + j]];
+    }
+    const Vec3 theta = JointToMotorAngles(q);
+    const Vec3 theta_dot = JointToMotorAngles(qd);
+    Vec3 tau_m = JointToMotorTorques(command_.tau_ff_nm.segment<3>(3 * i));
+    if (pd) {
+      const Vec3 theta_des = JointToMotorAngles(command_.q_des_rad.segment<3>(3 * i));
+      const Vec3 theta_dot_des = JointToMotorAngles(command_.qd_des_radps.segment<3>(3 * i));
+      tau_m += command_.kp_nm_per_rad.segment<3>(3 * i).cwiseProduct(theta_des - theta) +
+               command_.kd_nms_per_rad.segment<3>(3 * i).cwiseProduct(theta_dot_des - theta_dot);
+    }
+    for (int j = 0; j < kJointsPerLimb; ++j) {
+      const double limit = ActuatorTorqueLimit(params_.actuator, theta_dot[j], tau_m[j]);
+      tau_m[j] = std::clamp(tau_m[j], -limit, limit);
+      d->ctrl[actuator_id_[3 * i + j]] = tau_m[j];
+    }
+    const Vec3 tau_joint = MotorToJointTorques(tau_m);
+    motor_tau_.segment<3>(3 * i) = tau_m;
+    applied_tau_.segment<3>(3 * i) = tau_joint;
+    for (int j = 0; j < kJointsPerLimb; ++j) positive_power_w_ += std::max(tau_joint[j] * qd[j], 0.0);
+    const JointRange& wing = params_.joint_limits.wing;
+    for (int w = 0; w < 2; ++w) d->ctrl[wing_actuator_[i][w]] = wing.Clamp(command_.wing_des_rad[i]);
+  }
+}
+
+void MujocoRobot::ApplyDisturbances() {
+  mjData* d = d_.get();
+  const double t = d->time;
+  const int root_dof = m_->jnt_dofadr[m_->body_jntadr[body_id_]];
+  while (next_disturbance_ < disturbances_.size() && disturbances_[next_disturbance_].t_s <= t + 1e-12) {
+    const Disturbance& e = disturbances_[next_disturbance_];
+    if (e.type == DisturbanceType::kImpulse) {
+      // Free joint: qvel[0..2] is the world-frame linear velocity of the body origin.
+      for (int k = 0; k < 3; ++k) d->qvel[root_dof + k] += e.delta_v_W_mps[k];
+    } else {
+      active_push_ = next_disturbance_;
+      push_end_s_ = e.t_s + e.duration_s;
+    }
+    ++next_disturbance_;
+  }
+  double* f = d->xfrc_applied + 6 * body_id_;
+  if (active_push_ != SIZE_MAX && t < push_end_s_ - 1e-12) {
+    for (int k = 0; k < 3; ++k) f[k] = disturbances_[active_push_].force_W_n[k];
+  } else {
+    active_push_ = SIZE_MAX;
+    for (int k = 0; k < 3; ++k) f[k] = 0.0;
+  }
+}
+
+void MujocoRobot::Step() {
+  ApplyDisturbances();
+  for (int s = 0; s < substeps_; ++s) {
+    ComputeActuation();
+    mj_step(m_.get(), d_.get());
+  }
+  ++tick_;
+  ReadSensors();
+  ReadGroundTruth();
+}
+
+void MujocoRobot::ReadSensors() {
+  const mjData* d = d_.get();
+  const hal::SensorConfig& c = sensor_config_;
+  sensors_.t_s = d->time;
+  // IMU (the accelerometer reads specific force: +g on z at rest).
+  for (int k = 0; k < 3; ++k) {
+    sensors_.imu.accel_B_mps2[k] = d->sensordata[accel_adr_ + k];
+    sensors_.imu.gyro_B_radps[k] = d->sensordata[gyro_adr_ + k];
+  }
+  if (c.imu_noise) {
+    for (int k = 0; k < 3; ++k) {
+      gyro_bias_[k] += c.gyro_bias_walk_radps * normal_(rng_);
+      accel_bias_[k] += c.accel_bias_walk_mps2 * normal_(rng_);
+      sensors_.imu.gyro_B_radps[k] += gyro_bias_[k] + c.gyro_noise_radps * normal_(rng_);
+      sensors_.imu.accel_B_mps2[k] += accel_bias_[k] + c.accel_noise_mps2 * normal_(rng_);
+    }
+  }
+  // Encoders.
+  for (int j = 0; j < kNumJoints; ++j) {
+    double q = d->qpos[qpos_adr_[j]];
+    if (c.encoder_quantization) q = std::round(q / c.encoder_resolution_rad) * c.encoder_resolution_rad;
+    sensors_.q_rad[j] = q;
+    sensors_.qd_radps[j] = d->qvel[dof_adr_[j]];
+  }
+  sensors_.tau_nm = applied_tau_;
+  // Foot switches with activation force and delay; IR ranges.
+  const int slot = static_cast<int>(tick_ % kMaxDelayTicks);
+  const int delayed = static_cast<int>((tick_ - delay_ticks_ + kMaxDelayTicks * 1000L) % kMaxDelayTicks);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    contact_history_[i][slot] = d->sensordata[touch_adr_[i]] > c.contact_threshold_n;
+    sensors_.contact[i] = contact_history_[i][delayed];
+    sensors_.ir_range_m[i] = d->sensordata[range_adr_[i]];
+    sensors_.wing_rad[i] = d->qpos[wing_qpos_adr_[i][0]];
+  }
+}
+
+void MujocoRobot::ReadGroundTruth() {
+  const mjModel* m = m_.get();
+  const mjData* d = d_.get();
+  truth_.t_s = d->time;
+  const int root = m->jnt_qposadr[m->body_jntadr[body_id_]];
+  const int root_dof = m->jnt_dofadr[m->body_jntadr[body_id_]];
+  truth_.p_WB_m = Vec3(d->qpos[root], d->qpos[root + 1], d->qpos[root + 2]);
+  truth_.q_WB = Quat(d->qpos[root + 3], d->qpos[root + 4], d->qpos[root + 5], d->qpos[root + 6]).normalized();
+  truth_.v_WB_mps = Vec3(d->qvel[root_dof], d->qvel[root_dof + 1], d->qvel[root_dof + 2]);
+  truth_.w_B_radps = Vec3(d->qvel[root_dof + 3], d->qvel[root_dof + 4], d->qvel[root_dof + 5]);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    truth_.p_WF_m[i] = Vec3(d->site_xpos + 3 * foot_site_[i]);
+    truth_.f_WF_n[i].setZero();
+  }
+  truth_.body_contact = false;
+  truth_.caster_contact = false;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    const int g1 = con.geom1, g2 = con.geom2;
+    const bool terrain1 = geom_is_terrain_[g1], terrain2 = geom_is_terrain_[g2];
+    if (!terrain1 && !terrain2) continue;
+    const int robot_geom = terrain1 ? g2 : g1;
+    if (geom_is_body_[robot_geom]) truth_.body_contact = true;
+    if (geom_is_caster_[robot_geom]) truth_.caster_contact = true;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      if (robot_geom != foot_geom_[i]) continue;
+      mjtNum f_c[6];
+      mj_contactForce(m, d, c, f_c);
+      // The normal (frame row 0) points from geom1 to geom2; the force acts on geom2.
+      Vec3 f_W = Vec3::Zero();
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) f_W[k] += con.frame[3 * r + k] * f_c[r];
+      truth_.f_WF_n[i] += (robot_geom == g2) ? f_W : Vec3(-f_W);
+    }
+  }
+}
+
+}  // namespace alphred::sim

@@ -1,0 +1,112 @@
+// MujocoRobot: the HAL implemented on a MuJoCo simulation of the robot in its arena.
+//
+// Each Step() (one HAL tick, 1 ms) applies due disturbances, turns the held command into
+// BEAR module torques (motor-level PD at every physics step when asked), limits them by the
+// torque-speed line of each module, integrates physics, and produces sensor readings as the
+// robot's sensors would: IMU white noise and bias random walk, quantized encoders, foot
+// switches that close above the activation force and report after a delay (D 4.3.5), and IR
+// ranges along each tibia. Randomness comes from the scenario seed only: runs are
+// reproducible bit for bit.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "hal/robot_interface.h"
+#include "hal/sensor_config.h"
+#include "model/robot_params.h"
+#include "sim/arena.h"
+#include "sim/disturbance.h"
+#include "sim/terrain.h"
+
+namespace alphred::sim {
+
+struct SimConfig {
+  std::vector<TerrainItem> terrain;
+  GroundConfig ground;
+  hal::SensorConfig sensors;
+  std::vector<Disturbance> disturbances;   // sorted by t_s
+  unsigned seed = 1;
+  // Initial pose: the named mode's nominal stance at its base height, or lying on the
+  // belly casters with the feet on the ground around the body (`lying`).
+  std::string start_mode = "omni";
+  bool start_lying = false;
+  Vec3 start_pos_W_m = Vec3::Zero();       // x, y of the base; z from the pose
+};
+
+class MujocoRobot final : public hal::RobotInterface {
+ public:
+  // Loads the robot (params.mjcf_path) in its arena. Throws std::runtime_error / MujocoError.
+  MujocoRobot(const RobotParams& params, const SimConfig& config);
+  ~MujocoRobot() override;
+  MujocoRobot(const MujocoRobot&) = delete;
+  MujocoRobot& operator=(const MujocoRobot&) = delete;
+
+  double tick_s() const override { return tick_s_; }
+  const hal::SensorFrame& sensors() const override { return sensors_; }
+  void Write(const hal::JointCommand& command) override;
+  void Step() override;
+  const hal::GroundTruth* ground_truth() const override { return &truth_; }
+  const JointVector& applied_torque_nm() const override { return applied_tau_; }
+  int rejected_commands() const override { return rejected_; }
+
+  // Module-output torques of the last tick, per limb (hip yaw, hip pitch, knee motor).
+  const JointVector& motor_torque_nm() const { return motor_tau_; }
+  // Mechanical power sum_j max(tau_j qd_j, 0) of the last tick, W (for cost of transport).
+  double positive_power_w() const { return positive_power_w_; }
+
+  // For rendering and the viewer; planning/control never see these.
+  const mjModel* model() const { return m_.get(); }
+  mjData* data() { return d_.get(); }
+  const mjData* data() const { return d_.get(); }
+
+ private:
+  void SetInitialState(const SimConfig& config);
+  void ComputeActuation();
+  void ApplyDisturbances();
+  void ReadSensors();
+  void ReadGroundTruth();
+
+  RobotParams params_;
+  hal::SensorConfig sensor_config_;
+  std::vector<Disturbance> disturbances_;
+  std::unique_ptr<mjModel, ModelDeleter> m_;
+  std::unique_ptr<mjData, DataDeleter> d_;
+  double tick_s_ = 0.001;
+  int substeps_ = 1;
+  long tick_ = 0;
+
+  // Indices into the MuJoCo model, resolved once by name.
+  int body_id_ = -1;
+  std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{};
+  std::array<int, kNumJoints> actuator_id_{};
+  std::array<std::array<int, 2>, kNumLimbs> wing_qpos_adr_{}, wing_actuator_{};
+  std::array<int, kNumLimbs> foot_site_{}, foot_geom_{}, touch_adr_{}, range_adr_{};
+  int accel_adr_ = -1, gyro_adr_ = -1;
+  std::vector<char> geom_is_body_, geom_is_caster_, geom_is_terrain_;
+
+  hal::JointCommand command_;
+  hal::SensorFrame sensors_;
+  hal::GroundTruth truth_;
+  JointVector applied_tau_ = JointVector::Zero();
+  JointVector motor_tau_ = JointVector::Zero();
+  double positive_power_w_ = 0.0;
+  int rejected_ = 0;
+
+  // Sensor models.
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  Vec3 gyro_bias_ = Vec3::Zero(), accel_bias_ = Vec3::Zero();
+  static constexpr int kMaxDelayTicks = 200;
+  std::array<std::array<bool, kMaxDelayTicks>, kNumLimbs> contact_history_{};
+  int delay_ticks_ = 0;
+  std::size_t next_disturbance_ = 0;
+  std::size_t active_push_ = SIZE_MAX;
+  double push_end_s_ = 0.0;
+};
+
+}  // namespace alphred::sim
