@@ -176,7 +176,11 @@ def fit_body_inertia():
 
 # ---------------------------------------------------------------- writers
 def f(v):
-    return ("%.6f" % v).rstrip("0").rstrip(".") if v != 0 else "0"
+    # 12 decimals: the MJCF and robot.yaml must agree far below the 1e-9 m the kinematics
+    # tests ask for (6 decimals put the limb quaternions 1e-6 rad off the yaml's angles).
+    if abs(v) < 1e-12:
+        return "0"
+    return ("%.12f" % v).rstrip("0").rstrip(".")
 
 def vec(v):
     return " ".join(f(x) for x in v)
@@ -279,7 +283,7 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "# B rotated by limb_angle_rad about z at hip_pos_B. See docs/notation.md.",
         "name: %s" % name,
         "mjcf: %s.xml" % name,
-        "total_mass_kg: %s        # D Table 4.1 for alphred2" % f(total),
+        "total_mass_kg: %s        # %s" % (f(total), "D Table 4.1" if tibia_mass == TIBIA_MASS else "heavy tibiae, D 4.3.6.3"),
         "nominal_inertia_kgm2: [%s]   # D (4.63), dynamic pose, about the CoM" % ", ".join(f(v) for v in NOMINAL_INERTIA),
         "body_yaw_inertia_kgm2: %s   # body alone; D 4.3.5 averages it with I_zz" % f(body_inertia[2]),
         "physics_dt_s: %s" % f(PHYSICS_DT),

@@ -12,23 +12,23 @@
   <worldbody>
     <body name="body" pos="0 0 0.4">
       <freejoint name="root"/>
-      <inertial pos="0 0 0" mass="9.77" diaginertia="0.439189 0.457507 0.211271"/>
+      <inertial pos="0 0 0" mass="9.77" diaginertia="0.439188522822 0.45750733748 0.211271185787"/>
       <geom name="body" type="cylinder" size="0.16 0.06" rgba="0.85 0.55 0.15 1"/>
       <site name="imu" pos="0 0 0"/>
       <geom name="caster1" type="sphere" size="0.025" pos="0.1 0 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
       <geom name="caster2" type="sphere" size="0.025" pos="0 0.1 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
       <geom name="caster3" type="sphere" size="0.025" pos="-0.1 0 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
-      <geom name="caster4" type="sphere" size="0.025" pos="-0 -0.1 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
-      <body name="limb1_yaw_link" pos="0.141421 0.141421 0" quat="0.92388 0 0 0.382683">
-        <joint name="limb1_hip_yaw" type="hinge" axis="0 0 1" range="-1.605703 1.605703"/>
+      <geom name="caster4" type="sphere" size="0.025" pos="0 -0.1 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
+      <body name="limb1_yaw_link" pos="0.141421356237 0.141421356237 0" quat="0.923879532511 0 0 0.382683432365">
+        <joint name="limb1_hip_yaw" type="hinge" axis="0 0 1" range="-1.605702911835 1.605702911835"/>
         <inertial pos="0.035 0 0" mass="1" diaginertia="0.0015 0.0022 0.0022"/>
         <geom name="limb1_yaw_link" type="capsule" fromto="0 0 0 0.065 0 0" size="0.045"/>
         <body name="limb1_femur" pos="0.065 0 0">
-          <joint name="limb1_hip_pitch" type="hinge" axis="0 1 0" range="-1.605703 1.605703"/>
+          <joint name="limb1_hip_pitch" type="hinge" axis="0 1 0" range="-1.605702911835 1.605702911835"/>
           <inertial pos="0.12 0 0" mass="0.4" diaginertia="0.0003 0.0036 0.0036"/>
           <geom name="limb1_femur" type="capsule" fromto="0 0 0 0.3 0 0" size="0.025"/>
           <body name="limb1_tibia" pos="0.3 0 0">
-            <joint name="limb1_knee" type="hinge" axis="0 1 0" range="-2.96706 2.96706"/>
+            <joint name="limb1_knee" type="hinge" axis="0 1 0" range="-2.96705972839 2.96705972839"/>
             <inertial pos="0.19 0 0" mass="0.495" diaginertia="0.0002 0.0032 0.0032"/>
             <geom name="limb1_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb1_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
@@ -36,27 +36,27 @@
             <site name="limb1_ir" pos="0.324 0 0" zaxis="1 0 0"/>
             <body name="limb1_wing_a" pos="0.3 0 0">
               <joint name="limb1_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb1_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb1_wing_b" pos="0.3 0 0">
               <joint name="limb1_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb1_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>
       </body>
-      <body name="limb2_yaw_link" pos="-0.141421 0.141421 0" quat="0.382683 0 0 0.92388">
-        <joint name="limb2_hip_yaw" type="hinge" axis="0 0 1" range="-1.605703 1.605703"/>
+      <body name="limb2_yaw_link" pos="-0.141421356237 0.141421356237 0" quat="0.382683432365 0 0 0.923879532511">
+        <joint name="limb2_hip_yaw" type="hinge" axis="0 0 1" range="-1.605702911835 1.605702911835"/>
         <inertial pos="0.035 0 0" mass="1" diaginertia="0.0015 0.0022 0.0022"/>
         <geom name="limb2_yaw_link" type="capsule" fromto="0 0 0 0.065 0 0" size="0.045"/>
         <body name="limb2_femur" pos="0.065 0 0">
-          <joint name="limb2_hip_pitch" type="hinge" axis="0 1 0" range="-1.605703 1.605703"/>
+          <joint name="limb2_hip_pitch" type="hinge" axis="0 1 0" range="-1.605702911835 1.605702911835"/>
           <inertial pos="0.12 0 0" mass="0.4" diaginertia="0.0003 0.0036 0.0036"/>
           <geom name="limb2_femur" type="capsule" fromto="0 0 0 0.3 0 0" size="0.025"/>
           <body name="limb2_tibia" pos="0.3 0 0">
-            <joint name="limb2_knee" type="hinge" axis="0 1 0" range="-2.96706 2.96706"/>
+            <joint name="limb2_knee" type="hinge" axis="0 1 0" range="-2.96705972839 2.96705972839"/>
             <inertial pos="0.19 0 0" mass="0.495" diaginertia="0.0002 0.0032 0.0032"/>
             <geom name="limb2_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb2_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
@@ -64,27 +64,27 @@
             <site name="limb2_ir" pos="0.324 0 0" zaxis="1 0 0"/>
             <body name="limb2_wing_a" pos="0.3 0 0">
               <joint name="limb2_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb2_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb2_wing_b" pos="0.3 0 0">
               <joint name="limb2_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb2_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>
       </body>
-      <body name="limb3_yaw_link" pos="-0.141421 -0.141421 0" quat="-0.382683 0 0 0.92388">
-        <joint name="limb3_hip_yaw" type="hinge" axis="0 0 1" range="-1.605703 1.605703"/>
+      <body name="limb3_yaw_link" pos="-0.141421356237 -0.141421356237 0" quat="-0.382683432365 0 0 0.923879532511">
+        <joint name="limb3_hip_yaw" type="hinge" axis="0 0 1" range="-1.605702911835 1.605702911835"/>
         <inertial pos="0.035 0 0" mass="1" diaginertia="0.0015 0.0022 0.0022"/>
         <geom name="limb3_yaw_link" type="capsule" fromto="0 0 0 0.065 0 0" size="0.045"/>
         <body name="limb3_femur" pos="0.065 0 0">
-          <joint name="limb3_hip_pitch" type="hinge" axis="0 1 0" range="-1.605703 1.605703"/>
+          <joint name="limb3_hip_pitch" type="hinge" axis="0 1 0" range="-1.605702911835 1.605702911835"/>
           <inertial pos="0.12 0 0" mass="0.4" diaginertia="0.0003 0.0036 0.0036"/>
           <geom name="limb3_femur" type="capsule" fromto="0 0 0 0.3 0 0" size="0.025"/>
           <body name="limb3_tibia" pos="0.3 0 0">
-            <joint name="limb3_knee" type="hinge" axis="0 1 0" range="-2.96706 2.96706"/>
+            <joint name="limb3_knee" type="hinge" axis="0 1 0" range="-2.96705972839 2.96705972839"/>
             <inertial pos="0.19 0 0" mass="0.495" diaginertia="0.0002 0.0032 0.0032"/>
             <geom name="limb3_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb3_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
@@ -92,27 +92,27 @@
             <site name="limb3_ir" pos="0.324 0 0" zaxis="1 0 0"/>
             <body name="limb3_wing_a" pos="0.3 0 0">
               <joint name="limb3_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb3_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb3_wing_b" pos="0.3 0 0">
               <joint name="limb3_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb3_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>
       </body>
-      <body name="limb4_yaw_link" pos="0.141421 -0.141421 0" quat="-0.92388 0 0 0.382683">
-        <joint name="limb4_hip_yaw" type="hinge" axis="0 0 1" range="-1.605703 1.605703"/>
+      <body name="limb4_yaw_link" pos="0.141421356237 -0.141421356237 0" quat="-0.923879532511 0 0 0.382683432365">
+        <joint name="limb4_hip_yaw" type="hinge" axis="0 0 1" range="-1.605702911835 1.605702911835"/>
         <inertial pos="0.035 0 0" mass="1" diaginertia="0.0015 0.0022 0.0022"/>
         <geom name="limb4_yaw_link" type="capsule" fromto="0 0 0 0.065 0 0" size="0.045"/>
         <body name="limb4_femur" pos="0.065 0 0">
-          <joint name="limb4_hip_pitch" type="hinge" axis="0 1 0" range="-1.605703 1.605703"/>
+          <joint name="limb4_hip_pitch" type="hinge" axis="0 1 0" range="-1.605702911835 1.605702911835"/>
           <inertial pos="0.12 0 0" mass="0.4" diaginertia="0.0003 0.0036 0.0036"/>
           <geom name="limb4_femur" type="capsule" fromto="0 0 0 0.3 0 0" size="0.025"/>
           <body name="limb4_tibia" pos="0.3 0 0">
-            <joint name="limb4_knee" type="hinge" axis="0 1 0" range="-2.96706 2.96706"/>
+            <joint name="limb4_knee" type="hinge" axis="0 1 0" range="-2.96705972839 2.96705972839"/>
             <inertial pos="0.19 0 0" mass="0.495" diaginertia="0.0002 0.0032 0.0032"/>
             <geom name="limb4_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb4_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
@@ -120,12 +120,12 @@
             <site name="limb4_ir" pos="0.324 0 0" zaxis="1 0 0"/>
             <body name="limb4_wing_a" pos="0.3 0 0">
               <joint name="limb4_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb4_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb4_wing_b" pos="0.3 0 0">
               <joint name="limb4_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013 0.000013"/>
+              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
               <geom name="limb4_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>

@@ -3,29 +3,29 @@
 # B rotated by limb_angle_rad about z at hip_pos_B. See docs/notation.md.
 name: alphred2_heavy_feet
 mjcf: alphred2_heavy_feet.xml
-total_mass_kg: 23.65        # D Table 4.1 for alphred2
+total_mass_kg: 23.65        # heavy tibiae, D 4.3.6.3
 nominal_inertia_kgm2: [0.85, 1.3, 1.13]   # D (4.63), dynamic pose, about the CoM
-body_yaw_inertia_kgm2: 0.211271   # body alone; D 4.3.5 averages it with I_zz
+body_yaw_inertia_kgm2: 0.211271185787   # body alone; D 4.3.5 averages it with I_zz
 physics_dt_s: 0.001
 limbs:
-  - {name: limb1, hip_pos_B_m: [0.141421, 0.141421, 0], limb_angle_rad: 0.785398}
-  - {name: limb2, hip_pos_B_m: [-0.141421, 0.141421, 0], limb_angle_rad: 2.356194}
-  - {name: limb3, hip_pos_B_m: [-0.141421, -0.141421, 0], limb_angle_rad: 3.926991}
-  - {name: limb4, hip_pos_B_m: [0.141421, -0.141421, 0], limb_angle_rad: 5.497787}
+  - {name: limb1, hip_pos_B_m: [0.141421356237, 0.141421356237, 0], limb_angle_rad: 0.785398163397}
+  - {name: limb2, hip_pos_B_m: [-0.141421356237, 0.141421356237, 0], limb_angle_rad: 2.356194490192}
+  - {name: limb3, hip_pos_B_m: [-0.141421356237, -0.141421356237, 0], limb_angle_rad: 3.926990816987}
+  - {name: limb4, hip_pos_B_m: [0.141421356237, -0.141421356237, 0], limb_angle_rad: 5.497787143782}
 link_lengths_m: {yaw_to_pitch: 0.065, femur: 0.3, tibia: 0.3}
 foot_radius_m: 0.02
 # Link inertial parameters in each link's frame (x along the link), for the leg dynamics.
 links:
   yaw_link: {mass_kg: 1, com_m: [0.035, 0, 0], inertia_kgm2: [0.0015, 0.0022, 0.0022]}
   femur: {mass_kg: 0.4, com_m: [0.12, 0, 0], inertia_kgm2: [0.0003, 0.0036, 0.0036]}
-  tibia: {mass_kg: 2.02, com_m: [0.19, 0, 0], inertia_kgm2: [0.000816, 0.013059, 0.013059]}
-  wing: {mass_kg: 0.025, com_m: [-0.04, 0, 0], inertia_kgm2: [0.000001, 0.000013, 0.000013], length_m: 0.08}
+  tibia: {mass_kg: 2.02, com_m: [0.19, 0, 0], inertia_kgm2: [0.000816161616, 0.013058585859, 0.013058585859]}
+  wing: {mass_kg: 0.025, com_m: [-0.04, 0, 0], inertia_kgm2: [0.000001, 0.000013333333, 0.000013333333], length_m: 0.08}
 joint_armature_kgm2: 0.006
 joint_damping_nms: 0.05
 joint_limits_rad:   # D Table 2.1; the belt-driven knee turns almost a full circle (D Fig. 2.2)
-  hip_yaw: [-1.605703, 1.605703]
-  hip_pitch: [-1.605703, 1.605703]
-  knee: [-2.96706, 2.96706]
+  hip_yaw: [-1.605702911835, 1.605702911835]
+  hip_pitch: [-1.605702911835, 1.605702911835]
+  knee: [-2.96705972839, 2.96705972839]
   wing: [0, 1.5708]
 # BEAR modules, 10:1 (D 2.2), torques at the module output. D's spec table is not in
 # the text: these are chosen, representative values. Motor angles: hip yaw = q1,
@@ -44,10 +44,10 @@ modes:
     base_height_m: 0.4
     stance: [1, 1, 1, 1]
     foot_pos_B_m:
-      - [0.311127, 0.311127, -0.38]
-      - [-0.311127, 0.311127, -0.38]
-      - [-0.311127, -0.311127, -0.38]
-      - [0.311127, -0.311127, -0.38]
+      - [0.311126983722, 0.311126983722, -0.38]
+      - [-0.311126983722, 0.311126983722, -0.38]
+      - [-0.311126983722, -0.311126983722, -0.38]
+      - [0.311126983722, -0.311126983722, -0.38]
   dynamic:
     base_height_m: 0.4
     stance: [1, 1, 1, 1]
@@ -60,23 +60,23 @@ modes:
     base_height_m: 0.4
     stance: [1, 1, 1, 0]
     foot_pos_B_m:
-      - [0.38637, 0.103528, -0.38]
-      - [-0.282843, 0.282843, -0.38]
-      - [-0.103528, -0.38637, -0.38]
-      - [0.247487, -0.247487, -0.15]
+      - [0.386370330516, 0.103527618041, -0.38]
+      - [-0.282842712475, 0.282842712475, -0.38]
+      - [-0.103527618041, -0.386370330516, -0.38]
+      - [0.247487373415, -0.247487373415, -0.15]
   biped:
     base_height_m: 0.4
     stance: [1, 0, 1, 0]
     foot_pos_B_m:
-      - [0.212132, 0.212132, -0.38]
-      - [-0.282843, 0.282843, -0.1]
-      - [-0.212132, -0.212132, -0.38]
-      - [0.282843, -0.282843, -0.1]
+      - [0.212132034356, 0.212132034356, -0.38]
+      - [-0.282842712475, 0.282842712475, -0.1]
+      - [-0.212132034356, -0.212132034356, -0.38]
+      - [0.282842712475, -0.282842712475, -0.1]
   caster:
     base_height_m: 0.095
     stance: [1, 1, 1, 1]
     foot_pos_B_m:
-      - [0.388909, 0.388909, -0.075]
-      - [-0.388909, 0.388909, -0.075]
-      - [-0.388909, -0.388909, -0.075]
-      - [0.388909, -0.388909, -0.075]
+      - [0.388908729653, 0.388908729653, -0.075]
+      - [-0.388908729653, 0.388908729653, -0.075]
+      - [-0.388908729653, -0.388908729653, -0.075]
+      - [0.388908729653, -0.388908729653, -0.075]

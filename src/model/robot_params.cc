@@ -1,0 +1,221 @@
+#include "model/robot_params.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/check.h"
+#include "core/config_error.h"
+#include "core/yaml_reader.h"
+
+namespace alphred {
+namespace {
+
+Vec3 ReadVec3(const YamlMap& map, const std::string& key) {
+  const std::vector<double> v = map.DoubleList(key, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+LinkInertia ReadLink(const YamlMap& map) {
+  LinkInertia link;
+  link.mass_kg = map.RequiredDouble("mass_kg");
+  map.CheckPositive("mass_kg", link.mass_kg);
+  link.com_m = ReadVec3(map, "com_m");
+  link.inertia_kgm2 = ReadVec3(map, "inertia_kgm2");
+  const Vec3& I = link.inertia_kgm2;
+  for (int k = 0; k < 3; ++k) {
+    map.CheckPositive("inertia_kgm2", I[k]);
+    // Principal moments of a real body obey the triangle inequality (MuJoCo rejects others).
+    if (I[k] > I[(k + 1) % 3] + I[(k + 2) % 3] + 1e-12)
+      map.Fail("inertia_kgm2", "violates the triangle inequality of principal moments");
+  }
+  return link;
+}
+
+JointRange ReadRange(const YamlMap& map, const std::string& key) {
+  const std::vector<double> v = map.DoubleList(key, 2);
+  if (!(v[0] < v[1])) map.Fail(key, "expected [lo, hi] with lo < hi");
+  return JointRange{v[0], v[1]};
+}
+
+double Positive(const YamlMap& map, const std::string& key) {
+  const double v = map.RequiredDouble(key);
+  map.CheckPositive(key, v);
+  return v;
+}
+
+ModePose ReadMode(const YamlMap& map, const std::string& name) {
+  ModePose pose;
+  pose.name = name;
+  pose.base_height_m = Positive(map, "base_height_m");
+  const std::vector<double> stance = map.DoubleList("stance", kNumLimbs);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (stance[i] != 0.0 && stance[i] != 1.0) map.Fail("stance", "expected 0 or 1 per limb");
+    pose.stance[i] = stance[i] == 1.0;
+  }
+  const auto feet = map.DoubleMatrix("foot_pos_B_m", 3);
+  if (feet.size() != static_cast<std::size_t>(kNumLimbs))
+    map.Fail("foot_pos_B_m", "expected " + std::to_string(kNumLimbs) + " foot positions");
+  for (int i = 0; i < kNumLimbs; ++i) pose.foot_pos_B_m[i] = Vec3(feet[i][0], feet[i][1], feet[i][2]);
+  map.Finish();
+  return pose;
+}
+
+}  // namespace
+
+RobotParams LoadRobotParams(const std::string& robot_dir) {
+  namespace fs = std::filesystem;
+  const std::string file = (fs::path(robot_dir) / "robot.yaml").string();
+  const YamlMap root = YamlMap::LoadFile(file);
+  RobotParams p;
+  p.robot_dir = robot_dir;
+  p.name = root.RequiredString("name");
+  const std::string mjcf = root.RequiredString("mjcf");
+  p.mjcf_path = fs::absolute(fs::path(robot_dir) / mjcf).lexically_normal().string();
+  if (!fs::exists(p.mjcf_path)) root.Fail("mjcf", "file not found: " + p.mjcf_path);
+  p.total_mass_kg = Positive(root, "total_mass_kg");
+  p.nominal_inertia_kgm2 = ReadVec3(root, "nominal_inertia_kgm2");
+  for (int k = 0; k < 3; ++k) root.CheckPositive("nominal_inertia_kgm2", p.nominal_inertia_kgm2[k]);
+  p.body_yaw_inertia_kgm2 = Positive(root, "body_yaw_inertia_kgm2");
+  p.physics_dt_s = Positive(root, "physics_dt_s");
+
+  const std::vector<YamlMap> limbs = root.MapList("limbs");
+  if (limbs.size() != static_cast<std::size_t>(kNumLimbs))
+    root.Fail("limbs", "expected " + std::to_string(kNumLimbs) + " limbs");
+  for (int i = 0; i < kNumLimbs; ++i) {
+    LimbGeometry& g = p.limbs[i];
+    g.name = limbs[i].RequiredString("name");
+    g.hip_pos_B_m = ReadVec3(limbs[i], "hip_pos_B_m");
+    g.limb_angle_rad = limbs[i].RequiredDouble("limb_angle_rad");
+    limbs[i].Finish();
+  }
+
+  const auto lengths = root.Map("link_lengths_m");
+  if (!lengths) root.Fail("link_lengths_m", "missing required key");
+  p.link_lengths.yaw_to_pitch_m = lengths->RequiredDouble("yaw_to_pitch");
+  lengths->CheckRange("yaw_to_pitch", p.link_lengths.yaw_to_pitch_m, 0.0, 10.0);
+  p.link_lengths.femur_m = Positive(*lengths, "femur");
+  p.link_lengths.tibia_m = Positive(*lengths, "tibia");
+  lengths->Finish();
+  p.foot_radius_m = Positive(root, "foot_radius_m");
+
+  const auto links = root.Map("links");
+  if (!links) root.Fail("links", "missing required key");
+  auto link = [&](const std::string& key) {
+    const auto m = links->Map(key);
+    if (!m) links->Fail(key, "missing required key");
+    return *m;
+  };
+  {
+    const YamlMap m = link("yaw_link");
+    p.yaw_link = ReadLink(m);
+    m.Finish();
+  }
+  {
+    const YamlMap m = link("femur");
+    p.femur = ReadLink(m);
+    m.Finish();
+  }
+  {
+    const YamlMap m = link("tibia");
+    p.tibia = ReadLink(m);
+    m.Finish();
+  }
+  {
+    const YamlMap m = link("wing");
+    p.wing = ReadLink(m);
+    p.wing_length_m = Positive(m, "length_m");
+    m.Finish();
+  }
+  links->Finish();
+
+  p.joint_armature_kgm2 = root.RequiredDouble("joint_armature_kgm2");
+  root.CheckRange("joint_armature_kgm2", p.joint_armature_kgm2, 0.0, 10.0);
+  p.joint_damping_nms = root.RequiredDouble("joint_damping_nms");
+  root.CheckRange("joint_damping_nms", p.joint_damping_nms, 0.0, 100.0);
+
+  const auto limits = root.Map("joint_limits_rad");
+  if (!limits) root.Fail("joint_limits_rad", "missing required key");
+  p.joint_limits.hip_yaw = ReadRange(*limits, "hip_yaw");
+  p.joint_limits.hip_pitch = ReadRange(*limits, "hip_pitch");
+  p.joint_limits.knee = ReadRange(*limits, "knee");
+  p.joint_limits.wing = ReadRange(*limits, "wing");
+  limits->Finish();
+
+  const auto act = root.Map("actuator");
+  if (!act) root.Fail("actuator", "missing required key");
+  p.actuator.gear_ratio = Positive(*act, "gear_ratio");
+  p.actuator.peak_torque_nm = Positive(*act, "peak_torque_nm");
+  p.actuator.continuous_torque_nm = Positive(*act, "continuous_torque_nm");
+  if (p.actuator.continuous_torque_nm > p.actuator.peak_torque_nm)
+    act->Fail("continuous_torque_nm", "exceeds peak_torque_nm");
+  p.actuator.full_torque_speed_radps = Positive(*act, "full_torque_speed_radps");
+  p.actuator.no_load_speed_radps = Positive(*act, "no_load_speed_radps");
+  if (!(p.actuator.no_load_speed_radps > p.actuator.full_torque_speed_radps))
+    act->Fail("no_load_speed_radps", "must exceed full_torque_speed_radps");
+  p.actuator.wing_torque_nm = Positive(*act, "wing_torque_nm");
+  act->Finish();
+
+  p.contact_threshold_n = Positive(root, "contact_threshold_n");
+
+  const auto modes = root.Map("modes");
+  if (!modes) root.Fail("modes", "missing required key");
+  for (int k = 0; k < kNumModePoses; ++k) {
+    const auto m = modes->Map(kModePoseNames[k]);
+    if (!m) modes->Fail(kModePoseNames[k], "missing required key");
+    p.modes[k] = ReadMode(*m, kModePoseNames[k]);
+  }
+  modes->Finish();
+  root.Finish();
+
+  const double limb_mass = p.yaw_link.mass_kg + p.femur.mass_kg + p.tibia.mass_kg + 2.0 * p.wing.mass_kg;
+  p.body_mass_kg = p.total_mass_kg - kNumLimbs * limb_mass;
+  if (!(p.body_mass_kg > 0.0))
+    throw ConfigError(file, "total_mass_kg", "smaller than the four limbs' mass");
+  return p;
+}
+
+const ModePose& RobotParams::ModePoseByName(const std::string& mode) const {
+  for (const ModePose& pose : modes)
+    if (pose.name == mode) return pose;
+  throw ConfigError(robot_dir + "/robot.yaml", "modes",
+                    "unknown mode '" + mode + "' (expected omni | dynamic | tripod | biped | caster)");
+}
+
+const ModePose& RobotParams::ModePoseByIndex(int index) const {
+  ALPHRED_CHECK(index >= 0 && index < kNumModePoses, "mode index out of range");
+  return modes[index];
+}
+
+Mat3 MotorTransmission() {
+  Mat3 T;
+  T << 1, 0, 0,
+       0, 1, 0,
+       0, 1, 1;
+  return T;
+}
+
+Vec3 JointToMotorAngles(const Vec3& q_rad) { return Vec3(q_rad[0], q_rad[1], q_rad[1] + q_rad[2]); }
+
+Vec3 MotorToJointAngles(const Vec3& theta_rad) {
+  return Vec3(theta_rad[0], theta_rad[1], theta_rad[2] - theta_rad[1]);
+}
+
+// T^T = [[1,0,0],[0,1,1],[0,0,1]]: the knee motor's torque acts on both pitch joints.
+Vec3 MotorToJointTorques(const Vec3& tau_motor_nm) {
+  return Vec3(tau_motor_nm[0], tau_motor_nm[1] + tau_motor_nm[2], tau_motor_nm[2]);
+}
+
+Vec3 JointToMotorTorques(const Vec3& tau_joint_nm) {
+  return Vec3(tau_joint_nm[0], tau_joint_nm[1] - tau_joint_nm[2], tau_joint_nm[2]);
+}
+
+double ActuatorTorqueLimit(const ActuatorParams& a, double speed_radps, double torque_sign) {
+  const double speed = std::abs(speed_radps);
+  if (speed <= a.full_torque_speed_radps) return a.peak_torque_nm;
+  const bool braking = torque_sign * speed_radps < 0.0;
+  if (braking) return a.peak_torque_nm;
+  const double frac = (a.no_load_speed_radps - speed) / (a.no_load_speed_radps - a.full_torque_speed_radps);
+  return frac > 0.0 ? a.peak_torque_nm * frac : 0.0;
+}
+
+}  // namespace alphred

@@ -1,0 +1,8 @@
+alphred_test(model_test
+  SOURCES robot_params_test.cc leg_kinematics_test.cc leg_dynamics_test.cc no_alloc_test.cc mujoco_fixture.cc
+  DEPS alphred::model mujoco::mujoco)
+
+# The committed MJCF and robot.yaml must be what robots/generate.py writes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME robot_generator_check
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/robots/generate.py --check)

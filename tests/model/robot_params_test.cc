@@ -1,0 +1,219 @@
+// RobotParams against the MJCF (MuJoCo's compiled model), D's whole-robot numbers, and the
+// strict loader's error messages.
+#include "model/robot_params.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "core/check.h"
+#include "core/config_error.h"
+#include "model/leg_kinematics.h"
+#include "mujoco_fixture.h"
+#include "tolerances.h"
+
+namespace alphred {
+namespace {
+
+using test::MujocoTest;
+
+class RobotParamsTest : public MujocoTest {};
+
+TEST_F(RobotParamsTest, TotalMassIsDTable41AndMatchesMujoco) {
+  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2"));
+  Load(p.mjcf_path);
+  EXPECT_NEAR(mj_getTotalmass(model_.get()), 17.55, test::kMassTolKg);
+  EXPECT_NEAR(p.total_mass_kg, 17.55, test::kMassTolKg);
+  EXPECT_NEAR(model_->body_mass[BodyId("body")], p.body_mass_kg, test::kMassTolKg);
+  EXPECT_TRUE(std::filesystem::path(p.mjcf_path).is_absolute());
+  EXPECT_EQ(p.name, "alphred2");
+}
+
+TEST_F(RobotParamsTest, HeavyFeetVariantHasHeavyTibiae) {
+  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2_heavy_feet"));
+  Load(p.mjcf_path);
+  EXPECT_NEAR(p.tibia.mass_kg, 2.02, test::kMassTolKg);   // D 4.3.6.3
+  for (int i = 0; i < kNumLimbs; ++i)
+    EXPECT_NEAR(model_->body_mass[BodyId(p.limbs[i].name + "_tibia")], 2.02, test::kMassTolKg);
+  EXPECT_NEAR(mj_getTotalmass(model_.get()), p.total_mass_kg, test::kMassTolKg);
+}
+
+// Every parameter the controller uses is the one MuJoCo simulates.
+TEST_F(RobotParamsTest, ParametersEqualTheCompiledMjcf) {
+  for (const std::string robot : {"alphred2", "alphred2_heavy_feet"}) {
+    const RobotParams p = LoadRobotParams(test::RobotDir(robot));
+    Load(p.mjcf_path);
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const std::string n = p.limbs[i].name;
+      EXPECT_EQ(n, "limb" + std::to_string(i + 1));
+      const int yaw = BodyId(n + "_yaw_link");
+      const Vec3 pos(model_->body_pos[3 * yaw], model_->body_pos[3 * yaw + 1], model_->body_pos[3 * yaw + 2]);
+      EXPECT_LT((pos - p.limbs[i].hip_pos_B_m).norm(), test::kFkTolM);
+      const mjtNum* qt = model_->body_quat + 4 * yaw;
+      const double angle = 2.0 * std::atan2(qt[3], qt[0]);
+      EXPECT_NEAR(std::remainder(angle - p.limbs[i].limb_angle_rad, 2 * M_PI), 0.0, test::kIkTolRad);
+      const std::array<std::pair<std::string, const LinkInertia*>, 3> links = {
+          std::pair{n + "_yaw_link", &p.yaw_link}, std::pair{n + "_femur", &p.femur},
+          std::pair{n + "_tibia", &p.tibia}};
+      for (const auto& [body, link] : links) {
+        const int b = BodyId(body);
+        EXPECT_NEAR(model_->body_mass[b], link->mass_kg, test::kMassTolKg) << body;
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(model_->body_ipos[3 * b + k], link->com_m[k], test::kFkTolM) << body;
+          EXPECT_NEAR(model_->body_inertia[3 * b + k], link->inertia_kgm2[k], test::kMassTolKg) << body;
+        }
+      }
+      const auto joints = LimbJoints(i);
+      for (int j = 0; j < 3; ++j) {
+        const int id = JointId(joints[j]);
+        EXPECT_NEAR(model_->jnt_range[2 * id], p.joint_limits.Limb(j).lo_rad, test::kIkTolRad);
+        EXPECT_NEAR(model_->jnt_range[2 * id + 1], p.joint_limits.Limb(j).hi_rad, test::kIkTolRad);
+        EXPECT_NEAR(model_->dof_armature[model_->jnt_dofadr[id]], p.joint_armature_kgm2, 1e-12);
+        EXPECT_NEAR(model_->dof_damping[model_->jnt_dofadr[id]], p.joint_damping_nms, 1e-12);
+        const int act = mj_name2id(model_.get(), mjOBJ_ACTUATOR, joints[j].c_str());
+        EXPECT_NEAR(model_->actuator_ctrlrange[2 * act + 1], p.actuator.peak_torque_nm, 1e-12);
+      }
+    }
+    EXPECT_NEAR(model_->opt.timestep, p.physics_dt_s, 1e-15);
+    EXPECT_NEAR(p.link_lengths.femur_m, model_->body_pos[3 * BodyId("limb1_tibia")], test::kFkTolM);
+    EXPECT_NEAR(p.link_lengths.yaw_to_pitch_m, model_->body_pos[3 * BodyId("limb1_femur")], test::kFkTolM);
+  }
+}
+
+// D (4.63): whole-robot inertia about its CoM, body axes, in the dynamic-mode nominal pose,
+// from MuJoCo's per-body inertias (parallel-axis theorem over all bodies).
+TEST_F(RobotParamsTest, DynamicPoseInertiaIsD463) {
+  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2"));
+  const LegKinematics kin(p);
+  Load(p.mjcf_path);
+  std::mt19937 rng(21);
+  SetRandomBase(rng);   // any base pose: the result is in body axes
+  const ModePose& pose = p.ModePoseByName("dynamic");
+  for (int i = 0; i < kNumLimbs; ++i) {
+    Vec3 q;
+    ASSERT_EQ(kin.InverseKinematics(i, pose.foot_pos_B_m[i], &q), IkStatus::kOk);
+    SetLimb(i, q);
+  }
+  mj_forward(model_.get(), data_.get());
+  const Mat3 R_WB = this->R_WB();
+  double m = 0.0;
+  Vec3 com_W = Vec3::Zero();
+  for (int b = 1; b < model_->nbody; ++b) {
+    m += model_->body_mass[b];
+    com_W += model_->body_mass[b] * Vec3(data_->xipos[3 * b], data_->xipos[3 * b + 1], data_->xipos[3 * b + 2]);
+  }
+  com_W /= m;
+  Mat3 I_W = Mat3::Zero();
+  for (int b = 1; b < model_->nbody; ++b) {
+    const mjtNum* x = data_->ximat + 9 * b;
+    Mat3 R;
+    R << x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8];
+    const Vec3 I_diag(model_->body_inertia[3 * b], model_->body_inertia[3 * b + 1], model_->body_inertia[3 * b + 2]);
+    const Vec3 d = Vec3(data_->xipos[3 * b], data_->xipos[3 * b + 1], data_->xipos[3 * b + 2]) - com_W;
+    I_W += R * I_diag.asDiagonal() * R.transpose() +
+           model_->body_mass[b] * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  }
+  const Mat3 I_B = R_WB.transpose() * I_W * R_WB;
+  const Mat3 I_D = Vec3(0.85, 1.30, 1.13).asDiagonal();
+  EXPECT_LT((I_B - I_D).cwiseAbs().maxCoeff(), test::kNominalInertiaTol) << "\n" << I_B;
+  EXPECT_LT((p.nominal_inertia_kgm2 - I_D.diagonal()).norm(), 1e-12);
+}
+
+TEST(RobotParams, ModeLookupByNameAndIndex) {
+  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2"));
+  for (int k = 0; k < kNumModePoses; ++k) {
+    EXPECT_EQ(p.ModePoseByIndex(k).name, kModePoseNames[k]);
+    EXPECT_EQ(&p.ModePoseByName(kModePoseNames[k]), &p.ModePoseByIndex(k));
+  }
+  EXPECT_THROW(p.ModePoseByName("pronk"), ConfigError);
+  EXPECT_THROW(p.ModePoseByIndex(5), InvariantError);
+  const ModePose& tripod = p.ModePoseByName("tripod");
+  EXPECT_TRUE(tripod.stance[0] && tripod.stance[1] && tripod.stance[2] && !tripod.stance[3]);
+  EXPECT_NEAR(p.ModePoseByName("caster").base_height_m, 0.095, 1e-12);
+  EXPECT_NEAR(p.ModePoseByName("dynamic").foot_pos_B_m[1].x(), -0.38, 1e-12);
+}
+
+TEST(RobotParams, ActuatorTorqueSpeedLine) {
+  ActuatorParams a;
+  a.peak_torque_nm = 32.0;
+  a.full_torque_speed_radps = 12.0;
+  a.no_load_speed_radps = 28.0;
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, 0.0, 1.0), 32.0);
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, -12.0, -1.0), 32.0);
+  // Motoring at 20 rad/s: halfway down the line from 12 to 28 rad/s.
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, 20.0, 1.0), 16.0);
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, -20.0, -1.0), 16.0);
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, 24.0, 0.0), 8.0);   // sign 0: motoring, conservative
+  // Braking keeps the peak, past no-load too.
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, 20.0, -1.0), 32.0);
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, -30.0, 1.0), 32.0);
+  // Beyond no-load no motoring torque is left.
+  EXPECT_DOUBLE_EQ(ActuatorTorqueLimit(a, 30.0, 1.0), 0.0);
+}
+
+// A robot folder in a temporary directory with robot.yaml edited by `edit`.
+class BadRobotYaml : public ::testing::Test {
+ protected:
+  std::string MakeRobot(const std::string& from, const std::string& to) {
+    namespace fs = std::filesystem;
+    const fs::path src = test::RobotDir("alphred2");
+    dir_ = fs::temp_directory_path() /
+           ("alphred_model_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    fs::create_directories(dir_);
+    fs::copy_file(src / "alphred2.xml", dir_ / "alphred2.xml", fs::copy_options::overwrite_existing);
+    std::ifstream in(src / "robot.yaml");
+    std::stringstream buf;
+    buf << in.rdbuf();
+    std::string text = buf.str();
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(dir_ / "robot.yaml") << text;
+    return dir_.string();
+  }
+  void TearDown() override {
+    if (!dir_.empty()) std::filesystem::remove_all(dir_);
+  }
+  std::filesystem::path dir_;
+  int counter_ = 0;
+};
+
+struct BadCase {
+  std::string from, to, key;
+};
+
+TEST_F(BadRobotYaml, ErrorsNameFileAndKey) {
+  const std::vector<BadCase> cases = {
+      {"foot_radius_m: 0.02", "foot_radius_m: 0.02\nfoot_radius_mm: 20", "foot_radius_mm"},  // unknown
+      {"foot_radius_m: 0.02\n", "", "foot_radius_m"},                                        // missing
+      {"peak_torque_nm: 32", "peak_torque_nm: lots", "actuator.peak_torque_nm"},             // type
+      {"peak_torque_nm: 32", "peak_torque_nm: 32\n  stall_torque_nm: 40", "actuator.stall_torque_nm"},
+      {"femur: {mass_kg: 0.4", "femur: {colour: red, mass_kg: 0.4", "links.femur.colour"},
+      {"femur: {mass_kg: 0.4", "femur: {mass_kgs: 0.4", "links.femur.mass_kg"},  // misspelt
+      {"gear_ratio: 10", "gear_ratio: -10", "actuator.gear_ratio"},                        // range
+      {"stance: [1, 1, 1, 0]", "stance: [1, 1, 2, 0]", "modes.tripod.stance"},
+      {"  hip_yaw: [", "  hip_yaw: [1.7, ", "joint_limits_rad.hip_yaw"},                  // lo > hi
+      {"limb_angle_rad: 0.785398163397}", "limb_angle_rad: 0.785398163397, colour: red}", "limbs[0].colour"},
+      {"  caster:\n", "  pronk:\n", "modes.caster"},                                       // missing mode
+      {"mjcf: alphred2.xml", "mjcf: missing.xml", "mjcf"},
+  };
+  for (const BadCase& c : cases) {
+    const std::string dir = MakeRobot(c.from, c.to);
+    try {
+      LoadRobotParams(dir);
+      ADD_FAILURE() << "no error for key " << c.key;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_NE(std::string(e.what()).find(dir + "/robot.yaml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.key), std::string::npos) << e.what();
+    }
+    TearDown();
+  }
+}
+
+}  // namespace
+}  // namespace alphred
