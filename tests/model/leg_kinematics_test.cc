@@ -86,6 +86,35 @@ TEST_F(LegKinematicsTest, JacobianEqualsFiniteDifferences) {
   }
 }
 
+// A second, independent reference for J: MuJoCo's site Jacobian on the limb's dofs, rotated
+// into the body frame (the base does not move, so d p_BF / dq = R_WB^T d p_WF / dq).
+TEST_F(LegKinematicsTest, JacobianEqualsMujocoSiteJacobian) {
+  Load(params_.mjcf_path);
+  std::mt19937 rng(5);
+  std::vector<mjtNum> jacp(3 * model_->nv);
+  for (int n = 0; n < 100; ++n) {
+    SetRandomBase(rng);
+    std::array<Vec3, kNumLimbs> q;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      q[i] = RandomJoints(rng);
+      SetLimb(i, q[i]);
+    }
+    mj_kinematics(model_.get(), data_.get());
+    mj_comPos(model_.get(), data_.get());
+    const Mat3 R_WB = this->R_WB();
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const int site = mj_name2id(model_.get(), mjOBJ_SITE, (params_.limbs[i].name + "_foot").c_str());
+      mj_jacSite(model_.get(), data_.get(), jacp.data(), nullptr, site);
+      const auto joints = LimbJoints(i);
+      Mat3 J_W;
+      for (int r = 0; r < 3; ++r)
+        for (int j = 0; j < 3; ++j) J_W(r, j) = jacp[r * model_->nv + DofAddress(joints[j])];
+      ASSERT_LT((kin_->Jacobian(i, q[i]) - R_WB.transpose() * J_W).cwiseAbs().maxCoeff(), test::kFkTolM)
+          << "limb " << i << " q " << q[i].transpose();
+    }
+  }
+}
+
 TEST_F(LegKinematicsTest, JacobianDotEqualsFiniteDifferencesAlongQd) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> speed(-10.0, 10.0);
