@@ -31,6 +31,7 @@ TIBIA_MASS, TIBIA_COM = 0.495, 0.19      # D 4.3.6.3: 0.495 kg (foot included)
 TIBIA_INERTIA = (0.0002, 0.0032, 0.0032)
 HEAVY_TIBIA_MASS = 2.02                  # D 4.3.6.3 heavy-feet variant, inertia scaled with mass
 WING_MASS, WING_LENGTH = 0.025, 0.08     # two wings per foot, D 2 / D 5.1
+WING_SIDE_OFFSET = 0.022               # stowed beside the tibia, clear of the IR ray
 WING_RANGE = (0.0, 1.5708)               # 0 stowed along the tibia, pi/2 deployed across it
 CASTER_RADIUS, CASTER_RING = 0.025, 0.10  # four passive casters under the belly, D 2.1
 BODY_RADIUS, BODY_HALF_HEIGHT = 0.16, 0.06
@@ -41,6 +42,9 @@ JOINT_DAMPING = 0.05                     # N m s / rad, bearing and belt losses
 PEAK_TORQUE, CONT_TORQUE = 32.0, 11.0    # N m
 FULL_TORQUE_SPEED, NO_LOAD_SPEED = 12.0, 28.0  # rad/s: full torque below, zero at no-load
 WING_TORQUE, WING_KP = 2.0, 4.0
+# IR range sensor on the tibia, this far above the foot centre, looking along the tibia
+# through the foot (MuJoCo rangefinders ignore their own body).
+IR_SETBACK = 0.05
 CONTACT_THRESHOLD = 10.0                 # N, D 4.3.5
 NOMINAL_HEIGHT = 0.40                    # body origin above flat ground, standing modes
 PHYSICS_DT = 0.001
@@ -232,14 +236,14 @@ def mjcf(name, tibia_mass, body_inertia):
             '            <geom name="%s_tibia" type="capsule" fromto="0.03 0 0 %s 0 0" size="0.015"/>' % (n, f(L2 - FOOT_RADIUS)),
             '            <geom name="%s_foot" type="sphere" pos="%s 0 0" size="%s" rgba="0.1 0.1 0.1 1"/>' % (n, f(L2), f(FOOT_RADIUS)),
             '            <site name="%s_foot" pos="%s 0 0" type="sphere" size="%s"/>' % (n, f(L2), f(FOOT_RADIUS * 1.1)),
-            '            <site name="%s_ir" pos="%s 0 0" zaxis="1 0 0"/>' % (n, f(L2 + FOOT_RADIUS * 1.2)),
+            '            <site name="%s_ir" pos="%s 0 0" zaxis="1 0 0"/>' % (n, f(L2 - IR_SETBACK)),
         ]
         for wing, sign in (("a", 1), ("b", -1)):
             lines += [
                 '            <body name="%s_wing_%s" pos="%s 0 0">' % (n, wing, f(L2)),
                 '              <joint name="%s_wing_%s" class="wing" type="hinge" axis="0 0 %d"/>' % (n, wing, sign),
                 '              <inertial pos="%s 0 0" mass="%s" diaginertia="%s"/>' % (f(-WING_LENGTH / 2), f(WING_MASS), vec(wing_inertia())),
-                '              <geom name="%s_wing_%s" type="box" pos="%s 0 0" size="%s 0.004 0.012" rgba="0.6 0.6 0.65 1"/>' % (n, wing, f(-WING_LENGTH / 2), f(WING_LENGTH / 2)),
+                '              <geom name="%s_wing_%s" type="box" pos="%s %s 0" size="%s 0.004 0.012" rgba="0.6 0.6 0.65 1"/>' % (n, wing, f(-WING_LENGTH / 2), f(sign * WING_SIDE_OFFSET), f(WING_LENGTH / 2)),
                 '            </body>',
             ]
         lines += ['          </body>', '        </body>', '      </body>']

@@ -33,16 +33,16 @@
             <geom name="limb1_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb1_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb1_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb1_ir" pos="0.324 0 0" zaxis="1 0 0"/>
+            <site name="limb1_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb1_wing_a" pos="0.3 0 0">
               <joint name="limb1_wing_a" class="wing" type="hinge" axis="0 0 1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb1_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb1_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb1_wing_b" pos="0.3 0 0">
               <joint name="limb1_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb1_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb1_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>
@@ -61,16 +61,16 @@
             <geom name="limb2_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb2_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb2_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb2_ir" pos="0.324 0 0" zaxis="1 0 0"/>
+            <site name="limb2_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb2_wing_a" pos="0.3 0 0">
               <joint name="limb2_wing_a" class="wing" type="hinge" axis="0 0 1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb2_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb2_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb2_wing_b" pos="0.3 0 0">
               <joint name="limb2_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb2_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb2_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>
@@ -89,16 +89,16 @@
             <geom name="limb3_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb3_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb3_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb3_ir" pos="0.324 0 0" zaxis="1 0 0"/>
+            <site name="limb3_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb3_wing_a" pos="0.3 0 0">
               <joint name="limb3_wing_a" class="wing" type="hinge" axis="0 0 1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb3_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb3_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb3_wing_b" pos="0.3 0 0">
               <joint name="limb3_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb3_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb3_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>
@@ -117,16 +117,16 @@
             <geom name="limb4_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb4_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb4_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb4_ir" pos="0.324 0 0" zaxis="1 0 0"/>
+            <site name="limb4_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb4_wing_a" pos="0.3 0 0">
               <joint name="limb4_wing_a" class="wing" type="hinge" axis="0 0 1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb4_wing_a" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb4_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
             <body name="limb4_wing_b" pos="0.3 0 0">
               <joint name="limb4_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
               <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb4_wing_b" type="box" pos="-0.04 0 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <geom name="limb4_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
             </body>
           </body>
         </body>

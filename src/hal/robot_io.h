@@ -23,7 +23,9 @@ struct SensorFrame {
   JointVector tau_nm = JointVector::Zero();       // joint torque the actuators applied
   std::array<double, kNumLimbs> wing_rad{};       // foot degree of freedom, 0 stowed
   std::array<bool, kNumLimbs> contact{};          // foot switch (D 4.3.5: ~10 N, delayed)
-  std::array<double, kNumLimbs> ir_range_m{};     // IR range along the tibia, -1: nothing in range
+  // IR range along the tibia from a point 5 cm above the foot centre, through the foot; -1:
+  // nothing in range.
+  std::array<double, kNumLimbs> ir_range_m{};
 };
 
 enum class CommandMode {

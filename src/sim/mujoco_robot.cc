@@ -104,7 +104,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   const int root = m->jnt_qposadr[m->body_jntadr[body_id_]];
   d->qpos[root + 0] = config.start_pos_W_m.x();
   d->qpos[root + 1] = config.start_pos_W_m.y();
-  d->qpos[root + 2] = height;
+  d->qpos[root + 2] = height + config.start_pos_W_m.z();
   d->qpos[root + 3] = 1.0;
   d->qpos[root + 4] = d->qpos[root + 5] = d->qpos[root + 6] = 0.0;
   LegKinematics kin(params_);

@@ -35,7 +35,7 @@ struct SimConfig {
   // belly casters with the feet on the ground around the body (`lying`).
   std::string start_mode = "omni";
   bool start_lying = false;
-  Vec3 start_pos_W_m = Vec3::Zero();       // x, y of the base; z from the pose
+  Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height
 };
 
 class MujocoRobot final : public hal::RobotInterface {

@@ -1,0 +1,1 @@
+alphred_test(sim_test SOURCES mujoco_robot_test.cc arena_test.cc DEPS alphred::sim)
