@@ -46,6 +46,8 @@ std::string_view to_string(VideoStatus status) {
       return "rename_failed";
     case VideoStatus::kNoFrames:
       return "no_frames";
+    case VideoStatus::kNullFrame:
+      return "null_frame";
   }
   return "unknown";
 }
@@ -103,6 +105,7 @@ VideoWriter::~VideoWriter() {
 VideoStatus VideoWriter::AddFrame(const std::uint8_t* rgb) {
   if (finished_) return VideoStatus::kFinished;
   if (status_ != VideoStatus::kOk) return status_;
+  if (rgb == nullptr) return VideoStatus::kNullFrame;
   if (!ffmpeg_->Write(rgb, frame_bytes_)) {
     status_ = VideoStatus::kEncoderGone;
     return status_;

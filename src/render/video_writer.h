@@ -21,6 +21,7 @@ enum class VideoStatus {
   kEncoderFailed,  // ffmpeg exited with a nonzero status; see ffmpeg_exit_code() and the log
   kRenameFailed,   // encoded, but the temporary file could not be renamed to path
   kNoFrames,       // Finish without a frame: ffmpeg would exit 0 with an unplayable file
+  kNullFrame,      // AddFrame(nullptr), e.g. from a failed OffscreenRenderer::Render; not sticky
 };
 
 std::string_view to_string(VideoStatus status);
@@ -47,8 +48,8 @@ class VideoWriter {
   VideoWriter& operator=(const VideoWriter&) = delete;
 
   // Appends one frame of width * height * 3 bytes, RGB, top row first (what
-  // OffscreenRenderer::Render returns). Blocks while ffmpeg catches up. After a failure every
-  // later call returns the same status.
+  // OffscreenRenderer::Render returns). Blocks while ffmpeg catches up. After an encoder
+  // failure every later call returns the same status.
   VideoStatus AddFrame(const std::uint8_t* rgb);
 
   // Ends the stream, waits for ffmpeg and, on success, renames the temporary file to path().

@@ -77,6 +77,7 @@ TEST_F(VideoWriterTest, WritesOneSecondWithEveryFrame) {
     }
     // Until Finish, only the temporary file exists: a crash here leaves no run.mp4.
     EXPECT_FALSE(fs::exists(video));
+    EXPECT_EQ(writer.AddFrame(nullptr), VideoStatus::kNullFrame);
     ASSERT_EQ(writer.Finish(), VideoStatus::kOk) << "see " << writer.log_path();
     EXPECT_EQ(writer.ffmpeg_exit_code(), 0);
     EXPECT_EQ(writer.frames_written(), kFps);
