@@ -1,0 +1,9 @@
+# End-to-end tests of the `alphred` binary (issue 2 acceptance): bad input through the
+# command line, the standing scenario, determinism, video, plots and the sim benchmark. One
+# binary; the tests that run the binary get its path as ALPHRED_BINARY.
+alphred_test(app_test
+  SOURCES cli_errors_test.cc stand_acceptance_test.cc determinism_test.cc video_test.cc
+          plot_bench_test.cc
+  DEPS alphred::runtime yaml-cpp)
+target_compile_definitions(app_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
+add_dependencies(app_test alphred)

@@ -1,0 +1,156 @@
+// Bad input through the command line (issue 2 item 6): every bad scenario gets exit status 2,
+// one line on stderr naming the file, the key and the problem, and nothing in the output
+// folder (nor a default out/ in the working directory). Also bad command lines and --help.
+#include <string>
+#include <vector>
+
+#include "app_test_util.h"
+
+namespace alphred::app_test {
+namespace {
+
+struct BadFile {
+  const char* name;      // test name
+  const char* path;      // relative to the checkout
+  const char* key;       // the key the message names
+  const char* problem;   // what it must say about it (a prefix of the rest of the line)
+};
+
+void PrintTo(const BadFile& c, std::ostream* os) { *os << c.name; }
+
+class BadScenarioCli : public ScratchTest, public ::testing::WithParamInterface<BadFile> {};
+
+TEST_P(BadScenarioCli, ExitTwoOneLineNothingWritten) {
+  const BadFile& c = GetParam();
+  const std::string path = kSource + "/" + c.path;
+  ASSERT_TRUE(fs::exists(path)) << path;
+  const fs::path out = dir_ / "out";
+  const RunResult r = RunAlphred({"run", path, "--out", out.string()}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_EQ(LineCount(r.err), 1) << Describe(r);
+  EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << Describe(r);
+  // "FILE: KEY: PROBLEM", after the command's own prefix.
+  const std::string expected = path + ": " + c.key + ": " + c.problem;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected stderr to contain\n  " << expected
+                                                     << "\n" << Describe(r);
+  EXPECT_TRUE(FolderMissingOrEmpty(out)) << out;
+  EXPECT_TRUE(fs::is_empty(cwd())) << "the run wrote into its working directory";
+  EXPECT_TRUE(r.out.empty()) << Describe(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, BadScenarioCli,
+    ::testing::Values(
+        BadFile{"misspelled_key", "tests/runtime/data/bad/misspelled_key.yaml", "durration_s", "unknown key"},
+        BadFile{"nested_misspelled_key", "tests/runtime/data/bad/nested_misspelled_key.yaml", "mpc.horizn",
+                "unknown key"},
+        BadFile{"wrong_type", "tests/runtime/data/bad/duration_not_number.yaml", "duration_s",
+                "expected a number, got 'abc'"},
+        BadFile{"wrong_type_bool", "tests/runtime/data/bad/sensor_wrong_type.yaml", "sensors.imu_noise",
+                "expected true or false, got 'maybe'"},
+        BadFile{"negative_duration", "tests/runtime/data/bad/duration_negative.yaml", "duration_s",
+                "must be positive, got -2"},
+        BadFile{"unknown_robot", "tests/runtime/data/bad/unknown_robot.yaml", "robot", "unknown robot 'xyz'"},
+        BadFile{"unknown_gait", "tests/runtime/data/bad/unknown_gait.yaml", "gait.name",
+                "unknown value 'gallop'"},
+        BadFile{"commands_out_of_order", "tests/runtime/data/bad/commands_out_of_order.yaml", "commands[2].t",
+                "1 is not after commands[1].t = 1.5"},
+        // Full, otherwise runnable scenarios (copies of stand.yaml with one fault), so a
+        // loader that stopped at the first good-looking part would start a run.
+        BadFile{"stand_misspelled_key", "tests/app/data/bad/stand_misspelled_key.yaml", "estimater",
+                "unknown key"},
+        BadFile{"stand_wrong_type", "tests/app/data/bad/stand_wrong_type.yaml", "duration_s",
+                "expected a number, got 'five'"},
+        BadFile{"stand_negative_duration", "tests/app/data/bad/stand_negative_duration.yaml", "duration_s",
+                "must be positive, got -5"},
+        BadFile{"stand_unknown_robot", "tests/app/data/bad/stand_unknown_robot.yaml", "robot",
+                "unknown robot 'alphred3'"},
+        BadFile{"stand_unknown_gait", "tests/app/data/bad/stand_unknown_gait.yaml", "gait.name",
+                "unknown value 'canter'"},
+        BadFile{"stand_commands_out_of_order", "tests/app/data/bad/stand_commands_out_of_order.yaml",
+                "commands[3].t", "2 is not after commands[2].t = 3"},
+        BadFile{"stand_disturbance_unknown_key", "tests/app/data/bad/stand_disturbance_unknown_key.yaml",
+                "disturbances[1].forse", "unknown key"}),
+    [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.name); });
+
+class CommandLine : public ScratchTest {};
+
+TEST_F(CommandLine, MissingScenarioFileIsBadInput) {
+  const std::string path = kData + "/no_such_scenario.yaml";
+  const fs::path out = dir_ / "out";
+  const RunResult r = RunAlphred({"run", path, "--out", out.string()}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_EQ(LineCount(r.err), 1) << Describe(r);
+  EXPECT_NE(r.err.find(path + ": no such file"), std::string::npos) << Describe(r);
+  EXPECT_TRUE(FolderMissingOrEmpty(out));
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, NoScenarioArgumentIsBadInput) {
+  const RunResult r = RunAlphred({"run"}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_NE(r.err.find("no scenario"), std::string::npos) << Describe(r);
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, UnknownRunOptionIsBadInput) {
+  const fs::path out = dir_ / "out";
+  const RunResult r = RunAlphred({"run", kStandScenario, "--frobnicate", "--out", out.string()}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << Describe(r);
+  EXPECT_TRUE(FolderMissingOrEmpty(out));
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, OutWithoutFolderIsBadInput) {
+  const RunResult r = RunAlphred({"run", kStandScenario, "--out"}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << Describe(r);
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, TwoScenariosAreBadInput) {
+  const RunResult r = RunAlphred({"run", kStandScenario, kStandScenario}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, NoCommandOrUnknownCommandIsBadInput) {
+  const RunResult none = RunAlphred({}, cwd(), io());
+  EXPECT_EQ(none.exit_status, 2) << Describe(none);
+  EXPECT_NE(none.err.find("usage:"), std::string::npos) << Describe(none);
+  const RunResult unknown = RunAlphred({"fly"}, cwd(), io());
+  EXPECT_EQ(unknown.exit_status, 2) << Describe(unknown);
+  EXPECT_NE(unknown.err.find("fly"), std::string::npos) << Describe(unknown);
+}
+
+TEST_F(CommandLine, UnknownOptionsOfOtherCommandsAreBadInput) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"plot", "--frobnicate"}, {"plot"}, {"plot", (dir_ / "nothing_here").string()},
+        {"bench", "sim", "--frobnicate"}, {"bench", "warp_drive"}, {"view"}}) {
+    const RunResult r = RunAlphred(args, cwd(), io());
+    std::string joined;
+    for (const std::string& a : args) joined += a + " ";
+    EXPECT_EQ(r.exit_status, 2) << "alphred " << joined << "\n" << Describe(r);
+    EXPECT_FALSE(r.err.empty()) << "alphred " << joined << ": no message";
+  }
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, HelpOfEveryCommandExitsZeroWithUsage) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"run", "--help"}, {"plot", "--help"}, {"view", "--help"},
+        {"bench", "--help"}}) {
+    const RunResult r = RunAlphred(args, cwd(), io());
+    const std::string what = "alphred " + args[0] + (args.size() > 1 ? " " + args[1] : "");
+    EXPECT_EQ(r.exit_status, 0) << what << "\n" << Describe(r);
+    EXPECT_EQ(r.out.rfind("usage: alphred", 0), 0u) << what << " should print its usage first\n" << Describe(r);
+    if (args.size() > 1) {
+      EXPECT_NE(r.out.find("alphred " + args[0]), std::string::npos) << what << "\n" << Describe(r);
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+}  // namespace
+}  // namespace alphred::app_test

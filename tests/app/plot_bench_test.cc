@@ -1,0 +1,71 @@
+// `alphred plot` on a finished run, and `alphred bench sim --json` (its output's shape only:
+// timing is for benchmarks, not tests).
+#include <string>
+
+#include "app_test_util.h"
+
+namespace alphred::app_test {
+namespace {
+
+bool IsPng(const fs::path& p) {
+  const std::string bytes = ReadFile(p);
+  static const std::string kSignature = "\x89PNG\r\n\x1a\n";
+  return bytes.size() > 1000 && bytes.compare(0, kSignature.size(), kSignature) == 0;
+}
+
+class Plot : public ScratchTest {};
+
+TEST_F(Plot, PlotsAFinishedRun) {
+  const fs::path run = dir_ / "run";
+  const RunResult r = RunAlphred({"run", kStandScenario, "--out", run.string(), "--quiet"}, cwd(), io());
+  ASSERT_EQ(r.exit_status, 0) << Describe(r);
+  ASSERT_FALSE(fs::exists(run / "plots")) << "plots without --plots";
+
+  const RunResult p = RunAlphred({"plot", run.string()}, cwd(), io());
+  ASSERT_EQ(p.exit_status, 0) << Describe(p);
+  for (const char* f : {"position.png", "velocity.png", "orientation.png", "angular_rate.png", "contacts.png"}) {
+    EXPECT_TRUE(IsPng(run / "plots" / f)) << f << " missing or not a PNG\n" << Describe(p);
+  }
+
+  // The log file itself with --out elsewhere.
+  const fs::path elsewhere = dir_ / "elsewhere";
+  const RunResult q = RunAlphred({"plot", (run / "log.csv").string(), "--out", elsewhere.string()}, cwd(), io());
+  ASSERT_EQ(q.exit_status, 0) << Describe(q);
+  EXPECT_TRUE(IsPng(elsewhere / "position.png")) << Describe(q);
+  EXPECT_TRUE(IsPng(elsewhere / "contacts.png")) << Describe(q);
+}
+
+TEST_F(Plot, LogThatIsNotALogIsBadInput) {
+  const fs::path bad = dir_ / "bad.csv";
+  std::ofstream(bad) << "this,is\nnot,a log\n";
+  const RunResult r = RunAlphred({"plot", bad.string(), "--out", (dir_ / "plots").string()}, cwd(), io());
+  EXPECT_NE(r.exit_status, 0) << Describe(r);
+  EXPECT_FALSE(r.err.empty()) << Describe(r);
+}
+
+class Bench : public ScratchTest {};
+
+TEST_F(Bench, SimJsonHasCasesWithARealTimeFactor) {
+  const RunResult r = RunAlphred({"bench", "sim", "--json"}, cwd(), io());
+  ASSERT_EQ(r.exit_status, 0) << Describe(r);
+  Json j;
+  ASSERT_NO_THROW(j = JsonParser::Parse(r.out)) << r.out;
+  ASSERT_TRUE(j.is_object()) << r.out;
+  const Json* cases = j.Find("cases");
+  ASSERT_NE(cases, nullptr) << r.out;
+  ASSERT_TRUE(cases->is_array()) << r.out;
+  ASSERT_FALSE(cases->arr.empty()) << r.out;
+  const Json& first = cases->arr.front();
+  ASSERT_TRUE(first.is_object()) << r.out;
+  const Json* rtf = first.Find("sim_seconds_per_wall_second");
+  ASSERT_NE(rtf, nullptr) << r.out;
+  ASSERT_TRUE(rtf->is_object()) << r.out;
+  const Json* median = rtf->Find("median");
+  ASSERT_NE(median, nullptr) << r.out;
+  ASSERT_TRUE(median->is_number()) << r.out;
+  EXPECT_GT(median->num, 0.0);
+  EXPECT_TRUE(fs::is_empty(cwd())) << "bench wrote into its working directory";
+}
+
+}  // namespace
+}  // namespace alphred::app_test
