@@ -8,7 +8,7 @@ packages=(
   coinor-libipopt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev
-  ffmpeg gnuplot-nox
+  ffmpeg gnuplot-nox python3
 )
 missing=()
 for p in "${packages[@]}"; do
