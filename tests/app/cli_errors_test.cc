@@ -12,7 +12,7 @@ namespace {
 struct BadFile {
   const char* name;      // test name
   const char* path;      // relative to the checkout
-  const char* key;       // the key the message names
+  const char* key;       // the key the message names; empty for whole-file problems
   const char* problem;   // what it must say about it (a prefix of the rest of the line)
 };
 
@@ -30,7 +30,8 @@ TEST_P(BadScenarioCli, ExitTwoOneLineNothingWritten) {
   EXPECT_EQ(LineCount(r.err), 1) << Describe(r);
   EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << Describe(r);
   // "FILE: KEY: PROBLEM", after the command's own prefix.
-  const std::string expected = path + ": " + c.key + ": " + c.problem;
+  const std::string key_part = std::string(c.key).empty() ? "" : std::string(c.key) + ": ";
+  const std::string expected = path + ": " + key_part + c.problem;
   EXPECT_NE(r.err.find(expected), std::string::npos) << "expected stderr to contain\n  " << expected
                                                      << "\n" << Describe(r);
   EXPECT_TRUE(FolderMissingOrEmpty(out)) << out;
@@ -55,6 +56,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "unknown value 'gallop'"},
         BadFile{"commands_out_of_order", "tests/runtime/data/bad/commands_out_of_order.yaml", "commands[2].t",
                 "1 is not after commands[1].t = 1.5"},
+        BadFile{"not_yaml", "tests/runtime/data/bad/not_yaml.yaml", "", "not valid YAML (line 3)"},
+        BadFile{"not_a_mapping", "tests/runtime/data/bad/not_a_mapping.yaml", "",
+                "expected a mapping at the top level"},
+        BadFile{"folder", "tests/runtime/data/bad", "", "is a folder, not a scenario file"},
         // Full, otherwise runnable scenarios (copies of stand.yaml with one fault), so a
         // loader that stopped at the first good-looking part would start a run.
         BadFile{"stand_misspelled_key", "tests/app/data/bad/stand_misspelled_key.yaml", "estimater",
@@ -74,6 +79,25 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.name); });
 
 class CommandLine : public ScratchTest {};
+
+TEST_F(CommandLine, BadScenarioWithVideoAndPlotsWritesNothing) {
+  const std::string path = kData + "/bad/stand_unknown_gait.yaml";
+  const fs::path out = dir_ / "out";
+  const RunResult r = RunAlphred({"run", path, "--video", "--plots", "--out", out.string()}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_EQ(LineCount(r.err), 1) << Describe(r);
+  EXPECT_TRUE(FolderMissingOrEmpty(out)) << out;
+  EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+TEST_F(CommandLine, OutThatIsAFileIsBadInput) {
+  const fs::path out = dir_ / "a_file";
+  std::ofstream(out) << "not a folder\n";
+  const RunResult r = RunAlphred({"run", kStandScenario, "--out", out.string()}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 2) << Describe(r);
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << Describe(r);
+  EXPECT_EQ(ReadFile(out), "not a folder\n");
+}
 
 TEST_F(CommandLine, MissingScenarioFileIsBadInput) {
   const std::string path = kData + "/no_such_scenario.yaml";

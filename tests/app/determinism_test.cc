@@ -36,6 +36,13 @@ TEST_F(Determinism, DisturbedRunOnBlocksTwiceGivesTheSameLog) {
   ASSERT_GT(a.size(), 10000u);
   EXPECT_TRUE(a == b) << "log.csv differs between two runs of disturbed_blocks.yaml (see " << dir_ << ")";
 
+  // Strict fixtures (STYLE.md 14): MuJoCo warned about nothing, with blocks and disturbances.
+  Json summary;
+  ASSERT_NO_THROW(summary = JsonParser::Parse(ReadFile(dir_ / "a" / "summary.json")));
+  const Json* warnings = summary.Find("mujoco_warnings");
+  ASSERT_NE(warnings, nullptr);
+  EXPECT_TRUE(warnings->is_number() && warnings->num == 0) << "MuJoCo warnings during disturbed_blocks.yaml";
+
   // The run really was disturbed: the impulse at 0.5 s adds 0.3 m/s in x at once, and the
   // 120 N push in -y from 1.0 s to 1.1 s (about 0.68 m/s on 17.55 kg) moves the base in -y.
   const Csv log = ReadCsv(dir_ / "a" / "log.csv");

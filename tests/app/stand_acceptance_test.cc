@@ -53,19 +53,25 @@ TEST_F(StandCli, StandsUpAndHoldsTheOmniStance) {
   ASSERT_GT(log.rows.size(), 100u);
   EXPECT_NEAR(log.rows.front()[t], 0.0, tol::kSimTimeS);
   double last_t = -1.0, log_min_z = 1e9, log_max_roll = 0.0, log_max_pitch = 0.0;
-  int settled_rows = 0;
+  int settled_rows = 0, time_not_increasing = 0;
+  // Worst settled deviations and when they happen.
+  double worst_dz = 0, worst_dz_t = 0, worst_roll = 0, worst_roll_t = 0, worst_pitch = 0, worst_pitch_t = 0;
   for (const auto& row : log.rows) {
-    EXPECT_GT(row[t], last_t) << "log.csv time does not increase";
+    time_not_increasing += !(row[t] > last_t);
     last_t = row[t];
     log_min_z = std::min(log_min_z, row[z]);
     log_max_roll = std::max(log_max_roll, std::abs(row[roll]));
     log_max_pitch = std::max(log_max_pitch, std::abs(row[pitch]));
     if (row[t] < tol::kStandSettledAfterS) continue;
     ++settled_rows;
-    EXPECT_NEAR(row[z], nominal, tol::kStandHeightM) << "at t = " << row[t];
-    EXPECT_LE(std::abs(row[roll]), tol::kStandTiltRad) << "at t = " << row[t];
-    EXPECT_LE(std::abs(row[pitch]), tol::kStandTiltRad) << "at t = " << row[t];
+    if (std::abs(row[z] - nominal) > worst_dz) worst_dz = std::abs(row[z] - nominal), worst_dz_t = row[t];
+    if (std::abs(row[roll]) > worst_roll) worst_roll = std::abs(row[roll]), worst_roll_t = row[t];
+    if (std::abs(row[pitch]) > worst_pitch) worst_pitch = std::abs(row[pitch]), worst_pitch_t = row[t];
   }
+  EXPECT_EQ(time_not_increasing, 0) << "log.csv rows whose time does not increase";
+  EXPECT_LE(worst_dz, tol::kStandHeightM) << "|base_z - " << nominal << "| at t = " << worst_dz_t;
+  EXPECT_LE(worst_roll, tol::kStandTiltRad) << "|roll| at t = " << worst_roll_t;
+  EXPECT_LE(worst_pitch, tol::kStandTiltRad) << "|pitch| at t = " << worst_pitch_t;
   // The log covers the whole 5 s, and the robot started lying (well below the stance).
   EXPECT_GT(last_t, 5.0 - 0.05);
   EXPECT_GT(settled_rows, 10);
@@ -133,8 +139,49 @@ TEST_F(StandCli, StandsUpAndHoldsTheOmniStance) {
     EXPECT_EQ(v->num, std::floor(v->num)) << "solver_failures is a count";
     EXPECT_EQ(v->num, log.rows.back()[log.Col("solver_failures")]);
   }
+  // Strict fixtures (STYLE.md 14): MuJoCo warned about nothing during the run.
+  if (const Json* v = s.Find("mujoco_warnings")) {
+    EXPECT_TRUE(v->is_number() && v->num == 0) << "MuJoCo warnings during stand.yaml";
+  }
   // The human summary goes to stdout.
   EXPECT_NE(r.out.find("stand"), std::string::npos) << Describe(r);
+}
+
+// A fall is exit status 1 with a whole summary saying when; the run goes on about a second
+// after the fall for the log, then stops.
+TEST_F(StandCli, FallExitsOneAndSaysWhen) {
+  const fs::path out = dir_ / "out";
+  const RunResult r = RunAlphred({"run", kData + "/falls.yaml", "--out", out.string(), "--quiet"}, cwd(), io());
+  EXPECT_EQ(r.exit_status, 1) << Describe(r);
+  EXPECT_NE(r.out.find("FELL"), std::string::npos) << Describe(r);
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << Describe(r);
+  ASSERT_TRUE(fs::exists(out / "log.csv")) << Describe(r);
+  Json s;
+  ASSERT_NO_THROW(s = JsonParser::Parse(ReadFile(out / "summary.json")));
+  const Json* fell = Member(s, "fell", Json::Type::kBool, "summary");
+  ASSERT_NE(fell, nullptr);
+  EXPECT_TRUE(fell->b);
+  const Json* fall_time = Number(s, "fall_time_s");
+  const Json* sim_time = Number(s, "sim_time_s");
+  ASSERT_TRUE(fall_time && sim_time);
+  EXPECT_GT(fall_time->num, 0.5) << "the impulse that throws the robot comes at 0.5 s";
+  EXPECT_LE(fall_time->num, sim_time->num);
+  EXPECT_LT(sim_time->num, 3.0 - 0.1) << "the run should stop about a second after the fall";
+  // The fall is no later than the first logged row that meets DESIGN.md's criteria (height
+  // below half the nominal, |roll| or |pitch| above 1 rad), up to one 1 ms tick.
+  const double half = NominalOmniHeightM() / 2;
+  const Csv log = ReadCsv(out / "log.csv");
+  const std::size_t t = log.Col("t_s"), z = log.Col("base_z_m"), roll = log.Col("roll_rad"),
+                    pitch = log.Col("pitch_rad");
+  double first = NAN;
+  for (const auto& row : log.rows) {
+    if (row[z] < half || std::abs(row[roll]) > 1.0 || std::abs(row[pitch]) > 1.0) {
+      first = row[t];
+      break;
+    }
+  }
+  ASSERT_FALSE(std::isnan(first)) << "the log never shows the fall";
+  EXPECT_LE(fall_time->num, first + 1e-3 + tol::kSimTimeS);
 }
 
 // Roll and pitch (Z-Y-X Euler angles) of a MuJoCo quaternion (w, x, y, z).
