@@ -1,0 +1,110 @@
+// Periodic contact schedule per leg (D 3.1): each leg alternates a stance of T_stance and a
+// swing of T_swing, shifted by a per-leg phase offset; C_i(t) is the contact indicator of
+// D (3.2). Times are in seconds of the controller clock (the same clock as SensorFrame::t_s).
+//
+// Timing. T = T_stance + T_swing is the gait period and beta = T_stance / T the duty factor.
+// Leg i touches down at t_start + (k + o_i) T (k integer), o_i in [0, 1) its phase offset,
+// so its cycle phase is
+//   theta_i(t) = frac((t - t_start) / T - o_i),
+// and it is in stance (C_i = 1) for theta_i in [0, beta), in swing (C_i = 0) for theta_i in
+// [beta, 1). D (3.1)'s time vectors T_i are the liftoff/touchdown instants of this function.
+//
+// Phase offsets for ALPHRED-2 in the dynamic mode (limb 0 front-left +x+y, 1 rear-left -x+y,
+// 2 rear-right -x-y, 3 front-right +x-y; PhaseOffsets()):
+//   stand        always in stance (timing ignored)
+//   trot         0: 0, 1: 1/2, 2: 0, 3: 1/2     diagonal pairs 0&2 and 1&3
+//   flying_trot  as trot; with T_stance < T_swing both pairs are airborne for
+//                (T_swing - T_stance) / 2 after each pair's liftoff (D 4.3.6.2: 0.12/0.16 s)
+//   pace         0: 0, 1: 0, 2: 1/2, 3: 1/2     same-side pairs 0&1 (left), 2&3 (right)
+//   bound        0: 0, 1: 1/2, 2: 1/2, 3: 0     front pair 0&3, rear pair 1&2
+//   walk, amble  1: 0, 0: 1/4, 2: 1/2, 3: 3/4   lateral sequence: LH, LF, RH, RF touch down a
+//                quarter period apart. Walk and amble differ only in the timing the scenario
+//                gives: T_swing <= T/4 (beta >= 3/4) lifts one foot at a time (a walk), a
+//                shorter stance overlaps swings (an amble, two or three feet down).
+//   pronk        all 0: all four together.
+//
+// Evaluation functions allocate nothing and throw nothing (ALPHRED_CHECK guards the leg
+// index and the prediction size, programming errors).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/types.h"
+
+namespace alphred {
+
+// The same enumerators, in the same order, as runtime's GaitName (runtime/scenario.h), which
+// gait cannot include (core <- model <- gait <- ... <- runtime): the runtime maps by name or
+// by static_cast.
+enum class GaitType { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyingTrot };
+
+inline constexpr int kNumGaitTypes = 8;
+
+// The scenario spelling: "stand", "walk", "trot", "pace", "bound", "amble", "pronk", "flying_trot".
+const char* ToString(GaitType gait);
+// Inverse of ToString; throws ConfigError(key "gait.name") naming the value otherwise.
+GaitType ParseGaitType(const std::string& name);
+
+// Per-leg phase offsets o_i in [0, 1) (see the table above).
+std::array<double, kNumLimbs> GaitPhaseOffsets(GaitType gait);
+
+// Where one leg is in its cycle at one time.
+struct LegPhase {
+  bool in_stance = true;          // C_i(t), D (3.2)
+  double phase = 0.0;             // elapsed fraction of the current stance or swing, [0, 1)
+  double elapsed_s = 0.0;         // time since the current sub-phase began
+  double remaining_s = 0.0;       // time left in the current sub-phase
+  double duration_s = 0.0;        // T_stance or T_swing
+  double time_to_touchdown_s = 0.0;   // until the next touchdown (after the coming swing if in stance)
+  double time_to_liftoff_s = 0.0;     // until the next liftoff (after the coming stance if in swing)
+};
+// For the stand gait: in_stance, phase 0 and every time infinite (no liftoff ever comes).
+
+using ContactPattern = std::array<bool, kNumLimbs>;
+
+// Maximum number of stages a prediction holds (the MPC's horizon is at most this).
+inline constexpr int kMaxGaitHorizon = 32;
+
+// The schedule at t + k dt, k = 0 .. num_stages-1: C_i at each MPC stage (stages[k][i].in_stance)
+// and, for swing legs, the swing phase at which the planned swing trajectory is evaluated.
+struct GaitPrediction {
+  int num_stages = 0;
+  double t0_s = 0.0;
+  double dt_s = 0.0;
+  std::array<std::array<LegPhase, kNumLimbs>, kMaxGaitHorizon> stages{};
+
+  bool contact(int k, int leg) const { return stages[k][leg].in_stance; }
+};
+
+class GaitSchedule {
+ public:
+  // stance_s, swing_s > 0 (throws ConfigError naming gait.stance_s / gait.swing_s otherwise;
+  // ignored for stand). t_start_s: the time at which every leg's cycle phase is -o_i.
+  GaitSchedule(GaitType gait, double stance_s, double swing_s, double t_start_s = 0.0);
+
+  // C_i(t), D (3.2).
+  bool Contact(int leg, double t_s) const;
+  ContactPattern Contacts(double t_s) const;
+  LegPhase Phase(int leg, double t_s) const;
+  // Fills out->stages[k][i] = Phase(i, t_s + k dt_s); ALPHRED_CHECK 0 < num_stages <= kMaxGaitHorizon.
+  void Predict(double t_s, double dt_s, int num_stages, GaitPrediction* out) const;
+
+  GaitType gait() const { return gait_; }
+  double stance_s() const { return stance_s_; }
+  double swing_s() const { return swing_s_; }
+  double period_s() const { return stance_s_ + swing_s_; }
+  // beta = T_stance / T (1 for stand).
+  double duty_factor() const;
+  const std::array<double, kNumLimbs>& offsets() const { return offsets_; }
+
+ private:
+  // theta_i(t) in [0, 1).
+  double CyclePhase(int leg, double t_s) const;
+
+  GaitType gait_;
+  double stance_s_, swing_s_, t_start_s_;
+  std::array<double, kNumLimbs> offsets_;
+};
+
+}  // namespace alphred
