@@ -1,0 +1,11 @@
+alphred_module(qp SOURCES qp_types.cc stagewise_qp.cc dense_qp.cc riccati_solver.cc random_qp.cc
+               dense_solver.cc ipopt_solver.cc qp_solver.cc
+               DEPS alphred::core)
+# IPOPT is only the reference backend: keep it out of the public interface.
+target_link_libraries(alphred_qp PRIVATE PkgConfig::IPOPT)
+
+# Benchmark program (not a test): alphred bench times go through the MPC; this one times the
+# backends alone on random MPC-sized problems.
+add_executable(qp_bench qp_bench.cc)
+target_link_libraries(qp_bench PRIVATE alphred::qp)
+alphred_warnings(qp_bench)

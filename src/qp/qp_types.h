@@ -1,0 +1,65 @@
+// Sizes, modes and the result record shared by every QP backend of the MPC (D 4.3.4).
+//
+// The stagewise ("direct", D (4.56)-(4.62)) problem over a horizon of N <= kMaxHorizon steps:
+//   min  sum_{k=0}^{N-1} ( 1/2 x_{k+1}' Q_{k+1} x_{k+1} + q_{k+1}' x_{k+1}
+//                        + 1/2 u_k' R_k u_k + r_k' u_k )
+//   s.t. x_{k+1} = A_k x_k + B_k u_k + b_k   (D (4.62)),   x_0 given,
+//        lbu_k <= u_k <= ubu_k,   D_k u_k <= d_k   (friction pyramid D (4.36), f_z bounds),
+// with nx <= kMaxNx states, nu_k <= kMaxNu inputs (3 forces per stance foot; 0 when every
+// foot swings) and ng_k <= kMaxNg general rows per stage. The dense ("indirect", D (4.47)-
+// (4.55)) problem stacks z = [u_0; ...; u_{N-1}], n <= kMaxDenseVars.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace alphred::qp {
+
+inline constexpr int kMaxHorizon = 20;
+inline constexpr int kMaxNx = 13;   // MPC state [Theta, p, omega, v, g], D 4.3
+inline constexpr int kMaxNu = 12;   // 4 feet x 3 force components
+inline constexpr int kMaxNg = 24;   // 4 feet x (4 pyramid rows + 2 f_z rows)
+inline constexpr int kMaxDenseVars = kMaxNu * kMaxHorizon;   // 240
+inline constexpr int kMaxDenseRows = kMaxNg * kMaxHorizon;   // 480
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+enum class QpStatus { kConverged, kMaxIterations, kInfeasible, kNumericalFailure };
+std::string_view ToString(QpStatus status);
+
+// kRiccati: our interior-point method with a Riccati Newton step on the stagewise problem.
+// kDense: condenses (D (4.47)-(4.55)) and runs our dense interior-point method.
+// kIpopt: IPOPT on the sparse direct form, the reference.
+enum class QpBackendKind { kRiccati, kDense, kIpopt };
+std::string_view ToString(QpBackendKind kind);
+// Accepts "riccati", "dense", "ipopt"; throws alphred::ConfigError(file = "qp", key =
+// "backend") naming the bad value otherwise.
+QpBackendKind ParseQpBackendKind(std::string_view text);
+
+struct QpSolverOptions {
+  // Interior-point iterations; Mehrotra's method needs 8-20 on the MPC's QPs.
+  int max_iterations = 60;
+  // Absolute tolerance on the primal residual (constraint violation, same units as the
+  // constraint rows: N for forces); the dual residual and the complementarity gap are
+  // relative to the gradient's size. 1e-9 leaves the objective within ~1e-10 relative.
+  double tolerance = 1e-9;
+  // Check the unconstrained minimizer (one Riccati pass / one Cholesky) first: it is the
+  // solution of ~80 % of the MPC's QPs, where no friction constraint is active (issue 3).
+  bool try_unconstrained_first = true;
+  // Start the interior-point iterations from the previous solve's slacks and multipliers
+  // when the row count is unchanged (the MPC's consecutive problems are alike).
+  bool warm_start = false;
+};
+
+struct QpResult {
+  QpStatus status = QpStatus::kNumericalFailure;
+  int iterations = 0;             // interior-point iterations (0: unconstrained shortcut)
+  double objective = 0.0;         // the full objective, constants included
+  double primal_residual = 0.0;   // max of dynamics and constraint violation (inf-norm)
+  double dual_residual = 0.0;     // inf-norm of the Lagrangian's gradient
+  double complementarity = 0.0;   // max_i |lambda_i * slack_i|
+  int num_active = 0;             // constraint rows with a multiplier above 1e-6·max
+};
+
+}  // namespace alphred::qp

@@ -1,0 +1,299 @@
+#include "qp/riccati_solver.h"
+
+#include <array>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "core/check.h"
+#include "qp/mehrotra_ipm.h"
+
+namespace alphred::qp {
+
+namespace {
+
+using internal::IpmVector;
+
+// The stagewise problem in input space for the interior-point driver (mehrotra_ipm.h).
+// Rows of stage k, contiguous from row_begin[k]: finite lower bounds (-u_i <= -lbu_i),
+// finite upper bounds (u_i <= ubu_i), then the D rows with finite d.
+//
+// NX is the state size at compile time (13, the MPC's) or Eigen::Dynamic for any other:
+// with NX fixed, Eigen's small products are unrolled and vectorized along the columns, which
+// makes the Riccati recursion several times faster than with run-time sizes.
+template <int NX>
+class StagewiseSystem {
+ public:
+  using MatX = Eigen::Matrix<double, NX, NX, 0, kMaxNx, kMaxNx>;
+  using MatXU = Eigen::Matrix<double, NX, Eigen::Dynamic, 0, kMaxNx, kMaxNu>;
+  using MatUX = Eigen::Matrix<double, Eigen::Dynamic, NX, 0, kMaxNu, kMaxNx>;
+  using VecX = Eigen::Matrix<double, NX, 1, 0, kMaxNx, 1>;
+  using MapX = Eigen::Map<const MatX>;
+  using MapXU = Eigen::Map<const MatXU>;
+  using MapVX = Eigen::Map<const VecX>;
+
+  // Returns false when some lbu_i > ubu_i (infeasible without iterating).
+  bool Setup(const StagewiseQp& qp) {
+    qp_ = &qp;
+    N_ = qp.horizon;
+    nx_ = qp.nx;
+    ALPHRED_CHECK(NX == Eigen::Dynamic || NX == nx_, "state size differs from the fast path's");
+    int n = 0, m = 0;
+    bool consistent = true;
+    h_.resize(internal::kMaxIpmSize);
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp.stages[k];
+      ALPHRED_CHECK(s.A.rows() == nx_ && s.A.cols() == nx_ && s.B.rows() == nx_ &&
+                        s.Q.rows() == nx_ && s.R.rows() == s.nu() && s.D.cols() == s.nu() &&
+                        s.d.size() == s.ng() && s.lbu.size() == s.nu() &&
+                        s.ubu.size() == s.nu() && s.b.size() == nx_ && s.q.size() == nx_,
+                    "stagewise QP stage sizes inconsistent");
+      u_begin_[k] = n;
+      row_begin_[k] = m;
+      for (int i = 0; i < s.nu(); ++i) {
+        if (s.lbu[i] > s.ubu[i]) consistent = false;
+        if (std::isfinite(s.lbu[i])) AddRow(m, i, -1.0, -s.lbu[i]);
+        if (std::isfinite(s.ubu[i])) AddRow(m, i, 1.0, s.ubu[i]);
+      }
+      box_end_[k] = m;
+      for (int i = 0; i < s.ng(); ++i) {
+        if (std::isfinite(s.d[i])) AddRow(m, i, 1.0, s.d[i]);
+      }
+      n += s.nu();
+    }
+    u_begin_[N_] = n;
+    row_begin_[N_] = m;
+    n_ = n;
+    m_ = m;
+    h_.conservativeResize(m);
+    return consistent;
+  }
+
+  int n() const { return n_; }
+  int m() const { return m_; }
+  const IpmVector& h() const { return h_; }
+
+  void Gu(const IpmVector& u, IpmVector& out) const {
+    out.resize(m_);
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const int ub = u_begin_[k];
+      for (int r = row_begin_[k]; r < box_end_[k]; ++r) out[r] = sign_[r] * u[ub + index_[r]];
+      for (int r = box_end_[k]; r < row_begin_[k + 1]; ++r) {
+        out[r] = s.D.row(index_[r]).dot(u.segment(ub, s.nu()));
+      }
+    }
+  }
+
+  void AddGtv(const IpmVector& v, IpmVector& out) const {
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const int ub = u_begin_[k];
+      for (int r = row_begin_[k]; r < box_end_[k]; ++r) out[ub + index_[r]] += sign_[r] * v[r];
+      for (int r = box_end_[k]; r < row_begin_[k + 1]; ++r) {
+        out.segment(ub, s.nu()) += v[r] * s.D.row(index_[r]).transpose();
+      }
+    }
+  }
+
+  // Rollout and adjoint (riccati_solver.h); caches x and pi for the solution.
+  void Gradient(const IpmVector& u, IpmVector& out) {
+    out.resize(n_);
+    x_[0] = MapVX(qp_->x0.data(), nx_);
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      x_[k + 1].noalias() = A(s).lazyProduct(x_[k]);
+      if (nu > 0) x_[k + 1].noalias() += B(s).lazyProduct(u.segment(u_begin_[k], nu));
+      x_[k + 1] += MapVX(s.b.data(), nx_);
+    }
+    for (int k = N_ - 1; k >= 0; --k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      pi_[k].noalias() = MapX(s.Q.data(), nx_, nx_).lazyProduct(x_[k + 1]);
+      pi_[k] += MapVX(s.q.data(), nx_);
+      if (k + 1 < N_) pi_[k].noalias() += A(qp_->stages[k + 1]).transpose().lazyProduct(pi_[k + 1]);
+      if (nu == 0) continue;
+      auto g = out.segment(u_begin_[k], nu);
+      g.noalias() = s.R * u.segment(u_begin_[k], nu);
+      g += s.r;
+      g.noalias() += B(s).transpose().lazyProduct(pi_[k]);
+    }
+  }
+
+  bool Factorize(const IpmVector& w) {
+    if (N_ == 0) return true;
+    P_ = MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_);
+    for (int k = N_ - 1; k >= 0; --k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      if (nu > 0) {
+        huu_ = s.R;
+        for (int r = row_begin_[k]; r < box_end_[k]; ++r) huu_(index_[r], index_[r]) += w[r];
+        for (int r = box_end_[k]; r < row_begin_[k + 1]; ++r) {
+          huu_.noalias() += w[r] * s.D.row(index_[r]).transpose() * s.D.row(index_[r]);
+        }
+        pb_.noalias() = P_.lazyProduct(B(s));
+        huu_.noalias() += B(s).transpose().lazyProduct(pb_);
+        llt_[k].compute(huu_);
+        if (llt_[k].info() != Eigen::Success) return false;
+      }
+      if (k == 0) break;   // x_0 is fixed: P_0 and K_0 are never used
+      pa_.noalias() = P_.lazyProduct(A(s));
+      P_ = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
+      P_.noalias() += A(s).transpose().lazyProduct(pa_);
+      if (nu > 0) {
+        hux_.noalias() = pb_.transpose().lazyProduct(A(s));
+        K_[k] = llt_[k].solve(hux_);
+        K_[k] = -K_[k];
+        P_.noalias() += hux_.transpose().lazyProduct(K_[k]);
+      } else {
+        K_[k].resize(0, nx_);
+      }
+    }
+    return true;
+  }
+
+  void Solve(const IpmVector& rhs, IpmVector& du) {
+    du.resize(n_);
+    p_.setZero(nx_);
+    for (int k = N_ - 1; k >= 0; --k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      if (nu > 0) {
+        hu_ = rhs.segment(u_begin_[k], nu);
+        hu_.noalias() += B(s).transpose().lazyProduct(p_);
+        kff_[k] = llt_[k].solve(hu_);
+        kff_[k] = -kff_[k];
+      } else {
+        kff_[k].resize(0);
+      }
+      if (k == 0) break;
+      // p_k = A' p_{k+1} + K_k' h_u  (the linear part of the cost-to-go).
+      tmp_x_.noalias() = A(s).transpose().lazyProduct(p_);
+      if (nu > 0) tmp_x_.noalias() += K_[k].transpose().lazyProduct(hu_);
+      p_ = tmp_x_;
+    }
+    dx_.setZero(nx_);
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      auto d = du.segment(u_begin_[k], nu);
+      d = kff_[k];
+      if (k > 0 && nu > 0) d.noalias() += K_[k].lazyProduct(dx_);
+      tmp_x_.noalias() = A(s).lazyProduct(dx_);
+      if (nu > 0) tmp_x_.noalias() += B(s).lazyProduct(d);
+      dx_ = tmp_x_;
+    }
+  }
+
+  // Writes u, the cached x and pi, and the multipliers into `sol` (already resized).
+  void Extract(const IpmVector& u, const IpmVector& lam, StagewiseSolution& sol) const {
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      sol.u[k] = u.segment(u_begin_[k], s.nu());
+      sol.x[k + 1] = x_[k + 1];
+      sol.pi[k] = pi_[k];
+      sol.lam_lbu[k].setZero();
+      sol.lam_ubu[k].setZero();
+      sol.lam_d[k].setZero();
+      for (int r = row_begin_[k]; r < box_end_[k]; ++r) {
+        (sign_[r] < 0 ? sol.lam_lbu[k] : sol.lam_ubu[k])[index_[r]] = lam[r];
+      }
+      for (int r = box_end_[k]; r < row_begin_[k + 1]; ++r) sol.lam_d[k][index_[r]] = lam[r];
+    }
+  }
+
+ private:
+  MapX A(const QpStage& s) const { return MapX(s.A.data(), nx_, nx_); }
+  MapXU B(const QpStage& s) const { return MapXU(s.B.data(), nx_, s.nu()); }
+
+  void AddRow(int& m, int index, double sign, double bound) {
+    index_[m] = index;
+    sign_[m] = sign;
+    h_[m] = bound;
+    ++m;
+  }
+
+  const StagewiseQp* qp_ = nullptr;
+  int N_ = 0, nx_ = 0, n_ = 0, m_ = 0;
+  std::array<int, kMaxHorizon + 1> u_begin_{}, row_begin_{};
+  std::array<int, kMaxHorizon> box_end_{};
+  std::array<int, internal::kMaxIpmSize> index_{};
+  std::array<double, internal::kMaxIpmSize> sign_{};
+  IpmVector h_;
+
+  std::array<VecX, kMaxHorizon + 1> x_;
+  std::array<VecX, kMaxHorizon> pi_;
+  std::array<Eigen::LLT<InputWeight>, kMaxHorizon> llt_;
+  std::array<MatUX, kMaxHorizon> K_;
+  std::array<InputVector, kMaxHorizon> kff_;
+  MatX P_, pa_;
+  MatXU pb_;
+  InputWeight huu_;
+  MatUX hux_;
+  VecX p_, dx_, tmp_x_;
+  InputVector hu_;
+};
+
+int CountActive(const IpmVector& lam) {
+  if (lam.size() == 0) return 0;
+  const double thr = 1e-6 * std::max(1.0, lam.maxCoeff());
+  return static_cast<int>((lam.array() > thr).count());
+}
+
+}  // namespace
+
+struct RiccatiQpSolver::Workspace {
+  StagewiseSystem<kMaxNx> mpc_system;          // nx = 13, the MPC's state
+  StagewiseSystem<Eigen::Dynamic> any_system;  // every other nx
+  internal::IpmState ipm;
+};
+
+namespace {
+
+template <class System>
+QpResult SolveWith(System& sys, const StagewiseQp& qp, const QpSolverOptions& options,
+                   internal::IpmState& ipm, StagewiseSolution& sol) {
+  QpResult result;
+  if (!sys.Setup(qp)) {
+    result.status = QpStatus::kInfeasible;
+    return result;
+  }
+  const internal::IpmOutcome out = internal::SolveIpm(sys, options, ipm);
+  result.status = out.status;
+  result.iterations = out.iterations;
+  result.primal_residual = out.primal;
+  result.dual_residual = out.dual;
+  result.complementarity = out.complementarity;
+  if (out.status == QpStatus::kNumericalFailure) return result;
+  sys.Extract(ipm.u, ipm.lam, sol);
+  result.objective = StagewiseObjective(qp, sol);
+  result.num_active = CountActive(ipm.lam);
+  if (!std::isfinite(result.objective)) {
+    result = QpResult{};
+    result.status = QpStatus::kNumericalFailure;
+  }
+  return result;
+}
+
+}  // namespace
+
+RiccatiQpSolver::RiccatiQpSolver(const QpSolverOptions& options)
+    : options_(options), ws_(std::make_unique<Workspace>()) {}
+
+RiccatiQpSolver::~RiccatiQpSolver() = default;
+
+QpResult RiccatiQpSolver::Solve(const StagewiseQp& qp, StagewiseSolution& sol) {
+  sol.Resize(qp);
+  const QpResult result =
+      qp.nx == kMaxNx ? SolveWith(ws_->mpc_system, qp, options_, ws_->ipm, sol)
+                      : SolveWith(ws_->any_system, qp, options_, ws_->ipm, sol);
+  if (result.status == QpStatus::kNumericalFailure) {
+    sol.Resize(qp);   // no partial or non-finite values reach the caller
+    ws_->ipm.m_prev = -1;
+  }
+  return result;
+}
+
+}  // namespace alphred::qp
