@@ -21,6 +21,14 @@ TEST_F(Video, StandVideoShowsTheRobot) {
   ASSERT_TRUE(fs::exists(video)) << Describe(r);
   ASSERT_TRUE(fs::exists(out / "summary.json"));
 
+  // Rendering only reads the simulation: the log is the one a run without --video writes.
+  const fs::path plain = dir_ / "plain";
+  const RunResult rp = RunAlphred({"run", kStandScenario, "--out", plain.string(), "--quiet"}, cwd(), io());
+  ASSERT_EQ(rp.exit_status, 0) << Describe(rp);
+  EXPECT_TRUE(ReadFile(out / "log.csv") == ReadFile(plain / "log.csv")) << "--video changed log.csv";
+  // The video is renamed into place when whole (src/render/video_writer.h): no temporary left.
+  EXPECT_FALSE(fs::exists(out / "video.mp4.tmp.mp4"));
+
   const auto [probe_status, probe] =
       Shell("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
             "stream=codec_type,width,height,nb_read_frames -of default=noprint_wrappers=1 '" +
