@@ -1,6 +1,8 @@
 // qp_bench: times each QP backend on random MPC-sized stagewise problems (random_qp.h) and
 // prints median / p99 solve time in microseconds, iterations and the share of problems the
-// unconstrained check solved. Usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend riccati|dense|ipopt]
+// unconstrained check solved.
+// Usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend riccati|dense|ipopt]
+//                 [--disturbance D]   (initial velocity error scale; larger: more active rows)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,13 +32,16 @@ int main(int argc, char** argv) {
   int problems = 200, repeats = 5;
   bool ipopt = true;
   std::string only;
+  double disturbance = RandomQpOptions{}.disturbance;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--problems") && i + 1 < argc) problems = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--no-ipopt")) ipopt = false;
     else if (!std::strcmp(argv[i], "--backend") && i + 1 < argc) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--disturbance") && i + 1 < argc) disturbance = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend riccati|dense|ipopt]\n");
+      std::fprintf(stderr, "usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend B] "
+                   "[--disturbance D]\n");
       return 2;
     }
   }
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
       RandomQpOptions ro;
       ro.horizon = horizon;
       ro.stance_feet = feet;
+      ro.disturbance = disturbance;
       std::vector<std::unique_ptr<StagewiseQp>> qps;
       for (int p = 0; p < problems; ++p) {
         qps.push_back(std::make_unique<StagewiseQp>());

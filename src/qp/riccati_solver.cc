@@ -121,6 +121,8 @@ class StagewiseSystem {
     }
   }
 
+  // Square-root form: with H_uu = L L' and Lbar = L^{-1} H_ux, K = -L^{-T} Lbar and
+  // P_k = Q_k + A' P A - Lbar' Lbar: one triangular solve per stage, symmetric updates.
   bool Factorize(const IpmVector& w) {
     if (N_ == 0) return true;
     P_ = MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_);
@@ -130,8 +132,16 @@ class StagewiseSystem {
       if (nu > 0) {
         huu_ = s.R;
         for (int r = row_begin_[k]; r < box_end_[k]; ++r) huu_(index_[r], index_[r]) += w[r];
+        // D' diag(w) D over the rows with weight (none in the unconstrained pass).
+        int rows = 0;
         for (int r = box_end_[k]; r < row_begin_[k + 1]; ++r) {
-          huu_.noalias() += w[r] * s.D.row(index_[r]).transpose() * s.D.row(index_[r]);
+          if (w[r] == 0.0) continue;
+          wd_.row(rows).head(nu) = std::sqrt(w[r]) * s.D.row(index_[r]);
+          ++rows;
+        }
+        if (rows > 0) {
+          huu_.noalias() += wd_.topLeftCorner(rows, nu).transpose().lazyProduct(
+              wd_.topLeftCorner(rows, nu));
         }
         pb_.noalias() = P_.lazyProduct(B(s));
         huu_.noalias() += B(s).transpose().lazyProduct(pb_);
@@ -141,19 +151,23 @@ class StagewiseSystem {
       if (k == 0) break;   // x_0 is fixed: P_0 and K_0 are never used
       pa_.noalias() = P_.lazyProduct(A(s));
       P_ = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
-      P_.noalias() += A(s).transpose().lazyProduct(pa_);
       if (nu > 0) {
-        hux_.noalias() = pb_.transpose().lazyProduct(A(s));
-        K_[k] = llt_[k].solve(hux_);
-        K_[k] = -K_[k];
-        P_.noalias() += hux_.transpose().lazyProduct(K_[k]);
+        Lbar_[k].noalias() = pb_.transpose().lazyProduct(A(s));   // H_ux
+        llt_[k].matrixL().solveInPlace(Lbar_[k]);
+        sym_.noalias() = A(s).transpose().lazyProduct(pa_);
+        sym_.noalias() -= Lbar_[k].transpose().lazyProduct(Lbar_[k]);
       } else {
-        K_[k].resize(0, nx_);
+        Lbar_[k].resize(0, nx_);
+        sym_.noalias() = A(s).transpose().lazyProduct(pa_);
       }
+      // Symmetrize: rounding would otherwise let P drift from symmetric over the horizon.
+      P_ += 0.5 * (sym_ + sym_.transpose());
     }
     return true;
   }
 
+  // Backward: l_k = L^{-1} h_u, kff = -L^{-T} l_k, p_k = A' p_{k+1} - Lbar' l_k.
+  // Forward: du_k = -L^{-T} (Lbar dx_k + l_k).
   void Solve(const IpmVector& rhs, IpmVector& du) {
     du.resize(n_);
     p_.setZero(nx_);
@@ -161,17 +175,15 @@ class StagewiseSystem {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
       if (nu > 0) {
-        hu_ = rhs.segment(u_begin_[k], nu);
-        hu_.noalias() += B(s).transpose().lazyProduct(p_);
-        kff_[k] = llt_[k].solve(hu_);
-        kff_[k] = -kff_[k];
+        l_[k] = rhs.segment(u_begin_[k], nu);
+        l_[k].noalias() += B(s).transpose().lazyProduct(p_);
+        llt_[k].matrixL().solveInPlace(l_[k]);
       } else {
-        kff_[k].resize(0);
+        l_[k].resize(0);
       }
       if (k == 0) break;
-      // p_k = A' p_{k+1} + K_k' h_u  (the linear part of the cost-to-go).
       tmp_x_.noalias() = A(s).transpose().lazyProduct(p_);
-      if (nu > 0) tmp_x_.noalias() += K_[k].transpose().lazyProduct(hu_);
+      if (nu > 0) tmp_x_.noalias() -= Lbar_[k].transpose().lazyProduct(l_[k]);
       p_ = tmp_x_;
     }
     dx_.setZero(nx_);
@@ -179,8 +191,12 @@ class StagewiseSystem {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
       auto d = du.segment(u_begin_[k], nu);
-      d = kff_[k];
-      if (k > 0 && nu > 0) d.noalias() += K_[k].lazyProduct(dx_);
+      if (nu > 0) {
+        hu_ = l_[k];
+        if (k > 0) hu_.noalias() += Lbar_[k].lazyProduct(dx_);
+        llt_[k].matrixU().solveInPlace(hu_);
+        d = -hu_;
+      }
       tmp_x_.noalias() = A(s).lazyProduct(dx_);
       if (nu > 0) tmp_x_.noalias() += B(s).lazyProduct(d);
       dx_ = tmp_x_;
@@ -226,9 +242,10 @@ class StagewiseSystem {
   std::array<VecX, kMaxHorizon + 1> x_;
   std::array<VecX, kMaxHorizon> pi_;
   std::array<Eigen::LLT<InputWeight>, kMaxHorizon> llt_;
-  std::array<MatUX, kMaxHorizon> K_;
-  std::array<InputVector, kMaxHorizon> kff_;
-  MatX P_, pa_;
+  std::array<MatUX, kMaxHorizon> Lbar_;
+  std::array<InputVector, kMaxHorizon> l_;
+  ConstraintMatrix wd_ = ConstraintMatrix(kMaxNg, kMaxNu);
+  MatX P_, pa_, sym_;
   MatXU pb_;
   InputWeight huu_;
   MatUX hux_;
