@@ -13,7 +13,7 @@ struct BadFile {
   const char* name;      // test name
   const char* path;      // relative to the checkout
   const char* key;       // the key the message names; empty for whole-file problems
-  const char* problem;   // what it must say about it (a prefix of the rest of the line)
+  const char* problem;   // what it must say about it (a prefix of the rest of the line; "" for any)
 };
 
 void PrintTo(const BadFile& c, std::ostream* os) { *os << c.name; }
@@ -74,6 +74,9 @@ INSTANTIATE_TEST_SUITE_P(
                 "unknown value 'canter'"},
         BadFile{"stand_commands_out_of_order", "tests/app/data/bad/stand_commands_out_of_order.yaml",
                 "commands[3].t", "2 is not after commands[2].t = 3"},
+        // problem "" accepts any wording: these only pin the file and the key.
+        BadFile{"stand_duplicate_key", "tests/app/data/bad/stand_duplicate_key.yaml", "duration_s", ""},
+        BadFile{"stand_empty_value", "tests/app/data/bad/stand_empty_value.yaml", "duration_s", ""},
         BadFile{"stand_disturbance_unknown_key", "tests/app/data/bad/stand_disturbance_unknown_key.yaml",
                 "disturbances[1].forse", "unknown key"}),
     [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.name); });

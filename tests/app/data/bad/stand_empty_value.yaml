@@ -1,0 +1,16 @@
+# Bad on purpose (tests/app/cli_errors_test.cc): stand.yaml with duration_s left empty
+# (null, not a number; it must not silently become the default).
+# Default scenario: ALPHRED-2 lying on its belly casters stands up to the nominal omni
+# stance (D 2.1) and holds it. Acceptance (issue 2): no fall; after 3 s the base is within
+# 2 cm of its nominal height and roll and pitch are within 0.02 rad.
+name: stand
+robot: alphred2
+duration_s:
+seed: 1
+start: lying
+mode: omni
+controller: stand
+estimator: ground_truth
+sensors: {imu_noise: true, contact_delay_s: 0.005}
+commands:
+  - {t: 0.0, vx: 0.0, vy: 0.0, yaw_rate: 0.0}
