@@ -137,7 +137,6 @@ void MujocoRobot::Write(const hal::JointCommand& command) {
 }
 
 void MujocoRobot::ComputeActuation() {
-  const mjModel* m = m_.get();
   mjData* d = d_.get();
   const bool pd = command_.mode == hal::CommandMode::kPositionPd;
   positive_power_w_ = 0.0;

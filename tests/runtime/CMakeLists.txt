@@ -1,1 +1,3 @@
 alphred_test(scenario_loader_test SOURCES scenario_loader_test.cc DEPS alphred::runtime)
+# Its own binary: it replaces the global operator new to count allocations.
+alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc DEPS alphred::runtime)

@@ -1,0 +1,38 @@
+// The control cycle allocates nothing after start-up: a whole simulation tick (estimator,
+// controller, HAL command and physics step, logging, scoring) under an allocation counter.
+#include <gtest/gtest.h>
+
+#include "../testing/allocation_counter.h"
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
+
+namespace alphred {
+namespace {
+
+TEST(ControlCycle, StandScenarioTickAllocatesNothing) {
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/stand.yaml"));
+  for (int k = 0; k < 50; ++k) sim.Tick();   // past the controller's first-call latch
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 2000; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(sim.time_s(), 2.0);
+}
+
+TEST(ControlCycle, CounterSeesAllocations) {
+  // The counter itself can fail: a vector growth inside the window is counted.
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    std::vector<double> v(100, 1.0);
+    allocations = window.count();
+    EXPECT_EQ(v.size(), 100u);
+  }
+  EXPECT_GE(allocations, 1);
+}
+
+}  // namespace
+}  // namespace alphred
