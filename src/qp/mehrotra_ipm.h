@@ -32,6 +32,11 @@ namespace alphred::qp::internal {
 // bound rows plus 24 D rows, 960 in all.
 // Complementarity target mu <= kMuFactor * tolerance^2 (1e-12 at the default tolerance).
 inline constexpr double kMuFactor = 1e6;
+// Cold start (units of the rows: N for forces). Tuned on random MPC-like problems
+// (random_qp.h): against s = max(h - G u, 1), lam = 1 they save ~25 % of the iterations
+// (qp_bench: 7.9 -> 5.8 at disturbance 0.3, 12.7 -> 9.9 at 1.0, N = 10).
+inline constexpr double kInitSlack = 1.0;
+inline constexpr double kInitMu = 0.01;
 inline constexpr int kMaxIpmSize = 2 * kMaxDenseVars + 2 * kMaxDenseRows;
 using IpmVector = CappedVector<kMaxIpmSize>;
 
@@ -95,8 +100,10 @@ IpmOutcome SolveIpm(System& sys, const QpSolverOptions& opt, IpmState& st) {
     st.s = st.s.cwiseMax(1e-2);
     st.lam = st.lam.cwiseMax(1e-2);
   } else {
-    st.s = (h - st.gu).cwiseMax(1.0);
-    st.lam.setConstant(m, 1.0);
+    // Rows the unconstrained minimizer satisfies keep their slack, violated ones start at
+    // kInitSlack; lam = kInitMu / s puts every row on the central path of mu = kInitMu.
+    st.s = (h - st.gu).cwiseMax(kInitSlack);
+    st.lam = st.s.cwiseInverse() * kInitMu;
   }
 
   for (int it = 0;; ++it) {
