@@ -1,0 +1,170 @@
+// One full MPC cycle (formulate and solve, Mpc::Solve) allocates no heap memory (STYLE 11,
+// issue 3 acceptance). This binary replaces malloc (Eigen's allocator) and the global
+// operator new / delete (the standard library's) with counting versions; the counting
+// window covers Solve() only (and, separately, the synthetic input builder).
+// tests/testing/allocation_counter.h counts operator new alone, which misses Eigen's
+// malloc: hence the fuller interposition here, as in tests/qp/qp_alloc_test.cc.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include <Eigen/Core>
+
+#include "mpc/mpc_solver.h"
+#include "mpc_test_util.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+// Out of line so a debugger can break on an allocation inside a counted window.
+[[gnu::noinline]] void AllocationSeen() { g_allocations.fetch_add(1); }
+void Count() {
+  if (g_counting.load(std::memory_order_relaxed)) AllocationSeen();
+}
+}  // namespace
+
+// Eigen allocates with malloc (aligned_malloc), the standard library with operator new:
+// interpose both. glibc's __libc_* entry points do the actual work.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+
+void* malloc(std::size_t size) {
+  Count();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  Count();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  Count();
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t align, std::size_t size) {
+  Count();
+  return __libc_memalign(align, size);
+}
+void* memalign(std::size_t align, std::size_t size) {
+  Count();
+  return __libc_memalign(align, size);
+}
+int posix_memalign(void** out, std::size_t align, std::size_t size) {
+  Count();
+  *out = __libc_memalign(align, size);
+  return *out ? 0 : 12;   // ENOMEM
+}
+void free(void* p) { __libc_free(p); }
+}
+
+void* operator new(std::size_t size) {
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  if (void* p = aligned_alloc(static_cast<std::size_t>(align), size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace alphred::mpc {
+namespace {
+
+class Window {
+ public:
+  Window() {
+    g_allocations = 0;
+    g_counting = true;
+  }
+  ~Window() { g_counting = false; }
+  long count() const { return g_allocations.load(); }
+};
+
+// The counter sees both allocators (so a zero below means something).
+TEST(MpcAlloc, CounterSeesEigenAndNew) {
+  long eigen_count, new_count;
+  {
+    Window w;
+    Eigen::MatrixXd m(20, 20);
+    m.setZero();
+    eigen_count = w.count();
+  }
+  {
+    Window w;
+    auto p = std::make_unique<int>(3);
+    new_count = w.count();
+  }
+  EXPECT_GT(eigen_count, 0);
+  EXPECT_GT(new_count, 0);
+}
+
+class MpcAllocCase : public ::testing::TestWithParam<std::tuple<MpcForm, bool>> {};
+
+TEST_P(MpcAllocCase, SolveAllocatesNothing) {
+  const auto [form, swing] = GetParam();
+  const RobotParams robot = testing::TestRobot();
+  const LegDynamics dyn(robot);
+  MpcConfig config = MakeMpcConfig(robot);
+  config.form = form;
+  config.swing_dynamics = swing;
+  config.deadline_us = 1e9;
+  Mpc mpc(config);
+  SyntheticGait gait(robot, config, SyntheticGaitParams{}, &dyn);
+  auto input = std::make_unique<MpcInput>();
+  auto result = std::make_unique<MpcResult>();
+  VelocityCommand cmd;
+  cmd.vx_mps = 0.4;
+  StateVec x = testing::StandingState();
+  gait.Fill(0.0, x, cmd, input.get());
+  mpc.Solve(*input, result.get());   // first cycle outside the window
+  long solve_allocs = 0, fill_allocs = 0;
+  bool saw_ipm = false;
+  for (int n = 1; n < 60; ++n) {
+    x[kVel + 1] = n % 7 == 0 ? 0.7 : 0.05;   // some pushes: interior-point iterations too
+    {
+      Window w;
+      gait.Fill(n * 0.01, x, cmd, input.get());
+      fill_allocs += w.count();
+    }
+    {
+      Window w;
+      mpc.Solve(*input, result.get());
+      solve_allocs += w.count();
+    }
+    EXPECT_EQ(result->status, MpcStatus::kOk);
+    saw_ipm |= result->iterations > 0;
+  }
+  // A failing cycle (the fallback path) too.
+  input->x0[0] = std::nan("");
+  {
+    Window w;
+    mpc.Solve(*input, result.get());
+    solve_allocs += w.count();
+  }
+  EXPECT_EQ(result->status, MpcStatus::kInvalidInput);
+  EXPECT_EQ(solve_allocs, 0);
+  EXPECT_EQ(fill_allocs, 0);
+  EXPECT_TRUE(saw_ipm);
+}
+
+INSTANTIATE_TEST_SUITE_P(Forms, MpcAllocCase,
+                         ::testing::Combine(::testing::Values(MpcForm::kDirect, MpcForm::kIndirect),
+                                            ::testing::Bool()));
+
+}  // namespace
+}  // namespace alphred::mpc

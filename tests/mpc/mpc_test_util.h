@@ -1,0 +1,42 @@
+// Shared inputs of the MPC solver tests: the robot, and synthetic MPC inputs.
+#pragma once
+
+#include <string>
+
+#include "model/leg_dynamics.h"
+#include "model/robot_params.h"
+#include "mpc/mpc_config.h"
+#include "mpc/mpc_problem.h"
+#include "mpc/synthetic_gait.h"
+
+namespace alphred::mpc::testing {
+
+inline RobotParams TestRobot() {
+  return LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+}
+
+inline StateVec StandingState(double height_m = 0.4) {
+  StateVec x = StateVec::Zero();
+  x[kPos + 2] = height_m;
+  x[kGrav] = kGravity;
+  return x;
+}
+
+// A trot input at time t (after a first call at 0 that fixes the stance footholds) for a
+// state x0 moving at 0.4 m/s with some attitude and rate errors, plus `push` m/s of lateral
+// velocity error (a push makes friction constraints active).
+inline MpcInput TrotInput(const RobotParams& robot, const LegDynamics* dyn, const MpcConfig& config,
+                          double t, double push_mps) {
+  SyntheticGait gait(robot, config, SyntheticGaitParams{}, dyn);
+  StateVec x0;
+  x0 << 0.02, -0.03, 0.1, 0.0, 0.0, 0.39, 0.05, -0.1, 0.2, 0.38, push_mps, -0.05, kGravity;
+  VelocityCommand cmd;
+  cmd.vx_mps = 0.4;
+  cmd.yaw_rate_radps = 0.2;
+  MpcInput input;
+  gait.Fill(0.0, x0, cmd, &input);
+  gait.Fill(t, x0, cmd, &input);
+  return input;
+}
+
+}  // namespace alphred::mpc::testing
