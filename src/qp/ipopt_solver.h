@@ -1,7 +1,7 @@
 // kIpopt: the reference backend, IPOPT 3.11 on the sparse direct form D (4.56)-(4.62) over
 // y = [u_0, x_1, u_1, x_2, ..., u_{N-1}, x_N], the dynamics as equality constraints, the D
 // rows as inequality constraints and lbu/ubu as variable bounds, with tight tolerances
-// (tol 1e-10) so the other backends can be checked against it. It allocates in Solve() and
+// (tol 1e-12, no bound relaxation, no option file) so the other backends can be checked against it. It allocates in Solve() and
 // is meant for tests and benchmarks, not the control loop.
 #pragma once
 
@@ -12,7 +12,7 @@ namespace alphred::qp {
 class IpoptQpSolver final : public StagewiseQpSolver {
  public:
   // options.max_iterations is scaled up (IPOPT needs more iterations than Mehrotra's method);
-  // options.tolerance is tightened to at most 1e-10.
+  // options.tolerance is tightened to at most 1e-12.
   explicit IpoptQpSolver(const QpSolverOptions& options = {});
 
   QpBackendKind kind() const override { return QpBackendKind::kIpopt; }

@@ -38,7 +38,7 @@ std::string_view ToString(QpBackendKind kind);
 QpBackendKind ParseQpBackendKind(std::string_view text);
 
 struct QpSolverOptions {
-  // Interior-point iterations; Mehrotra's method needs 8-20 on the MPC's QPs.
+  // Interior-point iterations; Mehrotra's method needs 5-12 on MPC-like QPs (qp_bench).
   int max_iterations = 60;
   // Absolute tolerance on the primal residual (constraint violation, same units as the
   // constraint rows: N for forces); the dual residual and the complementarity gap are
@@ -48,7 +48,9 @@ struct QpSolverOptions {
   // solution of ~80 % of the MPC's QPs, where no friction constraint is active (issue 3).
   bool try_unconstrained_first = true;
   // Start the interior-point iterations from the previous solve's slacks and multipliers
-  // when the row count is unchanged (the MPC's consecutive problems are alike).
+  // when the row count is unchanged. Off by default: on qp_bench's problem sequences it
+  // costs ~0.5 iterations more than the cold start (which starts on the central path);
+  // worth re-measuring on recorded MPC sequences.
   bool warm_start = false;
 };
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -155,6 +157,21 @@ TEST(RiccatiQpSolver, ShortcutOffGivesSameSolution) {
     EXPECT_NEAR(ra.objective, rb.objective, kObjectiveRelTol * std::max(1.0, std::abs(ra.objective)))
         << c.name;
   }
+}
+
+// IPOPT reads ./ipopt.opt unless told not to: a stray one must not change the reference.
+TEST(IpoptQpSolver, IgnoresStrayOptionFile) {
+  const ProblemCase& c = ConformanceProblems()[4];   // has active rows: needs iterations
+  {
+    std::ofstream opt("ipopt.opt");
+    opt << "max_iter 1\nprint_level 5\n";
+  }
+  IpoptQpSolver ipopt;
+  auto sol = std::make_unique<StagewiseSolution>();
+  const QpResult res = ipopt.Solve(*c.qp, *sol);
+  std::remove("ipopt.opt");
+  EXPECT_EQ(res.status, QpStatus::kConverged);
+  EXPECT_GT(res.iterations, 1);
 }
 
 // Warm starting from the previous solve keeps the answer (the MPC solves similar problems).
