@@ -1,5 +1,5 @@
 alphred_module(mpc SOURCES mpc_config.cc srb_model.cc discretization.cc mpc_problem.cc
-               mpc_solver.cc stance_torques.cc synthetic_gait.cc
+               mpc_solver.cc stance_torques.cc synthetic_gait.cc condensing.cc
                DEPS alphred::qp alphred::model)
 
 # Benchmark program (not a test): formulate and solve times on synthetic trot inputs.

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/config_error.h"
+#include "mpc/condensing.h"
 
 namespace alphred::mpc {
 
@@ -162,7 +163,7 @@ void Mpc::Solve(const MpcInput& input, MpcResult* result) {
     status = MpcStatus::kInvalidInput;
   } else {
     FormulateDirect(config_, input, qp_.get());
-    if (config_.form == MpcForm::kIndirect) qp::Condense(*qp_, *dense_);   // D (4.47)-(4.55)
+    if (config_.form == MpcForm::kIndirect) CondenseSrbQp(*qp_, dense_.get());   // D (4.47)-(4.55)
     const auto t1 = Clock::now();
     const bool converged = SolveQp(result);
     const auto t2 = Clock::now();

@@ -10,6 +10,7 @@
 
 #include "model/leg_dynamics.h"
 #include "model/robot_params.h"
+#include "mpc/condensing.h"
 #include "mpc/mpc_problem.h"
 #include "mpc/synthetic_gait.h"
 #include "mpc_tolerances.h"
@@ -142,6 +143,31 @@ TEST(MpcProblem, CondensedFormIsDerivedCost) {
   EXPECT_LE((Eigen::MatrixXd(dense->H()) - H).cwiseAbs().maxCoeff(), 1e-9 * H.cwiseAbs().maxCoeff());
   EXPECT_LE((Eigen::VectorXd(dense->g.head(n)) - g).cwiseAbs().maxCoeff(),
             1e-9 * g.cwiseAbs().maxCoeff());
+}
+
+// The structured condensing the MPC runs equals the generic one, swing terms included.
+TEST(MpcProblem, StructuredCondensingEqualsGeneric) {
+  for (double t : {0.0, 0.13, 0.3, 0.41}) {
+    Fixture f(t);
+    auto qp = std::make_unique<qp::StagewiseQp>();
+    FormulateDirect(f.config, f.input, qp.get());
+    auto generic = std::make_unique<qp::DenseQp>();
+    auto ours = std::make_unique<qp::DenseQp>();
+    qp::Condense(*qp, *generic);
+    CondenseSrbQp(*qp, ours.get());
+    ASSERT_EQ(ours->n(), generic->n());
+    ASSERT_EQ(ours->mA(), generic->mA());
+    const double h_scale = Eigen::MatrixXd(generic->H()).cwiseAbs().maxCoeff();
+    const double g_scale = generic->g.cwiseAbs().maxCoeff();
+    EXPECT_LE((Eigen::MatrixXd(ours->H()) - Eigen::MatrixXd(generic->H())).cwiseAbs().maxCoeff(),
+              1e-12 * h_scale) << "t " << t;
+    EXPECT_LE((ours->g - generic->g).cwiseAbs().maxCoeff(), 1e-12 * g_scale) << "t " << t;
+    EXPECT_NEAR(ours->constant, generic->constant, 1e-12 * std::abs(generic->constant));
+    EXPECT_EQ((Eigen::MatrixXd(ours->A()) - Eigen::MatrixXd(generic->A())).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(ours->lb, generic->lb);
+    EXPECT_EQ(ours->ub, generic->ub);
+    EXPECT_EQ(ours->ubA, generic->ubA);
+  }
 }
 
 TEST(MpcProblem, NonFiniteInputIsDetected) {
