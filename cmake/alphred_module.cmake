@@ -20,6 +20,11 @@ endfunction()
 
 function(alphred_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # GCC 12 reports false -Wrestrict positives inside libstdc++'s string concatenation at -O3
+  # (GCC bug 105329); nothing of ours is involved.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(ALPHRED_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

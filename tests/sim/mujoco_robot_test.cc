@@ -73,7 +73,9 @@ TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
     // Reference: MuJoCo's own contact force on limb 1's foot, against the 10 N activation.
     if (raw_tick < 0 && robot.ground_truth()->f_WF_n[0].z() > p.contact_threshold_n) raw_tick = k;
     if (robot.sensors().contact[0]) switch_tick = k;
-    if (raw_tick < 0) EXPECT_FALSE(robot.sensors().contact[0]) << "tick " << k;
+    if (raw_tick < 0) {
+      EXPECT_FALSE(robot.sensors().contact[0]) << "tick " << k;
+    }
   }
   ASSERT_GE(raw_tick, 0);
   // The touch sensor and the solver's force can cross 10 N a tick apart; the delay is 5 ticks.
