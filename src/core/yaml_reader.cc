@@ -35,6 +35,12 @@ YamlMap YamlMap::LoadFile(const std::string& path) {
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string key_path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(key_path)) {
   if (!node_.IsMap()) throw ConfigError(file_, path_, "expected a mapping, got " + Describe(node_));
+  // yaml-cpp keeps both entries of a repeated key and lookups see the first: reject it.
+  std::set<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (!seen.insert(key).second) throw ConfigError(file_, KeyPath(key), "duplicate key");
+  }
 }
 
 std::string YamlMap::KeyPath(const std::string& key) const {
@@ -47,13 +53,15 @@ void YamlMap::Fail(const std::string& key, const std::string& problem) const {
 
 bool YamlMap::Has(const std::string& key) const {
   used_.insert(key);
-  return static_cast<bool>(node_[key]) && !node_[key].IsNull();
+  return static_cast<bool>(node_[key]);
 }
 
 YAML::Node YamlMap::Get(const std::string& key) const {
   used_.insert(key);
   YAML::Node n = node_[key];
-  if (!n || n.IsNull()) Fail(key, "missing required key");
+  if (!n) Fail(key, "missing required key");
+  // A key written with no value is a mistake, not a request for the default.
+  if (n.IsNull()) Fail(key, "no value given (write a value or remove the key)");
   return n;
 }
 

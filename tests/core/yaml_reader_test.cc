@@ -63,6 +63,16 @@ TEST(YamlMap, MapListItemsCarryIndex) {
             "f.yaml: cmds[1].t: expected a number, got 'x'");
 }
 
+TEST(YamlMap, DuplicateKeyIsAnError) {
+  EXPECT_EQ(ErrorOf([] { Parse("a: 1\nb: 2\na: 3\n"); }), "f.yaml: a: duplicate key");
+}
+
+TEST(YamlMap, EmptyValueIsAnErrorNotTheDefault) {
+  YamlMap m = Parse("duration_s:\n");
+  EXPECT_EQ(ErrorOf([&] { m.Double("duration_s", 5.0); }),
+            "f.yaml: duration_s: no value given (write a value or remove the key)");
+}
+
 TEST(YamlMap, RangeCheck) {
   YamlMap m = Parse("d: -1\n");
   double d = m.RequiredDouble("d");
