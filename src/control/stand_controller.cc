@@ -1,3 +1,4 @@
+#include "core/so3.h"
 #include "control/stand_controller.h"
 
 #include <cmath>
@@ -14,10 +15,6 @@ double CosineRamp(double s) {
   return 0.5 * (1.0 - std::cos(kPi * s));
 }
 
-double YawOf(const Quat& q) {
-  const Mat3 R = q.toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
-}
 
 }  // namespace
 
@@ -38,7 +35,7 @@ void StandController::Update(const ControlInput& in, hal::JointCommand& out) {
     t_start_s_ = in.t_s;
     start_height_m_ = x.p_WB_m.z();
     start_xy_W_m_ = x.p_WB_m.head<2>();
-    start_yaw_rad_ = YawOf(x.q_WB);
+    start_yaw_rad_ = YawOf(x.q_WB.toRotationMatrix());
     started_ = true;
   }
   const double ramp = CosineRamp((in.t_s - t_start_s_) / config_.rise_time_s);

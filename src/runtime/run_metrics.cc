@@ -1,3 +1,4 @@
+#include "core/so3.h"
 #include "runtime/run_metrics.h"
 
 #include <algorithm>
@@ -9,12 +10,6 @@ namespace {
 
 constexpr double kTrackAfterS = 1.0;   // DESIGN.md: tracking errors after the first second
 
-Vec3 RollPitchYaw(const Quat& q) {
-  // ZYX Euler angles (D (1.29)).
-  const Mat3 R = q.toRotationMatrix();
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
-}
 
 }  // namespace
 
@@ -34,7 +29,7 @@ void MetricsAccumulator::Add(const hal::GroundTruth& truth, const VelocityComman
   last_W_m_ = p;
   m_.displacement_m = (p - start_W_m_).head<2>().norm();
 
-  const Vec3 rpy = RollPitchYaw(truth.q_WB);
+  const Vec3 rpy = RollPitchYaw(truth.q_WB.toRotationMatrix());
   m_.max_abs_roll_rad = std::max(m_.max_abs_roll_rad, std::abs(rpy.x()));
   m_.max_abs_pitch_rad = std::max(m_.max_abs_pitch_rad, std::abs(rpy.y()));
   m_.min_base_height_m = std::min(m_.min_base_height_m, p.z());

@@ -1,3 +1,4 @@
+#include "core/so3.h"
 #include "runtime/simulation.h"
 
 #include <algorithm>
@@ -14,11 +15,6 @@ namespace {
 
 constexpr double kRunOnAfterFallS = 1.0;   // keep simulating a little after a fall, for the log
 
-Vec3 RollPitchYaw(const Quat& q) {
-  const Mat3 R = q.toRotationMatrix();
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  return Vec3(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
-}
 
 const char* ModePoseName(Mode mode) {
   switch (mode) {
@@ -152,7 +148,7 @@ void Simulation::LogRow() {
   const BodyReference& ref = controller_->reference();
   std::size_t k = 0;
   r[k++] = s.t_s;
-  const Vec3 rpy = RollPitchYaw(x.q_WB);
+  const Vec3 rpy = RollPitchYaw(x.q_WB.toRotationMatrix());
   for (int a = 0; a < 3; ++a) r[k++] = x.p_WB_m[a];
   for (int a = 0; a < 3; ++a) r[k++] = rpy[a];
   for (int a = 0; a < 3; ++a) r[k++] = x.v_WB_mps[a];
