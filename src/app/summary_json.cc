@@ -50,6 +50,13 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("max").Number(max);
   j.EndObject();
   j.Key("solver_failures").Int(sim.controller().solver_failures());
+  if (const TimingBuffer* solve = sim.controller().solve_timings()) {
+    double sm = 0, sp = 0, sx = 0;
+    solve->Stats(&sm, &sp, &sx);
+    j.Key("solves").Int(static_cast<long long>(solve->count));
+    j.Key("solve_us").BeginObject().Key("median").Number(sm).Key("p99").Number(sp).Key("max").Number(sx).EndObject();
+  }
+  j.Key("safe_stand").Bool(sim.controller().in_safe_stand());
   j.EndObject();
   j.Key("estimator").String(ToString(s.estimator));
   j.Key("rejected_commands").Int(const_cast<Simulation&>(sim).robot().rejected_commands());

@@ -2,6 +2,7 @@
 // the sensors and the user's command into a joint command for the HAL.
 #pragma once
 
+#include "core/timing_buffer.h"
 #include "core/types.h"
 #include "estimate/body_state.h"
 #include "hal/robot_io.h"
@@ -15,6 +16,9 @@ struct BodyReference {
   Vec3 v_WB_mps = Vec3::Zero();
   Vec3 w_B_radps = Vec3::Zero();
   std::array<bool, kNumLimbs> contact{};   // desired contact per limb
+  // Limb state machine state per limb (LimbState as an integer: 0 ST, 1 SW, 2 TD, 3 ETD,
+  // 4 LTD, 5 LO, 6 ELO), -1 for controllers without one.
+  std::array<int, kNumLimbs> limb_state{-1, -1, -1, -1};
 };
 
 // Desired body velocity from the user (body frame, D 2.3).
@@ -39,6 +43,10 @@ class Controller {
   virtual void Update(const ControlInput& in, hal::JointCommand& out) = 0;
   virtual const BodyReference& reference() const = 0;
   virtual int solver_failures() const { return 0; }
+  // Wall-clock time of the optimizer's own cycles (formulate + solve), if it has one.
+  virtual const TimingBuffer* solve_timings() const { return nullptr; }
+  // True once the controller has given up and holds a safe damping stand.
+  virtual bool in_safe_stand() const { return false; }
 };
 
 }  // namespace alphred

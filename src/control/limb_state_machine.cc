@@ -59,6 +59,7 @@ void LimbStateMachine::Reset(LimbState state, double t_s, const Vec3& p_WF_m, do
   swing_.duration_s = std::max(swing_duration_s, config_.min_swing_s);
   swing_start_s_ = t_s;
   Enter(state, in);
+  had_contact_ = false;   // a reset stance has not yet seen its switch
   FillTarget(in);
 }
 
@@ -77,6 +78,10 @@ void LimbStateMachine::Enter(LimbState next, const LimbInput& in) {
     }
     case LimbState::kTouchdown:
       out_.p_touchdown_W_m = in.p_WF_m;
+      break;
+    case LimbState::kStance:
+    case LimbState::kEarlyTouchdown:
+      had_contact_ = in.contact;
       break;
     default:
       break;
@@ -98,7 +103,10 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
   switch (out_.state) {
     case LimbState::kStance:
       if (!des) return LimbState::kLiftoff;                 // s2, s4
-      if (lost || SpeedTrips(in)) return LimbState::kEarlyLiftoff;   // s3, slip
+      // s3 is an early liftoff only if the foot was on the ground in this stance; a stance
+      // that never saw its switch (a robot started or set down in the air) reaches down.
+      if (lost) return had_contact_ ? LimbState::kEarlyLiftoff : LimbState::kLateTouchdown;
+      if (SpeedTrips(in)) return LimbState::kEarlyLiftoff;   // slip
       return LimbState::kStance;
     case LimbState::kEarlyTouchdown:
       if (des && sw) return LimbState::kStance;             // s1
@@ -133,6 +141,8 @@ const LimbOutput& LimbStateMachine::Update(const LimbInput& in) {
     last_contact_ = in.contact;
     reading_since_s_ = in.t_s;
   }
+  if (in.contact && (out_.state == LimbState::kStance || out_.state == LimbState::kEarlyTouchdown))
+    had_contact_ = true;
   if (out_.state == LimbState::kLiftoff || out_.state == LimbState::kSwing) {
     out_.swing_phase = std::clamp((in.t_s - swing_start_s_) / swing_.duration_s, 0.0, 1.0);
   }

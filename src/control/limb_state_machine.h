@@ -124,6 +124,7 @@ class LimbStateMachine {
   double swing_start_s_ = 0.0;    // LO entry time
   Vec3 p_enter_W_m_ = Vec3::Zero();   // foot position at entry (LTD, ELO)
   bool last_contact_ = true;      // previous switch reading
+  bool had_contact_ = true;       // the switch has read high in the current stance
   double reading_since_s_ = 0.0;  // when the switch last changed
 };
 

@@ -61,6 +61,7 @@ std::vector<std::string> StandardLogColumns() {
     c.push_back("foot_x_" + l + "_m");
     c.push_back("foot_y_" + l + "_m");
     c.push_back("foot_z_" + l + "_m");
+    c.push_back("limb_state_" + l);
   }
   c.push_back("solver_failures");
   c.push_back("rejected_commands");

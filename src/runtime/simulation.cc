@@ -6,7 +6,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "control/locomotion_controller.h"
+#include "control/mpc_stance.h"
 #include "control/stand_controller.h"
+#include "gait/gait_schedule.h"
+#include "mpc/mpc_config.h"
 #include "core/config_error.h"
 #include "core/json_writer.h"
 
@@ -14,6 +18,7 @@ namespace alphred {
 namespace {
 
 constexpr double kRunOnAfterFallS = 1.0;   // keep simulating a little after a fall, for the log
+constexpr double kLegControlRateHz = 1000.0;   // limb state machines and swing control, every HAL tick
 
 
 const char* ModePoseName(Mode mode) {
@@ -51,24 +56,27 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     *rate_hz = s.pd.rate_hz;   // joint PD runs at the position controller's rate (D 2.3)
     return std::make_unique<StandController>(p, ModePoseName(s.mode));
   }
+  if (s.controller == ControllerKind::kMpc) {
+    *rate_hz = kLegControlRateHz;
+    LocomotionConfig loco;
+    loco.mode = ModePoseName(s.mode);
+    loco.gait = ParseGaitType(ToString(s.gait.name));
+    loco.stance_s = s.gait.stance_s;
+    loco.swing_s = s.gait.swing_s;
+    mpc::MpcConfig mpc = mpc::MakeMpcConfig(p);
+    mpc.horizon = s.mpc.horizon;
+    mpc.dt_s = s.mpc.dt_s;
+    mpc.form = s.mpc.form == MpcForm::kDirect ? mpc::MpcForm::kDirect : mpc::MpcForm::kIndirect;
+    mpc.swing_dynamics = s.mpc.swing_dynamics;
+    auto stance = std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, loco.gait_start_s,
+                                              s.duration_s * s.mpc.rate_hz);
+    return std::make_unique<LocomotionController>(p, loco, std::move(stance), s.duration_s * kLegControlRateHz);
+  }
   throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) +
-                                              "' is not available in this build yet (use stand)");
+                                              "' is not available in this build yet (use stand or mpc)");
 }
 
 }  // namespace
-
-void LoopTimings::Stats(double* median, double* p99, double* max) const {
-  const std::size_t n = std::min(count, us.size());
-  if (n == 0) {
-    *median = *p99 = *max = 0.0;
-    return;
-  }
-  std::vector<float> v(us.begin(), us.begin() + static_cast<long>(n));
-  std::sort(v.begin(), v.end());
-  *median = v[n / 2];
-  *p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1)];
-  *max = v.back();
-}
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
@@ -174,6 +182,7 @@ void Simulation::LogRow() {
     r[k++] = s.contact[i] ? 1.0 : 0.0;
     for (int a = 0; a < 3; ++a) r[k++] = x.f_WF_n[i][a];
     for (int a = 0; a < 3; ++a) r[k++] = x.p_WF_m[i][a];
+    r[k++] = ref.limb_state[i];
   }
   r[k++] = controller_->solver_failures();
   r[k++] = robot_->rejected_commands();

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "core/timing_buffer.h"
 #include "estimate/state_estimator.h"
 #include "model/robot_params.h"
 #include "runtime/log_buffer.h"
@@ -19,17 +20,7 @@
 
 namespace alphred {
 
-// Wall-clock time of one loop's calls, preallocated for the whole run.
-struct LoopTimings {
-  std::vector<float> us;
-  std::size_t count = 0;
-  void Record(double v) {
-    if (count < us.size()) us[count] = static_cast<float>(v);
-    ++count;
-  }
-  // Median, p99 and max in microseconds of the recorded calls.
-  void Stats(double* median, double* p99, double* max) const;
-};
+using LoopTimings = TimingBuffer;
 
 class Simulation {
  public:

@@ -116,6 +116,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
     command_.q_des_rad.segment<3>(3 * i) = q;
   }
   mj_forward(m, d);
+  if (!config.start_lying) Settle(pose, kin);
   // Seed the contact-switch history with the initial contact state.
   for (int i = 0; i < kNumLimbs; ++i) {
     const bool closed = d->sensordata[touch_adr_[i]] > sensor_config_.contact_threshold_n;
@@ -123,6 +124,30 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   }
   ReadSensors();
   ReadGroundTruth();
+}
+
+void MujocoRobot::Settle(const ModePose& pose, const LegKinematics& kin) {
+  // A robot set down on its feet: stiff motor-level PD on the nominal pose with the weight
+  // shared by the stance feet as feed-forward, for kSettleS, then the clock restarts at 0.
+  // Without it a standing start begins with unloaded feet, which no real robot does.
+  constexpr double kSettleS = 0.3;
+  int n_stance = 0;
+  for (bool st : pose.stance) n_stance += st ? 1 : 0;
+  const Vec3 push_B(0, 0, -params_.total_mass_kg * kGravity / std::max(n_stance, 1));
+  command_.mode = hal::CommandMode::kPositionPd;
+  command_.kp_nm_per_rad.setConstant(150.0);
+  command_.kd_nms_per_rad.setConstant(3.0);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec3 q = command_.q_des_rad.segment<3>(3 * i);
+    command_.tau_ff_nm.segment<3>(3 * i) = pose.stance[i] ? Vec3(kin.Jacobian(i, q).transpose() * push_B) : Vec3::Zero();
+  }
+  const int steps = static_cast<int>(std::lround(kSettleS / m_->opt.timestep));
+  for (int k = 0; k < steps; ++k) {
+    ComputeActuation();
+    mj_step(m_.get(), d_.get());
+  }
+  d_->time = 0.0;
+  mj_forward(m_.get(), d_.get());
 }
 
 void MujocoRobot::Write(const hal::JointCommand& command) {

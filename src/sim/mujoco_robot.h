@@ -18,6 +18,7 @@
 
 #include "hal/robot_interface.h"
 #include "hal/sensor_config.h"
+#include "model/leg_kinematics.h"
 #include "model/robot_params.h"
 #include "sim/arena.h"
 #include "sim/disturbance.h"
@@ -31,8 +32,9 @@ struct SimConfig {
   hal::SensorConfig sensors;
   std::vector<Disturbance> disturbances;   // sorted by t_s
   unsigned seed = 1;
-  // Initial pose: the named mode's nominal stance at its base height, or lying on the
-  // belly casters with the feet on the ground around the body (`lying`).
+  // Initial pose: the named mode's nominal stance at its base height, settled for 0.3 s
+  // under a stiff PD hold so the feet carry the weight at t = 0; or lying on the belly
+  // casters with the feet on the ground around the body (`lying`).
   std::string start_mode = "omni";
   bool start_lying = false;
   Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height
@@ -66,6 +68,7 @@ class MujocoRobot final : public hal::RobotInterface {
 
  private:
   void SetInitialState(const SimConfig& config);
+  void Settle(const ModePose& pose, const LegKinematics& kin);
   void ComputeActuation();
   void ApplyDisturbances();
   void ReadSensors();

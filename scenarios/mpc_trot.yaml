@@ -1,0 +1,14 @@
+# D 4.3.6.1: trot with 0.25 s stance and swing at 0.4 m/s on the convex MPC with swing-leg
+# dynamics. Acceptance (issue 3): no fall, velocity tracking RMSE <= 0.05 m/s.
+name: mpc_trot
+robot: alphred2
+duration_s: 20.0
+seed: 1
+mode: dynamic
+gait: {name: trot, stance_s: 0.25, swing_s: 0.25}
+controller: mpc
+mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: true, rate_hz: 250}
+estimator: ground_truth
+commands:
+  - {t: 0.0, vx: 0.0}
+  - {t: 1.0, vx: 0.4}

@@ -1,0 +1,110 @@
+// LocomotionController: legged locomotion from velocity commands, shared by the stance
+// controllers (MPC, D 4.3; position PD, D 4.2).
+//
+// Every call (the leg-control rate, 1 kHz by default):
+//   1. the gait schedule (D 3.1) gives each leg's desired contact and timing;
+//   2. the footstep planner (D (3.3)) gives the coming footholds;
+//   3. each limb's state machine (D 4.1) combines schedule, foot switch and foot speed into
+//      its state and, for swing-like states, a foot target on the cycloid of D (4.1)-(4.4);
+//   4. swing-like legs get the swing force law D (4.5) with the feed-forward D (4.10);
+//   5. stance-owned legs (ST, ETD) get their torques from the StanceStrategy.
+// A straight-line reference (D 2.3) integrates the command into a desired pose; its position
+// is re-anchored on the robot when it drifts more than 0.1 m away (D 4.3.6.1).
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "control/controller.h"
+#include "control/limb_state_machine.h"
+#include "control/swing_control.h"
+#include "gait/footstep_planner.h"
+#include "gait/gait_schedule.h"
+#include "model/leg_kinematics.h"
+#include "model/robot_params.h"
+
+namespace alphred {
+
+// Everything one cycle knows, for the stance strategy. Frames per docs/notation.md.
+struct LocomotionState {
+  double t_s = 0.0;
+  Vec3 p_WB_m = Vec3::Zero();
+  Mat3 R_WB = Mat3::Identity();
+  Vec3 v_WB_mps = Vec3::Zero();
+  Vec3 w_B_radps = Vec3::Zero();
+  std::array<Vec3, kNumLimbs> q{}, qd{};
+  LimbArray3 p_WF_m{};                        // measured foot positions (kinematics + state)
+  std::array<LegPhase, kNumLimbs> phase{};    // schedule now
+  std::array<const LimbStateMachine*, kNumLimbs> limb{};
+  const FootstepPlan* plan = nullptr;
+  const GaitSchedule* schedule = nullptr;
+  VelocityCommand command;
+  Vec3 p_des_W_m = Vec3::Zero();              // straight-line reference now
+  double yaw_des_rad = 0.0;
+  double height_des_m = 0.4;
+};
+
+class StanceStrategy {
+ public:
+  virtual ~StanceStrategy() = default;
+  virtual const char* name() const = 0;
+  // Joint torques of the stance-owned legs (others are ignored). Never allocates.
+  virtual void Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) = 0;
+  virtual int solver_failures() const { return 0; }
+  virtual const TimingBuffer* solve_timings() const { return nullptr; }
+  // The strategy asks for the safe damping stand (e.g. too many consecutive failures).
+  virtual bool wants_safe_stand() const { return false; }
+};
+
+struct LocomotionConfig {
+  std::string mode = "dynamic";          // nominal stance (kModePoseNames)
+  GaitType gait = GaitType::kTrot;
+  double stance_s = 0.25;
+  double swing_s = 0.25;
+  double gait_start_s = 0.3;             // every foot stands until then; the schedule's phase origin
+  FootstepConfig footsteps;
+  LimbStateMachineConfig limb;
+  SwingGains swing_gains{Vec3::Constant(30000.0), Vec3::Constant(60.0)};   // ~1.5 kN/m at the foot
+  // Swings aim this far below the planned foothold so that tracking lag still finds the
+  // ground on time (the same idea as D 4.3.5's hold point below the touchdown point).
+  double swing_touchdown_depth_m = 0.01;
+  SwingGains touchdown_gains{Vec3::Constant(1500.0), Vec3::Constant(15.0)};   // D 4.1.3 low impedance
+  double reanchor_distance_m = 0.1;      // D 4.3.6.1
+  double damping_kp_nm_per_rad = 40.0;   // safe damping stand
+  double damping_kd_nms_per_rad = 2.0;
+};
+
+class LocomotionController final : public Controller {
+ public:
+  LocomotionController(const RobotParams& params, const LocomotionConfig& config,
+                       std::unique_ptr<StanceStrategy> stance, double expected_calls);
+
+  const char* name() const override { return stance_->name(); }
+  void Update(const ControlInput& in, hal::JointCommand& out) override;
+  const BodyReference& reference() const override { return reference_; }
+  int solver_failures() const override { return stance_->solver_failures(); }
+  const TimingBuffer* solve_timings() const override { return stance_->solve_timings(); }
+  bool in_safe_stand() const override { return safe_stand_; }
+
+ private:
+  void Start(const ControlInput& in);
+  void SafeStand(const ControlInput& in, hal::JointCommand& out);
+
+  RobotParams params_;
+  LocomotionConfig config_;
+  LegKinematics kinematics_;
+  SwingController swing_;
+  GaitSchedule schedule_;
+  FootstepPlanner planner_;
+  std::array<LimbStateMachine, kNumLimbs> limbs_;
+  std::unique_ptr<StanceStrategy> stance_;
+  FootstepPlan plan_;
+  LocomotionState state_;
+  BodyReference reference_;
+  bool started_ = false;
+  bool safe_stand_ = false;
+  double last_t_s_ = 0.0;
+  JointVector safe_q_ = JointVector::Zero();
+};
+
+}  // namespace alphred

@@ -1,0 +1,122 @@
+#include "control/mpc_stance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "control/swing_trajectory.h"
+#include "core/so3.h"
+#include "mpc/stance_torques.h"
+
+namespace alphred {
+
+MpcStance::MpcStance(const RobotParams& params, const mpc::MpcConfig& config, double rate_hz,
+                     double swing_height_m, double gait_start_s, double expected_solves)
+    : config_(config),
+      dynamics_(params),
+      mpc_(std::make_unique<mpc::Mpc>(config)),
+      input_(std::make_unique<mpc::MpcInput>()),
+      period_s_(1.0 / rate_hz),
+      swing_height_m_(swing_height_m),
+      gait_start_s_(gait_start_s) {
+  timings_.Reserve(static_cast<std::size_t>(expected_solves) + 2);
+}
+
+bool MpcStance::DesiredContact(int leg, double t_s, const LocomotionState& s, int stage) const {
+  if (stage == 0) return s.limb[leg]->output().stance_owned;
+  if (t_s < gait_start_s_) return true;
+  return prediction_.contact(stage, leg);
+}
+
+void MpcStance::BuildInput(const LocomotionState& s) {
+  mpc::MpcInput& in = *input_;
+  mpc::StateVec x0 = mpc::StateVec::Zero();
+  x0.segment<3>(mpc::kTheta) = RollPitchYaw(s.R_WB);
+  x0.segment<3>(mpc::kPos) = s.p_WB_m;
+  x0.segment<3>(mpc::kOmega) = s.R_WB * s.w_B_radps;
+  x0.segment<3>(mpc::kVel) = s.v_WB_mps;
+  x0[mpc::kGrav] = config_.gravity_mps2;
+  mpc::VelocityCommand cmd;
+  cmd.vx_mps = s.command.vx_mps;
+  cmd.vy_mps = s.command.vy_mps;
+  cmd.yaw_rate_radps = s.command.yaw_rate_radps;
+  cmd.height_m = s.height_des_m;
+  mpc::BuildReference(config_, x0, cmd, s.p_des_W_m.head<2>(), &in);
+
+  const int N = config_.horizon;
+  s.schedule->Predict(s.t_s, config_.dt_s, N, &prediction_);
+  const LegKinematics& kin = dynamics_.kinematics();
+  for (int k = 0; k < N; ++k) {
+    const double t_k = s.t_s + k * config_.dt_s;
+    const Vec3 p_C = k == 0 ? s.p_WB_m : Vec3(in.x_ref[k].segment<3>(mpc::kPos));
+    const Vec3 v_C = k == 0 ? s.v_WB_mps : Vec3(in.x_ref[k].segment<3>(mpc::kVel));
+    const Mat3 R_k = k == 0 ? s.R_WB : RotationFromRollPitchYaw(0, 0, in.x_ref[k][mpc::kTheta + 2]);
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const LimbStateMachine& limb = *s.limb[i];
+      const LegFootsteps& steps = s.plan->legs[i];
+      const bool standing_now = limb.output().stance_owned;
+      mpc::SwingLegPrediction& swing = in.swing[k][i];
+      swing = mpc::SwingLegPrediction{};
+      in.contact[k][i] = DesiredContact(i, t_k, s, k);
+      // When does this leg next lift off, and which foothold is it on at t_k?
+      const double t_liftoff = standing_now ? s.t_s + std::max(0.0, s.phase[i].time_to_liftoff_s) : s.t_s;
+      if (in.contact[k][i]) {
+        Vec3 p = s.p_WF_m[i];
+        if (!(standing_now && (t_k < t_liftoff || t_k < gait_start_s_))) {
+          for (int j = 0; j < steps.num_steps; ++j) {
+            if (t_k + 1e-9 >= steps.steps[j].t_touchdown_s) p = steps.steps[j].p_W_m;
+          }
+        }
+        in.p_WF[k][i] = p;
+        continue;
+      }
+      // Swing at stage k: on the current swing (LO/SW...) or the next one planned.
+      SwingTrajectory traj;
+      double t_lo;
+      if (!standing_now) {
+        traj = limb.swing();
+        t_lo = s.t_s - limb.output().swing_phase * traj.duration_s;
+      } else {
+        traj.p_initial_m = s.p_WF_m[i];
+        traj.p_final_m = steps.num_steps > 0 ? steps.steps[0].p_W_m : s.p_WF_m[i];
+        traj.duration_s = s.schedule->swing_s();
+        traj.step_height_m = swing_height_m_;
+        t_lo = t_liftoff;
+      }
+      const double tau = std::clamp(t_k - t_lo, 0.0, traj.duration_s);
+      const SwingSample sample = traj.Evaluate(tau);
+      in.p_WF[k][i] = sample.p_m;
+      if (!config_.swing_dynamics) continue;
+      // Joint-space prediction on the planned body pose (D (4.26)-(4.28)).
+      const Vec3 p_BF = R_k.transpose() * (sample.p_m - p_C);
+      Vec3 q;
+      kin.InverseKinematics(i, p_BF, &q);   // nearest pose when out of reach
+      const Mat3 J = kin.Jacobian(i, q);
+      const Vec3 v_B = R_k.transpose() * (sample.v_mps - v_C);
+      const Vec3 qd = J.partialPivLu().solve(v_B);
+      swing = mpc::PredictSwingLeg(dynamics_, i, q, qd, R_k.transpose() * sample.a_mps2, R_k, sample.p_m,
+                                   config_.swing_point_mass_kg);
+    }
+  }
+}
+
+void MpcStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) {
+  if (s.t_s >= next_solve_s_ - 1e-9) {
+    BuildInput(s);
+    mpc_->Solve(*input_, &result_);
+    timings_.Record(result_.formulate_us + result_.solve_us);
+    solved_at_s_ = s.t_s;
+    next_solve_s_ = (next_solve_s_ < 0 ? s.t_s : next_solve_s_) + period_s_;
+    if (next_solve_s_ < s.t_s) next_solve_s_ = s.t_s + period_s_;
+  }
+  // Play the plan: the forces of the stage that contains now.
+  const int stage = std::clamp(static_cast<int>((s.t_s - solved_at_s_) / config_.dt_s), 0, result_.horizon - 1);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!s.limb[i]->output().stance_owned) continue;
+    const Vec3& f = result_.has_forces ? result_.f_pred[stage][i] : result_.f_W[i];
+    (*tau_nm)[i] = mpc::StanceJointTorques(dynamics_.kinematics(), i, s.q[i], s.R_WB, f);
+  }
+}
+
+}  // namespace alphred
