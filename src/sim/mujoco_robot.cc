@@ -116,7 +116,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
     command_.q_des_rad.segment<3>(3 * i) = q;
   }
   mj_forward(m, d);
-  if (!config.start_lying) Settle(pose, kin);
+  if (!config.start_lying && config.settle) Settle(pose, kin);
   // Seed the contact-switch history with the initial contact state.
   for (int i = 0; i < kNumLimbs; ++i) {
     const bool closed = d->sensordata[touch_adr_[i]] > sensor_config_.contact_threshold_n;

@@ -37,6 +37,7 @@ struct SimConfig {
   // casters with the feet on the ground around the body (`lying`).
   std::string start_mode = "omni";
   bool start_lying = false;
+  bool settle = true;                      // standing starts: settle on the feet first
   Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height
 };
 

@@ -81,7 +81,17 @@ TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffAtOnceWithoutTheLossDebounce) {
   c.contact_loss_debounce_s = 0.0;   // D's behaviour
   fsm_ = LimbStateMachine(c);
   Start(LimbState::kStance);
+  EXPECT_EQ(Step(kDes, kSw), LimbState::kStance);   // the switch has been seen in this stance
   EXPECT_EQ(Step(kDes, kNo), LimbState::kEarlyLiftoff);
+}
+TEST_F(LimbFsmTest, ResetStanceThatNeverSawItsSwitchReachesDown) {
+  // A robot started (or set down) in the air: s3 before any contact is a late touchdown.
+  LimbStateMachineConfig c;
+  c.contact_loss_debounce_s = 0.0;
+  fsm_ = LimbStateMachine(c);
+  Start(LimbState::kStance);
+  EXPECT_EQ(Step(kDes, kNo), LimbState::kLateTouchdown);
+  EXPECT_FALSE(fsm_.output().stance_owned);
 }
 TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffWhenTheFootMovesFasterThan2_5TimesTheCommand) {
   Start(LimbState::kStance);

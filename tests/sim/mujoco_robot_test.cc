@@ -64,6 +64,7 @@ TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.start_pos_W_m = Vec3(0, 0, 0.05);   // dropped from 5 cm
+  c.settle = false;
   MujocoRobot robot(p, c);
   const hal::JointCommand hold = Hold(robot);
   long raw_tick = -1, switch_tick = -1;
