@@ -5,7 +5,9 @@
 // horizon (10, 16) x form (direct, indirect) x swing dynamics (on, off), our backends.
 // Also the first-step force difference against IPOPT on every 25th problem.
 //
-// Usage: mpc_bench [ROBOT_DIR] [--samples N]     (default robots/alphred2, 2500 samples)
+// Usage: mpc_bench [ROBOT_DIR] [--samples N] [--no-ipopt] [--form direct|indirect]
+//   (default robots/alphred2, 2500 samples; --no-ipopt skips the reference check, whose
+//   solves dominate the run time, e.g. for profiling; --form runs one form only)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -77,9 +79,16 @@ std::vector<MpcInput> Record(const RobotParams& robot, const LegDynamics& dynami
 int main(int argc, char** argv) {
   std::string robot_dir = std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2";
   int samples = 2500;
+  bool ipopt = true;
+  std::string only_form;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
       samples = std::atoi(argv[++i]);
+    } else if (std::strcmp(argv[i], "--form") == 0 && i + 1 < argc) {
+      only_form = argv[++i];
+      ParseMpcForm(only_form);   // throws ConfigError naming a bad value
+    } else if (std::strcmp(argv[i], "--no-ipopt") == 0) {
+      ipopt = false;
     } else {
       robot_dir = argv[i];
     }
@@ -96,6 +105,7 @@ int main(int argc, char** argv) {
     const std::vector<MpcInput> inputs = Record(robot, dynamics, horizon, samples, &fill_us);
     const Stats fill = Summarize(fill_us);
     for (MpcForm form : {MpcForm::kDirect, MpcForm::kIndirect}) {
+      if (!only_form.empty() && ToString(form) != only_form) continue;
       for (bool swing : {true, false}) {
         MpcConfig config = MakeMpcConfig(robot);
         config.horizon = horizon;
@@ -118,7 +128,7 @@ int main(int argc, char** argv) {
           s_us.push_back(r.solve_us);
           t_us.push_back(r.formulate_us + r.solve_us);
           its.push_back(r.iterations);
-          if (n % 25 == 0) {
+          if (ipopt && n % 25 == 0) {
             const qp::QpResult q = reference->Solve(mpc.qp(), ref_sol);
             if (q.status != qp::QpStatus::kConverged) continue;
             int col = 0;

@@ -69,7 +69,7 @@ void MakeRandomMpcQp(std::uint64_t seed, const RandomQpOptions& o, StagewiseQp& 
     s.A.block<3, 3>(3, 9) = dt * Eigen::Matrix3d::Identity();
     s.A(11, 12) = -dt;                            // v_z' = -g
     for (int i = 0; i < 12; ++i) {
-      for (int j = 0; j < 12; ++j) s.A(i, j) += 1e-3 * normal(rng);
+      for (int j = 0; j < 12; ++j) s.A(i, j) += o.a_perturbation * normal(rng);
     }
     for (int f = 0; f < ns; ++f) {
       const Eigen::Vector3d r = feet[stance[f]];

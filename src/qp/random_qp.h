@@ -19,11 +19,15 @@ struct RandomQpOptions {
   double disturbance = 0.3;
   int flight_first = -1;     // stages [flight_first, flight_first + flight_count): no stance
   int flight_count = 0;
+  // Scale of the random perturbation of A's top-left 12 x 12 block (every entry). 0 keeps
+  // the SRB structure exactly (A = I + 14 entries, the same on every stage), which the
+  // Riccati backend's sparse products exploit.
+  double a_perturbation = 1e-3;
 };
 
 // Deterministic in `seed`. Dynamics: the single-rigid-body model linearized about a random
-// yaw with dt = 0.03 s and random footholds, plus a 1e-3 random perturbation of A and B so
-// no structure is assumed; Q symmetric positive definite (diagonal weights plus a random
+// yaw with dt = 0.03 s and random footholds, plus a random perturbation of A
+// (options.a_perturbation) and of B (1e-4) so no structure is assumed; Q symmetric positive definite (diagonal weights plus a random
 // low-rank part), q = -Q x_ref; R positive definite around 1e-4.
 void MakeRandomMpcQp(std::uint64_t seed, const RandomQpOptions& options, StagewiseQp& qp);
 

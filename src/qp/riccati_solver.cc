@@ -14,6 +14,37 @@ namespace {
 
 using internal::IpmVector;
 
+// A_k = I + N_k with N_k sparse: the MPC's A_d has 14 entries off the identity (Theta <- w,
+// p <- v, g -> p_z, v_z), so every product with A_k costs a few column operations instead of
+// a dense nx^3 (or nx^2) product. Entries are stored column by column.
+struct OffIdentity {
+  bool sparse = false;   // false: use the dense A
+  int nnz = 0;
+  std::array<int, kMaxNx * kMaxNx> row{}, col{};
+  std::array<double, kMaxNx * kMaxNx> val{};
+};
+
+// Dense products are cheaper per flop (vectorized, unrolled); sparse wins well below this.
+constexpr int SparseLimit(int nx) { return nx * nx / 4; }
+
+// Y += X N (X any matrix with nx columns; X must not alias Y).
+template <class MX, class MY>
+void AddTimesN(const OffIdentity& a, const MX& X, MY& Y) {
+  for (int e = 0; e < a.nnz; ++e) Y.col(a.col[e]) += a.val[e] * X.col(a.row[e]);
+}
+// y = A x = x + N x.
+template <class VX, class VY>
+void ApplyA(const OffIdentity& a, const VX& x, VY& y) {
+  y = x;
+  for (int e = 0; e < a.nnz; ++e) y[a.row[e]] += a.val[e] * x[a.col[e]];
+}
+// y = A' x = x + N' x.
+template <class VX, class VY>
+void ApplyAT(const OffIdentity& a, const VX& x, VY& y) {
+  y = x;
+  for (int e = 0; e < a.nnz; ++e) y[a.col[e]] += a.val[e] * x[a.row[e]];
+}
+
 // The stagewise problem in input space for the interior-point driver (mehrotra_ipm.h).
 // Rows of stage k, contiguous from row_begin[k]: finite lower bounds (-u_i <= -lbu_i),
 // finite upper bounds (u_i <= ubu_i), then the D rows with finite d.
@@ -60,6 +91,13 @@ class StagewiseSystem {
         if (std::isfinite(s.d[i])) AddRow(m, i, 1.0, s.d[i]);
       }
       n += s.nu();
+      // Stages usually share one A (the MPC's A_d): analyse each distinct A once.
+      if (k > 0 && s.A == qp.stages[a_index_[k - 1]].A) {
+        a_index_[k] = a_index_[k - 1];
+      } else {
+        a_index_[k] = k;
+        AnalyseA(s, a_[k]);
+      }
     }
     u_begin_[N_] = n;
     row_begin_[N_] = m;
@@ -103,7 +141,12 @@ class StagewiseSystem {
     for (int k = 0; k < N_; ++k) {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
-      x_[k + 1].noalias() = A(s).lazyProduct(x_[k]);
+      const OffIdentity& a = a_[a_index_[k]];
+      if (a.sparse) {
+        ApplyA(a, x_[k], x_[k + 1]);
+      } else {
+        x_[k + 1].noalias() = A(s).lazyProduct(x_[k]);
+      }
       if (nu > 0) x_[k + 1].noalias() += B(s).lazyProduct(u.segment(u_begin_[k], nu));
       x_[k + 1] += MapVX(s.b.data(), nx_);
     }
@@ -112,7 +155,15 @@ class StagewiseSystem {
       const int nu = s.nu();
       pi_[k].noalias() = MapX(s.Q.data(), nx_, nx_).lazyProduct(x_[k + 1]);
       pi_[k] += MapVX(s.q.data(), nx_);
-      if (k + 1 < N_) pi_[k].noalias() += A(qp_->stages[k + 1]).transpose().lazyProduct(pi_[k + 1]);
+      if (k + 1 < N_) {
+        const OffIdentity& a = a_[a_index_[k + 1]];
+        if (a.sparse) {
+          ApplyAT(a, pi_[k + 1], tmp_x_);
+          pi_[k] += tmp_x_;
+        } else {
+          pi_[k].noalias() += A(qp_->stages[k + 1]).transpose().lazyProduct(pi_[k + 1]);
+        }
+      }
       if (nu == 0) continue;
       auto g = out.segment(u_begin_[k], nu);
       g.noalias() = s.R * u.segment(u_begin_[k], nu);
@@ -149,16 +200,32 @@ class StagewiseSystem {
         if (llt_[k].info() != Eigen::Success) return false;
       }
       if (k == 0) break;   // x_0 is fixed: P_0 and K_0 are never used
-      pa_.noalias() = P_.lazyProduct(A(s));
+      const OffIdentity& a = a_[a_index_[k]];
+      if (a.sparse) {
+        // A' P A = (W' A)' with W = P A = P + P N: two passes of column operations.
+        pa_ = P_;
+        AddTimesN(a, P_, pa_);
+        wt_ = pa_.transpose();
+        sym_ = wt_;
+        AddTimesN(a, wt_, sym_);
+      } else {
+        pa_.noalias() = P_.lazyProduct(A(s));
+        sym_.noalias() = A(s).transpose().lazyProduct(pa_);
+      }
       P_ = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
       if (nu > 0) {
-        Lbar_[k].noalias() = pb_.transpose().lazyProduct(A(s));   // H_ux
+        // H_ux = B' P A = (P B)' (I + N).
+        if (a.sparse) {
+          hux_ = pb_.transpose();
+          Lbar_[k] = hux_;
+          AddTimesN(a, hux_, Lbar_[k]);
+        } else {
+          Lbar_[k].noalias() = pb_.transpose().lazyProduct(A(s));
+        }
         llt_[k].matrixL().solveInPlace(Lbar_[k]);
-        sym_.noalias() = A(s).transpose().lazyProduct(pa_);
         sym_.noalias() -= Lbar_[k].transpose().lazyProduct(Lbar_[k]);
       } else {
         Lbar_[k].resize(0, nx_);
-        sym_.noalias() = A(s).transpose().lazyProduct(pa_);
       }
       // Symmetrize: rounding would otherwise let P drift from symmetric over the horizon.
       P_ += 0.5 * (sym_ + sym_.transpose());
@@ -182,7 +249,12 @@ class StagewiseSystem {
         l_[k].resize(0);
       }
       if (k == 0) break;
-      tmp_x_.noalias() = A(s).transpose().lazyProduct(p_);
+      const OffIdentity& a = a_[a_index_[k]];
+      if (a.sparse) {
+        ApplyAT(a, p_, tmp_x_);
+      } else {
+        tmp_x_.noalias() = A(s).transpose().lazyProduct(p_);
+      }
       if (nu > 0) tmp_x_.noalias() -= Lbar_[k].transpose().lazyProduct(l_[k]);
       p_ = tmp_x_;
     }
@@ -197,7 +269,12 @@ class StagewiseSystem {
         llt_[k].matrixU().solveInPlace(hu_);
         d = -hu_;
       }
-      tmp_x_.noalias() = A(s).lazyProduct(dx_);
+      const OffIdentity& a = a_[a_index_[k]];
+      if (a.sparse) {
+        ApplyA(a, dx_, tmp_x_);
+      } else {
+        tmp_x_.noalias() = A(s).lazyProduct(dx_);
+      }
       if (nu > 0) tmp_x_.noalias() += B(s).lazyProduct(d);
       dx_ = tmp_x_;
     }
@@ -224,6 +301,24 @@ class StagewiseSystem {
   MapX A(const QpStage& s) const { return MapX(s.A.data(), nx_, nx_); }
   MapXU B(const QpStage& s) const { return MapXU(s.B.data(), nx_, s.nu()); }
 
+  void AnalyseA(const QpStage& s, OffIdentity& a) const {
+    a.nnz = 0;
+    a.sparse = false;
+    const int limit = SparseLimit(nx_);
+    for (int j = 0; j < nx_; ++j) {
+      for (int i = 0; i < nx_; ++i) {
+        const double v = s.A(i, j) - (i == j ? 1.0 : 0.0);
+        if (v == 0.0) continue;
+        if (a.nnz == limit) return;   // too dense: the dense products are faster
+        a.row[a.nnz] = i;
+        a.col[a.nnz] = j;
+        a.val[a.nnz] = v;
+        ++a.nnz;
+      }
+    }
+    a.sparse = true;
+  }
+
   void AddRow(int& m, int index, double sign, double bound) {
     index_[m] = index;
     sign_[m] = sign;
@@ -235,6 +330,8 @@ class StagewiseSystem {
   int N_ = 0, nx_ = 0, n_ = 0, m_ = 0;
   std::array<int, kMaxHorizon + 1> u_begin_{}, row_begin_{};
   std::array<int, kMaxHorizon> box_end_{};
+  std::array<int, kMaxHorizon> a_index_{};   // stage k's A is analysed in a_[a_index_[k]]
+  std::array<OffIdentity, kMaxHorizon> a_;
   std::array<int, internal::kMaxIpmSize> index_{};
   std::array<double, internal::kMaxIpmSize> sign_{};
   IpmVector h_;
@@ -245,7 +342,7 @@ class StagewiseSystem {
   std::array<MatUX, kMaxHorizon> Lbar_;
   std::array<InputVector, kMaxHorizon> l_;
   ConstraintMatrix wd_ = ConstraintMatrix(kMaxNg, kMaxNu);
-  MatX P_, pa_, sym_;
+  MatX P_, pa_, sym_, wt_;
   MatXU pb_;
   InputWeight huu_;
   MatUX hux_;

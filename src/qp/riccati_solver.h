@@ -8,7 +8,10 @@
 // and the Newton system (hess F + G' W G) du = -rhs by the backward recursion
 //   P_N = Q_N,  H_uu = R_k + G_k' W_k G_k + B_k' P_{k+1} B_k,  H_ux = B_k' P_{k+1} A_k,
 //   K_k = -H_uu^{-1} H_ux,  P_k = Q_k + A_k' P_{k+1} A_k + H_ux' K_k,
-// O(N (nx^3 + nx^2 nu)) per iteration. Before iterating it takes the unconstrained minimizer
+// O(N (nx^3 + nx^2 nu)) per iteration. When A_k = I + N_k with N_k sparse (at most nx^2/4
+// entries; the MPC's A_d has 14), every product with A_k uses N_k's entries only:
+//   P A = P + P N,  A' P A = (W' + W' N)' with W = P A,  B' P A = (P B)' + (P B)' N,
+// which leaves O(N nx^2 nu) per iteration. Stages with an identical A share one analysis. Before iterating it takes the unconstrained minimizer
 // (one recursion with W = 0): when it satisfies every constraint it is the solution, which
 // is the case for most MPC problems (no active friction constraint).
 #pragma once

@@ -33,6 +33,35 @@ std::vector<ProblemCase> Build() {
       }
     }
   }
+  // The exact SRB structure (A = I + sparse, one A for all stages): the Riccati backend's
+  // sparse path. One problem also has a dense A on a single stage, mixing both paths.
+  for (int horizon : {10, 16}) {
+    for (int feet : {2, 4}) {
+      for (double dist : {0.1, 3.0}) {
+        RandomQpOptions o;
+        o.horizon = horizon;
+        o.stance_feet = feet;
+        o.disturbance = dist;
+        o.a_perturbation = 0.0;
+        cases.push_back({"srb_N" + std::to_string(horizon) + "_feet" + std::to_string(feet) +
+                             "_dist" + std::to_string(static_cast<int>(dist * 10)),
+                         Expect::kSolvable, Make(31 + horizon + feet, o)});
+      }
+    }
+  }
+  {
+    RandomQpOptions o;
+    o.disturbance = 1.0;
+    o.a_perturbation = 0.0;
+    o.flight_first = 4;
+    o.flight_count = 2;
+    cases.push_back({"srb_flight_stages", Expect::kSolvable, Make(41, o)});
+    auto qp = Make(42, o);
+    for (int i = 0; i < 12; ++i) {
+      for (int j = 0; j < 12; ++j) qp->stages[5].A(i, j) += 1e-3 * std::sin(12.0 * i + j + 1.0);
+    }
+    cases.push_back({"srb_one_dense_stage", Expect::kSolvable, qp});
+  }
   {
     RandomQpOptions o;   // a flight phase: stages 3..5 have no stance foot (nu_k = 0)
     o.flight_first = 3;
