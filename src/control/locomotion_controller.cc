@@ -76,6 +76,11 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
 
   // Limb state machines (D 4.1).
   const double desired_speed = std::hypot(in.command.vx_mps, in.command.vy_mps);
+  // Support guard (beyond D): a stance leg whose swing is due keeps standing while fewer
+  // than min_support other legs hold the ground (a pair that bounced on touchdown, say),
+  // for at most max_liftoff_delay of the swing; otherwise the robot would drop.
+  int supporting = 0;
+  for (int i = 0; i < kNumLimbs; ++i) supporting += limbs_[i].output().stance_owned ? 1 : 0;
   for (int i = 0; i < kNumLimbs; ++i) {
     st.q[i] = s.q_rad.segment<3>(3 * i);
     st.qd[i] = s.qd_radps.segment<3>(3 * i);
@@ -86,7 +91,14 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     li.t_s = in.t_s;
     // Every foot stands until the gait starts.
     const bool before_gait = in.t_s < config_.gait_start_s;
-    li.desired_contact = before_gait || st.phase[i].in_stance;
+    bool hold = false;
+    if (!st.phase[i].in_stance && limbs_[i].output().stance_owned) {
+      const bool others_support = supporting - 1 >= config_.min_support_legs;
+      const bool late = st.phase[i].elapsed_s > config_.max_liftoff_delay * st.phase[i].duration_s;
+      hold = !others_support && !late;
+      if (!hold) --supporting;   // this leg leaves the ground now
+    }
+    li.desired_contact = before_gait || st.phase[i].in_stance || hold;
     li.time_to_touchdown_s = before_gait ? 0.0 : st.phase[i].time_to_touchdown_s;
     li.contact = s.contact[i];
     li.p_WF_m = st.p_WF_m[i];

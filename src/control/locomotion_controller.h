@@ -70,6 +70,8 @@ struct LocomotionConfig {
   double swing_touchdown_depth_m = 0.01;
   SwingGains touchdown_gains{Vec3::Constant(1500.0), Vec3::Constant(15.0)};   // D 4.1.3 low impedance
   double reanchor_distance_m = 0.1;      // D 4.3.6.1
+  int min_support_legs = 2;              // support guard: legs that must hold the ground before one lifts
+  double max_liftoff_delay = 0.4;        // ... for at most this fraction of its swing
   double damping_kp_nm_per_rad = 40.0;   // safe damping stand
   double damping_kd_nms_per_rad = 2.0;
 };

@@ -1,0 +1,15 @@
+# D 4.3.6.3, Fig. 4.13: amble (one foot off the ground at a time) with 2.02 kg tibiae,
+# swing-leg dynamics in the MPC: false. Acceptance (issue 3): with swing dynamics no fall and
+# a lower yaw-error RMSE than without; both are reported.
+name: mpc_heavy_amble_swing_false
+robot: alphred2_heavy_feet
+duration_s: 10.0
+seed: 1
+mode: dynamic
+gait: {name: amble, stance_s: 0.45, swing_s: 0.15}
+controller: mpc
+mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: false, rate_hz: 250}
+estimator: ground_truth
+commands:
+  - {t: 0.0, vx: 0.0}
+  - {t: 1.0, vx: 0.2}
