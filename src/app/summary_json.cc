@@ -29,6 +29,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("mean_speed_mps").Number(m.mean_speed_mps);
   j.Key("velocity_tracking_rmse_mps").Number(m.velocity_tracking_rmse_mps);
   j.Key("yaw_rate_tracking_rmse_radps").Number(m.yaw_rate_tracking_rmse_radps);
+  j.Key("yaw_error_rmse_rad").Number(m.yaw_error_rmse_rad);
   j.Key("max_abs_roll_rad").Number(m.max_abs_roll_rad);
   j.Key("max_abs_pitch_rad").Number(m.max_abs_pitch_rad);
   j.Key("min_base_height_m").Number(m.min_base_height_m);

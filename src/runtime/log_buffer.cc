@@ -14,6 +14,12 @@ double* LogBuffer::NewRow() {
   return data_.data() + names_.size() * rows_++;
 }
 
+int LogBuffer::Column(const std::string& name) const {
+  for (std::size_t c = 0; c < names_.size(); ++c)
+    if (names_[c] == name) return static_cast<int>(c);
+  return -1;
+}
+
 bool LogBuffer::WriteCsv(const std::string& path) const {
   std::string text;
   text.reserve(rows_ * names_.size() * 12 + 4096);

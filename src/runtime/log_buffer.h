@@ -18,6 +18,9 @@ class LogBuffer {
   double* NewRow();
   std::size_t rows() const { return rows_; }
   const std::string& name(std::size_t c) const { return names_[c]; }
+  // Index of the column called `name`, or -1.
+  int Column(const std::string& name) const;
+  double value(std::size_t row, std::size_t col) const { return data_[row * names_.size() + col]; }
 
   // CSV with a header row, written atomically. Returns false on I/O failure.
   bool WriteCsv(const std::string& path) const;

@@ -17,7 +17,8 @@ MetricsAccumulator::MetricsAccumulator(const FallCriteria& criteria, double mass
     : criteria_(criteria), mass_kg_(mass_kg), peak_torque_nm_(peak_torque_nm) {}
 
 void MetricsAccumulator::Add(const hal::GroundTruth& truth, const VelocityCommand& command,
-                             const JointVector& motor_tau_nm, double positive_power_w, double dt_s) {
+                             const BodyReference& reference, const JointVector& motor_tau_nm,
+                             double positive_power_w, double dt_s) {
   const Vec3& p = truth.p_WB_m;
   if (!started_) {
     start_W_m_ = last_W_m_ = p;
@@ -48,6 +49,8 @@ void MetricsAccumulator::Add(const hal::GroundTruth& truth, const VelocityComman
     // Yaw rate: world z component of the angular velocity.
     const double yaw_rate = (truth.q_WB * truth.w_B_radps).z();
     yaw_sq_sum_ += (yaw_rate - command.yaw_rate_radps) * (yaw_rate - command.yaw_rate_radps);
+    const double yaw_err = std::remainder(rpy.z() - reference.rpy_rad.z(), 2.0 * 3.14159265358979323846);
+    yaw_err_sq_sum_ += yaw_err * yaw_err;
     ++tracked_;
   }
 
@@ -74,6 +77,7 @@ RunMetrics MetricsAccumulator::Finish() const {
   if (tracked_ > 0) {
     out.velocity_tracking_rmse_mps = std::sqrt(vel_sq_sum_ / tracked_);
     out.yaw_rate_tracking_rmse_radps = std::sqrt(yaw_sq_sum_ / tracked_);
+    out.yaw_error_rmse_rad = std::sqrt(yaw_err_sq_sum_ / tracked_);
   }
   // Below a centimetre of travel the ratio means nothing.
   out.cost_of_transport = out.distance_m > 0.01

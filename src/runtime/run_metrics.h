@@ -30,6 +30,7 @@ struct RunMetrics {
   double mean_speed_mps = 0.0;        // distance over simulated time
   double velocity_tracking_rmse_mps = 0.0;
   double yaw_rate_tracking_rmse_radps = 0.0;
+  double yaw_error_rmse_rad = 0.0;    // yaw against the controller's desired yaw, after 1 s
   double max_abs_roll_rad = 0.0;
   double max_abs_pitch_rad = 0.0;
   double min_base_height_m = 1e9;
@@ -45,7 +46,8 @@ class MetricsAccumulator {
 
   // truth: simulated state; command: the user's body-frame velocity; motor_tau_nm: module
   // torques; positive_power_w: sum of max(tau qd, 0) over joints; dt_s: tick.
-  void Add(const hal::GroundTruth& truth, const VelocityCommand& command,
+  // reference: the controller's desired pose (for the yaw error of D Fig. 4.13-4.14).
+  void Add(const hal::GroundTruth& truth, const VelocityCommand& command, const BodyReference& reference,
            const JointVector& motor_tau_nm, double positive_power_w, double dt_s);
   RunMetrics Finish() const;
   bool fell() const { return m_.fell; }
@@ -58,7 +60,7 @@ class MetricsAccumulator {
   bool started_ = false;
   bool height_armed_ = false;
   Vec3 start_W_m_ = Vec3::Zero(), last_W_m_ = Vec3::Zero();
-  double vel_sq_sum_ = 0.0, yaw_sq_sum_ = 0.0;
+  double vel_sq_sum_ = 0.0, yaw_sq_sum_ = 0.0, yaw_err_sq_sum_ = 0.0;
   long tracked_ = 0;
 };
 

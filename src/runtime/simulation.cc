@@ -138,7 +138,7 @@ void Simulation::Tick() {
   if (log_div_.Due(tick_)) LogRow();
   robot_->Step();
   ++tick_;
-  metrics_.Add(*robot_->ground_truth(), velocity_command_, robot_->motor_torque_nm(),
+  metrics_.Add(*robot_->ground_truth(), velocity_command_, controller_->reference(), robot_->motor_torque_nm(),
                robot_->positive_power_w(), robot_->tick_s());
 }
 
