@@ -1,8 +1,10 @@
 #include "app/bench_command.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
+#include "app/bench_mpc.h"
 #include "app/bench_sim.h"
 #include "core/json_writer.h"
 
@@ -10,11 +12,14 @@ namespace alphred::app {
 namespace {
 
 const char* kHelp =
-    "usage: alphred bench PART [--json] [--scenario FILE]\n"
+    "usage: alphred bench PART [--json] [--scenario FILE] [--samples N]\n"
     "\n"
     "parts:\n"
     "  sim    physics plus the HAL at 1 kHz on the standing scenario, no controller:\n"
     "         per-tick median / p99 (us) and simulated seconds per wall second\n"
+    "  mpc    10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml),\n"
+    "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
+    "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
     "\n"
     "--json prints one JSON object with a `cases` list instead of the table.\n"
     "Times are wall-clock on this machine: run on an idle machine and compare medians.\n";
@@ -24,6 +29,7 @@ const char* kHelp =
 int BenchCommand(int argc, char** argv) {
   std::string part, scenario;
   bool as_json = false;
+  int samples = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -31,6 +37,12 @@ int BenchCommand(int argc, char** argv) {
       return 0;
     } else if (a == "--json") {
       as_json = true;
+    } else if (a == "--samples") {
+      if (++i >= argc || std::atoi(argv[i]) <= 0) {
+        std::fputs("alphred bench: --samples needs a positive number\n", stderr);
+        return 2;
+      }
+      samples = std::atoi(argv[i]);
     } else if (a == "--scenario") {
       if (++i >= argc) {
         std::fputs("alphred bench: --scenario needs a file\n", stderr);
@@ -51,6 +63,12 @@ int BenchCommand(int argc, char** argv) {
     BenchSimOptions o;
     o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/stand.yaml" : scenario;
     status = BenchSim(o, &json, as_json);
+  } else if (part == "mpc") {
+    BenchMpcOptions o;
+    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml" : scenario;
+    o.samples = samples > 0 ? samples : o.samples;
+    o.quiet = as_json;
+    status = BenchMpc(o, &json);
   } else {
     std::fprintf(stderr, "alphred bench: unknown part '%s' (see --help)\n", part.c_str());
     return 2;

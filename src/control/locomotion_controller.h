@@ -87,6 +87,7 @@ class LocomotionController final : public Controller {
   int solver_failures() const override { return stance_->solver_failures(); }
   const TimingBuffer* solve_timings() const override { return stance_->solve_timings(); }
   bool in_safe_stand() const override { return safe_stand_; }
+  const StanceStrategy& stance() const { return *stance_; }
 
  private:
   void Start(const ControlInput& in);

@@ -1,0 +1,23 @@
+// `alphred bench mpc`: as D 4.3.4.3 replayed one series of robot states for every method,
+// records the MPC inputs of the 0.4 m/s trot (scenarios/mpc_trot.yaml, run closed loop in
+// MuJoCo with N = 16 and swing dynamics) once and replays them to every case:
+// form (direct, indirect) x swing dynamics (on, off) x horizon (10, 16) x backend (ours,
+// IPOPT). Shorter horizons use the first N stages of each recorded input.
+#pragma once
+
+#include <string>
+
+#include "core/json_writer.h"
+
+namespace alphred::app {
+
+struct BenchMpcOptions {
+  std::string scenario;          // default: <repo>/scenarios/mpc_trot.yaml
+  int samples = 10000;           // recorded inputs (the scenario is lengthened to reach them)
+  int ipopt_every = 20;          // IPOPT cases and force agreement on every k-th input
+  bool quiet = false;
+};
+
+int BenchMpc(const BenchMpcOptions& options, JsonWriter* json);
+
+}  // namespace alphred::app
