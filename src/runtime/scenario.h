@@ -19,6 +19,7 @@ enum class PdOutput { kPosition, kTorque };
 enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
 enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
 enum class MpcForm { kDirect, kIndirect };
+enum class MpcBackend { kRiccati, kDense, kIpopt };   // ours (stagewise), ours (dense), reference
 enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
 
 const char* ToString(Mode m);
@@ -26,6 +27,8 @@ const char* ToString(GaitName g);
 const char* ToString(ControllerKind c);
 const char* ToString(PlannerKind p);
 const char* ToString(EstimatorKind e);
+const char* ToString(MpcForm f);
+const char* ToString(MpcBackend b);
 
 struct GaitConfig {
   GaitName name = GaitName::kStand;
@@ -39,6 +42,9 @@ struct MpcConfig {
   MpcForm form = MpcForm::kDirect;
   bool swing_dynamics = true;
   double rate_hz = 250.0;
+  // QP backend of the direct form (the indirect form always condenses onto our dense
+  // solver). IPOPT is the reference: correct but ~1000x slower, for comparisons.
+  MpcBackend backend = MpcBackend::kRiccati;
 };
 
 struct PdConfig {

@@ -37,7 +37,8 @@ std::string Num(double v) {
 
 // Spellings of the enums scenario.h gives no ToString for; they only ever appear in files.
 const char* Name(PdOutput p) { return p == PdOutput::kPosition ? "position" : "torque"; }
-const char* Name(MpcForm f) { return f == MpcForm::kDirect ? "direct" : "indirect"; }
+const char* Name(MpcForm f) { return ToString(f); }
+const char* Name(MpcBackend b) { return ToString(b); }
 const char* Name(StartPose s) { return s == StartPose::kStanding ? "standing" : "lying"; }
 const char* Name(sim::TerrainType t) {
   switch (t) {
@@ -200,6 +201,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.form = ReadEnum(m, "form", {MpcForm::kDirect, MpcForm::kIndirect}, c.form);
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
   c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
   m.Finish();
   return c;
 }

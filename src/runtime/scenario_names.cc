@@ -59,4 +59,21 @@ const char* ToString(EstimatorKind e) {
   FailCheck("valid EstimatorKind", __FILE__, __LINE__, std::to_string(static_cast<int>(e)));
 }
 
+const char* ToString(MpcForm f) {
+  switch (f) {
+    case MpcForm::kDirect: return "direct";
+    case MpcForm::kIndirect: return "indirect";
+  }
+  FailCheck("valid MpcForm", __FILE__, __LINE__, std::to_string(static_cast<int>(f)));
+}
+
+const char* ToString(MpcBackend b) {
+  switch (b) {
+    case MpcBackend::kRiccati: return "riccati";
+    case MpcBackend::kDense: return "dense";
+    case MpcBackend::kIpopt: return "ipopt";
+  }
+  FailCheck("valid MpcBackend", __FILE__, __LINE__, std::to_string(static_cast<int>(b)));
+}
+
 }  // namespace alphred

@@ -68,6 +68,10 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     mpc.dt_s = s.mpc.dt_s;
     mpc.form = s.mpc.form == MpcForm::kDirect ? mpc::MpcForm::kDirect : mpc::MpcForm::kIndirect;
     mpc.swing_dynamics = s.mpc.swing_dynamics;
+    mpc.backend = s.mpc.backend == MpcBackend::kIpopt   ? qp::QpBackendKind::kIpopt
+                  : s.mpc.backend == MpcBackend::kDense ? qp::QpBackendKind::kDense
+                                                        : qp::QpBackendKind::kRiccati;
+    if (s.mpc.backend == MpcBackend::kIpopt) mpc.deadline_us = 1e9;   // the reference is slow by design
     auto stance = std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, loco.gait_start_s,
                                               s.duration_s * s.mpc.rate_hz);
     return std::make_unique<LocomotionController>(p, loco, std::move(stance), s.duration_s * kLegControlRateHz);

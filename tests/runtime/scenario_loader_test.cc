@@ -261,6 +261,21 @@ TEST_F(ScratchDir, EveryModeAndGaitSpellingLoads) {
   }
 }
 
+TEST_F(ScratchDir, MpcBackendSpellings) {
+  for (MpcBackend b : {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}) {
+    const std::string path = Write("b.yaml", "robot: " + kSource + "/robots/alphred2\nmpc: {backend: " +
+                                                 ToString(b) + "}\n");
+    EXPECT_EQ(LoadScenario(path).mpc.backend, b) << ToString(b);
+  }
+  const std::string bad = Write("b.yaml", "robot: " + kSource + "/robots/alphred2\nmpc: {backend: osqp}\n");
+  try {
+    LoadScenario(bad);
+    ADD_FAILURE() << "osqp accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), bad + ": mpc.backend: unknown value 'osqp' (expected riccati | dense | ipopt)");
+  }
+}
+
 TEST_F(ScratchDir, StandGaitIgnoresPhaseTimes) {
   const std::string path = Write("s.yaml", "robot: " + kSource +
                                                "/robots/alphred2\ngait: {name: stand, stance_s: 0, "
