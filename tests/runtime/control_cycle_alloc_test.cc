@@ -22,6 +22,21 @@ TEST(ControlCycle, StandScenarioTickAllocatesNothing) {
   EXPECT_GT(sim.time_s(), 2.0);
 }
 
+TEST(ControlCycle, MpcTrotTickAllocatesNothing) {
+  // The MPC locomotion controller: gait, footsteps, limb state machines, swing law, MPC
+  // input, formulate and solve, stance torques; trotting at 0.4 m/s.
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml"));
+  for (int k = 0; k < 1500; ++k) sim.Tick();   // into the trot (the command steps at 1 s)
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 2000; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_FALSE(sim.metrics().fell);
+}
+
 TEST(ControlCycle, CounterSeesAllocations) {
   // The counter itself can fail: a vector growth inside the window is counted.
   long allocations = 0;
@@ -30,6 +45,14 @@ TEST(ControlCycle, CounterSeesAllocations) {
     std::vector<double> v(100, 1.0);
     allocations = window.count();
     EXPECT_EQ(v.size(), 100u);
+  }
+  EXPECT_GE(allocations, 1);
+  // ... and so is Eigen's malloc of a dynamic matrix.
+  {
+    testing::AllocationWindow window;
+    Eigen::MatrixXd m = Eigen::MatrixXd::Identity(20, 20);
+    allocations = window.count();
+    EXPECT_EQ(m.rows(), 20);
   }
   EXPECT_GE(allocations, 1);
 }
