@@ -18,6 +18,19 @@ else()
 endif()
 option(ALPHRED_WERROR "Treat warnings as errors" ${_werror_default})
 
+# AVX2 + FMA for this machine's CPU: the control cycle's small fixed-size Eigen products gain
+# ~20 % (mpc_bench, docs/performance.md). Off by default for now: with AVX, Eigen and
+# std::allocator use over-aligned (32-byte) allocations, and the allocation counter of
+# tests/testing/allocation_counter.h replaces only the unaligned operator new / delete, so
+# three runtime/app tests abort in free() with it on. Global on purpose: translation units
+# compiled with different instruction sets would disagree on Eigen's alignment and inline
+# functions (ODR). AVX-512 stays off: 13-state vectors gain nothing from 8-wide packets, and
+# GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 code (-Werror).
+option(ALPHRED_NATIVE "Compile for this machine's CPU (-march=native without AVX-512)" OFF)
+if(ALPHRED_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)

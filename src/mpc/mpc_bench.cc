@@ -5,9 +5,11 @@
 // horizon (10, 16) x form (direct, indirect) x swing dynamics (on, off), our backends.
 // Also the first-step force difference against IPOPT on every 25th problem.
 //
-// Usage: mpc_bench [ROBOT_DIR] [--samples N] [--no-ipopt] [--form direct|indirect]
+// Usage: mpc_bench [ROBOT_DIR] [--samples N] [--no-ipopt] [--form direct|indirect] [--repeat R]
 //   (default robots/alphred2, 2500 samples; --no-ipopt skips the reference check, whose
-//   solves dominate the run time, e.g. for profiling; --form runs one form only)
+//   solves dominate the run time, e.g. for profiling; --form runs one form only; --repeat R
+//   solves every input R times in a row and keeps the fastest time of each: for comparing
+//   builds on a loaded machine, where preemption inflates single samples; default 1)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -81,12 +83,15 @@ int main(int argc, char** argv) {
   int samples = 2500;
   bool ipopt = true;
   std::string only_form;
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
       samples = std::atoi(argv[++i]);
     } else if (std::strcmp(argv[i], "--form") == 0 && i + 1 < argc) {
       only_form = argv[++i];
       ParseMpcForm(only_form);   // throws ConfigError naming a bad value
+    } else if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
     } else if (std::strcmp(argv[i], "--no-ipopt") == 0) {
       ipopt = false;
     } else {
@@ -122,11 +127,17 @@ int main(int argc, char** argv) {
         int failures = 0;
         MpcResult r;
         for (size_t n = 0; n < inputs.size(); ++n) {
-          mpc.Solve(inputs[n], &r);
+          double f_best = 1e300, s_best = 1e300, t_best = 1e300;
+          for (int rep = 0; rep < repeat; ++rep) {
+            mpc.Solve(inputs[n], &r);
+            f_best = std::min(f_best, r.formulate_us);
+            s_best = std::min(s_best, r.solve_us);
+            t_best = std::min(t_best, r.formulate_us + r.solve_us);
+          }
           if (r.status != MpcStatus::kOk) ++failures;
-          f_us.push_back(r.formulate_us);
-          s_us.push_back(r.solve_us);
-          t_us.push_back(r.formulate_us + r.solve_us);
+          f_us.push_back(f_best);
+          s_us.push_back(s_best);
+          t_us.push_back(t_best);
           its.push_back(r.iterations);
           if (ipopt && n % 25 == 0) {
             const qp::QpResult q = reference->Solve(mpc.qp(), ref_sol);

@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 
-#include <Eigen/Cholesky>
 
 #include "core/check.h"
 #include "qp/mehrotra_ipm.h"
@@ -22,6 +21,68 @@ struct OffIdentity {
   int nnz = 0;
   std::array<int, kMaxNx * kMaxNx> row{}, col{};
   std::array<double, kMaxNx * kMaxNx> val{};
+};
+
+// H = L L' for the small H_uu (nu <= 12), unblocked. Eigen's LLT of a run-time size routes
+// the triangular solves with a matrix right-hand side through its blocked GEMM kernels, whose
+// setup costs more than the arithmetic at these sizes.
+class SmallCholesky {
+ public:
+  // False when H is not (numerically) positive definite.
+  bool Compute(const InputWeight& H) {
+    const int n = static_cast<int>(H.rows());
+    L_ = H;
+    inv_diag_.resize(n);
+    for (int j = 0; j < n; ++j) {
+      double d = L_(j, j);
+      for (int p = 0; p < j; ++p) d -= L_(j, p) * L_(j, p);
+      if (!(d > 0.0)) return false;   // also catches NaN
+      const double l = std::sqrt(d);
+      L_(j, j) = l;
+      inv_diag_[j] = 1.0 / l;
+      for (int i = j + 1; i < n; ++i) {
+        double v = L_(i, j);
+        for (int p = 0; p < j; ++p) v -= L_(i, p) * L_(j, p);
+        L_(i, j) = v * inv_diag_[j];
+      }
+    }
+    return true;
+  }
+  // X <- L^{-1} X (X: nu rows, any columns).
+  template <class M>
+  void SolveL(M& X) const {
+    const int n = static_cast<int>(L_.rows());
+    for (Eigen::Index c = 0; c < X.cols(); ++c) {
+      for (int i = 0; i < n; ++i) {
+        double v = X(i, c);
+        for (int p = 0; p < i; ++p) v -= L_(i, p) * X(p, c);
+        X(i, c) = v * inv_diag_[i];
+      }
+    }
+  }
+  // X <- X L^{-T} (X: nu columns), i.e. X' <- L^{-1} X': column operations on X.
+  template <class M>
+  void SolveLtRight(M& X) const {
+    const int n = static_cast<int>(L_.rows());
+    for (int i = 0; i < n; ++i) {
+      for (int p = 0; p < i; ++p) X.col(i) -= L_(i, p) * X.col(p);
+      X.col(i) *= inv_diag_[i];
+    }
+  }
+  // x <- L^{-T} x.
+  template <class V>
+  void SolveLt(V& x) const {
+    const int n = static_cast<int>(L_.rows());
+    for (int i = n - 1; i >= 0; --i) {
+      double v = x[i];
+      for (int p = i + 1; p < n; ++p) v -= L_(p, i) * x[p];
+      x[i] = v * inv_diag_[i];
+    }
+  }
+
+ private:
+  InputWeight L_;         // lower triangle used
+  InputVector inv_diag_;  // 1 / L_ii
 };
 
 // Dense products are cheaper per flop (vectorized, unrolled); sparse wins well below this.
@@ -57,7 +118,6 @@ class StagewiseSystem {
  public:
   using MatX = Eigen::Matrix<double, NX, NX, 0, kMaxNx, kMaxNx>;
   using MatXU = Eigen::Matrix<double, NX, Eigen::Dynamic, 0, kMaxNx, kMaxNu>;
-  using MatUX = Eigen::Matrix<double, Eigen::Dynamic, NX, 0, kMaxNu, kMaxNx>;
   using VecX = Eigen::Matrix<double, NX, 1, 0, kMaxNx, 1>;
   using MapX = Eigen::Map<const MatX>;
   using MapXU = Eigen::Map<const MatXU>;
@@ -173,7 +233,8 @@ class StagewiseSystem {
   }
 
   // Square-root form: with H_uu = L L' and Lbar = L^{-1} H_ux, K = -L^{-T} Lbar and
-  // P_k = Q_k + A' P A - Lbar' Lbar: one triangular solve per stage, symmetric updates.
+  // P_k = Q_k + A' P A - Lbar' Lbar: one triangular solve per stage, symmetric updates. Lbar is
+  // kept as its transpose LbarT_ (nx x nu).
   bool Factorize(const IpmVector& w) {
     if (N_ == 0) return true;
     P_ = MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_);
@@ -196,8 +257,7 @@ class StagewiseSystem {
         }
         pb_.noalias() = P_.lazyProduct(B(s));
         huu_.noalias() += B(s).transpose().lazyProduct(pb_);
-        llt_[k].compute(huu_);
-        if (llt_[k].info() != Eigen::Success) return false;
+        if (!llt_[k].Compute(huu_)) return false;
       }
       if (k == 0) break;   // x_0 is fixed: P_0 and K_0 are never used
       const OffIdentity& a = a_[a_index_[k]];
@@ -214,18 +274,19 @@ class StagewiseSystem {
       }
       P_ = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
       if (nu > 0) {
-        // H_ux = B' P A = (P B)' (I + N).
+        // Stored transposed, LbarT = Lbar' = H_ux' L^{-T} (nx x nu): its columns have the
+        // fixed length nx, so the products below vectorize along them.
+        // H_ux' = A' P B = (I + N') (P B).
         if (a.sparse) {
-          hux_ = pb_.transpose();
-          Lbar_[k] = hux_;
-          AddTimesN(a, hux_, Lbar_[k]);
+          LbarT_[k] = pb_;
+          for (int e = 0; e < a.nnz; ++e) LbarT_[k].row(a.col[e]) += a.val[e] * pb_.row(a.row[e]);
         } else {
-          Lbar_[k].noalias() = pb_.transpose().lazyProduct(A(s));
+          LbarT_[k].noalias() = A(s).transpose().lazyProduct(pb_);
         }
-        llt_[k].matrixL().solveInPlace(Lbar_[k]);
-        sym_.noalias() -= Lbar_[k].transpose().lazyProduct(Lbar_[k]);
+        llt_[k].SolveLtRight(LbarT_[k]);
+        sym_.noalias() -= LbarT_[k].lazyProduct(LbarT_[k].transpose());
       } else {
-        Lbar_[k].resize(0, nx_);
+        LbarT_[k].resize(nx_, 0);
       }
       // Symmetrize: rounding would otherwise let P drift from symmetric over the horizon.
       P_ += 0.5 * (sym_ + sym_.transpose());
@@ -244,7 +305,7 @@ class StagewiseSystem {
       if (nu > 0) {
         l_[k] = rhs.segment(u_begin_[k], nu);
         l_[k].noalias() += B(s).transpose().lazyProduct(p_);
-        llt_[k].matrixL().solveInPlace(l_[k]);
+        llt_[k].SolveL(l_[k]);
       } else {
         l_[k].resize(0);
       }
@@ -255,7 +316,7 @@ class StagewiseSystem {
       } else {
         tmp_x_.noalias() = A(s).transpose().lazyProduct(p_);
       }
-      if (nu > 0) tmp_x_.noalias() -= Lbar_[k].transpose().lazyProduct(l_[k]);
+      if (nu > 0) tmp_x_.noalias() -= LbarT_[k].lazyProduct(l_[k]);
       p_ = tmp_x_;
     }
     dx_.setZero(nx_);
@@ -265,8 +326,8 @@ class StagewiseSystem {
       auto d = du.segment(u_begin_[k], nu);
       if (nu > 0) {
         hu_ = l_[k];
-        if (k > 0) hu_.noalias() += Lbar_[k].lazyProduct(dx_);
-        llt_[k].matrixU().solveInPlace(hu_);
+        if (k > 0) hu_.noalias() += LbarT_[k].transpose().lazyProduct(dx_);
+        llt_[k].SolveLt(hu_);
         d = -hu_;
       }
       const OffIdentity& a = a_[a_index_[k]];
@@ -338,14 +399,13 @@ class StagewiseSystem {
 
   std::array<VecX, kMaxHorizon + 1> x_;
   std::array<VecX, kMaxHorizon> pi_;
-  std::array<Eigen::LLT<InputWeight>, kMaxHorizon> llt_;
-  std::array<MatUX, kMaxHorizon> Lbar_;
+  std::array<SmallCholesky, kMaxHorizon> llt_;
+  std::array<MatXU, kMaxHorizon> LbarT_;
   std::array<InputVector, kMaxHorizon> l_;
   ConstraintMatrix wd_ = ConstraintMatrix(kMaxNg, kMaxNu);
   MatX P_, pa_, sym_, wt_;
   MatXU pb_;
   InputWeight huu_;
-  MatUX hux_;
   VecX p_, dx_, tmp_x_;
   InputVector hu_;
 };

@@ -63,7 +63,10 @@ TEST(MpcProblem, CostAndConstraintsAreTheDerivedOnes) {
     const qp::QpStage& s = qp->stages[k];
     // Q_{k+1} = L, q_{k+1} = -L r_{k+1}, R_k = alpha I (mpc_problem.h).
     EXPECT_EQ((StateMat(s.Q) - StateMat(L.asDiagonal())).cwiseAbs().maxCoeff(), 0.0);
-    EXPECT_EQ((StateVec(s.q) + L.cwiseProduct(f.input.x_ref[k + 1])).cwiseAbs().maxCoeff(), 0.0);
+    // Compared entry by entry, not as q + L r: with FMA the compiler may fuse that sum and
+    // leave the rounding error of the product (1e-15) instead of an exact zero.
+    const StateVec q_expected = -L.cwiseProduct(f.input.x_ref[k + 1]);
+    EXPECT_TRUE(StateVec(s.q) == q_expected) << "stage " << k;
     EXPECT_EQ((s.R - w.force * qp::InputWeight::Identity(s.nu(), s.nu())).cwiseAbs().maxCoeff(), 0.0);
     for (int j = 0; j < s.nu() / 3; ++j) {
       EXPECT_EQ(s.lbu[3 * j + 2], f.config.f_min_n);
