@@ -2,8 +2,6 @@
 // issue 3 acceptance). This binary replaces malloc (Eigen's allocator) and the global
 // operator new / delete (the standard library's) with counting versions; the counting
 // window covers Solve() only (and, separately, the synthetic input builder).
-// tests/testing/allocation_counter.h counts operator new alone, which misses Eigen's
-// malloc: hence the fuller interposition here, as in tests/qp/qp_alloc_test.cc.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -16,84 +14,12 @@
 #include "mpc/mpc_solver.h"
 #include "mpc_test_util.h"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-// Out of line so a debugger can break on an allocation inside a counted window.
-[[gnu::noinline]] void AllocationSeen() { g_allocations.fetch_add(1); }
-void Count() {
-  if (g_counting.load(std::memory_order_relaxed)) AllocationSeen();
-}
-}  // namespace
-
-// Eigen allocates with malloc (aligned_malloc), the standard library with operator new:
-// interpose both. glibc's __libc_* entry points do the actual work.
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-
-void* malloc(std::size_t size) {
-  Count();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  Count();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  Count();
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(std::size_t align, std::size_t size) {
-  Count();
-  return __libc_memalign(align, size);
-}
-void* memalign(std::size_t align, std::size_t size) {
-  Count();
-  return __libc_memalign(align, size);
-}
-int posix_memalign(void** out, std::size_t align, std::size_t size) {
-  Count();
-  *out = __libc_memalign(align, size);
-  return *out ? 0 : 12;   // ENOMEM
-}
-void free(void* p) { __libc_free(p); }
-}
-
-void* operator new(std::size_t size) {
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  if (void* p = aligned_alloc(static_cast<std::size_t>(align), size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#include "../testing/allocation_counter.h"
 
 namespace alphred::mpc {
 namespace {
 
-class Window {
- public:
-  Window() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~Window() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
-};
+using Window = alphred::testing::AllocationWindow;
 
 // The counter sees both allocators (so a zero below means something).
 TEST(MpcAlloc, CounterSeesEigenAndNew) {
