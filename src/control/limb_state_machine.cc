@@ -60,10 +60,12 @@ void LimbStateMachine::Reset(LimbState state, double t_s, const Vec3& p_WF_m, do
   swing_start_s_ = t_s;
   Enter(state, in);
   had_contact_ = false;   // a reset stance has not yet seen its switch
+  t_landed_s_ = t_s;
   FillTarget(in);
 }
 
 void LimbStateMachine::Enter(LimbState next, const LimbInput& in) {
+  const LimbState previous = out_.state;
   out_.state = next;
   t_enter_s_ = in.t_s;
   p_enter_W_m_ = in.p_WF_m;
@@ -82,6 +84,8 @@ void LimbStateMachine::Enter(LimbState next, const LimbInput& in) {
     case LimbState::kStance:
     case LimbState::kEarlyTouchdown:
       had_contact_ = in.contact;
+      // ETD -> ST is the same contact: its landing time stays.
+      if (previous != LimbState::kEarlyTouchdown) t_landed_s_ = in.t_s;
       break;
     default:
       break;
@@ -92,7 +96,7 @@ void LimbStateMachine::Enter(LimbState next, const LimbInput& in) {
 
 bool LimbStateMachine::SpeedTrips(const LimbInput& in) const {
   const double ref = std::max(in.desired_speed_mps, config_.early_liftoff_min_speed_mps);
-  return in.v_BF_mps.norm() > config_.early_liftoff_speed_ratio * ref;
+  return in.v_WF_mps.norm() > config_.early_liftoff_speed_ratio * ref;
 }
 
 LimbState LimbStateMachine::Next(const LimbInput& in) {
@@ -100,19 +104,20 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
   const bool sw = in.contact;
   const double steady_s = in.t_s - reading_since_s_ + kTimeEps;
   const bool lost = !sw && steady_s >= config_.contact_loss_debounce_s;
+  // A lost contact that was never established (see the header): reach down again.
+  const bool bounced = !had_contact_ || in.t_s - t_landed_s_ + kTimeEps < config_.bounce_window_s;
   switch (out_.state) {
     case LimbState::kStance:
       if (!des) return LimbState::kLiftoff;                 // s2, s4
       // s3 is an early liftoff only if the foot was on the ground in this stance; a stance
       // that never saw its switch (a robot started or set down in the air) reaches down.
-      if (lost) return had_contact_ ? LimbState::kEarlyLiftoff : LimbState::kLateTouchdown;
+      if (lost) return bounced ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
       if (SpeedTrips(in)) return LimbState::kEarlyLiftoff;   // slip
       return LimbState::kStance;
     case LimbState::kEarlyTouchdown:
       if (des && sw) return LimbState::kStance;             // s1
-      if (des && lost) return LimbState::kEarlyLiftoff;     // s3
+      if (des && lost) return bounced ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;   // s3
       if (!des && lost) return LimbState::kSwing;           // s4
-      if (sw && SpeedTrips(in)) return LimbState::kEarlyLiftoff;
       return LimbState::kEarlyTouchdown;
     case LimbState::kLiftoff:
       if (des) return sw ? LimbState::kTouchdown : LimbState::kLateTouchdown;   // s1 / s3

@@ -7,7 +7,8 @@
 // plus the early-liftoff speed test (D 4.1.1) and time. Transitions (state --event--> state):
 //   ST  --s2, s4------------------------------> LO   the scheduled liftoff
 //   ST  --s3 for contact_loss_debounce_s------> ELO  the foot lost the ground
-//   ST  --|v_foot| > 2.5 max(|v_d|, floor)----> ELO  slipping (D 4.1.1)
+//                                                     (LTD if it bounced, see below)
+//   ST  --|v_WF| > 2.5 max(|v_d|, floor)------> ELO  slipping (D 4.1.1; ST only)
 //   LO  --swing phase >= 60 %-----------------> SW   (D 4.1.6; s2 stays in LO: push through)
 //   LO  --s1 / s3-----------------------------> TD / LTD  (the schedule ended the swing first)
 //   SW  --s1, s2 (rising edge)----------------> TD
@@ -17,7 +18,10 @@
 //   TD  --switch steady low for 5 ms----------> SW
 //   ETD --s1----------------------------------> ST   (D 4.1.4: the schedule caught up)
 //   ETD --s4 for contact_loss_debounce_s------> SW   (lifted again inside its swing time)
-//   ETD --s3 for contact_loss_debounce_s, or the speed test--> ELO
+//   ETD --s3 for contact_loss_debounce_s------> ELO  (LTD if it bounced; no speed test:
+//                                                     D 4.1.1 gives it to ST alone, and a
+//                                                     foot that has just landed is still
+//                                                     decelerating from its swing)
 //   LTD --s1 (rising edge)--------------------> TD   (D 4.1.5)
 //   LTD --s2, s4------------------------------> LO   (the whole stance was missed)
 //   ELO --s2, s4------------------------------> LO   (D 4.1.7: holds while contact is
@@ -32,9 +36,21 @@
 //           late_touchdown_max_depth_m (D 4.1.5);
 //   ELO     hold the entry point, zero velocity: in W this is D 4.1.7's "inverse of the
 //           desired velocity in x-y, z fixed" in B when the body tracks its command.
+// The slip test (D 4.1.1) measures the foot's velocity over the ground, v_WF (world): D
+// compares the foot's body-frame velocity with the desired body velocity, which is the same
+// test while the body tracks its command (a planted foot moves in B at -v_d) but fires on
+// every planted foot when the body does not: after a 0.7 m/s push (D 4.3.6.1) or while the
+// body rolls, a planted foot moves in B at the body's own speed plus w x p_BF. A foot that
+// moves over the ground is what slipping means, whatever the body does.
 // The early-liftoff floor: standing (|v_d| = 0) the 2.5x rule alone would fire on any foot
-// motion; planted feet move in B at the body's speed, so the floor (0.4 m/s, threshold
-// 1.0 m/s) sits above the 0.7 m/s pushes of D 4.3.6.1.
+// motion (and on estimation noise); the floor (0.4 m/s, threshold 1.0 m/s) keeps it quiet.
+// Bounces (beyond D): D 4.1.7's early liftoff is for a foot that *unexpectedly loses* a
+// contact it had; it then keeps the foot up for the rest of the stance. A foot that loses
+// the switch within bounce_window_s of being accepted by TD (or a reset stance that never
+// saw its switch) never had that contact: it bounced off on impact (the switch reports
+// ~5 ms late, so TD's 5 ms debounce can pass on the impact alone). It goes to LTD, reaching
+// down at its x-y to land again (then TD, ST), instead of leaving its diagonal without
+// support for the whole stance.
 // The ST/ETD contact-loss debounce (to ELO, and ETD to SW) is ours (D switches at once): a single low reading of a
 // 10 N switch under a lightly loaded stance foot should not drop it for the rest of the stance;
 // set it to 0 for D's behaviour.
@@ -65,6 +81,9 @@ const char* ShortName(LimbState state);
 struct LimbStateMachineConfig {
   double touchdown_debounce_s = 0.005;      // D 4.1.3: steady switch reading before deciding
   double contact_loss_debounce_s = 0.005;   // ST/ETD -> ELO needs the switch low this long
+  // A contact lost this soon after TD accepted it is a bounce (-> LTD, see above). At least
+  // the switch delay (5 ms) + TD debounce (5 ms) + a short flight; 0 for D's behaviour.
+  double bounce_window_s = 0.05;
   double early_touchdown_min_phase = 0.6;   // D 4.1.6: LO covers the first 60 % of the swing
   double early_liftoff_speed_ratio = 2.5;   // D 4.1.1
   double early_liftoff_min_speed_mps = 0.4; // floor on |v_d| in the ratio test (see above)
@@ -81,7 +100,9 @@ struct LimbInput {
   double time_to_touchdown_s = 0.0;     // schedule: until the next scheduled touchdown
   bool contact = true;                  // measured: foot switch or contact estimate
   Vec3 p_WF_m = Vec3::Zero();           // measured foot-sphere centre, world
-  Vec3 v_BF_mps = Vec3::Zero();         // foot velocity relative to the body, body frame (J qd)
+  // Foot velocity over the ground, world: v_WB + R_WB (w_B x p_BF + J qd); zero for a
+  // planted foot, whatever the body does.
+  Vec3 v_WF_mps = Vec3::Zero();
   double desired_speed_mps = 0.0;       // |v_d|, the commanded body speed
   Vec3 foothold_W_m = Vec3::Zero();     // planned foothold of the coming touchdown
 };
@@ -125,6 +146,7 @@ class LimbStateMachine {
   Vec3 p_enter_W_m_ = Vec3::Zero();   // foot position at entry (LTD, ELO)
   bool last_contact_ = true;      // previous switch reading
   bool had_contact_ = true;       // the switch has read high in the current stance
+  double t_landed_s_ = 0.0;       // when TD (or Reset) handed the foot to ST / ETD
   double reading_since_s_ = 0.0;  // when the switch last changed
 };
 

@@ -78,9 +78,11 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   const double desired_speed = std::hypot(in.command.vx_mps, in.command.vy_mps);
   // Support guard (beyond D): a stance leg whose swing is due keeps standing while fewer
   // than min_support other legs hold the ground (a pair that bounced on touchdown, say),
-  // for at most max_liftoff_delay of the swing; otherwise the robot would drop.
+  // for at most max_liftoff_delay of the swing; otherwise the robot would drop. A leg
+  // holds the ground when it is stance-owned and its switch reads contact: a foot that
+  // has bounced off is still ST / ETD until the 5 ms loss debounce passes.
   int supporting = 0;
-  for (int i = 0; i < kNumLimbs; ++i) supporting += limbs_[i].output().stance_owned ? 1 : 0;
+  for (int i = 0; i < kNumLimbs; ++i) supporting += limbs_[i].output().stance_owned && s.contact[i] ? 1 : 0;
   for (int i = 0; i < kNumLimbs; ++i) {
     st.q[i] = s.q_rad.segment<3>(3 * i);
     st.qd[i] = s.qd_radps.segment<3>(3 * i);
@@ -96,13 +98,15 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
       const bool others_support = supporting - 1 >= config_.min_support_legs;
       const bool late = st.phase[i].elapsed_s > config_.max_liftoff_delay * st.phase[i].duration_s;
       hold = !others_support && !late;
-      if (!hold) --supporting;   // this leg leaves the ground now
+      if (!hold && s.contact[i]) --supporting;   // this leg leaves the ground now
     }
     li.desired_contact = before_gait || st.phase[i].in_stance || hold;
     li.time_to_touchdown_s = before_gait ? 0.0 : st.phase[i].time_to_touchdown_s;
     li.contact = s.contact[i];
     li.p_WF_m = st.p_WF_m[i];
-    li.v_BF_mps = kinematics_.Jacobian(i, st.q[i]) * st.qd[i];
+    // Over the ground: the slip test of D 4.1.1 (see limb_state_machine.h).
+    const Vec3 v_BF = kinematics_.Jacobian(i, st.q[i]) * st.qd[i];
+    li.v_WF_mps = x.v_WB_mps + st.R_WB * (x.w_B_radps.cross(p_BF) + v_BF);
     li.desired_speed_mps = desired_speed;
     li.foothold_W_m = plan_.legs[i].num_steps > 0 ? plan_.legs[i].steps[0].p_W_m : st.p_WF_m[i];
     li.foothold_W_m.z() -= config_.swing_touchdown_depth_m;

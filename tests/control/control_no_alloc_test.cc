@@ -88,7 +88,7 @@ TEST(ControlNoAlloc, GaitPlannerStateMachinesAndSwingControlDoNotAllocate) {
       in.time_to_touchdown_s = ph.time_to_touchdown_s;
       in.contact = ph.in_stance;   // an ideal switch
       in.p_WF_m = p_WB + kin.FootPosition(i, q[i]);
-      in.v_BF_mps = kin.Jacobian(i, q[i]) * Vec3(0.1, 0.0, 0.0);
+      in.v_WF_mps = kin.Jacobian(i, q[i]) * Vec3(0.1, 0.0, 0.0);
       in.desired_speed_mps = fin.v_des_B_mps.norm();
       in.foothold_W_m = plan.legs[i].steps[0].p_W_m;
       const LimbOutput& out = fsm[i].Update(in);

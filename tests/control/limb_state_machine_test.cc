@@ -71,6 +71,7 @@ TEST_F(LimbFsmTest, StanceLiftsOffOnS4) {
 }
 TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffOnASteadyS3) {
   Start(LimbState::kStance);
+  EXPECT_EQ(StepFor(0.05, kDes, kSw), LimbState::kStance);    // past the bounce window
   EXPECT_EQ(StepFor(0.003, kDes, kNo), LimbState::kStance);   // a 3 ms blip is ignored
   EXPECT_EQ(Step(kDes, kSw), LimbState::kStance);
   EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kStance);   // low since the 1st of these 5 steps: 4 ms
@@ -81,7 +82,7 @@ TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffAtOnceWithoutTheLossDebounce) {
   c.contact_loss_debounce_s = 0.0;   // D's behaviour
   fsm_ = LimbStateMachine(c);
   Start(LimbState::kStance);
-  EXPECT_EQ(Step(kDes, kSw), LimbState::kStance);   // the switch has been seen in this stance
+  EXPECT_EQ(StepFor(0.05, kDes, kSw), LimbState::kStance);   // seen in this stance, past the bounce window
   EXPECT_EQ(Step(kDes, kNo), LimbState::kEarlyLiftoff);
 }
 TEST_F(LimbFsmTest, ResetStanceThatNeverSawItsSwitchReachesDown) {
@@ -96,17 +97,17 @@ TEST_F(LimbFsmTest, ResetStanceThatNeverSawItsSwitchReachesDown) {
 TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffWhenTheFootMovesFasterThan2_5TimesTheCommand) {
   Start(LimbState::kStance);
   in_.desired_speed_mps = 0.6;                 // threshold 1.5 m/s
-  in_.v_BF_mps = Vec3(1.49, 0.0, 0.0);
+  in_.v_WF_mps = Vec3(1.49, 0.0, 0.0);
   EXPECT_EQ(Step(kDes, kSw), LimbState::kStance);
-  in_.v_BF_mps = Vec3(1.2, 0.0, -0.95);        // |v| = 1.53
+  in_.v_WF_mps = Vec3(1.2, 0.0, -0.95);        // |v| = 1.53
   EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
 }
 TEST_F(LimbFsmTest, StandingStillTheEarlyLiftoffFloorApplies) {
   Start(LimbState::kStance);
   in_.desired_speed_mps = 0.0;                 // floor 0.4 m/s -> threshold 1.0 m/s
-  in_.v_BF_mps = Vec3(0.0, 0.7, 0.0);          // a planted foot under a 0.7 m/s push
+  in_.v_WF_mps = Vec3(0.0, 0.7, 0.0);
   EXPECT_EQ(Step(kDes, kSw), LimbState::kStance);
-  in_.v_BF_mps = Vec3(0.0, 1.01, 0.0);
+  in_.v_WF_mps = Vec3(0.0, 1.01, 0.0);
   EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
 }
 
@@ -193,13 +194,50 @@ TEST_F(LimbFsmTest, EarlyTouchdownReturnsToSwingOnASteadyS4) {
 }
 TEST_F(LimbFsmTest, EarlyTouchdownGoesToEarlyLiftoffOnASteadyS3) {
   Start(LimbState::kEarlyTouchdown);
+  EXPECT_EQ(StepFor(0.05, kNo, kSw), LimbState::kEarlyTouchdown);   // loaded, past the bounce window
   EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kEarlyTouchdown);
   EXPECT_EQ(Step(kDes, kNo), LimbState::kEarlyLiftoff);
 }
-TEST_F(LimbFsmTest, EarlyTouchdownGoesToEarlyLiftoffOnSlip) {
+// D 4.1.1: the speed transition is the stance state's alone. A foot that has just landed
+// early is still decelerating from its swing (after a push, at well over the threshold).
+TEST_F(LimbFsmTest, EarlyTouchdownHasNoSpeedTest) {
   Start(LimbState::kEarlyTouchdown);
-  in_.v_BF_mps = Vec3(1.1, 0.0, 0.0);
-  EXPECT_EQ(Step(kNo, kSw), LimbState::kEarlyLiftoff);
+  in_.v_WF_mps = Vec3(1.8, 0.0, 0.0);   // 1.8x the standing threshold
+  EXPECT_EQ(StepFor(0.02, kNo, kSw), LimbState::kEarlyTouchdown);
+  // The same reading in ST is a slip.
+  Start(LimbState::kStance);
+  EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
+}
+
+// --- bounces: a contact lost right after TD accepted it was never established ---
+TEST_F(LimbFsmTest, StanceThatBouncesOffRightAfterTouchdownReachesDown) {
+  TouchDown(kDes);
+  ASSERT_EQ(StepFor(0.005, kDes, kSw), LimbState::kStance);   // TD passed on the impact, t = 6 ms
+  EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kStance);   // off the ground again
+  EXPECT_EQ(Step(kDes, kNo), LimbState::kLateTouchdown);      // 5 ms low, 6 ms after ST: a bounce
+  EXPECT_EQ(Step(kDes, kSw), LimbState::kTouchdown);          // lands again
+}
+TEST_F(LimbFsmTest, EarlyTouchdownThatBouncesOffReachesDownOnceContactIsDesired) {
+  TouchDown(kNo);
+  ASSERT_EQ(StepFor(0.005, kNo, kSw), LimbState::kEarlyTouchdown);
+  EXPECT_EQ(StepFor(0.010, kDes, kNo), LimbState::kLateTouchdown);
+}
+TEST_F(LimbFsmTest, TheBounceWindowRunsFromTheTouchdownNotFromEtdToSt) {
+  TouchDown(kNo);
+  ASSERT_EQ(StepFor(0.005, kNo, kSw), LimbState::kEarlyTouchdown);   // landed at t = 6 ms
+  ASSERT_EQ(StepFor(0.040, kNo, kSw), LimbState::kEarlyTouchdown);
+  ASSERT_EQ(Step(kDes, kSw), LimbState::kStance);                    // t = 47 ms, same contact
+  EXPECT_EQ(StepFor(0.010, kDes, kSw), LimbState::kStance);
+  // Lost at 58 ms, confirmed at 63 ms: 57 ms after landing (not 16 ms after ST): a real loss.
+  EXPECT_EQ(StepFor(0.006, kDes, kNo), LimbState::kEarlyLiftoff);
+}
+TEST_F(LimbFsmTest, WithoutTheBounceWindowALossAfterTouchdownIsAnEarlyLiftoff) {
+  LimbStateMachineConfig c;
+  c.bounce_window_s = 0.0;   // D's behaviour
+  fsm_ = LimbStateMachine(c);
+  TouchDown(kDes);
+  ASSERT_EQ(StepFor(0.005, kDes, kSw), LimbState::kStance);
+  EXPECT_EQ(StepFor(0.006, kDes, kNo), LimbState::kEarlyLiftoff);
 }
 
 // --- LTD ---
