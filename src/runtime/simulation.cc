@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
@@ -71,7 +72,10 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     mpc.backend = s.mpc.backend == MpcBackend::kIpopt   ? qp::QpBackendKind::kIpopt
                   : s.mpc.backend == MpcBackend::kDense ? qp::QpBackendKind::kDense
                                                         : qp::QpBackendKind::kRiccati;
-    if (s.mpc.backend == MpcBackend::kIpopt) mpc.deadline_us = 1e9;   // the reference is slow by design
+    // Lockstep simulation: simulated time stands still while the MPC computes, so a
+    // wall-clock deadline would only make runs depend on the machine's load (and break the
+    // bit-for-bit determinism). Deadlines belong to real-time mode.
+    mpc.deadline_us = 1e12;
     auto stance = std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, loco.gait_start_s,
                                               s.duration_s * s.mpc.rate_hz);
     return std::make_unique<LocomotionController>(p, loco, std::move(stance), s.duration_s * kLegControlRateHz);

@@ -1,5 +1,6 @@
 // Acceptance scenarios (issue 3, D 4.3.6): each runs the scenario file under scenarios/ in
 // simulation and checks the criterion its header states.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -49,6 +50,51 @@ TEST(MpcScenarios, FlyingTrotReaches1MetrePerSecond) {
   const ScenarioRun r = Simulate("mpc_flying_trot");
   EXPECT_FALSE(r.metrics.fell) << r.metrics.fall_reason << " at " << r.metrics.fall_time_s;
   EXPECT_GE(MeanSpeed(r.sim->log(), r.metrics.sim_time_s - 3.0, r.metrics.sim_time_s), 0.95);
+}
+
+// Largest horizontal speed of the base over [t0, t1] from the log, m/s.
+double MaxSpeed(const LogBuffer& log, double t0, double t1) {
+  const int t = log.Column("t_s"), vx = log.Column("vx_W_mps"), vy = log.Column("vy_W_mps");
+  double m = 0;
+  for (std::size_t i = 0; i < log.rows(); ++i) {
+    const double ti = log.value(i, t);
+    if (ti >= t0 && ti <= t1) m = std::max(m, std::hypot(log.value(i, vx), log.value(i, vy)));
+  }
+  return m;
+}
+
+TEST(MpcScenarios, PushRecovery) {
+  // D 4.3.6.1: +0.7 m/s in +Y at 3 s, -0.7 m/s in -Y at 5.5 s while trotting in place; 1.5 s
+  // after each push the speed stays within 0.1 m/s of the command (zero) until the next.
+  const ScenarioRun r = Simulate("mpc_push");
+  EXPECT_FALSE(r.metrics.fell) << r.metrics.fall_reason << " at " << r.metrics.fall_time_s;
+  const LogBuffer& log = r.sim->log();
+  EXPECT_GT(MaxSpeed(log, 3.0, 3.1), 0.5);   // the push happened
+  EXPECT_LE(MaxSpeed(log, 3.0 + 1.5, 5.5 - 0.01), 0.1);
+  EXPECT_GT(MaxSpeed(log, 5.5, 5.6), 0.5);
+  EXPECT_LE(MaxSpeed(log, 5.5 + 1.5, r.metrics.sim_time_s), 0.1);
+}
+
+TEST(MpcScenarios, FastTrotAt1_5) {
+  // Beyond D 4.3.6.2's 1.0 m/s: trot at 1.5 m/s without a fall.
+  const ScenarioRun r = Simulate("mpc_fast_trot");
+  EXPECT_FALSE(r.metrics.fell) << r.metrics.fall_reason << " at " << r.metrics.fall_time_s;
+  EXPECT_NEAR(r.metrics.sim_time_s, 10.0, 1e-6);
+  EXPECT_GE(MeanSpeed(r.sim->log(), r.metrics.sim_time_s - 3.0, r.metrics.sim_time_s), 1.4);
+}
+
+TEST(MpcScenarios, MpcRunsAreDeterministic) {
+  // Lockstep simulation: the same scenario and seed give the same log, bit for bit, with the
+  // MPC in the loop too (no wall-clock deadline in simulated time).
+  const ScenarioRun a = Simulate("mpc_push");
+  const ScenarioRun b = Simulate("mpc_push");
+  const LogBuffer& la = a.sim->log();
+  const LogBuffer& lb = b.sim->log();
+  ASSERT_EQ(la.rows(), lb.rows());
+  ASSERT_GT(la.rows(), 100u);
+  for (std::size_t i = 0; i < la.rows(); ++i)
+    for (std::size_t c = 0; c < la.columns(); ++c)
+      ASSERT_EQ(la.value(i, c), lb.value(i, c)) << "row " << i << " column " << la.name(c);
 }
 
 TEST(MpcScenarios, HeavyFeetSwingDynamicsHelp) {
