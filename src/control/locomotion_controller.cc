@@ -8,7 +8,7 @@
 namespace alphred {
 
 LocomotionController::LocomotionController(const RobotParams& params, const LocomotionConfig& config,
-                                           std::unique_ptr<StanceStrategy> stance, double /*expected_calls*/)
+                                           std::unique_ptr<StanceStrategy> stance)
     : params_(params),
       config_(config),
       kinematics_(params),

@@ -79,7 +79,7 @@ struct LocomotionConfig {
 class LocomotionController final : public Controller {
  public:
   LocomotionController(const RobotParams& params, const LocomotionConfig& config,
-                       std::unique_ptr<StanceStrategy> stance, double expected_calls);
+                       std::unique_ptr<StanceStrategy> stance);
 
   const char* name() const override { return stance_->name(); }
   void Update(const ControlInput& in, hal::JointCommand& out) override;

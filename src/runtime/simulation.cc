@@ -78,7 +78,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     mpc.deadline_us = 1e12;
     auto stance = std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, loco.gait_start_s,
                                               s.duration_s * s.mpc.rate_hz);
-    return std::make_unique<LocomotionController>(p, loco, std::move(stance), s.duration_s * kLegControlRateHz);
+    return std::make_unique<LocomotionController>(p, loco, std::move(stance));
   }
   throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) +
                                               "' is not available in this build yet (use stand or mpc)");
