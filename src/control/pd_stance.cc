@@ -1,0 +1,85 @@
+#include "control/pd_stance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/so3.h"
+
+namespace alphred {
+
+namespace {
+double SignOf(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+}  // namespace
+
+PdStance::PdStance(const RobotParams& params, const PdStanceConfig& config)
+    : config_(config), dynamics_(params), total_mass_kg_(params.total_mass_kg) {
+  const ModePose& pose = params.ModePoseByName(config.mode);
+  pose_height_m_ = pose.base_height_m;
+  const LegKinematics& kin = dynamics_.kinematics();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    p0z_nominal_m_[i] = pose.foot_pos_B_m[i].z();
+    const Vec3& r = kin.p_BH(i);
+    sigma_[i] = Vec2(SignOf(r.y()), -SignOf(r.x()));
+  }
+}
+
+void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) {
+  const double dt = started_ ? std::max(0.0, s.t_s - last_t_s_) : 0.0;
+  last_t_s_ = s.t_s;
+  started_ = true;
+
+  const LegKinematics& kin = dynamics_.kinematics();
+  int n_stance = 0;
+  for (int i = 0; i < kNumLimbs; ++i) n_stance += s.limb[i]->output().stance_owned ? 1 : 0;
+  const Vec3 g_B = GravityInBody(s.R_WB);
+  const Vec3 f_ff = n_stance > 0 ? Vec3(total_mass_kg_ * g_B / n_stance) : Vec3::Zero();
+
+  // Roll / pitch error against a level frame with the body's own yaw (s = diag(1, 1, 0)).
+  const Mat3 R_WD = RotationFromRollPitchYaw(0.0, 0.0, YawOf(s.R_WB));
+  const Vec3 psi = AttitudeError(R_WD, s.R_WB);
+  const Vec2 att = config_.kp_attitude_nprad.cwiseProduct(psi.head<2>()) +
+                   config_.kd_attitude_nsprad.cwiseProduct(s.w_B_radps.head<2>());
+  const Vec3 v_d(s.command.vx_mps, s.command.vy_mps, 0.0);
+  const Vec3 w_d(0.0, 0.0, s.command.yaw_rate_radps);
+  const double height_shift_m = pose_height_m_ - s.height_des_m;   // higher body: feet lower in B
+
+  for (int i = 0; i < kNumLimbs; ++i) {
+    PdLegOutput& leg = legs_[i];
+    if (!s.limb[i]->output().stance_owned) {
+      leg.active = false;
+      continue;
+    }
+    const Vec3& q = s.q[i];
+    const Vec3 p = kin.FootPosition(i, q);
+    const Mat3 J = kin.Jacobian(i, q);
+    const Vec3 pd = J * s.qd[i];
+    if (!leg.active) {
+      leg.x_ref_B_m = p;   // latch where the foot landed
+    } else {
+      // Inverse of the desired body motion: translate at -v_d, rotate at -yaw_rate about
+      // the body origin (exact rotation over dt).
+      const double a = -s.command.yaw_rate_radps * dt;
+      const double c = std::cos(a), sn = std::sin(a);
+      const Vec3 x = leg.x_ref_B_m;
+      leg.x_ref_B_m.x() = c * x.x() - sn * x.y() - v_d.x() * dt;
+      leg.x_ref_B_m.y() = sn * x.x() + c * x.y() - v_d.y() * dt;
+    }
+    leg.active = true;
+    leg.x_ref_B_m.z() = p.z();
+    leg.v_ref_B_mps = -(v_d + w_d.cross(leg.x_ref_B_m));
+    leg.v_ref_B_mps.z() = pd.z();
+
+    const Vec3 m_diag = dynamics_.SwingScaling(q).diagonal();
+    const Vec2 f_xy = config_.kp_xy.cwiseProduct(m_diag.head<2>()).cwiseProduct((leg.x_ref_B_m - p).head<2>()) +
+                      config_.kd_xy_nspm.cwiseProduct((leg.v_ref_B_mps - pd).head<2>());
+    const double p0z = p0z_nominal_m_[i] + height_shift_m;
+    leg.dz_height_n = config_.kp_height_npm * (p0z - p.z()) - config_.kd_height_nspm * pd.z();
+    leg.dz_attitude_n = sigma_[i].dot(att);
+    leg.f_ff_B_n = f_ff;
+    leg.f_B_n = Vec3(f_xy.x(), f_xy.y(), leg.dz_height_n + leg.dz_attitude_n) + f_ff;
+    leg.tau_nm = J.transpose() * leg.f_B_n;
+    (*tau_nm)[i] = leg.tau_nm;
+  }
+}
+
+}  // namespace alphred

@@ -1,0 +1,106 @@
+// PdStance: the position PD stance control of D 4.2, D (4.11), in torque mode, for the
+// stance-owned legs (ST, ETD) of LocomotionController.
+//
+// Per stance-owned leg i, in the body frame B (foot-sphere centre p = p_BF(q), pd = J qd):
+//  x-y  the foot follows the inverse of the desired body motion (D 4.2): a target x_ref,
+//       latched at the foot when the leg becomes stance-owned, moves at
+//         v_ref = -(v_d + w_d x x_ref),  v_d = (vx, vy, 0) commanded, w_d = (0, 0, yaw_rate),
+//       i.e. it translates at -v_d and rotates at -yaw_rate about the body origin; it is
+//       tracked with the D (4.5) stiffness, f_xy = K_p M (x_ref - p) + K_d (v_ref - pd) on x
+//       and y, M = diag(H(q)) (LegDynamics::SwingScaling).
+//  z    D (4.11), the change of limb length, here a force along z_B (N):
+//         dz_i = k_ph (p0z_i - p_z) - k_dh pd_z + sigma_i . (K_pr psi_e + K_dr w_B)_{x,y}
+//       p0z_i the nominal foot z of the mode pose, shifted by the commanded height;
+//       psi_e = AttitudeError(R_WD, R_WB) (so3.h) with R_WD = Rz(yaw of R_WB): desired roll
+//       and pitch zero, no yaw correction (D's s = diag(1, 1, 0)); w_B the body rate.
+//  feed-forward  the weight share f_ff = m_total g_B / n_stance (g_B = GravityInBody(R_WB),
+//       n_stance the number of stance-owned legs): the force the leg applies to the foot to
+//       carry its share of the robot.
+//  torque  tau_i = J^T (f_xy, dz_i) + J^T f_ff    (the J^T f of D (4.5); tau = J^T f means f
+//       is the force the leg exerts on its foot, so -f acts on the body at the hip).
+//
+// Signs (dz > 0 pulls the foot up towards the body, i.e. shortens the limb; dz < 0 pushes it
+// down, lengthening the limb and raising the body at that corner):
+//  height  body too low: the foot sits higher in B than nominal (p_z > p0z), dz < 0 pushes
+//          down. Body falling: the planted foot rises in B (pd_z > 0), so the damping term is
+//          -k_dh pd_z. D writes +k_dh pd_z; with positive gains that is the unstable sign
+//          unless pd_z is read as the rate of limb lengthening, so here k_dh > 0 damps.
+//  roll    R_WB = Rx(phi), phi > 0 lifts the body's +y side (Rx maps +y to (0, cos, sin)), and
+//          psi_e = (phi, 0, 0). To level it the +y limbs shorten (dz > 0) and the -y limbs
+//          lengthen (dz < 0): sigma_i,x = sign(y of hip i). The body then feels -dz at the hip,
+//          a torque y (-dz) < 0 about x: restoring.
+//  pitch   R_WB = Ry(theta), theta > 0 lowers the body's +x side (Ry maps +x to (cos, 0, -sin)),
+//          psi_e = (0, theta, 0). The +x limbs lengthen (push down, dz < 0), the -x limbs
+//          shorten: sigma_i,y = -sign(x of hip i). Torque on the body about y: -x (-dz) < 0.
+//  In general a small body rotation psi lifts the body point r by (psi x r)_z =
+//  psi_x r_y - psi_y r_x; sigma_i = (sign r_y, -sign r_x) undoes it with equal gain
+//  magnitudes on all limbs (D 4.2: "the same magnitude, differing in sign").
+//  Rates enter like the errors (a body rolling at w_x > 0 is treated like phi > 0).
+//  D (4.11) writes s (K_pr log(R_d R^T) - K_dr w): log(R_d R^T) = -R_d psi_e, so D's form is
+//  -(K_pr psi_e + K_dr w) to first order, and D's per-limb sign matrices are -sigma_i.
+//  For ALPHRED-2 (limb1 +x+y, limb2 -x+y, limb3 -x-y, limb4 +x-y):
+//    sigma = (+1,-1), (+1,+1), (-1,+1), (-1,-1).
+//
+// Position mode (dz as a z velocity, D 4.2) is not implemented.
+// Compute() allocates nothing and throws nothing.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "control/locomotion_controller.h"
+#include "model/leg_dynamics.h"
+#include "model/robot_params.h"
+
+namespace alphred {
+
+struct PdStanceConfig {
+  std::string mode = "dynamic";          // nominal stance pose giving p0z (kModePoseNames)
+  double kp_height_npm = 1500.0;         // k_ph, N/m
+  double kd_height_nspm = 100.0;         // k_dh, N s/m
+  Vec2 kp_attitude_nprad = Vec2(300.0, 300.0);   // diag K_pr (roll, pitch), N/rad
+  Vec2 kd_attitude_nsprad = Vec2(30.0, 30.0);    // diag K_dr (roll, pitch), N s/rad
+  // x-y tracking of the inverse-velocity target with D (4.5): K_p (scaled by diag H), K_d.
+  Vec2 kp_xy = Vec2(20000.0, 20000.0);   // N/(m kg m^2)
+  Vec2 kd_xy_nspm = Vec2(60.0, 60.0);    // N s/m
+};
+
+// What the last Compute() did for one leg (diagnostics and tests).
+struct PdLegOutput {
+  bool active = false;                 // stance-owned in the last Compute()
+  Vec3 x_ref_B_m = Vec3::Zero();       // foot target (x, y tracked; z = measured)
+  Vec3 v_ref_B_mps = Vec3::Zero();
+  double dz_height_n = 0.0;            // k_ph (p0z - p_z) - k_dh pd_z
+  double dz_attitude_n = 0.0;          // sigma_i . (K_pr psi_e + K_dr w_B)
+  Vec3 f_ff_B_n = Vec3::Zero();        // weight share
+  Vec3 f_B_n = Vec3::Zero();           // total force: (f_xy, dz) + f_ff
+  Vec3 tau_nm = Vec3::Zero();          // J^T f_B
+};
+
+class PdStance final : public StanceStrategy {
+ public:
+  // Copies the kinematics, dynamics and mode pose (may allocate; throws ConfigError on an
+  // unknown mode).
+  PdStance(const RobotParams& params, const PdStanceConfig& config);
+
+  const char* name() const override { return "pd"; }
+  void Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) override;
+
+  // The per-limb sign pattern sigma_i (roll, pitch) documented above.
+  const Vec2& attitude_signs(int limb) const { return sigma_[limb]; }
+  const PdLegOutput& leg(int limb) const { return legs_[limb]; }
+  const PdStanceConfig& config() const { return config_; }
+
+ private:
+  PdStanceConfig config_;
+  LegDynamics dynamics_;
+  double total_mass_kg_;
+  double pose_height_m_;
+  std::array<double, kNumLimbs> p0z_nominal_m_{};
+  std::array<Vec2, kNumLimbs> sigma_{};
+  std::array<PdLegOutput, kNumLimbs> legs_{};
+  double last_t_s_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace alphred
