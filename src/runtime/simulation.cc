@@ -9,6 +9,7 @@
 
 #include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
+#include "control/pd_stance.h"
 #include "control/stand_controller.h"
 #include "gait/gait_schedule.h"
 #include "mpc/mpc_config.h"
@@ -80,8 +81,20 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
                                               s.duration_s * s.mpc.rate_hz);
     return std::make_unique<LocomotionController>(p, loco, std::move(stance));
   }
-  throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) +
-                                              "' is not available in this build yet (use stand or mpc)");
+  if (s.controller == ControllerKind::kPd) {
+    if (s.pd.mode != PdOutput::kTorque)
+      throw ConfigError(s.file, "pd.mode", "'position' is not available in this build yet (use torque)");
+    *rate_hz = s.pd.rate_hz;   // D 2.3: the position PD controller runs at 700 Hz
+    LocomotionConfig loco;
+    loco.mode = ModePoseName(s.mode);
+    loco.gait = ParseGaitType(ToString(s.gait.name));
+    loco.stance_s = s.gait.stance_s;
+    loco.swing_s = s.gait.swing_s;
+    PdStanceConfig pd;
+    pd.mode = loco.mode;
+    return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
+  }
+  throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) + "' is not available");
 }
 
 }  // namespace
