@@ -1,7 +1,6 @@
 // STYLE 11: one control cycle of gait schedule + horizon prediction + footstep planner +
 // four limb state machines + swing control allocates no heap memory. This binary replaces
-// the global operator new to count (as tests/model/no_alloc_test.cc does; self-contained so
-// this test does not depend on another binary's helper).
+// malloc and the global operator new to count (tests/testing/allocation_counter.h).
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -15,33 +14,12 @@
 #include "model/leg_kinematics.h"
 #include "model/robot_params.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "../testing/allocation_counter.h"
 
 namespace alphred {
 namespace {
 
-// Allocations since construction.
-class AllocationWindow {
- public:
-  AllocationWindow() : start_(g_allocations.load()) {}
-  long count() const { return g_allocations.load() - start_; }
-
- private:
-  long start_;
-};
+using testing::AllocationWindow;
 
 TEST(ControlNoAlloc, CounterSeesAllocations) {
   AllocationWindow window;

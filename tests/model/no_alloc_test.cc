@@ -1,5 +1,6 @@
 // STYLE 11: kinematics and dynamics evaluation allocate no heap memory. The test binary's
-// global operator new counts allocations; the count must not move across the calls.
+// malloc and operator new count allocations (tests/testing/allocation_counter.h); the count
+// must not move across the calls.
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -10,17 +11,7 @@
 #include "model/leg_kinematics.h"
 #include "mujoco_fixture.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "../testing/allocation_counter.h"
 
 namespace alphred {
 namespace {
@@ -32,11 +23,13 @@ TEST(ModelNoAlloc, EvaluationFunctionsDoNotAllocate) {
   const Vec3 q(0.1, 0.7, 1.3), qd(0.5, -1.0, 2.0), g_B(0.3, -0.2, -kGravity);
   Vec3 sink = Vec3::Zero();
   // The counter sees allocations (else the test below could not fail).
-  const long probe = g_allocations.load();
-  void* volatile probe_block = ::operator new(16);
-  ::operator delete(probe_block);
-  ASSERT_EQ(g_allocations.load() - probe, 1);
-  const long before = g_allocations.load();
+  {
+    testing::AllocationWindow probe;
+    void* volatile probe_block = ::operator new(16);
+    ::operator delete(probe_block);
+    ASSERT_EQ(probe.count(), 1);
+  }
+  testing::AllocationWindow window;
   for (int limb = 0; limb < kNumLimbs; ++limb) {
     const Vec3 p = kin.FootPosition(limb, q);
     Vec3 q_ik, tau;
@@ -50,7 +43,7 @@ TEST(ModelNoAlloc, EvaluationFunctionsDoNotAllocate) {
     sink[0] += static_cast<double>(ik == IkStatus::kOk) + static_cast<double>(ff == FeedForwardStatus::kOk) +
                ActuatorTorqueLimit(params.actuator, qd[0], tau[0]);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(window.count(), 0);
   EXPECT_TRUE(sink.allFinite());
 }
 
