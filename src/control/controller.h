@@ -47,6 +47,18 @@ class Controller {
   virtual const TimingBuffer* solve_timings() const { return nullptr; }
   // True once the controller has given up and holds a safe damping stand.
   virtual bool in_safe_stand() const { return false; }
+  // Probability that each foot is on the ground, for the state estimator. Controllers
+  // without a contact estimator report the switches of their last input (1 or 0).
+  virtual std::array<double, kNumLimbs> contact_probability() const { return last_switches_; }
+
+ protected:
+  // Call at the start of Update() so the default contact_probability() has something to say.
+  void RememberSwitches(const hal::SensorFrame& s) {
+    for (int i = 0; i < kNumLimbs; ++i) last_switches_[i] = s.contact[i] ? 1.0 : 0.0;
+  }
+
+ private:
+  std::array<double, kNumLimbs> last_switches_{};
 };
 
 }  // namespace alphred

@@ -37,6 +37,7 @@ void LocomotionController::Start(const ControlInput& in) {
 }
 
 void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
+  RememberSwitches(*in.sensors);
   if (!started_) Start(in);
   if (safe_stand_ || stance_->wants_safe_stand()) {
     SafeStand(in, out);

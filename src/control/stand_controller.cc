@@ -27,6 +27,7 @@ StandController::StandController(const RobotParams& params, const std::string& m
       pose_(params.ModePoseByName(mode)) {}
 
 void StandController::Update(const ControlInput& in, hal::JointCommand& out) {
+  RememberSwitches(*in.sensors);
   const hal::SensorFrame& s = *in.sensors;
   const BodyState& x = *in.state;
   if (!started_) {

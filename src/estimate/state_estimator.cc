@@ -4,9 +4,10 @@
 
 namespace alphred {
 
-void GroundTruthEstimator::Update(const hal::SensorFrame& sensors, const hal::GroundTruth* truth) {
+void GroundTruthEstimator::Update(const EstimatorInput& in) {
+  const hal::GroundTruth* truth = in.truth;
   ALPHRED_CHECK(truth != nullptr, "the ground-truth estimator needs a simulated robot");
-  state_.t_s = sensors.t_s;
+  state_.t_s = in.sensors->t_s;
   state_.p_WB_m = truth->p_WB_m;
   state_.q_WB = truth->q_WB;
   state_.v_WB_mps = truth->v_WB_mps;

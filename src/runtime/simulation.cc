@@ -119,7 +119,7 @@ Simulation::Simulation(const Scenario& scenario)
   est_timing_.us.assign(static_cast<std::size_t>(std::ceil(scenario.duration_s * scenario.estimator_rate_hz)) + 2, 0.0f);
   velocity_command_ = CommandAt(0.0);
   // Start from a consistent state: the estimator has seen the first readings.
-  estimator_->Update(robot_->sensors(), robot_->ground_truth());
+  UpdateEstimator();
 }
 
 VelocityCommand Simulation::CommandAt(double t) const {
@@ -140,7 +140,7 @@ void Simulation::Tick() {
   }
   if (estimator_div_.Due(tick_)) {
     const auto t0 = Clock::now();
-    estimator_->Update(robot_->sensors(), robot_->ground_truth());
+    UpdateEstimator();
     est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
   if (controller_div_.Due(tick_)) {
@@ -161,6 +161,16 @@ void Simulation::Tick() {
   ++tick_;
   metrics_.Add(*robot_->ground_truth(), velocity_command_, controller_->reference(), robot_->motor_torque_nm(),
                robot_->positive_power_w(), robot_->tick_s());
+}
+
+void Simulation::UpdateEstimator() {
+  EstimatorInput in;
+  in.sensors = &robot_->sensors();
+  in.truth = robot_->ground_truth();
+  in.contact_probability = controller_->contact_probability();
+  if (tick_ == 0)   // the controller has not run yet: the switches speak
+    for (int i = 0; i < kNumLimbs; ++i) in.contact_probability[i] = in.sensors->contact[i] ? 1.0 : 0.0;
+  estimator_->Update(in);
 }
 
 bool Simulation::Done() const {

@@ -44,6 +44,7 @@ class Simulation {
   bool WriteTimingCsv(const std::string& path) const;
 
  private:
+  void UpdateEstimator();
   void LogRow();
   VelocityCommand CommandAt(double t) const;
 
