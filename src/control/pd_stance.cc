@@ -42,6 +42,11 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
   const Vec3 v_d(s.command.vx_mps, s.command.vy_mps, 0.0);
   const Vec3 w_d(0.0, 0.0, s.command.yaw_rate_radps);
   const double height_shift_m = pose_height_m_ - s.height_des_m;   // higher body: feet lower in B
+  const double yaw_moment_nm = std::clamp(config_.kd_yaw_rate_nmsprad * (s.command.yaw_rate_radps - s.w_B_radps.z()),
+                                          -config_.max_yaw_moment_nm, config_.max_yaw_moment_nm);
+  double sum_r2 = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i)
+    if (s.limb[i]->output().stance_owned) sum_r2 += kin.FootPosition(i, s.q[i]).head<2>().squaredNorm();
 
   for (int i = 0; i < kNumLimbs; ++i) {
     PdLegOutput& leg = legs_[i];
@@ -72,11 +77,18 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
     const Vec3 m_diag = dynamics_.SwingScaling(q).diagonal();
     const Vec2 f_xy = config_.kp_xy.cwiseProduct(m_diag.head<2>()).cwiseProduct((leg.x_ref_B_m - p).head<2>()) +
                       config_.kd_xy_nspm.cwiseProduct((leg.v_ref_B_mps - pd).head<2>());
+    Vec2 f_yaw = sum_r2 > 1e-6 ? Vec2(-yaw_moment_nm / sum_r2 * Vec2(-p.y(), p.x())) : Vec2::Zero();
     const double p0z = p0z_nominal_m_[i] + height_shift_m;
     leg.dz_height_n = config_.kp_height_npm * (p0z - p.z()) - config_.kd_height_nspm * pd.z();
     leg.dz_attitude_n = sigma_[i].dot(att);
     leg.f_ff_B_n = f_ff;
-    leg.f_B_n = Vec3(f_xy.x(), f_xy.y(), leg.dz_height_n + leg.dz_attitude_n) + f_ff;
+    const double f_z_n = leg.dz_height_n + leg.dz_attitude_n + f_ff.z();
+    // The yaw share gives way first when the foot's tangential force would leave the
+    // fraction `yaw_friction_use` of its friction cone (-f_z is how hard the leg pushes down).
+    const double allowed_n = config_.yaw_friction_use * std::max(0.0, -f_z_n);   // f_z < 0: the leg pushes its foot down
+    const double f_yaw_n = f_yaw.norm();
+    if (f_yaw_n > allowed_n) f_yaw *= allowed_n / f_yaw_n;
+    leg.f_B_n = Vec3(f_xy.x() + f_yaw.x(), f_xy.y() + f_yaw.y(), leg.dz_height_n + leg.dz_attitude_n) + f_ff;
     leg.tau_nm = J.transpose() * leg.f_B_n;
     (*tau_nm)[i] = leg.tau_nm;
   }

@@ -41,6 +41,12 @@
 //  For ALPHRED-2 (limb1 +x+y, limb2 -x+y, limb3 -x-y, limb4 +x-y):
 //    sigma = (+1,-1), (+1,+1), (-1,+1), (-1,-1).
 //
+//  yaw rate (beyond D)  M_z = k_yaw (w_d - w_B_z) is applied by the stance feet: the foot at
+//       p (body frame, from the body origin) adds f = -M_z (e_z x p)_xy / sum_j |p_j,xy|^2, so that
+//       the body receives sum_i p_i x (-f_i) = M_z e_z. Each foot's share is cut to
+//       yaw_friction_use times its push -f_z so that a touchdown's yaw jolt cannot slide the
+//       feet (pd_trot_turn: yaw-rate RMSE 0.44 rad/s without this term, 0.08 with it).
+//
 // Position mode (dz as a z velocity, D 4.2) is not implemented.
 // Compute() allocates nothing and throws nothing.
 #pragma once
@@ -63,6 +69,14 @@ struct PdStanceConfig {
   // x-y tracking of the inverse-velocity target with D (4.5): K_p (scaled by diag H), K_d.
   Vec2 kp_xy = Vec2(20000.0, 20000.0);   // N/(m kg m^2)
   Vec2 kd_xy_nspm = Vec2(60.0, 60.0);    // N s/m
+  // Beyond D: yaw-rate feedback, a moment M_z = k_yaw (w_d - w_z) shared by the stance feet
+  // as tangential forces (see the header comment). D turns only through the footholds'
+  // rotation term; at 1 m/s the swinging legs' reaction then rocks the body's yaw.
+  double kd_yaw_rate_nmsprad = 250.0;    // N m s/rad
+  // ... limited so that the tangential forces stay well inside the friction cone (a touchdown
+  // jolts the yaw rate; an unlimited moment would then slide the feet).
+  double max_yaw_moment_nm = 40.0;
+  double yaw_friction_use = 0.6;         // of mu = 1 ... per foot, against its own push f_z
 };
 
 // What the last Compute() did for one leg (diagnostics and tests).

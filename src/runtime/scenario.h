@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/pd_stance.h"
 #include "hal/sensor_config.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
@@ -50,6 +51,7 @@ struct MpcConfig {
 struct PdConfig {
   PdOutput mode = PdOutput::kTorque;
   double rate_hz = 700.0;
+  PdStanceConfig gains;   // D (4.11) gains; `mode` of it is set from the scenario's mode
 };
 
 // Desired body velocity, piecewise constant from t_s until the next entry.

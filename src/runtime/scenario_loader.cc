@@ -99,6 +99,14 @@ double NonNegative(const YamlMap& m, const std::string& key, double fallback) {
   return v;
 }
 
+// [roll, pitch] or [x, y] gain pairs.
+Vec2 NonNegative2(const YamlMap& m, const std::string& key, const Vec2& fallback) {
+  const std::array<double, 2> v = m.Doubles<2>(key, {fallback.x(), fallback.y()});
+  for (double x : v)
+    if (!(x >= 0.0)) m.Fail(key, "must not be negative, got " + Num(x));
+  return Vec2(v[0], v[1]);
+}
+
 // Seeds are non-negative so that one written seed means one random stream on every machine.
 std::uint32_t Seed(const YamlMap& m, const std::string& key, std::uint32_t fallback) {
   if (!m.Has(key)) return fallback;
@@ -210,6 +218,16 @@ PdConfig ReadPd(const YamlMap& m) {
   PdConfig c;
   c.mode = ReadEnum(m, "mode", {PdOutput::kPosition, PdOutput::kTorque}, c.mode);
   c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  PdStanceConfig& g = c.gains;
+  g.kp_height_npm = NonNegative(m, "kp_height", g.kp_height_npm);
+  g.kd_height_nspm = NonNegative(m, "kd_height", g.kd_height_nspm);
+  g.kp_attitude_nprad = NonNegative2(m, "kp_attitude", g.kp_attitude_nprad);
+  g.kd_attitude_nsprad = NonNegative2(m, "kd_attitude", g.kd_attitude_nsprad);
+  g.kp_xy = NonNegative2(m, "kp_xy", g.kp_xy);
+  g.kd_xy_nspm = NonNegative2(m, "kd_xy", g.kd_xy_nspm);
+  g.kd_yaw_rate_nmsprad = NonNegative(m, "kd_yaw_rate", g.kd_yaw_rate_nmsprad);
+  g.max_yaw_moment_nm = NonNegative(m, "max_yaw_moment", g.max_yaw_moment_nm);
+  g.yaw_friction_use = NonNegative(m, "yaw_friction_use", g.yaw_friction_use);
   m.Finish();
   return c;
 }

@@ -90,7 +90,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     loco.gait = ParseGaitType(ToString(s.gait.name));
     loco.stance_s = s.gait.stance_s;
     loco.swing_s = s.gait.swing_s;
-    PdStanceConfig pd;
+    PdStanceConfig pd = s.pd.gains;
     pd.mode = loco.mode;
     return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
   }
