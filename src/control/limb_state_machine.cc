@@ -99,6 +99,10 @@ bool LimbStateMachine::SpeedTrips(const LimbInput& in) const {
   return in.v_WF_mps.norm() > config_.early_liftoff_speed_ratio * ref;
 }
 
+bool LimbStateMachine::Dropping(const LimbInput& in) const {
+  return in.v_WF_mps.z() < -config_.drop_speed_mps;
+}
+
 LimbState LimbStateMachine::Next(const LimbInput& in) {
   const bool des = in.desired_contact;
   const bool sw = in.contact;
@@ -111,8 +115,8 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
       if (!des) return LimbState::kLiftoff;                 // s2, s4
       // s3 is an early liftoff only if the foot was on the ground in this stance; a stance
       // that never saw its switch (a robot started or set down in the air) reaches down.
-      if (lost) return bounced ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
-      if (SpeedTrips(in)) return LimbState::kEarlyLiftoff;   // slip
+      if (lost) return bounced || Dropping(in) ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
+      if (SpeedTrips(in)) return Dropping(in) ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;   // slip
       return LimbState::kStance;
     case LimbState::kEarlyTouchdown:
       if (des && sw) return LimbState::kStance;             // s1

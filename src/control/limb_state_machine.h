@@ -7,8 +7,9 @@
 // plus the early-liftoff speed test (D 4.1.1) and time. Transitions (state --event--> state):
 //   ST  --s2, s4------------------------------> LO   the scheduled liftoff
 //   ST  --s3 for contact_loss_debounce_s------> ELO  the foot lost the ground
-//                                                     (LTD if it bounced, see below)
+//                                                     (LTD if it bounced or drops, see below)
 //   ST  --|v_WF| > 2.5 max(|v_d|, floor)------> ELO  slipping (D 4.1.1; ST only)
+//                                                     (LTD if it drops off an edge, see below)
 //   LO  --swing phase >= 60 %-----------------> SW   (D 4.1.6; s2 stays in LO: push through)
 //   LO  --s1 / s3-----------------------------> TD / LTD  (the schedule ended the swing first)
 //   SW  --s1, s2 (rising edge)----------------> TD
@@ -51,6 +52,10 @@
 // ~5 ms late, so TD's 5 ms debounce can pass on the impact alone). It goes to LTD, reaching
 // down at its x-y to land again (then TD, ST), instead of leaving its diagonal without
 // support for the whole stance.
+// Edges (beyond D): on scattered blocks a stance foot slides off an edge and drops to the
+// floor; the slip test fires, and an early liftoff would leave its diagonal on one leg for
+// the rest of the stance. A foot that slips or loses contact while moving down faster than
+// drop_speed_mps goes to LTD instead and lands again where it fell.
 // The ST/ETD contact-loss debounce (to ELO, and ETD to SW) is ours (D switches at once): a single low reading of a
 // 10 N switch under a lightly loaded stance foot should not drop it for the rest of the stance;
 // set it to 0 for D's behaviour.
@@ -92,6 +97,9 @@ struct LimbStateMachineConfig {
   double min_swing_s = 0.05;                // shortest swing a late liftoff is given
   double late_touchdown_speed_mps = 0.3;    // LTD reach-down speed
   double late_touchdown_max_depth_m = 0.1;  // LTD reaches at most this far below its entry
+  // A stance foot that slips or loses contact while moving down faster than this slid off an
+  // edge (beyond D): it reaches down (LTD) to land again instead of lifting off (ELO).
+  double drop_speed_mps = 0.3;
 };
 
 struct LimbInput {
@@ -136,6 +144,7 @@ class LimbStateMachine {
   void Enter(LimbState next, const LimbInput& in);
   LimbState Next(const LimbInput& in);
   bool SpeedTrips(const LimbInput& in) const;
+  bool Dropping(const LimbInput& in) const;
   void FillTarget(const LimbInput& in);
 
   LimbStateMachineConfig config_;

@@ -26,14 +26,31 @@ LocomotionController::LocomotionController(const RobotParams& params, const Loco
 void LocomotionController::Start(const ControlInput& in) {
   const BodyState& x = *in.state;
   const Mat3 R_WB = x.q_WB.toRotationMatrix();
+  start_foot_z_W_m_ = 0.0;
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3 p_W = x.p_WB_m + R_WB * kinematics_.FootPosition(i, in.sensors->q_rad.segment<3>(3 * i));
     limbs_[i].Reset(LimbState::kStance, in.t_s, p_W, config_.swing_s);
+    stance_foot_z_W_m_[i] = p_W.z();
+    start_foot_z_W_m_ += p_W.z() / kNumLimbs;
   }
+  state_.ground_z_W_m = 0.0;
   state_.p_des_W_m = Vec3(x.p_WB_m.x(), x.p_WB_m.y(), state_.height_des_m);
   state_.yaw_des_rad = YawOf(R_WB);
   last_t_s_ = in.t_s;
   started_ = true;
+}
+
+// The ground under the body: the mean height of where the four feet last stood (a foot
+// counts while stance-owned with its switch closed), relative to the start, low-passed so
+// that each touchdown moves the reference smoothly.
+void LocomotionController::UpdateGround(const hal::SensorFrame& s, double dt) {
+  double mean_z = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (limbs_[i].output().stance_owned && s.contact[i]) stance_foot_z_W_m_[i] = state_.p_WF_m[i].z();
+    mean_z += stance_foot_z_W_m_[i] / kNumLimbs;
+  }
+  const double a = std::min(1.0, dt / config_.ground_filter_s);
+  state_.ground_z_W_m += a * (mean_z - start_foot_z_W_m_ - state_.ground_z_W_m);
 }
 
 void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
@@ -59,7 +76,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   last_t_s_ = in.t_s;
   const Vec3 v_cmd_W = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad) * Vec3(in.command.vx_mps, in.command.vy_mps, 0);
   st.p_des_W_m += dt * v_cmd_W;
-  st.p_des_W_m.z() = st.height_des_m;
+  st.p_des_W_m.z() = st.ground_z_W_m + st.height_des_m;
   st.yaw_des_rad += dt * in.command.yaw_rate_radps;
   if ((st.p_des_W_m - x.p_WB_m).head<2>().norm() > config_.reanchor_distance_m)
     st.p_des_W_m.head<2>() = x.p_WB_m.head<2>();
@@ -113,6 +130,8 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     li.foothold_W_m.z() -= config_.swing_touchdown_depth_m;
     limbs_[i].Update(li);
   }
+
+  UpdateGround(s, dt);
 
   // Stance legs from the strategy, the others by the swing law D (4.5).
   std::array<Vec3, kNumLimbs> tau{};

@@ -41,7 +41,10 @@ struct LocomotionState {
   VelocityCommand command;
   Vec3 p_des_W_m = Vec3::Zero();              // straight-line reference now
   double yaw_des_rad = 0.0;
-  double height_des_m = 0.4;
+  double height_des_m = 0.4;                  // body height above the ground under it
+  // Ground height under the body (world z), from where the stance feet stand (beyond D:
+  // slopes and plateaus; 0 on the flat ground the robot starts on).
+  double ground_z_W_m = 0.0;
 };
 
 class StanceStrategy {
@@ -74,6 +77,7 @@ struct LocomotionConfig {
   double max_liftoff_delay = 0.4;        // ... for at most this fraction of its swing
   double damping_kp_nm_per_rad = 40.0;   // safe damping stand
   double damping_kd_nms_per_rad = 2.0;
+  double ground_filter_s = 0.4;          // time constant of the ground-height estimate
 };
 
 class LocomotionController final : public Controller {
@@ -102,7 +106,11 @@ class LocomotionController final : public Controller {
   std::array<LimbStateMachine, kNumLimbs> limbs_;
   std::unique_ptr<StanceStrategy> stance_;
   FootstepPlan plan_;
+  void UpdateGround(const hal::SensorFrame& s, double dt);
+
   LocomotionState state_;
+  std::array<double, kNumLimbs> stance_foot_z_W_m_{};   // where each foot last stood
+  double start_foot_z_W_m_ = 0.0;                       // mean foot height at the start
   BodyReference reference_;
   bool started_ = false;
   bool safe_stand_ = false;

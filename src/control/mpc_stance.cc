@@ -41,7 +41,7 @@ void MpcStance::BuildInput(const LocomotionState& s) {
   cmd.vx_mps = s.command.vx_mps;
   cmd.vy_mps = s.command.vy_mps;
   cmd.yaw_rate_radps = s.command.yaw_rate_radps;
-  cmd.height_m = s.height_des_m;
+  cmd.height_m = s.ground_z_W_m + s.height_des_m;
   mpc::BuildReference(config_, x0, cmd, s.p_des_W_m.head<2>(), &in);
 
   const int N = config_.horizon;

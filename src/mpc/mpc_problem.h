@@ -53,7 +53,7 @@ struct VelocityCommand {
   double vx_mps = 0.0;        // heading-frame forward velocity
   double vy_mps = 0.0;        // heading-frame lateral velocity
   double yaw_rate_radps = 0.0;
-  double height_m = 0.4;      // CoM height above the ground plane
+  double height_m = 0.4;      // desired CoM height, world z (ground under the body + height)
 };
 
 // Fills input->x_ref[1..N] from the command, the state x0 and the planar start position

@@ -31,6 +31,18 @@ void AddToVfs(mjVFS* vfs, const std::string& name, const std::string& text) {
   std::memcpy(vfs->filedata[index], text.data(), text.size());
 }
 
+// A slab 0.2 m thick whose top surface runs from (x0, z0) to (x1, z1), endless in y.
+TerrainBox InclinedSlab(double x0, double z0, double x1, double z1) {
+  const double thick = 0.2;
+  const double a = std::atan2(z1 - z0, x1 - x0);
+  const double half_len = std::hypot(x1 - x0, z1 - z0) / 2;
+  // Centre: midpoint of the top surface moved down by half the thickness along the surface
+  // normal (-sin a, 0, cos a).
+  return {{(x0 + x1) / 2 + std::sin(a) * thick / 2, 0.0, (z0 + z1) / 2 - std::cos(a) * thick / 2},
+          {half_len, kFarM, thick / 2},
+          -a};   // MuJoCo: positive rotation about +y lowers +x; the slab rises with a
+}
+
 }  // namespace
 
 std::vector<TerrainBox> ExpandTerrain(const std::vector<TerrainItem>& items) {
@@ -45,22 +57,18 @@ std::vector<TerrainBox> ExpandTerrain(const std::vector<TerrainItem>& items) {
         boxes.push_back({{t.x_m + kFarM / 2, 0.0, t.height_m / 2}, {kFarM / 2, kFarM, t.height_m / 2}});
         break;
       case TerrainType::kSlope: {
-        // A thick slab pitched by angle_deg whose top surface starts at (x_m, 0) and rises
-        // over length_m, then a plateau at the reached height.
+        // The incline rises from (x_m, 0) over length_m, then a plateau at the reached height:
+        // endless, or top_m long and down again at the same angle to the ground.
         const double a = t.angle_deg * kPi / 180.0;
-        const double thick = 0.2;
-        const double half_len = t.length_m / 2;
+        const double x_top = t.x_m + t.length_m * std::cos(a);
         const double rise = t.length_m * std::sin(a);
-        // Centre of the slab: midpoint of its top surface moved down by half the thickness
-        // along the surface normal (-sin a, 0, cos a).
-        const double top_mid_x = t.x_m + half_len * std::cos(a);
-        const double top_mid_z = half_len * std::sin(a);
-        boxes.push_back({{top_mid_x + std::sin(a) * thick / 2, 0.0, top_mid_z - std::cos(a) * thick / 2},
-                         {half_len, kFarM, thick / 2},
-                         -a});   // MuJoCo: positive rotation about +y lowers +x; slope rises
-        if (rise > 0) {
-          const double x_end = t.x_m + t.length_m * std::cos(a);
-          boxes.push_back({{x_end + kFarM / 2, 0.0, rise / 2}, {kFarM / 2, kFarM, rise / 2}});
+        boxes.push_back(InclinedSlab(t.x_m, 0.0, x_top, rise));
+        if (rise > 0 && t.top_m > 0) {
+          const double x_down = x_top + t.top_m;
+          boxes.push_back({{(x_top + x_down) / 2, 0.0, rise / 2}, {t.top_m / 2, kFarM, rise / 2}});
+          boxes.push_back(InclinedSlab(x_down, rise, x_down + t.length_m * std::cos(a), 0.0));
+        } else if (rise > 0) {
+          boxes.push_back({{x_top + kFarM / 2, 0.0, rise / 2}, {kFarM / 2, kFarM, rise / 2}});
         }
         break;
       }

@@ -18,11 +18,13 @@ struct TerrainItem {
   std::array<double, 3> pos_W_m{0, 0, 0};
   std::array<double, 3> size_m{0.1, 0.1, 0.1};
   // kStep: plateau of `height_m` from x = x_m on. kSlope: incline of angle_deg rising from
-  // x = x_m (down again if angle_deg < 0), up to `length_m` long, then a plateau.
+  // x = x_m (down again if angle_deg < 0), up to `length_m` long, then a plateau, endless
+  // or `top_m` long and followed by an incline down to the ground at the same angle.
   double x_m = 0.0;
   double height_m = 0.0;
   double angle_deg = 0.0;
   double length_m = 2.0;
+  double top_m = 0.0;   // kSlope: plateau length before it descends again; 0: endless plateau
   // kRandomBlocks: square blocks of edge size_m[0] with heights drawn uniformly from
   // [height_range_m[0], height_range_m[1]] on a grid covering [min_xy_m, max_xy_m].
   std::array<double, 2> min_xy_m{0, 0};

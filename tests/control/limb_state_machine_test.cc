@@ -99,7 +99,7 @@ TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffWhenTheFootMovesFasterThan2_5TimesTh
   in_.desired_speed_mps = 0.6;                 // threshold 1.5 m/s
   in_.v_WF_mps = Vec3(1.49, 0.0, 0.0);
   EXPECT_EQ(Step(kDes, kSw), LimbState::kStance);
-  in_.v_WF_mps = Vec3(1.2, 0.0, -0.95);        // |v| = 1.53
+  in_.v_WF_mps = Vec3(1.5, 0.0, -0.25);        // |v| = 1.52, not dropping
   EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
 }
 TEST_F(LimbFsmTest, StandingStillTheEarlyLiftoffFloorApplies) {
@@ -207,6 +207,24 @@ TEST_F(LimbFsmTest, EarlyTouchdownHasNoSpeedTest) {
   // The same reading in ST is a slip.
   Start(LimbState::kStance);
   EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
+}
+
+// Beyond D: a stance foot sliding off a block edge slips and drops; it reaches down (LTD)
+// where it fell instead of lifting off.
+TEST_F(LimbFsmTest, StanceFootThatSlipsWhileDroppingReachesDown) {
+  Start(LimbState::kStance);
+  in_.v_WF_mps = Vec3(1.2, 0.0, -0.6);   // over the slip threshold, moving down
+  EXPECT_EQ(Step(kDes, kSw), LimbState::kLateTouchdown);
+  Start(LimbState::kStance);
+  in_.v_WF_mps = Vec3(1.2, 0.0, -0.1);   // a slip on the level
+  EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
+}
+TEST_F(LimbFsmTest, StanceFootThatLosesContactWhileDroppingReachesDown) {
+  Start(LimbState::kStance);
+  ASSERT_EQ(StepFor(0.06, kDes, kSw), LimbState::kStance);   // past the bounce window
+  in_.v_WF_mps = Vec3(0.0, 0.0, -0.5);
+  EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kStance);
+  EXPECT_EQ(Step(kDes, kNo), LimbState::kLateTouchdown);
 }
 
 // --- bounces: a contact lost right after TD accepted it was never established ---

@@ -156,7 +156,8 @@ TEST(PdStance, LowBodyPushesDownAndFallingBodyIsDamped) {
 
 TEST(PdStance, FootTargetMovesAgainstTheCommandedVelocityAndYawRate) {
   Fixture fx;
-  const PdStanceConfig cfg;
+  PdStanceConfig cfg;
+  cfg.kd_yaw_rate_nmsprad = 0.0;   // the x-y law alone (the yaw-rate term: next test)
   PdStance pd(Params(), cfg);
   std::array<Vec3, kNumLimbs> tau{};
   pd.Compute(fx.s, &tau);
@@ -180,6 +181,39 @@ TEST(PdStance, FootTargetMovesAgainstTheCommandedVelocityAndYawRate) {
     EXPECT_NEAR(pd.leg(0).f_B_n[k] - pd.leg(0).f_ff_B_n[k], f, kForceTolN);
   }
   EXPECT_LT(pd.leg(0).f_B_n.x(), 0.0);   // the foot is pushed backwards
+}
+
+TEST(PdStance, YawRateErrorIsAMomentSharedByTheStanceFeet) {
+  // Body receives sum_i p_i x (-f_i): with everything else at rest the tangential forces
+  // sum to the moment k (w_d - w_z) about z; with a large error each foot's share is cut
+  // to yaw_friction_use times its push.
+  Fixture fx;
+  PdStanceConfig cfg;
+  cfg.kd_yaw_rate_nmsprad = 20.0;
+  cfg.max_yaw_moment_nm = 1e9;
+  cfg.yaw_friction_use = 1e9;
+  fx.s.w_B_radps.z() = -0.5;   // command 0: M_z = 20 * 0.5 = 10 N m
+  PdStance pd(Params(), cfg);
+  std::array<Vec3, kNumLimbs> tau{};
+  pd.Compute(fx.s, &tau);
+  double moment = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec3 p = fx.kin.FootPosition(i, fx.s.q[i]);
+    const Vec3 f_tangential = pd.leg(i).f_B_n - pd.leg(i).f_ff_B_n;
+    moment += p.cross(-Vec3(f_tangential.x(), f_tangential.y(), 0.0)).z();
+  }
+  EXPECT_NEAR(moment, 10.0, 1e-9);
+
+  cfg.kd_yaw_rate_nmsprad = 1e4;
+  cfg.yaw_friction_use = 0.3;
+  PdStance capped(Params(), cfg);
+  capped.Compute(fx.s, &tau);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec3& f = capped.leg(i).f_B_n;
+    const Vec3 f_yaw = f - capped.leg(i).f_ff_B_n - Vec3(0, 0, f.z() - capped.leg(i).f_ff_B_n.z());
+    EXPECT_LE(f_yaw.head<2>().norm(), 0.3 * -f.z() + 1e-9) << "limb " << i;
+    EXPECT_GT(f_yaw.head<2>().norm(), 0.0);
+  }
 }
 
 }  // namespace

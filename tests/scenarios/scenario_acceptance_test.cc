@@ -111,7 +111,7 @@ TEST(MpcScenarios, HeavyFeetSwingDynamicsHelp) {
 
 TEST(PdController, TrotsInPlaceOnTheSharedLocomotionStack) {
   // controller: pd is wired (D 4.2 stance PD, torque mode) on the same gait, footsteps, limb
-  // state machines and swing law as the MPC. Issue 4's acceptance runs are not met yet.
+  // state machines and swing law as the MPC (its acceptance runs: pd_scenarios_test.cc).
   const std::string path = ::testing::TempDir() + "/pd_place.yaml";
   {
     std::FILE* f = std::fopen(path.c_str(), "w");

@@ -76,6 +76,22 @@ TEST_F(ArenaTest, SlopeRisesAtItsAngleThenLevelsOff) {
   EXPECT_NEAR(HeightAt(3.5, 0.0), 2.0 * std::sin(a), 1e-9);   // plateau after the slope
 }
 
+TEST_F(ArenaTest, SlopeWithATopComesDownAgain) {
+  TerrainItem slope;
+  slope.type = TerrainType::kSlope;
+  slope.x_m = 1.0;
+  slope.angle_deg = 15.0;
+  slope.length_m = 1.0;
+  slope.top_m = 0.5;
+  Load({slope});
+  const double a = 15.0 * kPi / 180.0;
+  const double x_top = 1.0 + std::cos(a), rise = std::sin(a), x_down = x_top + 0.5;
+  EXPECT_NEAR(HeightAt(1.5, 0.0), 0.5 * std::tan(a), 1e-9);
+  EXPECT_NEAR(HeightAt(x_top + 0.25, 0.3), rise, 1e-9);                       // the top
+  EXPECT_NEAR(HeightAt(x_down + 0.4, 0.0), rise - 0.4 * std::tan(a), 1e-9);   // down again
+  EXPECT_NEAR(HeightAt(x_down + std::cos(a) + 0.05, 0.0), 0.0, tol::kExact);  // back on the plane
+}
+
 TEST_F(ArenaTest, RandomBlocksHaveHeightsInRangeAndAreReproducible) {
   TerrainItem blocks;
   blocks.type = TerrainType::kRandomBlocks;
