@@ -147,15 +147,21 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     tau[i] = swing_.Compute(i, st.q[i], st.qd[i], target, gains, g_B, s.wing_rad[i]).tau_nm;
   }
 
-  out.mode = hal::CommandMode::kTorque;
+  // Torque for every leg, unless the strategy runs its stance legs by joint position; then
+  // the HAL's motor PD holds those and the other legs get zero gains (pure torque).
+  bool position = false;
   for (int i = 0; i < kNumLimbs; ++i) {
+    StanceJointTarget jt;
+    const bool held = limbs_[i].output().stance_owned && stance_->JointTargets(i, &jt);
+    position = position || held;
     out.tau_ff_nm.segment<3>(3 * i) = tau[i];
-    out.q_des_rad.segment<3>(3 * i) = st.q[i];
-    out.qd_des_radps.segment<3>(3 * i).setZero();
+    out.q_des_rad.segment<3>(3 * i) = held ? jt.q_rad : st.q[i];
+    out.qd_des_radps.segment<3>(3 * i) = held ? jt.qd_radps : Vec3::Zero();
+    out.kp_nm_per_rad.segment<3>(3 * i) = held ? jt.kp_nm_per_rad : Vec3::Zero();
+    out.kd_nms_per_rad.segment<3>(3 * i) = held ? jt.kd_nms_per_rad : Vec3::Zero();
     out.wing_des_rad[i] = 0.0;
   }
-  out.kp_nm_per_rad.setZero();
-  out.kd_nms_per_rad.setZero();
+  out.mode = position ? hal::CommandMode::kPositionPd : hal::CommandMode::kTorque;
 
   reference_.p_WB_m = st.p_des_W_m;
   reference_.rpy_rad = Vec3(0, 0, st.yaw_des_rad);

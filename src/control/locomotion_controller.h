@@ -47,6 +47,14 @@ struct LocomotionState {
   double ground_z_W_m = 0.0;
 };
 
+// Joint targets for a stance leg run by the HAL's motor-level PD (CommandMode::kPositionPd).
+struct StanceJointTarget {
+  Vec3 q_rad = Vec3::Zero();
+  Vec3 qd_radps = Vec3::Zero();
+  Vec3 kp_nm_per_rad = Vec3::Zero();    // per module (hip yaw, hip pitch, knee motor)
+  Vec3 kd_nms_per_rad = Vec3::Zero();
+};
+
 class StanceStrategy {
  public:
   virtual ~StanceStrategy() = default;
@@ -57,6 +65,9 @@ class StanceStrategy {
   virtual const TimingBuffer* solve_timings() const { return nullptr; }
   // The strategy asks for the safe damping stand (e.g. too many consecutive failures).
   virtual bool wants_safe_stand() const { return false; }
+  // Position-mode strategies (D 4.2's position control): joint targets for a stance-owned leg
+  // of the last Compute(); its tau_nm is then the feed-forward torque. False: torque only.
+  virtual bool JointTargets(int /*limb*/, StanceJointTarget* /*target*/) const { return false; }
 };
 
 struct LocomotionConfig {

@@ -23,6 +23,32 @@ PdStance::PdStance(const RobotParams& params, const PdStanceConfig& config)
   }
 }
 
+void PdStance::PositionTargets(int i, const Vec3& q, const Vec3& p, const Vec3& pd,
+                               const Mat3& J, const Vec2& att_velocity, double height_shift_m, double dt,
+                               PdLegOutput* leg) const {
+  // D (4.11) as a velocity: dz_i = k_ph (p0z - p_z) - k_dh pd_z + sigma_i . (K_pr psi + K_dr w).
+  const double p0z = p0z_nominal_m_[i] + height_shift_m;
+  const double dz_mps = config_.kp_height_position_ps * (p0z - p.z()) - config_.kd_height_position * pd.z() +
+                        sigma_[i].dot(att_velocity);
+  leg->z_ref_B_m = std::clamp(leg->z_ref_B_m + dz_mps * dt, p.z() - config_.max_z_lead_m, p.z() + config_.max_z_lead_m);
+  const Vec3 target(leg->x_ref_B_m.x(), leg->x_ref_B_m.y(), leg->z_ref_B_m);
+  Vec3 q_des = q;
+  dynamics_.kinematics().InverseKinematics(i, target, &q_des);   // nearest reachable if not
+  leg->joints.q_rad = q_des;
+  const Vec3 v_target(leg->v_ref_B_mps.x(), leg->v_ref_B_mps.y(), dz_mps);
+  const Eigen::FullPivLU<Mat3> lu(J);
+  leg->joints.qd_radps = lu.isInvertible() ? Vec3(lu.solve(v_target)) : Vec3::Zero();
+  leg->joints.kp_nm_per_rad = config_.joint_kp_nm_per_rad;
+  leg->joints.kd_nms_per_rad = config_.joint_kd_nms_per_rad;
+  leg->tau_nm = J.transpose() * leg->f_ff_B_n;   // the weight share; the module PD does the rest
+}
+
+bool PdStance::JointTargets(int limb, StanceJointTarget* target) const {
+  if (!config_.position_output || !legs_[limb].active) return false;
+  *target = legs_[limb].joints;
+  return true;
+}
+
 void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) {
   const double dt = started_ ? std::max(0.0, s.t_s - last_t_s_) : 0.0;
   last_t_s_ = s.t_s;
@@ -39,6 +65,9 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
   const Vec3 psi = AttitudeError(R_WD, s.R_WB);
   const Vec2 att = config_.kp_attitude_nprad.cwiseProduct(psi.head<2>()) +
                    config_.kd_attitude_nsprad.cwiseProduct(s.w_B_radps.head<2>());
+  // Position mode: the same attitude law as a z velocity.
+  const Vec2 att_velocity = config_.kp_attitude_position_mpsprad.cwiseProduct(psi.head<2>()) +
+                            config_.kd_attitude_position_mprad.cwiseProduct(s.w_B_radps.head<2>());
   const Vec3 v_d(s.command.vx_mps, s.command.vy_mps, 0.0);
   const Vec3 w_d(0.0, 0.0, s.command.yaw_rate_radps);
   const double height_shift_m = pose_height_m_ - s.height_des_m;   // higher body: feet lower in B
@@ -60,6 +89,7 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
     const Vec3 pd = J * s.qd[i];
     if (!leg.active) {
       leg.x_ref_B_m = p;   // latch where the foot landed
+      leg.z_ref_B_m = p.z();
     } else {
       // Inverse of the desired body motion: translate at -v_d, rotate at -yaw_rate about
       // the body origin (exact rotation over dt).
@@ -90,6 +120,7 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
     if (f_yaw_n > allowed_n) f_yaw *= allowed_n / f_yaw_n;
     leg.f_B_n = Vec3(f_xy.x() + f_yaw.x(), f_xy.y() + f_yaw.y(), leg.dz_height_n + leg.dz_attitude_n) + f_ff;
     leg.tau_nm = J.transpose() * leg.f_B_n;
+    if (config_.position_output) PositionTargets(i, q, p, pd, J, att_velocity, height_shift_m, dt, &leg);
     (*tau_nm)[i] = leg.tau_nm;
   }
 }

@@ -47,7 +47,12 @@
 //       yaw_friction_use times its push -f_z so that a touchdown's yaw jolt cannot slide the
 //       feet (pd_trot_turn: yaw-rate RMSE 0.44 rad/s without this term, 0.08 with it).
 //
-// Position mode (dz as a z velocity, D 4.2) is not implemented.
+// Position mode (D 4.2: ALPHRED-2's BEAR modules run the PD): the same law with velocity
+// gains gives the foot's z velocity, dz_i (m/s), integrated into a z target; x-y keep their
+// inverse-velocity target. The foot target is turned into joint targets by inverse
+// kinematics, q_d = IK(x_ref), qd_d = J^-1 (v_ref_x, v_ref_y, dz_i), held by the HAL's motor
+// PD at the module gains; the weight share J^T f_ff is the feed-forward torque. The z target
+// is kept within max_z_lead_m of the foot, so a blocked leg does not wind up.
 // Compute() allocates nothing and throws nothing.
 #pragma once
 
@@ -62,6 +67,7 @@ namespace alphred {
 
 struct PdStanceConfig {
   std::string mode = "dynamic";          // nominal stance pose giving p0z (kModePoseNames)
+  bool position_output = false;          // D 4.2 position mode (else torque, through D (4.5))
   double kp_height_npm = 1500.0;         // k_ph, N/m
   double kd_height_nspm = 100.0;         // k_dh, N s/m
   Vec2 kp_attitude_nprad = Vec2(300.0, 300.0);   // diag K_pr (roll, pitch), N/rad
@@ -76,6 +82,14 @@ struct PdStanceConfig {
   // ... limited so that the tangential forces stay well inside the friction cone (a touchdown
   // jolts the yaw rate; an unlimited moment would then slide the feet).
   double max_yaw_moment_nm = 40.0;
+  // Position mode: D (4.11) as a z velocity (m/s) and the module PD gains.
+  double kp_height_position_ps = 8.0;             // 1/s
+  double kd_height_position = 0.0;                // (m/s)/(m/s)
+  Vec2 kp_attitude_position_mpsprad = Vec2(0.5, 0.5);   // (m/s)/rad
+  Vec2 kd_attitude_position_mprad = Vec2(0.05, 0.05);    // (m/s)/(rad/s)
+  double max_z_lead_m = 0.03;
+  Vec3 joint_kp_nm_per_rad = Vec3(600.0, 600.0, 600.0);   // per module: hip yaw, hip pitch, knee
+  Vec3 joint_kd_nms_per_rad = Vec3(5.0, 5.0, 5.0);
   double yaw_friction_use = 0.6;         // of mu = 1 ... per foot, against its own push f_z
 };
 
@@ -88,7 +102,9 @@ struct PdLegOutput {
   double dz_attitude_n = 0.0;          // sigma_i . (K_pr psi_e + K_dr w_B)
   Vec3 f_ff_B_n = Vec3::Zero();        // weight share
   Vec3 f_B_n = Vec3::Zero();           // total force: (f_xy, dz) + f_ff
-  Vec3 tau_nm = Vec3::Zero();          // J^T f_B
+  Vec3 tau_nm = Vec3::Zero();          // J^T f_B (position mode: J^T f_ff)
+  StanceJointTarget joints;            // position mode: what the module PD holds
+  double z_ref_B_m = 0.0;              // position mode: integrated z target
 };
 
 class PdStance final : public StanceStrategy {
@@ -99,6 +115,7 @@ class PdStance final : public StanceStrategy {
 
   const char* name() const override { return "pd"; }
   void Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) override;
+  bool JointTargets(int limb, StanceJointTarget* target) const override;
 
   // The per-limb sign pattern sigma_i (roll, pitch) documented above.
   const Vec2& attitude_signs(int limb) const { return sigma_[limb]; }
@@ -106,6 +123,9 @@ class PdStance final : public StanceStrategy {
   const PdStanceConfig& config() const { return config_; }
 
  private:
+  void PositionTargets(int i, const Vec3& q, const Vec3& p, const Vec3& pd, const Mat3& J,
+                       const Vec2& att_velocity, double height_shift_m, double dt, PdLegOutput* leg) const;
+
   PdStanceConfig config_;
   LegDynamics dynamics_;
   double total_mass_kg_;

@@ -231,6 +231,18 @@ PdConfig ReadPd(const YamlMap& m) {
   g.kd_yaw_rate_nmsprad = NonNegative(m, "kd_yaw_rate", g.kd_yaw_rate_nmsprad);
   g.max_yaw_moment_nm = NonNegative(m, "max_yaw_moment", g.max_yaw_moment_nm);
   g.yaw_friction_use = NonNegative(m, "yaw_friction_use", g.yaw_friction_use);
+  g.kp_height_position_ps = NonNegative(m, "kp_height_position", g.kp_height_position_ps);
+  g.kd_height_position = NonNegative(m, "kd_height_position", g.kd_height_position);
+  g.kp_attitude_position_mpsprad = NonNegative2(m, "kp_attitude_position", g.kp_attitude_position_mpsprad);
+  g.kd_attitude_position_mprad = NonNegative2(m, "kd_attitude_position", g.kd_attitude_position_mprad);
+  const std::array<double, 3> jkp = m.Doubles<3>("joint_kp", {g.joint_kp_nm_per_rad.x(), g.joint_kp_nm_per_rad.y(), g.joint_kp_nm_per_rad.z()});
+  const std::array<double, 3> jkd = m.Doubles<3>("joint_kd", {g.joint_kd_nms_per_rad.x(), g.joint_kd_nms_per_rad.y(), g.joint_kd_nms_per_rad.z()});
+  for (int k = 0; k < 3; ++k) {
+    if (!(jkp[k] >= 0.0)) m.Fail("joint_kp", "must not be negative, got " + Num(jkp[k]));
+    if (!(jkd[k] >= 0.0)) m.Fail("joint_kd", "must not be negative, got " + Num(jkd[k]));
+  }
+  g.joint_kp_nm_per_rad = Vec3(jkp[0], jkp[1], jkp[2]);
+  g.joint_kd_nms_per_rad = Vec3(jkd[0], jkd[1], jkd[2]);
   m.Finish();
   return c;
 }

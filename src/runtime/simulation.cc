@@ -82,8 +82,6 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     return std::make_unique<LocomotionController>(p, loco, std::move(stance));
   }
   if (s.controller == ControllerKind::kPd) {
-    if (s.pd.mode != PdOutput::kTorque)
-      throw ConfigError(s.file, "pd.mode", "'position' is not available in this build yet (use torque)");
     *rate_hz = s.pd.rate_hz;   // D 2.3: the position PD controller runs at 700 Hz
     LocomotionConfig loco;
     loco.mode = ModePoseName(s.mode);
@@ -92,6 +90,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     loco.swing_s = s.gait.swing_s;
     PdStanceConfig pd = s.pd.gains;
     pd.mode = loco.mode;
+    pd.position_output = s.pd.mode == PdOutput::kPosition;
     return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
   }
   throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) + "' is not available");

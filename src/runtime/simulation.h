@@ -39,6 +39,7 @@ class Simulation {
   const LoopTimings& controller_timings() const { return ctrl_timing_; }
   const LoopTimings& estimator_timings() const { return est_timing_; }
   double controller_rate_hz() const { return controller_rate_hz_; }
+  const hal::JointCommand& last_command() const { return command_; }   // what went to the HAL last
   RunMetrics metrics() const { return metrics_.Finish(); }
   // timing.csv rows: t_s, controller_us (one per controller call).
   bool WriteTimingCsv(const std::string& path) const;

@@ -1,6 +1,7 @@
 // Acceptance scenarios of the position PD controller (issue 4, D 4.2.2): each runs the file
 // under scenarios/ and checks the criterion its header states.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -59,6 +60,31 @@ TEST(PdScenarios, UpAndDownTheSlope) {
   // Up from x = 1.0 over 1.5 m at 15 deg, a 1 m top, down 1.5 m: back on the flat past x = 4.9.
   const LogBuffer& log = sim->log();
   EXPECT_GT(log.value(log.rows() - 1, log.Column("base_x_m")), 4.9 + 0.5);
+}
+
+TEST(PdScenarios, PositionModeTrotsInPlace) {
+  // pd: {mode: position}: the stance legs are held by the modules' own PD (D 4.2).
+  const std::string path = ::testing::TempDir() + "/pd_position.yaml";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fprintf(f, "name: pd_position\nrobot: %s/robots/alphred2\nduration_s: 5.0\nmode: dynamic\n"
+                    "gait: {name: trot, stance_s: 0.2, swing_s: 0.2}\ncontroller: pd\npd: {mode: position}\n",
+                 ALPHRED_SOURCE_DIR);
+    std::fclose(f);
+  }
+  Simulation sim(LoadScenario(path));
+  bool saw_position_command = false;
+  while (!sim.Done()) {
+    sim.Tick();
+    saw_position_command = saw_position_command || sim.last_command().mode == hal::CommandMode::kPositionPd;
+  }
+  const RunMetrics m = sim.metrics();
+  EXPECT_TRUE(saw_position_command);
+  EXPECT_FALSE(m.fell) << m.fall_reason;
+  EXPECT_LE(m.max_abs_roll_rad, 0.1);
+  EXPECT_LE(m.max_abs_pitch_rad, 0.1);
+  EXPECT_LE(m.displacement_m, 0.1);
 }
 
 }  // namespace
