@@ -9,7 +9,7 @@ mode: dynamic
 gait: {name: amble, stance_s: 0.45, swing_s: 0.15}
 controller: mpc
 mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: false, rate_hz: 250}
-estimator: ground_truth
+estimator: ekf
 commands:
   - {t: 0.0, vx: 0.0}
   - {t: 1.0, vx: 0.2}

@@ -8,7 +8,7 @@ mode: dynamic
 gait: {name: trot, stance_s: 0.25, swing_s: 0.25}
 controller: mpc
 mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: true, rate_hz: 250}
-estimator: ground_truth
+estimator: ekf
 commands:
   - {t: 0.0, vx: 0.0}
   - {t: 1.0, vx: 0.4}

@@ -8,7 +8,7 @@ seed: 1
 start: lying
 mode: omni
 controller: stand
-estimator: ground_truth
+estimator: ekf
 sensors: {imu_noise: true, contact_delay_s: 0.005}
 commands:
   - {t: 0.0, vx: 0.0, vy: 0.0, yaw_rate: 0.0}

@@ -60,6 +60,17 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("safe_stand").Bool(sim.controller().in_safe_stand());
   j.EndObject();
   j.Key("estimator").String(ToString(s.estimator));
+  const EstimationMetrics e = sim.estimation_metrics();
+  j.Key("estimation").BeginObject();
+  j.Key("estimator").String(sim.estimator().name());
+  j.Key("position_drift_per_m").Number(e.position_drift_per_m);
+  j.Key("final_position_error_m").Number(e.final_position_error_m);
+  j.Key("velocity_rmse_mps").Number(e.velocity_rmse_mps);
+  j.Key("roll_pitch_rmse_rad").Number(e.roll_pitch_rmse_rad);
+  j.Key("yaw_drift_rad").Number(e.yaw_drift_rad);
+  j.Key("nees_mean").Number(e.nees_mean);
+  j.Key("nees_dof").Int(9);
+  j.EndObject();
   j.Key("rejected_commands").Int(const_cast<Simulation&>(sim).robot().rejected_commands());
   j.Key("mujoco_warnings").Int(sim::MujocoWarningCount());
   j.EndObject();

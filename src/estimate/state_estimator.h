@@ -17,6 +17,10 @@ struct EstimatorInput {
   std::array<double, kNumLimbs> contact_probability{};
 };
 
+// Covariance of the body estimate's error (r, v, th): dr = r - r_hat (W, m), dv = v - v_hat
+// (W, m/s), dth = Log(R_hat^T R) (B, rad), in that order.
+using BodyCov = Eigen::Matrix<double, 9, 9>;
+
 class StateEstimator {
  public:
   virtual ~StateEstimator() = default;
@@ -24,7 +28,16 @@ class StateEstimator {
   // Called at the estimator rate (D 2.3: 400 Hz). Never allocates, never throws.
   virtual void Update(const EstimatorInput& in) = 0;
   virtual const BodyState& state() const = 0;
+  // A filter writes its body covariance and returns true; an estimator without one (ground
+  // truth) returns false.
+  virtual bool BodyCovariance(BodyCov* /*P*/) const { return false; }
 };
+
+// The normalised estimation error squared of the body estimate against the truth (p, q, v):
+// e^T P^-1 e with e as in BodyCov. Chi-square with 9 degrees of freedom for a consistent
+// filter. Returns NaN when P is not positive definite.
+double BodyNees(const BodyState& estimate, const BodyCov& P, const Vec3& p_WB_m, const Quat& q_WB,
+                const Vec3& v_WB_mps) noexcept;
 
 // Passes the simulator's ground truth through (simulation only; refuses to run without it).
 class GroundTruthEstimator final : public StateEstimator {

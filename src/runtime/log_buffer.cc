@@ -71,6 +71,10 @@ std::vector<std::string> StandardLogColumns() {
   }
   c.push_back("solver_failures");
   c.push_back("rejected_commands");
+  // The state estimator's output (equal to the base columns for estimator: ground_truth).
+  const char* est[] = {"est_base_x_m", "est_base_y_m", "est_base_z_m", "est_roll_rad", "est_pitch_rad", "est_yaw_rad",
+                       "est_vx_W_mps", "est_vy_W_mps", "est_vz_W_mps"};
+  for (const char* e : est) c.push_back(e);
   return c;
 }
 

@@ -76,7 +76,7 @@ struct Scenario {
   MpcConfig mpc;
   PdConfig pd;
   PlannerKind planner = PlannerKind::kStraightLine;
-  EstimatorKind estimator = EstimatorKind::kGroundTruth;
+  EstimatorKind estimator = EstimatorKind::kEkf;   // fused IMU + leg kinematics (D 2.3.1)
   hal::SensorConfig sensors;
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;

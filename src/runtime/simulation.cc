@@ -15,6 +15,8 @@
 #include "mpc/mpc_config.h"
 #include "core/config_error.h"
 #include "core/json_writer.h"
+#include "estimate/ekf_estimator.h"
+#include "estimate/ukf_estimator.h"
 
 namespace alphred {
 namespace {
@@ -47,10 +49,15 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   return c;
 }
 
-std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s) {
-  if (s.estimator == EstimatorKind::kGroundTruth) return std::make_unique<GroundTruthEstimator>();
-  throw ConfigError(s.file, "estimator", std::string("'") + ToString(s.estimator) +
-                                             "' is not available in this build yet (use ground_truth)");
+std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotParams& p) {
+  estimate::FilterConfig filter = estimate::MakeFilterConfig(s.sensors);
+  filter.flat_ground = s.terrain.empty();   // the plane z = 0 only; terrain is not a plane
+  switch (s.estimator) {
+    case EstimatorKind::kGroundTruth: return std::make_unique<GroundTruthEstimator>();
+    case EstimatorKind::kEkf: return std::make_unique<estimate::EkfEstimator>(p, filter);
+    case EstimatorKind::kUkf: return std::make_unique<estimate::UkfEstimator>(p, filter);
+  }
+  throw ConfigError(s.file, "estimator", std::string("'") + ToString(s.estimator) + "' is not available");
 }
 
 std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams& p, double* rate_hz) {
@@ -103,7 +110,7 @@ Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
       params_(LoadRobotParams(scenario.robot_dir)),
       robot_(std::make_unique<sim::MujocoRobot>(params_, MakeSimConfig(scenario))),
-      estimator_(MakeEstimator(scenario)),
+      estimator_(MakeEstimator(scenario, params_)),
       controller_(MakeController(scenario, params_, &controller_rate_hz_)),
       estimator_div_(scenario.estimator_rate_hz, robot_->tick_s()),
       controller_div_(controller_rate_hz_, robot_->tick_s()),
@@ -142,6 +149,7 @@ void Simulation::Tick() {
     const auto t0 = Clock::now();
     UpdateEstimator();
     est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    est_metrics_.Add(*estimator_, *robot_->ground_truth());
   }
   if (controller_div_.Due(tick_)) {
     ControlInput in;
@@ -217,6 +225,11 @@ void Simulation::LogRow() {
   }
   r[k++] = controller_->solver_failures();
   r[k++] = robot_->rejected_commands();
+  const BodyState& e = estimator_->state();
+  const Vec3 est_rpy = RollPitchYaw(e.q_WB.toRotationMatrix());
+  for (int a = 0; a < 3; ++a) r[k++] = e.p_WB_m[a];
+  for (int a = 0; a < 3; ++a) r[k++] = est_rpy[a];
+  for (int a = 0; a < 3; ++a) r[k++] = e.v_WB_mps[a];
 }
 
 bool Simulation::WriteTimingCsv(const std::string& path) const {

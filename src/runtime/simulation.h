@@ -12,6 +12,7 @@
 #include "core/timing_buffer.h"
 #include "estimate/state_estimator.h"
 #include "model/robot_params.h"
+#include "runtime/estimation_metrics.h"
 #include "runtime/log_buffer.h"
 #include "runtime/rate_divider.h"
 #include "runtime/run_metrics.h"
@@ -40,6 +41,8 @@ class Simulation {
   const LoopTimings& estimator_timings() const { return est_timing_; }
   double controller_rate_hz() const { return controller_rate_hz_; }
   RunMetrics metrics() const { return metrics_.Finish(); }
+  EstimationMetrics estimation_metrics() const { return est_metrics_.Finish(); }
+  const StateEstimator& estimator() const { return *estimator_; }
   // timing.csv rows: t_s, controller_us (one per controller call).
   bool WriteTimingCsv(const std::string& path) const;
 
@@ -59,6 +62,7 @@ class Simulation {
   VelocityCommand velocity_command_;
   std::size_t next_command_ = 0;
   MetricsAccumulator metrics_;
+  EstimationAccumulator est_metrics_;
   LogBuffer log_;
   LoopTimings ctrl_timing_, est_timing_;
   std::vector<float> ctrl_timing_t_;

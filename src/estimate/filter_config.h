@@ -1,0 +1,72 @@
+// Noise figures and settings of the leg-kinematics / IMU filters (EKF and UKF). The IMU
+// figures come from the sensor description (hal::SensorConfig); the rest are the filter's own
+// and are documented in docs/estimation.md.
+#pragma once
+
+#include "hal/sensor_config.h"
+
+namespace alphred::estimate {
+
+struct FilterConfig {
+  // IMU white noise, std per reading (hal::SensorConfig: BMI088 class at 1 kHz). The filter
+  // integrates the mean of the readings at both ends of its interval.
+  double accel_noise_mps2 = 0.03;
+  double gyro_noise_radps = 0.003;
+  // What the readings at the interval ends miss of the motion in between (foot impacts,
+  // vibration): extra white noise on the interval's input, std. Tuned on the MPC trot.
+  double accel_motion_noise_mps2 = 0.3;
+  double gyro_motion_noise_radps = 0.01;
+  // Bias random walks, std per reading at imu_rate_hz (hal::SensorConfig), and the initial
+  // bias std (hal::SensorConfig *_bias_init_*).
+  double accel_bias_walk_mps2 = 2e-4;
+  double gyro_bias_walk_radps = 2e-5;
+  double imu_rate_hz = 1000.0;
+  double accel_bias_init_mps2 = 0.02;
+  double gyro_bias_init_radps = 0.002;
+  // Foot in contact: random walk for small slips and rolling of the foot sphere, m/sqrt(s).
+  double foot_stance_walk_m_per_sqrt_s = 0.01;
+  // Foot not in contact: inflated so the foot floats and does not pull the body.
+  double foot_swing_walk_m_per_sqrt_s = 10.0;
+  // The foot sphere's centre rolls on the ground with the tibia (leg_imu_model.h); off for
+  // point feet.
+  bool foot_rolling = true;
+  // Leg kinematics reading s_i (D (2.7)), std per axis, m: encoder quantization (14 bit,
+  // ~1e-4 rad uniform, times ~0.6 m of leg: 7e-5 m) is far below what the model misses (the
+  // contact point rolls on the 2 cm foot sphere, link flex), so the figure is the latter's.
+  // Divided by sqrt(p) for a contact probability p in [0.5, 1].
+  double kinematics_noise_m = 0.003;
+  // Flat ground: the feet in contact stand on the plane z = ground_z_m (their centres
+  // foot_radius above it), measured with this std (soft contact and model error; the sphere
+  // sinks a few mm under load). It bounds the height drift that leg kinematics alone leaves
+  // (absolute position is unobservable) and matches the locomotion controller, which plans
+  // footholds on z = 0. Off on terrain that is not a plane.
+  bool flat_ground = true;
+  double ground_z_m = 0.0;
+  double ground_height_noise_m = 0.005;
+  // A foot counts as in contact for p >= this.
+  double contact_threshold = 0.5;
+  // Initial position std (the start is at the world origin x-y, height from the feet), m,
+  // initial yaw std (the simulator starts at yaw 0), rad, and initial velocity std (the robot
+  // starts at rest), m/s.
+  double init_position_m = 0.005;
+  double init_yaw_rad = 0.005;
+  double init_velocity_mps = 0.02;
+};
+
+// The defaults above with the IMU figures taken from the sensor description. A simulated IMU
+// without noise still gets the nominal figures: a filter told its sensor is perfect diverges
+// on the first model error.
+inline FilterConfig MakeFilterConfig(const hal::SensorConfig& s) {
+  FilterConfig c;
+  if (s.imu_noise) {
+    c.accel_noise_mps2 = s.accel_noise_mps2;
+    c.gyro_noise_radps = s.gyro_noise_radps;
+    c.accel_bias_walk_mps2 = s.accel_bias_walk_mps2;
+    c.gyro_bias_walk_radps = s.gyro_bias_walk_radps;
+    c.accel_bias_init_mps2 = s.accel_bias_init_mps2;
+    c.gyro_bias_init_radps = s.gyro_bias_init_radps;
+  }
+  return c;
+}
+
+}  // namespace alphred::estimate

@@ -1,0 +1,178 @@
+#include "estimate/leg_imu_filter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/so3.h"
+
+namespace alphred::estimate {
+
+LegImuFilter::LegImuFilter(const RobotParams& params, const FilterConfig& config)
+    : kinematics_(params), foot_radius_m_(params.foot_radius_m), config_(config) {}
+
+void LegImuFilter::Update(const EstimatorInput& in) {
+  const hal::SensorFrame& s = *in.sensors;
+  LegReadings legs;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec3 q = s.q_rad.segment<3>(3 * i), qd = s.qd_radps.segment<3>(3 * i);
+    legs.s_B_m[i] = kinematics_.FootPosition(i, q);
+    const Vec3 pitch_axis_B = kinematics_.R_BL(i) * Vec3(-std::sin(q[0]), std::cos(q[0]), 0.0);   // Rz(q1) e_y
+    legs.w_FB_B_radps[i] = qd[0] * Vec3::UnitZ() + (qd[1] + qd[2]) * pitch_axis_B;
+  }
+  ImuInput imu;
+  imu.f_B_mps2 = s.imu.accel_B_mps2;
+  imu.w_B_radps = s.imu.gyro_B_radps;
+  if (!initialized_) InitializeAtRest(s.t_s, imu, legs, in.contact_probability);
+  else Step(s.t_s, imu, legs, in.contact_probability);
+}
+
+bool LegImuFilter::BodyCovariance(BodyCov* P) const {
+  if (!initialized_) return false;
+  *P = P_.topLeftCorner<9, 9>();   // r, v, th lead the error state
+  return true;
+}
+
+void LegImuFilter::InitializeAtRest(double t_s, const ImuInput& imu, const LegReadings& legs,
+                                    const std::array<double, kNumLimbs>& contact_probability) {
+  const LimbArray3& s_B_m = legs.s_B_m;
+  const FilterConfig& c = config_;
+  const Vec3& f = imu.f_B_mps2;
+  // At rest f = R^T (0, 0, g) = g (-sin pitch, sin roll cos pitch, cos roll cos pitch).
+  const double roll = std::atan2(f.y(), f.z());
+  const double pitch = std::atan2(-f.x(), std::hypot(f.y(), f.z()));
+  const Mat3 R = RotationFromRollPitchYaw(roll, pitch, 0.0);
+  x_ = NominalState{};
+  x_.q_WB = Quat(R);
+  int n = 0;
+  double z_sum = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    contact_[i] = contact_probability[i] >= c.contact_threshold;
+    if (contact_[i]) {
+      z_sum += (R * s_B_m[i]).z();
+      ++n;
+    }
+  }
+  if (n == 0)   // nothing reports contact: take every foot as resting on the ground
+    for (int i = 0; i < kNumLimbs; ++i, ++n) z_sum += (R * s_B_m[i]).z();
+  x_.r_W_m = Vec3(0.0, 0.0, foot_radius_m_ - z_sum / n);
+
+  P_.setZero();
+  const Mat3 I = Mat3::Identity();
+  P_.block<3, 3>(kR, kR) = c.init_position_m * c.init_position_m * I;
+  P_.block<3, 3>(kV, kV) = c.init_velocity_mps * c.init_velocity_mps * I;
+  // Tilt error from the accelerometer's bias b and noise n: with u = f / |f| (up, in B) the
+  // reading is g (u + u x dth) + b + n, so dth = Hat(u) (b + n) / g across u; yaw (along u)
+  // is the assumption's.
+  const Vec3 u = f.normalized();
+  const Mat3 M = Hat(u) / f.norm();
+  const double var_b = c.accel_bias_init_mps2 * c.accel_bias_init_mps2;
+  const double var_n = c.accel_noise_mps2 * c.accel_noise_mps2;
+  P_.block<3, 3>(kTh, kTh) = (var_b + var_n) * M * M.transpose() + c.init_yaw_rad * c.init_yaw_rad * u * u.transpose();
+  P_.block<3, 3>(kTh, kBa) = var_b * M;
+  P_.block<3, 3>(kBa, kTh) = var_b * M.transpose();
+  P_.block<3, 3>(kBa, kBa) = var_b * I;
+  P_.block<3, 3>(kBw, kBw) = c.gyro_bias_init_radps * c.gyro_bias_init_radps * I;
+  for (int i = 0; i < kNumLimbs; ++i) Reseed(i, s_B_m[i]);
+
+  t_prev_s_ = t_s;
+  imu_prev_ = imu;
+  legs_prev_ = legs;
+  initialized_ = true;
+  WriteState(t_s, imu);
+}
+
+void LegImuFilter::Initialize(double t_s, const ImuInput& imu, const LegReadings& legs, const NominalState& x,
+                              const ErrorCov& P) {
+  x_ = x;
+  P_ = P;
+  contact_.fill(true);
+  t_prev_s_ = t_s;
+  imu_prev_ = imu;
+  legs_prev_ = legs;
+  initialized_ = true;
+  WriteState(t_s, imu);
+}
+
+void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs,
+                        const std::array<double, kNumLimbs>& contact_probability) {
+  const LimbArray3& s_B_m = legs.s_B_m;
+  const FilterConfig& c = config_;
+  std::array<bool, kNumLimbs> now{};
+  for (int i = 0; i < kNumLimbs; ++i) now[i] = contact_probability[i] >= c.contact_threshold;
+
+  const double dt = t_s - t_prev_s_;
+  if (dt > 0.0) {
+    // The mean of the readings at both ends integrates to second order (D (2.1)-(2.3) are
+    // first order in a held input); its noise is that of half the readings.
+    ProcessInput u;
+    u.imu.f_B_mps2 = 0.5 * (imu_prev_.f_B_mps2 + imu.f_B_mps2);
+    u.imu.w_B_radps = 0.5 * (imu_prev_.w_B_radps + imu.w_B_radps);
+    for (int i = 0; i < kNumLimbs; ++i) {
+      u.w_FB_B_radps[i] = 0.5 * (legs_prev_.w_FB_B_radps[i] + legs.w_FB_B_radps[i]);
+      u.rolling_radius_m[i] = c.foot_rolling && now[i] && contact_[i] ? foot_radius_m_ : 0.0;
+    }
+    ProcessNoise q;
+    q.accel_mps2 = std::sqrt(0.5 * c.accel_noise_mps2 * c.accel_noise_mps2 +
+                             c.accel_motion_noise_mps2 * c.accel_motion_noise_mps2);
+    q.gyro_radps = std::sqrt(0.5 * c.gyro_noise_radps * c.gyro_noise_radps +
+                             c.gyro_motion_noise_radps * c.gyro_motion_noise_radps);
+    // Per-reading random walks to per-second densities.
+    q.accel_bias_mps2_per_sqrt_s = c.accel_bias_walk_mps2 * std::sqrt(c.imu_rate_hz);
+    q.gyro_bias_radps_per_sqrt_s = c.gyro_bias_walk_radps * std::sqrt(c.imu_rate_hz);
+    for (int i = 0; i < kNumLimbs; ++i)
+      q.foot_m_per_sqrt_s[i] = now[i] && contact_[i] ? c.foot_stance_walk_m_per_sqrt_s : c.foot_swing_walk_m_per_sqrt_s;
+    Predict(u, dt, q);
+    P_ = 0.5 * (P_ + P_.transpose());
+  }
+
+  FootMeasurements m;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (now[i] && !contact_[i]) {
+      Reseed(i, s_B_m[i]);
+    } else if (now[i]) {
+      m.foot[m.count] = i;
+      m.s_B_m[m.count] = s_B_m[i];
+      m.var_m2[m.count] = c.kinematics_noise_m * c.kinematics_noise_m / std::min(contact_probability[i], 1.0);
+      ++m.count;
+    }
+    contact_[i] = now[i];
+  }
+  if (c.flat_ground) {
+    m.ground = true;
+    m.height_m = c.ground_z_m + foot_radius_m_;
+    m.height_var_m2 = c.ground_height_noise_m * c.ground_height_noise_m;
+  }
+  if (m.count > 0) {
+    Correct(m);
+    P_ = 0.5 * (P_ + P_.transpose());
+  }
+  t_prev_s_ = t_s;
+  imu_prev_ = imu;
+  legs_prev_ = legs;
+  WriteState(t_s, imu);
+}
+
+void LegImuFilter::Reseed(int foot, const Vec3& s_B_m) {
+  // p_i = r + R s: a new landmark. Its cross-covariance is J P (J is zero on the old p_i, whose
+  // correlations are dropped), its own covariance J P J^T + R_s.
+  Eigen::Matrix<double, 3, kErrorDim> J;
+  FootSeedJacobian(x_, s_B_m, &J);
+  const int k = FootIndex(foot);
+  Eigen::Matrix<double, 3, kErrorDim> JP = J * P_;
+  const double var = config_.kinematics_noise_m * config_.kinematics_noise_m;
+  JP.block<3, 3>(0, k) = JP * J.transpose() + var * Mat3::Identity();
+  P_.block<3, kErrorDim>(k, 0) = JP;
+  P_.block<kErrorDim, 3>(0, k) = JP.transpose();
+  x_.p_WF_m[foot] = x_.r_W_m + x_.q_WB * s_B_m;
+}
+
+void LegImuFilter::WriteState(double t_s, const ImuInput& imu) {
+  state_.t_s = t_s;
+  state_.p_WB_m = x_.r_W_m;
+  state_.q_WB = x_.q_WB;
+  state_.v_WB_mps = x_.v_W_mps;
+  state_.w_B_radps = imu.w_B_radps - x_.b_w_B_radps;
+  state_.valid = initialized_;
+}
+
+}  // namespace alphred::estimate
