@@ -9,7 +9,8 @@ namespace alphred::estimate {
 
 struct FilterConfig {
   // IMU white noise, std per reading (hal::SensorConfig: BMI088 class at 1 kHz). The filter
-  // integrates the mean of the readings at both ends of its interval.
+  // integrates the mean of the readings at both ends of its interval and takes this as the
+  // noise of that mean (consecutive means share a reading).
   double accel_noise_mps2 = 0.03;
   double gyro_noise_radps = 0.003;
   // What the readings at the interval ends miss of the motion in between (foot impacts,

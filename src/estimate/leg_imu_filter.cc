@@ -103,7 +103,8 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
   const double dt = t_s - t_prev_s_;
   if (dt > 0.0) {
     // The mean of the readings at both ends integrates to second order (D (2.1)-(2.3) are
-    // first order in a held input); its noise is that of half the readings.
+    // first order in a held input). Consecutive means share a reading, so over many intervals
+    // the white noise adds up as one full reading per interval, not half of one.
     ProcessInput u;
     u.imu.f_B_mps2 = 0.5 * (imu_prev_.f_B_mps2 + imu.f_B_mps2);
     u.imu.w_B_radps = 0.5 * (imu_prev_.w_B_radps + imu.w_B_radps);
@@ -112,9 +113,9 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
       u.rolling_radius_m[i] = c.foot_rolling && now[i] && contact_[i] ? foot_radius_m_ : 0.0;
     }
     ProcessNoise q;
-    q.accel_mps2 = std::sqrt(0.5 * c.accel_noise_mps2 * c.accel_noise_mps2 +
+    q.accel_mps2 = std::sqrt(c.accel_noise_mps2 * c.accel_noise_mps2 +
                              c.accel_motion_noise_mps2 * c.accel_motion_noise_mps2);
-    q.gyro_radps = std::sqrt(0.5 * c.gyro_noise_radps * c.gyro_noise_radps +
+    q.gyro_radps = std::sqrt(c.gyro_noise_radps * c.gyro_noise_radps +
                              c.gyro_motion_noise_radps * c.gyro_motion_noise_radps);
     // Per-reading random walks to per-second densities.
     q.accel_bias_mps2_per_sqrt_s = c.accel_bias_walk_mps2 * std::sqrt(c.imu_rate_hz);

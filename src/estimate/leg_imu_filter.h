@@ -50,8 +50,8 @@ struct FootMeasurements {
 // m) and the tibia's angular velocity relative to the body, in B (rad/s):
 // w_FB = qd1 e_z + (qd2 + qd3) R_BL Rz(q1) e_y (leg_kinematics.h's joint axes).
 struct LegReadings {
-  LimbArray3 s_B_m{};
-  LimbArray3 w_FB_B_radps{};
+  LimbArray3 s_B_m = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  LimbArray3 w_FB_B_radps = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
 };
 
 class LegImuFilter : public StateEstimator {

@@ -47,7 +47,7 @@ struct NominalState {
   Vec3 r_W_m = Vec3::Zero();
   Vec3 v_W_mps = Vec3::Zero();
   Quat q_WB = Quat::Identity();
-  LimbArray3 p_WF_m{};
+  LimbArray3 p_WF_m = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   Vec3 b_a_B_mps2 = Vec3::Zero();
   Vec3 b_w_B_radps = Vec3::Zero();
 };
@@ -61,7 +61,7 @@ struct ImuInput {
 // body (B, rad/s) and its rolling radius (m, 0: the foot does not roll).
 struct ProcessInput {
   ImuInput imu;
-  LimbArray3 w_FB_B_radps{};
+  LimbArray3 w_FB_B_radps = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   std::array<double, kNumLimbs> rolling_radius_m{};
 };
 

@@ -1,0 +1,2 @@
+# The state estimators on synthetic data with known truth (issue 5, item 3).
+alphred_test(estimate_test SOURCES leg_imu_model_test.cc filter_synthetic_test.cc DEPS alphred::estimate)

@@ -1,0 +1,278 @@
+// The EKF and the UKF on synthetic data with known truth (synthetic_trajectory.h): the body
+// moves in closed form over four feet fixed on the ground, the IMU reads the exact specific
+// force and rate plus white noise and constant biases, the legs read the exact body-frame
+// feet plus white noise. The filters' noise figures are the generator's.
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/so3.h"
+#include "estimate/ekf_estimator.h"
+#include "estimate/ukf_estimator.h"
+#include "model/leg_kinematics.h"
+#include "model/robot_params.h"
+#include "synthetic_trajectory.h"
+#include "tolerances.h"
+
+namespace alphred::estimate {
+namespace {
+
+constexpr double kDt = 1.0 / 400.0;   // the estimator rate (D 2.3)
+const Vec3 kBiasA(0.04, -0.03, 0.05);
+const Vec3 kBiasW(0.003, -0.002, 0.004);
+
+const RobotParams& Params() {
+  static const RobotParams p = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  return p;
+}
+
+// The generator's figures: point feet held still, no ground plane, no unmodelled motion
+// beyond the integration error of a rotating body (a few mm/s^2, below the 0.03 noise).
+FilterConfig SyntheticConfig(const test::Noise& n) {
+  FilterConfig c;
+  c.accel_noise_mps2 = n.accel_mps2;
+  c.gyro_noise_radps = n.gyro_radps;
+  c.accel_motion_noise_mps2 = 0.005;
+  c.gyro_motion_noise_radps = 0.0;
+  c.accel_bias_walk_mps2 = 1e-6;   // the biases are constant
+  c.gyro_bias_walk_radps = 1e-7;
+  c.foot_stance_walk_m_per_sqrt_s = 1e-4;   // the feet are fixed
+  c.kinematics_noise_m = n.kinematics_m;
+  c.foot_rolling = false;
+  c.flat_ground = false;
+  return c;
+}
+
+ErrorCov InitialCovariance() {
+  ErrorVec sd;
+  sd << Vec3::Constant(0.01), Vec3::Constant(0.05), Vec3::Constant(0.02), Eigen::Matrix<double, 12, 1>::Constant(0.01),
+      Vec3::Constant(0.05), Vec3::Constant(0.005);
+  return sd.cwiseProduct(sd).asDiagonal();
+}
+
+const std::array<double, kNumLimbs> kAllContact = {1.0, 1.0, 1.0, 1.0};
+
+// Runs filter f on the trajectory for duration_s from an initial estimate drawn from
+// N(truth, P0); calls check(t, truth, f) after every step.
+template <typename Check>
+void RunFilter(LegImuFilter& f, const test::Motion& motion, const test::Noise& noise, unsigned seed, double duration_s,
+         Check check, double p0_scale = 1.0) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N(0.0, 1.0);
+  const LimbArray3 feet = test::SquareFeet();
+  const ErrorCov P0 = p0_scale * InitialCovariance();
+  const Eigen::LLT<ErrorCov> llt(P0);
+  ErrorVec z;
+  for (int j = 0; j < kErrorDim; ++j) z[j] = N(rng);
+  test::Sample s = test::Evaluate(motion, 0.0, kBiasA, kBiasW, feet);
+  LegReadings legs;
+  ImuInput imu;
+  test::Read(s, noise, rng, &imu, &legs.s_B_m);
+  f.Initialize(0.0, imu, legs, BoxPlus(s.truth, ErrorVec(llt.matrixL() * z)), P0);
+  const int steps = static_cast<int>(std::lround(duration_s / kDt));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k * kDt;
+    s = test::Evaluate(motion, t, kBiasA, kBiasW, feet);
+    test::Read(s, noise, rng, &imu, &legs.s_B_m);
+    f.Step(t, imu, legs, kAllContact);
+    check(t, s.truth, f);
+  }
+}
+
+double Nees(const NominalState& truth, const LegImuFilter& f) {
+  const ErrorVec e = BoxMinus(truth, f.x());
+  return e.dot(f.P().llt().solve(e));
+}
+
+template <typename Filter>
+void ExpectConsistent() {
+  // Mean NEES over kNeesRuns runs at checkpoints every 0.5 s from 1 s to 10 s.
+  const test::Noise noise;
+  constexpr int kCheckpoints = 19;
+  std::array<double, kCheckpoints> sum{};
+  for (int run = 0; run < test::kNeesRuns; ++run) {
+    Filter f(Params(), SyntheticConfig(noise));
+    RunFilter(f, test::Motion{}, noise, 100 + run, 10.0, [&](double t, const NominalState& truth, const LegImuFilter& filt) {
+      const double c = (t - 1.0) / 0.5;
+      const int i = static_cast<int>(std::lround(c));
+      if (i >= 0 && i < kCheckpoints && std::abs(c - i) < 1e-6) sum[i] += Nees(truth, filt);
+    });
+  }
+  double mean = 0.0;
+  int outside = 0;
+  for (double s : sum) {
+    const double anees = s / test::kNeesRuns;
+    mean += anees / kCheckpoints;
+    if (anees < test::kNeesLow || anees > test::kNeesHigh) ++outside;
+  }
+  std::printf("%s: mean NEES %.2f over %d runs (n = %d), %d of %d checkpoints outside the 95%% band\n",
+              Filter(Params(), FilterConfig{}).name(), mean, test::kNeesRuns, kErrorDim, outside, kCheckpoints);
+  EXPECT_GE(mean, test::kNeesLow);
+  EXPECT_LE(mean, test::kNeesHigh);
+  EXPECT_LE(outside, kCheckpoints / 4);
+}
+
+TEST(EkfSynthetic, NeesIsConsistent) { ExpectConsistent<EkfEstimator>(); }
+TEST(UkfSynthetic, NeesIsConsistent) { ExpectConsistent<UkfEstimator>(); }
+
+template <typename Filter>
+void ExpectConvergence() {
+  const test::Noise noise;
+  Filter f(Params(), SyntheticConfig(noise));
+  double max_v_err = 0.0, max_tilt_err = 0.0;
+  RunFilter(f, test::Motion{}, noise, 7, 30.0, [&](double t, const NominalState& truth, const LegImuFilter& filt) {
+    if (t < 2.0) return;
+    max_v_err = std::max(max_v_err, (filt.x().v_W_mps - truth.v_W_mps).norm());
+    const Vec3 dth = Log(filt.x().q_WB.toRotationMatrix().transpose() * truth.q_WB.toRotationMatrix());
+    max_tilt_err = std::max(max_tilt_err, (truth.q_WB * dth).head<2>().norm());   // about world x, y
+  });
+  const NominalState& x = f.x();
+  const ErrorCov& P = f.P();
+  std::printf("%s: bias errors accel %.4f m/s^2, gyro %.6f rad/s; max |v err| %.4f m/s, max tilt err %.5f rad\n",
+              f.name(), (x.b_a_B_mps2 - kBiasA).norm(), (x.b_w_B_radps - kBiasW).norm(), max_v_err, max_tilt_err);
+  // Biases: from the initial 0.05 / 0.005 std to within 3 sigma of the truth and within a fifth
+  // of the bias itself.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_LT(std::abs(x.b_a_B_mps2[k] - kBiasA[k]), 3 * std::sqrt(P(kBa + k, kBa + k)));
+    EXPECT_LT(std::abs(x.b_w_B_radps[k] - kBiasW[k]), 3 * std::sqrt(P(kBw + k, kBw + k)));
+  }
+  EXPECT_LT((x.b_a_B_mps2 - kBiasA).norm(), 0.2 * kBiasA.norm());
+  EXPECT_LT((x.b_w_B_radps - kBiasW).norm(), 0.2 * kBiasW.norm());
+  // Observable states stay near the truth (bounds well above the 3 sigma the filter reports).
+  EXPECT_LT(max_v_err, 0.02);
+  EXPECT_LT(max_tilt_err, 0.005);
+}
+
+TEST(EkfSynthetic, BiasesConvergeAndErrorsStayBounded) { ExpectConvergence<EkfEstimator>(); }
+TEST(UkfSynthetic, BiasesConvergeAndErrorsStayBounded) { ExpectConvergence<UkfEstimator>(); }
+
+TEST(UkfSynthetic, AgreesWithTheEkfOnANearLinearCase) {
+  // Small attitude motion and a small initial covariance (std a tenth of the other tests'): the
+  // models are nearly linear over the spread of the sigma points, where the UKF reduces to the
+  // EKF.
+  test::Motion m;
+  m.att_amp_rad = Vec3(0.01, 0.01, 0.01);
+  test::Noise noise;
+  EkfEstimator ekf(Params(), SyntheticConfig(noise));
+  UkfEstimator ukf(Params(), SyntheticConfig(noise));
+  double worst_sigma_fraction = 0.0, worst_cov = 0.0;
+  auto compare = [&](double, const NominalState&, const LegImuFilter&) {};
+  RunFilter(ekf, m, noise, 11, 2.0, compare, 0.01);
+  RunFilter(ukf, m, noise, 11, 2.0, compare, 0.01);   // the same seed: the same initial draw and readings
+  const ErrorVec d = BoxMinus(ukf.x(), ekf.x());
+  for (int j = 0; j < kErrorDim; ++j) {
+    worst_sigma_fraction = std::max(worst_sigma_fraction, std::abs(d[j]) / std::sqrt(ekf.P()(j, j)));
+    worst_cov = std::max(worst_cov, std::abs(ukf.P()(j, j) / ekf.P()(j, j) - 1.0));
+  }
+  std::printf("UKF - EKF: worst state difference %.3f sigma, worst variance ratio - 1 %.4f\n", worst_sigma_fraction, worst_cov);
+  EXPECT_LT(worst_sigma_fraction, test::kUkfEkfSigmaFraction);
+  EXPECT_LT(worst_cov, test::kUkfEkfCovRelTol);
+}
+
+// Standing still, tilted, with known biases: the StateEstimator path (encoders through the
+// robot's inverse kinematics, then its forward kinematics in the filter).
+hal::SensorFrame StandingFrame(const LegKinematics& kin, const NominalState& truth, double t, std::mt19937& rng) {
+  std::normal_distribution<double> N(0.0, 1.0);
+  hal::SensorFrame s;
+  s.t_s = t;
+  const test::Noise n;
+  for (int k = 0; k < 3; ++k) {
+    s.imu.accel_B_mps2[k] = (truth.q_WB.conjugate() * Vec3(0, 0, kGravity))[k] + truth.b_a_B_mps2[k] + n.accel_mps2 * N(rng);
+    s.imu.gyro_B_radps[k] = truth.b_w_B_radps[k] + n.gyro_radps * N(rng);
+  }
+  for (int i = 0; i < kNumLimbs; ++i) {
+    Vec3 q;
+    EXPECT_EQ(kin.InverseKinematics(i, FootMeasurement(truth, i), &q), IkStatus::kOk);
+    s.q_rad.segment<3>(3 * i) = q;
+    s.contact[i] = true;
+  }
+  return s;
+}
+
+TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
+  const RobotParams& p = Params();
+  const LegKinematics kin(p);
+  NominalState truth;
+  truth.q_WB = Quat(RotationFromRollPitchYaw(0.05, -0.03, 0.0));
+  truth.r_W_m = Vec3(0, 0, 0.40);
+  const ModePose& pose = p.ModePoseByName("dynamic");
+  for (int i = 0; i < kNumLimbs; ++i) {
+    truth.p_WF_m[i] = truth.r_W_m + Vec3(RotationFromRollPitchYaw(0, 0, 0) * pose.foot_pos_B_m[i]);
+    truth.p_WF_m[i].z() = p.foot_radius_m;   // on the plane z = 0
+  }
+  truth.b_a_B_mps2 = kBiasA;
+  truth.b_w_B_radps = kBiasW;
+  FilterConfig c = MakeFilterConfig(hal::SensorConfig{});
+  EkfEstimator f(p, c);
+  std::mt19937 rng(3);
+  EstimatorInput in;
+  in.contact_probability = kAllContact;
+  hal::SensorFrame frame = StandingFrame(kin, truth, 0.0, rng);
+  in.sensors = &frame;
+  f.Update(in);
+  ASSERT_TRUE(f.state().valid);
+  // Roll and pitch from gravity: off by the accelerometer's bias and noise over g.
+  const Vec3 rpy = RollPitchYaw(f.state().q_WB.toRotationMatrix());
+  const double tilt_tol = 3.0 * std::hypot(kBiasA.norm(), c.accel_noise_mps2) / kGravity;
+  EXPECT_NEAR(rpy.x(), 0.05, tilt_tol);
+  EXPECT_NEAR(rpy.y(), -0.03, tilt_tol);
+  EXPECT_NEAR(rpy.z(), 0.0, 1e-15);
+  // Height from the feet on z = 0: off by the tilt error times the feet's lever arm.
+  EXPECT_NEAR(f.state().p_WB_m.z(), 0.40, 0.5 * tilt_tol);
+  EXPECT_EQ(f.state().p_WB_m.head<2>(), Vec2::Zero());
+  // Two seconds of standing: the filter stays near the truth and w_B is the gyro minus its
+  // estimated bias.
+  for (int k = 1; k <= 800; ++k) {
+    frame = StandingFrame(kin, truth, k * kDt, rng);
+    f.Update(in);
+  }
+  EXPECT_LT(f.state().v_WB_mps.norm(), 0.01);
+  EXPECT_LT((f.state().p_WB_m - truth.r_W_m).norm(), 0.01);
+  EXPECT_LT((f.state().w_B_radps - (frame.imu.gyro_B_radps - f.x().b_w_B_radps)).norm(), 1e-15);
+  EXPECT_LT(f.state().w_B_radps.norm(), 0.015);   // the 0.005 rad/s bias is removed
+}
+
+TEST(EkfContacts, SwingFootFloatsAndTouchdownReseeds) {
+  // Foot 0 lifts at 1 s (contact 0) and its reading then moves 10 cm away and up, lands at a
+  // new place at 2 s. While it is in the air it must not pull the body; after touchdown the
+  // filter holds the new foothold.
+  test::Noise noise;
+  test::Motion m;
+  EkfEstimator f(Params(), SyntheticConfig(noise));
+  std::mt19937 rng(5);
+  const LimbArray3 feet = test::SquareFeet();
+  LimbArray3 feet_now = feet;
+  const Vec3 new_foothold = feet[0] + Vec3(0.10, 0.05, 0.0);
+  test::Sample s = test::Evaluate(m, 0.0, kBiasA, kBiasW, feet);
+  ImuInput imu;
+  LegReadings legs;
+  test::Read(s, noise, rng, &imu, &legs.s_B_m);
+  ErrorCov P0 = InitialCovariance();
+  f.Initialize(0.0, imu, legs, s.truth, P0);
+  double max_v_err = 0.0;
+  for (int k = 1; k <= 1200; ++k) {
+    const double t = k * kDt;
+    std::array<double, kNumLimbs> contact = kAllContact;
+    if (t >= 1.0 && t < 2.0) {
+      contact[0] = 0.0;
+      feet_now[0] = feet[0] + (t - 1.0) * Vec3(0.10, 0.05, 0.0) + Vec3(0, 0, 0.08 * std::sin(3.14159 * (t - 1.0)));
+    } else if (t >= 2.0) {
+      feet_now[0] = new_foothold;
+    }
+    s = test::Evaluate(m, t, kBiasA, kBiasW, feet_now);
+    test::Read(s, noise, rng, &imu, &legs.s_B_m);
+    f.Step(t, imu, legs, contact);
+    if (t > 0.5) max_v_err = std::max(max_v_err, (f.x().v_W_mps - s.truth.v_W_mps).norm());
+    if (t >= 1.0 && t < 2.0) {
+      EXPECT_FALSE(f.in_contact(0));
+    }
+  }
+  EXPECT_LT(max_v_err, 0.02);
+  EXPECT_LT((f.x().p_WF_m[0] - new_foothold).norm(), 0.01);
+  EXPECT_LT((f.x().r_W_m - s.truth.r_W_m).norm(), 0.01);
+}
+
+}  // namespace
+}  // namespace alphred::estimate

@@ -1,0 +1,151 @@
+// The EKF's Jacobians against central finite differences of the very functions the filters
+// propagate and measure with (leg_imu_model.h), in the error coordinates x [+] dx.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/so3.h"
+#include "estimate/leg_imu_model.h"
+#include "tolerances.h"
+
+namespace alphred::estimate {
+namespace {
+
+NominalState RandomState(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  auto v = [&] { return Vec3(U(rng), U(rng), U(rng)); };
+  NominalState x;
+  x.r_W_m = v();
+  x.v_W_mps = v();
+  x.q_WB = Quat(Exp(2.0 * v()));
+  for (Vec3& p : x.p_WF_m) p = v();
+  x.b_a_B_mps2 = 0.1 * v();
+  x.b_w_B_radps = 0.05 * v();
+  return x;
+}
+
+ProcessInput RandomInput(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  ProcessInput u;
+  u.imu.f_B_mps2 = Vec3(U(rng), U(rng), 9.81 + U(rng));
+  u.imu.w_B_radps = 3.0 * Vec3(U(rng), U(rng), U(rng));
+  for (int i = 0; i < kNumLimbs; ++i) {
+    u.w_FB_B_radps[i] = 4.0 * Vec3(U(rng), U(rng), U(rng));
+    u.rolling_radius_m[i] = i % 2 ? 0.02 : 0.0;   // two rolling feet, two still ones
+  }
+  return u;
+}
+
+TEST(LegImuModel, BoxMinusInvertsBoxPlus) {
+  std::mt19937 rng(1);
+  std::normal_distribution<double> N(0.0, 0.3);
+  for (int k = 0; k < 100; ++k) {
+    const NominalState x = RandomState(rng);
+    ErrorVec d;
+    for (int j = 0; j < kErrorDim; ++j) d[j] = N(rng);
+    const ErrorVec back = BoxMinus(BoxPlus(x, d), x);
+    EXPECT_LT((back - d).cwiseAbs().maxCoeff(), test::kBoxTol);
+  }
+}
+
+TEST(LegImuModel, QuatExpIsTheRotationExponential) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> U(-2.0, 2.0);
+  for (double scale : {1e-9, 1e-5, 1e-3, 1.0}) {
+    const Vec3 phi = scale * Vec3(U(rng), U(rng), U(rng));
+    EXPECT_LT((QuatExp(phi).toRotationMatrix() - Exp(phi)).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_NEAR(QuatExp(phi).norm(), 1.0, 1e-15);
+  }
+}
+
+TEST(LegImuModel, ProcessJacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(3);
+  for (double dt : {0.0025, 0.05}) {   // the estimator's interval, and one where every term is large
+    for (int k = 0; k < 20; ++k) {
+      const NominalState x = RandomState(rng);
+      const ProcessInput u = RandomInput(rng);
+      ErrorCov F;
+      ProcessJacobian(x, u, dt, &F);
+      const NominalState y0 = Propagate(x, u, dt);
+      for (int j = 0; j < kErrorDim; ++j) {
+        ErrorVec e = ErrorVec::Zero();
+        e[j] = test::kFdStep;
+        const ErrorVec fd = (BoxMinus(Propagate(BoxPlus(x, e), u, dt), y0) -
+                             BoxMinus(Propagate(BoxPlus(x, -e), u, dt), y0)) / (2 * test::kFdStep);
+        EXPECT_LT((fd - F.col(j)).cwiseAbs().maxCoeff(), test::kFdTol) << "column " << j << " dt " << dt;
+      }
+    }
+  }
+}
+
+TEST(LegImuModel, FootMeasurementJacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(4);
+  for (int k = 0; k < 20; ++k) {
+    const NominalState x = RandomState(rng);
+    for (int foot = 0; foot < kNumLimbs; ++foot) {
+      Eigen::Matrix<double, 3, kErrorDim> H;
+      FootMeasurementJacobian(x, foot, &H);
+      for (int j = 0; j < kErrorDim; ++j) {
+        ErrorVec e = ErrorVec::Zero();
+        e[j] = test::kFdStep;
+        const Vec3 fd = (FootMeasurement(BoxPlus(x, e), foot) - FootMeasurement(BoxPlus(x, -e), foot)) / (2 * test::kFdStep);
+        EXPECT_LT((fd - H.col(j)).cwiseAbs().maxCoeff(), test::kFdTol) << "foot " << foot << " column " << j;
+      }
+    }
+  }
+}
+
+TEST(LegImuModel, FootMeasurementIsTheBodyFrameFoot) {
+  // D (2.7) on a hand-made case: body at (1, 0, 0.5) yawed by 90 degrees, foot at (1, 1, 0).
+  NominalState x;
+  x.r_W_m = Vec3(1, 0, 0.5);
+  x.q_WB = Quat(RotationFromRollPitchYaw(0, 0, 1.5707963267948966));
+  x.p_WF_m[2] = Vec3(1, 1, 0);
+  EXPECT_LT((FootMeasurement(x, 2) - Vec3(1, 0, -0.5)).norm(), 1e-15);
+}
+
+TEST(LegImuModel, SeedJacobianMatchesFiniteDifferences) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 20; ++k) {
+    const NominalState x = RandomState(rng);
+    const Vec3 s(0.3, -0.2, -0.4);
+    Eigen::Matrix<double, 3, kErrorDim> J;
+    FootSeedJacobian(x, s, &J);
+    auto seed = [&](const NominalState& y) { return Vec3(y.r_W_m + y.q_WB * s); };
+    for (int j = 0; j < kErrorDim; ++j) {
+      ErrorVec e = ErrorVec::Zero();
+      e[j] = test::kFdStep;
+      const Vec3 fd = (seed(BoxPlus(x, e)) - seed(BoxPlus(x, -e))) / (2 * test::kFdStep);
+      EXPECT_LT((fd - J.col(j)).cwiseAbs().maxCoeff(), test::kFdTol) << "column " << j;
+    }
+  }
+}
+
+TEST(LegImuModel, PropagateIntegratesConstantAccelerationExactly) {
+  // D (2.1)-(2.2) are exact for a constant world acceleration: r = r0 + v0 t + a t^2 / 2.
+  NominalState x;
+  x.q_WB = Quat(RotationFromRollPitchYaw(0.2, -0.1, 0.7));
+  x.v_W_mps = Vec3(0.3, -0.2, 0.1);
+  const Vec3 a_W(0.5, 0.2, -0.3);
+  ProcessInput u;
+  u.imu.f_B_mps2 = x.q_WB.conjugate() * (a_W + Vec3(0, 0, kGravity));
+  const double dt = 0.01;
+  NominalState y = x;
+  for (int k = 0; k < 100; ++k) y = Propagate(y, u, dt);
+  EXPECT_LT((y.r_W_m - (x.v_W_mps + 0.5 * a_W)).norm(), 1e-12);
+  EXPECT_LT((y.v_W_mps - (x.v_W_mps + a_W)).norm(), 1e-12);
+}
+
+TEST(LegImuModel, RollingFootMovesWithTheTibia) {
+  // A tibia turning at w about the world y axis rolls its sphere centre forward at rho w.
+  NominalState x;
+  ProcessInput u;
+  u.w_FB_B_radps[0] = Vec3(0, 2.0, 0);
+  u.rolling_radius_m[0] = 0.02;
+  const NominalState y = Propagate(x, u, 0.1);
+  EXPECT_LT((y.p_WF_m[0] - Vec3(0.02 * 2.0 * 0.1, 0, 0)).norm(), 1e-15);
+  EXPECT_EQ(y.p_WF_m[1], x.p_WF_m[1]);
+}
+
+}  // namespace
+}  // namespace alphred::estimate
