@@ -1,5 +1,6 @@
 # D 4.3.6.1: trot with 0.25 s stance and swing at 0.4 m/s on the convex MPC with swing-leg
-# dynamics. Acceptance (issue 3): no fall, velocity tracking RMSE <= 0.05 m/s.
+# dynamics. Acceptance (issue 3): no fall, velocity tracking RMSE <= 0.05 m/s. Issue 5, on the
+# EKF: velocity RMSE <= 0.05 m/s, roll / pitch RMSE <= 0.01 rad, drift <= 3 % of distance.
 name: mpc_trot
 robot: alphred2
 duration_s: 20.0

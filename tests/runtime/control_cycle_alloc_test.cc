@@ -24,7 +24,8 @@ TEST(ControlCycle, StandScenarioTickAllocatesNothing) {
 
 TEST(ControlCycle, MpcTrotTickAllocatesNothing) {
   // The MPC locomotion controller: gait, footsteps, limb state machines, swing law, MPC
-  // input, formulate and solve, stance torques; trotting at 0.4 m/s.
+  // input, formulate and solve, stance torques; trotting at 0.4 m/s on the EKF (the
+  // scenario's estimator: prediction, touchdown re-seeding, leg-kinematics update).
   Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml"));
   for (int k = 0; k < 1500; ++k) sim.Tick();   // into the trot (the command steps at 1 s)
   long allocations = 0;
@@ -35,6 +36,23 @@ TEST(ControlCycle, MpcTrotTickAllocatesNothing) {
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_FALSE(sim.metrics().fell);
+  EXPECT_STREQ(sim.estimator().name(), "ekf");
+}
+
+TEST(ControlCycle, MpcTrotOnTheUkfTickAllocatesNothing) {
+  // mpc_trot.yaml runs the EKF (the default); the same ticks with the UKF's sigma points.
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  s.estimator = EstimatorKind::kUkf;
+  Simulation sim(s);
+  for (int k = 0; k < 1500; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 2000; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_STREQ(sim.estimator().name(), "ukf");
 }
 
 TEST(ControlCycle, CounterSeesAllocations) {

@@ -2,3 +2,5 @@
 # and the QP conformance on MPC problems recorded from a closed-loop trot.
 alphred_test(scenario_acceptance_test SOURCES scenario_acceptance_test.cc DEPS alphred::runtime)
 alphred_test(recorded_mpc_qp_test SOURCES recorded_mpc_qp_test.cc DEPS alphred::runtime)
+# Issue 5: estimation error of the EKF and the UKF on the MPC trot.
+alphred_test(estimation_acceptance_test SOURCES estimation_acceptance_test.cc DEPS alphred::runtime)
