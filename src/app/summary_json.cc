@@ -70,6 +70,9 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("yaw_drift_rad").Number(e.yaw_drift_rad);
   j.Key("nees_mean").Number(e.nees_mean);
   j.Key("nees_dof").Int(9);
+  double em = 0, ep = 0, ex = 0;
+  sim.estimator_timings().Stats(&em, &ep, &ex);
+  j.Key("cycle_us").BeginObject().Key("median").Number(em).Key("p99").Number(ep).Key("max").Number(ex).EndObject();
   j.EndObject();
   j.Key("rejected_commands").Int(const_cast<Simulation&>(sim).robot().rejected_commands());
   j.Key("mujoco_warnings").Int(sim::MujocoWarningCount());
