@@ -13,10 +13,14 @@ struct FilterConfig {
   // noise of that mean (consecutive means share a reading).
   double accel_noise_mps2 = 0.03;
   double gyro_noise_radps = 0.003;
-  // What the readings at the interval ends miss of the motion in between (foot impacts,
-  // vibration): extra white noise on the interval's input, std. Tuned on the MPC trot.
-  double accel_motion_noise_mps2 = 0.3;
-  double gyro_motion_noise_radps = 0.01;
+  // What the readings at the interval ends miss of the motion in between: the 1 kHz readings
+  // between two 400 Hz ticks are not seen, and a foot impact lasts a few ms at tens of m/s^2
+  // (and the simulator's `impulse` disturbance changes the velocity with no acceleration at
+  // all). Extra white noise on the interval's input, std. Tuned on mpc_trot and mpc_push: from
+  // 0.3 to 4 m/s^2 the closed loop improves (tracking RMSE 0.044 -> 0.034 m/s, NEES 23 -> 8)
+  // as velocity leans more on the legs; beyond, the velocity estimate gets noisier.
+  double accel_motion_noise_mps2 = 4.0;
+  double gyro_motion_noise_radps = 0.05;
   // Bias random walks, std per reading at imu_rate_hz (hal::SensorConfig), and the initial
   // bias std (hal::SensorConfig *_bias_init_*).
   double accel_bias_walk_mps2 = 2e-4;
