@@ -1,6 +1,7 @@
 #include "control/locomotion_controller.h"
 
 #include <cmath>
+#include <limits>
 
 #include "core/so3.h"
 #include "model/leg_dynamics.h"
@@ -15,7 +16,8 @@ LocomotionController::LocomotionController(const RobotParams& params, const Loco
       swing_(params),
       schedule_(config.gait, config.stance_s, config.swing_s, config.gait_start_s),
       planner_(params, config.mode, config.footsteps),
-      stance_(std::move(stance)) {
+      stance_(std::move(stance)),
+      contact_estimator_(params, config.contact) {
   for (auto& l : limbs_) l = LimbStateMachine(config.limb);
   state_.schedule = &schedule_;
   state_.plan = &plan_;
@@ -34,11 +36,48 @@ void LocomotionController::Start(const ControlInput& in) {
   state_.yaw_des_rad = YawOf(R_WB);
   last_t_s_ = in.t_s;
   started_ = true;
+  // Every foot starts in stance (as the limbs do); the evidence takes over from the first cycle.
+  contact_estimator_.Reset({true, true, true, true});
+}
+
+void LocomotionController::EstimateContacts(const ControlInput& in) {
+  const hal::SensorFrame& s = *in.sensors;
+  const BodyState& x = *in.state;
+  ContactEstimatorInput ci;
+  ci.t_s = in.t_s;
+  ci.p_WB_m = x.p_WB_m;
+  ci.R_WB = x.q_WB.toRotationMatrix();
+  ci.ground_z_W_m = 0.0;   // flat ground, as the footstep planner assumes
+  const bool before_gait = in.t_s < config_.gait_start_s;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    FootContactInput& f = ci.feet[i];
+    const LegPhase phase = schedule_.Phase(i, in.t_s);
+    f.switch_closed = s.contact[i];
+    // Every foot stands until the gait starts.
+    f.scheduled_stance = before_gait || phase.in_stance;
+    f.elapsed_s = before_gait ? std::numeric_limits<double>::infinity() : phase.elapsed_s;
+    f.remaining_s = before_gait ? std::numeric_limits<double>::infinity() : phase.remaining_s;
+    f.q_rad = s.q_rad.segment<3>(3 * i);
+    f.qd_radps = s.qd_radps.segment<3>(3 * i);
+    f.tau_nm = s.tau_nm.segment<3>(3 * i);
+    f.wing_rad = s.wing_rad[i];
+  }
+  const ContactEstimates& e = contact_estimator_.Update(ci);
+  for (int i = 0; i < kNumLimbs; ++i)
+    contact_[i] = config_.contact_source == ContactSource::kFused ? e[i].contact : s.contact[i];
+}
+
+std::array<double, kNumLimbs> LocomotionController::contact_probability() const {
+  if (config_.contact_source == ContactSource::kSwitch) return Controller::contact_probability();
+  std::array<double, kNumLimbs> p{};
+  for (int i = 0; i < kNumLimbs; ++i) p[i] = contact_estimator_.estimates()[i].probability;
+  return p;
 }
 
 void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
   RememberSwitches(*in.sensors);
   if (!started_) Start(in);
+  EstimateContacts(in);
   if (safe_stand_ || stance_->wants_safe_stand()) {
     SafeStand(in, out);
     return;
@@ -80,10 +119,10 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   // Support guard (beyond D): a stance leg whose swing is due keeps standing while fewer
   // than min_support other legs hold the ground (a pair that bounced on touchdown, say),
   // for at most max_liftoff_delay of the swing; otherwise the robot would drop. A leg
-  // holds the ground when it is stance-owned and its switch reads contact: a foot that
-  // has bounced off is still ST / ETD until the 5 ms loss debounce passes.
+  // holds the ground when it is stance-owned and its measured contact (fused or switch) says
+  // so: a foot that has bounced off is still ST / ETD until the 5 ms loss debounce passes.
   int supporting = 0;
-  for (int i = 0; i < kNumLimbs; ++i) supporting += limbs_[i].output().stance_owned && s.contact[i] ? 1 : 0;
+  for (int i = 0; i < kNumLimbs; ++i) supporting += limbs_[i].output().stance_owned && contact_[i] ? 1 : 0;
   for (int i = 0; i < kNumLimbs; ++i) {
     st.q[i] = s.q_rad.segment<3>(3 * i);
     st.qd[i] = s.qd_radps.segment<3>(3 * i);
@@ -99,11 +138,11 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
       const bool others_support = supporting - 1 >= config_.min_support_legs;
       const bool late = st.phase[i].elapsed_s > config_.max_liftoff_delay * st.phase[i].duration_s;
       hold = !others_support && !late;
-      if (!hold && s.contact[i]) --supporting;   // this leg leaves the ground now
+      if (!hold && contact_[i]) --supporting;   // this leg leaves the ground now
     }
     li.desired_contact = before_gait || st.phase[i].in_stance || hold;
     li.time_to_touchdown_s = before_gait ? 0.0 : st.phase[i].time_to_touchdown_s;
-    li.contact = s.contact[i];
+    li.contact = contact_[i];
     li.p_WF_m = st.p_WF_m[i];
     // Over the ground: the slip test of D 4.1.1 (see limb_state_machine.h).
     const Vec3 v_BF = kinematics_.Jacobian(i, st.q[i]) * st.qd[i];

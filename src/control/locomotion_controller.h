@@ -8,6 +8,10 @@
 //      its state and, for swing-like states, a foot target on the cycloid of D (4.1)-(4.4);
 //   4. swing-like legs get the swing force law D (4.5) with the feed-forward D (4.10);
 //   5. stance-owned legs (ST, ETD) get their torques from the StanceStrategy.
+// The "measured contact" of steps 3 and 5 (limb state machines, support guard) is the
+// contact estimator's decision (estimate/contact_estimator.h: switch, schedule, foot height
+// and leg force fused), or the raw foot switch when the scenario says `contact_estimator:
+// switch`; contact_probability() reports the fused probability to the state estimator.
 // A straight-line reference (D 2.3) integrates the command into a desired pose; its position
 // is re-anchored on the robot when it drifts more than 0.1 m away (D 4.3.6.1).
 #pragma once
@@ -18,6 +22,7 @@
 #include "control/controller.h"
 #include "control/limb_state_machine.h"
 #include "control/swing_control.h"
+#include "estimate/contact_estimator.h"
 #include "gait/footstep_planner.h"
 #include "gait/gait_schedule.h"
 #include "model/leg_kinematics.h"
@@ -56,6 +61,12 @@ class StanceStrategy {
   virtual bool wants_safe_stand() const { return false; }
 };
 
+// Where the limb state machines' measured contact comes from.
+enum class ContactSource {
+  kFused,    // ContactEstimator's decision (with hysteresis)
+  kSwitch,   // the raw foot switch, for comparison
+};
+
 struct LocomotionConfig {
   std::string mode = "dynamic";          // nominal stance (kModePoseNames)
   GaitType gait = GaitType::kTrot;
@@ -74,6 +85,8 @@ struct LocomotionConfig {
   double max_liftoff_delay = 0.4;        // ... for at most this fraction of its swing
   double damping_kp_nm_per_rad = 40.0;   // safe damping stand
   double damping_kd_nms_per_rad = 2.0;
+  ContactSource contact_source = ContactSource::kFused;
+  ContactEstimatorConfig contact;
 };
 
 class LocomotionController final : public Controller {
@@ -87,11 +100,16 @@ class LocomotionController final : public Controller {
   int solver_failures() const override { return stance_->solver_failures(); }
   const TimingBuffer* solve_timings() const override { return stance_->solve_timings(); }
   bool in_safe_stand() const override { return safe_stand_; }
+  // The fused probabilities (kFused), or the switches as 1 / 0 (kSwitch).
+  std::array<double, kNumLimbs> contact_probability() const override;
   const StanceStrategy& stance() const { return *stance_; }
+  const ContactEstimator& contact_estimator() const { return contact_estimator_; }
 
  private:
   void Start(const ControlInput& in);
   void SafeStand(const ControlInput& in, hal::JointCommand& out);
+  // Fills contact_ (and the estimator) from this cycle's sensors, schedule and state.
+  void EstimateContacts(const ControlInput& in);
 
   RobotParams params_;
   LocomotionConfig config_;
@@ -101,6 +119,8 @@ class LocomotionController final : public Controller {
   FootstepPlanner planner_;
   std::array<LimbStateMachine, kNumLimbs> limbs_;
   std::unique_ptr<StanceStrategy> stance_;
+  ContactEstimator contact_estimator_;
+  std::array<bool, kNumLimbs> contact_{};   // measured contact fed to the limbs and the guard
   FootstepPlan plan_;
   LocomotionState state_;
   BodyReference reference_;

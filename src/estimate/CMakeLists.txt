@@ -1,1 +1,1 @@
-alphred_module(estimate SOURCES state_estimator.cc DEPS alphred::model alphred::hal)
+alphred_module(estimate SOURCES state_estimator.cc contact_estimator.cc DEPS alphred::model alphred::hal)

@@ -2,6 +2,8 @@
 // Defaults are realistic (noise on); a scenario switches parts off.
 #pragma once
 
+#include <array>
+
 namespace alphred::hal {
 
 struct SensorConfig {
@@ -16,9 +18,21 @@ struct SensorConfig {
   // Joint encoders: 14-bit absolute on the output (2 pi / 16384 rad steps).
   bool encoder_quantization = true;
   double encoder_resolution_rad = 6.283185307179586 / 16384.0;
-  // Foot contact switch: closes above threshold_n (D 4.3.5, ~10 N), reported after delay_s.
+  // Foot contact switch: closes above threshold_n (D 4.3.5, ~10 N), reported after delay_s
+  // (the ADC and bus latency: it shifts both edges, closing and opening).
   double contact_threshold_n = 10.0;
   double contact_delay_s = 0.005;
+  // Faults of D 4.3.5's switch, off by default (docs/sensors.md):
+  // extra delay on closing only (a stiff rubber case that must compress further before the
+  // switch closes), on top of contact_delay_s; a closure shorter than it is never reported.
+  double contact_touchdown_delay_s = 0.0;
+  // False closures during swings (the foot's own inertia compresses the rubber in a fast
+  // swing): this fraction of swings, drawn per swing from the seed, gets one pulse of
+  // contact_false_pulse_s starting uniformly in contact_false_pulse_start_s after the
+  // reported liftoff. A swing that ends before its pulse starts gets none.
+  double contact_false_swing_fraction = 0.0;
+  double contact_false_pulse_s = 0.02;
+  std::array<double, 2> contact_false_pulse_start_s{0.02, 0.2};   // [earliest, latest]
 };
 
 }  // namespace alphred::hal

@@ -61,6 +61,7 @@ std::vector<std::string> StandardLogColumns() {
     const std::string l = "limb" + std::to_string(i);
     c.push_back("contact_des_" + l);
     c.push_back("contact_" + l);
+    c.push_back("contact_p_" + l);
     c.push_back("fx_" + l + "_n");
     c.push_back("fy_" + l + "_n");
     c.push_back("fz_" + l + "_n");

@@ -18,6 +18,9 @@ enum class ControllerKind { kStand, kMpc, kPd };
 enum class PdOutput { kPosition, kTorque };
 enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
 enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
+// Measured contact for the locomotion stack: the contact estimator (switch, schedule, foot
+// height, leg force fused) or the raw foot switch, for comparison.
+enum class ContactEstimatorKind { kFused, kSwitch };
 enum class MpcForm { kDirect, kIndirect };
 enum class MpcBackend { kRiccati, kDense, kIpopt };   // ours (stagewise), ours (dense), reference
 enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
@@ -27,6 +30,7 @@ const char* ToString(GaitName g);
 const char* ToString(ControllerKind c);
 const char* ToString(PlannerKind p);
 const char* ToString(EstimatorKind e);
+const char* ToString(ContactEstimatorKind c);   // "fused", "switch"
 const char* ToString(MpcForm f);
 const char* ToString(MpcBackend b);
 
@@ -77,6 +81,7 @@ struct Scenario {
   PdConfig pd;
   PlannerKind planner = PlannerKind::kStraightLine;
   EstimatorKind estimator = EstimatorKind::kGroundTruth;
+  ContactEstimatorKind contact_estimator = ContactEstimatorKind::kFused;
   hal::SensorConfig sensors;
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;

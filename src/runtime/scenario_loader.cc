@@ -58,6 +58,7 @@ const char* Name(GaitName g) { return ToString(g); }
 const char* Name(ControllerKind c) { return ToString(c); }
 const char* Name(PlannerKind p) { return ToString(p); }
 const char* Name(EstimatorKind e) { return ToString(e); }
+const char* Name(ContactEstimatorKind c) { return ToString(c); }
 
 // Reads `key` as one of `values`; an unknown word is an error listing the allowed ones.
 template <class E>
@@ -227,6 +228,19 @@ hal::SensorConfig ReadSensors(const YamlMap& m) {
   c.encoder_resolution_rad = Positive(m, "encoder_resolution_rad", c.encoder_resolution_rad);
   c.contact_threshold_n = Positive(m, "contact_threshold_n", c.contact_threshold_n);
   c.contact_delay_s = NonNegative(m, "contact_delay_s", c.contact_delay_s);
+  // The switch's delay line holds 199 ticks of 1 ms (sim/contact_switch.h).
+  m.CheckRange("contact_delay_s", c.contact_delay_s, 0.0, 0.199);
+  c.contact_touchdown_delay_s = NonNegative(m, "contact_touchdown_delay_s", c.contact_touchdown_delay_s);
+  m.CheckRange("contact_touchdown_delay_s", c.contact_touchdown_delay_s, 0.0, 1.0);
+  c.contact_false_swing_fraction = m.Double("contact_false_swing_fraction", c.contact_false_swing_fraction);
+  m.CheckRange("contact_false_swing_fraction", c.contact_false_swing_fraction, 0.0, 1.0);
+  c.contact_false_pulse_s = NonNegative(m, "contact_false_pulse_s", c.contact_false_pulse_s);
+  m.CheckRange("contact_false_pulse_s", c.contact_false_pulse_s, 0.0, 1.0);
+  c.contact_false_pulse_start_s = m.Doubles<2>("contact_false_pulse_start_s", c.contact_false_pulse_start_s);
+  const auto [lo, hi] = c.contact_false_pulse_start_s;
+  if (!(lo >= 0.0 && hi >= lo && hi <= 10.0))
+    m.Fail("contact_false_pulse_start_s",
+           "expected [lo, hi] seconds with 0 <= lo <= hi <= 10, got [" + Num(lo) + ", " + Num(hi) + "]");
   m.Finish();
   return c;
 }
@@ -396,6 +410,9 @@ Scenario LoadScenario(const std::string& path) {
   s.estimator = ReadEnum(top, "estimator",
                          {EstimatorKind::kGroundTruth, EstimatorKind::kEkf, EstimatorKind::kUkf},
                          s.estimator);
+  s.contact_estimator = ReadEnum(top, "contact_estimator",
+                                 {ContactEstimatorKind::kFused, ContactEstimatorKind::kSwitch},
+                                 s.contact_estimator);
   if (const auto sensors = top.Map("sensors")) s.sensors = ReadSensors(*sensors);
 
   s.commands = ReadCommands(top);

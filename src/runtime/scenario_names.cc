@@ -59,6 +59,14 @@ const char* ToString(EstimatorKind e) {
   FailCheck("valid EstimatorKind", __FILE__, __LINE__, std::to_string(static_cast<int>(e)));
 }
 
+const char* ToString(ContactEstimatorKind c) {
+  switch (c) {
+    case ContactEstimatorKind::kFused: return "fused";
+    case ContactEstimatorKind::kSwitch: return "switch";
+  }
+  FailCheck("valid ContactEstimatorKind", __FILE__, __LINE__, std::to_string(static_cast<int>(c)));
+}
+
 const char* ToString(MpcForm f) {
   switch (f) {
     case MpcForm::kDirect: return "direct";

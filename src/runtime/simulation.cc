@@ -53,6 +53,10 @@ std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s) {
                                              "' is not available in this build yet (use ground_truth)");
 }
 
+ContactSource ContactSourceOf(const Scenario& s) {
+  return s.contact_estimator == ContactEstimatorKind::kSwitch ? ContactSource::kSwitch : ContactSource::kFused;
+}
+
 std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams& p, double* rate_hz) {
   if (s.controller == ControllerKind::kStand) {
     *rate_hz = s.pd.rate_hz;   // joint PD runs at the position controller's rate (D 2.3)
@@ -65,6 +69,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     loco.gait = ParseGaitType(ToString(s.gait.name));
     loco.stance_s = s.gait.stance_s;
     loco.swing_s = s.gait.swing_s;
+    loco.contact_source = ContactSourceOf(s);
     mpc::MpcConfig mpc = mpc::MakeMpcConfig(p);
     mpc.horizon = s.mpc.horizon;
     mpc.dt_s = s.mpc.dt_s;
@@ -90,6 +95,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     loco.gait = ParseGaitType(ToString(s.gait.name));
     loco.stance_s = s.gait.stance_s;
     loco.swing_s = s.gait.swing_s;
+    loco.contact_source = ContactSourceOf(s);
     PdStanceConfig pd;
     pd.mode = loco.mode;
     return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
@@ -208,9 +214,11 @@ void Simulation::LogRow() {
     r[k++] = command_.tau_ff_nm[j];
     r[k++] = tau[j];
   }
+  const std::array<double, kNumLimbs> contact_p = controller_->contact_probability();
   for (int i = 0; i < kNumLimbs; ++i) {
     r[k++] = ref.contact[i] ? 1.0 : 0.0;
     r[k++] = s.contact[i] ? 1.0 : 0.0;
+    r[k++] = contact_p[i];
     for (int a = 0; a < 3; ++a) r[k++] = x.f_WF_n[i][a];
     for (int a = 0; a < 3; ++a) r[k++] = x.p_WF_m[i][a];
     r[k++] = ref.limb_state[i];

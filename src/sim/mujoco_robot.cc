@@ -74,9 +74,7 @@ MujocoRobot::MujocoRobot(const RobotParams& params, const SimConfig& config)
     geom_is_body_[g] = n == "body" || n.find("_yaw_link") != std::string::npos;
   }
 
-  if (sensor_config_.contact_delay_s < 0 || sensor_config_.contact_delay_s > (kMaxDelayTicks - 1) * tick_s_)
-    throw std::runtime_error("contact delay must be within [0, " + std::to_string((kMaxDelayTicks - 1) * tick_s_) + "] s");
-  delay_ticks_ = static_cast<int>(std::lround(sensor_config_.contact_delay_s / tick_s_));
+  for (int i = 0; i < kNumLimbs; ++i) switches_.emplace_back(sensor_config_, tick_s_, config.seed, static_cast<std::uint32_t>(i));
   if (sensor_config_.imu_noise) {
     for (int k = 0; k < 3; ++k) {
       gyro_bias_[k] = sensor_config_.gyro_bias_init_radps * normal_(rng_);
@@ -119,8 +117,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   if (!config.start_lying && config.settle) Settle(pose, kin);
   // Seed the contact-switch history with the initial contact state.
   for (int i = 0; i < kNumLimbs; ++i) {
-    const bool closed = d->sensordata[touch_adr_[i]] > sensor_config_.contact_threshold_n;
-    contact_history_[i].fill(closed);
+    switches_[i].Reset(d->sensordata[touch_adr_[i]] > sensor_config_.contact_threshold_n);
   }
   ReadSensors();
   ReadGroundTruth();
@@ -255,11 +252,8 @@ void MujocoRobot::ReadSensors() {
   }
   sensors_.tau_nm = applied_tau_;
   // Foot switches with activation force and delay; IR ranges.
-  const int slot = static_cast<int>(tick_ % kMaxDelayTicks);
-  const int delayed = static_cast<int>((tick_ - delay_ticks_ + kMaxDelayTicks * 1000L) % kMaxDelayTicks);
   for (int i = 0; i < kNumLimbs; ++i) {
-    contact_history_[i][slot] = d->sensordata[touch_adr_[i]] > c.contact_threshold_n;
-    sensors_.contact[i] = contact_history_[i][delayed];
+    sensors_.contact[i] = switches_[i].Step(d->sensordata[touch_adr_[i]] > c.contact_threshold_n);
     sensors_.ir_range_m[i] = d->sensordata[range_adr_[i]];
     sensors_.wing_rad[i] = d->qpos[wing_qpos_adr_[i][0]];
   }

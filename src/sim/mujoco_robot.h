@@ -4,7 +4,8 @@
 // BEAR module torques (motor-level PD at every physics step when asked), limits them by the
 // torque-speed line of each module, integrates physics, and produces sensor readings as the
 // robot's sensors would: IMU white noise and bias random walk, quantized encoders, foot
-// switches that close above the activation force and report after a delay (D 4.3.5), and IR
+// switches that close above the activation force and report after a delay (D 4.3.5), with
+// the faults of sim/contact_switch.h when the scenario asks for them, and IR
 // ranges along each tibia. Randomness comes from the scenario seed only: runs are
 // reproducible bit for bit.
 #pragma once
@@ -21,6 +22,7 @@
 #include "model/leg_kinematics.h"
 #include "model/robot_params.h"
 #include "sim/arena.h"
+#include "sim/contact_switch.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
 
@@ -56,6 +58,9 @@ class MujocoRobot final : public hal::RobotInterface {
   const hal::GroundTruth* ground_truth() const override { return &truth_; }
   const JointVector& applied_torque_nm() const override { return applied_tau_; }
   int rejected_commands() const override { return rejected_; }
+
+  // The foot switch of `limb` (its fault counters), for tests and reports.
+  const ContactSwitch& contact_switch(int limb) const { return switches_[limb]; }
 
   // Module-output torques of the last tick, per limb (hip yaw, hip pitch, knee motor).
   const JointVector& motor_torque_nm() const { return motor_tau_; }
@@ -105,9 +110,7 @@ class MujocoRobot final : public hal::RobotInterface {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   Vec3 gyro_bias_ = Vec3::Zero(), accel_bias_ = Vec3::Zero();
-  static constexpr int kMaxDelayTicks = 200;
-  std::array<std::array<bool, kMaxDelayTicks>, kNumLimbs> contact_history_{};
-  int delay_ticks_ = 0;
+  std::vector<ContactSwitch> switches_;   // one per limb, sized at construction
   std::size_t next_disturbance_ = 0;
   std::size_t active_push_ = SIZE_MAX;
   double push_end_s_ = 0.0;
