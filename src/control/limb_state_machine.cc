@@ -112,7 +112,7 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
       // s3 is an early liftoff only if the foot was on the ground in this stance; a stance
       // that never saw its switch (a robot started or set down in the air) reaches down.
       if (lost) return bounced ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
-      if (SpeedTrips(in)) return LimbState::kEarlyLiftoff;   // slip
+      if (in.slip_liftoff_allowed && SpeedTrips(in)) return LimbState::kEarlyLiftoff;   // slip
       return LimbState::kStance;
     case LimbState::kEarlyTouchdown:
       if (des && sw) return LimbState::kStance;             // s1

@@ -8,7 +8,8 @@
 //   ST  --s2, s4------------------------------> LO   the scheduled liftoff
 //   ST  --s3 for contact_loss_debounce_s------> ELO  the foot lost the ground
 //                                                     (LTD if it bounced, see below)
-//   ST  --|v_WF| > 2.5 max(|v_d|, floor)------> ELO  slipping (D 4.1.1; ST only)
+//   ST  --|v_WF| > 2.5 max(|v_d|, floor)------> ELO  slipping (D 4.1.1; ST only, and only
+//                                                     when slip_liftoff_allowed)
 //   LO  --swing phase >= 60 %-----------------> SW   (D 4.1.6; s2 stays in LO: push through)
 //   LO  --s1 / s3-----------------------------> TD / LTD  (the schedule ended the swing first)
 //   SW  --s1, s2 (rising edge)----------------> TD
@@ -104,6 +105,10 @@ struct LimbInput {
   // planted foot, whatever the body does.
   Vec3 v_WF_mps = Vec3::Zero();
   double desired_speed_mps = 0.0;       // |v_d|, the commanded body speed
+  // The slip test may lift this foot (ST -> ELO). The caller clears it while the other legs
+  // could not carry the body without this one: on a slippery floor a loaded foot that
+  // slides still holds the robot up, and lifting it drops the body.
+  bool slip_liftoff_allowed = true;
   Vec3 foothold_W_m = Vec3::Zero();     // planned foothold of the coming touchdown
 };
 

@@ -148,6 +148,9 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     const Vec3 v_BF = kinematics_.Jacobian(i, st.q[i]) * st.qd[i];
     li.v_WF_mps = x.v_WB_mps + st.R_WB * (x.w_B_radps.cross(p_BF) + v_BF);
     li.desired_speed_mps = desired_speed;
+    // The support guard applies to slips too: a sliding foot stays while it is needed.
+    li.slip_liftoff_allowed = !(limbs_[i].output().stance_owned && contact_[i]) ||
+                              supporting - 1 >= config_.min_support_legs;
     li.foothold_W_m = plan_.legs[i].num_steps > 0 ? plan_.legs[i].steps[0].p_W_m : st.p_WF_m[i];
     li.foothold_W_m.z() -= config_.swing_touchdown_depth_m;
     limbs_[i].Update(li);

@@ -24,6 +24,7 @@ ContactEstimator::ContactEstimator(const RobotParams& params, const ContactEstim
   const ContactEstimatorConfig& c = config_;
   Require(c.phase_sigma_s > 0, "phase_sigma_s", "must be positive");
   Require(c.persistence_tau_s > 0, "persistence_tau_s", "must be positive");
+  Require(c.evidence_tau_s > 0, "evidence_tau_s", "must be positive");
   Require(c.height_sigma_m > 0, "height_sigma_m", "must be positive");
   Require(c.force_sigma_n > 0, "force_sigma_n", "must be positive");
   Require(c.model_floor > 0 && c.model_floor < 0.5, "model_floor", "must be in (0, 0.5)");
@@ -81,6 +82,7 @@ const ContactEstimates& ContactEstimator::Update(const ContactEstimatorInput& in
   const double dt = has_prev_ ? std::max(0.0, in.t_s - t_prev_s_) : 0.0;
   const double lambda = 1.0 - std::exp(-dt / config_.persistence_tau_s);
   const double alpha = dt > 0 ? dt / (config_.accel_filter_tau_s + dt) : 0.0;
+  const double kappa = std::min(1.0, dt / config_.evidence_tau_s);
   const Vec3 g_B = GravityInBody(in.R_WB);
   const LegKinematics& kin = dynamics_.kinematics();
   for (int i = 0; i < kNumLimbs; ++i) {
@@ -107,7 +109,8 @@ const ContactEstimates& ContactEstimator::Update(const ContactEstimatorInput& in
     // Forward filter: predict by persistence and the schedule's prior, then add the
     // models' log-likelihood ratios (see the header).
     const double prior = Clip((1.0 - lambda) * e.probability + lambda * e.p_schedule);
-    const double log_odds = Logit(prior) + Logit(e.p_height) + Logit(e.p_force) + Logit(e.p_switch);
+    const double evidence = Logit(e.p_height) + Logit(e.p_force) + Logit(e.p_switch);
+    const double log_odds = Logit(prior) + kappa * evidence;
     e.probability = 1.0 / (1.0 + std::exp(-log_odds));
     if (e.contact && e.probability < config_.open_threshold) e.contact = false;
     if (!e.contact && e.probability > config_.close_threshold) e.contact = true;

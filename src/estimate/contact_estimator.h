@@ -19,9 +19,16 @@
 //   predict   p^- = (1 - lambda) p_{k-1} + lambda pi_k,   lambda = 1 - exp(-dt / tau)
 //             (each dt the contact state persists, or with probability lambda is redrawn
 //              from the schedule's prior: the schedule drives, the evidence holds),
-//   update    logit p_k = logit p^- + sum_m logit P_m   (h, f, s independent given c; each
-//             P_m is the posterior of its model under an even prior, so logit P_m is its
-//             log-likelihood ratio).
+//   update    logit p_k = logit p^- + kappa sum_m logit P_m,   kappa = min(1, dt / tau_e)
+//             (h, f, s independent given c; each P_m is the posterior of its model under an
+//             even prior, so logit P_m is its log-likelihood ratio). Samples at 1 kHz are
+//             not independent (a 20 ms false pulse is one event, not twenty), so evidence
+//             counts at a rate of one independent look per tau_e: the filter then behaves
+//             the same at every control rate, and a contact flips only after a few
+//             milliseconds of agreeing evidence (a 5 ms unloading in a bounce is not a
+//             liftoff; the switch gets the same grace from its own delay).
+//             p^- is clipped to [model_floor, 1 - model_floor], so sustained contrary
+//             evidence always wins within a bounded time.
 // Each model's P_m is clipped to [model_floor, 1 - model_floor]: no single source, however
 // sure, outvotes the other two (a 20 ms false pulse reads "closed" as sure as a real
 // touchdown does). The decision has hysteresis: contact closes above close_threshold and
@@ -51,6 +58,9 @@ struct ContactEstimatorConfig {
   // Persistence: how fast the filter forgets towards the schedule's prior without evidence.
   // Shorter follows the schedule more; longer trusts the last decision more.
   double persistence_tau_s = 0.01;
+  // Evidence rate: one independent look at the measurements per evidence_tau_s (see above).
+  // Longer is steadier and slower to flip.
+  double evidence_tau_s = 0.003;
   // Height of the foot sphere's bottom above the expected ground at which contact is even
   // odds, and its spread (estimation error, foot compression, the 1.5 cm hold depth).
   double height_mu_m = 0.02;
