@@ -1,11 +1,13 @@
 #include "sim/mujoco_robot.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "../testing/mujoco_fixture.h"
+#include "model/leg_kinematics.h"
 #include "model/robot_params.h"
 #include "sim/arena.h"
 #include "tolerances.h"
@@ -81,6 +83,79 @@ TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
   ASSERT_GE(raw_tick, 0);
   // The touch sensor and the solver's force can cross 10 N a tick apart; the delay is 5 ticks.
   EXPECT_NEAR(static_cast<double>(switch_tick - raw_tick), 5.0, 1.0);
+}
+
+TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
+  const RobotParams p = Params();
+  SimConfig c = Quiet();
+  c.sensors.contact_delay_s = 0.005;
+  c.sensors.contact_touchdown_delay_s = 0.010;
+  c.start_pos_W_m = Vec3(0, 0, 0.05);   // dropped from 5 cm
+  c.settle = false;
+  MujocoRobot robot(p, c);
+  const hal::JointCommand hold = Hold(robot);
+  long raw_tick = -1, switch_tick = -1;
+  for (long k = 0; k < 400 && switch_tick < 0; ++k) {
+    robot.Write(hold);
+    robot.Step();
+    if (raw_tick < 0 && robot.ground_truth()->f_WF_n[0].z() > p.contact_threshold_n) raw_tick = k;
+    if (robot.sensors().contact[0]) switch_tick = k;
+  }
+  ASSERT_GE(raw_tick, 0);
+  ASSERT_GE(switch_tick, 0);
+  // 5 ms delay + 10 ms touchdown delay, against MuJoCo's force crossing 10 N (a tick apart).
+  EXPECT_NEAR(static_cast<double>(switch_tick - raw_tick), 15.0, 1.0);
+}
+
+// The nominal pose with every foot pulled up by `lift_m` in the body frame.
+hal::JointCommand Retract(const RobotParams& p, const MujocoRobot& robot, double lift_m) {
+  hal::JointCommand c = Hold(robot);
+  const LegKinematics kin(p);
+  const ModePose& pose = p.ModePoseByName("omni");
+  for (int i = 0; i < kNumLimbs; ++i) {
+    Vec3 q;
+    EXPECT_EQ(kin.InverseKinematics(i, pose.foot_pos_B_m[i] + Vec3(0, 0, lift_m), &q), IkStatus::kOk);
+    c.q_des_rad.segment<3>(3 * i) = q;
+  }
+  return c;
+}
+
+TEST_F(MujocoRobotTest, FalseSwitchPulsesOnlyWhileTheFootIsOffTheGround) {
+  const RobotParams p = Params();
+  SimConfig c = Quiet();
+  c.sensors.contact_delay_s = 0.005;
+  c.sensors.contact_false_swing_fraction = 1.0;   // every swing
+  c.sensors.contact_false_pulse_s = 0.01;
+  c.sensors.contact_false_pulse_start_s = {0.01, 0.03};
+  MujocoRobot robot(p, c);
+  // Standing: no swing, so no pulse, however long.
+  RunFor(robot, Hold(robot), 1.0);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    EXPECT_EQ(robot.contact_switch(i).false_pulses(), 0);
+    EXPECT_TRUE(robot.sensors().contact[i]);
+  }
+  // Pull every foot up 12 cm: the feet leave the ground (a swing each) while the body falls
+  // the 12 cm back onto them (~150 ms). Each swing gets its pulse, 10-30 ms in, and only
+  // while MuJoCo's own contact force on that foot is zero.
+  const hal::JointCommand up = Retract(p, robot, 0.12);
+  std::array<int, kNumLimbs> pulse_ticks{};
+  for (long k = 0; k < 120; ++k) {
+    robot.Write(up);
+    robot.Step();
+    for (int i = 0; i < kNumLimbs; ++i) {
+      if (!robot.contact_switch(i).in_false_pulse()) continue;
+      ++pulse_ticks[i];
+      EXPECT_TRUE(robot.sensors().contact[i]);
+      EXPECT_EQ(robot.ground_truth()->f_WF_n[i].norm(), 0.0) << "limb " << i << " tick " << k;
+    }
+  }
+  for (int i = 0; i < kNumLimbs; ++i) {
+    // The foot may chatter on the way up (a swing cut short before its pulse starts gets
+    // none); the one that lasts gets exactly one.
+    EXPECT_GE(robot.contact_switch(i).swings(), 1) << "limb " << i;
+    EXPECT_EQ(robot.contact_switch(i).false_pulses(), 1) << "limb " << i;
+    EXPECT_EQ(pulse_ticks[i], 10 * robot.contact_switch(i).false_pulses()) << "limb " << i;
+  }
 }
 
 TEST_F(MujocoRobotTest, ImpulseChangesBodyVelocity) {
