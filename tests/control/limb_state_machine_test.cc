@@ -110,6 +110,15 @@ TEST_F(LimbFsmTest, StandingStillTheEarlyLiftoffFloorApplies) {
   in_.v_WF_mps = Vec3(0.0, 1.01, 0.0);
   EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
 }
+TEST_F(LimbFsmTest, ASlipDoesNotLiftAFootTheBodyNeeds) {
+  Start(LimbState::kStance);
+  in_.desired_speed_mps = 0.0;                 // threshold 1.0 m/s
+  in_.v_WF_mps = Vec3(0.0, 1.5, 0.0);
+  in_.slip_liftoff_allowed = false;            // the support guard needs this foot
+  EXPECT_EQ(StepFor(0.02, kDes, kSw), LimbState::kStance);
+  in_.slip_liftoff_allowed = true;
+  EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
+}
 
 // --- LO ---
 TEST_F(LimbFsmTest, LiftoffBecomesSwingAt60PercentAndNotBefore) {

@@ -149,6 +149,7 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_DOUBLE_EQ(s.pd.rate_hz, 500.0);
   EXPECT_EQ(s.planner, PlannerKind::kNlp);
   EXPECT_EQ(s.estimator, EstimatorKind::kUkf);
+  EXPECT_EQ(s.contact_estimator, ContactEstimatorKind::kSwitch);
 
   const hal::SensorConfig& c = s.sensors;
   EXPECT_FALSE(c.imu_noise);
@@ -162,6 +163,10 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_DOUBLE_EQ(c.encoder_resolution_rad, 0.001);
   EXPECT_DOUBLE_EQ(c.contact_threshold_n, 12.5);
   EXPECT_DOUBLE_EQ(c.contact_delay_s, 0.0);
+  EXPECT_DOUBLE_EQ(c.contact_touchdown_delay_s, 0.012);
+  EXPECT_DOUBLE_EQ(c.contact_false_swing_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(c.contact_false_pulse_s, 0.03);
+  EXPECT_EQ(c.contact_false_pulse_start_s, (std::array<double, 2>{0.05, 0.15}));
 
   // Keys an entry leaves out hold the previous entry's value.
   ASSERT_EQ(s.commands.size(), 3u);
@@ -206,7 +211,11 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.pd.mode, d.pd.mode);
   EXPECT_EQ(s.planner, d.planner);
   EXPECT_EQ(s.estimator, d.estimator);
+  EXPECT_EQ(s.contact_estimator, ContactEstimatorKind::kFused);   // fused by default
   EXPECT_EQ(s.sensors.imu_noise, d.sensors.imu_noise);
+  // Faults are off unless asked for.
+  EXPECT_DOUBLE_EQ(s.sensors.contact_touchdown_delay_s, 0.0);
+  EXPECT_DOUBLE_EQ(s.sensors.contact_false_swing_fraction, 0.0);
   EXPECT_DOUBLE_EQ(s.sensors.contact_threshold_n, d.sensors.contact_threshold_n);
   EXPECT_TRUE(s.disturbances.empty());
   EXPECT_DOUBLE_EQ(s.estimator_rate_hz, d.estimator_rate_hz);
@@ -244,6 +253,8 @@ TEST(ScenarioLoader, NamesAreTheFileSpellings) {
   EXPECT_STREQ(ToString(EstimatorKind::kGroundTruth), "ground_truth");
   EXPECT_STREQ(ToString(EstimatorKind::kEkf), "ekf");
   EXPECT_STREQ(ToString(EstimatorKind::kUkf), "ukf");
+  EXPECT_STREQ(ToString(ContactEstimatorKind::kFused), "fused");
+  EXPECT_STREQ(ToString(ContactEstimatorKind::kSwitch), "switch");
 }
 
 TEST_F(ScratchDir, EveryModeAndGaitSpellingLoads) {
@@ -437,6 +448,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "missing required key (box | step | slope | random_blocks)"},
         BadCase{"sensor_negative_noise", "sensors.gyro_noise_radps", "must not be negative, got -0.1"},
         BadCase{"unknown_controller", "controller", "unknown value 'lqr' (expected stand | mpc | pd)"},
+        BadCase{"unknown_contact_estimator", "contact_estimator",
+                "unknown value 'kalman' (expected fused | switch)"},
+        BadCase{"sensor_false_fraction_above_1", "sensors.contact_false_swing_fraction",
+                "value 1.5 out of range [0, 1]"},
+        BadCase{"sensor_pulse_window_inverted", "sensors.contact_false_pulse_start_s",
+                "expected [lo, hi] seconds with 0 <= lo <= hi <= 10, got [0.2, 0.1]"},
+        BadCase{"sensor_touchdown_delay_negative", "sensors.contact_touchdown_delay_s",
+                "must not be negative, got -0.01"},
+        BadCase{"sensor_contact_delay_too_long", "sensors.contact_delay_s", "value 0.5 out of range [0, 0.199]"},
         BadCase{"unknown_start", "start", "unknown value 'sitting' (expected standing | lying)"},
         BadCase{"point_not_3d", "disturbances[0].delta_v", "expected 3 numbers, got 2"},
         BadCase{"not_yaml", "", "not valid YAML (line 3): end of sequence flow not found"},

@@ -15,6 +15,7 @@ mpc: {horizon: 20, dt_s: 0.02, form: indirect, swing_dynamics: false, rate_hz: 3
 pd: {mode: position, rate_hz: 500}
 planner: nlp
 estimator: ukf
+contact_estimator: switch
 sensors:
   imu_noise: false
   gyro_noise_radps: 0.01
@@ -27,6 +28,10 @@ sensors:
   encoder_resolution_rad: 0.001
   contact_threshold_n: 12.5
   contact_delay_s: 0.0
+  contact_touchdown_delay_s: 0.012
+  contact_false_swing_fraction: 0.25
+  contact_false_pulse_s: 0.03
+  contact_false_pulse_start_s: [0.05, 0.15]
 commands:
   - {t: 0, vx: 0.1, vy: 0.2, yaw_rate: 0.3}
   - {t: 1.5, vx: 0.4}

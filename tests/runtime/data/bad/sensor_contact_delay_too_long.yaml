@@ -1,0 +1,2 @@
+robot: alphred2
+sensors: {contact_delay_s: 0.5}

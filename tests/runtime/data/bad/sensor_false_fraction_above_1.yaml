@@ -1,0 +1,2 @@
+robot: alphred2
+sensors: {contact_false_swing_fraction: 1.5}

@@ -1,0 +1,2 @@
+robot: alphred2
+sensors: {contact_touchdown_delay_s: -0.01}

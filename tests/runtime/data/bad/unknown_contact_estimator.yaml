@@ -1,0 +1,2 @@
+robot: alphred2
+contact_estimator: kalman
