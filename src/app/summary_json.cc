@@ -60,6 +60,16 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("safe_stand").Bool(sim.controller().in_safe_stand());
   j.EndObject();
   j.Key("estimator").String(ToString(s.estimator));
+  j.Key("contact_estimator").String(ToString(s.contact_estimator));
+  {
+    // The foot switches' own record: swings they saw and false closures they produced.
+    int swings = 0, pulses = 0;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      swings += sim.robot_const().contact_switch(i).swings();
+      pulses += sim.robot_const().contact_switch(i).false_pulses();
+    }
+    j.Key("contact_switch").BeginObject().Key("swings").Int(swings).Key("false_pulses").Int(pulses).EndObject();
+  }
   j.Key("rejected_commands").Int(const_cast<Simulation&>(sim).robot().rejected_commands());
   j.Key("mujoco_warnings").Int(sim::MujocoWarningCount());
   j.EndObject();

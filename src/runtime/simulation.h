@@ -34,6 +34,7 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   const RobotParams& params() const { return params_; }
   sim::MujocoRobot& robot() { return *robot_; }
+  const sim::MujocoRobot& robot_const() const { return *robot_; }
   const Controller& controller() const { return *controller_; }
   const LogBuffer& log() const { return log_; }
   const LoopTimings& controller_timings() const { return ctrl_timing_; }

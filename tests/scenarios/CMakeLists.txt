@@ -2,3 +2,4 @@
 # and the QP conformance on MPC problems recorded from a closed-loop trot.
 alphred_test(scenario_acceptance_test SOURCES scenario_acceptance_test.cc DEPS alphred::runtime)
 alphred_test(recorded_mpc_qp_test SOURCES recorded_mpc_qp_test.cc DEPS alphred::runtime)
+alphred_test(contact_scenarios_test SOURCES contact_scenarios_test.cc DEPS alphred::runtime)
