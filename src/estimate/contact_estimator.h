@@ -77,8 +77,10 @@ struct ContactEstimatorConfig {
   // Decision hysteresis on the fused probability.
   double close_threshold = 0.6;
   double open_threshold = 0.4;
-  // Low-pass time constant of the joint accelerations from differentiated qd, s.
-  double accel_filter_tau_s = 0.005;
+  // Low-pass time constant of the joint accelerations from differentiated qd, s. Short: a
+  // foot that bounces off under a stance torque accelerates within milliseconds, and a
+  // lagging qdd reads as a ground force that is no longer there. Raise it for noisy qd.
+  double accel_filter_tau_s = 0.001;
 };
 
 // One foot's inputs in one cycle. Frames per docs/notation.md.
