@@ -37,6 +37,24 @@ TEST(ControlCycle, MpcTrotTickAllocatesNothing) {
   EXPECT_FALSE(sim.metrics().fell);
 }
 
+TEST(ControlCycle, ContactEstimatorAndSwitchFaultsAllocateNothing) {
+  // The trot on faulty switches (false closures, late touchdowns) with the contact estimator
+  // fusing them: the switch model's draws and the estimator's leg dynamics in the loop.
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_contact_faults.yaml"));
+  for (int k = 0; k < 1500; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 3000; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  int pulses = 0;
+  for (int i = 0; i < kNumLimbs; ++i) pulses += sim.robot().contact_switch(i).false_pulses();
+  EXPECT_GT(pulses, 0);   // the faults were exercised
+  EXPECT_FALSE(sim.metrics().fell);
+}
+
 TEST(ControlCycle, CounterSeesAllocations) {
   // The counter itself can fail: a vector growth inside the window is counted.
   long allocations = 0;
