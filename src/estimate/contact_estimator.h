@@ -24,9 +24,9 @@
 //             even prior, so logit P_m is its log-likelihood ratio). Samples at 1 kHz are
 //             not independent (a 20 ms false pulse is one event, not twenty), so evidence
 //             counts at a rate of one independent look per tau_e: the filter then behaves
-//             the same at every control rate, and a contact flips only after a few
-//             milliseconds of agreeing evidence (a 5 ms unloading in a bounce is not a
-//             liftoff; the switch gets the same grace from its own delay).
+//             (nearly) the same at every control rate, and a contact flips only after a
+//             few milliseconds of agreeing evidence (a 4 ms skip of a sliding foot is not
+//             a liftoff; the switch gets the same grace from its own delay).
 //             p^- is clipped to [model_floor, 1 - model_floor], so sustained contrary
 //             evidence always wins within a bounded time.
 // Each model's P_m is clipped to [model_floor, 1 - model_floor]: no single source, however

@@ -112,12 +112,12 @@ class ContactEstimatorTest : public ::testing::Test {
     double max_p_swing = 0.0;     // largest probability mid-swing
   };
   Edges Walk(const std::function<bool(double, const FootTruth&)>& switch_of,
-            const std::function<FootTruth(double)>& truth_of) {
+            const std::function<FootTruth(double)>& truth_of, double tick_s = kTick) {
     est_.Reset({true, true, true, true});
     Edges e;
     bool last = true;
-    for (int k = 0; k <= static_cast<int>(kEnd / kTick); ++k) {
-      const double t = k * kTick;
+    for (int k = 0; k <= static_cast<int>(kEnd / tick_s); ++k) {
+      const double t = k * tick_s;
       const FootTruth truth = truth_of(t);
       const FootContactEstimate& r = est_.Update(Input(t, truth, switch_of(t, truth)))[0];
       for (int i = 1; i < kNumLimbs; ++i) EXPECT_TRUE(est_.estimates()[i].contact) << "limb " << i << " t " << t;
@@ -207,6 +207,18 @@ TEST_F(ContactEstimatorTest, CleanStepIsFollowed) {
   // Touchdown at 0.5 s: accepted within 10 ms.
   EXPECT_GE(e.touchdown_s, kTouchdown);
   EXPECT_LE(e.touchdown_s, kTouchdown + 0.010);
+}
+
+TEST_F(ContactEstimatorTest, DecisionsDoNotDependOnTheControlRate) {
+  // The PD stack runs at 700 Hz, the MPC's leg control at 1 kHz: the same walk gives the
+  // same decisions, within a 700 Hz tick or two.
+  auto truth = [this](double t) { return Clean(t); };
+  const Edges fast = Walk(Switch(truth, 0.005, 0.010), truth, 0.001);
+  const Edges slow = Walk(Switch(truth, 0.005, 0.010), truth, 1.0 / 700.0);
+  EXPECT_NEAR(slow.liftoff_s, fast.liftoff_s, 2.0 / 700.0);
+  EXPECT_NEAR(slow.touchdown_s, fast.touchdown_s, 2.0 / 700.0);
+  EXPECT_EQ(slow.flips_in_swing, 0);
+  EXPECT_EQ(slow.wrong_in_stance, 0);
 }
 
 TEST_F(ContactEstimatorTest, FalsePulseMidSwingIsRejected) {
