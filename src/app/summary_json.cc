@@ -74,6 +74,16 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   sim.estimator_timings().Stats(&em, &ep, &ex);
   j.Key("cycle_us").BeginObject().Key("median").Number(em).Key("p99").Number(ep).Key("max").Number(ex).EndObject();
   j.EndObject();
+  j.Key("contact_estimator").String(ToString(s.contact_estimator));
+  {
+    // The foot switches' own record: swings they saw and false closures they produced.
+    int swings = 0, pulses = 0;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      swings += sim.robot_const().contact_switch(i).swings();
+      pulses += sim.robot_const().contact_switch(i).false_pulses();
+    }
+    j.Key("contact_switch").BeginObject().Key("swings").Int(swings).Key("false_pulses").Int(pulses).EndObject();
+  }
   j.Key("rejected_commands").Int(const_cast<Simulation&>(sim).robot().rejected_commands());
   j.Key("mujoco_warnings").Int(sim::MujocoWarningCount());
   j.EndObject();

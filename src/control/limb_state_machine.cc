@@ -116,7 +116,10 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
       // s3 is an early liftoff only if the foot was on the ground in this stance; a stance
       // that never saw its switch (a robot started or set down in the air) reaches down.
       if (lost) return bounced || Dropping(in) ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
-      if (SpeedTrips(in)) return Dropping(in) ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;   // slip
+      if (SpeedTrips(in)) {   // slip
+        if (Dropping(in)) return LimbState::kLateTouchdown;
+        if (in.slip_liftoff_allowed) return LimbState::kEarlyLiftoff;
+      }
       return LimbState::kStance;
     case LimbState::kEarlyTouchdown:
       if (des && sw) return LimbState::kStance;             // s1

@@ -19,6 +19,9 @@ enum class ControllerKind { kStand, kMpc, kPd };
 enum class PdOutput { kPosition, kTorque };
 enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
 enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
+// Measured contact for the locomotion stack: the contact estimator (switch, schedule, foot
+// height, leg force fused) or the raw foot switch, for comparison.
+enum class ContactEstimatorKind { kFused, kSwitch };
 enum class MpcForm { kDirect, kIndirect };
 enum class MpcBackend { kRiccati, kDense, kIpopt };   // ours (stagewise), ours (dense), reference
 enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
@@ -28,6 +31,7 @@ const char* ToString(GaitName g);
 const char* ToString(ControllerKind c);
 const char* ToString(PlannerKind p);
 const char* ToString(EstimatorKind e);
+const char* ToString(ContactEstimatorKind c);   // "fused", "switch"
 const char* ToString(MpcForm f);
 const char* ToString(MpcBackend b);
 
@@ -79,6 +83,7 @@ struct Scenario {
   PdConfig pd;
   PlannerKind planner = PlannerKind::kStraightLine;
   EstimatorKind estimator = EstimatorKind::kEkf;   // fused IMU + leg kinematics (D 2.3.1)
+  ContactEstimatorKind contact_estimator = ContactEstimatorKind::kFused;
   hal::SensorConfig sensors;
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;

@@ -1,2 +1,4 @@
-# The state estimators on synthetic data with known truth (issue 5, item 3).
-alphred_test(estimate_test SOURCES leg_imu_model_test.cc filter_synthetic_test.cc DEPS alphred::estimate)
+# The state estimators on synthetic data with known truth (issue 5, item 3), and the
+# contact estimator on synthetic walking signals (item 4).
+alphred_test(estimate_test SOURCES leg_imu_model_test.cc filter_synthetic_test.cc contact_estimator_test.cc
+             DEPS alphred::estimate)

@@ -5,3 +5,4 @@ alphred_test(recorded_mpc_qp_test SOURCES recorded_mpc_qp_test.cc DEPS alphred::
 alphred_test(pd_scenarios_test SOURCES pd_scenarios_test.cc DEPS alphred::runtime)
 # Issue 5: estimation error of the EKF and the UKF on the MPC trot.
 alphred_test(estimation_acceptance_test SOURCES estimation_acceptance_test.cc DEPS alphred::runtime)
+alphred_test(contact_scenarios_test SOURCES contact_scenarios_test.cc DEPS alphred::runtime)
