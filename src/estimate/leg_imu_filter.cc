@@ -12,6 +12,10 @@ LegImuFilter::LegImuFilter(const RobotParams& params, const FilterConfig& config
 
 void LegImuFilter::Update(const EstimatorInput& in) {
   const hal::SensorFrame& s = *in.sensors;
+  // A non-finite reading would poison the state for good: hold the estimate for this tick.
+  if (!s.imu.accel_B_mps2.allFinite() || !s.imu.gyro_B_radps.allFinite() || !s.q_rad.allFinite() ||
+      !s.qd_radps.allFinite())
+    return;
   LegReadings legs;
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3 q = s.q_rad.segment<3>(3 * i), qd = s.qd_radps.segment<3>(3 * i);

@@ -59,7 +59,8 @@ class LegImuFilter : public StateEstimator {
   LegImuFilter(const RobotParams& params, const FilterConfig& config);
 
   // StateEstimator: forward kinematics on the encoders, then Step (or the initialisation on
-  // the first call). Never allocates, never throws.
+  // the first call); a tick with a non-finite reading is skipped. Never allocates, never
+  // throws.
   void Update(const EstimatorInput& in) override;
   const BodyState& state() const override { return state_; }
   bool BodyCovariance(BodyCov* P) const override;

@@ -23,8 +23,12 @@ bool UkfEstimator::DrawPoints() {
 
 void UkfEstimator::Predict(const ProcessInput& u, double dt_s, const ProcessNoise& q) {
   ProcessNoiseCovariance(q, dt_s, &Q_);
-  if (!DrawPoints()) return;   // P lost definiteness: keep the prior (never seen; logged by NEES)
   const NominalState centre = Propagate(x_, u, dt_s);
+  if (!DrawPoints()) {   // P lost definiteness (not seen in any run): move the mean, widen P
+    x_ = centre;
+    P_ += Q_;
+    return;
+  }
   for (NominalState& p : points_) p = Propagate(p, u, dt_s);
   const double w = 1.0 / kPoints;
   ErrorVec mean = ErrorVec::Zero();
@@ -40,7 +44,7 @@ void UkfEstimator::Predict(const ProcessInput& u, double dt_s, const ProcessNois
 }
 
 void UkfEstimator::Correct(const FootMeasurements& m) {
-  if (!DrawPoints()) return;
+  if (!DrawPoints()) return;   // skip the update rather than apply a broken one
   const int rows = m.rows();
   z_.resize(rows, kPoints);
   const double w = 1.0 / kPoints;

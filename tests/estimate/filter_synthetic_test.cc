@@ -3,6 +3,7 @@
 // force and rate plus white noise and constant biases, the legs read the exact body-frame
 // feet plus white noise. The filters' noise figures are the generator's.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -232,6 +233,35 @@ TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
   EXPECT_LT((f.state().p_WB_m - truth.r_W_m).norm(), 0.01);
   EXPECT_LT((f.state().w_B_radps - (frame.imu.gyro_B_radps - f.x().b_w_B_radps)).norm(), 1e-15);
   EXPECT_LT(f.state().w_B_radps.norm(), 0.015);   // the 0.005 rad/s bias is removed
+}
+
+TEST(EkfStanding, SkipsANonFiniteReading) {
+  const RobotParams& p = Params();
+  const LegKinematics kin(p);
+  NominalState truth;
+  truth.r_W_m = Vec3(0, 0, 0.40);
+  const ModePose& pose = p.ModePoseByName("dynamic");
+  for (int i = 0; i < kNumLimbs; ++i) truth.p_WF_m[i] = truth.r_W_m + pose.foot_pos_B_m[i];
+  EkfEstimator f(p, MakeFilterConfig(hal::SensorConfig{}));
+  std::mt19937 rng(4);
+  EstimatorInput in;
+  in.contact_probability = kAllContact;
+  hal::SensorFrame frame = StandingFrame(kin, truth, 0.0, rng);
+  in.sensors = &frame;
+  f.Update(in);
+  frame = StandingFrame(kin, truth, kDt, rng);
+  f.Update(in);
+  const ErrorCov P = f.P();
+  const Vec3 r = f.x().r_W_m;
+  frame = StandingFrame(kin, truth, 2 * kDt, rng);
+  frame.imu.accel_B_mps2.x() = std::numeric_limits<double>::quiet_NaN();
+  f.Update(in);
+  EXPECT_EQ(f.x().r_W_m, r);
+  EXPECT_EQ(f.P(), P);
+  frame = StandingFrame(kin, truth, 3 * kDt, rng);
+  f.Update(in);   // and it carries on over the gap
+  EXPECT_TRUE(f.P().allFinite());
+  EXPECT_LT((f.x().r_W_m - truth.r_W_m).norm(), 0.01);
 }
 
 TEST(EkfContacts, SwingFootFloatsAndTouchdownReseeds) {
