@@ -189,6 +189,14 @@ int RunCommand(int argc, char** argv) {
               m.distance_m, m.mean_speed_mps, m.velocity_tracking_rmse_mps, m.yaw_rate_tracking_rmse_radps);
   std::printf("  controller %s: cycle median %.1f us, p99 %.1f us, max %.1f us; %d solver failures\n",
               sim->controller().name(), median, p99, max, sim->controller().solver_failures());
+  if (std::string(sim->estimator().name()) != "ground_truth") {
+    const EstimationMetrics e = sim->estimation_metrics();
+    char drift[48] = "no travel";
+    if (std::isfinite(e.position_drift_per_m)) std::snprintf(drift, sizeof(drift), "%.1f %% of distance", 100 * e.position_drift_per_m);
+    std::printf("  estimator %s: velocity error RMSE %.3f m/s, roll/pitch RMSE %.4f rad, drift %s, yaw drift %.3f rad, "
+                "NEES %.1f (9 dof)\n",
+                sim->estimator().name(), e.velocity_rmse_mps, e.roll_pitch_rmse_rad, drift, e.yaw_drift_rad, e.nees_mean);
+  }
   std::printf("  results in %s/\n", o.out_dir.c_str());
   return m.fell ? 1 : 0;
 }
