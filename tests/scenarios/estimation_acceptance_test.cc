@@ -1,7 +1,9 @@
 // Issue 5 acceptance: the 0.4 m/s MPC trot (scenarios/mpc_trot.yaml, 20 s) on the EKF with the
 // sensors' noise on: velocity RMSE <= 0.05 m/s, roll / pitch RMSE <= 0.01 rad, horizontal drift
 // <= 3 % of the distance travelled, no fall, velocity tracking within issue 3's 0.05 m/s. The
-// UKF runs the same scenario beside it (scenarios/mpc_trot_ukf.yaml) under the same bounds.
+// UKF runs the same scenario beside it (scenarios/mpc_trot_ukf.yaml) under the same bounds,
+// and so does the EKF on low friction (scenarios/mpc_trot_low_friction.yaml, mu = 0.3, where
+// feet slip): the estimate recovers from the slips and the robot does not fall.
 #include <cstdio>
 #include <string>
 
@@ -34,6 +36,7 @@ void ExpectEstimationAcceptance(const std::string& name, const char* estimator) 
 
 TEST(EstimationAcceptance, MpcTrotOnTheEkf) { ExpectEstimationAcceptance("mpc_trot", "ekf"); }
 TEST(EstimationAcceptance, MpcTrotOnTheUkf) { ExpectEstimationAcceptance("mpc_trot_ukf", "ukf"); }
+TEST(EstimationAcceptance, MpcTrotOnLowFriction) { ExpectEstimationAcceptance("mpc_trot_low_friction", "ekf"); }
 
 }  // namespace
 }  // namespace alphred
