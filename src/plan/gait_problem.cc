@@ -1,0 +1,53 @@
+#include "plan/gait_problem.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/config_error.h"
+
+namespace alphred::plan {
+
+std::array<Vec2, kNumLimbs> Alphred2DynamicOffsets() {
+  return {Vec2(0.38, 0.2), Vec2(-0.38, 0.2), Vec2(-0.38, -0.2), Vec2(0.38, -0.2)};
+}
+
+PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec) {
+  if (spec.steps_per_foot < 0 || spec.steps_per_foot > kMaxStepsPerFoot)
+    throw ConfigError("plan", "steps_per_foot", "must be in [0, " + std::to_string(kMaxStepsPerFoot) + "]");
+  const GaitSchedule schedule(spec.gait, spec.stance_s, spec.swing_s);
+  PlanProblem pb;
+  pb.segment_s = spec.segment_s;
+  pb.r0_P_m = spec.r0_P_m;
+  pb.v0_P_mps = spec.v0_P_mps;
+  pb.com_height_m = spec.com_height_m;
+  pb.v_nominal_P_m = spec.v_nominal_P_m;
+  pb.kinematic_half_box_m = spec.kinematic_half_box_m;
+  pb.weights = spec.weights;
+  double last_touchdown = 0.0, z_sum = 0.0;
+  for (int j = 0; j < kNumLimbs; ++j) {
+    FootSchedule& f = pb.feet[j];
+    f.p0_P_m = spec.p0_P_m[j];
+    z_sum += spec.p0_P_m[j].z();
+    f.num_steps = spec.gait == GaitType::kStand ? 0 : spec.steps_per_foot;
+    const LegPhase ph = schedule.Phase(j, spec.t0_s);
+    double liftoff = ph.in_stance ? ph.time_to_liftoff_s : -ph.elapsed_s;
+    for (int i = 0; i < f.num_steps; ++i) {
+      PlannedStep& s = f.steps[i];
+      s.liftoff_s = liftoff;
+      s.touchdown_s = liftoff + spec.swing_s;
+      const Vec2 r_nom = spec.r0_P_m + spec.v_cmd_P_mps * (s.touchdown_s + 0.5 * spec.stance_s);
+      s.p_P_m << r_nom + spec.v_nominal_P_m[j], 0.0;
+      s.alpha = 1.0;
+      last_touchdown = std::max(last_touchdown, s.touchdown_s);
+      liftoff = s.touchdown_s + spec.stance_s;
+    }
+  }
+  pb.duration_s = last_touchdown + (spec.settle_s >= 0.0 ? spec.settle_s : spec.stance_s);
+  pb.rf_P_m = spec.r0_P_m + spec.v_cmd_P_mps * pb.duration_s;
+  pb.vf_P_mps.setZero();
+  pb.z0_P_m = spec.com_height_m + z_sum / kNumLimbs;
+  ValidatePlanProblem(pb);
+  return pb;
+}
+
+}  // namespace alphred::plan

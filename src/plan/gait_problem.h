@@ -1,0 +1,41 @@
+// A plan problem from a gait schedule (D 3.1, D 3.4.1): the next `steps_per_foot` steps of
+// every foot with their times from the schedule and nominal footholds, and a final rest on
+// the nominal trajectory (D 3.4.3.2). Footholds are the nominal ones of D (3.25): the foot
+// lands where its nominal offset v_j sits around the nominal CoM path r_nom(t) = r0 + v_cmd t
+// at mid-stance,
+//   p_j = r_nom(t_touchdown + T_stance / 2) + v_j,   z = 0
+// (callers put the terrain height in z and the vision adjuster's target and alpha in the
+// steps). The plan ends `settle_s` after the last touchdown at r_f = r_nom(T), v_f = 0.
+#pragma once
+
+#include <array>
+
+#include "gait/gait_schedule.h"
+#include "plan/plan_problem.h"
+
+namespace alphred::plan {
+
+struct GaitPlanSpec {
+  GaitType gait = GaitType::kTrot;
+  double stance_s = 0.25, swing_s = 0.25;
+  double t0_s = 0.0;            // schedule time at the plan's start (t = 0)
+  int steps_per_foot = 2;       // D (3.24): 2
+  double settle_s = -1.0;       // after the last touchdown; < 0: stance_s
+  Vec2 r0_P_m = Vec2::Zero(), v0_P_mps = Vec2::Zero();
+  Vec2 v_cmd_P_mps = Vec2::Zero();
+  std::array<Vec3, kNumLimbs> p0_P_m{};         // current footholds
+  std::array<Vec2, kNumLimbs> v_nominal_P_m{};  // D (3.17)'s v_j
+  double com_height_m = 0.4;
+  double segment_s = 0.05;
+  Vec2 kinematic_half_box_m = Vec2(0.15, 0.12);
+  PlanWeights weights;
+};
+
+// Throws ConfigError (file "plan") on a bad spec or a problem ValidatePlanProblem rejects.
+PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec);
+
+// ALPHRED-2's dynamic-mode nominal offsets (robots/alphred2/robot.yaml: feet at (+-0.38,
+// +-0.2) m about the body centre, limbs 0..3 = front-left, rear-left, rear-right, front-right).
+std::array<Vec2, kNumLimbs> Alphred2DynamicOffsets();
+
+}  // namespace alphred::plan

@@ -1,0 +1,1 @@
+alphred_test(plan_test SOURCES zmp_qp_test.cc plan_test_problems.cc DEPS alphred::plan)

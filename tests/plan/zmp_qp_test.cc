@@ -1,0 +1,142 @@
+#include "plan/zmp_qp.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "core/config_error.h"
+#include "plan_test_problems.h"
+
+namespace alphred::plan {
+namespace {
+
+using testing::CheckPlan;
+using testing::kConstraintTol;
+
+void ExpectFeasible(const PlanProblem& pb, const ComPlan& plan) {
+  const testing::PlanChecks c = CheckPlan(pb, plan);
+  EXPECT_LT(c.max_dynamics_residual, kConstraintTol);
+  EXPECT_LT(c.max_continuity_error, kConstraintTol);
+  EXPECT_LT(c.max_boundary_error, kConstraintTol);
+  EXPECT_LT(c.max_load_sum_error, kConstraintTol);
+  EXPECT_LT(c.max_load_bound_violation, kConstraintTol);
+  EXPECT_LT(c.max_box_violation, kConstraintTol);
+}
+
+TEST(ZmpQp, TrotSatisfiesEveryConstraint) {
+  const PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.4));
+  ZmpQpPlanner planner;
+  ComPlan plan;
+  const PlanResult r = planner.Solve(pb, &plan);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << ToString(r.status);
+  ExpectFeasible(pb, plan);
+  // The trot's CoP moves between the diagonals' mid-points: the CoM ends where asked.
+  EXPECT_NEAR(plan.Sample(pb.duration_s).p_PC_m.x(), pb.rf_P_m.x(), 1e-9);
+}
+
+TEST(ZmpQp, EveryGaitIncludingLineAndPointSupport) {
+  struct Case { GaitType gait; double stance, swing; };
+  for (const Case& cs : {Case{GaitType::kWalk, 0.45, 0.15}, Case{GaitType::kPace, 0.25, 0.15},
+                         Case{GaitType::kBound, 0.2, 0.1}, Case{GaitType::kAmble, 0.3, 0.2},
+                         Case{GaitType::kPronk, 0.3, 0.1}}) {
+    SCOPED_TRACE(ToString(cs.gait));
+    const PlanProblem pb = MakeGaitPlanProblem(testing::GaitSpec(cs.gait, cs.stance, cs.swing, 0.2, 2));
+    ZmpQpPlanner planner;
+    ComPlan plan;
+    const PlanResult r = planner.Solve(pb, &plan);
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << ToString(r.status);
+    ExpectFeasible(pb, plan);
+  }
+}
+
+TEST(ZmpQp, StepUpUsesThe3dDynamics) {
+  // Front feet land 0.1 m higher: the height cycloid D (3.23) rises and omega^2 changes.
+  PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.3));
+  for (int j : {0, 3}) {
+    for (int i = 0; i < pb.feet[j].num_steps; ++i) pb.feet[j].steps[i].p_P_m.z() = 0.1;
+  }
+  ZmpQpPlanner planner;
+  ComPlan plan;
+  ASSERT_EQ(planner.Solve(pb, &plan).status, PlanStatus::kSolved);
+  ExpectFeasible(pb, plan);
+  EXPECT_NEAR(plan.Sample(pb.duration_s).p_PC_m.z(), pb.com_height_m + 0.05, 1e-12);
+  bool accelerates_up = false;
+  for (int k = 0; k < plan.num_segments; ++k) accelerates_up |= plan.Sample(plan.segments[k].t0_s).a_PC_mps2.z() > 0.1;
+  EXPECT_TRUE(accelerates_up);
+}
+
+// D 3.3.2, Fig. 3.4: four feet down, the left pair alone, a short four-foot transition, the
+// right pair alone, four feet to rest. Without the acceleration cost the loading cost puts
+// the CoP in the middle of the transition's support at once, far from the swaying CoM, and
+// the CoM accelerates hard; with it the CoP walks across. (On a two-foot line the CoP's
+// lateral position is fixed, so the acceleration there, omega^2 times the CoM's distance to
+// the line, is the same with or without the cost: the smoothing is in the transition.)
+PlanProblem PaceTransition(double transition_s) {
+  PlanProblem pb;
+  pb.v_nominal_P_m = Alphred2DynamicOffsets();
+  const double t1 = 0.3, line = 0.2;
+  pb.duration_s = t1 + 2 * line + transition_s + 0.5;
+  for (int j = 0; j < kNumLimbs; ++j) {
+    FootSchedule& f = pb.feet[j];
+    f.p0_P_m << pb.v_nominal_P_m[j], 0.0;
+    f.num_steps = 1;
+    const bool left = j < 2;   // limbs 0, 1: +y
+    f.steps[0].liftoff_s = left ? t1 + line + transition_s : t1;
+    f.steps[0].touchdown_s = left ? t1 + 2 * line + transition_s : t1 + line;
+    f.steps[0].p_P_m = f.p0_P_m;
+  }
+  ValidatePlanProblem(pb);
+  return pb;
+}
+
+double PeakAccelBetween(const ComPlan& plan, double t0_s, double t1_s) {
+  double peak = 0.0;
+  for (double t = t0_s + 1e-3; t < t1_s - 1e-9; t += 1e-3) peak = std::max(peak, plan.Sample(t).a_PC_mps2.head<2>().norm());
+  return peak;
+}
+
+TEST(ZmpQp, AccelerationCostSmoothsPaceTransition) {
+  const double transition_s = 0.1, t_begin = 0.5;
+  PlanProblem pb = PaceTransition(transition_s);
+  ZmpQpPlanner planner;
+  ComPlan with_cost, without_cost;
+  pb.weights.theta_a = 0.02;
+  ASSERT_EQ(planner.Solve(pb, &with_cost).status, PlanStatus::kSolved);
+  ExpectFeasible(pb, with_cost);
+  pb.weights.theta_a = 0.0;
+  ASSERT_EQ(planner.Solve(pb, &without_cost).status, PlanStatus::kSolved);
+  ExpectFeasible(pb, without_cost);
+  const double peak_with = PeakAccelBetween(with_cost, t_begin, t_begin + transition_s);
+  const double peak_without = PeakAccelBetween(without_cost, t_begin, t_begin + transition_s);
+  RecordProperty("transition_peak_accel_with_cost_mps2", std::to_string(peak_with));
+  RecordProperty("transition_peak_accel_without_cost_mps2", std::to_string(peak_without));
+  RecordProperty("plan_peak_accel_with_cost_mps2", std::to_string(testing::PeakAccel(with_cost)));
+  RecordProperty("plan_peak_accel_without_cost_mps2", std::to_string(testing::PeakAccel(without_cost)));
+  EXPECT_LT(peak_with, 0.8 * peak_without) << peak_with << " vs " << peak_without;
+}
+
+TEST(ZmpQp, ReportsTooLongPlans) {
+  PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.0));
+  pb.duration_s = 4.0;
+  ZmpQpPlanner planner;
+  ComPlan plan;
+  EXPECT_EQ(planner.Solve(pb, &plan).status, PlanStatus::kBadTimeline);
+}
+
+TEST(PlanProblem, BadInputNamesTheKey) {
+  PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.0));
+  pb.feet[2].steps[1].alpha = 1.5;
+  try {
+    ValidatePlanProblem(pb);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "feet[2].steps[1].alpha");
+  }
+  pb = MakeGaitPlanProblem(testing::TrotSpec(0.0));
+  pb.weights.theta_l = 0.0;
+  EXPECT_THROW(ValidatePlanProblem(pb), ConfigError);
+}
+
+}  // namespace
+}  // namespace alphred::plan
