@@ -1,3 +1,6 @@
 alphred_module(plan SOURCES plan_problem.cc segment_basis.cc support_timeline.cc com_plan.cc
-               gait_problem.cc zmp_qp.cc
+               gait_problem.cc zmp_qp.cc footstep_nlp_problem.cc footstep_nlp.cc
+               plan_frame.cc
                DEPS alphred::gait alphred::qp)
+# IPOPT is an implementation detail of the NLP planner: keep it out of the public interface.
+target_link_libraries(alphred_plan PRIVATE PkgConfig::IPOPT)
