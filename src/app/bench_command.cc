@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/bench_mpc.h"
+#include "app/bench_plan.h"
 #include "app/bench_sim.h"
 #include "core/json_writer.h"
 
@@ -69,6 +70,11 @@ int BenchCommand(int argc, char** argv) {
     o.samples = samples > 0 ? samples : o.samples;
     o.quiet = as_json;
     status = BenchMpc(o, &json);
+  } else if (part == "plan") {
+    BenchPlanOptions o;
+    o.plans = samples > 0 ? samples : o.plans;
+    o.quiet = as_json;
+    status = BenchPlan(o, &json);
   } else {
     std::fprintf(stderr, "alphred bench: unknown part '%s' (see --help)\n", part.c_str());
     return 2;

@@ -100,13 +100,14 @@ FootstepNlpPlanner::FootstepNlpPlanner(const NlpOptions& options)
     : options_(options), nlp_(std::make_unique<FootstepNlpProblem>()), ipopt_(std::make_unique<Ipopt>()) {
   ipopt_->app = IpoptApplicationFactory();
   auto opt = ipopt_->app->Options();
-  opt->SetIntegerValue("print_level", 0);
+  opt->SetIntegerValue("print_level", options_.print_level);
   opt->SetStringValue("sb", "yes");
   // A stray ipopt.opt in the working folder must not change the planner: read no file.
   opt->SetStringValue("option_file_name", "");
   opt->SetNumericValue("tol", options_.tolerance);
   opt->SetIntegerValue("max_iter", options_.max_iterations);
-  opt->SetStringValue("mu_strategy", "adaptive");
+  opt->SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
+  opt->SetStringValue("nlp_scaling_method", options_.gradient_scaling ? "gradient-based" : "none");
   opt->SetStringValue("jac_d_constant", "yes");
   ipopt_->app->Initialize(std::string());
 }

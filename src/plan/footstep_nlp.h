@@ -18,8 +18,15 @@ struct NlpOptions {
   double tolerance = 1e-8;     // IPOPT tol (scaled KKT error)
   int max_iterations = 200;
   // Barrier parameter to start from with a warm start: small, so the interior point method
-  // does not push the previous solution back into the interior. Cold starts use IPOPT's 0.1.
-  double warm_mu_init = 1e-5;
+  // does not push the previous solution back into the interior (the adaptive update raises
+  // it again if the guess is poor). On the stitched trot of `alphred bench plan` 1e-8 takes
+  // 2 iterations, 1e-5 3. Cold starts use IPOPT's 0.1.
+  double warm_mu_init = 1e-8;
+  // IPOPT's adaptive barrier update (more linear solves per iteration, fewer iterations
+  // from far away) or the monotone Fiacco-McCormick one.
+  bool adaptive_mu = true;
+  bool gradient_scaling = true;   // IPOPT's nlp_scaling_method gradient-based, else none
+  int print_level = 0;         // IPOPT's (0: silent, 5: per-iteration log and timing)
 };
 
 class FootstepNlpPlanner {

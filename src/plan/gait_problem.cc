@@ -11,6 +11,19 @@ std::array<Vec2, kNumLimbs> Alphred2DynamicOffsets() {
   return {Vec2(0.38, 0.2), Vec2(-0.38, 0.2), Vec2(-0.38, -0.2), Vec2(0.38, -0.2)};
 }
 
+void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N) {
+  const double ts1 = prev.FirstStepsDone_s();
+  const Vec2 origin = spec.nominal_origin_P_m + spec.v_cmd_P_mps * ts1;
+  TransformPlan(prev, FrameAt(origin, 0.0), ts1, prev_in_N);
+  *next = spec;
+  next->t0_s = spec.t0_s + ts1;
+  const PlanSample s = prev_in_N->Sample(0.0);
+  next->r0_P_m = s.p_PC_m.head<2>();
+  next->v0_P_mps = s.v_PC_mps.head<2>();
+  next->nominal_origin_P_m.setZero();
+  for (int f = 0; f < kNumLimbs; ++f) next->p0_P_m[f] = prev_in_N->feet[f].p0_P_m;
+}
+
 PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec) {
   if (spec.steps_per_foot < 0 || spec.steps_per_foot > kMaxStepsPerFoot)
     throw ConfigError("plan", "steps_per_foot", "must be in [0, " + std::to_string(kMaxStepsPerFoot) + "]");
@@ -35,7 +48,7 @@ PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec) {
       PlannedStep& s = f.steps[i];
       s.liftoff_s = liftoff;
       s.touchdown_s = liftoff + spec.swing_s;
-      const Vec2 r_nom = spec.r0_P_m + spec.v_cmd_P_mps * (s.touchdown_s + 0.5 * spec.stance_s);
+      const Vec2 r_nom = spec.nominal_origin_P_m + spec.v_cmd_P_mps * (s.touchdown_s + 0.5 * spec.stance_s);
       s.p_P_m << r_nom + spec.v_nominal_P_m[j], 0.0;
       s.alpha = 1.0;
       last_touchdown = std::max(last_touchdown, s.touchdown_s);
@@ -43,7 +56,7 @@ PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec) {
     }
   }
   pb.duration_s = last_touchdown + (spec.settle_s >= 0.0 ? spec.settle_s : spec.stance_s);
-  pb.rf_P_m = spec.r0_P_m + spec.v_cmd_P_mps * pb.duration_s;
+  pb.rf_P_m = spec.nominal_origin_P_m + spec.v_cmd_P_mps * pb.duration_s;
   pb.vf_P_mps.setZero();
   pb.z0_P_m = spec.com_height_m + z_sum / kNumLimbs;
   ValidatePlanProblem(pb);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -37,6 +38,12 @@ std::vector<double> PerturbedStart(const FootstepNlpProblem& nlp, unsigned seed)
   std::uniform_real_distribution<double> u(-0.05, 0.05);
   for (double& v : x) v += u(rng);
   return x;
+}
+
+std::string Sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3e", v);
+  return buf;
 }
 
 double RelErr(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
@@ -94,6 +101,9 @@ TEST(FootstepNlp, DerivativesEqualFiniteDifferences) {
     const Eigen::VectorXd dl = (lag_grad(xp) - lag_grad(xm)) / (2 * kFdStep);
     for (int r = i; r < n; ++r) worst_hess = std::max(worst_hess, RelErr(Hs(r, i), dl[r]));
   }
+  RecordProperty("gradient_rel_error", Sci(worst_grad));
+  RecordProperty("jacobian_rel_error", Sci(worst_jac));
+  RecordProperty("hessian_rel_error", Sci(worst_hess));
   EXPECT_LT(worst_grad, kFdTol);
   EXPECT_LT(worst_jac, kFdTol);
   EXPECT_LT(worst_hess, kFdTol);
@@ -131,8 +141,8 @@ TEST(FootstepNlp, PinnedFootholdsReproduceTheZmpQp) {
     d_lambda = std::max(d_lambda, (nlp_plan.segments[k].lambda - qp_plan.segments[k].lambda).cwiseAbs().maxCoeff());
     d_pos = std::max(d_pos, (nlp_plan.segments[k].a.col(0) - qp_plan.segments[k].a.col(0)).cwiseAbs().maxCoeff());
   }
-  RecordProperty("max_load_difference", std::to_string(d_lambda));
-  RecordProperty("max_com_position_difference_m", std::to_string(d_pos));
+  RecordProperty("max_load_difference", Sci(d_lambda));
+  RecordProperty("max_com_position_difference_m", Sci(d_pos));
   EXPECT_LT(d_lambda, 1e-6);
   EXPECT_LT(d_pos, 1e-6);
   const double f_qp = PlanObjective(pb, qp.timeline(), qp_plan, true);
@@ -164,19 +174,10 @@ TEST(FootstepNlp, FreeFootholdsLowerTheCostAndKeepTheConstraints) {
   EXPECT_NEAR((b.Sample(free.duration_s).p_PC_m.head<2>() - free.rf_P_m).norm(), 0.0, 1e-8);
 }
 
-// The plan that follows `prev` at its t_s1 (D 3.4.3.2): new frame at the nominal point there,
-// initial state and footholds from the transformed previous plan, next two steps per foot.
 PlanProblem NextProblem(const ComPlan& prev, double vx, double alpha, ComPlan* prev_in_new) {
-  const double ts1 = prev.FirstStepsDone_s();
-  const PlanFrameTransform X = FrameAt(Vec2(vx * ts1, 0.0), 0.0);
-  TransformPlan(prev, X, ts1, prev_in_new);
-  GaitPlanSpec spec = testing::TrotSpec(vx);
-  spec.t0_s = ts1;
-  const PlanSample s = prev_in_new->Sample(0.0);
-  spec.r0_P_m = s.p_PC_m.head<2>();
-  spec.v0_P_mps = s.v_PC_mps.head<2>();
-  for (int f = 0; f < kNumLimbs; ++f) spec.p0_P_m[f] = prev_in_new->feet[f].p0_P_m;
-  PlanProblem pb = MakeGaitPlanProblem(spec);
+  GaitPlanSpec next;
+  NextGaitSpec(testing::TrotSpec(vx), prev, &next, prev_in_new);
+  PlanProblem pb = MakeGaitPlanProblem(next);
   for (FootSchedule& f : pb.feet) f.steps[0].alpha = alpha;
   return pb;
 }

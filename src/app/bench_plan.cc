@@ -1,0 +1,170 @@
+#include "app/bench_plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <time.h>
+
+#include "plan/footstep_nlp.h"
+#include "plan/gait_problem.h"
+#include "plan/zmp_qp.h"
+
+namespace alphred::app {
+namespace {
+
+using plan::ComPlan;
+using plan::PlanProblem;
+using plan::PlanResult;
+using plan::PlanStatus;
+
+struct Stat {
+  double median = 0, p99 = 0;
+};
+
+Stat Stats(std::vector<double> v) {
+  Stat s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.median = v[v.size() / 2];
+  s.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * v.size())) - 1)];
+  return s;
+}
+
+struct Recorded {
+  PlanProblem problem;
+  ComPlan previous_in_frame;   // the warm start (empty for the first plan)
+  bool has_previous = false;
+};
+
+plan::GaitPlanSpec TrotSpec() {
+  plan::GaitPlanSpec s;
+  s.gait = GaitType::kTrot;
+  s.stance_s = s.swing_s = 0.25;
+  s.steps_per_foot = 2;
+  s.v_cmd_P_mps = Vec2(0.3, 0.0);
+  s.v_nominal_P_m = plan::Alphred2DynamicOffsets();
+  for (int j = 0; j < kNumLimbs; ++j) s.p0_P_m[j] << s.v_nominal_P_m[j], 0.0;
+  return s;
+}
+
+// Plans the stitched sequence with the NLP (warm-started, as the robot would).
+bool Record(int plans, std::vector<std::unique_ptr<Recorded>>* out) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> alpha(0.0, 0.9);
+  plan::FootstepNlpPlanner nlp;
+  plan::GaitPlanSpec spec = TrotSpec();
+  ComPlan current;
+  for (int i = 0; i < plans; ++i) {
+    auto rec = std::make_unique<Recorded>();
+    if (i > 0) {
+      plan::GaitPlanSpec next;
+      plan::NextGaitSpec(spec, current, &next, &rec->previous_in_frame);
+      spec = next;
+      rec->has_previous = true;
+    }
+    rec->problem = plan::MakeGaitPlanProblem(spec);
+    for (plan::FootSchedule& f : rec->problem.feet) f.steps[0].alpha = alpha(rng);
+    const PlanResult r = nlp.Solve(rec->problem, rec->has_previous ? &rec->previous_in_frame : nullptr, &current);
+    if (r.status != PlanStatus::kSolved) {
+      std::fprintf(stderr, "bench plan: recording failed at plan %d (%s)\n", i, plan::ToString(r.status));
+      return false;
+    }
+    out->push_back(std::move(rec));
+  }
+  return true;
+}
+
+// This thread's CPU time: on the shared 2-core machine the wall clock also counts the other
+// jobs' share of the cores.
+double ThreadCpuUs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
+}
+
+struct CaseTimes {
+  std::vector<double> solve_us, cpu_us, iterations;
+  int failures = 0;
+};
+
+// One row of the case table: its parameters (JSON keys) and how it solves one recorded plan.
+struct PlanBenchCase {
+  std::string name;      // "zmp_qp", "nlp", ...
+  std::string solver;    // what runs it
+  std::string start;     // cold | warm | -
+  std::function<PlanResult(const Recorded&, ComPlan*)> solve;
+};
+
+}  // namespace
+
+int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
+  std::vector<std::unique_ptr<Recorded>> recorded;
+  if (!Record(o.plans, &recorded)) return 1;
+  plan::ZmpQpPlanner qp;
+  plan::FootstepNlpPlanner nlp;
+  const std::vector<PlanBenchCase> cases = {
+      {"zmp_qp", "dense_ipm", "-",
+       [&](const Recorded& r, ComPlan* out) { return qp.Solve(r.problem, out); }},
+      {"nlp", "ipopt", "cold",
+       [&](const Recorded& r, ComPlan* out) { return nlp.Solve(r.problem, nullptr, out); }},
+      {"nlp", "ipopt", "warm",
+       [&](const Recorded& r, ComPlan* out) {
+         return nlp.Solve(r.problem, r.has_previous ? &r.previous_in_frame : nullptr, out);
+       }},
+  };
+  const PlanProblem& p0 = recorded.front()->problem;
+  int steps = 0;
+  for (const plan::FootSchedule& f : p0.feet) steps += f.num_steps;
+  if (!o.quiet) {
+    std::printf("bench plan: %d stitched plans of a 0.3 m/s trot (0.25/0.25 s), %d steps each, %.2f s horizon, x%d\n",
+                o.plans, steps, p0.duration_s, o.repeats);
+    std::printf("  %-7s %-10s %-5s | %17s | %17s | %15s | %s\n", "case", "solver", "start", "solve_us med/p99",
+                "cpu_us med/p99", "iters med/p99", "failures");
+  }
+  auto result = std::make_unique<ComPlan>();
+  for (const PlanBenchCase& c : cases) {
+    CaseTimes t;
+    for (int rep = 0; rep < o.repeats; ++rep) {
+      for (std::size_t i = 0; i < recorded.size(); ++i) {
+        if (c.start == "warm" && !recorded[i]->has_previous) continue;
+        const double c0 = ThreadCpuUs();
+        const auto t0 = std::chrono::steady_clock::now();
+        const PlanResult r = c.solve(*recorded[i], result.get());
+        const auto t1 = std::chrono::steady_clock::now();
+        t.cpu_us.push_back(ThreadCpuUs() - c0);
+        t.solve_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+        t.iterations.push_back(r.iterations);
+        t.failures += r.status != PlanStatus::kSolved;
+      }
+    }
+    const Stat ss = Stats(t.solve_us), sc = Stats(t.cpu_us), si = Stats(t.iterations);
+    if (!o.quiet) {
+      std::printf("  %-7s %-10s %-5s | %8.0f %8.0f | %8.0f %8.0f | %7.0f %7.0f | %d\n", c.name.c_str(),
+                  c.solver.c_str(), c.start.c_str(), ss.median, ss.p99, sc.median, sc.p99, si.median, si.p99,
+                  t.failures);
+    }
+    json->BeginObject();
+    json->Key("case").String(c.name);
+    json->Key("solver").String(c.solver);
+    json->Key("start").String(c.start);
+    json->Key("steps").Int(steps);
+    json->Key("horizon_s").Number(p0.duration_s);
+    json->Key("samples").Int(static_cast<long long>(t.solve_us.size()));
+    json->Key("solve_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
+    json->Key("total_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
+    json->Key("cpu_us").BeginObject().Key("median").Number(sc.median).Key("p99").Number(sc.p99).EndObject();
+    json->Key("iterations").BeginObject().Key("median").Number(si.median).Key("p99").Number(si.p99).EndObject();
+    json->Key("failures").Int(t.failures);
+    json->EndObject();
+  }
+  return 0;
+}
+
+}  // namespace alphred::app

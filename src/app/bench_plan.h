@@ -1,0 +1,26 @@
+// `alphred bench plan`: the CoM planners on a recorded sequence of stitched plans (D 3.4.3.2).
+//
+// Recording: an 8-step (2 per foot) 0.25/0.25 s trot at 0.3 m/s is planned by the NLP plan
+// after plan, each stitched at the previous plan's t_s1 in a new local frame (NextGaitSpec),
+// with first-step alphas drawn from [0, 0.9] (seeded) as a vision adjuster would score flat
+// ground. Every case then replays the same recorded problems:
+//   zmp_qp     the ZMP QP of D 3.2 on the problem's target footholds (our dense IPM)
+//   nlp cold   the NLP of D 3.4 from the straight-line start
+//   nlp warm   the NLP warm-started from the previous plan moved into the new frame
+// Cases are rows of a table (kPlanBenchCases in bench_plan.cc): add one with a name, its
+// parameters and a function timing one recorded problem.
+#pragma once
+
+#include "core/json_writer.h"
+
+namespace alphred::app {
+
+struct BenchPlanOptions {
+  int plans = 100;       // recorded stitched plans
+  int repeats = 3;       // each case times every plan this many times
+  bool quiet = false;
+};
+
+int BenchPlan(const BenchPlanOptions& options, JsonWriter* json);
+
+}  // namespace alphred::app
