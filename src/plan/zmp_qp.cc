@@ -15,6 +15,35 @@ namespace {
 constexpr int kMaxLoadVars = qp::kMaxDenseVars + 4;
 constexpr int kStateRows = 4 * (kMaxPlanSegments + 1);   // [r_x, v_x, r_y, v_y] per boundary
 
+using TerminalRows = Eigen::Matrix<double, Eigen::Dynamic, 4, 0, kMaxLoadVars, 4>;
+using TerminalQr = Eigen::HouseholderQR<TerminalRows>;
+using RowWork = Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, qp::kMaxDenseRows>;
+
+// M <- H_i M for the Householder reflector H_i = I - tau_i v_i v_i' of `qr` (v_i = e_i + the
+// essential part below the diagonal of column i), on the first n rows of M. No allocation.
+template <class Mat>
+void ApplyReflector(const TerminalQr& qr, int n, int i, Mat& M, RowWork& w) {
+  const int tail = n - i - 1, cols = static_cast<int>(M.cols());
+  const double tau = qr.hCoeffs()[i];
+  const auto ess = qr.matrixQR().col(i).segment(i + 1, tail);
+  w.resize(cols);
+  for (int j = 0; j < cols; ++j) w[j] = M(i, j) + ess.dot(M.col(j).segment(i + 1, tail));
+  for (int j = 0; j < cols; ++j) {
+    M(i, j) -= tau * w[j];
+    M.col(j).segment(i + 1, tail) -= (tau * w[j]) * ess;
+  }
+}
+
+// Q' M and Q M with Q = H_0 H_1 H_2 H_3 (Q' = H_3 H_2 H_1 H_0, the reflectors are symmetric).
+template <class Mat>
+void ApplyQt(const TerminalQr& qr, int n, Mat&& M, RowWork& w) {
+  for (int i = 0; i < 4; ++i) ApplyReflector(qr, n, i, M, w);
+}
+template <class Mat>
+void ApplyQ(const TerminalQr& qr, int n, Mat&& M, RowWork& w) {
+  for (int i = 3; i >= 0; --i) ApplyReflector(qr, n, i, M, w);
+}
+
 }  // namespace
 
 const char* ToString(PlanStatus status) {
@@ -40,13 +69,16 @@ struct ZmpQpPlanner::Workspace {
   Eigen::VectorXd c{kStateRows};
   Eigen::MatrixXd H{kMaxLoadVars, kMaxLoadVars};
   Eigen::VectorXd g{kMaxLoadVars};
-  Eigen::MatrixXd J{3, kMaxLoadVars};
-  Eigen::MatrixXd Q{kMaxLoadVars, kMaxLoadVars};
-  Eigen::MatrixXd Et{kMaxLoadVars, 4};
+  Eigen::MatrixXd J{3, kMaxLoadVars}, GJ{3, kMaxLoadVars};
+  // Fixed capacity, so the QR needs no heap; Q is applied reflector by reflector.
+  TerminalQr qr{kMaxLoadVars, 4};
+  TerminalRows Et;
+  Eigen::MatrixXd M1{kMaxLoadVars, kMaxLoadVars}, M2{kMaxLoadVars, kMaxLoadVars};
+  Eigen::MatrixXd T{kMaxLoadVars, qp::kMaxDenseRows};
+  RowWork work;
   Eigen::VectorXd yp{kMaxLoadVars}, y{kMaxLoadVars}, tmp{kMaxLoadVars};
   Eigen::MatrixXd Arow{qp::kMaxDenseRows, kMaxLoadVars};
   Eigen::VectorXd lo{qp::kMaxDenseRows}, hi{qp::kMaxDenseRows}, tmp_rows{qp::kMaxDenseRows};
-  Eigen::MatrixXd HZ{kMaxLoadVars, kMaxLoadVars};
   qp::DenseQp qp;
   qp::DenseSolution sol;
   std::unique_ptr<qp::DenseQpSolver> solver;
@@ -129,12 +161,17 @@ PlanResult ZmpQpPlanner::Solve(const PlanProblem& pb, ComPlan* plan) {
         for (int i = 0; i < nv; ++i) S(nx + e, w.off[k] + i) += dy.Phi(e, 2) * w.U[k](d, i);
       }
       if (ta > 0.0) {
+        // Products one at a time into preallocated blocks: Eigen would heap-allocate the
+        // temporaries of a combined expression.
         auto J = w.J.topLeftCorner(3, cols);
-        J = dy.K.col(0) * S.row(r).head(cols) + dy.K.col(1) * S.row(r + 1).head(cols);
+        auto GJ = w.GJ.topLeftCorner(3, cols);
+        J.noalias() = dy.K.col(0) * S.row(r).head(cols);
+        J.noalias() += dy.K.col(1) * S.row(r + 1).head(cols);
         for (int i = 0; i < nv; ++i) J.col(w.off[k] + i) += dy.K.col(2) * w.U[k](d, i);
         const Eigen::Vector3d j0 = dy.K.col(0) * c[r] + dy.K.col(1) * c[r + 1] + dy.K.col(2) * w.u0[k][d];
         const Eigen::Matrix<double, 3, 3> G2 = 2.0 * ta * G;
-        H.topLeftCorner(cols, cols).noalias() += J.transpose() * (G2 * J);
+        GJ.noalias() = G2 * J;
+        H.topLeftCorner(cols, cols).noalias() += J.transpose() * GJ;
         g.head(cols).noalias() += J.transpose() * (G2 * j0);
       }
     }
@@ -149,12 +186,13 @@ PlanResult ZmpQpPlanner::Solve(const PlanProblem& pb, ComPlan* plan) {
   }
 
   // Final state D (3.12): E y = b with E = S's last four rows; y = y_p + Z w.
-  auto Et = w.Et.topLeftCorner(n, 4);
-  Et = S.bottomRows(4).transpose();
+  w.Et.resize(n, 4);
+  w.Et = S.bottomRows(4).transpose();
   Eigen::Vector4d b;
   b << pb.rf_P_m.x() - c[4 * N], pb.vf_P_mps.x() - c[4 * N + 1], pb.rf_P_m.y() - c[4 * N + 2],
       pb.vf_P_mps.y() - c[4 * N + 3];
-  Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(Et);
+  auto& qr = w.qr;
+  qr.compute(w.Et);
   const auto R = qr.matrixQR().topLeftCorner(4, 4).triangularView<Eigen::Upper>();
   double rmax = 0.0;
   for (int i = 0; i < 4; ++i) rmax = std::max(rmax, std::abs(qr.matrixQR()(i, i)));
@@ -164,14 +202,13 @@ PlanResult ZmpQpPlanner::Solve(const PlanProblem& pb, ComPlan* plan) {
       return res;
     }
   }
-  auto Q = w.Q.topLeftCorner(n, n);
-  Q.setIdentity();
-  Q.applyOnTheLeft(qr.householderQ());
   const Eigen::Vector4d z4 = R.transpose().solve(b);
+  // y = Q [z4; w]: y_p = Q [z4; 0] and Z = Q's last n - 4 columns, never formed.
   auto yp = w.yp.head(n);
-  yp = Q.leftCols(4) * z4;
+  yp.setZero();
+  yp.head<4>() = z4;
+  ApplyQ(qr, n, yp, w.work);
   const int nr = n - 4;
-  const auto Z = Q.rightCols(nr);
 
   // Rows on y: D (3.18) and D (3.17).
   int rows = 0;
@@ -209,16 +246,26 @@ PlanResult ZmpQpPlanner::Solve(const PlanProblem& pb, ComPlan* plan) {
   }
   res.num_constraints = rows;
 
-  // The reduced dense QP in w.
+  // The reduced dense QP in w: Z' H Z = (Q' (Q' H)')[4:, 4:] (H symmetric), Z'(H y_p + g),
+  // A Z = ((Q' A')[4:, :])'.
   w.qp.Resize(nr, rows);
-  auto HZ = w.HZ.topLeftCorner(n, nr);
-  HZ.noalias() = H * Z;
-  w.qp.H().noalias() = Z.transpose() * HZ;
-  w.tmp.head(n) = g;
-  w.tmp.head(n).noalias() += H * yp;
-  w.qp.g.noalias() = Z.transpose() * w.tmp.head(n);
+  auto M1 = w.M1.topLeftCorner(n, n);
+  auto M2 = w.M2.topLeftCorner(n, n);
+  M1 = H;
+  ApplyQt(qr, n, M1, w.work);
+  M2 = M1.transpose();
+  ApplyQt(qr, n, M2, w.work);
+  w.qp.H() = M2.bottomRightCorner(nr, nr);
+  auto v = w.tmp.head(n);
+  v = g;
+  v.noalias() += H * yp;
+  ApplyQt(qr, n, v, w.work);
+  w.qp.g = v.tail(nr);
   const auto A = w.Arow.topLeftCorner(rows, n);
-  w.qp.A().noalias() = A * Z;
+  auto T = w.T.topLeftCorner(n, rows);
+  T = A.transpose();
+  ApplyQt(qr, n, T, w.work);
+  w.qp.A() = T.bottomRows(nr).transpose();
   w.tmp_rows.head(rows).noalias() = A * yp;
   w.qp.lbA = w.lo.head(rows) - w.tmp_rows.head(rows);
   w.qp.ubA = w.hi.head(rows) - w.tmp_rows.head(rows);
@@ -229,8 +276,9 @@ PlanResult ZmpQpPlanner::Solve(const PlanProblem& pb, ComPlan* plan) {
     return res;
   }
   auto y = w.y.head(n);
-  y = yp;
-  y.noalias() += Z * w.sol.z;
+  y.head<4>() = z4;
+  y.tail(nr) = w.sol.z;
+  ApplyQ(qr, n, y, w.work);
 
   // The plan: loads from y, coefficients by the segment dynamics from the initial state.
   InitPlanFromTimeline(pb, tl, plan);

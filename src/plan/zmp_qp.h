@@ -10,7 +10,7 @@
 //   - D (3.19) eliminated: on a segment with m stance feet s_1..s_m, lambda_{s_i} = y_i for
 //     i < m and lambda_{s_m} = 1 - sum_i y_i; swing feet carry lambda = 0 (D (3.18));
 //   - D (3.12)'s initial state is x_0; its final rows x_N = x_f are eliminated by a null
-//     space (QR of the 4 x n row block): y = y_p + Z w;
+//     space (Householder QR of the n x 4 transposed row block, Q = [Q_1 Z]): y = y_p + Z w;
 //   - rows on w: 0 <= lambda <= C_j (D (3.18)) for every stance foot of a segment with >= 2,
 //     and the kinematic box D (3.17) for the stance feet at every interior segment boundary.
 // This dense QP goes to our Mehrotra interior-point solver (qp/dense_solver.h). The
@@ -18,9 +18,9 @@
 // constraints (the box), and the problem is small (n = sum_k (m_k - 1), ~25-75 variables
 // for an 8-step plan), so condensing costs little.
 //
-// Solve() allocates nothing of its own (workspace sized at construction); Eigen's QR and
-// products on the ~200 x 200 blocks may use heap scratch, so it is meant for the planning
-// thread, not the control cycle. It never throws on bad data: it returns a status.
+// The constructor sizes every workspace (~4 MB with the dense solver's); Solve() then
+// allocates nothing (tests/plan/plan_alloc_test.cc) and never throws on bad data: it returns
+// a status.
 #pragma once
 
 #include <memory>
