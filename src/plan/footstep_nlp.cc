@@ -105,6 +105,10 @@ FootstepNlpPlanner::FootstepNlpPlanner(const NlpOptions& options)
   // A stray ipopt.opt in the working folder must not change the planner: read no file.
   opt->SetStringValue("option_file_name", "");
   opt->SetNumericValue("tol", options_.tolerance);
+  // The plan's rows (sum lambda = 1, the collocated dynamics) must hold tightly, and the
+  // loads must not leave [0, C_j]: no bound relaxation (IPOPT's default relaxes by 1e-8).
+  opt->SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
+  opt->SetNumericValue("bound_relax_factor", 0.0);
   opt->SetIntegerValue("max_iter", options_.max_iterations);
   opt->SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
   opt->SetStringValue("nlp_scaling_method", options_.gradient_scaling ? "gradient-based" : "none");

@@ -16,6 +16,7 @@ namespace alphred::plan {
 
 struct NlpOptions {
   double tolerance = 1e-8;     // IPOPT tol (scaled KKT error)
+  double constraint_tolerance = 1e-9;   // IPOPT constr_viol_tol (m, m/s^2, load fractions)
   int max_iterations = 200;
   // Barrier parameter to start from with a warm start: small, so the interior point method
   // does not push the previous solution back into the interior (the adaptive update raises

@@ -111,42 +111,74 @@ TEST(FootstepNlp, DerivativesEqualFiniteDifferences) {
   EXPECT_GT(nlp.nnz_hessian(), 14 * nlp.timeline().num_segments);
 }
 
+struct PinnedCase {
+  const char* name;
+  PlanProblem problem;
+};
+
+std::vector<PinnedCase> PinnedCases() {
+  std::vector<PinnedCase> cases;
+  cases.push_back({"trot_ledge", FreeTrot(0.4, 1.0)});
+  cases.push_back({"pace", MakeGaitPlanProblem(testing::GaitSpec(GaitType::kPace, 0.25, 0.15, 0.2, 2))});
+  cases.push_back({"walk", MakeGaitPlanProblem(testing::GaitSpec(GaitType::kWalk, 0.45, 0.15, 0.2, 2))});
+  // The box of D (3.17) 5 mm tighter in x than the largest foot offset of the plan without
+  // it binding, so it binds.
+  PlanProblem tight = FreeTrot(0.3, 1.0);
+  {
+    ZmpQpPlanner qp;
+    ComPlan loose;
+    EXPECT_EQ(qp.Solve(tight, &loose).status, PlanStatus::kSolved);
+    tight.kinematic_half_box_m.x() = testing::CheckPlan(tight, loose).max_box_offset_m.x() - 0.005;
+  }
+  cases.push_back({"trot_tight_box", tight});
+  return cases;
+}
+
 TEST(FootstepNlp, PinnedFootholdsReproduceTheZmpQp) {
   // alpha = 1 everywhere: the footholds are the targets and the NLP is the QP of D 3.2 in
   // the full variables of D (3.26), solved by IPOPT: the two must agree.
-  PlanProblem pb = FreeTrot(0.4, 1.0);
-  ComPlan qp_plan, nlp_plan;
-  ZmpQpPlanner qp;
-  ASSERT_EQ(qp.Solve(pb, &qp_plan).status, PlanStatus::kSolved);
-  NlpOptions o;
-  o.tolerance = 1e-11;
-  FootstepNlpPlanner nlp(o);
-  const PlanResult r = nlp.Solve(pb, nullptr, &nlp_plan);
-  ASSERT_EQ(r.status, PlanStatus::kSolved) << ToString(r.status);
-  for (int f = 0; f < kNumLimbs; ++f) {
-    for (int i = 0; i < pb.feet[f].num_steps; ++i) EXPECT_EQ(nlp_plan.feet[f].steps[i].p_P_m, pb.feet[f].steps[i].p_P_m);
+  int constrained_cases = 0;
+  for (const PinnedCase& pc : PinnedCases()) {
+    SCOPED_TRACE(pc.name);
+    const PlanProblem& pb = pc.problem;
+    ComPlan qp_plan, nlp_plan;
+    ZmpQpPlanner qp;
+    const PlanResult rq = qp.Solve(pb, &qp_plan);
+    ASSERT_EQ(rq.status, PlanStatus::kSolved);
+    constrained_cases += rq.iterations > 0;   // not the unconstrained shortcut
+    NlpOptions o;
+    o.tolerance = 1e-11;
+    FootstepNlpPlanner nlp(o);
+    const PlanResult r = nlp.Solve(pb, nullptr, &nlp_plan);
+    ASSERT_EQ(r.status, PlanStatus::kSolved) << ToString(r.status);
+    for (int f = 0; f < kNumLimbs; ++f) {
+      for (int i = 0; i < pb.feet[f].num_steps; ++i) EXPECT_EQ(nlp_plan.feet[f].steps[i].p_P_m, pb.feet[f].steps[i].p_P_m);
+    }
+    const testing::PlanChecks c = CheckPlan(pb, nlp_plan);
+    EXPECT_LT(c.max_dynamics_residual, kConstraintTol);
+    EXPECT_LT(c.max_continuity_error, kConstraintTol);
+    EXPECT_LT(c.max_load_sum_error, kConstraintTol);
+    EXPECT_LT(c.max_load_bound_violation, kConstraintTol);
+    EXPECT_LT(c.max_box_violation, kConstraintTol);
+    // Both solvers stop at KKT residuals ~1e-9 (ours: 1e-9 absolute on the rows, IPOPT: tol
+    // 1e-11 scaled); the reduced Hessian's smallest eigenvalue (~theta_l Delta = 0.05) turns
+    // that into a solution error ~1e-8 in the loads, amplified along the plan by the unstable
+    // ZMP dynamics (cosh(omega T) ~ 1e2): 1e-6 is the justified bound.
+    ASSERT_EQ(nlp_plan.num_segments, qp_plan.num_segments);
+    double d_lambda = 0.0, d_pos = 0.0;
+    for (int k = 0; k < qp_plan.num_segments; ++k) {
+      d_lambda = std::max(d_lambda, (nlp_plan.segments[k].lambda - qp_plan.segments[k].lambda).cwiseAbs().maxCoeff());
+      d_pos = std::max(d_pos, (nlp_plan.segments[k].a.col(0) - qp_plan.segments[k].a.col(0)).cwiseAbs().maxCoeff());
+    }
+    RecordProperty(std::string(pc.name) + "_max_load_difference", Sci(d_lambda));
+    RecordProperty(std::string(pc.name) + "_max_com_position_difference_m", Sci(d_pos));
+    RecordProperty(std::string(pc.name) + "_qp_iterations", rq.iterations);
+    EXPECT_LT(d_lambda, 1e-6);
+    EXPECT_LT(d_pos, 1e-6);
+    const double f_qp = PlanObjective(pb, qp.timeline(), qp_plan, true);
+    EXPECT_NEAR(r.objective, f_qp, 1e-8 * std::max(1.0, f_qp));
   }
-  const testing::PlanChecks c = CheckPlan(pb, nlp_plan);
-  EXPECT_LT(c.max_dynamics_residual, kConstraintTol);
-  EXPECT_LT(c.max_continuity_error, kConstraintTol);
-  EXPECT_LT(c.max_load_sum_error, kConstraintTol);
-  EXPECT_LT(c.max_load_bound_violation, kConstraintTol);
-  // Both solvers stop at KKT residuals ~1e-9 (ours: 1e-9 absolute on the rows, IPOPT: tol
-  // 1e-11 scaled); the reduced Hessian's smallest eigenvalue (~theta_l Delta = 0.05) turns
-  // that into a solution error ~1e-8 in the loads, amplified along the plan by the unstable
-  // ZMP dynamics (cosh(omega T) ~ 1e2): 1e-6 is the justified bound.
-  ASSERT_EQ(nlp_plan.num_segments, qp_plan.num_segments);
-  double d_lambda = 0.0, d_pos = 0.0;
-  for (int k = 0; k < qp_plan.num_segments; ++k) {
-    d_lambda = std::max(d_lambda, (nlp_plan.segments[k].lambda - qp_plan.segments[k].lambda).cwiseAbs().maxCoeff());
-    d_pos = std::max(d_pos, (nlp_plan.segments[k].a.col(0) - qp_plan.segments[k].a.col(0)).cwiseAbs().maxCoeff());
-  }
-  RecordProperty("max_load_difference", Sci(d_lambda));
-  RecordProperty("max_com_position_difference_m", Sci(d_pos));
-  EXPECT_LT(d_lambda, 1e-6);
-  EXPECT_LT(d_pos, 1e-6);
-  const double f_qp = PlanObjective(pb, qp.timeline(), qp_plan, true);
-  EXPECT_NEAR(r.objective, f_qp, 1e-8 * std::max(1.0, f_qp));
+  EXPECT_GE(constrained_cases, 2);
 }
 
 TEST(FootstepNlp, FreeFootholdsLowerTheCostAndKeepTheConstraints) {

@@ -52,8 +52,10 @@ PlanChecks CheckPlan(const PlanProblem& pb, const ComPlan& plan) {
         if (!s.contact[j] && !n.contact[j]) continue;
         const int idx = n.contact[j] ? n.foothold[j] : s.foothold[j];
         const Vec2 e = plan.feet[j].Foothold(idx).head<2>() - r_end - pb.v_nominal_P_m[j];
-        for (int d = 0; d < 2; ++d)
+        for (int d = 0; d < 2; ++d) {
           c.max_box_violation = std::max(c.max_box_violation, std::abs(e[d]) - pb.kinematic_half_box_m[d]);
+          c.max_box_offset_m[d] = std::max(c.max_box_offset_m[d], std::abs(e[d]));
+        }
       }
     } else {
       upd(c.max_boundary_error, (r_end - pb.rf_P_m).cwiseAbs().maxCoeff());

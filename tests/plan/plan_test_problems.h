@@ -23,6 +23,7 @@ struct PlanChecks {
   double max_load_sum_error = 0.0;       // |sum lambda - 1| (supported segments)
   double max_load_bound_violation = 0.0; // max(-lambda, lambda - C_j)
   double max_box_violation = 0.0;        // D (3.17) at interior segment boundaries
+  Vec2 max_box_offset_m = Vec2::Zero();  // max |p_j - r - v_j| per axis there
 };
 // Recomputes every constraint from the plan alone (its coefficients, loads, footholds and
 // height), not from the planner's internals.
