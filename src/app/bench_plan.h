@@ -7,8 +7,8 @@
 //   zmp_qp     the ZMP QP of D 3.2 on the problem's target footholds (our dense IPM)
 //   nlp cold   the NLP of D 3.4 from the straight-line start
 //   nlp warm   the NLP warm-started from the previous plan moved into the new frame
-// Cases are rows of a table (kPlanBenchCases in bench_plan.cc): add one with a name, its
-// parameters and a function timing one recorded problem.
+// Cases are rows of a table (`cases` in BenchPlan(), bench_plan.cc): add one with a name,
+// its parameters and a function that solves one recorded problem.
 #pragma once
 
 #include "core/json_writer.h"
