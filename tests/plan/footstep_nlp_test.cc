@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -237,6 +239,36 @@ TEST(FootstepNlp, WarmStartFromTheShiftedPlanTakesFewerIterations) {
   std::printf("NLP iterations: cold %d, warm %d\n", rc.iterations, rw.iterations);
   EXPECT_LT(rw.iterations, rc.iterations);
   EXPECT_NEAR(rw.objective, rc.objective, 1e-6 * std::max(1.0, rc.objective));
+}
+
+TEST(FootstepNlp, ImpossibleProblemsReturnAStatus) {
+  // A kinematic box no plan can keep (the CoM cannot follow the feet): both planners say so.
+  PlanProblem pb = FreeTrot(0.3, 1.0);
+  pb.kinematic_half_box_m = Vec2(0.02, 0.02);
+  ComPlan untouched;
+  untouched.duration_s = -1.0;
+  ZmpQpPlanner qp;
+  EXPECT_EQ(qp.Solve(pb, &untouched).status, PlanStatus::kInfeasible);
+  FootstepNlpPlanner nlp;
+  const PlanResult r = nlp.Solve(pb, nullptr, &untouched);
+  EXPECT_NE(r.status, PlanStatus::kSolved);
+  EXPECT_EQ(untouched.duration_s, -1.0);   // left as it was
+}
+
+TEST(FootstepNlp, IgnoresAStrayIpoptOptionFile) {
+  // IPOPT reads ./ipopt.opt by default; the planner must not.
+  const std::filesystem::path old_dir = std::filesystem::current_path();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "alphred_plan_ipopt_opt";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 1\n";
+  std::filesystem::current_path(dir);
+  FootstepNlpPlanner nlp;
+  ComPlan plan;
+  const PlanResult r = nlp.Solve(FreeTrot(0.3, 0.5), nullptr, &plan);
+  std::filesystem::current_path(old_dir);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.status, PlanStatus::kSolved);
+  EXPECT_GT(r.iterations, 1);
 }
 
 }  // namespace
