@@ -94,6 +94,7 @@ class NlpAdapter : public ::Ipopt::TNLP {
 
 struct FootstepNlpPlanner::Ipopt {
   ::Ipopt::SmartPtr<::Ipopt::IpoptApplication> app;
+  bool initialized = false;
 };
 
 FootstepNlpPlanner::FootstepNlpPlanner(const NlpOptions& options)
@@ -113,13 +114,14 @@ FootstepNlpPlanner::FootstepNlpPlanner(const NlpOptions& options)
   opt->SetStringValue("mu_strategy", options_.adaptive_mu ? "adaptive" : "monotone");
   opt->SetStringValue("nlp_scaling_method", options_.gradient_scaling ? "gradient-based" : "none");
   opt->SetStringValue("jac_d_constant", "yes");
-  ipopt_->app->Initialize(std::string());
+  ipopt_->initialized = ipopt_->app->Initialize(std::string()) == ::Ipopt::Solve_Succeeded;
 }
 
 FootstepNlpPlanner::~FootstepNlpPlanner() = default;
 
 PlanResult FootstepNlpPlanner::Solve(const PlanProblem& problem, const ComPlan* warm_start, ComPlan* plan) {
   PlanResult res;
+  if (!ipopt_->initialized) return res;   // kSolverFailure
   if (nlp_->Configure(problem) != TimelineStatus::kOk) {
     res.status = PlanStatus::kBadTimeline;
     return res;
