@@ -21,6 +21,9 @@ const char* kHelp =
     "  mpc    10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml),\n"
     "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
     "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
+    "  plan   100 stitched 8-step trot plans (D 3.4.3.2) replayed to the ZMP QP and the\n"
+    "         CoM + footstep NLP, cold and warm, and 20 pace plans to the QP: solve (wall)\n"
+    "         and CPU median / p99 (us), iterations (--samples: the number of trot plans)\n"
     "\n"
     "--json prints one JSON object with a `cases` list instead of the table.\n"
     "Times are wall-clock on this machine: run on an idle machine and compare medians.\n";

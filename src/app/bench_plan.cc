@@ -43,12 +43,13 @@ struct Recorded {
   bool has_previous = false;
 };
 
-plan::GaitPlanSpec TrotSpec() {
+plan::GaitPlanSpec GaitSpec(GaitType gait, double stance_s, double swing_s, double vx_mps) {
   plan::GaitPlanSpec s;
-  s.gait = GaitType::kTrot;
-  s.stance_s = s.swing_s = 0.25;
+  s.gait = gait;
+  s.stance_s = stance_s;
+  s.swing_s = swing_s;
   s.steps_per_foot = 2;
-  s.v_cmd_P_mps = Vec2(0.3, 0.0);
+  s.v_cmd_P_mps = Vec2(vx_mps, 0.0);
   s.v_nominal_P_m = plan::Alphred2DynamicOffsets();
   for (int j = 0; j < kNumLimbs; ++j) s.p0_P_m[j] << s.v_nominal_P_m[j], 0.0;
   return s;
@@ -59,7 +60,7 @@ bool Record(int plans, std::vector<std::unique_ptr<Recorded>>* out) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> alpha(0.0, 0.9);
   plan::FootstepNlpPlanner nlp;
-  plan::GaitPlanSpec spec = TrotSpec();
+  plan::GaitPlanSpec spec = GaitSpec(GaitType::kTrot, 0.25, 0.25, 0.3);
   ComPlan current;
   for (int i = 0; i < plans; ++i) {
     auto rec = std::make_unique<Recorded>();
@@ -89,6 +90,19 @@ double ThreadCpuUs() {
   return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
 }
 
+// Pace plans with 0.05 s four-foot transitions (D 3.3.2) at 0 .. 0.3 m/s: the loads are
+// bounded on every segment, so the QP's interior-point iterations run (the trot's
+// unconstrained minimizer is feasible).
+std::vector<std::unique_ptr<Recorded>> PaceProblems(int count) {
+  std::vector<std::unique_ptr<Recorded>> out;
+  for (int i = 0; i < count; ++i) {
+    auto rec = std::make_unique<Recorded>();
+    rec->problem = plan::MakeGaitPlanProblem(GaitSpec(GaitType::kPace, 0.25, 0.15, 0.3 * i / std::max(count - 1, 1)));
+    out.push_back(std::move(rec));
+  }
+  return out;
+}
+
 struct CaseTimes {
   std::vector<double> solve_us, cpu_us, iterations;
   int failures = 0;
@@ -97,6 +111,8 @@ struct CaseTimes {
 // One row of the case table: its parameters (JSON keys) and how it solves one recorded plan.
 struct PlanBenchCase {
   std::string name;      // "zmp_qp", "nlp", ...
+  std::string gait;      // of the replayed problems
+  const std::vector<std::unique_ptr<Recorded>>* problems;
   std::string solver;    // what runs it
   std::string start;     // cold | warm | -
   std::function<PlanResult(const Recorded&, ComPlan*)> solve;
@@ -107,14 +123,17 @@ struct PlanBenchCase {
 int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
   std::vector<std::unique_ptr<Recorded>> recorded;
   if (!Record(o.plans, &recorded)) return 1;
+  const std::vector<std::unique_ptr<Recorded>> pace = PaceProblems(std::max(o.plans / 5, 2));
   plan::ZmpQpPlanner qp;
   plan::FootstepNlpPlanner nlp;
   const std::vector<PlanBenchCase> cases = {
-      {"zmp_qp", "dense_ipm", "-",
+      {"zmp_qp", "trot", &recorded, "dense_ipm", "-",
        [&](const Recorded& r, ComPlan* out) { return qp.Solve(r.problem, out); }},
-      {"nlp", "ipopt", "cold",
+      {"zmp_qp", "pace", &pace, "dense_ipm", "-",
+       [&](const Recorded& r, ComPlan* out) { return qp.Solve(r.problem, out); }},
+      {"nlp", "trot", &recorded, "ipopt", "cold",
        [&](const Recorded& r, ComPlan* out) { return nlp.Solve(r.problem, nullptr, out); }},
-      {"nlp", "ipopt", "warm",
+      {"nlp", "trot", &recorded, "ipopt", "warm",
        [&](const Recorded& r, ComPlan* out) {
          return nlp.Solve(r.problem, r.has_previous ? &r.previous_in_frame : nullptr, out);
        }},
@@ -123,20 +142,22 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
   int steps = 0;
   for (const plan::FootSchedule& f : p0.feet) steps += f.num_steps;
   if (!o.quiet) {
-    std::printf("bench plan: %d stitched plans of a 0.3 m/s trot (0.25/0.25 s), %d steps each, %.2f s horizon, x%d\n",
-                o.plans, steps, p0.duration_s, o.repeats);
-    std::printf("  %-7s %-10s %-5s | %17s | %17s | %15s | %s\n", "case", "solver", "start", "solve_us med/p99",
+    std::printf("bench plan: %d stitched plans of a 0.3 m/s trot (0.25/0.25 s), %d steps each, %.2f s horizon;\n"
+                "  %d pace plans (0.25/0.15 s, 0 .. 0.3 m/s) for the QP; every case x%d\n",
+                o.plans, steps, p0.duration_s, static_cast<int>(pace.size()), o.repeats);
+    std::printf("  %-7s %-5s %-10s %-5s | %17s | %17s | %15s | %s\n", "case", "gait", "solver", "start", "solve_us med/p99",
                 "cpu_us med/p99", "iters med/p99", "failures");
   }
   auto result = std::make_unique<ComPlan>();
   for (const PlanBenchCase& c : cases) {
     CaseTimes t;
     for (int rep = 0; rep < o.repeats; ++rep) {
-      for (std::size_t i = 0; i < recorded.size(); ++i) {
-        if (c.start == "warm" && !recorded[i]->has_previous) continue;
+      const auto& problems = *c.problems;
+      for (std::size_t i = 0; i < problems.size(); ++i) {
+        if (c.start == "warm" && !problems[i]->has_previous) continue;
         const double c0 = ThreadCpuUs();
         const auto t0 = std::chrono::steady_clock::now();
-        const PlanResult r = c.solve(*recorded[i], result.get());
+        const PlanResult r = c.solve(*problems[i], result.get());
         const auto t1 = std::chrono::steady_clock::now();
         t.cpu_us.push_back(ThreadCpuUs() - c0);
         t.solve_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
@@ -146,16 +167,20 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
     }
     const Stat ss = Stats(t.solve_us), sc = Stats(t.cpu_us), si = Stats(t.iterations);
     if (!o.quiet) {
-      std::printf("  %-7s %-10s %-5s | %8.0f %8.0f | %8.0f %8.0f | %7.0f %7.0f | %d\n", c.name.c_str(),
-                  c.solver.c_str(), c.start.c_str(), ss.median, ss.p99, sc.median, sc.p99, si.median, si.p99,
+      std::printf("  %-7s %-5s %-10s %-5s | %8.0f %8.0f | %8.0f %8.0f | %7.0f %7.0f | %d\n", c.name.c_str(),
+                  c.gait.c_str(), c.solver.c_str(), c.start.c_str(), ss.median, ss.p99, sc.median, sc.p99, si.median, si.p99,
                   t.failures);
     }
     json->BeginObject();
     json->Key("case").String(c.name);
+    json->Key("gait").String(c.gait);
     json->Key("solver").String(c.solver);
     json->Key("start").String(c.start);
-    json->Key("steps").Int(steps);
-    json->Key("horizon_s").Number(p0.duration_s);
+    const PlanProblem& pc = c.problems->front()->problem;
+    int case_steps = 0;
+    for (const plan::FootSchedule& f : pc.feet) case_steps += f.num_steps;
+    json->Key("steps").Int(case_steps);
+    json->Key("horizon_s").Number(pc.duration_s);
     json->Key("samples").Int(static_cast<long long>(t.solve_us.size()));
     json->Key("solve_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
     json->Key("total_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();

@@ -4,7 +4,8 @@
 // after plan, each stitched at the previous plan's t_s1 in a new local frame (NextGaitSpec),
 // with first-step alphas drawn from [0, 0.9] (seeded) as a vision adjuster would score flat
 // ground. Every case then replays the same recorded problems:
-//   zmp_qp     the ZMP QP of D 3.2 on the problem's target footholds (our dense IPM)
+//   zmp_qp     the ZMP QP of D 3.2 on the problem's target footholds (our dense IPM); also
+//              on pace plans (0.05 s four-foot transitions, 0 .. 0.3 m/s), where rows bind
 //   nlp cold   the NLP of D 3.4 from the straight-line start
 //   nlp warm   the NLP warm-started from the previous plan moved into the new frame
 // Cases are rows of a table (`cases` in BenchPlan(), bench_plan.cc): add one with a name,
