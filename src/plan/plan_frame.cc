@@ -1,5 +1,6 @@
 #include "plan/plan_frame.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -56,7 +57,7 @@ void TransformPlan(const ComPlan& in, const PlanFrameTransform& X, double t_shif
     if (s.t0_s + s.duration_s <= t_shift && k + 1 < in.num_segments) continue;
     ComPlanSegment& o = out->segments[out->num_segments++];
     o = s;
-    const double t0 = std::max(t_shift - s.t0_s, 0.0);   // re-expand about tau = t0
+    const double t0 = std::clamp(t_shift - s.t0_s, 0.0, s.duration_s);   // re-expand about tau = t0
     Eigen::Matrix<double, 2, kNumCoeffs> a;
     for (int i = 0; i < kNumCoeffs; ++i) {
       Vec2 c = Vec2::Zero();
