@@ -9,3 +9,6 @@ endif()
 alphred_warnings(alphred)
 # The binary sits at the top of the build folder: build/alphred.
 set_target_properties(alphred PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# `alphred bench plan` (the CoM planners of D 3.2 / 3.4).
+target_sources(alphred PRIVATE bench_plan.cc)
+target_link_libraries(alphred PRIVATE alphred::plan)
