@@ -2,6 +2,7 @@
 // Every tick of the motor loop (1 kHz, D 2.3) the caller writes a command and steps.
 #pragma once
 
+#include "hal/depth_image.h"
 #include "hal/robot_io.h"
 
 namespace alphred::hal {
@@ -25,6 +26,9 @@ class RobotInterface {
   virtual const JointVector& applied_torque_nm() const = 0;
   // Commands rejected for non-finite values so far.
   virtual int rejected_commands() const = 0;
+  // Latest frame of the body-mounted depth camera (valid until the next Step(); a new frame
+  // has a larger `sequence`), or nullptr on a robot without one.
+  virtual const DepthImage* depth_image() const { return nullptr; }
 };
 
 }  // namespace alphred::hal

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
@@ -78,6 +79,7 @@ struct Scenario {
   PlannerKind planner = PlannerKind::kStraightLine;
   EstimatorKind estimator = EstimatorKind::kGroundTruth;
   hal::SensorConfig sensors;
+  hal::DepthCameraConfig camera;       // `camera:` block; present means on (docs/perception.md)
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;
   double estimator_rate_hz = 400.0;    // D 2.3

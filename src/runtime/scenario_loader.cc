@@ -231,6 +231,34 @@ hal::SensorConfig ReadSensors(const YamlMap& m) {
   return c;
 }
 
+// The `camera:` block: its presence switches the depth camera on unless `enabled: false`.
+hal::DepthCameraConfig ReadCamera(const YamlMap& m) {
+  hal::DepthCameraConfig c;
+  c.enabled = m.Bool("enabled", true);
+  c.width_px = m.Int("width_px", c.width_px);
+  m.CheckRange("width_px", c.width_px, 1, hal::kMaxDepthWidthPx);
+  c.height_px = m.Int("height_px", c.height_px);
+  m.CheckRange("height_px", c.height_px, 1, hal::kMaxDepthHeightPx);
+  c.hfov_deg = m.Double("hfov_deg", c.hfov_deg);
+  m.CheckRange("hfov_deg", c.hfov_deg, 1.0, 170.0);
+  c.vfov_deg = m.Double("vfov_deg", c.vfov_deg);
+  m.CheckRange("vfov_deg", c.vfov_deg, 1.0, 170.0);
+  c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  c.min_depth_m = NonNegative(m, "min_depth_m", c.min_depth_m);
+  c.max_depth_m = Positive(m, "max_depth_m", c.max_depth_m);
+  if (!(c.max_depth_m > c.min_depth_m))
+    m.Fail("max_depth_m", "must exceed min_depth_m = " + Num(c.min_depth_m) + ", got " + Num(c.max_depth_m));
+  c.noise = m.Bool("noise", c.noise);
+  c.noise_frac_at_2m = NonNegative(m, "noise_frac_at_2m", c.noise_frac_at_2m);
+  c.quantization_m = NonNegative(m, "quantization_m", c.quantization_m);
+  const auto p = m.Doubles<3>("pos_B_m", {c.p_BC_m.x(), c.p_BC_m.y(), c.p_BC_m.z()});
+  c.p_BC_m = Vec3(p[0], p[1], p[2]);
+  c.pitch_deg = m.Double("pitch_deg", c.pitch_deg);
+  m.CheckRange("pitch_deg", c.pitch_deg, -90.0, 90.0);
+  m.Finish();
+  return c;
+}
+
 // Each entry holds the previous entry's values for the keys it leaves out: the file says only
 // what changes, as "piecewise constant, held until the next entry" reads.
 std::vector<Command> ReadCommands(const YamlMap& top) {
@@ -397,6 +425,7 @@ Scenario LoadScenario(const std::string& path) {
                          {EstimatorKind::kGroundTruth, EstimatorKind::kEkf, EstimatorKind::kUkf},
                          s.estimator);
   if (const auto sensors = top.Map("sensors")) s.sensors = ReadSensors(*sensors);
+  if (const auto camera = top.Map("camera")) s.camera = ReadCamera(*camera);
 
   s.commands = ReadCommands(top);
   for (const YamlMap& item : top.MapList("disturbances"))

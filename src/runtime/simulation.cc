@@ -40,6 +40,7 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   c.terrain = s.terrain;
   c.ground = s.ground;
   c.sensors = s.sensors;
+  c.camera = s.camera;
   c.disturbances = s.disturbances;
   c.seed = s.seed;
   c.start_mode = ModePoseName(s.mode);

@@ -1,2 +1,2 @@
-alphred_module(sim SOURCES arena.cc mujoco_errors.cc mujoco_robot.cc
+alphred_module(sim SOURCES arena.cc depth_camera.cc mujoco_errors.cc mujoco_robot.cc
                DEPS alphred::model alphred::hal mujoco::mujoco)

@@ -83,10 +83,24 @@ MujocoRobot::MujocoRobot(const RobotParams& params, const SimConfig& config)
       accel_bias_[k] = sensor_config_.accel_bias_init_mps2 * normal_(rng_);
     }
   }
+  if (config.camera.enabled) {
+    camera_ = std::make_unique<SimDepthCamera>(m, config.camera, body_id_, 0x9E3779B97F4A7C15ULL ^ config.seed);
+    depth_ = std::make_unique<hal::DepthImage>();
+  }
   SetInitialState(config);
+  CaptureDepthIfDue();
 }
 
 MujocoRobot::~MujocoRobot() = default;
+
+void MujocoRobot::CaptureDepthIfDue() {
+  if (!camera_ || !camera_->Due(d_->time)) return;
+  // mj_step leaves the kinematics of the state before its last integration; recompute them
+  // for the current qpos so the frame is seen from the pose at d->time (the physics of the
+  // next step recomputes them anyway).
+  mj_kinematics(m_.get(), d_.get());
+  camera_->Capture(m_.get(), d_.get(), depth_.get());
+}
 
 void MujocoRobot::SetInitialState(const SimConfig& config) {
   const mjModel* m = m_.get();
@@ -227,6 +241,7 @@ void MujocoRobot::Step() {
   ++tick_;
   ReadSensors();
   ReadGroundTruth();
+  CaptureDepthIfDue();
 }
 
 void MujocoRobot::ReadSensors() {

@@ -16,11 +16,13 @@
 
 #include <mujoco/mujoco.h>
 
+#include "hal/depth_camera_config.h"
 #include "hal/robot_interface.h"
 #include "hal/sensor_config.h"
 #include "model/leg_kinematics.h"
 #include "model/robot_params.h"
 #include "sim/arena.h"
+#include "sim/depth_camera.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
 
@@ -30,6 +32,7 @@ struct SimConfig {
   std::vector<TerrainItem> terrain;
   GroundConfig ground;
   hal::SensorConfig sensors;
+  hal::DepthCameraConfig camera;           // off by default (scenario `camera:` block)
   std::vector<Disturbance> disturbances;   // sorted by t_s
   unsigned seed = 1;
   // Initial pose: the named mode's nominal stance at its base height, settled for 0.3 s
@@ -56,6 +59,7 @@ class MujocoRobot final : public hal::RobotInterface {
   const hal::GroundTruth* ground_truth() const override { return &truth_; }
   const JointVector& applied_torque_nm() const override { return applied_tau_; }
   int rejected_commands() const override { return rejected_; }
+  const hal::DepthImage* depth_image() const override { return depth_.get(); }
 
   // Module-output torques of the last tick, per limb (hip yaw, hip pitch, knee motor).
   const JointVector& motor_torque_nm() const { return motor_tau_; }
@@ -111,6 +115,11 @@ class MujocoRobot final : public hal::RobotInterface {
   std::size_t next_disturbance_ = 0;
   std::size_t active_push_ = SIZE_MAX;
   double push_end_s_ = 0.0;
+  // Depth camera (when enabled): its own noise stream, so switching it on leaves the other
+  // sensors' readings bit for bit as they were.
+  std::unique_ptr<SimDepthCamera> camera_;
+  std::unique_ptr<hal::DepthImage> depth_;
+  void CaptureDepthIfDue();
 };
 
 }  // namespace alphred::sim
