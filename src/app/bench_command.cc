@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/bench_mpc.h"
+#include "app/bench_perception.h"
 #include "app/bench_sim.h"
 #include "core/json_writer.h"
 
@@ -20,6 +21,9 @@ const char* kHelp =
     "  mpc    10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml),\n"
     "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
     "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
+    "  perception  depth frames of the camera on a 0.4 m/s trot (scenarios/perception_trot.yaml),\n"
+    "         replayed to the elevation map and the vision footstep adjuster: camera ray\n"
+    "         casts, map update (1 frame) and adjustment of 8 footholds, median and p99 (us)\n"
     "\n"
     "--json prints one JSON object with a `cases` list instead of the table.\n"
     "Times are wall-clock on this machine: run on an idle machine and compare medians.\n";
@@ -69,6 +73,11 @@ int BenchCommand(int argc, char** argv) {
     o.samples = samples > 0 ? samples : o.samples;
     o.quiet = as_json;
     status = BenchMpc(o, &json);
+  } else if (part == "perception") {
+    BenchPerceptionOptions o;
+    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/perception_trot.yaml" : scenario;
+    o.quiet = as_json;
+    status = BenchPerception(o, &json);
   } else {
     std::fprintf(stderr, "alphred bench: unknown part '%s' (see --help)\n", part.c_str());
     return 2;

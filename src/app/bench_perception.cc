@@ -1,0 +1,105 @@
+#include "app/bench_perception.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config_error.h"
+#include "perception/perception_bench.h"
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
+#include "sim/depth_camera.h"
+
+namespace alphred::app {
+namespace {
+
+// Where the 8 nominal footholds go: one and two gait periods ahead (D 3.4: 2 steps per foot).
+double GaitPeriod(const Scenario& s) { return s.gait.stance_s + s.gait.swing_s; }
+
+void WriteStats(JsonWriter* json, const char* key, const perception::TimingStats& t) {
+  json->Key(key).BeginObject().Key("median").Number(t.median_us).Key("p99").Number(t.p99_us).EndObject();
+}
+
+}  // namespace
+
+int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
+  Scenario s;
+  try {
+    s = LoadScenario(o.scenario);
+    if (!s.camera.enabled) throw ConfigError(o.scenario, "camera", "bench perception needs the depth camera (a camera: block)");
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "alphred bench perception: %s\n", e.what());
+    return 2;
+  }
+  Simulation sim(s);
+  const RobotParams& robot = sim.params();
+  const ModePose& pose = robot.ModePoseByName(s.mode == Mode::kPronk ? "dynamic" : ToString(s.mode));
+  const double reach_m = 0.9 * (robot.link_lengths.yaw_to_pitch_m + robot.link_lengths.femur_m + robot.link_lengths.tibia_m);
+  // A second camera of the same config on the same model, for timing the ray casts without
+  // touching the run's own noise stream.
+  const int body_id = mj_name2id(sim.robot().model(), mjOBJ_BODY, "body");
+  sim::SimDepthCamera timing_camera(sim.robot().model(), s.camera, body_id, 1);
+  auto scratch = std::make_unique<hal::DepthImage>();
+  std::vector<double> camera_us;
+
+  std::vector<perception::RecordedPerceptionInput> inputs;
+  long seen = 0;
+  while (!sim.Done()) {
+    sim.Tick();
+    const hal::DepthImage* frame = sim.robot().depth_image();
+    if (!frame || frame->sequence == seen) continue;
+    seen = frame->sequence;
+    const hal::GroundTruth& x = *sim.robot().ground_truth();
+    perception::RecordedPerceptionInput in;
+    in.frame = std::make_unique<hal::DepthImage>(*frame);
+    in.body.t_s = x.t_s;
+    in.body.p_WB_m = x.p_WB_m;
+    in.body.q_WB = x.q_WB;
+    in.body.v_WB_mps = x.v_WB_mps;
+    in.body.w_B_radps = x.w_B_radps;
+    in.body.valid = true;
+    in.footholds = perception::NominalFootholds(robot, pose, in.body, GaitPeriod(s), reach_m);
+    inputs.push_back(std::move(in));
+    const auto t0 = std::chrono::steady_clock::now();
+    timing_camera.Capture(sim.robot().model(), sim.robot().data(), scratch.get());
+    camera_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  if (sim.metrics().fell) std::fprintf(stderr, "bench perception: warning: the recording run fell at %.2f s\n", sim.metrics().fall_time_s);
+
+  perception::ElevationMapConfig map_config;
+  map_config.noise_frac_at_2m = s.camera.noise ? s.camera.noise_frac_at_2m : 0.0;
+  const perception::FootholdAdjusterConfig adjuster_config = perception::MakeFootholdAdjusterConfig(robot);
+  const perception::PerceptionBenchResult r =
+      perception::RunPerceptionBench(inputs, map_config, adjuster_config, o.repeats);
+  const perception::TimingStats camera = perception::Summarize(camera_us);
+  const int pixels = s.camera.width_px * s.camera.height_px;
+  if (!o.quiet) {
+    std::printf("bench perception: %zu frames recorded from %s (%d x %d at %.0f Hz), replayed %d times\n",
+                inputs.size(), o.scenario.c_str(), s.camera.width_px, s.camera.height_px, s.camera.rate_hz, o.repeats);
+    std::printf("  map %d x %d cells of %.0f mm; %.0f returns per frame; footholds: %.0f %% moved, %.0f %% no safe cell, mean alpha %.2f\n",
+                map_config.size_cells, map_config.size_cells, 1000 * map_config.resolution_m, r.points_per_frame,
+                100 * r.moved_fraction, 100 * r.no_safe_fraction, r.mean_alpha);
+    std::printf("  %-28s %12s %12s\n", "case", "median_us", "p99_us");
+    std::printf("  %-28s %12.1f %12.1f\n", "camera ray casts (1 frame)", camera.median_us, camera.p99_us);
+    std::printf("  %-28s %12.1f %12.1f\n", "map update (1 frame)", r.map_update.median_us, r.map_update.p99_us);
+    std::printf("  %-28s %12.1f %12.1f\n", "adjust 8 footholds", r.adjust.median_us, r.adjust.p99_us);
+  }
+  json->BeginObject().Key("case").String("camera").Key("pixels").Int(pixels).Key("frames").Int(camera.samples);
+  WriteStats(json, "capture_us", camera);
+  json->EndObject();
+  json->BeginObject().Key("case").String("map_update").Key("pixels").Int(pixels)
+      .Key("cells").Int(map_config.size_cells).Key("resolution_m").Number(map_config.resolution_m)
+      .Key("frames").Int(r.map_update.samples).Key("points_per_frame").Number(r.points_per_frame);
+  WriteStats(json, "update_us", r.map_update);
+  json->EndObject();
+  json->BeginObject().Key("case").String("adjust").Key("footholds").Int(perception::kBenchFootholds)
+      .Key("samples").Int(r.adjust.samples).Key("moved_fraction").Number(r.moved_fraction)
+      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("mean_alpha").Number(r.mean_alpha);
+  WriteStats(json, "adjust_us", r.adjust);
+  json->EndObject();
+  return 0;
+}
+
+}  // namespace alphred::app
