@@ -150,6 +150,21 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_EQ(s.planner, PlannerKind::kNlp);
   EXPECT_EQ(s.estimator, EstimatorKind::kUkf);
 
+  const hal::DepthCameraConfig& k = s.camera;
+  EXPECT_TRUE(k.enabled);
+  EXPECT_EQ(k.width_px, 120);
+  EXPECT_EQ(k.height_px, 60);
+  EXPECT_DOUBLE_EQ(k.hfov_deg, 70.0);
+  EXPECT_DOUBLE_EQ(k.vfov_deg, 40.0);
+  EXPECT_DOUBLE_EQ(k.rate_hz, 15.0);
+  EXPECT_DOUBLE_EQ(k.min_depth_m, 0.3);
+  EXPECT_DOUBLE_EQ(k.max_depth_m, 3.0);
+  EXPECT_FALSE(k.noise);
+  EXPECT_DOUBLE_EQ(k.noise_frac_at_2m, 0.03);
+  EXPECT_DOUBLE_EQ(k.quantization_m, 0.002);
+  EXPECT_EQ(k.p_BC_m, Vec3(0.15, 0.01, 0.02));
+  EXPECT_DOUBLE_EQ(k.pitch_deg, 35.0);
+
   const hal::SensorConfig& c = s.sensors;
   EXPECT_FALSE(c.imu_noise);
   EXPECT_DOUBLE_EQ(c.gyro_noise_radps, 0.01);
@@ -274,6 +289,24 @@ TEST_F(ScratchDir, MpcBackendSpellings) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), bad + ": mpc.backend: unknown value 'osqp' (expected riccati | dense | ipopt)");
   }
+}
+
+TEST_F(ScratchDir, CameraBlockSwitchesTheDepthCameraOn) {
+  EXPECT_FALSE(LoadScenario(Write("n.yaml", "robot: " + kSource + "/robots/alphred2\n")).camera.enabled);
+  const Scenario s = LoadScenario(Write("c.yaml", "robot: " + kSource + "/robots/alphred2\n"
+                                                  "camera: {width_px: 80, height_px: 45, rate_hz: 15, "
+                                                  "pos_B_m: [0.2, 0, 0.05], pitch_deg: 30, noise: false}\n"));
+  EXPECT_TRUE(s.camera.enabled);
+  EXPECT_EQ(s.camera.width_px, 80);
+  EXPECT_EQ(s.camera.height_px, 45);
+  EXPECT_DOUBLE_EQ(s.camera.rate_hz, 15.0);
+  EXPECT_DOUBLE_EQ(s.camera.p_BC_m.x(), 0.2);
+  EXPECT_DOUBLE_EQ(s.camera.p_BC_m.z(), 0.05);
+  EXPECT_DOUBLE_EQ(s.camera.pitch_deg, 30.0);
+  EXPECT_FALSE(s.camera.noise);
+  EXPECT_DOUBLE_EQ(s.camera.hfov_deg, 87.0);   // defaults kept
+  EXPECT_FALSE(LoadScenario(Write("o.yaml", "robot: " + kSource + "/robots/alphred2\ncamera: {enabled: false}\n"))
+                   .camera.enabled);
 }
 
 TEST_F(ScratchDir, StandGaitIgnoresPhaseTimes) {
@@ -436,6 +469,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"terrain_missing_type", "terrain[0].type",
                 "missing required key (box | step | slope | random_blocks)"},
         BadCase{"sensor_negative_noise", "sensors.gyro_noise_radps", "must not be negative, got -0.1"},
+        BadCase{"camera_unknown_key", "camera.pitch_dg", "unknown key"},
+        BadCase{"camera_too_wide", "camera.width_px", "value 640 out of range [1, 320]"},
+        BadCase{"camera_range_inverted", "camera.max_depth_m", "must exceed min_depth_m = 2, got 1"},
         BadCase{"unknown_controller", "controller", "unknown value 'lqr' (expected stand | mpc | pd)"},
         BadCase{"unknown_start", "start", "unknown value 'sitting' (expected standing | lying)"},
         BadCase{"point_not_3d", "disturbances[0].delta_v", "expected 3 numbers, got 2"},

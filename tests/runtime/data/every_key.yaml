@@ -27,6 +27,20 @@ sensors:
   encoder_resolution_rad: 0.001
   contact_threshold_n: 12.5
   contact_delay_s: 0.0
+camera:
+  enabled: true
+  width_px: 120
+  height_px: 60
+  hfov_deg: 70
+  vfov_deg: 40
+  rate_hz: 15
+  min_depth_m: 0.3
+  max_depth_m: 3.0
+  noise: false
+  noise_frac_at_2m: 0.03
+  quantization_m: 0.002
+  pos_B_m: [0.15, 0.01, 0.02]
+  pitch_deg: 35
 commands:
   - {t: 0, vx: 0.1, vy: 0.2, yaw_rate: 0.3}
   - {t: 1.5, vx: 0.4}

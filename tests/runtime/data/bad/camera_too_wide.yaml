@@ -1,0 +1,2 @@
+robot: alphred2
+camera: {width_px: 640}

@@ -1,0 +1,2 @@
+robot: alphred2
+camera: {pitch_dg: 45}
