@@ -1,5 +1,5 @@
-// The map update of one depth frame, a recentre and the adjustment of 8 footholds allocate
-// nothing (STYLE 11): they run in the planning loop.
+// The camera's capture inside the HAL tick, the map update of one depth frame with a
+// recentre and the adjustment of 8 footholds allocate nothing (STYLE 11).
 #include <memory>
 #include <string>
 
@@ -14,7 +14,7 @@
 namespace alphred::perception {
 namespace {
 
-TEST(PerceptionAlloc, MapUpdateAndFootholdAdjustmentAllocateNothing) {
+TEST(PerceptionAlloc, CaptureMapUpdateAndFootholdAdjustmentAllocateNothing) {
   const RobotParams p = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   sim::SimConfig c;
   c.camera.enabled = true;
@@ -41,8 +41,11 @@ TEST(PerceptionAlloc, MapUpdateAndFootholdAdjustmentAllocateNothing) {
   map.Update(*robot.depth_image(), body);   // warm up
   long allocations = 0;
   int fused = 0, moved = 0;
+  const long sequence0 = robot.depth_image()->sequence;
   {
     alphred::testing::AllocationWindow window;
+    // HAL ticks that capture frames (the ray casts run inside Step()).
+    for (int k = 0; k < 70; ++k) robot.Step();
     for (int k = 0; k < 3; ++k) {
       body.p_WB_m.x() += 0.05;   // recentres by a few cells each time
       fused += map.Update(*robot.depth_image(), body).points_fused;
@@ -52,6 +55,7 @@ TEST(PerceptionAlloc, MapUpdateAndFootholdAdjustmentAllocateNothing) {
     allocations = window.count();
   }
   EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(robot.depth_image()->sequence, sequence0 + 2);   // frames at 1/30 and 2/30 s
   EXPECT_GT(fused, 1000);   // the work was done
   EXPECT_GT(moved, 0);      // and some footholds met the box's edge
 }
