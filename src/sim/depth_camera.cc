@@ -1,5 +1,6 @@
 #include "sim/depth_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -61,9 +62,41 @@ SimDepthCamera::SimDepthCamera(const mjModel* m, const hal::DepthCameraConfig& c
   q_BC_ = MountRotation(c.pitch_deg);
   for (int g = 0; g < m->ngeom; ++g)
     if (m->geom_bodyid[g] == 0) terrain_geoms_.push_back(g);
-  ray_C_.resize(static_cast<std::size_t>(c.width_px * c.height_px));
-  for (int v = 0; v < c.height_px; ++v)
-    for (int u = 0; u < c.width_px; ++u) ray_C_[static_cast<std::size_t>(v * c.width_px + u)] = intrinsics_.RayC(u, v);
+  const auto n = static_cast<std::size_t>(c.width_px * c.height_px);
+  ray_unit_C_.resize(n);
+  inv_ray_norm_.resize(n);
+  dir_W_.resize(n);
+  range_.resize(n);
+  for (int v = 0; v < c.height_px; ++v) {
+    for (int u = 0; u < c.width_px; ++u) {
+      const Vec3 r_C = intrinsics_.RayC(u, v);
+      const auto i = static_cast<std::size_t>(v * c.width_px + u);
+      ray_unit_C_[i] = r_C.normalized();
+      inv_ray_norm_[i] = 1.0 / r_C.norm();
+      max_ray_norm_ = std::max(max_ray_norm_, r_C.norm());
+    }
+  }
+}
+
+// Conservative pixel rectangle [u0, u1) x [v0, v1) of the image covering a sphere (centre
+// c_C in the camera frame, radius r): in the x-z plane the sphere projects to a disk whose
+// tangents from the optical centre bound x / z by tan(theta_c -+ delta), delta = asin(r / |c|),
+// and likewise in y-z. False when the sphere reaches behind the image plane (then: all pixels).
+bool SimDepthCamera::PixelRect(const Vec3& c_C, double r, int* u0, int* u1, int* v0, int* v1) const {
+  const hal::CameraIntrinsics& k = intrinsics_;
+  auto bounds = [r](double a, double z, double f, double centre, int size, int* lo, int* hi) {
+    const double d = std::hypot(a, z);
+    if (d <= r) return false;
+    const double theta = std::atan2(a, z), delta = std::asin(r / d);
+    if (theta - delta <= -M_PI / 2 + 1e-6 || theta + delta >= M_PI / 2 - 1e-6) return false;
+    // Pixel u sees x / z in [(u - cx) / f, (u + 1 - cx) / f).
+    *lo = std::max(0, static_cast<int>(std::floor(f * std::tan(theta - delta) + centre)) - 1);
+    *hi = std::min(size, static_cast<int>(std::ceil(f * std::tan(theta + delta) + centre)) + 1);
+    return true;
+  };
+  if (!(c_C.z() > r)) return false;
+  return bounds(c_C.x(), c_C.z(), k.fx_px, k.cx_px, k.width_px, u0, u1) &&
+         bounds(c_C.y(), c_C.z(), k.fy_px, k.cy_px, k.height_px, v0, v1);
 }
 
 void SimDepthCamera::Capture(const mjModel* m, const mjData* d, hal::DepthImage* out) {
@@ -72,28 +105,34 @@ void SimDepthCamera::Capture(const mjModel* m, const mjData* d, hal::DepthImage*
   const Vec3 p_WB(d->xpos + 3 * body_id_);
   const Mat3 R_WC = R_WB * q_BC_.toRotationMatrix();
   const Vec3 p_WC = p_WB + R_WB * c.p_BC_m;
+  const int w = c.width_px, n = c.width_px * c.height_px;
+  for (int i = 0; i < n; ++i) {
+    dir_W_[static_cast<std::size_t>(i)] = R_WC * ray_unit_C_[static_cast<std::size_t>(i)];
+    range_[static_cast<std::size_t>(i)] = -1.0;
+  }
+  // Each terrain geom is tested against the rays of the pixels its bounding sphere covers
+  // (planes: all of them), keeping the nearest hit per pixel.
+  for (int g : terrain_geoms_) {
+    int u0 = 0, u1 = w, v0 = 0, v1 = c.height_px;
+    if (m->geom_type[g] != mjGEOM_PLANE) {
+      const Vec3 c_C = R_WC.transpose() * (Vec3(d->geom_xpos + 3 * g) - p_WC);
+      if (c_C.norm() - m->geom_rbound[g] > c.max_depth_m * max_ray_norm_) continue;   // out of range
+      if (PixelRect(c_C, m->geom_rbound[g], &u0, &u1, &v0, &v1) && (u0 >= u1 || v0 >= v1)) continue;
+    }
+    for (int v = v0; v < v1; ++v) {
+      for (int u = u0; u < u1; ++u) {
+        const auto i = static_cast<std::size_t>(v * w + u);
+        const double x = mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g,
+                                     p_WC.data(), dir_W_[i].data(), m->geom_type[g]);
+        if (x >= 0 && (range_[i] < 0 || x < range_[i])) range_[i] = x;
+      }
+    }
+  }
   // sigma(z) = k z^2 with k = frac_at_2m * 2 m / (2 m)^2 = frac_at_2m / 2 m.
   const double k_noise = c.noise ? c.noise_frac_at_2m / 2.0 : 0.0;
-  const int n = c.width_px * c.height_px;
   for (int i = 0; i < n; ++i) {
-    const Vec3& r_C = ray_C_[static_cast<std::size_t>(i)];
-    const double r_norm = r_C.norm();
-    const Vec3 dir_W = R_WC * (r_C / r_norm);
-    double best = -1.0;
-    for (int g : terrain_geoms_) {
-      if (m->geom_type[g] != mjGEOM_PLANE) {
-        // Bounding-sphere rejection before the exact test.
-        const Vec3 to_centre = Vec3(d->geom_xpos + 3 * g) - p_WC;
-        const double along = to_centre.dot(dir_W);
-        const double rb = m->geom_rbound[g];
-        if (along < -rb || to_centre.squaredNorm() - along * along > rb * rb) continue;
-        if (best >= 0 && along - rb > best) continue;
-      }
-      const double x = mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_size + 3 * g,
-                                   p_WC.data(), dir_W.data(), m->geom_type[g]);
-      if (x >= 0 && (best < 0 || x < best)) best = x;
-    }
-    double z = best < 0 ? 0.0 : best / r_norm;   // range along the unit ray -> depth along z_C
+    const double best = range_[static_cast<std::size_t>(i)];
+    double z = best < 0 ? 0.0 : best * inv_ray_norm_[static_cast<std::size_t>(i)];   // range -> depth along z_C
     if (z > 0) {
       if (k_noise > 0) z += k_noise * z * z * normal_(rng_);
       if (c.quantization_m > 0) z = std::round(z / c.quantization_m) * c.quantization_m;

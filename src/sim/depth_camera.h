@@ -2,9 +2,9 @@
 //
 // One ray per pixel centre from the optical centre, intersected by mju_rayGeom (MuJoCo's own
 // ray-geom test, the one mj_ray calls) with the terrain geoms only: the plane and the boxes of
-// the world body. The robot never sees itself, by construction; and testing only the terrain
-// (1 to ~100 geoms) instead of every geom of the model per ray, as mj_ray does, keeps a
-// 160 x 90 frame cheap (docs/perception.md). The hit distance along the ray becomes depth
+// the world body. The robot never sees itself, by construction. Instead of every geom per ray,
+// as mj_ray does, each terrain box is tested only against the rays of the pixel rectangle its
+// bounding sphere projects to, which keeps a 160 x 90 frame cheap (docs/perception.md). The hit distance along the ray becomes depth
 // along the optical axis; noise (sigma = k z^2, Gaussian), the range window and the 1 mm
 // quantization follow.
 #pragma once
@@ -44,8 +44,16 @@ class SimDepthCamera {
   hal::CameraIntrinsics intrinsics_;
   Quat q_BC_;
   int body_id_;
+  bool PixelRect(const Vec3& c_C, double r, int* u0, int* u1, int* v0, int* v1) const;
+
   std::vector<int> terrain_geoms_;           // world-body geoms, sized once
-  std::vector<Vec3> ray_C_;                  // per pixel, unit depth, sized once
+  // Per pixel, sized once: unit ray in C, 1 / |r_C| (range -> depth), and per frame the ray
+  // in W and the nearest hit's range (-1: none).
+  std::vector<Vec3> ray_unit_C_;
+  std::vector<double> inv_ray_norm_;
+  std::vector<Vec3> dir_W_;
+  std::vector<double> range_;
+  double max_ray_norm_ = 1.0;
   double next_capture_s_ = 0.0;
   long sequence_ = 0;
   std::mt19937_64 rng_;

@@ -13,6 +13,7 @@
 
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_params.h"
+#include "sim/arena.h"
 #include "sim/mujoco_robot.h"
 
 namespace alphred::sim {
@@ -164,6 +165,62 @@ TEST_F(DepthCameraTest, RobotDoesNotSeeItself) {
     }
   }
   EXPECT_GT(robot_hits, k.width_px * k.height_px / 2);   // the test can fail
+}
+
+TEST_F(DepthCameraTest, MatchesMjRayOverRandomBlocks) {
+  // Reference: MuJoCo's mj_ray over the whole model, with the robot's geoms moved to geom
+  // group 5 and that group excluded, for every pixel, from poses that put blocks across the
+  // image borders (the camera tests each block only on the pixels its bounding sphere covers).
+  TerrainItem blocks;
+  blocks.type = TerrainType::kRandomBlocks;
+  blocks.min_xy_m = {-1.0, -1.5};
+  blocks.max_xy_m = {2.5, 1.5};
+  blocks.size_m = {0.2, 0.2, 0.06};
+  blocks.height_range_m = {0.02, 0.06};
+  TerrainItem slope;
+  slope.type = TerrainType::kSlope;
+  slope.x_m = 1.5;
+  slope.angle_deg = 12.0;
+  slope.length_m = 1.0;
+  std::unique_ptr<mjModel, ModelDeleter> m(LoadArena(Params().mjcf_path, {blocks, slope}, GroundConfig{}));
+  std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
+  for (int g = 0; g < m->ngeom; ++g)
+    if (m->geom_bodyid[g] != 0) m->geom_group[g] = 5;
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 1, 1, 0};
+  const int body = mj_name2id(m.get(), mjOBJ_BODY, "body");
+  const int root = m->jnt_qposadr[m->body_jntadr[body]];
+  hal::DepthCameraConfig config = NoiseFreeCamera().camera;
+  SimDepthCamera camera(m.get(), config, body, 1);
+  auto img = std::make_unique<hal::DepthImage>();
+  int compared = 0;
+  for (const Vec3& pose : {Vec3(0.0, 0.0, 0.0), Vec3(0.37, -0.21, 0.7), Vec3(1.1, 0.4, -2.0), Vec3(-0.5, 0.9, 3.0)}) {
+    const Quat q(Eigen::AngleAxisd(pose.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(0.1, Vec3::UnitY()));
+    d->qpos[root] = pose.x();
+    d->qpos[root + 1] = pose.y();
+    d->qpos[root + 2] = 0.45;
+    d->qpos[root + 3] = q.w();
+    d->qpos[root + 4] = q.x();
+    d->qpos[root + 5] = q.y();
+    d->qpos[root + 6] = q.z();
+    mj_forward(m.get(), d.get());
+    camera.Capture(m.get(), d.get(), img.get());
+    const Mat3 R_WB = q.toRotationMatrix();
+    const Vec3 p_WC = Vec3(pose.x(), pose.y(), 0.45) + R_WB * img->p_BC_m;
+    const Mat3 R_WC = R_WB * img->q_BC.toRotationMatrix();
+    const hal::CameraIntrinsics& k = img->intrinsics;
+    for (int v = 0; v < k.height_px; ++v) {
+      for (int u = 0; u < k.width_px; ++u) {
+        const Vec3 r_W = R_WC * k.RayC(u, v);
+        const Vec3 unit = r_W.normalized();
+        int geom = -1;
+        const double range = mj_ray(m.get(), d.get(), p_WC.data(), unit.data(), groups, 1, -1, &geom);
+        const double expected = range < 0 ? 0.0 : InWindow(range / r_W.norm(), k);
+        ASSERT_NEAR(img->Depth(u, v), expected, kDepthExactM) << "pose " << pose.transpose() << " pixel " << u << ", " << v;
+        compared += geom > 0 && m->geom_type[geom] == mjGEOM_BOX;
+      }
+    }
+  }
+  EXPECT_GT(compared, 10000);   // the blocks and the slope were in view
 }
 
 TEST_F(DepthCameraTest, NoiseIsGaussianWithTheD435Scale) {
