@@ -1,5 +1,5 @@
-// `alphred plot` on a finished run, and `alphred bench sim --json` (its output's shape only:
-// timing is for benchmarks, not tests).
+// `alphred plot` on a finished run, and `alphred bench sim --json` and `bench perception
+// --json` (their output's shape only: timing is for benchmarks, not tests).
 #include <string>
 
 #include "app_test_util.h"
@@ -64,6 +64,37 @@ TEST_F(Bench, SimJsonHasCasesWithARealTimeFactor) {
   ASSERT_NE(median, nullptr) << r.out;
   ASSERT_TRUE(median->is_number()) << r.out;
   EXPECT_GT(median->num, 0.0);
+  EXPECT_TRUE(fs::is_empty(cwd())) << "bench wrote into its working directory";
+}
+
+TEST_F(Bench, PerceptionJsonHasCameraMapAndAdjusterCases) {
+  const RunResult r = RunAlphred({"bench", "perception", "--json"}, cwd(), io());
+  ASSERT_EQ(r.exit_status, 0) << Describe(r);
+  Json j;
+  ASSERT_NO_THROW(j = JsonParser::Parse(r.out)) << r.out;
+  const Json* cases = j.Find("cases");
+  ASSERT_NE(cases, nullptr) << r.out;
+  ASSERT_TRUE(cases->is_array()) << r.out;
+  ASSERT_EQ(cases->arr.size(), 3u) << r.out;
+  const char* names[] = {"camera", "map_update", "adjust"};
+  const char* figures[] = {"capture_us", "update_us", "adjust_us"};
+  for (int i = 0; i < 3; ++i) {
+    const Json& c = cases->arr[static_cast<std::size_t>(i)];
+    const Json* name = c.Find("case");
+    ASSERT_NE(name, nullptr) << r.out;
+    EXPECT_EQ(name->str, names[i]);
+    const Json* t = c.Find(figures[i]);
+    ASSERT_NE(t, nullptr) << r.out;
+    for (const char* k : {"median", "p99"}) {
+      const Json* v = t->Find(k);
+      ASSERT_NE(v, nullptr) << r.out;
+      ASSERT_TRUE(v->is_number()) << r.out;
+      EXPECT_GT(v->num, 0.0);
+    }
+  }
+  const Json* footholds = cases->arr[2].Find("footholds");
+  ASSERT_NE(footholds, nullptr) << r.out;
+  EXPECT_EQ(footholds->num, 8.0);
   EXPECT_TRUE(fs::is_empty(cwd())) << "bench wrote into its working directory";
 }
 
