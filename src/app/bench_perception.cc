@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/config_error.h"
+#include "perception/foothold_adjuster.h"
 #include "perception/perception_bench.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
@@ -36,7 +37,7 @@ int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
   Simulation sim(s);
   const RobotParams& robot = sim.params();
   const ModePose& pose = robot.ModePoseByName(s.mode == Mode::kPronk ? "dynamic" : ToString(s.mode));
-  const double reach_m = 0.9 * (robot.link_lengths.yaw_to_pitch_m + robot.link_lengths.femur_m + robot.link_lengths.tibia_m);
+  const double reach_m = 0.9 * perception::LegLengthM(robot);
   // A second camera of the same config on the same model, for timing the ray casts without
   // touching the run's own noise stream.
   const int body_id = mj_name2id(sim.robot().model(), mjOBJ_BODY, "body");

@@ -31,6 +31,11 @@ FootholdAdjusterConfig MakeFootholdAdjusterConfig(const RobotParams& robot) {
   return c;
 }
 
+double LegLengthM(const RobotParams& robot) {
+  const LinkLengths& l = robot.link_lengths;
+  return l.yaw_to_pitch_m + l.femur_m + l.tibia_m;
+}
+
 FootholdAdjuster::FootholdAdjuster(const FootholdAdjusterConfig& config, double map_resolution_m)
     : config_(config), res_(map_resolution_m) {
   const FootholdAdjusterConfig& c = config_;

@@ -51,6 +51,10 @@ struct FootholdAdjusterConfig {
 // Config with the robot's foot radius.
 FootholdAdjusterConfig MakeFootholdAdjusterConfig(const RobotParams& robot);
 
+// Upper bound on the hip-yaw-origin to foot-centre distance, l0 + l1 + l2 (the leg straight
+// out along its yaw link; ALPHRED-2: 0.665 m). A request's reach should keep a margin below it.
+double LegLengthM(const RobotParams& robot);
+
 struct FootholdRequest {
   Vec3 p_nominal_W_m = Vec3::Zero();    // nominal foothold (foot-sphere centre); z is not used
   Vec3 p_hip_W_m = Vec3::Zero();        // hip-yaw axis origin of the leg at touchdown

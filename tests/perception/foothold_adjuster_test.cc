@@ -165,6 +165,12 @@ TEST(FootholdAdjuster, ReachIsRespected) {
   EXPECT_EQ(adjuster.Adjust(map, q).status, FootholdStatus::kNoSafeCell);
 }
 
+TEST(FootholdAdjuster, LegLengthIsTheSumOfTheLinks) {
+  RobotParams robot;
+  robot.link_lengths = {0.065, 0.3, 0.3};
+  EXPECT_DOUBLE_EQ(LegLengthM(robot), 0.665);
+}
+
 TEST(FootholdAdjuster, StepHeightLimitsWhereAFootMayGo) {
   // A 0.3 m wall top is out of step range from the floor (limit 0.16 m).
   const ElevationMap map = BlockMap(0.3);
