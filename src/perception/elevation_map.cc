@@ -22,6 +22,7 @@ const char* ToString(MapUpdateStatus s) {
   switch (s) {
     case MapUpdateStatus::kOk: return "ok";
     case MapUpdateStatus::kNoFrame: return "no_frame";
+    case MapUpdateStatus::kInvalidFrame: return "invalid_frame";
     case MapUpdateStatus::kInvalidPose: return "invalid_pose";
   }
   return "?";
@@ -121,6 +122,12 @@ MapUpdateResult ElevationMap::Update(const hal::DepthImage& image, const BodySta
     r.status = MapUpdateStatus::kNoFrame;
     return r;
   }
+  const hal::CameraIntrinsics& k = image.intrinsics;
+  if (k.width_px < 1 || k.height_px < 1 || k.width_px * k.height_px > hal::kMaxDepthPixels ||
+      !(k.fx_px > 0) || !(k.fy_px > 0) || !image.p_BC_m.allFinite() || !image.q_BC.coeffs().allFinite()) {
+    r.status = MapUpdateStatus::kInvalidFrame;
+    return r;
+  }
   if (!body.p_WB_m.allFinite() || !body.q_WB.coeffs().allFinite() || std::abs(body.q_WB.norm() - 1.0) > 1e-6) {
     r.status = MapUpdateStatus::kInvalidPose;
     return r;
@@ -129,7 +136,6 @@ MapUpdateResult ElevationMap::Update(const hal::DepthImage& image, const BodySta
   const Mat3 R_WB = body.q_WB.toRotationMatrix();
   const Mat3 R_WC = R_WB * image.q_BC.toRotationMatrix();
   const Vec3 p_WC = body.p_WB_m + R_WB * image.p_BC_m;
-  const hal::CameraIntrinsics& k = image.intrinsics;
   const double k_noise = config_.noise_frac_at_2m / 2.0;   // sigma_d = k d^2 (per metre)
   const double var_min = config_.min_sigma_m * config_.min_sigma_m;
   const auto frame = static_cast<std::int32_t>(image.sequence);

@@ -49,7 +49,12 @@ struct ElevationMapConfig {
   int pixel_stride = 1;            // use every k-th column and row of a frame (1: all)
 };
 
-enum class MapUpdateStatus { kOk, kNoFrame, kInvalidPose };
+enum class MapUpdateStatus {
+  kOk,
+  kNoFrame,        // the image has no frame yet (t_s < 0)
+  kInvalidFrame,   // intrinsics outside the image's capacity, or non-positive focal lengths
+  kInvalidPose,    // non-finite or non-unit pose
+};
 const char* ToString(MapUpdateStatus s);
 
 struct MapUpdateResult {

@@ -21,6 +21,7 @@ const char* ToString(FootholdStatus s) {
     case FootholdStatus::kKept: return "kept";
     case FootholdStatus::kMoved: return "moved";
     case FootholdStatus::kNoSafeCell: return "no_safe_cell";
+    case FootholdStatus::kBadInput: return "bad_input";
   }
   return "?";
 }
@@ -110,7 +111,11 @@ FootholdResult FootholdAdjuster::Adjust(const ElevationMap& map, const FootholdR
   FootholdResult out;
   out.p_W_m = q.p_nominal_W_m;
   out.slope_rad = out.roughness_m = out.clearance_m = kNaN;
-  if (!q.p_nominal_W_m.allFinite() || !q.p_hip_W_m.allFinite() || !(q.reach_m > 0)) return out;
+  if (!q.p_nominal_W_m.allFinite() || !q.p_hip_W_m.allFinite() || !(q.reach_m > 0) ||
+      std::abs(map.resolution_m() - res_) > 1e-12) {
+    out.status = FootholdStatus::kBadInput;
+    return out;
+  }
   const int cx = map.CellX(q.p_nominal_W_m.x()), cy = map.CellY(q.p_nominal_W_m.y());
   // Heights around the nominal cell, then edges.
   for (int dy = -r_h_; dy <= r_h_; ++dy)

@@ -62,7 +62,12 @@ struct FootholdRequest {
   double z_liftoff_W_m = 0.0;           // foot-centre height it steps from; NaN: no step limit
 };
 
-enum class FootholdStatus { kKept, kMoved, kNoSafeCell };
+enum class FootholdStatus {
+  kKept,         // the nominal is safe: x, y unchanged
+  kMoved,        // moved to the closest safe cell
+  kNoSafeCell,   // nothing safe within reach and search radius: nominal returned, alpha 1
+  kBadInput,     // non-finite request, reach <= 0, or a map of another resolution
+};
 const char* ToString(FootholdStatus s);
 
 struct FootholdResult {

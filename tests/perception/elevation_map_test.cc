@@ -111,6 +111,9 @@ TEST(ElevationMap, RejectsFramesAndPosesItCannotUse) {
   BodyState body;
   EXPECT_EQ(map.Update(*img, body).status, MapUpdateStatus::kNoFrame);
   img->t_s = 0.0;
+  img->intrinsics = {hal::kMaxDepthWidthPx + 1, hal::kMaxDepthHeightPx, 100.0, 100.0, 0.0, 0.0, 0.0, 4.0};
+  EXPECT_EQ(map.Update(*img, body).status, MapUpdateStatus::kInvalidFrame);   // would read past the pixels
+  img->intrinsics = {16, 9, 8.0, 8.0, 8.0, 4.5, 0.0, 4.0};
   body.p_WB_m.x() = std::nan("");
   EXPECT_EQ(map.Update(*img, body).status, MapUpdateStatus::kInvalidPose);
 }

@@ -165,6 +165,20 @@ TEST(FootholdAdjuster, ReachIsRespected) {
   EXPECT_EQ(adjuster.Adjust(map, q).status, FootholdStatus::kNoSafeCell);
 }
 
+TEST(FootholdAdjuster, BadInputIsReportedNotThrown) {
+  ElevationMap map(NoiseFree());
+  FillMap(&map, Vec2::Zero(), -0.5, 0.5, -0.5, 0.5, [](double, double) { return 0.0; });
+  FootholdAdjuster adjuster(Config(), map.resolution_m());
+  FootholdRequest q = Request(std::nan(""), 0.0);
+  EXPECT_EQ(adjuster.Adjust(map, q).status, FootholdStatus::kBadInput);
+  q = Request(0.0, 0.0);
+  q.reach_m = 0.0;
+  EXPECT_EQ(adjuster.Adjust(map, q).status, FootholdStatus::kBadInput);
+  ElevationMapConfig coarse = NoiseFree();
+  coarse.resolution_m = 0.04;
+  EXPECT_EQ(adjuster.Adjust(ElevationMap(coarse), Request(0.0, 0.0)).status, FootholdStatus::kBadInput);
+}
+
 TEST(FootholdAdjuster, LegLengthIsTheSumOfTheLinks) {
   RobotParams robot;
   robot.link_lengths = {0.065, 0.3, 0.3};
