@@ -4,6 +4,9 @@
 #include "perception/elevation_map.h"
 
 #include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
 #include <map>
 #include <memory>
 #include <utility>
@@ -11,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "map_test_util.h"
+#include "perception/elevation_map_csv.h"
 
 namespace alphred::perception {
 namespace {
@@ -159,6 +163,25 @@ TEST(ElevationMap, RecentringKeepsWorldFixedHeights) {
   // A jump farther than the map forgets everything.
   map.Recentre(Vec2(10.0, 0.0));
   EXPECT_TRUE(Snapshot(map).empty());
+}
+
+TEST(ElevationMap, CsvHasOneRowPerKnownCell) {
+  ElevationMap map(NoiseFree());
+  FillMap(&map, Vec2::Zero(), 0.0, 0.1, 0.0, 0.05, [](double x, double y) { return x + 2 * y; });
+  const std::string csv = ElevationMapCsv(map);
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "x_m,y_m,height_m,sigma_m");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    double x, y, h, sigma;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &x, &y, &h, &sigma), 4) << line;
+    EXPECT_NEAR(h, x + 2 * y, 1e-5) << line;
+    EXPECT_NEAR(sigma, map.config().min_sigma_m, 1e-5) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 5 * 3);   // centres x 0.01..0.09, y 0.01..0.05
 }
 
 }  // namespace
