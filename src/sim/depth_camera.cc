@@ -8,7 +8,8 @@
 namespace alphred::sim {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::runtime_error("depth camera: " + what);
@@ -88,7 +89,7 @@ bool SimDepthCamera::PixelRect(const Vec3& c_C, double r, int* u0, int* u1, int*
     const double d = std::hypot(a, z);
     if (d <= r) return false;
     const double theta = std::atan2(a, z), delta = std::asin(r / d);
-    if (theta - delta <= -M_PI / 2 + 1e-6 || theta + delta >= M_PI / 2 - 1e-6) return false;
+    if (theta - delta <= -kPi / 2 + 1e-6 || theta + delta >= kPi / 2 - 1e-6) return false;
     // Pixel u sees x / z in [(u - cx) / f, (u + 1 - cx) / f).
     *lo = std::max(0, static_cast<int>(std::floor(f * std::tan(theta - delta) + centre)) - 1);
     *hi = std::min(size, static_cast<int>(std::ceil(f * std::tan(theta + delta) + centre)) + 1);
