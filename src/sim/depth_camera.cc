@@ -82,7 +82,9 @@ SimDepthCamera::SimDepthCamera(const mjModel* m, const hal::DepthCameraConfig& c
 // Conservative pixel rectangle [u0, u1) x [v0, v1) of the image covering a sphere (centre
 // c_C in the camera frame, radius r): in the x-z plane the sphere projects to a disk whose
 // tangents from the optical centre bound x / z by tan(theta_c -+ delta), delta = asin(r / |c|),
-// and likewise in y-z. False when the sphere reaches behind the image plane (then: all pixels).
+// and likewise in y-z. Each axis's bounds are written only when that disk lies wholly in
+// front of the optical centre (then they hold for every visible point of the sphere); the
+// caller's full-image defaults stay otherwise. Returns whether both axes were bounded.
 bool SimDepthCamera::PixelRect(const Vec3& c_C, double r, int* u0, int* u1, int* v0, int* v1) const {
   const hal::CameraIntrinsics& k = intrinsics_;
   auto bounds = [r](double a, double z, double f, double centre, int size, int* lo, int* hi) {
