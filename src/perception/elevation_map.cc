@@ -143,7 +143,7 @@ MapUpdateResult ElevationMap::Update(const hal::DepthImage& image, const BodySta
   for (int v = 0; v < k.height_px; v += stride) {
     for (int u = 0; u < k.width_px; u += stride) {
       const double d = image.Depth(u, v);
-      if (!(d > 0.0)) continue;
+      if (!(d > 0.0 && d <= k.max_depth_m)) continue;   // no return (0), or not a depth (NaN, inf)
       const Vec3 ray_W = R_WC * k.RayC(u, v);   // per unit depth
       const Vec3 p_W = p_WC + d * ray_W;
       const int ix = CellX(p_W.x()), iy = CellY(p_W.y());

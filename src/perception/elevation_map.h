@@ -78,8 +78,8 @@ class ElevationMap {
   // Moves the map's centre to the cell holding p_xy_W (x, y, metres): cells that leave the
   // map are forgotten, cells that enter are unknown, the others keep their values.
   void Recentre(const Vec2& p_xy_W_m);
-  // Recentres on the body and fuses every valid pixel of `image`, seen from `body` (the pose
-  // at image.t_s). The frame's own sequence number separates frames for the gate rule.
+  // Recentres on the body and fuses every valid pixel of `image` (depth in (0, max_depth_m]),
+  // seen from `body` (the pose at image.t_s). The frame's own sequence number separates frames for the gate rule.
   MapUpdateResult Update(const hal::DepthImage& image, const BodyState& body);
   // Forgets everything (all cells unknown).
   void Clear();
