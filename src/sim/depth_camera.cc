@@ -103,9 +103,13 @@ bool SimDepthCamera::PixelRect(const Vec3& c_C, double r, int* u0, int* u1, int*
 }
 
 void SimDepthCamera::Capture(const mjModel* m, const mjData* d, hal::DepthImage* out) {
-  const hal::DepthCameraConfig& c = config_;
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WB(d->xmat + 9 * body_id_);
-  const Vec3 p_WB(d->xpos + 3 * body_id_);
+  Capture(m, d, Vec3(d->xpos + 3 * body_id_), Mat3(R_WB), out);
+}
+
+void SimDepthCamera::Capture(const mjModel* m, const mjData* d, const Vec3& p_WB, const Mat3& R_WB,
+                             hal::DepthImage* out) {
+  const hal::DepthCameraConfig& c = config_;
   const Mat3 R_WC = R_WB * q_BC_.toRotationMatrix();
   const Vec3 p_WC = p_WB + R_WB * c.p_BC_m;
   const int w = c.width_px, n = c.width_px * c.height_px;

@@ -28,8 +28,11 @@ class SimDepthCamera {
 
   // True when a frame is due at simulated time t_s (the first at t = 0, then every 1 / rate).
   bool Due(double t_s) const { return t_s + 1e-9 >= next_capture_s_; }
-  // Renders the frame seen at the current mjData state (after mj_forward / mj_step) into
-  // `out`. Allocation-free.
+  // Renders the frame seen from body pose (p_WB, R_WB) at time d->time into `out`; the
+  // terrain's poses come from `d` (static: valid after any mj_forward / mj_step). Reads `d`
+  // only. Allocation-free.
+  void Capture(const mjModel* m, const mjData* d, const Vec3& p_WB_m, const Mat3& R_WB, hal::DepthImage* out);
+  // Same, from the body's pose in d->xpos / d->xmat (as computed by mj_forward).
   void Capture(const mjModel* m, const mjData* d, hal::DepthImage* out);
 
   const hal::CameraIntrinsics& intrinsics() const { return intrinsics_; }

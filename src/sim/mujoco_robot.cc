@@ -95,11 +95,10 @@ MujocoRobot::~MujocoRobot() = default;
 
 void MujocoRobot::CaptureDepthIfDue() {
   if (!camera_ || !camera_->Due(d_->time)) return;
-  // mj_step leaves the kinematics of the state before its last integration; recompute them
-  // for the current qpos so the frame is seen from the pose at d->time (the physics of the
-  // next step recomputes them anyway).
-  mj_kinematics(m_.get(), d_.get());
-  camera_->Capture(m_.get(), d_.get(), depth_.get());
+  // mj_step leaves xpos / xmat at the state before its last integration; the frame is seen
+  // from the pose at d->time instead, the ground truth's (read from qpos). mjData is not
+  // touched (recomputing its kinematics here would perturb the physics in the last bits).
+  camera_->Capture(m_.get(), d_.get(), truth_.p_WB_m, truth_.q_WB.toRotationMatrix(), depth_.get());
 }
 
 void MujocoRobot::SetInitialState(const SimConfig& config) {

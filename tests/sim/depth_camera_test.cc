@@ -299,6 +299,32 @@ TEST_F(DepthCameraTest, FramesArriveAtTheConfiguredRate) {
   }
 }
 
+TEST_F(DepthCameraTest, SwitchingTheCameraOnLeavesThePhysicsBitForBit) {
+  SimConfig off;
+  SimConfig on = off;
+  on.camera.enabled = true;
+  MujocoRobot a(Params(), off), b(Params(), on);
+  hal::JointCommand hold;
+  hold.mode = hal::CommandMode::kPositionPd;
+  hold.q_des_rad = a.sensors().q_rad;
+  hold.kp_nm_per_rad.setConstant(150.0);
+  hold.kd_nms_per_rad.setConstant(3.0);
+  for (int k = 0; k < 300; ++k) {   // 9 frames
+    a.Write(hold);
+    b.Write(hold);
+    a.Step();
+    b.Step();
+  }
+  EXPECT_EQ(b.depth_image()->sequence, 10);
+  const hal::GroundTruth &x = *a.ground_truth(), &y = *b.ground_truth();
+  EXPECT_EQ(x.p_WB_m, y.p_WB_m);
+  EXPECT_EQ(x.q_WB.coeffs(), y.q_WB.coeffs());
+  EXPECT_EQ(x.v_WB_mps, y.v_WB_mps);
+  EXPECT_EQ(a.sensors().q_rad, b.sensors().q_rad);
+  EXPECT_EQ(a.sensors().imu.accel_B_mps2, b.sensors().imu.accel_B_mps2);
+  EXPECT_EQ(a.sensors().imu.gyro_B_radps, b.sensors().imu.gyro_B_radps);
+}
+
 TEST_F(DepthCameraTest, NoCameraUnlessConfigured) {
   SimConfig c;
   MujocoRobot robot(Params(), c);
