@@ -6,6 +6,7 @@
 
 #include "app/bench_mpc.h"
 #include "app/bench_plan.h"
+#include "app/bench_perception.h"
 #include "app/bench_sim.h"
 #include "core/json_writer.h"
 
@@ -24,6 +25,9 @@ const char* kHelp =
     "  plan   100 stitched 8-step trot plans (D 3.4.3.2) replayed to the ZMP QP and the\n"
     "         CoM + footstep NLP, cold and warm, and 20 pace plans to the QP: solve (wall)\n"
     "         and CPU median / p99 (us), iterations (--samples: the number of trot plans)\n"
+    "  perception  depth frames of the camera on a 0.4 m/s trot (scenarios/perception_trot.yaml),\n"
+    "         replayed to the elevation map and the vision footstep adjuster: camera ray\n"
+    "         casts, map update (1 frame) and adjustment of 8 footholds, median and p99 (us)\n"
     "\n"
     "--json prints one JSON object with a `cases` list instead of the table.\n"
     "Times are wall-clock on this machine: run on an idle machine and compare medians.\n";
@@ -78,6 +82,11 @@ int BenchCommand(int argc, char** argv) {
     o.plans = samples > 0 ? samples : o.plans;
     o.quiet = as_json;
     status = BenchPlan(o, &json);
+  } else if (part == "perception") {
+    BenchPerceptionOptions o;
+    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/perception_trot.yaml" : scenario;
+    o.quiet = as_json;
+    status = BenchPerception(o, &json);
   } else {
     std::fprintf(stderr, "alphred bench: unknown part '%s' (see --help)\n", part.c_str());
     return 2;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/pd_stance.h"
+#include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
@@ -85,6 +86,7 @@ struct Scenario {
   EstimatorKind estimator = EstimatorKind::kEkf;   // fused IMU + leg kinematics (D 2.3.1)
   ContactEstimatorKind contact_estimator = ContactEstimatorKind::kFused;
   hal::SensorConfig sensors;
+  hal::DepthCameraConfig camera;       // `camera:` block; present means on (docs/perception.md)
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;
   double estimator_rate_hz = 400.0;    // D 2.3

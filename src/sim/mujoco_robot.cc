@@ -81,10 +81,23 @@ MujocoRobot::MujocoRobot(const RobotParams& params, const SimConfig& config)
       accel_bias_[k] = sensor_config_.accel_bias_init_mps2 * normal_(rng_);
     }
   }
+  if (config.camera.enabled) {
+    camera_ = std::make_unique<SimDepthCamera>(m, config.camera, body_id_, 0x9E3779B97F4A7C15ULL ^ config.seed);
+    depth_ = std::make_unique<hal::DepthImage>();
+  }
   SetInitialState(config);
+  CaptureDepthIfDue();
 }
 
 MujocoRobot::~MujocoRobot() = default;
+
+void MujocoRobot::CaptureDepthIfDue() {
+  if (!camera_ || !camera_->Due(d_->time)) return;
+  // mj_step leaves xpos / xmat at the state before its last integration; the frame is seen
+  // from the pose at d->time instead, the ground truth's (read from qpos). mjData is not
+  // touched (recomputing its kinematics here would perturb the physics in the last bits).
+  camera_->Capture(m_.get(), d_.get(), truth_.p_WB_m, truth_.q_WB.toRotationMatrix(), depth_.get());
+}
 
 void MujocoRobot::SetInitialState(const SimConfig& config) {
   const mjModel* m = m_.get();
@@ -224,6 +237,7 @@ void MujocoRobot::Step() {
   ++tick_;
   ReadSensors();
   ReadGroundTruth();
+  CaptureDepthIfDue();
 }
 
 void MujocoRobot::ReadSensors() {

@@ -32,6 +32,20 @@ sensors:
   contact_false_swing_fraction: 0.25
   contact_false_pulse_s: 0.03
   contact_false_pulse_start_s: [0.05, 0.15]
+camera:
+  enabled: true
+  width_px: 120
+  height_px: 60
+  hfov_deg: 70
+  vfov_deg: 40
+  rate_hz: 15
+  min_depth_m: 0.3
+  max_depth_m: 3.0
+  noise: false
+  noise_frac_at_2m: 0.03
+  quantization_m: 0.002
+  pos_B_m: [0.15, 0.01, 0.02]
+  pitch_deg: 35
 commands:
   - {t: 0, vx: 0.1, vy: 0.2, yaw_rate: 0.3}
   - {t: 1.5, vx: 0.4}
