@@ -32,10 +32,11 @@ void LocomotionController::Start(const ControlInput& in) {
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3 p_W = x.p_WB_m + R_WB * kinematics_.FootPosition(i, in.sensors->q_rad.segment<3>(3 * i));
     limbs_[i].Reset(LimbState::kStance, in.t_s, p_W, config_.swing_s);
-    stance_foot_z_W_m_[i] = p_W.z();
+    stance_foot_W_m_[i] = p_W;
     start_foot_z_W_m_ += p_W.z() / kNumLimbs;
   }
   state_.ground_z_W_m = 0.0;
+  state_.ground_slope_W.setZero();
   state_.p_des_W_m = Vec3(x.p_WB_m.x(), x.p_WB_m.y(), state_.height_des_m);
   state_.yaw_des_rad = YawOf(R_WB);
   last_t_s_ = in.t_s;
@@ -51,7 +52,6 @@ void LocomotionController::EstimateContacts(const ControlInput& in) {
   ci.t_s = in.t_s;
   ci.p_WB_m = x.p_WB_m;
   ci.R_WB = x.q_WB.toRotationMatrix();
-  ci.ground_z_W_m = 0.0;   // flat ground, as the footstep planner assumes
   const bool before_gait = in.t_s < config_.gait_start_s;
   for (int i = 0; i < kNumLimbs; ++i) {
     FootContactInput& f = ci.feet[i];
@@ -65,6 +65,9 @@ void LocomotionController::EstimateContacts(const ControlInput& in) {
     f.qd_radps = s.qd_radps.segment<3>(3 * i);
     f.tau_nm = s.tau_nm.segment<3>(3 * i);
     f.wing_rad = s.wing_rad[i];
+    // The ground plane of the last cycle under where the foot is now.
+    const Vec3 p_WF = x.p_WB_m + ci.R_WB * kinematics_.FootPosition(i, f.q_rad);
+    f.ground_z_W_m = state_.GroundAt(p_WF.head<2>());
   }
   const ContactEstimates& e = contact_estimator_.Update(ci);
   for (int i = 0; i < kNumLimbs; ++i)
@@ -78,17 +81,40 @@ std::array<double, kNumLimbs> LocomotionController::contact_probability() const 
   return p;
 }
 
-// The ground under the body: the mean height of where the four feet last stood (a foot
-// counts while stance-owned with its switch closed), relative to the start, low-passed so
-// that each touchdown moves the reference smoothly.
-void LocomotionController::UpdateGround(const hal::SensorFrame& s, double dt) {
-  double mean_z = 0.0;
+// The ground under the body: the least-squares plane z = a + b (x - x_c) + c (y - y_c)
+// through where the four feet last stood (a foot counts while stance-owned and in contact),
+// relative to the start, low-passed so that each touchdown moves the reference smoothly.
+// With the feet nearly on a line (they never are in ALPHRED-2's stances) only the height
+// is kept.
+void LocomotionController::UpdateGround(double dt) {
+  LocomotionState& st = state_;
+  Vec2 c = Vec2::Zero();
+  double z_mean = 0.0;
   for (int i = 0; i < kNumLimbs; ++i) {
-    if (limbs_[i].output().stance_owned && s.contact[i]) stance_foot_z_W_m_[i] = state_.p_WF_m[i].z();
-    mean_z += stance_foot_z_W_m_[i] / kNumLimbs;
+    if (limbs_[i].output().stance_owned && contact_[i]) stance_foot_W_m_[i] = st.p_WF_m[i];
+    c += stance_foot_W_m_[i].head<2>() / kNumLimbs;
+    z_mean += (stance_foot_W_m_[i].z() - start_foot_z_W_m_) / kNumLimbs;
   }
+  Mat2 A = Mat2::Zero();
+  Vec2 r = Vec2::Zero();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec2 d = stance_foot_W_m_[i].head<2>() - c;
+    A += d * d.transpose();
+    r += d * (stance_foot_W_m_[i].z() - start_foot_z_W_m_ - z_mean);
+  }
+  const Vec2 slope = A.determinant() > 1e-4 ? Vec2(A.ldlt().solve(r)) : Vec2::Zero();
+  const double z_body = z_mean + slope.dot(st.p_WB_m.head<2>() - c);
   const double a = std::min(1.0, dt / config_.ground_filter_s);
-  state_.ground_z_W_m += a * (mean_z - start_foot_z_W_m_ - state_.ground_z_W_m);
+  st.ground_z_W_m += a * (z_body - st.ground_z_W_m);
+  st.ground_slope_W += a * (slope - st.ground_slope_W);
+  // The slope in the heading frame: rising ahead (+x) means nose up, pitch < 0 (Ry lowers
+  // +x for pitch > 0); rising to the left (+y) means roll > 0 (Rx lifts +y).
+  const double yaw = YawOf(st.R_WB);
+  const double sx = std::cos(yaw) * st.ground_slope_W.x() + std::sin(yaw) * st.ground_slope_W.y();
+  const double sy = -std::sin(yaw) * st.ground_slope_W.x() + std::cos(yaw) * st.ground_slope_W.y();
+  const double lim = config_.max_terrain_tilt_rad;
+  st.pitch_des_rad = std::clamp(-std::atan(sx), -lim, lim);
+  st.roll_des_rad = std::clamp(std::atan(sy), -lim, lim);
 }
 
 void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
@@ -130,6 +156,10 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   fin.yaw_rate_des_radps = in.command.yaw_rate_radps;
   fin.ground_z_W_m = 0.0;
   planner_.Plan(schedule_, fin, &plan_);
+  // Footholds on the ground plane (the planner puts them on z = 0).
+  for (int i = 0; i < kNumLimbs; ++i)
+    for (int k = 0; k < plan_.legs[i].num_steps; ++k)
+      plan_.legs[i].steps[k].p_W_m.z() += st.GroundAt(plan_.legs[i].steps[k].p_W_m.head<2>());
 
   // Limb state machines (D 4.1).
   const double desired_speed = std::hypot(in.command.vx_mps, in.command.vy_mps);
@@ -173,7 +203,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     limbs_[i].Update(li);
   }
 
-  UpdateGround(s, dt);
+  UpdateGround(dt);
 
   // Stance legs from the strategy, the others by the swing law D (4.5).
   std::array<Vec3, kNumLimbs> tau{};
@@ -206,7 +236,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   out.mode = position ? hal::CommandMode::kPositionPd : hal::CommandMode::kTorque;
 
   reference_.p_WB_m = st.p_des_W_m;
-  reference_.rpy_rad = Vec3(0, 0, st.yaw_des_rad);
+  reference_.rpy_rad = Vec3(st.roll_des_rad, st.pitch_des_rad, st.yaw_des_rad);
   reference_.v_WB_mps = v_cmd_W;
   reference_.w_B_radps = Vec3(0, 0, in.command.yaw_rate_radps);
 }

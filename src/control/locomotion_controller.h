@@ -47,9 +47,19 @@ struct LocomotionState {
   Vec3 p_des_W_m = Vec3::Zero();              // straight-line reference now
   double yaw_des_rad = 0.0;
   double height_des_m = 0.4;                  // body height above the ground under it
-  // Ground height under the body (world z), from where the stance feet stand (beyond D:
-  // slopes and plateaus; 0 on the flat ground the robot starts on).
+  // Ground under the body, a plane through where the feet last stood (beyond D: slopes and
+  // plateaus): height at the body's x-y (world z; 0 on the flat ground of the start) and
+  // its slope dz/dx, dz/dy in the world frame.
   double ground_z_W_m = 0.0;
+  Vec2 ground_slope_W = Vec2::Zero();
+  // Body attitude that follows the ground plane (roll, pitch, ZYX), limited to
+  // LocomotionConfig::max_terrain_tilt_rad: the legs then stay near their nominal stance.
+  double roll_des_rad = 0.0;
+  double pitch_des_rad = 0.0;
+  // The ground plane's height at a world x-y.
+  double GroundAt(const Vec2& xy_W_m) const {
+    return ground_z_W_m + ground_slope_W.dot(xy_W_m - p_WB_m.head<2>());
+  }
 };
 
 // Joint targets for a stance leg run by the HAL's motor-level PD (CommandMode::kPositionPd).
@@ -99,7 +109,8 @@ struct LocomotionConfig {
   double max_liftoff_delay = 0.4;        // ... for at most this fraction of its swing
   double damping_kp_nm_per_rad = 40.0;   // safe damping stand
   double damping_kd_nms_per_rad = 2.0;
-  double ground_filter_s = 0.4;          // time constant of the ground-height estimate
+  double ground_filter_s = 0.1;           // time constant of the ground-height estimate
+  double max_terrain_tilt_rad = 0.35;    // largest roll / pitch the body takes from the ground
   ContactSource contact_source = ContactSource::kFused;
   ContactEstimatorConfig contact;
 };
@@ -137,11 +148,11 @@ class LocomotionController final : public Controller {
   ContactEstimator contact_estimator_;
   std::array<bool, kNumLimbs> contact_{};   // measured contact fed to the limbs and the guard
   FootstepPlan plan_;
-  void UpdateGround(const hal::SensorFrame& s, double dt);
+  void UpdateGround(double dt);
 
   LocomotionState state_;
-  std::array<double, kNumLimbs> stance_foot_z_W_m_{};   // where each foot last stood
-  double start_foot_z_W_m_ = 0.0;                       // mean foot height at the start
+  LimbArray3 stance_foot_W_m_{};          // where each foot last stood (sphere centre)
+  double start_foot_z_W_m_ = 0.0;          // mean foot-centre height at the start, on the ground
   BodyReference reference_;
   bool started_ = false;
   bool safe_stand_ = false;

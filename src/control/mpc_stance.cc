@@ -42,6 +42,9 @@ void MpcStance::BuildInput(const LocomotionState& s) {
   cmd.vy_mps = s.command.vy_mps;
   cmd.yaw_rate_radps = s.command.yaw_rate_radps;
   cmd.height_m = s.ground_z_W_m + s.height_des_m;
+  cmd.roll_rad = s.roll_des_rad;
+  cmd.pitch_rad = s.pitch_des_rad;
+  cmd.ground_slope_W = s.ground_slope_W;
   mpc::BuildReference(config_, x0, cmd, s.p_des_W_m.head<2>(), &in);
 
   const int N = config_.horizon;

@@ -61,7 +61,7 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
   const Vec3 f_ff = n_stance > 0 ? Vec3(total_mass_kg_ * g_B / n_stance) : Vec3::Zero();
 
   // Roll / pitch error against a level frame with the body's own yaw (s = diag(1, 1, 0)).
-  const Mat3 R_WD = RotationFromRollPitchYaw(0.0, 0.0, YawOf(s.R_WB));
+  const Mat3 R_WD = RotationFromRollPitchYaw(s.roll_des_rad, s.pitch_des_rad, YawOf(s.R_WB));
   const Vec3 psi = AttitudeError(R_WD, s.R_WB);
   const Vec2 att = config_.kp_attitude_nprad.cwiseProduct(psi.head<2>()) +
                    config_.kd_attitude_nsprad.cwiseProduct(s.w_B_radps.head<2>());

@@ -94,7 +94,7 @@ const ContactEstimates& ContactEstimator::Update(const ContactEstimatorInput& in
 
     e.p_schedule = ScheduleProbability(f.scheduled_stance, f.elapsed_s, f.remaining_s);
     const Vec3 p_WF = in.p_WB_m + in.R_WB * kin.FootPosition(i, f.q_rad);
-    e.height_m = p_WF.z() - foot_radius_m_ - in.ground_z_W_m;
+    e.height_m = p_WF.z() - foot_radius_m_ - f.ground_z_W_m;
     e.p_height = HeightProbability(e.height_m);
     Vec3 f_B;
     if (GroundForce(i, f, qdd_[i], g_B, &f_B)) {

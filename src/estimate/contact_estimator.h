@@ -93,13 +93,13 @@ struct FootContactInput {
   Vec3 qd_radps = Vec3::Zero();
   Vec3 tau_nm = Vec3::Zero();            // measured joint torques, joint side
   double wing_rad = 0.0;
+  double ground_z_W_m = 0.0;             // expected ground under this foot, world z
 };
 
 struct ContactEstimatorInput {
   double t_s = 0.0;
   Vec3 p_WB_m = Vec3::Zero();
   Mat3 R_WB = Mat3::Identity();
-  double ground_z_W_m = 0.0;             // expected ground under the feet, world z
   std::array<FootContactInput, kNumLimbs> feet{};
 };
 

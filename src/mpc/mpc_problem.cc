@@ -23,9 +23,11 @@ void BuildReference(const MpcConfig& config, const StateVec& x0, const VelocityC
     yaw += dt * yaw_rate;
     const Vec3 v = RotZ(yaw) * Vec3(command.vx_mps, command.vy_mps, 0.0);
     p += dt * v;
-    p.z() = command.height_m;
+    p.z() = command.height_m + command.ground_slope_W.dot(p.head<2>() - start_xy_W);
     StateVec& r = input->x_ref[k];
     r.setZero();
+    r[kTheta + 0] = command.roll_rad;
+    r[kTheta + 1] = command.pitch_rad;
     r[kTheta + 2] = yaw;
     r.segment<3>(kPos) = p;
     r[kOmega + 2] = yaw_rate;

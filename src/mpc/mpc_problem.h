@@ -54,6 +54,11 @@ struct VelocityCommand {
   double vy_mps = 0.0;        // heading-frame lateral velocity
   double yaw_rate_radps = 0.0;
   double height_m = 0.4;      // desired CoM height, world z (ground under the body + height)
+  // Terrain following: the body's roll and pitch, and the ground's slope (dz/dx, dz/dy,
+  // world), along which the reference height rises or falls over the horizon.
+  double roll_rad = 0.0;
+  double pitch_rad = 0.0;
+  Vec2 ground_slope_W = Vec2::Zero();
 };
 
 // Fills input->x_ref[1..N] from the command, the state x0 and the planar start position
