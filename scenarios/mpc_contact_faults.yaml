@@ -11,7 +11,7 @@ mode: dynamic
 gait: {name: trot, stance_s: 0.25, swing_s: 0.25}
 controller: mpc
 mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: true, rate_hz: 250}
-estimator: ground_truth
+estimator: ekf
 contact_estimator: fused
 sensors:
   contact_delay_s: 0.005

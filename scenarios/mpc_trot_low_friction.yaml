@@ -1,6 +1,6 @@
 # mpc_trot.yaml on low friction (mu = 0.3, below D Table 4.1's 0.4 that the MPC assumes): feet
-# slip now and then (up to ~2.5 cm in a stance). Acceptance (issue 5): no fall, and the EKF's
-# estimate recovers from the slips: velocity RMSE <= 0.05 m/s, drift <= 3 % of distance.
+# slip now and then (up to ~2.5 cm in a stance), on the contact estimator. Acceptance (issue 5):
+# no fall, and the EKF's estimate recovers from the slips: velocity RMSE <= 0.05 m/s, drift <= 3 % of distance.
 name: mpc_trot_low_friction
 robot: alphred2
 duration_s: 20.0

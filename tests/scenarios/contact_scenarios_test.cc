@@ -103,7 +103,7 @@ TEST(ContactScenarios, FaultySwitchesWithoutTheContactEstimatorIsReported) {
 }
 
 TEST(ContactScenarios, LowFrictionTrotNoFall) {
-  const Scenario s = Load("mpc_low_friction");
+  const Scenario s = Load("mpc_trot_low_friction");
   ASSERT_DOUBLE_EQ(s.ground.friction, 0.3);
   const auto sim = Simulate(s);
   const RunMetrics m = sim->metrics();
