@@ -39,27 +39,26 @@ struct Row {
   double speed_last_mps = 0.0;
   double commanded_last_mps = 0.0;
   double wall_s = 0.0;
-  double hip_pitch_p95 = 0.0;   // fraction of the module's peak torque
+  double hip_pitch_p50 = 0.0;   // fractions of the module's peak torque
+  double hip_pitch_p95 = 0.0;
 };
 
 // The hip-pitch module torque from the logged joint torques: the knee belt (D 2) makes the
 // joint torques tau_j = T^T tau_m with theta_knee_motor = q_hip_pitch + q_knee, so the hip
-// pitch module gives tau_hp - tau_knee. Per log row the largest over the limbs, then the 95th
-// percentile over the rows after the first second, as a fraction of the peak.
-double HipPitchP95(const LogBuffer& log, double peak_nm) {
+// pitch module gives tau_hp - tau_knee. Percentile q of |tau_m| over every module and log row
+// after the first second, as a fraction of the peak.
+double HipPitchPercentile(const LogBuffer& log, double peak_nm, double q) {
   static const char* const kHp[] = {"tau_limb1_hip_pitch", "tau_limb2_hip_pitch", "tau_limb3_hip_pitch", "tau_limb4_hip_pitch"};
   static const char* const kKn[] = {"tau_limb1_knee", "tau_limb2_knee", "tau_limb3_knee", "tau_limb4_knee"};
   const int t = log.Column("t_s");
   std::vector<double> v;
   for (std::size_t r = 0; r < log.rows(); ++r) {
     if (log.value(r, t) < 1.0) continue;
-    double m = 0.0;
     for (int i = 0; i < kNumLimbs; ++i)
-      m = std::max(m, std::abs(log.value(r, log.Column(kHp[i])) - log.value(r, log.Column(kKn[i]))));
-    v.push_back(m / peak_nm);
+      v.push_back(std::abs(log.value(r, log.Column(kHp[i])) - log.value(r, log.Column(kKn[i]))) / peak_nm);
   }
   if (v.empty()) return NAN;
-  const std::size_t k = static_cast<std::size_t>(0.95 * (v.size() - 1));
+  const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -90,7 +89,8 @@ Row RunOne(const std::string& dir, const std::string& name, ControllerKind contr
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.m = sim.metrics();
   LastWindow(sim.log(), &r.speed_last_mps, &r.commanded_last_mps);
-  r.hip_pitch_p95 = HipPitchP95(sim.log(), sim.params().actuator.peak_torque_nm);
+  r.hip_pitch_p50 = HipPitchPercentile(sim.log(), sim.params().actuator.peak_torque_nm, 0.50);
+  r.hip_pitch_p95 = HipPitchPercentile(sim.log(), sim.params().actuator.peak_torque_nm, 0.95);
   return r;
 }
 
@@ -105,7 +105,7 @@ std::string Table(const std::vector<Row>& rows) {
   std::string t =
       "| scenario | controller | estimator | fell | speed, last 3 s (m/s) | commanded (m/s) | "
       "velocity RMSE (m/s) | yaw-rate RMSE (rad/s) | max roll (rad) | max pitch (rad) | "
-      "cost of transport | hip-pitch torque, p95 / max |\n"
+      "cost of transport | hip-pitch torque, median / p95 / max |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     const std::string fell = r.m.fell ? "**fell** at " + Fmt("%.2f", r.m.fall_time_s) + " s" : "no";
@@ -113,7 +113,7 @@ std::string Table(const std::vector<Row>& rows) {
          Fmt("%.2f", r.speed_last_mps) + " | " + Fmt("%.2f", r.commanded_last_mps) + " | " +
          Fmt("%.3f", r.m.velocity_tracking_rmse_mps) + " | " + Fmt("%.3f", r.m.yaw_rate_tracking_rmse_radps) + " | " +
          Fmt("%.3f", r.m.max_abs_roll_rad) + " | " + Fmt("%.3f", r.m.max_abs_pitch_rad) + " | " +
-         Fmt("%.2f", r.m.cost_of_transport) + " | " + Fmt("%.0f %%", 100.0 * r.hip_pitch_p95) + " / " +
+         Fmt("%.2f", r.m.cost_of_transport) + " | " + Fmt("%.0f %%", 100.0 * r.hip_pitch_p50) + " / " + Fmt("%.0f %%", 100.0 * r.hip_pitch_p95) + " / " +
          Fmt("%.0f %%", 100.0 * r.m.peak_torque_fraction[1]) + " |\n";
   }
   return t;
@@ -137,19 +137,21 @@ std::string Document(const std::vector<Row>& rows) {
        "  (m = 17.55 kg, d the distance travelled): CoT = sum_t sum_j max(0, tau_j qd_j) dt / (m g d).\n"
        "- *hip-pitch torque*: the hip-pitch module's torque as a fraction of its 32 N m peak. The\n"
        "  knee is belt driven from the hip (D 2), so the module gives tau_hip_pitch - tau_knee of\n"
-       "  the joint torques. p95: per log row (200 Hz) the largest over the four limbs, 95th\n"
-       "  percentile over the run after its first second (from log.csv); max: the single largest\n"
+       "  the joint torques. Median and p95: over the four modules and every log row (200 Hz)\n"
+       "  after the first second (from log.csv); max: the single largest\n"
        "  sample of the run at the simulation rate (summary.json's peak_torque_fraction; touchdown\n"
        "  impacts saturate it).\n\n";
-  for (const Row& r : rows) {
-    if (r.scenario != "pd_trot_turn") continue;
-    d += "D 4.2.2 reports a cost of transport of " + Fmt("%.1f", kPaperCot) +
-         " for ALPHRED-2's 1.0 m/s, 0.5 rad/s trot on 0.2 s phases (the formula of its reference [10],\n"
-         "measured on the robot, which includes losses our positive mechanical joint power leaves out);\n"
-         "here, pd_trot_turn with the " + r.controller + " controller: " + Fmt("%.2f", r.m.cost_of_transport) + ".\n";
-  }
-  d += "D 6.1 reports the hip pitch using " + Fmt("%.0f %%", 100 * kPaperHipPitchFraction) +
-       " of the actuator's peak torque in the trot: compare the p95 column.\n";
+  std::string cot;
+  for (const Row& r : rows)
+    if (r.scenario == "pd_trot_turn") cot += (cot.empty() ? "" : ", ") + r.controller + " " + Fmt("%.2f", r.m.cost_of_transport);
+  d += "Cost of transport: D 4.2.2 reports " + Fmt("%.1f", kPaperCot) +
+       " for ALPHRED-2's 1.0 m/s, 0.5 rad/s trot on 0.2 s phases, with the\n"
+       "formula of D's reference [10] on the real robot; here the same trot (pd_trot_turn) gives " + cot + ".\n"
+       "Ours counts only positive mechanical joint power: no motor, driver or transmission losses,\n"
+       "no negative work paid for, so it is a lower bound on what a robot measures.\n\n"
+       "Hip-pitch torque: D 6.1 reports the hip pitch using " + Fmt("%.0f %%", 100 * kPaperHipPitchFraction) +
+       " of the actuator's peak torque in the trot; compare the p95\n"
+       "column (the module's torque at the peaks of the stride).\n";
   return d;
 }
 
