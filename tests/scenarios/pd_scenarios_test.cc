@@ -62,29 +62,58 @@ TEST(PdScenarios, UpAndDownTheSlope) {
   EXPECT_GT(log.value(log.rows() - 1, log.Column("base_x_m")), 4.9 + 0.5);
 }
 
+// A scenario written on the spot (the robot line points at the repository's robot), loaded.
+std::unique_ptr<Simulation> LoadInline(const std::string& name, const std::string& body) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".yaml";
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return nullptr;
+  std::fprintf(f, "name: %s\nrobot: %s/robots/alphred2\n%s", name.c_str(), ALPHRED_SOURCE_DIR, body.c_str());
+  std::fclose(f);
+  return std::make_unique<Simulation>(LoadScenario(path));
+}
+
+std::unique_ptr<Simulation> SimulateInline(const std::string& name, const std::string& body) {
+  auto sim = LoadInline(name, body);
+  while (sim && !sim->Done()) sim->Tick();
+  return sim;
+}
+
+constexpr const char* kTrotInPlace =
+    "duration_s: 5.0\nmode: dynamic\ngait: {name: trot, stance_s: 0.2, swing_s: 0.2}\ncontroller: pd\n";
+
+TEST(PdScenarios, TorqueModeTrotsInPlace) {
+  // controller: pd (D 4.2 stance PD, torque mode) on the same gait, footsteps, limb state
+  // machines and swing law as the MPC.
+  const auto sim = SimulateInline("pd_torque", std::string(kTrotInPlace) + "pd: {mode: torque}\n");
+  ASSERT_NE(sim, nullptr);
+  const RunMetrics m = sim->metrics();
+  EXPECT_STREQ(sim->controller().name(), "pd");
+  EXPECT_FALSE(m.fell) << m.fall_reason;
+  EXPECT_LE(m.max_abs_roll_rad, 0.05);
+  EXPECT_LE(m.max_abs_pitch_rad, 0.05);
+  EXPECT_LE(m.displacement_m, 0.1);
+}
+
 TEST(PdScenarios, PositionModeTrotsInPlace) {
   // pd: {mode: position}: the stance legs are held by the modules' own PD (D 4.2).
-  const std::string path = ::testing::TempDir() + "/pd_position.yaml";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fprintf(f, "name: pd_position\nrobot: %s/robots/alphred2\nduration_s: 5.0\nmode: dynamic\n"
-                    "gait: {name: trot, stance_s: 0.2, swing_s: 0.2}\ncontroller: pd\npd: {mode: position}\n",
-                 ALPHRED_SOURCE_DIR);
-    std::fclose(f);
-  }
-  Simulation sim(LoadScenario(path));
-  bool saw_position_command = false;
-  while (!sim.Done()) {
-    sim.Tick();
-    saw_position_command = saw_position_command || sim.last_command().mode == hal::CommandMode::kPositionPd;
-  }
-  const RunMetrics m = sim.metrics();
-  EXPECT_TRUE(saw_position_command);
+  const auto sim = SimulateInline("pd_position", std::string(kTrotInPlace) + "pd: {mode: position}\n");
+  ASSERT_NE(sim, nullptr);
+  const RunMetrics m = sim->metrics();
   EXPECT_FALSE(m.fell) << m.fall_reason;
   EXPECT_LE(m.max_abs_roll_rad, 0.1);
   EXPECT_LE(m.max_abs_pitch_rad, 0.1);
   EXPECT_LE(m.displacement_m, 0.1);
+}
+
+TEST(PdScenarios, PositionModeSendsJointTargetsToTheModules) {
+  const auto sim = LoadInline("pd_position_cmd", std::string(kTrotInPlace) + "pd: {mode: position}\n");
+  ASSERT_NE(sim, nullptr);
+  int position_ticks = 0;
+  for (int k = 0; k < 1000; ++k) {
+    sim->Tick();
+    position_ticks += sim->last_command().mode == hal::CommandMode::kPositionPd ? 1 : 0;
+  }
+  EXPECT_GT(position_ticks, 900);
 }
 
 }  // namespace

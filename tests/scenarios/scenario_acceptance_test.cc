@@ -109,27 +109,5 @@ TEST(MpcScenarios, HeavyFeetSwingDynamicsHelp) {
   }
 }
 
-TEST(PdController, TrotsInPlaceOnTheSharedLocomotionStack) {
-  // controller: pd is wired (D 4.2 stance PD, torque mode) on the same gait, footsteps, limb
-  // state machines and swing law as the MPC (its acceptance runs: pd_scenarios_test.cc).
-  const std::string path = ::testing::TempDir() + "/pd_place.yaml";
-  {
-    std::FILE* f = std::fopen(path.c_str(), "w");
-    ASSERT_NE(f, nullptr);
-    std::fprintf(f, "name: pd_place\nrobot: %s/robots/alphred2\nduration_s: 5.0\nmode: dynamic\n"
-                    "gait: {name: trot, stance_s: 0.2, swing_s: 0.2}\ncontroller: pd\npd: {mode: torque}\n",
-                 ALPHRED_SOURCE_DIR);
-    std::fclose(f);
-  }
-  Simulation sim(LoadScenario(path));
-  while (!sim.Done()) sim.Tick();
-  const RunMetrics m = sim.metrics();
-  EXPECT_FALSE(m.fell) << m.fall_reason;
-  EXPECT_STREQ(sim.controller().name(), "pd");
-  EXPECT_LE(m.max_abs_roll_rad, 0.05);
-  EXPECT_LE(m.max_abs_pitch_rad, 0.05);
-  EXPECT_LE(m.displacement_m, 0.1);
-}
-
 }  // namespace
 }  // namespace alphred
