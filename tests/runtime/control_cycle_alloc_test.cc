@@ -6,6 +6,8 @@
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
+#include <memory>
+
 namespace alphred {
 namespace {
 
@@ -71,6 +73,31 @@ TEST(ControlCycle, ContactEstimatorAndSwitchFaultsAllocateNothing) {
   for (int i = 0; i < kNumLimbs; ++i) pulses += sim.robot().contact_switch(i).false_pulses();
   EXPECT_GT(pulses, 0);   // the faults were exercised
   EXPECT_FALSE(sim.metrics().fell);
+}
+
+// Runs ticks [warmup, warmup + n) of a scenario under the counter; the simulation is kept.
+std::unique_ptr<Simulation> RunCounted(const Scenario& s, int warmup, int n, long* allocations) {
+  auto sim = std::make_unique<Simulation>(s);
+  for (int k = 0; k < warmup; ++k) sim->Tick();
+  testing::AllocationWindow window;
+  for (int k = 0; k < n; ++k) sim->Tick();
+  *allocations = window.count();
+  return sim;
+}
+
+TEST(ControlCycle, PdTurningTrotAndPositionModeAllocateNothing) {
+  // The PD stance (D 4.2) at 700 Hz: torque mode with the yaw-rate moment while turning at
+  // speed over the ground plane, and position mode (inverse kinematics, joint targets).
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/pd_trot_turn.yaml");
+  long allocations = -1;
+  const auto turning = RunCounted(s, 3000, 2000, &allocations);
+  EXPECT_EQ(allocations, 0);
+  EXPECT_FALSE(turning->metrics().fell);
+  s.pd.mode = PdOutput::kPosition;
+  s.commands.resize(1);   // trot in place
+  const auto position = RunCounted(s, 1000, 2000, &allocations);
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(position->last_command().mode, hal::CommandMode::kPositionPd);
 }
 
 TEST(ControlCycle, CounterSeesAllocations) {
