@@ -11,7 +11,8 @@
 // The "measured contact" of steps 3 and 5 (limb state machines, support guard) is the
 // contact estimator's decision (estimate/contact_estimator.h: switch, schedule, foot height
 // and leg force fused), or the raw foot switch when the scenario says `contact_estimator:
-// switch`; contact_probability() reports the fused probability to the state estimator.
+// switch`; contact_probability() reports the fused probability to the state estimator for the
+// legs it holds in stance (0 for the others).
 // A straight-line reference (D 2.3) integrates the command into a desired pose; its position
 // is re-anchored on the robot when it drifts more than 0.1 m away (D 4.3.6.1).
 #pragma once
