@@ -14,6 +14,7 @@
 #include "model/robot_params.h"
 #include "runtime/estimation_metrics.h"
 #include "runtime/log_buffer.h"
+#include "runtime/plan_record.h"
 #include "runtime/rate_divider.h"
 #include "runtime/run_metrics.h"
 #include "runtime/scenario.h"
@@ -45,6 +46,8 @@ class Simulation {
   RunMetrics metrics() const { return metrics_.Finish(); }
   EstimationMetrics estimation_metrics() const { return est_metrics_.Finish(); }
   const StateEstimator& estimator() const { return *estimator_; }
+  // The plans of the trajectory planner (planner: zmp_qp | nlp), in the order they were made.
+  const std::vector<PlanRecord>& plan_records() const { return plan_records_; }
   // timing.csv rows: t_s, controller_us (one per controller call).
   bool WriteTimingCsv(const std::string& path) const;
 
@@ -68,6 +71,7 @@ class Simulation {
   LogBuffer log_;
   LoopTimings ctrl_timing_, est_timing_;
   std::vector<float> ctrl_timing_t_;
+  std::vector<PlanRecord> plan_records_;
   long tick_ = 0;
 };
 
