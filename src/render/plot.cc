@@ -1,8 +1,5 @@
 #include "render/plot.h"
 
-#include <stdlib.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -10,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "render/child_process.h"
+#include "render/gnuplot_util.h"
 
 namespace alphred::render {
 namespace {
@@ -89,19 +86,6 @@ std::vector<Figure> Figures() {
   }
   figures.push_back(torques);
   return figures;
-}
-
-// gnuplot's single-quoted strings take every character literally except ', written ''.
-// A newline would end the command, so such a path is refused rather than quoted.
-bool Quote(const std::string& text, std::string* quoted) {
-  if (text.find_first_of("\n\r") != std::string::npos) return false;
-  *quoted = "'";
-  for (char c : text) {
-    *quoted += c;
-    if (c == '\'') *quoted += '\'';
-  }
-  *quoted += "'";
-  return true;
 }
 
 std::string Trim(const std::string& s) {
@@ -245,40 +229,6 @@ std::string Script(const std::string& quoted_log, const std::vector<Figure>& fig
   return gp.str();
 }
 
-// A scratch file that removes itself; mkstemp avoids clashing with a concurrent PlotLog.
-class TempFile {
- public:
-  explicit TempFile(const std::string& stem) {
-    std::string pattern = (fs::temp_directory_path() / (stem + "XXXXXX")).string();
-    const int fd = mkstemp(pattern.data());
-    if (fd >= 0) {
-      close(fd);
-      path_ = pattern;
-    }
-  }
-  ~TempFile() {
-    if (!path_.empty()) std::remove(path_.c_str());
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-std::string Tail(const std::string& path, std::size_t max_chars) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  if (s.size() > max_chars) s = "..." + s.substr(s.size() - max_chars);
-  for (char& c : s) {
-    if (c == '\n') c = ' ';
-  }
-  return Trim(s);
-}
-
 }  // namespace
 
 std::string_view to_string(PlotStatus status) {
@@ -333,7 +283,7 @@ PlotResult PlotLog(const std::string& log_csv, const std::string& out_dir,
       continue;
     }
     std::string quoted;
-    if (!Quote(output, &quoted)) {
+    if (!GnuplotQuote(output, &quoted)) {
       return fail(PlotStatus::kBadOutput, "output path '" + output + "' contains a line break");
     }
     figures.push_back(std::move(fig));
@@ -343,42 +293,14 @@ PlotResult PlotLog(const std::string& log_csv, const std::string& out_dir,
   if (figures.empty()) return result;
 
   std::string quoted_log;
-  if (!Quote(fs::absolute(log_csv).string(), &quoted_log)) {
+  if (!GnuplotQuote(fs::absolute(log_csv).string(), &quoted_log)) {
     return fail(PlotStatus::kBadLog, "log path '" + log_csv + "' contains a line break");
   }
 
-  TempFile script("alphred_plot_gp_");
-  TempFile messages("alphred_plot_err_");
-  if (script.path().empty() || messages.path().empty()) {
-    return fail(PlotStatus::kBadOutput, "cannot create a temporary file for the gnuplot script");
-  }
-  {
-    std::ofstream out(script.path());
-    out << Script(quoted_log, figures, quoted_outputs, columns, options);
-    if (!out) return fail(PlotStatus::kBadOutput, "cannot write the gnuplot script");
-  }
-  for (const std::string& output : outputs) fs::remove(output, ec);
-
-  ChildProcess::Options child;
-  child.stdout_path = messages.path();
-  child.stderr_path = messages.path();
-  auto gnuplot = ChildProcess::Start({options.gnuplot, script.path()}, child, &error);
-  if (!gnuplot) {
-    return fail(PlotStatus::kGnuplotFailed, error + " (install gnuplot-nox)");
-  }
-  const int code = gnuplot->Wait();
-  if (code != 0) {
-    return fail(PlotStatus::kGnuplotFailed, "gnuplot exited with status " +
-                                                std::to_string(code) + ": " +
-                                                Tail(messages.path(), 600));
-  }
-  for (const std::string& output : outputs) {
-    if (!fs::is_regular_file(output, ec) || fs::file_size(output, ec) == 0) {
-      return fail(PlotStatus::kGnuplotFailed,
-                  "gnuplot did not write '" + output + "': " + Tail(messages.path(), 600));
-    }
-    result.written.push_back(output);
-  }
+  const PlotStatus run =
+      RunGnuplot(options.gnuplot, Script(quoted_log, figures, quoted_outputs, columns, options), outputs, &error);
+  if (run != PlotStatus::kOk) return fail(run, error);
+  result.written = outputs;
   return result;
 }
 
