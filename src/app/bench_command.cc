@@ -24,7 +24,9 @@ const char* kHelp =
     "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
     "  plan   100 stitched 8-step trot plans (D 3.4.3.2) replayed to the ZMP QP and the\n"
     "         CoM + footstep NLP, cold and warm, and 20 pace plans to the QP: solve (wall)\n"
-    "         and CPU median / p99 (us), iterations (--samples: the number of trot plans)\n"
+    "         and CPU median / p99 (us), iterations (--samples: the number of trot plans);\n"
+    "         then the depth frames of scenarios/perception_trot.yaml (or --scenario)\n"
+    "         replayed to the elevation-map update and the adjustment of 8 footholds\n"
     "  perception  depth frames of the camera on a 0.4 m/s trot (scenarios/perception_trot.yaml),\n"
     "         replayed to the elevation map and the vision footstep adjuster: camera ray\n"
     "         casts, map update (1 frame) and adjustment of 8 footholds, median and p99 (us)\n"
@@ -80,6 +82,8 @@ int BenchCommand(int argc, char** argv) {
   } else if (part == "plan") {
     BenchPlanOptions o;
     o.plans = samples > 0 ? samples : o.plans;
+    o.perception_scenario =
+        scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/perception_trot.yaml" : scenario;
     o.quiet = as_json;
     status = BenchPlan(o, &json);
   } else if (part == "perception") {

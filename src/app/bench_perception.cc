@@ -25,15 +25,13 @@ void WriteStats(JsonWriter* json, const char* key, const perception::TimingStats
 
 }  // namespace
 
-int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
-  Scenario s;
-  try {
-    s = LoadScenario(o.scenario);
-    if (!s.camera.enabled) throw ConfigError(o.scenario, "camera", "bench perception needs the depth camera (a camera: block)");
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "alphred bench perception: %s\n", e.what());
-    return 2;
-  }
+PerceptionRecording RecordPerception(const std::string& scenario) {
+  const Scenario s = LoadScenario(scenario);
+  if (!s.camera.enabled) throw ConfigError(scenario, "camera", "the perception benchmark needs the depth camera (a camera: block)");
+  PerceptionRecording rec;
+  rec.width_px = s.camera.width_px;
+  rec.height_px = s.camera.height_px;
+  rec.rate_hz = s.camera.rate_hz;
   Simulation sim(s);
   const RobotParams& robot = sim.params();
   const ModePose& pose = robot.ModePoseByName(s.mode == Mode::kPronk ? "dynamic" : ToString(s.mode));
@@ -43,9 +41,6 @@ int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
   const int body_id = mj_name2id(sim.robot().model(), mjOBJ_BODY, "body");
   sim::SimDepthCamera timing_camera(sim.robot().model(), s.camera, body_id, 1);
   auto scratch = std::make_unique<hal::DepthImage>();
-  std::vector<double> camera_us;
-
-  std::vector<perception::RecordedPerceptionInput> inputs;
   long seen = 0;
   while (!sim.Done()) {
     sim.Tick();
@@ -62,23 +57,35 @@ int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
     in.body.w_B_radps = x.w_B_radps;
     in.body.valid = true;
     in.footholds = perception::NominalFootholds(robot, pose, in.body, GaitPeriod(s), reach_m);
-    inputs.push_back(std::move(in));
+    rec.inputs.push_back(std::move(in));
     const auto t0 = std::chrono::steady_clock::now();
     timing_camera.Capture(sim.robot().model(), sim.robot().data(), scratch.get());
-    camera_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    rec.camera_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
-  if (sim.metrics().fell) std::fprintf(stderr, "bench perception: warning: the recording run fell at %.2f s\n", sim.metrics().fall_time_s);
+  if (sim.metrics().fell) std::fprintf(stderr, "bench: warning: the recording run fell at %.2f s\n", sim.metrics().fall_time_s);
+  rec.map_config.noise_frac_at_2m = s.camera.noise ? s.camera.noise_frac_at_2m : 0.0;
+  rec.adjuster_config = perception::MakeFootholdAdjusterConfig(robot);
+  return rec;
+}
 
-  perception::ElevationMapConfig map_config;
-  map_config.noise_frac_at_2m = s.camera.noise ? s.camera.noise_frac_at_2m : 0.0;
-  const perception::FootholdAdjusterConfig adjuster_config = perception::MakeFootholdAdjusterConfig(robot);
+int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
+  PerceptionRecording rec;
+  try {
+    rec = RecordPerception(o.scenario);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "alphred bench perception: %s\n", e.what());
+    return 2;
+  }
+  const std::vector<perception::RecordedPerceptionInput>& inputs = rec.inputs;
+  const perception::ElevationMapConfig& map_config = rec.map_config;
+  const perception::FootholdAdjusterConfig& adjuster_config = rec.adjuster_config;
   const perception::PerceptionBenchResult r =
       perception::RunPerceptionBench(inputs, map_config, adjuster_config, o.repeats);
-  const perception::TimingStats camera = perception::Summarize(camera_us);
-  const int pixels = s.camera.width_px * s.camera.height_px;
+  const perception::TimingStats camera = perception::Summarize(rec.camera_us);
+  const int pixels = rec.width_px * rec.height_px;
   if (!o.quiet) {
     std::printf("bench perception: %zu frames recorded from %s (%d x %d at %.0f Hz), replayed %d times\n",
-                inputs.size(), o.scenario.c_str(), s.camera.width_px, s.camera.height_px, s.camera.rate_hz, o.repeats);
+                inputs.size(), o.scenario.c_str(), rec.width_px, rec.height_px, rec.rate_hz, o.repeats);
     std::printf("  map %d x %d cells of %.0f mm; %.0f returns per frame; footholds: %.0f %% moved, %.0f %% no safe cell, mean alpha %.2f\n",
                 map_config.size_cells, map_config.size_cells, 1000 * map_config.resolution_m, r.points_per_frame,
                 100 * r.moved_fraction, 100 * r.no_safe_fraction, r.mean_alpha);

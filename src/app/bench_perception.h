@@ -6,8 +6,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/json_writer.h"
+#include "perception/perception_bench.h"
 
 namespace alphred::app {
 
@@ -16,6 +18,19 @@ struct BenchPerceptionOptions {
   int repeats = 5;        // replays of the recording
   bool quiet = false;
 };
+
+// The recording both `bench perception` and `bench plan` replay.
+struct PerceptionRecording {
+  std::vector<perception::RecordedPerceptionInput> inputs;
+  perception::ElevationMapConfig map_config;          // the camera's noise figure
+  perception::FootholdAdjusterConfig adjuster_config;  // from the robot
+  std::vector<double> camera_us;                       // the ray casts of each frame
+  int width_px = 0, height_px = 0;
+  double rate_hz = 0.0;
+};
+
+// Runs `scenario` (which must have a camera: block; ConfigError otherwise) and records it.
+PerceptionRecording RecordPerception(const std::string& scenario);
 
 int BenchPerception(const BenchPerceptionOptions& options, JsonWriter* json);
 

@@ -12,6 +12,9 @@
 
 #include <time.h>
 
+#include "app/bench_perception.h"
+#include "core/config_error.h"
+#include "perception/perception_bench.h"
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
 #include "plan/zmp_qp.h"
@@ -118,6 +121,48 @@ struct PlanBenchCase {
   std::function<PlanResult(const Recorded&, ComPlan*)> solve;
 };
 
+void WriteStat(JsonWriter* json, const char* key, const perception::TimingStats& t) {
+  json->Key(key).BeginObject().Key("median").Number(t.median_us).Key("p99").Number(t.p99_us).EndObject();
+}
+
+// The elevation-map update and the footstep adjustment on recorded depth frames: the vision
+// half of a plan's compute time (D 3.4.2).
+int BenchVision(const BenchPlanOptions& o, JsonWriter* json) {
+  PerceptionRecording rec;
+  try {
+    rec = RecordPerception(o.perception_scenario);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "alphred bench plan: %s\n", e.what());
+    return 2;
+  }
+  const perception::PerceptionBenchResult r =
+      perception::RunPerceptionBench(rec.inputs, rec.map_config, rec.adjuster_config, o.repeats);
+  const perception::ElevationMapConfig& m = rec.map_config;
+  if (!o.quiet) {
+    std::printf("  vision: %zu depth frames (%d x %d) recorded from %s, every case x%d; map %d x %d cells of %.0f mm\n",
+                rec.inputs.size(), rec.width_px, rec.height_px, o.perception_scenario.c_str(), o.repeats, m.size_cells,
+                m.size_cells, 1000 * m.resolution_m);
+    std::printf("  %-7s %-5s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %s\n", "map", "-", "1 frame", "-", r.map_update.median_us,
+                r.map_update.p99_us, "-", "-", "-");
+    std::printf("  %-7s %-5s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %.0f %% moved, %.0f %% no safe cell\n", "adjust",
+                "-", "8 feet", "-", r.adjust.median_us, r.adjust.p99_us, "-", "-", 100 * r.moved_fraction,
+                100 * r.no_safe_fraction);
+  }
+  json->BeginObject().Key("case").String("map_update").Key("pixels").Int(rec.width_px * rec.height_px)
+      .Key("cells").Int(m.size_cells).Key("resolution_m").Number(m.resolution_m)
+      .Key("samples").Int(r.map_update.samples).Key("points_per_frame").Number(r.points_per_frame);
+  WriteStat(json, "update_us", r.map_update);
+  WriteStat(json, "total_us", r.map_update);
+  json->EndObject();
+  json->BeginObject().Key("case").String("adjust").Key("footholds").Int(perception::kBenchFootholds)
+      .Key("samples").Int(r.adjust.samples).Key("moved_fraction").Number(r.moved_fraction)
+      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("mean_alpha").Number(r.mean_alpha);
+  WriteStat(json, "adjust_us", r.adjust);
+  WriteStat(json, "total_us", r.adjust);
+  json->EndObject();
+  return 0;
+}
+
 }  // namespace
 
 int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
@@ -189,7 +234,7 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
     json->Key("failures").Int(t.failures);
     json->EndObject();
   }
-  return 0;
+  return o.perception_scenario.empty() ? 0 : BenchVision(o, json);
 }
 
 }  // namespace alphred::app

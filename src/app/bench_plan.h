@@ -8,9 +8,15 @@
 //              on pace plans (0.05 s four-foot transitions, 0 .. 0.3 m/s), where rows bind
 //   nlp cold   the NLP of D 3.4 from the straight-line start
 //   nlp warm   the NLP warm-started from the previous plan moved into the new frame
+// Then the vision cases, on the depth frames of a closed-loop run of `perception_scenario`
+// (default scenarios/perception_trot.yaml, the recording of `alphred bench perception`):
+//   map_update  one depth frame fused into the elevation map (perception/elevation_map.h)
+//   adjust      the vision adjustment of a plan's 8 footholds (perception/foothold_adjuster.h)
 // Cases are rows of a table (`cases` in BenchPlan(), bench_plan.cc): add one with a name,
 // its parameters and a function that solves one recorded problem.
 #pragma once
+
+#include <string>
 
 #include "core/json_writer.h"
 
@@ -18,7 +24,8 @@ namespace alphred::app {
 
 struct BenchPlanOptions {
   int plans = 100;       // recorded stitched plans
-  int repeats = 3;       // each case times every plan this many times
+  int repeats = 3;       // each case times every plan (and every depth frame) this many times
+  std::string perception_scenario;   // with a camera: block; empty: no vision cases
   bool quiet = false;
 };
 

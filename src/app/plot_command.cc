@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "render/footstep_plot.h"
 #include "render/plot.h"
 
 namespace alphred::app {
@@ -16,7 +17,10 @@ const char* kHelp =
     "\n"
     "Turns a run's log.csv (a file, or the folder `alphred run` wrote) into PNG plots:\n"
     "position, velocity, orientation and angular rate, desired (dashed red) vs actual (black),\n"
-    "foot contact timelines and joint torques. Output: --out, default <run folder>/plots.\n"
+    "foot contact timelines and joint torques; when the folder has plans/ (planner zmp_qp |\n"
+    "nlp), one footstep plan picture per plan (plan_NNN.png: nominal, vision-adjusted and\n"
+    "optimized footholds over the elevation map with the CoM and CoP paths, D Fig. 3.8).\n"
+    "Output: --out, default <run folder>/plots.\n"
     "Needs gnuplot (scripts/setup.sh installs gnuplot-nox).\n";
 
 }  // namespace
@@ -58,6 +62,15 @@ int PlotCommand(int argc, char** argv) {
     return r.status == render::PlotStatus::kGnuplotFailed ? 1 : 2;
   }
   for (const auto& f : r.written) std::printf("wrote %s\n", f.c_str());
+  const fs::path plans = log.parent_path() / "plans";
+  if (fs::is_directory(plans)) {
+    const render::PlotResult pr = render::PlotPlanFolder(plans.string(), out);
+    if (!pr.ok()) {
+      std::fprintf(stderr, "alphred plot: %s\n", pr.error.c_str());
+      return pr.status == render::PlotStatus::kGnuplotFailed ? 1 : 2;
+    }
+    for (const auto& f : pr.written) std::printf("wrote %s\n", f.c_str());
+  }
   for (const auto& s : r.skipped) {
     std::string cols;
     for (const auto& c : s.missing_columns) cols += (cols.empty() ? "" : ", ") + c;

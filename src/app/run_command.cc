@@ -9,13 +9,16 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/summary_json.h"
 #include "core/config_error.h"
 #include "core/json_writer.h"
+#include "render/footstep_plot.h"
 #include "render/offscreen_renderer.h"
 #include "render/plot.h"
 #include "render/video_writer.h"
+#include "runtime/plan_record_io.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -33,6 +36,8 @@ const char* kHelp =
     "  timing.csv     wall-clock time of every controller cycle\n"
     "  video.mp4      with --video: the run rendered offscreen on the CPU, 30 fps\n"
     "  plots/*.png    with --plots: desired vs actual position, velocity, attitude, contacts\n"
+    "  plans/plan_NNN.json  with planner zmp_qp | nlp: every plan in the world frame\n"
+    "                 (docs/log_format.md); with --plots also plots/plan_NNN.png\n"
     "\n"
     "Exit status: 0 the run completed and the robot did not fall; 1 it fell or the simulation\n"
     "failed; 2 bad input (the message names the file, the key and the problem; nothing is\n"
@@ -164,10 +169,30 @@ int RunCommand(int argc, char** argv) {
       ok = false;
     }
   }
+  // The planner's records, one file each, written atomically (only when there are plans).
+  std::vector<PlanRecordW> plans;
+  std::vector<std::string> plan_pngs;
+  if (!sim->plan_records().empty()) {
+    fs::create_directories(dir / "plans", ec);
+    for (const PlanRecord& record : sim->plan_records()) {
+      plans.push_back(ToWorld(record));
+      const std::string name = PlanFileName(record.index);
+      if (!WritePlanRecordJson((dir / "plans" / name).string(), plans.back())) {
+        std::fprintf(stderr, "alphred run: cannot write %s\n", (dir / "plans" / name).c_str());
+        ok = false;
+      }
+      plan_pngs.push_back((dir / "plots" / fs::path(name).replace_extension(".png")).string());
+    }
+  }
   if (o.plots) {
     const render::PlotResult pr = render::PlotLog((dir / "log.csv").string(), (dir / "plots").string());
     if (!pr.ok()) {
       std::fprintf(stderr, "alphred run: plots: %s\n", pr.error.c_str());
+      ok = false;
+    }
+    const render::PlotResult fr = render::PlotFootsteps(plans, plan_pngs);
+    if (!fr.ok()) {
+      std::fprintf(stderr, "alphred run: plan plots: %s\n", fr.error.c_str());
       ok = false;
     }
   }
