@@ -1,8 +1,11 @@
-// `alphred plot` on a finished run, and `alphred bench sim --json` and `bench perception
-// --json` (their output's shape only: timing is for benchmarks, not tests).
+// `alphred plot` on a finished run (with a plan file), and `alphred bench sim --json`,
+// `bench perception --json` and `bench plan --json` (their output's shape only: timing is for
+// benchmarks, not tests).
 #include <string>
 
+#include "../testing/plan_record_fixture.h"
 #include "app_test_util.h"
+#include "runtime/plan_record_io.h"
 
 namespace alphred::app_test {
 namespace {
@@ -20,12 +23,21 @@ TEST_F(Plot, PlotsAFinishedRun) {
   const RunResult r = RunAlphred({"run", kStandScenario, "--out", run.string(), "--quiet"}, cwd(), io());
   ASSERT_EQ(r.exit_status, 0) << Describe(r);
   ASSERT_FALSE(fs::exists(run / "plots")) << "plots without --plots";
+  ASSERT_FALSE(fs::exists(run / "plans")) << "a plans/ folder from a run without a planner";
 
   const RunResult p = RunAlphred({"plot", run.string()}, cwd(), io());
   ASSERT_EQ(p.exit_status, 0) << Describe(p);
   for (const char* f : {"position.png", "velocity.png", "orientation.png", "angular_rate.png", "contacts.png"}) {
     EXPECT_TRUE(IsPng(run / "plots" / f)) << f << " missing or not a PNG\n" << Describe(p);
   }
+
+  // A run folder with plans/ gets one footstep picture per plan file.
+  fs::create_directories(run / "plans");
+  ASSERT_TRUE(WritePlanRecordJson((run / "plans" / "plan_007.json").string(), ToWorld(testing::MakeTestPlanRecord())));
+  const RunResult pp = RunAlphred({"plot", run.string()}, cwd(), io());
+  ASSERT_EQ(pp.exit_status, 0) << Describe(pp);
+  EXPECT_TRUE(IsPng(run / "plots" / "plan_007.png")) << Describe(pp);
+  EXPECT_NE(pp.out.find("plan_007.png"), std::string::npos) << Describe(pp);
 
   // The log file itself with --out elsewhere.
   const fs::path elsewhere = dir_ / "elsewhere";
@@ -93,6 +105,40 @@ TEST_F(Bench, PerceptionJsonHasCameraMapAndAdjusterCases) {
     }
   }
   const Json* footholds = cases->arr[2].Find("footholds");
+  ASSERT_NE(footholds, nullptr) << r.out;
+  EXPECT_EQ(footholds->num, 8.0);
+  EXPECT_TRUE(fs::is_empty(cwd())) << "bench wrote into its working directory";
+}
+
+TEST_F(Bench, PlanJsonHasPlannerAndVisionCases) {
+  const RunResult r = RunAlphred({"bench", "plan", "--json", "--samples", "3"}, cwd(), io());
+  ASSERT_EQ(r.exit_status, 0) << Describe(r);
+  Json j;
+  ASSERT_NO_THROW(j = JsonParser::Parse(r.out)) << r.out;
+  const Json* cases = j.Find("cases");
+  ASSERT_NE(cases, nullptr) << r.out;
+  ASSERT_TRUE(cases->is_array()) << r.out;
+  // zmp_qp trot, zmp_qp pace, nlp cold, nlp warm, then map_update and adjust.
+  ASSERT_EQ(cases->arr.size(), 6u) << r.out;
+  const char* names[] = {"zmp_qp", "zmp_qp", "nlp", "nlp", "map_update", "adjust"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Json& c = cases->arr[i];
+    const Json* name = c.Find("case");
+    ASSERT_NE(name, nullptr) << r.out;
+    EXPECT_EQ(name->str, names[i]);
+    const Json* t = c.Find("total_us");
+    ASSERT_NE(t, nullptr) << r.out;
+    for (const char* k : {"median", "p99"}) {
+      const Json* v = t->Find(k);
+      ASSERT_NE(v, nullptr) << r.out;
+      ASSERT_TRUE(v->is_number()) << r.out;
+      EXPECT_GT(v->num, 0.0);
+    }
+  }
+  const Json* start = cases->arr[3].Find("start");
+  ASSERT_NE(start, nullptr) << r.out;
+  EXPECT_EQ(start->str, "warm");
+  const Json* footholds = cases->arr[5].Find("footholds");
   ASSERT_NE(footholds, nullptr) << r.out;
   EXPECT_EQ(footholds->num, 8.0);
   EXPECT_TRUE(fs::is_empty(cwd())) << "bench wrote into its working directory";
