@@ -1,6 +1,7 @@
 #include "runtime/plan_record_io.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -33,8 +34,8 @@ void Num(std::string* out, double v) {
     return;
   }
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  *out += buf;
+  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;   // shortest that reads back the same
+  out->append(buf, end);
 }
 
 void NumF(std::string* out, float v) {
@@ -43,8 +44,8 @@ void NumF(std::string* out, float v) {
     return;
   }
   char buf[24];
-  std::snprintf(buf, sizeof(buf), "%.9g", static_cast<double>(v));
-  *out += buf;
+  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;
+  out->append(buf, end);
 }
 
 void Str(std::string* out, const std::string& s) {

@@ -73,9 +73,9 @@ PlanRecordW ToWorld(const PlanRecord& record);
 // "plan_007.json" for index 7 (three digits at least).
 std::string PlanFileName(int index);
 
-// The JSON text. Doubles are written with 17 significant digits and the map's floats with 9,
-// so a read gives back the same numbers; non-finite numbers are written as null and read back
-// as NaN (JSON has no infinity).
+// The JSON text. Numbers are written in the shortest form that reads back the same (doubles
+// as doubles, the map's floats as floats); non-finite numbers are written as null and read
+// back as NaN (JSON has no infinity).
 std::string PlanRecordJson(const PlanRecordW& plan);
 
 // Writes PlanRecordJson(plan) to `path` atomically (temporary file, then rename).
