@@ -169,20 +169,12 @@ int RunCommand(int argc, char** argv) {
       ok = false;
     }
   }
-  // The planner's records, one file each, written atomically (only when there are plans).
-  std::vector<PlanRecordW> plans;
-  std::vector<std::string> plan_pngs;
-  if (!sim->plan_records().empty()) {
-    fs::create_directories(dir / "plans", ec);
-    for (const PlanRecord& record : sim->plan_records()) {
-      plans.push_back(ToWorld(record));
-      const std::string name = PlanFileName(record.index);
-      if (!WritePlanRecordJson((dir / "plans" / name).string(), plans.back())) {
-        std::fprintf(stderr, "alphred run: cannot write %s\n", (dir / "plans" / name).c_str());
-        ok = false;
-      }
-      plan_pngs.push_back((dir / "plots" / fs::path(name).replace_extension(".png")).string());
-    }
+  // The planner's records, one file each (none without a planner).
+  std::string plans_error;
+  const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
+  if (!plans_error.empty()) {
+    std::fprintf(stderr, "alphred run: %s\n", plans_error.c_str());
+    ok = false;
   }
   if (o.plots) {
     const render::PlotResult pr = render::PlotLog((dir / "log.csv").string(), (dir / "plots").string());
@@ -190,6 +182,9 @@ int RunCommand(int argc, char** argv) {
       std::fprintf(stderr, "alphred run: plots: %s\n", pr.error.c_str());
       ok = false;
     }
+    RemovePlanFiles((dir / "plots").string(), ".png");   // an earlier run's
+    std::vector<std::string> plan_pngs;
+    for (const PlanRecordW& p : plans) plan_pngs.push_back((dir / "plots" / PlanFileName(p.index)).replace_extension(".png").string());
     const render::PlotResult fr = render::PlotFootsteps(plans, plan_pngs);
     if (!fr.ok()) {
       std::fprintf(stderr, "alphred run: plan plots: %s\n", fr.error.c_str());

@@ -206,6 +206,7 @@ PlotResult PlotPlanFolder(const std::string& plans_dir, const std::string& out_d
     return result;
   }
   std::sort(files.begin(), files.end());
+  RemovePlanFiles(out_dir, ".png");   // pictures of plans no longer in plans_dir
   std::vector<PlanRecordW> plans;
   std::vector<std::string> outputs;
   for (const fs::path& f : files) {

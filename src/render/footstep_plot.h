@@ -36,8 +36,8 @@ PlotResult PlotFootsteps(const std::vector<PlanRecordW>& plans, const std::vecto
                          const FootstepPlotOptions& options = {});
 
 // Reads every plans_dir/plan_*.json (ReadPlanRecordJson; a bad file gives kBadLog naming the
-// file and the field) and draws out_dir/plan_*.png of the same name. No plan files: kOk with
-// nothing written.
+// file and the field) and draws out_dir/plan_*.png of the same name, removing other
+// out_dir/plan_*.png first. No plan files: kOk with nothing written.
 PlotResult PlotPlanFolder(const std::string& plans_dir, const std::string& out_dir,
                           const FootstepPlotOptions& options = {});
 

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -252,6 +253,19 @@ std::string PlanFileName(int index) {
   return buf;
 }
 
+void RemovePlanFiles(const std::string& dir, const std::string& extension) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (e.is_regular_file(ec) && name.rfind("plan_", 0) == 0 && e.path().extension() == extension) stale.push_back(e.path());
+  }
+  for (const fs::path& f : stale) fs::remove(f, ec);
+  if (fs::is_empty(dir, ec)) fs::remove(dir, ec);
+}
+
 std::string PlanRecordJson(const PlanRecordW& p) {
   std::string o;
   o.reserve(1024 + 48 * p.map.size() + 100 * (p.com_W.size() + p.cop_W.size()));
@@ -333,6 +347,21 @@ std::string PlanRecordJson(const PlanRecordW& p) {
 
 bool WritePlanRecordJson(const std::string& path, const PlanRecordW& plan) {
   return WriteFileAtomic(path, PlanRecordJson(plan));
+}
+
+std::vector<PlanRecordW> WritePlanRecords(const std::vector<PlanRecord>& records, const std::string& plans_dir,
+                                          std::string* error) {
+  std::vector<PlanRecordW> out;
+  RemovePlanFiles(plans_dir, ".json");
+  if (records.empty()) return out;
+  std::error_code ec;
+  std::filesystem::create_directories(plans_dir, ec);
+  for (const PlanRecord& r : records) {
+    out.push_back(ToWorld(r));
+    const std::string path = (std::filesystem::path(plans_dir) / PlanFileName(r.index)).string();
+    if (!WritePlanRecordJson(path, out.back())) *error = "cannot write " + path;
+  }
+  return out;
 }
 
 PlanRecordW ReadPlanRecordJson(const std::string& path) {

@@ -73,6 +73,9 @@ PlanRecordW ToWorld(const PlanRecord& record);
 // "plan_007.json" for index 7 (three digits at least).
 std::string PlanFileName(int index);
 
+// Removes dir/plan_*<extension> (e.g. ".json", ".png"), and dir itself if it is left empty.
+void RemovePlanFiles(const std::string& dir, const std::string& extension);
+
 // The JSON text. Numbers are written in the shortest form that reads back the same (doubles
 // as doubles, the map's floats as floats); non-finite numbers are written as null and read
 // back as NaN (JSON has no infinity).
@@ -80,6 +83,15 @@ std::string PlanRecordJson(const PlanRecordW& plan);
 
 // Writes PlanRecordJson(plan) to `path` atomically (temporary file, then rename).
 bool WritePlanRecordJson(const std::string& path, const PlanRecordW& plan);
+
+// `alphred run`'s plans/ folder: plans_dir/PlanFileName(index) for every record, each written
+// atomically; plans_dir is created only when there are records. plan_*.json files an earlier
+// run left there are removed first (and the folder too if that empties it), so the folder
+// matches this run. Returns the records in W
+// (for the pictures); on a failure sets `error` (the file that could not be written) and
+// goes on with the others.
+std::vector<PlanRecordW> WritePlanRecords(const std::vector<PlanRecord>& records, const std::string& plans_dir,
+                                          std::string* error);
 
 // Reads a file written by WritePlanRecordJson. Strict: a missing or unknown field, a wrong
 // type or a list of the wrong length throws ConfigError(path, "<field path>", problem),

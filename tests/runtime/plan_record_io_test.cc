@@ -111,6 +111,35 @@ TEST(PlanRecordIo, RoundTripGivesBackTheSameRecord) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(PlanRecordIo, RunFolderGetsOneFilePerRecordAndNoFolderWithoutRecords) {
+  TempDir dir;
+  std::string error;
+  EXPECT_TRUE(WritePlanRecords({}, (dir.path() / "plans").string(), &error).empty());
+  EXPECT_FALSE(fs::exists(dir.path() / "plans"));
+  std::vector<PlanRecord> records(3, Record());
+  for (int i = 0; i < 3; ++i) records[i].index = i;
+  const std::vector<PlanRecordW> w = WritePlanRecords(records, (dir.path() / "plans").string(), &error);
+  EXPECT_TRUE(error.empty()) << error;
+  ASSERT_EQ(w.size(), 3u);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir.path() / "plans")) files += e.is_regular_file();
+  EXPECT_EQ(files, 3);
+  for (int i = 0; i < 3; ++i) {
+    const PlanRecordW back = ReadPlanRecordJson((dir.path() / "plans" / PlanFileName(i)).string());
+    EXPECT_EQ(back.index, i);
+    EXPECT_TRUE(back == w[i]);
+  }
+  // A later run into the same folder: its own plans only, and no folder without plans.
+  std::ofstream(dir.path() / "plans" / "notes.txt") << "the user's";
+  WritePlanRecords({records[0]}, (dir.path() / "plans").string(), &error);
+  EXPECT_TRUE(fs::exists(dir.path() / "plans" / PlanFileName(0)));
+  EXPECT_FALSE(fs::exists(dir.path() / "plans" / PlanFileName(1)));
+  EXPECT_TRUE(fs::exists(dir.path() / "plans" / "notes.txt"));
+  fs::remove(dir.path() / "plans" / "notes.txt");
+  WritePlanRecords({}, (dir.path() / "plans").string(), &error);
+  EXPECT_FALSE(fs::exists(dir.path() / "plans"));
+}
+
 TEST(PlanRecordIo, NonFiniteNumbersComeBackAsNan) {
   TempDir dir;
   PlanRecordW w = ToWorld(Record());
