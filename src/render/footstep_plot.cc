@@ -170,7 +170,7 @@ PlotResult PlotFootsteps(const std::vector<PlanRecordW>& plans, const std::vecto
      << "}\n"
      << "set size ratio -1\nset grid front lc rgb '#808080'\n"
      << "set xlabel 'x_W (m)'\nset ylabel 'y_W (m)'\nset cblabel 'terrain height (m)'\n"
-     << "set palette defined (0 '#3a3530', 0.5 '#8c7a60', 1 '#eee4c8')\n"
+     << "set palette defined (0 '" << Hex(kMapLowRgb) << "', 0.5 '#8c7a60', 1 '" << Hex(kMapHighRgb) << "')\n"
      << "set key outside bottom center horizontal maxrows 2 box opaque\nset bmargin 7\n";
   std::error_code ec;
   for (std::size_t i = 0; i < plans.size(); ++i) {

@@ -23,6 +23,9 @@ namespace alphred::render {
 inline constexpr std::array<int, 3> kNominalRgb = {0, 64, 255};
 inline constexpr std::array<int, 3> kAdjustedRgb = {0, 176, 0};
 inline constexpr std::array<int, 3> kOptimizedRgb = {224, 0, 0};
+// The map's palette ends: the lowest and the highest cell (a grey-brown to sand ramp).
+inline constexpr std::array<int, 3> kMapLowRgb = {0x3a, 0x35, 0x30};
+inline constexpr std::array<int, 3> kMapHighRgb = {0xee, 0xe4, 0xc8};
 
 struct FootstepPlotOptions {
   std::string gnuplot = "gnuplot";  // program name (looked up on PATH) or path

@@ -86,6 +86,9 @@ TEST(FootstepPlot, DrawsTheThreeFootholdKindsOverTheMap) {
   EXPECT_GT(CountColour(img, kNominalRgb), 200);
   EXPECT_GT(CountColour(img, kAdjustedRgb), 200);
   EXPECT_GT(CountColour(img, kOptimizedRgb), 100);
+  // The map underneath: the palette's ends are the flat ground (h = 0) and the block's top.
+  EXPECT_GT(CountColour(img, kMapLowRgb), 50000);
+  EXPECT_GT(CountColour(img, kMapHighRgb), 3000);
 }
 
 TEST(FootstepPlot, WithoutStepsNoMarkerColourAppears) {
