@@ -9,13 +9,16 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/summary_json.h"
 #include "core/config_error.h"
 #include "core/json_writer.h"
+#include "render/footstep_plot.h"
 #include "render/offscreen_renderer.h"
 #include "render/plot.h"
 #include "render/video_writer.h"
+#include "runtime/plan_record_io.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -33,6 +36,8 @@ const char* kHelp =
     "  timing.csv     wall-clock time of every controller cycle\n"
     "  video.mp4      with --video: the run rendered offscreen on the CPU, 30 fps\n"
     "  plots/*.png    with --plots: desired vs actual position, velocity, attitude, contacts\n"
+    "  plans/plan_NNN.json  with planner zmp_qp | nlp: every plan in the world frame\n"
+    "                 (docs/log_format.md); with --plots also plots/plan_NNN.png\n"
     "\n"
     "Exit status: 0 the run completed and the robot did not fall; 1 it fell or the simulation\n"
     "failed; 2 bad input (the message names the file, the key and the problem; nothing is\n"
@@ -164,10 +169,25 @@ int RunCommand(int argc, char** argv) {
       ok = false;
     }
   }
+  // The planner's records, one file each (none without a planner).
+  std::string plans_error;
+  const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
+  if (!plans_error.empty()) {
+    std::fprintf(stderr, "alphred run: %s\n", plans_error.c_str());
+    ok = false;
+  }
   if (o.plots) {
     const render::PlotResult pr = render::PlotLog((dir / "log.csv").string(), (dir / "plots").string());
     if (!pr.ok()) {
       std::fprintf(stderr, "alphred run: plots: %s\n", pr.error.c_str());
+      ok = false;
+    }
+    RemovePlanFiles((dir / "plots").string(), ".png");   // an earlier run's
+    std::vector<std::string> plan_pngs;
+    for (const PlanRecordW& p : plans) plan_pngs.push_back((dir / "plots" / PlanFileName(p.index)).replace_extension(".png").string());
+    const render::PlotResult fr = render::PlotFootsteps(plans, plan_pngs);
+    if (!fr.ok()) {
+      std::fprintf(stderr, "alphred run: plan plots: %s\n", fr.error.c_str());
       ok = false;
     }
   }
