@@ -1,5 +1,8 @@
 #include "app/summary_json.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "core/json_writer.h"
 #include "sim/mujoco_errors.h"
 
@@ -59,6 +62,18 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   }
   j.Key("safe_stand").Bool(sim.controller().in_safe_stand());
   j.EndObject();
+  j.Key("planner").String(ToString(s.planner));
+  if (const PlanningLoop* p = sim.planning()) {   // planner: zmp_qp | nlp (docs/planning.md)
+    j.Key("plans").Int(p->stats().plans);
+    j.Key("plans_failed").Int(p->stats().plans_failed);
+    j.Key("plans_late").Int(p->stats().plans_late);
+    j.Key("safe_stops").Int(p->stats().safe_stops);
+    std::vector<double> ms = p->solve_ms();
+    std::sort(ms.begin(), ms.end());
+    const double med = ms.empty() ? 0.0 : ms[ms.size() / 2];
+    const double mx = ms.empty() ? 0.0 : ms.back();
+    j.Key("plan_solve_ms").BeginObject().Key("median").Number(med).Key("max").Number(mx).EndObject();
+  }
   j.Key("estimator").String(ToString(s.estimator));
   const EstimationMetrics e = sim.estimation_metrics();
   j.Key("estimation").BeginObject();

@@ -52,9 +52,9 @@ void LocomotionController::EstimateContacts(const ControlInput& in) {
   ci.t_s = in.t_s;
   ci.p_WB_m = x.p_WB_m;
   ci.R_WB = x.q_WB.toRotationMatrix();
-  const bool before_gait = in.t_s < config_.gait_start_s;
   for (int i = 0; i < kNumLimbs; ++i) {
     FootContactInput& f = ci.feet[i];
+    const bool before_gait = Standing(i, in.t_s);
     const LegPhase phase = schedule_.Phase(i, in.t_s);
     f.switch_closed = s.contact[i];
     // Every foot stands until the gait starts.
@@ -117,9 +117,20 @@ void LocomotionController::UpdateGround(double dt) {
   st.roll_des_rad = std::clamp(std::atan(sy), -lim, lim);
 }
 
+bool LocomotionController::Standing(int leg, double t_s) const {
+  return t_s < config_.gait_start_s || t_s + 1e-9 >= state_.stand_from_s[leg];
+}
+
 void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
   RememberSwitches(*in.sensors);
   if (!started_) Start(in);
+  // The plan of this cycle (planner: zmp_qp | nlp), before the contact estimate that reads
+  // its safe stop.
+  if (tracker_) tracker_->Advance(in.t_s);
+  const bool planned = tracker_ != nullptr && tracker_->active();
+  state_.tracker = planned ? tracker_ : nullptr;
+  for (int i = 0; i < kNumLimbs; ++i)
+    state_.stand_from_s[i] = planned ? tracker_->StandFrom_s(i) : LocomotionState::kInf;
   EstimateContacts(in);
   if (safe_stand_ || stance_->wants_safe_stand()) {
     SafeStand(in, out);
@@ -136,15 +147,26 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   st.command = in.command;
   const double yaw = YawOf(st.R_WB);
 
-  // Straight-line reference (D 2.3), re-anchored when it drifts away (D 4.3.6.1).
   const double dt = std::max(0.0, in.t_s - last_t_s_);
   last_t_s_ = in.t_s;
-  const Vec3 v_cmd_W = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad) * Vec3(in.command.vx_mps, in.command.vy_mps, 0);
-  st.p_des_W_m += dt * v_cmd_W;
-  st.p_des_W_m.z() = st.ground_z_W_m + st.height_des_m;
-  st.yaw_des_rad += dt * in.command.yaw_rate_radps;
-  if ((st.p_des_W_m - x.p_WB_m).head<2>().norm() > config_.reanchor_distance_m)
-    st.p_des_W_m.head<2>() = x.p_WB_m.head<2>();
+  Vec3 v_cmd_W;
+  if (planned) {
+    // The plan's CoM (D 3.4) in x-y; height and attitude from the ground plane as on the
+    // straight line. Plans keep their heading: no yaw rate.
+    const PlanReference r = tracker_->Sample(in.t_s);
+    v_cmd_W << r.v_W_mps.head<2>(), 0.0;
+    st.p_des_W_m << r.p_W_m.head<2>(), st.ground_z_W_m + st.height_des_m;
+    const Vec3 v_B = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad).transpose() * v_cmd_W;
+    st.command = VelocityCommand{v_B.x(), v_B.y(), 0.0};
+  } else {
+    // Straight-line reference (D 2.3), re-anchored when it drifts away (D 4.3.6.1).
+    v_cmd_W = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad) * Vec3(in.command.vx_mps, in.command.vy_mps, 0);
+    st.p_des_W_m += dt * v_cmd_W;
+    st.p_des_W_m.z() = st.ground_z_W_m + st.height_des_m;
+    st.yaw_des_rad += dt * in.command.yaw_rate_radps;
+    if ((st.p_des_W_m - x.p_WB_m).head<2>().norm() > config_.reanchor_distance_m)
+      st.p_des_W_m.head<2>() = x.p_WB_m.head<2>();
+  }
 
   // Footsteps (D (3.3)).
   FootstepInput fin;
@@ -152,17 +174,22 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   fin.p_WB_m = x.p_WB_m;
   fin.yaw_rad = yaw;
   fin.v_WB_mps = x.v_WB_mps;
-  fin.v_des_B_mps = Vec2(in.command.vx_mps, in.command.vy_mps);
-  fin.yaw_rate_des_radps = in.command.yaw_rate_radps;
+  fin.v_des_B_mps = Vec2(st.command.vx_mps, st.command.vy_mps);
+  fin.yaw_rate_des_radps = st.command.yaw_rate_radps;
   fin.ground_z_W_m = 0.0;
   planner_.Plan(schedule_, fin, &plan_);
-  // Footholds on the ground plane (the planner puts them on z = 0).
-  for (int i = 0; i < kNumLimbs; ++i)
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (planned) {
+      tracker_->Footholds(in.t_s, i, &plan_.legs[i]);   // the plan's (z: the map's terrain)
+      continue;
+    }
+    // Footholds on the ground plane (the planner puts them on z = 0).
     for (int k = 0; k < plan_.legs[i].num_steps; ++k)
       plan_.legs[i].steps[k].p_W_m.z() += st.GroundAt(plan_.legs[i].steps[k].p_W_m.head<2>());
+  }
 
   // Limb state machines (D 4.1).
-  const double desired_speed = std::hypot(in.command.vx_mps, in.command.vy_mps);
+  const double desired_speed = std::hypot(st.command.vx_mps, st.command.vy_mps);
   // Support guard (beyond D): a stance leg whose swing is due keeps standing while fewer
   // than min_support other legs hold the ground (a pair that bounced on touchdown, say),
   // for at most max_liftoff_delay of the swing; otherwise the robot would drop. A leg
@@ -174,12 +201,17 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     st.q[i] = s.q_rad.segment<3>(3 * i);
     st.qd[i] = s.qd_radps.segment<3>(3 * i);
     st.phase[i] = schedule_.Phase(i, in.t_s);
+    const bool plan_stand = in.t_s + 1e-9 >= st.stand_from_s[i];
+    if (plan_stand) {   // the plan's safe stop: this leg has no step left
+      st.phase[i].in_stance = true;
+      st.phase[i].time_to_liftoff_s = LocomotionState::kInf;
+    }
     const Vec3 p_BF = kinematics_.FootPosition(i, st.q[i]);
     st.p_WF_m[i] = x.p_WB_m + st.R_WB * p_BF;
     LimbInput li;
     li.t_s = in.t_s;
-    // Every foot stands until the gait starts.
-    const bool before_gait = in.t_s < config_.gait_start_s;
+    // Every foot stands until the gait starts, and after its last planned step.
+    const bool before_gait = Standing(i, in.t_s);
     bool hold = false;
     if (!st.phase[i].in_stance && limbs_[i].output().stance_owned) {
       const bool others_support = supporting - 1 >= config_.min_support_legs;
@@ -238,7 +270,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   reference_.p_WB_m = st.p_des_W_m;
   reference_.rpy_rad = Vec3(st.roll_des_rad, st.pitch_des_rad, st.yaw_des_rad);
   reference_.v_WB_mps = v_cmd_W;
-  reference_.w_B_radps = Vec3(0, 0, in.command.yaw_rate_radps);
+  reference_.w_B_radps = Vec3(0, 0, st.command.yaw_rate_radps);
 }
 
 void LocomotionController::SafeStand(const ControlInput& in, hal::JointCommand& out) {

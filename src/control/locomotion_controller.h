@@ -17,10 +17,12 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 
 #include "control/controller.h"
 #include "control/limb_state_machine.h"
+#include "control/plan_tracker.h"
 #include "control/swing_control.h"
 #include "estimate/contact_estimator.h"
 #include "gait/footstep_planner.h"
@@ -32,6 +34,7 @@ namespace alphred {
 
 // Everything one cycle knows, for the stance strategy. Frames per docs/notation.md.
 struct LocomotionState {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
   double t_s = 0.0;
   Vec3 p_WB_m = Vec3::Zero();
   Mat3 R_WB = Mat3::Identity();
@@ -43,8 +46,12 @@ struct LocomotionState {
   std::array<const LimbStateMachine*, kNumLimbs> limb{};
   const FootstepPlan* plan = nullptr;
   const GaitSchedule* schedule = nullptr;
-  VelocityCommand command;
-  Vec3 p_des_W_m = Vec3::Zero();              // straight-line reference now
+  VelocityCommand command;                    // with a plan: the plan's velocity (body frame)
+  Vec3 p_des_W_m = Vec3::Zero();              // straight-line reference now, or the plan's CoM
+  // The trajectory plan being tracked (planner: zmp_qp | nlp), nullptr on the straight line;
+  // MPC reads its horizon from it. A leg stands from stand_from_s on (the plan's safe stop).
+  const PlanTracker* tracker = nullptr;
+  std::array<double, kNumLimbs> stand_from_s{kInf, kInf, kInf, kInf};
   double yaw_des_rad = 0.0;
   double height_des_m = 0.4;                  // body height above the ground under it
   // Ground under the body, a plane through where the feet last stood (beyond D: slopes and
@@ -130,12 +137,19 @@ class LocomotionController final : public Controller {
   std::array<double, kNumLimbs> contact_probability() const override;
   const StanceStrategy& stance() const { return *stance_; }
   const ContactEstimator& contact_estimator() const { return contact_estimator_; }
+  // Track the plans handed to `tracker` (planner: zmp_qp | nlp) instead of the straight line
+  // whenever it holds an active plan: CoM reference, footholds and the plan's safe stop.
+  // The gait timing stays this controller's schedule (plans are made from the same one).
+  void SetPlanTracker(PlanTracker* tracker) { tracker_ = tracker; }
 
  private:
   void Start(const ControlInput& in);
   void SafeStand(const ControlInput& in, hal::JointCommand& out);
   // Fills contact_ (and the estimator) from this cycle's sensors, schedule and state.
   void EstimateContacts(const ControlInput& in);
+  // The leg stands whatever the schedule says: before the gait starts, and from the plan's
+  // stand_from_s on.
+  bool Standing(int leg, double t_s) const;
 
   RobotParams params_;
   LocomotionConfig config_;
@@ -145,6 +159,7 @@ class LocomotionController final : public Controller {
   FootstepPlanner planner_;
   std::array<LimbStateMachine, kNumLimbs> limbs_;
   std::unique_ptr<StanceStrategy> stance_;
+  PlanTracker* tracker_ = nullptr;
   ContactEstimator contact_estimator_;
   std::array<bool, kNumLimbs> contact_{};   // measured contact fed to the limbs and the guard
   FootstepPlan plan_;

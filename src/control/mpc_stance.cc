@@ -25,7 +25,7 @@ MpcStance::MpcStance(const RobotParams& params, const mpc::MpcConfig& config, do
 
 bool MpcStance::DesiredContact(int leg, double t_s, const LocomotionState& s, int stage) const {
   if (stage == 0) return s.limb[leg]->output().stance_owned;
-  if (t_s < gait_start_s_) return true;
+  if (t_s < gait_start_s_ || t_s + 1e-9 >= s.stand_from_s[leg]) return true;
   return prediction_.contact(stage, leg);
 }
 
@@ -46,6 +46,14 @@ void MpcStance::BuildInput(const LocomotionState& s) {
   cmd.pitch_rad = s.pitch_des_rad;
   cmd.ground_slope_W = s.ground_slope_W;
   mpc::BuildReference(config_, x0, cmd, s.p_des_W_m.head<2>(), &in);
+  // Tracking a trajectory plan (D 3.4): its CoM samples over the horizon, in x-y.
+  if (s.tracker) {
+    for (int k = 1; k <= config_.horizon; ++k) {
+      const PlanReference r = s.tracker->Sample(s.t_s + k * config_.dt_s);
+      in.x_ref[k].segment<2>(mpc::kPos) = r.p_W_m.head<2>();
+      in.x_ref[k].segment<2>(mpc::kVel) = r.v_W_mps.head<2>();
+    }
+  }
 
   const int N = config_.horizon;
   s.schedule->Predict(s.t_s, config_.dt_s, N, &prediction_);

@@ -1,2 +1,2 @@
-alphred_module(runtime SOURCES scenario_loader.cc scenario_names.cc log_buffer.cc run_metrics.cc estimation_metrics.cc simulation.cc
-               DEPS alphred::control alphred::estimate alphred::sim alphred::model)
+alphred_module(runtime SOURCES scenario_loader.cc scenario_names.cc log_buffer.cc run_metrics.cc estimation_metrics.cc simulation.cc planning_loop.cc
+               DEPS alphred::control alphred::estimate alphred::sim alphred::model alphred::plan alphred::perception)

@@ -19,6 +19,7 @@ enum class GaitName { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyi
 enum class ControllerKind { kStand, kMpc, kPd };
 enum class PdOutput { kPosition, kTorque };
 enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
+enum class PlanTiming { kFixed, kMeasured };   // planning: timing (docs/planning.md "Planning loop")
 enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
 // Measured contact for the locomotion stack: the contact estimator (switch, schedule, foot
 // height, leg force fused) or the raw foot switch, for comparison.
@@ -31,6 +32,7 @@ const char* ToString(Mode m);
 const char* ToString(GaitName g);
 const char* ToString(ControllerKind c);
 const char* ToString(PlannerKind p);
+const char* ToString(PlanTiming t);
 const char* ToString(EstimatorKind e);
 const char* ToString(ContactEstimatorKind c);   // "fused", "switch"
 const char* ToString(MpcForm f);
@@ -40,6 +42,19 @@ struct GaitConfig {
   GaitName name = GaitName::kStand;
   double stance_s = 0.25;
   double swing_s = 0.25;
+};
+
+// The planning loop of planner: zmp_qp | nlp (docs/planning.md "Planning loop"): how its
+// compute time is accounted for in simulated time.
+struct PlanningConfig {
+  // fixed: every plan is ready latency_s after its request (deterministic, the default);
+  // measured: after the wall time its footstep adjustment and solve took (machine dependent).
+  PlanTiming timing = PlanTiming::kFixed;
+  double latency_s = 0.05;   // D 3.5 measured ~0.3 s in Python; ours solves in ~20 ms
+  // Test hook: the plan with this index (0, 1, ...) reports a solver failure. -1: none.
+  int fail_plan = -1;
+  // After a safe stop, plan again from rest (at the next gait-period boundary).
+  bool restart_after_stop = true;
 };
 
 struct MpcConfig {
@@ -83,6 +98,7 @@ struct Scenario {
   MpcConfig mpc;
   PdConfig pd;
   PlannerKind planner = PlannerKind::kStraightLine;
+  PlanningConfig planning;             // `planning:` block
   EstimatorKind estimator = EstimatorKind::kEkf;   // fused IMU + leg kinematics (D 2.3.1)
   ContactEstimatorKind contact_estimator = ContactEstimatorKind::kFused;
   hal::SensorConfig sensors;

@@ -58,6 +58,7 @@ const char* Name(GaitName g) { return ToString(g); }
 const char* Name(ControllerKind c) { return ToString(c); }
 const char* Name(PlannerKind p) { return ToString(p); }
 const char* Name(EstimatorKind e) { return ToString(e); }
+const char* Name(PlanTiming t) { return ToString(t); }
 const char* Name(ContactEstimatorKind c) { return ToString(c); }
 
 // Reads `key` as one of `values`; an unknown word is an error listing the allowed ones.
@@ -468,6 +469,14 @@ Scenario LoadScenario(const std::string& path) {
   s.planner = ReadEnum(top, "planner",
                        {PlannerKind::kStraightLine, PlannerKind::kZmpQp, PlannerKind::kNlp},
                        s.planner);
+  if (const auto planning = top.Map("planning")) {
+    s.planning.timing = ReadEnum(*planning, "timing", {PlanTiming::kFixed, PlanTiming::kMeasured}, s.planning.timing);
+    s.planning.latency_s = NonNegative(*planning, "latency_s", s.planning.latency_s);
+    s.planning.fail_plan = planning->Int("fail_plan", s.planning.fail_plan);
+    if (s.planning.fail_plan < -1) planning->Fail("fail_plan", "must be -1 (none) or a plan index >= 0");
+    s.planning.restart_after_stop = planning->Bool("restart_after_stop", s.planning.restart_after_stop);
+    planning->Finish();
+  }
   s.estimator = ReadEnum(top, "estimator",
                          {EstimatorKind::kGroundTruth, EstimatorKind::kEkf, EstimatorKind::kUkf},
                          s.estimator);

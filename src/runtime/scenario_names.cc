@@ -50,6 +50,14 @@ const char* ToString(PlannerKind p) {
   FailCheck("valid PlannerKind", __FILE__, __LINE__, std::to_string(static_cast<int>(p)));
 }
 
+const char* ToString(PlanTiming t) {
+  switch (t) {
+    case PlanTiming::kFixed: return "fixed";
+    case PlanTiming::kMeasured: return "measured";
+  }
+  FailCheck("valid PlanTiming", __FILE__, __LINE__, std::to_string(static_cast<int>(t)));
+}
+
 const char* ToString(EstimatorKind e) {
   switch (e) {
     case EstimatorKind::kGroundTruth: return "ground_truth";

@@ -65,7 +65,8 @@ ContactSource ContactSourceOf(const Scenario& s) {
   return s.contact_estimator == ContactEstimatorKind::kSwitch ? ContactSource::kSwitch : ContactSource::kFused;
 }
 
-std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams& p, double* rate_hz) {
+std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams& p, PlanTracker* tracker,
+                                           double* rate_hz) {
   if (s.controller == ControllerKind::kStand) {
     *rate_hz = s.pd.rate_hz;   // joint PD runs at the position controller's rate (D 2.3)
     return std::make_unique<StandController>(p, ModePoseName(s.mode));
@@ -92,7 +93,9 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     mpc.deadline_us = 1e12;
     auto stance = std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, loco.gait_start_s,
                                               s.duration_s * s.mpc.rate_hz);
-    return std::make_unique<LocomotionController>(p, loco, std::move(stance));
+    auto c = std::make_unique<LocomotionController>(p, loco, std::move(stance));
+    c->SetPlanTracker(tracker);
+    return c;
   }
   if (s.controller == ControllerKind::kPd) {
     *rate_hz = s.pd.rate_hz;   // D 2.3: the position PD controller runs at 700 Hz
@@ -105,7 +108,9 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
     PdStanceConfig pd = s.pd.gains;
     pd.mode = loco.mode;
     pd.position_output = s.pd.mode == PdOutput::kPosition;
-    return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
+    auto c = std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
+    c->SetPlanTracker(tracker);
+    return c;
   }
   throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) + "' is not available");
 }
@@ -117,10 +122,12 @@ Simulation::Simulation(const Scenario& scenario)
       params_(LoadRobotParams(scenario.robot_dir)),
       robot_(std::make_unique<sim::MujocoRobot>(params_, MakeSimConfig(scenario))),
       estimator_(MakeEstimator(scenario, params_)),
-      controller_(MakeController(scenario, params_, &controller_rate_hz_)),
+      plan_tracker_(scenario.planner == PlannerKind::kStraightLine ? nullptr : std::make_unique<PlanTracker>()),
+      controller_(MakeController(scenario, params_, plan_tracker_.get(), &controller_rate_hz_)),
       estimator_div_(scenario.estimator_rate_hz, robot_->tick_s()),
       controller_div_(controller_rate_hz_, robot_->tick_s()),
       log_div_(scenario.log_rate_hz, robot_->tick_s()),
+      planner_div_(scenario.planner_rate_hz, robot_->tick_s()),
       metrics_(FallCriteria{params_.ModePoseByName(ModePoseName(scenario.mode)).base_height_m, 1.0,
                             scenario.mode == Mode::kCaster, 3.0},
                params_.total_mass_kg, params_.actuator.peak_torque_nm),
@@ -131,6 +138,14 @@ Simulation::Simulation(const Scenario& scenario)
   ctrl_timing_t_.assign(calls, 0.0f);
   est_timing_.us.assign(static_cast<std::size_t>(std::ceil(scenario.duration_s * scenario.estimator_rate_hz)) + 2, 0.0f);
   velocity_command_ = CommandAt(0.0);
+  if (plan_tracker_) {
+    if (scenario.controller == ControllerKind::kStand)
+      throw ConfigError(scenario.file, "planner", std::string("'") + ToString(scenario.planner) +
+                                                      "' needs a locomotion controller (mpc | pd)");
+    planning_ = std::make_unique<PlanningLoop>(scenario, params_, ModePoseName(scenario.mode),
+                                               LocomotionConfig{}.gait_start_s,
+                                               plan_tracker_.get());
+  }
   // Start from a consistent state: the estimator has seen the first readings.
   UpdateEstimator();
 }
@@ -157,6 +172,9 @@ void Simulation::Tick() {
     est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
     est_metrics_.Add(*estimator_, *robot_->ground_truth());
   }
+  // The planner between estimator and controller, outside the control cycle (it allocates).
+  if (planning_ && planner_div_.Due(tick_))
+    planning_->Step(t, estimator_->state(), robot_->sensors(), robot_->depth_image(), velocity_command_);
   if (controller_div_.Due(tick_)) {
     ControlInput in;
     in.t_s = t;
@@ -238,6 +256,11 @@ void Simulation::LogRow() {
   for (int a = 0; a < 3; ++a) r[k++] = e.p_WB_m[a];
   for (int a = 0; a < 3; ++a) r[k++] = est_rpy[a];
   for (int a = 0; a < 3; ++a) r[k++] = e.v_WB_mps[a];
+}
+
+const std::vector<PlanRecord>& Simulation::plan_records() const {
+  static const std::vector<PlanRecord> kNone;
+  return planning_ ? planning_->records() : kNone;
 }
 
 bool Simulation::WriteTimingCsv(const std::string& path) const {

@@ -14,6 +14,7 @@
 #include "model/robot_params.h"
 #include "runtime/estimation_metrics.h"
 #include "runtime/log_buffer.h"
+#include "runtime/planning_loop.h"
 #include "runtime/rate_divider.h"
 #include "runtime/run_metrics.h"
 #include "runtime/scenario.h"
@@ -45,6 +46,10 @@ class Simulation {
   RunMetrics metrics() const { return metrics_.Finish(); }
   EstimationMetrics estimation_metrics() const { return est_metrics_.Finish(); }
   const StateEstimator& estimator() const { return *estimator_; }
+  // The trajectory planner's loop (planner: zmp_qp | nlp), nullptr on the straight line.
+  const PlanningLoop* planning() const { return planning_.get(); }
+  // Every plan made, in order (empty on the straight line).
+  const std::vector<PlanRecord>& plan_records() const;
   // timing.csv rows: t_s, controller_us (one per controller call).
   bool WriteTimingCsv(const std::string& path) const;
 
@@ -57,9 +62,11 @@ class Simulation {
   RobotParams params_;
   std::unique_ptr<sim::MujocoRobot> robot_;
   std::unique_ptr<StateEstimator> estimator_;
+  std::unique_ptr<PlanTracker> plan_tracker_;   // before controller_, which reads it
   std::unique_ptr<Controller> controller_;
+  std::unique_ptr<PlanningLoop> planning_;
   double controller_rate_hz_ = 700.0;
-  RateDivider estimator_div_, controller_div_, log_div_;
+  RateDivider estimator_div_, controller_div_, log_div_, planner_div_;
   hal::JointCommand command_;
   VelocityCommand velocity_command_;
   std::size_t next_command_ = 0;
