@@ -105,6 +105,10 @@ void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::Senso
   spec.swing_s = schedule_.swing_s();
   spec.t0_s = t_start - gait_start_s_;
   spec.steps_per_foot = kAdjustedSteps;
+  // The plan ends half a stance after the last touchdown: the rest point r_nom(T) is then
+  // between the last footholds of a trot (r_nom(t_td + T_stance / 2) each) instead of ahead
+  // of the earlier pair's, which the kinematic box D (3.17) would not allow at speed.
+  spec.settle_s = 0.5 * schedule_.stance_s();
   spec.r0_P_m.setZero();
   spec.v0_P_mps.setZero();
   spec.nominal_origin_P_m.setZero();

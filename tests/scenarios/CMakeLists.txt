@@ -6,3 +6,5 @@ alphred_test(pd_scenarios_test SOURCES pd_scenarios_test.cc DEPS alphred::runtim
 # Issue 5: estimation error of the EKF and the UKF on the MPC trot.
 alphred_test(estimation_acceptance_test SOURCES estimation_acceptance_test.cc DEPS alphred::runtime)
 alphred_test(contact_scenarios_test SOURCES contact_scenarios_test.cc DEPS alphred::runtime)
+# Issue 6: the trajectory planner in the loop (zmp_qp, nlp), stitching and the safe stop.
+alphred_test(planner_scenarios_test SOURCES planner_scenarios_test.cc DEPS alphred::runtime)
