@@ -21,6 +21,15 @@ GaitType GaitOf(const Scenario& s) { return ParseGaitType(ToString(s.gait.name))
 constexpr int kAdjustedSteps = 2;              // per foot, D (3.24)
 constexpr double kReachFraction = 0.9;         // of the leg's length (docs/perception.md)
 constexpr double kRestBeforeReplanS = 0.2;     // after a safe stop, before planning again
+// Floor of the NLP's foothold weight alpha (D (3.30)): with alpha = 0 on open ground the NLP
+// pulls the free feet towards the trot's diagonal (up to 0.15 m inwards), a stance the
+// controllers and the legs' reach handle badly; this keeps them near the nominal stance.
+constexpr double kMinNlpAlpha = 0.5;
+
+// Plans start at contact events of the schedule; evaluated exactly there, the schedule's
+// phase may land on either side in the last bit. Schedule time rounded to the microsecond
+// and 1 ns after it: the foot that touches down then stands, the other has just lifted off.
+double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 
 }  // namespace
 
@@ -103,7 +112,7 @@ void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::Senso
   spec.gait = schedule_.gait();
   spec.stance_s = schedule_.stance_s();
   spec.swing_s = schedule_.swing_s();
-  spec.t0_s = t_start - gait_start_s_;
+  spec.t0_s = EventTime(m * T);
   spec.steps_per_foot = kAdjustedSteps;
   // The plan ends half a stance after the last touchdown: the rest point r_nom(T) is then
   // between the last footholds of a trot (r_nom(t_td + T_stance / 2) each) instead of ahead
@@ -131,6 +140,7 @@ void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityComman
   // N's origin: the current plan's nominal point at t_s1 (NextGaitSpec), in the world.
   const Vec2 origin_W = origin_W_ + Rot(yaw_W_, spec_.nominal_origin_P_m + spec_.v_cmd_P_mps * t_s1);
   next.v_cmd_P_mps = CommandInP(x, cmd);
+  next.t0_s = EventTime(next.t0_s);
   if (!SolveAndSchedule(t_s, next, origin_W, t_start_s_ + t_s1, nlp_ ? &warm_ : nullptr)) {
     stopping_ = true;   // the current plan runs on into its safe stop
     ++stats_.safe_stops;
@@ -188,7 +198,7 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
         step.p_P_m << to_P(p_W.head<2>()), p_W.z();
         // ZMP QP: every foothold fixed. NLP: the first step free at the cost w(alpha), the
         // second pinned to its target (D 3.4).
-        step.alpha = nlp_ && i == 0 ? alpha : 1.0;
+        step.alpha = nlp_ && i == 0 ? std::max(kMinNlpAlpha, alpha) : 1.0;
         rec.nominal_W_m[f][i] << nominal_W, z_from;
         rec.adjusted_W_m[f][i] = p_W;
         rec.alpha[f][i] = alpha;

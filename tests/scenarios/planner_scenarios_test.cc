@@ -50,6 +50,15 @@ TEST(PlannerDebug, DumpScenario) {
   const auto sim = RunSim(LoadScenario(path));
   const RunMetrics m = sim->metrics();
   std::printf("%s", DescribePlans(*sim).c_str());
+  for (const PlanRecord& r : sim->plan_records()) {
+    std::printf("plan %d dur %.2f:", r.index, r.plan.duration_s);
+    for (int f = 0; f < kNumLimbs; ++f)
+      for (int i = 0; i < r.plan.feet[f].num_steps; ++i)
+        std::printf(" %d/%d td %.2f p (%.3f %.3f %.3f) tgt (%.3f %.3f) a %.2f;", f, i, r.plan.feet[f].steps[i].touchdown_s,
+                    r.plan.feet[f].steps[i].p_P_m.x(), r.plan.feet[f].steps[i].p_P_m.y(), r.plan.feet[f].steps[i].p_P_m.z(),
+                    r.plan.targets[f].steps[i].p_P_m.x(), r.plan.targets[f].steps[i].p_P_m.y(), r.alpha[f][std::min(i, 1)]);
+    std::printf("\n");
+  }
   std::printf("fell %d at %.3f %s\n", m.fell, m.fall_time_s, m.fall_reason);
 }
 
