@@ -7,6 +7,12 @@
 #include "model/leg_dynamics.h"
 
 namespace alphred {
+namespace {
+constexpr double kPlanYawGain_per_s = 2.0;   // heading error to yaw-rate command when tracking a plan
+constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kGravity_mps2 = 9.81;
+constexpr double kMaxPlanFootholdFeedback_m = 0.06;   // largest capture-point shift of a planned foothold
+}  // namespace
 
 LocomotionController::LocomotionController(const RobotParams& params, const LocomotionConfig& config,
                                            std::unique_ptr<StanceStrategy> stance)
@@ -156,8 +162,14 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     const PlanReference r = tracker_->Sample(in.t_s);
     v_cmd_W << r.v_W_mps.head<2>(), 0.0;
     st.p_des_W_m << r.p_W_m.head<2>(), st.ground_z_W_m + st.height_des_m;
-    const Vec3 v_B = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad).transpose() * v_cmd_W;
-    st.command = VelocityCommand{v_B.x(), v_B.y(), 0.0};
+    // The plan's frame keeps its heading (D 3.4.3.2): the yaw reference is that heading, and
+    // a yaw-rate command steers the heading error away (nothing else would: the MPC's yaw
+    // reference starts at the measured yaw, D (4.64)), so footholds planned in the plan's
+    // frame stay where the legs reach.
+    st.yaw_des_rad = tracker_->current().yaw_W_rad;
+    const double yaw_error = std::remainder(st.yaw_des_rad - yaw, kTwoPi);
+    const Vec3 v_B = RotationFromRollPitchYaw(0, 0, yaw).transpose() * v_cmd_W;
+    st.command = VelocityCommand{v_B.x(), v_B.y(), std::clamp(kPlanYawGain_per_s * yaw_error, -0.5, 0.5)};
   } else {
     // Straight-line reference (D 2.3), re-anchored when it drifts away (D 4.3.6.1).
     v_cmd_W = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad) * Vec3(in.command.vx_mps, in.command.vy_mps, 0);
@@ -181,6 +193,18 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   for (int i = 0; i < kNumLimbs; ++i) {
     if (planned) {
       tracker_->Footholds(in.t_s, i, &plan_.legs[i]);   // the plan's (z: the map's terrain)
+      // The plan starts from the previous plan's state, not the robot's (D 3.4.3.2): the
+      // coming foothold moves with the robot's tracking error, position and the
+      // capture-point term of D (3.3), the feedback that keeps a trot's error from growing
+      // (its support line leaves the stance forces little lateral authority), as the
+      // footstep planner's footholds follow the body. Bounded, so the foothold stays near
+      // the vision's choice.
+      if (plan_.legs[i].num_steps > 0) {
+        Vec2 d = (x.p_WB_m - st.p_des_W_m).head<2>() +
+                 std::sqrt(st.height_des_m / kGravity_mps2) * (x.v_WB_mps - v_cmd_W).head<2>();
+        if (d.norm() > kMaxPlanFootholdFeedback_m) d *= kMaxPlanFootholdFeedback_m / d.norm();
+        plan_.legs[i].steps[0].p_W_m.head<2>() += d;
+      }
       continue;
     }
     // Footholds on the ground plane (the planner puts them on z = 0).
