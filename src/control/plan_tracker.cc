@@ -60,6 +60,14 @@ void PlanTracker::Footholds(double t_s, int leg, LegFootsteps* out) const {
   }
 }
 
+double PlanTracker::FootholdZ(double t_s, int leg) const {
+  const WorldPlan& w = current();
+  const plan::FootSchedule& f = w.plan.feet[leg];
+  double z = f.p0_P_m.z();
+  for (int i = 0; i < f.num_steps && t_s >= w.t_start_s + f.steps[i].liftoff_s; ++i) z = f.steps[i].p_P_m.z();
+  return z;
+}
+
 double PlanTracker::StandFrom_s(int leg) const {
   if (!active()) return std::numeric_limits<double>::infinity();
   const WorldPlan& w = current();

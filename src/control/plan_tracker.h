@@ -48,6 +48,9 @@ class PlanTracker {
   // Leg `leg`'s planned footholds (foot-sphere centres, world) whose touchdown is after t_s,
   // in touchdown order: steps[0] is the target of the current or coming swing.
   void Footholds(double t_s, int leg, LegFootsteps* out) const;
+  // Foot-centre z of the foothold the leg stands on or, once its swing to the next one has
+  // begun, of that next one (the terrain the contact estimate expects under the foot).
+  double FootholdZ(double t_s, int leg) const;
   // World time of the leg's last planned touchdown (plan start if it has no step): from then
   // on the leg stands. +inf when no plan is active.
   double StandFrom_s(int leg) const;
