@@ -4,19 +4,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "plan/com_plan.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
 namespace alphred {
 namespace {
 
-[[maybe_unused]] std::string ScenarioPath(const std::string& name) {
+std::string ScenarioPath(const std::string& name) {
   return std::string(ALPHRED_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }
 
@@ -44,22 +44,160 @@ std::string DescribePlans(const Simulation& sim) {
 namespace alphred {
 namespace {
 
-TEST(PlannerDebug, DumpScenario) {
-  const char* path = std::getenv("PLANNER_DEBUG_SCENARIO");
-  if (path == nullptr) GTEST_SKIP() << "set PLANNER_DEBUG_SCENARIO to a scenario file";
-  const auto sim = RunSim(LoadScenario(path));
+// x-y distance from p to the perimeter of a box's top face (inside or outside it).
+double DistanceToTopEdge(const sim::TerrainItem& box, const Vec2& p) {
+  const double x0 = box.pos_W_m[0] - 0.5 * box.size_m[0], x1 = box.pos_W_m[0] + 0.5 * box.size_m[0];
+  const double y0 = box.pos_W_m[1] - 0.5 * box.size_m[1], y1 = box.pos_W_m[1] + 0.5 * box.size_m[1];
+  const bool inside = p.x() > x0 && p.x() < x1 && p.y() > y0 && p.y() < y1;
+  if (inside) return std::min({p.x() - x0, x1 - p.x(), p.y() - y0, y1 - p.y()});
+  const double dx = std::max({x0 - p.x(), 0.0, p.x() - x1});
+  const double dy = std::max({y0 - p.y(), 0.0, p.y() - y1});
+  return std::hypot(dx, dy);
+}
+
+int UsedPlans(const Simulation& sim) {
+  int n = 0;
+  for (const PlanRecord& r : sim.plan_records()) n += r.used ? 1 : 0;
+  return n;
+}
+
+// D 3.5: trot 1 m on flat ground, then onto and over a 0.04 m obstacle on the NLP with vision.
+TEST(PlannerScenarios, NlpObstacleStitchesPlansWithNoFootOnAnEdge) {
+  const auto sim = RunSim(LoadScenario(ScenarioPath("nlp_obstacle")));
   const RunMetrics m = sim->metrics();
-  std::printf("%s", DescribePlans(*sim).c_str());
-  for (const PlanRecord& r : sim->plan_records()) {
-    std::printf("plan %d dur %.2f:", r.index, r.plan.duration_s);
-    for (int f = 0; f < kNumLimbs; ++f)
-      for (int i = 0; i < r.plan.feet[f].num_steps; ++i)
-        std::printf(" %d/%d td %.2f p (%.3f %.3f %.3f) tgt (%.3f %.3f) a %.2f;", f, i, r.plan.feet[f].steps[i].touchdown_s,
-                    r.plan.feet[f].steps[i].p_P_m.x(), r.plan.feet[f].steps[i].p_P_m.y(), r.plan.feet[f].steps[i].p_P_m.z(),
-                    r.plan.targets[f].steps[i].p_P_m.x(), r.plan.targets[f].steps[i].p_P_m.y(), r.alpha[f][std::min(i, 1)]);
-    std::printf("\n");
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_NEAR(m.sim_time_s, sim->scenario().duration_s, 1e-6);
+  const PlanningLoop& planning = *sim->planning();
+  EXPECT_EQ(planning.stats().plans_failed, 0) << DescribePlans(*sim);
+  EXPECT_EQ(planning.stats().plans_late, 0);
+  EXPECT_EQ(planning.stats().safe_stops, 0);
+  // At least 8 plans stitched: every used plan after the first starts at t_s1 of the one before.
+  const std::vector<PlanRecord>& rec = sim->plan_records();
+  int stitched = 0;
+  for (std::size_t k = 1; k < rec.size(); ++k) {
+    if (!rec[k].used || !rec[k - 1].used) continue;
+    EXPECT_NEAR(rec[k].t_start_s, rec[k - 1].t_start_s + rec[k - 1].plan.FirstStepsDone_s(), 1e-6);
+    EXPECT_LE(rec[k].t_ready_s, rec[k].t_start_s + 1e-9);
+    ++stitched;
   }
-  std::printf("fell %d at %.3f %s\n", m.fell, m.fall_time_s, m.fall_reason);
+  EXPECT_GE(stitched, 8) << DescribePlans(*sim);
+  EXPECT_GE(UsedPlans(*sim), 9);
+
+  // Every stance foot (ground-truth contact force above 20 N), at every log row, farther than
+  // the foot radius from every edge of the terrain boxes, and the robot over the obstacle.
+  const LogBuffer& log = sim->log();
+  const double r_foot = sim->params().foot_radius_m;
+  int stance_samples = 0, on_box = 0;
+  double closest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const std::string limb = "limb" + std::to_string(i + 1);
+    const int cx = log.Column("foot_x_" + limb + "_m"), cy = log.Column("foot_y_" + limb + "_m");
+    const int cf = log.Column("fz_" + limb + "_n");
+    for (std::size_t k = 0; k < log.rows(); ++k) {
+      if (log.value(k, cf) < 20.0) continue;
+      ++stance_samples;
+      const Vec2 p(log.value(k, cx), log.value(k, cy));
+      for (const sim::TerrainItem& t : sim->scenario().terrain) {
+        if (t.type != sim::TerrainType::kBox) continue;
+        const double d = DistanceToTopEdge(t, p);
+        closest = std::min(closest, d);
+        EXPECT_GT(d, r_foot) << "limb " << i + 1 << " at t = " << log.value(k, log.Column("t_s")) << " s, ("
+                             << p.x() << ", " << p.y() << ")";
+        const bool inside = std::abs(p.x() - t.pos_W_m[0]) < 0.5 * t.size_m[0] &&
+                            std::abs(p.y() - t.pos_W_m[1]) < 0.5 * t.size_m[1];
+        on_box += inside ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(stance_samples, 1000);
+  EXPECT_GT(on_box, 100);   // the feet did stand on the obstacle
+  std::printf("closest stance foot to an obstacle edge: %.3f m (foot radius %.3f m)\n", closest, r_foot);
+  const sim::TerrainItem& box = sim->scenario().terrain.front();
+  const double x_end = log.value(log.rows() - 1, log.Column("base_x_m"));
+  EXPECT_GT(x_end - 0.45, box.pos_W_m[0] + 0.5 * box.size_m[0]);   // rear feet past the far edge
+}
+
+// D 3.3.1: up onto and over a 0.14 m block, footholds from the vision adjuster.
+TEST(PlannerScenarios, ZmpCinderBlockUpOntoAndOver) {
+  const auto sim = RunSim(LoadScenario(ScenarioPath("zmp_cinder_block")));
+  const RunMetrics m = sim->metrics();
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_NEAR(m.sim_time_s, sim->scenario().duration_s, 1e-6);
+  EXPECT_EQ(sim->planning()->stats().plans_failed, 0) << DescribePlans(*sim);
+  const LogBuffer& log = sim->log();
+  const sim::TerrainItem& block = sim->scenario().terrain.front();
+  ASSERT_NEAR(block.size_m[2], 0.14, 1e-12);
+  const double top = block.pos_W_m[2] + 0.5 * block.size_m[2];
+  // On top: all four feet on the block at once (ground-truth foot centres at top + radius).
+  const double r_foot = sim->params().foot_radius_m;
+  bool all_on_top = false;
+  for (std::size_t k = 0; k < log.rows() && !all_on_top; ++k) {
+    bool all = true;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const std::string limb = "limb" + std::to_string(i + 1);
+      all = all && std::abs(log.value(k, log.Column("foot_z_" + limb + "_m")) - (top + r_foot)) < 0.01 &&
+            log.value(k, log.Column("fz_" + limb + "_n")) > 20.0;
+    }
+    all_on_top = all;
+  }
+  EXPECT_TRUE(all_on_top);
+  // Over: the rear feet (0.38 m behind the body) past the block's far edge, back on the floor.
+  const std::size_t last = log.rows() - 1;
+  EXPECT_GT(log.value(last, log.Column("base_x_m")) - 0.45, block.pos_W_m[0] + 0.5 * block.size_m[0]);
+  EXPECT_NEAR(log.value(last, log.Column("base_z_m")), 0.4, 0.03);
+  // The adjuster moved footholds (the block's edges) rather than the plan being hand-placed.
+  int moved = 0;
+  for (const PlanRecord& r : sim->plan_records())
+    for (int f = 0; f < kNumLimbs; ++f)
+      for (int i = 0; i < 2; ++i) moved += (r.adjusted_W_m[f][i] - r.nominal_W_m[f][i]).head<2>().norm() > 0.01 ? 1 : 0;
+  EXPECT_GT(moved, 0);
+}
+
+// The NLP fails mid-walk (planning.fail_plan): the robot executes the current plan's safe stop,
+// comes to rest at that plan's final rest point on its nominal path, and stands.
+TEST(PlannerScenarios, NlpFailureMidWalkEndsInTheSafeStop) {
+  Scenario s = LoadScenario(ScenarioPath("nlp_obstacle"));
+  s.terrain.clear();
+  s.camera.enabled = false;
+  s.duration_s = 6.0;
+  s.planning.fail_plan = 4;
+  s.planning.restart_after_stop = false;
+  const auto sim = RunSim(s);
+  const RunMetrics m = sim->metrics();
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  EXPECT_NEAR(m.sim_time_s, s.duration_s, 1e-6);
+  const PlanningStats& st = sim->planning()->stats();
+  EXPECT_EQ(st.plans, 5) << DescribePlans(*sim);
+  EXPECT_EQ(st.plans_failed, 1);
+  EXPECT_EQ(st.safe_stops, 1);
+  const std::vector<PlanRecord>& rec = sim->plan_records();
+  ASSERT_EQ(rec.size(), 5u);
+  EXPECT_FALSE(rec[4].used);
+  const PlanRecord& last = rec[3];
+  ASSERT_TRUE(last.used);
+  // Its final state: at rest on its nominal path, in the world.
+  const plan::PlanSample end = last.plan.Sample(last.plan.duration_s);
+  EXPECT_LT(end.v_PC_mps.head<2>().norm(), 1e-6);
+  const double c = std::cos(last.yaw_W_rad), sn = std::sin(last.yaw_W_rad);
+  const Vec2 rest_W = last.origin_W_m.head<2>() +
+                      Vec2(c * end.p_PC_m.x() - sn * end.p_PC_m.y(), sn * end.p_PC_m.x() + c * end.p_PC_m.y());
+  const double t_rest = last.t_start_s + last.plan.duration_s;
+  ASSERT_LT(t_rest + 1.0, s.duration_s);
+  const LogBuffer& log = sim->log();
+  const int ct = log.Column("t_s"), cx = log.Column("base_x_m"), cy = log.Column("base_y_m");
+  const int cvx = log.Column("vx_W_mps"), cvy = log.Column("vy_W_mps");
+  double walking_speed = 0.0, max_speed_after = 0.0;
+  for (std::size_t k = 0; k < log.rows(); ++k) {
+    const double t = log.value(k, ct), v = std::hypot(log.value(k, cvx), log.value(k, cvy));
+    if (t > 1.5 && t < rec[4].t_request_s) walking_speed = std::max(walking_speed, v);
+    if (t > t_rest + 0.5) max_speed_after = std::max(max_speed_after, v);
+  }
+  EXPECT_GT(walking_speed, 0.3);        // it was walking when the plan failed
+  EXPECT_LT(max_speed_after, 0.05);     // and stands still after the safe stop
+  const std::size_t end_row = log.rows() - 1;
+  EXPECT_LT(std::hypot(log.value(end_row, cx) - rest_W.x(), log.value(end_row, cy) - rest_W.y()), 0.05);
+  for (int i = 0; i < kNumLimbs; ++i)
+    EXPECT_GT(log.value(end_row, log.Column("fz_limb" + std::to_string(i + 1) + "_n")), 20.0) << "limb " << i + 1;
 }
 
 }  // namespace
