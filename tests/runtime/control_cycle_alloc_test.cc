@@ -73,6 +73,26 @@ TEST(ControlCycle, ContactEstimatorAndSwitchFaultsAllocateNothing) {
   EXPECT_FALSE(sim.metrics().fell);
 }
 
+TEST(ControlCycle, TrackingAPlanAllocatesNothingBetweenPlans) {
+  // planner: zmp_qp with the camera on (zmp_cinder_block.yaml): the controller tracks the
+  // plan (PlanTracker: CoM reference, MPC horizon, footholds, safe-stop stand) and the
+  // planning loop fuses depth frames every cycle; it makes a plan (and allocates: IPOPT,
+  // the records) only at each plan's start, every 0.6 s from 0.3 s. The window between.
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/zmp_cinder_block.yaml"));
+  while (sim.time_s() < 1.52) sim.Tick();   // plans requested at 0.3, 0.9, 1.5 s
+  const std::size_t plans = sim.plan_records().size();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (sim.time_s() < 2.08) sim.Tick();   // the next request is at 2.1 s
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(sim.plan_records().size(), plans);
+  EXPECT_GE(plans, 3u);
+  EXPECT_FALSE(sim.metrics().fell);
+}
+
 TEST(ControlCycle, CounterSeesAllocations) {
   // The counter itself can fail: a vector growth inside the window is counted.
   long allocations = 0;
