@@ -3,3 +3,4 @@ alphred_test(control_test
   DEPS alphred::control)
 # Its own binary: it replaces the global operator new to count allocations.
 alphred_test(control_no_alloc_test SOURCES control_no_alloc_test.cc DEPS alphred::control alphred::gait)
+alphred_test(plan_tracker_test SOURCES plan_tracker_test.cc DEPS alphred::control)

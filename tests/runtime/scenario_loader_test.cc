@@ -148,6 +148,10 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_EQ(s.pd.mode, PdOutput::kPosition);
   EXPECT_DOUBLE_EQ(s.pd.rate_hz, 500.0);
   EXPECT_EQ(s.planner, PlannerKind::kNlp);
+  EXPECT_EQ(s.planning.timing, PlanTiming::kMeasured);
+  EXPECT_DOUBLE_EQ(s.planning.latency_s, 0.12);
+  EXPECT_EQ(s.planning.fail_plan, 3);
+  EXPECT_FALSE(s.planning.restart_after_stop);
   EXPECT_EQ(s.estimator, EstimatorKind::kUkf);
   EXPECT_EQ(s.contact_estimator, ContactEstimatorKind::kSwitch);
 
@@ -225,6 +229,10 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.mpc.form, d.mpc.form);
   EXPECT_EQ(s.pd.mode, d.pd.mode);
   EXPECT_EQ(s.planner, d.planner);
+  EXPECT_EQ(s.planning.timing, PlanTiming::kFixed);
+  EXPECT_DOUBLE_EQ(s.planning.latency_s, d.planning.latency_s);
+  EXPECT_EQ(s.planning.fail_plan, -1);
+  EXPECT_TRUE(s.planning.restart_after_stop);
   EXPECT_EQ(s.estimator, d.estimator);
   EXPECT_EQ(s.contact_estimator, ContactEstimatorKind::kFused);   // fused by default
   EXPECT_EQ(s.sensors.imu_noise, d.sensors.imu_noise);
@@ -468,6 +476,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"friction_zero", "ground.friction", "must be positive, got 0"},
         BadCase{"horizon_too_long", "mpc.horizon", "value 21 out of range [1, 20]"},
         BadCase{"rate_zero", "planner_rate_hz", "must be positive, got 0"},
+        BadCase{"planning_unknown_timing", "planning.timing", "unknown value 'wall' (expected fixed | measured)"},
+        BadCase{"planning_fail_plan_negative", "planning.fail_plan", "must be -1 (none) or a plan index >= 0"},
+        BadCase{"planning_unknown_key", "planning.latency", "unknown key"},
         BadCase{"sensor_unknown_key", "sensors.imu_nosie", "unknown key"},
         BadCase{"sensor_wrong_type", "sensors.imu_noise", "expected true or false, got 'maybe'"},
         BadCase{"slope_vertical", "terrain[0].angle_deg",

@@ -153,6 +153,31 @@ TEST(PlannerScenarios, ZmpCinderBlockUpOntoAndOver) {
   EXPECT_GT(moved, 0);
 }
 
+// The default compute-time accounting (a fixed latency per plan) keeps runs deterministic:
+// the same scenario twice gives the same log and the same plans, bit for bit, NLP included.
+TEST(PlannerScenarios, NlpRunsAreBitIdentical) {
+  Scenario s = LoadScenario(ScenarioPath("nlp_obstacle"));
+  s.duration_s = 3.0;
+  const auto a = RunSim(s);
+  const auto b = RunSim(s);
+  ASSERT_EQ(a->log().rows(), b->log().rows());
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < a->log().rows(); ++k)
+    for (std::size_t c = 0; c < a->log().columns(); ++c)
+      differing += a->log().value(k, c) == b->log().value(k, c) ? 0 : 1;
+  EXPECT_EQ(differing, 0u);
+  ASSERT_EQ(a->plan_records().size(), b->plan_records().size());
+  ASSERT_GE(a->plan_records().size(), 4u);
+  for (std::size_t i = 0; i < a->plan_records().size(); ++i) {
+    const PlanRecord &ra = a->plan_records()[i], &rb = b->plan_records()[i];
+    EXPECT_EQ(ra.t_ready_s, rb.t_ready_s);
+    EXPECT_EQ(ra.iterations, rb.iterations);
+    for (int f = 0; f < kNumLimbs; ++f)
+      for (int j = 0; j < ra.plan.feet[f].num_steps; ++j)
+        EXPECT_EQ(ra.plan.feet[f].steps[j].p_P_m, rb.plan.feet[f].steps[j].p_P_m);
+  }
+}
+
 // The NLP fails mid-walk (planning.fail_plan): the robot executes the current plan's safe stop,
 // comes to rest at that plan's final rest point on its nominal path, and stands.
 TEST(PlannerScenarios, NlpFailureMidWalkEndsInTheSafeStop) {

@@ -14,6 +14,7 @@ controller: pd
 mpc: {horizon: 20, dt_s: 0.02, form: indirect, swing_dynamics: false, rate_hz: 300}
 pd: {mode: position, rate_hz: 500}
 planner: nlp
+planning: {timing: measured, latency_s: 0.12, fail_plan: 3, restart_after_stop: false}
 estimator: ukf
 contact_estimator: switch
 sensors:

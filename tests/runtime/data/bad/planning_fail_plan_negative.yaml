@@ -1,0 +1,2 @@
+robot: alphred2
+planning: {fail_plan: -2}
