@@ -178,6 +178,39 @@ TEST(PlannerScenarios, NlpRunsAreBitIdentical) {
   }
 }
 
+// A planner slower than the gait (fixed latency 0.7 s > t_s1 = 0.6 s): every stitched plan is
+// late, is not used, and the robot executes the current plan's safe stop each time.
+TEST(PlannerScenarios, LatePlansAreNotUsedAndEndInTheSafeStop) {
+  Scenario s = LoadScenario(ScenarioPath("zmp_cinder_block"));
+  s.terrain.clear();
+  s.camera.enabled = false;
+  s.duration_s = 5.0;
+  s.planning.latency_s = 0.7;
+  const auto sim = RunSim(s);
+  const RunMetrics m = sim->metrics();
+  EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
+  const PlanningStats& st = sim->planning()->stats();
+  EXPECT_EQ(st.plans_failed, 0) << DescribePlans(*sim);
+  EXPECT_GE(st.plans_late, 2);
+  EXPECT_EQ(st.safe_stops, st.plans_late);
+  for (const PlanRecord& r : sim->plan_records()) {
+    EXPECT_NEAR(r.t_ready_s - r.t_request_s, 0.7, 1e-12);
+    EXPECT_EQ(r.used, r.t_ready_s <= r.t_start_s + 1e-9) << r.index;
+  }
+}
+
+// timing: measured counts each plan's wall time (adjustment + solve) as its compute time.
+TEST(PlannerScenarios, MeasuredTimingCountsTheWallTime) {
+  Scenario s = LoadScenario(ScenarioPath("zmp_cinder_block"));
+  s.duration_s = 2.0;
+  s.planning.timing = PlanTiming::kMeasured;
+  const auto sim = RunSim(s);
+  ASSERT_GE(sim->plan_records().size(), 3u);
+  for (const PlanRecord& r : sim->plan_records())
+    EXPECT_NEAR(r.t_ready_s - r.t_request_s, 1e-3 * r.solve_ms, 1e-12) << r.index;
+  EXPECT_FALSE(sim->metrics().fell);
+}
+
 // The NLP fails mid-walk (planning.fail_plan): the robot executes the current plan's safe stop,
 // comes to rest at that plan's final rest point on its nominal path, and stands.
 TEST(PlannerScenarios, NlpFailureMidWalkEndsInTheSafeStop) {
