@@ -1,7 +1,8 @@
 // Simulation: one scenario wired end to end — the MuJoCo robot behind the HAL, the state
 // estimator, the controller and the scoring — advanced one HAL tick at a time in simulated
 // time with every loop at its own rate (DESIGN.md "Rates"). Construction loads and allocates
-// everything; Tick() allocates nothing.
+// everything; Tick() allocates nothing, except the planning loop (planner: zmp_qp | nlp) when
+// it makes a plan, once per gait period, outside the control cycle.
 #pragma once
 
 #include <memory>
