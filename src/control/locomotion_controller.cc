@@ -11,7 +11,7 @@ namespace {
 constexpr double kPlanYawGain_per_s = 2.0;   // heading error to yaw-rate command when tracking a plan
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kGravity_mps2 = 9.81;
-constexpr double kMaxPlanFootholdFeedback_m = 0.06;   // largest capture-point shift of a planned foothold
+constexpr double kMaxPlanFootholdFeedback_m = 0.06;   // largest tracking-error shift of a planned foothold
 }  // namespace
 
 LocomotionController::LocomotionController(const RobotParams& params, const LocomotionConfig& config,
@@ -63,7 +63,7 @@ void LocomotionController::EstimateContacts(const ControlInput& in) {
     const bool before_gait = Standing(i, in.t_s);
     const LegPhase phase = schedule_.Phase(i, in.t_s);
     f.switch_closed = s.contact[i];
-    // Every foot stands until the gait starts.
+    // Every foot stands until the gait starts, and after its last planned step.
     f.scheduled_stance = before_gait || phase.in_stance;
     f.elapsed_s = before_gait ? std::numeric_limits<double>::infinity() : phase.elapsed_s;
     f.remaining_s = before_gait ? std::numeric_limits<double>::infinity() : phase.remaining_s;

@@ -13,7 +13,10 @@
 // and leg force fused), or the raw foot switch when the scenario says `contact_estimator:
 // switch`; contact_probability() reports the fused probability to the state estimator.
 // A straight-line reference (D 2.3) integrates the command into a desired pose; its position
-// is re-anchored on the robot when it drifts more than 0.1 m away (D 4.3.6.1).
+// is re-anchored on the robot when it drifts more than 0.1 m away (D 4.3.6.1). With a
+// trajectory planner (SetPlanTracker, planner: zmp_qp | nlp) the active plan replaces it: the
+// plan's CoM as the reference, its footholds, and standing after each leg's last planned step
+// (the plan's safe stop); docs/planning.md "The planning loop".
 #pragma once
 
 #include <array>
