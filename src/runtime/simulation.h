@@ -1,7 +1,8 @@
 // Simulation: one scenario wired end to end — the MuJoCo robot behind the HAL, the state
 // estimator, the controller and the scoring — advanced one HAL tick at a time in simulated
 // time with every loop at its own rate (DESIGN.md "Rates"). Construction loads and allocates
-// everything; Tick() allocates nothing.
+// everything; Tick() allocates nothing, except the planning loop (planner: zmp_qp | nlp) when
+// it makes a plan, once per gait period, outside the control cycle.
 #pragma once
 
 #include <memory>
@@ -15,6 +16,7 @@
 #include "runtime/estimation_metrics.h"
 #include "runtime/log_buffer.h"
 #include "runtime/plan_record.h"
+#include "runtime/planning_loop.h"
 #include "runtime/rate_divider.h"
 #include "runtime/run_metrics.h"
 #include "runtime/scenario.h"
@@ -46,8 +48,10 @@ class Simulation {
   RunMetrics metrics() const { return metrics_.Finish(); }
   EstimationMetrics estimation_metrics() const { return est_metrics_.Finish(); }
   const StateEstimator& estimator() const { return *estimator_; }
-  // The plans of the trajectory planner (planner: zmp_qp | nlp), in the order they were made.
-  const std::vector<PlanRecord>& plan_records() const { return plan_records_; }
+  // The trajectory planner's loop (planner: zmp_qp | nlp), nullptr on the straight line.
+  const PlanningLoop* planning() const { return planning_.get(); }
+  // Every plan made, in order (empty on the straight line).
+  const std::vector<PlanRecord>& plan_records() const;
   // timing.csv rows: t_s, controller_us (one per controller call).
   bool WriteTimingCsv(const std::string& path) const;
 
@@ -60,9 +64,11 @@ class Simulation {
   RobotParams params_;
   std::unique_ptr<sim::MujocoRobot> robot_;
   std::unique_ptr<StateEstimator> estimator_;
+  std::unique_ptr<PlanTracker> plan_tracker_;   // before controller_, which reads it
   std::unique_ptr<Controller> controller_;
+  std::unique_ptr<PlanningLoop> planning_;
   double controller_rate_hz_ = 700.0;
-  RateDivider estimator_div_, controller_div_, log_div_;
+  RateDivider estimator_div_, controller_div_, log_div_, planner_div_;
   hal::JointCommand command_;
   VelocityCommand velocity_command_;
   std::size_t next_command_ = 0;
@@ -71,7 +77,6 @@ class Simulation {
   LogBuffer log_;
   LoopTimings ctrl_timing_, est_timing_;
   std::vector<float> ctrl_timing_t_;
-  std::vector<PlanRecord> plan_records_;
   long tick_ = 0;
 };
 
