@@ -22,11 +22,12 @@ const char* kHelp =
     "  mpc    10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml),\n"
     "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
     "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
-    "  plan   100 stitched 8-step trot plans (D 3.4.3.2) replayed to the ZMP QP and the\n"
-    "         CoM + footstep NLP, cold and warm, and 20 pace plans to the QP: solve (wall)\n"
-    "         and CPU median / p99 (us), iterations (--samples: the number of trot plans);\n"
-    "         then the depth frames of scenarios/perception_trot.yaml (or --scenario)\n"
-    "         replayed to the elevation-map update and the adjustment of 8 footholds\n"
+    "  plan   the plan problems recorded from closed-loop runs of zmp_cinder_block.yaml (ZMP QP)\n"
+    "         and nlp_obstacle.yaml (NLP, cold and warm), 100 synthetic stitched 8-step trot\n"
+    "         plans (D 3.4.3.2) and 20 pace plans: solve (wall) and CPU median / p99 (us),\n"
+    "         iterations (--samples: the number of synthetic plans); then the depth frames of\n"
+    "         scenarios/nlp_obstacle.yaml (or --scenario) replayed to the elevation-map update\n"
+    "         and the adjustment of 8 footholds\n"
     "  perception  depth frames of the camera on a 0.4 m/s trot (scenarios/perception_trot.yaml),\n"
     "         replayed to the elevation map and the vision footstep adjuster: camera ray\n"
     "         casts, map update (1 frame) and adjustment of 8 footholds, median and p99 (us)\n"
@@ -83,7 +84,7 @@ int BenchCommand(int argc, char** argv) {
     BenchPlanOptions o;
     o.plans = samples > 0 ? samples : o.plans;
     o.perception_scenario =
-        scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/perception_trot.yaml" : scenario;
+        scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/nlp_obstacle.yaml" : scenario;
     o.quiet = as_json;
     status = BenchPlan(o, &json);
   } else if (part == "perception") {

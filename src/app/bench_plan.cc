@@ -18,6 +18,8 @@
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
 #include "plan/zmp_qp.h"
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
 
 namespace alphred::app {
 namespace {
@@ -106,6 +108,31 @@ std::vector<std::unique_ptr<Recorded>> PaceProblems(int count) {
   return out;
 }
 
+// The problems the planning loop solved in a closed-loop run of a scenario (footholds moved
+// by the vision adjuster on the camera's map, warm starts as stitched), as the robot met them.
+bool RecordFromScenario(const std::string& path, std::vector<std::unique_ptr<Recorded>>* out) {
+  std::vector<RecordedPlanProblem> sink;
+  try {
+    Simulation sim(LoadScenario(path));
+    if (!sim.RecordPlanProblems(&sink)) {
+      std::fprintf(stderr, "bench plan: %s has no planner\n", path.c_str());
+      return false;
+    }
+    while (!sim.Done()) sim.Tick();
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return false;
+  }
+  for (const RecordedPlanProblem& p : sink) {
+    auto rec = std::make_unique<Recorded>();
+    rec->problem = p.problem;
+    rec->previous_in_frame = p.warm;
+    rec->has_previous = p.has_warm;
+    out->push_back(std::move(rec));
+  }
+  return !out->empty();
+}
+
 struct CaseTimes {
   std::vector<double> solve_us, cpu_us, iterations;
   int failures = 0;
@@ -142,9 +169,9 @@ int BenchVision(const BenchPlanOptions& o, JsonWriter* json) {
     std::printf("  vision: %zu depth frames (%d x %d) recorded from %s, every case x%d; map %d x %d cells of %.0f mm\n",
                 rec.inputs.size(), rec.width_px, rec.height_px, o.perception_scenario.c_str(), o.repeats, m.size_cells,
                 m.size_cells, 1000 * m.resolution_m);
-    std::printf("  %-7s %-5s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %s\n", "map", "-", "1 frame", "-", r.map_update.median_us,
+    std::printf("  %-7s %-16s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %s\n", "map", "-", "1 frame", "-", r.map_update.median_us,
                 r.map_update.p99_us, "-", "-", "-");
-    std::printf("  %-7s %-5s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %.0f %% moved, %.0f %% no safe cell\n", "adjust",
+    std::printf("  %-7s %-16s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %.0f %% moved, %.0f %% no safe cell\n", "adjust",
                 "-", "8 feet", "-", r.adjust.median_us, r.adjust.p99_us, "-", "-", 100 * r.moved_fraction,
                 100 * r.no_safe_fraction);
   }
@@ -169,9 +196,21 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
   std::vector<std::unique_ptr<Recorded>> recorded;
   if (!Record(o.plans, &recorded)) return 1;
   const std::vector<std::unique_ptr<Recorded>> pace = PaceProblems(std::max(o.plans / 5, 2));
+  std::vector<std::unique_ptr<Recorded>> cinder, obstacle;
+  const std::string dir = std::string(ALPHRED_SOURCE_DIR) + "/scenarios/";
+  if (!RecordFromScenario(dir + "zmp_cinder_block.yaml", &cinder)) return 1;
+  if (!RecordFromScenario(dir + "nlp_obstacle.yaml", &obstacle)) return 1;
   plan::ZmpQpPlanner qp;
   plan::FootstepNlpPlanner nlp;
   const std::vector<PlanBenchCase> cases = {
+      {"zmp_qp", "zmp_cinder_block", &cinder, "dense_ipm", "-",
+       [&](const Recorded& r, ComPlan* out) { return qp.Solve(r.problem, out); }},
+      {"nlp", "nlp_obstacle", &obstacle, "ipopt", "cold",
+       [&](const Recorded& r, ComPlan* out) { return nlp.Solve(r.problem, nullptr, out); }},
+      {"nlp", "nlp_obstacle", &obstacle, "ipopt", "warm",
+       [&](const Recorded& r, ComPlan* out) {
+         return nlp.Solve(r.problem, r.has_previous ? &r.previous_in_frame : nullptr, out);
+       }},
       {"zmp_qp", "trot", &recorded, "dense_ipm", "-",
        [&](const Recorded& r, ComPlan* out) { return qp.Solve(r.problem, out); }},
       {"zmp_qp", "pace", &pace, "dense_ipm", "-",
@@ -187,10 +226,14 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
   int steps = 0;
   for (const plan::FootSchedule& f : p0.feet) steps += f.num_steps;
   if (!o.quiet) {
-    std::printf("bench plan: %d stitched plans of a 0.3 m/s trot (0.25/0.25 s), %d steps each, %.2f s horizon;\n"
-                "  %d pace plans (0.25/0.15 s, 0 .. 0.3 m/s) for the QP; every case x%d\n",
-                o.plans, steps, p0.duration_s, static_cast<int>(pace.size()), o.repeats);
-    std::printf("  %-7s %-5s %-10s %-5s | %17s | %17s | %15s | %s\n", "case", "gait", "solver", "start", "solve_us med/p99",
+    std::printf("bench plan: the problems the planning loop solved in closed-loop runs of\n"
+                "  scenarios/zmp_cinder_block.yaml (%d, ZMP QP) and scenarios/nlp_obstacle.yaml (%d, NLP,\n"
+                "  vision-adjusted footholds, stitched warm starts); and %d synthetic stitched plans of a\n"
+                "  0.3 m/s trot (0.25/0.25 s), %d steps each, %.2f s horizon; %d pace plans (0.25/0.15 s,\n"
+                "  0 .. 0.3 m/s) for the QP; every case x%d\n",
+                static_cast<int>(cinder.size()), static_cast<int>(obstacle.size()), o.plans, steps, p0.duration_s,
+                static_cast<int>(pace.size()), o.repeats);
+    std::printf("  %-7s %-16s %-10s %-5s | %17s | %17s | %15s | %s\n", "case", "gait", "solver", "start", "solve_us med/p99",
                 "cpu_us med/p99", "iters med/p99", "failures");
   }
   auto result = std::make_unique<ComPlan>();
@@ -212,7 +255,7 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
     }
     const Stat ss = Stats(t.solve_us), sc = Stats(t.cpu_us), si = Stats(t.iterations);
     if (!o.quiet) {
-      std::printf("  %-7s %-5s %-10s %-5s | %8.0f %8.0f | %8.0f %8.0f | %7.0f %7.0f | %d\n", c.name.c_str(),
+      std::printf("  %-7s %-16s %-10s %-5s | %8.0f %8.0f | %8.0f %8.0f | %7.0f %7.0f | %d\n", c.name.c_str(),
                   c.gait.c_str(), c.solver.c_str(), c.start.c_str(), ss.median, ss.p99, sc.median, sc.p99, si.median, si.p99,
                   t.failures);
     }

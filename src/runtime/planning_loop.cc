@@ -204,6 +204,12 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
         rec.alpha[f][i] = alpha;
       }
     }
+    if (problem_sink_) {
+      problem_sink_->emplace_back();
+      problem_sink_->back().problem = pb;
+      problem_sink_->back().has_warm = warm != nullptr;
+      if (warm) problem_sink_->back().warm = *warm;
+    }
     result = nlp_ ? nlp_->Solve(pb, warm, &solved_) : qp_->Solve(pb, &solved_);
     if (rec.index == scenario_.planning.fail_plan) result.status = plan::PlanStatus::kSolverFailure;
     ok = result.status == plan::PlanStatus::kSolved;

@@ -47,6 +47,13 @@ struct PlanningStats {
   int safe_stops = 0;     // executions of a plan's safe stop (after a failed or late plan)
 };
 
+// A problem as the loop handed it to its solver, for `alphred bench plan` to replay.
+struct RecordedPlanProblem {
+  plan::PlanProblem problem;   // footholds vision-adjusted, in the plan frame P
+  plan::ComPlan warm;          // the NLP's warm start (the previous plan in this P)
+  bool has_warm = false;
+};
+
 class PlanningLoop {
  public:
   // `gait_start_s`: the controller's schedule origin (LocomotionConfig::gait_start_s);
@@ -65,6 +72,8 @@ class PlanningLoop {
   const perception::ElevationMap& map() const { return map_; }
   // Wall time of each plan (adjustment + solve), ms, in plan order.
   const std::vector<double>& solve_ms() const { return solve_ms_; }
+  // From now on, append every solved problem to `sink` (nullptr: stop). Allocates.
+  void RecordProblems(std::vector<RecordedPlanProblem>* sink) { problem_sink_ = sink; }
 
  private:
   // A plan from the robot's measured state, starting at the first gait-period boundary
@@ -92,6 +101,7 @@ class PlanningLoop {
   std::array<Vec2, kNumLimbs> v_nominal_B_m_{};
   std::array<Vec2, kNumLimbs> hip_B_m_{};
   long last_frame_ = 0;
+  std::vector<RecordedPlanProblem>* problem_sink_ = nullptr;
 
   // The plan being executed (or scheduled next): its spec and solution in its frame P.
   bool have_plan_ = false;

@@ -50,6 +50,12 @@ class Simulation {
   const StateEstimator& estimator() const { return *estimator_; }
   // The trajectory planner's loop (planner: zmp_qp | nlp), nullptr on the straight line.
   const PlanningLoop* planning() const { return planning_.get(); }
+  // Records every problem the planner solves from now on (bench plan); false without one.
+  bool RecordPlanProblems(std::vector<RecordedPlanProblem>* sink) {
+    if (!planning_) return false;
+    planning_->RecordProblems(sink);
+    return true;
+  }
   // Every plan made, in order (empty on the straight line).
   const std::vector<PlanRecord>& plan_records() const;
   // timing.csv rows: t_s, controller_us (one per controller call).

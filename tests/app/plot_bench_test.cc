@@ -118,14 +118,21 @@ TEST_F(Bench, PlanJsonHasPlannerAndVisionCases) {
   const Json* cases = j.Find("cases");
   ASSERT_NE(cases, nullptr) << r.out;
   ASSERT_TRUE(cases->is_array()) << r.out;
-  // zmp_qp trot, zmp_qp pace, nlp cold, nlp warm, then map_update and adjust.
-  ASSERT_EQ(cases->arr.size(), 6u) << r.out;
-  const char* names[] = {"zmp_qp", "zmp_qp", "nlp", "nlp", "map_update", "adjust"};
-  for (std::size_t i = 0; i < 6; ++i) {
+  // Recorded from the scenarios: zmp_qp zmp_cinder_block, nlp nlp_obstacle cold and warm;
+  // synthetic: zmp_qp trot, zmp_qp pace, nlp cold, nlp warm; then map_update and adjust.
+  ASSERT_EQ(cases->arr.size(), 9u) << r.out;
+  const char* names[] = {"zmp_qp", "nlp", "nlp", "zmp_qp", "zmp_qp", "nlp", "nlp", "map_update", "adjust"};
+  const char* gaits[] = {"zmp_cinder_block", "nlp_obstacle", "nlp_obstacle", "trot", "pace", "trot", "trot"};
+  for (std::size_t i = 0; i < 9; ++i) {
     const Json& c = cases->arr[i];
     const Json* name = c.Find("case");
     ASSERT_NE(name, nullptr) << r.out;
     EXPECT_EQ(name->str, names[i]);
+    if (i < 7) {
+      const Json* gait = c.Find("gait");
+      ASSERT_NE(gait, nullptr) << r.out;
+      EXPECT_EQ(gait->str, gaits[i]);
+    }
     const Json* t = c.Find("total_us");
     ASSERT_NE(t, nullptr) << r.out;
     for (const char* k : {"median", "p99"}) {
@@ -135,10 +142,12 @@ TEST_F(Bench, PlanJsonHasPlannerAndVisionCases) {
       EXPECT_GT(v->num, 0.0);
     }
   }
-  const Json* start = cases->arr[3].Find("start");
-  ASSERT_NE(start, nullptr) << r.out;
-  EXPECT_EQ(start->str, "warm");
-  const Json* footholds = cases->arr[5].Find("footholds");
+  for (std::size_t i : {2u, 6u}) {
+    const Json* start = cases->arr[i].Find("start");
+    ASSERT_NE(start, nullptr) << r.out;
+    EXPECT_EQ(start->str, "warm");
+  }
+  const Json* footholds = cases->arr[8].Find("footholds");
   ASSERT_NE(footholds, nullptr) << r.out;
   EXPECT_EQ(footholds->num, 8.0);
   EXPECT_TRUE(fs::is_empty(cwd())) << "bench wrote into its working directory";
