@@ -9,6 +9,7 @@
 #include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
 #include "core/config_error.h"
+#include "core/order_stats.h"
 #include "mpc/mpc_config.h"
 #include "mpc/mpc_solver.h"
 #include "runtime/scenario.h"
@@ -19,18 +20,8 @@ namespace {
 
 constexpr int kRecordHorizon = 16;
 
-struct Stat {
-  double median = 0, p99 = 0;
-};
-
-Stat Stats(std::vector<double> v) {
-  Stat s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.median = v[v.size() / 2];
-  s.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * v.size())) - 1)];
-  return s;
-}
+using Stat = OrderStats;
+Stat Stats(const std::vector<double>& v) { return OrderStatsOf(v); }
 
 // Runs the scenario closed loop and copies every MPC input the controller solved.
 bool Record(const BenchMpcOptions& o, std::vector<mpc::MpcInput>* inputs, std::string* robot_dir) {

@@ -14,6 +14,7 @@
 
 #include "app/bench_perception.h"
 #include "core/config_error.h"
+#include "core/order_stats.h"
 #include "perception/perception_bench.h"
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
@@ -29,18 +30,8 @@ using plan::PlanProblem;
 using plan::PlanResult;
 using plan::PlanStatus;
 
-struct Stat {
-  double median = 0, p99 = 0;
-};
-
-Stat Stats(std::vector<double> v) {
-  Stat s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.median = v[v.size() / 2];
-  s.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * v.size())) - 1)];
-  return s;
-}
+using Stat = OrderStats;
+Stat Stats(const std::vector<double>& v) { return OrderStatsOf(v); }
 
 struct Recorded {
   PlanProblem problem;

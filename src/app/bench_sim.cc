@@ -7,21 +7,13 @@
 #include <vector>
 
 #include "core/config_error.h"
+#include "core/order_stats.h"
 #include "model/leg_kinematics.h"
 #include "model/robot_params.h"
 #include "runtime/scenario.h"
 #include "sim/mujoco_robot.h"
 
 namespace alphred::app {
-namespace {
-
-double Percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size())) - 1);
-  return v[i];
-}
-
-}  // namespace
 
 int BenchSim(const BenchSimOptions& options, JsonWriter* json, bool quiet) {
   Scenario s;

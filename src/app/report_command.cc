@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config_error.h"
 #include "core/json_writer.h"
+#include "core/order_stats.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -45,9 +47,9 @@ struct Row {
 
 // The hip-pitch module torque from the logged joint torques: the knee belt (D 2) makes the
 // joint torques tau_j = T^T tau_m with theta_knee_motor = q_hip_pitch + q_knee, so the hip
-// pitch module gives tau_hp - tau_knee. Percentile q of |tau_m| over every module and log row
-// after the first second, as a fraction of the peak.
-double HipPitchPercentile(const LogBuffer& log, double peak_nm, double q) {
+// pitch module gives tau_hp - tau_knee: |tau_m| over every module and log row after the
+// first second, as a fraction of the peak.
+std::vector<double> HipPitchFractions(const LogBuffer& log, double peak_nm) {
   static const char* const kHp[] = {"tau_limb1_hip_pitch", "tau_limb2_hip_pitch", "tau_limb3_hip_pitch", "tau_limb4_hip_pitch"};
   static const char* const kKn[] = {"tau_limb1_knee", "tau_limb2_knee", "tau_limb3_knee", "tau_limb4_knee"};
   const int t = log.Column("t_s");
@@ -57,10 +59,7 @@ double HipPitchPercentile(const LogBuffer& log, double peak_nm, double q) {
     for (int i = 0; i < kNumLimbs; ++i)
       v.push_back(std::abs(log.value(r, log.Column(kHp[i])) - log.value(r, log.Column(kKn[i]))) / peak_nm);
   }
-  if (v.empty()) return NAN;
-  const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
+  return v;
 }
 
 // Horizontal distance covered over the last window of the log, per second, and the commanded
@@ -89,8 +88,9 @@ Row RunOne(const std::string& dir, const std::string& name, ControllerKind contr
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.m = sim.metrics();
   LastWindow(sim.log(), &r.speed_last_mps, &r.commanded_last_mps);
-  r.hip_pitch_p50 = HipPitchPercentile(sim.log(), sim.params().actuator.peak_torque_nm, 0.50);
-  r.hip_pitch_p95 = HipPitchPercentile(sim.log(), sim.params().actuator.peak_torque_nm, 0.95);
+  const std::vector<double> hip = HipPitchFractions(sim.log(), sim.params().actuator.peak_torque_nm);
+  r.hip_pitch_p50 = hip.empty() ? NAN : Percentile(hip, 0.50);   // nearest rank
+  r.hip_pitch_p95 = hip.empty() ? NAN : Percentile(hip, 0.95);
   return r;
 }
 

@@ -4,15 +4,24 @@
 #include <vector>
 
 #include "core/json_writer.h"
+#include "core/order_stats.h"
 #include "sim/mujoco_errors.h"
 
 namespace alphred::app {
+namespace {
+
+// {"median": .., "p99": .., "max": ..} of a loop's timings, microseconds.
+void WriteTimings(JsonWriter& j, const char* key, const TimingBuffer& t) {
+  double median = 0, p99 = 0, max = 0;
+  t.Stats(&median, &p99, &max);
+  j.Key(key).BeginObject().Key("median").Number(median).Key("p99").Number(p99).Key("max").Number(max).EndObject();
+}
+
+}  // namespace
 
 std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   const RunMetrics m = sim.metrics();
   const Scenario& s = sim.scenario();
-  double median = 0, p99 = 0, max = 0;
-  sim.controller_timings().Stats(&median, &p99, &max);
   const double calls = static_cast<double>(sim.controller_timings().count);
   JsonWriter j;
   j.BeginObject();
@@ -48,17 +57,11 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("name").String(sim.controller().name());
   j.Key("configured_rate_hz").Number(sim.controller_rate_hz());
   j.Key("achieved_rate_hz").Number(m.sim_time_s > 0 ? calls / m.sim_time_s : 0.0);
-  j.Key("cycle_us").BeginObject();
-  j.Key("median").Number(median);
-  j.Key("p99").Number(p99);
-  j.Key("max").Number(max);
-  j.EndObject();
+  WriteTimings(j, "cycle_us", sim.controller_timings());
   j.Key("solver_failures").Int(sim.controller().solver_failures());
   if (const TimingBuffer* solve = sim.controller().solve_timings()) {
-    double sm = 0, sp = 0, sx = 0;
-    solve->Stats(&sm, &sp, &sx);
     j.Key("solves").Int(static_cast<long long>(solve->count));
-    j.Key("solve_us").BeginObject().Key("median").Number(sm).Key("p99").Number(sp).Key("max").Number(sx).EndObject();
+    WriteTimings(j, "solve_us", *solve);
   }
   j.Key("safe_stand").Bool(sim.controller().in_safe_stand());
   j.EndObject();
@@ -68,11 +71,8 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
     j.Key("plans_failed").Int(p->stats().plans_failed);
     j.Key("plans_late").Int(p->stats().plans_late);
     j.Key("safe_stops").Int(p->stats().safe_stops);
-    std::vector<double> ms = p->solve_ms();
-    std::sort(ms.begin(), ms.end());
-    const double med = ms.empty() ? 0.0 : ms[ms.size() / 2];
-    const double mx = ms.empty() ? 0.0 : ms.back();
-    j.Key("plan_solve_ms").BeginObject().Key("median").Number(med).Key("max").Number(mx).EndObject();
+    const OrderStats ms = OrderStatsOf(p->solve_ms());
+    j.Key("plan_solve_ms").BeginObject().Key("median").Number(ms.median).Key("max").Number(ms.max).EndObject();
   }
   j.Key("estimator").String(ToString(s.estimator));
   const EstimationMetrics e = sim.estimation_metrics();
@@ -85,9 +85,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("yaw_drift_rad").Number(e.yaw_drift_rad);
   j.Key("nees_mean").Number(e.nees_mean);
   j.Key("nees_dof").Int(9);
-  double em = 0, ep = 0, ex = 0;
-  sim.estimator_timings().Stats(&em, &ep, &ex);
-  j.Key("cycle_us").BeginObject().Key("median").Number(em).Key("p99").Number(ep).Key("max").Number(ex).EndObject();
+  WriteTimings(j, "cycle_us", sim.estimator_timings());
   j.EndObject();
   j.Key("contact_estimator").String(ToString(s.contact_estimator));
   {

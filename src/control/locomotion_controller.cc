@@ -71,12 +71,15 @@ void LocomotionController::EstimateContacts(const ControlInput& in) {
     f.qd_radps = s.qd_radps.segment<3>(3 * i);
     f.tau_nm = s.tau_nm.segment<3>(3 * i);
     f.wing_rad = s.wing_rad[i];
-    // The ground plane of the last cycle under where the foot is now.
-    const Vec3 p_WF = x.p_WB_m + ci.R_WB * kinematics_.FootPosition(i, f.q_rad);
-    f.ground_z_W_m = state_.GroundAt(p_WF.head<2>());
-    // Tracking a plan: the terrain under the foothold the plan (the map) says the foot is
-    // on or landing on, so a foot stepping up onto a block is in contact there.
-    if (state_.tracker) f.ground_z_W_m = state_.tracker->FootholdZ(in.t_s, i) - params_.foot_radius_m;
+    if (state_.tracker) {
+      // Tracking a plan: the terrain under the foothold the plan (the map) says the foot is
+      // on or landing on, so a foot stepping up onto a block is in contact there.
+      f.ground_z_W_m = state_.tracker->FootholdZ(in.t_s, i) - params_.foot_radius_m;
+    } else {
+      // The ground plane of the last cycle under where the foot is now.
+      const Vec3 p_WF = x.p_WB_m + ci.R_WB * kinematics_.FootPosition(i, f.q_rad);
+      f.ground_z_W_m = state_.GroundAt(p_WF.head<2>());
+    }
   }
   const ContactEstimates& e = contact_estimator_.Update(ci);
   for (int i = 0; i < kNumLimbs; ++i)

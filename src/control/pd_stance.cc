@@ -73,9 +73,13 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
   const double height_shift_m = pose_height_m_ - s.height_des_m;   // higher body: feet lower in B
   const double yaw_moment_nm = std::clamp(config_.kd_yaw_rate_nmsprad * (s.command.yaw_rate_radps - s.w_B_radps.z()),
                                           -config_.max_yaw_moment_nm, config_.max_yaw_moment_nm);
+  std::array<Vec3, kNumLimbs> p_BF{};   // stance feet, body frame
   double sum_r2 = 0.0;
-  for (int i = 0; i < kNumLimbs; ++i)
-    if (s.limb[i]->output().stance_owned) sum_r2 += kin.FootPosition(i, s.q[i]).head<2>().squaredNorm();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!s.limb[i]->output().stance_owned) continue;
+    p_BF[i] = kin.FootPosition(i, s.q[i]);
+    sum_r2 += p_BF[i].head<2>().squaredNorm();
+  }
 
   for (int i = 0; i < kNumLimbs; ++i) {
     PdLegOutput& leg = legs_[i];
@@ -84,7 +88,7 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
       continue;
     }
     const Vec3& q = s.q[i];
-    const Vec3 p = kin.FootPosition(i, q);
+    const Vec3& p = p_BF[i];
     const Mat3 J = kin.Jacobian(i, q);
     const Vec3 pd = J * s.qd[i];
     if (!leg.active) {

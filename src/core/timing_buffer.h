@@ -3,9 +3,10 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <vector>
+
+#include "core/order_stats.h"
 
 namespace alphred {
 
@@ -21,15 +22,10 @@ struct TimingBuffer {
   // Median, p99 and max in microseconds of the kept samples (0 without samples). Allocates.
   void Stats(double* median, double* p99, double* max) const {
     const std::size_t n = std::min(count, us.size());
-    if (n == 0) {
-      *median = *p99 = *max = 0.0;
-      return;
-    }
-    std::vector<float> v(us.begin(), us.begin() + static_cast<long>(n));
-    std::sort(v.begin(), v.end());
-    *median = v[n / 2];
-    *p99 = v[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1)];
-    *max = v.back();
+    const OrderStats s = OrderStatsOf(std::vector<float>(us.begin(), us.begin() + static_cast<long>(n)));
+    *median = s.median;
+    *p99 = s.p99;
+    *max = s.max;
   }
 };
 

@@ -3,17 +3,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
+
+#include "core/order_stats.h"
 
 namespace alphred::perception {
 
 TimingStats Summarize(std::vector<double> us) {
+  const OrderStats o = OrderStatsOf(std::move(us));
   TimingStats s;
-  s.samples = static_cast<int>(us.size());
-  if (us.empty()) return s;
-  std::sort(us.begin(), us.end());
-  const std::size_t n = us.size();
-  s.median_us = us[n / 2];
-  s.p99_us = us[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(n))) - 1)];
+  s.samples = static_cast<int>(o.samples);
+  s.median_us = o.median;
+  s.p99_us = o.p99;
   return s;
 }
 
