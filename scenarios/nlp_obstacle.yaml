@@ -15,7 +15,6 @@ controller: mpc
 mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: true, rate_hz: 250}
 planner: nlp
 planning: {timing: fixed, latency_s: 0.05}
-estimator: ground_truth
 terrain:
   - {type: box, pos: [1.65, 0.0, 0.02], size: [0.5, 1.2, 0.04]}
 camera: {}

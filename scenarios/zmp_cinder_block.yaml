@@ -13,7 +13,6 @@ controller: mpc
 mpc: {horizon: 10, dt_s: 0.03, form: direct, swing_dynamics: true, rate_hz: 250}
 planner: zmp_qp
 planning: {timing: fixed, latency_s: 0.05}
-estimator: ground_truth
 terrain:
   - {type: box, pos: [1.6, 0.0, 0.07], size: [1.2, 1.4, 0.14]}
 camera: {}

@@ -1,6 +1,7 @@
 #include "plan/gait_problem.h"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 #include "core/config_error.h"
@@ -61,6 +62,22 @@ PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec) {
   pb.z0_P_m = spec.com_height_m + z_sum / kNumLimbs;
   ValidatePlanProblem(pb);
   return pb;
+}
+
+bool FitRestPointToFinalFootholds(PlanProblem* pb, double margin_m) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec2 lo = Vec2::Constant(-kInf), hi = Vec2::Constant(kInf);
+  for (int j = 0; j < kNumLimbs; ++j) {
+    const FootSchedule& f = pb->feet[j];
+    // D (3.17): |p_j - r - v_j| <= r_xy, so r in [p_j - v_j - r_xy, p_j - v_j + r_xy].
+    const Vec2 centre = f.Foothold(f.num_steps).head<2>() - pb->v_nominal_P_m[j];
+    const Vec2 half = pb->kinematic_half_box_m - Vec2::Constant(margin_m);
+    lo = lo.cwiseMax(centre - half);
+    hi = hi.cwiseMin(centre + half);
+  }
+  if ((lo.array() > hi.array()).any()) return false;
+  pb->rf_P_m = pb->rf_P_m.cwiseMax(lo).cwiseMin(hi);
+  return true;
 }
 
 }  // namespace alphred::plan

@@ -38,6 +38,15 @@ struct GaitPlanSpec {
 // Throws ConfigError (file "plan") on a bad spec or a problem ValidatePlanProblem rejects.
 PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec);
 
+// The plan ends at rest over its final footholds (D 3.4.3.2), which must each lie in the
+// kinematic box D (3.17) around the final CoM. Once the vision has moved footholds (one held
+// back at an edge, say), the nominal rest point r_f can leave a final foothold's box, and then
+// no CoM path exists: this moves r_f, per axis, to the nearest point of the boxes'
+// intersection shrunk by `margin_m` (the final foothold of foot j is its last step, or p0
+// without steps). Returns false and leaves r_f when the intersection is empty (the footholds
+// themselves are out of reach of one another: the plan fails and the robot stops safely).
+bool FitRestPointToFinalFootholds(PlanProblem* problem, double margin_m);
+
 // The plan after `prev` (solved from `spec`) stitched at t_s1 = prev.FirstStepsDone_s()
 // (D 3.4.3.2): the new frame N sits at the nominal trajectory's point r0 + v_cmd t_s1 with
 // the same heading; `next` is `spec` at schedule time t0 + t_s1 with the CoM state and the

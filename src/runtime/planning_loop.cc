@@ -25,6 +25,9 @@ constexpr double kRestBeforeReplanS = 0.2;     // after a safe stop, before plan
 // pulls the free feet towards the trot's diagonal (up to 0.15 m inwards), a stance the
 // controllers and the legs' reach handle badly; this keeps them near the nominal stance.
 constexpr double kMinNlpAlpha = 0.5;
+// Inside the final footholds' kinematic boxes D (3.17) by this much, m, when the rest point
+// of a plan has to move (plan::FitRestPointToFinalFootholds).
+constexpr double kRestPointMargin_m = 0.01;
 
 // Plans start at contact events of the schedule; evaluated exactly there, the schedule's
 // phase may land on either side in the last bit. Schedule time rounded to the microsecond
@@ -204,6 +207,9 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
         rec.alpha[f][i] = alpha;
       }
     }
+    // A foothold the vision held back (at an edge) can leave the nominal rest point out of
+    // its reach: end the plan where the final stance can hold the CoM.
+    plan::FitRestPointToFinalFootholds(&pb, kRestPointMargin_m);
     if (problem_sink_) {
       problem_sink_->emplace_back();
       problem_sink_->back().problem = pb;

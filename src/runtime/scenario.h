@@ -9,6 +9,7 @@
 #include "control/pd_stance.h"
 #include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
+#include "mpc/mpc_config.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
 
@@ -66,6 +67,7 @@ struct MpcConfig {
   // QP backend of the direct form (the indirect form always condenses onto our dense
   // solver). IPOPT is the reference: correct but ~1000x slower, for comparisons.
   MpcBackend backend = MpcBackend::kRiccati;
+  mpc::MpcWeights weights;   // `weights: {theta, position, omega, velocity, force}`, D Table 4.1 by default
 };
 
 struct PdConfig {

@@ -102,6 +102,13 @@ double NonNegative(const YamlMap& m, const std::string& key, double fallback) {
 }
 
 // [roll, pitch] or [x, y] gain pairs.
+Vec3 NonNegative3(const YamlMap& m, const std::string& key, const Vec3& fallback) {
+  const std::array<double, 3> v = m.Doubles<3>(key, {fallback.x(), fallback.y(), fallback.z()});
+  for (double x : v)
+    if (!(x >= 0.0)) m.Fail(key, "must not be negative, got " + Num(x));
+  return Vec3(v[0], v[1], v[2]);
+}
+
 Vec2 NonNegative2(const YamlMap& m, const std::string& key, const Vec2& fallback) {
   const std::array<double, 2> v = m.Doubles<2>(key, {fallback.x(), fallback.y()});
   for (double x : v)
@@ -215,6 +222,15 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
   c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
   c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
+  if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
+    alphred::mpc::MpcWeights& q = c.weights;
+    q.theta = NonNegative3(*w, "theta", q.theta);
+    q.position = NonNegative3(*w, "position", q.position);
+    q.omega = NonNegative3(*w, "omega", q.omega);
+    q.velocity = NonNegative3(*w, "velocity", q.velocity);
+    q.force = Positive(*w, "force", q.force);
+    w->Finish();
+  }
   m.Finish();
   return c;
 }
@@ -452,6 +468,8 @@ Scenario LoadScenario(const std::string& path) {
 
   if (const auto ground = top.Map("ground")) {
     s.ground.friction = Positive(*ground, "friction", s.ground.friction);
+    s.ground.contact_time_constant_s = Positive(*ground, "contact_time_constant_s", s.ground.contact_time_constant_s);
+    s.ground.contact_damping_ratio = Positive(*ground, "contact_damping_ratio", s.ground.contact_damping_ratio);
     ground->Finish();
   }
   for (const YamlMap& item : top.MapList("terrain")) s.terrain.push_back(ReadTerrainItem(item));

@@ -95,7 +95,10 @@ std::string ArenaXml(const std::string& robot_file_name, const std::vector<Terra
   std::ostringstream x;
   x.precision(17);
   // Terrain geoms: contype 0 / conaffinity 1 so they touch the robot but not each other;
-  // priority 1 so their friction (the scenario's) is used against robot geoms.
+  // priority 1 so their friction and solref (the scenario's) are used against robot geoms.
+  std::ostringstream solref;
+  solref.precision(17);
+  solref << " solref=\"" << ground.contact_time_constant_s << " " << ground.contact_damping_ratio << "\"";
   x << "<mujoco model=\"arena\">\n"
     << "  <include file=\"" << robot_file_name << "\"/>\n"
     << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/><quality shadowsize=\"2048\"/></visual>\n"
@@ -107,13 +110,13 @@ std::string ArenaXml(const std::string& robot_file_name, const std::vector<Terra
     << "  <worldbody>\n"
     << "    <light name=\"sun\" pos=\"0 0 6\" dir=\"0 0 -1\" directional=\"true\" diffuse=\".8 .8 .8\"/>\n"
     << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 0.05\" material=\"grid\" contype=\"0\" conaffinity=\"1\""
-    << " priority=\"1\" friction=\"" << ground.friction << " 0.005 0.0001\"/>\n";
+    << " priority=\"1\"" << solref.str() << " friction=\"" << ground.friction << " 0.005 0.0001\"/>\n";
   int i = 0;
   for (const TerrainBox& b : boxes) {
     x << "    <geom name=\"terrain" << i++ << "\" type=\"box\" pos=\"" << b.pos_W_m[0] << " " << b.pos_W_m[1]
       << " " << b.pos_W_m[2] << "\" size=\"" << b.half_size_m[0] << " " << b.half_size_m[1] << " "
       << b.half_size_m[2] << "\" euler=\"0 " << b.pitch_rad << " 0\" contype=\"0\" conaffinity=\"1\""
-      << " priority=\"1\" friction=\"" << ground.friction << " 0.005 0.0001\" rgba=\".55 .5 .45 1\"/>\n";
+      << " priority=\"1\"" << solref.str() << " friction=\"" << ground.friction << " 0.005 0.0001\" rgba=\".55 .5 .45 1\"/>\n";
   }
   x << "  </worldbody>\n</mujoco>\n";
   return x.str();

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/config_error.h"
+#include "plan/gait_problem.h"
 #include "plan_test_problems.h"
 
 namespace alphred::plan {
@@ -114,6 +116,49 @@ TEST(ZmpQp, AccelerationCostSmoothsPaceTransition) {
   RecordProperty("plan_peak_accel_with_cost_mps2", std::to_string(testing::PeakAccel(with_cost)));
   RecordProperty("plan_peak_accel_without_cost_mps2", std::to_string(testing::PeakAccel(without_cost)));
   EXPECT_LT(peak_with, 0.8 * peak_without) << peak_with << " vs " << peak_without;
+}
+
+// A final foothold held back (as the vision does at an edge) leaves the nominal rest point
+// outside its kinematic box D (3.17): no CoM path exists until the rest point moves into
+// the final footholds' reach.
+TEST(ZmpQp, RestPointFollowsAHeldBackFinalFoothold) {
+  PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.4));
+  // A foot of the last pair to land: r_f lies 0.05 m ahead of its box centre (half a stance
+  // at 0.4 m/s); held 0.12 m short, r_f is 0.02 m beyond the 0.15 m half box.
+  int late = 0;
+  for (int j = 1; j < kNumLimbs; ++j)
+    if (pb.feet[j].steps[pb.feet[j].num_steps - 1].touchdown_s > pb.feet[late].steps[pb.feet[late].num_steps - 1].touchdown_s)
+      late = j;
+  FootSchedule& f3 = pb.feet[late];
+  f3.steps[f3.num_steps - 1].p_P_m.x() -= 0.12;
+  ZmpQpPlanner planner;
+  ComPlan plan;
+  ASSERT_EQ(planner.Solve(pb, &plan).status, PlanStatus::kInfeasible);
+  const Vec2 rf_nominal = pb.rf_P_m;
+  const double margin = 0.01;
+  ASSERT_TRUE(FitRestPointToFinalFootholds(&pb, margin));
+  for (int j = 0; j < kNumLimbs; ++j) {
+    const FootSchedule& f = pb.feet[j];
+    const Vec2 d = f.Foothold(f.num_steps).head<2>() - pb.rf_P_m - pb.v_nominal_P_m[j];
+    EXPECT_LE(std::abs(d.x()), pb.kinematic_half_box_m.x() - margin + 1e-12) << "foot " << j;
+    EXPECT_LE(std::abs(d.y()), pb.kinematic_half_box_m.y() - margin + 1e-12) << "foot " << j;
+  }
+  // The nearest such point: x moves back to the held foot's box edge, y stays.
+  const Vec2 held = f3.Foothold(f3.num_steps).head<2>() - pb.v_nominal_P_m[late];
+  EXPECT_NEAR(pb.rf_P_m.x(), held.x() + pb.kinematic_half_box_m.x() - margin, 1e-12);
+  EXPECT_EQ(pb.rf_P_m.y(), rf_nominal.y());
+  ASSERT_EQ(planner.Solve(pb, &plan).status, PlanStatus::kSolved);
+  ExpectFeasible(pb, plan);
+  EXPECT_NEAR(plan.Sample(pb.duration_s).p_PC_m.x(), pb.rf_P_m.x(), 1e-9);
+}
+
+TEST(ZmpQp, RestPointStaysWhenTheFinalFootholdsCannotShareACom) {
+  PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.4));
+  pb.feet[0].steps[pb.feet[0].num_steps - 1].p_P_m.x() += 0.2;
+  pb.feet[1].steps[pb.feet[1].num_steps - 1].p_P_m.x() -= 0.2;   // 0.4 m apart: boxes 0.3 m long
+  const Vec2 rf = pb.rf_P_m;
+  EXPECT_FALSE(FitRestPointToFinalFootholds(&pb, 0.01));
+  EXPECT_EQ(pb.rf_P_m, rf);
 }
 
 TEST(ZmpQp, ReportsTooLongPlans) {

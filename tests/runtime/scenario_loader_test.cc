@@ -130,6 +130,8 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_EQ(s.seed, 42u);
   EXPECT_EQ(s.start, StartPose::kLying);
   EXPECT_DOUBLE_EQ(s.ground.friction, 0.6);
+  EXPECT_DOUBLE_EQ(s.ground.contact_time_constant_s, 0.008);
+  EXPECT_DOUBLE_EQ(s.ground.contact_damping_ratio, 0.9);
   ASSERT_EQ(s.terrain.size(), 1u);
   EXPECT_EQ(s.terrain[0].type, sim::TerrainType::kSlope);
   EXPECT_DOUBLE_EQ(s.terrain[0].x_m, -1.0);
@@ -145,6 +147,11 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_EQ(s.mpc.form, MpcForm::kIndirect);
   EXPECT_FALSE(s.mpc.swing_dynamics);
   EXPECT_DOUBLE_EQ(s.mpc.rate_hz, 300.0);
+  EXPECT_EQ(s.mpc.weights.theta, Vec3(2, 3, 4));
+  EXPECT_EQ(s.mpc.weights.position, Vec3(5, 6, 7));
+  EXPECT_EQ(s.mpc.weights.omega, Vec3(0.1, 0.2, 0.3));
+  EXPECT_EQ(s.mpc.weights.velocity, Vec3(0.4, 0.5, 0.6));
+  EXPECT_DOUBLE_EQ(s.mpc.weights.force, 2e-6);
   EXPECT_EQ(s.pd.mode, PdOutput::kPosition);
   EXPECT_DOUBLE_EQ(s.pd.rate_hz, 500.0);
   EXPECT_EQ(s.planner, PlannerKind::kNlp);
@@ -221,6 +228,8 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.seed, d.seed);
   EXPECT_EQ(s.start, d.start);
   EXPECT_DOUBLE_EQ(s.ground.friction, d.ground.friction);
+  EXPECT_DOUBLE_EQ(s.ground.contact_time_constant_s, d.ground.contact_time_constant_s);
+  EXPECT_EQ(s.mpc.weights.theta, d.mpc.weights.theta);
   EXPECT_TRUE(s.terrain.empty());
   EXPECT_EQ(s.mode, d.mode);
   EXPECT_EQ(s.gait.name, d.gait.name);
@@ -474,6 +483,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"terrain_negative_size", "terrain[0].size", "every size must be positive, got -1"},
         BadCase{"terrain_item_not_map", "terrain[0]", "expected a mapping, got 'box'"},
         BadCase{"friction_zero", "ground.friction", "must be positive, got 0"},
+        BadCase{"contact_time_constant_zero", "ground.contact_time_constant_s", "must be positive, got 0"},
+        BadCase{"mpc_weight_negative", "mpc.weights.theta", "must not be negative, got -1"},
+        BadCase{"mpc_weight_unknown", "mpc.weights.roll", "unknown key"},
         BadCase{"horizon_too_long", "mpc.horizon", "value 21 out of range [1, 20]"},
         BadCase{"rate_zero", "planner_rate_hz", "must be positive, got 0"},
         BadCase{"planning_unknown_timing", "planning.timing", "unknown value 'wall' (expected fixed | measured)"},

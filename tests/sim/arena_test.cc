@@ -134,5 +134,24 @@ TEST_F(ArenaTest, TerrainFrictionWinsAndCastersAreFrictionless) {
   EXPECT_EQ(m_->geom_condim[caster], 1);
 }
 
+// The plane and the terrain carry the scenario's soft-contact parameters; with priority 1
+// above the feet, MuJoCo uses theirs for every foot contact.
+TEST_F(ArenaTest, TerrainCarriesTheContactTimeConstant) {
+  GroundConfig g;
+  g.contact_time_constant_s = 0.007;
+  g.contact_damping_ratio = 0.8;
+  TerrainItem box;
+  box.type = TerrainType::kBox;
+  box.pos_W_m = {1.0, 0.0, 0.05};
+  box.size_m = {0.4, 0.4, 0.1};
+  m_.reset(LoadArena(kRobot, {box}, g));
+  for (const char* name : {"ground", "terrain0"}) {
+    const int id = mj_name2id(m_.get(), mjOBJ_GEOM, name);
+    ASSERT_GE(id, 0) << name;
+    EXPECT_DOUBLE_EQ(m_->geom_solref[mjNREF * id], 0.007) << name;
+    EXPECT_DOUBLE_EQ(m_->geom_solref[mjNREF * id + 1], 0.8) << name;
+  }
+}
+
 }  // namespace
 }  // namespace alphred::sim

@@ -5,13 +5,14 @@ robot: ../../../robots/alphred2_heavy_feet
 duration_s: 12.5
 seed: 42
 start: lying
-ground: {friction: 0.6}
+ground: {friction: 0.6, contact_time_constant_s: 0.008, contact_damping_ratio: 0.9}
 terrain:
   - {type: slope, x: -1.0, angle_deg: -10, length_m: 1.5}
 mode: tripod
 gait: {name: flying_trot, stance_s: 0.2, swing_s: 0.3}
 controller: pd
-mpc: {horizon: 20, dt_s: 0.02, form: indirect, swing_dynamics: false, rate_hz: 300}
+mpc: {horizon: 20, dt_s: 0.02, form: indirect, swing_dynamics: false, rate_hz: 300,
+      weights: {theta: [2, 3, 4], position: [5, 6, 7], omega: [0.1, 0.2, 0.3], velocity: [0.4, 0.5, 0.6], force: 2e-6}}
 pd: {mode: position, rate_hz: 500}
 planner: nlp
 planning: {timing: measured, latency_s: 0.12, fail_plan: 3, restart_after_stop: false}

@@ -1,0 +1,2 @@
+robot: alphred2
+ground: {contact_time_constant_s: 0}

@@ -1,0 +1,2 @@
+robot: alphred2
+mpc: {weights: {roll: 1}}
