@@ -103,7 +103,7 @@ std::array<double, kNumLimbs> LocomotionController::contact_probability() const 
 // through where the four feet last stood (a foot counts while stance-owned and in contact),
 // relative to the start, low-passed so that each touchdown moves the reference smoothly.
 // With the feet nearly on a line (they never are in ALPHRED-2's stances) only the height
-// is kept.
+// is kept; with the feet off one plane (max_ground_fit_residual_m) the slope is held.
 void LocomotionController::UpdateGround(double dt) {
   LocomotionState& st = state_;
   Vec2 c = Vec2::Zero();
@@ -121,10 +121,16 @@ void LocomotionController::UpdateGround(double dt) {
     r += d * (stance_foot_W_m_[i].z() - start_foot_z_W_m_ - z_mean);
   }
   const Vec2 slope = A.determinant() > 1e-4 ? Vec2(A.ldlt().solve(r)) : Vec2::Zero();
-  const double z_body = z_mean + slope.dot(st.p_WB_m.head<2>() - c);
+  double residual = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec2 d = stance_foot_W_m_[i].head<2>() - c;
+    residual = std::max(residual, std::abs(stance_foot_W_m_[i].z() - start_foot_z_W_m_ - z_mean - slope.dot(d)));
+  }
+  const bool planar = residual <= config_.max_ground_fit_residual_m;
+  const double z_body = z_mean + (planar ? slope : st.ground_slope_W).dot(st.p_WB_m.head<2>() - c);
   const double a = std::min(1.0, dt / config_.ground_filter_s);
   st.ground_z_W_m += a * (z_body - st.ground_z_W_m);
-  st.ground_slope_W += a * (slope - st.ground_slope_W);
+  if (planar) st.ground_slope_W += a * (slope - st.ground_slope_W);
   // The slope in the heading frame: rising ahead (+x) means nose up, pitch < 0 (Ry lowers
   // +x for pitch > 0); rising to the left (+y) means roll > 0 (Rx lifts +y).
   const double yaw = YawOf(st.R_WB);

@@ -122,6 +122,10 @@ struct LocomotionConfig {
   double damping_kd_nms_per_rad = 2.0;
   double ground_filter_s = 0.1;           // time constant of the ground-height estimate
   double max_terrain_tilt_rad = 0.35;    // largest roll / pitch the body takes from the ground
+  // Feet that do not lie on one plane (a step under one foot of a pair, a trot half-way down
+  // a block) give a fitted tilt that is not the ground's: while a foot sits further than this
+  // from the fitted plane, the slope (and so the terrain roll / pitch) is held.
+  double max_ground_fit_residual_m = 0.01;
   ContactSource contact_source = ContactSource::kFused;
   ContactEstimatorConfig contact;
 };

@@ -21,6 +21,7 @@ const char* ToString(FootholdStatus s) {
     case FootholdStatus::kKept: return "kept";
     case FootholdStatus::kMoved: return "moved";
     case FootholdStatus::kNoSafeCell: return "no_safe_cell";
+    case FootholdStatus::kUnseen: return "unseen";
     case FootholdStatus::kBadInput: return "bad_input";
   }
   return "?";
@@ -127,6 +128,10 @@ FootholdResult FootholdAdjuster::Adjust(const ElevationMap& map, const FootholdR
       safe_[slot] = -1;
     }
   const auto e = static_cast<float>(c.edge_height_m);
+  // kUnseen's test: the known heights within the search radius span less than a step (an
+  // unseen patch beside a rim, the floor seen beyond it, is a drop, not level ground).
+  const int r_search = Cells(c.search_radius_m, res_) + 1;
+  float h_min = std::numeric_limits<float>::infinity(), h_max = -h_min;
   for (int dy = -r_edge_; dy <= r_edge_; ++dy)
     for (int dx = -r_edge_; dx <= r_edge_; ++dx) {
       const auto slot = static_cast<std::size_t>(Slot(dx, dy));
@@ -136,6 +141,10 @@ FootholdResult FootholdAdjuster::Adjust(const ElevationMap& map, const FootholdR
         const float h = h_[slot];
         for (int s : {Slot(dx + 1, dy), Slot(dx - 1, dy), Slot(dx, dy + 1), Slot(dx, dy - 1)})
           if (known_[static_cast<std::size_t>(s)] && std::abs(h_[static_cast<std::size_t>(s)] - h) > e) edge = 1;
+        if (std::abs(dx) <= r_search && std::abs(dy) <= r_search) {
+          h_min = std::min(h_min, h);
+          h_max = std::max(h_max, h);
+        }
       }
       edge_[slot] = edge;
     }
@@ -188,6 +197,7 @@ FootholdResult FootholdAdjuster::Adjust(const ElevationMap& map, const FootholdR
   if (!found) {
     const auto centre = static_cast<std::size_t>(Slot(0, 0));
     if (known_[centre]) out.p_W_m.z() = h_[centre] + c.foot_radius_m;
+    else if (!(h_max - h_min > e)) out.status = FootholdStatus::kUnseen;   // also: nothing known near
     return out;
   }
   out.p_W_m = best_p;

@@ -16,7 +16,8 @@
 // A candidate must also be within reach, |p_c - p_hip| <= reach (p_c = (x_c, h_c + r_foot),
 // the foot-sphere centre), and within search_radius of the nominal foothold.
 // Result: the nominal itself (x, y kept, z from the map) when its cell is a safe candidate;
-// else the centre of the safe candidate closest to it in x-y (kMoved); else kNoSafeCell.
+// else the centre of the safe candidate closest to it in x-y (kMoved); else kNoSafeCell, or
+// kUnseen when nothing near has been seen to step (the caller may then assume it is level).
 // Score, from the clearance C of the result (x-y distance from its cell to the nearest
 // unsafe cell, >= one cell):
 //   alpha = clamp(1 - (C - res) / (alpha_radius - res), 0, 1)
@@ -66,6 +67,9 @@ enum class FootholdStatus {
   kKept,         // the nominal is safe: x, y unchanged
   kMoved,        // moved to the closest safe cell
   kNoSafeCell,   // nothing safe within reach and search radius: nominal returned, alpha 1
+  kUnseen,       // as kNoSafeCell, but the nominal's cell is unknown and the known cells
+                 // within the search radius span less than edge_height: ground not seen yet
+                 // (under the robot at the start), not a drop; nominal returned, alpha 1
   kBadInput,     // non-finite request, reach <= 0, or a map of another resolution
 };
 const char* ToString(FootholdStatus s);

@@ -144,6 +144,17 @@ void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityComman
   const Vec2 origin_W = origin_W_ + Rot(yaw_W_, spec_.nominal_origin_P_m + spec_.v_cmd_P_mps * t_s1);
   next.v_cmd_P_mps = CommandInP(x, cmd);
   next.t0_s = EventTime(next.t0_s);
+  // Beyond D: the next plan starts from the current plan's state at t_s1 plus the robot's
+  // tracking error now. From the plan's state alone (D 3.4.3.2) nothing steers an error
+  // back: a trot's stance forces have little lateral authority, and a small steady push
+  // (the 0.06 m/s^2 of gravity a 6 mrad tilt estimate puts sideways) walked the robot off its
+  // plans by 7 cm in 4 s until it fell. With the error in the initial state, each plan's CoM
+  // path (and the NLP's free footholds) bring the robot back.
+  if (tracker_->active()) {
+    const PlanReference r = tracker_->Sample(t_s);
+    next.r0_P_m += Rot(-yaw_W_, (x.p_WB_m - r.p_W_m).head<2>());
+    next.v0_P_mps += Rot(-yaw_W_, (x.v_WB_mps - r.v_W_mps).head<2>());
+  }
   if (!SolveAndSchedule(t_s, next, origin_W, t_start_s_ + t_s1, nlp_ ? &warm_ : nullptr)) {
     stopping_ = true;   // the current plan runs on into its safe stop
     ++stats_.safe_stops;
@@ -196,6 +207,12 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
           if (r.status == perception::FootholdStatus::kKept || r.status == perception::FootholdStatus::kMoved) {
             p_W = r.p_W_m;
             alpha = r.alpha;
+          } else if (r.status == perception::FootholdStatus::kNoSafeCell) {
+            // Nothing safe in reach (the unseen floor behind an edge, say): the foot steps in
+            // place rather than onto ground nobody has seen; a later plan, made closer, sees it.
+            // (kUnseen, ground not seen yet with no step near: the nominal, level.)
+            const Vec3& from_P = i == 0 ? foot.p0_P_m : foot.steps[i - 1].p_P_m;
+            p_W << to_W(from_P.head<2>()), from_P.z();
           }
         }
         step.p_P_m << to_P(p_W.head<2>()), p_W.z();

@@ -121,13 +121,34 @@ TEST(FootholdAdjuster, UnknownCellsAreUnsafe) {
   ASSERT_EQ(r.status, FootholdStatus::kMoved);
   EXPECT_NEAR(r.p_W_m.x(), 0.95, 1e-9);
   EXPECT_GE(r.alpha, 0.8);
-  // Deep in the unknown (more than the 0.15 m search radius from known ground): nothing safe.
+  // Deep in the unknown (more than the 0.15 m search radius from known ground): nothing safe,
+  // and no step seen near: not seen yet.
   r = adjuster.Adjust(map, Request(1.2, 0.0));
-  EXPECT_EQ(r.status, FootholdStatus::kNoSafeCell);
+  EXPECT_EQ(r.status, FootholdStatus::kUnseen);
   EXPECT_EQ(r.alpha, 1.0);
   // An empty map has no safe cell anywhere.
   ElevationMap empty(NoiseFree());
-  EXPECT_EQ(adjuster.Adjust(empty, Request(0.1, 0.1)).status, FootholdStatus::kNoSafeCell);
+  EXPECT_EQ(adjuster.Adjust(empty, Request(0.1, 0.1)).status, FootholdStatus::kUnseen);
+}
+
+TEST(FootholdAdjuster, UnseenGroundBehindAnEdgeIsNoSafeCell) {
+  // A 0.14 m top known for x < 1.0 with its far side unseen (the camera's shadow), the floor
+  // known again from 1.26 on. At 1.12 the last safe top cell (0.95, min_edge_distance from
+  // the unknown) is 0.17 m away and the floor's first (1.31) 0.19 m, beyond the 0.15 m search
+  // radius: nothing safe. Top and floor cells both lie within the radius: a drop, not level
+  // ground not seen yet.
+  ElevationMap map(NoiseFree());
+  FillMap(&map, Vec2(1.0, 0.0), 0.0, 0.999, -1.0, 1.0, [](double, double) { return 0.14; });
+  FillMap(&map, Vec2(1.0, 0.0), 1.26, 2.0, -1.0, 1.0, [](double, double) { return 0.0; });
+  FootholdAdjuster adjuster(Config(), map.resolution_m());
+  FootholdResult r = adjuster.Adjust(map, Request(1.12, 0.0));
+  EXPECT_EQ(r.status, FootholdStatus::kNoSafeCell);
+  EXPECT_EQ(r.alpha, 1.0);
+  // Without the floor seen, only the top is known near: level ground not seen yet.
+  ElevationMap top_only(NoiseFree());
+  FillMap(&top_only, Vec2(1.0, 0.0), 0.0, 0.999, -1.0, 1.0, [](double, double) { return 0.14; });
+  r = adjuster.Adjust(top_only, Request(1.12, 0.0));
+  EXPECT_EQ(r.status, FootholdStatus::kUnseen);
 }
 
 TEST(FootholdAdjuster, ReachIsRespected) {
