@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "control/ground_plane.h"
 #include "core/so3.h"
 #include "model/leg_dynamics.h"
 
@@ -106,31 +107,18 @@ std::array<double, kNumLimbs> LocomotionController::contact_probability() const 
 // is kept; with the feet off one plane (max_ground_fit_residual_m) the slope is held.
 void LocomotionController::UpdateGround(double dt) {
   LocomotionState& st = state_;
-  Vec2 c = Vec2::Zero();
-  double z_mean = 0.0;
+  LimbArray3 feet;
   for (int i = 0; i < kNumLimbs; ++i) {
     if (limbs_[i].output().stance_owned && contact_[i]) stance_foot_W_m_[i] = st.p_WF_m[i];
-    c += stance_foot_W_m_[i].head<2>() / kNumLimbs;
-    z_mean += (stance_foot_W_m_[i].z() - start_foot_z_W_m_) / kNumLimbs;
+    feet[i] = stance_foot_W_m_[i] - Vec3(0.0, 0.0, start_foot_z_W_m_);
   }
-  Mat2 A = Mat2::Zero();
-  Vec2 r = Vec2::Zero();
-  for (int i = 0; i < kNumLimbs; ++i) {
-    const Vec2 d = stance_foot_W_m_[i].head<2>() - c;
-    A += d * d.transpose();
-    r += d * (stance_foot_W_m_[i].z() - start_foot_z_W_m_ - z_mean);
-  }
-  const Vec2 slope = A.determinant() > 1e-4 ? Vec2(A.ldlt().solve(r)) : Vec2::Zero();
-  double residual = 0.0;
-  for (int i = 0; i < kNumLimbs; ++i) {
-    const Vec2 d = stance_foot_W_m_[i].head<2>() - c;
-    residual = std::max(residual, std::abs(stance_foot_W_m_[i].z() - start_foot_z_W_m_ - z_mean - slope.dot(d)));
-  }
-  const bool planar = residual <= config_.max_ground_fit_residual_m;
-  const double z_body = z_mean + (planar ? slope : st.ground_slope_W).dot(st.p_WB_m.head<2>() - c);
+  const GroundPlaneFit fit = FitGroundPlane(feet);
+  const bool planar = fit.max_residual_m <= config_.max_ground_fit_residual_m;
+  const Vec2 slope = planar ? fit.slope : st.ground_slope_W;
+  const double z_body = fit.z_mean_m + slope.dot(st.p_WB_m.head<2>() - fit.centroid_W_m);
   const double a = std::min(1.0, dt / config_.ground_filter_s);
   st.ground_z_W_m += a * (z_body - st.ground_z_W_m);
-  if (planar) st.ground_slope_W += a * (slope - st.ground_slope_W);
+  if (planar) st.ground_slope_W += a * (fit.slope - st.ground_slope_W);
   // The slope in the heading frame: rising ahead (+x) means nose up, pitch < 0 (Ry lowers
   // +x for pitch > 0); rising to the left (+y) means roll > 0 (Rx lifts +y).
   const double yaw = YawOf(st.R_WB);
