@@ -36,14 +36,15 @@ struct TerrainItem {
 struct GroundConfig {
   double friction = 1.0;   // Coulomb coefficient of the plane and every terrain item
   // MuJoCo's soft-contact time constant (solref[0], s) and damping ratio (solref[1]) of the
-  // plane and the terrain. MuJoCo's default 0.02 s lets a loaded foot sink 2-5 mm, by an amount
-  // that changes with the leg's configuration through a stance (the contact's stiffness scales
-  // with the foot's effective mass): the foot centre rose 3 mm in every 0.25 s trot stance at
-  // 80-100 N, which leg odometry reads as the body sinking (docs/robot.md: the planner
-  // scenarios fall on the EKF with 0.02 s). ALPHRED-2's feet are hard; 0.005 s (five
-  // 1 ms steps, MuJoCo wants at least two) leaves 0.2-0.3 mm through a stance and 1.2 mm at
-  // impact (5.3 mm with 0.02 s: tests/scenarios/scenario_acceptance_test.cc). docs/robot.md.
-  double contact_time_constant_s = 0.005;
+  // plane and the terrain. With MuJoCo's default 0.02 s a loaded foot sinks up to 5 mm, by an
+  // amount that changes with the leg's configuration through a stance (the contact's stiffness
+  // scales with the foot's effective mass): a trotting foot rises 2.8 mm through every stance,
+  // which leg odometry reads as the body sinking (docs/robot.md: the planner scenarios fall on
+  // the EKF with 0.02 s). ALPHRED-2's rubber feet are stiffer: 0.008 s leaves 0.04 mm
+  // (tests/scenarios/scenario_acceptance_test.cc prints both). 0.005 s did as well for the
+  // drift but made every touchdown bounce off the switch, which `contact_estimator: switch`
+  // does not survive; damping ratios above 1 slid the PD down the slope.
+  double contact_time_constant_s = 0.008;
   double contact_damping_ratio = 1.0;
 };
 

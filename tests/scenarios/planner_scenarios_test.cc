@@ -153,6 +153,27 @@ TEST(PlannerScenarios, ZmpCinderBlockUpOntoAndOver) {
   EXPECT_GT(moved, 0);
 }
 
+// Not tuned to one noise draw: both acceptance scenarios hold on the EKF for other seeds
+// (sensor noise, IMU biases, depth noise) too, and on the UKF. A sweep over more seeds is in
+// docs/planning.md ("Robustness").
+TEST(PlannerScenarios, BothHoldOnOtherSeedsAndTheUkf) {
+  struct Case { const char* name; std::uint32_t seed; EstimatorKind estimator; };
+  for (const Case& c : {Case{"nlp_obstacle", 2, EstimatorKind::kEkf}, Case{"nlp_obstacle", 3, EstimatorKind::kEkf},
+                        Case{"nlp_obstacle", 4, EstimatorKind::kUkf}, Case{"zmp_cinder_block", 2, EstimatorKind::kEkf},
+                        Case{"zmp_cinder_block", 3, EstimatorKind::kEkf}, Case{"zmp_cinder_block", 4, EstimatorKind::kUkf}}) {
+    Scenario s = LoadScenario(ScenarioPath(c.name));
+    s.seed = c.seed;
+    s.estimator = c.estimator;
+    const auto sim = RunSim(s);
+    const RunMetrics m = sim->metrics();
+    EXPECT_FALSE(m.fell) << c.name << " seed " << c.seed << " " << ToString(c.estimator) << ": " << m.fall_reason
+                         << " at " << m.fall_time_s;
+    std::printf("%s seed %u %s: no fall %d, max |roll| %.3f rad, plans %d, failed %d\n", c.name, c.seed,
+                ToString(c.estimator), !m.fell, m.max_abs_roll_rad, sim->planning()->stats().plans,
+                sim->planning()->stats().plans_failed);
+  }
+}
+
 // The default compute-time accounting (a fixed latency per plan) keeps runs deterministic:
 // the same scenario twice gives the same log and the same plans, bit for bit, NLP included.
 TEST(PlannerScenarios, NlpRunsAreBitIdentical) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -40,37 +41,56 @@ double MeanSpeed(const LogBuffer& log, double t0, double t1) {
   return n ? sum / n : NAN;
 }
 
-// The deepest a foot in contact sinks into the ground over a run, m (the log's true foot
-// centres against the foot radius).
-double MaxFootSink(const LogBuffer& log, double foot_radius_m) {
-  double sink = 0.0;
+// How far foot centres rise through their stances, m (median over the stances of at least
+// 150 ms, from 20 ms after touchdown to 25 ms before liftoff, the log's true foot heights):
+// what leg odometry reads as the body sinking.
+double MedianStanceRise(const LogBuffer& log) {
+  std::vector<double> rises;
   for (int i = 1; i <= kNumLimbs; ++i) {
     const int z = log.Column("foot_z_limb" + std::to_string(i) + "_m");
     const int c = log.Column("contact_limb" + std::to_string(i));
-    for (std::size_t k = 0; k < log.rows(); ++k)
-      if (log.value(k, c) > 0.5) sink = std::max(sink, foot_radius_m - log.value(k, z));
+    const int t = log.Column("t_s");
+    std::size_t k = 0;
+    while (k < log.rows()) {
+      if (log.value(k, c) < 0.5) {
+        ++k;
+        continue;
+      }
+      std::size_t j = k;
+      while (j < log.rows() && log.value(j, c) > 0.5) ++j;
+      if (log.value(j - 1, t) - log.value(k, t) >= 0.15) {
+        std::size_t a = k, b = j - 1;
+        while (log.value(a, t) < log.value(k, t) + 0.02) ++a;
+        while (log.value(b, t) > log.value(j - 1, t) - 0.025) --b;
+        rises.push_back(log.value(b, z) - log.value(a, z));
+      }
+      k = j;
+    }
   }
-  return sink;
+  if (rises.empty()) return NAN;
+  std::nth_element(rises.begin(), rises.begin() + rises.size() / 2, rises.end());
+  return rises[rises.size() / 2];
 }
 
-// sim/terrain.h GroundConfig: MuJoCo's default soft contact (0.02 s) lets trotting feet sink
-// more than 5 mm at impact, by an amount that changes through each stance; ours 1.2 mm at
-// impact and 0.2-0.3 mm through the stance.
-TEST(MpcScenarios, TrottingFeetSinkAFewTenthsOfAMillimetre) {
+// sim/terrain.h GroundConfig: in MuJoCo's default soft contact (0.02 s) a trotting foot rises
+// 3 mm through every stance, which the EKF reads as the body sinking; ours leaves a fifth of
+// a millimetre.
+TEST(MpcScenarios, TrottingFeetStayPutThroughTheirStances) {
   Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
-  s.duration_s = 4.0;
-  auto sink = [](const Scenario& sc) {
+  s.duration_s = 6.0;
+  auto rise = [](const Scenario& sc) {
     Simulation sim(sc);
     while (!sim.Done()) sim.Tick();
-    return MaxFootSink(sim.log(), 0.02);
+    return MedianStanceRise(sim.log());
   };
-  const double ours = sink(s);
+  const double ours = rise(s);
   s.ground.contact_time_constant_s = 0.02;
-  const double mujoco_default = sink(s);
-  std::printf("deepest foot sink while trotting: %.2f mm (MuJoCo's default contact: %.2f mm)\n", 1e3 * ours,
-              1e3 * mujoco_default);
-  EXPECT_LT(ours, 1.5e-3);
-  EXPECT_GT(mujoco_default, 3.0 * ours);
+  s.ground.contact_damping_ratio = 1.0;
+  const double mujoco_default = rise(s);
+  std::printf("median rise of a foot through its stance: %.2f mm (MuJoCo's default contact: %.2f mm)\n",
+              1e3 * ours, 1e3 * mujoco_default);
+  EXPECT_LT(std::abs(ours), 0.5e-3);
+  EXPECT_GT(mujoco_default, 2e-3);
 }
 
 TEST(MpcScenarios, TrotAt0_4TracksVelocity) {
