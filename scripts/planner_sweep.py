@@ -3,6 +3,7 @@
 scenarios/zmp_cinder_block.yaml) over seeds and estimators and prints the Markdown table of
 docs/planning.md "Robustness". Usage, from the repository root after a build:
     python3 scripts/planner_sweep.py [build/alphred] [first_seed last_seed]
+(SWEEP_SCENARIOS=nlp_obstacle and SWEEP_ESTIMATORS=ekf,ukf narrow it).
 Two runs at a time (the machines have two cores); about 2 s of wall time per run."""
 import json
 import os
@@ -11,8 +12,8 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-SCENARIOS = ["nlp_obstacle", "zmp_cinder_block"]
-ESTIMATORS = ["ekf", "ukf", "ground_truth"]
+SCENARIOS = [n for n in os.environ.get("SWEEP_SCENARIOS", "nlp_obstacle,zmp_cinder_block").split(",")]
+ESTIMATORS = [e for e in os.environ.get("SWEEP_ESTIMATORS", "ekf,ukf,ground_truth").split(",")]
 
 
 def variant(src, dst, seed, estimator, extra=""):
