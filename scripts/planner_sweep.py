@@ -3,7 +3,8 @@
 scenarios/zmp_cinder_block.yaml) over seeds and estimators and prints the Markdown table of
 docs/planning.md "Robustness". Usage, from the repository root after a build:
     python3 scripts/planner_sweep.py [build/alphred] [first_seed last_seed]
-(SWEEP_SCENARIOS=nlp_obstacle and SWEEP_ESTIMATORS=ekf,ukf narrow it).
+(SWEEP_SCENARIOS=nlp_obstacle and SWEEP_ESTIMATORS=ekf,ukf narrow it; SWEEP_EXTRA, a line of YAML,
+is appended to every file, e.g. SWEEP_EXTRA='ground: {contact_time_constant_s: 0.02}').
 Two runs at a time (the machines have two cores); about 2 s of wall time per run."""
 import json
 import os
@@ -38,7 +39,7 @@ def main():
             for seed in range(first, last + 1):
                 tag = "%s_%s_%d" % (name, est, seed)
                 path = os.path.join(tmp, tag + ".yaml")
-                variant(os.path.join("scenarios", name + ".yaml"), path, seed, est)
+                variant(os.path.join("scenarios", name + ".yaml"), path, seed, est, os.environ.get("SWEEP_EXTRA", ""))
                 jobs.append((name, est, seed, path, os.path.join(tmp, tag)))
     with ThreadPoolExecutor(max_workers=2) as pool:
         results = list(pool.map(lambda j: (j, run(binary, j[3], j[4])), jobs))

@@ -39,12 +39,13 @@ struct GroundConfig {
   // plane and the terrain. With MuJoCo's default 0.02 s a loaded foot sinks up to 5 mm, by an
   // amount that changes with the leg's configuration through a stance (the contact's stiffness
   // scales with the foot's effective mass): a trotting foot rises 2.8 mm through every stance,
-  // which leg odometry reads as the body sinking (docs/robot.md: the planner scenarios fall on
-  // the EKF with 0.02 s). ALPHRED-2's rubber feet are stiffer: 0.008 s leaves 0.04 mm
-  // (tests/scenarios/scenario_acceptance_test.cc prints both). 0.005 s did as well for the
-  // drift but made every touchdown bounce off the switch, which `contact_estimator: switch`
-  // does not survive; damping ratios above 1 slid the PD down the slope.
-  double contact_time_constant_s = 0.008;
+  // which leg odometry reads as the body sinking; 0.01 s leaves 0.4 mm
+  // (tests/scenarios/scenario_acceptance_test.cc prints both) and makes the planner scenarios
+  // hold on the EKF for more seeds (docs/robot.md "Ground contact"). Stiffer failed elsewhere:
+  // at 0.005 s every touchdown bounced off the switch (`contact_estimator: switch` fell on
+  // mpc_trot), at 0.008 s the MPC fell at pd_slope's crest; damping ratios above 1 slid the PD
+  // down the slope.
+  double contact_time_constant_s = 0.01;
   double contact_damping_ratio = 1.0;
 };
 

@@ -73,8 +73,7 @@ double MedianStanceRise(const LogBuffer& log) {
 }
 
 // sim/terrain.h GroundConfig: in MuJoCo's default soft contact (0.02 s) a trotting foot rises
-// 3 mm through every stance, which the EKF reads as the body sinking; ours leaves a fifth of
-// a millimetre.
+// 2.8 mm through every stance, which the EKF reads as the body sinking; ours 0.4 mm.
 TEST(MpcScenarios, TrottingFeetStayPutThroughTheirStances) {
   Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
   s.duration_s = 6.0;
