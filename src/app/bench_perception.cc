@@ -86,9 +86,9 @@ int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
   if (!o.quiet) {
     std::printf("bench perception: %zu frames recorded from %s (%d x %d at %.0f Hz), replayed %d times\n",
                 inputs.size(), o.scenario.c_str(), rec.width_px, rec.height_px, rec.rate_hz, o.repeats);
-    std::printf("  map %d x %d cells of %.0f mm; %.0f returns per frame; footholds: %.0f %% moved, %.0f %% no safe cell, mean alpha %.2f\n",
+    std::printf("  map %d x %d cells of %.0f mm; %.0f returns per frame; footholds: %.0f %% moved, %.0f %% no safe cell, %.0f %% unseen, mean alpha %.2f\n",
                 map_config.size_cells, map_config.size_cells, 1000 * map_config.resolution_m, r.points_per_frame,
-                100 * r.moved_fraction, 100 * r.no_safe_fraction, r.mean_alpha);
+                100 * r.moved_fraction, 100 * r.no_safe_fraction, 100 * r.unseen_fraction, r.mean_alpha);
     std::printf("  %-28s %12s %12s\n", "case", "median_us", "p99_us");
     std::printf("  %-28s %12.1f %12.1f\n", "camera ray casts (1 frame)", camera.median_us, camera.p99_us);
     std::printf("  %-28s %12.1f %12.1f\n", "map update (1 frame)", r.map_update.median_us, r.map_update.p99_us);
@@ -104,7 +104,7 @@ int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
   json->EndObject();
   json->BeginObject().Key("case").String("adjust").Key("footholds").Int(perception::kBenchFootholds)
       .Key("samples").Int(r.adjust.samples).Key("moved_fraction").Number(r.moved_fraction)
-      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("mean_alpha").Number(r.mean_alpha);
+      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("unseen_fraction").Number(r.unseen_fraction).Key("mean_alpha").Number(r.mean_alpha);
   WriteStats(json, "adjust_us", r.adjust);
   json->EndObject();
   return 0;

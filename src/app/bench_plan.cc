@@ -162,9 +162,9 @@ int BenchVision(const BenchPlanOptions& o, JsonWriter* json) {
                 m.size_cells, 1000 * m.resolution_m);
     std::printf("  %-7s %-16s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %s\n", "map", "-", "1 frame", "-", r.map_update.median_us,
                 r.map_update.p99_us, "-", "-", "-");
-    std::printf("  %-7s %-16s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %.0f %% moved, %.0f %% no safe cell\n", "adjust",
+    std::printf("  %-7s %-16s %-10s %-5s | %8.0f %8.0f | %17s | %15s | %.0f %% moved, %.0f %% no safe cell, %.0f %% unseen\n", "adjust",
                 "-", "8 feet", "-", r.adjust.median_us, r.adjust.p99_us, "-", "-", 100 * r.moved_fraction,
-                100 * r.no_safe_fraction);
+                100 * r.no_safe_fraction, 100 * r.unseen_fraction);
   }
   json->BeginObject().Key("case").String("map_update").Key("pixels").Int(rec.width_px * rec.height_px)
       .Key("cells").Int(m.size_cells).Key("resolution_m").Number(m.resolution_m)
@@ -174,7 +174,7 @@ int BenchVision(const BenchPlanOptions& o, JsonWriter* json) {
   json->EndObject();
   json->BeginObject().Key("case").String("adjust").Key("footholds").Int(perception::kBenchFootholds)
       .Key("samples").Int(r.adjust.samples).Key("moved_fraction").Number(r.moved_fraction)
-      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("mean_alpha").Number(r.mean_alpha);
+      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("unseen_fraction").Number(r.unseen_fraction).Key("mean_alpha").Number(r.mean_alpha);
   WriteStat(json, "adjust_us", r.adjust);
   WriteStat(json, "total_us", r.adjust);
   json->EndObject();

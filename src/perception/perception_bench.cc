@@ -29,7 +29,7 @@ PerceptionBenchResult RunPerceptionBench(const std::vector<RecordedPerceptionInp
   ElevationMap map(map_config);
   FootholdAdjuster adjuster(adjuster_config, map.resolution_m());
   std::array<FootholdResult, kBenchFootholds> results{};
-  long points = 0, frames = 0, moved = 0, no_safe = 0, adjusted = 0;
+  long points = 0, frames = 0, moved = 0, no_safe = 0, unseen = 0, adjusted = 0;
   double alpha_sum = 0.0;
   for (int r = 0; r < repeats; ++r) {
     map.Clear();
@@ -47,6 +47,7 @@ PerceptionBenchResult RunPerceptionBench(const std::vector<RecordedPerceptionInp
         for (const FootholdResult& f : results) {
           moved += f.status == FootholdStatus::kMoved;
           no_safe += f.status == FootholdStatus::kNoSafeCell;
+          unseen += f.status == FootholdStatus::kUnseen;
           alpha_sum += f.alpha;
           ++adjusted;
         }
@@ -59,6 +60,7 @@ PerceptionBenchResult RunPerceptionBench(const std::vector<RecordedPerceptionInp
   if (adjusted > 0) {
     out.moved_fraction = static_cast<double>(moved) / static_cast<double>(adjusted);
     out.no_safe_fraction = static_cast<double>(no_safe) / static_cast<double>(adjusted);
+    out.unseen_fraction = static_cast<double>(unseen) / static_cast<double>(adjusted);
     out.mean_alpha = alpha_sum / static_cast<double>(adjusted);
   }
   return out;

@@ -40,7 +40,8 @@ struct PerceptionBenchResult {
   TimingStats adjust;          // 8 footholds
   double points_per_frame = 0.0;     // valid returns per frame, mean
   double moved_fraction = 0.0;       // adjusted footholds that moved
-  double no_safe_fraction = 0.0;     // ... for which no safe cell was found
+  double no_safe_fraction = 0.0;     // ... for which no safe cell was found (kNoSafeCell)
+  double unseen_fraction = 0.0;      // ... on ground not seen yet (kUnseen)
   double mean_alpha = 0.0;
 };
 
