@@ -112,8 +112,10 @@ struct Scenario {
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log
 };
 
-// Loads and validates `path`. Relative robot names resolve to <repo>/robots/<name> first,
-// then relative to the scenario's folder. Throws ConfigError on any problem.
+// Loads and validates `path`. A robot name resolves to the nearest robots/<name> at or above
+// the scenario's folder, then <working directory>/robots/<name>, then <name> beside the
+// scenario; a value with a '/' is a path from the scenario's folder (docs/scenarios.md).
+// Throws ConfigError on any problem.
 Scenario LoadScenario(const std::string& path);
 
 }  // namespace alphred

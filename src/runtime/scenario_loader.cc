@@ -165,12 +165,12 @@ sim::TerrainItem ReadTerrainItem(const YamlMap& m) {
       item.x_m = m.RequiredDouble("x");
       item.angle_deg = m.RequiredDouble("angle_deg");
       // A vertical face is a step; beyond it the incline would fold back on itself.
-      if (!(item.angle_deg > -90.0 && item.angle_deg < 90.0))
-        m.Fail("angle_deg", "must be strictly between -90 and 90 degrees, got " + Num(item.angle_deg));
+      // The plane z = 0 is everywhere: an incline going down from it would lie under it.
+      if (!(item.angle_deg > 0.0 && item.angle_deg < 90.0))
+        m.Fail("angle_deg", "must be strictly between 0 and 90 degrees (a slope rises from the ground; "
+                            "top_m brings it down again), got " + Num(item.angle_deg));
       item.length_m = Positive(m, "length_m", item.length_m);
       item.top_m = NonNegative(m, "top_m", item.top_m);
-      if (item.top_m > 0 && !(item.angle_deg > 0))
-        m.Fail("top_m", "needs a rising slope (angle_deg > 0) to come down from");
       break;
     }
     case sim::TerrainType::kRandomBlocks: {

@@ -17,8 +17,8 @@ struct TerrainItem {
   // kBox: centre and full sizes.
   std::array<double, 3> pos_W_m{0, 0, 0};
   std::array<double, 3> size_m{0.1, 0.1, 0.1};
-  // kStep: plateau of `height_m` from x = x_m on. kSlope: incline of angle_deg rising from
-  // x = x_m (down again if angle_deg < 0), up to `length_m` long, then a plateau, endless
+  // kStep: plateau of `height_m` from x = x_m on. kSlope: incline of angle_deg (0 .. 90)
+  // rising from x = x_m, up to `length_m` long, then a plateau, endless
   // or `top_m` long and followed by an incline down to the ground at the same angle.
   double x_m = 0.0;
   double height_m = 0.0;

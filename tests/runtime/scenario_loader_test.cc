@@ -135,7 +135,7 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   ASSERT_EQ(s.terrain.size(), 1u);
   EXPECT_EQ(s.terrain[0].type, sim::TerrainType::kSlope);
   EXPECT_DOUBLE_EQ(s.terrain[0].x_m, -1.0);
-  EXPECT_DOUBLE_EQ(s.terrain[0].angle_deg, -10.0);
+  EXPECT_DOUBLE_EQ(s.terrain[0].angle_deg, 10.0);
   EXPECT_DOUBLE_EQ(s.terrain[0].length_m, 1.5);
   EXPECT_EQ(s.mode, Mode::kTripod);
   EXPECT_EQ(s.gait.name, GaitName::kFlyingTrot);
@@ -494,7 +494,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sensor_unknown_key", "sensors.imu_nosie", "unknown key"},
         BadCase{"sensor_wrong_type", "sensors.imu_noise", "expected true or false, got 'maybe'"},
         BadCase{"slope_vertical", "terrain[0].angle_deg",
-                "must be strictly between -90 and 90 degrees, got 90"},
+                "must be strictly between 0 and 90 degrees (a slope rises from the ground; top_m brings it "
+                "down again), got 90"},
+        BadCase{"slope_downward", "terrain[0].angle_deg",
+                "must be strictly between 0 and 90 degrees (a slope rises from the ground; top_m brings it "
+                "down again), got -10"},
         BadCase{"blocks_max_below_min", "terrain[0].max",
                 "must exceed min in x and y, got max -1 <= min 1"},
         BadCase{"blocks_heights_inverted", "terrain[0].height",

@@ -7,7 +7,7 @@ seed: 42
 start: lying
 ground: {friction: 0.6, contact_time_constant_s: 0.008, contact_damping_ratio: 0.9}
 terrain:
-  - {type: slope, x: -1.0, angle_deg: -10, length_m: 1.5}
+  - {type: slope, x: -1.0, angle_deg: 10, length_m: 1.5}
 mode: tripod
 gait: {name: flying_trot, stance_s: 0.2, swing_s: 0.3}
 controller: pd
