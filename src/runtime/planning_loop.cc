@@ -28,6 +28,11 @@ constexpr double kMinNlpAlpha = 0.5;
 // Inside the final footholds' kinematic boxes D (3.17) by this much, m, when the rest point
 // of a plan has to move (plan::FitRestPointToFinalFootholds).
 constexpr double kRestPointMargin_m = 0.01;
+// Share of the tracking error that goes into the next plan's initial state (PlanNext). All of
+// it made the plans chase the PD's looser tracking (controller: pd fell on nlp_obstacle at
+// 5.1 s on ground truth); half lets the PD through and keeps the MPC's sweep (docs/planning.md
+// "Robustness": 117 of 120 against 116 with all of it).
+constexpr double kPlanErrorGain = 0.5;
 
 // Plans start at contact events of the schedule; evaluated exactly there, the schedule's
 // phase may land on either side in the last bit. Schedule time rounded to the microsecond
@@ -144,16 +149,16 @@ void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityComman
   const Vec2 origin_W = origin_W_ + Rot(yaw_W_, spec_.nominal_origin_P_m + spec_.v_cmd_P_mps * t_s1);
   next.v_cmd_P_mps = CommandInP(x, cmd);
   next.t0_s = EventTime(next.t0_s);
-  // Beyond D: the next plan starts from the current plan's state at t_s1 plus the robot's
-  // tracking error now. From the plan's state alone (D 3.4.3.2) nothing steers an error
-  // back: a trot's stance forces have little lateral authority, and a small steady push
+  // Beyond D: the next plan starts from the current plan's state at t_s1 plus part of the
+  // robot's tracking error now. From the plan's state alone (D 3.4.3.2) nothing steers an
+  // error back: a trot's stance forces have little lateral authority, and a small steady push
   // (the 0.06 m/s^2 of gravity a 6 mrad tilt estimate puts sideways) walked the robot off its
   // plans by 7 cm in 4 s until it fell. With the error in the initial state, each plan's CoM
   // path (and the NLP's free footholds) bring the robot back.
   if (tracker_->active()) {
     const PlanReference r = tracker_->Sample(t_s);
-    next.r0_P_m += Rot(-yaw_W_, (x.p_WB_m - r.p_W_m).head<2>());
-    next.v0_P_mps += Rot(-yaw_W_, (x.v_WB_mps - r.v_W_mps).head<2>());
+    next.r0_P_m += kPlanErrorGain * Rot(-yaw_W_, (x.p_WB_m - r.p_W_m).head<2>());
+    next.v0_P_mps += kPlanErrorGain * Rot(-yaw_W_, (x.v_WB_mps - r.v_W_mps).head<2>());
   }
   if (!SolveAndSchedule(t_s, next, origin_W, t_start_s_ + t_s1, nlp_ ? &warm_ : nullptr)) {
     stopping_ = true;   // the current plan runs on into its safe stop
