@@ -164,11 +164,12 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   Vec3 v_cmd_W;
   if (planned) {
     // The plan's CoM (D 3.4) in x-y; height and attitude from the ground plane as on the
-    // straight line. Plans keep their heading: no yaw rate.
+    // straight line. Each plan keeps one heading (a turn command turns the next plan's frame,
+    // PlanningLoop::PlanNext).
     const PlanReference r = tracker_->Sample(in.t_s);
     v_cmd_W << r.v_W_mps.head<2>(), 0.0;
     st.p_des_W_m << r.p_W_m.head<2>(), st.ground_z_W_m + st.height_des_m;
-    // The plan's frame keeps its heading (D 3.4.3.2): the yaw reference is that heading, and
+    // The plan's frame has one heading (D 3.4.3.2): the yaw reference is that heading, and
     // a yaw-rate command steers the heading error away (nothing else would: the MPC's yaw
     // reference starts at the measured yaw, D (4.64)), so footholds planned in the plan's
     // frame stay where the legs reach.

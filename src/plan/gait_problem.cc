@@ -12,10 +12,11 @@ std::array<Vec2, kNumLimbs> Alphred2DynamicOffsets() {
   return {Vec2(0.38, 0.2), Vec2(-0.38, 0.2), Vec2(-0.38, -0.2), Vec2(0.38, -0.2)};
 }
 
-void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N) {
+void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N,
+                  double dyaw_rad) {
   const double ts1 = prev.FirstStepsDone_s();
   const Vec2 origin = spec.nominal_origin_P_m + spec.v_cmd_P_mps * ts1;
-  TransformPlan(prev, FrameAt(origin, 0.0), ts1, prev_in_N);
+  TransformPlan(prev, FrameAt(origin, dyaw_rad), ts1, prev_in_N);
   *next = spec;
   next->t0_s = spec.t0_s + ts1;
   const PlanSample s = prev_in_N->Sample(0.0);

@@ -49,10 +49,11 @@ bool FitRestPointToFinalFootholds(PlanProblem* problem, double margin_m);
 
 // The plan after `prev` (solved from `spec`) stitched at t_s1 = prev.FirstStepsDone_s()
 // (D 3.4.3.2): the new frame N sits at the nominal trajectory's point r0 + v_cmd t_s1 with
-// the same heading; `next` is `spec` at schedule time t0 + t_s1 with the CoM state and the
+// the heading turned by `dyaw_rad` (0: the same heading; a turn command's yaw over t_s1); `next` is `spec` at schedule time t0 + t_s1 with the CoM state and the
 // footholds of `prev` there, and `prev_in_N` is `prev` moved into N and time (the NLP's
 // warm start). The nominal path of the next plan starts at N's origin.
-void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N);
+void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N,
+                  double dyaw_rad = 0.0);
 
 // ALPHRED-2's dynamic-mode nominal offsets (robots/alphred2/robot.yaml: feet at (+-0.38,
 // +-0.2) m about the body centre, limbs 0..3 = front-left, rear-left, rear-right, front-right).

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "core/config_error.h"
 #include "core/so3.h"
@@ -143,10 +144,16 @@ void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::Senso
 void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityCommand& cmd) {
   const double t_s1 = plan_.FirstStepsDone_s();
   if (!(t_s1 > 0.0)) return;   // a plan without steps (stand gait) has nothing to stitch to
+  // A yaw-rate command turns each plan's frame by the yaw it asks for over t_s1 (beyond D,
+  // whose plans keep one heading): the robot turns plan by plan, its heading held at each
+  // plan's (LocomotionController), footholds laid out along the turned frame.
+  const double dyaw = cmd.yaw_rate_radps * t_s1;
   plan::GaitPlanSpec next;
-  plan::NextGaitSpec(spec_, plan_, &next, &warm_);
+  plan::NextGaitSpec(spec_, plan_, &next, &warm_, dyaw);
   // N's origin: the current plan's nominal point at t_s1 (NextGaitSpec), in the world.
   const Vec2 origin_W = origin_W_ + Rot(yaw_W_, spec_.nominal_origin_P_m + spec_.v_cmd_P_mps * t_s1);
+  const double yaw_current = yaw_W_;
+  yaw_W_ = std::remainder(yaw_W_ + dyaw, 2.0 * std::numbers::pi);   // N's heading: SolveAndSchedule works in N
   next.v_cmd_P_mps = CommandInP(x, cmd);
   next.t0_s = EventTime(next.t0_s);
   // Beyond D: the next plan starts from the current plan's state at t_s1 plus part of the
@@ -161,7 +168,8 @@ void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityComman
     next.v0_P_mps += kPlanErrorGain * Rot(-yaw_W_, (x.v_WB_mps - r.v_W_mps).head<2>());
   }
   if (!SolveAndSchedule(t_s, next, origin_W, t_start_s_ + t_s1, nlp_ ? &warm_ : nullptr)) {
-    stopping_ = true;   // the current plan runs on into its safe stop
+    yaw_W_ = yaw_current;   // the current plan (its frame) runs on into its safe stop
+    stopping_ = true;
     ++stats_.safe_stops;
   }
 }

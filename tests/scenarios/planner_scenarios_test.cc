@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -171,6 +172,31 @@ TEST(PlannerScenarios, BothHoldOnOtherSeedsAndTheUkf) {
     std::printf("%s seed %u %s: no fall %d, max |roll| %.3f rad, plans %d, failed %d\n", c.name, c.seed,
                 ToString(c.estimator), !m.fell, m.max_abs_roll_rad, sim->planning()->stats().plans,
                 sim->planning()->stats().plans_failed);
+  }
+}
+
+// A yaw-rate command turns each stitched plan's frame by the yaw it asks for over the plan's
+// t_s1: both planners turn the trot (0.3 m/s, 0.3 rad/s) through half a circle, plan by
+// plan, the heading one plan (0.18 rad) behind the command at most, plus the tracking lag.
+TEST(PlannerScenarios, PlansTurnWithTheYawRateCommand) {
+  for (PlannerKind planner : {PlannerKind::kNlp, PlannerKind::kZmpQp}) {
+    Scenario s = LoadScenario(ScenarioPath("nlp_obstacle"));
+    s.terrain.clear();
+    s.camera.enabled = false;
+    s.planner = planner;
+    s.duration_s = 12.0;
+    s.commands = {Command{0.0, 0.0, 0.0, 0.0}, Command{0.8, 0.3, 0.0, 0.3}};
+    const auto sim = RunSim(s);
+    const RunMetrics m = sim->metrics();
+    EXPECT_FALSE(m.fell) << ToString(planner) << ": " << m.fall_reason << " at " << m.fall_time_s;
+    EXPECT_EQ(sim->planning()->stats().plans_failed, 0) << DescribePlans(*sim);
+    const LogBuffer& log = sim->log();
+    const double yaw = log.value(log.rows() - 1, log.Column("yaw_rad"));
+    const double commanded = 0.3 * (s.duration_s - 0.8);   // 3.36 rad
+    std::printf("%s: yaw %.2f rad after %.2f rad commanded, yaw-rate RMSE %.3f rad/s\n", ToString(planner), yaw,
+                commanded, m.yaw_rate_tracking_rmse_radps);
+    EXPECT_LT(std::abs(std::remainder(yaw - commanded, 2 * std::numbers::pi)), 0.45) << ToString(planner);
+    EXPECT_LT(m.yaw_rate_tracking_rmse_radps, 0.2) << ToString(planner);
   }
 }
 
