@@ -159,8 +159,8 @@ void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityComman
   // Beyond D: the next plan starts from the current plan's state at t_s1 plus part of the
   // robot's tracking error now. From the plan's state alone (D 3.4.3.2) nothing steers an
   // error back: a trot's stance forces have little lateral authority, and a small steady push
-  // (the 0.06 m/s^2 of gravity a 6 mrad tilt estimate puts sideways) walked the robot off its
-  // plans by 7 cm in 4 s until it fell. With the error in the initial state, each plan's CoM
+  // (the 0.06 m/s^2 of gravity a 6 mrad tilt estimate puts sideways; docs/planning.md) walked
+  // the robot off its plans until it fell. With the error in the initial state, each plan's CoM
   // path (and the NLP's free footholds) bring the robot back.
   if (tracker_->active()) {
     const PlanReference r = tracker_->Sample(t_s);

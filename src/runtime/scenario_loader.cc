@@ -101,19 +101,18 @@ double NonNegative(const YamlMap& m, const std::string& key, double fallback) {
   return v;
 }
 
-// [roll, pitch] or [x, y] gain pairs.
-Vec3 NonNegative3(const YamlMap& m, const std::string& key, const Vec3& fallback) {
-  const std::array<double, 3> v = m.Doubles<3>(key, {fallback.x(), fallback.y(), fallback.z()});
-  for (double x : v)
-    if (!(x >= 0.0)) m.Fail(key, "must not be negative, got " + Num(x));
-  return Vec3(v[0], v[1], v[2]);
-}
-
-Vec2 NonNegative2(const YamlMap& m, const std::string& key, const Vec2& fallback) {
-  const std::array<double, 2> v = m.Doubles<2>(key, {fallback.x(), fallback.y()});
-  for (double x : v)
-    if (!(x >= 0.0)) m.Fail(key, "must not be negative, got " + Num(x));
-  return Vec2(v[0], v[1]);
+// [roll, pitch] / [x, y] gain pairs and per-axis weight triples.
+template <int N>
+Eigen::Matrix<double, N, 1> NonNegativeN(const YamlMap& m, const std::string& key, const Eigen::Matrix<double, N, 1>& fallback) {
+  std::array<double, N> d;
+  for (int k = 0; k < N; ++k) d[k] = fallback[k];
+  const std::array<double, N> v = m.Doubles<N>(key, d);
+  Eigen::Matrix<double, N, 1> out;
+  for (int k = 0; k < N; ++k) {
+    if (!(v[k] >= 0.0)) m.Fail(key, "must not be negative, got " + Num(v[k]));
+    out[k] = v[k];
+  }
+  return out;
 }
 
 // Seeds are non-negative so that one written seed means one random stream on every machine.
@@ -224,10 +223,10 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
     alphred::mpc::MpcWeights& q = c.weights;
-    q.theta = NonNegative3(*w, "theta", q.theta);
-    q.position = NonNegative3(*w, "position", q.position);
-    q.omega = NonNegative3(*w, "omega", q.omega);
-    q.velocity = NonNegative3(*w, "velocity", q.velocity);
+    q.theta = NonNegativeN<3>(*w, "theta", q.theta);
+    q.position = NonNegativeN<3>(*w, "position", q.position);
+    q.omega = NonNegativeN<3>(*w, "omega", q.omega);
+    q.velocity = NonNegativeN<3>(*w, "velocity", q.velocity);
     q.force = Positive(*w, "force", q.force);
     w->Finish();
   }
@@ -242,17 +241,17 @@ PdConfig ReadPd(const YamlMap& m) {
   PdStanceConfig& g = c.gains;
   g.kp_height_npm = NonNegative(m, "kp_height", g.kp_height_npm);
   g.kd_height_nspm = NonNegative(m, "kd_height", g.kd_height_nspm);
-  g.kp_attitude_nprad = NonNegative2(m, "kp_attitude", g.kp_attitude_nprad);
-  g.kd_attitude_nsprad = NonNegative2(m, "kd_attitude", g.kd_attitude_nsprad);
-  g.kp_xy = NonNegative2(m, "kp_xy", g.kp_xy);
-  g.kd_xy_nspm = NonNegative2(m, "kd_xy", g.kd_xy_nspm);
+  g.kp_attitude_nprad = NonNegativeN<2>(m, "kp_attitude", g.kp_attitude_nprad);
+  g.kd_attitude_nsprad = NonNegativeN<2>(m, "kd_attitude", g.kd_attitude_nsprad);
+  g.kp_xy = NonNegativeN<2>(m, "kp_xy", g.kp_xy);
+  g.kd_xy_nspm = NonNegativeN<2>(m, "kd_xy", g.kd_xy_nspm);
   g.kd_yaw_rate_nmsprad = NonNegative(m, "kd_yaw_rate", g.kd_yaw_rate_nmsprad);
   g.max_yaw_moment_nm = NonNegative(m, "max_yaw_moment", g.max_yaw_moment_nm);
   g.yaw_friction_use = NonNegative(m, "yaw_friction_use", g.yaw_friction_use);
   g.kp_height_position_ps = NonNegative(m, "kp_height_position", g.kp_height_position_ps);
   g.kd_height_position = NonNegative(m, "kd_height_position", g.kd_height_position);
-  g.kp_attitude_position_mpsprad = NonNegative2(m, "kp_attitude_position", g.kp_attitude_position_mpsprad);
-  g.kd_attitude_position_mprad = NonNegative2(m, "kd_attitude_position", g.kd_attitude_position_mprad);
+  g.kp_attitude_position_mpsprad = NonNegativeN<2>(m, "kp_attitude_position", g.kp_attitude_position_mpsprad);
+  g.kd_attitude_position_mprad = NonNegativeN<2>(m, "kd_attitude_position", g.kd_attitude_position_mprad);
   const std::array<double, 3> jkp = m.Doubles<3>("joint_kp", {g.joint_kp_nm_per_rad.x(), g.joint_kp_nm_per_rad.y(), g.joint_kp_nm_per_rad.z()});
   const std::array<double, 3> jkd = m.Doubles<3>("joint_kd", {g.joint_kd_nms_per_rad.x(), g.joint_kd_nms_per_rad.y(), g.joint_kd_nms_per_rad.z()});
   for (int k = 0; k < 3; ++k) {

@@ -43,8 +43,8 @@ struct GroundConfig {
   // (tests/scenarios/scenario_acceptance_test.cc prints both) and makes the planner scenarios
   // hold on the EKF for more seeds (docs/robot.md "Ground contact"). Stiffer failed elsewhere:
   // at 0.005 s every touchdown bounced off the switch (`contact_estimator: switch` fell on
-  // mpc_trot), at 0.008 s the MPC fell at pd_slope's crest; damping ratios above 1 slid the PD
-  // down the slope.
+  // mpc_trot), at 0.008 s the MPC fell at pd_slope's crest (docs/robot.md has the commands);
+  // at 0.005 s, damping ratios above 1 made the PD fall on pd_slope.
   double contact_time_constant_s = 0.01;
   double contact_damping_ratio = 1.0;
 };

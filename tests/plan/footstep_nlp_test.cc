@@ -196,13 +196,7 @@ TEST(FootstepNlp, FreeFootholdsLowerTheCostAndKeepTheConstraints) {
   double moved = 0.0;
   for (int f = 0; f < kNumLimbs; ++f) moved = std::max(moved, (b.feet[f].steps[0].p_P_m - free.feet[f].steps[0].p_P_m).norm());
   EXPECT_GT(moved, 1e-3);
-  const testing::PlanChecks c = CheckPlan(free, b);
-  EXPECT_LT(c.max_dynamics_residual, kConstraintTol);
-  EXPECT_LT(c.max_continuity_error, kConstraintTol);
-  EXPECT_LT(c.max_boundary_error, kConstraintTol);
-  EXPECT_LT(c.max_load_sum_error, kConstraintTol);
-  EXPECT_LT(c.max_load_bound_violation, kConstraintTol);
-  EXPECT_LT(c.max_box_violation, kConstraintTol);
+  testing::ExpectFeasible(free, b);
   // Every plan carries its safe stop: at rest on the nominal trajectory at T (D 3.4.3.2).
   EXPECT_NEAR(b.Sample(free.duration_s).v_PC_mps.head<2>().norm(), 0.0, 1e-8);
   EXPECT_NEAR((b.Sample(free.duration_s).p_PC_m.head<2>() - free.rf_P_m).norm(), 0.0, 1e-8);

@@ -1,5 +1,7 @@
 #include "plan_test_problems.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,6 +20,16 @@ GaitPlanSpec GaitSpec(GaitType gait, double stance_s, double swing_s, double vx_
 }
 
 GaitPlanSpec TrotSpec(double vx_mps) { return GaitSpec(GaitType::kTrot, 0.25, 0.25, vx_mps, 2); }
+
+void ExpectFeasible(const PlanProblem& pb, const ComPlan& plan) {
+  const PlanChecks c = CheckPlan(pb, plan);
+  EXPECT_LT(c.max_dynamics_residual, kConstraintTol);
+  EXPECT_LT(c.max_continuity_error, kConstraintTol);
+  EXPECT_LT(c.max_boundary_error, kConstraintTol);
+  EXPECT_LT(c.max_load_sum_error, kConstraintTol);
+  EXPECT_LT(c.max_load_bound_violation, kConstraintTol);
+  EXPECT_LT(c.max_box_violation, kConstraintTol);
+}
 
 PlanChecks CheckPlan(const PlanProblem& pb, const ComPlan& plan) {
   PlanChecks c;

@@ -28,6 +28,8 @@ struct PlanChecks {
 // Recomputes every constraint from the plan alone (its coefficients, loads, footholds and
 // height), not from the planner's internals.
 PlanChecks CheckPlan(const PlanProblem& problem, const ComPlan& plan);
+// Every constraint of CheckPlan within kConstraintTol (gtest EXPECTs).
+void ExpectFeasible(const PlanProblem& problem, const ComPlan& plan);
 
 // max |r''| over a 1 ms sampling of the plan (x-y), m/s^2.
 double PeakAccel(const ComPlan& plan);

@@ -13,18 +13,8 @@
 namespace alphred::plan {
 namespace {
 
-using testing::CheckPlan;
-using testing::kConstraintTol;
+using testing::ExpectFeasible;
 
-void ExpectFeasible(const PlanProblem& pb, const ComPlan& plan) {
-  const testing::PlanChecks c = CheckPlan(pb, plan);
-  EXPECT_LT(c.max_dynamics_residual, kConstraintTol);
-  EXPECT_LT(c.max_continuity_error, kConstraintTol);
-  EXPECT_LT(c.max_boundary_error, kConstraintTol);
-  EXPECT_LT(c.max_load_sum_error, kConstraintTol);
-  EXPECT_LT(c.max_load_bound_violation, kConstraintTol);
-  EXPECT_LT(c.max_box_violation, kConstraintTol);
-}
 
 TEST(ZmpQp, TrotSatisfiesEveryConstraint) {
   const PlanProblem pb = MakeGaitPlanProblem(testing::TrotSpec(0.4));
