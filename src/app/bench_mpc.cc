@@ -62,7 +62,7 @@ int BenchMpc(const BenchMpcOptions& o, JsonWriter* json) {
     std::fprintf(stderr, "alphred bench mpc: %s\n", e.what());
     return 2;
   }
-  const RobotParams params = LoadRobotParams(robot_dir);
+  const RobotModel params = LoadRobotModel(robot_dir);
   if (!o.quiet) {
     std::printf("bench mpc: %zu inputs recorded from %s (closed loop, N = %d, swing dynamics on)\n",
                 inputs.size(), o.scenario.c_str(), kRecordHorizon);

@@ -9,7 +9,7 @@
 #include "core/config_error.h"
 #include "core/order_stats.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "runtime/scenario.h"
 #include "sim/mujoco_robot.h"
 
@@ -17,10 +17,10 @@ namespace alphred::app {
 
 int BenchSim(const BenchSimOptions& options, JsonWriter* json, bool quiet) {
   Scenario s;
-  RobotParams params;
+  RobotModel params;
   try {
     s = LoadScenario(options.scenario);
-    params = LoadRobotParams(s.robot_dir);
+    params = LoadRobotModel(s.robot_dir);
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "alphred bench sim: %s\n", e.what());
     return 2;

@@ -15,7 +15,7 @@ constexpr double kGravity_mps2 = 9.81;
 constexpr double kMaxPlanFootholdFeedback_m = 0.06;   // largest tracking-error shift of a planned foothold
 }  // namespace
 
-LocomotionController::LocomotionController(const RobotParams& params, const LocomotionConfig& config,
+LocomotionController::LocomotionController(const RobotModel& params, const LocomotionConfig& config,
                                            std::unique_ptr<StanceStrategy> stance)
     : params_(params),
       config_(config),

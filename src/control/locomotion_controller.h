@@ -32,7 +32,7 @@
 #include "gait/footstep_planner.h"
 #include "gait/gait_schedule.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -132,7 +132,7 @@ struct LocomotionConfig {
 
 class LocomotionController final : public Controller {
  public:
-  LocomotionController(const RobotParams& params, const LocomotionConfig& config,
+  LocomotionController(const RobotModel& params, const LocomotionConfig& config,
                        std::unique_ptr<StanceStrategy> stance);
 
   const char* name() const override { return stance_->name(); }
@@ -159,7 +159,7 @@ class LocomotionController final : public Controller {
   // stand_from_s on.
   bool Standing(int leg, double t_s) const;
 
-  RobotParams params_;
+  RobotModel params_;
   LocomotionConfig config_;
   LegKinematics kinematics_;
   SwingController swing_;

@@ -11,7 +11,7 @@
 
 namespace alphred {
 
-MpcStance::MpcStance(const RobotParams& params, const mpc::MpcConfig& config, double rate_hz,
+MpcStance::MpcStance(const RobotModel& params, const mpc::MpcConfig& config, double rate_hz,
                      double swing_height_m, double gait_start_s, double expected_solves)
     : config_(config),
       dynamics_(params),

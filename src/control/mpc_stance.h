@@ -23,7 +23,7 @@ namespace alphred {
 class MpcStance final : public StanceStrategy {
  public:
   // `expected_solves` sizes the timing buffer. gait_start_s: all feet stand before it.
-  MpcStance(const RobotParams& params, const mpc::MpcConfig& config, double rate_hz,
+  MpcStance(const RobotModel& params, const mpc::MpcConfig& config, double rate_hz,
             double swing_height_m, double gait_start_s, double expected_solves);
 
   const char* name() const override { return "mpc"; }

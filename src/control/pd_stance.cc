@@ -11,7 +11,7 @@ namespace {
 double SignOf(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 }  // namespace
 
-PdStance::PdStance(const RobotParams& params, const PdStanceConfig& config)
+PdStance::PdStance(const RobotModel& params, const PdStanceConfig& config)
     : config_(config), dynamics_(params), total_mass_kg_(params.total_mass_kg) {
   const ModePose& pose = params.ModePoseByName(config.mode);
   pose_height_m_ = pose.base_height_m;

@@ -61,7 +61,7 @@
 
 #include "control/locomotion_controller.h"
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -111,7 +111,7 @@ class PdStance final : public StanceStrategy {
  public:
   // Copies the kinematics, dynamics and mode pose (may allocate; throws ConfigError on an
   // unknown mode).
-  PdStance(const RobotParams& params, const PdStanceConfig& config);
+  PdStance(const RobotModel& params, const PdStanceConfig& config);
 
   const char* name() const override { return "pd"; }
   void Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) override;

@@ -18,7 +18,7 @@ double CosineRamp(double s) {
 
 }  // namespace
 
-StandController::StandController(const RobotParams& params, const std::string& mode,
+StandController::StandController(const RobotModel& params, const std::string& mode,
                                  const StandConfig& config)
     : params_(params),
       kinematics_(params),

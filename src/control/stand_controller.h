@@ -12,7 +12,7 @@
 #include "control/controller.h"
 #include "model/leg_dynamics.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -26,7 +26,7 @@ struct StandConfig {
 class StandController final : public Controller {
  public:
   // `mode` is one of kModePoseNames. Allocation happens here, never in Update().
-  StandController(const RobotParams& params, const std::string& mode, const StandConfig& config = {});
+  StandController(const RobotModel& params, const std::string& mode, const StandConfig& config = {});
 
   const char* name() const override { return "stand"; }
   // The first call latches the measured foot positions as the start of the rise.
@@ -34,7 +34,7 @@ class StandController final : public Controller {
   const BodyReference& reference() const override { return reference_; }
 
  private:
-  RobotParams params_;
+  RobotModel params_;
   LegKinematics kinematics_;
   LegDynamics dynamics_;
   StandConfig config_;

@@ -12,7 +12,7 @@ FootTargetB FootTargetInBody(const SwingSample& target_W, const Vec3& p_WB_m, co
   return t;
 }
 
-SwingController::SwingController(const RobotParams& params) : dynamics_(params) {}
+SwingController::SwingController(const RobotModel& params) : dynamics_(params) {}
 
 SwingTorque SwingController::Compute(int limb, const Vec3& q, const Vec3& qd, const FootTargetB& ref,
                                      const SwingGains& gains, const Vec3& g_B,

@@ -22,7 +22,7 @@
 #include "control/swing_trajectory.h"
 #include "core/types.h"
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -53,7 +53,7 @@ FootTargetB FootTargetInBody(const SwingSample& target_W, const Vec3& p_WB_m, co
 
 class SwingController {
  public:
-  explicit SwingController(const RobotParams& params);
+  explicit SwingController(const RobotModel& params);
 
   // D (4.5) for limb `limb` at joint state (q rad, qd rad/s), gravity g_B in the body frame
   // (GravityInBody), wing angle in rad.

@@ -19,7 +19,7 @@ void Require(bool ok, const char* field, const std::string& problem) {
 
 }  // namespace
 
-ContactEstimator::ContactEstimator(const RobotParams& params, const ContactEstimatorConfig& config)
+ContactEstimator::ContactEstimator(const RobotModel& params, const ContactEstimatorConfig& config)
     : config_(config), dynamics_(params), foot_radius_m_(params.foot_radius_m) {
   const ContactEstimatorConfig& c = config_;
   Require(c.phase_sigma_s > 0, "phase_sigma_s", "must be positive");

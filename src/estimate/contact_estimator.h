@@ -47,7 +47,7 @@
 
 #include "core/types.h"
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -117,7 +117,7 @@ using ContactEstimates = std::array<FootContactEstimate, kNumLimbs>;
 class ContactEstimator {
  public:
   // Throws std::invalid_argument naming the field for an inconsistent config.
-  explicit ContactEstimator(const RobotParams& params, const ContactEstimatorConfig& config = {});
+  explicit ContactEstimator(const RobotModel& params, const ContactEstimatorConfig& config = {});
 
   // Starts every foot at certainty in `contact` (probability 1 - model_floor or model_floor).
   void Reset(const std::array<bool, kNumLimbs>& contact);

@@ -2,7 +2,7 @@
 
 namespace alphred::estimate {
 
-EkfEstimator::EkfEstimator(const RobotParams& params, const FilterConfig& config)
+EkfEstimator::EkfEstimator(const RobotModel& params, const FilterConfig& config)
     : LegImuFilter(params, config), llt_(kMaxMeasDim) {}
 
 void EkfEstimator::Predict(const ProcessInput& u, double dt_s, const ProcessNoise& q) {

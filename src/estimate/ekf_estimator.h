@@ -12,7 +12,7 @@ namespace alphred::estimate {
 
 class EkfEstimator final : public LegImuFilter {
  public:
-  EkfEstimator(const RobotParams& params, const FilterConfig& config);
+  EkfEstimator(const RobotModel& params, const FilterConfig& config);
   const char* name() const override { return "ekf"; }
 
  protected:

@@ -7,7 +7,7 @@
 
 namespace alphred::estimate {
 
-LegImuFilter::LegImuFilter(const RobotParams& params, const FilterConfig& config)
+LegImuFilter::LegImuFilter(const RobotModel& params, const FilterConfig& config)
     : kinematics_(params), foot_radius_m_(params.foot_radius_m), config_(config) {}
 
 void LegImuFilter::Update(const EstimatorInput& in) {

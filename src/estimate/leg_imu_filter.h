@@ -56,7 +56,7 @@ struct LegReadings {
 
 class LegImuFilter : public StateEstimator {
  public:
-  LegImuFilter(const RobotParams& params, const FilterConfig& config);
+  LegImuFilter(const RobotModel& params, const FilterConfig& config);
 
   // StateEstimator: forward kinematics on the encoders, then Step (or the initialisation on
   // the first call); a tick with a non-finite reading is skipped. Never allocates, never

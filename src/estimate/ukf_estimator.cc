@@ -4,7 +4,7 @@
 
 namespace alphred::estimate {
 
-UkfEstimator::UkfEstimator(const RobotParams& params, const FilterConfig& config)
+UkfEstimator::UkfEstimator(const RobotModel& params, const FilterConfig& config)
     : LegImuFilter(params, config), s_llt_(kMaxMeasDim) {}
 
 bool UkfEstimator::DrawPoints() {

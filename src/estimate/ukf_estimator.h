@@ -19,7 +19,7 @@ namespace alphred::estimate {
 
 class UkfEstimator final : public LegImuFilter {
  public:
-  UkfEstimator(const RobotParams& params, const FilterConfig& config);
+  UkfEstimator(const RobotModel& params, const FilterConfig& config);
   const char* name() const override { return "ukf"; }
 
  protected:

@@ -16,7 +16,7 @@ Eigen::Matrix2d Rot2(double a) {
 
 }  // namespace
 
-FootstepPlanner::FootstepPlanner(const RobotParams& params, const std::string& mode,
+FootstepPlanner::FootstepPlanner(const RobotModel& params, const std::string& mode,
                                  const FootstepConfig& config)
     : config_(config) {
   const ModePose& pose = params.ModePoseByName(mode);

@@ -4,7 +4,7 @@
 // Frames: W world (z up); H the body's heading frame at the planning time t: origin at the
 // body origin, z along W's z, x along the body's heading (yaw psi). D plans "in the body
 // frame"; H is that frame with roll and pitch removed, so footholds land on the ground plane.
-// Footholds are foot-sphere centres (RobotParams: the foot centre is foot_radius above the
+// Footholds are foot-sphere centres (RobotModel: the foot centre is foot_radius above the
 // ground), metres; velocities m/s; yaw rate rad/s.
 //
 // Derivation (D (3.3) prints 1/2 on the time and the capture point, and t_{2(j-1)} for the
@@ -36,7 +36,7 @@
 
 #include "core/types.h"
 #include "gait/gait_schedule.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -91,7 +91,7 @@ class FootstepPlanner {
   // `mode` is one of kModePoseNames (ConfigError otherwise); its nominal foot positions and
   // base height (z0 of the capture point) are used. Throws ConfigError for a config value
   // out of range, naming it.
-  FootstepPlanner(const RobotParams& params, const std::string& mode, const FootstepConfig& config = {});
+  FootstepPlanner(const RobotModel& params, const std::string& mode, const FootstepConfig& config = {});
 
   void Plan(const GaitSchedule& schedule, const FootstepInput& in, FootstepPlan* out) const;
 

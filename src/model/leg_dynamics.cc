@@ -17,7 +17,7 @@ Mat3 PointInertia(double m, const Vec3& d) {
 
 Vec3 GravityInBody(const Mat3& R_WB) { return R_WB.transpose() * Vec3(0.0, 0.0, -kGravity); }
 
-LegDynamics::LegDynamics(const RobotParams& params)
+LegDynamics::LegDynamics(const RobotModel& params)
     : kin_(params),
       l0_(params.link_lengths.yaw_to_pitch_m),
       l1_(params.link_lengths.femur_m),

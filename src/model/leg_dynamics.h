@@ -8,7 +8,7 @@
 //
 // Units and frames: q (rad), qd (rad/s), qdd (rad/s^2), tau (N m) are joint-side values in
 // the order (hip yaw, hip pitch, knee) of leg_kinematics.h (use MotorToJointTorques for
-// the belt, robot_params.h). H (kg m^2) includes each joint's armature on its diagonal,
+// the belt, robot_model.h). H (kg m^2) includes each joint's armature on its diagonal,
 // as MuJoCo's qM does. Gravity g_B (m/s^2) is expressed in the body frame, so the body's
 // attitude enters as g_B = R_WB^T (0, 0, -9.81) (GravityInBody). Joint damping is a passive
 // force and is not part of C qd + G.
@@ -20,7 +20,7 @@
 
 #include "core/types.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -44,7 +44,7 @@ class LegDynamics {
   // l1 l2 |rho| sin(q3) ~ 1e-2 m^3 in normal stance, so 1e-6 is deep in the singularity.
   static constexpr double kMinJacobianDet = 1e-6;
 
-  explicit LegDynamics(const RobotParams& params);
+  explicit LegDynamics(const RobotModel& params);
 
   // Inverse dynamics by recursive Newton-Euler: H qdd + C qd + G (armature included).
   Vec3 InverseDynamics(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& g_B,

@@ -26,7 +26,7 @@ const char* ToString(IkStatus status) {
   return "unknown";
 }
 
-LegKinematics::LegKinematics(const RobotParams& params)
+LegKinematics::LegKinematics(const RobotModel& params)
     : l0_(params.link_lengths.yaw_to_pitch_m),
       l1_(params.link_lengths.femur_m),
       l2_(params.link_lengths.tibia_m),

@@ -21,7 +21,7 @@
 #include <array>
 
 #include "core/types.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
@@ -38,7 +38,7 @@ const char* ToString(IkStatus status);
 class LegKinematics {
  public:
   // Copies the lengths, limits and limb frames from `params` (may allocate; not for loops).
-  explicit LegKinematics(const RobotParams& params);
+  explicit LegKinematics(const RobotModel& params);
 
   // p_LF(q): foot in the limb frame L_limb, metres.
   Vec3 FootPositionLimb(const Vec3& q) const;

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "mpc/mpc_solver.h"
 #include "mpc/synthetic_gait.h"
 #include "qp/qp_solver.h"
@@ -41,7 +41,7 @@ Stats Summarize(std::vector<double> v) {
   return s;
 }
 
-std::vector<MpcInput> Record(const RobotParams& robot, const LegDynamics& dynamics, int horizon,
+std::vector<MpcInput> Record(const RobotModel& robot, const LegDynamics& dynamics, int horizon,
                              int samples, std::vector<double>* fill_us) {
   MpcConfig config = MakeMpcConfig(robot);
   config.horizon = horizon;
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       robot_dir = argv[i];
     }
   }
-  const RobotParams robot = LoadRobotParams(robot_dir);
+  const RobotModel robot = LoadRobotModel(robot_dir);
   const LegDynamics dynamics(robot);
 
   std::printf("mpc_bench: %d synthetic 0.4 m/s trot inputs, robot %s\n", samples, robot.name.c_str());

@@ -23,7 +23,7 @@ MpcForm ParseMpcForm(std::string_view text) {
   throw ConfigError("mpc", "form", "unknown form '" + std::string(text) + "' (direct | indirect)");
 }
 
-MpcConfig MakeMpcConfig(const RobotParams& params) {
+MpcConfig MakeMpcConfig(const RobotModel& params) {
   MpcConfig config;
   config.mass_kg = params.total_mass_kg;
   config.inertia_kgm2 = params.nominal_inertia_kgm2;

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "core/types.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "qp/qp_types.h"
 
 namespace alphred::mpc {
@@ -88,7 +88,7 @@ struct MpcConfig {
 
 // D Table 4.1 defaults with the robot's own mass, D (4.63) nominal inertia with the reduced
 // yaw inertia of D 4.3.5, and the swing point mass from its link masses.
-MpcConfig MakeMpcConfig(const RobotParams& params);
+MpcConfig MakeMpcConfig(const RobotModel& params);
 
 // Throws ConfigError(file "mpc", key) naming the offending key and value.
 void Validate(const MpcConfig& config);

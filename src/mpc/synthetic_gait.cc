@@ -25,7 +25,7 @@ SyntheticGaitKind ParseSyntheticGaitKind(std::string_view text) {
   throw ConfigError("synthetic_gait", "kind", "unknown gait '" + std::string(text) + "' (stand | trot)");
 }
 
-SyntheticGait::SyntheticGait(const RobotParams& robot, const MpcConfig& config,
+SyntheticGait::SyntheticGait(const RobotModel& robot, const MpcConfig& config,
                              const SyntheticGaitParams& gait, const LegDynamics* dynamics)
     : config_(config), gait_(gait), dynamics_(dynamics) {
   const ModePose& pose = robot.ModePoseByName("dynamic");

@@ -16,7 +16,7 @@
 #include <string_view>
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "mpc/mpc_config.h"
 #include "mpc/mpc_problem.h"
 
@@ -37,7 +37,7 @@ struct SyntheticGaitParams {
 class SyntheticGait {
  public:
   // `dynamics` (may be null, must outlive this) selects joint-space swing predictions.
-  SyntheticGait(const RobotParams& robot, const MpcConfig& config, const SyntheticGaitParams& gait,
+  SyntheticGait(const RobotModel& robot, const MpcConfig& config, const SyntheticGaitParams& gait,
                 const LegDynamics* dynamics);
 
   // Stance state of foot `limb` at time t (s).

@@ -27,13 +27,13 @@ const char* ToString(FootholdStatus s) {
   return "?";
 }
 
-FootholdAdjusterConfig MakeFootholdAdjusterConfig(const RobotParams& robot) {
+FootholdAdjusterConfig MakeFootholdAdjusterConfig(const RobotModel& robot) {
   FootholdAdjusterConfig c;
   c.foot_radius_m = robot.foot_radius_m;
   return c;
 }
 
-double LegLengthM(const RobotParams& robot) {
+double LegLengthM(const RobotModel& robot) {
   const LinkLengths& l = robot.link_lengths;
   return l.yaw_to_pitch_m + l.femur_m + l.tibia_m;
 }

@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "core/types.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "perception/elevation_map.h"
 
 namespace alphred::perception {
@@ -50,11 +50,11 @@ struct FootholdAdjusterConfig {
 };
 
 // Config with the robot's foot radius.
-FootholdAdjusterConfig MakeFootholdAdjusterConfig(const RobotParams& robot);
+FootholdAdjusterConfig MakeFootholdAdjusterConfig(const RobotModel& robot);
 
 // Upper bound on the hip-yaw-origin to foot-centre distance, l0 + l1 + l2 (the leg straight
 // out along its yaw link; ALPHRED-2: 0.665 m). A request's reach should keep a margin below it.
-double LegLengthM(const RobotParams& robot);
+double LegLengthM(const RobotModel& robot);
 
 struct FootholdRequest {
   Vec3 p_nominal_W_m = Vec3::Zero();    // nominal foothold (foot-sphere centre); z is not used

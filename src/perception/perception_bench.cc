@@ -66,7 +66,7 @@ PerceptionBenchResult RunPerceptionBench(const std::vector<RecordedPerceptionInp
   return out;
 }
 
-std::array<FootholdRequest, kBenchFootholds> NominalFootholds(const RobotParams& robot, const ModePose& pose,
+std::array<FootholdRequest, kBenchFootholds> NominalFootholds(const RobotModel& robot, const ModePose& pose,
                                                               const BodyState& body, double period_s,
                                                               double reach_m) {
   std::array<FootholdRequest, kBenchFootholds> out{};

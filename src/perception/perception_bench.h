@@ -10,7 +10,7 @@
 
 #include "estimate/body_state.h"
 #include "hal/depth_image.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "perception/elevation_map.h"
 #include "perception/foothold_adjuster.h"
 
@@ -53,7 +53,7 @@ PerceptionBenchResult RunPerceptionBench(const std::vector<RecordedPerceptionInp
 // the mode's nominal foot position (ModePose::foot_pos_B_m, x-y, yaw-rotated) carried ahead
 // by the body's velocity over one and two gait periods `period_s`, on the plane z = r_foot;
 // the hip at the same displacement, at the body's height; reach `reach_m`.
-std::array<FootholdRequest, kBenchFootholds> NominalFootholds(const RobotParams& robot, const ModePose& pose,
+std::array<FootholdRequest, kBenchFootholds> NominalFootholds(const RobotModel& robot, const ModePose& pose,
                                                               const BodyState& body, double period_s,
                                                               double reach_m);
 

@@ -42,7 +42,7 @@ double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 
 }  // namespace
 
-PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotParams& params, const std::string& mode,
+PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
                            double gait_start_s, PlanTracker* tracker)
     : scenario_(scenario),
       params_(params),

@@ -29,7 +29,7 @@
 #include "hal/depth_image.h"
 #include "hal/robot_io.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "perception/elevation_map.h"
 #include "perception/foothold_adjuster.h"
 #include "plan/footstep_nlp.h"
@@ -58,7 +58,7 @@ class PlanningLoop {
  public:
   // `gait_start_s`: the controller's schedule origin (LocomotionConfig::gait_start_s);
   // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j).
-  PlanningLoop(const Scenario& scenario, const RobotParams& params, const std::string& mode,
+  PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
                double gait_start_s, PlanTracker* tracker);
   ~PlanningLoop();
 
@@ -88,7 +88,7 @@ class PlanningLoop {
   Vec2 CommandInP(const BodyState& x, const VelocityCommand& cmd) const;
 
   Scenario scenario_;
-  RobotParams params_;
+  RobotModel params_;
   LegKinematics kinematics_;
   double gait_start_s_;
   double base_height_m_, foot_radius_m_, reach_m_;

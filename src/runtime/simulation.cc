@@ -50,7 +50,7 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   return c;
 }
 
-std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotParams& p) {
+std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotModel& p) {
   estimate::FilterConfig filter = estimate::MakeFilterConfig(s.sensors);
   filter.flat_ground = s.terrain.empty();   // the plane z = 0 only; terrain is not a plane
   switch (s.estimator) {
@@ -65,7 +65,7 @@ ContactSource ContactSourceOf(const Scenario& s) {
   return s.contact_estimator == ContactEstimatorKind::kSwitch ? ContactSource::kSwitch : ContactSource::kFused;
 }
 
-std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams& p, PlanTracker* tracker,
+std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotModel& p, PlanTracker* tracker,
                                            double* rate_hz) {
   if (s.controller == ControllerKind::kStand) {
     *rate_hz = s.pd.rate_hz;   // joint PD runs at the position controller's rate (D 2.3)
@@ -120,7 +120,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotParams&
 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
-      params_(LoadRobotParams(scenario.robot_dir)),
+      params_(LoadRobotModel(scenario.robot_dir)),
       robot_(std::make_unique<sim::MujocoRobot>(params_, MakeSimConfig(scenario))),
       estimator_(MakeEstimator(scenario, params_)),
       plan_tracker_(scenario.planner == PlannerKind::kStraightLine ? nullptr : std::make_unique<PlanTracker>()),

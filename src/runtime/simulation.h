@@ -12,7 +12,7 @@
 #include "control/controller.h"
 #include "core/timing_buffer.h"
 #include "estimate/state_estimator.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "runtime/estimation_metrics.h"
 #include "runtime/log_buffer.h"
 #include "runtime/plan_record.h"
@@ -36,7 +36,7 @@ class Simulation {
   double time_s() const { return robot_->sensors().t_s; }
 
   const Scenario& scenario() const { return scenario_; }
-  const RobotParams& params() const { return params_; }
+  const RobotModel& params() const { return params_; }
   sim::MujocoRobot& robot() { return *robot_; }
   const sim::MujocoRobot& robot_const() const { return *robot_; }
   const Controller& controller() const { return *controller_; }
@@ -67,7 +67,7 @@ class Simulation {
   VelocityCommand CommandAt(double t) const;
 
   Scenario scenario_;
-  RobotParams params_;
+  RobotModel params_;
   std::unique_ptr<sim::MujocoRobot> robot_;
   std::unique_ptr<StateEstimator> estimator_;
   std::unique_ptr<PlanTracker> plan_tracker_;   // before controller_, which reads it

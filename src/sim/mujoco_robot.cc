@@ -29,7 +29,7 @@ bool AllFinite(const hal::JointCommand& c) {
 
 }  // namespace
 
-MujocoRobot::MujocoRobot(const RobotParams& params, const SimConfig& config)
+MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
     : params_(params),
       sensor_config_(config.sensors),
       disturbances_(config.disturbances),

@@ -21,7 +21,7 @@
 #include "hal/robot_interface.h"
 #include "hal/sensor_config.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "sim/arena.h"
 #include "sim/contact_switch.h"
 #include "sim/depth_camera.h"
@@ -49,7 +49,7 @@ struct SimConfig {
 class MujocoRobot final : public hal::RobotInterface {
  public:
   // Loads the robot (params.mjcf_path) in its arena. Throws std::runtime_error / MujocoError.
-  MujocoRobot(const RobotParams& params, const SimConfig& config);
+  MujocoRobot(const RobotModel& params, const SimConfig& config);
   ~MujocoRobot() override;
   MujocoRobot(const MujocoRobot&) = delete;
   MujocoRobot& operator=(const MujocoRobot&) = delete;
@@ -84,7 +84,7 @@ class MujocoRobot final : public hal::RobotInterface {
   void ReadSensors();
   void ReadGroundTruth();
 
-  RobotParams params_;
+  RobotModel params_;
   hal::SensorConfig sensor_config_;
   std::vector<Disturbance> disturbances_;
   std::unique_ptr<mjModel, ModelDeleter> m_;

@@ -12,7 +12,7 @@
 #include "gait/footstep_planner.h"
 #include "gait/gait_schedule.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 #include "../testing/allocation_counter.h"
 
@@ -29,7 +29,7 @@ TEST(ControlNoAlloc, CounterSeesAllocations) {
 }
 
 TEST(ControlNoAlloc, GaitPlannerStateMachinesAndSwingControlDoNotAllocate) {
-  const RobotParams params = LoadRobotParams(ALPHRED_SOURCE_DIR "/robots/alphred2");
+  const RobotModel params = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
   const GaitSchedule schedule(GaitType::kTrot, 0.25, 0.25);
   const FootstepPlanner planner(params, "dynamic");
   const SwingController swing(params);

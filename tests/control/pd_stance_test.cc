@@ -7,7 +7,7 @@
 #include "core/so3.h"
 #include "model/leg_dynamics.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "tolerances.h"
 
 namespace alphred {
@@ -20,8 +20,8 @@ namespace {
 constexpr double kForceTolN = 1e-9;
 constexpr double kTorqueTolNm = 1e-9;
 
-const RobotParams& Params() {
-  static const RobotParams params = LoadRobotParams(ALPHRED_SOURCE_DIR "/robots/alphred2");
+const RobotModel& Params() {
+  static const RobotModel params = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
   return params;
 }
 

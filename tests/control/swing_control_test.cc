@@ -3,14 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "tolerances.h"
 
 namespace alphred {
 namespace {
 
-const RobotParams& Params() {
-  static const RobotParams params = LoadRobotParams(ALPHRED_SOURCE_DIR "/robots/alphred2");
+const RobotModel& Params() {
+  static const RobotModel params = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
   return params;
 }
 
@@ -27,7 +27,7 @@ Mat3 FdJacobian(const LegKinematics& kin, int limb, const Vec3& q) {
 }
 
 TEST(SwingControl, MatchesAHandAssembledD45WithFiniteDifferenceJacobians) {
-  const RobotParams& params = Params();
+  const RobotModel& params = Params();
   const SwingController ctrl(params);
   const LegDynamics dyn(params);   // RNEA only, for the independent H, C qd + G
   const LegKinematics& kin = dyn.kinematics();

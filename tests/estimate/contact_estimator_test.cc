@@ -16,7 +16,7 @@
 
 #include "model/leg_dynamics.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 namespace {
@@ -27,7 +27,7 @@ constexpr double kLoadN = 85.0;        // m g / 2: a trot's stance foot
 constexpr double kRampS = 0.02;        // the load comes and goes over 20 ms
 constexpr double kStepHeightM = 0.08;
 
-RobotParams Params() { return LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
 
 // Truth of the walking foot at time t (world = body frame shifted up by the base height).
 struct FootTruth {
@@ -136,7 +136,7 @@ class ContactEstimatorTest : public ::testing::Test {
 
   FootTruth Clean(double t) const { return CleanCycle(t, p0_W_[0], params_.foot_radius_m); }
 
-  RobotParams params_;
+  RobotModel params_;
   LegKinematics kin_;
   LegDynamics dyn_;
   ContactEstimator est_;
@@ -305,7 +305,7 @@ TEST_F(ContactEstimatorTest, FootThatLosesTheGroundInStanceIsDropped) {
 }
 
 TEST(ContactEstimatorConfigTest, RejectsInconsistentSettings) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   ContactEstimatorConfig c;
   c.open_threshold = 0.7;   // above close_threshold
   EXPECT_THROW(ContactEstimator(p, c), std::invalid_argument);

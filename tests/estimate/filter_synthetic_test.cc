@@ -13,7 +13,7 @@
 #include "estimate/ekf_estimator.h"
 #include "estimate/ukf_estimator.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "synthetic_trajectory.h"
 #include "tolerances.h"
 
@@ -24,8 +24,8 @@ constexpr double kDt = 1.0 / 400.0;   // the estimator rate (D 2.3)
 const Vec3 kBiasA(0.04, -0.03, 0.05);
 const Vec3 kBiasW(0.003, -0.002, 0.004);
 
-const RobotParams& Params() {
-  static const RobotParams p = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+const RobotModel& Params() {
+  static const RobotModel p = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   return p;
 }
 
@@ -193,7 +193,7 @@ hal::SensorFrame StandingFrame(const LegKinematics& kin, const NominalState& tru
 }
 
 TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
-  const RobotParams& p = Params();
+  const RobotModel& p = Params();
   const LegKinematics kin(p);
   NominalState truth;
   truth.q_WB = Quat(RotationFromRollPitchYaw(0.05, -0.03, 0.0));
@@ -236,7 +236,7 @@ TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
 }
 
 TEST(EkfStanding, SkipsANonFiniteReading) {
-  const RobotParams& p = Params();
+  const RobotModel& p = Params();
   const LegKinematics kin(p);
   NominalState truth;
   truth.r_W_m = Vec3(0, 0, 0.40);

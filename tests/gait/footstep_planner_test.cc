@@ -5,14 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "core/config_error.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "tolerances.h"
 
 namespace alphred {
 namespace {
 
-const RobotParams& Params() {
-  static const RobotParams params = LoadRobotParams(ALPHRED_SOURCE_DIR "/robots/alphred2");
+const RobotModel& Params() {
+  static const RobotModel params = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
   return params;
 }
 

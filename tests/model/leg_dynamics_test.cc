@@ -18,7 +18,7 @@ class LegDynamicsTest : public MujocoTest, public ::testing::WithParamInterface<
  protected:
   void SetUp() override {
     MujocoTest::SetUp();
-    params_ = LoadRobotParams(test::RobotDir(GetParam()));
+    params_ = LoadRobotModel(test::RobotDir(GetParam()));
     dyn_ = std::make_unique<LegDynamics>(params_);
     Load(params_.mjcf_path);
   }
@@ -32,7 +32,7 @@ class LegDynamicsTest : public MujocoTest, public ::testing::WithParamInterface<
     return q;
   }
 
-  RobotParams params_;
+  RobotModel params_;
   std::unique_ptr<LegDynamics> dyn_;
 };
 
@@ -160,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, LegDynamicsTest,
 // D (4.10): the feed-forward torque makes the foot accelerate as asked, checked against
 // MuJoCo-free forward dynamics qdd = H^{-1}(tau - C qd - G) and xdd = J qdd + Jdot qd.
 TEST(LegDynamicsFeedForward, ProducesTheReferenceFootAcceleration) {
-  const RobotParams params = LoadRobotParams(test::RobotDir("alphred2"));
+  const RobotModel params = LoadRobotModel(test::RobotDir("alphred2"));
   const LegDynamics dyn(params);
   const LegKinematics& kin = dyn.kinematics();
   std::mt19937 rng(14);

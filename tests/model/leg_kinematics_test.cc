@@ -18,7 +18,7 @@ class LegKinematicsTest : public MujocoTest {
  protected:
   void SetUp() override {
     MujocoTest::SetUp();
-    params_ = LoadRobotParams(test::RobotDir("alphred2"));
+    params_ = LoadRobotModel(test::RobotDir("alphred2"));
     kin_ = std::make_unique<LegKinematics>(params_);
   }
 
@@ -31,7 +31,7 @@ class LegKinematicsTest : public MujocoTest {
     return q;
   }
 
-  RobotParams params_;
+  RobotModel params_;
   std::unique_ptr<LegKinematics> kin_;
 };
 
@@ -199,7 +199,7 @@ TEST_F(LegKinematicsTest, SolutionsOutsideJointLimitsAreClamped) {
 
 TEST_F(LegKinematicsTest, EveryModeNominalFootPositionIsReachable) {
   for (const std::string robot : {"alphred2", "alphred2_heavy_feet"}) {
-    const RobotParams params = LoadRobotParams(test::RobotDir(robot));
+    const RobotModel params = LoadRobotModel(test::RobotDir(robot));
     const LegKinematics kin(params);
     for (int m = 0; m < kNumModePoses; ++m) {
       const ModePose& pose = params.ModePoseByIndex(m);

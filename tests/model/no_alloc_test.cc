@@ -17,7 +17,7 @@ namespace alphred {
 namespace {
 
 TEST(ModelNoAlloc, EvaluationFunctionsDoNotAllocate) {
-  const RobotParams params = LoadRobotParams(test::RobotDir("alphred2"));
+  const RobotModel params = LoadRobotModel(test::RobotDir("alphred2"));
   const LegKinematics kin(params);
   const LegDynamics dyn(params);
   const Vec3 q(0.1, 0.7, 1.3), qd(0.5, -1.0, 2.0), g_B(0.3, -0.2, -kGravity);

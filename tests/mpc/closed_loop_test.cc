@@ -22,7 +22,7 @@ struct LoopOutcome {
 };
 
 LoopOutcome RunLoop(MpcForm form, SyntheticGaitKind kind, const VelocityCommand& cmd, double push_vy) {
-  const RobotParams robot = testing::TestRobot();
+  const RobotModel robot = testing::TestRobot();
   const LegDynamics dyn(robot);
   MpcConfig config = MakeMpcConfig(robot);
   config.form = form;

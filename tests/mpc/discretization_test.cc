@@ -7,7 +7,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "mpc/discretization.h"
 #include "mpc/mpc_problem.h"
 #include "mpc/synthetic_gait.h"
@@ -37,7 +37,7 @@ struct TrotStage {
 };
 
 std::vector<TrotStage> TrotStages() {
-  const RobotParams robot = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  const RobotModel robot = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   const LegDynamics dyn(robot);
   MpcConfig config = MakeMpcConfig(robot);
   SyntheticGait gait(robot, config, SyntheticGaitParams{}, &dyn);

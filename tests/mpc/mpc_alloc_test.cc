@@ -43,7 +43,7 @@ class MpcAllocCase : public ::testing::TestWithParam<std::tuple<MpcForm, bool>> 
 
 TEST_P(MpcAllocCase, SolveAllocatesNothing) {
   const auto [form, swing] = GetParam();
-  const RobotParams robot = testing::TestRobot();
+  const RobotModel robot = testing::TestRobot();
   const LegDynamics dyn(robot);
   MpcConfig config = MakeMpcConfig(robot);
   config.form = form;

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "mpc/condensing.h"
 #include "mpc/mpc_problem.h"
 #include "mpc/synthetic_gait.h"
@@ -20,7 +20,7 @@ namespace alphred::mpc {
 namespace {
 
 struct Fixture {
-  RobotParams robot = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  RobotModel robot = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   LegDynamics dyn{robot};
   MpcConfig config = MakeMpcConfig(robot);
   MpcInput input;

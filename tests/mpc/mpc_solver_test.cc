@@ -26,7 +26,7 @@ class MpcVsIpopt : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MpcVsIpopt, FirstStageForcesMatch) {
   const auto [form, swing, joint_space, push, t] = GetParam();
-  const RobotParams robot = TestRobot();
+  const RobotModel robot = TestRobot();
   const LegDynamics dyn(robot);
   MpcConfig config = MakeMpcConfig(robot);
   config.form = form;
@@ -81,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(
 // 1e-4 N of m g (kStandingForceSumTol). Below ~1e-9 the force distribution is resolved by
 // alpha alone and the conditioning takes over.
 void CheckStanding(double alpha, double sum_tol) {
-  const RobotParams robot = TestRobot();
+  const RobotModel robot = TestRobot();
   for (MpcForm form : {MpcForm::kDirect, MpcForm::kIndirect}) {
     MpcConfig config = MakeMpcConfig(robot);
     config.form = form;
@@ -121,7 +121,7 @@ TEST(Mpc, StandingForcesCarryTheWeight) { CheckStanding(1e-8, testing::kStanding
 
 TEST(Mpc, StandingForcesWithTable41Alpha) { CheckStanding(1e-6, testing::kAlphaForceSagTol); }
 
-MpcInput StandingInput(const MpcConfig& config, const RobotParams& robot) {
+MpcInput StandingInput(const MpcConfig& config, const RobotModel& robot) {
   SyntheticGaitParams stand;
   stand.kind = SyntheticGaitKind::kStand;
   SyntheticGait gait(robot, config, stand, nullptr);
@@ -133,7 +133,7 @@ MpcInput StandingInput(const MpcConfig& config, const RobotParams& robot) {
 }
 
 TEST(Mpc, NonFiniteStateFallsBackToTheShiftedPlan) {
-  const RobotParams robot = TestRobot();
+  const RobotModel robot = TestRobot();
   MpcConfig config = MakeMpcConfig(robot);
   config.deadline_us = 1e9;
   config.max_consecutive_failures = 3;
@@ -174,7 +174,7 @@ TEST(Mpc, NonFiniteStateFallsBackToTheShiftedPlan) {
 }
 
 TEST(Mpc, FailureWithoutAPlanGivesNoForces) {
-  const RobotParams robot = TestRobot();
+  const RobotModel robot = TestRobot();
   MpcConfig config = MakeMpcConfig(robot);
   Mpc mpc(config);
   MpcInput bad = StandingInput(config, robot);
@@ -188,7 +188,7 @@ TEST(Mpc, FailureWithoutAPlanGivesNoForces) {
 
 // A swing foot in the current input gets no force from an old plan that had it in stance.
 TEST(Mpc, FallbackZeroesFeetThatSwingNow) {
-  const RobotParams robot = TestRobot();
+  const RobotModel robot = TestRobot();
   MpcConfig config = MakeMpcConfig(robot);
   config.deadline_us = 1e9;
   Mpc mpc(config);
@@ -206,7 +206,7 @@ TEST(Mpc, FallbackZeroesFeetThatSwingNow) {
 
 // A missed deadline is a failure like any other (deadline far below any solve time).
 TEST(Mpc, MissedDeadlineFallsBack) {
-  const RobotParams robot = TestRobot();
+  const RobotModel robot = TestRobot();
   MpcConfig config = MakeMpcConfig(robot);
   config.deadline_us = 1e9;
   Mpc relaxed(config);

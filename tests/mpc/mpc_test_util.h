@@ -4,15 +4,15 @@
 #include <string>
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "mpc/mpc_config.h"
 #include "mpc/mpc_problem.h"
 #include "mpc/synthetic_gait.h"
 
 namespace alphred::mpc::testing {
 
-inline RobotParams TestRobot() {
-  return LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+inline RobotModel TestRobot() {
+  return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
 }
 
 inline StateVec StandingState(double height_m = 0.4) {
@@ -25,7 +25,7 @@ inline StateVec StandingState(double height_m = 0.4) {
 // A trot input at time t (after a first call at 0 that fixes the stance footholds) for a
 // state x0 moving at 0.4 m/s with some attitude and rate errors, plus `push` m/s of lateral
 // velocity error (a push makes friction constraints active).
-inline MpcInput TrotInput(const RobotParams& robot, const LegDynamics* dyn, const MpcConfig& config,
+inline MpcInput TrotInput(const RobotModel& robot, const LegDynamics* dyn, const MpcConfig& config,
                           double t, double push_mps) {
   SyntheticGait gait(robot, config, SyntheticGaitParams{}, dyn);
   StateVec x0;

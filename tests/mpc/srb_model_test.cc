@@ -9,7 +9,7 @@
 #include "core/config_error.h"
 
 #include "model/leg_dynamics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "mpc/mpc_config.h"
 #include "mpc/srb_model.h"
 #include "mpc/stance_torques.h"
@@ -130,7 +130,7 @@ TEST(SrbModel, SwingAffineTermIsForceAtTheFoot) {
 // (*) of srb_model.h by another route: RNEA without gravity at qdd = J^-1 (xdd - Jdot qd)
 // gives tau - G directly; f_B = -J^-T (tau - G). And a leg held still weighs nothing extra.
 TEST(SrbModel, SwingPredictionFromLegDynamics) {
-  const RobotParams robot = LoadRobotParams(RobotDir());
+  const RobotModel robot = LoadRobotModel(RobotDir());
   const LegDynamics dyn(robot);
   const Vec3 q(0.2, 0.5, 1.1), qd(0.5, -1.0, 2.0), xdd_B(1.5, -0.5, 12.0);
   const Mat3 R_WB = RotationFromEuler(Vec3(0.05, -0.03, 0.4));
@@ -154,7 +154,7 @@ TEST(SrbModel, SwingPredictionFromLegDynamics) {
 // tau = -J^T R^T f by virtual work with a finite-difference foot displacement: the joints'
 // work tau . dq balances the ground force's work on the foot f_B . dp_B.
 TEST(StanceTorques, VirtualWorkByFiniteDifferences) {
-  const RobotParams robot = LoadRobotParams(RobotDir());
+  const RobotModel robot = LoadRobotModel(RobotDir());
   const LegKinematics kin(robot);
   const Vec3 q(0.1, 0.6, 1.2), f_W(12.0, -7.0, 90.0);
   const Mat3 R_WB = RotationFromEuler(Vec3(0.04, 0.02, -0.6));
@@ -191,7 +191,7 @@ TEST(MpcConfig, EnumsRoundTripAndBadValuesAreNamed) {
   EXPECT_THROW(Validate(c), ConfigError);
   EXPECT_NO_THROW(Validate(MpcConfig{}));
   // D 4.3.5: (I_zz + body yaw inertia) / 2.
-  const RobotParams robot = LoadRobotParams(RobotDir());
+  const RobotModel robot = LoadRobotModel(RobotDir());
   const MpcConfig r = MakeMpcConfig(robot);
   EXPECT_DOUBLE_EQ(r.EffectiveYawInertia(),
                    0.5 * (robot.nominal_inertia_kgm2.z() + robot.body_yaw_inertia_kgm2));

@@ -201,7 +201,7 @@ TEST(FootholdAdjuster, BadInputIsReportedNotThrown) {
 }
 
 TEST(FootholdAdjuster, LegLengthIsTheSumOfTheLinks) {
-  RobotParams robot;
+  RobotModel robot;
   robot.link_lengths = {0.065, 0.3, 0.3};
   EXPECT_DOUBLE_EQ(LegLengthM(robot), 0.665);
 }

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../testing/allocation_counter.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "perception/elevation_map.h"
 #include "perception/foothold_adjuster.h"
 #include "sim/mujoco_robot.h"
@@ -15,7 +15,7 @@ namespace alphred::perception {
 namespace {
 
 TEST(PerceptionAlloc, CaptureMapUpdateAndFootholdAdjustmentAllocateNothing) {
-  const RobotParams p = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  const RobotModel p = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   sim::SimConfig c;
   c.camera.enabled = true;
   sim::TerrainItem box;

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "../testing/mujoco_fixture.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "perception/elevation_map.h"
 #include "perception/foothold_adjuster.h"
 #include "sim/arena.h"
@@ -58,7 +58,7 @@ struct World {
   std::unique_ptr<mjData, sim::DataDeleter> d;
   int body = -1, root = -1;
   World() {
-    const RobotParams p = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+    const RobotModel p = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
     m.reset(sim::LoadArena(p.mjcf_path, Terrain(), sim::GroundConfig{}));
     d.reset(mj_makeData(m.get()));
     body = mj_name2id(m.get(), mjOBJ_BODY, "body");
@@ -136,7 +136,7 @@ TEST_F(TerrainMappingTest, KnownTerrainMapsToItsHeightsWithinNoise) {
 
   // The adjuster on this map: a foothold on the box's near edge moves off it; one on open
   // floor stays with alpha 0.
-  const RobotParams p = LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  const RobotModel p = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   FootholdAdjuster adjuster(MakeFootholdAdjusterConfig(p), map.resolution_m());
   FootholdRequest q;
   q.p_hip_W_m = Vec3(0.8, 0.1, 0.4);

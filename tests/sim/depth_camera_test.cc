@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "../testing/mujoco_fixture.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "sim/arena.h"
 #include "sim/mujoco_robot.h"
 
@@ -24,7 +24,7 @@ using alphred::testing::StrictMujocoTest;
 // float storage of depth: relative resolution ~6e-8, so 1e-5 m is exact at these ranges.
 constexpr double kDepthExactM = 1e-5;
 
-RobotParams Params() { return LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
 
 SimConfig NoiseFreeCamera() {
   SimConfig c;
@@ -226,7 +226,7 @@ TEST_F(DepthCameraTest, MatchesMjRayOverRandomBlocks) {
 TEST_F(DepthCameraTest, NoiseIsGaussianWithTheD435Scale) {
   // sigma(z) = 0.02 z^2 / 2 m: 4 cm at 2 m. 200 frames of one standing pose; the samples are
   // normalised by the closed-form sigma of each pixel's true depth.
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig quiet = NoiseFreeCamera();
   SimConfig noisy = quiet;
   noisy.camera.noise = true;

@@ -8,7 +8,7 @@
 
 #include "../testing/mujoco_fixture.h"
 #include "model/leg_kinematics.h"
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 #include "sim/arena.h"
 #include "tolerances.h"
 
@@ -17,7 +17,7 @@ namespace {
 
 using alphred::testing::StrictMujocoTest;
 
-RobotParams Params() { return LoadRobotParams(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
 
 SimConfig Quiet() {
   SimConfig c;
@@ -48,7 +48,7 @@ void RunFor(MujocoRobot& robot, const hal::JointCommand& c, double seconds) {
 using MujocoRobotTest = StrictMujocoTest;
 
 TEST_F(MujocoRobotTest, StandingFeetCarryTheWeight) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   MujocoRobot robot(p, Quiet());
   RunFor(robot, Hold(robot), 1.0);
   const hal::GroundTruth& x = *robot.ground_truth();
@@ -62,7 +62,7 @@ TEST_F(MujocoRobotTest, StandingFeetCarryTheWeight) {
 }
 
 TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.start_pos_W_m = Vec3(0, 0, 0.05);   // dropped from 5 cm
@@ -86,7 +86,7 @@ TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
 }
 
 TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.sensors.contact_touchdown_delay_s = 0.010;
@@ -108,7 +108,7 @@ TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
 }
 
 // The nominal pose with every foot pulled up by `lift_m` in the body frame.
-hal::JointCommand Retract(const RobotParams& p, const MujocoRobot& robot, double lift_m) {
+hal::JointCommand Retract(const RobotModel& p, const MujocoRobot& robot, double lift_m) {
   hal::JointCommand c = Hold(robot);
   const LegKinematics kin(p);
   const ModePose& pose = p.ModePoseByName("omni");
@@ -121,7 +121,7 @@ hal::JointCommand Retract(const RobotParams& p, const MujocoRobot& robot, double
 }
 
 TEST_F(MujocoRobotTest, FalseSwitchPulsesOnlyWhileTheFootIsOffTheGround) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.sensors.contact_false_swing_fraction = 1.0;   // every swing
@@ -203,7 +203,7 @@ TEST_F(MujocoRobotTest, PushAppliesForceForItsDuration) {
 }
 
 TEST_F(MujocoRobotTest, TorqueCommandMapsThroughTheBeltAndIsLimited) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig c = Quiet();
   c.start_pos_W_m = Vec3(0, 0, 1.0);   // in the air: no contact forces
   MujocoRobot robot(p, c);
@@ -230,7 +230,7 @@ TEST_F(MujocoRobotTest, TorqueCommandMapsThroughTheBeltAndIsLimited) {
 }
 
 TEST_F(MujocoRobotTest, MotorLevelPdLaw) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig c = Quiet();
   c.start_pos_W_m = Vec3(0, 0, 1.0);
   MujocoRobot robot(p, c);
@@ -321,7 +321,7 @@ TEST_F(MujocoRobotTest, IrRangeIsTheDistanceAlongTheTibiaToTheGround) {
 }
 
 TEST_F(MujocoRobotTest, StartsLyingOnTheCasters) {
-  const RobotParams p = Params();
+  const RobotModel p = Params();
   SimConfig c = Quiet();
   c.start_lying = true;
   MujocoRobot robot(p, c);

@@ -70,13 +70,13 @@ struct ModePose {
 };
 
 inline constexpr int kNumModePoses = 5;
-// Order of RobotParams::modes and of ModePoseByIndex().
+// Order of RobotModel::modes and of ModePoseByIndex().
 inline constexpr std::array<const char*, kNumModePoses> kModePoseNames = {
     "omni", "dynamic", "tripod", "biped", "caster"};
 
-struct RobotParams {
+struct RobotModel {
   std::string name;
-  std::string robot_dir;          // folder holding robot.yaml, as given to LoadRobotParams
+  std::string robot_dir;          // folder holding robot.yaml, as given to LoadRobotModel
   std::string mjcf_path;          // absolute path of the MJCF model
   double total_mass_kg = 0.0;     // whole robot (D Table 4.1: 17.55 kg for alphred2)
   double body_mass_kg = 0.0;      // derived: total minus four limbs (links and two wings each)
@@ -105,7 +105,7 @@ struct RobotParams {
 
 // Reads robot_dir/robot.yaml strictly: a missing or unknown key, a wrong type or an
 // out-of-range value throws ConfigError naming the file and the dotted key.
-RobotParams LoadRobotParams(const std::string& robot_dir);
+RobotModel LoadRobotModel(const std::string& robot_dir);
 
 // Knee belt transmission (D 2): motor angles theta = T q with
 //   T = [[1,0,0],[0,1,0],[0,1,1]]   (hip yaw, hip pitch, knee motor = q2 + q3),

@@ -1,6 +1,6 @@
-// RobotParams against the MJCF (MuJoCo's compiled model), D's whole-robot numbers, and the
+// RobotModel against the MJCF (MuJoCo's compiled model), D's whole-robot numbers, and the
 // strict loader's error messages.
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 #include <filesystem>
 #include <fstream>
@@ -21,10 +21,10 @@ namespace {
 
 using test::MujocoTest;
 
-class RobotParamsTest : public MujocoTest {};
+class RobotModelTest : public MujocoTest {};
 
-TEST_F(RobotParamsTest, TotalMassIsDTable41AndMatchesMujoco) {
-  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2"));
+TEST_F(RobotModelTest, TotalMassIsDTable41AndMatchesMujoco) {
+  const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
   Load(p.mjcf_path);
   EXPECT_NEAR(mj_getTotalmass(model_.get()), 17.55, test::kMassTolKg);
   EXPECT_NEAR(p.total_mass_kg, 17.55, test::kMassTolKg);
@@ -33,8 +33,8 @@ TEST_F(RobotParamsTest, TotalMassIsDTable41AndMatchesMujoco) {
   EXPECT_EQ(p.name, "alphred2");
 }
 
-TEST_F(RobotParamsTest, HeavyFeetVariantHasHeavyTibiae) {
-  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2_heavy_feet"));
+TEST_F(RobotModelTest, HeavyFeetVariantHasHeavyTibiae) {
+  const RobotModel p = LoadRobotModel(test::RobotDir("alphred2_heavy_feet"));
   Load(p.mjcf_path);
   EXPECT_NEAR(p.tibia.mass_kg, 2.02, test::kMassTolKg);   // D 4.3.6.3
   for (int i = 0; i < kNumLimbs; ++i)
@@ -43,9 +43,9 @@ TEST_F(RobotParamsTest, HeavyFeetVariantHasHeavyTibiae) {
 }
 
 // Every parameter the controller uses is the one MuJoCo simulates.
-TEST_F(RobotParamsTest, ParametersEqualTheCompiledMjcf) {
+TEST_F(RobotModelTest, ParametersEqualTheCompiledMjcf) {
   for (const std::string robot : {"alphred2", "alphred2_heavy_feet"}) {
-    const RobotParams p = LoadRobotParams(test::RobotDir(robot));
+    const RobotModel p = LoadRobotModel(test::RobotDir(robot));
     Load(p.mjcf_path);
     for (int i = 0; i < kNumLimbs; ++i) {
       const std::string n = p.limbs[i].name;
@@ -86,8 +86,8 @@ TEST_F(RobotParamsTest, ParametersEqualTheCompiledMjcf) {
 
 // D (4.63): whole-robot inertia about its CoM, body axes, in the dynamic-mode nominal pose,
 // from MuJoCo's per-body inertias (parallel-axis theorem over all bodies).
-TEST_F(RobotParamsTest, DynamicPoseInertiaIsD463) {
-  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2"));
+TEST_F(RobotModelTest, DynamicPoseInertiaIsD463) {
+  const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
   const LegKinematics kin(p);
   Load(p.mjcf_path);
   std::mt19937 rng(21);
@@ -123,8 +123,8 @@ TEST_F(RobotParamsTest, DynamicPoseInertiaIsD463) {
   EXPECT_LT((p.nominal_inertia_kgm2 - I_D.diagonal()).norm(), 1e-12);
 }
 
-TEST(RobotParams, ModeLookupByNameAndIndex) {
-  const RobotParams p = LoadRobotParams(test::RobotDir("alphred2"));
+TEST(RobotModel, ModeLookupByNameAndIndex) {
+  const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
   for (int k = 0; k < kNumModePoses; ++k) {
     EXPECT_EQ(p.ModePoseByIndex(k).name, kModePoseNames[k]);
     EXPECT_EQ(&p.ModePoseByName(kModePoseNames[k]), &p.ModePoseByIndex(k));
@@ -137,7 +137,7 @@ TEST(RobotParams, ModeLookupByNameAndIndex) {
   EXPECT_NEAR(p.ModePoseByName("dynamic").foot_pos_B_m[1].x(), -0.38, 1e-12);
 }
 
-TEST(RobotParams, ActuatorTorqueSpeedLine) {
+TEST(RobotModel, ActuatorTorqueSpeedLine) {
   ActuatorParams a;
   a.peak_torque_nm = 32.0;
   a.full_torque_speed_radps = 12.0;
@@ -204,7 +204,7 @@ TEST_F(BadRobotYaml, ErrorsNameFileAndKey) {
   for (const BadCase& c : cases) {
     const std::string dir = MakeRobot(c.from, c.to);
     try {
-      LoadRobotParams(dir);
+      LoadRobotModel(dir);
       ADD_FAILURE() << "no error for key " << c.key;
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), c.key) << e.what();

@@ -1,4 +1,4 @@
-#include "model/robot_params.h"
+#include "model/robot_model.h"
 
 #include <cmath>
 #include <filesystem>
@@ -62,11 +62,11 @@ ModePose ReadMode(const YamlMap& map, const std::string& name) {
 
 }  // namespace
 
-RobotParams LoadRobotParams(const std::string& robot_dir) {
+RobotModel LoadRobotModel(const std::string& robot_dir) {
   namespace fs = std::filesystem;
   const std::string file = (fs::path(robot_dir) / "robot.yaml").string();
   const YamlMap root = YamlMap::LoadFile(file);
-  RobotParams p;
+  RobotModel p;
   p.robot_dir = robot_dir;
   p.name = root.RequiredString("name");
   const std::string mjcf = root.RequiredString("mjcf");
@@ -174,14 +174,14 @@ RobotParams LoadRobotParams(const std::string& robot_dir) {
   return p;
 }
 
-const ModePose& RobotParams::ModePoseByName(const std::string& mode) const {
+const ModePose& RobotModel::ModePoseByName(const std::string& mode) const {
   for (const ModePose& pose : modes)
     if (pose.name == mode) return pose;
   throw ConfigError(robot_dir + "/robot.yaml", "modes",
                     "unknown mode '" + mode + "' (expected omni | dynamic | tripod | biped | caster)");
 }
 
-const ModePose& RobotParams::ModePoseByIndex(int index) const {
+const ModePose& RobotModel::ModePoseByIndex(int index) const {
   ALPHRED_CHECK(index >= 0 && index < kNumModePoses, "mode index out of range");
   return modes[index];
 }
