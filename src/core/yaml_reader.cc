@@ -1,35 +1,93 @@
 #include "core/yaml_reader.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace alphred {
 namespace {
 
+// A quoted or tagged scalar is a string (or whatever its tag says), never a number or a
+// boolean: `duration_s: "1"`, `!!str 1` and `!foo 1` are mistakes to report, not to guess.
+// yaml-cpp gives plain untagged scalars the tag "?" and quoted ones "!".
+bool IsPlain(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "?"; }
+
 std::string Describe(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) {
+    if (n.Tag() == "!") return "the quoted string '" + n.Scalar() + "'";
+    if (n.Tag() != "?") return "'" + n.Scalar() + "' tagged " + n.Tag();
+    return "'" + n.Scalar() + "'";
+  }
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a mapping";
   return "nothing";
 }
 
+std::string Where(const YAML::Mark& m) {
+  return "line " + std::to_string(m.line + 1) + ", column " + std::to_string(m.column + 1);
+}
+
 }  // namespace
 
+bool IsValidUtf8(const std::string& s) {
+  std::size_t i = 0;
+  const std::size_t n = s.size();
+  while (i < n) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    int extra = 0;
+    unsigned min = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, min = 0x10000;
+    } else {
+      return false;
+    }
+    if (i + static_cast<std::size_t>(extra) >= n) return false;
+    unsigned cp = c & (0x3F >> extra);
+    for (int k = 1; k <= extra; ++k) {
+      const unsigned char cc = static_cast<unsigned char>(s[i + k]);
+      if ((cc & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    // Overlong forms, UTF-16 surrogates and code points past U+10FFFF are not UTF-8.
+    if (cp < min || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) return false;
+    i += extra + 1;
+  }
+  return true;
+}
+
 YamlMap YamlMap::LoadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  YAML::Node root;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", std::string("cannot open file: ") + std::strerror(errno));
+  // Read at most one byte past the limit, so /dev/zero or a 5 GB file is refused at once.
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError(path, "", "cannot read file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigFileBytes)
+    throw ConfigError(path, "", "larger than " + std::to_string(kMaxConfigFileBytes / (1024 * 1024)) +
+                                    " MiB: not a configuration file");
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(buffer.str());
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, "", "not valid YAML (line " + std::to_string(e.mark.line + 1) +
                                     "): " + e.msg);
   }
-  if (!root.IsMap()) throw ConfigError(path, "", "expected a mapping at the top level");
-  return YamlMap(root, path, "");
+  if (docs.size() > 1)
+    throw ConfigError(path, "", "holds " + std::to_string(docs.size()) +
+                                    " YAML documents (separated by ---): a configuration file is one");
+  if (docs.empty() || !docs[0].IsMap()) throw ConfigError(path, "", "expected a mapping at the top level");
+  return YamlMap(docs[0], path, "");
 }
 
 YamlMap::YamlMap(YAML::Node node, std::string file, std::string key_path)
@@ -38,7 +96,11 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string key_path)
   // yaml-cpp keeps both entries of a repeated key and lookups see the first: reject it.
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    if (!it->first.IsScalar())
+      throw ConfigError(file_, path_, Describe(it->first) + " used as a key (" + Where(it->first.Mark()) +
+                                          "): keys are names");
+    const std::string key = it->first.Scalar();
+    if (!IsValidUtf8(key)) throw ConfigError(file_, path_, "a key that is not UTF-8 text (" + Where(it->first.Mark()) + ")");
     if (!seen.insert(key).second) throw ConfigError(file_, KeyPath(key), "duplicate key");
   }
 }
@@ -66,7 +128,7 @@ YAML::Node YamlMap::Get(const std::string& key) const {
 }
 
 double YamlMap::AsDouble(const YAML::Node& n, const std::string& key) const {
-  if (!n.IsScalar()) Fail(key, "expected a number, got " + Describe(n));
+  if (!IsPlain(n)) Fail(key, "expected a number, got " + Describe(n));
   double v = 0.0;
   try {
     v = n.as<double>();
@@ -85,12 +147,11 @@ double YamlMap::Double(const std::string& key, double fallback) const {
 
 int YamlMap::RequiredInt(const std::string& key) const {
   YAML::Node n = Get(key);
-  if (n.IsScalar()) {
-    try {
-      long long v = n.as<long long>();
-      if (v >= -2147483647LL && v <= 2147483647LL) return static_cast<int>(v);
-    } catch (const YAML::Exception&) {
-    }
+  // Decimal digits only: yaml-cpp would also read 0x10 and 0o10, which no other key accepts.
+  static const std::regex kDecimal("[-+]?[0-9]{1,10}");
+  if (IsPlain(n) && std::regex_match(n.Scalar(), kDecimal)) {
+    const long long v = std::stoll(n.Scalar());
+    if (v >= -2147483647LL && v <= 2147483647LL) return static_cast<int>(v);
   }
   Fail(key, "expected an integer, got " + Describe(n));
 }
@@ -102,7 +163,7 @@ int YamlMap::Int(const std::string& key, int fallback) const {
 bool YamlMap::Bool(const std::string& key, bool fallback) const {
   if (!Has(key)) return fallback;
   YAML::Node n = Get(key);
-  if (n.IsScalar()) {
+  if (IsPlain(n)) {
     const std::string& s = n.Scalar();
     if (s == "true") return true;
     if (s == "false") return false;
@@ -113,6 +174,7 @@ bool YamlMap::Bool(const std::string& key, bool fallback) const {
 std::string YamlMap::RequiredString(const std::string& key) const {
   YAML::Node n = Get(key);
   if (!n.IsScalar()) Fail(key, "expected a string, got " + Describe(n));
+  if (!IsValidUtf8(n.Scalar())) Fail(key, "not UTF-8 text");
   return n.Scalar();
 }
 
@@ -193,7 +255,7 @@ void YamlMap::CheckPositive(const std::string& key, double value) const {
 
 void YamlMap::Finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    const std::string key = it->first.Scalar();
     if (!used_.count(key)) Fail(key, "unknown key");
   }
 }

@@ -19,9 +19,18 @@
 
 namespace alphred {
 
+// Configuration files are small: a larger file (or /dev/zero) is refused before parsing.
+inline constexpr std::size_t kMaxConfigFileBytes = 4u * 1024 * 1024;
+
+// True when `s` is well-formed UTF-8 (no overlong forms, surrogates or bytes past U+10FFFF).
+bool IsValidUtf8(const std::string& s);
+
 class YamlMap {
  public:
-  // Parses `path`; throws ConfigError if it cannot be read, is not YAML or is not a mapping.
+  // Parses `path`; throws ConfigError if it cannot be read, is larger than
+  // kMaxConfigFileBytes, is not YAML, holds more than one document or is not a mapping.
+  // Numbers, integers (decimal only) and booleans must be plain scalars: quoted or tagged
+  // values are strings. Keys must be scalars; strings must be UTF-8.
   static YamlMap LoadFile(const std::string& path);
   // Wraps `node` (must be a mapping) found at `key_path` inside `file`.
   YamlMap(YAML::Node node, std::string file, std::string key_path);

@@ -5,6 +5,7 @@
 // before the robot is looked up, so a misspelled `durration_s` is reported as the unknown key
 // it is, not as a command "after the end" of the 5 s default duration.
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -26,6 +27,23 @@ namespace fs = std::filesystem;
 
 // A scenario longer than an hour of simulated time is a typo (ms for s), not an experiment.
 constexpr double kMaxDurationS = 3600.0;
+// One HAL tick (sim/mujoco_robot.h): a shorter run would run no tick at all.
+constexpr double kTickS = 0.001;
+// Every loop runs at most once per 1 kHz HAL tick (DESIGN.md "Rates").
+constexpr double kMaxLoopRateHz = 1000.0;
+// The arena: terrain, disturbances and commands within what the physics represents well in
+// double precision at 1 ms steps (docs/scenarios.md "Ranges and limits").
+constexpr double kMaxArenaM = 100.0;         // |x|, |y| of any terrain item
+constexpr double kMaxTerrainSizeM = 50.0;    // a box's or block's edge
+constexpr double kMaxTerrainHeightM = 5.0;   // a step's height, a slope's top, a block
+constexpr int kMaxTerrainItems = 1000;
+constexpr long kMaxRandomBlocks = 10000;     // blocks one random_blocks item may place
+constexpr int kMaxCommands = 100000;
+constexpr int kMaxDisturbances = 10000;
+constexpr double kMaxCommandSpeedMps = 10.0;
+constexpr double kMaxCommandYawRateRadps = 10.0;
+constexpr double kMaxImpulseMps = 20.0;      // per axis; the robot's top speed is ~2 m/s
+constexpr double kMaxPushN = 5000.0;         // per axis; ~30 times the robot's weight
 // The robot every scenario of this project drives, when the file does not say.
 constexpr const char* kDefaultRobot = "alphred2";
 
@@ -83,10 +101,32 @@ E ReadRequiredEnum(const YamlMap& m, const std::string& key, std::initializer_li
   return ReadEnum(m, key, values, *values.begin());
 }
 
-double Positive(const YamlMap& m, const std::string& key, double fallback) {
+// A number within [lo, hi]: every numeric key has a documented range, so that nothing the
+// loader accepts can overflow the physics or exhaust memory.
+double Bounded(const YamlMap& m, const std::string& key, double fallback, double lo, double hi) {
+  const double v = m.Double(key, fallback);
+  m.CheckRange(key, v, lo, hi);
+  return v;
+}
+
+double RequiredBounded(const YamlMap& m, const std::string& key, double lo, double hi) {
+  const double v = m.RequiredDouble(key);
+  m.CheckRange(key, v, lo, hi);
+  return v;
+}
+
+// A number in (0, hi].
+double PositiveAtMost(const YamlMap& m, const std::string& key, double fallback, double hi) {
   const double v = m.Double(key, fallback);
   m.CheckPositive(key, v);
+  m.CheckRange(key, v, 0.0, hi);
   return v;
+}
+
+// A list of numbers each within [-bound, bound].
+template <std::size_t N>
+void CheckEach(const YamlMap& m, const std::string& key, const std::array<double, N>& v, double bound) {
+  for (double x : v) m.CheckRange(key, x, -bound, bound);
 }
 
 double RequiredPositive(const YamlMap& m, const std::string& key) {
@@ -95,21 +135,28 @@ double RequiredPositive(const YamlMap& m, const std::string& key) {
   return v;
 }
 
-double NonNegative(const YamlMap& m, const std::string& key, double fallback) {
+// A number in [0, hi] (hi: gains and weights by default).
+double NonNegative(const YamlMap& m, const std::string& key, double fallback, double hi = 1e6) {
   const double v = m.Double(key, fallback);
   if (!(v >= 0.0)) m.Fail(key, "must not be negative, got " + Num(v));
+  m.CheckRange(key, v, 0.0, hi);
   return v;
 }
 
 // [roll, pitch] / [x, y] gain pairs and per-axis weight triples.
+// Gains and weights above this only overflow the solvers' conditioning, never help.
+constexpr double kMaxWeight = 1e6;
+
 template <int N>
-Eigen::Matrix<double, N, 1> NonNegativeN(const YamlMap& m, const std::string& key, const Eigen::Matrix<double, N, 1>& fallback) {
+Eigen::Matrix<double, N, 1> NonNegativeN(const YamlMap& m, const std::string& key, const Eigen::Matrix<double, N, 1>& fallback,
+                                         double hi = kMaxWeight) {
   std::array<double, N> d;
   for (int k = 0; k < N; ++k) d[k] = fallback[k];
   const std::array<double, N> v = m.Doubles<N>(key, d);
   Eigen::Matrix<double, N, 1> out;
   for (int k = 0; k < N; ++k) {
     if (!(v[k] >= 0.0)) m.Fail(key, "must not be negative, got " + Num(v[k]));
+    m.CheckRange(key, v[k], 0.0, hi);
     out[k] = v[k];
   }
   return out;
@@ -148,43 +195,57 @@ sim::TerrainItem ReadTerrainItem(const YamlMap& m) {
     case sim::TerrainType::kBox: {
       OnlyKeys(m, {"type", "pos", "size"});
       item.pos_W_m = RequiredDoubles<3>(m, "pos");
+      CheckEach(m, "pos", item.pos_W_m, kMaxArenaM);
       item.size_m = RequiredDoubles<3>(m, "size");
       for (double s : item.size_m)
         if (!(s > 0.0)) m.Fail("size", "every size must be positive, got " + Num(s));
+      CheckEach(m, "size", item.size_m, kMaxTerrainSizeM);
       break;
     }
     case sim::TerrainType::kStep: {
       OnlyKeys(m, {"type", "x", "height"});
-      item.x_m = m.RequiredDouble("x");
+      item.x_m = RequiredBounded(m, "x", -kMaxArenaM, kMaxArenaM);
       item.height_m = RequiredPositive(m, "height");
+      m.CheckRange("height", item.height_m, 0.0, kMaxTerrainHeightM);
       break;
     }
     case sim::TerrainType::kSlope: {
       OnlyKeys(m, {"type", "x", "angle_deg", "length_m", "top_m"});
-      item.x_m = m.RequiredDouble("x");
+      item.x_m = RequiredBounded(m, "x", -kMaxArenaM, kMaxArenaM);
       item.angle_deg = m.RequiredDouble("angle_deg");
       // A vertical face is a step; beyond it the incline would fold back on itself.
       // The plane z = 0 is everywhere: an incline going down from it would lie under it.
       if (!(item.angle_deg > 0.0 && item.angle_deg < 90.0))
         m.Fail("angle_deg", "must be strictly between 0 and 90 degrees (a slope rises from the ground; "
                             "top_m brings it down again), got " + Num(item.angle_deg));
-      item.length_m = Positive(m, "length_m", item.length_m);
+      item.length_m = PositiveAtMost(m, "length_m", item.length_m, kMaxArenaM);
       item.top_m = NonNegative(m, "top_m", item.top_m);
+      m.CheckRange("top_m", item.top_m, 0.0, kMaxTerrainHeightM);
       break;
     }
     case sim::TerrainType::kRandomBlocks: {
       OnlyKeys(m, {"type", "min", "max", "size", "height", "seed"});
       item.min_xy_m = RequiredDoubles<2>(m, "min");
+      CheckEach(m, "min", item.min_xy_m, kMaxArenaM);
       item.max_xy_m = RequiredDoubles<2>(m, "max");
+      CheckEach(m, "max", item.max_xy_m, kMaxArenaM);
       for (int i = 0; i < 2; ++i)
         if (!(item.max_xy_m[i] > item.min_xy_m[i]))
           m.Fail("max", "must exceed min in x and y, got max " + Num(item.max_xy_m[i]) +
                             " <= min " + Num(item.min_xy_m[i]));
       const double edge = RequiredPositive(m, "size");
+      m.CheckRange("size", edge, 0.0, kMaxTerrainSizeM);
+      // Blocks stand on a grid of pitch 2 * size (sim/arena.cc): bound their count up front.
+      const double nx = std::floor((item.max_xy_m[0] - item.min_xy_m[0]) / (2 * edge)) + 1;
+      const double ny = std::floor((item.max_xy_m[1] - item.min_xy_m[1]) / (2 * edge)) + 1;
+      if (nx * ny > static_cast<double>(kMaxRandomBlocks))
+        m.Fail("size", "places about " + Num(nx * ny) + " blocks over [min, max]; at most " +
+                           std::to_string(kMaxRandomBlocks) + " (larger blocks or a smaller area)");
       item.height_range_m = RequiredDoubles<2>(m, "height");
       const auto [lo, hi] = item.height_range_m;
-      if (!(lo > 0.0 && hi >= lo))
-        m.Fail("height", "expected [lo, hi] with 0 < lo <= hi, got [" + Num(lo) + ", " + Num(hi) + "]");
+      if (!(lo > 0.0 && hi >= lo && hi <= kMaxTerrainHeightM))
+        m.Fail("height", "expected [lo, hi] with 0 < lo <= hi <= " + Num(kMaxTerrainHeightM) + ", got [" + Num(lo) +
+                             ", " + Num(hi) + "]");
       // The simulator reads the edge from size_m[0]; the rest bounds each block for others.
       item.size_m = {edge, edge, hi};
       item.seed = Seed(m, "seed", item.seed);
@@ -202,10 +263,11 @@ GaitConfig ReadGait(const YamlMap& m) {
                     g.name);
   g.stance_s = m.Double("stance_s", g.stance_s);
   g.swing_s = m.Double("swing_s", g.swing_s);
-  // Standing has no phases, so its times are ignored rather than judged.
+  // Standing has no phases, so its times are ignored rather than judged. A phase shorter
+  // than 10 ticks cannot be tracked; one longer than 10 s is a typo.
   if (g.name != GaitName::kStand) {
-    m.CheckPositive("stance_s", g.stance_s);
-    m.CheckPositive("swing_s", g.swing_s);
+    m.CheckRange("stance_s", g.stance_s, 0.01, 10.0);
+    m.CheckRange("swing_s", g.swing_s, 0.01, 10.0);
   }
   m.Finish();
   return g;
@@ -216,18 +278,18 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.horizon = m.Int("horizon", c.horizon);
   // The MPC's matrices are sized for at most 20 stages at compile time (STYLE 10).
   m.CheckRange("horizon", c.horizon, 1, 20);
-  c.dt_s = Positive(m, "dt_s", c.dt_s);
+  c.dt_s = Bounded(m, "dt_s", c.dt_s, kTickS, 0.5);
   c.form = ReadEnum(m, "form", {MpcForm::kDirect, MpcForm::kIndirect}, c.form);
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
-  c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
   c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
     alphred::mpc::MpcWeights& q = c.weights;
-    q.theta = NonNegativeN<3>(*w, "theta", q.theta);
-    q.position = NonNegativeN<3>(*w, "position", q.position);
-    q.omega = NonNegativeN<3>(*w, "omega", q.omega);
-    q.velocity = NonNegativeN<3>(*w, "velocity", q.velocity);
-    q.force = Positive(*w, "force", q.force);
+    q.theta = NonNegativeN<3>(*w, "theta", q.theta, kMaxWeight);
+    q.position = NonNegativeN<3>(*w, "position", q.position, kMaxWeight);
+    q.omega = NonNegativeN<3>(*w, "omega", q.omega, kMaxWeight);
+    q.velocity = NonNegativeN<3>(*w, "velocity", q.velocity, kMaxWeight);
+    q.force = PositiveAtMost(*w, "force", q.force, kMaxWeight);
     w->Finish();
   }
   m.Finish();
@@ -237,7 +299,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
 PdConfig ReadPd(const YamlMap& m) {
   PdConfig c;
   c.mode = ReadEnum(m, "mode", {PdOutput::kPosition, PdOutput::kTorque}, c.mode);
-  c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
+  c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
   PdStanceConfig& g = c.gains;
   g.kp_height_npm = NonNegative(m, "kp_height", g.kp_height_npm);
   g.kd_height_nspm = NonNegative(m, "kd_height", g.kd_height_nspm);
@@ -257,6 +319,8 @@ PdConfig ReadPd(const YamlMap& m) {
   for (int k = 0; k < 3; ++k) {
     if (!(jkp[k] >= 0.0)) m.Fail("joint_kp", "must not be negative, got " + Num(jkp[k]));
     if (!(jkd[k] >= 0.0)) m.Fail("joint_kd", "must not be negative, got " + Num(jkd[k]));
+    m.CheckRange("joint_kp", jkp[k], 0.0, kMaxWeight);
+    m.CheckRange("joint_kd", jkd[k], 0.0, kMaxWeight);
   }
   g.joint_kp_nm_per_rad = Vec3(jkp[0], jkp[1], jkp[2]);
   g.joint_kd_nms_per_rad = Vec3(jkd[0], jkd[1], jkd[2]);
@@ -267,15 +331,16 @@ PdConfig ReadPd(const YamlMap& m) {
 hal::SensorConfig ReadSensors(const YamlMap& m) {
   hal::SensorConfig c;
   c.imu_noise = m.Bool("imu_noise", c.imu_noise);
-  c.gyro_noise_radps = NonNegative(m, "gyro_noise_radps", c.gyro_noise_radps);
-  c.accel_noise_mps2 = NonNegative(m, "accel_noise_mps2", c.accel_noise_mps2);
-  c.gyro_bias_walk_radps = NonNegative(m, "gyro_bias_walk_radps", c.gyro_bias_walk_radps);
-  c.accel_bias_walk_mps2 = NonNegative(m, "accel_bias_walk_mps2", c.accel_bias_walk_mps2);
-  c.gyro_bias_init_radps = NonNegative(m, "gyro_bias_init_radps", c.gyro_bias_init_radps);
-  c.accel_bias_init_mps2 = NonNegative(m, "accel_bias_init_mps2", c.accel_bias_init_mps2);
+  // Noise far beyond any IMU's datasheet (x100 and more) only tests the filter's arithmetic.
+  c.gyro_noise_radps = NonNegative(m, "gyro_noise_radps", c.gyro_noise_radps, 1.0);
+  c.accel_noise_mps2 = NonNegative(m, "accel_noise_mps2", c.accel_noise_mps2, 10.0);
+  c.gyro_bias_walk_radps = NonNegative(m, "gyro_bias_walk_radps", c.gyro_bias_walk_radps, 0.1);
+  c.accel_bias_walk_mps2 = NonNegative(m, "accel_bias_walk_mps2", c.accel_bias_walk_mps2, 1.0);
+  c.gyro_bias_init_radps = NonNegative(m, "gyro_bias_init_radps", c.gyro_bias_init_radps, 0.5);
+  c.accel_bias_init_mps2 = NonNegative(m, "accel_bias_init_mps2", c.accel_bias_init_mps2, 5.0);
   c.encoder_quantization = m.Bool("encoder_quantization", c.encoder_quantization);
-  c.encoder_resolution_rad = Positive(m, "encoder_resolution_rad", c.encoder_resolution_rad);
-  c.contact_threshold_n = Positive(m, "contact_threshold_n", c.contact_threshold_n);
+  c.encoder_resolution_rad = PositiveAtMost(m, "encoder_resolution_rad", c.encoder_resolution_rad, 0.1);
+  c.contact_threshold_n = PositiveAtMost(m, "contact_threshold_n", c.contact_threshold_n, 1000.0);
   c.contact_delay_s = NonNegative(m, "contact_delay_s", c.contact_delay_s);
   // The switch's delay line holds 199 ticks of 1 ms (sim/contact_switch.h).
   m.CheckRange("contact_delay_s", c.contact_delay_s, 0.0, 0.199);
@@ -306,15 +371,16 @@ hal::DepthCameraConfig ReadCamera(const YamlMap& m) {
   m.CheckRange("hfov_deg", c.hfov_deg, 1.0, 170.0);
   c.vfov_deg = m.Double("vfov_deg", c.vfov_deg);
   m.CheckRange("vfov_deg", c.vfov_deg, 1.0, 170.0);
-  c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
-  c.min_depth_m = NonNegative(m, "min_depth_m", c.min_depth_m);
-  c.max_depth_m = Positive(m, "max_depth_m", c.max_depth_m);
+  c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
+  c.min_depth_m = NonNegative(m, "min_depth_m", c.min_depth_m, 100.0);
+  c.max_depth_m = PositiveAtMost(m, "max_depth_m", c.max_depth_m, 100.0);
   if (!(c.max_depth_m > c.min_depth_m))
     m.Fail("max_depth_m", "must exceed min_depth_m = " + Num(c.min_depth_m) + ", got " + Num(c.max_depth_m));
   c.noise = m.Bool("noise", c.noise);
-  c.noise_frac_at_2m = NonNegative(m, "noise_frac_at_2m", c.noise_frac_at_2m);
-  c.quantization_m = NonNegative(m, "quantization_m", c.quantization_m);
+  c.noise_frac_at_2m = NonNegative(m, "noise_frac_at_2m", c.noise_frac_at_2m, 1.0);
+  c.quantization_m = NonNegative(m, "quantization_m", c.quantization_m, 1.0);
   const auto p = m.Doubles<3>("pos_B_m", {c.p_BC_m.x(), c.p_BC_m.y(), c.p_BC_m.z()});
+  CheckEach(m, "pos_B_m", p, 2.0);   // on the robot
   c.p_BC_m = Vec3(p[0], p[1], p[2]);
   c.pitch_deg = m.Double("pitch_deg", c.pitch_deg);
   m.CheckRange("pitch_deg", c.pitch_deg, -90.0, 90.0);
@@ -328,14 +394,16 @@ std::vector<Command> ReadCommands(const YamlMap& top) {
   const std::vector<YamlMap> items = top.MapList("commands");
   // No timeline (or an empty one) means standing still for the whole run.
   if (items.empty()) return {Command{}};
+  if (items.size() > static_cast<std::size_t>(kMaxCommands))
+    top.Fail("commands", std::to_string(items.size()) + " entries; at most " + std::to_string(kMaxCommands));
   std::vector<Command> out;
   Command held;
   for (const YamlMap& m : items) {
     Command c = held;
     c.t_s = m.RequiredDouble("t");
-    c.vx_mps = m.Double("vx", held.vx_mps);
-    c.vy_mps = m.Double("vy", held.vy_mps);
-    c.yaw_rate_radps = m.Double("yaw_rate", held.yaw_rate_radps);
+    c.vx_mps = Bounded(m, "vx", held.vx_mps, -kMaxCommandSpeedMps, kMaxCommandSpeedMps);
+    c.vy_mps = Bounded(m, "vy", held.vy_mps, -kMaxCommandSpeedMps, kMaxCommandSpeedMps);
+    c.yaw_rate_radps = Bounded(m, "yaw_rate", held.yaw_rate_radps, -kMaxCommandYawRateRadps, kMaxCommandYawRateRadps);
     m.Finish();
     out.push_back(c);
     held = c;
@@ -350,11 +418,14 @@ sim::Disturbance ReadDisturbance(const YamlMap& m) {
     OnlyKeys(m, {"t", "type", "delta_v"});
     d.t_s = m.RequiredDouble("t");
     d.delta_v_W_mps = RequiredDoubles<3>(m, "delta_v");
+    CheckEach(m, "delta_v", d.delta_v_W_mps, kMaxImpulseMps);
   } else {
     OnlyKeys(m, {"t", "type", "force", "duration_s"});
     d.t_s = m.RequiredDouble("t");
     d.force_W_n = RequiredDoubles<3>(m, "force");
+    CheckEach(m, "force", d.force_W_n, kMaxPushN);
     d.duration_s = RequiredPositive(m, "duration_s");
+    m.CheckRange("duration_s", d.duration_s, 0.0, kMaxDurationS);
   }
   return d;
 }
@@ -381,6 +452,16 @@ void CheckTimeline(const Scenario& s) {
       throw ConfigError(s.file, "disturbances[" + std::to_string(i) + "].t",
                         Num(t) + " is outside the scenario's [0, " + Num(s.duration_s) + "] s");
   }
+}
+
+// The default output folder is out/<name>: a name is one plain file name, never a path.
+void CheckPlainName(const YamlMap& top, const std::string& name) {
+  if (name.empty()) top.Fail("name", "must not be empty");
+  if (name == "." || name == ".." || name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
+    top.Fail("name", "'" + name + "' is not a plain file name (no '/', '.' or '..': it names out/<name>)");
+  if (name.size() > 128) top.Fail("name", "longer than 128 characters");
+  for (const unsigned char c : name)
+    if (c < 0x20 || c == 0x7F) top.Fail("name", "holds a control character");
 }
 
 bool HasRobotYaml(const fs::path& dir) {
@@ -455,23 +536,32 @@ Scenario LoadScenario(const std::string& path) {
   Scenario s;
   s.file = path;
   s.name = top.String("name", fs::path(path).stem().string());
-  if (s.name.empty()) top.Fail("name", "must not be empty");
+  CheckPlainName(top, s.name);
   s.robot = top.String("robot", kDefaultRobot);
   if (s.robot.empty()) top.Fail("robot", "must not be empty");
   s.duration_s = top.Double("duration_s", s.duration_s);
   top.CheckPositive("duration_s", s.duration_s);
+  if (s.duration_s < kTickS)
+    top.Fail("duration_s", "shorter than one " + Num(kTickS * 1000) + " ms tick, got " + Num(s.duration_s));
   if (s.duration_s > kMaxDurationS)
     top.Fail("duration_s", "at most " + Num(kMaxDurationS) + " s, got " + Num(s.duration_s));
   s.seed = Seed(top, "seed", s.seed);
   s.start = ReadEnum(top, "start", {StartPose::kStanding, StartPose::kLying}, s.start);
 
   if (const auto ground = top.Map("ground")) {
-    s.ground.friction = Positive(*ground, "friction", s.ground.friction);
-    s.ground.contact_time_constant_s = Positive(*ground, "contact_time_constant_s", s.ground.contact_time_constant_s);
-    s.ground.contact_damping_ratio = Positive(*ground, "contact_damping_ratio", s.ground.contact_damping_ratio);
+    // MuJoCo's contact is stable for time constants of at least two 1 ms steps.
+    s.ground.friction = Bounded(*ground, "friction", s.ground.friction, 0.01, 10.0);
+    s.ground.contact_time_constant_s =
+        Bounded(*ground, "contact_time_constant_s", s.ground.contact_time_constant_s, 2 * kTickS, 1.0);
+    s.ground.contact_damping_ratio = Bounded(*ground, "contact_damping_ratio", s.ground.contact_damping_ratio, 0.1, 10.0);
     ground->Finish();
   }
-  for (const YamlMap& item : top.MapList("terrain")) s.terrain.push_back(ReadTerrainItem(item));
+  {
+    const std::vector<YamlMap> items = top.MapList("terrain");
+    if (items.size() > static_cast<std::size_t>(kMaxTerrainItems))
+      top.Fail("terrain", std::to_string(items.size()) + " items; at most " + std::to_string(kMaxTerrainItems));
+    for (const YamlMap& item : items) s.terrain.push_back(ReadTerrainItem(item));
+  }
 
   s.mode = ReadEnum(top, "mode",
                     {Mode::kOmni, Mode::kDynamic, Mode::kCaster, Mode::kTripod, Mode::kBiped,
@@ -488,7 +578,7 @@ Scenario LoadScenario(const std::string& path) {
                        s.planner);
   if (const auto planning = top.Map("planning")) {
     s.planning.timing = ReadEnum(*planning, "timing", {PlanTiming::kFixed, PlanTiming::kMeasured}, s.planning.timing);
-    s.planning.latency_s = NonNegative(*planning, "latency_s", s.planning.latency_s);
+    s.planning.latency_s = NonNegative(*planning, "latency_s", s.planning.latency_s, 10.0);
     s.planning.fail_plan = planning->Int("fail_plan", s.planning.fail_plan);
     if (s.planning.fail_plan < -1) planning->Fail("fail_plan", "must be -1 (none) or a plan index >= 0");
     s.planning.restart_after_stop = planning->Bool("restart_after_stop", s.planning.restart_after_stop);
@@ -504,12 +594,16 @@ Scenario LoadScenario(const std::string& path) {
   if (const auto camera = top.Map("camera")) s.camera = ReadCamera(*camera);
 
   s.commands = ReadCommands(top);
-  for (const YamlMap& item : top.MapList("disturbances"))
-    s.disturbances.push_back(ReadDisturbance(item));
+  {
+    const std::vector<YamlMap> items = top.MapList("disturbances");
+    if (items.size() > static_cast<std::size_t>(kMaxDisturbances))
+      top.Fail("disturbances", std::to_string(items.size()) + " entries; at most " + std::to_string(kMaxDisturbances));
+    for (const YamlMap& item : items) s.disturbances.push_back(ReadDisturbance(item));
+  }
 
-  s.estimator_rate_hz = Positive(top, "estimator_rate_hz", s.estimator_rate_hz);
-  s.planner_rate_hz = Positive(top, "planner_rate_hz", s.planner_rate_hz);
-  s.log_rate_hz = Positive(top, "log_rate_hz", s.log_rate_hz);
+  s.estimator_rate_hz = PositiveAtMost(top, "estimator_rate_hz", s.estimator_rate_hz, kMaxLoopRateHz);
+  s.planner_rate_hz = PositiveAtMost(top, "planner_rate_hz", s.planner_rate_hz, kMaxLoopRateHz);
+  s.log_rate_hz = PositiveAtMost(top, "log_rate_hz", s.log_rate_hz, kMaxLoopRateHz);
   top.Finish();
 
   CheckTimeline(s);
