@@ -8,7 +8,8 @@ out/compare/{old,new}/<name>; then:
   - log.csv must be identical byte for byte;
   - every plans/*.json must hold the same values exactly (parsed, so that a writer's
     choice of digits for the same double does not count), but for its solve_ms;
-  - summary.json must hold the same fields with the same values, but for wall-clock
+  - summary.json must hold the old fields with the same values (fields only the new build
+    writes are listed as extensions, not differences), but for wall-clock
     figures (wall_time_s, real_time_factor, every *_us and *_ms timing object);
     numbers are compared at the old writer's 9 significant digits.
 Exit 0 when everything matches, 1 with one line per difference otherwise. The old
@@ -22,6 +23,9 @@ from pathlib import Path
 
 WALL_CLOCK_KEYS = {"wall_time_s", "real_time_factor", "cycle_us", "plan_solve_ms", "solve_us",
                    "formulate_us", "total_us", "solve_ms"}
+
+
+NEW_FIELDS = set()
 
 
 def strip_wall_clock(v, round9=True):
@@ -38,7 +42,9 @@ def diff(a, b, path, out):
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b)):
             if k not in a:
-                out.append(f"{path}.{k}: only in new")
+                # An extension (a field the old build did not write) changes nothing that was
+                # there: noted, not counted (DESIGN.md: extend, don't rename).
+                NEW_FIELDS.add(f"{path}.{k}")
             elif k not in b:
                 out.append(f"{path}.{k}: only in old")
             else:
@@ -108,6 +114,8 @@ def main():
         problems += [f"{name}: {f}" for f in found]
     for p in problems[:200]:
         print(p)
+    if NEW_FIELDS:
+        print("fields only the new build writes (extensions, not differences): " + ", ".join(sorted(NEW_FIELDS)))
     print(f"{len(scenarios) - len({p.split(':')[0] for p in problems})} of {len(scenarios)} scenarios identical")
     return 0 if not problems else 1
 

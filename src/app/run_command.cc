@@ -202,6 +202,8 @@ int RunCommand(int argc, char** argv) {
   sim->controller_timings().Stats(&median, &p99, &max);
   std::printf("%s: %.2f s simulated in %.2f s (%.1fx real time)\n", s.name.c_str(), m.sim_time_s, wall,
               wall > 0 ? m.sim_time_s / wall : 0.0);
+  if (sim->simulation_failure())
+    std::printf("  SIMULATION FAILED at %.3f s: %s\n", m.sim_time_s, sim->simulation_failure());
   if (m.fell) std::printf("  FELL at %.2f s: %s\n", m.fall_time_s, m.fall_reason);
   else std::printf("  no fall; final base height %.3f m, max |roll| %.3f rad, max |pitch| %.3f rad\n",
                    m.final_base_height_m, m.max_abs_roll_rad, m.max_abs_pitch_rad);
@@ -218,7 +220,7 @@ int RunCommand(int argc, char** argv) {
                 sim->estimator().name(), e.velocity_rmse_mps, e.roll_pitch_rmse_rad, drift, e.yaw_drift_rad, e.nees_mean);
   }
   std::printf("  results in %s/\n", o.out_dir.c_str());
-  return m.fell ? 1 : 0;
+  return m.fell || sim->simulation_failure() ? 1 : 0;
 }
 
 }  // namespace alphred::app

@@ -32,6 +32,9 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("sim_time_s").Number(m.sim_time_s);
   j.Key("wall_time_s").Number(wall_time_s);
   j.Key("real_time_factor").Number(wall_time_s > 0 ? m.sim_time_s / wall_time_s : 0.0);
+  // A blow-up ends the run; its scores describe the part before it (DESIGN.md summary.json).
+  j.Key("simulation_failed").Bool(sim.simulation_failure() != nullptr);
+  j.Key("simulation_failure").String(sim.simulation_failure() ? sim.simulation_failure() : "");
   j.Key("fell").Bool(m.fell);
   if (m.fell) j.Key("fall_time_s").Number(m.fall_time_s);
   else j.Key("fall_time_s").Null();

@@ -207,6 +207,7 @@ void Simulation::UpdateEstimator() {
 }
 
 bool Simulation::Done() const {
+  if (robot_->failure()) return true;   // nothing after a blow-up is physics
   const double t = robot_->sensors().t_s;
   if (t >= scenario_.duration_s - 1e-9) return true;
   return metrics_.fell() && t >= metrics_.fall_time_s() + kRunOnAfterFallS;

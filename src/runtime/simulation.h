@@ -32,7 +32,9 @@ class Simulation {
 
   // One HAL tick: due loops run (estimator, controller, log), then the HAL steps.
   void Tick();
-  bool Done() const;             // duration reached, or 1 s after a fall
+  bool Done() const;             // duration reached, 1 s after a fall, or a simulation failure
+  // Why the simulation failed (a blow-up, sim::MujocoRobot::failure()), or nullptr.
+  const char* simulation_failure() const { return robot_->failure(); }
   double time_s() const { return robot_->sensors().t_s; }
 
   const Scenario& scenario() const { return scenario_; }

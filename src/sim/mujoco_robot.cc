@@ -86,6 +86,9 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
     depth_ = std::make_unique<hal::DepthImage>();
   }
   SetInitialState(config);
+  // Warnings of the settling phase are MuJoCo's own business; from here on one means a blow-up.
+  bad_state_warnings_ = {d_->warning[mjWARN_BADQPOS].number, d_->warning[mjWARN_BADQVEL].number,
+                         d_->warning[mjWARN_BADQACC].number};
   CaptureDepthIfDue();
 }
 
@@ -229,15 +232,46 @@ void MujocoRobot::ApplyDisturbances() {
 }
 
 void MujocoRobot::Step() {
+  if (failure_) return;
   ApplyDisturbances();
+  const double t_before = d_->time;
   for (int s = 0; s < substeps_; ++s) {
     ComputeActuation();
     mj_step(m_.get(), d_.get());
   }
   ++tick_;
+  CheckPhysics();
+  if (!failure_ && !(d_->time > t_before)) failure_ = "simulated time went backwards (MuJoCo reset its state)";
   ReadSensors();
   ReadGroundTruth();
   CaptureDepthIfDue();
+}
+
+// The arena's bounds: terrain lies within 100 m of the origin (scenario loader); a body far
+// beyond them was thrown there by a blow-up, not by walking.
+constexpr double kArenaHalfWidthM = 1000.0;
+constexpr double kArenaTopM = 100.0;
+constexpr double kArenaBottomM = -10.0;
+
+void MujocoRobot::CheckPhysics() {
+  const mjData* d = d_.get();
+  const int kinds[3] = {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC};
+  const char* what[3] = {"MuJoCo found a bad position and reset the simulation (blow-up)",
+                         "MuJoCo found a bad velocity and reset the simulation (blow-up)",
+                         "MuJoCo found a bad acceleration and reset the simulation (blow-up)"};
+  for (int k = 0; k < 3; ++k) {
+    if (d->warning[kinds[k]].number > bad_state_warnings_[k] && !failure_) failure_ = what[k];
+    bad_state_warnings_[k] = d->warning[kinds[k]].number;
+  }
+  if (failure_) return;
+  for (int i = 0; i < m_->nq; ++i)
+    if (!std::isfinite(d->qpos[i])) return void(failure_ = "the simulated state became non-finite");
+  for (int i = 0; i < m_->nv; ++i)
+    if (!std::isfinite(d->qvel[i])) return void(failure_ = "the simulated state became non-finite");
+  const mjtNum* p = d->qpos + m_->jnt_qposadr[m_->body_jntadr[body_id_]];   // the free joint's x, y, z
+  if (std::abs(p[0]) > kArenaHalfWidthM || std::abs(p[1]) > kArenaHalfWidthM || p[2] > kArenaTopM ||
+      p[2] < kArenaBottomM)
+    failure_ = "the body left the arena (beyond 1000 m across, 100 m up or 10 m down): a blow-up";
 }
 
 void MujocoRobot::ReadSensors() {

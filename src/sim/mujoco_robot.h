@@ -63,6 +63,12 @@ class MujocoRobot final : public hal::RobotInterface {
   int rejected_commands() const override { return rejected_; }
   const hal::DepthImage* depth_image() const override { return depth_.get(); }
 
+  // Why the physics can no longer be trusted — MuJoCo reset a bad state (its auto-reset
+  // sends the robot back to the start and time back to 0), time went backwards, the state
+  // became non-finite, or the body left the arena — or nullptr while it can. Once set,
+  // Step() no longer integrates: the run must end as a simulation failure.
+  const char* failure() const { return failure_; }
+
   // The foot switch of `limb` (its fault counters), for tests and reports.
   const ContactSwitch& contact_switch(int limb) const { return switches_[limb]; }
 
@@ -83,6 +89,7 @@ class MujocoRobot final : public hal::RobotInterface {
   void ApplyDisturbances();
   void ReadSensors();
   void ReadGroundTruth();
+  void CheckPhysics();
 
   RobotModel params_;
   hal::SensorConfig sensor_config_;
@@ -109,6 +116,8 @@ class MujocoRobot final : public hal::RobotInterface {
   JointVector motor_tau_ = JointVector::Zero();
   double positive_power_w_ = 0.0;
   int rejected_ = 0;
+  const char* failure_ = nullptr;
+  std::array<int, 3> bad_state_warnings_{};   // mjWARN_BADQPOS, BADQVEL, BADQACC seen so far
 
   // Sensor models.
   std::mt19937_64 rng_;
