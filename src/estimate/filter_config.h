@@ -46,6 +46,8 @@ struct FilterConfig {
   // (absolute position is unobservable) and matches the locomotion controller, which plans
   // footholds on z = 0. Off on terrain that is not a plane.
   bool flat_ground = true;
+  // The height of the ground the feet start on (a platform's top; 0 on the plane): the
+  // filter's initial height is measured from it. The flat plane's height when flat_ground.
   double ground_z_m = 0.0;
   double ground_height_noise_m = 0.005;
   // A foot counts as in contact for p >= this.

@@ -58,7 +58,7 @@ void LegImuFilter::InitializeAtRest(double t_s, const ImuInput& imu, const LegRe
   }
   if (n == 0)   // nothing reports contact: take every foot as resting on the ground
     for (int i = 0; i < kNumLimbs; ++i, ++n) z_sum += (R * s_B_m[i]).z();
-  x_.r_W_m = Vec3(0.0, 0.0, foot_radius_m_ - z_sum / n);
+  x_.r_W_m = Vec3(0.0, 0.0, c.ground_z_m + foot_radius_m_ - z_sum / n);
 
   P_.setZero();
   const Mat3 I = Mat3::Identity();

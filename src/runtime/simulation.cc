@@ -50,9 +50,19 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   return c;
 }
 
-std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotModel& p) {
+// A start pose that cannot stand on the scenario's terrain is the scenario's fault: exit 2.
+std::unique_ptr<sim::MujocoRobot> MakeRobot(const RobotModel& p, const Scenario& s) {
+  try {
+    return std::make_unique<sim::MujocoRobot>(p, MakeSimConfig(s));
+  } catch (const sim::StartPoseError& e) {
+    throw ConfigError(s.file, "terrain", e.what());
+  }
+}
+
+std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotModel& p, double start_ground_z_m) {
   estimate::FilterConfig filter = estimate::MakeFilterConfig(s.sensors);
   filter.flat_ground = s.terrain.empty();   // the plane z = 0 only; terrain is not a plane
+  filter.ground_z_m = start_ground_z_m;     // where the world frame's z starts: the surface under the feet
   switch (s.estimator) {
     case EstimatorKind::kGroundTruth: return std::make_unique<GroundTruthEstimator>();
     case EstimatorKind::kEkf: return std::make_unique<estimate::EkfEstimator>(p, filter);
@@ -121,8 +131,8 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotModel& 
 Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
       params_(LoadRobotModel(scenario.robot_dir)),
-      robot_(std::make_unique<sim::MujocoRobot>(params_, MakeSimConfig(scenario))),
-      estimator_(MakeEstimator(scenario, params_)),
+      robot_(MakeRobot(params_, scenario)),
+      estimator_(MakeEstimator(scenario, params_, robot_->start_ground_height_m())),
       plan_tracker_(scenario.planner == PlannerKind::kStraightLine ? nullptr : std::make_unique<PlanTracker>()),
       controller_(MakeController(scenario, params_, plan_tracker_.get(), &controller_rate_hz_)),
       estimator_div_(scenario.estimator_rate_hz, robot_->tick_s()),

@@ -77,6 +77,10 @@ std::vector<TerrainBox> ExpandTerrain(const std::vector<TerrainItem>& items) {
         std::uniform_real_distribution<double> height(t.height_range_m[0], t.height_range_m[1]);
         const double edge = t.size_m[0];
         // Blocks on a grid with one edge of gap between them: scattered, not a floor.
+        // Far from the origin a tiny edge no longer moves x (x + 2 edge == x): the scenario
+        // loader bounds both, and this refuses what would loop for ever.
+        if (!(t.min_xy_m[0] + 2 * edge > t.min_xy_m[0]) || !(t.min_xy_m[1] + 2 * edge > t.min_xy_m[1]))
+          throw std::invalid_argument("random_blocks: a block size this small cannot be placed this far out");
         for (double x = t.min_xy_m[0] + edge / 2; x <= t.max_xy_m[0] - edge / 2 + 1e-9; x += 2 * edge) {
           for (double y = t.min_xy_m[1] + edge / 2; y <= t.max_xy_m[1] - edge / 2 + 1e-9; y += 2 * edge) {
             const double h = height(rng);

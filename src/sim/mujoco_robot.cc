@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -130,6 +131,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
     command_.q_des_rad.segment<3>(3 * i) = q;
   }
   mj_forward(m, d);
+  PlaceOnTerrain(feet, height, config.start_lying);
   if (!config.start_lying && config.settle) Settle(pose, kin);
   // Seed the contact-switch history with the initial contact state.
   for (int i = 0; i < kNumLimbs; ++i) {
@@ -137,6 +139,66 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   }
   ReadSensors();
   ReadGroundTruth();
+}
+
+double MujocoRobot::GroundHeightAt(double x_W_m, double y_W_m) const {
+  constexpr double kRayTopM = 1000.0;   // above anything the loader lets terrain reach
+  const mjtNum from[3] = {x_W_m, y_W_m, kRayTopM}, down[3] = {0, 0, -1};
+  double best = -1.0;
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (!geom_is_terrain_[g]) continue;
+    const mjtNum dist = mju_rayGeom(d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_size + 3 * g, from, down,
+                                    m_->geom_type[g]);
+    if (dist >= 0 && (best < 0 || dist < best)) best = dist;
+  }
+  return best < 0 ? 0.0 : kRayTopM - best;
+}
+
+void MujocoRobot::PlaceOnTerrain(const LimbArray3& feet_B_m, double base_height_m, bool lying) {
+  mjData* d = d_.get();
+  const int root = m_->jnt_qposadr[m_->body_jntadr[body_id_]];
+  const double x0 = d->qpos[root], y0 = d->qpos[root + 1];   // the start pose has no yaw
+  // Where the robot touches the ground: the feet, and lying also the belly (its centre and
+  // under each hip, where the casters sit).
+  std::vector<Vec3> contacts;
+  for (const Vec3& f : feet_B_m) contacts.push_back(f);
+  std::vector<Vec3> body = {Vec3::Zero()};
+  for (const LimbGeometry& l : params_.limbs) body.push_back(l.hip_pos_B_m);
+  if (lying) contacts.insert(contacts.end(), body.begin(), body.end());
+  constexpr double kLevelM = 0.005;   // what a settling foot absorbs
+  double lo = 1e300, hi = -1e300;
+  for (const Vec3& c : contacts) {
+    const double h = GroundHeightAt(x0 + c.x(), y0 + c.y());
+    lo = std::min(lo, h), hi = std::max(hi, h);
+  }
+  char msg[256];
+  if (hi - lo > kLevelM) {
+    std::snprintf(msg, sizeof(msg),
+                  "the start pose is not on one level surface: the ground under its %s lies between %.3f and "
+                  "%.3f m (a terrain edge under the robot); move the terrain or the robot",
+                  lying ? "feet and belly" : "feet", lo, hi);
+    throw StartPoseError(msg);
+  }
+  // Standing, the body must clear what lies under it by half its height above the feet.
+  if (!lying) {
+    for (const Vec3& c : body) {
+      const double h = GroundHeightAt(x0 + c.x(), y0 + c.y());
+      if (h > hi + base_height_m / 2) {
+        std::snprintf(msg, sizeof(msg),
+                      "terrain rises to %.3f m under the body, into it (the feet stand at %.3f m); move the terrain",
+                      h, hi);
+        throw StartPoseError(msg);
+      }
+    }
+  }
+  start_ground_height_m_ = hi;
+  if (hi != 0.0) {   // on a platform: stand on it
+    // Touching as on the plane (MuJoCo counts a contact from distance 0 down): 1 nm into the
+    // surface, or rounding in the sum leaves the start pose hovering with no contact at all.
+    constexpr double kTouchM = 1e-9;
+    d->qpos[root + 2] += hi - kTouchM;
+    mj_forward(m_.get(), d);
+  }
 }
 
 void MujocoRobot::Settle(const ModePose& pose, const LegKinematics& kin) {

@@ -13,6 +13,7 @@
 #include <array>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -46,6 +47,13 @@ struct SimConfig {
   Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height
 };
 
+// The start pose cannot stand where the scenario puts it (feet over a terrain edge, terrain
+// through the body): a property of the scenario, reported as such.
+class StartPoseError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 class MujocoRobot final : public hal::RobotInterface {
  public:
   // Loads the robot (params.mjcf_path) in its arena. Throws std::runtime_error / MujocoError.
@@ -68,6 +76,8 @@ class MujocoRobot final : public hal::RobotInterface {
   // became non-finite, or the body left the arena — or nullptr while it can. Once set,
   // Step() no longer integrates: the run must end as a simulation failure.
   const char* failure() const { return failure_; }
+  // Height of the surface the robot was set down on (PlaceOnTerrain), m: 0 on the plane.
+  double start_ground_height_m() const { return start_ground_height_m_; }
 
   // The foot switch of `limb` (its fault counters), for tests and reports.
   const ContactSwitch& contact_switch(int limb) const { return switches_[limb]; }
@@ -84,6 +94,11 @@ class MujocoRobot final : public hal::RobotInterface {
 
  private:
   void SetInitialState(const SimConfig& config);
+  // Height of the arena's surface (plane or terrain) at world (x, y), by a ray from above.
+  double GroundHeightAt(double x_W_m, double y_W_m) const;
+  // Lifts the start pose onto the terrain under its feet; throws StartPoseError when the
+  // feet or the body would not stand on one level surface.
+  void PlaceOnTerrain(const LimbArray3& feet_B_m, double base_height_m, bool lying);
   void Settle(const ModePose& pose, const LegKinematics& kin);
   void ComputeActuation();
   void ApplyDisturbances();
@@ -117,6 +132,7 @@ class MujocoRobot final : public hal::RobotInterface {
   double positive_power_w_ = 0.0;
   int rejected_ = 0;
   const char* failure_ = nullptr;
+  double start_ground_height_m_ = 0.0;
   std::array<int, 3> bad_state_warnings_{};   // mjWARN_BADQPOS, BADQVEL, BADQACC seen so far
 
   // Sensor models.
