@@ -21,6 +21,13 @@ TOTAL_MASS = 17.55                       # D Table 4.1
 NOMINAL_INERTIA = (0.85, 1.30, 1.13)     # D (4.63), whole robot, dynamic-mode pose, about CoM
 HIP_RADIUS = 0.20                        # hip-yaw axes on a circle in the body's z = 0 plane
 LIMB_ANGLES_DEG = (45.0, 135.0, 225.0, 315.0)  # radially symmetric, limb 1..4
+# The corner each limb serves in the default heading (x forward, y left): the dynamic mode's
+# front-left etc. Gaits pair limbs by these roles (trot: the diagonals).
+LIMB_ROLES = ("front_left", "hind_left", "hind_right", "front_right")
+# The biped stance stands on one diagonal (D 5.1, MODE_STANCE["biped"]); the other carries
+# packages (D 5).
+BIPED_STANCE_PAIR = ("front_left", "hind_right")
+MANIPULATION_PAIR = ("hind_left", "front_right")
 L0, L1, L2 = 0.065, 0.30, 0.30           # yaw->pitch offset, femur, tibia (hip pitch->knee->foot)
 FOOT_RADIUS = 0.02                       # rubber half-sphere foot, D 4.3.5
 YAW_LINK_MASS, YAW_LINK_COM = 1.00, 0.035      # carries the hip-pitch and knee BEAR modules
@@ -34,6 +41,7 @@ WING_MASS, WING_LENGTH = 0.025, 0.08     # two wings per foot, D 2 / D 5.1
 WING_SIDE_OFFSET = 0.022               # stowed beside the tibia, clear of the IR ray
 WING_RANGE = (0.0, 1.5708)               # 0 stowed along the tibia, pi/2 deployed across it
 CASTER_RADIUS, CASTER_RING = 0.025, 0.10  # four passive casters under the belly, D 2.1
+CASTER_COUNT, CASTER_PREFIX = 4, "caster"  # MJCF geoms caster1..caster4
 BODY_RADIUS, BODY_HALF_HEIGHT = 0.16, 0.06
 JOINT_RANGE_DEG = {"hip_yaw": 92.0, "hip_pitch": 92.0, "knee": 170.0}  # D Table 2.1; knee: D Fig. 2.2
 ARMATURE = 0.006                         # reflected rotor inertia at the output, 10:1 (D 2.2)
@@ -48,6 +56,9 @@ IR_SETBACK = 0.05
 CONTACT_THRESHOLD = 10.0                 # N, D 4.3.5
 NOMINAL_HEIGHT = 0.40                    # body origin above flat ground, standing modes
 PHYSICS_DT = 0.001
+# The convex MPC's state weights L (Theta, p, omega, v) and force weight alpha, D Table 4.1.
+MPC_WEIGHTS = {"theta": (1.0, 1.0, 1.0), "position": (3.0, 3.0, 50.0), "omega": (0.0, 0.0, 0.0),
+               "velocity": (0.27, 0.27, 0.0), "force": 1e-6}
 
 # Nominal foot-sphere centres in the body frame per mode of D 2.1, limb 1..4 (x, y, z).
 def _radial(angle_deg, radius, z):
@@ -212,10 +223,10 @@ def mjcf(name, tibia_mass, body_inertia):
         '      <geom name="body" type="cylinder" size="%s %s" rgba="0.85 0.55 0.15 1"/>' % (f(BODY_RADIUS), f(BODY_HALF_HEIGHT)),
         '      <site name="imu" pos="0 0 0"/>',
     ]
-    for k in range(4):
-        a = math.radians(90.0 * k)
-        lines.append('      <geom name="caster%d" type="sphere" size="%s" pos="%s" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>'
-                     % (k + 1, f(CASTER_RADIUS), vec([CASTER_RING * math.cos(a), CASTER_RING * math.sin(a), -(BODY_HALF_HEIGHT + 0.01)])))
+    for k in range(CASTER_COUNT):
+        a = math.radians(360.0 / CASTER_COUNT * k)
+        lines.append('      <geom name="%s%d" type="sphere" size="%s" pos="%s" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>'
+                     % (CASTER_PREFIX, k + 1, f(CASTER_RADIUS), vec([CASTER_RING * math.cos(a), CASTER_RING * math.sin(a), -(BODY_HALF_HEIGHT + 0.01)])))
     for i in range(4):
         n = "limb%d" % (i + 1)
         hip, _ = limb_frame(i)
@@ -291,13 +302,17 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "nominal_inertia_kgm2: [%s]   # D (4.63), dynamic pose, about the CoM" % ", ".join(f(v) for v in NOMINAL_INERTIA),
         "body_yaw_inertia_kgm2: %s   # body alone; D 4.3.5 averages it with I_zz" % f(body_inertia[2]),
         "physics_dt_s: %s" % f(PHYSICS_DT),
+        "leg_kinematics: hip_yaw_pitch_knee   # hip yaw, hip pitch, knee pitch (src/model/leg_kinematics.h)",
+        "transmission: belt_knee   # knee module turns q_hip_pitch + q_knee through a belt, D 2",
+        "# role: the corner a limb serves in the default heading (x forward, y left).",
         "limbs:",
     ]
     for i in range(4):
         hip, _ = limb_frame(i)
-        y.append("  - {name: limb%d, hip_pos_B_m: [%s], limb_angle_rad: %s}" % (i + 1, ", ".join(f(v) for v in hip), f(math.radians(LIMB_ANGLES_DEG[i]))))
+        y.append("  - {name: limb%d, role: %s, hip_pos_B_m: [%s], limb_angle_rad: %s}" % (i + 1, LIMB_ROLES[i], ", ".join(f(v) for v in hip), f(math.radians(LIMB_ANGLES_DEG[i]))))
     jr = {k: math.radians(v) for k, v in JOINT_RANGE_DEG.items()}
     y += [
+        "limb_pairs: {biped_stance: [%s], manipulation: [%s]}   # by role; D 5.1, D 5" % (", ".join(BIPED_STANCE_PAIR), ", ".join(MANIPULATION_PAIR)),
         "link_lengths_m: {yaw_to_pitch: %s, femur: %s, tibia: %s}" % (f(L0), f(L1), f(L2)),
         "foot_radius_m: %s" % f(FOOT_RADIUS),
         "# Link inertial parameters in each link's frame (x along the link), for the leg dynamics.",
@@ -305,14 +320,12 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  yaw_link: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s]}" % (f(YAW_LINK_MASS), f(YAW_LINK_COM), ", ".join(f(v) for v in YAW_LINK_INERTIA)),
         "  femur: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s]}" % (f(FEMUR_MASS), f(FEMUR_COM), ", ".join(f(v) for v in FEMUR_INERTIA)),
         "  tibia: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s]}" % (f(tibia_mass), f(TIBIA_COM), ", ".join(f(v) for v in tib_inertia)),
-        "  wing: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s], length_m: %s}" % (f(WING_MASS), f(-WING_LENGTH / 2), ", ".join(f(v) for v in wing_inertia()), f(WING_LENGTH)),
         "joint_armature_kgm2: %s" % f(ARMATURE),
         "joint_damping_nms: %s" % f(JOINT_DAMPING),
         "joint_limits_rad:   # D Table 2.1; the belt-driven knee turns almost a full circle (D Fig. 2.2)",
         "  hip_yaw: [%s, %s]" % (f(-jr["hip_yaw"]), f(jr["hip_yaw"])),
         "  hip_pitch: [%s, %s]" % (f(-jr["hip_pitch"]), f(jr["hip_pitch"])),
         "  knee: [%s, %s]" % (f(-jr["knee"]), f(jr["knee"])),
-        "  wing: [%s, %s]" % (f(WING_RANGE[0]), f(WING_RANGE[1])),
         "# BEAR modules, 10:1 (D 2.2), torques at the module output. D's spec table is not in",
         "# the text: these are chosen, representative values. Motor angles: hip yaw = q1,",
         "# hip pitch = q2, knee motor = q2 + q3 (belt, D 2), so tau_joint = T^T tau_motor.",
@@ -322,7 +335,6 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  continuous_torque_nm: %s" % f(CONT_TORQUE),
         "  full_torque_speed_radps: %s   # torque falls linearly above this speed" % f(FULL_TORQUE_SPEED),
         "  no_load_speed_radps: %s" % f(NO_LOAD_SPEED),
-        "  wing_torque_nm: %s" % f(WING_TORQUE),
         "contact_threshold_n: %s   # foot switch activation, D 4.3.5" % f(CONTACT_THRESHOLD),
         "# Nominal foot-sphere centres p_BF per mode of D 2.1, limb 1..4; stance: 1 on the ground.",
         "modes:",
@@ -334,6 +346,21 @@ def robot_yaml(name, tibia_mass, body_inertia):
         y.append("    foot_pos_B_m:")
         for p in feet:
             y.append("      - [%s]" % ", ".join(f(v) for v in p))
+    w = MPC_WEIGHTS
+    y += [
+        "# The convex MPC's weights, D Table 4.1: L of D (4.57) on Theta, p, omega, v; alpha on forces.",
+        "mpc_weights: {theta: [%s], position: [%s], omega: [%s], velocity: [%s], force: %s}"
+        % tuple([", ".join(f(v) for v in w[k]) for k in ("theta", "position", "omega", "velocity")] + [f(w["force"])]),
+        "# Optional parts; code asks the model for them.",
+        "extras:",
+        "  # Two wings per foot on its extra degree of freedom (D 2, D 5.1); frame at the foot centre.",
+        "  wings: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s], length_m: %s, range_rad: [%s, %s], torque_nm: %s}"
+        % (f(WING_MASS), f(-WING_LENGTH / 2), ", ".join(f(v) for v in wing_inertia()), f(WING_LENGTH),
+           f(WING_RANGE[0]), f(WING_RANGE[1]), f(WING_TORQUE)),
+        "  casters: {count: %d, radius_m: %s, geom_prefix: %s}   # passive, under the belly, D 2.1"
+        % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX),
+        "  ir_sensors: {setback_m: %s}   # on each tibia, looking through the foot" % f(IR_SETBACK),
+    ]
     return "\n".join(y) + "\n"
 
 

@@ -7,11 +7,15 @@ total_mass_kg: 17.55        # D Table 4.1
 nominal_inertia_kgm2: [0.85, 1.3, 1.13]   # D (4.63), dynamic pose, about the CoM
 body_yaw_inertia_kgm2: 0.211271185787   # body alone; D 4.3.5 averages it with I_zz
 physics_dt_s: 0.001
+leg_kinematics: hip_yaw_pitch_knee   # hip yaw, hip pitch, knee pitch (src/model/leg_kinematics.h)
+transmission: belt_knee   # knee module turns q_hip_pitch + q_knee through a belt, D 2
+# role: the corner a limb serves in the default heading (x forward, y left).
 limbs:
-  - {name: limb1, hip_pos_B_m: [0.141421356237, 0.141421356237, 0], limb_angle_rad: 0.785398163397}
-  - {name: limb2, hip_pos_B_m: [-0.141421356237, 0.141421356237, 0], limb_angle_rad: 2.356194490192}
-  - {name: limb3, hip_pos_B_m: [-0.141421356237, -0.141421356237, 0], limb_angle_rad: 3.926990816987}
-  - {name: limb4, hip_pos_B_m: [0.141421356237, -0.141421356237, 0], limb_angle_rad: 5.497787143782}
+  - {name: limb1, role: front_left, hip_pos_B_m: [0.141421356237, 0.141421356237, 0], limb_angle_rad: 0.785398163397}
+  - {name: limb2, role: hind_left, hip_pos_B_m: [-0.141421356237, 0.141421356237, 0], limb_angle_rad: 2.356194490192}
+  - {name: limb3, role: hind_right, hip_pos_B_m: [-0.141421356237, -0.141421356237, 0], limb_angle_rad: 3.926990816987}
+  - {name: limb4, role: front_right, hip_pos_B_m: [0.141421356237, -0.141421356237, 0], limb_angle_rad: 5.497787143782}
+limb_pairs: {biped_stance: [front_left, hind_right], manipulation: [hind_left, front_right]}   # by role; D 5.1, D 5
 link_lengths_m: {yaw_to_pitch: 0.065, femur: 0.3, tibia: 0.3}
 foot_radius_m: 0.02
 # Link inertial parameters in each link's frame (x along the link), for the leg dynamics.
@@ -19,14 +23,12 @@ links:
   yaw_link: {mass_kg: 1, com_m: [0.035, 0, 0], inertia_kgm2: [0.0015, 0.0022, 0.0022]}
   femur: {mass_kg: 0.4, com_m: [0.12, 0, 0], inertia_kgm2: [0.0003, 0.0036, 0.0036]}
   tibia: {mass_kg: 0.495, com_m: [0.19, 0, 0], inertia_kgm2: [0.0002, 0.0032, 0.0032]}
-  wing: {mass_kg: 0.025, com_m: [-0.04, 0, 0], inertia_kgm2: [0.000001, 0.000013333333, 0.000013333333], length_m: 0.08}
 joint_armature_kgm2: 0.006
 joint_damping_nms: 0.05
 joint_limits_rad:   # D Table 2.1; the belt-driven knee turns almost a full circle (D Fig. 2.2)
   hip_yaw: [-1.605702911835, 1.605702911835]
   hip_pitch: [-1.605702911835, 1.605702911835]
   knee: [-2.96705972839, 2.96705972839]
-  wing: [0, 1.5708]
 # BEAR modules, 10:1 (D 2.2), torques at the module output. D's spec table is not in
 # the text: these are chosen, representative values. Motor angles: hip yaw = q1,
 # hip pitch = q2, knee motor = q2 + q3 (belt, D 2), so tau_joint = T^T tau_motor.
@@ -36,7 +38,6 @@ actuator:
   continuous_torque_nm: 11
   full_torque_speed_radps: 12   # torque falls linearly above this speed
   no_load_speed_radps: 28
-  wing_torque_nm: 2
 contact_threshold_n: 10   # foot switch activation, D 4.3.5
 # Nominal foot-sphere centres p_BF per mode of D 2.1, limb 1..4; stance: 1 on the ground.
 modes:
@@ -80,3 +81,11 @@ modes:
       - [-0.388908729653, 0.388908729653, -0.075]
       - [-0.388908729653, -0.388908729653, -0.075]
       - [0.388908729653, -0.388908729653, -0.075]
+# The convex MPC's weights, D Table 4.1: L of D (4.57) on Theta, p, omega, v; alpha on forces.
+mpc_weights: {theta: [1, 1, 1], position: [3, 3, 50], omega: [0, 0, 0], velocity: [0.27, 0.27, 0], force: 0.000001}
+# Optional parts; code asks the model for them.
+extras:
+  # Two wings per foot on its extra degree of freedom (D 2, D 5.1); frame at the foot centre.
+  wings: {mass_kg: 0.025, com_m: [-0.04, 0, 0], inertia_kgm2: [0.000001, 0.000013333333, 0.000013333333], length_m: 0.08, range_rad: [0, 1.5708], torque_nm: 2}
+  casters: {count: 4, radius_m: 0.025, geom_prefix: caster}   # passive, under the belly, D 2.1
+  ir_sensors: {setback_m: 0.05}   # on each tibia, looking through the foot

@@ -39,14 +39,21 @@ struct Recorded {
   bool has_previous = false;
 };
 
+// The synthetic problems' robot: the default one, loaded once.
+const RobotModel& DefaultRobot() {
+  static const RobotModel robot = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  return robot;
+}
+
 plan::GaitPlanSpec GaitSpec(GaitType gait, double stance_s, double swing_s, double vx_mps) {
   plan::GaitPlanSpec s;
   s.gait = gait;
+  s.roles = DefaultRobot().roles;
   s.stance_s = stance_s;
   s.swing_s = swing_s;
   s.steps_per_foot = 2;
   s.v_cmd_P_mps = Vec2(vx_mps, 0.0);
-  s.v_nominal_P_m = plan::Alphred2DynamicOffsets();
+  s.v_nominal_P_m = plan::NominalOffsets(DefaultRobot().ModePoseByName("dynamic"));
   for (int j = 0; j < kNumLimbs; ++j) s.p0_P_m[j] << s.v_nominal_P_m[j], 0.0;
   return s;
 }

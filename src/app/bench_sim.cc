@@ -34,7 +34,7 @@ int BenchSim(const BenchSimOptions& options, JsonWriter* json, bool quiet) {
 
   // Hold the nominal omni pose with the HAL's motor-level PD: no controller runs.
   const ModePose& pose = params.ModePoseByName("omni");
-  LegKinematics kin(params);
+  const LegKinematics& kin = params.kinematics();
   hal::JointCommand hold;
   hold.mode = hal::CommandMode::kPositionPd;
   for (int i = 0; i < kNumLimbs; ++i) {

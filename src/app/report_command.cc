@@ -43,6 +43,8 @@ struct Row {
   double wall_s = 0.0;
   double hip_pitch_p50 = 0.0;   // fractions of the module's peak torque
   double hip_pitch_p95 = 0.0;
+  double robot_mass_kg = 0.0;   // the robot model's total mass (the m of the cost of transport)
+  double peak_torque_nm = 0.0;  // its modules' peak torque
 };
 
 // The hip-pitch module torque from the logged joint torques: the knee belt (D 2) makes the
@@ -88,7 +90,9 @@ Row RunOne(const std::string& dir, const std::string& name, ControllerKind contr
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.m = sim.metrics();
   LastWindow(sim.log(), &r.speed_last_mps, &r.commanded_last_mps);
-  const std::vector<double> hip = HipPitchFractions(sim.log(), sim.params().actuator.peak_torque_nm);
+  r.robot_mass_kg = sim.params().total_mass_kg;
+  r.peak_torque_nm = sim.params().actuator.peak_torque_nm;
+  const std::vector<double> hip = HipPitchFractions(sim.log(), r.peak_torque_nm);
   r.hip_pitch_p50 = hip.empty() ? NAN : Percentile(hip, 0.50);   // nearest rank
   r.hip_pitch_p95 = hip.empty() ? NAN : Percentile(hip, 0.95);
   return r;
@@ -119,6 +123,18 @@ std::string Table(const std::vector<Row>& rows) {
   return t;
 }
 
+// The distinct values of `field` over the rows, formatted and joined by " or ".
+std::string Distinct(const std::vector<Row>& rows, double Row::*field, const char* format) {
+  std::vector<std::string> seen;
+  for (const Row& r : rows) {
+    const std::string v = Fmt(format, r.*field);
+    if (std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
+  }
+  std::string out;
+  for (const std::string& v : seen) out += (out.empty() ? "" : " or ") + v;
+  return out;
+}
+
 std::string Document(const std::vector<Row>& rows) {
   std::string d =
       "# Results: position PD (D 4.2) and convex MPC (D 4.3) on the same scenarios\n\n"
@@ -134,8 +150,10 @@ std::string Document(const std::vector<Row>& rows) {
        "- *velocity RMSE*, *yaw-rate RMSE*: against the command, after the first second, every\n"
        "  simulation tick, ground truth.\n"
        "- *cost of transport*: positive mechanical power of all joints, integrated, over m g d\n"
-       "  (m = 17.55 kg, d the distance travelled): CoT = sum_t sum_j max(0, tau_j qd_j) dt / (m g d).\n"
-       "- *hip-pitch torque*: the hip-pitch module's torque as a fraction of its 32 N m peak. The\n"
+       "  (m = " + Distinct(rows, &Row::robot_mass_kg, "%.2f") +
+       " kg, d the distance travelled): CoT = sum_t sum_j max(0, tau_j qd_j) dt / (m g d).\n"
+       "- *hip-pitch torque*: the hip-pitch module's torque as a fraction of its " +
+       Distinct(rows, &Row::peak_torque_nm, "%.0f") + " N m peak. The\n"
        "  knee is belt driven from the hip (D 2), so the module gives tau_hip_pitch - tau_knee of\n"
        "  the joint torques. Median and p95: over the four modules and every log row (200 Hz)\n"
        "  after the first second (from log.csv); max: the single largest\n"

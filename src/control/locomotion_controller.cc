@@ -19,9 +19,9 @@ LocomotionController::LocomotionController(const RobotModel& params, const Locom
                                            std::unique_ptr<StanceStrategy> stance)
     : params_(params),
       config_(config),
-      kinematics_(params),
+      kinematics_(params.kinematics()),
       swing_(params),
-      schedule_(config.gait, config.stance_s, config.swing_s, config.gait_start_s),
+      schedule_(config.gait, params.roles, config.stance_s, config.swing_s, config.gait_start_s),
       planner_(params, config.mode, config.footsteps),
       stance_(std::move(stance)),
       contact_estimator_(params, config.contact) {

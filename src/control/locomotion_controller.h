@@ -159,9 +159,9 @@ class LocomotionController final : public Controller {
   // stand_from_s on.
   bool Standing(int leg, double t_s) const;
 
-  RobotModel params_;
+  const RobotModel& params_;   // shared, immutable; outlives this
   LocomotionConfig config_;
-  LegKinematics kinematics_;
+  const LegKinematics& kinematics_;   // the model's
   SwingController swing_;
   GaitSchedule schedule_;
   FootstepPlanner planner_;

@@ -112,6 +112,7 @@ class PdStance final : public StanceStrategy {
   // Copies the kinematics, dynamics and mode pose (may allocate; throws ConfigError on an
   // unknown mode).
   PdStance(const RobotModel& params, const PdStanceConfig& config);
+  PdStance(RobotModel&&, const PdStanceConfig&) = delete;   // keeps a reference to the model
 
   const char* name() const override { return "pd"; }
   void Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) override;

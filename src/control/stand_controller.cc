@@ -21,7 +21,7 @@ double CosineRamp(double s) {
 StandController::StandController(const RobotModel& params, const std::string& mode,
                                  const StandConfig& config)
     : params_(params),
-      kinematics_(params),
+      kinematics_(params.kinematics()),
       dynamics_(params),
       config_(config),
       pose_(params.ModePoseByName(mode)) {}

@@ -27,6 +27,7 @@ class StandController final : public Controller {
  public:
   // `mode` is one of kModePoseNames. Allocation happens here, never in Update().
   StandController(const RobotModel& params, const std::string& mode, const StandConfig& config = {});
+  StandController(RobotModel&&, const std::string&, const StandConfig& = {}) = delete;   // keeps a reference to the model
 
   const char* name() const override { return "stand"; }
   // The first call latches the measured foot positions as the start of the rise.
@@ -34,8 +35,8 @@ class StandController final : public Controller {
   const BodyReference& reference() const override { return reference_; }
 
  private:
-  RobotModel params_;
-  LegKinematics kinematics_;
+  const RobotModel& params_;   // shared, immutable; outlives this
+  const LegKinematics& kinematics_;   // the model's
   LegDynamics dynamics_;
   StandConfig config_;
   ModePose pose_;

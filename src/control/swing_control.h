@@ -54,6 +54,7 @@ FootTargetB FootTargetInBody(const SwingSample& target_W, const Vec3& p_WB_m, co
 class SwingController {
  public:
   explicit SwingController(const RobotModel& params);
+  SwingController(RobotModel&&) = delete;   // keeps a reference to the model
 
   // D (4.5) for limb `limb` at joint state (q rad, qd rad/s), gravity g_B in the body frame
   // (GravityInBody), wing angle in rad.

@@ -140,6 +140,19 @@ std::vector<double> YamlMap::DoubleList(const std::string& key, std::size_t leng
   return out;
 }
 
+std::vector<std::string> YamlMap::StringList(const std::string& key, std::size_t length) const {
+  YAML::Node n = Get(key);
+  if (!n.IsSequence()) Fail(key, "expected a list of strings, got " + Describe(n));
+  if (length != 0 && n.size() != length)
+    Fail(key, "expected " + std::to_string(length) + " strings, got " + std::to_string(n.size()));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) Fail(key, "expected a list of strings, got " + Describe(n[i]) + " in it");
+    out.push_back(n[i].as<std::string>());
+  }
+  return out;
+}
+
 std::vector<std::vector<double>> YamlMap::DoubleMatrix(const std::string& key, std::size_t cols) const {
   YAML::Node n = Get(key);
   if (!n.IsSequence()) Fail(key, "expected a list, got " + Describe(n));

@@ -50,6 +50,8 @@ class YamlMap {
   }
   // A list of numbers of length `length` (any length when length == 0).
   std::vector<double> DoubleList(const std::string& key, std::size_t length) const;
+  // A list of strings of length `length` (any length when length == 0).
+  std::vector<std::string> StringList(const std::string& key, std::size_t length) const;
 
   // Nested mapping, or a list of mappings.
   std::optional<YamlMap> Map(const std::string& key) const;

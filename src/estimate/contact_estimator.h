@@ -118,6 +118,7 @@ class ContactEstimator {
  public:
   // Throws std::invalid_argument naming the field for an inconsistent config.
   explicit ContactEstimator(const RobotModel& params, const ContactEstimatorConfig& config = {});
+  ContactEstimator(RobotModel&&, const ContactEstimatorConfig& = {}) = delete;   // keeps a reference to the model
 
   // Starts every foot at certainty in `contact` (probability 1 - model_floor or model_floor).
   void Reset(const std::array<bool, kNumLimbs>& contact);

@@ -13,6 +13,7 @@ namespace alphred::estimate {
 class EkfEstimator final : public LegImuFilter {
  public:
   EkfEstimator(const RobotModel& params, const FilterConfig& config);
+  EkfEstimator(RobotModel&&, const FilterConfig&) = delete;   // keeps a reference to the model
   const char* name() const override { return "ekf"; }
 
  protected:

@@ -8,7 +8,7 @@
 namespace alphred::estimate {
 
 LegImuFilter::LegImuFilter(const RobotModel& params, const FilterConfig& config)
-    : kinematics_(params), foot_radius_m_(params.foot_radius_m), config_(config) {}
+    : kinematics_(params.kinematics()), foot_radius_m_(params.foot_radius_m), config_(config) {}
 
 void LegImuFilter::Update(const EstimatorInput& in) {
   const hal::SensorFrame& s = *in.sensors;

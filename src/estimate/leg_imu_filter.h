@@ -29,6 +29,7 @@
 #include "estimate/leg_imu_model.h"
 #include "estimate/state_estimator.h"
 #include "model/leg_kinematics.h"
+#include "model/robot_model.h"
 
 namespace alphred::estimate {
 
@@ -57,6 +58,7 @@ struct LegReadings {
 class LegImuFilter : public StateEstimator {
  public:
   LegImuFilter(const RobotModel& params, const FilterConfig& config);
+  LegImuFilter(RobotModel&&, const FilterConfig&) = delete;   // keeps a reference to the model
 
   // StateEstimator: forward kinematics on the encoders, then Step (or the initialisation on
   // the first call); a tick with a non-finite reading is skipped. Never allocates, never
@@ -97,7 +99,7 @@ class LegImuFilter : public StateEstimator {
   void Reseed(int foot, const Vec3& s_B_m);
   void WriteState(double t_s, const ImuInput& imu);
 
-  LegKinematics kinematics_;
+  const LegKinematics& kinematics_;   // the model's
   double foot_radius_m_;
   FilterConfig config_;
   bool initialized_ = false;

@@ -20,6 +20,7 @@ namespace alphred::estimate {
 class UkfEstimator final : public LegImuFilter {
  public:
   UkfEstimator(const RobotModel& params, const FilterConfig& config);
+  UkfEstimator(RobotModel&&, const FilterConfig&) = delete;   // keeps a reference to the model
   const char* name() const override { return "ukf"; }
 
  protected:

@@ -32,23 +32,34 @@ GaitType ParseGaitType(const std::string& name) {
                         "' (stand | walk | trot | pace | bound | amble | pronk | flying_trot)");
 }
 
-std::array<double, kNumLimbs> GaitPhaseOffsets(GaitType gait) {
+std::array<double, kNumLimbRoles> GaitPhaseOffsetsByRole(GaitType gait) {
+  // In LimbRole order: front-left, front-right, hind-left, hind-right.
   switch (gait) {
     case GaitType::kStand:
     case GaitType::kPronk: return {0.0, 0.0, 0.0, 0.0};
     case GaitType::kTrot:
-    case GaitType::kFlyingTrot: return {0.0, 0.5, 0.0, 0.5};
-    case GaitType::kPace: return {0.0, 0.0, 0.5, 0.5};
-    case GaitType::kBound: return {0.0, 0.5, 0.5, 0.0};
+    case GaitType::kFlyingTrot: return {0.0, 0.5, 0.5, 0.0};
+    case GaitType::kPace: return {0.0, 0.5, 0.0, 0.5};
+    case GaitType::kBound: return {0.0, 0.0, 0.5, 0.5};
     case GaitType::kWalk:
-    case GaitType::kAmble: return {0.25, 0.0, 0.5, 0.75};
+    case GaitType::kAmble: return {0.25, 0.75, 0.0, 0.5};
   }
   FailCheck("valid GaitType", __FILE__, __LINE__, std::to_string(static_cast<int>(gait)));
 }
 
-GaitSchedule::GaitSchedule(GaitType gait, double stance_s, double swing_s, double t_start_s)
+std::array<double, kNumLimbs> GaitPhaseOffsets(GaitType gait, const LimbRoles& roles) {
+  for (int i = 0; i < kNumLimbs; ++i)
+    ALPHRED_CHECK(roles.Limb(roles.Role(i)) == i, "every limb needs a role of its own");
+  const std::array<double, kNumLimbRoles> by_role = GaitPhaseOffsetsByRole(gait);
+  std::array<double, kNumLimbs> out{};
+  for (int i = 0; i < kNumLimbs; ++i) out[i] = by_role[static_cast<int>(roles.Role(i))];
+  return out;
+}
+
+GaitSchedule::GaitSchedule(GaitType gait, const LimbRoles& roles, double stance_s, double swing_s,
+                           double t_start_s)
     : gait_(gait), stance_s_(stance_s), swing_s_(swing_s), t_start_s_(t_start_s),
-      offsets_(GaitPhaseOffsets(gait)) {
+      offsets_(GaitPhaseOffsets(gait, roles)) {
   if (gait_ == GaitType::kStand) return;
   if (!(stance_s > 0.0) || !std::isfinite(stance_s))
     throw ConfigError("gait", "gait.stance_s", "must be a finite time > 0 s, got " + std::to_string(stance_s));

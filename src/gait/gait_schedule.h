@@ -9,15 +9,16 @@
 // and it is in stance (C_i = 1) for theta_i in [0, beta), in swing (C_i = 0) for theta_i in
 // [beta, 1). D (3.1)'s time vectors T_i are the liftoff/touchdown instants of this function.
 //
-// Phase offsets for ALPHRED-2 in the dynamic mode (limb 0 front-left +x+y, 1 rear-left -x+y,
-// 2 rear-right -x-y, 3 front-right +x-y; PhaseOffsets()):
+// Phase offsets by limb role (LimbRole: the corner a limb serves in the default heading,
+// robot.yaml `limbs[].role`), so a robot numbered otherwise trots on the same pairs
+// (GaitPhaseOffsetsByRole(); FL front-left, FR front-right, HL hind-left, HR hind-right):
 //   stand        always in stance (timing ignored)
-//   trot         0: 0, 1: 1/2, 2: 0, 3: 1/2     diagonal pairs 0&2 and 1&3
+//   trot         FL: 0, HR: 0, FR: 1/2, HL: 1/2   the diagonal pairs (LimbRoles::TrotPairs)
 //   flying_trot  as trot; with T_stance < T_swing both pairs are airborne for
 //                (T_swing - T_stance) / 2 after each pair's liftoff (D 4.3.6.2: 0.12/0.16 s)
-//   pace         0: 0, 1: 0, 2: 1/2, 3: 1/2     same-side pairs 0&1 (left), 2&3 (right)
-//   bound        0: 0, 1: 1/2, 2: 1/2, 3: 0     front pair 0&3, rear pair 1&2
-//   walk, amble  1: 0, 0: 1/4, 2: 1/2, 3: 3/4   lateral sequence: LH, LF, RH, RF touch down a
+//   pace         FL: 0, HL: 0, FR: 1/2, HR: 1/2   same-side pairs
+//   bound        FL: 0, FR: 0, HL: 1/2, HR: 1/2   front pair, hind pair
+//   walk, amble  HL: 0, FL: 1/4, HR: 1/2, FR: 3/4 lateral sequence: LH, LF, RH, RF touch down a
 //                quarter period apart. Walk and amble differ only in the timing the scenario
 //                gives: T_swing <= T/4 (beta >= 3/4) lifts one foot at a time (a walk), a
 //                shorter stance overlaps swings (an amble, two or three feet down).
@@ -31,6 +32,7 @@
 #include <string>
 
 #include "core/types.h"
+#include "model/robot_parts.h"
 
 namespace alphred {
 
@@ -46,8 +48,10 @@ const char* ToString(GaitType gait);
 // Inverse of ToString; throws ConfigError(key "gait.name") naming the value otherwise.
 GaitType ParseGaitType(const std::string& name);
 
-// Per-leg phase offsets o_i in [0, 1) (see the table above).
-std::array<double, kNumLimbs> GaitPhaseOffsets(GaitType gait);
+// Phase offsets o in [0, 1) per role, indexed by LimbRole (see the table above).
+std::array<double, kNumLimbRoles> GaitPhaseOffsetsByRole(GaitType gait);
+// Per-leg phase offsets o_i = GaitPhaseOffsetsByRole(gait)[role of limb i].
+std::array<double, kNumLimbs> GaitPhaseOffsets(GaitType gait, const LimbRoles& roles);
 
 // Where one leg is in its cycle at one time.
 struct LegPhase {
@@ -81,7 +85,9 @@ class GaitSchedule {
  public:
   // stance_s, swing_s > 0 (throws ConfigError naming gait.stance_s / gait.swing_s otherwise;
   // ignored for stand). t_start_s: the time at which every leg's cycle phase is -o_i.
-  GaitSchedule(GaitType gait, double stance_s, double swing_s, double t_start_s = 0.0);
+  // `roles` (the robot model's) gives each limb its offset; ALPHRED_CHECK that every limb
+  // has a role of its own.
+  GaitSchedule(GaitType gait, const LimbRoles& roles, double stance_s, double swing_s, double t_start_s = 0.0);
 
   // C_i(t), D (3.2).
   bool Contact(int leg, double t_s) const;

@@ -2,6 +2,10 @@
 // Joint-space quantities are ordered limb-major: index 3*i + {0 hip yaw, 1 hip pitch, 2 knee}.
 // Torques and gains are at the joints; the HAL maps them through the belt transmission
 // (knee motor turns q_hip_pitch + q_knee, D 2) to the BEAR modules and applies their limits.
+// The slots of the robot's optional extras (wings, IR sensors, casters) are fixed-size parts
+// of every message; whether the robot has the part is the model's fact (RobotModel::wings(),
+// ir_sensors(), casters()): without it a reading keeps its "not fitted" value and a command
+// is ignored.
 #pragma once
 
 #include <array>
@@ -21,10 +25,10 @@ struct SensorFrame {
   JointVector q_rad = JointVector::Zero();        // encoders (quantized on a real robot)
   JointVector qd_radps = JointVector::Zero();
   JointVector tau_nm = JointVector::Zero();       // joint torque the actuators applied
-  std::array<double, kNumLimbs> wing_rad{};       // foot degree of freedom, 0 stowed
+  std::array<double, kNumLimbs> wing_rad{};       // foot degree of freedom, 0 stowed (and without wings)
   std::array<bool, kNumLimbs> contact{};          // foot switch (D 4.3.5: ~10 N, delayed)
   // IR range along the tibia from a point 5 cm above the foot centre, through the foot; -1:
-  // nothing in range.
+  // nothing in range or no IR sensors.
   std::array<double, kNumLimbs> ir_range_m{};
 };
 
@@ -40,7 +44,7 @@ struct JointCommand {
   JointVector qd_des_radps = JointVector::Zero();
   JointVector kp_nm_per_rad = JointVector::Zero();     // motor-level gains, per module
   JointVector kd_nms_per_rad = JointVector::Zero();
-  std::array<double, kNumLimbs> wing_des_rad{};
+  std::array<double, kNumLimbs> wing_des_rad{};   // ignored without wings
 };
 
 // Simulation only: the true state, for ground-truth estimation, logging and scoring. On the
@@ -54,7 +58,7 @@ struct GroundTruth {
   LimbArray3 p_WF_m{};                // foot-sphere centres
   LimbArray3 f_WF_n{};                // contact force on each foot (from the ground), world frame
   bool body_contact = false;          // the body or a hip touches the ground or terrain
-  bool caster_contact = false;
+  bool caster_contact = false;        // a caster touches (always false without casters)
 };
 
 }  // namespace alphred::hal

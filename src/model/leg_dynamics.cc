@@ -18,7 +18,7 @@ Mat3 PointInertia(double m, const Vec3& d) {
 Vec3 GravityInBody(const Mat3& R_WB) { return R_WB.transpose() * Vec3(0.0, 0.0, -kGravity); }
 
 LegDynamics::LegDynamics(const RobotModel& params)
-    : kin_(params),
+    : kin_(params.kinematics()),
       l0_(params.link_lengths.yaw_to_pitch_m),
       l1_(params.link_lengths.femur_m),
       l2_(params.link_lengths.tibia_m),
@@ -33,7 +33,8 @@ LegDynamics::LegDynamics(const RobotModel& params)
   yaw_ = make(params.yaw_link);
   femur_ = make(params.femur);
   tibia_ = make(params.tibia);
-  wing_ = make(params.wing);
+  // Without wings the tibia composite is the tibia alone (a massless wing adds nothing).
+  if (params.wings() != nullptr) wing_ = make(params.wings()->link);
 }
 
 LegDynamics::Link LegDynamics::TibiaComposite(double wing_angle_rad) const {

@@ -44,7 +44,9 @@ class LegDynamics {
   // l1 l2 |rho| sin(q3) ~ 1e-2 m^3 in normal stance, so 1e-6 is deep in the singularity.
   static constexpr double kMinJacobianDet = 1e-6;
 
+  // Keeps a reference to `params`' kinematics: the model must outlive it.
   explicit LegDynamics(const RobotModel& params);
+  explicit LegDynamics(RobotModel&&) = delete;
 
   // Inverse dynamics by recursive Newton-Euler: H qdd + C qd + G (armature included).
   Vec3 InverseDynamics(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& g_B,
@@ -80,7 +82,7 @@ class LegDynamics {
   Vec3 Rnea(const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& a_base_L,
             const Link& tibia) const;
 
-  LegKinematics kin_;
+  const LegKinematics& kin_;   // the model's
   double l0_, l1_, l2_;
   double armature_;
   Link yaw_, femur_, tibia_, wing_;

@@ -26,31 +26,49 @@ const char* ToString(IkStatus status) {
   return "unknown";
 }
 
-LegKinematics::LegKinematics(const RobotModel& params)
-    : l0_(params.link_lengths.yaw_to_pitch_m),
-      l1_(params.link_lengths.femur_m),
-      l2_(params.link_lengths.tibia_m),
-      limits_(params.joint_limits) {
+const char* ToString(LegKinematicsKind kind) {
+  switch (kind) {
+    case LegKinematicsKind::kHipYawPitchKnee: return "hip_yaw_pitch_knee";
+  }
+  return "unknown";
+}
+
+LegKinematics::LegKinematics(const std::array<LimbGeometry, kNumLimbs>& limbs, const JointLimits& limits)
+    : limits_(limits) {
   for (int i = 0; i < kNumLimbs; ++i) {
-    R_BL_[i] = Eigen::AngleAxisd(params.limbs[i].limb_angle_rad, Vec3::UnitZ()).toRotationMatrix();
-    p_BH_[i] = params.limbs[i].hip_pos_B_m;
+    R_BL_[i] = Eigen::AngleAxisd(limbs[i].limb_angle_rad, Vec3::UnitZ()).toRotationMatrix();
+    p_BH_[i] = limbs[i].hip_pos_B_m;
   }
 }
 
-Vec3 LegKinematics::FootPositionLimb(const Vec3& q) const {
+bool LegKinematics::ClampToLimits(const Vec3& q, Vec3* q_out) const {
+  bool within = true;
+  for (int j = 0; j < kJointsPerLimb; ++j) {
+    const JointRange& range = limits_.Limb(j);
+    within = within && range.Contains(q[j]);
+    (*q_out)[j] = range.Clamp(q[j]);
+  }
+  return within;
+}
+
+HipYawLegKinematics::HipYawLegKinematics(const LinkLengths& lengths,
+                                         const std::array<LimbGeometry, kNumLimbs>& limbs,
+                                         const JointLimits& limits)
+    : LegKinematics(limbs, limits),
+      l0_(lengths.yaw_to_pitch_m),
+      l1_(lengths.femur_m),
+      l2_(lengths.tibia_m) {}
+
+Vec3 HipYawLegKinematics::FootPositionLimb(const Vec3& q) const {
   const double q23 = q[1] + q[2];
   const double rho = l0_ + l1_ * std::cos(q[1]) + l2_ * std::cos(q23);
   const double z = -(l1_ * std::sin(q[1]) + l2_ * std::sin(q23));
   return Vec3(rho * std::cos(q[0]), rho * std::sin(q[0]), z);
 }
 
-Vec3 LegKinematics::FootPosition(int limb, const Vec3& q) const {
-  return p_BH_[limb] + R_BL_[limb] * FootPositionLimb(q);
-}
-
 // With a = l1 s2 + l2 s23 and b = l1 c2 + l2 c23 (rho = l0 + b, z = -a):
 //   drho/dq2 = -a, drho/dq3 = -l2 s23, dz/dq2 = -b, dz/dq3 = -l2 c23.
-Mat3 LegKinematics::Jacobian(int limb, const Vec3& q) const {
+Mat3 HipYawLegKinematics::JacobianLimb(const Vec3& q) const {
   const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
   const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
   const double s23 = std::sin(q[1] + q[2]), c23 = std::cos(q[1] + q[2]);
@@ -62,12 +80,12 @@ Mat3 LegKinematics::Jacobian(int limb, const Vec3& q) const {
   J_L << -rho * s1, -a * c1, -e * c1,
           rho * c1, -a * s1, -e * s1,
           0.0,      -b,      -f;
-  return R_BL_[limb] * J_L;
+  return J_L;
 }
 
 // Time derivative of each column above: adot = l1 c2 qd2 + l2 c23 qd23,
 // bdot = rhodot = -(l1 s2 qd2 + l2 s23 qd23), edot = f qd23, fdot = -e qd23.
-Mat3 LegKinematics::JacobianDot(int limb, const Vec3& q, const Vec3& qd) const {
+Mat3 HipYawLegKinematics::JacobianDotLimb(const Vec3& q, const Vec3& qd) const {
   const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
   const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
   const double s23 = std::sin(q[1] + q[2]), c23 = std::cos(q[1] + q[2]);
@@ -83,14 +101,10 @@ Mat3 LegKinematics::JacobianDot(int limb, const Vec3& q, const Vec3& qd) const {
   Jd_L << -bdot * s1 - rho * c1 * qd1, -adot * c1 + a * s1 * qd1, -edot * c1 + e * s1 * qd1,
            bdot * c1 - rho * s1 * qd1, -adot * s1 - a * c1 * qd1, -edot * s1 - e * c1 * qd1,
            0.0,                        -bdot,                     -fdot;
-  return R_BL_[limb] * Jd_L;
+  return Jd_L;
 }
 
-IkStatus LegKinematics::InverseKinematics(int limb, const Vec3& p_BF, Vec3* q_out) const {
-  return InverseKinematicsLimb(R_BL_[limb].transpose() * (p_BF - p_BH_[limb]), q_out);
-}
-
-IkStatus LegKinematics::InverseKinematicsLimb(const Vec3& p_LF, Vec3* q_out) const {
+IkStatus HipYawLegKinematics::InverseKinematicsLimb(const Vec3& p_LF, Vec3* q_out) const {
   bool reachable = true;
   const double x = p_LF[0], y = p_LF[1];
   const double r_xy = std::hypot(x, y);
@@ -127,12 +141,7 @@ IkStatus LegKinematics::InverseKinematicsLimb(const Vec3& p_LF, Vec3* q_out) con
     q2 = WrapPi(std::atan2(w, u) - std::atan2(l2_ * std::sin(q3), l1_ + l2_ * std::cos(q3)));
   }
   const Vec3 q(q1, q2, q3);
-  bool within = true;
-  for (int j = 0; j < kJointsPerLimb; ++j) {
-    const JointRange& range = limits_.Limb(j);
-    within = within && range.Contains(q[j]);
-    (*q_out)[j] = range.Clamp(q[j]);
-  }
+  const bool within = ClampToLimits(q, q_out);
   if (!reachable) return IkStatus::kUnreachable;
   return within ? IkStatus::kOk : IkStatus::kJointLimit;
 }

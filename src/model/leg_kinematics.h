@@ -1,4 +1,6 @@
-// Closed-form kinematics of one ALPHRED-2 limb, the same parameterization for every limb.
+// Leg kinematics behind one interface (LegKinematics), and ALPHRED-2's hip-yaw leg in closed
+// form (HipYawLegKinematics), the same parameterization for every limb. The robot model
+// chooses the implementation (RobotModel::kinematics()).
 //
 // Frames (docs/notation.md): B body, L_i limb frame = B rotated by a_i (limb_angle_rad)
 // about z, origin at the hip-yaw axis h_i (hip_pos_B_m): p_B = h_i + R_BL p_L, R_BL = Rz(a_i).
@@ -21,7 +23,7 @@
 #include <array>
 
 #include "core/types.h"
-#include "model/robot_model.h"
+#include "model/robot_parts.h"
 
 namespace alphred {
 
@@ -35,34 +37,74 @@ enum class IkStatus {
 
 const char* ToString(IkStatus status);
 
+// One limb's kinematics, the interface the controllers, estimators and planners use. A limb i
+// has a limb frame L_i (origin h_i = hip_pos_B_m, R_BL = Rz(limb_angle_rad)); an
+// implementation gives the foot in L as a function of the three joint angles, its Jacobian
+// and an inverse on a documented branch, and this base maps them to the body frame. Virtual
+// calls, fixed-size types: no allocation, no exceptions.
 class LegKinematics {
  public:
-  // Copies the lengths, limits and limb frames from `params` (may allocate; not for loops).
-  explicit LegKinematics(const RobotModel& params);
+  virtual ~LegKinematics() = default;
 
-  // p_LF(q): foot in the limb frame L_limb, metres.
-  Vec3 FootPositionLimb(const Vec3& q) const;
+  // p_LF(q): foot in the limb frame, metres.
+  virtual Vec3 FootPositionLimb(const Vec3& q) const = 0;
+  // dp_LF/dq, 3x3 (column j: velocity of F in L per unit qd_j).
+  virtual Mat3 JacobianLimb(const Vec3& q) const = 0;
+  // d/dt (dp_LF/dq) along qd.
+  virtual Mat3 JacobianDotLimb(const Vec3& q, const Vec3& qd) const = 0;
+  // Joint angles placing F at p_LF (limb frame), clamped into the joint limits.
+  virtual IkStatus InverseKinematicsLimb(const Vec3& p_LF, Vec3* q_out) const = 0;
+
   // p_BF(q) = h_limb + R_BL p_LF(q): foot in the body frame, metres.
-  Vec3 FootPosition(int limb, const Vec3& q) const;
+  Vec3 FootPosition(int limb, const Vec3& q) const { return p_BH_[limb] + R_BL_[limb] * FootPositionLimb(q); }
   // J_B = R_BL dp_LF/dq, 3x3 (column j: velocity of F in B per unit qd_j).
-  Mat3 Jacobian(int limb, const Vec3& q) const;
+  Mat3 Jacobian(int limb, const Vec3& q) const { return R_BL_[limb] * JacobianLimb(q); }
   // dJ_B/dt along qd (rad/s), so that xddot_B = J qdd + Jdot qd (D (4.8)).
-  Mat3 JacobianDot(int limb, const Vec3& q, const Vec3& qd) const;
-
-  // Joint angles placing F at p_BF (body frame) on the branch documented above.
-  IkStatus InverseKinematics(int limb, const Vec3& p_BF, Vec3* q_out) const;
-  // Same, target in the limb frame.
-  IkStatus InverseKinematicsLimb(const Vec3& p_LF, Vec3* q_out) const;
+  Mat3 JacobianDot(int limb, const Vec3& q, const Vec3& qd) const {
+    return R_BL_[limb] * JacobianDotLimb(q, qd);
+  }
+  // Joint angles placing F at p_BF (body frame).
+  IkStatus InverseKinematics(int limb, const Vec3& p_BF, Vec3* q_out) const {
+    return InverseKinematicsLimb(R_BL_[limb].transpose() * (p_BF - p_BH_[limb]), q_out);
+  }
 
   const Mat3& R_BL(int limb) const { return R_BL_[limb]; }
-  const Vec3& p_BH(int limb) const { return p_BH_[limb]; }   // hip-yaw origin h_limb in B
+  const Vec3& p_BH(int limb) const { return p_BH_[limb]; }   // hip origin h_limb in B
   const JointLimits& limits() const { return limits_; }
 
+ protected:
+  LegKinematics(const std::array<LimbGeometry, kNumLimbs>& limbs, const JointLimits& limits);
+  LegKinematics(const LegKinematics&) = default;
+  LegKinematics& operator=(const LegKinematics&) = default;
+
+  // Clamps q into the joint limits; false when some joint was outside.
+  bool ClampToLimits(const Vec3& q, Vec3* q_out) const;
+
  private:
-  double l0_, l1_, l2_;
   JointLimits limits_;
   std::array<Mat3, kNumLimbs> R_BL_;
   std::array<Vec3, kNumLimbs> p_BH_;
 };
+
+// ALPHRED-2's leg: hip yaw about z_L, then hip pitch and knee about the yaw link's y, in the
+// closed form and on the IK branch documented at the top of this file.
+class HipYawLegKinematics final : public LegKinematics {
+ public:
+  HipYawLegKinematics(const LinkLengths& lengths, const std::array<LimbGeometry, kNumLimbs>& limbs,
+                      const JointLimits& limits);
+
+  Vec3 FootPositionLimb(const Vec3& q) const override;
+  Mat3 JacobianLimb(const Vec3& q) const override;
+  Mat3 JacobianDotLimb(const Vec3& q, const Vec3& qd) const override;
+  IkStatus InverseKinematicsLimb(const Vec3& p_LF, Vec3* q_out) const override;
+
+ private:
+  double l0_, l1_, l2_;
+};
+
+// Which closed form a robot's legs use (robot.yaml `leg_kinematics`). A conventional
+// hip-roll leg would be a second enumerator and a second LegKinematics implementation.
+enum class LegKinematicsKind { kHipYawPitchKnee };
+const char* ToString(LegKinematicsKind kind);   // "hip_yaw_pitch_knee"
 
 }  // namespace alphred

@@ -60,7 +60,71 @@ ModePose ReadMode(const YamlMap& map, const std::string& name) {
   return pose;
 }
 
+// One of `names` (in enum order) at `key`; the error lists them.
+template <class E, std::size_t N>
+E ReadEnum(const YamlMap& map, const std::string& key, const std::array<E, N>& values) {
+  const std::string text = map.RequiredString(key);
+  std::string allowed;
+  for (E v : values) {
+    if (text == ToString(v)) return v;
+    allowed += (allowed.empty() ? "" : " | ") + std::string(ToString(v));
+  }
+  map.Fail(key, "unknown value '" + text + "' (" + allowed + ")");
+}
+
+constexpr std::array<LimbRole, kNumLimbRoles> kRoles = {LimbRole::kFrontLeft, LimbRole::kFrontRight,
+                                                        LimbRole::kHindLeft, LimbRole::kHindRight};
+
+// A pair of limbs named by role, e.g. [front_left, hind_right].
+LimbPair ReadPair(const YamlMap& map, const std::string& key, const LimbRoles& roles) {
+  const std::vector<std::string> names = map.StringList(key, 2);
+  LimbPair pair{-1, -1};
+  for (int k = 0; k < 2; ++k) {
+    for (LimbRole r : kRoles)
+      if (names[k] == ToString(r)) pair[k] = roles.Limb(r);
+    if (pair[k] < 0)
+      map.Fail(key, "unknown role '" + names[k] + "' (front_left | front_right | hind_left | hind_right)");
+  }
+  if (pair[0] == pair[1]) map.Fail(key, "expected two different limbs");
+  return pair;
+}
+
+MpcWeights ReadMpcWeights(const YamlMap& map) {
+  MpcWeights w;
+  auto non_negative3 = [&](const std::string& key) {
+    const Vec3 v = ReadVec3(map, key);
+    for (int k = 0; k < 3; ++k)
+      if (!(v[k] >= 0.0)) map.Fail(key, "must not be negative");
+    return v;
+  };
+  w.theta = non_negative3("theta");
+  w.position = non_negative3("position");
+  w.omega = non_negative3("omega");
+  w.velocity = non_negative3("velocity");
+  w.force = Positive(map, "force");
+  map.Finish();
+  return w;
+}
+
 }  // namespace
+
+const char* ToString(LimbRole role) {
+  switch (role) {
+    case LimbRole::kFrontLeft: return "front_left";
+    case LimbRole::kFrontRight: return "front_right";
+    case LimbRole::kHindLeft: return "hind_left";
+    case LimbRole::kHindRight: return "hind_right";
+  }
+  return "unknown";
+}
+
+const char* ToString(Transmission t) {
+  switch (t) {
+    case Transmission::kBeltKnee: return "belt_knee";
+    case Transmission::kDirect: return "direct";
+  }
+  return "unknown";
+}
 
 RobotModel LoadRobotModel(const std::string& robot_dir) {
   namespace fs = std::filesystem;
@@ -84,10 +148,27 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
   for (int i = 0; i < kNumLimbs; ++i) {
     LimbGeometry& g = p.limbs[i];
     g.name = limbs[i].RequiredString("name");
+    const LimbRole role = ReadEnum(limbs[i], "role", kRoles);
     g.hip_pos_B_m = ReadVec3(limbs[i], "hip_pos_B_m");
     g.limb_angle_rad = limbs[i].RequiredDouble("limb_angle_rad");
+    // The role names the corner in the default heading: the hip must sit there.
+    const Vec3& h = g.hip_pos_B_m;
+    if (!((IsFront(role) ? h.x() > 0.0 : h.x() < 0.0) && (IsLeft(role) ? h.y() > 0.0 : h.y() < 0.0)))
+      limbs[i].Fail("role", std::string(ToString(role)) + " does not match hip_pos_B_m (front: x > 0, left: y > 0)");
+    if (p.roles.Limb(role) >= 0) limbs[i].Fail("role", std::string(ToString(role)) + " given to two limbs");
+    p.roles.limb_of_role[static_cast<int>(role)] = i;
+    p.roles.role_of_limb[i] = role;
     limbs[i].Finish();
   }
+  {
+    const auto pairs = root.Map("limb_pairs");
+    if (!pairs) root.Fail("limb_pairs", "missing required key");
+    p.roles.biped_stance = ReadPair(*pairs, "biped_stance", p.roles);
+    p.roles.manipulation = ReadPair(*pairs, "manipulation", p.roles);
+    pairs->Finish();
+  }
+  const LegKinematicsKind kind = ReadEnum(root, "leg_kinematics", std::array{LegKinematicsKind::kHipYawPitchKnee});
+  p.transmission = ReadEnum(root, "transmission", std::array{Transmission::kBeltKnee, Transmission::kDirect});
 
   const auto lengths = root.Map("link_lengths_m");
   if (!lengths) root.Fail("link_lengths_m", "missing required key");
@@ -120,12 +201,6 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
     p.tibia = ReadLink(m);
     m.Finish();
   }
-  {
-    const YamlMap m = link("wing");
-    p.wing = ReadLink(m);
-    p.wing_length_m = Positive(m, "length_m");
-    m.Finish();
-  }
   links->Finish();
 
   p.joint_armature_kgm2 = root.RequiredDouble("joint_armature_kgm2");
@@ -138,7 +213,6 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
   p.joint_limits.hip_yaw = ReadRange(*limits, "hip_yaw");
   p.joint_limits.hip_pitch = ReadRange(*limits, "hip_pitch");
   p.joint_limits.knee = ReadRange(*limits, "knee");
-  p.joint_limits.wing = ReadRange(*limits, "wing");
   limits->Finish();
 
   const auto act = root.Map("actuator");
@@ -152,7 +226,6 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
   p.actuator.no_load_speed_radps = Positive(*act, "no_load_speed_radps");
   if (!(p.actuator.no_load_speed_radps > p.actuator.full_torque_speed_radps))
     act->Fail("no_load_speed_radps", "must exceed full_torque_speed_radps");
-  p.actuator.wing_torque_nm = Positive(*act, "wing_torque_nm");
   act->Finish();
 
   p.contact_threshold_n = Positive(root, "contact_threshold_n");
@@ -165,12 +238,59 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
     p.modes[k] = ReadMode(*m, kModePoseNames[k]);
   }
   modes->Finish();
+  {
+    const auto m = root.Map("mpc_weights");
+    if (!m) root.Fail("mpc_weights", "missing required key");
+    p.mpc_weights = ReadMpcWeights(*m);
+  }
+  // The biped stance pair stands in the biped pose, and only it.
+  const ModePose& biped = p.ModePoseByName("biped");
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const bool in_pair = i == p.roles.biped_stance[0] || i == p.roles.biped_stance[1];
+    if (biped.stance[i] != in_pair)
+      throw ConfigError(file, "limb_pairs.biped_stance", "differs from the feet modes.biped.stance puts down");
+  }
+
+  if (const auto extras = root.Map("extras")) {
+    if (const auto w = extras->Map("wings")) {
+      Wings wings;
+      wings.link = ReadLink(*w);
+      wings.length_m = Positive(*w, "length_m");
+      wings.range = ReadRange(*w, "range_rad");
+      wings.torque_nm = Positive(*w, "torque_nm");
+      w->Finish();
+      p.wings_ = wings;
+    }
+    if (const auto c = extras->Map("casters")) {
+      Casters casters;
+      casters.count = c->RequiredInt("count");
+      c->CheckRange("count", casters.count, 1, 16);
+      casters.radius_m = Positive(*c, "radius_m");
+      casters.geom_prefix = c->RequiredString("geom_prefix");
+      if (casters.geom_prefix.empty()) c->Fail("geom_prefix", "must not be empty");
+      c->Finish();
+      p.casters_ = casters;
+    }
+    if (const auto ir = extras->Map("ir_sensors")) {
+      IrSensors sensors;
+      sensors.setback_m = Positive(*ir, "setback_m");
+      ir->Finish();
+      p.ir_sensors_ = sensors;
+    }
+    extras->Finish();
+  }
   root.Finish();
 
-  const double limb_mass = p.yaw_link.mass_kg + p.femur.mass_kg + p.tibia.mass_kg + 2.0 * p.wing.mass_kg;
+  double limb_mass = p.yaw_link.mass_kg + p.femur.mass_kg + p.tibia.mass_kg;
+  if (p.wings_) limb_mass += 2.0 * p.wings_->link.mass_kg;
   p.body_mass_kg = p.total_mass_kg - kNumLimbs * limb_mass;
   if (!(p.body_mass_kg > 0.0))
     throw ConfigError(file, "total_mass_kg", "smaller than the four limbs' mass");
+  switch (kind) {
+    case LegKinematicsKind::kHipYawPitchKnee:
+      p.kinematics_ = HipYawLegKinematics(p.link_lengths, p.limbs, p.joint_limits);
+      break;
+  }
   return p;
 }
 
@@ -184,6 +304,18 @@ const ModePose& RobotModel::ModePoseByName(const std::string& mode) const {
 const ModePose& RobotModel::ModePoseByIndex(int index) const {
   ALPHRED_CHECK(index >= 0 && index < kNumModePoses, "mode index out of range");
   return modes[index];
+}
+
+Vec3 RobotModel::JointToMotorAngles(const Vec3& q_rad) const {
+  return transmission == Transmission::kBeltKnee ? alphred::JointToMotorAngles(q_rad) : q_rad;
+}
+
+Vec3 RobotModel::MotorToJointTorques(const Vec3& tau_motor_nm) const {
+  return transmission == Transmission::kBeltKnee ? alphred::MotorToJointTorques(tau_motor_nm) : tau_motor_nm;
+}
+
+Vec3 RobotModel::JointToMotorTorques(const Vec3& tau_joint_nm) const {
+  return transmission == Transmission::kBeltKnee ? alphred::JointToMotorTorques(tau_joint_nm) : tau_joint_nm;
 }
 
 Mat3 MotorTransmission() {

@@ -31,8 +31,10 @@ MpcConfig MakeMpcConfig(const RobotModel& params) {
   config.reduce_yaw_inertia = true;
   // What a swing foot drags along: the tibia (foot included) and its wings fully, the femur
   // about half (it pivots at the hip).
-  config.swing_point_mass_kg = params.tibia.mass_kg + 2.0 * params.wing.mass_kg +
-                               0.5 * params.femur.mass_kg;
+  double swing_mass_kg = params.tibia.mass_kg;
+  if (params.wings() != nullptr) swing_mass_kg += 2.0 * params.wings()->link.mass_kg;
+  config.swing_point_mass_kg = swing_mass_kg + 0.5 * params.femur.mass_kg;
+  config.weights = params.mpc_weights;
   return config;
 }
 

@@ -1,4 +1,5 @@
-// Typed configuration of the convex MPC (D 4.3), with the defaults of D Table 4.1.
+// Typed configuration of the convex MPC (D 4.3). The robot's numbers (mass, inertia, the
+// weights of D Table 4.1) come from the robot model: MakeMpcConfig(model).
 //
 // Units are SI; forces in N, weights dimensionless multipliers of squared state errors in
 // the state's own units (rad, m, rad/s, m/s). Validate() throws ConfigError naming the key.
@@ -20,18 +21,9 @@ std::string_view ToString(MpcForm form);
 // Accepts "direct", "indirect"; throws ConfigError(file "mpc", key "form") otherwise.
 MpcForm ParseMpcForm(std::string_view text);
 
-// The state weight diagonal L of D (4.57) (Table 4.1), in the state order
-// [Theta, p, omega, v, g]. The gravity state is constant and carries no weight.
-struct MpcWeights {
-  Vec3 theta = Vec3(1.0, 1.0, 1.0);      // roll, pitch, yaw (rad^-2)
-  Vec3 position = Vec3(3.0, 3.0, 50.0);  // x, y, z (m^-2); z dominates: height is tracked hard
-  Vec3 omega = Vec3(0.0, 0.0, 0.0);      // world angular rate (rad/s)^-2
-  Vec3 velocity = Vec3(0.27, 0.27, 0.0); // world linear velocity (m/s)^-2
-  // alpha: the force weight P = alpha I of D (4.57), N^-2. Tiny: it only regularizes the
-  // force distribution (the QP's Hessian in u must be positive definite); raise it to
-  // spread forces more evenly across feet at the price of tracking.
-  double force = 1e-6;
-};
+// The state weight diagonal L and force weight alpha of D (4.57) (model/robot_parts.h): the
+// robot's tuning, robot.yaml `mpc_weights`.
+using MpcWeights = alphred::MpcWeights;
 
 struct MpcConfig {
   // Horizon N (1 .. qp::kMaxHorizon) and step dt (s). N dt should span about one gait
@@ -49,18 +41,19 @@ struct MpcConfig {
   // Include the predicted swing-leg forces and moments D (4.26)-(4.28).
   bool swing_dynamics = true;
   // Point mass (kg) carried by a swing foot when no joint-space prediction is given (the
-  // fallback of srb_model.h): tibia with the wings plus half the femur.
-  double swing_point_mass_kg = 0.745;
+  // fallback of srb_model.h): tibia with the wings plus half the femur (MakeMpcConfig).
+  double swing_point_mass_kg = 0.0;
 
-  // Single rigid body (D Table 4.1).
-  double mass_kg = 17.55;
-  Vec3 inertia_kgm2 = Vec3(0.845, 1.296, 0.75);   // body-frame principal moments
+  // Single rigid body: the robot's mass and inertia (MakeMpcConfig; 0 until set, which
+  // Validate rejects).
+  double mass_kg = 0.0;
+  Vec3 inertia_kgm2 = Vec3::Zero();   // body-frame principal moments
   // D 4.3.5: the yaw inertia of the whole robot overstates what a pure yaw moves when the
   // feet are down (only the body turns). With this on, I_zz is replaced by
-  // (inertia_kgm2.z + body_yaw_inertia_kgm2) / 2. Table 4.1's 0.75 is already reduced from
-  // D (4.63)'s 1.13, so leave it off with the Table's numbers, on with D (4.63)'s.
+  // (inertia_kgm2.z + body_yaw_inertia_kgm2) / 2. D Table 4.1's I_zz is already reduced from
+  // D (4.63)'s, so leave it off with the Table's numbers, on with D (4.63)'s (MakeMpcConfig).
   bool reduce_yaw_inertia = false;
-  double body_yaw_inertia_kgm2 = 0.211;
+  double body_yaw_inertia_kgm2 = 0.0;
   double gravity_mps2 = kGravity;
 
   // Contact (D 4.3.4): friction pyramid D (4.36) and normal force bounds for stance feet.
@@ -68,7 +61,7 @@ struct MpcConfig {
   double f_min_n = 10.0;    // keeps stance feet loaded (contact switches trigger at ~10 N)
   double f_max_n = 200.0;
 
-  MpcWeights weights;
+  MpcWeights weights;   // the robot's (MakeMpcConfig); all zero until set
   // D (4.64): yaw-rate blending factor beta in [0, 1); larger is gentler.
   double yaw_blend_beta = 0.7;
 
@@ -86,8 +79,9 @@ struct MpcConfig {
   }
 };
 
-// D Table 4.1 defaults with the robot's own mass, D (4.63) nominal inertia with the reduced
-// yaw inertia of D 4.3.5, and the swing point mass from its link masses.
+// The defaults above with the robot's own mass, D (4.63) nominal inertia with the reduced
+// yaw inertia of D 4.3.5, its MPC weights (D Table 4.1 for ALPHRED-2) and the swing point
+// mass from its link masses.
 MpcConfig MakeMpcConfig(const RobotModel& params);
 
 // Throws ConfigError(file "mpc", key) naming the offending key and value.

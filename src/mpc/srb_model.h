@@ -56,10 +56,10 @@ Mat3 Skew(const Vec3& a);
 Mat3 RotationFromEuler(const Vec3& theta_rad);
 int StanceCount(const ContactArray& stance);
 
-// Physical parameters of the rigid body (from MpcConfig).
+// Physical parameters of the rigid body (from MpcConfig, which has them from the robot model).
 struct SrbParams {
-  double mass_kg = 17.55;
-  Vec3 inertia_kgm2 = Vec3(0.845, 1.296, 0.75);   // body-frame principal moments
+  double mass_kg = 0.0;
+  Vec3 inertia_kgm2 = Vec3::Zero();   // body-frame principal moments
   double gravity_mps2 = kGravity;
 };
 

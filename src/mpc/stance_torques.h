@@ -3,6 +3,7 @@
 
 #include "core/types.h"
 #include "model/leg_kinematics.h"
+#include "model/robot_model.h"
 
 namespace alphred::mpc {
 

@@ -8,8 +8,10 @@
 
 namespace alphred::plan {
 
-std::array<Vec2, kNumLimbs> Alphred2DynamicOffsets() {
-  return {Vec2(0.38, 0.2), Vec2(-0.38, 0.2), Vec2(-0.38, -0.2), Vec2(0.38, -0.2)};
+std::array<Vec2, kNumLimbs> NominalOffsets(const ModePose& pose) {
+  std::array<Vec2, kNumLimbs> v;
+  for (int j = 0; j < kNumLimbs; ++j) v[j] = pose.foot_pos_B_m[j].head<2>();
+  return v;
 }
 
 void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N,
@@ -29,7 +31,7 @@ void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* n
 PlanProblem MakeGaitPlanProblem(const GaitPlanSpec& spec) {
   if (spec.steps_per_foot < 0 || spec.steps_per_foot > kMaxStepsPerFoot)
     throw ConfigError("plan", "steps_per_foot", "must be in [0, " + std::to_string(kMaxStepsPerFoot) + "]");
-  const GaitSchedule schedule(spec.gait, spec.stance_s, spec.swing_s);
+  const GaitSchedule schedule(spec.gait, spec.roles, spec.stance_s, spec.swing_s);
   PlanProblem pb;
   pb.segment_s = spec.segment_s;
   pb.r0_P_m = spec.r0_P_m;

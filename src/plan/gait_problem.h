@@ -19,6 +19,7 @@ namespace alphred::plan {
 
 struct GaitPlanSpec {
   GaitType gait = GaitType::kTrot;
+  LimbRoles roles;              // the robot model's: which limb takes which phase offset
   double stance_s = 0.25, swing_s = 0.25;
   double t0_s = 0.0;            // schedule time at the plan's start (t = 0)
   int steps_per_foot = 2;       // D (3.24): 2
@@ -55,8 +56,7 @@ bool FitRestPointToFinalFootholds(PlanProblem* problem, double margin_m);
 void NextGaitSpec(const GaitPlanSpec& spec, const ComPlan& prev, GaitPlanSpec* next, ComPlan* prev_in_N,
                   double dyaw_rad = 0.0);
 
-// ALPHRED-2's dynamic-mode nominal offsets (robots/alphred2/robot.yaml: feet at (+-0.38,
-// +-0.2) m about the body centre, limbs 0..3 = front-left, rear-left, rear-right, front-right).
-std::array<Vec2, kNumLimbs> Alphred2DynamicOffsets();
+// D (3.17)'s nominal offsets v_j of a mode pose: its feet's x-y about the body centre.
+std::array<Vec2, kNumLimbs> NominalOffsets(const ModePose& pose);
 
 }  // namespace alphred::plan

@@ -7,5 +7,6 @@ target_link_libraries(alphred_qp PRIVATE PkgConfig::IPOPT)
 # Benchmark program (not a test): alphred bench times go through the MPC; this one times the
 # backends alone on random MPC-sized problems.
 add_executable(qp_bench qp_bench.cc)
-target_link_libraries(qp_bench PRIVATE alphred::qp)
+target_link_libraries(qp_bench PRIVATE alphred::qp alphred::model)
+target_compile_definitions(qp_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(qp_bench)

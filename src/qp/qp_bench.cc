@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "model/robot_model.h"
 #include "qp/qp_solver.h"
 #include "qp/random_qp.h"
 
@@ -45,11 +46,15 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // The rigid body of the default robot (robots/alphred2).
+  const alphred::RobotModel robot = alphred::LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   std::printf("%-8s %3s %5s %-8s %10s %10s %10s %8s %8s %10s\n", "backend", "N", "feet", "warm",
               "min_us", "median_us", "p99_us", "iters", "uncon%", "max_dobj");
   for (int horizon : {10, 16}) {
     for (int feet : {2}) {
       RandomQpOptions ro;
+      ro.mass_kg = robot.total_mass_kg;
+      ro.inertia_kgm2 = robot.nominal_inertia_kgm2;
       ro.horizon = horizon;
       ro.stance_feet = feet;
       ro.disturbance = disturbance;

@@ -15,8 +15,9 @@ void MakeRandomMpcQp(std::uint64_t seed, const RandomQpOptions& o, StagewiseQp& 
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   const int nx = 13;
-  const double dt = 0.03, mass = 17.55, g = 9.81;
-  const Eigen::Vector3d inertia(0.845, 1.296, 0.75);   // D Table 4.1
+  ALPHRED_CHECK(o.mass_kg > 0.0 && (o.inertia_kgm2.array() > 0.0).all(), "mass and inertia must be > 0");
+  const double dt = 0.03, mass = o.mass_kg, g = 9.81;
+  const Eigen::Vector3d inertia = o.inertia_kgm2;
   qp.Resize(nx, o.horizon);
 
   const double yaw = 2.0 * M_PI * uni(rng);

@@ -10,6 +10,10 @@
 namespace alphred::qp {
 
 struct RandomQpOptions {
+  // The rigid body whose dynamics the stages linearize: a robot's mass (kg) and body-frame
+  // principal inertia (kg m^2), from its model (MakeRandomMpcQp checks both are > 0).
+  double mass_kg = 0.0;
+  Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d::Zero();
   int horizon = 10;
   int stance_feet = 2;       // 2 (trot pairs alternating every 3 stages) or 4
   double mu = 0.4;           // friction coefficient, D Table 4.1
@@ -26,7 +30,7 @@ struct RandomQpOptions {
 };
 
 // Deterministic in `seed`. Dynamics: the single-rigid-body model linearized about a random
-// yaw with dt = 0.03 s and random footholds, plus a random perturbation of A
+// yaw with dt = 0.03 s (options.mass_kg, options.inertia_kgm2) and random footholds, plus a random perturbation of A
 // (options.a_perturbation) and of B (1e-4) so no structure is assumed; Q symmetric positive definite (diagonal weights plus a random
 // low-rank part), q = -Q x_ref; R positive definite around 1e-4.
 void MakeRandomMpcQp(std::uint64_t seed, const RandomQpOptions& options, StagewiseQp& qp);

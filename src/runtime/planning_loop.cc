@@ -46,9 +46,9 @@ PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotModel& params, c
                            double gait_start_s, PlanTracker* tracker)
     : scenario_(scenario),
       params_(params),
-      kinematics_(params),
+      kinematics_(params.kinematics()),
       gait_start_s_(gait_start_s),
-      schedule_(GaitOf(scenario), scenario.gait.stance_s, scenario.gait.swing_s, gait_start_s),
+      schedule_(GaitOf(scenario), params.roles, scenario.gait.stance_s, scenario.gait.swing_s, gait_start_s),
       tracker_(tracker),
       map_(perception::ElevationMapConfig{}),
       adjuster_(perception::MakeFootholdAdjusterConfig(params), map_.resolution_m()) {
@@ -119,6 +119,7 @@ void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::Senso
   const Vec2 origin_W = x.p_WB_m.head<2>();
   plan::GaitPlanSpec spec;
   spec.gait = schedule_.gait();
+  spec.roles = params_.roles;
   spec.stance_s = schedule_.stance_s();
   spec.swing_s = schedule_.swing_s();
   spec.t0_s = EventTime(m * T);

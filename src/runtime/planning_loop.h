@@ -88,8 +88,8 @@ class PlanningLoop {
   Vec2 CommandInP(const BodyState& x, const VelocityCommand& cmd) const;
 
   Scenario scenario_;
-  RobotModel params_;
-  LegKinematics kinematics_;
+  const RobotModel& params_;   // shared, immutable; outlives this
+  const LegKinematics& kinematics_;   // the model's
   double gait_start_s_;
   double base_height_m_, foot_radius_m_, reach_m_;
   GaitSchedule schedule_;

@@ -3,6 +3,7 @@
 // and out-of-range values with a ConfigError naming the file and the key.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,21 @@ struct PlanningConfig {
   bool restart_after_stop = true;
 };
 
+// `mpc.weights: {theta, position, omega, velocity, force}`: the entries a scenario gives
+// replace the robot's own (robot.yaml `mpc_weights`, D Table 4.1 for ALPHRED-2).
+struct MpcWeightOverrides {
+  std::optional<Vec3> theta, position, omega, velocity;
+  std::optional<double> force;
+  mpc::MpcWeights Over(mpc::MpcWeights w) const {
+    if (theta) w.theta = *theta;
+    if (position) w.position = *position;
+    if (omega) w.omega = *omega;
+    if (velocity) w.velocity = *velocity;
+    if (force) w.force = *force;
+    return w;
+  }
+};
+
 struct MpcConfig {
   int horizon = 10;
   double dt_s = 0.03;
@@ -67,7 +83,7 @@ struct MpcConfig {
   // QP backend of the direct form (the indirect form always condenses onto our dense
   // solver). IPOPT is the reference: correct but ~1000x slower, for comparisons.
   MpcBackend backend = MpcBackend::kRiccati;
-  mpc::MpcWeights weights;   // `weights: {theta, position, omega, velocity, force}`, D Table 4.1 by default
+  MpcWeightOverrides weights;   // over the robot's MPC weights
 };
 
 struct PdConfig {

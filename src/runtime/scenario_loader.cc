@@ -222,12 +222,12 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
   c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
-    alphred::mpc::MpcWeights& q = c.weights;
-    q.theta = NonNegativeN<3>(*w, "theta", q.theta);
-    q.position = NonNegativeN<3>(*w, "position", q.position);
-    q.omega = NonNegativeN<3>(*w, "omega", q.omega);
-    q.velocity = NonNegativeN<3>(*w, "velocity", q.velocity);
-    q.force = Positive(*w, "force", q.force);
+    MpcWeightOverrides& q = c.weights;   // over the robot's own (robot.yaml mpc_weights)
+    for (auto [key, entry] : {std::pair{"theta", &q.theta}, std::pair{"position", &q.position},
+                              std::pair{"omega", &q.omega}, std::pair{"velocity", &q.velocity}}) {
+      if (w->Has(key)) *entry = NonNegativeN<3>(*w, key, Vec3::Zero());
+    }
+    if (w->Has("force")) q.force = Positive(*w, "force", 0.0);
     w->Finish();
   }
   m.Finish();

@@ -84,7 +84,7 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotModel& 
     mpc.dt_s = s.mpc.dt_s;
     mpc.form = s.mpc.form == MpcForm::kDirect ? mpc::MpcForm::kDirect : mpc::MpcForm::kIndirect;
     mpc.swing_dynamics = s.mpc.swing_dynamics;
-    mpc.weights = s.mpc.weights;
+    mpc.weights = s.mpc.weights.Over(mpc.weights);
     mpc.backend = s.mpc.backend == MpcBackend::kIpopt   ? qp::QpBackendKind::kIpopt
                   : s.mpc.backend == MpcBackend::kDense ? qp::QpBackendKind::kDense
                                                         : qp::QpBackendKind::kRiccati;

@@ -29,6 +29,9 @@ using LoopTimings = TimingBuffer;
 class Simulation {
  public:
   explicit Simulation(const Scenario& scenario);
+  // The robot, estimator and controllers keep references to params_: not copyable or movable.
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   // One HAL tick: due loops run (estimator, controller, log), then the HAL steps.
   void Tick();
@@ -67,7 +70,7 @@ class Simulation {
   VelocityCommand CommandAt(double t) const;
 
   Scenario scenario_;
-  RobotModel params_;
+  const RobotModel params_;   // loaded once; every part below shares it by const reference
   std::unique_ptr<sim::MujocoRobot> robot_;
   std::unique_ptr<StateEstimator> estimator_;
   std::unique_ptr<PlanTracker> plan_tracker_;   // before controller_, which reads it

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "model/leg_kinematics.h"
+#include "model/robot_model.h"
 #include "sim/mujoco_errors.h"
 
 namespace alphred::sim {
@@ -49,15 +50,17 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
       dof_adr_[3 * i + j] = m->jnt_dofadr[jid];
       actuator_id_[3 * i + j] = IdOrThrow(m, mjOBJ_ACTUATOR, name);
     }
-    const char* wings[2] = {"_wing_a", "_wing_b"};
-    for (int w = 0; w < 2; ++w) {
-      wing_qpos_adr_[i][w] = m->jnt_qposadr[IdOrThrow(m, mjOBJ_JOINT, limb + wings[w])];
-      wing_actuator_[i][w] = IdOrThrow(m, mjOBJ_ACTUATOR, limb + wings[w]);
+    if (params.wings() != nullptr) {
+      const char* wings[2] = {"_wing_a", "_wing_b"};
+      for (int w = 0; w < 2; ++w) {
+        wing_qpos_adr_[i][w] = m->jnt_qposadr[IdOrThrow(m, mjOBJ_JOINT, limb + wings[w])];
+        wing_actuator_[i][w] = IdOrThrow(m, mjOBJ_ACTUATOR, limb + wings[w]);
+      }
     }
     foot_site_[i] = IdOrThrow(m, mjOBJ_SITE, limb + "_foot");
     foot_geom_[i] = IdOrThrow(m, mjOBJ_GEOM, limb + "_foot");
     touch_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_contact")];
-    range_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_ir")];
+    if (params.ir_sensors() != nullptr) range_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_ir")];
   }
   accel_adr_ = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, "imu_acc")];
   gyro_adr_ = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, "imu_gyro")];
@@ -70,7 +73,7 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
     const std::string n = name ? name : "";
     geom_is_terrain_[g] = m->geom_bodyid[g] == 0;
-    geom_is_caster_[g] = n.rfind("caster", 0) == 0;
+    geom_is_caster_[g] = params.casters() != nullptr && n.rfind(params.casters()->geom_prefix, 0) == 0;
     geom_is_body_[g] = n == "body" || n.find("_yaw_link") != std::string::npos;
   }
 
@@ -118,7 +121,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   d->qpos[root + 2] = height + config.start_pos_W_m.z();
   d->qpos[root + 3] = 1.0;
   d->qpos[root + 4] = d->qpos[root + 5] = d->qpos[root + 6] = 0.0;
-  LegKinematics kin(params_);
+  const LegKinematics& kin = params_.kinematics();
   for (int i = 0; i < kNumLimbs; ++i) {
     Vec3 q;
     if (kin.InverseKinematics(i, feet[i], &q) != IkStatus::kOk)
@@ -181,12 +184,12 @@ void MujocoRobot::ComputeActuation() {
       q[j] = d->qpos[qpos_adr_[3 * i + j]];
       qd[j] = d->qvel[dof_adr_[3 * i + j]];
     }
-    const Vec3 theta = JointToMotorAngles(q);
-    const Vec3 theta_dot = JointToMotorAngles(qd);
-    Vec3 tau_m = JointToMotorTorques(command_.tau_ff_nm.segment<3>(3 * i));
+    const Vec3 theta = params_.JointToMotorAngles(q);
+    const Vec3 theta_dot = params_.JointToMotorAngles(qd);
+    Vec3 tau_m = params_.JointToMotorTorques(command_.tau_ff_nm.segment<3>(3 * i));
     if (pd) {
-      const Vec3 theta_des = JointToMotorAngles(command_.q_des_rad.segment<3>(3 * i));
-      const Vec3 theta_dot_des = JointToMotorAngles(command_.qd_des_radps.segment<3>(3 * i));
+      const Vec3 theta_des = params_.JointToMotorAngles(command_.q_des_rad.segment<3>(3 * i));
+      const Vec3 theta_dot_des = params_.JointToMotorAngles(command_.qd_des_radps.segment<3>(3 * i));
       tau_m += command_.kp_nm_per_rad.segment<3>(3 * i).cwiseProduct(theta_des - theta) +
                command_.kd_nms_per_rad.segment<3>(3 * i).cwiseProduct(theta_dot_des - theta_dot);
     }
@@ -195,12 +198,13 @@ void MujocoRobot::ComputeActuation() {
       tau_m[j] = std::clamp(tau_m[j], -limit, limit);
       d->ctrl[actuator_id_[3 * i + j]] = tau_m[j];
     }
-    const Vec3 tau_joint = MotorToJointTorques(tau_m);
+    const Vec3 tau_joint = params_.MotorToJointTorques(tau_m);
     motor_tau_.segment<3>(3 * i) = tau_m;
     applied_tau_.segment<3>(3 * i) = tau_joint;
     for (int j = 0; j < kJointsPerLimb; ++j) positive_power_w_ += std::max(tau_joint[j] * qd[j], 0.0);
-    const JointRange& wing = params_.joint_limits.wing;
-    for (int w = 0; w < 2; ++w) d->ctrl[wing_actuator_[i][w]] = wing.Clamp(command_.wing_des_rad[i]);
+    if (const Wings* wings = params_.wings()) {
+      for (int w = 0; w < 2; ++w) d->ctrl[wing_actuator_[i][w]] = wings->range.Clamp(command_.wing_des_rad[i]);
+    }
   }
 }
 
@@ -268,8 +272,9 @@ void MujocoRobot::ReadSensors() {
   // Foot switches with activation force and delay; IR ranges.
   for (int i = 0; i < kNumLimbs; ++i) {
     sensors_.contact[i] = switches_[i].Step(d->sensordata[touch_adr_[i]] > c.contact_threshold_n);
-    sensors_.ir_range_m[i] = d->sensordata[range_adr_[i]];
-    sensors_.wing_rad[i] = d->qpos[wing_qpos_adr_[i][0]];
+    // Without the extra on the model its reading stays at the HAL's "not fitted" value.
+    sensors_.ir_range_m[i] = params_.ir_sensors() != nullptr ? d->sensordata[range_adr_[i]] : -1.0;
+    sensors_.wing_rad[i] = params_.wings() != nullptr ? d->qpos[wing_qpos_adr_[i][0]] : 0.0;
   }
 }
 

@@ -50,6 +50,7 @@ class MujocoRobot final : public hal::RobotInterface {
  public:
   // Loads the robot (params.mjcf_path) in its arena. Throws std::runtime_error / MujocoError.
   MujocoRobot(const RobotModel& params, const SimConfig& config);
+  MujocoRobot(RobotModel&&, const SimConfig&) = delete;   // keeps a reference to the model
   ~MujocoRobot() override;
   MujocoRobot(const MujocoRobot&) = delete;
   MujocoRobot& operator=(const MujocoRobot&) = delete;
@@ -84,7 +85,7 @@ class MujocoRobot final : public hal::RobotInterface {
   void ReadSensors();
   void ReadGroundTruth();
 
-  RobotModel params_;
+  const RobotModel& params_;   // shared, immutable; outlives this
   hal::SensorConfig sensor_config_;
   std::vector<Disturbance> disturbances_;
   std::unique_ptr<mjModel, ModelDeleter> m_;

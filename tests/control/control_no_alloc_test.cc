@@ -30,7 +30,7 @@ TEST(ControlNoAlloc, CounterSeesAllocations) {
 
 TEST(ControlNoAlloc, GaitPlannerStateMachinesAndSwingControlDoNotAllocate) {
   const RobotModel params = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
-  const GaitSchedule schedule(GaitType::kTrot, 0.25, 0.25);
+  const GaitSchedule schedule(GaitType::kTrot, params.roles, 0.25, 0.25);
   const FootstepPlanner planner(params, "dynamic");
   const SwingController swing(params);
   const LegKinematics& kin = swing.dynamics().kinematics();

@@ -27,7 +27,7 @@ const RobotModel& Params() {
 
 // A body at the dynamic pose's nominal height, all four legs in ST at the nominal feet.
 struct Fixture {
-  Fixture() : kin(Params()) {
+  Fixture() : kin(Params().kinematics()) {
     const ModePose& pose = Params().ModePoseByName("dynamic");
     s.height_des_m = pose.base_height_m;
     s.p_WB_m = Vec3(0, 0, pose.base_height_m);
@@ -38,7 +38,7 @@ struct Fixture {
       s.p_WF_m[i] = s.p_WB_m + pose.foot_pos_B_m[i];
     }
   }
-  LegKinematics kin;
+  const LegKinematics& kin;
   std::array<LimbStateMachine, kNumLimbs> limbs;
   LocomotionState s;
 };

@@ -27,7 +27,11 @@ constexpr double kLoadN = 85.0;        // m g / 2: a trot's stance foot
 constexpr double kRampS = 0.02;        // the load comes and goes over 20 ms
 constexpr double kStepHeightM = 0.08;
 
-RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+// Loaded once; the robot and estimators keep references to it.
+const RobotModel& Params() {
+  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  return params;
+}
 
 // Truth of the walking foot at time t (world = body frame shifted up by the base height).
 struct FootTruth {
@@ -62,7 +66,7 @@ FootTruth CleanCycle(double t, const Vec3& p0_W, double radius) {
 
 class ContactEstimatorTest : public ::testing::Test {
  protected:
-  ContactEstimatorTest() : params_(Params()), kin_(params_), dyn_(params_), est_(params_) {
+  ContactEstimatorTest() : params_(Params()), kin_(params_.kinematics()), dyn_(params_), est_(params_) {
     p_WB_ = Vec3(0, 0, params_.ModePoseByName("dynamic").base_height_m);
     for (int i = 0; i < kNumLimbs; ++i) p0_W_[i] = p_WB_ + params_.ModePoseByName("dynamic").foot_pos_B_m[i];
   }
@@ -136,8 +140,8 @@ class ContactEstimatorTest : public ::testing::Test {
 
   FootTruth Clean(double t) const { return CleanCycle(t, p0_W_[0], params_.foot_radius_m); }
 
-  RobotModel params_;
-  LegKinematics kin_;
+  const RobotModel& params_;
+  const LegKinematics& kin_;
   LegDynamics dyn_;
   ContactEstimator est_;
   Vec3 p_WB_;

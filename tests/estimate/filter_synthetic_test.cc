@@ -194,7 +194,7 @@ hal::SensorFrame StandingFrame(const LegKinematics& kin, const NominalState& tru
 
 TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
   const RobotModel& p = Params();
-  const LegKinematics kin(p);
+  const LegKinematics& kin = p.kinematics();
   NominalState truth;
   truth.q_WB = Quat(RotationFromRollPitchYaw(0.05, -0.03, 0.0));
   truth.r_W_m = Vec3(0, 0, 0.40);
@@ -237,7 +237,7 @@ TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
 
 TEST(EkfStanding, SkipsANonFiniteReading) {
   const RobotModel& p = Params();
-  const LegKinematics kin(p);
+  const LegKinematics& kin = p.kinematics();
   NominalState truth;
   truth.r_W_m = Vec3(0, 0, 0.40);
   const ModePose& pose = p.ModePoseByName("dynamic");

@@ -24,7 +24,7 @@ Vec2 Rotate(double a, const Vec2& p) {
 // 0.40 s), legs 1, 3 in swing (touchdown in 0.15 s).
 class FootstepPlannerTest : public ::testing::Test {
  protected:
-  FootstepPlannerTest() : planner_(Params(), "dynamic"), schedule_(GaitType::kTrot, 0.25, 0.25) {
+  FootstepPlannerTest() : planner_(Params(), "dynamic"), schedule_(GaitType::kTrot, Params().roles, 0.25, 0.25) {
     in_.t_s = 0.1;
     in_.p_WB_m = Vec3(1.0, 2.0, 0.4);
   }
@@ -165,7 +165,7 @@ TEST_F(FootstepPlannerTest, FootholdsOutsideTheReachDiscAreClamped) {
 TEST(FootstepPlanner, StandPlansNoStepsAndBadConfigThrows) {
   const FootstepPlanner planner(Params(), "dynamic");
   FootstepPlan plan;
-  planner.Plan(GaitSchedule(GaitType::kStand, 0.25, 0.25), FootstepInput{}, &plan);
+  planner.Plan(GaitSchedule(GaitType::kStand, Params().roles, 0.25, 0.25), FootstepInput{}, &plan);
   for (const LegFootsteps& l : plan.legs) EXPECT_EQ(l.num_steps, 0);
   FootstepConfig bad;
   bad.num_steps = kMaxStepsPerLeg + 1;

@@ -1,16 +1,30 @@
 #include "gait/gait_schedule.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "core/check.h"
 #include "core/config_error.h"
+#include "model/robot_model.h"
 #include "tolerances.h"
 
 namespace alphred {
 namespace {
+
+const RobotModel& Alphred2() {
+  static const RobotModel model = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  return model;
+}
+// ALPHRED-2's roles: limb 0 front-left, 1 hind-left, 2 hind-right, 3 front-right.
+const LimbRoles& Roles() { return Alphred2().roles; }
 
 // Fraction of [0, T) that leg spends in stance, sampled at n mid-points.
 double MeasuredDuty(const GaitSchedule& s, int leg, int n) {
@@ -35,10 +49,10 @@ TEST(GaitType, ParseRoundTripsAndRejectsUnknownNames) {
 }
 
 TEST(GaitSchedule, RejectsNonPositiveTimes) {
-  EXPECT_THROW(GaitSchedule(GaitType::kTrot, 0.0, 0.25), ConfigError);
-  EXPECT_THROW(GaitSchedule(GaitType::kTrot, 0.25, -0.1), ConfigError);
-  EXPECT_THROW(GaitSchedule(GaitType::kTrot, std::numeric_limits<double>::quiet_NaN(), 0.25), ConfigError);
-  EXPECT_NO_THROW(GaitSchedule(GaitType::kStand, 0.0, 0.0));   // stand ignores the timing
+  EXPECT_THROW(GaitSchedule(GaitType::kTrot, Roles(), 0.0, 0.25), ConfigError);
+  EXPECT_THROW(GaitSchedule(GaitType::kTrot, Roles(), 0.25, -0.1), ConfigError);
+  EXPECT_THROW(GaitSchedule(GaitType::kTrot, Roles(), std::numeric_limits<double>::quiet_NaN(), 0.25), ConfigError);
+  EXPECT_NO_THROW(GaitSchedule(GaitType::kStand, Roles(), 0.0, 0.0));   // stand ignores the timing
 }
 
 TEST(GaitSchedule, DutyFactorsAreStanceOverPeriodAndMatchTheIndicator) {
@@ -47,18 +61,18 @@ TEST(GaitSchedule, DutyFactorsAreStanceOverPeriodAndMatchTheIndicator) {
                        Case{GaitType::kWalk, 0.75, 0.25}, Case{GaitType::kAmble, 0.4, 0.2},
                        Case{GaitType::kPace, 0.3, 0.2}, Case{GaitType::kBound, 0.2, 0.3},
                        Case{GaitType::kPronk, 0.2, 0.15}}) {
-    const GaitSchedule s(c.gait, c.st, c.sw);
+    const GaitSchedule s(c.gait, Roles(), c.st, c.sw);
     const double beta = c.st / (c.st + c.sw);
     EXPECT_NEAR(s.duty_factor(), beta, test::kTimeTol) << ToString(c.gait);
     constexpr int kSamples = 10000;   // the sampled fraction is exact to 1 / kSamples
     for (int leg = 0; leg < kNumLimbs; ++leg)
       EXPECT_NEAR(MeasuredDuty(s, leg, kSamples), beta, 1.0 / kSamples) << ToString(c.gait) << " leg " << leg;
   }
-  EXPECT_EQ(GaitSchedule(GaitType::kStand, 0.25, 0.25).duty_factor(), 1.0);
+  EXPECT_EQ(GaitSchedule(GaitType::kStand, Roles(), 0.25, 0.25).duty_factor(), 1.0);
 }
 
 TEST(GaitSchedule, TrotIndicatorAndPhasesAtChosenTimes) {
-  const GaitSchedule s(GaitType::kTrot, 0.25, 0.25);
+  const GaitSchedule s(GaitType::kTrot, Roles(), 0.25, 0.25);
   // t = 0.1 s: legs 0, 2 at cycle phase 0.2 (stance, 0.1 s in); legs 1, 3 at 0.7 (swing, 0.1 s in).
   const LegPhase p0 = s.Phase(0, 0.1), p1 = s.Phase(1, 0.1);
   EXPECT_TRUE(p0.in_stance);
@@ -82,8 +96,8 @@ TEST(GaitSchedule, TrotIndicatorAndPhasesAtChosenTimes) {
 }
 
 TEST(GaitSchedule, PairsMoveInPhase) {
-  const GaitSchedule trot(GaitType::kTrot, 0.25, 0.25), pace(GaitType::kPace, 0.25, 0.25),
-      bound(GaitType::kBound, 0.25, 0.25), pronk(GaitType::kPronk, 0.25, 0.25);
+  const GaitSchedule trot(GaitType::kTrot, Roles(), 0.25, 0.25), pace(GaitType::kPace, Roles(), 0.25, 0.25),
+      bound(GaitType::kBound, Roles(), 0.25, 0.25), pronk(GaitType::kPronk, Roles(), 0.25, 0.25);
   for (int k = 0; k < 2000; ++k) {
     const double t = 0.0013 + k * 0.00371;
     const ContactPattern ct = trot.Contacts(t), cp = pace.Contacts(t), cb = bound.Contacts(t),
@@ -104,7 +118,7 @@ TEST(GaitSchedule, PairsMoveInPhase) {
 }
 
 TEST(GaitSchedule, FlyingTrotHasAFlightPhaseAfterEachPairsLiftoff) {
-  const GaitSchedule s(GaitType::kFlyingTrot, 0.12, 0.16);   // D 4.3.6.2; T = 0.28 s
+  const GaitSchedule s(GaitType::kFlyingTrot, Roles(), 0.12, 0.16);   // D 4.3.6.2; T = 0.28 s
   // Pair 0&2 stance [0, 0.12), pair 1&3 stance [0.14, 0.26): flight in (0.12, 0.14) and (0.26, 0.28).
   const ContactPattern none{false, false, false, false};
   EXPECT_EQ(s.Contacts(0.125), none);
@@ -121,7 +135,7 @@ TEST(GaitSchedule, FlyingTrotHasAFlightPhaseAfterEachPairsLiftoff) {
 }
 
 TEST(GaitSchedule, WalkLiftsOneFootAtATimeInLateralSequence) {
-  const GaitSchedule s(GaitType::kWalk, 0.75, 0.25);   // beta = 3/4
+  const GaitSchedule s(GaitType::kWalk, Roles(), 0.75, 0.25);   // beta = 3/4
   for (int k = 0; k < 4000; ++k) {
     const ContactPattern c = s.Contacts(0.0007 + k * 0.00123);
     EXPECT_EQ(c[0] + c[1] + c[2] + c[3], 3);
@@ -136,7 +150,7 @@ TEST(GaitSchedule, WalkLiftsOneFootAtATimeInLateralSequence) {
 }
 
 TEST(GaitSchedule, PhaseBookkeepingIsConsistent) {
-  const GaitSchedule s(GaitType::kAmble, 0.3, 0.2, 0.05);
+  const GaitSchedule s(GaitType::kAmble, Roles(), 0.3, 0.2, 0.05);
   for (int k = 0; k < 3000; ++k) {
     const double t = -0.5 + k * 0.00117;
     for (int leg = 0; leg < kNumLimbs; ++leg) {
@@ -154,7 +168,7 @@ TEST(GaitSchedule, PhaseBookkeepingIsConsistent) {
 }
 
 TEST(GaitSchedule, StandIsAlwaysInStance) {
-  const GaitSchedule s(GaitType::kStand, 0.25, 0.25);
+  const GaitSchedule s(GaitType::kStand, Roles(), 0.25, 0.25);
   for (double t : {0.0, 0.1, 7.3}) {
     EXPECT_EQ(s.Contacts(t), (ContactPattern{true, true, true, true}));
     EXPECT_TRUE(std::isinf(s.Phase(2, t).time_to_liftoff_s));
@@ -162,7 +176,7 @@ TEST(GaitSchedule, StandIsAlwaysInStance) {
 }
 
 TEST(GaitSchedule, PredictionSamplesTheScheduleAtEachStage) {
-  const GaitSchedule s(GaitType::kFlyingTrot, 0.12, 0.16);
+  const GaitSchedule s(GaitType::kFlyingTrot, Roles(), 0.12, 0.16);
   GaitPrediction pred;
   s.Predict(0.3, 0.03, 10, &pred);
   EXPECT_EQ(pred.num_stages, 10);
@@ -180,6 +194,85 @@ TEST(GaitSchedule, PredictionSamplesTheScheduleAtEachStage) {
   EXPECT_TRUE(pred.contact(5, 1));    // 0.17: leg 1 is 0.03 s into its stance [0.14, 0.26)
   EXPECT_FALSE(pred.contact(1, 1));   // 0.05: leg 1 in swing
   EXPECT_THROW(s.Predict(0.0, 0.03, kMaxGaitHorizon + 1, &pred), InvariantError);
+}
+
+// alphred2's robot.yaml with its limbs renumbered: new limb k is old limb perm[k] (the limb
+// list and every per-limb list of the modes permuted alike), written to a temporary folder.
+std::string PermutedAlphred2(const std::array<int, kNumLimbs>& perm) {
+  namespace fs = std::filesystem;
+  const fs::path src = fs::path(ALPHRED_SOURCE_DIR) / "robots" / "alphred2";
+  YAML::Node root = YAML::LoadFile((src / "robot.yaml").string());
+  auto permute = [&](YAML::Node list) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (int k = 0; k < kNumLimbs; ++k) out.push_back(YAML::Clone(list[perm[k]]));
+    return out;
+  };
+  root["limbs"] = permute(root["limbs"]);
+  for (auto mode : root["modes"]) {
+    mode.second["stance"] = permute(mode.second["stance"]);
+    mode.second["foot_pos_B_m"] = permute(mode.second["foot_pos_B_m"]);
+  }
+  root["mjcf"] = (src / "alphred2.xml").string();
+  const fs::path dir = fs::temp_directory_path() / ("alphred_gait_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "robot.yaml") << YAML::Dump(root) << "\n";
+  return dir.string();
+}
+
+// The limb whose hip sits in the given corner: the geometry, not the roles, says which it is.
+int LimbAtCorner(const RobotModel& model, bool front, bool left) {
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const Vec3& h = model.limbs[i].hip_pos_B_m;
+    if ((h.x() > 0.0) == front && (h.y() > 0.0) == left) return i;
+  }
+  return -1;
+}
+
+// A robot numbered otherwise trots on the same pairs: the offsets follow the limbs' roles,
+// not their index. Checked against the hip geometry (diagonal corners together) and against
+// the original numbering (each named limb keeps its own cycle in every gait).
+TEST(GaitSchedule, OffsetsFollowTheRolesWhenTheLimbsAreNumberedOtherwise) {
+  const std::array<int, kNumLimbs> perm = {2, 0, 3, 1};
+  const std::string dir = PermutedAlphred2(perm);
+  const RobotModel permuted = LoadRobotModel(dir);
+  std::filesystem::remove_all(dir);
+  for (int k = 0; k < kNumLimbs; ++k) {
+    ASSERT_EQ(permuted.limbs[k].name, Alphred2().limbs[perm[k]].name);
+    EXPECT_EQ(permuted.roles.Role(k), Roles().Role(perm[k]));
+  }
+  // The numbering did change what "limb 0 and limb 2" are: they are no longer a diagonal.
+  const int fl = LimbAtCorner(permuted, true, true), fr = LimbAtCorner(permuted, true, false),
+            hl = LimbAtCorner(permuted, false, true), hr = LimbAtCorner(permuted, false, false);
+  ASSERT_EQ(fl, 1);
+  ASSERT_EQ(hr, 0);
+  ASSERT_EQ(fr, 2);   // limbs 0 and 2 now trot apart: ALPHRED-2's index order would pair them
+  ASSERT_EQ(hl, 3);
+  const auto pairs = permuted.roles.TrotPairs();
+  EXPECT_EQ(pairs[0], (LimbPair{fl, hr}));
+  EXPECT_EQ(pairs[1], (LimbPair{fr, hl}));
+
+  const GaitSchedule trot(GaitType::kTrot, permuted.roles, 0.25, 0.25);
+  for (int k = 0; k < 500; ++k) {
+    const double t = 0.0013 + k * 0.00371;
+    const ContactPattern c = trot.Contacts(t);
+    EXPECT_EQ(c[fl], c[hr]) << "t = " << t;
+    EXPECT_EQ(c[fr], c[hl]) << "t = " << t;
+    EXPECT_NE(c[fl], c[fr]) << "t = " << t;   // duty 1/2: one diagonal down at a time
+  }
+  for (int g = 0; g < kNumGaitTypes; ++g) {
+    const auto gait = static_cast<GaitType>(g);
+    const GaitSchedule a(gait, Roles(), 0.3, 0.2), b(gait, permuted.roles, 0.3, 0.2);
+    for (int k = 0; k < kNumLimbs; ++k) EXPECT_EQ(b.offsets()[k], a.offsets()[perm[k]]) << ToString(gait);
+    for (int n = 0; n < 200; ++n) {
+      const double t = 0.0017 + n * 0.0113;
+      for (int k = 0; k < kNumLimbs; ++k)
+        EXPECT_EQ(b.Contact(k, t), a.Contact(perm[k], t)) << ToString(gait) << " limb " << k << " t " << t;
+    }
+  }
+}
+
+TEST(GaitSchedule, RequiresEveryLimbToHaveARole) {
+  EXPECT_THROW(GaitSchedule(GaitType::kTrot, LimbRoles{}, 0.25, 0.25), InvariantError);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // LegKinematics against MuJoCo's own kinematics, finite differences and the round trip.
 #include "model/leg_kinematics.h"
+#include "model/robot_model.h"
 
 #include <cmath>
 #include <random>
@@ -19,7 +20,7 @@ class LegKinematicsTest : public MujocoTest {
   void SetUp() override {
     MujocoTest::SetUp();
     params_ = LoadRobotModel(test::RobotDir("alphred2"));
-    kin_ = std::make_unique<LegKinematics>(params_);
+    kin_ = &params_.kinematics();
   }
 
   Vec3 RandomJoints(std::mt19937& rng) const {
@@ -32,7 +33,7 @@ class LegKinematicsTest : public MujocoTest {
   }
 
   RobotModel params_;
-  std::unique_ptr<LegKinematics> kin_;
+  const LegKinematics* kin_ = nullptr;   // params_'s
 };
 
 TEST_F(LegKinematicsTest, FootPositionEqualsMujocoFootSites) {
@@ -200,7 +201,7 @@ TEST_F(LegKinematicsTest, SolutionsOutsideJointLimitsAreClamped) {
 TEST_F(LegKinematicsTest, EveryModeNominalFootPositionIsReachable) {
   for (const std::string robot : {"alphred2", "alphred2_heavy_feet"}) {
     const RobotModel params = LoadRobotModel(test::RobotDir(robot));
-    const LegKinematics kin(params);
+    const LegKinematics& kin = params.kinematics();
     for (int m = 0; m < kNumModePoses; ++m) {
       const ModePose& pose = params.ModePoseByIndex(m);
       for (int i = 0; i < kNumLimbs; ++i) {

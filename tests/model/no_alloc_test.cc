@@ -9,6 +9,7 @@
 
 #include "model/leg_dynamics.h"
 #include "model/leg_kinematics.h"
+#include "model/robot_model.h"
 #include "mujoco_fixture.h"
 
 #include "../testing/allocation_counter.h"
@@ -18,7 +19,7 @@ namespace {
 
 TEST(ModelNoAlloc, EvaluationFunctionsDoNotAllocate) {
   const RobotModel params = LoadRobotModel(test::RobotDir("alphred2"));
-  const LegKinematics kin(params);
+  const LegKinematics& kin = params.kinematics();
   const LegDynamics dyn(params);
   const Vec3 q(0.1, 0.7, 1.3), qd(0.5, -1.0, 2.0), g_B(0.3, -0.2, -kGravity);
   Vec3 sink = Vec3::Zero();

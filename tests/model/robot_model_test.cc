@@ -88,7 +88,7 @@ TEST_F(RobotModelTest, ParametersEqualTheCompiledMjcf) {
 // from MuJoCo's per-body inertias (parallel-axis theorem over all bodies).
 TEST_F(RobotModelTest, DynamicPoseInertiaIsD463) {
   const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
-  const LegKinematics kin(p);
+  const LegKinematics& kin = p.kinematics();
   Load(p.mjcf_path);
   std::mt19937 rng(21);
   SetRandomBase(rng);   // any base pose: the result is in body axes

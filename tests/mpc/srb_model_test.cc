@@ -102,7 +102,7 @@ TEST(SrbModel, EulerRateIsRzTransposeOmegaAtZeroRollPitch) {
   const double pitch = -std::asin(R1(2, 0));
   const double yaw1 = std::atan2(R1(1, 0), R1(0, 0));
   const Vec3 rate((roll - 0.0) / h, (pitch - 0.0) / h, (yaw1 - yaw) / h);
-  const Vec3 model = Linearize(SrbParams{}, yaw).Rz_T * w;
+  const Vec3 model = Linearize(Chosen{}.params, yaw).Rz_T * w;
   EXPECT_LE((rate - model).cwiseAbs().maxCoeff(), testing::kEulerRateTol);
 }
 
@@ -155,7 +155,7 @@ TEST(SrbModel, SwingPredictionFromLegDynamics) {
 // work tau . dq balances the ground force's work on the foot f_B . dp_B.
 TEST(StanceTorques, VirtualWorkByFiniteDifferences) {
   const RobotModel robot = LoadRobotModel(RobotDir());
-  const LegKinematics kin(robot);
+  const LegKinematics& kin = robot.kinematics();
   const Vec3 q(0.1, 0.6, 1.2), f_W(12.0, -7.0, 90.0);
   const Mat3 R_WB = RotationFromEuler(Vec3(0.04, 0.02, -0.6));
   const double h = 1e-6;
@@ -178,7 +178,8 @@ TEST(MpcConfig, EnumsRoundTripAndBadValuesAreNamed) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "form");
   }
-  MpcConfig c;
+  const RobotModel robot = LoadRobotModel(RobotDir());
+  MpcConfig c = MakeMpcConfig(robot);
   c.horizon = 21;
   try {
     Validate(c);
@@ -186,12 +187,23 @@ TEST(MpcConfig, EnumsRoundTripAndBadValuesAreNamed) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "horizon");
   }
-  c = MpcConfig{};
+  c = MakeMpcConfig(robot);
   c.f_min_n = 300.0;
   EXPECT_THROW(Validate(c), ConfigError);
-  EXPECT_NO_THROW(Validate(MpcConfig{}));
+  EXPECT_NO_THROW(Validate(MakeMpcConfig(robot)));
+  // The robot's numbers have no defaults: a config that never saw a robot is rejected.
+  try {
+    Validate(MpcConfig{});
+    FAIL() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "mass_kg");
+  }
+  // The weights are the robot's (robot.yaml mpc_weights, D Table 4.1).
+  EXPECT_EQ(c.weights.position, robot.mpc_weights.position);
+  EXPECT_EQ(c.weights.position, Vec3(3.0, 3.0, 50.0));
+  EXPECT_EQ(c.weights.velocity, Vec3(0.27, 0.27, 0.0));
+  EXPECT_EQ(c.weights.force, 1e-6);
   // D 4.3.5: (I_zz + body yaw inertia) / 2.
-  const RobotModel robot = LoadRobotModel(RobotDir());
   const MpcConfig r = MakeMpcConfig(robot);
   EXPECT_DOUBLE_EQ(r.EffectiveYawInertia(),
                    0.5 * (robot.nominal_inertia_kgm2.z() + robot.body_yaw_inertia_kgm2));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "../testing/default_robot.h"
 
 namespace alphred::plan::testing {
 
@@ -14,7 +15,8 @@ GaitPlanSpec GaitSpec(GaitType gait, double stance_s, double swing_s, double vx_
   s.swing_s = swing_s;
   s.steps_per_foot = steps_per_foot;
   s.v_cmd_P_mps = Vec2(vx_mps, 0.0);
-  s.v_nominal_P_m = Alphred2DynamicOffsets();
+  s.roles = alphred::testing::DefaultRobot().roles;
+  s.v_nominal_P_m = NominalOffsets(alphred::testing::DefaultRobot().ModePoseByName("dynamic"));
   for (int j = 0; j < kNumLimbs; ++j) s.p0_P_m[j] << s.v_nominal_P_m[j], 0.0;
   return s;
 }

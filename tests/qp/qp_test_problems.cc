@@ -9,7 +9,10 @@ namespace alphred::qp::testing {
 
 namespace {
 
-std::shared_ptr<StagewiseQp> Make(std::uint64_t seed, const RandomQpOptions& o) {
+std::shared_ptr<StagewiseQp> Make(std::uint64_t seed, RandomQpOptions o) {
+  // ALPHRED-2's single rigid body, D Table 4.1.
+  o.mass_kg = 17.55;
+  o.inertia_kgm2 = Eigen::Vector3d(0.845, 1.296, 0.75);
   auto qp = std::make_shared<StagewiseQp>();
   MakeRandomMpcQp(seed, o, *qp);
   return qp;

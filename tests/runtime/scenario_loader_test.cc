@@ -147,11 +147,11 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_EQ(s.mpc.form, MpcForm::kIndirect);
   EXPECT_FALSE(s.mpc.swing_dynamics);
   EXPECT_DOUBLE_EQ(s.mpc.rate_hz, 300.0);
-  EXPECT_EQ(s.mpc.weights.theta, Vec3(2, 3, 4));
-  EXPECT_EQ(s.mpc.weights.position, Vec3(5, 6, 7));
-  EXPECT_EQ(s.mpc.weights.omega, Vec3(0.1, 0.2, 0.3));
-  EXPECT_EQ(s.mpc.weights.velocity, Vec3(0.4, 0.5, 0.6));
-  EXPECT_DOUBLE_EQ(s.mpc.weights.force, 2e-6);
+  EXPECT_EQ(s.mpc.weights.theta.value_or(Vec3::Zero()), Vec3(2, 3, 4));
+  EXPECT_EQ(s.mpc.weights.position.value_or(Vec3::Zero()), Vec3(5, 6, 7));
+  EXPECT_EQ(s.mpc.weights.omega.value_or(Vec3::Zero()), Vec3(0.1, 0.2, 0.3));
+  EXPECT_EQ(s.mpc.weights.velocity.value_or(Vec3::Zero()), Vec3(0.4, 0.5, 0.6));
+  EXPECT_DOUBLE_EQ(s.mpc.weights.force.value_or(0.0), 2e-6);
   EXPECT_EQ(s.pd.mode, PdOutput::kPosition);
   EXPECT_DOUBLE_EQ(s.pd.rate_hz, 500.0);
   EXPECT_EQ(s.planner, PlannerKind::kNlp);
@@ -229,7 +229,8 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.start, d.start);
   EXPECT_DOUBLE_EQ(s.ground.friction, d.ground.friction);
   EXPECT_DOUBLE_EQ(s.ground.contact_time_constant_s, d.ground.contact_time_constant_s);
-  EXPECT_EQ(s.mpc.weights.theta, d.mpc.weights.theta);
+  EXPECT_FALSE(s.mpc.weights.theta.has_value());   // the robot's own weights apply
+  EXPECT_FALSE(d.mpc.weights.force.has_value());
   EXPECT_TRUE(s.terrain.empty());
   EXPECT_EQ(s.mode, d.mode);
   EXPECT_EQ(s.gait.name, d.gait.name);

@@ -24,7 +24,11 @@ using alphred::testing::StrictMujocoTest;
 // float storage of depth: relative resolution ~6e-8, so 1e-5 m is exact at these ranges.
 constexpr double kDepthExactM = 1e-5;
 
-RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+// Loaded once; the robot and estimators keep references to it.
+const RobotModel& Params() {
+  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  return params;
+}
 
 SimConfig NoiseFreeCamera() {
   SimConfig c;
@@ -226,7 +230,7 @@ TEST_F(DepthCameraTest, MatchesMjRayOverRandomBlocks) {
 TEST_F(DepthCameraTest, NoiseIsGaussianWithTheD435Scale) {
   // sigma(z) = 0.02 z^2 / 2 m: 4 cm at 2 m. 200 frames of one standing pose; the samples are
   // normalised by the closed-form sigma of each pixel's true depth.
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig quiet = NoiseFreeCamera();
   SimConfig noisy = quiet;
   noisy.camera.noise = true;

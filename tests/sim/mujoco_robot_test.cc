@@ -17,7 +17,11 @@ namespace {
 
 using alphred::testing::StrictMujocoTest;
 
-RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+// Loaded once; the robot and estimators keep references to it.
+const RobotModel& Params() {
+  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  return params;
+}
 
 SimConfig Quiet() {
   SimConfig c;
@@ -48,7 +52,7 @@ void RunFor(MujocoRobot& robot, const hal::JointCommand& c, double seconds) {
 using MujocoRobotTest = StrictMujocoTest;
 
 TEST_F(MujocoRobotTest, StandingFeetCarryTheWeight) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   MujocoRobot robot(p, Quiet());
   RunFor(robot, Hold(robot), 1.0);
   const hal::GroundTruth& x = *robot.ground_truth();
@@ -62,7 +66,7 @@ TEST_F(MujocoRobotTest, StandingFeetCarryTheWeight) {
 }
 
 TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.start_pos_W_m = Vec3(0, 0, 0.05);   // dropped from 5 cm
@@ -86,7 +90,7 @@ TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
 }
 
 TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.sensors.contact_touchdown_delay_s = 0.010;
@@ -110,7 +114,7 @@ TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
 // The nominal pose with every foot pulled up by `lift_m` in the body frame.
 hal::JointCommand Retract(const RobotModel& p, const MujocoRobot& robot, double lift_m) {
   hal::JointCommand c = Hold(robot);
-  const LegKinematics kin(p);
+  const LegKinematics& kin = p.kinematics();
   const ModePose& pose = p.ModePoseByName("omni");
   for (int i = 0; i < kNumLimbs; ++i) {
     Vec3 q;
@@ -121,7 +125,7 @@ hal::JointCommand Retract(const RobotModel& p, const MujocoRobot& robot, double 
 }
 
 TEST_F(MujocoRobotTest, FalseSwitchPulsesOnlyWhileTheFootIsOffTheGround) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig c = Quiet();
   c.sensors.contact_delay_s = 0.005;
   c.sensors.contact_false_swing_fraction = 1.0;   // every swing
@@ -203,7 +207,7 @@ TEST_F(MujocoRobotTest, PushAppliesForceForItsDuration) {
 }
 
 TEST_F(MujocoRobotTest, TorqueCommandMapsThroughTheBeltAndIsLimited) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig c = Quiet();
   c.start_pos_W_m = Vec3(0, 0, 1.0);   // in the air: no contact forces
   MujocoRobot robot(p, c);
@@ -230,7 +234,7 @@ TEST_F(MujocoRobotTest, TorqueCommandMapsThroughTheBeltAndIsLimited) {
 }
 
 TEST_F(MujocoRobotTest, MotorLevelPdLaw) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig c = Quiet();
   c.start_pos_W_m = Vec3(0, 0, 1.0);
   MujocoRobot robot(p, c);
@@ -321,7 +325,7 @@ TEST_F(MujocoRobotTest, IrRangeIsTheDistanceAlongTheTibiaToTheGround) {
 }
 
 TEST_F(MujocoRobotTest, StartsLyingOnTheCasters) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   SimConfig c = Quiet();
   c.start_lying = true;
   MujocoRobot robot(p, c);

@@ -13,6 +13,7 @@
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
 #include "runtime/plan_record.h"
+#include "default_robot.h"
 
 namespace alphred::testing {
 
@@ -26,7 +27,8 @@ inline PlanRecord MakeTestPlanRecord() {
   spec.swing_s = 0.25;
   spec.steps_per_foot = 2;
   spec.v_cmd_P_mps = Vec2(0.3, 0.0);
-  spec.v_nominal_P_m = plan::Alphred2DynamicOffsets();
+  spec.roles = DefaultRobot().roles;
+  spec.v_nominal_P_m = plan::NominalOffsets(DefaultRobot().ModePoseByName("dynamic"));
   for (int j = 0; j < kNumLimbs; ++j) spec.p0_P_m[j] << spec.v_nominal_P_m[j], 0.0;
   plan::PlanProblem problem = plan::MakeGaitPlanProblem(spec);
 

@@ -1,0 +1,143 @@
+// The parts of a robot description (robot_model.h), as plain immutable values: limbs with
+// their roles, link geometry and inertias, joint and actuator limits, mode poses, the MPC
+// tuning, and the optional extras (wings, casters, IR sensors). SI units; names carry frames
+// (docs/notation.md).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/types.h"
+
+namespace alphred {
+
+// Inertial parameters of one rigid link in its own frame (x along the link, joint at the
+// origin): mass, centre of mass, and the principal moments about the CoM along the link
+// frame's axes (the MJCF <inertial> has no rotation).
+struct LinkInertia {
+  double mass_kg = 0.0;
+  Vec3 com_m = Vec3::Zero();
+  Vec3 inertia_kgm2 = Vec3::Zero();   // diagonal (Ixx, Iyy, Izz) about the CoM
+};
+
+// Which corner of the body a limb serves in the default heading (B's x forward, y left).
+// Generic code asks for a role, never for "limb 1" (STYLE 17).
+enum class LimbRole { kFrontLeft, kFrontRight, kHindLeft, kHindRight };
+inline constexpr int kNumLimbRoles = 4;
+// "front_left", "front_right", "hind_left", "hind_right" (the robot.yaml spelling).
+const char* ToString(LimbRole role);
+inline bool IsFront(LimbRole r) { return r == LimbRole::kFrontLeft || r == LimbRole::kFrontRight; }
+inline bool IsLeft(LimbRole r) { return r == LimbRole::kFrontLeft || r == LimbRole::kHindLeft; }
+
+using LimbPair = std::array<int, 2>;   // two limb indices
+
+// The limbs by role, and the pairs the modes use (robot.yaml `limbs[].role`, `limb_pairs`).
+struct LimbRoles {
+  std::array<int, kNumLimbRoles> limb_of_role{-1, -1, -1, -1};   // indexed by LimbRole
+  std::array<LimbRole, kNumLimbs> role_of_limb{};
+  LimbPair biped_stance{-1, -1};    // the two feet a biped stance stands on (D 5.1)
+  LimbPair manipulation{-1, -1};    // the two limbs that carry a package (D 5)
+
+  int Limb(LimbRole role) const { return limb_of_role[static_cast<int>(role)]; }
+  LimbRole Role(int limb) const { return role_of_limb[limb]; }
+  // The diagonals that trot together: {front-left, hind-right}, {front-right, hind-left}.
+  std::array<LimbPair, 2> TrotPairs() const {
+    return {LimbPair{Limb(LimbRole::kFrontLeft), Limb(LimbRole::kHindRight)},
+            LimbPair{Limb(LimbRole::kFrontRight), Limb(LimbRole::kHindLeft)}};
+  }
+};
+
+struct LimbGeometry {
+  std::string name;                     // "limb1".."limb4", the MJCF name prefix
+  Vec3 hip_pos_B_m = Vec3::Zero();      // hip-yaw axis origin in B
+  double limb_angle_rad = 0.0;          // R_BL = Rz(limb_angle_rad)
+};
+
+// Link lengths l0 (hip-yaw axis to hip-pitch axis), l1 (femur, hip pitch to knee) and
+// l2 (tibia, knee to foot-sphere centre), metres.
+struct LinkLengths {
+  double yaw_to_pitch_m = 0.0;
+  double femur_m = 0.0;
+  double tibia_m = 0.0;
+};
+
+// Closed joint ranges [lo, hi], radians (D Table 2.1, D Fig. 2.2).
+struct JointRange {
+  double lo_rad = 0.0;
+  double hi_rad = 0.0;
+  double Clamp(double q) const { return q < lo_rad ? lo_rad : (q > hi_rad ? hi_rad : q); }
+  bool Contains(double q) const { return q >= lo_rad && q <= hi_rad; }
+};
+
+struct JointLimits {
+  JointRange hip_yaw, hip_pitch, knee;
+  // Range of joint j of a limb (0 hip yaw, 1 hip pitch, 2 knee).
+  const JointRange& Limb(int j) const { return j == 0 ? hip_yaw : (j == 1 ? hip_pitch : knee); }
+};
+
+// One BEAR module at its 10:1 output (D 2.2). Torques at the module output, N m; speeds
+// at the output, rad/s. Chosen, representative values (D's spec table is not in the text).
+struct ActuatorParams {
+  double gear_ratio = 10.0;
+  double peak_torque_nm = 0.0;
+  double continuous_torque_nm = 0.0;
+  double full_torque_speed_radps = 0.0;   // peak torque is available up to this speed
+  double no_load_speed_radps = 0.0;       // motoring torque reaches 0 here
+};
+
+// Nominal stance of one locomotion mode of D 2.1.
+struct ModePose {
+  std::string name;                        // omni | dynamic | tripod | biped | caster
+  double base_height_m = 0.0;              // body origin above flat ground
+  std::array<bool, kNumLimbs> stance{};    // true: the foot is on the ground
+  LimbArray3 foot_pos_B_m{};               // foot-sphere centres p_BF in B
+};
+
+// The convex MPC's state weight diagonal L and force weight alpha of D (4.57), in the state
+// order [Theta, p, omega, v, g] (the gravity state is constant and carries no weight). The
+// robot's tuning (D Table 4.1 for ALPHRED-2) is robot.yaml's `mpc_weights`; a scenario may
+// override each entry. Dimensionless multipliers of squared errors in the state's own units.
+struct MpcWeights {
+  Vec3 theta = Vec3::Zero();      // roll, pitch, yaw (rad^-2)
+  Vec3 position = Vec3::Zero();   // x, y, z (m^-2); a large z tracks the height hard
+  Vec3 omega = Vec3::Zero();      // world angular rate (rad/s)^-2
+  Vec3 velocity = Vec3::Zero();   // world linear velocity (m/s)^-2
+  // alpha: P = alpha I, N^-2. Tiny: it only regularizes the force distribution (the QP's
+  // Hessian in u must be positive definite); raise it to spread forces more evenly across
+  // feet at the price of tracking.
+  double force = 0.0;
+};
+
+// Knee transmission: how the three modules of a limb drive its joints. kBeltKnee is
+// ALPHRED-2's (D 2): the knee module sits on the yaw link and turns the tibia's absolute
+// pitch q2 + q3 through a belt (robot_model.h's JointToMotorAngles etc.); kDirect: one
+// module on each joint.
+enum class Transmission { kBeltKnee, kDirect };
+const char* ToString(Transmission t);   // "belt_knee", "direct"
+
+// ---------------------------------------------------------------- optional extras
+// Code asks the model for them (RobotModel::wings() etc.): nullptr when the robot has none.
+
+// Two wings per foot on the foot's extra degree of freedom (D 2, biped stance D 5.1): wing a
+// turned by +w about the tibia's z, wing b by -w, 0 stowed along the tibia.
+struct Wings {
+  LinkInertia link;            // each wing; frame at the foot centre
+  double length_m = 0.0;
+  JointRange range;            // of w, radians
+  double torque_nm = 0.0;      // position servo's force limit
+};
+
+// Passive caster wheels under the belly (D 2.1): MJCF geoms named `<geom_prefix>1..count`.
+struct Casters {
+  int count = 0;
+  double radius_m = 0.0;
+  std::string geom_prefix;
+};
+
+// One IR range sensor on each tibia (MJCF rangefinder `<limb>_ir`), `setback_m` above the
+// foot centre, looking along the tibia through the foot.
+struct IrSensors {
+  double setback_m = 0.0;
+};
+
+}  // namespace alphred
