@@ -46,3 +46,11 @@ enable_testing()
 
 add_subdirectory(src)
 add_subdirectory(tests)
+
+# `cmake --install build --prefix DIR`: DIR/bin/alphred with its robots in
+# DIR/share/alphred/robots, where the installed binary looks for them (robot lookup order:
+# src/runtime/scenario_loader.cc, docs/scenarios.md "robot").
+include(GNUInstallDirs)
+install(TARGETS alphred RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/alphred/robots
+        FILES_MATCHING PATTERN "robot.yaml" PATTERN "*.xml")

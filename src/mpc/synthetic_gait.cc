@@ -31,7 +31,12 @@ SyntheticGait::SyntheticGait(const RobotModel& robot, const MpcConfig& config,
   const ModePose& pose = robot.ModePoseByName("dynamic");
   for (int i = 0; i < kNumLimbs; ++i) nominal_xy_B_[i] = pose.foot_pos_B_m[i].head<2>();
   foot_z_m_ = pose.base_height_m + pose.foot_pos_B_m[0].z();   // sphere centre above ground
-  offset_ = {0.0, 0.5, 0.0, 0.5};   // diagonal pairs (0, 2) and (1, 3)
+  // The robot's diagonals (by role) half a cycle apart.
+  const auto pairs = robot.roles.TrotPairs();
+  for (int k = 0; k < 2; ++k) {
+    offset_[pairs[0][k]] = 0.0;
+    offset_[pairs[1][k]] = 0.5;
+  }
 }
 
 double SyntheticGait::Phase(int limb, double t, long* cycle) const {

@@ -3,7 +3,7 @@
 // closed-loop tests use it until MuJoCo-recorded inputs exist; it is not the gait/plan
 // modules' planner, just enough of one to exercise every term of the MPC.
 //
-// Trot: diagonal pairs (limbs 0 and 2, then 1 and 3) half a cycle apart, stance_s / swing_s.
+// Trot: the robot's diagonal pairs (LimbRoles::TrotPairs) half a cycle apart, stance_s / swing_s.
 // Footholds (Raibert, D (3.3) without the capture-point switch): at touchdown time t_td,
 //   p_F = p_C(t_td) + Rz(psi(t_td)) r_i + (T_st / 2) v_cmd_W + k_v (v - v_cmd_W),
 // r_i the dynamic-mode nominal foot offset, p_C and psi extrapolated from the state with

@@ -1,3 +1,8 @@
 alphred_module(runtime SOURCES scenario_loader.cc scenario_names.cc log_buffer.cc run_metrics.cc estimation_metrics.cc simulation.cc
                planning_loop.cc plan_record_io.cc
                DEPS alphred::control alphred::estimate alphred::sim alphred::model alphred::plan alphred::perception)
+# Where an installed binary finds its robots (scenario_loader.cc): robots/ installed to
+# <prefix>/share/alphred/robots beside <prefix>/bin (top-level CMakeLists.txt's install rules).
+include(GNUInstallDirs)
+file(RELATIVE_PATH ALPHRED_INSTALL_ROBOTS_REL ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/alphred/robots)
+target_compile_definitions(alphred_runtime PRIVATE ALPHRED_INSTALL_ROBOTS_REL="${ALPHRED_INSTALL_ROBOTS_REL}")

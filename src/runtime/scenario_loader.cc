@@ -398,9 +398,20 @@ fs::path RobotsAbove(fs::path dir) {
   return {};
 }
 
+// The robots installed with the running binary (`cmake --install`): <binary's folder>/
+// ALPHRED_INSTALL_ROBOTS_REL (../share/alphred/robots under the usual layout). Empty when the
+// binary's path is unknown.
+fs::path InstalledRobots() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return {};
+  return (exe.parent_path() / ALPHRED_INSTALL_ROBOTS_REL).lexically_normal();
+}
+
 // `robot` is a folder name under robots/ (of the scenario's checkout, else of the working
-// directory, else beside the scenario) or, when it has a '/', a path relative to the
-// scenario's folder or absolute. Returns the folder, absolute and canonical.
+// directory, else the robots installed with the binary, else beside the scenario) or, when it
+// has a '/', a path relative to the scenario's folder or absolute. Returns the folder,
+// absolute and canonical.
 std::string ResolveRobot(const YamlMap& top, const std::string& robot) {
   const fs::path scenario_dir = fs::absolute(top.file()).parent_path();
   std::vector<fs::path> candidates;
@@ -411,7 +422,7 @@ std::string ResolveRobot(const YamlMap& top, const std::string& robot) {
   } else {
     std::error_code ec;
     const fs::path cwd = fs::current_path(ec);
-    for (const fs::path& r : {RobotsAbove(scenario_dir), cwd.empty() ? cwd : cwd / "robots"}) {
+    for (const fs::path& r : {RobotsAbove(scenario_dir), cwd.empty() ? cwd : cwd / "robots", InstalledRobots()}) {
       if (!r.empty() && fs::is_directory(r, ec) &&
           std::find(robots_dirs.begin(), robots_dirs.end(), r) == robots_dirs.end()) {
         robots_dirs.push_back(r);

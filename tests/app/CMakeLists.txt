@@ -7,3 +7,8 @@ alphred_test(app_test
   DEPS alphred::runtime yaml-cpp)
 target_compile_definitions(app_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
 add_dependencies(app_test alphred)
+
+# cmake --install into a temporary prefix, then the installed binary runs a two-line scenario
+# from / (issue 11 item 1).
+add_test(NAME install_runs_from_root
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})

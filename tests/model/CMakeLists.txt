@@ -6,3 +6,6 @@ alphred_test(model_test
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME robot_generator_check
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/robots/generate.py --check)
+# The generator's own checks: roles, pairs, weights and extras as written.
+add_test(NAME robot_generator_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/generate_test.py)

@@ -200,6 +200,18 @@ TEST_F(BadRobotYaml, ErrorsNameFileAndKey) {
       {"limb_angle_rad: 0.785398163397}", "limb_angle_rad: 0.785398163397, colour: red}", "limbs[0].colour"},
       {"  caster:\n", "  pronk:\n", "modes.caster"},                                       // missing mode
       {"mjcf: alphred2.xml", "mjcf: missing.xml", "mjcf"},
+      {"role: front_left", "role: front_middle", "limbs[0].role"},                      // unknown role
+      {"role: front_left", "role: hind_left", "limbs[0].role"},                         // not where the hip is
+      {"biped_stance: [front_left, hind_right]", "biped_stance: [front_left, front_right]",
+       "limb_pairs.biped_stance"},                                                       // not the biped pose's feet
+      {"manipulation: [hind_left, front_right]", "manipulation: [hind_left, hind_left]",
+       "limb_pairs.manipulation"},
+      {"leg_kinematics: hip_yaw_pitch_knee", "leg_kinematics: hip_roll", "leg_kinematics"},
+      {"transmission: belt_knee", "transmission: chain", "transmission"},
+      {"force: 0.000001}", "force: 0}", "mpc_weights.force"},
+      {"velocity: [0.27, 0.27, 0]", "velocity: [0.27, -0.27, 0]", "mpc_weights.velocity"},
+      {"torque_nm: 2}", "torque_nm: 2, colour: red}", "extras.wings.colour"},
+      {"  casters: {count: 4", "  casters: {count: 0", "extras.casters.count"},
   };
   for (const BadCase& c : cases) {
     const std::string dir = MakeRobot(c.from, c.to);
@@ -213,6 +225,98 @@ TEST_F(BadRobotYaml, ErrorsNameFileAndKey) {
     }
     TearDown();
   }
+}
+
+// The limbs' roles are the corners their hips sit in, and the pairs are the modes' ones.
+TEST(RobotModel, RolesAndPairsMatchTheGeometryAndTheModes) {
+  for (const std::string robot : {"alphred2", "alphred2_heavy_feet"}) {
+    const RobotModel p = LoadRobotModel(test::RobotDir(robot));
+    const LimbRoles& r = p.roles;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const Vec3& h = p.limbs[i].hip_pos_B_m;
+      EXPECT_EQ(IsFront(r.Role(i)), h.x() > 0.0) << robot << " limb " << i;
+      EXPECT_EQ(IsLeft(r.Role(i)), h.y() > 0.0) << robot << " limb " << i;
+      EXPECT_EQ(r.Limb(r.Role(i)), i);
+    }
+    EXPECT_EQ(r.Limb(LimbRole::kFrontLeft), 0);   // limb1 at +45 deg
+    EXPECT_EQ(r.Limb(LimbRole::kHindRight), 2);
+    const auto trot = r.TrotPairs();
+    for (const LimbPair& pair : trot) {
+      // A trot pair is a diagonal: its hips are opposite through the body centre.
+      EXPECT_LT((p.limbs[pair[0]].hip_pos_B_m + p.limbs[pair[1]].hip_pos_B_m).norm(), 1e-12);
+    }
+    const ModePose& biped = p.ModePoseByName("biped");
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_TRUE(biped.stance[r.biped_stance[k]]);
+      EXPECT_FALSE(biped.stance[r.manipulation[k]]);
+    }
+    EXPECT_EQ(p.kinematics_kind(), LegKinematicsKind::kHipYawPitchKnee);
+    EXPECT_EQ(p.transmission, Transmission::kBeltKnee);
+  }
+}
+
+// The optional extras are the MJCF's: wing bodies and joints, caster geoms, IR sites.
+TEST_F(RobotModelTest, ExtrasEqualTheCompiledMjcf) {
+  const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
+  Load(p.mjcf_path);
+  ASSERT_NE(p.wings(), nullptr);
+  ASSERT_NE(p.casters(), nullptr);
+  ASSERT_NE(p.ir_sensors(), nullptr);
+  const Wings& w = *p.wings();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    for (const char* side : {"_wing_a", "_wing_b"}) {
+      const std::string n = p.limbs[i].name + side;
+      const int b = BodyId(n);
+      EXPECT_NEAR(model_->body_mass[b], w.link.mass_kg, test::kMassTolKg) << n;
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(model_->body_ipos[3 * b + k], w.link.com_m[k], test::kFkTolM) << n;
+        EXPECT_NEAR(model_->body_inertia[3 * b + k], w.link.inertia_kgm2[k], test::kMassTolKg) << n;
+      }
+      const int j = JointId(n);
+      EXPECT_NEAR(model_->jnt_range[2 * j], w.range.lo_rad, test::kIkTolRad);
+      EXPECT_NEAR(model_->jnt_range[2 * j + 1], w.range.hi_rad, test::kIkTolRad);
+      const int a = mj_name2id(model_.get(), mjOBJ_ACTUATOR, n.c_str());
+      EXPECT_NEAR(model_->actuator_forcerange[2 * a + 1], w.torque_nm, 1e-12);
+    }
+    const int site = mj_name2id(model_.get(), mjOBJ_SITE, (p.limbs[i].name + "_ir").c_str());
+    ASSERT_GE(site, 0);
+    EXPECT_NEAR(model_->site_pos[3 * site], p.link_lengths.tibia_m - p.ir_sensors()->setback_m, test::kFkTolM);
+  }
+  int casters = 0;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, g);
+    if (name == nullptr || std::string(name).rfind(p.casters()->geom_prefix, 0) != 0) continue;
+    ++casters;
+    EXPECT_NEAR(model_->geom_size[3 * g], p.casters()->radius_m, 1e-12) << name;
+  }
+  EXPECT_EQ(casters, p.casters()->count);
+}
+
+// A robot without extras: code asks and gets none; the limbs' mass is the links' alone.
+TEST_F(BadRobotYaml, ExtrasAreOptional) {
+  const RobotModel with = LoadRobotModel(test::RobotDir("alphred2"));
+  std::ifstream in(std::filesystem::path(test::RobotDir("alphred2")) / "robot.yaml");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const auto at = text.find("# Optional parts");
+  ASSERT_NE(at, std::string::npos);
+  const std::string dir = MakeRobot(text.substr(at), "");
+  const RobotModel without = LoadRobotModel(dir);
+  EXPECT_EQ(without.wings(), nullptr);
+  EXPECT_EQ(without.casters(), nullptr);
+  EXPECT_EQ(without.ir_sensors(), nullptr);
+  EXPECT_NEAR(without.body_mass_kg - with.body_mass_kg, kNumLimbs * 2.0 * with.wings()->link.mass_kg, 1e-12);
+}
+
+// The transmission the model names maps like the belt-knee formulas (or not at all).
+TEST(RobotModel, TransmissionIsTheBeltKnee) {
+  const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
+  const Vec3 q(0.3, -0.7, 1.1), tau(2.0, -3.0, 5.0);
+  const Mat3 T = MotorTransmission();
+  EXPECT_LT((p.JointToMotorAngles(q) - T * q).norm(), 1e-15);
+  EXPECT_LT((p.MotorToJointTorques(tau) - T.transpose() * tau).norm(), 1e-15);
+  EXPECT_LT((p.JointToMotorTorques(T.transpose() * tau) - tau).norm(), 1e-14);
 }
 
 }  // namespace

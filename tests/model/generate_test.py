@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Tests of robots/generate.py, the single source of robots/*/robot.yaml and the MJCF: the
+limb roles sit where the hips are, the mode pairs are the modes' feet, and what it writes
+says so (checked against the geometry and the MJCF text, not against the constants alone)."""
+import math
+import os
+import re
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "robots"))
+import generate  # noqa: E402
+
+
+class Roles(unittest.TestCase):
+    def test_roles_are_the_corners_of_the_hips(self):
+        self.assertEqual(sorted(generate.LIMB_ROLES),
+                         ["front_left", "front_right", "hind_left", "hind_right"])
+        for i, role in enumerate(generate.LIMB_ROLES):
+            hip, _ = generate.limb_frame(i)
+            self.assertEqual(hip[0] > 0, role.startswith("front"), role)
+            self.assertEqual(hip[1] > 0, role.endswith("left"), role)
+
+    def test_biped_stance_pair_is_the_biped_feet_and_manipulation_the_others(self):
+        by_role = {r: i for i, r in enumerate(generate.LIMB_ROLES)}
+        down = {i for i, s in enumerate(generate.MODE_STANCE["biped"]) if s == 1}
+        self.assertEqual({by_role[r] for r in generate.BIPED_STANCE_PAIR}, down)
+        self.assertEqual({by_role[r] for r in generate.MANIPULATION_PAIR}, set(range(4)) - down)
+
+    def test_trot_diagonals_are_opposite_through_the_centre(self):
+        by_role = {r: i for i, r in enumerate(generate.LIMB_ROLES)}
+        for a, b in (("front_left", "hind_right"), ("front_right", "hind_left")):
+            ha, _ = generate.limb_frame(by_role[a])
+            hb, _ = generate.limb_frame(by_role[b])
+            self.assertLess(math.hypot(ha[0] + hb[0], ha[1] + hb[1]), 1e-12)
+
+
+class Written(unittest.TestCase):
+    def setUp(self):
+        self.files = generate.outputs()
+
+    def yaml(self, robot):
+        return self.files[os.path.join(generate.HERE, robot, "robot.yaml")]
+
+    def test_every_limb_line_carries_its_role(self):
+        for robot in ("alphred2", "alphred2_heavy_feet"):
+            lines = [l for l in self.yaml(robot).splitlines() if l.startswith("  - {name: limb")]
+            self.assertEqual(len(lines), 4)
+            for i, line in enumerate(lines):
+                self.assertIn("name: limb%d, role: %s," % (i + 1, generate.LIMB_ROLES[i]), line)
+            self.assertIn("limb_pairs: {biped_stance: [front_left, hind_right], "
+                          "manipulation: [hind_left, front_right]}", self.yaml(robot))
+
+    def test_mpc_weights_are_d_table_4_1(self):
+        m = re.search(r"^mpc_weights: \{theta: \[(.*?)\], position: \[(.*?)\], omega: \[(.*?)\], "
+                      r"velocity: \[(.*?)\], force: (\S+)\}", self.yaml("alphred2"), re.M)
+        self.assertIsNotNone(m)
+        vals = [[float(v) for v in g.split(",")] for g in m.groups()[:4]]
+        self.assertEqual(vals, [[1, 1, 1], [3, 3, 50], [0, 0, 0], [0.27, 0.27, 0]])
+        self.assertEqual(float(m.group(5)), 1e-6)
+
+    def test_extras_match_the_mjcf(self):
+        xml = self.files[os.path.join(generate.HERE, "alphred2", "alphred2.xml")]
+        y = self.yaml("alphred2")
+        casters = re.findall(r'<geom name="%s\d+" type="sphere" size="([^"]+)"' % generate.CASTER_PREFIX, xml)
+        m = re.search(r"casters: \{count: (\d+), radius_m: (\S+), geom_prefix: (\w+)\}", y)
+        self.assertEqual(int(m.group(1)), len(casters))
+        self.assertEqual({float(c) for c in casters}, {float(m.group(2))})
+        self.assertEqual(m.group(3), generate.CASTER_PREFIX)
+        self.assertEqual(len(re.findall(r'<joint name="limb\d_wing_[ab]"', xml)), 8)
+        self.assertEqual(len(re.findall(r'<rangefinder name="limb\d_ir"', xml)), 4)
+        self.assertIn("wings: {mass_kg: 0.025,", y)
+
+
+if __name__ == "__main__":
+    unittest.main()
