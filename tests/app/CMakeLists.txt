@@ -11,4 +11,4 @@ add_dependencies(app_test alphred)
 # cmake --install into a temporary prefix, then the installed binary runs a two-line scenario
 # from / (issue 11 item 1).
 add_test(NAME install_runs_from_root
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})

@@ -1,12 +1,13 @@
 #!/bin/sh
 # `cmake --install` puts alphred and its robots where the installed binary finds them: a
 # two-line scenario in a folder of its own, run from /, drives the default robot (alphred2)
-# from <prefix>/share/alphred/robots. Usage: install_test.sh BUILD_DIR
+# from <prefix>/share/alphred/robots. Usage: install_test.sh BUILD_DIR [CMAKE]
 set -eu
 build=$1
+cmake=${2:-cmake}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/alphred_install_test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
+"$cmake" --install "$build" --prefix "$tmp/prefix" >/dev/null
 test -x "$tmp/prefix/bin/alphred"
 test -f "$tmp/prefix/share/alphred/robots/alphred2/robot.yaml"
 test -f "$tmp/prefix/share/alphred/robots/alphred2/alphred2.xml"
