@@ -1,6 +1,8 @@
 // The robot description: everything in robots/<name>/robot.yaml (written by
 // robots/generate.py), loaded once (LoadRobotModel) and shared by const reference; every
-// module asks it for the robot's facts, by limb role where a limb matters. SI units throughout; names carry frames (docs/notation.md):
+// module asks it for the robot's facts, by limb role where a limb matters (docs/robot.md
+// "The description the code reads"). SI units throughout; names carry frames
+// (docs/notation.md):
 //   B    body frame: x forward, z up, origin on the plane of the hip-yaw axes;
 //   L_i  limb frame of limb i (0..3 in code, limb1..limb4 in files): B rotated by
 //        limb_angle_rad about z, origin at hip_pos_B_m (on the hip-yaw axis).
@@ -23,6 +25,8 @@ inline constexpr int kNumModePoses = 5;
 inline constexpr std::array<const char*, kNumModePoses> kModePoseNames = {
     "omni", "dynamic", "tripod", "biped", "caster"};
 
+// Read-only by convention: LoadRobotModel is its one builder, and kinematics() is built from
+// the fields it loaded (a copy edited afterwards would disagree with its own kinematics).
 struct RobotModel {
   std::string name;
   std::string robot_dir;          // folder holding robot.yaml, as given to LoadRobotModel
