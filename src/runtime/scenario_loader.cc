@@ -284,12 +284,12 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
   c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
-    alphred::mpc::MpcWeights& q = c.weights;
-    q.theta = NonNegativeN<3>(*w, "theta", q.theta, kMaxWeight);
-    q.position = NonNegativeN<3>(*w, "position", q.position, kMaxWeight);
-    q.omega = NonNegativeN<3>(*w, "omega", q.omega, kMaxWeight);
-    q.velocity = NonNegativeN<3>(*w, "velocity", q.velocity, kMaxWeight);
-    q.force = PositiveAtMost(*w, "force", q.force, kMaxWeight);
+    MpcWeightOverrides& q = c.weights;   // over the robot's own (robot.yaml mpc_weights)
+    for (auto [key, entry] : {std::pair{"theta", &q.theta}, std::pair{"position", &q.position},
+                              std::pair{"omega", &q.omega}, std::pair{"velocity", &q.velocity}}) {
+      if (w->Has(key)) *entry = NonNegativeN<3>(*w, key, Vec3::Zero(), kMaxWeight);
+    }
+    if (w->Has("force")) q.force = PositiveAtMost(*w, "force", 0.0, kMaxWeight);
     w->Finish();
   }
   m.Finish();
@@ -479,9 +479,20 @@ fs::path RobotsAbove(fs::path dir) {
   return {};
 }
 
+// The robots installed with the running binary (`cmake --install`): <binary's folder>/
+// ALPHRED_INSTALL_ROBOTS_REL (../share/alphred/robots under the usual layout). Empty when the
+// binary's path is unknown.
+fs::path InstalledRobots() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec || exe.empty()) return {};
+  return (exe.parent_path() / ALPHRED_INSTALL_ROBOTS_REL).lexically_normal();
+}
+
 // `robot` is a folder name under robots/ (of the scenario's checkout, else of the working
-// directory, else beside the scenario) or, when it has a '/', a path relative to the
-// scenario's folder or absolute. Returns the folder, absolute and canonical.
+// directory, else the robots installed with the binary, else beside the scenario) or, when it
+// has a '/', a path relative to the scenario's folder or absolute. Returns the folder,
+// absolute and canonical.
 std::string ResolveRobot(const YamlMap& top, const std::string& robot) {
   const fs::path scenario_dir = fs::absolute(top.file()).parent_path();
   std::vector<fs::path> candidates;
@@ -492,7 +503,7 @@ std::string ResolveRobot(const YamlMap& top, const std::string& robot) {
   } else {
     std::error_code ec;
     const fs::path cwd = fs::current_path(ec);
-    for (const fs::path& r : {RobotsAbove(scenario_dir), cwd.empty() ? cwd : cwd / "robots"}) {
+    for (const fs::path& r : {RobotsAbove(scenario_dir), cwd.empty() ? cwd : cwd / "robots", InstalledRobots()}) {
       if (!r.empty() && fs::is_directory(r, ec) &&
           std::find(robots_dirs.begin(), robots_dirs.end(), r) == robots_dirs.end()) {
         robots_dirs.push_back(r);

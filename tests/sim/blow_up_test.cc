@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/mujoco_errors.h"
@@ -16,7 +17,7 @@
 namespace alphred::sim {
 namespace {
 
-RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+const RobotModel& Params() { return alphred::testing::DefaultRobot(); }
 
 int RootQpos(const MujocoRobot& r) {
   const mjModel* m = r.model();

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/mujoco_robot.h"
@@ -15,7 +16,7 @@ namespace {
 
 using alphred::testing::StrictMujocoTest;
 
-RobotModel Params() { return LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2"); }
+const RobotModel& Params() { return alphred::testing::DefaultRobot(); }
 
 TerrainItem Box(double x, double y, double z_top, double sx, double sy) {
   TerrainItem t;
@@ -42,7 +43,7 @@ double HeldBaseHeight(MujocoRobot& robot, double seconds) {
 }
 
 TEST_F(StartOnTerrain, StandingOnAPlatformPutsTheFeetOnItsTop) {
-  const RobotModel p = Params();
+  const RobotModel& p = Params();
   for (const bool lying : {false, true}) {
     SimConfig plane, platform;
     plane.start_lying = platform.start_lying = lying;
