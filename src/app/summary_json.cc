@@ -58,12 +58,13 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j.Key("configured_rate_hz").Number(sim.controller_rate_hz());
   j.Key("achieved_rate_hz").Number(m.sim_time_s > 0 ? calls / m.sim_time_s : 0.0);
   WriteTimings(j, "cycle_us", sim.controller_timings());
-  j.Key("solver_failures").Int(sim.controller().solver_failures());
-  if (const TimingBuffer* solve = sim.controller().solve_timings()) {
+  const ControllerStats stats = sim.controller().stats();
+  j.Key("solver_failures").Int(stats.solver_failures);
+  if (const TimingBuffer* solve = stats.solve_timings) {
     j.Key("solves").Int(static_cast<long long>(solve->count));
     WriteTimings(j, "solve_us", *solve);
   }
-  j.Key("safe_stand").Bool(sim.controller().in_safe_stand());
+  j.Key("safe_stand").Bool(stats.safe_stand);
   j.EndObject();
   j.Key("planner").String(ToString(s.planner));
   if (const PlanningLoop* p = sim.planning()) {   // planner: zmp_qp | nlp (docs/planning.md)

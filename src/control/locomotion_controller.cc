@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "control/ground_plane.h"
+#include "core/config_error.h"
 #include "core/so3.h"
 #include "model/leg_dynamics.h"
 
@@ -21,18 +22,29 @@ LocomotionController::LocomotionController(const RobotModel& params, const Locom
       config_(config),
       kinematics_(params),
       swing_(params),
-      schedule_(config.gait, config.stance_s, config.swing_s, config.gait_start_s),
       planner_(params, config.mode, config.footsteps),
-      stance_(std::move(stance)),
-      contact_estimator_(params, config.contact) {
+      stance_(std::move(stance)) {
   for (auto& l : limbs_) l = LimbStateMachine(config.limb);
-  state_.schedule = &schedule_;
   state_.plan = &plan_;
   for (int i = 0; i < kNumLimbs; ++i) state_.limb[i] = &limbs_[i];
   state_.height_des_m = params.ModePoseByName(config.mode).base_height_m;
 }
 
-void LocomotionController::Start(const ControlInput& in) {
+void LocomotionController::Configure(const ControllerContext& context) {
+  if (context.schedule == nullptr) throw ConfigError("controller", "gait", "locomotion needs a gait schedule");
+  Controller::Configure(context);
+  schedule_ = context.schedule;
+  tracker_ = context.plan;
+  state_.schedule = schedule_;
+}
+
+void LocomotionController::Reset() {
+  active_ = false;
+  safe_stand_ = false;
+  stance_->Reset();
+}
+
+void LocomotionController::Activate(const ControlInput& in) {
   const BodyState& x = *in.state;
   const Mat3 R_WB = x.q_WB.toRotationMatrix();
   start_foot_z_W_m_ = 0.0;
@@ -47,57 +59,7 @@ void LocomotionController::Start(const ControlInput& in) {
   state_.p_des_W_m = Vec3(x.p_WB_m.x(), x.p_WB_m.y(), state_.height_des_m);
   state_.yaw_des_rad = YawOf(R_WB);
   last_t_s_ = in.t_s;
-  started_ = true;
-  // Every foot starts in stance (as the limbs do); the evidence takes over from the first cycle.
-  contact_estimator_.Reset({true, true, true, true});
-}
-
-void LocomotionController::EstimateContacts(const ControlInput& in) {
-  const hal::SensorFrame& s = *in.sensors;
-  const BodyState& x = *in.state;
-  ContactEstimatorInput ci;
-  ci.t_s = in.t_s;
-  ci.p_WB_m = x.p_WB_m;
-  ci.R_WB = x.q_WB.toRotationMatrix();
-  for (int i = 0; i < kNumLimbs; ++i) {
-    FootContactInput& f = ci.feet[i];
-    const bool before_gait = Standing(i, in.t_s);
-    const LegPhase phase = schedule_.Phase(i, in.t_s);
-    f.switch_closed = s.contact[i];
-    // Every foot stands until the gait starts, and after its last planned step.
-    f.scheduled_stance = before_gait || phase.in_stance;
-    f.elapsed_s = before_gait ? std::numeric_limits<double>::infinity() : phase.elapsed_s;
-    f.remaining_s = before_gait ? std::numeric_limits<double>::infinity() : phase.remaining_s;
-    f.q_rad = s.q_rad.segment<3>(3 * i);
-    f.qd_radps = s.qd_radps.segment<3>(3 * i);
-    f.tau_nm = s.tau_nm.segment<3>(3 * i);
-    f.wing_rad = s.wing_rad[i];
-    if (state_.tracker) {
-      // Tracking a plan: the terrain under the foothold the plan (the map) says the foot is
-      // on or landing on, so a foot stepping up onto a block is in contact there.
-      f.ground_z_W_m = state_.tracker->FootholdZ(in.t_s, i) - params_.foot_radius_m;
-    } else {
-      // The ground plane of the last cycle under where the foot is now.
-      const Vec3 p_WF = x.p_WB_m + ci.R_WB * kinematics_.FootPosition(i, f.q_rad);
-      f.ground_z_W_m = state_.GroundAt(p_WF.head<2>());
-    }
-  }
-  const ContactEstimates& e = contact_estimator_.Update(ci);
-  for (int i = 0; i < kNumLimbs; ++i)
-    contact_[i] = config_.contact_source == ContactSource::kFused ? e[i].contact : s.contact[i];
-}
-
-std::array<double, kNumLimbs> LocomotionController::contact_probability() const {
-  if (config_.contact_source == ContactSource::kSwitch) return Controller::contact_probability();
-  std::array<double, kNumLimbs> p{};
-  // The state estimator anchors a foot only where the controller stands on it: the fused
-  // decision says contact and the limb state machine holds the leg in stance. With the raw
-  // probability the heavy-feet amble drifted 7 % (NEES 32); this way 1.6 % (NEES 9).
-  for (int i = 0; i < kNumLimbs; ++i) {
-    const FootContactEstimate& e = contact_estimator_.estimates()[i];
-    p[i] = e.contact && limbs_[i].output().stance_owned ? e.probability : 0.0;
-  }
-  return p;
+  active_ = true;
 }
 
 // The ground under the body: the least-squares plane z = a + b (x - x_c) + c (y - y_c)
@@ -130,23 +92,31 @@ void LocomotionController::UpdateGround(double dt) {
 }
 
 bool LocomotionController::Standing(int leg, double t_s) const {
-  return t_s < config_.gait_start_s || t_s + 1e-9 >= state_.stand_from_s[leg];
+  return t_s < schedule_->start_s() || t_s + 1e-9 >= state_.stand_from_s[leg];
 }
 
-void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
-  RememberSwitches(*in.sensors);
-  if (!started_) Start(in);
-  // The plan of this cycle (planner: zmp_qp | nlp), before the contact estimate that reads
-  // its safe stop.
-  if (tracker_) tracker_->Advance(in.t_s);
+void LocomotionController::ReportSupport(double t_s) {
+  if (context_.support == nullptr) return;
+  SupportState& m = context_.support->Loan();
+  for (int i = 0; i < kNumLimbs; ++i) m.stance_owned[i] = limbs_[i].output().stance_owned;
+  m.ground.z_W_m = state_.ground_z_W_m;
+  m.ground.slope_W = state_.ground_slope_W;
+  m.ground.anchor_xy_W_m = state_.p_WB_m.head<2>();
+  context_.support->Publish(t_s);
+}
+
+ControlStatus LocomotionController::Update(const ControlInput& in, hal::JointCommand& out) {
+  if (!active_) return ControlStatus::kInactive;
+  // The plan of this cycle (planner: zmp_qp | nlp; the behaviour layer advanced it).
   const bool planned = tracker_ != nullptr && tracker_->active();
   state_.tracker = planned ? tracker_ : nullptr;
   for (int i = 0; i < kNumLimbs; ++i)
     state_.stand_from_s[i] = planned ? tracker_->StandFrom_s(i) : LocomotionState::kInf;
-  EstimateContacts(in);
+  for (int i = 0; i < kNumLimbs; ++i) contact_[i] = in.contacts->contact[i];
   if (safe_stand_ || stance_->wants_safe_stand()) {
     SafeStand(in, out);
-    return;
+    ReportSupport(in.t_s);
+    return ControlStatus::kSafeStand;
   }
   const hal::SensorFrame& s = *in.sensors;
   const BodyState& x = *in.state;
@@ -156,7 +126,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   st.R_WB = x.q_WB.toRotationMatrix();
   st.v_WB_mps = x.v_WB_mps;
   st.w_B_radps = x.w_B_radps;
-  st.command = in.command;
+  st.command = in.command.velocity;
   const double yaw = YawOf(st.R_WB);
 
   const double dt = std::max(0.0, in.t_s - last_t_s_);
@@ -179,10 +149,10 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
     st.command = VelocityCommand{v_B.x(), v_B.y(), std::clamp(kPlanYawGain_per_s * yaw_error, -0.5, 0.5)};
   } else {
     // Straight-line reference (D 2.3), re-anchored when it drifts away (D 4.3.6.1).
-    v_cmd_W = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad) * Vec3(in.command.vx_mps, in.command.vy_mps, 0);
+    v_cmd_W = RotationFromRollPitchYaw(0, 0, st.yaw_des_rad) * Vec3(in.command.velocity.vx_mps, in.command.velocity.vy_mps, 0);
     st.p_des_W_m += dt * v_cmd_W;
     st.p_des_W_m.z() = st.ground_z_W_m + st.height_des_m;
-    st.yaw_des_rad += dt * in.command.yaw_rate_radps;
+    st.yaw_des_rad += dt * in.command.velocity.yaw_rate_radps;
     if ((st.p_des_W_m - x.p_WB_m).head<2>().norm() > config_.reanchor_distance_m)
       st.p_des_W_m.head<2>() = x.p_WB_m.head<2>();
   }
@@ -196,7 +166,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   fin.v_des_B_mps = Vec2(st.command.vx_mps, st.command.vy_mps);
   fin.yaw_rate_des_radps = st.command.yaw_rate_radps;
   fin.ground_z_W_m = 0.0;
-  planner_.Plan(schedule_, fin, &plan_);
+  planner_.Plan(*schedule_, fin, &plan_);
   for (int i = 0; i < kNumLimbs; ++i) {
     if (planned) {
       tracker_->Footholds(in.t_s, i, &plan_.legs[i]);   // the plan's (z: the map's terrain)
@@ -231,7 +201,7 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   for (int i = 0; i < kNumLimbs; ++i) {
     st.q[i] = s.q_rad.segment<3>(3 * i);
     st.qd[i] = s.qd_radps.segment<3>(3 * i);
-    st.phase[i] = schedule_.Phase(i, in.t_s);
+    st.phase[i] = schedule_->Phase(i, in.t_s);
     const bool plan_stand = in.t_s + 1e-9 >= st.stand_from_s[i];
     if (plan_stand) {   // the plan's safe stop: this leg has no step left
       st.phase[i].in_stance = true;
@@ -302,6 +272,8 @@ void LocomotionController::Update(const ControlInput& in, hal::JointCommand& out
   reference_.rpy_rad = Vec3(st.roll_des_rad, st.pitch_des_rad, st.yaw_des_rad);
   reference_.v_WB_mps = v_cmd_W;
   reference_.w_B_radps = Vec3(0, 0, st.command.yaw_rate_radps);
+  ReportSupport(in.t_s);
+  return ControlStatus::kRunning;
 }
 
 void LocomotionController::SafeStand(const ControlInput& in, hal::JointCommand& out) {

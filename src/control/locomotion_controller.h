@@ -1,7 +1,7 @@
 // LocomotionController: legged locomotion from velocity commands, shared by the stance
 // controllers (MPC, D 4.3; position PD, D 4.2).
 //
-// Every call (the leg-control rate, 1 kHz by default):
+// Every call (the controller rate, 700 Hz: runtime/stack.cc):
 //   1. the gait schedule (D 3.1) gives each leg's desired contact and timing;
 //   2. the footstep planner (D (3.3)) gives the coming footholds;
 //   3. each limb's state machine (D 4.1) combines schedule, foot switch and foot speed into
@@ -9,15 +9,15 @@
 //   4. swing-like legs get the swing force law D (4.5) with the feed-forward D (4.10);
 //   5. stance-owned legs (ST, ETD) get their torques from the StanceStrategy.
 // The "measured contact" of steps 3 and 5 (limb state machines, support guard) is the
-// contact estimator's decision (estimate/contact_estimator.h: switch, schedule, foot height
-// and leg force fused), or the raw foot switch when the scenario says `contact_estimator:
-// switch`; contact_probability() reports the fused probability to the state estimator for the
-// legs it holds in stance (0 for the others).
+// contact stage's decision (ControlInput::contacts; estimate/contact_stage.h), made before
+// this cycle from the same schedule. Each cycle ends with a SupportState report (legs held
+// in stance, the fitted ground plane) for the contact stage and the state estimator.
+// The gait schedule and the plan are the behaviour layer's (ControllerContext), read here.
 // A straight-line reference (D 2.3) integrates the command into a desired pose; its position
 // is re-anchored on the robot when it drifts more than 0.1 m away (D 4.3.6.1). With a
-// trajectory planner (SetPlanTracker, planner: zmp_qp | nlp) the active plan replaces it: the
-// plan's CoM as the reference, its footholds, and standing after each leg's last planned step
-// (the plan's safe stop); docs/planning.md "The planning loop".
+// trajectory planner (ControllerContext::plan, planner: zmp_qp | nlp) the active plan
+// replaces it: the plan's CoM as the reference, its footholds, and standing after each leg's
+// last planned step (the plan's safe stop); docs/planning.md "The planning loop".
 #pragma once
 
 #include <array>
@@ -28,7 +28,6 @@
 #include "control/limb_state_machine.h"
 #include "control/plan_tracker.h"
 #include "control/swing_control.h"
-#include "estimate/contact_estimator.h"
 #include "gait/footstep_planner.h"
 #include "gait/gait_schedule.h"
 #include "model/leg_kinematics.h"
@@ -91,15 +90,11 @@ class StanceStrategy {
   virtual const TimingBuffer* solve_timings() const { return nullptr; }
   // The strategy asks for the safe damping stand (e.g. too many consecutive failures).
   virtual bool wants_safe_stand() const { return false; }
+  // Back to the configured state (a latched failure cleared); the next Compute() starts afresh.
+  virtual void Reset() {}
   // Position-mode strategies (D 4.2's position control): joint targets for a stance-owned leg
   // of the last Compute(); its tau_nm is then the feed-forward torque. False: torque only.
   virtual bool JointTargets(int /*limb*/, StanceJointTarget* /*target*/) const { return false; }
-};
-
-// Where the limb state machines' measured contact comes from.
-enum class ContactSource {
-  kFused,    // ContactEstimator's decision (with hysteresis)
-  kSwitch,   // the raw foot switch, for comparison
 };
 
 struct LocomotionConfig {
@@ -107,7 +102,6 @@ struct LocomotionConfig {
   GaitType gait = GaitType::kTrot;
   double stance_s = 0.25;
   double swing_s = 0.25;
-  double gait_start_s = 0.3;             // every foot stands until then; the schedule's phase origin
   FootstepConfig footsteps;
   LimbStateMachineConfig limb;
   SwingGains swing_gains{Vec3::Constant(30000.0), Vec3::Constant(60.0)};   // ~1.5 kN/m at the foot
@@ -126,8 +120,6 @@ struct LocomotionConfig {
   // a block) give a fitted tilt that is not the ground's: while a foot sits further than this
   // from the fitted plane, the slope (and so the terrain roll / pitch) is held.
   double max_ground_fit_residual_m = 0.01;
-  ContactSource contact_source = ContactSource::kFused;
-  ContactEstimatorConfig contact;
 };
 
 class LocomotionController final : public Controller {
@@ -136,25 +128,22 @@ class LocomotionController final : public Controller {
                        std::unique_ptr<StanceStrategy> stance);
 
   const char* name() const override { return stance_->name(); }
-  void Update(const ControlInput& in, hal::JointCommand& out) override;
+  // Needs the schedule (ConfigError otherwise); with a plan, tracks it instead of the
+  // straight line whenever it holds an active plan: CoM reference, footholds, safe stop.
+  void Configure(const ControllerContext& context) override;
+  void Activate(const ControlInput& in) override;
+  void Reset() override;
+  ControlStatus Update(const ControlInput& in, hal::JointCommand& out) override;
   const BodyReference& reference() const override { return reference_; }
-  int solver_failures() const override { return stance_->solver_failures(); }
-  const TimingBuffer* solve_timings() const override { return stance_->solve_timings(); }
-  bool in_safe_stand() const override { return safe_stand_; }
-  // The fused probabilities (kFused), or the switches as 1 / 0 (kSwitch).
-  std::array<double, kNumLimbs> contact_probability() const override;
+  ControllerStats stats() const override {
+    return {stance_->solver_failures(), stance_->solve_timings(), safe_stand_};
+  }
   const StanceStrategy& stance() const { return *stance_; }
-  const ContactEstimator& contact_estimator() const { return contact_estimator_; }
-  // Track the plans handed to `tracker` (planner: zmp_qp | nlp) instead of the straight line
-  // whenever it holds an active plan: CoM reference, footholds and the plan's safe stop.
-  // The gait timing stays this controller's schedule (plans are made from the same one).
-  void SetPlanTracker(PlanTracker* tracker) { tracker_ = tracker; }
 
  private:
-  void Start(const ControlInput& in);
   void SafeStand(const ControlInput& in, hal::JointCommand& out);
-  // Fills contact_ (and the estimator) from this cycle's sensors, schedule and state.
-  void EstimateContacts(const ControlInput& in);
+  // The report to the contact stage and the state estimator (ControllerContext::support).
+  void ReportSupport(double t_s);
   // The leg stands whatever the schedule says: before the gait starts, and from the plan's
   // stand_from_s on.
   bool Standing(int leg, double t_s) const;
@@ -163,12 +152,11 @@ class LocomotionController final : public Controller {
   LocomotionConfig config_;
   LegKinematics kinematics_;
   SwingController swing_;
-  GaitSchedule schedule_;
+  const GaitSchedule* schedule_ = nullptr;
   FootstepPlanner planner_;
   std::array<LimbStateMachine, kNumLimbs> limbs_;
   std::unique_ptr<StanceStrategy> stance_;
-  PlanTracker* tracker_ = nullptr;
-  ContactEstimator contact_estimator_;
+  const PlanTracker* tracker_ = nullptr;
   std::array<bool, kNumLimbs> contact_{};   // measured contact fed to the limbs and the guard
   FootstepPlan plan_;
   void UpdateGround(double dt);
@@ -177,7 +165,6 @@ class LocomotionController final : public Controller {
   LimbArray3 stance_foot_W_m_{};          // where each foot last stood (sphere centre)
   double start_foot_z_W_m_ = 0.0;          // mean foot-centre height at the start, on the ground
   BodyReference reference_;
-  bool started_ = false;
   bool safe_stand_ = false;
   double last_t_s_ = 0.0;
   JointVector safe_q_ = JointVector::Zero();

@@ -6,31 +6,32 @@
 #include <Eigen/LU>
 
 #include "control/swing_trajectory.h"
+#include "core/check.h"
 #include "core/so3.h"
 #include "mpc/stance_torques.h"
 
 namespace alphred {
 
-MpcStance::MpcStance(const RobotModel& params, const mpc::MpcConfig& config, double rate_hz,
-                     double swing_height_m, double gait_start_s, double expected_solves)
-    : config_(config),
-      dynamics_(params),
-      mpc_(std::make_unique<mpc::Mpc>(config)),
-      input_(std::make_unique<mpc::MpcInput>()),
-      period_s_(1.0 / rate_hz),
-      swing_height_m_(swing_height_m),
-      gait_start_s_(gait_start_s) {
-  timings_.Reserve(static_cast<std::size_t>(expected_solves) + 2);
+MpcStance::MpcStance(const RobotModel& params, const mpc::MpcConfig& config, double rate_hz, double swing_height_m,
+                     const MpcPort& port)
+    : config_(config), dynamics_(params), port_(port), period_s_(1.0 / rate_hz), swing_height_m_(swing_height_m) {
+  ALPHRED_CHECK(port.request != nullptr && port.solution != nullptr, "MpcStance needs the request and solution mailboxes");
+}
+
+void MpcStance::Reset() {
+  next_solve_s_ = -1.0;
+  reset_pending_ = true;
+  cleared_sequence_ = port_.solution->sequence();
 }
 
 bool MpcStance::DesiredContact(int leg, double t_s, const LocomotionState& s, int stage) const {
   if (stage == 0) return s.limb[leg]->output().stance_owned;
-  if (t_s < gait_start_s_ || t_s + 1e-9 >= s.stand_from_s[leg]) return true;
+  if (t_s < s.schedule->start_s() || t_s + 1e-9 >= s.stand_from_s[leg]) return true;
   return prediction_.contact(stage, leg);
 }
 
-void MpcStance::BuildInput(const LocomotionState& s) {
-  mpc::MpcInput& in = *input_;
+void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
+  mpc::MpcInput& in = *input;
   mpc::StateVec x0 = mpc::StateVec::Zero();
   x0.segment<3>(mpc::kTheta) = RollPitchYaw(s.R_WB);
   x0.segment<3>(mpc::kPos) = s.p_WB_m;
@@ -74,7 +75,7 @@ void MpcStance::BuildInput(const LocomotionState& s) {
       const double t_liftoff = standing_now ? s.t_s + std::max(0.0, s.phase[i].time_to_liftoff_s) : s.t_s;
       if (in.contact[k][i]) {
         Vec3 p = s.p_WF_m[i];
-        if (!(standing_now && (t_k < t_liftoff || t_k < gait_start_s_))) {
+        if (!(standing_now && (t_k < t_liftoff || t_k < s.schedule->start_s()))) {
           for (int j = 0; j < steps.num_steps; ++j) {
             if (t_k + 1e-9 >= steps.steps[j].t_touchdown_s) p = steps.steps[j].p_W_m;
           }
@@ -114,18 +115,24 @@ void MpcStance::BuildInput(const LocomotionState& s) {
 
 void MpcStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) {
   if (s.t_s >= next_solve_s_ - 1e-9) {
-    BuildInput(s);
-    mpc_->Solve(*input_, &result_);
-    timings_.Record(result_.formulate_us + result_.solve_us);
-    solved_at_s_ = s.t_s;
+    MpcRequest& request = port_.request->Loan();
+    BuildInput(s, &request.input);
+    request.t_s = s.t_s;
+    request.reset_safety = reset_pending_;
+    reset_pending_ = false;
+    port_.request->Publish(s.t_s);
+    if (port_.trigger) port_.trigger->RequestPosted();
     next_solve_s_ = (next_solve_s_ < 0 ? s.t_s : next_solve_s_) + period_s_;
     if (next_solve_s_ < s.t_s) next_solve_s_ = s.t_s + period_s_;
   }
-  // Play the plan: the forces of the stage that contains now.
-  const int stage = std::clamp(static_cast<int>((s.t_s - solved_at_s_) / config_.dt_s), 0, result_.horizon - 1);
+  // Play the latest solution: the forces of the stage that contains now (none yet: no force).
+  const MpcSolution& solution = port_.solution->Latest();
+  const mpc::MpcResult& result = solution.result;
+  const int stage =
+      std::clamp(static_cast<int>((s.t_s - solution.t_request_s) / config_.dt_s), 0, std::max(result.horizon - 1, 0));
   for (int i = 0; i < kNumLimbs; ++i) {
     if (!s.limb[i]->output().stance_owned) continue;
-    const Vec3& f = result_.has_forces ? result_.f_pred[stage][i] : result_.f_W[i];
+    const Vec3& f = result.has_forces ? result.f_pred[stage][i] : result.f_W[i];
     (*tau_nm)[i] = mpc::StanceJointTorques(dynamics_.kinematics(), i, s.q[i], s.R_WB, f);
   }
 }

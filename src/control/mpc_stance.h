@@ -6,52 +6,57 @@
 // (the limb state machines now, the gait schedule after), footholds (the measured foot for
 // legs standing now, the footstep plan's for later touchdowns), and, with swing dynamics,
 // the predicted swing-leg forces from the planned swing trajectories through the leg
-// dynamics (D (4.26)-(4.28)). Between solves it plays the plan's forces stage by stage.
+// dynamics (D (4.26)-(4.28)), and posts it to the MPC unit (control/mpc_unit.h, its own
+// loop behind a mailbox). Every cycle it plays the latest solution's forces stage by stage.
 #pragma once
 
 #include <memory>
 
+#include <cstdint>
+
 #include "control/locomotion_controller.h"
+#include "control/mpc_messages.h"
 #include "gait/gait_schedule.h"
 #include "model/leg_dynamics.h"
 #include "mpc/mpc_config.h"
 #include "mpc/mpc_problem.h"
-#include "mpc/mpc_solver.h"
 
 namespace alphred {
 
 class MpcStance final : public StanceStrategy {
  public:
-  // `expected_solves` sizes the timing buffer. gait_start_s: all feet stand before it.
-  MpcStance(const RobotModel& params, const mpc::MpcConfig& config, double rate_hz,
-            double swing_height_m, double gait_start_s, double expected_solves);
+  // Requests at rate_hz through `port` (request and solution mailboxes, both required).
+  MpcStance(const RobotModel& params, const mpc::MpcConfig& config, double rate_hz, double swing_height_m,
+            const MpcPort& port);
 
   const char* name() const override { return "mpc"; }
   void Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* tau_nm) override;
-  int solver_failures() const override { return static_cast<int>(result_.total_failures); }
-  const TimingBuffer* solve_timings() const override { return &timings_; }
-  bool wants_safe_stand() const override { return result_.safety == mpc::SafetyState::kSafeStand; }
+  int solver_failures() const override { return static_cast<int>(last_result().total_failures); }
+  const TimingBuffer* solve_timings() const override { return port_.timings; }
+  bool wants_safe_stand() const override {
+    return port_.solution->sequence() > cleared_sequence_ && last_result().safety == mpc::SafetyState::kSafeStand;
+  }
+  // Leaves a safe stand: the next request clears the solver's latch, a solution from before
+  // no longer counts, and the next cycle requests at once.
+  void Reset() override;
 
   // The last input handed to the MPC (for recording benchmark inputs).
-  const mpc::MpcInput& last_input() const { return *input_; }
-  const mpc::MpcResult& last_result() const { return result_; }
+  const mpc::MpcInput& last_input() const { return port_.request->Latest().input; }
+  const mpc::MpcResult& last_result() const { return port_.solution->Latest().result; }
 
  private:
-  void BuildInput(const LocomotionState& s);
+  void BuildInput(const LocomotionState& s, mpc::MpcInput* input);
   bool DesiredContact(int leg, double t_s, const LocomotionState& s, int stage) const;
 
   mpc::MpcConfig config_;
   LegDynamics dynamics_;
-  std::unique_ptr<mpc::Mpc> mpc_;
-  std::unique_ptr<mpc::MpcInput> input_;
-  mpc::MpcResult result_;
+  MpcPort port_;
   GaitPrediction prediction_;
-  TimingBuffer timings_;
   double period_s_;
   double swing_height_m_;
-  double gait_start_s_;
   double next_solve_s_ = -1.0;
-  double solved_at_s_ = 0.0;
+  bool reset_pending_ = false;
+  std::uint64_t cleared_sequence_ = 0;
 };
 
 }  // namespace alphred

@@ -26,19 +26,21 @@ StandController::StandController(const RobotModel& params, const std::string& mo
       config_(config),
       pose_(params.ModePoseByName(mode)) {}
 
-void StandController::Update(const ControlInput& in, hal::JointCommand& out) {
-  RememberSwitches(*in.sensors);
+void StandController::Activate(const ControlInput& in) {
   const hal::SensorFrame& s = *in.sensors;
   const BodyState& x = *in.state;
-  if (!started_) {
-    for (int i = 0; i < kNumLimbs; ++i)
-      start_foot_B_m_[i] = kinematics_.FootPosition(i, s.q_rad.segment<3>(3 * i));
-    t_start_s_ = in.t_s;
-    start_height_m_ = x.p_WB_m.z();
-    start_xy_W_m_ = x.p_WB_m.head<2>();
-    start_yaw_rad_ = YawOf(x.q_WB.toRotationMatrix());
-    started_ = true;
-  }
+  for (int i = 0; i < kNumLimbs; ++i) start_foot_B_m_[i] = kinematics_.FootPosition(i, s.q_rad.segment<3>(3 * i));
+  t_start_s_ = in.t_s;
+  start_height_m_ = x.p_WB_m.z();
+  start_xy_W_m_ = x.p_WB_m.head<2>();
+  start_yaw_rad_ = YawOf(x.q_WB.toRotationMatrix());
+  active_ = true;
+}
+
+ControlStatus StandController::Update(const ControlInput& in, hal::JointCommand& out) {
+  if (!active_) return ControlStatus::kInactive;
+  const hal::SensorFrame& s = *in.sensors;
+  const BodyState& x = *in.state;
   const double ramp = CosineRamp((in.t_s - t_start_s_) / config_.rise_time_s);
 
   int n_stance = 0;
@@ -70,6 +72,7 @@ void StandController::Update(const ControlInput& in, hal::JointCommand& out) {
   reference_.rpy_rad = Vec3(0, 0, start_yaw_rad_);
   reference_.v_WB_mps.setZero();
   reference_.w_B_radps.setZero();
+  return ControlStatus::kRunning;
 }
 
 }  // namespace alphred

@@ -29,8 +29,10 @@ class StandController final : public Controller {
   StandController(const RobotModel& params, const std::string& mode, const StandConfig& config = {});
 
   const char* name() const override { return "stand"; }
-  // The first call latches the measured foot positions as the start of the rise.
-  void Update(const ControlInput& in, hal::JointCommand& out) override;
+  // Latches the measured foot positions as the start of the rise.
+  void Activate(const ControlInput& in) override;
+  void Reset() override { active_ = false; }
+  ControlStatus Update(const ControlInput& in, hal::JointCommand& out) override;
   const BodyReference& reference() const override { return reference_; }
 
  private:
@@ -41,7 +43,6 @@ class StandController final : public Controller {
   ModePose pose_;
   LimbArray3 start_foot_B_m_{};
   double t_start_s_ = 0.0;
-  bool started_ = false;
   double start_height_m_ = 0.0;
   Vec2 start_xy_W_m_ = Vec2::Zero();
   double start_yaw_rad_ = 0.0;

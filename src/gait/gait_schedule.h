@@ -94,6 +94,8 @@ class GaitSchedule {
   double stance_s() const { return stance_s_; }
   double swing_s() const { return swing_s_; }
   double period_s() const { return stance_s_ + swing_s_; }
+  // The phase origin: every leg's cycle phase is -o_i then (the gait starts).
+  double start_s() const { return t_start_s_; }
   // beta = T_stance / T (1 for stand).
   double duty_factor() const;
   const std::array<double, kNumLimbs>& offsets() const { return offsets_; }

@@ -17,8 +17,6 @@ Vec2 Rot(double yaw, const Vec2& v) {
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
 }
 
-GaitType GaitOf(const Scenario& s) { return ParseGaitType(ToString(s.gait.name)); }
-
 constexpr int kAdjustedSteps = 2;              // per foot, D (3.24)
 constexpr double kReachFraction = 0.9;         // of the leg's length (docs/perception.md)
 constexpr double kRestBeforeReplanS = 0.2;     // after a safe stop, before planning again
@@ -43,13 +41,14 @@ double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 }  // namespace
 
 PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-                           double gait_start_s, PlanTracker* tracker)
+                           const GaitSchedule& schedule, const PlanTracker& tracker, PlanSink& sink)
     : scenario_(scenario),
       params_(params),
       kinematics_(params),
-      gait_start_s_(gait_start_s),
-      schedule_(GaitOf(scenario), scenario.gait.stance_s, scenario.gait.swing_s, gait_start_s),
+      schedule_(schedule),
+      gait_start_s_(schedule.start_s()),
       tracker_(tracker),
+      sink_(sink),
       map_(perception::ElevationMapConfig{}),
       adjuster_(perception::MakeFootholdAdjusterConfig(params), map_.resolution_m()) {
   const ModePose& pose = params.ModePoseByName(mode);
@@ -80,9 +79,8 @@ Vec2 PlanningLoop::CommandInP(const BodyState& x, const VelocityCommand& cmd) co
 
 void PlanningLoop::Step(double t_s, const BodyState& x, const hal::SensorFrame& sensors,
                         const hal::DepthImage* image, const VelocityCommand& command_B) {
-  // The plan due now becomes current before the next one is scheduled behind it (the
-  // controller advances the same way in this tick).
-  tracker_->Advance(t_s);
+  // The plan due now became current before this step (the behaviour layer advanced the
+  // tracker), so the next one is scheduled behind it.
   // A new depth frame: into the map, seen from the estimated pose (docs/perception.md).
   if (image != nullptr && image->t_s >= 0.0 && image->sequence != last_frame_) {
     last_frame_ = image->sequence;
@@ -162,8 +160,8 @@ void PlanningLoop::PlanNext(double t_s, const BodyState& x, const VelocityComman
   // (the 0.06 m/s^2 of gravity a 6 mrad tilt estimate puts sideways; docs/planning.md) walked
   // the robot off its plans until it fell. With the error in the initial state, each plan's CoM
   // path (and the NLP's free footholds) bring the robot back.
-  if (tracker_->active()) {
-    const PlanReference r = tracker_->Sample(t_s);
+  if (tracker_.active()) {
+    const PlanReference r = tracker_.Sample(t_s);
     next.r0_P_m += kPlanErrorGain * Rot(-yaw_W_, (x.p_WB_m - r.p_W_m).head<2>());
     next.v0_P_mps += kPlanErrorGain * Rot(-yaw_W_, (x.v_WB_mps - r.v_W_mps).head<2>());
   }
@@ -278,7 +276,7 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
     }
   }
   if (!rec.used) return false;
-  tracker_->Schedule(solved_, origin_W, yaw_W_, t_start_s, rec.index);
+  sink_.Schedule(solved_, origin_W, yaw_W_, t_start_s, rec.index);
   spec_ = spec;
   plan_ = solved_;
   origin_W_ = origin_W;

@@ -56,10 +56,12 @@ struct RecordedPlanProblem {
 
 class PlanningLoop {
  public:
-  // `gait_start_s`: the controller's schedule origin (LocomotionConfig::gait_start_s);
+  // `schedule`: the behaviour layer's contact schedule, the one the controllers run (so
+  // liftoff and touchdown times agree); `tracker`: the plan being executed, which the
+  // behaviour layer advances (before each Step()); new plans go to `sink`.
   // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j).
   PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-               double gait_start_s, PlanTracker* tracker);
+               const GaitSchedule& schedule, const PlanTracker& tracker, PlanSink& sink);
   ~PlanningLoop();
 
   // One planning cycle at simulated time t_s. `image` may be nullptr (no camera: nominal
@@ -90,10 +92,11 @@ class PlanningLoop {
   Scenario scenario_;
   RobotModel params_;
   LegKinematics kinematics_;
+  const GaitSchedule& schedule_;
   double gait_start_s_;
   double base_height_m_, foot_radius_m_, reach_m_;
-  GaitSchedule schedule_;
-  PlanTracker* tracker_;
+  const PlanTracker& tracker_;
+  PlanSink& sink_;
   perception::ElevationMap map_;
   perception::FootholdAdjuster adjuster_;
   std::unique_ptr<plan::ZmpQpPlanner> qp_;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "control/control_command.h"
 #include "control/pd_stance.h"
 #include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
@@ -15,7 +16,7 @@
 
 namespace alphred {
 
-enum class Mode { kOmni, kDynamic, kCaster, kTripod, kBiped, kPronk };
+using Mode = LocomotionMode;   // control/control_command.h, one enum for the scenario and the commands
 enum class GaitName { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyingTrot };
 enum class ControllerKind { kStand, kMpc, kPd };
 enum class PdOutput { kPosition, kTorque };

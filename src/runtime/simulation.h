@@ -1,8 +1,13 @@
-// Simulation: one scenario wired end to end — the MuJoCo robot behind the HAL, the state
-// estimator, the controller and the scoring — advanced one HAL tick at a time in simulated
-// time with every loop at its own rate (DESIGN.md "Rates"). Construction loads and allocates
-// everything; Tick() allocates nothing, except the planning loop (planner: zmp_qp | nlp) when
-// it makes a plan, once per gait period, outside the control cycle.
+// Simulation: one scenario in MuJoCo, composed of the parts that each do one thing:
+//   sim::MujocoRobot   the HAL (hal::RobotInterface) over the physics;
+//   ScenarioTimeline   the command source (runtime/command_source.h);
+//   Stack              estimator, behaviour, controllers, MPC and planner (runtime/stack.h);
+//   LockstepDriver     the simulated clock and the loops' rates (runtime/lockstep_driver.h);
+//   LogWriter          log.csv rows (runtime/log_writer.h);
+//   Scorer             summary.json's metrics (eval/scorer.h).
+// Construction loads and allocates everything; Tick() allocates nothing, except the planning
+// loop (planner: zmp_qp | nlp) when it makes a plan, once per gait period, outside the
+// control cycle.
 #pragma once
 
 #include <memory>
@@ -12,25 +17,28 @@
 #include "control/controller.h"
 #include "core/timing_buffer.h"
 #include "estimate/state_estimator.h"
+#include "eval/scorer.h"
 #include "model/robot_model.h"
-#include "runtime/estimation_metrics.h"
+#include "runtime/command_source.h"
+#include "runtime/lockstep_driver.h"
 #include "runtime/log_buffer.h"
+#include "runtime/log_writer.h"
 #include "runtime/plan_record.h"
 #include "runtime/planning_loop.h"
-#include "runtime/rate_divider.h"
-#include "runtime/run_metrics.h"
 #include "runtime/scenario.h"
+#include "runtime/stack.h"
 #include "sim/mujoco_robot.h"
 
 namespace alphred {
 
 using LoopTimings = TimingBuffer;
 
-class Simulation {
+class Simulation final : private TickObserver {
  public:
   explicit Simulation(const Scenario& scenario);
+  ~Simulation() override;
 
-  // One HAL tick: due loops run (estimator, controller, log), then the HAL steps.
+  // One HAL tick (LockstepDriver::Tick), with the log row and the score.
   void Tick();
   bool Done() const;             // duration reached, or 1 s after a fall
   double time_s() const { return robot_->sensors().t_s; }
@@ -39,21 +47,23 @@ class Simulation {
   const RobotModel& params() const { return params_; }
   sim::MujocoRobot& robot() { return *robot_; }
   const sim::MujocoRobot& robot_const() const { return *robot_; }
-  const Controller& controller() const { return *controller_; }
-  const LogBuffer& log() const { return log_; }
-  const LoopTimings& controller_timings() const { return ctrl_timing_; }
-  const LoopTimings& estimator_timings() const { return est_timing_; }
-  double controller_rate_hz() const { return controller_rate_hz_; }
-  const hal::JointCommand& last_command() const { return command_; }   // what went to the HAL last
-  RunMetrics metrics() const { return metrics_.Finish(); }
-  EstimationMetrics estimation_metrics() const { return est_metrics_.Finish(); }
-  const StateEstimator& estimator() const { return *estimator_; }
+  const Stack& stack() const { return *stack_; }
+  const Controller& controller() const { return stack_->controller(); }
+  const LogBuffer& log() const { return log_.log(); }
+  const LoopTimings& controller_timings() const { return stack_->controller_timings(); }
+  const LoopTimings& estimator_timings() const { return stack_->estimator_timings(); }
+  double controller_rate_hz() const { return stack_->controller_rate_hz(); }
+  const hal::JointCommand& last_command() const { return stack_->joint_command(); }   // what went to the HAL last
+  RunMetrics metrics() const { return scorer_.run(); }
+  EstimationMetrics estimation_metrics() const { return scorer_.estimation(); }
+  const StateEstimator& estimator() const { return stack_->estimator(); }
   // The trajectory planner's loop (planner: zmp_qp | nlp), nullptr on the straight line.
-  const PlanningLoop* planning() const { return planning_.get(); }
+  const PlanningLoop* planning() const { return stack_->planning(); }
   // Records every problem the planner solves from now on (bench plan); false without one.
   bool RecordPlanProblems(std::vector<RecordedPlanProblem>* sink) {
-    if (!planning_) return false;
-    planning_->RecordProblems(sink);
+    PlanningLoop* p = stack_->planning();
+    if (!p) return false;
+    p->RecordProblems(sink);
     return true;
   }
   // Every plan made, in order (empty on the straight line).
@@ -62,28 +72,18 @@ class Simulation {
   bool WriteTimingCsv(const std::string& path) const;
 
  private:
-  void UpdateEstimator();
-  void LogRow();
-  VelocityCommand CommandAt(double t) const;
+  void OnEstimated() override;
+  void OnLogDue() override;
+  void OnStepped() override;
 
   Scenario scenario_;
   RobotModel params_;
   std::unique_ptr<sim::MujocoRobot> robot_;
-  std::unique_ptr<StateEstimator> estimator_;
-  std::unique_ptr<PlanTracker> plan_tracker_;   // before controller_, which reads it
-  std::unique_ptr<Controller> controller_;
-  std::unique_ptr<PlanningLoop> planning_;
-  double controller_rate_hz_ = 700.0;
-  RateDivider estimator_div_, controller_div_, log_div_, planner_div_;
-  hal::JointCommand command_;
-  VelocityCommand velocity_command_;
-  std::size_t next_command_ = 0;
-  MetricsAccumulator metrics_;
-  EstimationAccumulator est_metrics_;
-  LogBuffer log_;
-  LoopTimings ctrl_timing_, est_timing_;
-  std::vector<float> ctrl_timing_t_;
-  long tick_ = 0;
+  ScenarioTimeline timeline_;
+  std::unique_ptr<Stack> stack_;
+  LockstepDriver driver_;
+  LogWriter log_;
+  Scorer scorer_;
 };
 
 }  // namespace alphred

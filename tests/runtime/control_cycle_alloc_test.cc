@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "../testing/allocation_counter.h"
+#include "../testing/still_robot.h"
+#include "core/mailbox.h"
+#include "runtime/lockstep_driver.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
+#include "runtime/stack.h"
 
 #include <memory>
 
@@ -118,6 +122,50 @@ TEST(ControlCycle, TrackingAPlanAllocatesNothingBetweenPlans) {
   EXPECT_EQ(sim.plan_records().size(), plans);
   EXPECT_GE(plans, 3u);
   EXPECT_FALSE(sim.metrics().fell);
+}
+
+TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
+  // The stack's units alone (commands, estimator, behaviour, contact stage, controller, the
+  // MPC unit through its mailboxes, HAL write and step) on a fake HAL, no simulator.
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  s.estimator = EstimatorKind::kGroundTruth;
+  const RobotModel params = LoadRobotModel(s.robot_dir);
+  testing::StillRobot robot(params, ModePoseName(s.mode));
+  robot.recording = false;
+  ScenarioTimeline timeline(s.commands);
+  Stack stack(s, params, robot, timeline);
+  LockstepRates rates;
+  rates.estimator_hz = s.estimator_rate_hz;
+  rates.controller_hz = stack.controller_rate_hz();
+  LockstepDriver driver(stack, robot.tick_s(), rates);
+  for (int k = 0; k < 100; ++k) driver.Tick(nullptr);
+  const std::size_t solves = stack.mpc()->timings().count;
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 1000; ++k) driver.Tick(nullptr);
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(stack.mpc()->timings().count, solves + 200);   // the MPC unit ran in the window
+  EXPECT_EQ(robot.writes, 770);                             // 1100 ticks at 700 Hz
+}
+
+TEST(ControlCycle, MailboxesAllocateNothing) {
+  auto box = std::make_unique<Mailbox<mpc::MpcInput>>();
+  auto value = std::make_unique<mpc::MpcInput>();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    box->Write(*value, 0.1);
+    box->Loan().x0[0] = 1.0;
+    box->Publish(0.2);
+    EXPECT_TRUE(box->Read(value.get()));
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(box->sequence(), 2u);
+  EXPECT_EQ(value->x0[0], 1.0);
 }
 
 TEST(ControlCycle, CounterSeesAllocations) {

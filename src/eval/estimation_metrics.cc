@@ -1,4 +1,4 @@
-#include "runtime/estimation_metrics.h"
+#include "eval/estimation_metrics.h"
 
 #include <cmath>
 #include <limits>

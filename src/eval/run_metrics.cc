@@ -1,5 +1,5 @@
 #include "core/so3.h"
-#include "runtime/run_metrics.h"
+#include "eval/run_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,33 @@
+#include "behavior/behavior.h"
+
+#include <limits>
+
+namespace alphred {
+
+Behavior::Behavior(const BehaviorConfig& config)
+    : config_(config),
+      schedule_(config.gait, config.stance_s, config.swing_s, config.gait_start_s),
+      tracker_(config.plans ? std::make_unique<PlanTracker>() : nullptr) {}
+
+void Behavior::Schedule(const plan::ComPlan& plan, const Vec2& origin_W_m, double yaw_W_rad, double t_start_s,
+                        int index) {
+  tracker_->Schedule(plan, origin_W_m, yaw_W_rad, t_start_s, index);
+}
+
+void Behavior::Expect(double t_s, ContactExpectation* out) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool planned = tracker_ && tracker_->active();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    FootExpectation& f = out->feet[i];
+    const double stand_from_s = planned ? tracker_->StandFrom_s(i) : kInf;
+    const bool standing = t_s < schedule_.start_s() || t_s + 1e-9 >= stand_from_s;
+    const LegPhase phase = schedule_.Phase(i, t_s);
+    f.scheduled_stance = standing || phase.in_stance;
+    f.elapsed_s = standing ? kInf : phase.elapsed_s;
+    f.remaining_s = standing ? kInf : phase.remaining_s;
+    f.ground_from_plan = planned;
+    f.ground_z_W_m = planned ? tracker_->FootholdZ(t_s, i) - config_.foot_radius_m : 0.0;
+  }
+}
+
+}  // namespace alphred

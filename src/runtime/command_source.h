@@ -1,0 +1,40 @@
+// Where the stack's user commands come from: the scenario timeline here, teleop over TCP in
+// the runtime issue. Poll(t) returns the command in force at simulated (or wall) time t;
+// times passed are non-decreasing. No allocation, no throw.
+#pragma once
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "control/control_command.h"
+#include "runtime/scenario.h"
+
+namespace alphred {
+
+class CommandSource {
+ public:
+  virtual ~CommandSource() = default;
+  virtual const ControlCommand& Poll(double t_s) = 0;
+};
+
+// The scenario's `commands:`: piecewise constant, each entry held from its t until the next
+// (an entry is due once t reaches its time within 1e-12 s).
+class ScenarioTimeline final : public CommandSource {
+ public:
+  explicit ScenarioTimeline(std::vector<Command> commands) : commands_(std::move(commands)) {}
+  const ControlCommand& Poll(double t_s) override {
+    while (next_ < commands_.size() && commands_[next_].t_s <= t_s + 1e-12) {
+      const Command& c = commands_[next_++];
+      current_.velocity = {c.vx_mps, c.vy_mps, c.yaw_rate_radps};
+    }
+    return current_;
+  }
+
+ private:
+  std::vector<Command> commands_;
+  std::size_t next_ = 0;
+  ControlCommand current_;
+};
+
+}  // namespace alphred

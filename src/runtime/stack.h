@@ -1,0 +1,117 @@
+// Stack: the robot-agnostic control stack of one scenario wired over hal::RobotInterface and
+// a CommandSource: state estimator, contact stage, behaviour layer (contact schedule, plan),
+// controller, MPC unit, trajectory planner. It knows no simulator: a fake HAL drives it as
+// well as MuJoCo does (tests/runtime/stack_fake_hal_test.cc).
+//
+// Each loop is a unit with its own Step, exchanging fixed-size messages through mailboxes
+// (core/mailbox.h: one writer, latest value):
+//   HAL        writes the latest joint command, steps; publishes the sensor frame.
+//   commands   the command in force                               -> command
+//   estimator  sensors, contact report + support                  -> estimate
+//   planner    estimate, sensors, depth image, command            -> plans (behaviour's PlanSink)
+//   controller behaviour (schedule, plan) -> contact stage -> controller -> joint command;
+//              the controller's support report -> support
+//   MPC        request -> solution (control/mpc_unit.h), posted by the controller at the
+//              MPC rate; in lockstep solved as it is posted (MpcTrigger).
+// The order and the rates are the driver's (runtime/lockstep_driver.h). Construction
+// allocates everything; the units allocate nothing, except the planner when it makes a plan.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "behavior/behavior.h"
+#include "control/controller.h"
+#include "control/mpc_messages.h"
+#include "control/mpc_unit.h"
+#include "core/mailbox.h"
+#include "core/timing_buffer.h"
+#include "estimate/contact_stage.h"
+#include "estimate/state_estimator.h"
+#include "hal/robot_interface.h"
+#include "model/robot_model.h"
+#include "runtime/command_source.h"
+#include "runtime/planning_loop.h"
+#include "runtime/scenario.h"
+
+namespace alphred {
+
+// The mode's stance pose name (kModePoseNames) of a locomotion mode.
+const char* ModePoseName(Mode mode);
+
+class Stack {
+ public:
+  // Builds every unit from the scenario (ConfigError on what cannot run) and runs the
+  // estimator once on the first readings, so that the stack starts from a consistent state.
+  Stack(const Scenario& scenario, const RobotModel& params, hal::RobotInterface& robot, CommandSource& commands);
+  ~Stack();
+  Stack(const Stack&) = delete;
+  Stack& operator=(const Stack&) = delete;
+
+  // The units. t_s: the latest sensor frame's time.
+  void StepCommands(double t_s);
+  void StepEstimator();
+  void StepPlanner(double t_s);      // no-op without a trajectory planner
+  void StepController(double t_s);
+  void StepHalWrite();               // the latest joint command to the HAL, if new
+  void StepHal();                    // one HAL tick; publishes the new sensor frame
+
+  bool has_planner() const { return planning_ != nullptr; }
+  double controller_rate_hz() const { return controller_rate_hz_; }
+  double time_s() const { return sensors_.Latest().t_s; }
+
+  const hal::RobotInterface& robot() const { return robot_; }
+  const hal::SensorFrame& sensors() const { return sensors_.Latest(); }
+  const ControlCommand& command() const { return command_.Latest(); }
+  const StateEstimator& estimator() const { return *estimator_; }
+  const BodyState& estimate() const { return estimate_.Latest(); }
+  const Controller& controller() const { return *controller_; }
+  ControlStatus controller_status() const { return status_; }
+  const Behavior& behavior() const { return behavior_; }
+  const PlanningLoop* planning() const { return planning_.get(); }
+  PlanningLoop* planning() { return planning_.get(); }
+  const MpcUnit* mpc() const { return mpc_.get(); }
+  const ContactReport& contacts() const { return contacts_.Latest(); }
+  // What went to the HAL last.
+  const hal::JointCommand& joint_command() const { return joint_command_.Latest(); }
+  // The contact probabilities the estimator anchors feet with now (switches before any report).
+  std::array<double, kNumLimbs> AnchorProbabilities() const;
+
+  // Wall-clock time of each controller cycle (contact stage, controller, MPC when it solves)
+  // with its simulated time, and of each estimator update.
+  const TimingBuffer& controller_timings() const { return ctrl_timing_; }
+  const std::vector<float>& controller_timing_t() const { return ctrl_timing_t_; }
+  const TimingBuffer& estimator_timings() const { return est_timing_; }
+
+ private:
+  void UpdateEstimator();
+
+  hal::RobotInterface& robot_;
+  CommandSource& commands_;
+  double controller_rate_hz_;
+  Behavior behavior_;
+  std::unique_ptr<StateEstimator> estimator_;
+  ContactStage contact_stage_;
+  // MPC link (controller: mpc), before the controller that posts to it.
+  Mailbox<MpcRequest> mpc_request_;
+  Mailbox<MpcSolution> mpc_solution_;
+  std::unique_ptr<MpcUnit> mpc_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<PlanningLoop> planning_;
+
+  Mailbox<hal::SensorFrame> sensors_;
+  Mailbox<ControlCommand> command_;
+  Mailbox<BodyState> estimate_;
+  Mailbox<ContactReport> contacts_;
+  Mailbox<SupportState> support_;
+  Mailbox<hal::JointCommand> joint_command_;
+  std::uint64_t written_command_ = 0;
+  ContactExpectation expectation_;
+  ControlStatus status_ = ControlStatus::kInactive;
+
+  TimingBuffer ctrl_timing_, est_timing_;
+  std::vector<float> ctrl_timing_t_;
+};
+
+}  // namespace alphred
