@@ -9,9 +9,14 @@ Behavior::Behavior(const BehaviorConfig& config)
       schedule_(config.gait, config.stance_s, config.swing_s, config.gait_start_s),
       tracker_(config.plans ? std::make_unique<PlanTracker>() : nullptr) {}
 
-void Behavior::Schedule(const plan::ComPlan& plan, const Vec2& origin_W_m, double yaw_W_rad, double t_start_s,
-                        int index) {
-  tracker_->Schedule(plan, origin_W_m, yaw_W_rad, t_start_s, index);
+void Behavior::AdvancePlan(double t_s) {
+  if (!tracker_) return;
+  if (inbox_.sequence() != taken_) {
+    const WorldPlan& w = inbox_.Latest();
+    tracker_->Schedule(w.plan, w.origin_W_m, w.yaw_W_rad, w.t_start_s, w.index);
+    taken_ = inbox_.sequence();
+  }
+  tracker_->Advance(t_s);
 }
 
 void Behavior::Expect(double t_s, ContactExpectation* out) const {

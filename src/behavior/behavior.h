@@ -3,8 +3,9 @@
 //   - the contact schedule (D 3.1): the one GaitSchedule the planner, the controllers and the
 //     contact stage read (before, the controller and the planner each built their own from
 //     the same numbers and a default-constructed start time);
-//   - the plan being executed (planner: zmp_qp | nlp): the planner hands plans over here
-//     (PlanSink), the controllers read them; only this layer advances the tracker.
+//   - the plan being executed (planner: zmp_qp | nlp): the planner publishes each new plan
+//     to plan_inbox() (a mailbox: WorldPlan is fixed size); this layer takes it over into
+//     the tracker and advances the tracker; the planner and the controllers only read it.
 // Each control cycle it also writes what the schedule and the plan expect of each foot, the
 // contact stage's prior (ContactExpectation). The mode machine and tasks (the modes and
 // manipulation issues) grow here. Nothing here allocates after construction.
@@ -12,7 +13,10 @@
 
 #include <memory>
 
+#include <cstdint>
+
 #include "control/plan_tracker.h"
+#include "core/mailbox.h"
 #include "estimate/contact_stage.h"
 #include "gait/gait_schedule.h"
 
@@ -27,7 +31,7 @@ struct BehaviorConfig {
   double foot_radius_m = 0.0;    // plan footholds are foot-sphere centres; the ground is below
 };
 
-class Behavior final : public PlanSink {
+class Behavior {
  public:
   explicit Behavior(const BehaviorConfig& config);
 
@@ -35,12 +39,12 @@ class Behavior final : public PlanSink {
   // The plan being executed; nullptr without a trajectory planner.
   const PlanTracker* plan() const { return tracker_.get(); }
 
-  // The pending plan becomes current once t_s reaches its start (PlanTracker::Advance).
-  void AdvancePlan(double t_s) {
-    if (tracker_) tracker_->Advance(t_s);
-  }
-  void Schedule(const plan::ComPlan& plan, const Vec2& origin_W_m, double yaw_W_rad, double t_start_s,
-                int index) override;
+  // Where the planner publishes new plans (nullptr without a trajectory planner).
+  Mailbox<WorldPlan>* plan_inbox() { return tracker_ ? &inbox_ : nullptr; }
+  // Takes a newly published plan over as the pending one (it replaces a pending plan not
+  // started yet), then the pending plan becomes current once t_s reaches its start
+  // (PlanTracker::Schedule, Advance). Run before each reader of the plan.
+  void AdvancePlan(double t_s);
 
   // What the schedule and the plan expect of each foot at t_s: every foot stands until the
   // gait starts and after its last planned step; with a plan, the terrain under its foothold.
@@ -50,6 +54,8 @@ class Behavior final : public PlanSink {
   BehaviorConfig config_;
   GaitSchedule schedule_;
   std::unique_ptr<PlanTracker> tracker_;
+  Mailbox<WorldPlan> inbox_;
+  std::uint64_t taken_ = 0;   // the inbox's last message taken over
 };
 
 }  // namespace alphred

@@ -32,16 +32,6 @@ struct PlanReference {
   Vec3 v_W_mps = Vec3::Zero();
 };
 
-// Where a planner hands its plans over: the behaviour layer, which owns the one tracker and
-// advances it; the planner and the controllers only read the tracker.
-class PlanSink {
- public:
-  virtual ~PlanSink() = default;
-  // As PlanTracker::Schedule.
-  virtual void Schedule(const plan::ComPlan& plan, const Vec2& origin_W_m, double yaw_W_rad, double t_start_s,
-                        int index) = 0;
-};
-
 class PlanTracker {
  public:
   // Planning side: `plan` (in its frame P) is executed from t_start_s on; it replaces a

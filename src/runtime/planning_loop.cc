@@ -41,14 +41,14 @@ double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 }  // namespace
 
 PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-                           const GaitSchedule& schedule, const PlanTracker& tracker, PlanSink& sink)
+                           const GaitSchedule& schedule, const PlanTracker& tracker, Mailbox<WorldPlan>& plans)
     : scenario_(scenario),
       params_(params),
       kinematics_(params),
       schedule_(schedule),
       gait_start_s_(schedule.start_s()),
       tracker_(tracker),
-      sink_(sink),
+      plans_(plans),
       map_(perception::ElevationMapConfig{}),
       adjuster_(perception::MakeFootholdAdjusterConfig(params), map_.resolution_m()) {
   const ModePose& pose = params.ModePoseByName(mode);
@@ -276,7 +276,13 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
     }
   }
   if (!rec.used) return false;
-  sink_.Schedule(solved_, origin_W, yaw_W_, t_start_s, rec.index);
+  WorldPlan& handover = plans_.Loan();
+  handover.plan = solved_;
+  handover.origin_W_m = origin_W;
+  handover.yaw_W_rad = yaw_W_;
+  handover.t_start_s = t_start_s;
+  handover.index = rec.index;
+  plans_.Publish(t_s);
   spec_ = spec;
   plan_ = solved_;
   origin_W_ = origin_W;

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "control/plan_tracker.h"
+#include "core/mailbox.h"
 #include "estimate/body_state.h"
 #include "gait/gait_schedule.h"
 #include "hal/depth_image.h"
@@ -58,10 +59,10 @@ class PlanningLoop {
  public:
   // `schedule`: the behaviour layer's contact schedule, the one the controllers run (so
   // liftoff and touchdown times agree); `tracker`: the plan being executed, which the
-  // behaviour layer advances (before each Step()); new plans go to `sink`.
+  // behaviour layer advances (before each Step()); new plans are published to `plans`.
   // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j).
   PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-               const GaitSchedule& schedule, const PlanTracker& tracker, PlanSink& sink);
+               const GaitSchedule& schedule, const PlanTracker& tracker, Mailbox<WorldPlan>& plans);
   ~PlanningLoop();
 
   // One planning cycle at simulated time t_s. `image` may be nullptr (no camera: nominal
@@ -96,7 +97,7 @@ class PlanningLoop {
   double gait_start_s_;
   double base_height_m_, foot_radius_m_, reach_m_;
   const PlanTracker& tracker_;
-  PlanSink& sink_;
+  Mailbox<WorldPlan>& plans_;
   perception::ElevationMap map_;
   perception::FootholdAdjuster adjuster_;
   std::unique_ptr<plan::ZmpQpPlanner> qp_;

@@ -8,7 +8,7 @@
 //   HAL        writes the latest joint command, steps; publishes the sensor frame.
 //   commands   the command in force                               -> command
 //   estimator  sensors, contact report + support                  -> estimate
-//   planner    estimate, sensors, depth image, command            -> plans (behaviour's PlanSink)
+//   planner    estimate, sensors, depth image, command            -> plan (behaviour's inbox)
 //   controller behaviour (schedule, plan) -> contact stage -> controller -> joint command;
 //              the controller's support report -> support
 //   MPC        request -> solution (control/mpc_unit.h), posted by the controller at the

@@ -133,7 +133,8 @@ TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
   testing::StillRobot robot(params, ModePoseName(s.mode));
   robot.recording = false;
   ScenarioTimeline timeline(s.commands);
-  Stack stack(s, params, robot, timeline);
+  auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
+  Stack& stack = *stack_owner;
   LockstepRates rates;
   rates.estimator_hz = s.estimator_rate_hz;
   rates.controller_hz = stack.controller_rate_hz();

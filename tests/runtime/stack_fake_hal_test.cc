@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include <Eigen/LU>
@@ -51,7 +52,8 @@ TEST(StackOnAFakeHal, StandControllerCommandsMatchTheirClosedForm) {
   const std::string mode = ModePoseName(s.mode);
   StillRobot robot(params, mode);
   ScenarioTimeline timeline(s.commands);
-  Stack stack(s, params, robot, timeline);
+  auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
+  Stack& stack = *stack_owner;
   LockstepDriver driver(stack, robot.tick_s(), RatesOf(s, stack));
   constexpr int kTicks = 1000;
   for (int k = 0; k < kTicks; ++k) driver.Tick(nullptr);
@@ -105,7 +107,8 @@ TEST(StackOnAFakeHal, MpcTrotRunsItsMpcUnitAtItsRateAndSendsFiniteCommands) {
   const RobotModel params = LoadRobotModel(s.robot_dir);
   StillRobot robot(params, ModePoseName(s.mode));
   ScenarioTimeline timeline(s.commands);
-  Stack stack(s, params, robot, timeline);
+  auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
+  Stack& stack = *stack_owner;
   LockstepDriver driver(stack, robot.tick_s(), RatesOf(s, stack));
   // The first 0.25 s: every foot stands (the gait starts at 0.3 s).
   constexpr int kTicks = 250;
