@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "control/plan_tracker.h"
+#include "core/mailbox.h"
 #include "estimate/body_state.h"
 #include "gait/gait_schedule.h"
 #include "hal/depth_image.h"
@@ -56,10 +57,12 @@ struct RecordedPlanProblem {
 
 class PlanningLoop {
  public:
-  // `gait_start_s`: the controller's schedule origin (LocomotionConfig::gait_start_s);
+  // `schedule`: the behaviour layer's contact schedule, the one the controllers run (so
+  // liftoff and touchdown times agree); `tracker`: the plan being executed, which the
+  // behaviour layer advances (before each Step()); new plans are published to `plans`.
   // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j).
   PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-               double gait_start_s, PlanTracker* tracker);
+               const GaitSchedule& schedule, const PlanTracker& tracker, Mailbox<WorldPlan>& plans);
   ~PlanningLoop();
 
   // One planning cycle at simulated time t_s. `image` may be nullptr (no camera: nominal
@@ -90,10 +93,11 @@ class PlanningLoop {
   Scenario scenario_;
   const RobotModel& params_;   // shared, immutable; outlives this
   const LegKinematics& kinematics_;   // the model's
+  const GaitSchedule& schedule_;
   double gait_start_s_;
   double base_height_m_, foot_radius_m_, reach_m_;
-  GaitSchedule schedule_;
-  PlanTracker* tracker_;
+  const PlanTracker& tracker_;
+  Mailbox<WorldPlan>& plans_;
   perception::ElevationMap map_;
   perception::FootholdAdjuster adjuster_;
   std::unique_ptr<plan::ZmpQpPlanner> qp_;

@@ -1,0 +1,38 @@
+#include "behavior/behavior.h"
+
+#include <limits>
+
+namespace alphred {
+
+Behavior::Behavior(const BehaviorConfig& config)
+    : config_(config),
+      schedule_(config.gait, config.roles, config.stance_s, config.swing_s, config.gait_start_s),
+      tracker_(config.plans ? std::make_unique<PlanTracker>() : nullptr) {}
+
+void Behavior::AdvancePlan(double t_s) {
+  if (!tracker_) return;
+  if (inbox_.sequence() != taken_) {
+    const WorldPlan& w = inbox_.Latest();
+    tracker_->Schedule(w.plan, w.origin_W_m, w.yaw_W_rad, w.t_start_s, w.index);
+    taken_ = inbox_.sequence();
+  }
+  tracker_->Advance(t_s);
+}
+
+void Behavior::Expect(double t_s, ContactExpectation* out) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool planned = tracker_ && tracker_->active();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    FootExpectation& f = out->feet[i];
+    const double stand_from_s = planned ? tracker_->StandFrom_s(i) : kInf;
+    const bool standing = t_s < schedule_.start_s() || t_s + 1e-9 >= stand_from_s;
+    const LegPhase phase = schedule_.Phase(i, t_s);
+    f.scheduled_stance = standing || phase.in_stance;
+    f.elapsed_s = standing ? kInf : phase.elapsed_s;
+    f.remaining_s = standing ? kInf : phase.remaining_s;
+    f.ground_from_plan = planned;
+    f.ground_z_W_m = planned ? tracker_->FootholdZ(t_s, i) - config_.foot_radius_m : 0.0;
+  }
+}
+
+}  // namespace alphred

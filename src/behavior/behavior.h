@@ -1,0 +1,62 @@
+// Behavior: the layer above the controllers (DESIGN.md "Data flow"). Today it owns the two
+// facts every loop below must agree on, once:
+//   - the contact schedule (D 3.1): the one GaitSchedule the planner, the controllers and the
+//     contact stage read (before, the controller and the planner each built their own from
+//     the same numbers and a default-constructed start time);
+//   - the plan being executed (planner: zmp_qp | nlp): the planner publishes each new plan
+//     to plan_inbox() (a mailbox: WorldPlan is fixed size); this layer takes it over into
+//     the tracker and advances the tracker; the planner and the controllers only read it.
+// Each control cycle it also writes what the schedule and the plan expect of each foot, the
+// contact stage's prior (ContactExpectation). The mode machine and tasks (the modes and
+// manipulation issues) grow here. Nothing here allocates after construction.
+#pragma once
+
+#include <memory>
+
+#include <cstdint>
+
+#include "control/plan_tracker.h"
+#include "core/mailbox.h"
+#include "estimate/contact_stage.h"
+#include "gait/gait_schedule.h"
+
+namespace alphred {
+
+struct BehaviorConfig {
+  GaitType gait = GaitType::kStand;
+  double stance_s = 0.25;
+  double swing_s = 0.25;
+  double gait_start_s = 0.3;     // every foot stands until then; the schedule's phase origin
+  bool plans = false;            // a trajectory planner hands plans over (planner: zmp_qp | nlp)
+  double foot_radius_m = 0.0;    // plan footholds are foot-sphere centres; the ground is below
+  LimbRoles roles;               // the robot's (RobotModel::roles): the gait's pairs by role
+};
+
+class Behavior {
+ public:
+  explicit Behavior(const BehaviorConfig& config);
+
+  const GaitSchedule& schedule() const { return schedule_; }
+  // The plan being executed; nullptr without a trajectory planner.
+  const PlanTracker* plan() const { return tracker_.get(); }
+
+  // Where the planner publishes new plans (nullptr without a trajectory planner).
+  Mailbox<WorldPlan>* plan_inbox() { return tracker_ ? &inbox_ : nullptr; }
+  // Takes a newly published plan over as the pending one (it replaces a pending plan not
+  // started yet), then the pending plan becomes current once t_s reaches its start
+  // (PlanTracker::Schedule, Advance). Run before each reader of the plan.
+  void AdvancePlan(double t_s);
+
+  // What the schedule and the plan expect of each foot at t_s: every foot stands until the
+  // gait starts and after its last planned step; with a plan, the terrain under its foothold.
+  void Expect(double t_s, ContactExpectation* out) const;
+
+ private:
+  BehaviorConfig config_;
+  GaitSchedule schedule_;
+  std::unique_ptr<PlanTracker> tracker_;
+  Mailbox<WorldPlan> inbox_;
+  std::uint64_t taken_ = 0;   // the inbox's last message taken over
+};
+
+}  // namespace alphred
