@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libyaml-cpp-dev
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libmujoco-dev libqhull-dev
   coinor-libipopt-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,104 +1,120 @@
 #include "app/bench_command.h"
 
 #include <cstdio>
-#include <cstdlib>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "app/bench_mpc.h"
-#include "app/bench_plan.h"
 #include "app/bench_perception.h"
+#include "app/bench_plan.h"
 #include "app/bench_sim.h"
-#include "core/json_writer.h"
+#include "core/json.h"
 
 namespace alphred::app {
 namespace {
 
 const char* kHelp =
-    "usage: alphred bench PART [--json] [--scenario FILE] [--samples N]\n"
-    "\n"
-    "parts:\n"
-    "  sim    physics plus the HAL at 1 kHz on the standing scenario, no controller:\n"
-    "         per-tick median / p99 (us) and simulated seconds per wall second\n"
-    "  mpc    10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml),\n"
-    "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
-    "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
-    "  plan   the plan problems recorded from closed-loop runs of zmp_cinder_block.yaml (ZMP QP)\n"
-    "         and nlp_obstacle.yaml (NLP, cold and warm), 100 synthetic stitched 8-step trot\n"
-    "         plans (D 3.4.3.2) and 20 pace plans: solve (wall) and CPU median / p99 (us),\n"
-    "         iterations (--samples: the number of synthetic plans); then the depth frames of\n"
-    "         scenarios/nlp_obstacle.yaml (or --scenario) replayed to the elevation-map update\n"
-    "         and the adjustment of 8 footholds\n"
-    "  perception  depth frames of the camera on a 0.4 m/s trot (scenarios/perception_trot.yaml),\n"
-    "         replayed to the elevation map and the vision footstep adjuster: camera ray\n"
-    "         casts, map update (1 frame) and adjustment of 8 footholds, median and p99 (us)\n"
-    "\n"
     "--json prints one JSON object with a `cases` list instead of the table.\n"
     "Times are wall-clock on this machine: run on an idle machine and compare medians.\n";
 
+const char* kSim =
+    "Physics plus the HAL at 1 kHz on the standing scenario, no controller: per-tick median /\n"
+    "p99 (us) and simulated seconds per wall second.\n";
+const char* kMpc =
+    "10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml), replayed to\n"
+    "form x swing dynamics x horizon x backend: formulate / solve / total median and p99 (us),\n"
+    "iterations, first-step force error vs IPOPT.\n";
+const char* kPlan =
+    "The plan problems recorded from closed-loop runs of zmp_cinder_block.yaml (ZMP QP) and\n"
+    "nlp_obstacle.yaml (NLP, cold and warm), 100 synthetic stitched 8-step trot plans\n"
+    "(D 3.4.3.2) and 20 pace plans: solve (wall) and CPU median / p99 (us), iterations\n"
+    "(--samples: the number of synthetic plans); then the depth frames of\n"
+    "scenarios/nlp_obstacle.yaml (or --scenario) replayed to the elevation-map update and the\n"
+    "adjustment of 8 footholds.\n";
+const char* kPerception =
+    "Depth frames of the camera on a 0.4 m/s trot (scenarios/perception_trot.yaml), replayed to\n"
+    "the elevation map and the vision footstep adjuster: camera ray casts, map update (1 frame)\n"
+    "and adjustment of 8 footholds, median and p99 (us).\n";
+
+// The options of every part (each part declares the ones it uses).
+struct BenchOptions {
+  bool json = false;
+  std::string scenario;
+  int samples = 0;   // 0: the part's default
+};
+
+std::string Default(const std::string& given, const char* scenario) {
+  return given.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/" + scenario : given;
+}
+
+// Runs one part: `run` appends the part's cases; with --json they are printed as
+// {"part": name, "cases": [...]}, else the part prints its table.
+int RunPart(const char* part, const BenchOptions& o, const std::function<int(Json* cases, bool quiet)>& run) {
+  Json cases = Json::array();
+  const int status = run(&cases, o.json);
+  if (status == 0 && o.json) std::printf("%s\n", Json{{"part", part}, {"cases", std::move(cases)}}.dump(2).c_str());
+  return status;
+}
+
 }  // namespace
 
-int BenchCommand(int argc, char** argv) {
-  std::string part, scenario;
-  bool as_json = false;
-  int samples = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--json") {
-      as_json = true;
-    } else if (a == "--samples") {
-      if (++i >= argc || std::atoi(argv[i]) <= 0) {
-        std::fputs("alphred bench: --samples needs a positive number\n", stderr);
-        return 2;
-      }
-      samples = std::atoi(argv[i]);
-    } else if (a == "--scenario") {
-      if (++i >= argc) {
-        std::fputs("alphred bench: --scenario needs a file\n", stderr);
-        return 2;
-      }
-      scenario = argv[i];
-    } else if (part.empty() && !a.empty() && a[0] != '-') {
-      part = a;
-    } else {
-      std::fprintf(stderr, "alphred bench: unexpected argument '%s' (see --help)\n", a.c_str());
-      return 2;
+CommandRunner SetUpBenchCommand(CLI::App& bench) {
+  auto o = std::make_shared<BenchOptions>();
+  bench.footer(std::string("`alphred bench PART --help` for what a part measures and its options.\n") + kHelp);
+  auto part = [&](const char* name, const char* summary, const char* details, const char* scenario_help) {
+    CLI::App* sub = bench.add_subcommand(name, summary);
+    sub->add_flag("--json", o->json, "print the cases as JSON instead of the table");
+    sub->add_option("--scenario", o->scenario, scenario_help)->type_name("FILE");
+    sub->footer(std::string(details) + "\n" + kHelp);
+    return sub;
+  };
+  CLI::App* sim = part("sim", "physics and the HAL, no controller", kSim, "the scenario (default scenarios/stand.yaml)");
+  CLI::App* mpc = part("mpc", "MPC cycle times, ours vs IPOPT", kMpc,
+                       "the recorded scenario, with controller: mpc (default scenarios/mpc_trot.yaml)");
+  mpc->add_option("--samples", o->samples, "the number of recorded inputs (default 10000)")->type_name("N")->check(PositiveInteger());
+  CLI::App* plan = part("plan", "ZMP QP, footstep NLP, map update, footstep adjustment", kPlan,
+                        "the scenario of the vision cases, with a camera (default scenarios/nlp_obstacle.yaml)");
+  plan->add_option("--samples", o->samples, "the number of synthetic plans (default 100)")->type_name("N")->check(PositiveInteger());
+  CLI::App* perception = part("perception", "depth camera, elevation map, footstep adjuster", kPerception,
+                              "the scenario, with a camera (default scenarios/perception_trot.yaml)");
+  return [o, &bench, sim, mpc, plan, perception]() -> int {
+    if (sim->parsed()) {
+      return RunPart("sim", *o, [&](Json* cases, bool quiet) {
+        BenchSimOptions b;
+        b.scenario = Default(o->scenario, "stand.yaml");
+        return BenchSim(b, cases, quiet);
+      });
     }
-  }
-  JsonWriter json;
-  json.BeginObject().Key("part").String(part).Key("cases").BeginArray();
-  int status = 0;
-  if (part == "sim") {
-    BenchSimOptions o;
-    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/stand.yaml" : scenario;
-    status = BenchSim(o, &json, as_json);
-  } else if (part == "mpc") {
-    BenchMpcOptions o;
-    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml" : scenario;
-    o.samples = samples > 0 ? samples : o.samples;
-    o.quiet = as_json;
-    status = BenchMpc(o, &json);
-  } else if (part == "plan") {
-    BenchPlanOptions o;
-    o.plans = samples > 0 ? samples : o.plans;
-    o.perception_scenario =
-        scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/nlp_obstacle.yaml" : scenario;
-    o.quiet = as_json;
-    status = BenchPlan(o, &json);
-  } else if (part == "perception") {
-    BenchPerceptionOptions o;
-    o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/perception_trot.yaml" : scenario;
-    o.quiet = as_json;
-    status = BenchPerception(o, &json);
-  } else {
-    std::fprintf(stderr, "alphred bench: unknown part '%s' (see --help)\n", part.c_str());
+    if (mpc->parsed()) {
+      return RunPart("mpc", *o, [&](Json* cases, bool quiet) {
+        BenchMpcOptions b;
+        b.scenario = Default(o->scenario, "mpc_trot.yaml");
+        if (o->samples > 0) b.samples = o->samples;
+        b.quiet = quiet;
+        return BenchMpc(b, cases);
+      });
+    }
+    if (plan->parsed()) {
+      return RunPart("plan", *o, [&](Json* cases, bool quiet) {
+        BenchPlanOptions b;
+        if (o->samples > 0) b.plans = o->samples;
+        b.perception_scenario = Default(o->scenario, "nlp_obstacle.yaml");
+        b.quiet = quiet;
+        return BenchPlan(b, cases);
+      });
+    }
+    if (perception->parsed()) {
+      return RunPart("perception", *o, [&](Json* cases, bool quiet) {
+        BenchPerceptionOptions b;
+        b.scenario = Default(o->scenario, "perception_trot.yaml");
+        b.quiet = quiet;
+        return BenchPerception(b, cases);
+      });
+    }
+    std::fputs("alphred bench: no part given: sim, mpc, plan or perception (alphred bench --help)\n", stderr);
     return 2;
-  }
-  json.EndArray().EndObject();
-  if (status == 0 && as_json) std::printf("%s\n", json.str().c_str());
-  return status;
+  };
 }
 
 }  // namespace alphred::app

@@ -1,7 +1,10 @@
-// `alphred bench PART [--json]`: benchmarks on recorded or fixed inputs (DESIGN.md). Each
-// case reports median and p99 per measured quantity, in microseconds.
+// `alphred bench PART [--json] [--scenario FILE] [--samples N]`: benchmarks on recorded or
+// fixed inputs (DESIGN.md), each part a subcommand (sim, mpc, plan, perception). Each case
+// reports median and p99 per measured quantity, in microseconds.
 #pragma once
 
+#include "app/cli.h"
+
 namespace alphred::app {
-int BenchCommand(int argc, char** argv);
+CommandRunner SetUpBenchCommand(CLI::App& bench);
 }  // namespace alphred::app

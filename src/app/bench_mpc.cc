@@ -50,7 +50,7 @@ bool Record(const BenchMpcOptions& o, std::vector<mpc::MpcInput>* inputs, std::s
 
 }  // namespace
 
-int BenchMpc(const BenchMpcOptions& o, JsonWriter* json) {
+int BenchMpc(const BenchMpcOptions& o, Json* cases_json) {
   std::vector<mpc::MpcInput> inputs;
   std::string robot_dir;
   try {
@@ -132,19 +132,18 @@ int BenchMpc(const BenchMpcOptions& o, JsonWriter* json) {
                         std::string(mpc::ToString(form)).c_str(), horizon, swing ? "on" : "off", c.backend, sf.median,
                         sf.p99, ss.median, ss.p99, st.median, st.p99, si.median, c.df,
                         (c.f == &formulate && failures) ? " (failures!)" : "");
-          json->BeginObject();
-          json->Key("form").String(std::string(mpc::ToString(form)));
-          json->Key("horizon").Int(horizon);
-          json->Key("swing_dynamics").Bool(swing);
-          json->Key("backend").String(c.backend);
-          json->Key("samples").Int(static_cast<long long>(c.t->size()));
-          json->Key("formulate_us").BeginObject().Key("median").Number(sf.median).Key("p99").Number(sf.p99).EndObject();
-          json->Key("solve_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
-          json->Key("total_us").BeginObject().Key("median").Number(st.median).Key("p99").Number(st.p99).EndObject();
-          json->Key("iterations").BeginObject().Key("median").Number(si.median).Key("p99").Number(si.p99).EndObject();
-          json->Key("max_force_diff_n").Number(c.df);
-          if (c.f == &formulate) json->Key("failures").Int(failures);
-          json->EndObject();
+          Json j = {{"form", std::string(mpc::ToString(form))},
+                    {"horizon", horizon},
+                    {"swing_dynamics", swing},
+                    {"backend", c.backend},
+                    {"samples", c.t->size()},
+                    {"formulate_us", {{"median", sf.median}, {"p99", sf.p99}}},
+                    {"solve_us", {{"median", ss.median}, {"p99", ss.p99}}},
+                    {"total_us", {{"median", st.median}, {"p99", st.p99}}},
+                    {"iterations", {{"median", si.median}, {"p99", si.p99}}},
+                    {"max_force_diff_n", c.df}};
+          if (c.f == &formulate) j["failures"] = failures;
+          cases_json->push_back(std::move(j));
         }
       }
     }

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "core/json_writer.h"
+#include "core/json.h"
 
 namespace alphred::app {
 
@@ -18,6 +18,6 @@ struct BenchMpcOptions {
   bool quiet = false;
 };
 
-int BenchMpc(const BenchMpcOptions& options, JsonWriter* json);
+int BenchMpc(const BenchMpcOptions& options, Json* cases);
 
 }  // namespace alphred::app

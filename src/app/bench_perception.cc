@@ -19,8 +19,8 @@ namespace {
 // Where the 8 nominal footholds go: one and two gait periods ahead (D 3.4: 2 steps per foot).
 double GaitPeriod(const Scenario& s) { return s.gait.stance_s + s.gait.swing_s; }
 
-void WriteStats(JsonWriter* json, const char* key, const perception::TimingStats& t) {
-  json->Key(key).BeginObject().Key("median").Number(t.median_us).Key("p99").Number(t.p99_us).EndObject();
+Json Stats(const perception::TimingStats& t) {
+  return {{"median", t.median_us}, {"p99", t.p99_us}};
 }
 
 }  // namespace
@@ -68,7 +68,7 @@ PerceptionRecording RecordPerception(const std::string& scenario) {
   return rec;
 }
 
-int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
+int BenchPerception(const BenchPerceptionOptions& o, Json* cases) {
   PerceptionRecording rec;
   try {
     rec = RecordPerception(o.scenario);
@@ -94,19 +94,13 @@ int BenchPerception(const BenchPerceptionOptions& o, JsonWriter* json) {
     std::printf("  %-28s %12.1f %12.1f\n", "map update (1 frame)", r.map_update.median_us, r.map_update.p99_us);
     std::printf("  %-28s %12.1f %12.1f\n", "adjust 8 footholds", r.adjust.median_us, r.adjust.p99_us);
   }
-  json->BeginObject().Key("case").String("camera").Key("pixels").Int(pixels).Key("frames").Int(camera.samples);
-  WriteStats(json, "capture_us", camera);
-  json->EndObject();
-  json->BeginObject().Key("case").String("map_update").Key("pixels").Int(pixels)
-      .Key("cells").Int(map_config.size_cells).Key("resolution_m").Number(map_config.resolution_m)
-      .Key("frames").Int(r.map_update.samples).Key("points_per_frame").Number(r.points_per_frame);
-  WriteStats(json, "update_us", r.map_update);
-  json->EndObject();
-  json->BeginObject().Key("case").String("adjust").Key("footholds").Int(perception::kBenchFootholds)
-      .Key("samples").Int(r.adjust.samples).Key("moved_fraction").Number(r.moved_fraction)
-      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("unseen_fraction").Number(r.unseen_fraction).Key("mean_alpha").Number(r.mean_alpha);
-  WriteStats(json, "adjust_us", r.adjust);
-  json->EndObject();
+  cases->push_back({{"case", "camera"}, {"pixels", pixels}, {"frames", camera.samples}, {"capture_us", Stats(camera)}});
+  cases->push_back({{"case", "map_update"}, {"pixels", pixels}, {"cells", map_config.size_cells},
+                    {"resolution_m", map_config.resolution_m}, {"frames", r.map_update.samples},
+                    {"points_per_frame", r.points_per_frame}, {"update_us", Stats(r.map_update)}});
+  cases->push_back({{"case", "adjust"}, {"footholds", perception::kBenchFootholds}, {"samples", r.adjust.samples},
+                    {"moved_fraction", r.moved_fraction}, {"no_safe_fraction", r.no_safe_fraction},
+                    {"unseen_fraction", r.unseen_fraction}, {"mean_alpha", r.mean_alpha}, {"adjust_us", Stats(r.adjust)}});
   return 0;
 }
 

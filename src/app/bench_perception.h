@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/json_writer.h"
+#include "core/json.h"
 #include "perception/perception_bench.h"
 
 namespace alphred::app {
@@ -32,6 +32,6 @@ struct PerceptionRecording {
 // Runs `scenario` (which must have a camera: block; ConfigError otherwise) and records it.
 PerceptionRecording RecordPerception(const std::string& scenario);
 
-int BenchPerception(const BenchPerceptionOptions& options, JsonWriter* json);
+int BenchPerception(const BenchPerceptionOptions& options, Json* cases);
 
 }  // namespace alphred::app

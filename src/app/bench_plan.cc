@@ -139,13 +139,13 @@ struct PlanBenchCase {
   std::function<PlanResult(const Recorded&, ComPlan*)> solve;
 };
 
-void WriteStat(JsonWriter* json, const char* key, const perception::TimingStats& t) {
-  json->Key(key).BeginObject().Key("median").Number(t.median_us).Key("p99").Number(t.p99_us).EndObject();
+Json Stats(const perception::TimingStats& t) {
+  return {{"median", t.median_us}, {"p99", t.p99_us}};
 }
 
 // The elevation-map update and the footstep adjustment on recorded depth frames: the vision
 // half of a plan's compute time (D 3.4.2).
-int BenchVision(const BenchPlanOptions& o, JsonWriter* json) {
+int BenchVision(const BenchPlanOptions& o, Json* cases) {
   PerceptionRecording rec;
   try {
     rec = RecordPerception(o.perception_scenario);
@@ -166,24 +166,20 @@ int BenchVision(const BenchPlanOptions& o, JsonWriter* json) {
                 "-", "8 feet", "-", r.adjust.median_us, r.adjust.p99_us, "-", "-", 100 * r.moved_fraction,
                 100 * r.no_safe_fraction, 100 * r.unseen_fraction);
   }
-  json->BeginObject().Key("case").String("map_update").Key("pixels").Int(rec.width_px * rec.height_px)
-      .Key("cells").Int(m.size_cells).Key("resolution_m").Number(m.resolution_m)
-      .Key("samples").Int(r.map_update.samples).Key("points_per_frame").Number(r.points_per_frame);
-  WriteStat(json, "update_us", r.map_update);
-  WriteStat(json, "total_us", r.map_update);
-  json->EndObject();
-  json->BeginObject().Key("case").String("adjust").Key("footholds").Int(perception::kBenchFootholds)
-      .Key("samples").Int(r.adjust.samples).Key("moved_fraction").Number(r.moved_fraction)
-      .Key("no_safe_fraction").Number(r.no_safe_fraction).Key("unseen_fraction").Number(r.unseen_fraction).Key("mean_alpha").Number(r.mean_alpha);
-  WriteStat(json, "adjust_us", r.adjust);
-  WriteStat(json, "total_us", r.adjust);
-  json->EndObject();
+  cases->push_back({{"case", "map_update"}, {"pixels", rec.width_px * rec.height_px}, {"cells", m.size_cells},
+                    {"resolution_m", m.resolution_m}, {"samples", r.map_update.samples},
+                    {"points_per_frame", r.points_per_frame}, {"update_us", Stats(r.map_update)},
+                    {"total_us", Stats(r.map_update)}});
+  cases->push_back({{"case", "adjust"}, {"footholds", perception::kBenchFootholds}, {"samples", r.adjust.samples},
+                    {"moved_fraction", r.moved_fraction}, {"no_safe_fraction", r.no_safe_fraction},
+                    {"unseen_fraction", r.unseen_fraction}, {"mean_alpha", r.mean_alpha},
+                    {"adjust_us", Stats(r.adjust)}, {"total_us", Stats(r.adjust)}});
   return 0;
 }
 
 }  // namespace
 
-int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
+int BenchPlan(const BenchPlanOptions& o, Json* cases_json) {
   std::vector<std::unique_ptr<Recorded>> recorded;
   if (!Record(o.plans, &recorded)) return 1;
   const std::vector<std::unique_ptr<Recorded>> pace = PaceProblems(std::max(o.plans / 5, 2));
@@ -250,25 +246,23 @@ int BenchPlan(const BenchPlanOptions& o, JsonWriter* json) {
                   c.gait.c_str(), c.solver.c_str(), c.start.c_str(), ss.median, ss.p99, sc.median, sc.p99, si.median, si.p99,
                   t.failures);
     }
-    json->BeginObject();
-    json->Key("case").String(c.name);
-    json->Key("gait").String(c.gait);
-    json->Key("solver").String(c.solver);
-    json->Key("start").String(c.start);
     const PlanProblem& pc = c.problems->front()->problem;
     int case_steps = 0;
     for (const plan::FootSchedule& f : pc.feet) case_steps += f.num_steps;
-    json->Key("steps").Int(case_steps);
-    json->Key("horizon_s").Number(pc.duration_s);
-    json->Key("samples").Int(static_cast<long long>(t.solve_us.size()));
-    json->Key("solve_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
-    json->Key("total_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
-    json->Key("cpu_us").BeginObject().Key("median").Number(sc.median).Key("p99").Number(sc.p99).EndObject();
-    json->Key("iterations").BeginObject().Key("median").Number(si.median).Key("p99").Number(si.p99).EndObject();
-    json->Key("failures").Int(t.failures);
-    json->EndObject();
+    cases_json->push_back({{"case", c.name},
+                           {"gait", c.gait},
+                           {"solver", c.solver},
+                           {"start", c.start},
+                           {"steps", case_steps},
+                           {"horizon_s", pc.duration_s},
+                           {"samples", t.solve_us.size()},
+                           {"solve_us", {{"median", ss.median}, {"p99", ss.p99}}},
+                           {"total_us", {{"median", ss.median}, {"p99", ss.p99}}},
+                           {"cpu_us", {{"median", sc.median}, {"p99", sc.p99}}},
+                           {"iterations", {{"median", si.median}, {"p99", si.p99}}},
+                           {"failures", t.failures}});
   }
-  return o.perception_scenario.empty() ? 0 : BenchVision(o, json);
+  return o.perception_scenario.empty() ? 0 : BenchVision(o, cases_json);
 }
 
 }  // namespace alphred::app

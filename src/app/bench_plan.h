@@ -18,7 +18,7 @@
 
 #include <string>
 
-#include "core/json_writer.h"
+#include "core/json.h"
 
 namespace alphred::app {
 
@@ -29,6 +29,6 @@ struct BenchPlanOptions {
   bool quiet = false;
 };
 
-int BenchPlan(const BenchPlanOptions& options, JsonWriter* json);
+int BenchPlan(const BenchPlanOptions& options, Json* cases);
 
 }  // namespace alphred::app

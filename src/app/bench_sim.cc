@@ -15,7 +15,7 @@
 
 namespace alphred::app {
 
-int BenchSim(const BenchSimOptions& options, JsonWriter* json, bool quiet) {
+int BenchSim(const BenchSimOptions& options, Json* cases, bool quiet) {
   Scenario s;
   RobotModel params;
   try {
@@ -68,15 +68,11 @@ int BenchSim(const BenchSimOptions& options, JsonWriter* json, bool quiet) {
     std::printf("  %-10s %12s %12s %22s\n", "case", "median_us", "p99_us", "sim_s_per_wall_s");
     std::printf("  %-10s %12.1f %12.1f %22.1f\n", "stand", med, p99, rtf);
   }
-  json->BeginObject();
-  json->Key("scenario").String(s.name);
-  json->Key("physics_dt_s").Number(params.physics_dt_s);
-  json->Key("tick_us").BeginObject().Key("median").Number(med).Key("p99").Number(p99).EndObject();
-  json->Key("sim_seconds_per_wall_second").BeginObject()
-      .Key("median").Number(rtf)
-      .Key("min").Number(*std::min_element(factors.begin(), factors.end()))
-      .EndObject();
-  json->EndObject();
+  cases->push_back({{"scenario", s.name},
+                    {"physics_dt_s", params.physics_dt_s},
+                    {"tick_us", {{"median", med}, {"p99", p99}}},
+                    {"sim_seconds_per_wall_second",
+                     {{"median", rtf}, {"min", *std::min_element(factors.begin(), factors.end())}}}});
   return 0;
 }
 

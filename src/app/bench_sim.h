@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "core/json_writer.h"
+#include "core/json.h"
 
 namespace alphred::app {
 
@@ -14,8 +14,8 @@ struct BenchSimOptions {
   int repetitions = 5;
 };
 
-// Writes the cases into `json` (an open "cases" array) and a table to stdout unless quiet.
+// Appends its cases to `cases` (a JSON array) and a table to stdout unless quiet.
 // Returns 0, or 2 for a bad scenario.
-int BenchSim(const BenchSimOptions& options, JsonWriter* json, bool quiet);
+int BenchSim(const BenchSimOptions& options, Json* cases, bool quiet);
 
 }  // namespace alphred::app

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "render/footstep_plot.h"
@@ -13,8 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kHelp =
-    "usage: alphred plot DIR|LOG.csv [--out DIR]\n"
-    "\n"
     "Turns a run's log.csv (a file, or the folder `alphred run` wrote) into PNG plots:\n"
     "position, velocity, orientation and angular rate, desired (dashed red) vs actual (black),\n"
     "foot contact timelines and joint torques; when the folder has plans/ (planner zmp_qp |\n"
@@ -23,32 +22,7 @@ const char* kHelp =
     "Output: --out, default <run folder>/plots.\n"
     "Needs gnuplot (scripts/setup.sh installs gnuplot-nox).\n";
 
-}  // namespace
-
-int PlotCommand(int argc, char** argv) {
-  std::string input, out;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--out") {
-      if (++i >= argc) {
-        std::fputs("alphred plot: --out needs a folder\n", stderr);
-        return 2;
-      }
-      out = argv[i];
-    } else if (input.empty() && (a.empty() || a[0] != '-')) {
-      input = a;
-    } else {
-      std::fprintf(stderr, "alphred plot: unexpected argument '%s' (see --help)\n", a.c_str());
-      return 2;
-    }
-  }
-  if (input.empty()) {
-    std::fputs("alphred plot: no log given (see --help)\n", stderr);
-    return 2;
-  }
+int Plot(const std::string& input, std::string out) {
   fs::path log = input;
   if (fs::is_directory(log)) log /= "log.csv";
   if (!fs::exists(log)) {
@@ -77,6 +51,19 @@ int PlotCommand(int argc, char** argv) {
     std::printf("skipped %s (log has no %s)\n", s.file.c_str(), cols.c_str());
   }
   return 0;
+}
+
+}  // namespace
+
+CommandRunner SetUpPlotCommand(CLI::App& sub) {
+  struct Options {
+    std::string log, out;
+  };
+  auto o = std::make_shared<Options>();
+  sub.add_option("log", o->log, "a run's folder or its log.csv")->required()->type_name("DIR|LOG.csv");
+  sub.add_option("--out", o->out, "the folder for the PNGs (default <run folder>/plots)")->type_name("DIR");
+  sub.footer(kHelp);
+  return [o] { return Plot(o->log, o->out); };
 }
 
 }  // namespace alphred::app

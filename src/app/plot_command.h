@@ -1,6 +1,8 @@
 // `alphred plot DIR|LOG.csv [--out DIR]`
 #pragma once
 
+#include "app/cli.h"
+
 namespace alphred::app {
-int PlotCommand(int argc, char** argv);
+CommandRunner SetUpPlotCommand(CLI::App& sub);
 }  // namespace alphred::app

@@ -7,12 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/config_error.h"
-#include "core/json_writer.h"
+#include "core/atomic_file.h"
 #include "core/order_stats.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
@@ -21,8 +22,6 @@ namespace alphred::app {
 namespace {
 
 const char* kHelp =
-    "usage: alphred report [--out FILE] [--scenarios DIR]\n"
-    "\n"
     "Runs the report's scenarios (pd_trot_turn, pd_trot_fast, pd_blocks, pd_slope, mpc_trot)\n"
     "from DIR (default: the repository's scenarios/) once with `controller: pd` and once with\n"
     "`controller: mpc`, everything else as the file says, and writes a Markdown table to FILE\n"
@@ -155,24 +154,7 @@ std::string Document(const std::vector<Row>& rows) {
   return d;
 }
 
-}  // namespace
-
-int ReportCommand(int argc, char** argv) {
-  std::string out = "docs/results.md";
-  std::string dir = std::string(ALPHRED_SOURCE_DIR) + "/scenarios";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
-    if ((a == "--out" || a == "--scenarios") && i + 1 < argc) {
-      (a == "--out" ? out : dir) = argv[++i];
-      continue;
-    }
-    std::fprintf(stderr, "alphred report: unexpected argument '%s'\n(see alphred report --help)\n", a.c_str());
-    return 2;
-  }
+int Report(const std::string& out, const std::string& dir) {
   std::vector<Row> rows;
   try {
     for (const char* name : kScenarios)
@@ -193,6 +175,20 @@ int ReportCommand(int argc, char** argv) {
   }
   std::printf("wrote %s\n", out.c_str());
   return 0;
+}
+
+}  // namespace
+
+CommandRunner SetUpReportCommand(CLI::App& sub) {
+  struct Options {
+    std::string out = "docs/results.md";
+    std::string scenarios = std::string(ALPHRED_SOURCE_DIR) + "/scenarios";
+  };
+  auto o = std::make_shared<Options>();
+  sub.add_option("--out", o->out, "the Markdown file to write")->type_name("FILE")->capture_default_str();
+  sub.add_option("--scenarios", o->scenarios, "the folder of the scenario files")->type_name("DIR")->capture_default_str();
+  sub.footer(kHelp);
+  return [o] { return Report(o->out, o->scenarios); };
 }
 
 }  // namespace alphred::app

@@ -2,6 +2,8 @@
 // a results table (docs/results.md), the comparison of issue 4 (D 4.2.2, D 6.1).
 #pragma once
 
+#include "app/cli.h"
+
 namespace alphred::app {
-int ReportCommand(int argc, char** argv);
+CommandRunner SetUpReportCommand(CLI::App& sub);
 }  // namespace alphred::app

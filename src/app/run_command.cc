@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "app/summary_json.h"
+#include "core/atomic_file.h"
 #include "core/config_error.h"
-#include "core/json_writer.h"
 #include "render/footstep_plot.h"
 #include "render/offscreen_renderer.h"
 #include "render/plot.h"
@@ -28,8 +28,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* kHelp =
-    "usage: alphred run SCENARIO.yaml [--out DIR] [--video] [--plots] [--quiet]\n"
-    "\n"
     "Simulates the scenario and writes into DIR (default out/<scenario name>):\n"
     "  summary.json   scores of the run (DESIGN.md), written last and atomically\n"
     "  log.csv        time series (docs/log_format.md), deterministic for a scenario and seed\n"
@@ -51,11 +49,6 @@ struct Options {
   bool quiet = false;
 };
 
-int BadUsage(const std::string& what) {
-  std::fprintf(stderr, "alphred run: %s\n(see alphred run --help)\n", what.c_str());
-  return 2;
-}
-
 void Progress(double t, double duration, double wall_s) {
   const int width = 30;
   const double f = duration > 0 ? std::min(1.0, t / duration) : 1.0;
@@ -68,34 +61,7 @@ void Progress(double t, double duration, double wall_s) {
   std::fflush(stderr);
 }
 
-}  // namespace
-
-int RunCommand(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--out") {
-      if (++i >= argc) return BadUsage("--out needs a folder");
-      o.out_dir = argv[i];
-    } else if (a == "--video") {
-      o.video = true;
-    } else if (a == "--plots") {
-      o.plots = true;
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      return BadUsage("unknown option '" + a + "'");
-    } else if (o.scenario.empty()) {
-      o.scenario = a;
-    } else {
-      return BadUsage("more than one scenario given ('" + o.scenario + "', '" + a + "')");
-    }
-  }
-  if (o.scenario.empty()) return BadUsage("no scenario file given");
-
+int Run(Options o) {
   // Everything that can reject the input happens before the output folder is touched.
   std::unique_ptr<Simulation> sim;
   try {
@@ -219,6 +185,19 @@ int RunCommand(int argc, char** argv) {
   }
   std::printf("  results in %s/\n", o.out_dir.c_str());
   return m.fell ? 1 : 0;
+}
+
+}  // namespace
+
+CommandRunner SetUpRunCommand(CLI::App& sub) {
+  auto o = std::make_shared<Options>();
+  sub.add_option("scenario", o->scenario, "the scenario file")->required()->type_name("FILE.yaml");
+  sub.add_option("--out", o->out_dir, "the folder to write into (default out/<scenario name>)")->type_name("DIR");
+  sub.add_flag("--video", o->video, "also render video.mp4");
+  sub.add_flag("--plots", o->plots, "also draw plots/*.png");
+  sub.add_flag("--quiet", o->quiet, "no progress bar");
+  sub.footer(kHelp);
+  return [o] { return Run(*o); };
 }
 
 }  // namespace alphred::app

@@ -16,31 +16,10 @@ namespace alphred::app {
 namespace {
 
 const char* kHelp =
-    "usage: alphred view SCENARIO.yaml\n"
-    "\n"
     "Runs the scenario in real time in the MuJoCo viewer (needs a display; GLFW). Mouse:\n"
     "left drag rotates, right drag pans, scroll zooms; space pauses; Esc quits.\n";
 
-}  // namespace
-
-int ViewCommand(int argc, char** argv) {
-  std::string path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    }
-    if (!path.empty() || (!a.empty() && a[0] == '-')) {
-      std::fprintf(stderr, "alphred view: unexpected argument '%s' (see --help)\n", a.c_str());
-      return 2;
-    }
-    path = a;
-  }
-  if (path.empty()) {
-    std::fputs("alphred view: no scenario file given (see --help)\n", stderr);
-    return 2;
-  }
+int View(const std::string& path) {
   std::unique_ptr<Simulation> sim;
   try {
     sim = std::make_unique<Simulation>(LoadScenario(path));
@@ -75,6 +54,15 @@ int ViewCommand(int argc, char** argv) {
              "install libglfw3-dev and rebuild)\n", stderr);
   return 1;
 #endif
+}
+
+}  // namespace
+
+CommandRunner SetUpViewCommand(CLI::App& sub) {
+  auto path = std::make_shared<std::string>();
+  sub.add_option("scenario", *path, "the scenario file")->required()->type_name("FILE.yaml");
+  sub.footer(kHelp);
+  return [path] { return View(*path); };
 }
 
 }  // namespace alphred::app

@@ -1,6 +1,8 @@
 // `alphred view SCENARIO.yaml`: the scenario in an interactive MuJoCo window, in real time.
 #pragma once
 
+#include "app/cli.h"
+
 namespace alphred::app {
-int ViewCommand(int argc, char** argv);
+CommandRunner SetUpViewCommand(CLI::App& sub);
 }  // namespace alphred::app

@@ -1,1 +1,2 @@
-alphred_module(core SOURCES check.cc json_writer.cc so3.cc yaml_reader.cc DEPS Eigen3::Eigen yaml-cpp)
+alphred_module(core SOURCES atomic_file.cc check.cc json.cc so3.cc yaml_reader.cc
+               DEPS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)

@@ -13,10 +13,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "model/leg_dynamics.h"
 #include "model/robot_model.h"
@@ -84,20 +84,15 @@ int main(int argc, char** argv) {
   bool ipopt = true;
   std::string only_form;
   int repeat = 1;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
-      samples = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--form") == 0 && i + 1 < argc) {
-      only_form = argv[++i];
-      ParseMpcForm(only_form);   // throws ConfigError naming a bad value
-    } else if (std::strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (std::strcmp(argv[i], "--no-ipopt") == 0) {
-      ipopt = false;
-    } else {
-      robot_dir = argv[i];
-    }
-  }
+  CLI::App app{"formulate and solve times of the MPC on synthetic trot inputs", "mpc_bench"};
+  app.add_option("robot_dir", robot_dir, "the robot folder")->capture_default_str();
+  app.add_option("--samples", samples, "synthetic inputs")->check(CLI::Range(1, 1000000))->capture_default_str();
+  app.add_option("--form", only_form, "run one form only")->check(CLI::IsMember({"direct", "indirect"}));
+  app.add_option("--repeat", repeat, "solves per input, the fastest kept")->check(CLI::Range(1, 1000));
+  bool no_ipopt = false;
+  app.add_flag("--no-ipopt", no_ipopt, "skip the reference check against IPOPT");
+  CLI11_PARSE(app, argc, argv);
+  ipopt = !no_ipopt;
   const RobotModel robot = LoadRobotModel(robot_dir);
   const LegDynamics dynamics(robot);
 

@@ -7,5 +7,5 @@ target_link_libraries(alphred_qp PRIVATE PkgConfig::IPOPT)
 # Benchmark program (not a test): alphred bench times go through the MPC; this one times the
 # backends alone on random MPC-sized problems.
 add_executable(qp_bench qp_bench.cc)
-target_link_libraries(qp_bench PRIVATE alphred::qp)
+target_link_libraries(qp_bench PRIVATE alphred::qp CLI11::CLI11)
 alphred_warnings(qp_bench)

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "qp/qp_solver.h"
 #include "qp/random_qp.h"
@@ -33,18 +33,16 @@ int main(int argc, char** argv) {
   bool ipopt = true;
   std::string only;
   double disturbance = RandomQpOptions{}.disturbance;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--problems") && i + 1 < argc) problems = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--no-ipopt")) ipopt = false;
-    else if (!std::strcmp(argv[i], "--backend") && i + 1 < argc) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--disturbance") && i + 1 < argc) disturbance = std::atof(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend B] "
-                   "[--disturbance D]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"solve times of each QP backend on random MPC-sized stagewise problems", "qp_bench"};
+  app.add_option("--problems", problems, "random problems")->check(CLI::Range(1, 1000000))->capture_default_str();
+  app.add_option("--repeats", repeats, "solves of each problem")->check(CLI::Range(1, 1000))->capture_default_str();
+  bool no_ipopt = false;
+  app.add_flag("--no-ipopt", no_ipopt, "skip the IPOPT backend");
+  app.add_option("--backend", only, "run one backend only")->check(CLI::IsMember({"riccati", "dense", "ipopt"}));
+  app.add_option("--disturbance", disturbance, "initial velocity error scale (larger: more active rows)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  ipopt = !no_ipopt;
   std::printf("%-8s %3s %5s %-8s %10s %10s %10s %8s %8s %10s\n", "backend", "N", "feet", "warm",
               "min_us", "median_us", "p99_us", "iters", "uncon%", "max_dobj");
   for (int horizon : {10, 16}) {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "core/json_writer.h"
+#include "core/atomic_file.h"
 
 namespace alphred {
 

@@ -14,7 +14,7 @@
 #include "gait/gait_schedule.h"
 #include "mpc/mpc_config.h"
 #include "core/config_error.h"
-#include "core/json_writer.h"
+#include "core/atomic_file.h"
 #include "estimate/ekf_estimator.h"
 #include "estimate/ukf_estimator.h"
 

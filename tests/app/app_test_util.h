@@ -1,7 +1,6 @@
 // Shared pieces of the end-to-end tests of the `alphred` binary: the one place for their
-// tolerances, a scratch folder per test, running the binary with its output captured, a
-// minimal JSON parser (the project writes JSON but does not read it) and a CSV reader for
-// log.csv.
+// tolerances, a scratch folder per test, running the binary with its output captured, JSON
+// output as a tree and a CSV reader for log.csv.
 #pragma once
 
 #include <fcntl.h>
@@ -22,6 +21,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "core/json.h"
 
 namespace alphred::app_test {
 
@@ -152,10 +153,9 @@ inline bool HaveProgram(const std::string& name) {
   return Shell("command -v " + name + " >/dev/null 2>&1").first == 0;
 }
 
-// ---- Minimal JSON ---------------------------------------------------------------------------
-// A recursive-descent parser for RFC 8259 JSON, enough to read summary.json and bench output.
-// Parse() throws std::runtime_error (with the offset) on anything malformed, including
-// trailing garbage and duplicate keys.
+// ---- JSON -----------------------------------------------------------------------------------
+// summary.json and bench output as a plain tree, read by nlohmann-json through core's strict
+// ParseJson (malformed text, trailing garbage and duplicate keys throw).
 struct Json {
   enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
   Type type = Type::kNull;
@@ -182,171 +182,29 @@ struct Json {
 
 class JsonParser {
  public:
-  static Json Parse(const std::string& text) {
-    JsonParser p(text);
-    p.Space();
-    Json v = p.Value(0);
-    p.Space();
-    if (p.i_ != text.size()) p.Fail("trailing characters");
-    return v;
-  }
+  static Json Parse(const std::string& text) { return From(alphred::ParseJson(text, "JSON text")); }
 
  private:
-  explicit JsonParser(const std::string& s) : s_(s) {}
-
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw std::runtime_error("JSON: " + what + " at offset " + std::to_string(i_));
-  }
-  void Space() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t')) ++i_;
-  }
-  char Peek() const { return i_ < s_.size() ? s_[i_] : '\0'; }
-  void Expect(char c) {
-    if (Peek() != c) Fail(std::string("expected '") + c + "'");
-    ++i_;
-  }
-  void Literal(const char* word) {
-    for (const char* w = word; *w; ++w) Expect(*w);
-  }
-
-  Json Value(int depth) {
-    if (depth > 64) Fail("nested too deeply");
+  static Json From(const nlohmann::ordered_json& j) {
     Json v;
-    switch (Peek()) {
-      case '{': v.type = Json::Type::kObject; Object(v, depth); break;
-      case '[': v.type = Json::Type::kArray; Array(v, depth); break;
-      case '"': v.type = Json::Type::kString; v.str = String(); break;
-      case 't': Literal("true"); v.type = Json::Type::kBool; v.b = true; break;
-      case 'f': Literal("false"); v.type = Json::Type::kBool; v.b = false; break;
-      case 'n': Literal("null"); break;
-      default: v.type = Json::Type::kNumber; v.num = Number(); break;
+    if (j.is_boolean()) {
+      v.type = Json::Type::kBool;
+      v.b = j.get<bool>();
+    } else if (j.is_number()) {
+      v.type = Json::Type::kNumber;
+      v.num = j.get<double>();
+    } else if (j.is_string()) {
+      v.type = Json::Type::kString;
+      v.str = j.get<std::string>();
+    } else if (j.is_array()) {
+      v.type = Json::Type::kArray;
+      for (const auto& e : j) v.arr.push_back(From(e));
+    } else if (j.is_object()) {
+      v.type = Json::Type::kObject;
+      for (const auto& [k, e] : j.items()) v.obj.emplace_back(k, From(e));
     }
     return v;
   }
-
-  void Object(Json& v, int depth) {
-    Expect('{');
-    Space();
-    if (Peek() == '}') {
-      ++i_;
-      return;
-    }
-    for (;;) {
-      Space();
-      if (Peek() != '"') Fail("expected a key");
-      std::string key = String();
-      if (v.Find(key)) Fail("duplicate key '" + key + "'");
-      Space();
-      Expect(':');
-      Space();
-      v.obj.emplace_back(std::move(key), Value(depth + 1));
-      Space();
-      if (Peek() == ',') {
-        ++i_;
-        continue;
-      }
-      Expect('}');
-      return;
-    }
-  }
-
-  void Array(Json& v, int depth) {
-    Expect('[');
-    Space();
-    if (Peek() == ']') {
-      ++i_;
-      return;
-    }
-    for (;;) {
-      Space();
-      v.arr.push_back(Value(depth + 1));
-      Space();
-      if (Peek() == ',') {
-        ++i_;
-        continue;
-      }
-      Expect(']');
-      return;
-    }
-  }
-
-  std::string String() {
-    Expect('"');
-    std::string out;
-    for (;;) {
-      if (i_ >= s_.size()) Fail("unterminated string");
-      const char c = s_[i_++];
-      if (c == '"') return out;
-      if (static_cast<unsigned char>(c) < 0x20) Fail("control character in a string");
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (i_ >= s_.size()) Fail("unterminated escape");
-      const char e = s_[i_++];
-      switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
-        case 'u': {
-          if (i_ + 4 > s_.size()) Fail("short \\u escape");
-          unsigned cp = 0;
-          for (int k = 0; k < 4; ++k) {
-            const char h = s_[i_++];
-            cp <<= 4;
-            if (h >= '0' && h <= '9') cp |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f') cp |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F') cp |= static_cast<unsigned>(h - 'A' + 10);
-            else Fail("bad \\u escape");
-          }
-          // UTF-8 of the code unit; surrogate pairs are kept as two units (enough here).
-          if (cp < 0x80) {
-            out += static_cast<char>(cp);
-          } else if (cp < 0x800) {
-            out += static_cast<char>(0xC0 | (cp >> 6));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-          } else {
-            out += static_cast<char>(0xE0 | (cp >> 12));
-            out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-            out += static_cast<char>(0x80 | (cp & 0x3F));
-          }
-          break;
-        }
-        default: Fail(std::string("bad escape '\\") + e + "'");
-      }
-    }
-  }
-
-  // JSON's number grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
-  double Number() {
-    const std::size_t start = i_;
-    auto digits = [&] {
-      const std::size_t d = i_;
-      while (Peek() >= '0' && Peek() <= '9') ++i_;
-      if (i_ == d) Fail("expected a digit");
-    };
-    if (Peek() == '-') ++i_;
-    if (Peek() == '0') ++i_;
-    else digits();
-    if (Peek() == '.') {
-      ++i_;
-      digits();
-    }
-    if (Peek() == 'e' || Peek() == 'E') {
-      ++i_;
-      if (Peek() == '+' || Peek() == '-') ++i_;
-      digits();
-    }
-    return std::strtod(s_.substr(start, i_ - start).c_str(), nullptr);
-  }
-
-  const std::string& s_;
-  std::size_t i_ = 0;
 };
 
 // ---- log.csv --------------------------------------------------------------------------------

@@ -167,16 +167,92 @@ TEST_F(CommandLine, UnknownOptionsOfOtherCommandsAreBadInput) {
 TEST_F(CommandLine, HelpOfEveryCommandExitsZeroWithUsage) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--help"}, {"run", "--help"}, {"plot", "--help"}, {"view", "--help"},
-        {"bench", "--help"}}) {
+        {"bench", "--help"}, {"report", "--help"}, {"bench", "sim", "--help"}, {"bench", "mpc", "--help"},
+        {"bench", "plan", "--help"}, {"bench", "perception", "--help"}, {"help"}, {"-h"}, {"run", "-h"}}) {
     const RunResult r = RunAlphred(args, cwd(), io());
-    const std::string what = "alphred " + args[0] + (args.size() > 1 ? " " + args[1] : "");
+    std::string what = "alphred";
+    for (const std::string& a : args) what += " " + a;
     EXPECT_EQ(r.exit_status, 0) << what << "\n" << Describe(r);
     EXPECT_EQ(r.out.rfind("usage: alphred", 0), 0u) << what << " should print its usage first\n" << Describe(r);
     if (args.size() > 1) {
-      EXPECT_NE(r.out.find("alphred " + args[0]), std::string::npos) << what << "\n" << Describe(r);
+      // The usage line names the command (and the part): "usage: alphred bench sim [OPTIONS]".
+      std::string command = "usage: alphred";
+      for (std::size_t i = 0; i + 1 < args.size(); ++i) command += " " + args[i];
+      EXPECT_EQ(r.out.rfind(command, 0), 0u) << what << "\n" << Describe(r);
     }
   }
   EXPECT_TRUE(fs::is_empty(cwd()));
+}
+
+// Every command, and every part of bench: an unknown option, a value option without its value,
+// an option where a value belongs and an empty value are refused before any work starts: exit
+// status 2, one line on stderr naming the option, nothing on stdout, nothing written.
+struct BadCommandLine {
+  std::vector<std::string> args;
+  std::string names;   // what the line must contain
+};
+
+TEST_F(CommandLine, EveryCommandRefusesBadArgumentsInOneLine) {
+  const std::string S = kStandScenario;
+  const std::string run_dir = (dir_ / "no_run_here").string();
+  const std::vector<BadCommandLine> cases = {
+      {{"--bogus"}, "--bogus"},
+      {{"fly"}, "fly"},
+      {{"run", S, "--bogus"}, "--bogus"},
+      {{"run", S, "--out"}, "--out"},
+      {{"run", S, "--out", "--plots"}, "--out"},
+      {{"run", S, "--out", "-x"}, "--out"},
+      {{"run", S, "--out", ""}, "--out"},
+      {{"run", ""}, "scenario"},
+      {{"run"}, "no scenario"},
+      {{"run", S, S}, S},
+      {{"run", "--video", "--bogus", S}, "--bogus"},
+      {{"plot", run_dir, "--bogus"}, "--bogus"},
+      {{"plot", run_dir, "--out"}, "--out"},
+      {{"plot", run_dir, "--out", "--bogus"}, "--out"},
+      {{"plot", run_dir, "--out", ""}, "--out"},
+      {{"plot"}, "no log"},
+      {{"view", S, "--bogus"}, "--bogus"},
+      {{"view"}, "no scenario"},
+      {{"view", S, S}, S},
+      {{"report", "--bogus"}, "--bogus"},
+      {{"report", "--out"}, "--out"},
+      {{"report", "--out", "--scenarios", "x"}, "--out"},
+      {{"report", "--scenarios"}, "--scenarios"},
+      {{"report", "--scenarios", ""}, "--scenarios"},
+      {{"report", "extra"}, "extra"},
+      {{"bench"}, "no part"},
+      {{"bench", "--bogus"}, "--bogus"},
+      {{"bench", "warp_drive"}, "warp_drive"},
+      {{"bench", "sim", "--bogus"}, "--bogus"},
+      {{"bench", "sim", "--scenario"}, "--scenario"},
+      {{"bench", "sim", "--scenario", "--json"}, "--scenario"},
+      {{"bench", "sim", "--samples", "3"}, "--samples"},
+      {{"bench", "mpc", "--bogus"}, "--bogus"},
+      {{"bench", "mpc", "--samples"}, "--samples"},
+      {{"bench", "mpc", "--samples", "0"}, "--samples"},
+      {{"bench", "mpc", "--samples", "-3"}, "--samples"},
+      {{"bench", "mpc", "--samples", "many"}, "--samples"},
+      {{"bench", "mpc", "--samples", "--json"}, "--samples"},
+      {{"bench", "mpc", "--scenario", ""}, "--scenario"},
+      {{"bench", "plan", "--bogus"}, "--bogus"},
+      {{"bench", "plan", "--samples"}, "--samples"},
+      {{"bench", "plan", "--scenario"}, "--scenario"},
+      {{"bench", "perception", "--bogus"}, "--bogus"},
+      {{"bench", "perception", "--scenario"}, "--scenario"},
+      {{"bench", "perception", "--scenario", "--json"}, "--scenario"},
+  };
+  for (const BadCommandLine& c : cases) {
+    const RunResult r = RunAlphred(c.args, cwd(), io());
+    std::string what = "alphred";
+    for (const std::string& a : c.args) what += " '" + a + "'";
+    EXPECT_EQ(r.exit_status, 2) << what << "\n" << Describe(r);
+    EXPECT_EQ(LineCount(r.err), 1) << what << "\n" << Describe(r);
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << what << ": should name " << c.names << "\n" << Describe(r);
+    EXPECT_TRUE(r.out.empty()) << what << "\n" << Describe(r);
+  }
+  EXPECT_TRUE(fs::is_empty(cwd()));
+  EXPECT_FALSE(fs::exists(run_dir));
 }
 
 }  // namespace

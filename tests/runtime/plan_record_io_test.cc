@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/config_error.h"
 #include "../testing/plan_record_fixture.h"
@@ -170,28 +172,38 @@ void ExpectRejected(const std::string& text, const std::string& field, const std
   }
 }
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) throw std::runtime_error("'" + from + "' not in the file");
-  return text.replace(at, from.size(), to);
+// The written file with one edit made on its parsed value (nlohmann's parser, not ours).
+std::string Edited(const std::function<void(nlohmann::ordered_json&)>& edit) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(PlanRecordJson(ToWorld(Record())));
+  edit(j);
+  return j.dump(1);
 }
 
 TEST(PlanRecordIo, ReadingIsStrictAndNamesTheField) {
-  const std::string good = PlanRecordJson(ToWorld(Record()));
-  ExpectRejected(Replace(good, "\"index\": 7", "\"index\": 7.5"), "index", "integer");
-  ExpectRejected(Replace(good, "\"index\": 7", "\"indx\": 7"), "index", "missing");
-  ExpectRejected(Replace(good, "\"used\": true", "\"used\": true, \"colour\": 1"), "colour", "unknown");
-  ExpectRejected(Replace(good, "\"used\": true", "\"used\": 1"), "used", "true or false");
-  ExpectRejected(Replace(good, "\"status\": \"solved\"", "\"status\": 3"), "status", "string");
-  ExpectRejected(Replace(good, "\"yaw_W_rad\": ", "\"yaw_W_rad\": \"x\", \"_\": "), "frame.yaw_W_rad", "number");
-  ExpectRejected(Replace(good, "\"format\": \"alphred_plan_record_v1\"", "\"format\": \"v0\""), "format", "alphred_plan_record_v1");
-  ExpectRejected(Replace(good, "\"origin_W_m\": [", "\"origin_W_m\": [0, "), "frame.origin_W_m", "3 numbers");
-  ExpectRejected(Replace(good, "\"alpha\": 1,", "\"alpha\": 1.5,"), "feet[0].steps[1].alpha", "[0, 1]");
-  ExpectRejected(Replace(good, "\"limb\": 2", "\"limb\": 3"), "feet[1].limb", "limb order");
-  ExpectRejected(Replace(good, "\"columns\": [\"x_W_m\"", "\"columns\": [\"x_m\""), "map.columns", "x_W_m");
-  ExpectRejected(Replace(good, "\"cells\": [\n    [", "\"cells\": [\n    [1, "), "map.cells[0]", "4 numbers");
-  ExpectRejected(Replace(good, "\"com_W_m\": [\n    [0, ", "\"com_W_m\": [\n    ["), "com_W_m[0]", "4 numbers");
+  using J = nlohmann::ordered_json;
+  ExpectRejected(Edited([](J& j) { j["index"] = 7.5; }), "index", "integer");
+  ExpectRejected(Edited([](J& j) { j.erase("index"); }), "index", "missing");
+  ExpectRejected(Edited([](J& j) { j["colour"] = 1; }), "colour", "unknown");
+  ExpectRejected(Edited([](J& j) { j["used"] = 1; }), "used", "true or false");
+  ExpectRejected(Edited([](J& j) { j["status"] = 3; }), "status", "string");
+  ExpectRejected(Edited([](J& j) { j["frame"]["yaw_W_rad"] = "x"; }), "frame.yaw_W_rad", "number");
+  ExpectRejected(Edited([](J& j) { j["frame"]["extra"] = 0; }), "frame.extra", "unknown");
+  ExpectRejected(Edited([](J& j) { j["format"] = "v0"; }), "format", "alphred_plan_record_v1");
+  ExpectRejected(Edited([](J& j) { j["frame"]["origin_W_m"].push_back(0); }), "frame.origin_W_m", "3 numbers");
+  ExpectRejected(Edited([](J& j) { j["feet"][0]["steps"][1]["alpha"] = 1.5; }), "feet[0].steps[1].alpha", "[0, 1]");
+  ExpectRejected(Edited([](J& j) { j["feet"][1]["limb"] = 3; }), "feet[1].limb", "limb order");
+  ExpectRejected(Edited([](J& j) { j["feet"].erase(3); }), "feet", "4 feet");
+  ExpectRejected(Edited([](J& j) { j["map"]["columns"][0] = "x_m"; }), "map.columns", "x_W_m");
+  ExpectRejected(Edited([](J& j) { j["map"]["cells"][0].push_back(1); }), "map.cells[0]", "4 numbers");
+  ExpectRejected(Edited([](J& j) { j["map"]["cells"][0][2] = true; }), "map.cells[0][2]", "number");
+  ExpectRejected(Edited([](J& j) { j["com_W_m"][0].erase(0); }), "com_W_m[0]", "4 numbers");
+  ExpectRejected(Edited([](J& j) { j["cop_W_m"].erase(0); }), "cop_W_m", "different length");
+  // A key given twice: nlohmann alone would keep the second silently.
+  std::string twice = Edited([](J&) {});
+  twice.insert(twice.find("\"index\"") , "\"index\": 8, ");
+  ExpectRejected(twice, "index", "appears twice");
   ExpectRejected("{\"format\": ", "", "not valid JSON");
+  ExpectRejected("{\"format\": \"alphred_plan_record_v1\"} trailing", "", "not valid JSON");
   ExpectRejected("[1, 2]", "", "object");
 }
 

@@ -1,0 +1,118 @@
+#include "app/cli.h"
+
+#include <charconv>
+#include <cstdio>
+#include <memory>
+
+namespace alphred::app {
+namespace {
+
+// CLI11's help with the usage line first, as "usage: alphred run [OPTIONS] scenario", and the
+// command's longer text (its footer) after the options.
+class HelpFormatter : public CLI::Formatter {
+ public:
+  HelpFormatter() { label("Usage", "usage"); }
+  std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
+    if (mode == CLI::AppFormatMode::Sub) return make_expanded(app);
+    return make_usage(app, name) + "\n" + make_description(app) + make_positionals(app) + make_groups(app, mode) +
+           make_subcommands(app, mode) + "\n" + make_footer(app);
+  }
+};
+
+bool IsNumber(const std::string& s) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+void Guard(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    if (opt->get_type_size_max() == 0) continue;   // a flag: takes no value
+    const bool named = opt->nonpositional();
+    opt->check(CLI::Validator(
+        [named](std::string& v) -> std::string {
+          if (v.empty()) return "needs a value, got an empty one";
+          if (named && v[0] == '-' && !IsNumber(v)) return "needs a value, got the option '" + v + "'";
+          return "";
+        },
+        "", "value"));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) Guard(*sub);
+}
+
+// The command that was being parsed: "alphred bench sim".
+const CLI::App* Deepest(const CLI::App& app, std::string* name) {
+  *name += app.get_name();
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App* s) { return s->parsed(); })) {
+    *name += " ";
+    return Deepest(*sub, name);
+  }
+  return &app;
+}
+
+// CLI11's message, except a missing positional X: "X is required" reads "no X given".
+std::string Message(const CLI::App& command, const CLI::ParseError& e) {
+  const std::string what = e.what();
+  const std::string suffix = " is required";
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && what.size() > suffix.size() &&
+      what.compare(what.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    const std::string name = what.substr(0, what.size() - suffix.size());
+    for (const CLI::Option* opt : command.get_options()) {
+      if (opt->get_positional() && opt->get_name() == name) return "no " + name + " given";
+    }
+  }
+  return what;
+}
+
+}  // namespace
+
+void GuardValues(CLI::App& app) { Guard(app); }
+
+CLI::Validator PositiveInteger() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        long long n = 0;
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+        if (ec != std::errc() || end != v.data() + v.size() || n <= 0 || n > 1000000000)
+          return "expected a positive integer, got '" + v + "'";
+        return "";
+      },
+      "N > 0", "positive integer");
+}
+
+void SetUpProgram(Program& p, const std::vector<Command>& commands) {
+  p.app.formatter(std::make_shared<HelpFormatter>());
+  p.app.footer("`alphred <command> --help` for a command's options. Exit status: 0 success, 1 run\n"
+               "failure, 2 bad input.");
+  p.app.add_subcommand("help", "")->group("");   // `alphred help`: the same as --help
+  for (const Command& c : commands) {
+    CLI::App* sub = p.app.add_subcommand(c.name, c.summary);
+    p.runners.emplace_back(sub, c.set_up(*sub));
+  }
+  GuardValues(p.app);
+}
+
+int ParseAndRun(Program& p, int argc, char** argv) {
+  try {
+    p.app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(p.app.help().c_str(), stdout);   // the help of the command --help followed
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return p.app.exit(e);   // --help-all, --version
+    std::string name;
+    const CLI::App* command = Deepest(p.app, &name);
+    std::fprintf(stderr, "%s: %s (%s --help)\n", name.c_str(), Message(*command, e).c_str(), name.c_str());
+    return 2;
+  }
+  for (auto& [sub, run] : p.runners) {
+    if (sub->parsed()) return run();
+  }
+  // The program's own help (App::help() would describe the `help` subcommand).
+  const std::string help = p.app.get_formatter()->make_help(&p.app, p.app.get_name(), CLI::AppFormatMode::Normal);
+  const bool asked = p.app.got_subcommand("help");
+  std::fputs(help.c_str(), asked ? stdout : stderr);
+  return asked ? 0 : 2;
+}
+
+}  // namespace alphred::app
