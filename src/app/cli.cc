@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace alphred::app {
 namespace {
@@ -50,9 +52,19 @@ const CLI::App* Deepest(const CLI::App& app, std::string* name) {
   return &app;
 }
 
-// CLI11's message, except a missing positional X: "X is required" reads "no X given".
+// CLI11's message, except two in the words alphred always used: "unexpected argument 'X'"
+// for CLI11's "The following argument was not expected: X", and "no X given" for a missing
+// positional X ("X is required").
 std::string Message(const CLI::App& command, const CLI::ParseError& e) {
   const std::string what = e.what();
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    const std::vector<std::string> extras = command.remaining(true);
+    if (!extras.empty()) {
+      std::string list;
+      for (const std::string& a : extras) list += (list.empty() ? "'" : ", '") + a + "'";
+      return (extras.size() == 1 ? "unexpected argument " : "unexpected arguments ") + list;
+    }
+  }
   const std::string suffix = " is required";
   if (dynamic_cast<const CLI::RequiredError*>(&e) && what.size() > suffix.size() &&
       what.compare(what.size() - suffix.size(), suffix.size(), suffix) == 0) {

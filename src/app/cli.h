@@ -46,7 +46,7 @@ void GuardValues(CLI::App& app);
 
 // Parses argv and runs the command given. --help anywhere prints that command's help to
 // stdout (exit 0); a parse error prints one line to stderr,
-//   alphred bench sim: The following argument was not expected: --bogus (alphred bench sim --help)
+//   alphred bench sim: unexpected argument '--bogus' (alphred bench sim --help)
 // and exit 2; no command prints the program's help to stderr (exit 2).
 int ParseAndRun(Program& program, int argc, char** argv);
 

@@ -44,6 +44,7 @@ class JsonObjectReader {
  public:
   // `path` is where the object sits in the file ("" for the top level, "feet[2]", ...).
   JsonObjectReader(const Json& object, const std::string& file, std::string path);
+  JsonObjectReader(Json&& object, const std::string& file, std::string path) = delete;   // it keeps a reference
 
   const Json& Get(const std::string& key);   // the member; "missing" when absent
   double Number(const std::string& key);     // JsonNumber

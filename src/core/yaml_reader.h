@@ -1,4 +1,5 @@
-// Strict, typed reading of YAML mappings for configuration files.
+// Strict, typed reading of YAML mappings for configuration files: a thin layer on yaml-cpp,
+// which alone would keep a default for a misspelled key.
 //
 // A YamlMap wraps one mapping and remembers which keys were read; Finish() rejects every key
 // that was not (a misspelled key is an error, never a silently kept default, STYLE 8). Every

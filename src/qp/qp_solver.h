@@ -1,4 +1,7 @@
 // The common interface of the MPC's QP backends (issue 3 item 6) and their factory.
+// Our own solvers rather than OSQP / qpOASES / HPIPM: Debian 12 packages none of them, and ours
+// exploit the MPC's stage structure with fixed-capacity workspaces and no allocation in a
+// solve, which the control cycle's allocation test holds them to; IPOPT is the reference.
 #pragma once
 
 #include <memory>

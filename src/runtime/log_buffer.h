@@ -1,7 +1,8 @@
 // The time-series log: fixed columns, rows recorded into memory preallocated for the whole
 // run (no allocation in the loop), written as CSV at the end. Columns are documented in
 // docs/log_format.md; log.csv holds simulated quantities only, so the same scenario and seed
-// give the same file bit for bit. Wall-clock timings go to timing.csv.
+// give the same file bit for bit. Wall-clock timings go to timing.csv. Ours rather than a CSV
+// library's: a row is recorded in the control loop, which must not allocate or format.
 #pragma once
 
 #include <string>

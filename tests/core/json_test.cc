@@ -56,7 +56,8 @@ TEST(Json, BadSyntaxNamesTheFile) {
 TEST(Json, NonFiniteNumbersAreWrittenAsNullAndReadAsNan) {
   const Json j = {{"inf", std::numeric_limits<double>::infinity()}, {"nan", std::nan("")}, {"one", 1.5}};
   EXPECT_EQ(j.dump(), R"({"inf":null,"nan":null,"one":1.5})");
-  JsonObjectReader r(ParseJson(j.dump(), "f.json"), "f.json", "");
+  const Json back = ParseJson(j.dump(), "f.json");
+  JsonObjectReader r(back, "f.json", "");
   EXPECT_TRUE(std::isnan(r.Number("inf")));
   EXPECT_TRUE(std::isnan(r.Number("nan")));
   EXPECT_EQ(r.Number("one"), 1.5);
@@ -94,7 +95,8 @@ TEST(Json, ObjectReaderChecksTypesAndNamesThePath) {
   EXPECT_TRUE(r.Bool("b"));
   EXPECT_EQ(r.String("s"), "x");
   EXPECT_EQ(r.Numbers("l", 3), (std::vector<double>{1, 2, 3}));
-  EXPECT_EQ(Thrown([] { JsonObjectReader(Json::array(), "f.json", "feet[1]"); }).key(), "feet[1]");
+  const Json list = Json::array();
+  EXPECT_EQ(Thrown([&] { JsonObjectReader(list, "f.json", "feet[1]"); }).key(), "feet[1]");
 }
 
 TEST(Json, MissingFileIsAConfigError) {
