@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/json_writer.h"
+#include "core/atomic_file.h"
 
 namespace alphred {
 namespace {
