@@ -12,3 +12,10 @@ set_target_properties(alphred PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINA
 # `alphred bench plan` (the CoM planners of D 3.2 / 3.4).
 target_sources(alphred PRIVATE bench_plan.cc)
 target_link_libraries(alphred PRIVATE alphred::plan)
+# `alphred sweep` (docs/sweeps.md): a library so that tests reach the expansion directly.
+alphred_module(sweep
+  SOURCES sweep_spec.cc sweep_values.cc sweep_scenario.cc sweep_process.cc sweep_run_folder.cc
+          sweep_progress.cc sweep_executor_local.cc sweep_executor_slurm.cc sweep_results.cc
+          sweep_plots.cc sweep_command.cc
+  DEPS alphred::core alphred::runtime alphred::render yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(alphred PRIVATE alphred::sweep)

@@ -7,6 +7,7 @@
 #include "app/plot_command.h"
 #include "app/report_command.h"
 #include "app/run_command.h"
+#include "app/sweep_command.h"
 #include "app/view_command.h"
 
 namespace {
@@ -20,6 +21,7 @@ const char* kUsage =
     "  view SCENARIO.yaml                                   run a scenario in the MuJoCo viewer (needs a display)\n"
     "  bench PART [--json]                                  benchmark a part (sim, mpc)\n"
     "  report [--out FILE]                                  PD vs MPC results table (docs/results.md)\n"
+    "  sweep SWEEP.yaml [--executor local|slurm] [--dry-run] many runs over parameters and seeds (docs/sweeps.md)\n"
     "\n"
     "`alphred <command> --help` for a command's options. Exit status: 0 success, 1 run\n"
     "failure, 2 bad input.\n";
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   if (command == "view") return alphred::app::ViewCommand(argc - 1, argv + 1);
   if (command == "report") return alphred::app::ReportCommand(argc - 1, argv + 1);
   if (command == "bench") return alphred::app::BenchCommand(argc - 1, argv + 1);
+  if (command == "sweep") return alphred::app::SweepCommand(argc - 1, argv + 1);
   std::fprintf(stderr, "alphred: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }

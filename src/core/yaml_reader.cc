@@ -155,6 +155,8 @@ std::vector<std::vector<double>> YamlMap::DoubleMatrix(const std::string& key, s
   return out;
 }
 
+YAML::Node YamlMap::RequiredNode(const std::string& key) const { return Get(key); }
+
 std::optional<YamlMap> YamlMap::Map(const std::string& key) const {
   if (!Has(key)) return std::nullopt;
   YAML::Node n = Get(key);

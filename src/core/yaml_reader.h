@@ -56,6 +56,9 @@ class YamlMap {
   std::vector<YamlMap> MapList(const std::string& key) const;
   // Entries of a sequence that are themselves sequences (e.g. a list of [x, y, z]).
   std::vector<std::vector<double>> DoubleMatrix(const std::string& key, std::size_t cols) const;
+  // The value of `key` as it is (a scalar, list or mapping), for readers whose values are
+  // themselves YAML, such as the sweep's `values:`. Required, and not null.
+  YAML::Node RequiredNode(const std::string& key) const;
 
   // Range checks on values already read; throw ConfigError naming the key.
   void CheckRange(const std::string& key, double value, double lo, double hi) const;
