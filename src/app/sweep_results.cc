@@ -174,7 +174,7 @@ bool WriteResults(const std::string& out_dir, const SweepSpec& spec, const std::
     std::vector<std::string> cells = {std::to_string(r.run->index), r.run->dir, std::to_string(r.run->seed)};
     for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
       const SweepValue& v = spec.parameters[k].values[r.run->value_index[k]];
-      values[spec.parameters[k].key.text] = YamlToJson(v.node);
+      values[spec.parameters[k].key.text] = ValueJson(v);
       cells.push_back(CsvCell(v.label));
     }
     row["values"] = values;
@@ -200,7 +200,7 @@ bool WriteResults(const std::string& out_dir, const SweepSpec& spec, const std::
     nlohmann::ordered_json vals = nlohmann::ordered_json::array();
     for (std::size_t v = 0; v < spec.parameters[k].values.size(); ++v) {
       nlohmann::ordered_json e;
-      e["value"] = YamlToJson(spec.parameters[k].values[v].node);
+      e["value"] = ValueJson(spec.parameters[k].values[v]);
       e["label"] = spec.parameters[k].values[v].label;
       e.update(CountJson(rates.per_value[k][v]));
       vals.push_back(e);

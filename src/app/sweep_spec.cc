@@ -72,9 +72,18 @@ SweepParameter ReadParameter(const YamlMap& m) {
   const std::string key = m.RequiredString("key");
   std::string problem;
   if (!ParseKeyPath(key, &p.key, &problem)) m.Fail("key", "'" + key + "' is not a scenario key path: " + problem);
+  // A misspelled key is reported as the unknown key it is before the form is worked out.
+  for (const char* k : {"values", "range", "steps", "random", "draws", "seed"}) m.Has(k);
+  m.Finish();
   const int kinds = m.Has("values") + m.Has("range") + m.Has("random");
   if (kinds != 1)
     m.Fail("key", "give exactly one of values: [...], range: [lo, hi] with steps: n, random: [lo, hi] with draws: n");
+  const auto only_with = [&](const char* key, bool allowed, const char* form) {
+    if (m.Has(key) && !allowed) m.Fail(key, std::string("only with ") + form);
+  };
+  only_with("steps", m.Has("range"), "range: [lo, hi]");
+  only_with("draws", m.Has("random"), "random: [lo, hi]");
+  only_with("seed", m.Has("random"), "random: [lo, hi] (the runs' seeds are seeds: [first, last])");
   if (m.Has("values")) {
     p.source = ValueSource::kValues;
     const YAML::Node list = m.RequiredNode("values");
@@ -110,7 +119,6 @@ SweepParameter ReadParameter(const YamlMap& m) {
       p.values.push_back(ValueFromNumber(v));
     }
   }
-  m.Finish();
   return p;
 }
 
@@ -327,7 +335,7 @@ std::string ManifestLine(const SweepSpec& spec, const SweepRun& run) {
   j["seed"] = run.seed;
   nlohmann::ordered_json values = nlohmann::ordered_json::object();
   for (std::size_t k = 0; k < spec.parameters.size(); ++k)
-    values[spec.parameters[k].key.text] = YamlToJson(spec.parameters[k].values[run.value_index[k]].node);
+    values[spec.parameters[k].key.text] = ValueJson(spec.parameters[k].values[run.value_index[k]]);
   j["values"] = values;
   return j.dump();
 }

@@ -50,6 +50,7 @@ struct SweepValue {
   std::string label;
   bool numeric = false;   // a number: plots put it on a numeric axis
   double number = 0.0;
+  bool generated = false; // made by a range or a draw: a float in JSON, even when whole
 };
 
 enum class ValueSource { kValues, kRange, kRandom };

@@ -52,7 +52,12 @@ SweepValue ValueFromNumber(double d) {
   v.node = YAML::Node(v.label);
   v.numeric = true;
   v.number = d;
+  v.generated = true;
   return v;
+}
+
+nlohmann::ordered_json ValueJson(const SweepValue& v) {
+  return v.generated ? nlohmann::ordered_json(v.number) : YamlToJson(v.node);
 }
 
 nlohmann::ordered_json YamlToJson(const YAML::Node& node) {

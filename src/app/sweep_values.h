@@ -18,6 +18,9 @@ SweepValue ValueFromNumber(double v);
 // YAML's core schema to JSON: integers and floats as numbers, true/false, null, else strings;
 // lists and mappings recursively.
 nlohmann::ordered_json YamlToJson(const YAML::Node& node);
+// The value for the manifest and the results: generated numbers as JSON floats, written
+// values by YamlToJson.
+nlohmann::ordered_json ValueJson(const SweepValue& v);
 // A node in YAML flow style on one line, e.g. "[0, 0.7, 0]" or "{a: 1}".
 std::string FlowText(const YAML::Node& node);
 

@@ -7,3 +7,11 @@ alphred_test(app_test
   DEPS alphred::runtime yaml-cpp)
 target_compile_definitions(app_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
 add_dependencies(app_test alphred)
+
+# `alphred sweep` (issue 16 item 2): the sweep file and its expansion, then the binary with the
+# local executor (200 runs killed half-way and resumed) and with the Slurm executor against a
+# single-node Slurm the test starts and stops itself.
+alphred_test(sweep_test SOURCES sweep_spec_test.cc DEPS alphred::sweep alphred::runtime)
+alphred_test(sweep_cli_test SOURCES sweep_cli_test.cc sweep_slurm_test.cc DEPS alphred::runtime nlohmann_json::nlohmann_json)
+target_compile_definitions(sweep_cli_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
+add_dependencies(sweep_cli_test alphred)
