@@ -2,6 +2,7 @@
 // polling, its tasks' states from sacct where the cluster keeps accounting.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -90,7 +91,7 @@ ExecutionReport RunSlurm(const std::vector<const SweepRun*>& pending, const Slur
   for (const SweepRun* r : pending) tasks_text += r->dir + "\n";
   const int max_array = MaxArraySize();
   const int n = static_cast<int>(pending.size());
-  const int per_task = (n + max_array - 2) / (max_array - 1);   // task ids 0 .. max_array - 2
+  const int per_task = std::max(slurm.runs_per_task, (n + max_array - 2) / (max_array - 1));   // ids 0 .. max_array - 2
   const int tasks = (n + per_task - 1) / per_task;
   const std::string script = (out / "slurm" / "sweep.sbatch").string();
   if (ec || !WriteTextAtomic((out / "slurm" / "tasks.txt").string(), tasks_text) ||

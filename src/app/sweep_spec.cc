@@ -271,6 +271,8 @@ SweepSpec LoadSweepSpec(const std::string& path) {
         s.slurm.options.push_back(list[i].Scalar());
       }
     }
+    s.slurm.runs_per_task = slurm->Int("runs_per_task", s.slurm.runs_per_task);
+    slurm->CheckRange("runs_per_task", s.slurm.runs_per_task, 1, kMaxSweepRuns);
     s.slurm.poll_s = slurm->Double("poll_s", s.slurm.poll_s);
     slurm->CheckRange("poll_s", s.slurm.poll_s, 0.05, 600.0);
     s.slurm.timeout_s = slurm->Double("timeout_s", s.slurm.timeout_s);

@@ -9,7 +9,8 @@
 //     - {key: sensors.contact_delay_s, random: [0.0, 0.02], draws: 10, seed: 7}   # uniform
 //   seed_keys: [terrain[0].seed]        # further keys that get the run's seed
 //   out: out/sweeps/name                # default out/sweeps/<file stem>
-//   slurm: {partition: p, time_limit: "00:10:00", options: [--mem=1G], poll_s: 2, timeout_s: 86400}
+//   slurm: {partition: p, time_limit: "00:10:00", options: [--mem=1G], runs_per_task: 1,
+//           poll_s: 2, timeout_s: 86400}
 //
 // Runs are numbered in expansion order: parameter combinations in the order above (the last
 // parameter fastest), then seeds ascending within each combination.
@@ -66,6 +67,10 @@ struct SlurmOptions {
   std::string partition;                // empty: the cluster's default
   std::string time_limit;               // per array task, sbatch --time; empty: the default
   std::vector<std::string> options;     // further sbatch options, one per item
+  // Runs one array task does in turn: short runs amortize the scheduler's per-task start-up
+  // (about 0.3 s here), as clusters ask of tiny jobs. Raised when the runs would need more
+  // tasks than the cluster's MaxArraySize allows.
+  int runs_per_task = 1;
   double poll_s = 2.0;                  // squeue polling period
   double timeout_s = 86400.0;           // give up waiting (and scancel) after this long
 };

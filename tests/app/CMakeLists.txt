@@ -14,4 +14,5 @@ add_dependencies(app_test alphred)
 alphred_test(sweep_test SOURCES sweep_spec_test.cc DEPS alphred::sweep alphred::runtime)
 alphred_test(sweep_cli_test SOURCES sweep_cli_test.cc sweep_slurm_test.cc DEPS alphred::runtime nlohmann_json::nlohmann_json)
 target_compile_definitions(sweep_cli_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
+target_link_libraries(sweep_cli_test PRIVATE util)   # forkpty: the progress bar on a terminal
 add_dependencies(sweep_cli_test alphred)

@@ -1,6 +1,8 @@
 // `alphred sweep` through the binary with the local executor (issue 16 acceptance 2 and 4):
 // bad sweep files, the dry run, hold rates against the runs' own summaries, a crashed run,
 // and a 200-run sweep killed half-way and restarted, which runs only the rest.
+#include <poll.h>
+#include <pty.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -36,7 +38,7 @@ TEST_F(SweepCli, BadSweepFilesExitTwoAndWriteNothing) {
        "'payload.mass_kg' names no scenario key (the scenario loader: payload: unknown key)"},
       {"vary:\n  - {key: ground.friction, values: [0.5, 0]}\n", "vary[0]", "value 0 of 'ground.friction' makes an invalid scenario"},
       {"vary:\n  - {key: ground.friction, vaules: [0.5]}\n", "vary[0].vaules", "unknown key"},
-      {"seeds: [1, 2000]\nvary:\n  - {key: ground.friction, range: [0.1, 1], steps: 60}\n", "vary", "more than 100000 runs"},
+      {"seeds: [1, 2000]\nvary:\n  - {key: ground.friction, range: [0.1, 1], steps: 60}\n", "vary", "the sweep has more than 100000 runs"},
   };
   for (const Case& c : cases) {
     const fs::path sweep = io() / "bad.yaml";
@@ -224,6 +226,36 @@ TEST_F(SweepCli, KilledHalfWayResumesOnlyTheRest) {
   const RunResult again = RunAlphred({"sweep", sweep, "--out", out.string()}, cwd(), io());
   ASSERT_EQ(again.exit_status, 0) << Describe(again);
   EXPECT_NE(again.out.find("ran 0 runs (0 crashed), 200 were complete"), std::string::npos) << Describe(again);
+}
+
+// On a terminal the progress is one bar redrawn in place ('\r'), ending at 100 %.
+TEST_F(SweepCli, ProgressBarOnATerminal) {
+  const std::string sweep = WriteSweep(io() / "sweep.yaml", 1);
+  const fs::path out = dir_ / "out";
+  int master = -1;
+  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(kBinary.c_str(), kBinary.c_str(), "sweep", sweep.c_str(), "--out", out.c_str(), "--jobs", "2", nullptr);
+    _exit(127);
+  }
+  std::string text;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  for (;;) {
+    pollfd p{master, POLLIN, 0};
+    if (std::chrono::steady_clock::now() > deadline) break;
+    if (poll(&p, 1, 100) <= 0) continue;
+    char buf[4096];
+    const ssize_t n = read(master, buf, sizeof(buf));
+    if (n <= 0) break;   // EIO once the child has closed the terminal
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  close(master);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  EXPECT_NE(text.find("\r[##############################] 100%  4 / 4 runs"), std::string::npos) << text;
+  EXPECT_EQ(text.find("sweep: 4 / 4 runs"), std::string::npos) << "plain lines on a terminal:\n" << text;
 }
 
 // Another sweep into the same folder is refused before anything runs.

@@ -177,16 +177,17 @@ class SingleNodeSlurm {
 
 class SweepSlurm : public ScratchTest {};
 
-// 20 runs: the same sweep through the local executor and through sbatch --array on the
-// single-node cluster give the same results.csv, but for the wall-clock columns.
+// The 200-run sweep of the local executor's tests, through the local executor and through
+// sbatch --array on the single-node cluster (20 array tasks of 10 runs each), gives the same
+// results.csv but for the wall-clock columns.
 TEST_F(SweepSlurm, SameResultsAsTheLocalExecutor) {
   SingleNodeSlurm slurm;
   const std::string problem = slurm.Start();
   if (!slurm.skip().empty()) GTEST_SKIP() << slurm.skip();
   ASSERT_TRUE(problem.empty()) << problem;
 
-  // The sweep's own bound on the wait: 20 runs take seconds here.
-  const std::string sweep = WriteSweep(io() / "sweep.yaml", 5, "slurm: {poll_s: 0.2, timeout_s: 240}\n");
+  // The sweep's own bound on the wait: the 200 runs take about 20 s here.
+  const std::string sweep = WriteSweep(io() / "sweep.yaml", 50, "slurm: {runs_per_task: 10, poll_s: 0.2, timeout_s: 300}\n");
   const fs::path local = dir_ / "local", cluster = dir_ / "slurm";
   const RunResult l = RunAlphred({"sweep", sweep, "--out", local.string(), "--jobs", "2"}, cwd(), io());
   ASSERT_EQ(l.exit_status, 0) << Describe(l);
@@ -195,16 +196,16 @@ TEST_F(SweepSlurm, SameResultsAsTheLocalExecutor) {
   ASSERT_EQ(s.exit_status, 0) << Describe(s) << slurm.Logs();
   EXPECT_NE(s.err.find("submitted Slurm job"), std::string::npos) << Describe(s);
   EXPECT_NE(ReadFile(cluster / "slurm" / "sweep.sbatch").find("#SBATCH --array=0-19\n"), std::string::npos);
-  EXPECT_NE(s.out.find("ran 20 runs (0 crashed)"), std::string::npos) << Describe(s);
+  EXPECT_NE(s.out.find("ran 200 runs (0 crashed)"), std::string::npos) << Describe(s);
 
   const TextTable a = WithoutWallClock(ReadTextCsv(local / "results.csv"));
   const TextTable b = WithoutWallClock(ReadTextCsv(cluster / "results.csv"));
   ASSERT_EQ(a.header, b.header);
-  ASSERT_EQ(a.rows.size(), 20u);
-  ASSERT_EQ(b.rows.size(), 20u);
+  ASSERT_EQ(a.rows.size(), 200u);
+  ASSERT_EQ(b.rows.size(), 200u);
   for (std::size_t i = 0; i < a.rows.size(); ++i) EXPECT_EQ(a.rows[i], b.rows[i]) << "run " << i;
   // The runs themselves, byte for byte (log.csv is deterministic for a scenario and seed).
-  for (int i : {0, 7, 19}) {
+  for (int i : {0, 77, 199}) {
     char dir[32];
     std::snprintf(dir, sizeof(dir), "runs/%05d", i);
     EXPECT_EQ(ReadFile(local / dir / "log.csv"), ReadFile(cluster / dir / "log.csv")) << dir;
@@ -214,7 +215,7 @@ TEST_F(SweepSlurm, SameResultsAsTheLocalExecutor) {
   // Resumable on Slurm too: a second submission finds nothing to run.
   const RunResult again = RunAlphred({"sweep", sweep, "--executor", "slurm", "--out", cluster.string()}, cwd(), io());
   ASSERT_EQ(again.exit_status, 0) << Describe(again);
-  EXPECT_NE(again.out.find("ran 0 runs (0 crashed), 20 were complete"), std::string::npos) << Describe(again);
+  EXPECT_NE(again.out.find("ran 0 runs (0 crashed), 200 were complete"), std::string::npos) << Describe(again);
 }
 
 }  // namespace
