@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev libegl-dev libgl-dev libglfw3-dev
   ffmpeg gnuplot-nox python3
+  nlohmann-json3-dev libcli11-dev
+  slurm-wlm munge   # `alphred sweep --executor slurm` and its single-node test (docs/sweeps.md)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 // The Slurm executor: one `sbatch --array` job over the pending runs, waited for with squeue
 // polling, its tasks' states from sacct where the cluster keeps accounting.
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -74,6 +75,33 @@ std::string BatchScript(const SlurmOptions& slurm, const ExecutorOptions& option
   return s.str();
 }
 
+// Set by SIGINT / SIGTERM while the sweep waits: it cancels its job rather than leave it
+// running behind a sweep that will be started again (and would submit the same runs).
+volatile sig_atomic_t g_stop = 0;
+void OnStop(int) { g_stop = 1; }
+
+// Installs OnStop for SIGINT and SIGTERM for its lifetime.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop = 0;
+    struct sigaction a {};
+    a.sa_handler = OnStop;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
 double NowS() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -126,7 +154,14 @@ ExecutionReport RunSlurm(const std::vector<const SweepRun*>& pending, const Slur
     return done;
   };
   std::string last_error;
+  const StopSignals stop_signals;
   for (;;) {
+    if (g_stop) {
+      RunProgram({"scancel", job});
+      report.finished = false;
+      report.error = "interrupted: Slurm job " + job + " cancelled (rerun the sweep to resume)";
+      break;
+    }
     const ProgramOutput q = RunProgram({"squeue", "-h", "-j", job, "-o", "%i %T"});
     // A job that has left the controller's memory is "invalid": it is over.
     if (q.status == 0 && OneLine(q.out).empty()) break;

@@ -1,5 +1,6 @@
 #include "app/sweep_results.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -242,7 +243,7 @@ std::string HoldRateTable(const SweepSpec& spec, const HoldRates& rates) {
   std::ostringstream s;
   char line[256];
   const auto row = [&](const std::string& label, const HoldCount& c) {
-    std::snprintf(line, sizeof(line), "  %-24s %6d %6d %6d %7d  %s\n", label.c_str(), c.runs, c.held, c.fell, c.crashed,
+    std::snprintf(line, sizeof(line), "  %-24s %6d %6d %6d %7d  %s\n", label.substr(0, 24).c_str(), c.runs, c.held, c.fell, c.crashed,
                   RateText(c).c_str());
     s << line;
   };
@@ -263,18 +264,23 @@ std::string HoldRateTable(const SweepSpec& spec, const HoldRates& rates) {
     const SweepParameter& a = spec.parameters[p.a];
     const SweepParameter& b = spec.parameters[p.b];
     s << "hold rate, " << a.key.text << " (rows) x " << b.key.text << " (columns)\n";
-    std::snprintf(line, sizeof(line), "  %-14s", "");
+    // Columns as wide as their labels (up to kMaxLabel), rows as wide as theirs.
+    constexpr int kMaxLabel = 24;
+    int width = 9, row_width = 14;
+    for (const SweepValue& vb : b.values) width = std::max(width, std::min(kMaxLabel, static_cast<int>(vb.label.size())));
+    for (const SweepValue& va : a.values) row_width = std::max(row_width, std::min(kMaxLabel, static_cast<int>(va.label.size())));
+    std::snprintf(line, sizeof(line), "  %-*s", row_width, "");
     s << line;
     for (const SweepValue& vb : b.values) {
-      std::snprintf(line, sizeof(line), " %9s", vb.label.substr(0, 9).c_str());
+      std::snprintf(line, sizeof(line), " %*s", width, vb.label.substr(0, kMaxLabel).c_str());
       s << line;
     }
     s << "\n";
     for (std::size_t i = 0; i < a.values.size(); ++i) {
-      std::snprintf(line, sizeof(line), "  %-14s", a.values[i].label.substr(0, 14).c_str());
+      std::snprintf(line, sizeof(line), "  %-*s", row_width, a.values[i].label.substr(0, kMaxLabel).c_str());
       s << line;
       for (const HoldCount& c : p.cells[i]) {
-        std::snprintf(line, sizeof(line), " %9s", RateText(c).c_str());
+        std::snprintf(line, sizeof(line), " %*s", width, RateText(c).c_str());
         s << line;
       }
       s << "\n";
