@@ -48,6 +48,19 @@ std::string Join(const SweepParameter& p, std::size_t max) {
   return s;
 }
 
+// Empty, or holding only what a sweep killed before its manifest was written leaves.
+bool FreshFolder(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == ".sweep.lock") continue;
+    if (name == "runs" && fs::is_directory(e.path(), ec) && fs::is_empty(e.path(), ec)) continue;
+    return false;
+  }
+  return !ec;
+}
+
 void PrintPlan(const SweepSpec& spec, const std::vector<SweepRun>& runs, int complete, const std::string& out,
                const std::string& executor, int jobs) {
   std::printf("sweep %s: base scenario %s\n", spec.file.c_str(), spec.scenario_path.c_str());
@@ -125,7 +138,7 @@ int SweepCommand(int argc, char** argv) {
     if (fs::exists(manifest_path, ec)) {
       if (ReadText(manifest_path.string()) != manifest)
         return Bad("--out: " + out_dir + " holds another sweep (its manifest.jsonl differs from this one's); use another folder or remove it");
-    } else if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec))) {
+    } else if (fs::exists(out_dir, ec) && !FreshFolder(out_dir)) {
       return Bad("--out: " + out_dir + " exists and is not a sweep's folder (no manifest.jsonl); use another folder");
     }
     try {
