@@ -5,6 +5,7 @@
 #include "app/plot_command.h"
 #include "app/report_command.h"
 #include "app/run_command.h"
+#include "app/sweep_command.h"
 #include "app/view_command.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
       {"view", "run a scenario in the MuJoCo viewer (needs a display)", SetUpViewCommand},
       {"bench", "benchmark a part (sim, mpc, plan, perception)", SetUpBenchCommand},
       {"report", "PD vs MPC results table (docs/results.md)", SetUpReportCommand},
+      {"sweep", "many runs over parameters and seeds, local or on Slurm (docs/sweeps.md)", SetUpSweepCommand},
   };
   Program program;
   SetUpProgram(program, kCommands);

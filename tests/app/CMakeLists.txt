@@ -12,3 +12,12 @@ add_dependencies(app_test alphred)
 # from / (issue 11 item 1).
 add_test(NAME install_runs_from_root
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})
+
+# `alphred sweep` (issue 16 item 2): the sweep file and its expansion, then the binary with the
+# local executor (200 runs killed half-way and resumed) and with the Slurm executor against a
+# single-node Slurm the test starts and stops itself.
+alphred_test(sweep_test SOURCES sweep_spec_test.cc DEPS alphred::sweep alphred::runtime)
+alphred_test(sweep_cli_test SOURCES sweep_cli_test.cc sweep_slurm_test.cc DEPS alphred::runtime nlohmann_json::nlohmann_json)
+target_compile_definitions(sweep_cli_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
+target_link_libraries(sweep_cli_test PRIVATE util)   # forkpty: the progress bar on a terminal
+add_dependencies(sweep_cli_test alphred)
