@@ -1,6 +1,6 @@
 # Modules in dependency order (DESIGN.md): core <- model <- {gait, estimate} <- plan <- control
 # <- behavior <- runtime <- app; sim depends on model and hal only; qp on core only.
-foreach(module core model hal qp sim render gait estimate perception plan mpc control behavior runtime app)
+foreach(module core record model hal qp sim render gait estimate perception plan mpc control behavior runtime app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
