@@ -1,6 +1,6 @@
 add_executable(alphred main.cc run_command.cc plot_command.cc view_command.cc bench_command.cc
-               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc)
-target_link_libraries(alphred PRIVATE alphred::runtime alphred::render alphred::perception)
+               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc run_mcap.cc)
+target_link_libraries(alphred PRIVATE alphred::runtime alphred::render alphred::perception alphred::record)
 target_compile_definitions(alphred PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET alphred_render_viewer)
   target_link_libraries(alphred PRIVATE alphred::render_viewer)

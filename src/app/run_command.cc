@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/run_mcap.h"
 #include "app/summary_json.h"
 #include "core/config_error.h"
 #include "core/json_writer.h"
@@ -33,6 +34,7 @@ const char* kHelp =
     "Simulates the scenario and writes into DIR (default out/<scenario name>):\n"
     "  summary.json   scores of the run (DESIGN.md), written last and atomically\n"
     "  log.csv        time series (docs/log_format.md), deterministic for a scenario and seed\n"
+    "  run.mcap       the run for Foxglove: states, commands, contacts, frames, terrain, plans\n"
     "  timing.csv     wall-clock time of every controller cycle\n"
     "  video.mp4      with --video: the run rendered offscreen on the CPU, 30 fps\n"
     "  plots/*.png    with --plots: desired vs actual position, velocity, attitude, contacts\n"
@@ -174,6 +176,11 @@ int RunCommand(int argc, char** argv) {
   const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
   if (!plans_error.empty()) {
     std::fprintf(stderr, "alphred run: %s\n", plans_error.c_str());
+    ok = false;
+  }
+  // run.mcap (docs/log_format.md): the same run for Foxglove, built from what the run kept.
+  if (std::string mcap_error; !WriteRunMcap(*sim, plans, (dir / "run.mcap").string(), &mcap_error)) {
+    std::fprintf(stderr, "alphred run: %s\n", mcap_error.c_str());
     ok = false;
   }
   if (o.plots) {
