@@ -69,7 +69,8 @@ class RunMcap : public app_test::ScratchTest, public ::testing::WithParamInterfa
 TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
   const std::string missing = ReaderMissing();
   ASSERT_TRUE(missing.empty()) << missing;
-  const std::string scenario_file = app_test::kSource + "/scenarios/" + GetParam() + ".yaml";
+  const std::string scenario_file = app_test::kSource + "/" + GetParam() + ".yaml";
+  const std::string name = fs::path(GetParam()).filename().string();
   const fs::path out = dir_ / "out";
   const app_test::RunResult run = app_test::RunAlphred({"run", scenario_file, "--out", out.string(), "--quiet"}, cwd(), io());
   ASSERT_TRUE(run.exit_status == 0 || run.exit_status == 1) << app_test::Describe(run);
@@ -86,7 +87,7 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
     for (const auto& e : fs::directory_iterator(out / "plans")) files.insert(e.path());
     for (const fs::path& p : files) plans.push_back(JsonParser::Parse(app_test::ReadFile(p)));
   }
-  if (std::string(GetParam()) == "nlp_obstacle") {
+  if (name == "nlp_obstacle") {
     ASSERT_FALSE(plans.empty());
   }
 
@@ -131,7 +132,7 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
   const char* joint_kinds[] = {"hip_yaw", "hip_pitch", "knee"};
   const Scenario scenario = LoadScenario(scenario_file);
   const LegKinematics kinematics(LoadRobotModel(scenario.robot_dir));
-  std::size_t checked = 0, plan_k = 0;
+  std::size_t checked = 0, plan_k = 0, falls_seen = 0;
   double max_foot_error_m = 0;
   for (const Dumped& d : dump) {
     const Json& m = d.message;
@@ -284,6 +285,15 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
           EXPECT_EQ(Num(steps[s], "alpha"), Num(fs, "alpha"));
         }
       }
+    } else if (d.topic == "/events") {
+      const std::string kind = At(m, "kind").str;
+      EXPECT_TRUE(kind == "solver_failure" || kind == "rejected_command" || kind == "plan_not_used" || kind == "fall") << kind;
+      EXPECT_EQ(d.log_time_ns, static_cast<std::uint64_t>(std::llround(Num(m, "t_s") * 1e9)));
+      if (kind == "fall") {
+        ++falls_seen;
+        EXPECT_TRUE(SameAsCsv(Num(m, "t_s"), Num(summary, "fall_time_s"), "fall event"));
+        EXPECT_FALSE(At(m, "detail").str.empty());
+      }
     } else if (d.topic == "/scene/terrain") {
       const std::vector<sim::TerrainBox> boxes = sim::ExpandTerrain(scenario.terrain);
       const Json& entity = At(m, "entities").arr.at(0);
@@ -302,13 +312,18 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
   }
   for (const auto& [topic, schema] : kRowTopics) EXPECT_EQ(row_of[topic], log.rows.size()) << topic;
   EXPECT_EQ(plan_k, plans.size());
+  EXPECT_EQ(falls_seen, summary.Find("fell")->b ? 1u : 0u);
   EXPECT_EQ(checked, kRowTopics.size() * log.rows.size());
   std::printf("%s: %zu rows x %zu per-row topics, %zu plans, %zu events; max |foot from /tf - log.csv| = %.2f mm\n",
-              GetParam(), log.rows.size(), kRowTopics.size(), plans.size(), events, 1e3 * max_foot_error_m);
+              name.c_str(), log.rows.size(), kRowTopics.size(), plans.size(), events, 1e3 * max_foot_error_m);
 }
 
-INSTANTIATE_TEST_SUITE_P(CiScenarios, RunMcap, ::testing::Values("stand", "mpc_trot", "nlp_obstacle", "pd_blocks"),
-                         [](const auto& info) { return std::string(info.param); });
+// The CI scenarios that run the binary: stand (tests/app), the MPC trot, the NLP planner over
+// an obstacle (plans and footholds), the PD over random blocks (terrain), and a fall (an event).
+INSTANTIATE_TEST_SUITE_P(CiScenarios, RunMcap,
+                         ::testing::Values("scenarios/stand", "scenarios/mpc_trot", "scenarios/nlp_obstacle",
+                                           "scenarios/pd_blocks", "tests/app/data/falls"),
+                         [](const auto& info) { return fs::path(info.param).filename().string(); });
 
 }  // namespace
 }  // namespace alphred::record_test
