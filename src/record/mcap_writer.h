@@ -30,7 +30,9 @@ struct McapWriterOptions {
   // A chunk is closed when its uncompressed records reach this size. Larger chunks compress
   // better; readers decompress a whole chunk to reach one message.
   std::size_t chunk_size_bytes = 1u << 20;
-  int zstd_level = 3;          // libzstd's default level
+  // libzstd's fastest regular level: on run.mcap's JSON chunks it took 4 % of an mpc_trot run's
+  // CPU against 7 % for level 3, and made a smaller file (7.1 vs 7.9 MB; perf, ls).
+  int zstd_level = 1;
   std::string profile;         // "": no well-known profile (ours is JSON + JSON Schema)
   std::string library = "alphred";
 };
