@@ -327,3 +327,24 @@ INSTANTIATE_TEST_SUITE_P(CiScenarios, RunMcap,
 
 }  // namespace
 }  // namespace alphred::record_test
+
+namespace alphred::record_test {
+namespace {
+
+// The same scenario and seed give the same run.mcap, byte for byte (no wall clock in it
+// without a planner).
+class RunMcapDeterminism : public app_test::ScratchTest {};
+
+TEST_F(RunMcapDeterminism, StandTwiceGivesTheSameFile) {
+  for (const char* name : {"a", "b"}) {
+    const app_test::RunResult r =
+        app_test::RunAlphred({"run", app_test::kStandScenario, "--out", (dir_ / name).string(), "--quiet"}, cwd(), io());
+    ASSERT_EQ(r.exit_status, 0) << app_test::Describe(r);
+  }
+  const std::string a = app_test::ReadFile(dir_ / "a" / "run.mcap"), b = app_test::ReadFile(dir_ / "b" / "run.mcap");
+  EXPECT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b) << "run.mcap differs between two runs of stand.yaml (see " << dir_ << ")";
+}
+
+}  // namespace
+}  // namespace alphred::record_test
