@@ -237,7 +237,8 @@ void PathJson(JsonText& j, const char* key, const std::vector<PlanPathPoint>& pa
 
 // An entity of a SceneUpdate with every primitive list present (empty unless filled by
 // `fill`, which writes the primitive lists it uses after "metadata").
-void SceneEntity(JsonText& j, std::uint64_t ns, const char* id, const std::vector<std::pair<std::string, std::string>>& metadata,
+void SceneEntity(JsonText& j, std::uint64_t ns, const char* id,
+                 const std::vector<std::pair<std::string, std::string>>& metadata,
                  const std::function<void(JsonText&)>& cubes, const std::function<void(JsonText&)>& spheres,
                  const std::function<void(JsonText&)>& lines) {
   j.BeginObject();
@@ -283,7 +284,9 @@ void LineStrip(JsonText& j, const std::vector<PlanPathPoint>& path, double thick
   j.BeginObject().FieldInt("type", 0);
   Pose(j, Vec3::Zero(), Quat::Identity());
   j.Field("thickness", thickness_m).FieldBool("scale_invariant", false).Key("points").BeginArray();
-  for (const PlanPathPoint& p : path) j.BeginObject().Field("x", p.p_W_m.x()).Field("y", p.p_W_m.y()).Field("z", p.p_W_m.z()).EndObject();
+  for (const PlanPathPoint& p : path) {
+    j.BeginObject().Field("x", p.p_W_m.x()).Field("y", p.p_W_m.y()).Field("z", p.p_W_m.z()).EndObject();
+  }
   j.EndArray();
   Color(j, "color", r, g, b, 1.0);
   j.Key("colors").BeginArray().EndArray().Key("indices").BeginArray().EndArray().EndObject();
@@ -312,10 +315,12 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
   const std::uint16_t s_cmd = w.AddSchema("alphred.VelocityCommand", "jsonschema", VelocityCommandSchema());
   const std::uint16_t s_jstate = w.AddSchema(
       "alphred.JointStates", "jsonschema",
-      JointsSchema("alphred.JointStates", "measured joints (encoders) and applied torques", "q_rad", "qd_radps", "tau_nm", "measured"));
+      JointsSchema("alphred.JointStates", "measured joints (encoders) and applied torques", "q_rad", "qd_radps",
+                   "tau_nm", "measured"));
   const std::uint16_t s_jcmd = w.AddSchema(
       "alphred.JointCommands", "jsonschema",
-      JointsSchema("alphred.JointCommands", "the controller's joint commands", "q_des_rad", "qd_des_radps", "tau_ff_nm", "commanded"));
+      JointsSchema("alphred.JointCommands", "the controller's joint commands", "q_des_rad", "qd_des_radps",
+                   "tau_ff_nm", "commanded"));
   const std::uint16_t s_contacts = w.AddSchema("alphred.Contacts", "jsonschema", ContactsSchema());
   const std::uint16_t s_solver = w.AddSchema("alphred.SolverStats", "jsonschema", SolverStatsSchema());
   const std::uint16_t s_event = w.AddSchema("alphred.Event", "jsonschema", EventSchema());
@@ -428,7 +433,8 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
     if (!p.used) {
       j.clear();
       j.BeginObject().Field("t_s", p.t_ready_s).FieldString("kind", "plan_not_used");
-      j.FieldString("detail", "plan " + std::to_string(p.index) + ": " + p.status).FieldInt("count", ++plans_not_used).EndObject();
+      j.FieldString("detail", "plan " + std::to_string(p.index) + ": " + p.status);
+      j.FieldInt("count", ++plans_not_used).EndObject();
       timed.push_back({ns, c_event, j.str()});
     }
   }
@@ -452,13 +458,15 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
       if (f > prev_fail) {
         j.clear();
         j.BeginObject().Field("t_s", t).FieldString("kind", "solver_failure");
-        j.FieldString("detail", std::string(sim.controller().name()) + ": solver failed").FieldInt("count", static_cast<long long>(f)).EndObject();
+        j.FieldString("detail", std::string(sim.controller().name()) + ": solver failed");
+        j.FieldInt("count", static_cast<long long>(f)).EndObject();
         timed.push_back({Nanoseconds(t), c_event, j.str()});
       }
       if (rej > prev_reject) {
         j.clear();
         j.BeginObject().Field("t_s", t).FieldString("kind", "rejected_command");
-        j.FieldString("detail", "non-finite command replaced by damping").FieldInt("count", static_cast<long long>(rej)).EndObject();
+        j.FieldString("detail", "non-finite command replaced by damping");
+        j.FieldInt("count", static_cast<long long>(rej)).EndObject();
         timed.push_back({Nanoseconds(t), c_event, j.str()});
       }
       prev_fail = f;
@@ -519,13 +527,15 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
     w.WriteMessage(c_ref, ns, j.str());
 
     j.clear();
-    j.BeginObject().Field("t_s", t).Field("vx_B_mps", r[cmd.x]).Field("vy_B_mps", r[cmd.y]).Field("yaw_rate_radps", r[cmd.z]).EndObject();
+    j.BeginObject().Field("t_s", t).Field("vx_B_mps", r[cmd.x]).Field("vy_B_mps", r[cmd.y]);
+    j.Field("yaw_rate_radps", r[cmd.z]).EndObject();
     w.WriteMessage(c_cmd, ns, j.str());
 
     j.clear();
     j.BeginObject().Field("t_s", t).Key("joints").BeginArray();
     for (const JointColumns& jc : joints) {
-      j.BeginObject().FieldString("name", jc.name).Field("q_rad", r[jc.q]).Field("qd_radps", r[jc.qd]).Field("tau_nm", r[jc.tau]).EndObject();
+      j.BeginObject().FieldString("name", jc.name).Field("q_rad", r[jc.q]).Field("qd_radps", r[jc.qd]);
+      j.Field("tau_nm", r[jc.tau]).EndObject();
     }
     j.EndArray().EndObject();
     w.WriteMessage(c_jstate, ns, j.str());
@@ -544,7 +554,8 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
     for (int i = 0; i < kNumLimbs; ++i) {
       const ContactColumns& cc = contacts[i];
       const int state = static_cast<int>(r[cc.state]);
-      j.BeginObject().FieldInt("limb", i + 1).FieldBool("desired", r[cc.desired] != 0.0).FieldBool("switch", r[cc.sw] != 0.0);
+      j.BeginObject().FieldInt("limb", i + 1).FieldBool("desired", r[cc.desired] != 0.0);
+      j.FieldBool("switch", r[cc.sw] != 0.0);
       j.Field("probability", r[cc.p]).Xyz("f_W_n", r[cc.f.x], r[cc.f.y], r[cc.f.z]);
       j.Xyz("p_WF_m", r[cc.foot.x], r[cc.foot.y], r[cc.foot.z]).FieldInt("limb_state", state);
       j.FieldString("limb_state_name", state >= 0 && state <= static_cast<int>(LimbState::kEarlyLiftoff)

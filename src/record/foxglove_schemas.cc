@@ -44,8 +44,10 @@ std::string Pose(const std::string& description) {
 
 std::string Color(const std::string& description) {
   return SchemaObject("foxglove.Color", description,
-                      Join({SchemaProperty("r", SchemaNumber("red, 0 to 1")), SchemaProperty("g", SchemaNumber("green, 0 to 1")),
-                            SchemaProperty("b", SchemaNumber("blue, 0 to 1")), SchemaProperty("a", SchemaNumber("alpha, 0 to 1"))}));
+                      Join({SchemaProperty("r", SchemaNumber("red, 0 to 1")),
+                            SchemaProperty("g", SchemaNumber("green, 0 to 1")),
+                            SchemaProperty("b", SchemaNumber("blue, 0 to 1")),
+                            SchemaProperty("a", SchemaNumber("alpha, 0 to 1"))}));
 }
 
 std::string Shape(const char* title, const std::string& description) {

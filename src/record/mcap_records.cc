@@ -8,7 +8,8 @@ void U8(std::string* out, std::uint8_t v) { out->push_back(static_cast<char>(v))
 
 template <typename T>
 void LittleEndian(std::string* out, T v) {
-  for (std::size_t i = 0; i < sizeof(T); ++i) out->push_back(static_cast<char>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xFFu));
+  const auto u = static_cast<std::uint64_t>(v);
+  for (std::size_t i = 0; i < sizeof(T); ++i) out->push_back(static_cast<char>((u >> (8 * i)) & 0xFFu));
 }
 void U16(std::string* out, std::uint16_t v) { LittleEndian(out, v); }
 void U32(std::string* out, std::uint32_t v) { LittleEndian(out, v); }

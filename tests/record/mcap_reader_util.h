@@ -71,7 +71,7 @@ inline std::vector<Dumped> ReadDump(const fs::path& dump) {
     Dumped d;
     d.topic = j.Find("topic")->str;
     d.log_time_ns = std::stoull(j.Find("log_time_ns")->str);
-    d.message = std::move(*const_cast<Json*>(j.Find("message")));
+    d.message = *j.Find("message");
     out.push_back(std::move(d));
   }
   return out;
