@@ -8,13 +8,14 @@
 //     prints 9 significant digits, the MCAP the exact double, so the MCAP value printed the
 //     same way must give the CSV's number), the plan messages equal plans/plan_NNN.json;
 //   - the frame tree: the foot frames composed from /tf land on log.csv's foot positions
-//     (MuJoCo's), and the terrain scene has the simulator's boxes.
+//     (MuJoCo's) and the kinematics', and the terrain scene has the boxes MuJoCo compiled.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "record/mcap_reader_util.h"
@@ -131,7 +132,8 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
   const std::vector<std::string> limbs = {"limb1", "limb2", "limb3", "limb4"};
   const char* joint_kinds[] = {"hip_yaw", "hip_pitch", "knee"};
   const Scenario scenario = LoadScenario(scenario_file);
-  const LegKinematics kinematics(LoadRobotModel(scenario.robot_dir));
+  const RobotModel model = LoadRobotModel(scenario.robot_dir);
+  const LegKinematics kinematics(model);
   std::size_t checked = 0, plan_k = 0, falls_seen = 0;
   double max_foot_error_m = 0;
   for (const Dumped& d : dump) {
@@ -295,18 +297,31 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
         EXPECT_FALSE(At(m, "detail").str.empty());
       }
     } else if (d.topic == "/scene/terrain") {
-      const std::vector<sim::TerrainBox> boxes = sim::ExpandTerrain(scenario.terrain);
+      // The cubes are the boxes MuJoCo compiled into the world body, in order, pose and size.
+      std::unique_ptr<mjModel, sim::ModelDeleter> mj(sim::LoadArena(model.mjcf_path, scenario.terrain, scenario.ground));
+      std::vector<int> boxes;
+      for (int g = 0; g < mj->ngeom; ++g) {
+        if (mj->geom_bodyid[g] == 0 && mj->geom_type[g] == mjGEOM_BOX) boxes.push_back(g);
+      }
       const Json& entity = At(m, "entities").arr.at(0);
       EXPECT_EQ(At(entity, "frame_id").str, "world");
       const std::vector<Json>& cubes = At(entity, "cubes").arr;
       ASSERT_EQ(cubes.size(), boxes.size());
+      if (name == "pd_blocks" || name == "pd_slope") {
+        EXPECT_GE(cubes.size(), 3u);
+      }
       for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const int g = boxes[i];
         const Eigen::Vector3d size = Vec(At(cubes[i], "size"));
         const Eigen::Vector3d pos = Vec(At(At(cubes[i], "pose"), "position"));
+        const Eigen::Quaterniond q = Quat(At(At(cubes[i], "pose"), "orientation"));
+        const Eigen::Quaterniond q_mj(mj->geom_quat[4 * g], mj->geom_quat[4 * g + 1], mj->geom_quat[4 * g + 2],
+                                      mj->geom_quat[4 * g + 3]);
         for (int a = 0; a < 3; ++a) {
-          EXPECT_EQ(size[a], 2 * boxes[i].half_size_m[a]);
-          EXPECT_EQ(pos[a], boxes[i].pos_W_m[a]);
+          EXPECT_NEAR(size[a], 2 * mj->geom_size[3 * g + a], 1e-12) << "box " << i;
+          EXPECT_NEAR(pos[a], mj->geom_pos[3 * g + a], 1e-12) << "box " << i;
         }
+        EXPECT_NEAR(std::abs(q.dot(q_mj)), 1.0, 1e-9) << "box " << i;
       }
     }
   }
@@ -319,10 +334,11 @@ TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
 }
 
 // The CI scenarios that run the binary: stand (tests/app), the MPC trot, the NLP planner over
-// an obstacle (plans and footholds), the PD over random blocks (terrain), and a fall (an event).
+// an obstacle (plans and footholds), the PD over random blocks and up a slope (terrain boxes,
+// pitched ones), and a fall (an event).
 INSTANTIATE_TEST_SUITE_P(CiScenarios, RunMcap,
                          ::testing::Values("scenarios/stand", "scenarios/mpc_trot", "scenarios/nlp_obstacle",
-                                           "scenarios/pd_blocks", "tests/app/data/falls"),
+                                           "scenarios/pd_blocks", "scenarios/pd_slope", "tests/app/data/falls"),
                          [](const auto& info) { return fs::path(info.param).filename().string(); });
 
 }  // namespace
