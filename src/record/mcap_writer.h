@@ -30,8 +30,9 @@ struct McapWriterOptions {
   // A chunk is closed when its uncompressed records reach this size. Larger chunks compress
   // better; readers decompress a whole chunk to reach one message.
   std::size_t chunk_size_bytes = 1u << 20;
-  // libzstd's fastest regular level: on run.mcap's JSON chunks it took 4 % of an mpc_trot run's
-  // CPU against 7 % for level 3, and made a smaller file (7.1 vs 7.9 MB; perf, ls).
+  // libzstd's fastest regular level: on run.mcap's JSON chunks it took 4 % of the CPU of
+  // `perf record alphred run scenarios/mpc_trot.yaml` against 7 % for level 3, and made a
+  // smaller file (7.1 vs 7.9 MB).
   int zstd_level = 1;
   std::string profile;         // "": no well-known profile (ours is JSON + JSON Schema)
   std::string library = "alphred";
