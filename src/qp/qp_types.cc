@@ -17,6 +17,7 @@ std::string_view ToString(QpStatus status) {
 std::string_view ToString(QpBackendKind kind) {
   switch (kind) {
     case QpBackendKind::kRiccati: return "riccati";
+    case QpBackendKind::kActiveSet: return "active_set";
     case QpBackendKind::kDense: return "dense";
     case QpBackendKind::kIpopt: return "ipopt";
   }
@@ -24,11 +25,12 @@ std::string_view ToString(QpBackendKind kind) {
 }
 
 QpBackendKind ParseQpBackendKind(std::string_view text) {
-  for (QpBackendKind k : {QpBackendKind::kRiccati, QpBackendKind::kDense, QpBackendKind::kIpopt}) {
+  for (QpBackendKind k : {QpBackendKind::kRiccati, QpBackendKind::kDense, QpBackendKind::kIpopt,
+                         QpBackendKind::kActiveSet}) {
     if (text == ToString(k)) return k;
   }
   throw ConfigError("qp", "backend",
-                    "unknown backend '" + std::string(text) + "' (riccati | dense | ipopt)");
+                    "unknown backend '" + std::string(text) + "' (riccati | dense | ipopt | active_set)");
 }
 
 }  // namespace alphred::qp

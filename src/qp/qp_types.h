@@ -31,9 +31,12 @@ std::string_view ToString(QpStatus status);
 // kRiccati: our interior-point method with a Riccati Newton step on the stagewise problem.
 // kDense: condenses (D (4.47)-(4.55)) and runs our dense interior-point method.
 // kIpopt: IPOPT on the sparse direct form, the reference.
-enum class QpBackendKind { kRiccati, kDense, kIpopt };
+// kActiveSet: a primal-dual active-set method on the stagewise problem, warm-started from the
+// previous working set, each working set solved exactly by one Riccati recursion; kRiccati
+// is its fallback (active_set_solver.h).
+enum class QpBackendKind { kRiccati, kDense, kIpopt, kActiveSet };
 std::string_view ToString(QpBackendKind kind);
-// Accepts "riccati", "dense", "ipopt"; throws alphred::ConfigError(file = "qp", key =
+// Accepts "riccati", "dense", "ipopt", "active_set"; throws alphred::ConfigError(file = "qp", key =
 // "backend") naming the bad value otherwise.
 QpBackendKind ParseQpBackendKind(std::string_view text);
 
@@ -52,6 +55,12 @@ struct QpSolverOptions {
   // costs ~0.5 iterations more than the cold start (which starts on the central path);
   // worth re-measuring on recorded MPC sequences.
   bool warm_start = false;
+  // kActiveSet: start from the previous solve's working set (stage by stage where the rows
+  // are the same). Off: every solve starts from the unconstrained minimizer.
+  bool warm_start_active_set = true;
+  // kActiveSet: largest accepted bound on |u - u*|_2 (input units, N for forces) of
+  // QpResult::error_bound; a solution whose bound exceeds it is not kConverged.
+  double solution_tolerance = 1e-4;
 };
 
 struct QpResult {
@@ -62,6 +71,10 @@ struct QpResult {
   double dual_residual = 0.0;     // inf-norm of the Lagrangian's gradient
   double complementarity = 0.0;   // max_i |lambda_i * slack_i|
   int num_active = 0;             // constraint rows with a multiplier above 1e-6·max
+  // kActiveSet: equality-constrained (working-set) solves, and the bound on |u - u*|_2 of
+  // active_set_solver.h (inf: no bound available, e.g. from the other backends).
+  int active_set_iterations = 0;
+  double error_bound = kInf;
 };
 
 }  // namespace alphred::qp

@@ -56,7 +56,8 @@ TEST_P(QpAllocation, SolveAllocatesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OurBackends, QpAllocation,
-                         ::testing::Values(QpBackendKind::kRiccati, QpBackendKind::kDense),
+                         ::testing::Values(QpBackendKind::kRiccati, QpBackendKind::kDense,
+                                           QpBackendKind::kActiveSet),
                          [](const auto& info) { return std::string(ToString(info.param)); });
 
 TEST(QpAllocation, DenseSolveAndCondenseAllocateNothing) {

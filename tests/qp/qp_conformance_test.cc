@@ -139,7 +139,7 @@ std::string CaseName(const ::testing::TestParamInfo<std::tuple<QpBackendKind, in
 INSTANTIATE_TEST_SUITE_P(
     AllBackends, QpConformance,
     ::testing::Combine(::testing::Values(QpBackendKind::kRiccati, QpBackendKind::kDense,
-                                         QpBackendKind::kIpopt),
+                                         QpBackendKind::kIpopt, QpBackendKind::kActiveSet),
                        ::testing::Range(0, static_cast<int>(ConformanceProblems().size()))),
     CaseName);
 
