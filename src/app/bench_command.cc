@@ -14,14 +14,16 @@ namespace alphred::app {
 namespace {
 
 const char* kHelp =
-    "usage: alphred bench PART [--json] [--scenario FILE] [--samples N]\n"
+    "usage: alphred bench PART [--json] [--scenario FILE] [--samples N] [--save-qp INDEX:FILE]...\n"
     "\n"
     "parts:\n"
     "  sim    physics plus the HAL at 1 kHz on the standing scenario, no controller:\n"
     "         per-tick median / p99 (us) and simulated seconds per wall second\n"
     "  mpc    10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml),\n"
     "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
-    "         total median and p99 (us), iterations, first-step force error vs IPOPT\n"
+    "         total median, p90, p99, max (us), iterations, the constrained problems' share\n"
+    "         and times, first-step force error vs the exact active-set solution (every\n"
+    "         input) and IPOPT (every 20th); --save-qp saves input INDEX's N = 16 QP to FILE\n"
     "  plan   the plan problems recorded from closed-loop runs of zmp_cinder_block.yaml (ZMP QP)\n"
     "         and nlp_obstacle.yaml (NLP, cold and warm), 100 synthetic stitched 8-step trot\n"
     "         plans (D 3.4.3.2) and 20 pace plans: solve (wall) and CPU median / p99 (us),\n"
@@ -41,6 +43,7 @@ int BenchCommand(int argc, char** argv) {
   std::string part, scenario;
   bool as_json = false;
   int samples = 0;
+  std::vector<std::pair<int, std::string>> save_qps;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -54,6 +57,15 @@ int BenchCommand(int argc, char** argv) {
         return 2;
       }
       samples = std::atoi(argv[i]);
+    } else if (a == "--save-qp") {
+      const std::string v = ++i < argc ? argv[i] : "";
+      const auto colon = v.find(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == v.size() ||
+          v.find_first_not_of("0123456789") != colon) {
+        std::fputs("alphred bench: --save-qp needs INDEX:FILE (e.g. 261:qp_261.txt)\n", stderr);
+        return 2;
+      }
+      save_qps.emplace_back(std::atoi(v.substr(0, colon).c_str()), v.substr(colon + 1));
     } else if (a == "--scenario") {
       if (++i >= argc) {
         std::fputs("alphred bench: --scenario needs a file\n", stderr);
@@ -79,6 +91,7 @@ int BenchCommand(int argc, char** argv) {
     o.scenario = scenario.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml" : scenario;
     o.samples = samples > 0 ? samples : o.samples;
     o.quiet = as_json;
+    o.save_qps = save_qps;
     status = BenchMpc(o, &json);
   } else if (part == "plan") {
     BenchPlanOptions o;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "control/locomotion_controller.h"
@@ -11,7 +12,10 @@
 #include "core/config_error.h"
 #include "core/order_stats.h"
 #include "mpc/mpc_config.h"
+#include "mpc/mpc_problem.h"
 #include "mpc/mpc_solver.h"
+#include "qp/exact_reference.h"
+#include "qp/stagewise_qp.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -20,8 +24,13 @@ namespace {
 
 constexpr int kRecordHorizon = 16;
 
-using Stat = OrderStats;
-Stat Stats(const std::vector<double>& v) { return OrderStatsOf(v); }
+struct Stat {
+  double median = 0.0, p90 = 0.0, p99 = 0.0, max = 0.0;
+};
+Stat Stats(const std::vector<double>& v) {
+  const OrderStats o = OrderStatsOf(v);
+  return {o.median, Percentile(v, 0.9), o.p99, o.max};
+}
 
 // Runs the scenario closed loop and copies every MPC input the controller solved.
 bool Record(const BenchMpcOptions& o, std::vector<mpc::MpcInput>* inputs, std::string* robot_dir) {
@@ -48,6 +57,109 @@ bool Record(const BenchMpcOptions& o, std::vector<mpc::MpcInput>* inputs, std::s
   return true;
 }
 
+// First-stage forces by limb from the first stage's inputs (stance feet in limb order).
+LimbArray3 FirstStageForces(const mpc::MpcInput& input, const Eigen::VectorXd& z) {
+  LimbArray3 f{};
+  int col = 0;
+  for (int l = 0; l < kNumLimbs; ++l) {
+    f[l].setZero();
+    if (!input.contact[0][l]) continue;
+    f[l] = z.segment<3>(col);
+    col += 3;
+  }
+  return f;
+}
+
+double MaxForceDiff(const LimbArray3& a, const LimbArray3& b) {
+  double d = 0.0;
+  for (int l = 0; l < kNumLimbs; ++l) d = std::max(d, (a[l] - b[l]).cwiseAbs().maxCoeff());
+  return d;
+}
+
+// The exact reference (qp/exact_reference.h) of one horizon / swing setting, every input.
+struct ReferenceSet {
+  std::vector<LimbArray3> forces;
+  std::vector<char> constrained;   // the reference has an active row
+  int unverified = 0;
+};
+
+ReferenceSet ComputeReferences(const mpc::MpcConfig& config, const std::vector<mpc::MpcInput>& inputs,
+                               const BenchMpcOptions& o) {
+  ReferenceSet ref;
+  auto qp = std::make_unique<qp::StagewiseQp>();
+  qp::ExactReference exact;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    mpc::FormulateDirect(config, inputs[i], qp.get());
+    const qp::ExactReferenceResult r = exact.Solve(*qp);
+    if (!r.verified) ++ref.unverified;
+    ref.forces.push_back(FirstStageForces(inputs[i], r.z));
+    ref.constrained.push_back(r.active_rows > 0 ? 1 : 0);
+    for (const auto& [index, path] : o.save_qps) {
+      if (static_cast<std::size_t>(index) == i && config.horizon == kRecordHorizon && config.swing_dynamics) {
+        qp::SaveStagewiseQp(*qp, path);
+      }
+    }
+  }
+  return ref;
+}
+
+struct Samples {
+  std::vector<double> formulate, solve, total, iters;
+  std::vector<double> c_solve, c_total;   // constrained problems only
+  double max_df = 0.0;                     // against the exact reference, every input
+  std::size_t worst = 0;                   // input of max_df
+  double max_df_ipopt = 0.0;               // against IPOPT, every ipopt_every-th input
+  double max_error_bound = 0.0;            // the backend's own bound (active_set only)
+  int failures = 0;
+};
+
+void PrintRow(const char* form, int horizon, bool swing, const char* backend, const Samples& c,
+              std::size_t inputs) {
+  const Stat sf = Stats(c.formulate), ss = Stats(c.solve), st = Stats(c.total), si = Stats(c.iters);
+  const Stat cs = Stats(c.c_solve), ct = Stats(c.c_total);
+  std::printf("  %-8s %3d %5s %10s | %5.1f %6.1f | %6.1f %6.1f %6.1f %7.1f | %6.1f %6.1f %6.1f %7.1f | %4.1f%% %6.1f %6.1f %6.1f | %4.1f | %9.2e #%-5zu %9.2e%s\n",
+              form, horizon, swing ? "on" : "off", backend, sf.median, sf.p99, ss.median, ss.p90, ss.p99,
+              ss.max, st.median, st.p90, st.p99, st.max,
+              100.0 * static_cast<double>(c.c_solve.size()) / static_cast<double>(std::max<std::size_t>(1, inputs)),
+              cs.median, cs.p99, ct.p99, si.median, c.max_df, c.worst, c.max_df_ipopt,
+              c.failures ? " (failures!)" : "");
+}
+
+void WriteJson(JsonWriter* json, const char* form, int horizon, bool swing, const char* backend,
+               const Samples& c, std::size_t inputs, const ReferenceSet& ref, bool ours) {
+  const Stat sf = Stats(c.formulate), ss = Stats(c.solve), st = Stats(c.total), si = Stats(c.iters);
+  auto stat = [&](const char* key, const Stat& s) {
+    json->Key(key).BeginObject().Key("median").Number(s.median).Key("p90").Number(s.p90)
+        .Key("p99").Number(s.p99).Key("max").Number(s.max).EndObject();
+  };
+  json->BeginObject();
+  json->Key("form").String(form);
+  json->Key("horizon").Int(horizon);
+  json->Key("swing_dynamics").Bool(swing);
+  json->Key("backend").String(backend);
+  json->Key("samples").Int(static_cast<long long>(c.total.size()));
+  stat("formulate_us", sf);
+  stat("solve_us", ss);
+  stat("total_us", st);
+  stat("iterations", si);
+  // Against the exact active-set reference on every sample (IPOPT: on its own samples).
+  json->Key("max_force_diff_n").Number(c.max_df);
+  json->Key("reference").String("exact_active_set");
+  json->Key("reference_unverified").Int(ref.unverified);
+  json->Key("max_force_diff_ipopt_n").Number(c.max_df_ipopt);
+  if (ours) {
+    json->Key("failures").Int(c.failures);
+    json->Key("worst_input").Int(static_cast<long long>(c.worst));
+    json->Key("max_error_bound_n").Number(c.max_error_bound);
+    json->Key("constrained").BeginObject();
+    json->Key("share").Number(static_cast<double>(c.c_solve.size()) / static_cast<double>(std::max<std::size_t>(1, inputs)));
+    stat("solve_us", Stats(c.c_solve));
+    stat("total_us", Stats(c.c_total));
+    json->EndObject();
+  }
+  json->EndObject();
+}
+
 }  // namespace
 
 int BenchMpc(const BenchMpcOptions& o, JsonWriter* json) {
@@ -66,86 +178,81 @@ int BenchMpc(const BenchMpcOptions& o, JsonWriter* json) {
   if (!o.quiet) {
     std::printf("bench mpc: %zu inputs recorded from %s (closed loop, N = %d, swing dynamics on)\n",
                 inputs.size(), o.scenario.c_str(), kRecordHorizon);
-    std::printf("  IPOPT cases and force agreement: every %d-th input (%zu)\n", o.ipopt_every,
-                (inputs.size() + o.ipopt_every - 1) / o.ipopt_every);
-    std::printf("  %-8s %3s %5s %7s | %17s | %17s | %17s | %6s | %12s\n", "form", "N", "swing", "backend",
-                "formulate med/p99", "solve med/p99", "total med/p99", "iters", "max|df| N");
+    std::printf("  reference: the exact active-set solution (qp/exact_reference.h) on every input; IPOPT on every %d-th (%zu)\n",
+                o.ipopt_every, (inputs.size() + o.ipopt_every - 1) / o.ipopt_every);
+    std::printf("  %-8s %3s %5s %10s | %12s | %27s | %27s | %26s | %4s | %16s %9s\n", "form", "N", "swing", "backend",
+                "form med/p99", "solve med/p90/p99/max", "total med/p90/p99/max", "constrained %/solve med/p99/total p99",
+                "its", "max|df| N (input)", "vs IPOPT");
   }
-  for (mpc::MpcForm form : {mpc::MpcForm::kDirect, mpc::MpcForm::kIndirect}) {
-    for (bool swing : {true, false}) {
-      for (int horizon : {10, 16}) {
-        mpc::MpcConfig base = mpc::MakeMpcConfig(params);
-        base.form = form;
-        base.swing_dynamics = swing;
-        base.horizon = horizon;
-        base.deadline_us = 1e9;   // measure, don't fall back
-        // The reference solutions: IPOPT on the direct form of the same problem.
-        mpc::MpcConfig ref_config = base;
-        ref_config.form = mpc::MpcForm::kDirect;
-        ref_config.backend = qp::QpBackendKind::kIpopt;
-        mpc::Mpc reference(ref_config);
-        std::vector<LimbArray3> ref_forces;
-        std::vector<double> ipopt_formulate, ipopt_solve, ipopt_total, ipopt_iters;
-        for (std::size_t i = 0; i < inputs.size(); i += o.ipopt_every) {
-          const mpc::MpcResult r = reference.Solve(inputs[i]);
-          ref_forces.push_back(r.f_W);
-          ipopt_formulate.push_back(r.formulate_us);
-          ipopt_solve.push_back(r.solve_us);
-          ipopt_total.push_back(r.formulate_us + r.solve_us);
-          ipopt_iters.push_back(r.iterations);
-        }
-        // Ours on every input.
-        mpc::Mpc ours(base);
-        std::vector<double> formulate, solve, total, iters;
-        formulate.reserve(inputs.size());
-        double max_df = 0.0;
-        int failures = 0;
+  for (bool swing : {true, false}) {
+    for (int horizon : {10, 16}) {
+      mpc::MpcConfig base = mpc::MakeMpcConfig(params);
+      base.swing_dynamics = swing;
+      base.horizon = horizon;
+      base.deadline_us = 1e9;   // measure, don't fall back
+      const ReferenceSet ref = ComputeReferences(base, inputs, o);
+
+      // IPOPT on the direct form of the same problem, every ipopt_every-th input.
+      mpc::MpcConfig ref_config = base;
+      ref_config.form = mpc::MpcForm::kDirect;
+      ref_config.backend = qp::QpBackendKind::kIpopt;
+      mpc::Mpc ipopt(ref_config);
+      std::vector<LimbArray3> ipopt_forces;
+      Samples ip;
+      for (std::size_t i = 0; i < inputs.size(); i += o.ipopt_every) {
+        const mpc::MpcResult r = ipopt.Solve(inputs[i]);
+        ipopt_forces.push_back(r.f_W);
+        ip.formulate.push_back(r.formulate_us);
+        ip.solve.push_back(r.solve_us);
+        ip.total.push_back(r.formulate_us + r.solve_us);
+        ip.iters.push_back(r.iterations);
+        const double df = MaxForceDiff(r.f_W, ref.forces[i]);
+        if (df > ip.max_df) ip.max_df = df, ip.worst = i;
+      }
+
+      struct Case {
+        mpc::MpcForm form;
+        qp::QpBackendKind backend;
+      };
+      const Case cases[] = {{mpc::MpcForm::kDirect, qp::QpBackendKind::kActiveSet},
+                            {mpc::MpcForm::kDirect, qp::QpBackendKind::kRiccati},
+                            {mpc::MpcForm::kIndirect, qp::QpBackendKind::kDense}};
+      for (const Case& cs : cases) {
+        mpc::MpcConfig config = base;
+        config.form = cs.form;
+        config.backend = cs.backend;
+        mpc::Mpc ours(config);
+        Samples c;
+        c.formulate.reserve(inputs.size());
         auto result = std::make_unique<mpc::MpcResult>();
         for (std::size_t i = 0; i < inputs.size(); ++i) {
           ours.Solve(inputs[i], result.get());
-          if (result->status != mpc::MpcStatus::kOk) ++failures;
-          formulate.push_back(result->formulate_us);
-          solve.push_back(result->solve_us);
-          total.push_back(result->formulate_us + result->solve_us);
-          iters.push_back(result->iterations);
-          if (i % o.ipopt_every == 0) {
-            const LimbArray3& f_ref = ref_forces[i / o.ipopt_every];
-            for (int l = 0; l < kNumLimbs; ++l) max_df = std::max(max_df, (result->f_W[l] - f_ref[l]).cwiseAbs().maxCoeff());
+          if (result->status != mpc::MpcStatus::kOk) ++c.failures;
+          c.formulate.push_back(result->formulate_us);
+          c.solve.push_back(result->solve_us);
+          c.total.push_back(result->formulate_us + result->solve_us);
+          c.iters.push_back(result->iterations);
+          if (ref.constrained[i]) {
+            c.c_solve.push_back(result->solve_us);
+            c.c_total.push_back(result->formulate_us + result->solve_us);
           }
+          const double df = MaxForceDiff(result->f_W, ref.forces[i]);
+          if (df > c.max_df) c.max_df = df, c.worst = i;
+          if (i % o.ipopt_every == 0) {
+            c.max_df_ipopt = std::max(c.max_df_ipopt, MaxForceDiff(result->f_W, ipopt_forces[i / o.ipopt_every]));
+          }
+          if (std::isfinite(result->error_bound_n)) c.max_error_bound = std::max(c.max_error_bound, result->error_bound_n);
         }
-        struct Case {
-          const char* backend;
-          const std::vector<double>* f;
-          const std::vector<double>* s;
-          const std::vector<double>* t;
-          const std::vector<double>* it;
-          double df;
-        };
-        const char* ours_name = form == mpc::MpcForm::kDirect ? "riccati" : "dense";
-        const Case cases[] = {{ours_name, &formulate, &solve, &total, &iters, max_df},
-                              {"ipopt", &ipopt_formulate, &ipopt_solve, &ipopt_total, &ipopt_iters, 0.0}};
-        for (const Case& c : cases) {
-          if (form == mpc::MpcForm::kIndirect && std::string(c.backend) == "ipopt") continue;   // IPOPT solves the direct form
-          const Stat sf = Stats(*c.f), ss = Stats(*c.s), st = Stats(*c.t), si = Stats(*c.it);
-          if (!o.quiet)
-            std::printf("  %-8s %3d %5s %7s | %8.1f %8.1f | %8.1f %8.1f | %8.1f %8.1f | %6.1f | %12.2e%s\n",
-                        std::string(mpc::ToString(form)).c_str(), horizon, swing ? "on" : "off", c.backend, sf.median,
-                        sf.p99, ss.median, ss.p99, st.median, st.p99, si.median, c.df,
-                        (c.f == &formulate && failures) ? " (failures!)" : "");
-          json->BeginObject();
-          json->Key("form").String(std::string(mpc::ToString(form)));
-          json->Key("horizon").Int(horizon);
-          json->Key("swing_dynamics").Bool(swing);
-          json->Key("backend").String(c.backend);
-          json->Key("samples").Int(static_cast<long long>(c.t->size()));
-          json->Key("formulate_us").BeginObject().Key("median").Number(sf.median).Key("p99").Number(sf.p99).EndObject();
-          json->Key("solve_us").BeginObject().Key("median").Number(ss.median).Key("p99").Number(ss.p99).EndObject();
-          json->Key("total_us").BeginObject().Key("median").Number(st.median).Key("p99").Number(st.p99).EndObject();
-          json->Key("iterations").BeginObject().Key("median").Number(si.median).Key("p99").Number(si.p99).EndObject();
-          json->Key("max_force_diff_n").Number(c.df);
-          if (c.f == &formulate) json->Key("failures").Int(failures);
-          json->EndObject();
-        }
+        const std::string form = std::string(mpc::ToString(cs.form));
+        const std::string backend = std::string(qp::ToString(cs.backend));
+        if (!o.quiet) PrintRow(form.c_str(), horizon, swing, backend.c_str(), c, inputs.size());
+        WriteJson(json, form.c_str(), horizon, swing, backend.c_str(), c, inputs.size(), ref, true);
+      }
+      if (!o.quiet) PrintRow("direct", horizon, swing, "ipopt", ip, ip.total.size());
+      WriteJson(json, "direct", horizon, swing, "ipopt", ip, ip.total.size(), ref, false);
+      if (!o.quiet && ref.unverified > 0) {
+        std::printf("  (N = %d, swing %s: %d reference solutions not verified)\n", horizon, swing ? "on" : "off",
+                    ref.unverified);
       }
     }
   }

@@ -2,10 +2,15 @@
 // records the MPC inputs of the 0.4 m/s trot (scenarios/mpc_trot.yaml, run closed loop in
 // MuJoCo with N = 16 and swing dynamics) once and replays them to every case:
 // form (direct, indirect) x swing dynamics (on, off) x horizon (10, 16) x backend (ours,
-// IPOPT). Shorter horizons use the first N stages of each recorded input.
+// IPOPT). Shorter horizons use the first N stages of each recorded input. Every solution is
+// compared with the exact active-set reference (qp/exact_reference.h) on every input, and
+// with IPOPT on every ipopt_every-th; "constrained" problems are those whose reference has
+// an active row.
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/json_writer.h"
 
@@ -16,6 +21,9 @@ struct BenchMpcOptions {
   int samples = 10000;           // recorded inputs (the scenario is lengthened to reach them)
   int ipopt_every = 20;          // IPOPT cases and force agreement on every k-th input
   bool quiet = false;
+  // Input index and file: the N = 16, swing-dynamics direct QP of that input is saved in
+  // qp::SaveStagewiseQp's format (test data of issue 17).
+  std::vector<std::pair<int, std::string>> save_qps;
 };
 
 int BenchMpc(const BenchMpcOptions& options, JsonWriter* json);

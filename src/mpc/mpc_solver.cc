@@ -99,6 +99,7 @@ bool Mpc::SolveQp(MpcResult* result) {
   }
   result->qp_status = qr.status;
   result->iterations = qr.iterations;
+  result->error_bound_n = qr.error_bound;
   return qr.status == qp::QpStatus::kConverged;
 }
 
@@ -154,6 +155,7 @@ void Mpc::Solve(const MpcInput& input, MpcResult* result) {
   const auto t0 = Clock::now();
   result->horizon = config_.horizon;
   result->iterations = 0;
+  result->error_bound_n = qp::kInf;
   result->formulate_us = 0.0;
   result->solve_us = 0.0;
   result->qp_status = qp::QpStatus::kNumericalFailure;

@@ -1,4 +1,4 @@
-alphred_module(qp SOURCES qp_types.cc stagewise_qp.cc dense_qp.cc riccati_solver.cc active_set_solver.cc random_qp.cc
+alphred_module(qp SOURCES qp_types.cc stagewise_qp.cc dense_qp.cc riccati_solver.cc active_set_solver.cc exact_reference.cc random_qp.cc
                dense_solver.cc ipopt_solver.cc qp_solver.cc
                DEPS alphred::core)
 # IPOPT is only the reference backend: keep it out of the public interface.

@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Householder>
 #include <Eigen/QR>
@@ -43,7 +41,7 @@ class Engine {
     }
     N_ = qp.horizon;
     m_ = full_.m();
-    PrepareReduced(qp);
+    prepared_ = false;
     sigma_ = InputCurvature(qp);
 
     // Initial working set: the previous one where the stage's rows are the same.
@@ -68,6 +66,12 @@ class Engine {
     }
 
     int eqps = 0;
+    if (warm_rows == 0) {
+      // The unconstrained minimizer on the full system: the answer of most MPC problems.
+      ++eqps;
+      if (!SolveUnconstrained()) return FallBack(qp, sol, eqps);
+      if (Update(qp) == 0) return Finish(qp, sol, eqps, 0);
+    }
     const Outcome o = Iterate(qp, &eqps);
     if (o == Outcome::kSolved) return Finish(qp, sol, eqps, 0);
     return FallBack(qp, sol, eqps);
@@ -76,8 +80,23 @@ class Engine {
  private:
   enum class Outcome { kSolved, kNotSettled, kFailed };
 
+  // W empty: one recursion on the original stages, no null-space copy.
+  bool SolveUnconstrained() {
+    use_full_ = true;
+    w0_.setZero(m_);
+    if (!full_.Factorize(w0_)) return false;
+    u_.setZero(full_.n());
+    full_.Gradient(u_, g_);
+    full_.Solve(g_, u_);
+    full_.Gradient(u_, g_);   // caches x, pi; g_ = grad F: the residual e
+    lam_.setZero(m_);
+    return u_.allFinite() && g_.allFinite();
+  }
+
   // The reduced problem's A, Q, q, x0 never change with W: copied once per solve.
   void PrepareReduced(const StagewiseQp& qp) {
+    if (prepared_) return;
+    prepared_ = true;
     red_.Resize(qp.nx, qp.horizon);
     red_.x0 = qp.x0;
     for (int k = 0; k < N_; ++k) {
@@ -117,6 +136,8 @@ class Engine {
   // Builds the null-space problem of the working set active_ (dropping rows that would make
   // a stage's rows dependent), solves it, and fills u_, lam_, x and pi.
   bool SolveEqp(const StagewiseQp& qp) {
+    PrepareReduced(qp);
+    use_full_ = false;
     for (int k = 0; k < N_; ++k) {
       const QpStage& s = qp.stages[k];
       QpStage& t = red_.stages[k];
@@ -296,15 +317,14 @@ class Engine {
     result.primal_residual = std::max(viol_, 0.0);
     result.dual_residual = g_.size() ? g_.cwiseAbs().maxCoeff() : 0.0;
     result.complementarity = comp_;
-    if (std::getenv("AS_DEBUG")) std::fprintf(stderr, "eqps %d bound %g e %g sigma %g viol %g excess %g lam1 %g neg %g\n", eqps, result.error_bound, g_.norm(), sigma_, viol_, excess_, lam_.cwiseMax(0.0).sum(), neg_lam_);
     result.status = result.error_bound <= opt_->solution_tolerance ? QpStatus::kConverged
                                                                     : QpStatus::kMaxIterations;
     int active = 0;
     for (int k = 0; k < N_; ++k) {
       const QpStage& s = qp.stages[k];
       sol.u[k] = u_.segment(full_.u_begin(k), s.nu());
-      sol.x[k + 1] = reduced_.x(k + 1);
-      sol.pi[k] = reduced_.pi(k);
+      sol.x[k + 1] = use_full_ ? full_.x(k + 1) : reduced_.x(k + 1);
+      sol.pi[k] = use_full_ ? full_.pi(k) : reduced_.pi(k);
       sol.lam_lbu[k].setZero();
       sol.lam_ubu[k].setZero();
       sol.lam_d[k].setZero();
@@ -382,6 +402,8 @@ class Engine {
   StagewiseQp red_;
   internal::IpmState ipm_;
   int N_ = 0, m_ = 0;
+  bool prepared_ = false;   // red_ holds this problem's A, Q, q, x0
+  bool use_full_ = false;   // the last solve ran on full_ (W empty), not on reduced_
   double sigma_ = 0.0, viol_ = 0.0, excess_ = 0.0, neg_lam_ = 0.0, comp_ = 0.0;
 
   std::array<std::uint8_t, kMaxIpmSize> active_{};

@@ -1,4 +1,5 @@
 alphred_test(qp_test SOURCES qp_conformance_test.cc qp_condense_test.cc qp_io_test.cc
-             qp_types_test.cc qp_test_problems.cc DEPS alphred::qp)
+             qp_types_test.cc qp_test_problems.cc recorded_worst_case_test.cc
+             DEPS alphred::qp)
 # Its own binary: it replaces the global operator new / delete to count allocations.
 alphred_test(qp_alloc_test SOURCES qp_alloc_test.cc qp_test_problems.cc DEPS alphred::qp)

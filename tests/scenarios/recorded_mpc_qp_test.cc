@@ -57,6 +57,7 @@ TEST(RecordedMpcQp, OursAgreeWithIpopt) {
   qp::QpSolverOptions options;
   auto riccati = qp::MakeStagewiseQpSolver(qp::QpBackendKind::kRiccati, options);
   auto dense = qp::MakeStagewiseQpSolver(qp::QpBackendKind::kDense, options);
+  auto active_set = qp::MakeStagewiseQpSolver(qp::QpBackendKind::kActiveSet, options);
   auto ipopt = qp::MakeStagewiseQpSolver(qp::QpBackendKind::kIpopt, options);
   int active = 0;
   for (int p = 0; p < kProblems; ++p) {
@@ -64,7 +65,7 @@ TEST(RecordedMpcQp, OursAgreeWithIpopt) {
     ref->Resize(*qp);
     const qp::QpResult r_ref = ipopt->Solve(*qp, *ref);
     ASSERT_EQ(r_ref.status, qp::QpStatus::kConverged) << "problem " << p;
-    for (qp::StagewiseQpSolver* solver : {riccati.get(), dense.get()}) {
+    for (qp::StagewiseQpSolver* solver : {riccati.get(), dense.get(), active_set.get()}) {
       sol->Resize(*qp);
       const qp::QpResult r = solver->Solve(*qp, *sol);
       const std::string what = std::string(qp::ToString(solver->kind())) + " on problem " + std::to_string(p);
