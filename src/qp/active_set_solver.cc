@@ -143,28 +143,39 @@ class Engine {
       QpStage& t = red_.stages[k];
       const int nu = s.nu();
       const int rb = full_.row_begin(k), re = full_.row_begin(k + 1);
+      // The stage's working rows as columns of C' (at most nu of them); a row whose QR
+      // diagonal shows it (nearly) dependent on the rows before it leaves W, and the QR is
+      // redone without it (rare: one QR per stage otherwise).
       int mk = 0;
-      ctw_[k].resize(nu, nu);
+      ct_.resize(nu, nu);
       for (int r = rb; r < re; ++r) {
         if (!active_[r]) continue;
         if (mk == nu) {
           active_[r] = 0;   // more rows than inputs: dependent
           continue;
         }
-        ct_.resize(nu, mk + 1);
-        ct_.leftCols(mk) = ctw_[k].leftCols(mk);
         RowVector(s, k, r, ct_.col(mk));
-        qr_.compute(ct_);
-        const double diag = std::abs(qr_.matrixQR()(mk, mk));
-        if (!(diag > kRankTolerance * ct_.col(mk).norm())) {
-          active_[r] = 0;
-          continue;
-        }
-        ctw_[k].col(mk) = ct_.col(mk);
         rows_[k][mk] = r;
-        c_[k][mk] = full_.h()[r];
         ++mk;
       }
+      bool independent = false;
+      while (mk > 0 && !independent) {
+        auto cols = ct_.leftCols(mk);
+        qr_.compute(cols);
+        independent = true;
+        for (int j = 0; j < mk; ++j) {
+          if (std::abs(qr_.matrixQR()(j, j)) > kRankTolerance * cols.col(j).norm()) continue;
+          active_[rows_[k][j]] = 0;
+          for (int p = j; p + 1 < mk; ++p) {
+            ct_.col(p) = ct_.col(p + 1);
+            rows_[k][p] = rows_[k][p + 1];
+          }
+          --mk;
+          independent = false;
+          break;
+        }
+      }
+      for (int j = 0; j < mk; ++j) c_[k][j] = full_.h()[rows_[k][j]];
       mk_[k] = mk;
       t.b = s.b;
       if (mk == 0) {
@@ -172,9 +183,6 @@ class Engine {
         t.R = s.R;
         t.r = s.r;
       } else {
-        ct_.resize(nu, mk);
-        ct_ = ctw_[k].leftCols(mk);
-        qr_.compute(ct_);
         q_[k].setIdentity(nu, nu);
         q_[k].applyOnTheLeft(qr_.householderQ());
         t_[k] = qr_.matrixQR().topLeftCorner(mk, mk).template triangularView<Eigen::Upper>();
@@ -258,10 +266,13 @@ class Engine {
     full_.Gu(u_, gu_);
     const IpmVector& h = full_.h();
     const double tol_p = opt_->tolerance;
-    // Dual tolerance as the interior point's, relative to the multipliers' size.
+    // Dual tolerance: the interior point's (relative to the multipliers' size), and small
+    // enough that the negative multipliers it accepts add at most a tenth of
+    // solution_tolerance to the error bound (2 sum|lam_-| / sigma, ErrorBound()).
     double lmax = 0.0;
     for (int r = 0; r < m_; ++r) lmax = std::max(lmax, std::abs(lam_[r]));
-    const double tol_d = opt_->tolerance * std::max(1.0, lmax);
+    const double tol_d = std::min(opt_->tolerance * std::max(1.0, lmax),
+                                  0.05 * sigma_ * opt_->solution_tolerance / std::max(1, m_));
     int changes = 0;
     viol_ = 0.0;
     excess_ = 0.0;
@@ -273,12 +284,13 @@ class Engine {
       for (int r = full_.row_begin(k); r < full_.row_begin(k + 1); ++r) {
         const double excess = gu_[r] - h[r];   // > 0: violated
         viol_ = std::max(viol_, excess);
-        // Violation beyond the rounding of evaluating the row (gamma_n of a dot product of n = nu terms): no
+        // Violation beyond rounding: of evaluating the row (gamma_n of a dot product of n = nu
+        // terms) and of computing u itself (QR, recursion: ~16 ulp of the row's terms). No
         // floating-point solution, the reference's included, is more feasible than that.
         const double terms = r < full_.box_end(k)
                                  ? std::abs(u[full_.row_index(r)])
                                  : s.D.row(full_.row_index(r)).cwiseAbs().dot(u.cwiseAbs());
-        const double rounding = (s.nu() + 2) * kEps * (std::abs(h[r]) + terms);
+        const double rounding = 16.0 * (s.nu() + 2) * kEps * (std::abs(h[r]) + terms);
         excess_ = std::max(excess_, excess - rounding);
         if (active_[r]) {
           comp_ = std::max(comp_, std::abs(lam_[r] * excess));
@@ -410,7 +422,7 @@ class Engine {
   std::array<int, kMaxHorizon> mk_{};
   std::array<std::array<int, kMaxNu>, kMaxHorizon> rows_{};
   std::array<std::array<double, kMaxNu>, kMaxHorizon> c_{};
-  std::array<SquareInput, kMaxHorizon> ctw_, q_, t_;   // working rows C', [Y Z], T
+  std::array<SquareInput, kMaxHorizon> q_, t_;   // [Y Z] and T of the working rows' C'
   std::array<InputVector, kMaxHorizon> up_;
   SquareInput ct_, ru_;
   Eigen::HouseholderQR<SquareInput> qr_{kMaxNu, kMaxNu};
