@@ -40,10 +40,11 @@ struct MpcConfig {
   int horizon = 10;
   double dt_s = 0.03;
   MpcForm form = MpcForm::kDirect;
-  // The direct form's stagewise backend: kRiccati (ours, the default), kDense (condenses
-  // inside the backend), kIpopt (reference; allocates, for tests and benchmarks only). The
+  // The direct form's stagewise backend: kActiveSet (ours, the default: exact, warm-started
+  // active set with the interior point as fallback), kRiccati (ours, the interior point
+  // alone), kDense (condenses inside the backend), kIpopt (reference; allocates, for tests and benchmarks only). The
   // indirect form always condenses here and solves with our dense solver, as D 4.3.4.1.
-  qp::QpBackendKind backend = qp::QpBackendKind::kRiccati;
+  qp::QpBackendKind backend = qp::QpBackendKind::kActiveSet;
   qp::QpSolverOptions solver;
 
   // Include the predicted swing-leg forces and moments D (4.26)-(4.28).

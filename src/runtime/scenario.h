@@ -26,7 +26,7 @@ enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
 // height, leg force fused) or the raw foot switch, for comparison.
 enum class ContactEstimatorKind { kFused, kSwitch };
 enum class MpcForm { kDirect, kIndirect };
-enum class MpcBackend { kRiccati, kDense, kIpopt };   // ours (stagewise), ours (dense), reference
+enum class MpcBackend { kRiccati, kDense, kIpopt, kActiveSet };   // ours (stagewise IPM), ours (dense), reference, ours (stagewise active set)
 enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
 
 const char* ToString(Mode m);
@@ -66,7 +66,7 @@ struct MpcConfig {
   double rate_hz = 250.0;
   // QP backend of the direct form (the indirect form always condenses onto our dense
   // solver). IPOPT is the reference: correct but ~1000x slower, for comparisons.
-  MpcBackend backend = MpcBackend::kRiccati;
+  MpcBackend backend = MpcBackend::kActiveSet;
   mpc::MpcWeights weights;   // `weights: {theta, position, omega, velocity, force}`, D Table 4.1 by default
 };
 

@@ -220,7 +220,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.form = ReadEnum(m, "form", {MpcForm::kDirect, MpcForm::kIndirect}, c.form);
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
   c.rate_hz = Positive(m, "rate_hz", c.rate_hz);
-  c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
+  c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt, MpcBackend::kActiveSet}, c.backend);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
     alphred::mpc::MpcWeights& q = c.weights;
     q.theta = NonNegativeN<3>(*w, "theta", q.theta);

@@ -88,6 +88,7 @@ const char* ToString(MpcBackend b) {
     case MpcBackend::kRiccati: return "riccati";
     case MpcBackend::kDense: return "dense";
     case MpcBackend::kIpopt: return "ipopt";
+    case MpcBackend::kActiveSet: return "active_set";
   }
   FailCheck("valid MpcBackend", __FILE__, __LINE__, std::to_string(static_cast<int>(b)));
 }

@@ -85,9 +85,10 @@ std::unique_ptr<Controller> MakeController(const Scenario& s, const RobotModel& 
     mpc.form = s.mpc.form == MpcForm::kDirect ? mpc::MpcForm::kDirect : mpc::MpcForm::kIndirect;
     mpc.swing_dynamics = s.mpc.swing_dynamics;
     mpc.weights = s.mpc.weights;
-    mpc.backend = s.mpc.backend == MpcBackend::kIpopt   ? qp::QpBackendKind::kIpopt
-                  : s.mpc.backend == MpcBackend::kDense ? qp::QpBackendKind::kDense
-                                                        : qp::QpBackendKind::kRiccati;
+    mpc.backend = s.mpc.backend == MpcBackend::kIpopt       ? qp::QpBackendKind::kIpopt
+                  : s.mpc.backend == MpcBackend::kDense     ? qp::QpBackendKind::kDense
+                  : s.mpc.backend == MpcBackend::kActiveSet ? qp::QpBackendKind::kActiveSet
+                                                            : qp::QpBackendKind::kRiccati;
     // Lockstep simulation: simulated time stands still while the MPC computes, so a
     // wall-clock deadline would only make runs depend on the machine's load (and break the
     // bit-for-bit determinism). Deadlines belong to real-time mode.

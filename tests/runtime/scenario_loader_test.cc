@@ -315,7 +315,7 @@ TEST_F(ScratchDir, MpcBackendSpellings) {
     LoadScenario(bad);
     ADD_FAILURE() << "osqp accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), bad + ": mpc.backend: unknown value 'osqp' (expected riccati | dense | ipopt)");
+    EXPECT_EQ(std::string(e.what()), bad + ": mpc.backend: unknown value 'osqp' (expected riccati | dense | ipopt | active_set)");
   }
 }
 
