@@ -105,6 +105,19 @@ TEST(MpcScenarios, FlyingTrotReaches1MetrePerSecond) {
   EXPECT_GE(MeanSpeed(r.sim->log(), r.metrics.sim_time_s - 3.0, r.metrics.sim_time_s), 0.95);
 }
 
+// Issue 17: the MPC at 1 kHz (scenarios/*_1khz.yaml, otherwise the same files) holds and
+// tracks the commanded velocity at least as well as at 250 Hz.
+TEST(MpcScenarios, OneKilohertzTracksAtLeastAsWellAs250Hz) {
+  for (const std::string name : {"mpc_trot", "mpc_flying_trot"}) {
+    const ScenarioRun slow = Simulate(name);
+    const ScenarioRun fast = Simulate(name + "_1khz");
+    EXPECT_FALSE(fast.metrics.fell) << name << ": " << fast.metrics.fall_reason << " at " << fast.metrics.fall_time_s;
+    EXPECT_LE(fast.metrics.velocity_tracking_rmse_mps, slow.metrics.velocity_tracking_rmse_mps) << name;
+    RecordProperty(name + "_velocity_rmse_250hz", std::to_string(slow.metrics.velocity_tracking_rmse_mps));
+    RecordProperty(name + "_velocity_rmse_1khz", std::to_string(fast.metrics.velocity_tracking_rmse_mps));
+  }
+}
+
 // Largest horizontal speed of the base over [t0, t1] from the log, m/s.
 double MaxSpeed(const LogBuffer& log, double t0, double t1) {
   const int t = log.Column("t_s"), vx = log.Column("vx_W_mps"), vy = log.Column("vy_W_mps");
