@@ -14,7 +14,8 @@ namespace alphred::app {
 namespace {
 
 const char* kHelp =
-    "usage: alphred bench PART [--json] [--scenario FILE] [--samples N] [--save-qp INDEX:FILE]...\n"
+    "usage: alphred bench PART [--json] [--scenario FILE] [--samples N] [--ipopt-every K]\n"
+    "                          [--save-qp INDEX:FILE]...\n"
     "\n"
     "parts:\n"
     "  sim    physics plus the HAL at 1 kHz on the standing scenario, no controller:\n"
@@ -23,7 +24,8 @@ const char* kHelp =
     "         replayed to form x swing dynamics x horizon x backend: formulate / solve /\n"
     "         total median, p90, p99, max (us), iterations, the constrained problems' share\n"
     "         and times, first-step force error vs the exact active-set solution (every\n"
-    "         input) and IPOPT (every 20th); --save-qp saves input INDEX's N = 16 QP to FILE\n"
+    "         input) and IPOPT (every 20th, or every K-th with --ipopt-every: IPOPT takes\n"
+    "         most of the run); --save-qp saves input INDEX's N = 16 QP to FILE\n"
     "  plan   the plan problems recorded from closed-loop runs of zmp_cinder_block.yaml (ZMP QP)\n"
     "         and nlp_obstacle.yaml (NLP, cold and warm), 100 synthetic stitched 8-step trot\n"
     "         plans (D 3.4.3.2) and 20 pace plans: solve (wall) and CPU median / p99 (us),\n"
@@ -44,6 +46,7 @@ int BenchCommand(int argc, char** argv) {
   bool as_json = false;
   int samples = 0;
   std::vector<std::pair<int, std::string>> save_qps;
+  int ipopt_every = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -57,6 +60,12 @@ int BenchCommand(int argc, char** argv) {
         return 2;
       }
       samples = std::atoi(argv[i]);
+    } else if (a == "--ipopt-every") {
+      if (++i >= argc || std::atoi(argv[i]) <= 0) {
+        std::fputs("alphred bench: --ipopt-every needs a positive number\n", stderr);
+        return 2;
+      }
+      ipopt_every = std::atoi(argv[i]);
     } else if (a == "--save-qp") {
       const std::string v = ++i < argc ? argv[i] : "";
       const auto colon = v.find(':');
@@ -92,6 +101,7 @@ int BenchCommand(int argc, char** argv) {
     o.samples = samples > 0 ? samples : o.samples;
     o.quiet = as_json;
     o.save_qps = save_qps;
+    if (ipopt_every > 0) o.ipopt_every = ipopt_every;
     status = BenchMpc(o, &json);
   } else if (part == "plan") {
     BenchPlanOptions o;
