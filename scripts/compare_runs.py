@@ -84,6 +84,10 @@ def main():
             rc_old = None
         rc_new, tail = run(new_bin, sc, new_dir)
         found = []
+        if not (old_dir / "log.csv").exists():
+            print(f"{name}: no old output (the old build cannot run it)")
+            problems.append(f"{name}: no old output")
+            continue
         if rc_old is not None and rc_old != rc_new:
             found.append(f"exit {rc_old} vs {rc_new} {tail}")
         for rel in ["log.csv"] + sorted(str(p.relative_to(old_dir)) for p in old_dir.glob("plans/*.json")):

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/bench_mpc.h"
 #include "app/bench_perception.h"
@@ -23,8 +24,10 @@ const char* kSim =
     "p99 (us) and simulated seconds per wall second.\n";
 const char* kMpc =
     "10000 MPC inputs recorded from the 0.4 m/s trot (scenarios/mpc_trot.yaml), replayed to\n"
-    "form x swing dynamics x horizon x backend: formulate / solve / total median and p99 (us),\n"
-    "iterations, first-step force error vs IPOPT.\n";
+    "form x swing dynamics x horizon x backend: formulate / solve / total median, p90, p99, max\n"
+    "(us), iterations, the constrained problems' share and times, first-step force error vs the\n"
+    "exact active-set solution (every input) and IPOPT (every 20th, or every K-th with\n"
+    "--ipopt-every: IPOPT takes most of the run); --save-qp saves input INDEX's N = 16 QP to FILE.\n";
 const char* kPlan =
     "The plan problems recorded from closed-loop runs of zmp_cinder_block.yaml (ZMP QP) and\n"
     "nlp_obstacle.yaml (NLP, cold and warm), 100 synthetic stitched 8-step trot plans\n"
@@ -42,6 +45,8 @@ struct BenchOptions {
   bool json = false;
   std::string scenario;
   int samples = 0;   // 0: the part's default
+  int ipopt_every = 0;   // bench mpc; 0: the part's default
+  std::vector<std::string> save_qps;   // bench mpc: INDEX:FILE
 };
 
 std::string Default(const std::string& given, const char* scenario) {
@@ -73,6 +78,16 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
   CLI::App* mpc = part("mpc", "MPC cycle times, ours vs IPOPT", kMpc,
                        "the recorded scenario, with controller: mpc (default scenarios/mpc_trot.yaml)");
   mpc->add_option("--samples", o->samples, "the number of recorded inputs (default 10000)")->type_name("N")->check(PositiveInteger());
+  mpc->add_option("--ipopt-every", o->ipopt_every, "IPOPT on every K-th input (default 20)")->type_name("K")->check(PositiveInteger());
+  mpc->add_option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
+      ->type_name("INDEX:FILE")
+      ->check([](const std::string& v) {
+        const auto colon = v.find(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == v.size() ||
+            v.find_first_not_of("0123456789") < colon)
+          return std::string("expected INDEX:FILE, got '") + v + "'";
+        return std::string();
+      });
   CLI::App* plan = part("plan", "ZMP QP, footstep NLP, map update, footstep adjustment", kPlan,
                         "the scenario of the vision cases, with a camera (default scenarios/nlp_obstacle.yaml)");
   plan->add_option("--samples", o->samples, "the number of synthetic plans (default 100)")->type_name("N")->check(PositiveInteger());
@@ -91,6 +106,11 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
         BenchMpcOptions b;
         b.scenario = Default(o->scenario, "mpc_trot.yaml");
         if (o->samples > 0) b.samples = o->samples;
+        if (o->ipopt_every > 0) b.ipopt_every = o->ipopt_every;
+        for (const std::string& v : o->save_qps) {
+          const auto colon = v.find(':');
+          b.save_qps.emplace_back(std::stoi(v.substr(0, colon)), v.substr(colon + 1));
+        }
         b.quiet = quiet;
         return BenchMpc(b, cases);
       });

@@ -282,7 +282,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.form = ReadEnum(m, "form", {MpcForm::kDirect, MpcForm::kIndirect}, c.form);
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
   c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
-  c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}, c.backend);
+  c.backend = ReadEnum(m, "backend", {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt, MpcBackend::kActiveSet}, c.backend);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
     MpcWeightOverrides& q = c.weights;   // over the robot's own (robot.yaml mpc_weights)
     for (auto [key, entry] : {std::pair{"theta", &q.theta}, std::pair{"position", &q.position},
