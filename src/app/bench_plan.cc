@@ -187,6 +187,15 @@ int BenchVision(const BenchPlanOptions& o, Json* cases) {
 }  // namespace
 
 int BenchPlan(const BenchPlanOptions& o, Json* cases_json) {
+  // A bad --scenario is bad input: found before a quarter minute of benchmarks, not after.
+  if (!o.perception_scenario.empty()) {
+    try {
+      LoadScenario(o.perception_scenario);
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "alphred bench plan: %s\n", e.what());
+      return 2;
+    }
+  }
   std::vector<std::unique_ptr<Recorded>> recorded;
   if (!Record(o.plans, &recorded)) return 1;
   const std::vector<std::unique_ptr<Recorded>> pace = PaceProblems(std::max(o.plans / 5, 2));

@@ -1,5 +1,9 @@
 #include "app/cli.h"
 
+#include <new>
+
+#include "core/config_error.h"
+
 #include <charconv>
 #include <cstdio>
 #include <memory>
@@ -118,7 +122,22 @@ int ParseAndRun(Program& p, int argc, char** argv) {
     return 2;
   }
   for (auto& [sub, run] : p.runners) {
-    if (sub->parsed()) return run();
+    if (!sub->parsed()) continue;
+    // Every command ends with one line and an exit status, never an abort (issue 15 item 5):
+    // what a command does not catch itself is reported here.
+    const std::string name = "alphred " + sub->get_name();
+    try {
+      return run();
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+      return 2;
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "%s: out of memory\n", name.c_str());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
+      return 1;
+    }
   }
   // The program's own help (App::help() would describe the `help` subcommand).
   const std::string help = p.app.get_formatter()->make_help(&p.app, p.app.get_name(), CLI::AppFormatMode::Normal);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -173,6 +174,14 @@ std::string Document(const std::vector<Row>& rows) {
 }
 
 int Report(const std::string& out, const std::string& dir) {
+  // The output's folder must take a file before ten simulations run (issue 15 item 8).
+  {
+    const std::string folder = out.find('/') == std::string::npos ? "." : out.substr(0, out.rfind('/') + 1);
+    if (access(folder.c_str(), W_OK) != 0) {
+      std::fprintf(stderr, "alphred report: --out: cannot write into '%s': %s\n", folder.c_str(), std::strerror(errno));
+      return 2;
+    }
+  }
   std::vector<Row> rows;
   try {
     for (const char* name : kScenarios)

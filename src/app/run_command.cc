@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -83,6 +84,17 @@ int Run(Options o) {
   if (ec) {
     std::fprintf(stderr, "alphred run: --out: cannot create folder '%s': %s\n", o.out_dir.c_str(), ec.message().c_str());
     return 2;
+  }
+  // Found now, not after the whole run (issue 15 item 8): the folder must take a file.
+  {
+    const fs::path probe = fs::path(o.out_dir) / ".alphred_write_probe";
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "alphred run: --out: cannot write into '%s': %s\n", o.out_dir.c_str(), std::strerror(errno));
+      return 2;
+    }
+    std::fclose(f);
+    fs::remove(probe, ec);
   }
 
   std::unique_ptr<render::OffscreenRenderer> renderer;

@@ -290,7 +290,13 @@ PlotResult PlotLog(const std::string& log_csv, const std::string& out_dir,
     outputs.push_back(output);
     quoted_outputs.push_back(quoted);
   }
-  if (figures.empty()) return result;
+  // A log that holds none of the plotted columns is not a run's log: say so (issue 15 item 16).
+  if (figures.empty())
+    return fail(PlotStatus::kBadLog, "'" + log_csv + "' has none of the plotted columns (e.g. " +
+                                         (result.skipped.empty() || result.skipped[0].missing_columns.empty()
+                                              ? std::string("t_s")
+                                              : result.skipped[0].missing_columns[0]) +
+                                         "): not an alphred log (docs/log_format.md)");
 
   std::string quoted_log;
   if (!GnuplotQuote(fs::absolute(log_csv).string(), &quoted_log)) {
