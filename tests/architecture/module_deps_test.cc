@@ -1,0 +1,143 @@
+// The architecture as the build declares it (DESIGN.md "Data flow"): every #include of a
+// project header must name a folder that the including target links, directly or through
+// its dependencies. The reference is the build's own manifest, build/module_deps.tsv
+// (cmake/alphred_module_deps.cmake), read from the targets. (Render beside the stack and no
+// test-only file under src/ join it with the library hygiene of issue 11 item 5.)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Target {
+  std::string folder;
+  std::set<std::string> sources;   // file names relative to the folder
+  std::vector<std::string> deps;   // alphred targets linked
+};
+
+std::vector<std::string> Split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::map<std::string, Target> ReadManifest() {
+  std::map<std::string, Target> targets;
+  std::ifstream in(std::string(ALPHRED_BINARY_DIR) + "/module_deps.tsv");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, '\t')) f.push_back(cell);
+    f.resize(4);
+    Target t;
+    t.folder = f[1];
+    for (const std::string& s : Split(f[2], ';')) t.sources.insert(s);
+    t.deps = Split(f[3], ';');
+    targets[f[0]] = t;
+  }
+  return targets;
+}
+
+// Every target reachable from `name` through its links, itself included.
+std::set<std::string> Closure(const std::map<std::string, Target>& targets, const std::string& name) {
+  std::set<std::string> seen;
+  std::vector<std::string> todo{name};
+  while (!todo.empty()) {
+    const std::string t = todo.back();
+    todo.pop_back();
+    if (!seen.insert(t).second) continue;
+    const auto it = targets.find(t);
+    if (it != targets.end())
+      for (const std::string& d : it->second.deps) todo.push_back(d);
+  }
+  return seen;
+}
+
+std::vector<std::string> ProjectIncludes(const fs::path& file) {
+  static const std::regex kInclude(R"re(^\s*#\s*include\s+"([^"]+)")re");
+  std::vector<std::string> out;
+  std::ifstream in(file);
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line))
+    if (std::regex_search(line, m, kInclude)) out.push_back(m[1]);
+  return out;
+}
+
+fs::path SrcDir() { return fs::path(ALPHRED_SOURCE_DIR) / "src"; }
+
+std::vector<fs::path> SourceFiles() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(SrcDir())) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".h" || ext == ".cc")) files.push_back(e.path());
+  }
+  return files;
+}
+
+// The targets a file belongs to: those listing it, else (a header) the folder's library
+// alphred_<folder>, else every target of the folder.
+std::vector<std::string> OwnersOf(const std::map<std::string, Target>& targets, const std::string& folder,
+                                  const std::string& name) {
+  std::vector<std::string> owners;
+  for (const auto& [t, info] : targets)
+    if (info.folder == folder && info.sources.count(name)) owners.push_back(t);
+  if (!owners.empty()) return owners;
+  if (targets.count("alphred_" + folder)) return {"alphred_" + folder};
+  for (const auto& [t, info] : targets)
+    if (info.folder == folder) owners.push_back(t);
+  return owners;
+}
+
+TEST(ModuleDeps, ManifestListsTheCoreTargets) {
+  const auto targets = ReadManifest();
+  for (const char* t : {"alphred_core", "alphred_model", "alphred_control", "alphred"})
+    EXPECT_TRUE(targets.count(t)) << t << " missing from module_deps.tsv";
+}
+
+TEST(ModuleDeps, EveryIncludeNamesADeclaredDependency) {
+  const auto targets = ReadManifest();
+  std::set<std::string> folders;
+  for (const auto& [t, info] : targets) folders.insert(info.folder);
+  std::vector<std::string> violations;
+  int checked = 0;
+  for (const fs::path& file : SourceFiles()) {
+    const std::string folder = file.parent_path().filename().string();
+    const std::vector<std::string> owners = OwnersOf(targets, folder, file.filename().string());
+    if (owners.empty()) {
+      violations.push_back(file.string() + ": belongs to no target");
+      continue;
+    }
+    std::set<std::string> allowed{folder};
+    for (const std::string& o : owners)
+      for (const std::string& t : Closure(targets, o)) allowed.insert(targets.count(t) ? targets.at(t).folder : "");
+    for (const std::string& inc : ProjectIncludes(file)) {
+      const std::string::size_type slash = inc.find('/');
+      if (slash == std::string::npos) continue;
+      const std::string to = inc.substr(0, slash);
+      if (!folders.count(to)) continue;   // a system or third-party header
+      ++checked;
+      if (!allowed.count(to))
+        violations.push_back(fs::relative(file, SrcDir()).string() + " includes " + inc + " but " + owners[0] +
+                             " does not link alphred::" + to);
+    }
+  }
+  EXPECT_GT(checked, 100);
+  for (const std::string& v : violations) ADD_FAILURE() << v;
+}
+
+}  // namespace
