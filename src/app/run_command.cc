@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cerrno>
@@ -64,6 +65,28 @@ void Progress(double t, double duration, double wall_s) {
   std::fflush(stderr);
 }
 
+// SIGINT / SIGTERM end the run cleanly (issue 15 item 6): the loop stops, what was simulated
+// is written, and summary.json says `interrupted`. Exit status 128 + the signal.
+volatile std::sig_atomic_t g_stop_signal = 0;
+void OnStopSignal(int sig) { g_stop_signal = sig; }
+
+// The outputs of a run: an earlier run's are removed before this one writes, so the folder
+// holds one run (a rerun without --video keeps no old video, a run killed while writing
+// leaves no .tmp behind for long). Only in a folder that holds an earlier run's summary.json
+// or log.csv, and only the files a run writes: `--out ~` never loses the user's own plots/.
+void RemoveEarlierOutputs(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir / "summary.json", ec) && !fs::exists(dir / "log.csv", ec)) return;
+  for (const char* f : {"summary.json", "log.csv", "timing.csv", "run.mcap", "video.mp4", "video.mp4.ffmpeg.log",
+                        "summary.json.tmp", "log.csv.tmp", "timing.csv.tmp", "run.mcap.tmp"})
+    fs::remove(dir / f, ec);
+  RemovePlanFiles((dir / "plans").string(), ".json");
+  RemovePlanFiles((dir / "plots").string(), ".png");
+  for (const char* png : {"position.png", "velocity.png", "orientation.png", "angular_rate.png", "contacts.png",   // render/plot.cc
+                          "joint_torques.png"})
+    fs::remove(dir / "plots" / png, ec);
+}
+
 int Run(Options o) {
   // Everything that can reject the input happens before the output folder is touched.
   std::unique_ptr<Simulation> sim;
@@ -96,6 +119,12 @@ int Run(Options o) {
     std::fclose(f);
     fs::remove(probe, ec);
   }
+  RemoveEarlierOutputs(o.out_dir);
+  struct sigaction stop = {};
+  stop.sa_handler = OnStopSignal;
+  sigemptyset(&stop.sa_mask);
+  sigaction(SIGINT, &stop, nullptr);
+  sigaction(SIGTERM, &stop, nullptr);
 
   std::unique_ptr<render::OffscreenRenderer> renderer;
   std::unique_ptr<render::VideoWriter> video;
@@ -115,7 +144,7 @@ int Run(Options o) {
   auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   double next_progress = 0.0, next_frame = 0.0;
   try {
-    while (!sim->Done()) {
+    while (!sim->Done() && !g_stop_signal) {
       if (video && sim->time_s() >= next_frame - 1e-9) {
         const render::VideoStatus vs = video->AddFrame(renderer->Render(sim->robot().data()));
         if (vs != render::VideoStatus::kOk) {
@@ -176,7 +205,7 @@ int Run(Options o) {
       ok = false;
     }
   }
-  ok = ok && WriteFileAtomic((dir / "summary.json").string(), SummaryJson(*sim, wall));
+  ok = ok && WriteFileAtomic((dir / "summary.json").string(), SummaryJson(*sim, wall, g_stop_signal != 0));
   if (!ok) {
     std::fprintf(stderr, "alphred run: cannot write the results into '%s'\n", o.out_dir.c_str());
     return 1;
@@ -205,6 +234,11 @@ int Run(Options o) {
                 sim->estimator().name(), e.velocity_rmse_mps, e.roll_pitch_rmse_rad, drift, e.yaw_drift_rad, e.nees_mean);
   }
   std::printf("  results in %s/\n", o.out_dir.c_str());
+  if (g_stop_signal) {
+    std::printf("  INTERRUPTED at %.3f s by signal %d: the results hold the run up to there\n", m.sim_time_s,
+                static_cast<int>(g_stop_signal));
+    return 128 + g_stop_signal;
+  }
   return m.fell || sim->simulation_failure() ? 1 : 0;
 }
 

@@ -29,7 +29,7 @@ Json Timings(const TimingBuffer& t) {
 
 }  // namespace
 
-std::string SummaryJson(const Simulation& sim, double wall_time_s) {
+std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrupted) {
   const RunMetrics m = sim.metrics();
   const Scenario& s = sim.scenario();
   const double calls = static_cast<double>(sim.controller_timings().count);
@@ -42,6 +42,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s) {
   j["wall_time_s"] = Sig9(wall_time_s);
   j["real_time_factor"] = Sig9(wall_time_s > 0 ? m.sim_time_s / wall_time_s : 0.0);
   // A blow-up ends the run; its scores describe the part before it (DESIGN.md summary.json).
+  j["interrupted"] = interrupted;
   j["simulation_failed"] = sim.simulation_failure() != nullptr;
   j["simulation_failure"] = sim.simulation_failure() ? sim.simulation_failure() : "";
   j["fell"] = m.fell;

@@ -7,6 +7,7 @@
 
 namespace alphred::app {
 
-std::string SummaryJson(const Simulation& sim, double wall_time_s);
+// interrupted: the run was stopped by SIGINT / SIGTERM before its end (issue 15 item 6).
+std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrupted = false);
 
 }  // namespace alphred::app

@@ -3,7 +3,7 @@
 # binary; the tests that run the binary get its path as ALPHRED_BINARY.
 alphred_test(app_test
   SOURCES cli_errors_test.cc stand_acceptance_test.cc determinism_test.cc video_test.cc
-          plot_bench_test.cc report_test.cc simulation_failure_test.cc early_errors_test.cc
+          plot_bench_test.cc report_test.cc simulation_failure_test.cc early_errors_test.cc interrupt_test.cc
   DEPS alphred::runtime yaml-cpp)
 target_compile_definitions(app_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
 add_dependencies(app_test alphred)
