@@ -157,8 +157,8 @@ int RunSweep(SweepOptions o) {
   // Two sweeps in one folder would run the same runs twice and interleave their results.
   const int lock = open((fs::path(out_dir) / ".sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock < 0 || flock(lock, LOCK_EX | LOCK_NB) != 0) return Bad("--out: another sweep is running in " + out_dir);
-  if (!WriteTextAtomic((fs::path(out_dir) / "manifest.jsonl").string(), manifest) ||
-      !WriteTextAtomic((fs::path(out_dir) / "sweep.yaml").string(), ReadText(file))) {
+  if (!WriteFileAtomic((fs::path(out_dir) / "manifest.jsonl").string(), manifest) ||
+      !WriteFileAtomic((fs::path(out_dir) / "sweep.yaml").string(), ReadText(file))) {
     std::fprintf(stderr, "alphred sweep: cannot write into %s\n", out_dir.c_str());
     return 1;
   }
@@ -167,7 +167,7 @@ int RunSweep(SweepOptions o) {
     fs::create_directories(dir, ec);
     // What an interrupted attempt left; the run starts afresh.
     fs::remove(dir / kRunExitStatus, ec);
-    if (!WriteTextAtomic((dir / kRunScenario).string(), scenarios->Text(*r))) {
+    if (!WriteFileAtomic((dir / kRunScenario).string(), scenarios->Text(*r))) {
       std::fprintf(stderr, "alphred sweep: cannot write %s\n", (dir / kRunScenario).c_str());
       return 1;
     }

@@ -7,6 +7,8 @@
 //   run.log        the run's stdout and stderr
 #pragma once
 
+#include "core/atomic_file.h"   // WriteFileAtomic: every file a sweep writes
+
 #include <string>
 #include <vector>
 
@@ -48,8 +50,6 @@ ExecutionReport RunSlurm(const std::vector<const SweepRun*>& pending, const Slur
 bool SummaryComplete(const std::string& run_dir);
 // The exit_status file's number, or -1 when absent or unreadable.
 int ReadExitStatus(const std::string& run_dir);
-// Writes through a temporary file and rename, so no reader sees half a file.
-bool WriteTextAtomic(const std::string& path, const std::string& text);
 std::string ReadText(const std::string& path, bool* ok = nullptr);
 
 // ---- Progress on stderr (sweep_progress.cc) --------------------------------------------------

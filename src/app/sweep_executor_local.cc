@@ -28,7 +28,7 @@ ExecutionReport RunLocal(const std::vector<const SweepRun*>& pending, const Exec
                                  options.out_dir, (dir / kRunLog).string(), &error);
       if (pid < 0) {
         // The machine is out of processes: count it as a crash of this run and go on.
-        WriteTextAtomic((dir / kRunExitStatus).string(), "127\n");
+        WriteFileAtomic((dir / kRunExitStatus).string(), "127\n");
         ++report.executed;
         ++report.crashed;
         std::fprintf(stderr, "\nalphred sweep: %s: cannot start: %s\n", run.dir.c_str(), error.c_str());
@@ -49,7 +49,7 @@ ExecutionReport RunLocal(const std::vector<const SweepRun*>& pending, const Exec
     if (it == running.end()) continue;
     const std::string dir = (fs::path(options.out_dir) / it->second->dir).string();
     const int code = ShellStatus(status);
-    WriteTextAtomic((fs::path(dir) / kRunExitStatus).string(), std::to_string(code) + "\n");
+    WriteFileAtomic((fs::path(dir) / kRunExitStatus).string(), std::to_string(code) + "\n");
     ++report.executed;
     if ((code != 0 && code != 1) || !SummaryComplete(dir)) ++report.crashed;
     running.erase(it);

@@ -122,8 +122,8 @@ ExecutionReport RunSlurm(const std::vector<const SweepRun*>& pending, const Slur
   const int per_task = std::max(slurm.runs_per_task, (n + max_array - 2) / (max_array - 1));   // ids 0 .. max_array - 2
   const int tasks = (n + per_task - 1) / per_task;
   const std::string script = (out / "slurm" / "sweep.sbatch").string();
-  if (ec || !WriteTextAtomic((out / "slurm" / "tasks.txt").string(), tasks_text) ||
-      !WriteTextAtomic(script, BatchScript(slurm, options, tasks, per_task))) {
+  if (ec || !WriteFileAtomic((out / "slurm" / "tasks.txt").string(), tasks_text) ||
+      !WriteFileAtomic(script, BatchScript(slurm, options, tasks, per_task))) {
     report.finished = false;
     report.error = "cannot write the batch script into " + (out / "slurm").string();
     return report;

@@ -231,7 +231,7 @@ bool WriteResults(const std::string& out_dir, const SweepSpec& spec, const std::
   for (const auto& [name, text] : {std::pair<const char*, std::string>{"results.jsonl", jsonl},
                                    {"results.csv", csv},
                                    {"hold_rates.json", h.dump(2) + "\n"}}) {
-    if (!WriteTextAtomic((out / name).string(), text)) {
+    if (!WriteFileAtomic((out / name).string(), text)) {
       *error = "cannot write " + (out / name).string();
       return false;
     }
