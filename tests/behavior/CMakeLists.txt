@@ -1,0 +1,1 @@
+alphred_test(behavior_test SOURCES support_polygon_test.cc DEPS alphred::behavior)
