@@ -136,11 +136,16 @@ FootholdResult FootholdAdjuster::Adjust(const ElevationMap& map, const FootholdR
     for (int dx = -r_edge_; dx <= r_edge_; ++dx) {
       const auto slot = static_cast<std::size_t>(Slot(dx, dy));
       // Unknown ground counts as an edge: the shadow behind a block is unknown and a drop.
+      // So does the known cell that borders it: the drop's rim lies within that cell or at
+      // its border, not a cell later (a rim cell seen at a grazing angle, or shifted by the
+      // pose estimate's drift, reads as the top: the first unknown cell overstates the top).
       char edge = known_[slot] ? 0 : 1;
       if (known_[slot]) {
         const float h = h_[slot];
-        for (int s : {Slot(dx + 1, dy), Slot(dx - 1, dy), Slot(dx, dy + 1), Slot(dx, dy - 1)})
-          if (known_[static_cast<std::size_t>(s)] && std::abs(h_[static_cast<std::size_t>(s)] - h) > e) edge = 1;
+        for (int s : {Slot(dx + 1, dy), Slot(dx - 1, dy), Slot(dx, dy + 1), Slot(dx, dy - 1)}) {
+          const auto n = static_cast<std::size_t>(s);
+          if (!known_[n] || std::abs(h_[n] - h) > e) edge = 1;
+        }
         if (std::abs(dx) <= r_search && std::abs(dy) <= r_search) {
           h_min = std::min(h_min, h);
           h_max = std::max(h_max, h);

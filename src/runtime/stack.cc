@@ -15,12 +15,18 @@
 namespace alphred {
 namespace {
 
-// Every controller runs at 700 Hz, D 2.3's motion-control rate. The Simulation this stack
-// was split from meant 1 kHz for the MPC locomotion controller and `pd.rate_hz` for the PD
-// and stand controllers, but wrote them into a member that its default initializer (700)
-// then overwrote: every published result ran at 700 Hz. Kept here so that results stay
-// bit-identical; applying the intended rates changes results and is a change of its own.
-constexpr double kControllerRateHz = 700.0;
+// The controller's rate (D 2.3): the MPC locomotion controller's limb state machines and
+// swing control run every 1 kHz HAL tick (the MPC itself at mpc.rate_hz, its own unit); the
+// position PD and the stand controller at pd.rate_hz (700 Hz by default, D 2.3's motion
+// control). Until issue 15 item 1 every controller ran at 700 Hz: the Simulation this stack
+// was split from wrote these rates into a member that its default initializer then
+// overwrote. A function of the scenario, computed once into a const member: nothing can
+// overwrite it again.
+constexpr double kLegControlRateHz = 1000.0;
+
+double ControllerRateHz(const Scenario& s) {
+  return s.controller == ControllerKind::kMpc ? kLegControlRateHz : s.pd.rate_hz;
+}
 
 BehaviorConfig MakeBehaviorConfig(const Scenario& s, const RobotModel& p) {
   BehaviorConfig b;
@@ -99,7 +105,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
              double start_ground_z_m)
     : robot_(robot),
       commands_(commands),
-      controller_rate_hz_(kControllerRateHz),
+      controller_rate_hz_(ControllerRateHz(s)),
       behavior_(MakeBehaviorConfig(s, p)),
       estimator_(MakeEstimator(s, p, start_ground_z_m)),
       contact_stage_(p, MakeContactStageConfig(s)) {

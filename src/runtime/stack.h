@@ -91,7 +91,7 @@ class Stack {
 
   hal::RobotInterface& robot_;
   CommandSource& commands_;
-  double controller_rate_hz_;
+  const double controller_rate_hz_;   // ControllerRateHz(scenario), fixed at construction
   Behavior behavior_;
   std::unique_ptr<StateEstimator> estimator_;
   ContactStage contact_stage_;

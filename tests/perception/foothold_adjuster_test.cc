@@ -112,14 +112,15 @@ TEST(FootholdAdjuster, AlphaGrowsAsUnsafeGroundComesCloser) {
 }
 
 TEST(FootholdAdjuster, UnknownCellsAreUnsafe) {
-  // Known only for x < 1.0: unknown cells count as edges, so the last safe cell is the first
-  // at least min_edge_distance = 0.05 from the first unknown cell (centred at 1.01): 0.95.
+  // Known only for x < 1.0: unknown cells count as edges, and so does the known cell that
+  // borders them (the rim, centred at 0.99), so the last safe cell is the first at least
+  // min_edge_distance = 0.05 from the rim: 0.93 (0.95 is 0.04 from it).
   ElevationMap map(NoiseFree());
   FillMap(&map, Vec2(1.0, 0.0), 0.0, 0.999, -1.0, 1.0, [](double, double) { return 0.0; });
   FootholdAdjuster adjuster(Config(), map.resolution_m());
   FootholdResult r = adjuster.Adjust(map, Request(1.052, 0.0));
   ASSERT_EQ(r.status, FootholdStatus::kMoved);
-  EXPECT_NEAR(r.p_W_m.x(), 0.95, 1e-9);
+  EXPECT_NEAR(r.p_W_m.x(), 0.93, 1e-9);
   EXPECT_GE(r.alpha, 0.8);
   // Deep in the unknown (more than the 0.15 m search radius from known ground): nothing safe,
   // and no step seen near: not seen yet.
@@ -133,8 +134,8 @@ TEST(FootholdAdjuster, UnknownCellsAreUnsafe) {
 
 TEST(FootholdAdjuster, UnseenGroundBehindAnEdgeIsNoSafeCell) {
   // A 0.14 m top known for x < 1.0 with its far side unseen (the camera's shadow), the floor
-  // known again from 1.26 on. At 1.12 the last safe top cell (0.95, min_edge_distance from
-  // the unknown) is 0.17 m away and the floor's first (1.31) 0.19 m, beyond the 0.15 m search
+  // known again from 1.26 on. At 1.12 the last safe top cell (0.93, min_edge_distance from
+  // the rim) is 0.19 m away and the floor's first (1.33) 0.21 m, beyond the 0.15 m search
   // radius: nothing safe. Top and floor cells both lie within the radius: a drop, not level
   // ground not seen yet.
   ElevationMap map(NoiseFree());

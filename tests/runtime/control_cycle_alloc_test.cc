@@ -149,7 +149,7 @@ TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(stack.mpc()->timings().count, solves + 200);   // the MPC unit ran in the window
-  EXPECT_EQ(robot.writes, 770);                             // 1100 ticks at 700 Hz
+  EXPECT_EQ(robot.writes, 1100);                            // 1100 ticks, the MPC controller at 1 kHz
 }
 
 TEST(ControlCycle, MailboxesAllocateNothing) {

@@ -113,7 +113,7 @@ TEST(StackOnAFakeHal, MpcTrotRunsItsMpcUnitAtItsRateAndSendsFiniteCommands) {
   // The first 0.25 s: every foot stands (the gait starts at 0.3 s).
   constexpr int kTicks = 250;
   for (int k = 0; k < kTicks; ++k) driver.Tick(nullptr);
-  ASSERT_EQ(robot.commands.size(), 175u);   // 700 Hz
+  ASSERT_EQ(robot.commands.size(), 250u);   // the MPC locomotion controller: every 1 kHz tick
   for (const hal::JointCommand& c : robot.commands) ASSERT_TRUE(Finite(c));
   // The MPC unit solved every request, one per 1 / rate_hz of controller time.
   ASSERT_NE(stack.mpc(), nullptr);
