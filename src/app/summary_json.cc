@@ -106,6 +106,27 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     }
     j["contact_switch"] = {{"swings", swings}, {"false_pulses", pulses}};
   }
+  {
+    // The mode machine's record (DESIGN.md "With modes, tasks and the runtime").
+    std::vector<ModeInterval> timeline;
+    std::vector<TransitionRecord> transitions;
+    sim.stack().machine().Report(m.sim_time_s, &timeline, &transitions);
+    Json modes = Json::array();
+    for (const ModeInterval& i : timeline)
+      modes.push_back({{"mode", ToString(i.mode)}, {"t_enter_s", Sig9(i.t_enter_s)}, {"t_exit_s", Sig9(i.t_exit_s)}});
+    j["modes"] = modes;
+    Json list = Json::array();
+    for (const TransitionRecord& r : transitions)
+      list.push_back({{"from", ToString(r.from)},
+                      {"to", ToString(r.to)},
+                      {"t_start_s", Sig9(r.t_start_s)},
+                      {"t_end_s", Sig9(r.t_end_s)},
+                      {"ok", r.ok},
+                      {"reason", r.reason},
+                      {"min_support_margin_m", Sig9(r.min_support_margin_m)}});
+    j["transitions"] = list;
+    j["mode_records_dropped"] = sim.stack().machine().dropped_records();
+  }
   j["rejected_commands"] = const_cast<Simulation&>(sim).robot().rejected_commands();
   j["mujoco_warnings"] = sim::MujocoWarningCount();
   return j.dump(2) + "\n";

@@ -1,1 +1,1 @@
-alphred_module(behavior SOURCES behavior.cc support_polygon.cc DEPS alphred::control alphred::gait alphred::estimate)
+alphred_module(behavior SOURCES behavior.cc support_polygon.cc foot_reposition.cc mode_machine.cc dynamic_mode.cc mode_factory.cc DEPS alphred::control alphred::gait alphred::estimate)

@@ -32,6 +32,12 @@ struct BehaviorConfig {
   LimbRoles roles;               // the robot's (RobotModel::roles): the gait's pairs by role
 };
 
+// What `schedule` (and `plan`, when it holds an active plan) expect of each foot at t_s:
+// every foot stands until the gait starts and after its last planned step; with a plan, the
+// terrain under its foothold (foot_radius_m: plan footholds are foot-sphere centres).
+void ExpectFromSchedule(const GaitSchedule& schedule, const PlanTracker* plan, double foot_radius_m, double t_s,
+                        ContactExpectation* out);
+
 class Behavior {
  public:
   explicit Behavior(const BehaviorConfig& config);
@@ -47,9 +53,15 @@ class Behavior {
   // (PlanTracker::Schedule, Advance). Run before each reader of the plan.
   void AdvancePlan(double t_s);
 
-  // What the schedule and the plan expect of each foot at t_s: every foot stands until the
-  // gait starts and after its last planned step; with a plan, the terrain under its foothold.
+  // What the schedule and the plan expect of each foot at t_s (ExpectFromSchedule).
   void Expect(double t_s, ContactExpectation* out) const;
+
+  // The one schedule restarted (the mode machine's gait changes): `gait` with its phase
+  // origin at t_start_s, so every foot stands until then (a leg in swing lands first) and
+  // the controllers, which read the schedule through their context, follow at once.
+  // stance_s, swing_s > 0 unless stand (validated by the scenario loader; ConfigError
+  // otherwise, which the loader's checks make unreachable in the cycle). Allocates nothing.
+  void RestartGait(GaitType gait, double stance_s, double swing_s, double t_start_s);
 
  private:
   BehaviorConfig config_;

@@ -19,14 +19,20 @@ class CommandSource {
 };
 
 // The scenario's `commands:`: piecewise constant, each entry held from its t until the next
-// (an entry is due once t reaches its time within 1e-12 s).
+// (an entry is due once t reaches its time within 1e-12 s). A mode or gait request is an
+// edge: `requested` on the one Poll that makes its entry due, false after.
 class ScenarioTimeline final : public CommandSource {
  public:
   explicit ScenarioTimeline(std::vector<Command> commands) : commands_(std::move(commands)) {}
   const ControlCommand& Poll(double t_s) override {
+    current_.mode.requested = false;
+    current_.gait.requested = false;
     while (next_ < commands_.size() && commands_[next_].t_s <= t_s + 1e-12) {
       const Command& c = commands_[next_++];
       current_.velocity = {c.vx_mps, c.vy_mps, c.yaw_rate_radps};
+      if (c.has_mode) current_.mode = ModeRequest{true, c.mode};
+      if (c.has_gait)
+        current_.gait = GaitRequest{true, static_cast<GaitType>(c.gait.name), c.gait.stance_s, c.gait.swing_s};
     }
     return current_;
   }

@@ -93,12 +93,17 @@ struct PdConfig {
   PdStanceConfig gains;   // D (4.11) gains; `mode` of it is set from the scenario's mode
 };
 
-// Desired body velocity, piecewise constant from t_s until the next entry.
+// Desired body velocity, piecewise constant from t_s until the next entry; an entry may also
+// request a mode or a gait from its t on (requests are edges, made once: DESIGN.md).
 struct Command {
   double t_s = 0.0;
   double vx_mps = 0.0;
   double vy_mps = 0.0;
   double yaw_rate_radps = 0.0;
+  bool has_mode = false;   // `mode:` (routed through omni by the mode machine, D 2.1)
+  Mode mode = Mode::kOmni;
+  bool has_gait = false;   // `gait:` a name or {name, stance_s, swing_s}; times default to the scenario's gait
+  GaitConfig gait;
 };
 
 struct Scenario {

@@ -255,8 +255,8 @@ sim::TerrainItem ReadTerrainItem(const YamlMap& m) {
   return item;
 }
 
-GaitConfig ReadGait(const YamlMap& m) {
-  GaitConfig g;
+GaitConfig ReadGait(const YamlMap& m, const GaitConfig& fallback = {}) {
+  GaitConfig g = fallback;
   g.name = ReadEnum(m, "name",
                     {GaitName::kStand, GaitName::kWalk, GaitName::kTrot, GaitName::kPace,
                      GaitName::kBound, GaitName::kAmble, GaitName::kPronk, GaitName::kFlyingTrot},
@@ -390,7 +390,23 @@ hal::DepthCameraConfig ReadCamera(const YamlMap& m) {
 
 // Each entry holds the previous entry's values for the keys it leaves out: the file says only
 // what changes, as "piecewise constant, held until the next entry" reads.
-std::vector<Command> ReadCommands(const YamlMap& top) {
+// `commands[i].gait`: a gait name, or {name, stance_s, swing_s} whose times default to the
+// scenario's `gait:`.
+GaitConfig ReadCommandGait(const YamlMap& m, const GaitConfig& scenario_gait) {
+  const YAML::Node node = m.RequiredNode("gait");
+  if (node.IsMap()) {
+    const GaitConfig g = ReadGait(*m.Map("gait"), scenario_gait);
+    return g;
+  }
+  GaitConfig g = scenario_gait;
+  g.name = ReadEnum(m, "gait",
+                    {GaitName::kStand, GaitName::kWalk, GaitName::kTrot, GaitName::kPace, GaitName::kBound,
+                     GaitName::kAmble, GaitName::kPronk, GaitName::kFlyingTrot},
+                    g.name);
+  return g;
+}
+
+std::vector<Command> ReadCommands(const YamlMap& top, const GaitConfig& scenario_gait) {
   const std::vector<YamlMap> items = top.MapList("commands");
   // No timeline (or an empty one) means standing still for the whole run.
   if (items.empty()) return {Command{}};
@@ -404,9 +420,18 @@ std::vector<Command> ReadCommands(const YamlMap& top) {
     c.vx_mps = Bounded(m, "vx", held.vx_mps, -kMaxCommandSpeedMps, kMaxCommandSpeedMps);
     c.vy_mps = Bounded(m, "vy", held.vy_mps, -kMaxCommandSpeedMps, kMaxCommandSpeedMps);
     c.yaw_rate_radps = Bounded(m, "yaw_rate", held.yaw_rate_radps, -kMaxCommandYawRateRadps, kMaxCommandYawRateRadps);
+    // Requests are not held: each entry makes its own (or none).
+    c.has_mode = m.Has("mode");
+    if (c.has_mode)
+      c.mode = ReadEnum(m, "mode",
+                        {Mode::kOmni, Mode::kDynamic, Mode::kCaster, Mode::kTripod, Mode::kBiped, Mode::kPronk},
+                        Mode::kOmni);
+    c.has_gait = m.Has("gait");
+    if (c.has_gait) c.gait = ReadCommandGait(m, scenario_gait);
     m.Finish();
     out.push_back(c);
     held = c;
+    held.has_mode = held.has_gait = false;
   }
   return out;
 }
@@ -604,7 +629,7 @@ Scenario LoadScenario(const std::string& path) {
   if (const auto sensors = top.Map("sensors")) s.sensors = ReadSensors(*sensors);
   if (const auto camera = top.Map("camera")) s.camera = ReadCamera(*camera);
 
-  s.commands = ReadCommands(top);
+  s.commands = ReadCommands(top, s.gait);
   {
     const std::vector<YamlMap> items = top.MapList("disturbances");
     if (items.size() > static_cast<std::size_t>(kMaxDisturbances))

@@ -6,6 +6,7 @@
 #include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
 #include "control/pd_stance.h"
+#include "behavior/mode_factory.h"
 #include "control/stand_controller.h"
 #include "core/config_error.h"
 #include "estimate/ekf_estimator.h"
@@ -21,6 +22,12 @@ namespace {
 // then overwrote: every published result ran at 700 Hz. Kept here so that results stay
 // bit-identical; applying the intended rates changes results and is a change of its own.
 constexpr double kControllerRateHz = 700.0;
+
+// The estimator is settled (a mode machine precondition) this long after the start, with a
+// velocity and attitude standard deviation below these (the filters' own covariance).
+constexpr double kEstimatorSettleS = 0.5;
+constexpr double kSettledVelocityStd = 0.05;   // m/s
+constexpr double kSettledAttitudeStd = 0.02;   // rad
 
 BehaviorConfig MakeBehaviorConfig(const Scenario& s, const RobotModel& p) {
   BehaviorConfig b;
@@ -95,6 +102,43 @@ const char* ModePoseName(Mode mode) {
   return "omni";
 }
 
+namespace {
+
+// The modes the scenario uses: its `mode:`, every `commands[].mode`, and the caster mode's
+// rise for `start: lying` when this build has one.
+std::array<bool, kNumLocomotionModes> WantedModes(const Scenario& s) {
+  std::array<bool, kNumLocomotionModes> wanted{};
+  wanted[static_cast<int>(s.mode)] = true;
+  for (const Command& c : s.commands)
+    if (c.has_mode) wanted[static_cast<int>(c.mode)] = true;
+  return wanted;
+}
+
+bool HasModeRequests(const Scenario& s) {
+  for (const Command& c : s.commands)
+    if (c.has_mode) return true;
+  return false;
+}
+
+// What a mode needs and cannot have: a load error naming the key (exit 2).
+void CheckModes(const Scenario& s, const ModeSet& set) {
+  const auto missing = [&](Mode m) { return m != Mode::kOmni && !set.modes[static_cast<int>(m)]; };
+  if (missing(s.mode))
+    throw ConfigError(s.file, "mode", std::string("mode '") + ToString(s.mode) + "' is not available in this build");
+  for (std::size_t i = 0; i < s.commands.size(); ++i) {
+    const Command& c = s.commands[i];
+    const std::string key = "commands[" + std::to_string(i) + "].mode";
+    if (c.has_mode && missing(c.mode))
+      throw ConfigError(s.file, key, std::string("mode '") + ToString(c.mode) + "' is not available in this build");
+    if (c.has_mode && s.planner != PlannerKind::kStraightLine)
+      throw ConfigError(s.file, key,
+                        std::string("mode changes need planner: straight_line (the ") + ToString(s.planner) +
+                            " planner plans for one stance)");
+  }
+}
+
+}  // namespace
+
 Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot, CommandSource& commands,
              double start_ground_z_m)
     : robot_(robot),
@@ -103,39 +147,60 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
       behavior_(MakeBehaviorConfig(s, p)),
       estimator_(MakeEstimator(s, p, start_ground_z_m)),
       contact_stage_(p, MakeContactStageConfig(s)) {
-  switch (s.controller) {
-    case ControllerKind::kStand:
-      controller_ = std::make_unique<StandController>(p, ModePoseName(s.mode));
-      break;
-    case ControllerKind::kMpc: {
-      const LocomotionConfig loco = MakeLocomotionConfig(s);
-      const mpc::MpcConfig mpc = MakeMpcConfig(s, p);
-      mpc_ = std::make_unique<MpcUnit>(mpc, s.duration_s * s.mpc.rate_hz, &mpc_request_, &mpc_solution_);
-      MpcPort port;
-      port.request = &mpc_request_;
-      port.solution = &mpc_solution_;
-      port.trigger = mpc_.get();   // lockstep: solved as posted
-      port.timings = &mpc_->timings();
-      controller_ = std::make_unique<LocomotionController>(
-          p, loco, std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, port));
-      break;
-    }
-    case ControllerKind::kPd: {
-      const LocomotionConfig loco = MakeLocomotionConfig(s);
-      PdStanceConfig pd = s.pd.gains;
-      pd.mode = loco.mode;
-      pd.position_output = s.pd.mode == PdOutput::kPosition;
-      controller_ = std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
-      break;
-    }
+  if (s.controller == ControllerKind::kMpc) {
+    const mpc::MpcConfig mpc = MakeMpcConfig(s, p);
+    mpc_ = std::make_unique<MpcUnit>(mpc, s.duration_s * s.mpc.rate_hz, &mpc_request_, &mpc_solution_);
   }
-  if (!controller_)
+  // The scenario's legged controller in a pose: omni's hub and the legged modes share it
+  // (and, with the MPC, the one MPC unit: only the active controller posts to it).
+  const LeggedControllerBuilder legged = [this, &s, &p](const std::string& pose) -> std::unique_ptr<Controller> {
+    switch (s.controller) {
+      case ControllerKind::kStand: return std::make_unique<StandController>(p, pose);
+      case ControllerKind::kMpc: {
+        LocomotionConfig loco = MakeLocomotionConfig(s);
+        loco.mode = pose;
+        const mpc::MpcConfig mpc = MakeMpcConfig(s, p);
+        MpcPort port;
+        port.request = &mpc_request_;
+        port.solution = &mpc_solution_;
+        port.trigger = mpc_.get();   // lockstep: solved as posted
+        port.timings = &mpc_->timings();
+        return std::make_unique<LocomotionController>(
+            p, loco, std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, port));
+      }
+      case ControllerKind::kPd: {
+        LocomotionConfig loco = MakeLocomotionConfig(s);
+        loco.mode = pose;
+        PdStanceConfig pd = s.pd.gains;
+        pd.mode = loco.mode;
+        pd.position_output = s.pd.mode == PdOutput::kPosition;
+        return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
+      }
+    }
     throw ConfigError(s.file, "controller", std::string("'") + ToString(s.controller) + "' is not available");
+  };
+  ModeFactoryInput factory;
+  factory.model = &p;
+  factory.legged = legged;
+  factory.stand_controller = s.controller == ControllerKind::kStand;
+  factory.lying_start = s.start == StartPose::kLying;
+  factory.wanted = WantedModes(s);
+  if (factory.lying_start) factory.wanted[static_cast<int>(Mode::kCaster)] = true;   // its rise, if built
+  ModeSet modes = MakeModes(factory);
+  CheckModes(s, modes);
   ControllerContext context;
   context.schedule = &behavior_.schedule();
   context.plan = behavior_.plan();
   context.support = &support_;
-  controller_->Configure(context);
+  ModeMachineStart start;
+  // Lying on the casters: the rise to omni first, unless the scenario starts in caster mode.
+  start.state = s.start == StartPose::kLying && s.mode != Mode::kCaster ? MachineState::kLying : StateOf(s.mode);
+  std::size_t requests = 0;
+  for (const Command& c : s.commands) requests += c.has_mode ? 1 : 0;
+  // Each request makes at most two transitions (X -> omni -> Y), each a timeline entry.
+  start.capacity = 2 * requests + 4;
+  machine_ = std::make_unique<ModeMachine>(std::move(modes), &behavior_, context, start);
+  mode_requests_ = HasModeRequests(s);
   if (behavior_.plan()) {
     if (s.controller == ControllerKind::kStand)
       throw ConfigError(s.file, "planner",
@@ -148,6 +213,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   ctrl_timing_t_.assign(calls, 0.0f);
   est_timing_.us.assign(static_cast<std::size_t>(std::ceil(s.duration_s * s.estimator_rate_hz)) + 2, 0.0f);
   sensors_.Write(robot_.sensors(), robot_.sensors().t_s);
+  t_start_s_ = time_s();
   StepCommands(time_s());
   // Start from a consistent state: the estimator has seen the first readings.
   UpdateEstimator();
@@ -155,7 +221,24 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
 
 Stack::~Stack() = default;
 
-void Stack::StepCommands(double t_s) { command_.Write(commands_.Poll(t_s), t_s); }
+void Stack::StepCommands(double t_s) {
+  const ControlCommand& c = commands_.Poll(t_s);
+  // Requests are edges; the controller runs slower than the command loop, so they wait here
+  // for the next control cycle (a later request replaces one not yet taken).
+  if (c.mode.requested) pending_mode_ = c.mode;
+  if (c.gait.requested) pending_gait_ = c.gait;
+  command_.Write(c, t_s);
+}
+
+bool Stack::EstimatorSettled(double t_s) const {
+  const BodyState& x = estimate();
+  if (!x.valid || t_s - t_start_s_ < kEstimatorSettleS) return false;
+  BodyCov P;
+  if (!estimator_->BodyCovariance(&P)) return true;   // ground truth: nothing to settle
+  // Velocity and attitude uncertainty small enough to stand a quasi-static step on.
+  return P.block<3, 3>(3, 3).trace() < 3 * kSettledVelocityStd * kSettledVelocityStd &&
+         P.block<3, 3>(6, 6).trace() < 3 * kSettledAttitudeStd * kSettledAttitudeStd;
+}
 
 std::array<double, kNumLimbs> Stack::AnchorProbabilities() const {
   if (contacts_.empty()) return SwitchProbabilities(sensors());   // no contact stage yet: the switches speak
@@ -188,7 +271,7 @@ void Stack::StepController(double t_s) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   behavior_.AdvancePlan(t_s);
-  behavior_.Expect(t_s, &expectation_);
+  machine_->Expect(t_s, &expectation_);
   const GroundPlaneEstimate ground = support_.Latest().ground;
   contact_stage_.Update(t_s, sensors(), estimate(), expectation_, ground, &contacts_.Loan());
   contacts_.Publish(t_s);
@@ -198,8 +281,14 @@ void Stack::StepController(double t_s) {
   in.state = &estimate();
   in.contacts = &contacts_.Latest();
   in.command = command();
-  if (!controller_->active()) controller_->Activate(in);
-  status_ = controller_->Update(in, joint_command_.Loan());
+  in.command.mode = pending_mode_;
+  in.command.gait = pending_gait_;
+  pending_mode_ = ModeRequest{};
+  pending_gait_ = GaitRequest{};
+  MachineInput min;
+  min.control = in;
+  min.estimator_settled = EstimatorSettled(t_s);
+  status_ = machine_->Update(min, joint_command_.Loan());
   joint_command_.Publish(t_s);
   const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   if (ctrl_timing_.count < ctrl_timing_t_.size()) ctrl_timing_t_[ctrl_timing_.count] = static_cast<float>(t_s);

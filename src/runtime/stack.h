@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "behavior/behavior.h"
+#include "behavior/mode_machine.h"
 #include "control/controller.h"
 #include "control/mpc_messages.h"
 #include "control/mpc_unit.h"
@@ -68,7 +69,12 @@ class Stack {
   const ControlCommand& command() const { return command_.Latest(); }
   const StateEstimator& estimator() const { return *estimator_; }
   const BodyState& estimate() const { return estimate_.Latest(); }
-  const Controller& controller() const { return *controller_; }
+  // The controller commanding the robot now (the mode machine's).
+  const Controller& controller() const { return machine_->controller(); }
+  const ModeMachine& machine() const { return *machine_; }
+  ModeMachine& machine() { return *machine_; }
+  // Whether the scenario requests any mode (commands[].mode).
+  bool mode_requests() const { return mode_requests_; }
   ControlStatus controller_status() const { return status_; }
   const Behavior& behavior() const { return behavior_; }
   const PlanningLoop* planning() const { return planning_.get(); }
@@ -88,6 +94,7 @@ class Stack {
 
  private:
   void UpdateEstimator();
+  bool EstimatorSettled(double t_s) const;
 
   hal::RobotInterface& robot_;
   CommandSource& commands_;
@@ -99,7 +106,7 @@ class Stack {
   Mailbox<MpcRequest> mpc_request_;
   Mailbox<MpcSolution> mpc_solution_;
   std::unique_ptr<MpcUnit> mpc_;
-  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<ModeMachine> machine_;   // the hub, the modes and their controllers
   std::unique_ptr<PlanningLoop> planning_;
 
   Mailbox<hal::SensorFrame> sensors_;
@@ -111,6 +118,10 @@ class Stack {
   std::uint64_t written_command_ = 0;
   ContactExpectation expectation_;
   ControlStatus status_ = ControlStatus::kInactive;
+  ModeRequest pending_mode_;   // requests waiting for the next control cycle
+  GaitRequest pending_gait_;
+  bool mode_requests_ = false;
+  double t_start_s_ = 0.0;
 
   TimingBuffer ctrl_timing_, est_timing_;
   std::vector<float> ctrl_timing_t_;
