@@ -177,13 +177,6 @@ void FootReposition::NextStep(double t_s) {
     phase_ = Phase::kCentre;
     return;
   }
-  if (!stance_[next]) {   // already up: over to the target and down
-    swing_from_S_m_ = foot_S_m_[next];
-    share_ = 0.0;
-    t_lift_s_ = t_s;
-    phase_ = Phase::kMove;
-    return;
-  }
   std::array<Vec2, 3> tri;
   int n = 0;
   for (int i = 0; i < kNumLimbs; ++i) {
@@ -191,7 +184,18 @@ void FootReposition::NextStep(double t_s) {
     if (n < 3) tri[n] = foot_S_m_[i].head<2>();
     ++n;
   }
-  if (n != 3) {
+  airborne_ = !stance_[next];
+  if (airborne_) {   // already up: over to the target and down, the CoM first over the other three
+    swing_from_S_m_ = foot_S_m_[next];
+    swing_S_m_ = foot_S_m_[next];
+    step_origin_S_m_ = Vec3(foot_S_m_[next].x(), foot_S_m_[next].y(), 0.0);
+    share_ = 0.0;
+    t_lift_s_ = t_s;
+    if (n != 3) {
+      phase_ = Phase::kMove;
+      return;
+    }
+  } else if (n != 3) {
     Fail("a step would leave fewer than three feet on the ground", t_s);
     return;
   }
@@ -215,15 +219,16 @@ void FootReposition::Fail(const char* why, double t_s) {
   status_ = RepositionStatus::kFailed;
   reason_ = why;
   recovering_ = true;
-  // Recovery: every foot that is up goes straight down where it is, then the body centres.
+  // Recovery: the stepping foot back where it stood, any other foot that is up straight down,
+  // then the body centres.
   for (int i = 0; i < kNumLimbs; ++i) {
     target_stance_[i] = true;
     done_[i] = stance_[i];
     if (!stance_[i]) target_S_m_[i] = Vec3(foot_S_m_[i].x(), foot_S_m_[i].y(), 0.0);
   }
-  if (foot_ >= 0 && !stance_[foot_]) {
-    // The stepping foot: from where it is now.
-    target_S_m_[foot_].head<2>() = swing_S_m_.head<2>();
+  if (foot_ >= 0 && !stance_[foot_] && (phase_ == Phase::kLift || phase_ == Phase::kMove || phase_ == Phase::kPlace)) {
+    // The stepping foot: from where it is now back onto the ground it came from.
+    target_S_m_[foot_] = Vec3(step_origin_S_m_.x(), step_origin_S_m_.y(), 0.0);
     foot_S_m_[foot_] = swing_S_m_;
   } else if (foot_ >= 0 && phase_ == Phase::kLift) {
     stance_[foot_] = true;   // it had not left yet: it stands
@@ -254,7 +259,8 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
   if (std::isnan(min_margin_m_) || margin_m_ < min_margin_m_) min_margin_m_ = margin_m_;
 
   const bool foot_up = foot_ >= 0 && (phase_ == Phase::kLift || phase_ == Phase::kMove || phase_ == Phase::kPlace);
-  if (status_ == RepositionStatus::kRunning) {
+  // The checks guard the planned steps; a recovery puts its feet down whatever it meets.
+  if (status_ == RepositionStatus::kRunning && !recovering_) {
     const Vec3 rpy = RollPitchYaw(R_WB);
     if (std::abs(rpy.x()) > config_.max_tilt_rad || std::abs(rpy.y()) > config_.max_tilt_rad)
       Fail("the body tilted beyond max_tilt_rad", t);
@@ -281,11 +287,17 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
       SupportPoints tri;
       for (int i = 0; i < kNumLimbs; ++i)
         if (stance_[i] && i != foot_) tri.Add(fs[i].head<2>());
-      if (SupportMargin(tri, com_S) >= 0.5 * config_.margin_m) {
+      if (airborne_) {   // up already: no lift
+        phase_ = Phase::kMove;
+        t_phase_s_ = t;
+        t_lift_s_ = t;
+        swing_from_S_m_ = swing_S_m_;
+      } else if (SupportMargin(tri, com_S) >= 0.5 * config_.margin_m) {
         phase_ = Phase::kLift;
         t_phase_s_ = t;
         t_lift_s_ = t;
         swing_S_m_ = foot_S_m_[foot_];
+        step_origin_S_m_ = foot_S_m_[foot_];
       } else if (since > config_.shift_s + config_.max_shift_wait_s) {
         Fail("the CoM did not reach the support triangle", t);
       }
@@ -333,8 +345,7 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
         share_ = 0.0;
         phase_ = Phase::kLoad;
         t_phase_s_ = t;
-      } else if (place_z_S_m_ < -config_.max_place_depth_m) {
-        foot_S_m_[foot_] = swing_S_m_;
+      } else if (place_z_S_m_ < -config_.max_place_depth_m * (recovering_ ? 2.0 : 1.0)) {
         Fail("the foot found no ground", t);
       }
       break;

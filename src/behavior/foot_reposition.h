@@ -24,9 +24,9 @@
 // The support margin is measured every cycle from the estimate: the body origin (the MPC's
 // CoM, D 4.3) against the feet that hold the ground, from the leg kinematics. A failed
 // check (tilt, margin, a foot that finds no ground, a stance foot that loses the ground)
-// ends the primitive with a reason; it then puts any lifted foot straight down and centres
-// the body over the four feet (recovered() once done), the safe four-foot stand the mode
-// falls back on. Start() may allocate nothing either: everything is fixed size.
+// ends the primitive with a reason; it then puts the lifted foot back where it stood (ground
+// it knows) and centres the body over the four feet (recovered() once done), the safe
+// four-foot stand the mode falls back on. Start() may allocate nothing either: everything is fixed size.
 #pragma once
 
 #include <array>
@@ -137,9 +137,11 @@ class FootReposition {
   double h_from_m_ = 0.38;        // body height at the start of the centring
   Vec3 swing_from_S_m_ = Vec3::Zero();
   Vec3 swing_S_m_ = Vec3::Zero(); // the stepping foot's target now
+  Vec3 step_origin_S_m_ = Vec3::Zero();   // where the stepping foot stood before it lifted
   double place_z_S_m_ = 0.0;      // descending foot height
   double t_lift_s_ = 0.0;         // when the stepping foot began to lift (or move, if up)
   bool recovering_ = false;       // after a failure: putting feet down
+  bool airborne_ = false;         // the stepping foot was up when its step began (no lift)
   double share_ = 1.0;            // the stepping foot's share of its four-foot load, [0, 1]
 
   RepositionStatus status_ = RepositionStatus::kDone;

@@ -529,3 +529,53 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace alphred
+
+namespace alphred {
+namespace {
+
+TEST_F(ScratchDir, CommandsCarryModeAndGaitRequestsOnTheirOwnEntryOnly) {
+  const std::string path = Write("r.yaml", "robot: " + kSource + "/robots/alphred2\nduration_s: 9\n"
+                                           "gait: {name: trot, stance_s: 0.3, swing_s: 0.2}\n"
+                                           "commands:\n"
+                                           "  - {t: 0, vx: 0.1}\n"
+                                           "  - {t: 1, mode: dynamic, gait: trot}\n"
+                                           "  - {t: 2, vx: 0.4}\n"
+                                           "  - {t: 3, gait: {name: walk, swing_s: 0.15}}\n"
+                                           "  - {t: 4, mode: caster}\n");
+  const Scenario s = LoadScenario(path);
+  ASSERT_EQ(s.commands.size(), 5u);
+  EXPECT_FALSE(s.commands[0].has_mode);
+  EXPECT_FALSE(s.commands[0].has_gait);
+  EXPECT_TRUE(s.commands[1].has_mode);
+  EXPECT_EQ(s.commands[1].mode, Mode::kDynamic);
+  EXPECT_DOUBLE_EQ(s.commands[1].vx_mps, 0.1);   // velocity held
+  ASSERT_TRUE(s.commands[1].has_gait);
+  EXPECT_EQ(s.commands[1].gait.name, GaitName::kTrot);
+  EXPECT_DOUBLE_EQ(s.commands[1].gait.stance_s, 0.3);   // the scenario's gait times
+  EXPECT_DOUBLE_EQ(s.commands[1].gait.swing_s, 0.2);
+  EXPECT_FALSE(s.commands[2].has_mode);   // requests are not held
+  EXPECT_FALSE(s.commands[2].has_gait);
+  ASSERT_TRUE(s.commands[3].has_gait);
+  EXPECT_EQ(s.commands[3].gait.name, GaitName::kWalk);
+  EXPECT_DOUBLE_EQ(s.commands[3].gait.stance_s, 0.3);
+  EXPECT_DOUBLE_EQ(s.commands[3].gait.swing_s, 0.15);
+  EXPECT_EQ(s.commands[4].mode, Mode::kCaster);
+}
+
+TEST_F(ScratchDir, AnUnknownRequestedModeOrGaitNamesItsKey) {
+  const std::string mode = Write("m.yaml", "robot: " + kSource + "/robots/alphred2\n"
+                                           "commands: [{t: 0}, {t: 1, mode: swim}]\n");
+  const ConfigError e = ErrorOf(mode);
+  EXPECT_EQ(e.key(), "commands[1].mode");
+  EXPECT_EQ(std::string(e.what()),
+            mode + ": commands[1].mode: unknown value 'swim' (expected omni | dynamic | caster | tripod | biped | pronk)");
+  const std::string gait = Write("g.yaml", "robot: " + kSource + "/robots/alphred2\n"
+                                           "commands: [{t: 0, gait: {name: trot, stance_s: 0}}]\n");
+  EXPECT_EQ(ErrorOf(gait).key(), "commands[0].gait.stance_s");
+  const std::string word = Write("w.yaml", "robot: " + kSource + "/robots/alphred2\n"
+                                           "commands: [{t: 0, gait: gallop}]\n");
+  EXPECT_EQ(ErrorOf(word).key(), "commands[0].gait");
+}
+
+}  // namespace
+}  // namespace alphred
