@@ -15,6 +15,7 @@
 
 #include "core/config_error.h"
 #include "core/atomic_file.h"
+#include "app/report_modes.h"
 #include "core/order_stats.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
@@ -26,11 +27,14 @@ const char* kHelp =
     "Runs the report's scenarios (pd_trot_turn, pd_trot_fast, pd_blocks, pd_slope, mpc_trot)\n"
     "from DIR (default: the repository's scenarios/) once with `controller: pd` and once with\n"
     "`controller: mpc`, everything else as the file says, and writes a Markdown table to FILE\n"
-    "(default docs/results.md), atomically. Exit status: 0 written (falls are results, not\n"
-    "errors); 2 bad input.\n";
+    "(default docs/results.md), atomically; then the mode scenarios (mode_omni_dynamic,\n"
+    "mode_tour, when DIR has them) as they are, for the modes table. Exit status: 0 written\n"
+    "(falls are results, not errors); 2 bad input.\n";
 
 // The scenarios of the table, in order (issue 4's four, and the MPC's own trot).
 const char* const kScenarios[] = {"pd_trot_turn", "pd_trot_fast", "pd_blocks", "pd_slope", "mpc_trot"};
+// The scenarios of the modes table (issue 12), each run as its file says.
+const char* const kModeScenarios[] = {"mode_omni_dynamic", "mode_tour"};
 constexpr double kLastWindowS = 3.0;   // "speed reached": mean over the last 3 s
 constexpr double kPaperCot = 2.6;      // D 4.2.2: trot at 1.0 m/s, 0.5 rad/s, 0.2 s phases
 constexpr double kPaperHipPitchFraction = 0.70;   // D 6.1
@@ -135,7 +139,20 @@ std::string Distinct(const std::vector<Row>& rows, double Row::*field, const cha
   return out;
 }
 
-std::string Document(const std::vector<Row>& rows) {
+std::string ModesSection(const std::vector<ModeRow>& modes, const std::vector<TransitionRow>& transitions) {
+  if (modes.empty()) return "";
+  return "\n## Modes (D 2.1)\n\n"
+         "The mode scenarios, each run as its file says (docs/modes.md). Per mode: the time spent\n"
+         "performing it, its transitions excluded; distance and mean speed of the base; cost of\n"
+         "transport from log.csv (200 Hz): the positive joint power sum_j max(0, tau_j qd_j),\n"
+         "integrated, over m g d (n/a below 5 cm travelled); velocity RMSE against the command in\n"
+         "the heading frame; and the smallest CoM support margin (summary.json's\n"
+         "transitions[].min_support_margin_m, from the estimate) of the transitions into and out\n"
+         "of it. Then every transition.\n\n" +
+         ModesTables(modes, transitions);
+}
+
+std::string Document(const std::vector<Row>& rows, const std::string& modes) {
   std::string d =
       "# Results: position PD (D 4.2) and convex MPC (D 4.3) on the same scenarios\n\n"
       "Written by `build/alphred report` (src/app/report_command.cc); rerun it to refresh this\n"
@@ -170,6 +187,7 @@ std::string Document(const std::vector<Row>& rows) {
        "Hip-pitch torque: D 6.1 reports the hip pitch using " + Fmt("%.0f %%", 100 * kPaperHipPitchFraction) +
        " of the actuator's peak torque in the trot; compare the p95\n"
        "column (the module's torque at the peaks of the stride).\n";
+  d += modes;
   return d;
 }
 
@@ -196,7 +214,23 @@ int Report(const std::string& out, const std::string& dir) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  if (!WriteFileAtomic(out, Document(rows))) {
+  std::vector<ModeRow> modes;
+  std::vector<TransitionRow> transitions;
+  try {
+    for (const char* name : kModeScenarios) {
+      const std::string path = dir + "/" + name + ".yaml";
+      if (access(path.c_str(), R_OK) != 0) continue;
+      Simulation sim(LoadScenario(path));
+      while (!sim.Done()) sim.Tick();
+      ModeRows(sim, &modes, &transitions);
+      std::printf("%-18s %s\n", name, sim.metrics().fell ? "fell" : "no fall");
+      std::fflush(stdout);
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  if (!WriteFileAtomic(out, Document(rows, ModesSection(modes, transitions)))) {
     std::fprintf(stderr, "alphred report: cannot write %s\n", out.c_str());
     return 2;
   }

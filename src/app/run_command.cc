@@ -18,6 +18,7 @@
 #include "core/atomic_file.h"
 #include "core/config_error.h"
 #include "render/footstep_plot.h"
+#include "render/mode_plot.h"
 #include "render/offscreen_renderer.h"
 #include "render/plot.h"
 #include "render/video_writer.h"
@@ -38,6 +39,7 @@ const char* kHelp =
     "  timing.csv     wall-clock time of every controller cycle\n"
     "  video.mp4      with --video: the run rendered offscreen on the CPU, 30 fps\n"
     "  plots/*.png    with --plots: desired vs actual position, velocity, attitude, contacts\n"
+    "                 and, for a run that changes modes, modes.png (the mode timeline)\n"
     "  plans/plan_NNN.json  with planner zmp_qp | nlp: every plan in the world frame\n"
     "                 (docs/log_format.md); with --plots also plots/plan_NNN.png\n"
     "\n"
@@ -203,6 +205,23 @@ int Run(Options o) {
     if (!fr.ok()) {
       std::fprintf(stderr, "alphred run: plan plots: %s\n", fr.error.c_str());
       ok = false;
+    }
+    // The mode timeline, for a run that changed modes (issue 12).
+    std::vector<ModeInterval> timeline;
+    std::vector<TransitionRecord> records;
+    sim->stack().machine().Report(sim->time_s(), &timeline, &records);
+    fs::remove(dir / "plots" / "modes.png", ec);   // an earlier run's
+    if (!records.empty()) {
+      std::vector<render::ModeSpan> spans;
+      for (const ModeInterval& i : timeline) spans.push_back({ToString(i.mode), i.t_enter_s, i.t_exit_s});
+      std::vector<render::TransitionSpan> bars;
+      for (const TransitionRecord& r : records)
+        bars.push_back({ToString(r.from), ToString(r.to), r.t_start_s, r.t_end_s, r.ok, r.min_support_margin_m});
+      const render::PlotResult mr = render::PlotModeTimeline(spans, bars, (dir / "plots" / "modes.png").string());
+      if (!mr.ok()) {
+        std::fprintf(stderr, "alphred run: mode plot: %s\n", mr.error.c_str());
+        ok = false;
+      }
     }
   }
   ok = ok && WriteFileAtomic((dir / "summary.json").string(), SummaryJson(*sim, wall, g_stop_signal != 0));
