@@ -8,3 +8,5 @@ alphred_test(estimation_acceptance_test SOURCES estimation_acceptance_test.cc DE
 alphred_test(contact_scenarios_test SOURCES contact_scenarios_test.cc DEPS alphred::runtime)
 # Issue 6: the trajectory planner in the loop (zmp_qp, nlp), stitching and the safe stop.
 alphred_test(planner_scenarios_test SOURCES planner_scenarios_test.cc DEPS alphred::runtime)
+# Issue 12: the mode tour (scenarios/mode_tour.yaml) in one run.
+alphred_test(mode_tour_test SOURCES mode_tour_test.cc DEPS alphred::runtime)
