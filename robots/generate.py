@@ -56,6 +56,9 @@ IR_SETBACK = 0.05
 CONTACT_THRESHOLD = 10.0                 # N, D 4.3.5
 NOMINAL_HEIGHT = 0.40                    # body origin above flat ground, standing modes
 PHYSICS_DT = 0.001
+# Collision bits (MuJoCo: a and b touch when a.contype & b.conaffinity or b.contype &
+# a.conaffinity): bit 1 the terrain's conaffinity, bit 2 the robot's own.
+CONTYPE_ROBOT, CONAFFINITY_ROBOT = 1 | 2, 2
 # The convex MPC's state weights L (Theta, p, omega, v) and force weight alpha, D Table 4.1.
 MPC_WEIGHTS = {"theta": (1.0, 1.0, 1.0), "position": (3.0, 3.0, 50.0), "omega": (0.0, 0.0, 0.0),
                "velocity": (0.27, 0.27, 0.0), "force": 1e-6}
@@ -211,8 +214,12 @@ def mjcf(name, tibia_mass, body_inertia):
         '  <option timestep="%s" integrator="Euler"/>' % f(PHYSICS_DT),
         '  <default>',
         '    <joint damping="%s" armature="%s"/>' % (f(JOINT_DAMPING), f(ARMATURE)),
-        '    <!-- Robot geoms collide with terrain only; terrain (priority 1) sets the friction. -->',
-        '    <geom contype="1" conaffinity="0" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>',
+        '    <!-- Robot geoms touch the terrain (bit 1: terrain is contype 0, conaffinity 1; terrain,',
+        '         priority 1, sets the friction) and each other (bit 2), so that physics says whether a',
+        '         transition is clear: limbs and body, neighbouring hips and thighs. MuJoCo filters',
+        '         each body against its parent (the body against the yaw links, a yaw link against',
+        '         its femur, a femur against its tibia, a tibia against its wings). -->',
+        '    <geom contype="%d" conaffinity="%d" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>' % (CONTYPE_ROBOT, CONAFFINITY_ROBOT),
         '    <site group="3"/>',
         '    <default class="wing"><joint damping="0.01" armature="0.0001" range="%s %s"/></default>' % (f(WING_RANGE[0]), f(WING_RANGE[1])),
         '  </default>',
@@ -258,7 +265,13 @@ def mjcf(name, tibia_mass, body_inertia):
                 '            </body>',
             ]
         lines += ['          </body>', '        </body>', '      </body>']
-    lines += ['    </body>', '  </worldbody>', '  <tendon>']
+    lines += ['    </body>', '  </worldbody>', '  <contact>',
+              '    <!-- A foot\'s two wings hinge side by side on it: they are not parts a transition',
+              '         brings together, and a touchdown\'s rattle would make them chatter. -->']
+    for i in range(4):
+        n = "limb%d" % (i + 1)
+        lines.append('    <exclude body1="%s_wing_a" body2="%s_wing_b"/>' % (n, n))
+    lines += ['  </contact>', '  <tendon>']
     for i in range(4):
         n = "limb%d" % (i + 1)
         lines.append('    <!-- Parallel knee: its BEAR module on the yaw link turns the tibia\'s absolute'

@@ -4,8 +4,12 @@
   <option timestep="0.001" integrator="Euler"/>
   <default>
     <joint damping="0.05" armature="0.006"/>
-    <!-- Robot geoms collide with terrain only; terrain (priority 1) sets the friction. -->
-    <geom contype="1" conaffinity="0" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>
+    <!-- Robot geoms touch the terrain (bit 1: terrain is contype 0, conaffinity 1; terrain,
+         priority 1, sets the friction) and each other (bit 2), so that physics says whether a
+         transition is clear: limbs and body, neighbouring hips and thighs. MuJoCo filters
+         each body against its parent (the body against the yaw links, a yaw link against
+         its femur, a femur against its tibia, a tibia against its wings). -->
+    <geom contype="3" conaffinity="2" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>
     <site group="3"/>
     <default class="wing"><joint damping="0.01" armature="0.0001" range="0 1.5708"/></default>
   </default>
@@ -133,6 +137,14 @@
       </body>
     </body>
   </worldbody>
+  <contact>
+    <!-- A foot's two wings hinge side by side on it: they are not parts a transition
+         brings together, and a touchdown's rattle would make them chatter. -->
+    <exclude body1="limb1_wing_a" body2="limb1_wing_b"/>
+    <exclude body1="limb2_wing_a" body2="limb2_wing_b"/>
+    <exclude body1="limb3_wing_a" body2="limb3_wing_b"/>
+    <exclude body1="limb4_wing_a" body2="limb4_wing_b"/>
+  </contact>
   <tendon>
     <!-- Parallel knee: its BEAR module on the yaw link turns the tibia's absolute pitch q_hip_pitch + q_knee through a belt (D 2). -->
     <fixed name="limb1_knee_belt"><joint joint="limb1_hip_pitch" coef="1"/><joint joint="limb1_knee" coef="1"/></fixed>

@@ -3,3 +3,5 @@ alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc 
 alphred_test(quasi_static_transition_test SOURCES quasi_static_transition_test.cc DEPS alphred::runtime)
 # Its own binary: it replaces the global operator new to count allocations.
 alphred_test(mode_no_alloc_test SOURCES mode_no_alloc_test.cc DEPS alphred::runtime)
+# Self-collision in the model (robots/generate.py), against MuJoCo's collision detection.
+alphred_test(self_collision_test SOURCES self_collision_test.cc DEPS alphred::runtime)

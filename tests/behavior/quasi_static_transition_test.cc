@@ -37,6 +37,14 @@ double TrueMargin(const mjModel* m, const mjData* d) {
   return SupportMargin(pts, Vec2(d->subtree_com[3], d->subtree_com[4]));   // body 1: the robot's root
 }
 
+// Contacts between two of the robot's own geoms (robots/generate.py collides them).
+int SelfContacts(const mjModel* m, const mjData* d) {
+  int n = 0;
+  for (int i = 0; i < d->ncon; ++i)
+    n += m->geom_bodyid[d->contact[i].geom1] != 0 && m->geom_bodyid[d->contact[i].geom2] != 0 ? 1 : 0;
+  return n;
+}
+
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + name;
   std::ofstream(path) << text;
@@ -46,7 +54,7 @@ std::string Write(const std::string& name, const std::string& text) {
 TEST(QuasiStaticTransition, OmniToDynamicAndBackKeepTheTrueCoMInsideTheSupportAtEveryTick) {
   Simulation sim(LoadScenario(kSource + "/scenarios/mode_omni_dynamic.yaml"));
   double true_min = std::numeric_limits<double>::infinity();
-  int ticks = 0;
+  int ticks = 0, self_contacts = 0;
   while (!sim.Done()) {
     sim.Tick();
     // The quasi-static part of a transition: the mode reports a support margin (the wait for
@@ -54,12 +62,14 @@ TEST(QuasiStaticTransition, OmniToDynamicAndBackKeepTheTrueCoMInsideTheSupportAt
     const auto* mode = dynamic_cast<const ModeBehavior*>(&sim.stack().machine().controller());
     if (mode == nullptr || !std::isfinite(mode->progress().support_margin_m)) continue;
     const double margin = TrueMargin(sim.robot().model(), sim.robot().data());
+    self_contacts += SelfContacts(sim.robot().model(), sim.robot().data());
     true_min = std::min(true_min, margin);
     ++ticks;
     ASSERT_GT(margin, 0.0) << "t = " << sim.time_s();
   }
   EXPECT_FALSE(sim.metrics().fell);
   EXPECT_GT(ticks, 5000);   // both transitions were watched
+  EXPECT_EQ(self_contacts, 0);   // no part of the robot met another (the model collides them)
   const ModeMachine& machine = sim.stack().machine();
   ASSERT_EQ(machine.transitions_size(), 2);
   for (int i = 0; i < 2; ++i) {

@@ -71,6 +71,26 @@ class Written(unittest.TestCase):
         self.assertEqual(len(re.findall(r'<rangefinder name="limb\d_ir"', xml)), 4)
         self.assertIn("wings: {mass_kg: 0.025,", y)
 
+    def test_robot_geoms_collide_with_the_terrain_and_with_each_other(self):
+        # MuJoCo: geoms a and b make contacts when a.contype & b.conaffinity or b.contype &
+        # a.conaffinity. The terrain (src/sim/arena.cc) is contype 0, conaffinity 1.
+        def touch(a, b):
+            return bool(a[0] & b[1]) or bool(b[0] & a[1])
+        for robot in ("alphred2", "alphred2_heavy_feet"):
+            xml = self.files[os.path.join(generate.HERE, robot, robot + ".xml")]
+            m = re.search(r'<default>\s*<joint [^>]*/>\s*(?:<!--.*?-->\s*)?<geom contype="(\d+)" conaffinity="(\d+)"', xml, re.S)
+            self.assertIsNotNone(m, robot)
+            geom = (int(m.group(1)), int(m.group(2)))
+            terrain = (0, 1)
+            self.assertTrue(touch(geom, terrain), robot)
+            self.assertTrue(touch(geom, geom), robot)          # self-collision
+            self.assertFalse(touch(terrain, terrain), robot)
+            # No geom overrides the default bits, and the only pairs excluded are each foot's
+            # two wings: every other pair MuJoCo does not filter as parent and child can meet.
+            self.assertEqual(len(re.findall(r"contype=", xml)), 1, robot)
+            excluded = re.findall(r'<exclude body1="(\w+)" body2="(\w+)"/>', xml)
+            self.assertEqual(sorted(excluded), [("limb%d_wing_a" % i, "limb%d_wing_b" % i) for i in range(1, 5)], robot)
+
 
 if __name__ == "__main__":
     unittest.main()

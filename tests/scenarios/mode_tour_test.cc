@@ -1,6 +1,7 @@
 // Issue 12 item 7: scenarios/mode_tour.yaml in one run on the EKF: every transition
 // completes, no fall, the timeline holds every state of the tour in order, and the trot
 // covers its metre.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ TEST(ModeTour, EveryTransitionCompletesWithoutAFall) {
   ASSERT_EQ(transitions.size(), want.size() - 1);
   for (const TransitionRecord& t : transitions) {
     EXPECT_TRUE(t.ok) << ToString(t.from) << " -> " << ToString(t.to) << ": " << t.reason;
-    if (t.from != MachineState::kLying) {
+    if (std::isfinite(t.min_support_margin_m)) {   // quasi-static transitions report one
       EXPECT_GT(t.min_support_margin_m, 0.0) << ToString(t.from) << " -> " << ToString(t.to);
     }
   }
