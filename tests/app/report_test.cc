@@ -21,6 +21,11 @@ TEST_F(Report, WritesARowPerScenarioAndController) {
     }
   EXPECT_NE(md.find("D 4.2.2 reports 2.6"), std::string::npos);   // CoT beside D's
   EXPECT_NE(md.find("CoT = sum_t sum_j max(0, tau_j qd_j) dt / (m g d)"), std::string::npos);
+  // The modes table (issue 12): a row per mode of the mode scenarios, and their transitions.
+  EXPECT_NE(md.find("## Modes (D 2.1)"), std::string::npos);
+  for (const char* row : {"| mode_tour | lying | ", "| mode_tour | omni | ", "| mode_tour | dynamic | ",
+                          "| mode_tour | omni -> dynamic | yes | ", "| mode_omni_dynamic | dynamic -> omni | yes | "})
+    EXPECT_NE(md.find(row), std::string::npos) << "no row " << row;
 }
 
 TEST_F(Report, UnknownArgumentIsBadInputAndWritesNothing) {
