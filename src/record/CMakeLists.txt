@@ -1,7 +1,7 @@
 # MCAP logs (issue 16): the file writer, its CRC and the JSON / JSON Schema text of messages.
 # zstd compression of chunks when Debian's libzstd (libzstd-dev) is found; without it chunks
 # are stored uncompressed, which every MCAP reader accepts.
-alphred_module(record SOURCES crc32.cc mcap_records.cc mcap_writer.cc json_text.cc foxglove_schemas.cc
+alphred_module(record SOURCES crc32.cc mcap_records.cc mcap_writer.cc json_text.cc foxglove_schemas.cc plan_file.cc
                DEPS alphred::core)
 option(ALPHRED_ZSTD "Compress MCAP chunks with libzstd when it is found" ON)
 if(ALPHRED_ZSTD)

@@ -14,7 +14,7 @@ endif()
 alphred_module(render
   SOURCES offscreen_renderer.cc gl_context.cc video_writer.cc plot.cc child_process.cc
           gnuplot_util.cc footstep_plot.cc
-  DEPS alphred::core alphred::runtime mujoco::mujoco ${CMAKE_DL_LIBS})
+  DEPS alphred::core alphred::record mujoco::mujoco ${CMAKE_DL_LIBS})
 if(ALPHRED_OSMESA_INCLUDE_DIR)
   target_include_directories(alphred_render PRIVATE ${ALPHRED_OSMESA_INCLUDE_DIR})
   target_compile_definitions(alphred_render PRIVATE ALPHRED_HAVE_OSMESA=1)

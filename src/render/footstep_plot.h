@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "render/plot.h"
-#include "runtime/plan_record_io.h"
+#include "record/plan_file.h"
 
 namespace alphred::render {
 

@@ -10,14 +10,9 @@
 
 #include "core/types.h"
 #include "plan/com_plan.h"
+#include "record/plan_file.h"   // PlanMapCell
 
 namespace alphred {
-
-struct PlanMapCell {
-  float x_W_m = 0.0f, y_W_m = 0.0f;   // cell centre, world frame
-  float height_m = 0.0f;
-  float sigma_m = 0.0f;
-};
 
 struct PlanRecord {
   int index = 0;                    // 0, 1, 2, ... in the order the plans were made

@@ -1,8 +1,8 @@
 // The architecture as the build declares it (DESIGN.md "Data flow"): every #include of a
 // project header must name a folder that the including target links, directly or through
-// its dependencies. The reference is the build's own manifest, build/module_deps.tsv
-// (cmake/alphred_module_deps.cmake), read from the targets. (Render beside the stack and no
-// test-only file under src/ join it with the library hygiene of issue 11 item 5.)
+// its dependencies; render stays beside the stack, never on top of it; and no file under
+// src/ exists only for tests or benches. The reference is the build's own manifest,
+// build/module_deps.tsv (cmake/alphred_module_deps.cmake), read from the targets.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -138,6 +138,31 @@ TEST(ModuleDeps, EveryIncludeNamesADeclaredDependency) {
   }
   EXPECT_GT(checked, 100);
   for (const std::string& v : violations) ADD_FAILURE() << v;
+}
+
+TEST(ModuleDeps, RenderLinksNoPartOfTheStack) {
+  const auto targets = ReadManifest();
+  ASSERT_TRUE(targets.count("alphred_render"));
+  for (const std::string& t : Closure(targets, "alphred_render"))
+    for (const char* forbidden : {"alphred_control", "alphred_mpc", "alphred_qp", "alphred_plan", "alphred_runtime"})
+      EXPECT_NE(t, forbidden) << "render links " << forbidden;
+}
+
+// A header under src/ that nothing else under src/ includes serves only tests or benches,
+// which belong in tests/testing or bench/.
+TEST(ModuleDeps, NoSourceFileServesOnlyTestsOrBenches) {
+  std::map<std::string, int> included;   // "folder/name.h" -> includers other than its own .cc
+  const std::vector<fs::path> files = SourceFiles();
+  for (const fs::path& file : files) {
+    const std::string self = file.parent_path().filename().string() + "/" + file.stem().string() + ".h";
+    for (const std::string& inc : ProjectIncludes(file))
+      if (inc != self) ++included[inc];
+  }
+  for (const fs::path& file : files) {
+    if (file.extension() != ".h") continue;
+    const std::string key = file.parent_path().filename().string() + "/" + file.filename().string();
+    EXPECT_GT(included[key], 0) << "src/" << key << " is included by nothing under src/ but its own .cc";
+  }
 }
 
 }  // namespace

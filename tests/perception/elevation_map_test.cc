@@ -14,7 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "map_test_util.h"
-#include "perception/elevation_map_csv.h"
+#include "../testing/elevation_map_csv.h"
 
 namespace alphred::perception {
 namespace {

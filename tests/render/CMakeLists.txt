@@ -5,7 +5,7 @@ endif()
 alphred_test(render_test
   SOURCES offscreen_renderer_test.cc video_writer_test.cc video_of_robot_test.cc plot_test.cc
           footstep_plot_test.cc
-  DEPS alphred::render mujoco::mujoco)
+  DEPS alphred::render alphred::runtime mujoco::mujoco)   # the plan fixture runs the planner
 
 # MuJoCo binds its GL functions once per process, so the second backend gets its own process.
 add_test(NAME render_test_egl_backend

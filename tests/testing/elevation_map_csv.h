@@ -1,4 +1,4 @@
-// The elevation map as text, for plots (D Fig. 3.8-3.10 draw footholds over it) and logs:
+// The elevation map as text, for the perception tests that compare maps by eye and by value:
 // one row per known cell, "x_m,y_m,height_m,sigma_m" (cell centre, world frame; sigma the
 // standard deviation), after a header row. Allocates: not for the control cycle.
 #pragma once

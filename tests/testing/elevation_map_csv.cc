@@ -1,4 +1,4 @@
-#include "perception/elevation_map_csv.h"
+#include "elevation_map_csv.h"
 
 #include <cmath>
 #include <cstdio>
