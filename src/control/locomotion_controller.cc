@@ -196,6 +196,8 @@ ControlStatus LocomotionController::Update(const ControlInput& in, hal::JointCom
   // for at most max_liftoff_delay of the swing; otherwise the robot would drop. A leg
   // holds the ground when it is stance-owned and its measured contact (fused or switch) says
   // so: a foot that has bounced off is still ST / ETD until the 5 ms loss debounce passes.
+  // The pronk lifts every foot at once by design (its flight): no guard on its liftoffs.
+  const int min_liftoff_support = schedule_->gait() == GaitType::kPronk ? 0 : config_.min_support_legs;
   int supporting = 0;
   for (int i = 0; i < kNumLimbs; ++i) supporting += limbs_[i].output().stance_owned && contact_[i] ? 1 : 0;
   for (int i = 0; i < kNumLimbs; ++i) {
@@ -215,7 +217,7 @@ ControlStatus LocomotionController::Update(const ControlInput& in, hal::JointCom
     const bool before_gait = Standing(i, in.t_s);
     bool hold = false;
     if (!st.phase[i].in_stance && limbs_[i].output().stance_owned) {
-      const bool others_support = supporting - 1 >= config_.min_support_legs;
+      const bool others_support = supporting - 1 >= min_liftoff_support;
       const bool late = st.phase[i].elapsed_s > config_.max_liftoff_delay * st.phase[i].duration_s;
       hold = !others_support && !late;
       if (!hold && contact_[i]) --supporting;   // this leg leaves the ground now

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 
+#include "control/hop_reference.h"
 #include "control/swing_trajectory.h"
 #include "core/check.h"
 #include "core/so3.h"
@@ -57,6 +58,20 @@ void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
   }
 
   const int N = config_.horizon;
+  // The pronk's flight stages have no force (every foot in swing): its reference is the
+  // hop the schedule implies (control/hop_reference.h), a ballistic arc over each flight.
+  if (s.schedule->gait() == GaitType::kPronk) {
+    for (int k = 1; k <= N; ++k) {
+      const double t_k = s.t_s + k * config_.dt_s;
+      bool hopping = t_k >= s.schedule->start_s();
+      for (int i = 0; i < kNumLimbs; ++i) hopping = hopping && t_k + 1e-9 < s.stand_from_s[i];
+      if (!hopping) continue;
+      const HopVertical h = HopVerticalAt(s.schedule->Phase(0, t_k), s.schedule->stance_s(), s.schedule->swing_s(),
+                                          config_.gravity_mps2);
+      in.x_ref[k][mpc::kPos + 2] += h.dz_m;
+      in.x_ref[k][mpc::kVel + 2] = h.vz_mps;
+    }
+  }
   s.schedule->Predict(s.t_s, config_.dt_s, N, &prediction_);
   const LegKinematics& kin = dynamics_.kinematics();
   for (int k = 0; k < N; ++k) {
