@@ -15,6 +15,12 @@ namespace {
 // yaml-cpp gives plain untagged scalars the tag "?" and quoted ones "!".
 bool IsPlain(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "?"; }
 
+// A string is a plain or quoted scalar, or one tagged !!str; any other tag (`!foo dynamic`,
+// `!!int 3`) asks for a type no key here has, a mistake as much as `!foo 1` for a number.
+bool IsString(const YAML::Node& n) {
+  return n.IsScalar() && (n.Tag() == "?" || n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str");
+}
+
 std::string Describe(const YAML::Node& n) {
   if (n.IsScalar()) {
     if (n.Tag() == "!") return "the quoted string '" + n.Scalar() + "'";
@@ -173,7 +179,7 @@ bool YamlMap::Bool(const std::string& key, bool fallback) const {
 
 std::string YamlMap::RequiredString(const std::string& key) const {
   YAML::Node n = Get(key);
-  if (!n.IsScalar()) Fail(key, "expected a string, got " + Describe(n));
+  if (!IsString(n)) Fail(key, "expected a string, got " + Describe(n));
   if (!IsValidUtf8(n.Scalar())) Fail(key, "not UTF-8 text");
   return n.Scalar();
 }
@@ -209,8 +215,9 @@ std::vector<std::string> YamlMap::StringList(const std::string& key, std::size_t
     Fail(key, "expected " + std::to_string(length) + " strings, got " + std::to_string(n.size()));
   std::vector<std::string> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    if (!n[i].IsScalar()) Fail(key, "expected a list of strings, got " + Describe(n[i]) + " in it");
-    out.push_back(n[i].as<std::string>());
+    if (!IsString(n[i])) Fail(key, "expected a list of strings, got " + Describe(n[i]) + " in it");
+    if (!IsValidUtf8(n[i].Scalar())) Fail(key, "not UTF-8 text");
+    out.push_back(n[i].Scalar());
   }
   return out;
 }

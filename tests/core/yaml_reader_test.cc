@@ -50,6 +50,19 @@ TEST(YamlMap, ChoiceListsAllowedValues) {
             "f.yaml: gait: unknown value 'gallop' (expected walk | trot)");
 }
 
+// Found by tests/runtime/scenario_fuzz_test.cc: `gait: {name: !foo stand}` ran as the stand
+// gait. A word or string is plain, quoted or !!str; any other tag is a mistake to report.
+TEST(YamlMap, ATaggedWordIsNotAString) {
+  YamlMap m = Parse("a: !foo trot\nb: !!int trot\nc: !!str trot\nd: 'trot'\ne: [x, !foo y]\n");
+  EXPECT_EQ(ErrorOf([&] { m.Choice("a", {"walk", "trot"}, "walk"); }),
+            "f.yaml: a: expected a string, got 'trot' tagged !foo");
+  EXPECT_EQ(ErrorOf([&] { m.String("b", ""); }),
+            "f.yaml: b: expected a string, got 'trot' tagged tag:yaml.org,2002:int");
+  EXPECT_EQ(m.String("c", ""), "trot");
+  EXPECT_EQ(m.String("d", ""), "trot");
+  EXPECT_EQ(ErrorOf([&] { m.StringList("e", 2); }), "f.yaml: e: expected a list of strings, got 'y' tagged !foo in it");
+}
+
 TEST(YamlMap, WrongListLength) {
   YamlMap m = Parse("p: [1, 2]\n");
   EXPECT_EQ(ErrorOf([&] { m.Doubles<3>("p", {0, 0, 0}); }), "f.yaml: p: expected 3 numbers, got 2");

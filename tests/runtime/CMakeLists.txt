@@ -4,3 +4,7 @@ alphred_test(scenario_limits_test SOURCES scenario_limits_test.cc DEPS alphred::
 alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc DEPS alphred::runtime)
 alphred_test(plan_record_io_test SOURCES plan_record_io_test.cc DEPS alphred::runtime)
 alphred_test(stack_fake_hal_test SOURCES stack_fake_hal_test.cc DEPS alphred::runtime)
+# Issue 15: generated scenario files through `alphred run` (seed and case count in its output).
+alphred_test(scenario_fuzz_test SOURCES scenario_fuzz_test.cc DEPS alphred::runtime nlohmann_json::nlohmann_json)
+target_compile_definitions(scenario_fuzz_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
+add_dependencies(scenario_fuzz_test alphred)
