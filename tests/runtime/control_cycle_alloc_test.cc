@@ -61,6 +61,22 @@ TEST(ControlCycle, MpcTrotOnTheUkfTickAllocatesNothing) {
   EXPECT_STREQ(sim.estimator().name(), "ukf");
 }
 
+TEST(ControlCycle, PronkTickAllocatesNothing) {
+  // The pronk (scenarios/pronk.yaml): flight stages with no force in the MPC's horizon, the
+  // hop reference, every foot's liftoff and landing through the limb state machines, on the
+  // EKF; 2 s = 5 hops, moving forward.
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/pronk.yaml"));
+  while (sim.time_s() < 6.5) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 2000; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_FALSE(sim.metrics().fell);
+}
+
 TEST(ControlCycle, ContactEstimatorAndSwitchFaultsAllocateNothing) {
   // The trot on faulty switches (false closures, late touchdowns) with the contact estimator
   // fusing them: the switch model's draws and the estimator's leg dynamics in the loop.
