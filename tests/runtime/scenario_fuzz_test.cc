@@ -11,8 +11,8 @@
 // The reference for what must load and what must be rejected is the documentation's table
 // of ranges, written again here (kNumbers and friends): a value inside its documented range
 // in an otherwise valid file must run, one outside it must be rejected naming its key.
-// Cases: valid files (random subsets of every key, extremes at the bounds, lists up to their
-// limits), one bad value (wrong type, quoted, tagged, NaN / inf, huge, tiny, out of range),
+// Cases: valid files (random subsets of every key; every value at a bound of its range; lists
+// up to their limits), one bad value (wrong type, quoted, tagged, NaN / inf, huge, tiny, out of range),
 // an unknown key, a missing required key, structural errors (duplicate key, no value, a list
 // as a key, a second document, wrong top level, long lists) and byte-level mutations of valid
 // files (malformed YAML).
@@ -26,6 +26,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -259,6 +260,9 @@ class Generator {
   explicit Generator(std::uint64_t seed) : rng_(seed) {}
 
   Case Next(int index) {
+    // The four lists at their limits once each (heavy to set up: random draws would make the
+    // test's time depend on the seed), then random cases.
+    if (index < 4) return AtTheLimit(index);
     const double r = Uniform(0, 1);
     if (r < 0.30) return Valid(index);
     if (r < 0.72) return BadValue(index);
@@ -277,7 +281,7 @@ class Generator {
 
   // A value inside [lo, hi] (the open end excluded), often at a bound.
   double Inside(double lo, double hi, Bound lower) {
-    const double r = Uniform(0, 1);
+    const double r = extremes_ ? Uniform(0, 0.3) : Uniform(0, 1);
     if (r < 0.15) return hi;
     if (r < 0.30) return lower == Bound::kClosed ? lo : (lo == 0 ? 1e-300 : std::nextafter(lo, hi));
     if (r < 0.45 && lo < 0 && hi > 0) return 0.0;
@@ -468,11 +472,28 @@ class Generator {
 
   Case Valid(int index) {
     double d;
-    Node root = Base(index, &d);
-    Case c{"valid", "", Expect::kRuns, ""};
     const double r = Uniform(0, 1);
-    if (r < 0.04) {   // lists at their limits
-      const int which = static_cast<int>(Int(0, 2));
+    // Every value at a bound of its range: the physics at the limits the loader lets through.
+    extremes_ = r > 0.8;
+    Node root = Base(index, &d);
+    extremes_ = false;
+    Case c{r > 0.8 ? "valid: extremes" : "valid", "", Expect::kRuns, ""};
+    if (r < 0.03) {
+      c.kind = "valid: empty mapping";
+      root = Node{};
+      At(root, "duration_s").scalar = Num(d);
+    }
+    c.may_refuse_terrain = Has(root, "terrain");
+    c.text = Text(root);
+    return c;
+  }
+
+  // A valid file with one list at its documented limit.
+  Case AtTheLimit(int which) {
+    double d;
+    Node root = Base(which, &d);
+    Case c{"", "", Expect::kRuns, ""};
+    {
       if (which == 0) {
         c.kind = "valid: 1000 terrain items";
         Node& t = At(root, "terrain");
@@ -493,7 +514,9 @@ class Generator {
           At(root, p + "type").scalar = "impulse";
           At(root, p + "delta_v").scalar = "[0, 0, 0.0001]";
         }
-      } else {
+      } else if (which == 2) {
+        // 100 000 entries would be ~4 MB, over the file limit with the default spelling; the
+        // count limit itself is checked without a run (Structural).
         c.kind = "valid: 20000 commands";
         Node& t = At(root, "commands");
         t = Node{};
@@ -502,20 +525,20 @@ class Generator {
           At(root, p + "t").scalar = Num(d * i / 20000.0);
           At(root, p + "vx").scalar = Num(0.1 * (i % 3));
         }
+      } else {
+        c.kind = "valid: random_blocks at 10000 blocks";
+        At(root, "terrain") = Node{};
+        // A 100 x 100 grid of pitch 2 size: (max - min) / (2 size) = 99. Each step costs
+        // ~10 ms of collision checks here: a short run.
+        At(root, "duration_s").scalar = "0.02";
+        root.Erase("commands");
+        root.Erase("disturbances");
+        At(root, "terrain[0].type").scalar = "random_blocks";
+        At(root, "terrain[0].min").scalar = "[2, -10]";
+        At(root, "terrain[0].max").scalar = List({2 + 99 * 0.2, -10 + 99 * 0.2});
+        At(root, "terrain[0].size").scalar = "0.1";
+        At(root, "terrain[0].height").scalar = "[0.01, 0.02]";
       }
-    } else if (r < 0.07) {
-      c.kind = "valid: random_blocks at 10000 blocks";
-      At(root, "terrain") = Node{};
-      // A 100 x 100 grid of pitch 2 size: (max - min) / (2 size) = 99.
-      At(root, "terrain[0].type").scalar = "random_blocks";
-      At(root, "terrain[0].min").scalar = "[2, -10]";
-      At(root, "terrain[0].max").scalar = List({2 + 99 * 0.2, -10 + 99 * 0.2});
-      At(root, "terrain[0].size").scalar = "0.1";
-      At(root, "terrain[0].height").scalar = "[0.01, 0.02]";
-    } else if (r < 0.09) {
-      c.kind = "valid: empty mapping";
-      root = Node{};
-      At(root, "duration_s").scalar = Num(d);
     }
     c.may_refuse_terrain = Has(root, "terrain");
     c.text = Text(root);
@@ -820,6 +843,7 @@ class Generator {
   }
 
   std::mt19937_64 rng_;
+  bool extremes_ = false;   // Inside() gives only its bounds
 };
 
 // ---- Running one case ----------------------------------------------------------------------
@@ -936,8 +960,10 @@ TEST(ScenarioFuzz, EveryGeneratedFileRunsToAClearEndOrIsRejectedByName) {
   std::vector<Running> running;
   std::vector<std::string> failures;
   int next = 0, rejected = 0, ran = 0;
+  std::vector<std::pair<double, int>> wall;   // (seconds, case) per case, for the report
   auto finish = [&](const Running& r, int status, bool hung) {
     const Case& c = all[r.index];
+    wall.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count(), r.index);
     const std::string problem = Judge(c, r.dir, status, hung);
     const bool was_rejected = WIFEXITED(status) && WEXITSTATUS(status) == 2;
     (was_rejected ? rejected : ran) += 1;
@@ -980,6 +1006,9 @@ TEST(ScenarioFuzz, EveryGeneratedFileRunsToAClearEndOrIsRejectedByName) {
     }
   }
   std::printf("scenario fuzz: %d cases: %d ran, %d rejected, %zu failed\n", cases, ran, rejected, failures.size());
+  std::sort(wall.rbegin(), wall.rend());
+  for (std::size_t j = 0; j < std::min<std::size_t>(3, wall.size()); ++j)
+    std::printf("  slowest: case %d (%s) %.1f s\n", wall[j].second, all[wall[j].second].kind.c_str(), wall[j].first);
   for (const std::string& f : failures) ADD_FAILURE() << f;
   EXPECT_GE(cases, 1);
   if (failures.empty()) {
