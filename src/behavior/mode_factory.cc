@@ -1,6 +1,7 @@
 #include "behavior/mode_factory.h"
 
 #include "behavior/dynamic_mode.h"
+#include "behavior/pronk_mode.h"
 #include "control/stand_controller.h"
 #include "core/check.h"
 
@@ -14,8 +15,8 @@ std::unique_ptr<ModeBehavior> MakeModeBehavior(LocomotionMode mode, const ModeFa
     // One line per mode helper: case LocomotionMode::kX: return std::make_unique<XMode>(...);
     case LocomotionMode::kCaster:
     case LocomotionMode::kTripod:
-    case LocomotionMode::kBiped:
-    case LocomotionMode::kPronk: return nullptr;
+    case LocomotionMode::kPronk: return std::make_unique<PronkMode>(model, in.legged("dynamic"));
+    case LocomotionMode::kBiped: return nullptr;
   }
   return nullptr;
 }

@@ -2,22 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstring>
 #include <string>
 
+#include "behavior/behavior.h"
 #include "core/config_error.h"
 #include "core/so3.h"
 
 namespace alphred {
 namespace {
 
-LocomotionConfig PronkLocomotionConfig(const PronkConfig& c) {
-  LocomotionConfig loco;
-  loco.mode = "dynamic";   // pronking starts from the dynamic stance (runtime ModePoseName)
-  loco.gait = GaitType::kPronk;
-  loco.stance_s = c.stance_s;
-  loco.swing_s = c.flight_s;
-  return loco;
+// Every foot of `pose` can be lifted with the CoM at the margin inside the other three (as
+// the dynamic mode checks its stances).
+bool QuasiStaticFeasible(const ModePose& pose, double margin_m) {
+  for (int k = 0; k < kNumLimbs; ++k) {
+    std::array<Vec2, 3> tri;
+    int n = 0;
+    for (int i = 0; i < kNumLimbs; ++i)
+      if (i != k) tri[n++] = pose.foot_pos_B_m[i].head<2>();
+    Vec2 target;
+    if (!FootReposition::ShiftTarget(tri, Vec2::Zero(), margin_m, &target)) return false;
+  }
+  return true;
 }
 
 double StepToward(double value, double target, double max_step) {
@@ -28,12 +34,17 @@ double StepToward(double value, double target, double max_step) {
 
 const char* ToString(PronkMode::Stage stage) {
   switch (stage) {
+    case PronkMode::Stage::kEnter: return "enter";
+    case PronkMode::Stage::kReturn: return "return";
     case PronkMode::Stage::kSettleIn: return "settle_in";
     case PronkMode::Stage::kHopping: return "hopping";
     case PronkMode::Stage::kStopping: return "stopping";
     case PronkMode::Stage::kSettleOut: return "settle_out";
+    case PronkMode::Stage::kExit: return "exit";
+    case PronkMode::Stage::kExitRetry: return "exit_retry";
     case PronkMode::Stage::kDone: return "done";
     case PronkMode::Stage::kFailed: return "failed";
+    case PronkMode::Stage::kSafe: return "safe";
   }
   return "?";
 }
@@ -53,21 +64,34 @@ void Validate(const PronkConfig& c) {
     throw ConfigError("pronk", "settle_s", "must be a finite time >= 0 s, got " + std::to_string(c.settle_s));
 }
 
-PronkMode::PronkMode(const RobotModel& model, const PronkConfig& config, std::unique_ptr<StanceStrategy> stance)
+PronkMode::PronkMode(const RobotModel& model, std::unique_ptr<Controller> legged, const PronkConfig& config)
     : model_(model),
       config_((Validate(config), config)),
-      schedule_(GaitType::kPronk, model.roles, config.stance_s, config.flight_s),
-      locomotion_(model, PronkLocomotionConfig(config), std::move(stance)) {}
+      legged_(std::move(legged)),
+      reposition_(model, config.reposition),
+      omni_(model.ModePoseByName("omni")),
+      dynamic_(model.ModePoseByName("dynamic")),
+      feasible_(QuasiStaticFeasible(omni_, config.reposition.margin_m) &&
+                QuasiStaticFeasible(dynamic_, config.reposition.margin_m)),
+      schedule_(GaitType::kStand, model.roles, config.stance_s, config.flight_s) {}
 
 void PronkMode::Configure(const ControllerContext& context) {
   Controller::Configure(context);
   ControllerContext own = context;
   own.schedule = &schedule_;
   own.plan = nullptr;   // the pronk runs on its own straight-line reference
-  locomotion_.Configure(own);
+  legged_->Configure(own);
 }
 
 bool PronkMode::CanEnter(const ControlInput& in, const char** why) const {
+  if (std::strcmp(legged_->name(), "mpc") != 0) {
+    *why = "pronk: needs controller: mpc (the MPC plans the flight)";
+    return false;
+  }
+  if (!feasible_) {
+    *why = "pronk: a stance's support triangles are too small for the support margin";
+    return false;
+  }
   const Vec3 rpy = RollPitchYaw(in.state->q_WB.toRotationMatrix());
   if (std::abs(rpy.x()) > kMaxEntryTilt_rad || std::abs(rpy.y()) > kMaxEntryTilt_rad) {
     *why = "pronk: the body is not level (|roll| or |pitch| above 0.1 rad)";
@@ -84,12 +108,10 @@ bool PronkMode::CanEnter(const ControlInput& in, const char** why) const {
 }
 
 void PronkMode::Activate(const ControlInput& in) {
-  // The pronk's phase origin: the first hop's stance begins after the settle.
-  schedule_ = GaitSchedule(GaitType::kPronk, model_.roles, config_.stance_s, config_.flight_s,
-                           in.t_s + config_.settle_s);
-  locomotion_.Reset();
-  locomotion_.Activate(in);
-  stage_ = Stage::kSettleIn;
+  ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
+  schedule_ = GaitSchedule(GaitType::kStand, model_.roles, config_.stance_s, config_.flight_s);
+  reposition_.Start(in, dynamic_);
+  stage_ = Stage::kEnter;
   reason_ = "";
   t_stage_s_ = t_last_s_ = in.t_s;
   exit_requested_ = false;
@@ -97,13 +119,37 @@ void PronkMode::Activate(const ControlInput& in) {
   active_ = true;
 }
 
+void PronkMode::ActivateInMode(const ControlInput& in) {
+  reason_ = "";
+  exit_requested_ = false;
+  ramped_ = VelocityCommand{};
+  active_ = true;
+  StartHopping(in);
+  if (std::strcmp(legged_->name(), "mpc") != 0) {   // no pronk without the MPC: stand, say why
+    schedule_ = GaitSchedule(GaitType::kStand, model_.roles, config_.stance_s, config_.flight_s, in.t_s);
+    stage_ = Stage::kSafe;
+    reason_ = "pronk: needs controller: mpc (the MPC plans the flight)";
+  }
+}
+
+// The dynamic stance reached: the legged controller takes the robot over, standing until the
+// pronk's schedule starts settle_s from now.
+void PronkMode::StartHopping(const ControlInput& in) {
+  schedule_ = GaitSchedule(GaitType::kPronk, model_.roles, config_.stance_s, config_.flight_s,
+                           in.t_s + config_.settle_s);
+  legged_->Reset();
+  legged_->Activate(in);
+  stage_ = Stage::kSettleIn;
+  t_stage_s_ = t_last_s_ = in.t_s;
+}
+
 void PronkMode::Deactivate() {
-  locomotion_.Deactivate();
+  legged_->Deactivate();
   active_ = false;
 }
 
 void PronkMode::Reset() {
-  locomotion_.Reset();
+  legged_->Reset();
   active_ = false;
   stage_ = Stage::kDone;
   reason_ = "";
@@ -111,6 +157,11 @@ void PronkMode::Reset() {
 }
 
 void PronkMode::RequestExit() { exit_requested_ = true; }
+
+bool PronkMode::Repositioning() const {
+  return stage_ == Stage::kEnter || stage_ == Stage::kReturn || stage_ == Stage::kExit ||
+         stage_ == Stage::kExitRetry || stage_ == Stage::kDone || stage_ == Stage::kFailed;
+}
 
 void PronkMode::Ramp(const VelocityCommand& target, double dt_s) {
   const double step = config_.max_accel_mps2 * dt_s;
@@ -120,16 +171,68 @@ void PronkMode::Ramp(const VelocityCommand& target, double dt_s) {
 }
 
 bool PronkMode::AllLanded() const {
-  const BodyReference& r = locomotion_.reference();
+  const BodyReference& r = legged_->reference();
   for (int i = 0; i < kNumLimbs; ++i)
     if (!r.contact[i]) return false;   // stance-owned (ST / ETD): the limb state machine landed it
   return true;
+}
+
+void PronkMode::ReportSupport(double t_s) {
+  if (context_.support == nullptr) return;
+  SupportState& m = context_.support->Loan();
+  m.stance_owned = reposition_.stance();
+  m.ground = ground_;
+  context_.support->Publish(t_s);
+}
+
+ControlStatus PronkMode::UpdateReposition(const ControlInput& in, hal::JointCommand& out) {
+  const RepositionStatus st = reposition_.Update(in, out);
+  ReportSupport(in.t_s);
+  const bool failed = st == RepositionStatus::kFailed;
+  switch (stage_) {
+    case Stage::kEnter:
+      if (st == RepositionStatus::kDone) {
+        StartHopping(in);
+      } else if (failed && reposition_.recovered()) {   // back to where it came from
+        reason_ = reposition_.reason();
+        reposition_.Start(in, omni_);
+        stage_ = Stage::kReturn;
+      } else if (failed && reposition_.finished()) {
+        reason_ = reposition_.reason();
+        stage_ = Stage::kSafe;
+      }
+      break;
+    case Stage::kReturn:
+      if (st == RepositionStatus::kDone) stage_ = Stage::kFailed;   // in omni's stance, says why
+      else if (failed && reposition_.finished()) stage_ = Stage::kSafe;
+      break;
+    case Stage::kExit:
+      if (st == RepositionStatus::kDone) {
+        stage_ = Stage::kDone;
+      } else if (failed && reposition_.recovered()) {   // once more, from the recovered stance
+        reason_ = reposition_.reason();
+        reposition_.Start(in, omni_);
+        stage_ = Stage::kExitRetry;
+      } else if (failed && reposition_.finished()) {
+        reason_ = reposition_.reason();
+        stage_ = Stage::kSafe;
+      }
+      break;
+    case Stage::kExitRetry:
+      if (st == RepositionStatus::kDone) stage_ = Stage::kDone;
+      else if (failed && reposition_.finished()) stage_ = Stage::kSafe;
+      break;
+    default:
+      break;
+  }
+  return stage_ == Stage::kSafe ? ControlStatus::kSafeStand : ControlStatus::kRunning;
 }
 
 ControlStatus PronkMode::Update(const ControlInput& in, hal::JointCommand& out) {
   if (!active_) return ControlStatus::kInactive;
   const double dt = std::max(0.0, in.t_s - t_last_s_);
   t_last_s_ = in.t_s;
+  if (Repositioning() || (stage_ == Stage::kSafe && !legged_->active())) return UpdateReposition(in, out);
   const VelocityCommand zero{};
   const VelocityCommand* target = &zero;
   switch (stage_) {
@@ -164,54 +267,66 @@ ControlStatus PronkMode::Update(const ControlInput& in, hal::JointCommand& out) 
       const BodyState& x = *in.state;
       const bool rest = x.v_WB_mps.head<2>().norm() < config_.rest_speed_mps &&
                         std::abs(x.w_B_radps.z()) < config_.rest_yaw_rate_radps;
-      if (rest && in.t_s - t_stage_s_ >= config_.settle_s) {
-        stage_ = Stage::kDone;
+      bool down = true;
+      for (int i = 0; i < kNumLimbs; ++i) down = down && in.contacts->contact[i];
+      if (rest && down && in.t_s - t_stage_s_ >= config_.settle_s) {
+        // Back to omni's stance, one foot at a time.
+        legged_->Deactivate();
+        ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground
+                                                                : GroundPlaneEstimate{};
+        reposition_.Start(in, omni_);
+        stage_ = Stage::kExit;
         t_stage_s_ = in.t_s;
+        return UpdateReposition(in, out);
       }
       break;
     }
-    case Stage::kDone:
-    case Stage::kFailed:
+    default:
       break;
   }
   Ramp(*target, dt);
   ControlInput inner = in;
   inner.command.velocity = ramped_;
-  const ControlStatus status = locomotion_.Update(inner, out);
-  if (status == ControlStatus::kSafeStand && stage_ != Stage::kFailed) {
-    stage_ = Stage::kFailed;
+  const ControlStatus status = legged_->Update(inner, out);
+  if (status == ControlStatus::kSafeStand && stage_ != Stage::kSafe) {
+    stage_ = Stage::kSafe;
     reason_ = "pronk: the MPC gave up (safe stand)";
     t_stage_s_ = in.t_s;
   }
-  return status;
+  // kSafe keeps the robot where it is (the machine keeps a mode's own safe stand).
+  return stage_ == Stage::kSafe ? ControlStatus::kSafeStand : status;
 }
 
 ModeProgress PronkMode::progress() const {
   ModeProgress p;
   switch (stage_) {
+    case Stage::kEnter:
     case Stage::kSettleIn: p.phase = ModePhase::kEntering; break;
     case Stage::kHopping: p.phase = ModePhase::kActive; break;
+    case Stage::kReturn:
     case Stage::kStopping:
-    case Stage::kSettleOut: p.phase = ModePhase::kExiting; break;
+    case Stage::kSettleOut:
+    case Stage::kExit:
+    case Stage::kExitRetry: p.phase = ModePhase::kExiting; break;
     case Stage::kDone: p.phase = ModePhase::kDone; break;
-    case Stage::kFailed: p.phase = ModePhase::kFailed; break;
+    case Stage::kFailed:
+    case Stage::kSafe: p.phase = ModePhase::kFailed; break;
   }
-  p.reason = reason_;
+  if (p.phase == ModePhase::kFailed) p.reason = reason_;
+  if (Repositioning()) p.support_margin_m = reposition_.support_margin_m();
   return p;
 }
 
 void PronkMode::Expect(double t_s, ContactExpectation* out) const {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < kNumLimbs; ++i) {
-    FootExpectation& f = out->feet[i];
-    const bool standing = t_s < schedule_.start_s() || schedule_.gait() == GaitType::kStand;
-    const LegPhase phase = schedule_.Phase(i, t_s);
-    f.scheduled_stance = standing || phase.in_stance;
-    f.elapsed_s = standing ? kInf : phase.elapsed_s;
-    f.remaining_s = standing ? kInf : phase.remaining_s;
-    f.ground_from_plan = false;
-    f.ground_z_W_m = 0.0;
+  if (Repositioning() || (stage_ == Stage::kSafe && !legged_->active())) {
+    reposition_.Expect(t_s, out);
+  } else {
+    ExpectFromSchedule(schedule_, nullptr, model_.foot_radius_m, t_s, out);
   }
+}
+
+const BodyReference& PronkMode::reference() const {
+  return Repositioning() || !legged_->active() ? reposition_.reference() : legged_->reference();
 }
 
 }  // namespace alphred

@@ -10,28 +10,34 @@
 // machines' (D 4.1): a foot that lands before its touchdown time goes TD -> ETD -> ST, one
 // that finds no ground on time reaches down (LTD), a bounce reaches down again.
 //
-// Sequence (every phase a stage below, each with its own end condition):
-//   entering  kSettleIn   the dynamic stance, four feet down, the MPC standing the body at
-//                         the stance's height for settle_s (the first hop's reference
-//                         starts from rest);
+// Stages (each with its own end condition):
+//   entering  kEnter      FootReposition (behavior/foot_reposition.h) from omni's stance to
+//                         the dynamic stance, one foot at a time, the CoM inside the other
+//                         three feet (D 2.1: every mode through omni);
+//             kSettleIn   four feet down, the MPC holding the dynamic stance at its height
+//                         for settle_s; the pronk's schedule starts then;
 //   active    kHopping    the pronk under in.command.velocity, ramped at max_accel_mps2
 //                         (a hop changes speed only through its stance impulse);
 //   exiting   kStopping   the command ramps to zero; at the first mid-stance with all four
 //                         feet landed (ST / ETD) the schedule becomes the stand gait;
 //             kSettleOut  standing until the body is at rest (rest_speed_mps,
-//                         rest_yaw_rate_radps) and settle_s has passed: then kDone.
-// A safe stand of the MPC (too many failures) ends the mode as kFailed, robot in the MPC's
-// damping stand (ControlStatus::kSafeStand), reason "pronk: the MPC gave up (safe stand)".
-// The way between omni's stance and the dynamic stance is the mode machine's quasi-static
-// foot repositioning (mode_machine.h); this mode starts and ends in the dynamic stance.
+//                         rest_yaw_rate_radps) and settle_s has passed;
+//             kExit       FootReposition back to omni's stance (once more from the recovered
+//                         stance if a step fails: kExitRetry); then kDone.
+// Failures: an entry step that fails puts its foot back and walks back to omni's stance
+// (kReturn, then kFailed with the reason); a safe stand of the MPC (too many failures) holds
+// the MPC's damping stand (kSafe: ControlStatus::kSafeStand, "pronk: the MPC gave up (safe
+// stand)"); a reposition that cannot recover holds its four-foot stand (kSafe).
+// ActivateInMode (a scenario that starts in pronk, in the dynamic stance): kSettleIn at once.
 //
 // Update() allocates nothing and throws nothing.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
+#include "behavior/foot_reposition.h"
 #include "behavior/mode_behavior.h"
-#include "control/locomotion_controller.h"
 #include "gait/gait_schedule.h"
 #include "model/robot_model.h"
 
@@ -49,6 +55,7 @@ struct PronkConfig {
   double rest_yaw_rate_radps = 0.1;  // ... and this yaw rate
   double max_stop_wait_s = 2.0;      // kStopping gives up waiting for a clean landing after this
                                      // and stands at the next mid-stance whatever the feet say
+  FootRepositionConfig reposition;
 };
 
 // Throws ConfigError(file "pronk", key) on a bad value.
@@ -56,23 +63,22 @@ void Validate(const PronkConfig& config);
 
 class PronkMode final : public ModeBehavior {
  public:
-  // `stance` is the MPC stance strategy (control/mpc_stance.h) the mode's locomotion
-  // controller runs; the pose is the model's "dynamic" one.
-  PronkMode(const RobotModel& model, const PronkConfig& config, std::unique_ptr<StanceStrategy> stance);
-  PronkMode(RobotModel&&, const PronkConfig&, std::unique_ptr<StanceStrategy>) = delete;
+  // `legged`: the scenario's legged controller built in the dynamic pose (the MPC locomotion
+  // controller; CanEnter refuses another). Keeps `model`.
+  PronkMode(const RobotModel& model, std::unique_ptr<Controller> legged, const PronkConfig& config = {});
+  PronkMode(RobotModel&&, std::unique_ptr<Controller>, const PronkConfig& = {}) = delete;
 
-  const char* name() const override { return "pronk"; }
+  const char* name() const override { return legged_->name(); }   // summary.json's controller name
   LocomotionMode mode() const override { return LocomotionMode::kPronk; }
 
-  // The machine's context: its support mailbox; the schedule is the mode's own (the pronk's,
-  // restarted at each entry), the one Expect() reports.
+  // The machine's context, with the mode's own schedule (the pronk's, restarted at each
+  // entry, the one Expect() reports) in place of the behaviour's, and no plan.
   void Configure(const ControllerContext& context) override;
-  // Level body (|roll|, |pitch| <= kMaxEntryTilt_rad) and all four feet in contact.
+  // The MPC as the legged controller, both stances quasi-statically reachable, a level body
+  // (|roll|, |pitch| <= kMaxEntryTilt_rad) and all four feet in contact.
   bool CanEnter(const ControlInput& in, const char** why) const override;
-  // Both start in the dynamic stance (the machine has repositioned the feet, or the scenario
-  // started there): kSettleIn from now.
   void Activate(const ControlInput& in) override;
-  void ActivateInMode(const ControlInput& in) override { Activate(in); }
+  void ActivateInMode(const ControlInput& in) override;
   void Deactivate() override;
   void Reset() override;
   ControlStatus Update(const ControlInput& in, hal::JointCommand& out) override;
@@ -80,31 +86,43 @@ class PronkMode final : public ModeBehavior {
   ModeProgress progress() const override;
   void Expect(double t_s, ContactExpectation* out) const override;
 
-  const BodyReference& reference() const override { return locomotion_.reference(); }
-  ControllerStats stats() const override { return locomotion_.stats(); }
+  const BodyReference& reference() const override;
+  ControllerStats stats() const override { return legged_->stats(); }
 
-  enum class Stage { kSettleIn, kHopping, kStopping, kSettleOut, kDone, kFailed };
+  enum class Stage : std::uint8_t {
+    kEnter, kReturn, kSettleIn, kHopping, kStopping, kSettleOut, kExit, kExitRetry, kDone, kFailed, kSafe
+  };
   Stage stage() const { return stage_; }
   const GaitSchedule& schedule() const { return schedule_; }
-  // The ramped command the locomotion controller runs on now.
+  // The ramped command the legged controller runs on now.
   const VelocityCommand& ramped_command() const { return ramped_; }
+  const FootReposition& reposition() const { return reposition_; }
 
   static constexpr double kMaxEntryTilt_rad = 0.1;
 
  private:
+  void StartHopping(const ControlInput& in);
   void Ramp(const VelocityCommand& target, double dt_s);
   bool AllLanded() const;
+  bool Repositioning() const;
+  void ReportSupport(double t_s);
+  ControlStatus UpdateReposition(const ControlInput& in, hal::JointCommand& out);
 
   const RobotModel& model_;
   PronkConfig config_;
+  std::unique_ptr<Controller> legged_;
+  FootReposition reposition_;
+  const ModePose& omni_;
+  const ModePose& dynamic_;
+  bool feasible_;              // both stances admit the support margin on every triangle
   GaitSchedule schedule_;
-  LocomotionController locomotion_;
   Stage stage_ = Stage::kDone;
   const char* reason_ = "";
   double t_stage_s_ = 0.0;     // when the current stage began
   double t_last_s_ = 0.0;
   bool exit_requested_ = false;
   VelocityCommand ramped_;
+  GroundPlaneEstimate ground_;   // held while repositioning
 };
 
 const char* ToString(PronkMode::Stage stage);

@@ -1,8 +1,10 @@
-// PronkMode (behavior/pronk_mode.h) on a robot that stands still with every switch closed:
-// its stages in order with their end conditions, the pronk's expectation (all four feet
-// together), the command ramp against its closed form, the entry precondition, and the
-// failure path (the stance strategy's safe stand). The physics of the hop are
-// tests/behavior/pronk_scenario_test.cc's.
+// PronkMode (behavior/pronk_mode.h) on a robot that stands still with every switch closed,
+// started in the mode (ActivateInMode: the dynamic stance, no repositioning): its stages in
+// order with their end conditions up to the exit's repositioning, the pronk's expectation
+// (all four feet together), the command ramp against its closed form, the entry
+// precondition, and the failure paths (the stance strategy's safe stand, a legged controller
+// that is not the MPC). The repositioning (FootReposition) and the physics of the hop are
+// tests/behavior/pronk_scenario_test.cc's, on MuJoCo.
 #include "behavior/pronk_mode.h"
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "../testing/default_robot.h"
+#include "control/locomotion_controller.h"
 #include "core/config_error.h"
 #include "core/so3.h"
 #include "model/leg_kinematics.h"
@@ -20,10 +23,12 @@ namespace {
 
 constexpr double kDt = 1.0 / 700.0;   // the controller's rate (runtime/stack.cc)
 
-// A stance strategy whose wish for the safe stand the test sets.
+// A stance strategy whose wish for the safe stand the test sets. Named "mpc": the mode takes
+// only the MPC's locomotion controller, and this stands in for it.
 class FakeStance final : public StanceStrategy {
  public:
-  const char* name() const override { return "fake"; }
+  const char* name() const override { return name_; }
+  const char* name_ = "mpc";
   void Compute(const LocomotionState&, std::array<Vec3, kNumLimbs>* tau_nm) override {
     for (Vec3& t : *tau_nm) t.setZero();
   }
@@ -63,10 +68,14 @@ struct StillRobot {
 };
 
 struct Fixture {
-  Fixture() {
+  explicit Fixture(const char* stance_name = "mpc") {
     auto stance = std::make_unique<FakeStance>();
     stance->safe_stand = &safe_stand;
-    mode = std::make_unique<PronkMode>(testing::DefaultRobot(), config, std::move(stance));
+    stance->name_ = stance_name;
+    LocomotionConfig loco;
+    loco.mode = "dynamic";
+    auto legged = std::make_unique<LocomotionController>(testing::DefaultRobot(), loco, std::move(stance));
+    mode = std::make_unique<PronkMode>(testing::DefaultRobot(), std::move(legged), config);
     mode->Configure(ControllerContext{});
   }
   // Runs cycles until `until` says stop or t_end; returns the time reached.
@@ -90,7 +99,7 @@ struct Fixture {
 
 TEST(PronkMode, StagesRunInOrderWithTheirEndConditions) {
   Fixture f;
-  f.mode->Activate(f.robot.At(0.0));
+  f.mode->ActivateInMode(f.robot.At(0.0));
   EXPECT_EQ(f.mode->stage(), PronkMode::Stage::kSettleIn);
   EXPECT_EQ(f.mode->progress().phase, ModePhase::kEntering);
   EXPECT_TRUE(std::isnan(f.mode->progress().support_margin_m));
@@ -112,15 +121,17 @@ TEST(PronkMode, StagesRunInOrderWithTheirEndConditions) {
   const double in_cycle = std::fmod(t_stop - f.config.settle_s, period);
   EXPECT_NEAR(in_cycle, f.config.stance_s / 2, 2 * kDt);   // the first mid-stance after the request
   EXPECT_LT(t_stop - t_request, period + kDt);
-  const double t_done = f.RunUntil(20.0, [&] { return f.mode->stage() == PronkMode::Stage::kDone; });
-  EXPECT_NEAR(t_done - t_stop, f.config.settle_s, kDt);
-  EXPECT_EQ(f.mode->progress().phase, ModePhase::kDone);
+  // At rest for settle_s: the way back to omni's stance begins (FootReposition).
+  const double t_exit = f.RunUntil(20.0, [&] { return f.mode->stage() == PronkMode::Stage::kExit; });
+  EXPECT_NEAR(t_exit - t_stop, f.config.settle_s, kDt);
+  EXPECT_EQ(f.mode->progress().phase, ModePhase::kExiting);
+  EXPECT_FALSE(std::isnan(f.mode->progress().support_margin_m));   // the reposition measures it
   EXPECT_STREQ(f.mode->progress().reason, "");
 }
 
 TEST(PronkMode, ExpectsAllFourFeetTogether) {
   Fixture f;
-  f.mode->Activate(f.robot.At(0.0));
+  f.mode->ActivateInMode(f.robot.At(0.0));
   ContactExpectation e;
   f.mode->Expect(0.2, &e);   // settling: standing
   for (const FootExpectation& foot : e.feet) {
@@ -142,7 +153,7 @@ TEST(PronkMode, RampsTheCommandAtItsAcceleration) {
   Fixture f;
   f.robot.command.vx_mps = 1.0;
   f.robot.command.yaw_rate_radps = -0.04;
-  f.mode->Activate(f.robot.At(0.0));
+  f.mode->ActivateInMode(f.robot.At(0.0));
   // Settling: the command is held at zero.
   f.RunUntil(f.config.settle_s - kDt, [] { return false; });
   EXPECT_EQ(f.mode->ramped_command().vx_mps, 0.0);
@@ -158,6 +169,20 @@ TEST(PronkMode, RampsTheCommandAtItsAcceleration) {
   f.RunUntil(20.0, [&] { return f.mode->stage() == PronkMode::Stage::kSettleOut; });
   EXPECT_EQ(f.mode->ramped_command().vx_mps, 0.0);
   EXPECT_EQ(f.mode->ramped_command().yaw_rate_radps, 0.0);
+}
+
+TEST(PronkMode, OnlyTheMpcPronks) {
+  Fixture f("pd");
+  const char* why = "unset";
+  EXPECT_FALSE(f.mode->CanEnter(f.robot.At(0.0), &why));
+  EXPECT_STREQ(why, "pronk: needs controller: mpc (the MPC plans the flight)");
+  // Started in the mode anyway: it stands and says why.
+  f.mode->ActivateInMode(f.robot.At(0.0));
+  EXPECT_EQ(f.mode->Update(f.robot.At(0.0), f.out), ControlStatus::kSafeStand);
+  EXPECT_EQ(f.mode->progress().phase, ModePhase::kFailed);
+  EXPECT_STREQ(f.mode->progress().reason, why);
+  EXPECT_EQ(f.mode->schedule().gait(), GaitType::kStand);
+  EXPECT_TRUE(f.out.tau_ff_nm.allFinite());
 }
 
 TEST(PronkMode, EntryNeedsALevelBodyOnFourFeet) {
@@ -177,11 +202,11 @@ TEST(PronkMode, EntryNeedsALevelBodyOnFourFeet) {
 
 TEST(PronkMode, ASafeStandOfTheStanceStrategyFailsTheMode) {
   Fixture f;
-  f.mode->Activate(f.robot.At(0.0));
+  f.mode->ActivateInMode(f.robot.At(0.0));
   f.RunUntil(0.7, [] { return false; });
   f.safe_stand = true;
   EXPECT_EQ(f.mode->Update(f.robot.At(f.t), f.out), ControlStatus::kSafeStand);
-  EXPECT_EQ(f.mode->stage(), PronkMode::Stage::kFailed);
+  EXPECT_EQ(f.mode->stage(), PronkMode::Stage::kSafe);
   EXPECT_EQ(f.mode->progress().phase, ModePhase::kFailed);
   EXPECT_STREQ(f.mode->progress().reason, "pronk: the MPC gave up (safe stand)");
   EXPECT_EQ(f.out.mode, hal::CommandMode::kPositionPd);   // the damping stand
@@ -189,7 +214,7 @@ TEST(PronkMode, ASafeStandOfTheStanceStrategyFailsTheMode) {
   // A reset mode starts afresh.
   f.mode->Reset();
   EXPECT_EQ(f.mode->Update(f.robot.At(f.t), f.out), ControlStatus::kInactive);
-  f.mode->Activate(f.robot.At(f.t));
+  f.mode->ActivateInMode(f.robot.At(f.t));
   EXPECT_EQ(f.mode->stage(), PronkMode::Stage::kSettleIn);
   EXPECT_EQ(f.mode->Update(f.robot.At(f.t + kDt), f.out), ControlStatus::kRunning);
 }

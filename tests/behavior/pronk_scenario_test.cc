@@ -1,12 +1,14 @@
-// scenarios/pronk.yaml (issue 12 item 6) on the EKF: pronks in place for 5 s and forward at
-// 0.5 m/s for 5 s; every hop has a flight phase >= 0.05 s with all four feet off, read from
-// the ground-truth contact forces in the log (fz_limb<i>_n, MuJoCo's contact solver); no fall.
+// scenarios/pronk.yaml (issue 12 item 6) on the EKF, through the mode machine: omni -> pronk
+// -> omni; pronks in place for 5 s and forward at 0.5 m/s for 5 s; every hop has a flight
+// phase >= 0.05 s with all four feet off, read from the ground-truth contact forces in the log
+// (fz_limb<i>_n, MuJoCo's contact solver); both transitions complete; no fall.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "behavior/pronk_mode.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -80,23 +82,41 @@ void ExpectEveryHopFlies(const LogBuffer& log, double t0, double t1, double peri
 TEST(PronkScenario, PronksInPlaceAndForwardWithAFlightEveryHop) {
   const Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/pronk.yaml");
   ASSERT_EQ(s.estimator, EstimatorKind::kEkf);
-  ASSERT_EQ(s.gait.name, GaitName::kPronk);
+  ASSERT_EQ(s.commands.size(), 4u);
   Simulation sim(s);
   while (!sim.Done()) sim.Tick();
   const RunMetrics m = sim.metrics();
   EXPECT_FALSE(m.fell) << m.fall_reason;
   EXPECT_EQ(sim.simulation_failure(), nullptr);
-  const double period = s.gait.stance_s + s.gait.swing_s;
-  // The gait starts at 0.3 s (behavior.h gait_start_s); its first flight follows its first
-  // stance. In place until the command at 5.8 s, at 0.5 m/s from 6.3 s to the end.
-  ExpectEveryHopFlies(sim.log(), 0.55, 5.8, period, "in place");
-  ExpectEveryHopFlies(sim.log(), 6.3, s.duration_s, period, "forward");
-  EXPECT_GT(6.3 - 0.55, 5.0);
-  EXPECT_GT(s.duration_s - 6.3, 5.0);
-  // Forward at the command: the mean base velocity over the last 4 s (the base moves back and
-  // forth within each hop as the legs swing, so the mean is over whole hops: 10 periods).
-  EXPECT_NEAR(MeanVx(sim.log(), s.duration_s - 10 * period, s.duration_s), 0.5, 0.05);
-  EXPECT_LT(std::abs(MeanVx(sim.log(), 1.0, 5.0)), 0.05);
+  // omni -> pronk -> omni, both transitions complete with the CoM inside the support.
+  std::vector<ModeInterval> timeline;
+  std::vector<TransitionRecord> transitions;
+  sim.stack().machine().Report(sim.time_s(), &timeline, &transitions);
+  ASSERT_EQ(timeline.size(), 3u);
+  EXPECT_EQ(timeline[1].mode, MachineState::kPronk);
+  EXPECT_EQ(timeline[2].mode, MachineState::kOmni);
+  ASSERT_EQ(transitions.size(), 2u);
+  for (const TransitionRecord& t : transitions) {
+    EXPECT_TRUE(t.ok) << ToString(t.from) << " -> " << ToString(t.to) << ": " << t.reason;
+    EXPECT_GT(t.min_support_margin_m, 0.0);
+  }
+  // The hops: from the end of the entry (the mode active: hopping) to the forward command,
+  // and from one ramp (0.5 m/s at 0.5 m/s^2) after it to the exit request.
+  const PronkConfig pronk;
+  const double period = pronk.stance_s + pronk.flight_s;
+  const double t_hop = transitions[0].t_end_s, t_forward = s.commands[2].t_s, t_exit = s.commands[3].t_s;
+  const double t_at_speed = t_forward + s.commands[2].vx_mps / pronk.max_accel_mps2;
+  EXPECT_GE(t_forward - t_hop, 5.0);
+  EXPECT_GE(t_exit - t_at_speed, 5.0);
+  ExpectEveryHopFlies(sim.log(), t_hop, t_forward, period, "in place");
+  ExpectEveryHopFlies(sim.log(), t_at_speed, t_exit, period, "forward");
+  // In place, and forward at the command: the mean base velocity over whole hops (the base
+  // moves back and forth within each hop as the legs swing).
+  EXPECT_LT(std::abs(MeanVx(sim.log(), t_hop + 1.0, t_hop + 1.0 + 10 * period)), 0.05);
+  EXPECT_NEAR(MeanVx(sim.log(), t_exit - 10 * period, t_exit), 0.5, 0.05);
+  // No flight once the exit's ramp down is over and the next mid-stance has passed.
+  for (const Flight& f : Flights(sim.log(), t_exit + s.commands[2].vx_mps / pronk.max_accel_mps2 + period, s.duration_s))
+    EXPECT_LT(f.duration_s(), kMinFlightS) << "a flight at " << f.t0_s;
 }
 
 }  // namespace
