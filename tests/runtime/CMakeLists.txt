@@ -8,3 +8,4 @@ alphred_test(stack_fake_hal_test SOURCES stack_fake_hal_test.cc DEPS alphred::ru
 alphred_test(scenario_fuzz_test SOURCES scenario_fuzz_test.cc DEPS alphred::runtime nlohmann_json::nlohmann_json)
 target_compile_definitions(scenario_fuzz_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
 add_dependencies(scenario_fuzz_test alphred)
+alphred_test(controller_rate_test SOURCES controller_rate_test.cc DEPS alphred::runtime)
