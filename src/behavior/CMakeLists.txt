@@ -1,1 +1,3 @@
-alphred_module(behavior SOURCES behavior.cc support_polygon.cc DEPS alphred::control alphred::gait alphred::estimate)
+alphred_module(behavior SOURCES behavior.cc support_polygon.cc whole_body_com.cc stance_force_qp.cc free_limb_control.cc
+               tripod_mode.cc
+               DEPS alphred::control alphred::gait alphred::estimate alphred::qp alphred::model)

@@ -1,6 +1,7 @@
 // What the user (scenario timeline, later teleop) asks of the stack each cycle: a body
 // velocity (D 2.3) and, from the modes and manipulation issues on, mode, gait and task
-// requests. A request is an edge: `requested` / kind != kNone on the cycle it is made.
+// requests. A mode or gait request is an edge: `requested` on the cycle it is made; a task
+// is held with its index until the next one (TaskRequest::index).
 // The requests are carried end to end today and acted on by no controller yet (the
 // behaviour layer's mode machine and task runner consume them). Fixed size: a mailbox
 // message.
@@ -36,15 +37,23 @@ struct GaitRequest {
 };
 
 // The scenario's `tasks:` kinds (DESIGN.md); kNone: no request this cycle.
-enum class TaskKind : std::uint8_t { kNone, kPick, kCarryTo, kDrop, kPress };
+enum class TaskKind : std::uint8_t { kNone, kPick, kCarryTo, kDrop, kPress, kStrike };
 
 struct TaskRequest {
   TaskKind kind = TaskKind::kNone;
   int package = -1;                    // index into the scenario's packages
-  int limb = -1;                       // press: the free limb
-  Vec3 point_W_m = Vec3::Zero();       // carry_to / press target
+  int limb = -1;                       // press / strike: the free limb (0-based; files say limb: 1..4)
+  Vec3 point_W_m = Vec3::Zero();       // carry_to / press / strike target
   double force_n = 0.0;
   double duration_s = 0.0;
+  // press / strike: unit direction the foot pushes or strikes along, world frame; zero: the
+  // horizontal direction from the robot's CoM to the point.
+  Vec3 direction_W = Vec3::Zero();
+  double speed_mps = 0.0;              // strike: foot speed at the plate
+  // The entry's index in the scenario's `tasks:` (-1: none). The timeline holds the latest
+  // task in the command until the next one, so a consumer slower than the timeline still
+  // sees it: a new index is a new request.
+  int index = -1;
 };
 
 struct ControlCommand {

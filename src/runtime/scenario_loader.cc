@@ -565,6 +565,10 @@ Scenario LoadScenario(const std::string& path) {
     s.ground.contact_time_constant_s =
         Bounded(*ground, "contact_time_constant_s", s.ground.contact_time_constant_s, 2 * kTickS, 1.0);
     s.ground.contact_damping_ratio = Bounded(*ground, "contact_damping_ratio", s.ground.contact_damping_ratio, 0.1, 10.0);
+    s.ground.elliptic_cone = ground->Choice("friction_cone", {"pyramidal", "elliptic"}, "pyramidal") == "elliptic";
+    s.ground.impratio = Bounded(*ground, "impratio", s.ground.impratio, 1.0, 100.0);
+    if (s.ground.impratio != 1.0 && !s.ground.elliptic_cone)
+      ground->Fail("impratio", "above 1 only with friction_cone: elliptic (MuJoCo's advice for pyramidal cones)");
     ground->Finish();
   }
   {

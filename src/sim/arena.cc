@@ -138,6 +138,10 @@ mjModel* LoadArena(const std::string& mjcf_path, const std::vector<TerrainItem>&
   mjModel* m = mj_loadXML("arena.xml", vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
   if (!m) throw std::runtime_error("MuJoCo cannot load " + mjcf_path + ": " + error);
+  if (ground.elliptic_cone) {
+    m->opt.cone = mjCONE_ELLIPTIC;
+    m->opt.impratio = ground.impratio;
+  }
   return m;
 }
 

@@ -47,6 +47,15 @@ struct GroundConfig {
   // at 0.005 s, damping ratios above 1 made the PD fall on pd_slope.
   double contact_time_constant_s = 0.01;
   double contact_damping_ratio = 1.0;
+  // MuJoCo's friction cone and the friction-to-normal impedance ratio (mjOption cone,
+  // impratio). With the default pyramidal cone MuJoCo's soft friction lets a foot under a
+  // steady sideways force creep at v ~ R f / b (the constraint's regularization over its
+  // damping): a tripod pressing 60 N on a wall (friction 1.0) slid 5-9 cm in 3 s; with an
+  // elliptic cone and impratio 10, 0.6 cm (tests/behavior/tripod_press_test.cc,
+  // docs/modes.md "Tripod"). MuJoCo recommends impratio > 1 with elliptic cones only, so the
+  // loader accepts it only with them. The defaults leave every existing scenario unchanged.
+  bool elliptic_cone = false;
+  double impratio = 1.0;
 };
 
 }  // namespace alphred::sim
