@@ -1,0 +1,52 @@
+// STYLE 11 for the tripod mode: its control cycles (the stance force QP, the hybrid free
+// limb, the task stages of a press and a strike) allocate nothing and write finite commands.
+// Its own binary: it replaces malloc and the global operator new to count.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "tripod_harness.h"
+
+#include "../testing/allocation_counter.h"
+
+namespace alphred {
+namespace {
+
+TEST(TripodNoAlloc, PressAndStrikeCyclesAllocateNothing) {
+  const RobotModel model = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
+  sim::SimConfig c;
+  c.start_mode = "tripod";
+  c.ground.elliptic_cone = true;
+  c.ground.impratio = 10.0;
+  sim::TerrainItem wall;
+  wall.pos_W_m = {0.6, -0.3, 0.3};
+  wall.size_m = {0.1, 0.6, 0.6};
+  c.terrain.push_back(wall);
+  testing::TripodHarness h(model, c);
+  TaskRequest press;
+  press.kind = TaskKind::kPress;
+  press.limb = h.mode().free_limb();
+  press.point_W_m = Vec3(0.55, -0.25, 0.3);
+  press.direction_W = Vec3::UnitX();
+  press.force_n = 60.0;
+  press.duration_s = 1.0;
+  TaskRequest strike = press;
+  strike.kind = TaskKind::kStrike;
+  strike.speed_mps = 1.0;
+  const std::vector<testing::TimedTask> tasks = {{0.5, press}, {4.5, strike}};
+  h.Run(0.4, tasks);   // past the first cycle's activation
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    h.Run(8.0, tasks);
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  ASSERT_EQ(h.mode().task_count(), 2);
+  EXPECT_EQ(h.mode().tasks()[0].status, TaskStatus::kOk);
+  EXPECT_EQ(h.mode().tasks()[1].status, TaskStatus::kOk);
+  EXPECT_FALSE(h.score().nonfinite_command);
+}
+
+}  // namespace
+}  // namespace alphred
