@@ -101,6 +101,14 @@ struct Command {
   double yaw_rate_radps = 0.0;
 };
 
+// One entry of the scenario's `tasks:` (DESIGN.md): handed to the behaviour layer as a
+// TaskRequest from t_s on (the default: the previous entry's t; tasks run in order, each
+// waiting for the one before it to end).
+struct ScenarioTask {
+  double t_s = 0.0;
+  TaskRequest request;   // request.index: the entry's index
+};
+
 struct Scenario {
   std::string file;          // where it was loaded from, for messages
   std::string name;
@@ -124,6 +132,7 @@ struct Scenario {
   hal::DepthCameraConfig camera;       // `camera:` block; present means on (docs/perception.md)
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;
+  std::vector<ScenarioTask> tasks;     // in file order, non-decreasing t_s
   double estimator_rate_hz = 400.0;    // D 2.3
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log

@@ -430,6 +430,66 @@ sim::Disturbance ReadDisturbance(const YamlMap& m) {
   return d;
 }
 
+// Task limits: a press beyond the actuators' reach of force (4 x 32 N m at ~0.3 m) or a
+// strike faster than the legs move is a typo, not a task.
+constexpr double kMaxTaskForceN = 500.0;
+constexpr double kMaxStrikeSpeedMps = 5.0;
+constexpr int kMaxTasks = 1000;
+
+// One `tasks:` entry. t defaults to the previous entry's (tasks run in order).
+ScenarioTask ReadTask(const YamlMap& m, double previous_t_s, int index) {
+  ScenarioTask task;
+  TaskRequest& r = task.request;
+  r.index = index;
+  if (!m.Has("type")) m.Fail("type", "missing required key (press | strike)");
+  const std::string type = m.Choice("type", {"press", "strike", "pick", "carry_to", "drop"}, "");
+  if (type == "pick" || type == "carry_to" || type == "drop")
+    m.Fail("type", "'" + type + "' is not available in this build (the manipulation tasks of issue 13)");
+  const bool press = type == "press";
+  if (press)
+    OnlyKeys(m, {"t", "type", "limb", "point", "force_n", "duration_s", "direction"});
+  else
+    OnlyKeys(m, {"t", "type", "limb", "point", "speed_mps", "direction"});
+  r.kind = press ? TaskKind::kPress : TaskKind::kStrike;
+  task.t_s = m.Has("t") ? m.RequiredDouble("t") : previous_t_s;
+  const int limb = m.RequiredInt("limb");
+  m.CheckRange("limb", limb, 1, kNumLimbs);
+  r.limb = limb - 1;   // files count limbs from 1 (limb1..limb4), code from 0
+  const auto point = RequiredDoubles<3>(m, "point");
+  CheckEach(m, "point", point, kMaxArenaM);
+  r.point_W_m = Vec3(point[0], point[1], point[2]);
+  if (m.Has("direction")) {
+    const auto d = RequiredDoubles<3>(m, "direction");
+    const Vec3 dir(d[0], d[1], d[2]);
+    if (!(dir.allFinite() && dir.norm() > 1e-6))
+      m.Fail("direction", "must be a non-zero vector (the direction the foot pushes or strikes along)");
+    r.direction_W = dir.normalized();
+  }
+  if (press) {
+    r.force_n = RequiredPositive(m, "force_n");
+    m.CheckRange("force_n", r.force_n, 0.0, kMaxTaskForceN);
+    r.duration_s = RequiredPositive(m, "duration_s");
+    m.CheckRange("duration_s", r.duration_s, 0.0, kMaxDurationS);
+  } else {
+    r.speed_mps = RequiredPositive(m, "speed_mps");
+    m.CheckRange("speed_mps", r.speed_mps, 0.0, kMaxStrikeSpeedMps);
+  }
+  return task;
+}
+
+std::vector<ScenarioTask> ReadTasks(const YamlMap& top) {
+  const std::vector<YamlMap> items = top.MapList("tasks");
+  if (items.size() > static_cast<std::size_t>(kMaxTasks))
+    top.Fail("tasks", std::to_string(items.size()) + " entries; at most " + std::to_string(kMaxTasks));
+  std::vector<ScenarioTask> out;
+  double t = 0.0;
+  for (const YamlMap& m : items) {
+    out.push_back(ReadTask(m, t, static_cast<int>(out.size())));
+    t = out.back().t_s;
+  }
+  return out;
+}
+
 // Times are checked once the whole file has been read (see the top of this file).
 void CheckTimeline(const Scenario& s) {
   for (std::size_t i = 0; i < s.commands.size(); ++i) {
@@ -445,6 +505,16 @@ void CheckTimeline(const Scenario& s) {
       throw ConfigError(s.file, key,
                         Num(t) + " is after the end of the scenario (duration_s = " +
                             Num(s.duration_s) + ")");
+  }
+  for (std::size_t i = 0; i < s.tasks.size(); ++i) {
+    const std::string key = "tasks[" + std::to_string(i) + "].t";
+    const double t = s.tasks[i].t_s;
+    if (!(t >= 0.0 && t <= s.duration_s))
+      throw ConfigError(s.file, key, Num(t) + " is outside the scenario's [0, " + Num(s.duration_s) + "] s");
+    if (i > 0 && t < s.tasks[i - 1].t_s)
+      throw ConfigError(s.file, key,
+                        Num(t) + " is before tasks[" + std::to_string(i - 1) + "].t = " + Num(s.tasks[i - 1].t_s) +
+                            " (tasks run in order)");
   }
   for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
     const double t = s.disturbances[i].t_s;
@@ -615,6 +685,8 @@ Scenario LoadScenario(const std::string& path) {
       top.Fail("disturbances", std::to_string(items.size()) + " entries; at most " + std::to_string(kMaxDisturbances));
     for (const YamlMap& item : items) s.disturbances.push_back(ReadDisturbance(item));
   }
+
+  s.tasks = ReadTasks(top);
 
   s.estimator_rate_hz = PositiveAtMost(top, "estimator_rate_hz", s.estimator_rate_hz, kMaxLoopRateHz);
   s.planner_rate_hz = PositiveAtMost(top, "planner_rate_hz", s.planner_rate_hz, kMaxLoopRateHz);

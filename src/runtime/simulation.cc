@@ -50,7 +50,7 @@ Simulation::Simulation(const Scenario& scenario)
     : scenario_(scenario),
       params_(LoadRobotModel(scenario.robot_dir)),
       robot_(MakeRobot(params_, scenario)),
-      timeline_(scenario.commands),
+      timeline_(scenario.commands, scenario.tasks),
       stack_(std::make_unique<Stack>(scenario, params_, *robot_, timeline_, robot_->start_ground_height_m())),
       driver_(*stack_, robot_->tick_s(), MakeRates(scenario, *stack_)),
       log_(static_cast<std::size_t>(

@@ -4,3 +4,4 @@ alphred_test(scenario_limits_test SOURCES scenario_limits_test.cc DEPS alphred::
 alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc DEPS alphred::runtime)
 alphred_test(plan_record_io_test SOURCES plan_record_io_test.cc DEPS alphred::runtime)
 alphred_test(stack_fake_hal_test SOURCES stack_fake_hal_test.cc DEPS alphred::runtime)
+alphred_test(scenario_tasks_test SOURCES scenario_tasks_test.cc DEPS alphred::runtime)
