@@ -6,6 +6,9 @@
 namespace alphred {
 namespace {
 
+// cos(pi / 8): the octagon's faces lie this far out, as a fraction of the circle's radius.
+constexpr double kInscribed = 0.92387953251128674;
+
 Mat3 Hat(const Vec3& r) {
   Mat3 m;
   m << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
@@ -44,7 +47,7 @@ StanceForceResult StanceForceQp::Solve(const std::array<StanceFoot, kNumLimbs>& 
   const Eigen::Matrix<double, 3 * kNumLimbs, 3 * kNumLimbs> H = AtS * A;
   const Eigen::Matrix<double, 3 * kNumLimbs, 1> g = -(AtS * w);
   qp::DenseQp& qp = *qp_;
-  qp.Resize(n, 4 * (n / 3));
+  qp.Resize(n, 4 * (n / 3) * 2);
   qp.H() = H.topLeftCorner(n, n);
   qp.H().diagonal().array() += config_.alpha;
   qp.g.head(n) = g.head(n);
@@ -55,14 +58,17 @@ StanceForceResult StanceForceQp::Solve(const std::array<StanceFoot, kNumLimbs>& 
     const int k = var[i];
     qp.lb[k + 2] = feet[i].fz_min_n;
     qp.ub[k + 2] = std::max(feet[i].fz_min_n, feet[i].fz_max_n);
-    // D (4.36): +-f_x - mu f_z <= 0, +-f_y - mu f_z <= 0.
-    for (int axis = 0; axis < 2; ++axis)
+    // D (4.36) with eight faces: +-n_k . f_xy - cos(pi/8) mu f_z <= 0.
+    for (int face = 0; face < 4; ++face) {
+      const double a = face * 0.25 * 3.14159265358979323846;
       for (double sign : {1.0, -1.0}) {
-        qp.A()(row, k + axis) = sign;
-        qp.A()(row, k + 2) = -mu;
+        qp.A()(row, k) = sign * std::cos(a);
+        qp.A()(row, k + 1) = sign * std::sin(a);
+        qp.A()(row, k + 2) = -kInscribed * mu;
         qp.ubA[row] = 0.0;
         ++row;
       }
+    }
   }
   const qp::QpResult r = solver_.Solve(qp, *sol_);
   Eigen::Matrix<double, 3 * kNumLimbs, 1> f = Eigen::Matrix<double, 3 * kNumLimbs, 1>::Zero();
@@ -76,9 +82,9 @@ StanceForceResult StanceForceQp::Solve(const std::array<StanceFoot, kNumLimbs>& 
       Vec3 fi = w.head<3>() / (n / 3);
       if (!fi.allFinite()) fi = Vec3::Zero();
       fi.z() = std::clamp(fi.z(), feet[i].fz_min_n, std::max(feet[i].fz_min_n, feet[i].fz_max_n));
-      const double cap = mu * fi.z();
-      fi.x() = std::clamp(fi.x(), -cap, cap);
-      fi.y() = std::clamp(fi.y(), -cap, cap);
+      const double cap = kInscribed * mu * fi.z();   // inside every face of the octagon
+      const double t = std::hypot(fi.x(), fi.y());
+      if (t > cap) fi.head<2>() *= cap / t;
       f.segment<3>(var[i]) = fi;
     }
   }

@@ -3,7 +3,9 @@
 // friction pyramid, as a small QP (the balance QP of quasi-static stances; the MPC of D 4.3
 // with one stage and no dynamics):
 //   min_f  1/2 (A f - w)' S (A f - w) + 1/2 alpha |f|^2
-//   s.t.   |f_x|, |f_y| <= mu f_z                              (pyramid, D (4.36))
+//   s.t.   |n_k . f_xy| <= cos(pi/8) mu f_z,  k = 0..3            (an octagonal pyramid
+//          n_k at 0, 45, 90, 135 degrees: D (4.36)'s pyramid with four more faces, inscribed
+//          in the cone |f_xy| <= mu f_z, so no force leaves MuJoCo's elliptic cone)
 //          f_min,i <= f_z <= f_max,i                           (D Table 4.1: [10, 200] N)
 //   A = [ I_3      ...  I_3      ]     w = [ F_des ]   r_i = p_WFi - p_WC (m)
 //       [ [r_1]x   ...  [r_n]x   ],        [ T_des ]
@@ -27,10 +29,12 @@ namespace alphred {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 struct StanceForceConfig {
-  // Friction coefficient the forces are kept inside. D Table 4.1 gives 0.4 for the MPC's
-  // trot; a tripod pressing 60 N sideways on 172 N of weight needs 0.35 for the push alone,
-  // so the QP may use 0.6 (scenario grounds have 1.0 by default): with less friction under
-  // the feet the press cannot be held and the mode releases it (TripodConfig::max_com_error_m).
+  // The ground friction the forces are kept inside (the robot cannot measure it: an
+  // assumption, with a margin below the scenario default of 1.0). D Table 4.1 gives 0.4 for
+  // the MPC's trot; a tripod pressing 60 N sideways on 172 N of weight needs 0.35 on average
+  // for the push alone and more on the foot the push's moment unloads, so 0.6. A press
+  // beyond what the pyramid balances is cut to what it does (behavior/tripod_mode.h); on a
+  // ground below 0.6 the feet may slide (docs/modes.md "Tripod" has the hold rates).
   double mu = 0.6;
   double fz_min_n = 10.0;    // D Table 4.1
   double fz_max_n = 200.0;   // D Table 4.1

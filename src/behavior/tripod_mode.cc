@@ -350,6 +350,8 @@ bool TripodMode::TaskTarget(const ControlInput& in, const Vec3& p_WF, const Vec3
     case TripodTaskStage::kReturn: {
       *target = MoveSample(t);
       if (move_done) {
+        if (current_ >= 0 && !abort_reason_ && records_[current_].cut_s > config_.max_cut_s)
+          abort_reason_ = "the stance's friction could not balance force_n: the press was cut";
         if (current_ >= 0) FinishTask(abort_reason_ ? TaskStatus::kFailed : TaskStatus::kOk, abort_reason_ ? abort_reason_ : "", t);
         abort_reason_ = nullptr;
         next(TripodTaskStage::kIdle);
@@ -444,6 +446,18 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
   a_des.x() = config_.kp_com_ps2.x() * (c_des.x() - p_WC.x()) - config_.kd_com_ps.x() * x.v_WB_mps.x();
   a_des.y() = config_.kp_com_ps2.y() * (c_des.y() - p_WC.y()) - config_.kd_com_ps.y() * x.v_WB_mps.y();
   a_des.z() = config_.kp_com_ps2.z() * (z_des - x.p_WB_m.z()) - config_.kd_com_ps.z() * x.v_WB_mps.z();
+  const double a_xy = a_des.head<2>().norm();
+  if (a_xy > config_.max_accel_xy_mps2) a_des.head<2>() *= config_.max_accel_xy_mps2 / a_xy;
+  // The press as far as the stance balanced it last cycle.
+  const double dt = std::clamp(t - t_last_s_, 0.0, 0.01);
+  t_last_s_ = t;
+  press_limit_n_ = std::min(1e9, press_limit_n_ + config_.cut_recovery_nps * dt);
+  if (force_axis) {
+    if (force_cmd_n_ > press_limit_n_) force_cmd_n_ = std::max(0.0, press_limit_n_);
+    if (stage_ == TripodTaskStage::kPress && current_ >= 0 && force_cmd_n_ < 0.9 * requests_[current_].force_n)
+      records_[current_].cut_s += dt;
+    free_target.force_n = force_cmd_n_;
+  }
   Vec3 F = m * (a_des + Vec3(0.0, 0.0, kGravity));
   const Mat3 R_des = RotationFromRollPitchYaw(0.0, 0.0, yaw_rad_);
   Vec3 T = R * So3PdTorque(R, x.w_B_radps, R_des, Vec3::Zero(), config_.kp_attitude_ps2 * inertia_B_,
@@ -464,6 +478,13 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
     feet[i].fz_max_n = config_.forces.fz_max_n;
   }
   const StanceForceResult forces = qp_.Solve(feet, w);
+  if (force_axis && !stance_[free_limb_]) {
+    // What the feet fell short of along the press: the press is cut by it next cycle.
+    const double shortfall = -forces.wrench_error.head<3>().dot(dir_W_);
+    if (shortfall > 1.0) press_limit_n_ = std::max(0.0, force_cmd_n_ - shortfall - 2.0);
+  } else {
+    press_limit_n_ = 1e9;
+  }
 
   // Joint torques: stance legs push the ground with -f (tau = -J^T R^T f + G), the free limb
   // runs the hybrid law.

@@ -47,6 +47,9 @@ struct TripodConfig {
   // Balance (accelerations per unit error; the wrench is m a and I wdot).
   Vec3 kp_com_ps2 = Vec3(60.0, 60.0, 400.0);    // CoM x, y; body height z (1/s^2)
   Vec3 kd_com_ps = Vec3(16.0, 16.0, 40.0);      // 1/s
+  // The CoM's horizontal acceleration asked of the feet is capped: a large error must not ask
+  // for more friction than the press leaves.
+  double max_accel_xy_mps2 = 1.5;
   double kp_attitude_ps2 = 400.0;               // 1/s^2, times the nominal inertia
   double kd_attitude_ps = 40.0;
   StanceForceConfig forces;
@@ -59,6 +62,10 @@ struct TripodConfig {
   double search_m = 0.06;                 // past the point before "no surface"
   double blocked_lag_m = 0.015;           // the foot this far behind its reference: touching
   double force_ramp_s = 0.3;              // force up (and down) over this, cosine
+  // A press the stance QP cannot balance (friction) is cut to what it can, recovering at
+  // this rate; a hold spent more than max_cut_s below 90 % of force_n fails the task.
+  double cut_recovery_nps = 20.0;
+  double max_cut_s = 0.1;
   // Strike.
   double windup_m = 0.2;                  // stand-off before the plate
   double strike_overspeed = 1.2;          // reference speed over the asked one (tracking lag)
@@ -92,6 +99,7 @@ struct TaskRecord {
   double t_end_s = -1.0;
   double force_n = 0.0;          // press: commanded
   double speed_mps = 0.0;        // strike: asked
+  double cut_s = 0.0;            // press: time of the hold with the force cut below 90 %
 };
 
 inline constexpr int kMaxTaskRecords = 16;
@@ -168,6 +176,8 @@ class TripodMode final : public ModeBehavior {
   Vec3 contact_W_ = Vec3::Zero();      // where the foot touched
   double force_cmd_n_ = 0.0;
   double release_from_n_ = 0.0;
+  double press_limit_n_ = 1e9;         // what the stance balanced last cycle (cut presses)
+  double t_last_s_ = 0.0;
   const char* abort_reason_ = nullptr;   // the running task was cut short: why
   double seek_s0_ = 0.0;               // seek / strike reference start (along dir from point)
   // The current straight move (cosine profile).

@@ -131,7 +131,8 @@ class TripodHarness {
     const TripodTaskStage st = mode_.task_stage();
     const double push = -g.f_WF_n[f].dot(dir);   // the surface pushes the foot back
     if (st == TripodTaskStage::kPress) {
-      const double F = mode_.commanded_force_n();
+      const int k = mode_.task_count() - 1;   // the running press: the latest task taken
+      const double F = mode_.tasks()[k].force_n;   // as asked, not as the mode may have cut it
       if (press_n_ == 0) press_sum_ = press_err2_ = 0.0;
       press_sum_ += push;
       press_err2_ += (push - F) * (push - F) / (F * F);
@@ -145,10 +146,13 @@ class TripodHarness {
     if (st == TripodTaskStage::kStrike || st == TripodTaskStage::kRecoil) {
       if (g.f_WF_n[f].norm() > 1.0 && !struck_) {
         struck_ = true;
-        score_.strike_speed_mps = last_speed_along_;
+        // MuJoCo reports the contact forces of the state before its last step, whose
+        // positions already show the first deceleration: the speed one tick earlier.
+        score_.strike_speed_mps = speed_two_ticks_ago_;
       }
       score_.strike_peak_force_n = std::max(score_.strike_peak_force_n, g.f_WF_n[f].norm());
     }
+    speed_two_ticks_ago_ = last_speed_along_;
     last_speed_along_ = v_free.dot(dir);
   }
 
@@ -186,7 +190,7 @@ class TripodHarness {
   bool started_ = false, struck_ = false;
   LimbArray3 foot0_{};
   Vec3 prev_free_ = Vec3::Zero();
-  double last_speed_along_ = 0.0;
+  double last_speed_along_ = 0.0, speed_two_ticks_ago_ = 0.0;
   double press_sum_ = 0.0, press_err2_ = 0.0;
   int press_n_ = 0;
 };

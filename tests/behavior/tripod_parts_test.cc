@@ -1,11 +1,10 @@
 // The tripod mode's parts against independent references: the whole-body CoM and the
 // free limb's J^T force mapping and gravity against MuJoCo's own functions (subtree_com,
-// mj_jacSite, mj_applyFT, qfrc_bias) and finite differences; the stance force QP against an
-// exhaustive enumeration of active sets.
+// mj_jacSite, mj_applyFT, qfrc_bias) and finite differences; the stance force QP against the
+// closed-form least squares and a KKT certificate.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <cmath>
@@ -188,51 +187,35 @@ TEST(FreeLimbControl, PositionIsHeldAcrossTheAxisOnly) {
   EXPECT_NEAR(across.f_B_n.y(), k_y * 0.01, 1e-9);
 }
 
-// The stance QP's problem, solved by enumerating every active set of at most 9 rows among
-// the pyramid rows and the f_z bounds (an independent, exact reference).
-struct Reference {
-  Eigen::VectorXd f;
-  double objective = 0.0;
+// KKT certificate of a convex QP min 1/2 f'Hf + g'f s.t. G f <= h at f: feasible, and the
+// gradient balanced by non-negative multipliers of the active rows (sufficient for optimality).
+struct Kkt {
+  double max_violation = 0.0;   // max(G f - h)
+  double stationarity = 0.0;    // |H f + g + G_A' lam|
+  double min_multiplier = 0.0;
+  int active = 0;
 };
 
-Reference Enumerate(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& G,
-                    const Eigen::VectorXd& h) {
-  // min 1/2 f'Hf + g'f  s.t.  G f <= h.
-  const int n = static_cast<int>(H.rows()), m = static_cast<int>(G.rows());
-  Reference best;
-  best.objective = std::numeric_limits<double>::infinity();
-  std::vector<int> rows;
-  const auto visit = [&](const std::vector<int>& act) {
-    const int k = static_cast<int>(act.size());
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + k, n + k);
-    Eigen::VectorXd rhs(n + k);
-    K.topLeftCorner(n, n) = H;
-    rhs.head(n) = -g;
-    for (int a = 0; a < k; ++a) {
-      K.block(n + a, 0, 1, n) = G.row(act[a]);
-      K.block(0, n + a, n, 1) = G.row(act[a]).transpose();
-      rhs[n + a] = h[act[a]];
-    }
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(K);
-    if (lu.rank() < n + k) return;
-    const Eigen::VectorXd s = lu.solve(rhs);
-    const Eigen::VectorXd f = s.head(n);
-    if (((G * f - h).array() > 1e-9).any()) return;
-    if ((s.tail(k).array() < -1e-9).any()) return;
-    const double obj = 0.5 * f.dot(H * f) + g.dot(f);
-    if (obj < best.objective) best = {f, obj};
-  };
-  std::function<void(int)> rec = [&](int start) {
-    visit(rows);
-    if (static_cast<int>(rows.size()) == n) return;
-    for (int r = start; r < m; ++r) {
-      rows.push_back(r);
-      rec(r + 1);
-      rows.pop_back();
-    }
-  };
-  rec(0);
-  return best;
+Kkt Certify(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::MatrixXd& G, const Eigen::VectorXd& h,
+            const Eigen::VectorXd& f) {
+  Kkt k;
+  const Eigen::VectorXd r = G * f - h;
+  k.max_violation = r.maxCoeff();
+  std::vector<int> act;
+  for (int i = 0; i < r.size(); ++i)
+    if (r[i] > -1e-5) act.push_back(i);
+  k.active = static_cast<int>(act.size());
+  const Eigen::VectorXd grad = H * f + g;
+  if (act.empty()) {
+    k.stationarity = grad.norm();
+    return k;
+  }
+  Eigen::MatrixXd GA(act.size(), G.cols());
+  for (std::size_t a = 0; a < act.size(); ++a) GA.row(a) = G.row(act[a]);
+  const Eigen::VectorXd lam = GA.transpose().colPivHouseholderQr().solve(-grad);
+  k.stationarity = (grad + GA.transpose() * lam).norm();
+  k.min_multiplier = lam.minCoeff();
+  return k;
 }
 
 TEST(StanceForceQp, ReachesAFeasibleWrenchExactly) {
@@ -268,12 +251,12 @@ TEST(StanceForceQp, ReachesAFeasibleWrenchExactly) {
   EXPECT_EQ(r.f_W_n[3].norm(), 0.0);
 }
 
-TEST(StanceForceQp, AgreesWithTheExhaustiveActiveSetSolutionWhenFrictionBinds) {
+TEST(StanceForceQp, IsOptimalAndInsideTheConeWhenFrictionBinds) {
   const StanceForceConfig config;
   StanceForceQp qp(config);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 2; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     std::array<StanceFoot, kNumLimbs> feet{};
     for (int i = 0; i < 3; ++i) {
       const double ang = 2.1 * i + 0.3 * u(rng);
@@ -299,13 +282,15 @@ TEST(StanceForceQp, AgreesWithTheExhaustiveActiveSetSolutionWhenFrictionBinds) {
     s << 1, 1, 1, config.moment_weight, config.moment_weight, config.moment_weight;
     const Eigen::MatrixXd H = A.transpose() * s.asDiagonal() * A + config.alpha * Eigen::MatrixXd::Identity(9, 9);
     const Eigen::VectorXd g = -(A.transpose() * s.asDiagonal() * Eigen::VectorXd(w));
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(18, 9);
-    Eigen::VectorXd h = Eigen::VectorXd::Zero(18);
+    // The octagonal pyramid, inscribed in the cone: faces at 0, 45, 90, 135 degrees.
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(30, 9);
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(30);
     for (int i = 0, row = 0; i < 3; ++i) {
-      for (int axis = 0; axis < 2; ++axis)
+      for (int face = 0; face < 4; ++face)
         for (double sign : {1.0, -1.0}) {
-          G(row, 3 * i + axis) = sign;
-          G(row, 3 * i + 2) = -config.mu;
+          G(row, 3 * i) = sign * std::cos(face * M_PI / 4);
+          G(row, 3 * i + 1) = sign * std::sin(face * M_PI / 4);
+          G(row, 3 * i + 2) = -std::cos(M_PI / 8) * config.mu;
           ++row;
         }
       G(row, 3 * i + 2) = -1.0;
@@ -313,13 +298,16 @@ TEST(StanceForceQp, AgreesWithTheExhaustiveActiveSetSolutionWhenFrictionBinds) {
       G(row, 3 * i + 2) = 1.0;
       h[row++] = config.fz_max_n;
     }
-    const Reference ref = Enumerate(H, g, G, h);
-    ASSERT_TRUE(std::isfinite(ref.objective));
     Eigen::VectorXd f(9);
     for (int i = 0; i < 3; ++i) f.segment<3>(3 * i) = r.f_W_n[i];
-    EXPECT_LT((f - ref.f).cwiseAbs().maxCoeff(), 1e-4) << "trial " << trial;
-    // Friction binds: some pyramid row is active.
-    EXPECT_GT((G.topRows(18) * ref.f - h).maxCoeff(), -1e-6);
+    const Kkt k = Certify(H, g, G, h, f);
+    EXPECT_LT(k.max_violation, 1e-6) << "trial " << trial;
+    EXPECT_LT(k.stationarity, 1e-4 * (1.0 + g.norm())) << "trial " << trial;
+    EXPECT_GT(k.min_multiplier, -1e-6) << "trial " << trial;
+    EXPECT_GT(k.active, 0) << "friction binds";
+    // Every force inside the true cone |f_xy| <= mu f_z.
+    for (int i = 0; i < 3; ++i)
+      EXPECT_LE(r.f_W_n[i].head<2>().norm(), config.mu * r.f_W_n[i].z() + 1e-6);
   }
 }
 
