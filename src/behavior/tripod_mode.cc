@@ -525,6 +525,20 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
   return stage_main_ == Stage::kSafe ? ControlStatus::kSafeStand : ControlStatus::kRunning;
 }
 
+TaskActivity TripodMode::task_activity() const {
+  TaskActivity a;
+  if (current_ < 0 || stage_ == TripodTaskStage::kIdle) return a;
+  const TaskRequest& r = requests_[current_];
+  a.task = r.index;
+  a.limb = free_limb_;
+  a.direction_W = dir_W_;
+  a.force_n = r.force_n;
+  a.phase = stage_ == TripodTaskStage::kPress                                          ? TaskPhase::kPressHold
+            : stage_ == TripodTaskStage::kStrike || stage_ == TripodTaskStage::kRecoil ? TaskPhase::kStrike
+                                                                                        : TaskPhase::kMoving;
+  return a;
+}
+
 void TripodMode::Expect(double /*t_s*/, ContactExpectation* out) const {
   for (int i = 0; i < kNumLimbs; ++i) {
     FootExpectation& f = out->feet[i];

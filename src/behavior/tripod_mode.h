@@ -38,6 +38,7 @@
 #include "behavior/mode_behavior.h"
 #include "behavior/stance_force_qp.h"
 #include "behavior/support_polygon.h"
+#include "behavior/task_activity.h"
 #include "behavior/whole_body_com.h"
 #include "model/robot_model.h"
 
@@ -128,6 +129,8 @@ class TripodMode final : public ModeBehavior {
   // The press / strike direction of the current task, world frame.
   const Vec3& task_direction_W() const { return dir_W_; }
   const std::array<TaskRecord, kMaxTaskRecords>& tasks() const { return records_; }
+  // What the running task does now, for the scorer (eval/task_scorer.h).
+  TaskActivity task_activity() const;
   int task_count() const { return record_count_; }
 
  private:

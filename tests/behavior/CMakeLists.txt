@@ -1,9 +1,9 @@
 alphred_test(behavior_test SOURCES support_polygon_test.cc DEPS alphred::behavior)
-alphred_test(tripod_test SOURCES tripod_press_test.cc tripod_parts_test.cc DEPS alphred::behavior alphred::sim alphred::estimate mujoco::mujoco)
+alphred_test(tripod_test SOURCES tripod_press_test.cc tripod_parts_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval mujoco::mujoco)
 # Its own binary: it replaces the global operator new to count allocations.
-alphred_test(tripod_alloc_test SOURCES tripod_alloc_test.cc DEPS alphred::behavior alphred::sim alphred::estimate)
+alphred_test(tripod_alloc_test SOURCES tripod_alloc_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval)
 # A tool, not a test (hold rates over walls, forces, frictions and seeds; docs/modes.md "Tripod").
 add_executable(tripod_robustness tripod_robustness.cc)
-target_link_libraries(tripod_robustness PRIVATE alphred::behavior alphred::sim alphred::estimate)
+target_link_libraries(tripod_robustness PRIVATE alphred::behavior alphred::sim alphred::estimate alphred::eval)
 target_compile_definitions(tripod_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(tripod_robustness)

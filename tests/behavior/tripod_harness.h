@@ -2,8 +2,8 @@
 // MujocoRobot in its arena, the EKF (or ground truth), the contact stage and the mode, each
 // at its rate on the 1 kHz HAL clock (estimator 400 Hz, controller 700 Hz, as the lockstep
 // driver runs them), with task requests from a list. It scores from MuJoCo's ground truth:
-// the press force on the free foot, stance-foot slip, roll and pitch, strike speed and peak
-// force. ALPHRED_TRIPOD_TRACE=N prints the state every N ticks.
+// the tasks by eval/task_scorer.h (press force, strike speed and peak force), and over the
+// whole run every stance foot's slip and the roll and pitch. ALPHRED_TRIPOD_TRACE=N prints the state every N ticks.
 #pragma once
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include "estimate/ekf_estimator.h"
 #include "estimate/filter_config.h"
 #include "estimate/state_estimator.h"
+#include "eval/task_scorer.h"
 #include "model/robot_model.h"
 #include "runtime/rate_divider.h"
 #include "sim/mujoco_robot.h"
@@ -120,40 +121,24 @@ class TripodHarness {
 
     if (!started_) {
       for (int i = 0; i < kNumLimbs; ++i) foot0_[i] = g.p_WF_m[i];
-      prev_free_ = g.p_WF_m[f];
       started_ = true;
     }
     for (int i = 0; i < kNumLimbs; ++i)
       if (i != f) score_.max_slip_m = std::max(score_.max_slip_m, (g.p_WF_m[i] - foot0_[i]).head<2>().norm());
-    const Vec3 dir = mode_.task_direction_W();
-    const Vec3 v_free = (g.p_WF_m[f] - prev_free_) / 0.001;
-    prev_free_ = g.p_WF_m[f];
-    const TripodTaskStage st = mode_.task_stage();
-    const double push = -g.f_WF_n[f].dot(dir);   // the surface pushes the foot back
-    if (st == TripodTaskStage::kPress) {
-      const int k = mode_.task_count() - 1;   // the running press: the latest task taken
-      const double F = mode_.tasks()[k].force_n;   // as asked, not as the mode may have cut it
-      if (press_n_ == 0) press_sum_ = press_err2_ = 0.0;
-      press_sum_ += push;
-      press_err2_ += (push - F) * (push - F) / (F * F);
-      ++press_n_;
-      score_.press_samples = press_n_;
-      score_.press_mean_n = press_sum_ / press_n_;
-      score_.press_rmse_frac = std::max(score_.press_rmse_frac, std::sqrt(press_err2_ / press_n_));
-    } else if (press_n_ > 0) {
-      press_n_ = 0;
-    }
-    if (st == TripodTaskStage::kStrike || st == TripodTaskStage::kRecoil) {
-      if (g.f_WF_n[f].norm() > 1.0 && !struck_) {
-        struck_ = true;
-        // MuJoCo reports the contact forces of the state before its last step, whose
-        // positions already show the first deceleration: the speed one tick earlier.
-        score_.strike_speed_mps = speed_two_ticks_ago_;
+    tasks_.Add(mode_.task_activity(), g, 0.001);
+    // The worst press and the last strike the scorer saw.
+    for (int k = 0; k < mode_.task_count(); ++k) {
+      const TaskTruth& t = tasks_.truth(k);
+      if (t.press_samples > 0) {
+        score_.press_samples = static_cast<int>(t.press_samples);
+        score_.press_mean_n = t.press_force_mean_n;
+        score_.press_rmse_frac = std::max(score_.press_rmse_frac, t.press_force_rmse_frac);
       }
-      score_.strike_peak_force_n = std::max(score_.strike_peak_force_n, g.f_WF_n[f].norm());
+      if (std::isfinite(t.strike_speed_mps)) {
+        score_.strike_speed_mps = t.strike_speed_mps;
+        score_.strike_peak_force_n = t.strike_peak_force_n;
+      }
     }
-    speed_two_ticks_ago_ = last_speed_along_;
-    last_speed_along_ = v_free.dot(dir);
   }
 
   void Trace() const {
@@ -187,12 +172,9 @@ class TripodHarness {
   std::size_t next_task_ = 0;
   long tick_ = 0;
   TripodScore score_;
-  bool started_ = false, struck_ = false;
+  bool started_ = false;
   LimbArray3 foot0_{};
-  Vec3 prev_free_ = Vec3::Zero();
-  double last_speed_along_ = 0.0, speed_two_ticks_ago_ = 0.0;
-  double press_sum_ = 0.0, press_err2_ = 0.0;
-  int press_n_ = 0;
+  TaskScorer tasks_;
 };
 
 }  // namespace alphred::testing
