@@ -1,3 +1,3 @@
 alphred_module(behavior SOURCES behavior.cc support_polygon.cc whole_body_com.cc stance_force_qp.cc free_limb_control.cc
-               tripod_mode.cc
+               tripod_mode.cc task_activity.cc
                DEPS alphred::control alphred::gait alphred::estimate alphred::qp alphred::model)

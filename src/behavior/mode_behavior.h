@@ -32,6 +32,7 @@
 
 #include <cstdint>
 
+#include "behavior/task_activity.h"
 #include "control/control_command.h"
 #include "control/controller.h"
 #include "estimate/contact_stage.h"
@@ -59,6 +60,15 @@ class ModeBehavior : public Controller {
   virtual void RequestExit() = 0;
   virtual ModeProgress progress() const = 0;
   virtual void Expect(double t_s, ContactExpectation* out) const = 0;
+  // Tasks (the scenario's `tasks:`), for the modes that perform them (tripod: press, strike):
+  // what the running one does now, and the record of every task the mode took, in order.
+  // A mode without tasks has none.
+  virtual TaskActivity task_activity() const { return {}; }
+  virtual int task_count() const { return 0; }
+  virtual const TaskRecord& task(int /*k*/) const {   // 0 <= k < task_count()
+    static const TaskRecord none;
+    return none;
+  }
 };
 
 }  // namespace alphred

@@ -41,17 +41,6 @@ const char* ToString(TripodTaskStage s) {
   return "idle";
 }
 
-const char* ToString(TaskStatus s) {
-  switch (s) {
-    case TaskStatus::kOk: return "ok";
-    case TaskStatus::kFailed: return "failed";
-    case TaskStatus::kRefused: return "refused";
-    case TaskStatus::kRunning: return "running";
-    case TaskStatus::kQueued: return "queued";
-  }
-  return "queued";
-}
-
 TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config)
     : model_(model),
       kin_(model.kinematics()),
@@ -159,6 +148,7 @@ void TripodMode::TakeTask(const ControlInput& in) {
   requests_[record_count_] = r;
   ++record_count_;
   rec = TaskRecord{};
+  rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
   rec.t_start_s = in.t_s;

@@ -85,25 +85,6 @@ enum class TripodTaskStage : std::uint8_t {
 };
 const char* ToString(TripodTaskStage stage);
 
-enum class TaskStatus : std::uint8_t { kOk, kFailed, kRefused, kRunning, kQueued };
-const char* ToString(TaskStatus status);
-
-// One task's outcome (summary.json `tasks`).
-struct TaskRecord {
-  TaskKind kind = TaskKind::kNone;
-  TaskStatus status = TaskStatus::kQueued;
-  const char* reason = "";       // string literal
-  double t_request_s = 0.0;
-  double t_start_s = 0.0;
-  double t_contact_s = -1.0;     // the foot touched the surface (-1: never)
-  double t_hold_start_s = -1.0;  // press: the force reached force_n
-  double t_end_s = -1.0;
-  double force_n = 0.0;          // press: commanded
-  double speed_mps = 0.0;        // strike: asked
-  double cut_s = 0.0;            // press: time of the hold with the force cut below 90 %
-};
-
-inline constexpr int kMaxTaskRecords = 16;
 
 class TripodMode final : public ModeBehavior {
  public:
@@ -129,9 +110,9 @@ class TripodMode final : public ModeBehavior {
   // The press / strike direction of the current task, world frame.
   const Vec3& task_direction_W() const { return dir_W_; }
   const std::array<TaskRecord, kMaxTaskRecords>& tasks() const { return records_; }
-  // What the running task does now, for the scorer (eval/task_scorer.h).
-  TaskActivity task_activity() const;
-  int task_count() const { return record_count_; }
+  TaskActivity task_activity() const override;
+  int task_count() const override { return record_count_; }
+  const TaskRecord& task(int k) const override { return records_[k]; }
 
  private:
   enum class Stage : std::uint8_t { kIdle, kHold, kSafe };
