@@ -127,6 +127,45 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     j["transitions"] = list;
     j["mode_records_dropped"] = sim.stack().machine().dropped_records();
   }
+  if (!s.tasks.empty()) {
+    // The scenario's tasks (DESIGN.md): how each ended, by the mode that took it, and what
+    // the ground truth measured (eval/task_scorer.h). A task no mode took was never run.
+    Json list = Json::array();
+    for (const ScenarioTask& task : s.tasks) {
+      const int index = task.request.index;
+      const TaskRecord* rec = nullptr;
+      for (int mi = 0; mi < kNumLocomotionModes && !rec; ++mi) {
+        const ModeBehavior* mode = sim.stack().machine().mode_behavior(static_cast<LocomotionMode>(mi));
+        for (int k = 0; mode && k < mode->task_count() && !rec; ++k)
+          if (mode->task(k).index == index) rec = &mode->task(k);
+      }
+      const TaskTruth& t = sim.task_scores().truth(index);
+      Json truth = {{"max_stance_slip_m", t.seen ? Json(Sig9(t.max_stance_slip_m)) : Json()}};
+      if (task.request.kind == TaskKind::kPress) {
+        truth["force_n"] = task.request.force_n;
+        truth["press_force_mean_n"] = Sig9(t.press_force_mean_n);
+        truth["press_force_rmse_frac"] = Sig9(t.press_force_rmse_frac);
+        truth["press_samples"] = t.press_samples;
+      } else if (task.request.kind == TaskKind::kStrike) {
+        truth["speed_mps_asked"] = task.request.speed_mps;
+        truth["strike_speed_mps"] = Sig9(t.strike_speed_mps);
+        truth["peak_contact_force_n"] = Sig9(t.strike_peak_force_n);
+      }
+      const bool ran = rec != nullptr && rec->status != TaskStatus::kQueued;
+      list.push_back({{"type", ToString(task.request.kind)},
+                      {"package", nullptr},
+                      {"limb", task.request.limb + 1},
+                      {"status", rec ? ToString(rec->status) : "refused"},
+                      {"reason", rec ? rec->reason : "no mode that performs it was active"},
+                      {"t_request_s", Sig9(task.t_s)},
+                      {"t_start_s", ran ? Json(Sig9(rec->t_start_s)) : Json()},
+                      {"t_contact_s", ran && rec->t_contact_s >= 0.0 ? Json(Sig9(rec->t_contact_s)) : Json()},
+                      {"t_end_s", ran && rec->t_end_s >= 0.0 ? Json(Sig9(rec->t_end_s)) : Json()},
+                      {"estimate", Json::object()},
+                      {"truth", truth}});
+    }
+    j["tasks"] = list;
+  }
   j["rejected_commands"] = const_cast<Simulation&>(sim).robot().rejected_commands();
   j["mujoco_warnings"] = sim::MujocoWarningCount();
   return j.dump(2) + "\n";

@@ -119,6 +119,9 @@ class ModeMachine {
   bool in_transition() const { return open_ >= 0; }
   // The controller commanding the robot now (for its reference, name and stats).
   const Controller& controller() const { return *current_; }
+  // The build's ModeBehavior of `mode` (nullptr for omni and for a mode not in this build),
+  // e.g. for the tasks it performed (ModeBehavior::task).
+  const ModeBehavior* mode_behavior(LocomotionMode mode) const { return modes_.modes[static_cast<int>(mode)].get(); }
   const std::vector<ModeInterval>& timeline() const { return timeline_; }
   int timeline_size() const { return timeline_count_; }
   const std::vector<TransitionRecord>& transitions() const { return transitions_; }

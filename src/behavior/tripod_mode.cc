@@ -46,10 +46,12 @@ TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config)
       kin_(model.kinematics()),
       config_(config),
       pose_(model.ModePoseByName("tripod")),
+      omni_(model.ModePoseByName("omni")),
       com_(model),
       qp_(config.forces),
       free_(model),
-      dynamics_(model) {
+      dynamics_(model),
+      reposition_(model, config.reposition) {
   for (int i = 0; i < kNumLimbs; ++i)
     if (!pose_.stance[i]) free_limb_ = i;
   int n_stance = 0;
@@ -86,16 +88,52 @@ bool TripodMode::CanEnter(const ControlInput& in, const char** why) const {
   return true;
 }
 
-void TripodMode::Activate(const ControlInput& in) { ActivateInMode(in); }
+void TripodMode::Activate(const ControlInput& in) {
+  active_ = true;
+  current_ = -1;
+  next_queued_ = record_count_;   // tasks of an earlier visit are settled
+  exit_requested_ = false;
+  reason_ = "";
+  stage_ = TripodTaskStage::kIdle;
+  force_cmd_n_ = 0.0;
+  ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
+  reposition_.Start(in, pose_);
+  stage_main_ = Stage::kEnter;
+}
 
 void TripodMode::ActivateInMode(const ControlInput& in) {
   active_ = true;
-  record_count_ = 0;
   current_ = -1;
-  next_queued_ = 0;
-  last_request_index_ = -1;
+  next_queued_ = record_count_;
   exit_requested_ = false;
+  reason_ = "";
   BeginHold(in);
+}
+
+bool TripodMode::Repositioning() const {
+  return stage_main_ == Stage::kEnter || stage_main_ == Stage::kReturn || stage_main_ == Stage::kExit ||
+         stage_main_ == Stage::kExitRetry || stage_main_ == Stage::kSafeRepo || stage_main_ == Stage::kDone ||
+         stage_main_ == Stage::kFailed;
+}
+
+const BodyReference& TripodMode::reference() const { return Repositioning() ? reposition_.reference() : reference_; }
+
+void TripodMode::ReportSupport(double t_s, const std::array<bool, kNumLimbs>& stance, const GroundPlaneEstimate& ground) {
+  if (context_.support == nullptr) return;
+  SupportState& m = context_.support->Loan();
+  m.stance_owned = stance;
+  m.ground = ground;
+  context_.support->Publish(t_s);
+}
+
+void TripodMode::RefuseQueued(const char* reason, double t_s) {
+  for (int k = next_queued_; k < record_count_; ++k) {
+    if (records_[k].status != TaskStatus::kQueued) continue;
+    records_[k].status = TaskStatus::kRefused;
+    records_[k].reason = reason;
+    records_[k].t_end_s = t_s;
+  }
+  next_queued_ = record_count_;
 }
 
 void TripodMode::BeginHold(const ControlInput& in) {
@@ -114,28 +152,48 @@ void TripodMode::BeginHold(const ControlInput& in) {
   stage_main_ = Stage::kHold;
   stage_ = TripodTaskStage::kIdle;
   force_cmd_n_ = 0.0;
-  progress_ = ModeProgress{};
-  progress_.phase = ModePhase::kActive;
+  press_limit_n_ = 1e9;
+  t_last_s_ = in.t_s;
+  // Until the first balance cycle measures it: the entry's last (NaN when starting in mode).
+  margin_m_ = reposition_.support_margin_m();
 }
 
 void TripodMode::RequestExit() { exit_requested_ = true; }
+
+ModeProgress TripodMode::progress() const {
+  ModeProgress p;
+  switch (stage_main_) {
+    case Stage::kIdle:
+    case Stage::kDone: p.phase = ModePhase::kDone; break;
+    case Stage::kEnter: p.phase = ModePhase::kEntering; break;
+    case Stage::kHold: p.phase = ModePhase::kActive; break;
+    case Stage::kReturn:
+    case Stage::kExit:
+    case Stage::kExitRetry: p.phase = ModePhase::kExiting; break;
+    case Stage::kFailed:
+    case Stage::kSafe:
+    case Stage::kSafeRepo: p.phase = ModePhase::kFailed; break;
+  }
+  if (p.phase == ModePhase::kFailed) p.reason = reason_;
+  p.support_margin_m = Repositioning() ? reposition_.support_margin_m() : margin_m_;
+  return p;
+}
 
 void TripodMode::Reset() {
   active_ = false;
   stage_main_ = Stage::kIdle;
   stage_ = TripodTaskStage::kIdle;
   force_cmd_n_ = 0.0;
-  progress_ = ModeProgress{};
 }
 
 void TripodMode::Fail(const char* why, double t_s) {
   if (stage_main_ == Stage::kSafe) return;
   stage_main_ = Stage::kSafe;
   if (current_ >= 0) FinishTask(TaskStatus::kFailed, why, t_s);
+  RefuseQueued("the tripod failed before the task ran", t_s);
   stage_ = TripodTaskStage::kIdle;
   force_cmd_n_ = 0.0;
-  progress_.phase = ModePhase::kFailed;
-  progress_.reason = why;
+  reason_ = why;
   t_stage_s_ = t_s;
 }
 
@@ -355,6 +413,70 @@ bool TripodMode::TaskTarget(const ControlInput& in, const Vec3& p_WF, const Vec3
 
 ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out) {
   if (!active_) return ControlStatus::kInactive;
+  TakeTask(in);
+  if (stage_main_ == Stage::kHold && exit_requested_ && stage_ == TripodTaskStage::kIdle && current_ < 0) {
+    // Leave: the free foot down first, then the feet back to omni's stance (the reposition).
+    RefuseQueued("the mode was left before the task ran", in.t_s);
+    ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
+    reposition_.Start(in, omni_);
+    stage_main_ = Stage::kExit;
+  }
+  if (stage_main_ == Stage::kHold || stage_main_ == Stage::kSafe) return UpdateHold(in, out);
+  return UpdateRepositioning(in, out);
+}
+
+ControlStatus TripodMode::UpdateRepositioning(const ControlInput& in, hal::JointCommand& out) {
+  const RepositionStatus st = reposition_.Update(in, out);
+  ReportSupport(in.t_s, reposition_.stance(), ground_);
+  const bool failed = st == RepositionStatus::kFailed;
+  switch (stage_main_) {
+    case Stage::kEnter:
+      if (st == RepositionStatus::kDone) {
+        BeginHold(in);   // the free limb is up where the pose holds it
+      } else if (failed && reposition_.recovered()) {   // back to where it came from
+        reason_ = reposition_.reason();
+        reposition_.Start(in, omni_);
+        stage_main_ = Stage::kReturn;
+      } else if (failed && reposition_.finished()) {
+        reason_ = reposition_.reason();
+        stage_main_ = Stage::kSafeRepo;
+      }
+      break;
+    case Stage::kReturn:
+      if (st == RepositionStatus::kDone) stage_main_ = Stage::kFailed;   // in omni's stance, says why
+      else if (failed && reposition_.finished()) stage_main_ = Stage::kSafeRepo;
+      break;
+    case Stage::kExit:
+      if (st == RepositionStatus::kDone) {
+        stage_main_ = Stage::kDone;
+      } else if (failed && reposition_.recovered()) {   // once more, from the recovered stance
+        reason_ = reposition_.reason();
+        reposition_.Start(in, omni_);
+        stage_main_ = Stage::kExitRetry;
+      } else if (failed && reposition_.finished()) {
+        reason_ = reposition_.reason();
+        stage_main_ = Stage::kSafeRepo;
+      }
+      break;
+    case Stage::kExitRetry:
+      if (st == RepositionStatus::kDone) stage_main_ = Stage::kDone;
+      else if (failed && reposition_.finished()) stage_main_ = Stage::kSafeRepo;
+      break;
+    case Stage::kIdle:
+    case Stage::kHold:
+    case Stage::kDone:
+    case Stage::kFailed:
+    case Stage::kSafe:
+    case Stage::kSafeRepo: break;
+  }
+  if (stage_main_ == Stage::kSafeRepo) {
+    RefuseQueued("the tripod failed before the task ran", in.t_s);
+    return ControlStatus::kSafeStand;
+  }
+  return ControlStatus::kRunning;
+}
+
+ControlStatus TripodMode::UpdateHold(const ControlInput& in, hal::JointCommand& out) {
   const double t = in.t_s;
   const hal::SensorFrame& s = *in.sensors;
   const BodyState& x = *in.state;
@@ -362,7 +484,6 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
   const Vec3 g_B = GravityInBody(R);
   const double m = model_.total_mass_kg;
 
-  TakeTask(in);
   if (stage_main_ == Stage::kHold && stage_ == TripodTaskStage::kIdle && current_ < 0 && !exit_requested_)
     StartNextTask(t);
 
@@ -387,12 +508,26 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
     ++n_stance;
   }
   centroid /= n_stance;
-  progress_.support_margin_m = SupportMargin(support, p_WC.head<2>());
+  margin_m_ = SupportMargin(support, p_WC.head<2>());
   if (stage_main_ == Stage::kHold) {
     if (std::abs(rpy.x()) > config_.max_tilt_rad || std::abs(rpy.y()) > config_.max_tilt_rad)
       Fail("the tripod tilted beyond max_tilt_rad", t);
-    else if (progress_.support_margin_m < config_.min_margin_m)
+    else if (margin_m_ < config_.min_margin_m)
       Fail("the CoM left the tripod's triangle", t);
+  }
+  // Leaving with a task running: it is cut short (the force ramps down, the limb returns).
+  if (stage_main_ == Stage::kHold && exit_requested_ && current_ >= 0 && !abort_reason_) {
+    abort_reason_ = "the mode was left";
+    if (stage_ == TripodTaskStage::kRamp || stage_ == TripodTaskStage::kPress) {
+      release_from_n_ = force_cmd_n_;
+      stage_ = TripodTaskStage::kRelease;
+      t_stage_s_ = t;
+    } else if (stage_ != TripodTaskStage::kRelease && stage_ != TripodTaskStage::kRetract &&
+               stage_ != TripodTaskStage::kReturn) {
+      StartMove(p_WF[free_limb_], free_pose_W, t);
+      stage_ = TripodTaskStage::kReturn;
+      t_stage_s_ = t;
+    }
   }
 
   // A press the stance cannot hold is released.
@@ -504,14 +639,10 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
   reference_.rpy_rad = Vec3(0.0, 0.0, yaw_rad_);
   reference_.v_WB_mps.setZero();
   reference_.w_B_radps.setZero();
-  if (context_.support) {
-    SupportState& st = context_.support->Loan();
-    st.stance_owned = stance_;
-    st.ground.z_W_m = centroid.z() - model_.foot_radius_m;
-    st.ground.slope_W.setZero();
-    st.ground.anchor_xy_W_m = x.p_WB_m.head<2>();
-    context_.support->Publish(t);
-  }
+  GroundPlaneEstimate ground;
+  ground.z_W_m = centroid.z() - model_.foot_radius_m;
+  ground.anchor_xy_W_m = x.p_WB_m.head<2>();
+  ReportSupport(t, stance_, ground);
   return stage_main_ == Stage::kSafe ? ControlStatus::kSafeStand : ControlStatus::kRunning;
 }
 
@@ -529,7 +660,11 @@ TaskActivity TripodMode::task_activity() const {
   return a;
 }
 
-void TripodMode::Expect(double /*t_s*/, ContactExpectation* out) const {
+void TripodMode::Expect(double t_s, ContactExpectation* out) const {
+  if (Repositioning()) {
+    reposition_.Expect(t_s, out);
+    return;
+  }
   for (int i = 0; i < kNumLimbs; ++i) {
     FootExpectation& f = out->feet[i];
     f.scheduled_stance = stance_[i];

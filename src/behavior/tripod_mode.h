@@ -33,7 +33,9 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 
+#include "behavior/foot_reposition.h"
 #include "behavior/free_limb_control.h"
 #include "behavior/mode_behavior.h"
 #include "behavior/stance_force_qp.h"
@@ -45,6 +47,7 @@
 namespace alphred {
 
 struct TripodConfig {
+  FootRepositionConfig reposition;   // entry and exit (behavior/foot_reposition.h)
   // Balance (accelerations per unit error; the wrench is m a and I wdot).
   Vec3 kp_com_ps2 = Vec3(60.0, 60.0, 400.0);    // CoM x, y; body height z (1/s^2)
   Vec3 kd_com_ps = Vec3(16.0, 16.0, 40.0);      // 1/s
@@ -99,9 +102,9 @@ class TripodMode final : public ModeBehavior {
   void RequestExit() override;
   void Reset() override;
   ControlStatus Update(const ControlInput& in, hal::JointCommand& out) override;
-  ModeProgress progress() const override { return progress_; }
+  ModeProgress progress() const override;
   void Expect(double t_s, ContactExpectation* out) const override;
-  const BodyReference& reference() const override { return reference_; }
+  const BodyReference& reference() const override;
 
   int free_limb() const { return free_limb_; }
   TripodTaskStage task_stage() const { return stage_; }
@@ -115,7 +118,17 @@ class TripodMode final : public ModeBehavior {
   const TaskRecord& task(int k) const override { return records_[k]; }
 
  private:
-  enum class Stage : std::uint8_t { kIdle, kHold, kSafe };
+  // kEnter: the reposition into the tripod; kReturn: back to omni after a failed entry;
+  // kHold: performing (balance, tasks); kExit (kExitRetry once more after a failed step):
+  // the reposition back to omni; kDone: in omni's stance; kFailed: a failed entry, back in
+  // omni's stance; kSafe: the mode's own four-foot stand after a failure while performing;
+  // kSafeRepo: the reposition's recovered four-foot stand after a failure it could not undo.
+  enum class Stage : std::uint8_t { kIdle, kEnter, kReturn, kHold, kExit, kExitRetry, kDone, kFailed, kSafe, kSafeRepo };
+  bool Repositioning() const;
+  ControlStatus UpdateRepositioning(const ControlInput& in, hal::JointCommand& out);
+  ControlStatus UpdateHold(const ControlInput& in, hal::JointCommand& out);
+  void ReportSupport(double t_s, const std::array<bool, kNumLimbs>& stance, const GroundPlaneEstimate& ground);
+  void RefuseQueued(const char* reason, double t_s);
   void BeginHold(const ControlInput& in);
   void Fail(const char* why, double t_s);
   void TakeTask(const ControlInput& in);
@@ -131,15 +144,19 @@ class TripodMode final : public ModeBehavior {
   const LegKinematics& kin_;
   TripodConfig config_;
   ModePose pose_;                      // the robot model's "tripod" pose
+  const ModePose& omni_;               // the hub's
   int free_limb_ = -1;
   WholeBodyCom com_;
   StanceForceQp qp_;
   FreeLimbController free_;
   LegDynamics dynamics_;
+  FootReposition reposition_;
+  GroundPlaneEstimate ground_;         // held while repositioning
+  const char* reason_ = "";            // kFailed / kSafe / kSafeRepo: why
   Mat3 inertia_B_ = Mat3::Identity();  // nominal, D (4.63)
 
   Stage stage_main_ = Stage::kIdle;
-  ModeProgress progress_;
+  double margin_m_ = std::numeric_limits<double>::quiet_NaN();   // the CoM's margin in the triangle, this cycle
   BodyReference reference_;
   bool exit_requested_ = false;
   double yaw_rad_ = 0.0;               // heading held

@@ -71,6 +71,12 @@ void Simulation::OnLogDue() { log_.Row(*stack_, *robot_); }
 void Simulation::OnStepped() {
   scorer_.AddTick(*robot_->ground_truth(), stack_->command().velocity, stack_->controller().reference(),
                   robot_->motor_torque_nm(), robot_->positive_power_w(), robot_->tick_s());
+  // The task the running mode performs, if any (tasks are scored from the truth).
+  TaskActivity activity;
+  for (int m = 0; m < kNumLocomotionModes && activity.task < 0; ++m)
+    if (const ModeBehavior* mode = stack_->machine().mode_behavior(static_cast<LocomotionMode>(m)))
+      activity = mode->task_activity();
+  task_scorer_.Add(activity, *robot_->ground_truth(), robot_->tick_s());
 }
 
 bool Simulation::Done() const {

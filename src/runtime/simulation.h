@@ -18,6 +18,7 @@
 #include "core/timing_buffer.h"
 #include "estimate/state_estimator.h"
 #include "eval/scorer.h"
+#include "eval/task_scorer.h"
 #include "model/robot_model.h"
 #include "runtime/command_source.h"
 #include "runtime/lockstep_driver.h"
@@ -61,6 +62,8 @@ class Simulation final : private TickObserver {
   const hal::JointCommand& last_command() const { return stack_->joint_command(); }   // what went to the HAL last
   RunMetrics metrics() const { return scorer_.run(); }
   EstimationMetrics estimation_metrics() const { return scorer_.estimation(); }
+  // The tasks' ground-truth scores, by TaskRequest::index (eval/task_scorer.h).
+  const TaskScorer& task_scores() const { return task_scorer_; }
   const StateEstimator& estimator() const { return stack_->estimator(); }
   // The trajectory planner's loop (planner: zmp_qp | nlp), nullptr on the straight line.
   const PlanningLoop* planning() const { return stack_->planning(); }
@@ -89,6 +92,7 @@ class Simulation final : private TickObserver {
   LockstepDriver driver_;
   LogWriter log_;
   Scorer scorer_;
+  TaskScorer task_scorer_;
 };
 
 }  // namespace alphred
