@@ -5,9 +5,10 @@ alphred_test(quasi_static_transition_test SOURCES quasi_static_transition_test.c
 alphred_test(mode_no_alloc_test SOURCES mode_no_alloc_test.cc DEPS alphred::runtime)
 alphred_test(tripod_test SOURCES tripod_press_test.cc tripod_parts_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval mujoco::mujoco)
 # Its own binary: it replaces the global operator new to count allocations.
-alphred_test(tripod_alloc_test SOURCES tripod_alloc_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval)
+alphred_test(tripod_alloc_test SOURCES tripod_alloc_test.cc DEPS alphred::runtime)
 # A tool, not a test (hold rates over walls, forces, frictions and seeds; docs/modes.md "Tripod").
 add_executable(tripod_robustness tripod_robustness.cc)
 target_link_libraries(tripod_robustness PRIVATE alphred::behavior alphred::sim alphred::estimate alphred::eval)
 target_compile_definitions(tripod_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(tripod_robustness)
+alphred_test(tripod_scenario_test SOURCES tripod_scenario_test.cc DEPS alphred::runtime)

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
 #include "tripod_harness.h"
 
 #include "../testing/allocation_counter.h"
@@ -46,6 +48,22 @@ TEST(TripodNoAlloc, PressAndStrikeCyclesAllocateNothing) {
   EXPECT_EQ(h.mode().tasks()[0].status, TaskStatus::kOk);
   EXPECT_EQ(h.mode().tasks()[1].status, TaskStatus::kOk);
   EXPECT_FALSE(h.score().nonfinite_command);
+}
+
+TEST(TripodNoAlloc, TheScenarioThroughTheModeMachineAllocatesNothing) {
+  // scenarios/tripod_press.yaml whole: omni, the entry (FootReposition), the press and the
+  // strike, the exit, on the EKF, every tick (estimator, machine, HAL, log, score).
+  Simulation sim(LoadScenario(ALPHRED_SOURCE_DIR "/scenarios/tripod_press.yaml"));
+  for (int k = 0; k < 50; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (!sim.Done()) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_FALSE(sim.metrics().fell);
+  EXPECT_EQ(sim.stack().machine().transitions_size(), 2);
 }
 
 }  // namespace
