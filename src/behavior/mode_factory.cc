@@ -2,6 +2,7 @@
 
 #include "behavior/dynamic_mode.h"
 #include "behavior/pronk_mode.h"
+#include "behavior/tripod_mode.h"
 #include "control/stand_controller.h"
 #include "core/check.h"
 
@@ -13,9 +14,9 @@ std::unique_ptr<ModeBehavior> MakeModeBehavior(LocomotionMode mode, const ModeFa
     case LocomotionMode::kOmni: return nullptr;   // the hub
     case LocomotionMode::kDynamic: return std::make_unique<DynamicMode>(model, in.legged("dynamic"));
     // One line per mode helper: case LocomotionMode::kX: return std::make_unique<XMode>(...);
-    case LocomotionMode::kCaster:
-    case LocomotionMode::kTripod:
+    case LocomotionMode::kTripod: return std::make_unique<TripodMode>(model);
     case LocomotionMode::kPronk: return std::make_unique<PronkMode>(model, in.legged("dynamic"));
+    case LocomotionMode::kCaster:
     case LocomotionMode::kBiped: return nullptr;
   }
   return nullptr;

@@ -9,3 +9,4 @@ alphred_test(scenario_fuzz_test SOURCES scenario_fuzz_test.cc DEPS alphred::runt
 target_compile_definitions(scenario_fuzz_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
 add_dependencies(scenario_fuzz_test alphred)
 alphred_test(controller_rate_test SOURCES controller_rate_test.cc DEPS alphred::runtime)
+alphred_test(scenario_tasks_test SOURCES scenario_tasks_test.cc DEPS alphred::runtime)
