@@ -40,8 +40,18 @@ HEAVY_TIBIA_MASS = 2.02                  # D 4.3.6.3 heavy-feet variant, inertia
 WING_MASS, WING_LENGTH = 0.025, 0.08     # two wings per foot, D 2 / D 5.1
 WING_SIDE_OFFSET = 0.022               # stowed beside the tibia, clear of the IR ray
 WING_RANGE = (0.0, 1.5708)               # 0 stowed along the tibia, pi/2 deployed across it
-CASTER_RADIUS, CASTER_RING = 0.025, 0.10  # four passive casters under the belly, D 2.1
-CASTER_COUNT, CASTER_PREFIX = 4, "caster"  # MJCF geoms caster1..caster4
+# Four passive ball casters under the belly (D 2.1), each a ball transfer unit: a ball on a
+# ball joint in a housing on the body, so it rolls and swivels freely in every direction.
+# D gives no caster numbers: chosen here. The ball is solid nylon (PA6, 1140 kg/m^3); its
+# mass comes out of the body's, so the total stays D Table 4.1's.
+CASTER_RADIUS, CASTER_RING = 0.025, 0.12  # m; centres on a ring, at 0, 90, 180, 270 deg
+CASTER_COUNT, CASTER_PREFIX = 4, "caster"  # MJCF bodies and geoms caster1..caster4
+CASTER_BALL_MASS = 1140.0 * 4.0 / 3.0 * math.pi * CASTER_RADIUS ** 3   # 0.0746 kg
+# Rolling resistance F = c_rr N (a polymer ball on a hard floor: c_rr 0.01-0.02). MuJoCo's
+# rolling friction (condim 6) resists the ball's rolling with a torque mu_roll N, which a
+# non-slipping ball turns into a force mu_roll N / r at the floor: mu_roll = c_rr r.
+CASTER_RRC = 0.015
+CASTER_ROLLING_FRICTION = CASTER_RRC * CASTER_RADIUS   # m
 BODY_RADIUS, BODY_HALF_HEIGHT = 0.16, 0.06
 JOINT_RANGE_DEG = {"hip_yaw": 92.0, "hip_pitch": 92.0, "knee": 170.0}  # D Table 2.1; knee: D Fig. 2.2
 ARMATURE = 0.006                         # reflected rotor inertia at the output, 10:1 (D 2.2)
@@ -162,13 +172,25 @@ def wing_inertia():
 
 
 def body_mass():
-    return TOTAL_MASS - 4 * (YAW_LINK_MASS + FEMUR_MASS + TIBIA_MASS + 2 * WING_MASS)
+    return TOTAL_MASS - 4 * (YAW_LINK_MASS + FEMUR_MASS + TIBIA_MASS + 2 * WING_MASS) - CASTER_COUNT * CASTER_BALL_MASS
+
+
+def caster_pos(k):
+    """Centre of caster ball k (0-based) in the body frame."""
+    a = math.radians(360.0 / CASTER_COUNT * k)
+    return [CASTER_RING * math.cos(a), CASTER_RING * math.sin(a), -(BODY_HALF_HEIGHT + 0.01)]
+
+
+def caster_bodies():
+    """(mass, com_B, R_B, inertia_diag) of each caster ball: a solid sphere."""
+    i = 0.4 * CASTER_BALL_MASS * CASTER_RADIUS ** 2
+    return [(CASTER_BALL_MASS, caster_pos(k), diag([1, 1, 1]), (i, i, i)) for k in range(CASTER_COUNT)]
 
 
 def fit_body_inertia():
     """Body inertia about its origin (its CoM) so the whole robot matches D (4.63)."""
     q = nominal_joints("dynamic")
-    parts = [(body_mass(), [0.0, 0.0, 0.0], diag([1, 1, 1]), (0.0, 0.0, 0.0))]
+    parts = [(body_mass(), [0.0, 0.0, 0.0], diag([1, 1, 1]), (0.0, 0.0, 0.0))] + caster_bodies()
     for i in range(4):
         parts += leg_bodies(i, q[i], TIBIA_MASS)
     m = sum(p[0] for p in parts)
@@ -223,10 +245,21 @@ def mjcf(name, tibia_mass, body_inertia):
         '      <geom name="body" type="cylinder" size="%s %s" rgba="0.85 0.55 0.15 1"/>' % (f(BODY_RADIUS), f(BODY_HALF_HEIGHT)),
         '      <site name="imu" pos="0 0 0"/>',
     ]
+    # Ball casters: the terrain's priority, so the contact takes the larger of each friction
+    # coefficient: the floor's sliding grip (the ball's own is 0) and the ball's rolling
+    # resistance, condim 6 (the larger condim) to have it. No joint damping or armature: the
+    # rolling friction is the whole resistance (a ball transfer unit's bearing balls roll too).
+    ball_inertia = 0.4 * CASTER_BALL_MASS * CASTER_RADIUS ** 2
     for k in range(CASTER_COUNT):
-        a = math.radians(360.0 / CASTER_COUNT * k)
-        lines.append('      <geom name="%s%d" type="sphere" size="%s" pos="%s" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>'
-                     % (CASTER_PREFIX, k + 1, f(CASTER_RADIUS), vec([CASTER_RING * math.cos(a), CASTER_RING * math.sin(a), -(BODY_HALF_HEIGHT + 0.01)])))
+        n = "%s%d" % (CASTER_PREFIX, k + 1)
+        lines += [
+            '      <body name="%s" pos="%s">' % (n, vec(caster_pos(k))),
+            '        <joint name="%s_ball" type="ball" damping="0" armature="0"/>' % n,
+            '        <inertial pos="0 0 0" mass="%s" diaginertia="%s"/>' % (f(CASTER_BALL_MASS), vec([ball_inertia] * 3)),
+            '        <geom name="%s" type="sphere" size="%s" priority="1" condim="6" friction="0 0 %s" rgba="0.1 0.1 0.1 1"/>'
+            % (n, f(CASTER_RADIUS), f(CASTER_ROLLING_FRICTION)),
+            '      </body>',
+        ]
     for i in range(4):
         n = "limb%d" % (i + 1)
         hip, _ = limb_frame(i)
@@ -291,7 +324,7 @@ def mjcf(name, tibia_mass, body_inertia):
 
 def robot_yaml(name, tibia_mass, body_inertia):
     tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
-    total = body_mass() + 4 * (YAW_LINK_MASS + FEMUR_MASS + tibia_mass + 2 * WING_MASS)
+    total = body_mass() + 4 * (YAW_LINK_MASS + FEMUR_MASS + tibia_mass + 2 * WING_MASS) + CASTER_COUNT * CASTER_BALL_MASS
     y = [
         "# Generated by robots/generate.py: edit that file, not this one.",
         "# SI units. Frames: B body (x forward, z up, origin on the hip-yaw plane); L_i limb i,",
@@ -357,8 +390,10 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  wings: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s], length_m: %s, range_rad: [%s, %s], torque_nm: %s}"
         % (f(WING_MASS), f(-WING_LENGTH / 2), ", ".join(f(v) for v in wing_inertia()), f(WING_LENGTH),
            f(WING_RANGE[0]), f(WING_RANGE[1]), f(WING_TORQUE)),
-        "  casters: {count: %d, radius_m: %s, geom_prefix: %s}   # passive, under the belly, D 2.1"
-        % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX),
+        "  # Passive ball casters under the belly (D 2.1): balls on ball joints, rolling resistance",
+        "  # coefficient c_rr (MuJoCo rolling friction c_rr * radius); ring: centres' distance from z.",
+        "  casters: {count: %d, radius_m: %s, geom_prefix: %s, ring_radius_m: %s, ball_mass_kg: %s, rolling_resistance: %s}"
+        % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX, f(CASTER_RING), f(CASTER_BALL_MASS), f(CASTER_RRC)),
         "  ir_sensors: {setback_m: %s}   # on each tibia, looking through the foot" % f(IR_SETBACK),
     ]
     return "\n".join(y) + "\n"

@@ -12,13 +12,29 @@
   <worldbody>
     <body name="body" pos="0 0 0.4">
       <freejoint name="root"/>
-      <inertial pos="0 0 0" mass="9.77" diaginertia="0.439188522822 0.45750733748 0.211271185787"/>
+      <inertial pos="0 0 0" mass="9.471548697909" diaginertia="0.437144335379 0.455463150036 0.206898874212"/>
       <geom name="body" type="cylinder" size="0.16 0.06" rgba="0.85 0.55 0.15 1"/>
       <site name="imu" pos="0 0 0"/>
-      <geom name="caster1" type="sphere" size="0.025" pos="0.1 0 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
-      <geom name="caster2" type="sphere" size="0.025" pos="0 0.1 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
-      <geom name="caster3" type="sphere" size="0.025" pos="-0.1 0 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
-      <geom name="caster4" type="sphere" size="0.025" pos="0 -0.1 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
+      <body name="caster1" pos="0.12 0 -0.07">
+        <joint name="caster1_ball" type="ball" damping="0" armature="0"/>
+        <inertial pos="0 0 0" mass="0.074612825523" diaginertia="0.000018653206 0.000018653206 0.000018653206"/>
+        <geom name="caster1" type="sphere" size="0.025" priority="1" condim="6" friction="0 0 0.000375" rgba="0.1 0.1 0.1 1"/>
+      </body>
+      <body name="caster2" pos="0 0.12 -0.07">
+        <joint name="caster2_ball" type="ball" damping="0" armature="0"/>
+        <inertial pos="0 0 0" mass="0.074612825523" diaginertia="0.000018653206 0.000018653206 0.000018653206"/>
+        <geom name="caster2" type="sphere" size="0.025" priority="1" condim="6" friction="0 0 0.000375" rgba="0.1 0.1 0.1 1"/>
+      </body>
+      <body name="caster3" pos="-0.12 0 -0.07">
+        <joint name="caster3_ball" type="ball" damping="0" armature="0"/>
+        <inertial pos="0 0 0" mass="0.074612825523" diaginertia="0.000018653206 0.000018653206 0.000018653206"/>
+        <geom name="caster3" type="sphere" size="0.025" priority="1" condim="6" friction="0 0 0.000375" rgba="0.1 0.1 0.1 1"/>
+      </body>
+      <body name="caster4" pos="0 -0.12 -0.07">
+        <joint name="caster4_ball" type="ball" damping="0" armature="0"/>
+        <inertial pos="0 0 0" mass="0.074612825523" diaginertia="0.000018653206 0.000018653206 0.000018653206"/>
+        <geom name="caster4" type="sphere" size="0.025" priority="1" condim="6" friction="0 0 0.000375" rgba="0.1 0.1 0.1 1"/>
+      </body>
       <body name="limb1_yaw_link" pos="0.141421356237 0.141421356237 0" quat="0.923879532511 0 0 0.382683432365">
         <joint name="limb1_hip_yaw" type="hinge" axis="0 0 1" range="-1.605702911835 1.605702911835"/>
         <inertial pos="0.035 0 0" mass="1" diaginertia="0.0015 0.0022 0.0022"/>

@@ -268,6 +268,10 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
       casters.radius_m = Positive(*c, "radius_m");
       casters.geom_prefix = c->RequiredString("geom_prefix");
       if (casters.geom_prefix.empty()) c->Fail("geom_prefix", "must not be empty");
+      casters.ring_radius_m = Positive(*c, "ring_radius_m");
+      casters.ball_mass_kg = Positive(*c, "ball_mass_kg");
+      casters.rolling_resistance = Positive(*c, "rolling_resistance");
+      c->CheckRange("rolling_resistance", casters.rolling_resistance, 0.0, 1.0);
       c->Finish();
       p.casters_ = casters;
     }
@@ -283,9 +287,11 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
 
   double limb_mass = p.yaw_link.mass_kg + p.femur.mass_kg + p.tibia.mass_kg;
   if (p.wings_) limb_mass += 2.0 * p.wings_->link.mass_kg;
-  p.body_mass_kg = p.total_mass_kg - kNumLimbs * limb_mass;
+  // The caster balls turn on their own joints: not part of the body's rigid mass.
+  const double caster_mass = p.casters_ ? p.casters_->count * p.casters_->ball_mass_kg : 0.0;
+  p.body_mass_kg = p.total_mass_kg - kNumLimbs * limb_mass - caster_mass;
   if (!(p.body_mass_kg > 0.0))
-    throw ConfigError(file, "total_mass_kg", "smaller than the four limbs' mass");
+    throw ConfigError(file, "total_mass_kg", "smaller than the four limbs' and the casters' mass");
   switch (kind) {
     case LegKinematicsKind::kHipYawPitchKnee:
       p.kinematics_ = HipYawLegKinematics(p.link_lengths, p.limbs, p.joint_limits);

@@ -32,7 +32,7 @@ struct RobotModel {
   std::string robot_dir;          // folder holding robot.yaml, as given to LoadRobotModel
   std::string mjcf_path;          // absolute path of the MJCF model
   double total_mass_kg = 0.0;     // whole robot (D Table 4.1: 17.55 kg for alphred2)
-  double body_mass_kg = 0.0;      // derived: total minus four limbs (links and their wings)
+  double body_mass_kg = 0.0;      // derived: total minus four limbs (links and their wings) and the caster balls
   Vec3 nominal_inertia_kgm2 = Vec3::Zero();  // D (4.63): whole robot, dynamic pose, about CoM
   double body_yaw_inertia_kgm2 = 0.0;        // body alone, about its z axis (D 4.3.5)
   double physics_dt_s = 0.0;

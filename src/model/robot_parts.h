@@ -127,11 +127,17 @@ struct Wings {
   double torque_nm = 0.0;      // position servo's force limit
 };
 
-// Passive caster wheels under the belly (D 2.1): MJCF geoms named `<geom_prefix>1..count`.
+// Passive ball casters under the belly (D 2.1): MJCF bodies and geoms named
+// `<geom_prefix>1..count`, balls on ball joints, on a ring about the body's z axis under the
+// belly, rolling with resistance F = rolling_resistance * N (MuJoCo rolling friction
+// rolling_resistance * radius_m, robots/generate.py).
 struct Casters {
   int count = 0;
   double radius_m = 0.0;
   std::string geom_prefix;
+  double ring_radius_m = 0.0;         // ball centres' distance from the body's z axis
+  double ball_mass_kg = 0.0;          // each ball (part of total_mass_kg)
+  double rolling_resistance = 0.0;    // c_rr, dimensionless
 };
 
 // One IR range sensor on each tibia (MJCF rangefinder `<limb>_ir`), `setback_m` above the

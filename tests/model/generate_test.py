@@ -63,13 +63,66 @@ class Written(unittest.TestCase):
         xml = self.files[os.path.join(generate.HERE, "alphred2", "alphred2.xml")]
         y = self.yaml("alphred2")
         casters = re.findall(r'<geom name="%s\d+" type="sphere" size="([^"]+)"' % generate.CASTER_PREFIX, xml)
-        m = re.search(r"casters: \{count: (\d+), radius_m: (\S+), geom_prefix: (\w+)\}", y)
+        m = re.search(r"casters: \{count: (\d+), radius_m: (\S+), geom_prefix: (\w+),", y)
         self.assertEqual(int(m.group(1)), len(casters))
         self.assertEqual({float(c) for c in casters}, {float(m.group(2))})
         self.assertEqual(m.group(3), generate.CASTER_PREFIX)
         self.assertEqual(len(re.findall(r'<joint name="limb\d_wing_[ab]"', xml)), 8)
         self.assertEqual(len(re.findall(r'<rangefinder name="limb\d_ir"', xml)), 4)
         self.assertIn("wings: {mass_kg: 0.025,", y)
+
+
+class Casters(unittest.TestCase):
+    """The belly casters (D 2.1): balls on ball joints, rolling resistance c_rr as MuJoCo's
+    rolling friction c_rr * r, the mass taken from the body (total D Table 4.1), and the
+    only part of the robot under the belly."""
+
+    def setUp(self):
+        self.files = generate.outputs()
+        self.xml = self.files[os.path.join(generate.HERE, "alphred2", "alphred2.xml")]
+        self.yaml = self.files[os.path.join(generate.HERE, "alphred2", "robot.yaml")]
+
+    def test_each_caster_is_a_ball_on_a_ball_joint_with_rolling_friction(self):
+        m = re.search(r"casters: \{count: (\d+), radius_m: (\S+), geom_prefix: (\w+), ring_radius_m: (\S+), "
+                      r"ball_mass_kg: (\S+), rolling_resistance: (\S+)\}", self.yaml)
+        self.assertIsNotNone(m)
+        count, radius, c_rr = int(m.group(1)), float(m.group(2)), float(m.group(6))
+        self.assertGreaterEqual(c_rr, 0.01)   # the issue's realistic range
+        self.assertLessEqual(c_rr, 0.02)
+        bodies = re.findall(r'<body name="caster(\d)" pos="([^"]+)">\s*<joint name="caster\d_ball" type="ball" '
+                            r'damping="0" armature="0"/>\s*<inertial pos="0 0 0" mass="([^"]+)" diaginertia="([^"]+)"/>'
+                            r'\s*<geom name="caster\d" type="sphere" size="([^"]+)" priority="1" condim="6" '
+                            r'friction="0 0 ([^"]+)"', self.xml)
+        self.assertEqual(len(bodies), count)
+        ring = float(m.group(4))
+        for k, pos, mass, inertia, size, roll in bodies:
+            x, y, z = (float(v) for v in pos.split())
+            self.assertAlmostEqual(math.hypot(x, y), ring, places=9)
+            self.assertAlmostEqual(float(size), radius)
+            # torque mu_roll N at the floor, over the radius: F = c_rr N.
+            self.assertAlmostEqual(float(roll) / radius, c_rr, places=9)
+            # solid nylon sphere: m = rho 4/3 pi r^3, I = 2/5 m r^2.
+            self.assertAlmostEqual(float(mass), 1140.0 * 4.0 / 3.0 * math.pi * radius ** 3, places=9)
+            self.assertAlmostEqual(float(mass), float(m.group(5)), places=9)
+            for i in inertia.split():
+                self.assertAlmostEqual(float(i), 0.4 * float(mass) * radius ** 2, places=12)
+
+    def test_total_mass_is_d_table_4_1(self):
+        masses = [float(v) for v in re.findall(r'<inertial [^>]*mass="([^"]+)"', self.xml)]
+        self.assertAlmostEqual(sum(masses), 17.55, places=9)
+        self.assertAlmostEqual(float(re.search(r"^total_mass_kg: (\S+)", self.yaml, re.M).group(1)), 17.55, places=9)
+
+    def test_the_balls_are_the_lowest_part_of_the_body_and_hips(self):
+        half = float(re.search(r'<geom name="body" type="cylinder" size="\S+ ([^"]+)"', self.xml).group(1))
+        hip_r = float(re.search(r'<geom name="limb1_yaw_link" type="capsule" fromto="[^"]+" size="([^"]+)"', self.xml).group(1))
+        for pos, size in re.findall(r'<body name="caster\d" pos="([^"]+)">.*?<geom name="caster\d" type="sphere" size="([^"]+)"',
+                                    self.xml, re.S):
+            bottom = float(pos.split()[2]) - float(size)
+            self.assertLess(bottom, -half - 0.03)      # 3 cm under the belly
+            self.assertLess(bottom, -hip_r - 0.03)     # and under the hips (on the z = 0 plane)
+        # Sitting on the balls puts the body origin at the caster pose's height.
+        caster_z = float(re.search(r'<body name="caster1" pos="\S+ \S+ ([^"]+)"', self.xml).group(1))
+        self.assertAlmostEqual(generate.MODE_HEIGHT["caster"], -caster_z + generate.CASTER_RADIUS, places=12)
 
 
 if __name__ == "__main__":
