@@ -328,7 +328,6 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
   } else {
     yaw_des_rad_ = std::atan2(std::sin(yaw_des_rad_ + w_cmd * dt_s), std::cos(yaw_des_rad_ + w_cmd * dt_s));
     heading_error = std::atan2(std::sin(yaw_des_rad_ - yaw), std::cos(yaw_des_rad_ - yaw));
-    w_target = w_cmd + Clamp(config_.heading_gain_per_s * heading_error, -0.5, 0.5);
   }
   last_v_com_B_mps_ = v_com_B;
   if (moving) {
@@ -340,7 +339,7 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
     bool coasting = true;
     for (const Foot& f : feet_) coasting &= f.phase == FootPhase::kParked;
     const bool slow = coasting && sign * v_com_B.x() < std::abs(vx_cmd) - config_.band_low_mps;
-    const bool off_course = coasting && (std::abs(v_est_B.y()) > 0.15 || std::abs(heading_error) > 0.1);
+    const bool off_course = coasting && (std::abs(v_est_B.y()) > 0.3 || std::abs(heading_error) > 0.2);
     if (std::abs(w_cmd) > 1e-3 || slow || off_course) {
       pushing_ = true;
     } else if (n_stance > 0 && std::abs(v_ref_B_mps_.x() - vx_target) < 1e-6 && std::abs(v_ref_B_mps_.y()) < 1e-6) {
@@ -350,6 +349,9 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
     pushing_ = v_est_B.norm() > config_.stop_speed_mps || std::abs(w_est) > 0.05 || v_ref_B_mps_.norm() > 0.0 ||
                w_ref_radps_ != 0.0;
   }
+  // Strokes correct the heading; the last ones of a push end at the commanded yaw rate, so
+  // that the coast that follows holds the heading.
+  if (moving && pushing_) w_target = w_cmd + Clamp(config_.heading_gain_per_s * heading_error, -0.5, 0.5);
 
   // The reference twist: the estimate while no foot is down (coasting), else driven by the
   // stance feet toward the target at the acceleration limits.

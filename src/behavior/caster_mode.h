@@ -67,8 +67,8 @@ struct CasterModeConfig {
   double brake_press_force_n = 70.0;   // normal force per stance foot while braking
   double yaw_accel_radps2 = 4.0;
   double heading_gain_per_s = 2.0;  // heading: tracks the yaw-rate command's integral
-  double band_low_mps = 0.05;       // stroke again below vx - band_low
-  double band_high_mps = 0.15;      // push up to vx + band_high, then coast
+  double band_low_mps = 0.03;       // stroke again below vx - band_low
+  double band_high_mps = 0.12;      // push up to vx + band_high, then coast
   double stop_speed_mps = 0.05;     // zero command: hold all feet below this speed
   double max_speed_mps = 2.5;       // command clamp
   double max_yaw_rate_radps = 1.0;
