@@ -544,7 +544,10 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
       for (const Foot& f : feet_) n_stance += f.phase == FootPhase::kStance ? 1 : 0;
       const bool stopping = braking || (std::abs(in.command.velocity.vx_mps) < 1e-3 && std::abs(in.command.velocity.yaw_rate_radps) < 1e-3);
       const double press = stopping ? config_.brake_press_force_n : config_.press_force_n;
-      for (int i = 0; i < kNumLimbs; ++i) down[i] = feet_[i].phase == FootPhase::kStance ? press : 0.0;
+      // The feet press, the casters keep at least 40 % of the weight: four feet down (a hold,
+      // a brake) press less each.
+      const double capped = n_stance > 0 ? std::min(press, 0.6 * weight_n / n_stance) : 0.0;
+      for (int i = 0; i < kNumLimbs; ++i) down[i] = feet_[i].phase == FootPhase::kStance ? capped : 0.0;
       if (n_stance > 0) accel_ff = a_ref_B_mps2_ * (params_.total_mass_kg / n_stance);
       if (braking && Stopped()) {
         for (int i = 0; i < kNumLimbs; ++i) {
