@@ -306,7 +306,9 @@ TEST_F(BadRobotYaml, ExtrasAreOptional) {
   EXPECT_EQ(without.wings(), nullptr);
   EXPECT_EQ(without.casters(), nullptr);
   EXPECT_EQ(without.ir_sensors(), nullptr);
-  EXPECT_NEAR(without.body_mass_kg - with.body_mass_kg, kNumLimbs * 2.0 * with.wings()->link.mass_kg, 1e-12);
+  // Without the extras the wings' and the caster balls' mass is the body's.
+  EXPECT_NEAR(without.body_mass_kg - with.body_mass_kg,
+              kNumLimbs * 2.0 * with.wings()->link.mass_kg + with.casters()->count * with.casters()->ball_mass_kg, 1e-12);
 }
 
 // The transmission the model names maps like the belt-knee formulas (or not at all).
