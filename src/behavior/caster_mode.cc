@@ -144,6 +144,7 @@ void CasterMode::Reset() {
   w_ref_radps_ = 0.0;
   a_ref_B_mps2_.setZero();
   pushing_ = false;
+  steering_ = false;
   hold_lifted_ = false;
   next_pair_ = 0;
   travel_dir_B_ = Vec2(1.0, 0.0);
@@ -311,6 +312,7 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
     n_stance = 0;
   }
   if (!moving) hold_lifted_ = false;
+  if (!moving) steering_ = false;
 
   // The regulator: the centre of mass's speed between vx - band_low and vx + band_high. The
   // stance feet drive the body; stance legs sweep back with the ground, so the body goes
@@ -339,8 +341,14 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
     bool coasting = true;
     for (const Foot& f : feet_) coasting &= f.phase == FootPhase::kParked;
     const bool slow = coasting && sign * v_com_B.x() < std::abs(vx_cmd) - config_.band_low_mps;
-    const bool off_course = coasting && (std::abs(v_est_B.y()) > 0.3 || std::abs(heading_error) > 0.2);
-    if (std::abs(w_cmd) > 1e-3 || slow || off_course) {
+    // Steering, with hysteresis: a yaw-rate command, or a heading error above
+    // steer_start_rad seen while coasting, keeps the pairs stroking until the error is below
+    // steer_stop_rad (a single stroke corrects too little: each lift-off hands part of the
+    // body's yaw rate to the legs, which carry most of the robot's yaw inertia).
+    if (std::abs(w_cmd) > 1e-3 || (coasting && std::abs(heading_error) > config_.steer_start_rad)) steering_ = true;
+    else if (std::abs(heading_error) < config_.steer_stop_rad) steering_ = false;
+    const bool off_course = coasting && std::abs(v_est_B.y()) > 0.3;
+    if (steering_ || slow || off_course) {
       pushing_ = true;
     } else if (n_stance > 0 && std::abs(v_ref_B_mps_.x() - vx_target) < 1e-6 && std::abs(v_ref_B_mps_.y()) < 1e-6) {
       pushing_ = false;   // reached: finish the strokes, park, coast
@@ -365,7 +373,7 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
     if (pushing_ || !moving) {
       v_ref_B_mps_.x() = Toward(v_ref_B_mps_.x(), vx_target, a * dt_s);
       v_ref_B_mps_.y() = Toward(v_ref_B_mps_.y(), 0.0, config_.brake_mps2 * dt_s);
-      w_ref_radps_ = Toward(w_ref_radps_, w_target, config_.yaw_accel_radps2 * dt_s);
+      w_ref_radps_ = Toward(w_ref_radps_, w_target, (steering_ ? config_.steer_yaw_accel_radps2 : config_.yaw_accel_radps2) * dt_s);
     }
     const Vec2 dv = dt_s > 0.0 ? Vec2((v_ref_B_mps_ - v_prev) / dt_s) : Vec2::Zero();
     // Body-frame acceleration of the reference: dv/dt + w x v.

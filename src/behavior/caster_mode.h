@@ -66,6 +66,9 @@ struct CasterModeConfig {
   double brake_mps2 = 3.0;          // and while braking
   double brake_press_force_n = 70.0;   // normal force per stance foot while braking
   double yaw_accel_radps2 = 4.0;
+  double steer_yaw_accel_radps2 = 12.0;   // steering: a stance pair has ~0.12 s to turn the body up
+  double steer_start_rad = 0.1;     // heading error that starts a correction while coasting
+  double steer_stop_rad = 0.03;     // and ends it
   double heading_gain_per_s = 2.0;  // heading: tracks the yaw-rate command's integral
   double band_low_mps = 0.03;       // stroke again below vx - band_low
   double band_high_mps = 0.12;      // push up to vx + band_high, then coast
@@ -165,6 +168,7 @@ class CasterMode final : public ModeBehavior {
   double w_ref_radps_ = 0.0;
   Vec3 a_ref_B_mps2_ = Vec3::Zero();
   bool pushing_ = false;
+  bool steering_ = false;              // stroking to bring the heading to its reference
   bool hold_lifted_ = false;           // the feet left a hold for this command
   int next_pair_ = 0;
   Vec2 travel_dir_B_ = Vec2(1.0, 0.0);  // unit, the body's direction of travel
