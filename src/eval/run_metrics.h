@@ -50,6 +50,10 @@ class MetricsAccumulator {
   void Add(const hal::GroundTruth& truth, const VelocityCommand& command, const BodyReference& reference,
            const JointVector& motor_tau_nm, double positive_power_w, double dt_s);
   RunMetrics Finish() const;
+  // The current mode's nominal base height from the next Add() on (DESIGN.md: "fell" is
+  // below half the current mode's nominal): the mode machine's state changes it (on the
+  // casters 0.095 m, standing 0.4 m).
+  void SetNominalHeight(double nominal_height_m) { criteria_.nominal_height_m = nominal_height_m; }
   bool fell() const { return m_.fell; }
   double fall_time_s() const { return m_.fall_time_s; }
 

@@ -23,6 +23,8 @@ class Scorer {
     run_.Add(truth, command, reference, motor_tau_nm, positive_power_w, dt_s);
   }
 
+  // The current mode's nominal base height (MetricsAccumulator::SetNominalHeight).
+  void SetNominalHeight(double nominal_height_m) { run_.SetNominalHeight(nominal_height_m); }
   RunMetrics run() const { return run_.Finish(); }
   EstimationMetrics estimation() const { return estimation_.Finish(); }
   bool fell() const { return run_.fell(); }
