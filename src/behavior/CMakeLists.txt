@@ -1,1 +1,1 @@
-alphred_module(behavior SOURCES behavior.cc support_polygon.cc caster_mode.cc DEPS alphred::control alphred::gait alphred::estimate)
+alphred_module(behavior SOURCES behavior.cc support_polygon.cc foot_reposition.cc mode_machine.cc dynamic_mode.cc mode_factory.cc caster_mode.cc DEPS alphred::control alphred::gait alphred::estimate)
