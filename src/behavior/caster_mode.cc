@@ -66,9 +66,12 @@ CasterMode::CasterMode(const RobotModel& params, const CasterModeConfig& config)
     // circle about the hip-yaw axis there, so hip yaw alone keeps the tibia upright.
     const double side = hip.y() >= 0.0 ? 1.0 : -1.0;
     centre_B_m_[i] = Vec3(hip.x(), hip.y() + side * radial, ground_z_B_m_);
+    // The stroke runs outward of it, away from the neighbour on the same side: the front and
+    // hind feet of a side stroke on one line, and the legs collide (self-collision).
+    stroke_mid_B_m_[i] = centre_B_m_[i] + Vec3((hip.x() >= 0.0 ? 1.0 : -1.0) * config_.stroke_outward_m, 0.0, 0.0);
     for (const double end : {-1.0, 1.0}) {
       Vec3 q;
-      const Vec3 p = centre_B_m_[i] + Vec3(end * config_.stroke_half_length_m, 0.0, config_.lift_height_m);
+      const Vec3 p = stroke_mid_B_m_[i] + Vec3(end * config_.stroke_half_length_m, 0.0, config_.lift_height_m);
       if (kinematics_.InverseKinematics(i, p, &q) != IkStatus::kOk || kinematics_.InverseKinematics(i, centre_B_m_[i], &q) != IkStatus::kOk)
         throw std::invalid_argument("caster stroke of " + params.limbs[i].name + " is out of the leg's reach");
     }
@@ -220,7 +223,7 @@ void CasterMode::Fail(const char* reason, double t_s) {
 }
 
 Vec3 CasterMode::ParkPoint(int limb) const {
-  Vec3 p = centre_B_m_[limb];
+  Vec3 p = stroke_mid_B_m_[limb];
   p.head<2>() += config_.stroke_half_length_m * travel_dir_B_;
   p.z() = ground_z_B_m_ + config_.lift_height_m;
   return p;
@@ -390,7 +393,7 @@ void CasterMode::Roll(const ControlInput& in, double dt_s, bool braking) {
         f.v_B_mps = StanceVelocity(f.p_B_m, v_ref_B_mps_, w_ref_radps_);
         f.p_B_m += f.v_B_mps * dt_s;
         f.p_B_m.z() = ground_z_B_m_ - config_.press_depth_m;
-        const Vec2 rel = (f.p_B_m - centre_B_m_[i]).head<2>();
+        const Vec2 rel = (f.p_B_m - stroke_mid_B_m_[i]).head<2>();
         const double along = rel.dot(travel_dir_B_);
         const double speed = f.v_B_mps.head<2>().norm();
         if (!hold && (along < -L || rel.norm() > L + 0.06)) {

@@ -56,7 +56,8 @@ struct CasterModeConfig {
   double settle_s = 0.3;            // holding after the sit and after the rise
   double tuck_time_s = 0.5;         // feet to their park points / back under omni's stance
   double rise_time_s = 1.5;         // casters -> omni height
-  double stroke_half_length_m = 0.13;   // along the travel, either side of the stroke centre
+  double stroke_half_length_m = 0.12;   // along the travel, either side of the stroke's middle
+  double stroke_outward_m = 0.06;   // the middle, outward (front feet forward) of the tibia-upright point
   double lift_height_m = 0.04;      // park and swing apex above the ground
   double swing_time_s = 0.2;        // lift-off -> park
   double touchdown_time_s = 0.08;   // park -> ground, reaching the ground's speed
@@ -150,7 +151,8 @@ class CasterMode final : public ModeBehavior {
   CasterModeConfig config_;
   double ground_z_B_m_ = 0.0;           // foot centre on the ground, body frame, on the casters
   double caster_height_m_ = 0.0, omni_height_m_ = 0.0;
-  LimbArray3 centre_B_m_{};             // stroke centres (on the ground)
+  LimbArray3 centre_B_m_{};             // where the tibia stands upright (on the ground)
+  LimbArray3 stroke_mid_B_m_{};         // the strokes' middles
   LimbArray3 omni_B_m_{};               // omni's feet
   std::array<LimbPair, 2> pairs_{};     // the diagonals that stroke together
 

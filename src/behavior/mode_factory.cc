@@ -1,5 +1,6 @@
 #include "behavior/mode_factory.h"
 
+#include "behavior/caster_mode.h"
 #include "behavior/dynamic_mode.h"
 #include "control/stand_controller.h"
 #include "core/check.h"
@@ -12,7 +13,7 @@ std::unique_ptr<ModeBehavior> MakeModeBehavior(LocomotionMode mode, const ModeFa
     case LocomotionMode::kOmni: return nullptr;   // the hub
     case LocomotionMode::kDynamic: return std::make_unique<DynamicMode>(model, in.legged("dynamic"));
     // One line per mode helper: case LocomotionMode::kX: return std::make_unique<XMode>(...);
-    case LocomotionMode::kCaster:
+    case LocomotionMode::kCaster: return std::make_unique<CasterMode>(model);
     case LocomotionMode::kTripod:
     case LocomotionMode::kBiped:
     case LocomotionMode::kPronk: return nullptr;

@@ -62,6 +62,31 @@ Simulation::Simulation(const Scenario& scenario)
 
 Simulation::~Simulation() = default;
 
+// The nominal base height of the machine's state now (DESIGN.md: "fell" is below half the
+// current mode's nominal); in a transition the lower of its two ends' (sitting down onto the
+// casters, rising from them).
+double Simulation::NominalHeightNow() const {
+  auto height = [&](MachineState s) {
+    switch (s) {
+      case MachineState::kLying:
+      case MachineState::kCaster: return params_.ModePoseByName("caster").base_height_m;
+      case MachineState::kOmni: return params_.ModePoseByName("omni").base_height_m;
+      case MachineState::kDynamic:
+      case MachineState::kPronk: return params_.ModePoseByName("dynamic").base_height_m;
+      case MachineState::kTripod: return params_.ModePoseByName("tripod").base_height_m;
+      case MachineState::kBiped: return params_.ModePoseByName("biped").base_height_m;
+    }
+    return params_.ModePoseByName("omni").base_height_m;
+  };
+  const ModeMachine& machine = stack_->machine();
+  double h = height(machine.state());
+  if (machine.in_transition() && machine.transitions_size() > 0) {
+    const TransitionRecord& open = machine.transitions()[machine.transitions_size() - 1];
+    h = std::min({h, height(open.from), height(open.to)});
+  }
+  return h;
+}
+
 void Simulation::Tick() { driver_.Tick(this); }
 
 void Simulation::OnEstimated() { scorer_.AddEstimate(stack_->estimator(), *robot_->ground_truth()); }
@@ -69,6 +94,7 @@ void Simulation::OnEstimated() { scorer_.AddEstimate(stack_->estimator(), *robot
 void Simulation::OnLogDue() { log_.Row(*stack_, *robot_); }
 
 void Simulation::OnStepped() {
+  scorer_.SetNominalHeight(NominalHeightNow());
   scorer_.AddTick(*robot_->ground_truth(), stack_->command().velocity, stack_->controller().reference(),
                   robot_->motor_torque_nm(), robot_->positive_power_w(), robot_->tick_s());
 }

@@ -80,6 +80,7 @@ class Simulation final : private TickObserver {
   void OnEstimated() override;
   void OnLogDue() override;
   void OnStepped() override;
+  double NominalHeightNow() const;   // the fall test's, of the mode machine's state
 
   Scenario scenario_;
   const RobotModel params_;   // loaded once; every part below shares it by const reference

@@ -51,5 +51,22 @@ TEST(ModeNoAlloc, AFailedStepAndItsRecoveryAllocateNothing) {
   EXPECT_FALSE(sim.stack().machine().transitions()[0].ok);   // the failure path ran
 }
 
+// The caster mode through the machine: the sit, the roll, the turn, the brake and the rise
+// (scenarios/caster_roll.yaml).
+TEST(ModeNoAlloc, TheWholeCasterRollAllocatesNothingAfterStartUp) {
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/caster_roll.yaml"));
+  for (int k = 0; k < 50; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (!sim.Done()) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  ASSERT_EQ(sim.stack().machine().transitions_size(), 2);
+  EXPECT_TRUE(sim.stack().machine().transitions()[0].ok);
+  EXPECT_TRUE(sim.stack().machine().transitions()[1].ok);
+}
+
 }  // namespace
 }  // namespace alphred

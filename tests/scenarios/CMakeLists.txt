@@ -10,3 +10,5 @@ alphred_test(contact_scenarios_test SOURCES contact_scenarios_test.cc DEPS alphr
 alphred_test(planner_scenarios_test SOURCES planner_scenarios_test.cc DEPS alphred::runtime)
 # Issue 12: the mode tour (scenarios/mode_tour.yaml) in one run.
 alphred_test(mode_tour_test SOURCES mode_tour_test.cc DEPS alphred::runtime)
+# Issue 12 item 3: scenarios/caster_roll.yaml through the mode machine.
+alphred_test(caster_scenario_test SOURCES caster_scenario_test.cc DEPS alphred::runtime)
