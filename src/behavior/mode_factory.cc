@@ -1,5 +1,6 @@
 #include "behavior/mode_factory.h"
 
+#include "behavior/caster_mode.h"
 #include "behavior/dynamic_mode.h"
 #include "behavior/pronk_mode.h"
 #include "behavior/tripod_mode.h"
@@ -16,7 +17,7 @@ std::unique_ptr<ModeBehavior> MakeModeBehavior(LocomotionMode mode, const ModeFa
     // One line per mode helper: case LocomotionMode::kX: return std::make_unique<XMode>(...);
     case LocomotionMode::kTripod: return std::make_unique<TripodMode>(model);
     case LocomotionMode::kPronk: return std::make_unique<PronkMode>(model, in.legged("dynamic"));
-    case LocomotionMode::kCaster:
+    case LocomotionMode::kCaster: return std::make_unique<CasterMode>(model);
     case LocomotionMode::kBiped: return nullptr;
   }
   return nullptr;

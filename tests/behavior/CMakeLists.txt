@@ -16,3 +16,7 @@ target_link_libraries(tripod_robustness PRIVATE alphred::behavior alphred::sim a
 target_compile_definitions(tripod_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(tripod_robustness)
 alphred_test(tripod_scenario_test SOURCES tripod_scenario_test.cc DEPS alphred::runtime)
+# The caster mode on MuJoCo + EKF without the machine (caster_rig.h), and its allocation count.
+alphred_test(caster_mode_test SOURCES caster_mode_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval alphred::runtime)
+# Its own binary: it replaces the global operator new to count allocations.
+alphred_test(caster_mode_alloc_test SOURCES caster_mode_alloc_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval alphred::runtime)
