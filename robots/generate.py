@@ -37,9 +37,25 @@ FEMUR_INERTIA = (0.0003, 0.0036, 0.0036)
 TIBIA_MASS, TIBIA_COM = 0.495, 0.19      # D 4.3.6.3: 0.495 kg (foot included)
 TIBIA_INERTIA = (0.0002, 0.0032, 0.0032)
 HEAVY_TIBIA_MASS = 2.02                  # D 4.3.6.3 heavy-feet variant, inertia scaled with mass
-WING_MASS, WING_LENGTH = 0.025, 0.08     # two wings per foot, D 2 / D 5.1
-WING_SIDE_OFFSET = 0.022               # stowed beside the tibia, clear of the IR ray
+# Wings: two per foot on the feet of BIPED_STANCE_PAIR only (D 5.1; the manipulation pair
+# carries tools instead, D 5). Each is a capsule of the foot's radius on the foot's extra
+# degree of freedom, a hinge at the foot centre about the tibia's z axis: stowed (w = 0) it
+# lies along the tibia above the foot, which stays today's point foot; deployed (w = pi/2)
+# the pair lies along the hip-pitch axis, so the foot becomes a bar of BAR_LENGTH end to end
+# (D 5.1: "the foot acts like a 24.5 cm bar") across the line between the biped feet. With
+# the capsule's radius equal to the foot's and its axis through the foot centre, the bar's
+# lower edge is the sole's height at any rotation about the bar (any body height, any tibia
+# tilt in the leg's plane): flush in the biped pose and wherever the height is adjusted.
+BAR_LENGTH = 0.245                       # D 5.1, end to end, rounded ends included
+WING_MASS = 0.025                        # aluminium wing, each
+WING_REACH = BAR_LENGTH / 2              # foot centre to a wing's tip
+# The capsule starts this far from the foot centre: stowed, the wing then lies along the
+# tibia above the IR sensor's ray (IR_SETBACK above the foot centre, looking along the tibia)
+# and clear of the ground; deployed, the foot sphere fills the bar's middle, and only the
+# bar's ends matter for its line contact on the ground.
+WING_INNER = 0.072
 WING_RANGE = (0.0, 1.5708)               # 0 stowed along the tibia, pi/2 deployed across it
+WING_DEPLOYED = 1.5708
 CASTER_RADIUS, CASTER_RING = 0.025, 0.10  # four passive casters under the belly, D 2.1
 CASTER_COUNT, CASTER_PREFIX = 4, "caster"  # MJCF geoms caster1..caster4
 BODY_RADIUS, BODY_HALF_HEIGHT = 0.16, 0.06
@@ -49,7 +65,10 @@ JOINT_DAMPING = 0.05                     # N m s / rad, bearing and belt losses
 # BEAR module at its 10:1 output (D 2.2; D's Table 2.2 is not in the text): chosen values.
 PEAK_TORQUE, CONT_TORQUE = 32.0, 11.0    # N m
 FULL_TORQUE_SPEED, NO_LOAD_SPEED = 12.0, 28.0  # rad/s: full torque below, zero at no-load
-WING_TORQUE, WING_KP = 2.0, 4.0
+# The wing servo holds the bar against the ground's push (a foot's whole load at a wing tip
+# is ~86 N x 0.1 m): a high-ratio, stiff servo, its rotor reflected through the gear as armature.
+WING_TORQUE, WING_KP = 12.0, 2000.0
+WING_ARMATURE, WING_DAMPING = 0.005, 0.5
 # IR range sensor on the tibia, this far above the foot centre, looking along the tibia
 # through the foot (MuJoCo rangefinders ignore their own body).
 IR_SETBACK = 0.05
@@ -146,23 +165,43 @@ def leg_bodies(i, q, tibia_mass):
     p_fem = add(hip, mat_vec(r_yaw, [L0, 0, 0]))
     p_tib = add(p_fem, mat_vec(r_fem, [L1, 0, 0]))
     p_foot = add(p_tib, mat_vec(r_tib, [L2, 0, 0]))
-    wing_com = add(p_foot, mat_vec(r_tib, [-WING_LENGTH / 2, 0, 0]))  # stowed along the tibia
-    return [
+    wing_com = add(p_foot, mat_vec(r_tib, [wing_com_x(), 0, 0]))  # stowed along the tibia
+    parts = [
         (YAW_LINK_MASS, add(hip, mat_vec(r_yaw, [YAW_LINK_COM, 0, 0])), r_yaw, YAW_LINK_INERTIA),
         (FEMUR_MASS, add(p_fem, mat_vec(r_fem, [FEMUR_COM, 0, 0])), r_fem, FEMUR_INERTIA),
         (tibia_mass, add(p_tib, mat_vec(r_tib, [TIBIA_COM, 0, 0])), r_tib, tib_inertia),
-        (WING_MASS, wing_com, r_tib, wing_inertia()),
-        (WING_MASS, wing_com, r_tib, wing_inertia()),
     ]
+    if has_wings(i):
+        parts += [(WING_MASS, wing_com, r_tib, wing_inertia()), (WING_MASS, wing_com, r_tib, wing_inertia())]
+    return parts
+
+
+def has_wings(i):
+    return LIMB_ROLES[i] in BIPED_STANCE_PAIR
+
+
+def wing_com_x():
+    """A wing's centre of mass in its frame: the middle of its capsule, along -x."""
+    return -(WING_INNER + WING_REACH - FOOT_RADIUS) / 2
 
 
 def wing_inertia():
-    rod = WING_MASS * WING_LENGTH ** 2 / 12
+    """About the wing's CoM: a thin rod over the capsule (segment plus its two caps)."""
+    rod = WING_MASS * (WING_REACH - WING_INNER + FOOT_RADIUS) ** 2 / 12
     return (1e-6, rod, rod)
 
 
+def wing_contact_half_span():
+    """Half the distance between the bar's two extreme ground contacts (the capsule ends)."""
+    return WING_REACH - FOOT_RADIUS
+
+
+def limb_mass(i, tibia_mass):
+    return YAW_LINK_MASS + FEMUR_MASS + tibia_mass + (2 * WING_MASS if has_wings(i) else 0.0)
+
+
 def body_mass():
-    return TOTAL_MASS - 4 * (YAW_LINK_MASS + FEMUR_MASS + TIBIA_MASS + 2 * WING_MASS)
+    return TOTAL_MASS - sum(limb_mass(i, TIBIA_MASS) for i in range(4))
 
 
 def fit_body_inertia():
@@ -214,7 +253,7 @@ def mjcf(name, tibia_mass, body_inertia):
         '    <!-- Robot geoms collide with terrain only; terrain (priority 1) sets the friction. -->',
         '    <geom contype="1" conaffinity="0" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>',
         '    <site group="3"/>',
-        '    <default class="wing"><joint damping="0.01" armature="0.0001" range="%s %s"/></default>' % (f(WING_RANGE[0]), f(WING_RANGE[1])),
+        '    <default class="wing"><joint damping="%s" armature="%s" range="%s %s"/></default>' % (f(WING_DAMPING), f(WING_ARMATURE), f(WING_RANGE[0]), f(WING_RANGE[1])),
         '  </default>',
         '  <worldbody>',
         '    <body name="body" pos="0 0 %s">' % f(NOMINAL_HEIGHT),
@@ -250,11 +289,15 @@ def mjcf(name, tibia_mass, body_inertia):
             '            <site name="%s_ir" pos="%s 0 0" zaxis="1 0 0"/>' % (n, f(L2 - IR_SETBACK)),
         ]
         for wing, sign in (("a", 1), ("b", -1)):
+            if not has_wings(i):
+                break
+            seg = "%s 0 0 %s 0 0" % (f(-WING_INNER), f(-wing_contact_half_span()))
             lines += [
                 '            <body name="%s_wing_%s" pos="%s 0 0">' % (n, wing, f(L2)),
                 '              <joint name="%s_wing_%s" class="wing" type="hinge" axis="0 0 %d"/>' % (n, wing, sign),
-                '              <inertial pos="%s 0 0" mass="%s" diaginertia="%s"/>' % (f(-WING_LENGTH / 2), f(WING_MASS), vec(wing_inertia())),
-                '              <geom name="%s_wing_%s" type="box" pos="%s %s 0" size="%s 0.004 0.012" rgba="0.6 0.6 0.65 1"/>' % (n, wing, f(-WING_LENGTH / 2), f(sign * WING_SIDE_OFFSET), f(WING_LENGTH / 2)),
+                '              <inertial pos="%s 0 0" mass="%s" diaginertia="%s"/>' % (f(wing_com_x()), f(WING_MASS), vec(wing_inertia())),
+                '              <geom name="%s_wing_%s" type="capsule" fromto="%s" size="%s" rgba="0.6 0.6 0.65 1"/>' % (n, wing, seg, f(FOOT_RADIUS)),
+                '              <site name="%s_wing_%s" type="capsule" fromto="%s" size="%s"/>' % (n, wing, seg, f(FOOT_RADIUS * 1.1)),
                 '            </body>',
             ]
         lines += ['          </body>', '        </body>', '      </body>']
@@ -273,7 +316,7 @@ def mjcf(name, tibia_mass, body_inertia):
             '    <motor name="%s_hip_pitch" joint="%s_hip_pitch" ctrlrange="%s"/>' % (n, n, t),
             '    <motor name="%s_knee" tendon="%s_knee_belt" ctrlrange="%s"/>' % (n, n, t),
         ]
-        for wing in ("a", "b"):
+        for wing in ("a", "b") if has_wings(i) else ():
             lines.append('    <position name="%s_wing_%s" joint="%s_wing_%s" kp="%s" ctrlrange="%s %s" forcerange="%s %s"/>'
                          % (n, wing, n, wing, f(WING_KP), f(WING_RANGE[0]), f(WING_RANGE[1]), f(-WING_TORQUE), f(WING_TORQUE)))
     lines += ['  </actuator>', '  <sensor>',
@@ -282,6 +325,8 @@ def mjcf(name, tibia_mass, body_inertia):
     for i in range(4):
         n = "limb%d" % (i + 1)
         lines.append('    <touch name="%s_contact" site="%s_foot"/>' % (n, n))
+        for wing in ("a", "b") if has_wings(i) else ():   # the bar's load reaches the foot switch too
+            lines.append('    <touch name="%s_wing_%s_contact" site="%s_wing_%s"/>' % (n, wing, n, wing))
     for i in range(4):
         n = "limb%d" % (i + 1)
         lines.append('    <rangefinder name="%s_ir" site="%s_ir"/>' % (n, n))
@@ -291,7 +336,7 @@ def mjcf(name, tibia_mass, body_inertia):
 
 def robot_yaml(name, tibia_mass, body_inertia):
     tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
-    total = body_mass() + 4 * (YAW_LINK_MASS + FEMUR_MASS + tibia_mass + 2 * WING_MASS)
+    total = body_mass() + sum(limb_mass(i, tibia_mass) for i in range(4))
     y = [
         "# Generated by robots/generate.py: edit that file, not this one.",
         "# SI units. Frames: B body (x forward, z up, origin on the hip-yaw plane); L_i limb i,",
@@ -353,10 +398,12 @@ def robot_yaml(name, tibia_mass, body_inertia):
         % tuple([", ".join(f(v) for v in w[k]) for k in ("theta", "position", "omega", "velocity")] + [f(w["force"])]),
         "# Optional parts; code asks the model for them.",
         "extras:",
-        "  # Two wings per foot on its extra degree of freedom (D 2, D 5.1); frame at the foot centre.",
-        "  wings: {mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s], length_m: %s, range_rad: [%s, %s], torque_nm: %s}"
-        % (f(WING_MASS), f(-WING_LENGTH / 2), ", ".join(f(v) for v in wing_inertia()), f(WING_LENGTH),
-           f(WING_RANGE[0]), f(WING_RANGE[1]), f(WING_TORQUE)),
+        "  # Two wings per foot of `limbs` on its extra degree of freedom (D 2, D 5.1), each a capsule",
+        "  # of radius_m from inner_m to length_m (its tip) along -x of its frame (at the foot centre);",
+        "  # deployed (deployed_rad) the pair is a bar of 2 length_m, D 5.1's 24.5 cm, flush with the sole.",
+        "  wings: {limbs: [%s], mass_kg: %s, com_m: [%s, 0, 0], inertia_kgm2: [%s], length_m: %s, radius_m: %s, inner_m: %s, range_rad: [%s, %s], deployed_rad: %s, torque_nm: %s}"
+        % (", ".join(BIPED_STANCE_PAIR), f(WING_MASS), f(wing_com_x()), ", ".join(f(v) for v in wing_inertia()), f(WING_REACH),
+           f(FOOT_RADIUS), f(WING_INNER), f(WING_RANGE[0]), f(WING_RANGE[1]), f(WING_DEPLOYED), f(WING_TORQUE)),
         "  casters: {count: %d, radius_m: %s, geom_prefix: %s}   # passive, under the belly, D 2.1"
         % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX),
         "  ir_sensors: {setback_m: %s}   # on each tibia, looking through the foot" % f(IR_SETBACK),

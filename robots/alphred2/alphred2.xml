@@ -7,12 +7,12 @@
     <!-- Robot geoms collide with terrain only; terrain (priority 1) sets the friction. -->
     <geom contype="1" conaffinity="0" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>
     <site group="3"/>
-    <default class="wing"><joint damping="0.01" armature="0.0001" range="0 1.5708"/></default>
+    <default class="wing"><joint damping="0.5" armature="0.005" range="0 1.5708"/></default>
   </default>
   <worldbody>
     <body name="body" pos="0 0 0.4">
       <freejoint name="root"/>
-      <inertial pos="0 0 0" mass="9.77" diaginertia="0.439188522822 0.45750733748 0.211271185787"/>
+      <inertial pos="0 0 0" mass="9.87" diaginertia="0.454880237042 0.483439794836 0.229463453523"/>
       <geom name="body" type="cylinder" size="0.16 0.06" rgba="0.85 0.55 0.15 1"/>
       <site name="imu" pos="0 0 0"/>
       <geom name="caster1" type="sphere" size="0.025" pos="0.1 0 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>
@@ -36,13 +36,15 @@
             <site name="limb1_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb1_wing_a" pos="0.3 0 0">
               <joint name="limb1_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb1_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <inertial pos="-0.08725 0 0" mass="0.025" diaginertia="0.000001 0.000010354688 0.000010354688"/>
+              <geom name="limb1_wing_a" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.02" rgba="0.6 0.6 0.65 1"/>
+              <site name="limb1_wing_a" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.022"/>
             </body>
             <body name="limb1_wing_b" pos="0.3 0 0">
               <joint name="limb1_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb1_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <inertial pos="-0.08725 0 0" mass="0.025" diaginertia="0.000001 0.000010354688 0.000010354688"/>
+              <geom name="limb1_wing_b" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.02" rgba="0.6 0.6 0.65 1"/>
+              <site name="limb1_wing_b" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.022"/>
             </body>
           </body>
         </body>
@@ -62,16 +64,6 @@
             <geom name="limb2_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb2_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
             <site name="limb2_ir" pos="0.25 0 0" zaxis="1 0 0"/>
-            <body name="limb2_wing_a" pos="0.3 0 0">
-              <joint name="limb2_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb2_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
-            </body>
-            <body name="limb2_wing_b" pos="0.3 0 0">
-              <joint name="limb2_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb2_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
-            </body>
           </body>
         </body>
       </body>
@@ -92,13 +84,15 @@
             <site name="limb3_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb3_wing_a" pos="0.3 0 0">
               <joint name="limb3_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb3_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <inertial pos="-0.08725 0 0" mass="0.025" diaginertia="0.000001 0.000010354688 0.000010354688"/>
+              <geom name="limb3_wing_a" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.02" rgba="0.6 0.6 0.65 1"/>
+              <site name="limb3_wing_a" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.022"/>
             </body>
             <body name="limb3_wing_b" pos="0.3 0 0">
               <joint name="limb3_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb3_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
+              <inertial pos="-0.08725 0 0" mass="0.025" diaginertia="0.000001 0.000010354688 0.000010354688"/>
+              <geom name="limb3_wing_b" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.02" rgba="0.6 0.6 0.65 1"/>
+              <site name="limb3_wing_b" type="capsule" fromto="-0.072 0 0 -0.1025 0 0" size="0.022"/>
             </body>
           </body>
         </body>
@@ -118,16 +112,6 @@
             <geom name="limb4_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb4_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
             <site name="limb4_ir" pos="0.25 0 0" zaxis="1 0 0"/>
-            <body name="limb4_wing_a" pos="0.3 0 0">
-              <joint name="limb4_wing_a" class="wing" type="hinge" axis="0 0 1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb4_wing_a" type="box" pos="-0.04 0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
-            </body>
-            <body name="limb4_wing_b" pos="0.3 0 0">
-              <joint name="limb4_wing_b" class="wing" type="hinge" axis="0 0 -1"/>
-              <inertial pos="-0.04 0 0" mass="0.025" diaginertia="0.000001 0.000013333333 0.000013333333"/>
-              <geom name="limb4_wing_b" type="box" pos="-0.04 -0.022 0" size="0.04 0.004 0.012" rgba="0.6 0.6 0.65 1"/>
-            </body>
           </body>
         </body>
       </body>
@@ -144,30 +128,30 @@
     <motor name="limb1_hip_yaw" joint="limb1_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb1_hip_pitch" joint="limb1_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb1_knee" tendon="limb1_knee_belt" ctrlrange="-32 32"/>
-    <position name="limb1_wing_a" joint="limb1_wing_a" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
-    <position name="limb1_wing_b" joint="limb1_wing_b" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
+    <position name="limb1_wing_a" joint="limb1_wing_a" kp="2000" ctrlrange="0 1.5708" forcerange="-12 12"/>
+    <position name="limb1_wing_b" joint="limb1_wing_b" kp="2000" ctrlrange="0 1.5708" forcerange="-12 12"/>
     <motor name="limb2_hip_yaw" joint="limb2_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb2_hip_pitch" joint="limb2_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb2_knee" tendon="limb2_knee_belt" ctrlrange="-32 32"/>
-    <position name="limb2_wing_a" joint="limb2_wing_a" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
-    <position name="limb2_wing_b" joint="limb2_wing_b" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
     <motor name="limb3_hip_yaw" joint="limb3_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb3_hip_pitch" joint="limb3_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb3_knee" tendon="limb3_knee_belt" ctrlrange="-32 32"/>
-    <position name="limb3_wing_a" joint="limb3_wing_a" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
-    <position name="limb3_wing_b" joint="limb3_wing_b" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
+    <position name="limb3_wing_a" joint="limb3_wing_a" kp="2000" ctrlrange="0 1.5708" forcerange="-12 12"/>
+    <position name="limb3_wing_b" joint="limb3_wing_b" kp="2000" ctrlrange="0 1.5708" forcerange="-12 12"/>
     <motor name="limb4_hip_yaw" joint="limb4_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb4_hip_pitch" joint="limb4_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb4_knee" tendon="limb4_knee_belt" ctrlrange="-32 32"/>
-    <position name="limb4_wing_a" joint="limb4_wing_a" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
-    <position name="limb4_wing_b" joint="limb4_wing_b" kp="4" ctrlrange="0 1.5708" forcerange="-2 2"/>
   </actuator>
   <sensor>
     <accelerometer name="imu_acc" site="imu"/>
     <gyro name="imu_gyro" site="imu"/>
     <touch name="limb1_contact" site="limb1_foot"/>
+    <touch name="limb1_wing_a_contact" site="limb1_wing_a"/>
+    <touch name="limb1_wing_b_contact" site="limb1_wing_b"/>
     <touch name="limb2_contact" site="limb2_foot"/>
     <touch name="limb3_contact" site="limb3_foot"/>
+    <touch name="limb3_wing_a_contact" site="limb3_wing_a"/>
+    <touch name="limb3_wing_b_contact" site="limb3_wing_b"/>
     <touch name="limb4_contact" site="limb4_foot"/>
     <rangefinder name="limb1_ir" site="limb1_ir"/>
     <rangefinder name="limb2_ir" site="limb2_ir"/>

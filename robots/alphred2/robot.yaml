@@ -5,7 +5,7 @@ name: alphred2
 mjcf: alphred2.xml
 total_mass_kg: 17.55        # D Table 4.1
 nominal_inertia_kgm2: [0.85, 1.3, 1.13]   # D (4.63), dynamic pose, about the CoM
-body_yaw_inertia_kgm2: 0.211271185787   # body alone; D 4.3.5 averages it with I_zz
+body_yaw_inertia_kgm2: 0.229463453523   # body alone; D 4.3.5 averages it with I_zz
 physics_dt_s: 0.001
 leg_kinematics: hip_yaw_pitch_knee   # hip yaw, hip pitch, knee pitch (src/model/leg_kinematics.h)
 transmission: belt_knee   # knee module turns q_hip_pitch + q_knee through a belt, D 2
@@ -85,7 +85,9 @@ modes:
 mpc_weights: {theta: [1, 1, 1], position: [3, 3, 50], omega: [0, 0, 0], velocity: [0.27, 0.27, 0], force: 0.000001}
 # Optional parts; code asks the model for them.
 extras:
-  # Two wings per foot on its extra degree of freedom (D 2, D 5.1); frame at the foot centre.
-  wings: {mass_kg: 0.025, com_m: [-0.04, 0, 0], inertia_kgm2: [0.000001, 0.000013333333, 0.000013333333], length_m: 0.08, range_rad: [0, 1.5708], torque_nm: 2}
+  # Two wings per foot of `limbs` on its extra degree of freedom (D 2, D 5.1), each a capsule
+  # of radius_m from inner_m to length_m (its tip) along -x of its frame (at the foot centre);
+  # deployed (deployed_rad) the pair is a bar of 2 length_m, D 5.1's 24.5 cm, flush with the sole.
+  wings: {limbs: [front_left, hind_right], mass_kg: 0.025, com_m: [-0.08725, 0, 0], inertia_kgm2: [0.000001, 0.000010354688, 0.000010354688], length_m: 0.1225, radius_m: 0.02, inner_m: 0.072, range_rad: [0, 1.5708], deployed_rad: 1.5708, torque_nm: 12}
   casters: {count: 4, radius_m: 0.025, geom_prefix: caster}   # passive, under the belly, D 2.1
   ir_sensors: {setback_m: 0.05}   # on each tibia, looking through the foot

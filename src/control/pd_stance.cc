@@ -108,7 +108,7 @@ void PdStance::Compute(const LocomotionState& s, std::array<Vec3, kNumLimbs>* ta
     leg.v_ref_B_mps = -(v_d + w_d.cross(leg.x_ref_B_m));
     leg.v_ref_B_mps.z() = pd.z();
 
-    const Vec3 m_diag = dynamics_.SwingScaling(q).diagonal();
+    const Vec3 m_diag = dynamics_.SwingScaling(i, q).diagonal();
     const Vec2 f_xy = config_.kp_xy.cwiseProduct(m_diag.head<2>()).cwiseProduct((leg.x_ref_B_m - p).head<2>()) +
                       config_.kd_xy_nspm.cwiseProduct((leg.v_ref_B_mps - pd).head<2>());
     Vec2 f_yaw = sum_r2 > 1e-6 ? Vec2(-yaw_moment_nm / sum_r2 * Vec2(-p.y(), p.x())) : Vec2::Zero();

@@ -21,7 +21,7 @@ SwingTorque SwingController::Compute(int limb, const Vec3& q, const Vec3& qd, co
   const Vec3 x = kin.FootPosition(limb, q);
   const Mat3 J = kin.Jacobian(limb, q);
   const Vec3 xd = J * qd;
-  const Vec3 m_diag = dynamics_.SwingScaling(q, wing_angle_rad).diagonal();
+  const Vec3 m_diag = dynamics_.SwingScaling(limb, q, wing_angle_rad).diagonal();
   SwingTorque out;
   out.f_B_n = gains.kp.cwiseProduct(m_diag).cwiseProduct(ref.p_m - x) +
               gains.kd_nspm.cwiseProduct(ref.v_mps - xd);

@@ -34,10 +34,14 @@ LegDynamics::LegDynamics(const RobotModel& params)
   femur_ = make(params.femur);
   tibia_ = make(params.tibia);
   // Without wings the tibia composite is the tibia alone (a massless wing adds nothing).
-  if (params.wings() != nullptr) wing_ = make(params.wings()->link);
+  if (params.wings() != nullptr) {
+    wing_ = make(params.wings()->link);
+    winged_ = params.wings()->on_limb;
+  }
 }
 
-LegDynamics::Link LegDynamics::TibiaComposite(double wing_angle_rad) const {
+LegDynamics::Link LegDynamics::TibiaComposite(bool with_wings, double wing_angle_rad) const {
+  if (!with_wings) return tibia_;
   // Wing frames sit at the foot centre (l2, 0, 0) of the tibia, turned about its z axis.
   const Vec3 p_foot(l2_, 0.0, 0.0);
   const Mat3 R_a = Rz(wing_angle_rad), R_b = Rz(-wing_angle_rad);
@@ -107,11 +111,23 @@ Vec3 LegDynamics::Rnea(const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec
 Vec3 LegDynamics::InverseDynamics(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd,
                                   const Vec3& g_B, double wing_angle_rad) const {
   const Vec3 g_L = kin_.R_BL(limb).transpose() * g_B;
-  return Rnea(q, qd, qdd, -g_L, TibiaComposite(wing_angle_rad));
+  return Rnea(q, qd, qdd, -g_L, TibiaComposite(Winged(limb), wing_angle_rad));
+}
+
+Mat3 LegDynamics::MassMatrix(int limb, const Vec3& q, double wing_angle_rad) const {
+  const Link tibia = TibiaComposite(Winged(limb), wing_angle_rad);
+  Mat3 H;
+  for (int j = 0; j < 3; ++j)
+    H.col(j) = Rnea(q, Vec3::Zero(), Vec3::Unit(j), Vec3::Zero(), tibia);
+  return H;
+}
+
+Vec3 LegDynamics::CoriolisTimesQd(int limb, const Vec3& q, const Vec3& qd, double wing_angle_rad) const {
+  return Rnea(q, qd, Vec3::Zero(), Vec3::Zero(), TibiaComposite(Winged(limb), wing_angle_rad));
 }
 
 Mat3 LegDynamics::MassMatrix(const Vec3& q, double wing_angle_rad) const {
-  const Link tibia = TibiaComposite(wing_angle_rad);
+  const Link tibia = TibiaComposite(true, wing_angle_rad);
   Mat3 H;
   for (int j = 0; j < 3; ++j)
     H.col(j) = Rnea(q, Vec3::Zero(), Vec3::Unit(j), Vec3::Zero(), tibia);
@@ -119,7 +135,7 @@ Mat3 LegDynamics::MassMatrix(const Vec3& q, double wing_angle_rad) const {
 }
 
 Vec3 LegDynamics::CoriolisTimesQd(const Vec3& q, const Vec3& qd, double wing_angle_rad) const {
-  return Rnea(q, qd, Vec3::Zero(), Vec3::Zero(), TibiaComposite(wing_angle_rad));
+  return Rnea(q, qd, Vec3::Zero(), Vec3::Zero(), TibiaComposite(true, wing_angle_rad));
 }
 
 Vec3 LegDynamics::Gravity(int limb, const Vec3& q, const Vec3& g_B, double wing_angle_rad) const {
@@ -129,8 +145,8 @@ Vec3 LegDynamics::Gravity(int limb, const Vec3& q, const Vec3& g_B, double wing_
 LegDynamicsTerms LegDynamics::Terms(int limb, const Vec3& q, const Vec3& qd, const Vec3& g_B,
                                     double wing_angle_rad) const {
   LegDynamicsTerms t;
-  t.H = MassMatrix(q, wing_angle_rad);
-  t.Cqd = CoriolisTimesQd(q, qd, wing_angle_rad);
+  t.H = MassMatrix(limb, q, wing_angle_rad);
+  t.Cqd = CoriolisTimesQd(limb, q, qd, wing_angle_rad);
   t.G = Gravity(limb, q, g_B, wing_angle_rad);
   return t;
 }
@@ -149,6 +165,10 @@ FeedForwardStatus LegDynamics::FeedForwardTorque(int limb, const Vec3& q, const 
   const Vec3 qdd_ref = J.partialPivLu().solve(xdd_ref_B - kin_.JacobianDot(limb, q, qd) * qd);
   *tau_ff = t.H * qdd_ref + t.Cqd + t.G;
   return FeedForwardStatus::kOk;
+}
+
+Mat3 LegDynamics::SwingScaling(int limb, const Vec3& q, double wing_angle_rad) const {
+  return MassMatrix(limb, q, wing_angle_rad).diagonal().asDiagonal();
 }
 
 Mat3 LegDynamics::SwingScaling(const Vec3& q, double wing_angle_rad) const {

@@ -1,8 +1,9 @@
 // Fixed-base rigid-body dynamics of one ALPHRED-2 limb, D (4.6):
 //   tau = H(q) qdd + C(q, qd) qd + G(q),
 // our own recursive Newton-Euler pass over the limb's links (not MuJoCo's): yaw link, femur,
-// and the tibia with its two wings rigidly attached at the wing angle w (0 = stowed along the
-// tibia; wing a turned by +w about the tibia's z, wing b by -w, as in the MJCF). The hip is
+// and the tibia with its two wings (on the limbs that carry them, Wings::On) rigidly attached
+// at the wing angle w (0 = stowed along the tibia; wing a turned by +w about the tibia's z,
+// wing b by -w, as in the MJCF). The hip is
 // taken as fixed in the body B, which is exact for a body at rest (zero base velocity and
 // acceleration) and is the swing-leg model of D 4.1.2.
 //
@@ -51,9 +52,12 @@ class LegDynamics {
   // Inverse dynamics by recursive Newton-Euler: H qdd + C qd + G (armature included).
   Vec3 InverseDynamics(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& g_B,
                        double wing_angle_rad = 0.0) const;
-  // H(q): column j is InverseDynamics with qdd = e_j, qd = 0, no gravity.
-  Mat3 MassMatrix(const Vec3& q, double wing_angle_rad = 0.0) const;
+  // H(q) of limb `limb`: column j is InverseDynamics with qdd = e_j, qd = 0, no gravity.
+  Mat3 MassMatrix(int limb, const Vec3& q, double wing_angle_rad = 0.0) const;
   // C(q, qd) qd: InverseDynamics with qdd = 0 and no gravity.
+  Vec3 CoriolisTimesQd(int limb, const Vec3& q, const Vec3& qd, double wing_angle_rad = 0.0) const;
+  // The same for a limb carrying wings (the biped stance pair's), whichever limb it is.
+  Mat3 MassMatrix(const Vec3& q, double wing_angle_rad = 0.0) const;
   Vec3 CoriolisTimesQd(const Vec3& q, const Vec3& qd, double wing_angle_rad = 0.0) const;
   // G(q) for gravity g_B in the body frame.
   Vec3 Gravity(int limb, const Vec3& q, const Vec3& g_B, double wing_angle_rad = 0.0) const;
@@ -66,7 +70,8 @@ class LegDynamics {
                                       const Vec3& g_B, Vec3* tau_ff, double wing_angle_rad = 0.0) const;
 
   // D (4.5) M: diag(H(q)), scales the swing stiffness K_p so it is the same in every pose.
-  Mat3 SwingScaling(const Vec3& q, double wing_angle_rad = 0.0) const;
+  Mat3 SwingScaling(int limb, const Vec3& q, double wing_angle_rad = 0.0) const;
+  Mat3 SwingScaling(const Vec3& q, double wing_angle_rad = 0.0) const;   // a winged limb's
 
   const LegKinematics& kinematics() const { return kin_; }
 
@@ -76,8 +81,9 @@ class LegDynamics {
     Vec3 com = Vec3::Zero();     // in the link frame
     Mat3 I_com = Mat3::Zero();   // about the CoM, link-frame axes
   };
-  // The tibia, foot and both wings as one rigid body in the tibia frame.
-  Link TibiaComposite(double wing_angle_rad) const;
+  // The tibia, foot and both wings (with_wings) as one rigid body in the tibia frame.
+  Link TibiaComposite(bool with_wings, double wing_angle_rad) const;
+  bool Winged(int limb) const { return winged_[limb]; }
   // RNEA in limb-frame coordinates; a_base_L = -g_L models gravity (the usual trick).
   Vec3 Rnea(const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& a_base_L,
             const Link& tibia) const;
@@ -86,6 +92,7 @@ class LegDynamics {
   double l0_, l1_, l2_;
   double armature_;
   Link yaw_, femur_, tibia_, wing_;
+  std::array<bool, kNumLimbs> winged_{};
 };
 
 }  // namespace alphred

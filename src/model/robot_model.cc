@@ -256,8 +256,20 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
       Wings wings;
       wings.link = ReadLink(*w);
       wings.length_m = Positive(*w, "length_m");
+      wings.radius_m = Positive(*w, "radius_m");
+      wings.inner_m = Positive(*w, "inner_m");
+      if (!(wings.inner_m < wings.length_m - wings.radius_m))
+        w->Fail("inner_m", "must be below length_m - radius_m (the capsule's far end)");
       wings.range = ReadRange(*w, "range_rad");
+      wings.deployed_rad = w->RequiredDouble("deployed_rad");
+      if (!wings.range.Contains(wings.deployed_rad)) w->Fail("deployed_rad", "outside range_rad");
       wings.torque_nm = Positive(*w, "torque_nm");
+      // The biped stance stands on them (D 5.1); the manipulation pair carries tools (D 5).
+      const LimbPair on = ReadPair(*w, "limbs", p.roles);
+      const LimbPair& stance = p.roles.biped_stance;
+      if (!((on[0] == stance[0] && on[1] == stance[1]) || (on[0] == stance[1] && on[1] == stance[0])))
+        w->Fail("limbs", "must be limb_pairs.biped_stance, the feet the biped mode stands on");
+      for (int k : on) wings.on_limb[k] = true;
       w->Finish();
       p.wings_ = wings;
     }
@@ -281,9 +293,9 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
   }
   root.Finish();
 
-  double limb_mass = p.yaw_link.mass_kg + p.femur.mass_kg + p.tibia.mass_kg;
-  if (p.wings_) limb_mass += 2.0 * p.wings_->link.mass_kg;
-  p.body_mass_kg = p.total_mass_kg - kNumLimbs * limb_mass;
+  p.body_mass_kg = p.total_mass_kg - kNumLimbs * (p.yaw_link.mass_kg + p.femur.mass_kg + p.tibia.mass_kg);
+  for (int i = 0; i < kNumLimbs; ++i)
+    if (p.wings_ && p.wings_->On(i)) p.body_mass_kg -= 2.0 * p.wings_->link.mass_kg;
   if (!(p.body_mass_kg > 0.0))
     throw ConfigError(file, "total_mass_kg", "smaller than the four limbs' mass");
   switch (kind) {

@@ -118,13 +118,27 @@ const char* ToString(Transmission t);   // "belt_knee", "direct"
 // ---------------------------------------------------------------- optional extras
 // Code asks the model for them (RobotModel::wings() etc.): nullptr when the robot has none.
 
-// Two wings per foot on the foot's extra degree of freedom (D 2, biped stance D 5.1): wing a
-// turned by +w about the tibia's z, wing b by -w, 0 stowed along the tibia.
+// Two wings per foot on the foot's extra degree of freedom of the biped stance pair (D 2,
+// D 5.1; the manipulation pair carries tools instead, D 5): wing a turned by +w about the
+// tibia's z, wing b by -w, 0 stowed along the tibia. Each wing is a capsule of radius_m whose
+// axis runs from inner_m to length_m - radius_m along -x of its frame (at the foot centre).
+// Deployed (w = deployed_rad) the two lie along the hip-pitch axis, so the foot acts as a bar
+// of 2 length_m end to end (D 5.1: 24.5 cm) whose line contact ends are ContactHalfSpan()
+// either side of the foot centre, radius_m below it: with radius_m the foot's radius, the
+// bar's lower edge is the sole's height at any rotation about the bar.
 struct Wings {
   LinkInertia link;            // each wing; frame at the foot centre
-  double length_m = 0.0;
+  std::array<bool, kNumLimbs> on_limb{};   // robot.yaml `limbs` (roles)
+  double length_m = 0.0;       // foot centre to a wing's tip
+  double radius_m = 0.0;       // of the capsule
+  double inner_m = 0.0;        // foot centre to where the capsule starts
   JointRange range;            // of w, radians
+  double deployed_rad = 0.0;   // w with the wings down (a bar across the leg's plane)
   double torque_nm = 0.0;      // position servo's force limit
+
+  bool On(int limb) const { return on_limb[limb]; }
+  // Half the distance between the bar's two extreme ground contacts, metres.
+  double ContactHalfSpan() const { return length_m - radius_m; }
 };
 
 // Passive caster wheels under the belly (D 2.1): MJCF geoms named `<geom_prefix>1..count`.

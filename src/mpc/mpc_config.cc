@@ -30,9 +30,12 @@ MpcConfig MakeMpcConfig(const RobotModel& params) {
   config.body_yaw_inertia_kgm2 = params.body_yaw_inertia_kgm2;
   config.reduce_yaw_inertia = true;
   // What a swing foot drags along: the tibia (foot included) and its wings fully, the femur
-  // about half (it pivots at the hip).
+  // about half (it pivots at the hip). One figure for all feet: the wings' mass is averaged
+  // over the limbs (only the biped stance pair carries wings).
   double swing_mass_kg = params.tibia.mass_kg;
-  if (params.wings() != nullptr) swing_mass_kg += 2.0 * params.wings()->link.mass_kg;
+  if (const Wings* w = params.wings())
+    for (int i = 0; i < kNumLimbs; ++i)
+      if (w->On(i)) swing_mass_kg += 2.0 * w->link.mass_kg / kNumLimbs;
   config.swing_point_mass_kg = swing_mass_kg + 0.5 * params.femur.mass_kg;
   config.weights = params.mpc_weights;
   return config;

@@ -51,11 +51,14 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
       dof_adr_[3 * i + j] = m->jnt_dofadr[jid];
       actuator_id_[3 * i + j] = IdOrThrow(m, mjOBJ_ACTUATOR, name);
     }
-    if (params.wings() != nullptr) {
+    if (params.wings() != nullptr && params.wings()->On(i)) {
       const char* wings[2] = {"_wing_a", "_wing_b"};
       for (int w = 0; w < 2; ++w) {
         wing_qpos_adr_[i][w] = m->jnt_qposadr[IdOrThrow(m, mjOBJ_JOINT, limb + wings[w])];
         wing_actuator_[i][w] = IdOrThrow(m, mjOBJ_ACTUATOR, limb + wings[w]);
+        wing_geom_[i][w] = IdOrThrow(m, mjOBJ_GEOM, limb + wings[w]);
+        // The bar's load closes the foot switch as the sphere's does.
+        wing_touch_adr_[i][w] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + wings[w] + "_contact")];
       }
     }
     foot_site_[i] = IdOrThrow(m, mjOBJ_SITE, limb + "_foot");
@@ -138,7 +141,7 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   if (!config.start_lying && config.settle) Settle(pose, kin);
   // Seed the contact-switch history with the initial contact state.
   for (int i = 0; i < kNumLimbs; ++i) {
-    switches_[i].Reset(d->sensordata[touch_adr_[i]] > sensor_config_.contact_threshold_n);
+    switches_[i].Reset(FootTouchN(i) > sensor_config_.contact_threshold_n);
   }
   ReadSensors();
   ReadGroundTruth();
@@ -267,7 +270,7 @@ void MujocoRobot::ComputeActuation() {
     motor_tau_.segment<3>(3 * i) = tau_m;
     applied_tau_.segment<3>(3 * i) = tau_joint;
     for (int j = 0; j < kJointsPerLimb; ++j) positive_power_w_ += std::max(tau_joint[j] * qd[j], 0.0);
-    if (const Wings* wings = params_.wings()) {
+    if (const Wings* wings = params_.wings(); wings != nullptr && wings->On(i)) {
       for (int w = 0; w < 2; ++w) d->ctrl[wing_actuator_[i][w]] = wings->range.Clamp(command_.wing_des_rad[i]);
     }
   }
@@ -367,11 +370,19 @@ void MujocoRobot::ReadSensors() {
   sensors_.tau_nm = applied_tau_;
   // Foot switches with activation force and delay; IR ranges.
   for (int i = 0; i < kNumLimbs; ++i) {
-    sensors_.contact[i] = switches_[i].Step(d->sensordata[touch_adr_[i]] > c.contact_threshold_n);
+    sensors_.contact[i] = switches_[i].Step(FootTouchN(i) > c.contact_threshold_n);
     // Without the extra on the model its reading stays at the HAL's "not fitted" value.
     sensors_.ir_range_m[i] = params_.ir_sensors() != nullptr ? d->sensordata[range_adr_[i]] : -1.0;
-    sensors_.wing_rad[i] = params_.wings() != nullptr ? d->qpos[wing_qpos_adr_[i][0]] : 0.0;
+    sensors_.wing_rad[i] = wing_qpos_adr_[i][0] >= 0 ? d->qpos[wing_qpos_adr_[i][0]] : 0.0;
   }
+}
+
+double MujocoRobot::FootTouchN(int limb) const {
+  const mjData* d = d_.get();
+  double f = d->sensordata[touch_adr_[limb]];
+  for (int w = 0; w < 2; ++w)
+    if (wing_touch_adr_[limb][w] >= 0) f += d->sensordata[wing_touch_adr_[limb][w]];
+  return f;
 }
 
 void MujocoRobot::ReadGroundTruth() {
@@ -399,7 +410,7 @@ void MujocoRobot::ReadGroundTruth() {
     if (geom_is_body_[robot_geom]) truth_.body_contact = true;
     if (geom_is_caster_[robot_geom]) truth_.caster_contact = true;
     for (int i = 0; i < kNumLimbs; ++i) {
-      if (robot_geom != foot_geom_[i]) continue;
+      if (robot_geom != foot_geom_[i] && robot_geom != wing_geom_[i][0] && robot_geom != wing_geom_[i][1]) continue;
       mjtNum f_c[6];
       mj_contactForce(m, d, c, f_c);
       // The normal (frame row 0) points from geom1 to geom2; the force acts on geom2.

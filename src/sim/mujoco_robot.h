@@ -120,7 +120,12 @@ class MujocoRobot final : public hal::RobotInterface {
   int body_id_ = -1;
   std::array<int, kNumJoints> qpos_adr_{}, dof_adr_{};
   std::array<int, kNumJoints> actuator_id_{};
-  std::array<std::array<int, 2>, kNumLimbs> wing_qpos_adr_{}, wing_actuator_{};
+  // -1 on a limb without wings.
+  std::array<std::array<int, 2>, kNumLimbs> wing_qpos_adr_{{{-1, -1}, {-1, -1}, {-1, -1}, {-1, -1}}};
+  std::array<std::array<int, 2>, kNumLimbs> wing_actuator_ = wing_qpos_adr_, wing_geom_ = wing_qpos_adr_,
+                                             wing_touch_adr_ = wing_qpos_adr_;
+  // The foot switch's force: the foot sphere's touch sensor, plus its wings' where it has them.
+  double FootTouchN(int limb) const;
   std::array<int, kNumLimbs> foot_site_{}, foot_geom_{}, touch_adr_{}, range_adr_{};
   int accel_adr_ = -1, gyro_adr_ = -1;
   std::vector<char> geom_is_body_, geom_is_caster_, geom_is_terrain_;

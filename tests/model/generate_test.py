@@ -67,9 +67,115 @@ class Written(unittest.TestCase):
         self.assertEqual(int(m.group(1)), len(casters))
         self.assertEqual({float(c) for c in casters}, {float(m.group(2))})
         self.assertEqual(m.group(3), generate.CASTER_PREFIX)
-        self.assertEqual(len(re.findall(r'<joint name="limb\d_wing_[ab]"', xml)), 8)
+        self.assertEqual(len(re.findall(r'<joint name="limb\d_wing_[ab]"', xml)), 4)
         self.assertEqual(len(re.findall(r'<rangefinder name="limb\d_ir"', xml)), 4)
-        self.assertIn("wings: {mass_kg: 0.025,", y)
+        self.assertIn("wings: {limbs: [front_left, hind_right], mass_kg: 0.025,", y)
+
+
+def mat_vec(a, v):
+    return [sum(a[i][k] * v[k] for k in range(3)) for i in range(3)]
+
+
+class Wings(unittest.TestCase):
+    """The wings' geometry, read back from the MJCF text and placed by the generator's own
+    forward kinematics in the biped pose (not from the constants that wrote it)."""
+
+    def setUp(self):
+        self.xml = generate.outputs()[os.path.join(generate.HERE, "alphred2", "alphred2.xml")]
+        self.by_role = {r: i for i, r in enumerate(generate.LIMB_ROLES)}
+
+    def capsule(self, limb, wing):
+        m = re.search(r'<geom name="limb%d_wing_%s" type="capsule" fromto="([^"]+)" size="([^"]+)"' % (limb + 1, wing), self.xml)
+        self.assertIsNotNone(m)
+        v = [float(x) for x in m.group(1).split()]
+        return v[:3], v[3:], float(m.group(2))
+
+    def axis(self, limb, wing):
+        m = re.search(r'<joint name="limb%d_wing_%s" class="wing" type="hinge" axis="([^"]+)"' % (limb + 1, wing), self.xml)
+        return [float(x) for x in m.group(1).split()]
+
+    def tibia_frame(self, i, mode):
+        q = generate.nominal_joints(mode)[i]
+        hip, r_limb = generate.limb_frame(i)
+        r_yaw = generate.mat_mul(r_limb, generate.rot_z(q[0]))
+        r_fem = generate.mat_mul(r_yaw, generate.rot_y(q[1]))
+        r_tib = generate.mat_mul(r_fem, generate.rot_y(q[2]))
+        p_fem = generate.add(hip, mat_vec(r_yaw, [generate.L0, 0, 0]))
+        p_tib = generate.add(p_fem, mat_vec(r_fem, [generate.L1, 0, 0]))
+        foot = generate.add(p_tib, mat_vec(r_tib, [generate.L2, 0, 0]))
+        return foot, r_tib
+
+    def segment_world(self, i, wing, w, mode="biped"):
+        """The capsule's axis end points and radius in B, wing joint at angle w."""
+        foot, r_tib = self.tibia_frame(i, mode)
+        a, b, r = self.capsule(i, wing)
+        ax = self.axis(i, wing)
+        rot = generate.rot_z(w * ax[2])   # the hinge axis is +-z of the tibia
+        pa = generate.add(foot, mat_vec(r_tib, mat_vec(rot, a)))
+        pb = generate.add(foot, mat_vec(r_tib, mat_vec(rot, b)))
+        return pa, pb, r
+
+    def test_only_the_biped_stance_pair_has_wings(self):
+        for role, i in self.by_role.items():
+            has = '<joint name="limb%d_wing_a"' % (i + 1) in self.xml
+            self.assertEqual(has, role in generate.BIPED_STANCE_PAIR, role)
+
+    def test_deployed_bar_is_24_5_cm_flush_with_the_sole_and_across_the_feet_line(self):
+        sole = -generate.NOMINAL_HEIGHT   # B's z of the ground in the biped pose
+        feet = [generate.MODES["biped"][self.by_role[r]] for r in generate.BIPED_STANCE_PAIR]
+        line = [feet[1][k] - feet[0][k] for k in range(2)]
+        for role in generate.BIPED_STANCE_PAIR:
+            i = self.by_role[role]
+            ends = []
+            for wing in ("a", "b"):
+                pa, pb, r = self.segment_world(i, wing, generate.WING_DEPLOYED)
+                # Lower edge of the capsule: its axis is horizontal, so both ends sit r above the sole.
+                self.assertAlmostEqual(pa[2] - r, sole, delta=1e-4)
+                self.assertAlmostEqual(pb[2] - r, sole, delta=1e-4)
+                ends.append(pb)
+                # Across the line between the feet: perpendicular to it.
+                d = [pb[k] - pa[k] for k in range(2)]
+                self.assertAlmostEqual((d[0] * line[0] + d[1] * line[1]) / math.hypot(*d) / math.hypot(*line), 0.0, delta=1e-4)
+            # The two wings point opposite ways: tip to tip (rounded ends included) 24.5 cm, D 5.1.
+            tip_to_tip = math.dist(ends[0], ends[1]) + 2 * r
+            self.assertAlmostEqual(tip_to_tip, 0.245, delta=1e-4)
+
+    def test_bar_stays_flush_at_other_body_heights(self):
+        # The capsule's axis passes through the foot centre along the pitch axis: a tibia tilt
+        # (another body height) turns it about itself.
+        for height in (0.30, 0.50):
+            p = generate.MODES["biped"]
+            i = self.by_role[generate.BIPED_STANCE_PAIR[0]]
+            hip, r = generate.limb_frame(i)
+            target = [p[i][0], p[i][1], -(height - generate.FOOT_RADIUS)]
+            q = generate.leg_ik(mat_vec(generate.transpose(r), [target[k] - hip[k] for k in range(3)]))
+            r_yaw = generate.mat_mul(r, generate.rot_z(q[0]))
+            r_tib = generate.mat_mul(generate.mat_mul(r_yaw, generate.rot_y(q[1])), generate.rot_y(q[2]))
+            for wing in ("a", "b"):
+                a, b, rad = self.capsule(i, wing)
+                ax = self.axis(i, wing)
+                rot = generate.rot_z(generate.WING_DEPLOYED * ax[2])
+                for pt in (a, b):
+                    z = target[2] + mat_vec(r_tib, mat_vec(rot, pt))[2] - rad
+                    self.assertAlmostEqual(z, -height, delta=1e-4)
+
+    def test_stowed_wings_stay_above_the_sole_and_clear_of_the_ir_ray(self):
+        for role in generate.BIPED_STANCE_PAIR:
+            i = self.by_role[role]
+            for mode in ("omni", "dynamic", "biped"):
+                sole = -generate.MODE_HEIGHT[mode]
+                for wing in ("a", "b"):
+                    pa, pb, r = self.segment_world(i, wing, 0.0, mode)
+                    self.assertGreater(min(pa[2], pb[2]) - r, sole + 0.005, (role, mode))
+            a, b, r = self.capsule(i, "a")
+            # Along the tibia from the IR site (IR_SETBACK above the foot centre) down: no wing.
+            self.assertGreater(-max(a[0], b[0]) - r, generate.IR_SETBACK)
+
+    def test_total_mass_is_d_table_4_1(self):
+        y = generate.outputs()[os.path.join(generate.HERE, "alphred2", "robot.yaml")]
+        self.assertIn("total_mass_kg: 17.55 ", y)
+        masses = [float(v) for v in re.findall(r'<inertial pos="[^"]+" mass="([^"]+)"', self.xml)]
+        self.assertAlmostEqual(sum(masses), 17.55, delta=1e-9)
 
 
 if __name__ == "__main__":
