@@ -205,7 +205,9 @@ def body_mass():
 
 
 def fit_body_inertia():
-    """Body inertia about its origin (its CoM) so the whole robot matches D (4.63)."""
+    """Body inertia about its origin (its CoM) so the whole robot matches D (4.63): a full
+    matrix, since wings on one diagonal pair only (BIPED_STANCE_PAIR) give the legs a product
+    of inertia I_xy that the body cancels. Returned as (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)."""
     q = nominal_joints("dynamic")
     parts = [(body_mass(), [0.0, 0.0, 0.0], diag([1, 1, 1]), (0.0, 0.0, 0.0))]
     for i in range(4):
@@ -220,12 +222,16 @@ def fit_body_inertia():
         for a in range(3):
             for b in range(3):
                 legs[a][b] += rot[a][b] + mass * ((rr if a == b else 0.0) - rel[a] * rel[b])
-    body = [NOMINAL_INERTIA[k] - legs[k][k] for k in range(3)]
+    body = [[(NOMINAL_INERTIA[a] if a == b else 0.0) - legs[a][b] for b in range(3)] for a in range(3)]
     for k in range(3):
-        others = body[(k + 1) % 3] + body[(k + 2) % 3]
-        if body[k] <= 0 or body[k] > others:
+        others = body[(k + 1) % 3][(k + 1) % 3] + body[(k + 2) % 3][(k + 2) % 3]
+        if body[k][k] <= 0 or body[k][k] > others:
             raise ValueError("no physical body inertia fits D (4.63): %s" % body)
-    return body
+    det = (body[0][0] * (body[1][1] * body[2][2] - body[1][2] ** 2) - body[0][1] * (body[0][1] * body[2][2] - body[1][2] * body[0][2])
+           + body[0][2] * (body[0][1] * body[1][2] - body[1][1] * body[0][2]))
+    if det <= 0 or body[0][0] * body[1][1] - body[0][1] ** 2 <= 0:
+        raise ValueError("body inertia not positive definite: %s" % body)
+    return (body[0][0], body[1][1], body[2][2], body[0][1], body[0][2], body[1][2])
 
 
 # ---------------------------------------------------------------- writers
@@ -258,7 +264,7 @@ def mjcf(name, tibia_mass, body_inertia):
         '  <worldbody>',
         '    <body name="body" pos="0 0 %s">' % f(NOMINAL_HEIGHT),
         '      <freejoint name="root"/>',
-        '      <inertial pos="0 0 0" mass="%s" diaginertia="%s"/>' % (f(body_mass()), vec(body_inertia)),
+        '      <inertial pos="0 0 0" mass="%s" fullinertia="%s"/>' % (f(body_mass()), vec(body_inertia)),
         '      <geom name="body" type="cylinder" size="%s %s" rgba="0.85 0.55 0.15 1"/>' % (f(BODY_RADIUS), f(BODY_HALF_HEIGHT)),
         '      <site name="imu" pos="0 0 0"/>',
     ]

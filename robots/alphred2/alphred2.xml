@@ -12,7 +12,7 @@
   <worldbody>
     <body name="body" pos="0 0 0.4">
       <freejoint name="root"/>
-      <inertial pos="0 0 0" mass="9.87" diaginertia="0.454880237042 0.483439794836 0.229463453523"/>
+      <inertial pos="0 0 0" mass="9.87" fullinertia="0.454880237042 0.483439794836 0.229463453523 0.008473487107 0 0"/>
       <geom name="body" type="cylinder" size="0.16 0.06" rgba="0.85 0.55 0.15 1"/>
       <site name="imu" pos="0 0 0"/>
       <geom name="caster1" type="sphere" size="0.025" pos="0.1 0 -0.07" priority="2" condim="1" rgba="0.1 0.1 0.1 1"/>

@@ -125,6 +125,7 @@ TEST_P(LegDynamicsTest, DeployedWingsEqualMujoco) {
       for (int b = 0; b < 3; ++b) H_mj(a, b) = M[da * model_->nv + DofAddress(joints[b])];
     }
     EXPECT_LT((dyn_->MassMatrix(q, w) - H_mj).cwiseAbs().maxCoeff(), test::kDynamicsTol);
+    EXPECT_LT((dyn_->MassMatrix(2, q, w) - H_mj).cwiseAbs().maxCoeff(), test::kDynamicsTol);
     EXPECT_LT((dyn_->Gravity(2, q, GravityInBody(R_WB()), w) - bias_mj).cwiseAbs().maxCoeff(),
               test::kDynamicsTol);
   }
@@ -186,9 +187,14 @@ TEST(LegDynamicsFeedForward, ProducesTheReferenceFootAcceleration) {
   const LegDynamicsTerms t = dyn.Terms(0, q, qd, g_B);
   EXPECT_LT((tau - t.Cqd - t.G).norm(), test::kDynamicsTol);
   // D (4.5) M is the diagonal of H.
-  const Mat3 M = dyn.SwingScaling(q);
+  const Mat3 M = dyn.SwingScaling(0, q);
   EXPECT_LT((M.diagonal() - t.H.diagonal()).norm(), test::kDynamicsTol);
   EXPECT_EQ((M - Mat3(M.diagonal().asDiagonal())).norm(), 0.0);
+  // A limb without wings (the manipulation pair, D 5): the wing angle changes nothing, and
+  // its swing scaling is lighter than a winged limb's.
+  const int bare = 1;
+  EXPECT_EQ((dyn.MassMatrix(bare, q, 0.0) - dyn.MassMatrix(bare, q, 1.5)).norm(), 0.0);
+  EXPECT_LT(dyn.SwingScaling(bare, q)(2, 2), dyn.SwingScaling(0, q)(2, 2));
 }
 
 }  // namespace

@@ -210,7 +210,14 @@ TEST_F(BadRobotYaml, ErrorsNameFileAndKey) {
       {"transmission: belt_knee", "transmission: chain", "transmission"},
       {"force: 0.000001}", "force: 0}", "mpc_weights.force"},
       {"velocity: [0.27, 0.27, 0]", "velocity: [0.27, -0.27, 0]", "mpc_weights.velocity"},
-      {"torque_nm: 2}", "torque_nm: 2, colour: red}", "extras.wings.colour"},
+      {"torque_nm: 12}", "torque_nm: 12, colour: red}", "extras.wings.colour"},
+      {"wings: {limbs: [front_left, hind_right]", "wings: {limbs: [front_left, front_right]",
+       "extras.wings.limbs"},                                                            // not the biped stance pair
+      {"wings: {limbs: [front_left, hind_right]", "wings: {limbs: [front_left, back_right]",
+       "extras.wings.limbs"},                                                            // unknown role
+      {"deployed_rad: 1.5708", "deployed_rad: 2", "extras.wings.deployed_rad"},       // outside range_rad
+      {"inner_m: 0.072", "inner_m: 0.2", "extras.wings.inner_m"},                     // beyond the capsule's end
+      {"radius_m: 0.02, inner_m", "inner_m", "extras.wings.radius_m"},                // missing
       {"  casters: {count: 4", "  casters: {count: 0", "extras.casters.count"},
   };
   for (const BadCase& c : cases) {
@@ -264,9 +271,20 @@ TEST_F(RobotModelTest, ExtrasEqualTheCompiledMjcf) {
   ASSERT_NE(p.ir_sensors(), nullptr);
   const Wings& w = *p.wings();
   for (int i = 0; i < kNumLimbs; ++i) {
+    // Wings on the biped stance pair only (D 5.1); the manipulation pair has none.
+    const bool stance = i == p.roles.biped_stance[0] || i == p.roles.biped_stance[1];
+    EXPECT_EQ(w.On(i), stance);
+    EXPECT_EQ(mj_name2id(model_.get(), mjOBJ_BODY, (p.limbs[i].name + "_wing_a").c_str()) >= 0, stance);
     for (const char* side : {"_wing_a", "_wing_b"}) {
+      if (!w.On(i)) break;
       const std::string n = p.limbs[i].name + side;
       const int b = BodyId(n);
+      // The capsule: radius and far end as robot.yaml says.
+      const int g = mj_name2id(model_.get(), mjOBJ_GEOM, n.c_str());
+      ASSERT_GE(g, 0) << n;
+      EXPECT_EQ(model_->geom_type[g], mjGEOM_CAPSULE);
+      EXPECT_NEAR(model_->geom_size[3 * g], w.radius_m, 1e-12);
+      EXPECT_NEAR(model_->geom_size[3 * g + 1], 0.5 * (w.ContactHalfSpan() - w.inner_m), 1e-9);
       EXPECT_NEAR(model_->body_mass[b], w.link.mass_kg, test::kMassTolKg) << n;
       for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(model_->body_ipos[3 * b + k], w.link.com_m[k], test::kFkTolM) << n;
@@ -306,7 +324,7 @@ TEST_F(BadRobotYaml, ExtrasAreOptional) {
   EXPECT_EQ(without.wings(), nullptr);
   EXPECT_EQ(without.casters(), nullptr);
   EXPECT_EQ(without.ir_sensors(), nullptr);
-  EXPECT_NEAR(without.body_mass_kg - with.body_mass_kg, kNumLimbs * 2.0 * with.wings()->link.mass_kg, 1e-12);
+  EXPECT_NEAR(without.body_mass_kg - with.body_mass_kg, 2 * 2.0 * with.wings()->link.mass_kg, 1e-12);   // two winged feet
 }
 
 // The transmission the model names maps like the belt-knee formulas (or not at all).
