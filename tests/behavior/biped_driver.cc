@@ -90,6 +90,7 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
           break;
         }
         stand.Deactivate();
+        if (config.on_mode_start) config.on_mode_start();
         mode.Activate(in);
         in_mode = true;
       }
@@ -160,6 +161,7 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
       break;
     }
   }
+  if (in_mode && config.on_mode_end) config.on_mode_end();
   for (int i : {model.roles.manipulation[0], model.roles.manipulation[1]})
     if (r.entered) r.max_free_foot_travel_m = std::max(r.max_free_foot_travel_m, (free_hi[i] - free_lo[i]).maxCoeff());
   r.nonfinite_commands = robot.rejected_commands();

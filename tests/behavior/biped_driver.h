@@ -6,6 +6,7 @@
 // scenario's `disturbances: impulse`, timed from the start of the balance), and exits.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct BipedRunConfig {
   std::vector<std::pair<double, double>> heights;   // (t after balance start, height), SetBodyHeight
   BipedConfig mode;
   double timeout_s = 90.0;
+  // Called once when the mode activates and once when it is done or has failed (the
+  // allocation test counts between them: every tick of the mode, physics included).
+  std::function<void()> on_mode_start, on_mode_end;
 };
 
 struct BipedRunResult {

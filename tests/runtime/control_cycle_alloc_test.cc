@@ -4,6 +4,7 @@
 
 #include "../testing/allocation_counter.h"
 #include "../testing/still_robot.h"
+#include "../behavior/biped_driver.h"
 #include "core/mailbox.h"
 #include "runtime/lockstep_driver.h"
 #include "runtime/scenario.h"
@@ -150,6 +151,28 @@ TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(stack.mpc()->timings().count, solves + 200);   // the MPC unit ran in the window
   EXPECT_EQ(robot.writes, 770);                             // 1100 ticks at 700 Hz
+}
+
+TEST(ControlCycle, BipedModeAllocatesNothingInAnyPhase) {
+  // The biped mode on MuJoCo under the EKF (tests/behavior/biped_driver.h): every tick from
+  // its activation to its return to omni's stance (wings, quasi-static steps, the balance
+  // QP with the free limbs moving and a push, the way back), contact stage and physics in.
+  const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  test::BipedRunConfig c;
+  c.balance_s = 4.0;
+  c.pushes = {{2.0, Vec3(0.0, 0.3, 0.0)}};
+  long allocations = -1;
+  c.on_mode_start = [] {
+    testing::g_allocations = 0;
+    testing::g_counting = true;
+  };
+  c.on_mode_end = [&allocations] {
+    testing::g_counting = false;
+    allocations = testing::g_allocations.load();
+  };
+  const test::BipedRunResult r = test::RunBiped(params, c);
+  EXPECT_TRUE(r.exited) << r.reason;
+  EXPECT_EQ(allocations, 0);
 }
 
 TEST(ControlCycle, MailboxesAllocateNothing) {
