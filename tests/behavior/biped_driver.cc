@@ -113,6 +113,7 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
       r.fell = true;
     r.max_estimate_error_m = std::max(r.max_estimate_error_m, (est->state().p_WB_m - gt.p_WB_m).norm());
     if (std::isfinite(pr.support_margin_m) && mode.phase() != BipedMode::Phase::kDone) {
+      if (pr.support_margin_m < r.min_margin_m) r.min_margin_phase = ToString(mode.phase());
       r.min_margin_m = std::min(r.min_margin_m, pr.support_margin_m);
       if (mode.phase() == BipedMode::Phase::kBalance)
         r.min_margin_balance_m = std::min(r.min_margin_balance_m, pr.support_margin_m);

@@ -43,6 +43,7 @@ struct BipedRunResult {
   bool fell = false;              // base below half its height, |roll| or |pitch| > 1 rad, body contact
   double min_margin_m = 0.0;      // over the whole mode (entry, balance, exit)
   double min_margin_balance_m = 0.0;
+  const char* min_margin_phase = "";   // ToString(BipedMode::Phase) where min_margin_m was
   double max_tilt_rad = 0.0;      // max |roll|, |pitch| in the mode
   double max_height_error_m = 0.0;   // |body height - reference|, last 2 s of each held height
   double t_balance_start_s = 0.0, t_done_s = 0.0;
