@@ -15,9 +15,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The CoM goes this far of the way to the three-foot triangle's centroid before a step:
-// ~0.1 m of margin in omni's stance, well inside the legs' reach.
-constexpr double kStepShiftFraction = 0.7;
+// Before a step the CoM goes this far of the way from the centroid of the four feet to that of
+// the three that stay: 0.09-0.13 m of margin in the four steps, within the legs' reach.
+constexpr double kStepShiftFraction = 0.9;
 // A winged foot counts as a bar once its wings are this close to deployed_rad.
 constexpr double kWingDownFraction = 0.95;
 
@@ -209,9 +209,9 @@ void BipedMode::BeginStep(int limb, bool to_biped, double t_s) {
   goal.z() = p_WF_hold_m_[limb].z();
   p_WF_to_m_[limb] = goal;
   c_from_W_m_ = c_ref_W_m_;
-  const Vec3 tri = ContactPointsCentroid(limb);
+  const Vec3 tri = ContactPointsCentroid(limb), quad = ContactPointsCentroid(-1);
   c_to_W_m_ = c_ref_W_m_;
-  c_to_W_m_.head<2>() += kStepShiftFraction * (tri.head<2>() - c_ref_W_m_.head<2>());
+  c_to_W_m_.head<2>() = quad.head<2>() + kStepShiftFraction * (tri - quad).head<2>();
   Enter(Phase::kStepShift, t_s);
 }
 

@@ -85,6 +85,10 @@ class BipedMode final : public ModeBehavior {
   // Lowest support margin since Activate (m), and the CoM now (world).
   double min_support_margin_m() const { return min_margin_m_; }
   const Vec3& com_W_m() const { return com_W_m_; }
+  const Vec3& com_ref_W_m() const { return c_ref_W_m_; }
+  // The foot stepping now (-1: none yet) and whether the steps go to the biped pose.
+  int step_limb() const { return step_limb_; }
+  bool stepping_to_biped() const { return stepping_to_biped_; }
 
   enum class Phase {
     kWingsDown, kStepShift, kStepUnload, kStepSwing, kStepPlace, kStepLoad,

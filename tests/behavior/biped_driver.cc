@@ -113,7 +113,12 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
       r.fell = true;
     r.max_estimate_error_m = std::max(r.max_estimate_error_m, (est->state().p_WB_m - gt.p_WB_m).norm());
     if (std::isfinite(pr.support_margin_m) && mode.phase() != BipedMode::Phase::kDone) {
-      if (pr.support_margin_m < r.min_margin_m) r.min_margin_phase = ToString(mode.phase());
+      if (pr.support_margin_m < r.min_margin_m) {
+        r.min_margin_phase = ToString(mode.phase());
+        r.min_margin_step_limb = mode.step_limb();
+        r.min_margin_to_biped = mode.stepping_to_biped();
+        r.min_margin_com_error_m = (mode.com_W_m() - mode.com_ref_W_m()).head<2>().norm();
+      }
       r.min_margin_m = std::min(r.min_margin_m, pr.support_margin_m);
       if (mode.phase() == BipedMode::Phase::kBalance)
         r.min_margin_balance_m = std::min(r.min_margin_balance_m, pr.support_margin_m);
@@ -143,8 +148,8 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
         t_height_set = t;
         ++next_height;
       }
-      // Height held: from 3 s after a change (the rate limit and the PD settle).
-      if (t - t_height_set > 3.0)
+      // Height held: from 6 s after a change (0.22 m at the 0.05 m/s rate limit, then the PD settles).
+      if (t - t_height_set > 6.0)
         r.max_height_error_m = std::max(r.max_height_error_m, std::abs(gt.p_WB_m.z() - height_ref));
       for (int i = 0; i < kNumLimbs; ++i) {
         const Vec3 p = model.kinematics().FootPosition(i, robot.sensors().q_rad.segment<3>(3 * i));

@@ -44,6 +44,9 @@ struct BipedRunResult {
   double min_margin_m = 0.0;      // over the whole mode (entry, balance, exit)
   double min_margin_balance_m = 0.0;
   const char* min_margin_phase = "";   // ToString(BipedMode::Phase) where min_margin_m was
+  int min_margin_step_limb = -1;       // and the stepping foot then, and which way
+  bool min_margin_to_biped = true;
+  double min_margin_com_error_m = 0.0; // |CoM - its reference| (xy) then
   double max_tilt_rad = 0.0;      // max |roll|, |pitch| in the mode
   double max_height_error_m = 0.0;   // |body height - reference|, last 2 s of each held height
   double t_balance_start_s = 0.0, t_done_s = 0.0;

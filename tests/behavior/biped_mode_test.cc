@@ -40,6 +40,8 @@ TEST(BipedMode, BalancesThirtySecondsWithPushesAndReturnsToOmni) {
   EXPECT_EQ(r.nonfinite_commands, 0);
   // The free limbs did move through their workspace (the 8 cm amplitudes, both ways).
   EXPECT_GT(r.max_free_foot_travel_m, 0.1);
+  std::printf("biped: least margin with limb %d stepping %s, CoM %.4f m from its reference\n", r.min_margin_step_limb,
+              r.min_margin_to_biped ? "in" : "out", r.min_margin_com_error_m);
   std::printf("biped: balance from %.2f s, done at %.2f s, min margin %.4f m in %s (balance %.4f m), max tilt %.4f rad, "
               "max |p_WB est - truth| %.4f m\n",
               r.t_balance_start_s, r.t_done_s, r.min_margin_m, r.min_margin_phase, r.min_margin_balance_m, r.max_tilt_rad,
