@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <Eigen/Geometry>
 
 #include "behavior/whole_body_com.h"
+#include "core/config_error.h"
 #include "core/so3.h"
 
 namespace alphred {
@@ -70,9 +70,10 @@ BipedMode::BipedMode(const RobotModel& model, const BipedConfig& config)
     if (i != stance_pair_[0] && i != stance_pair_[1]) free_pair_[k++] = i;
   const Wings* w = model.wings();
   if (w == nullptr || !w->On(stance_pair_[0]) || !w->On(stance_pair_[1]))
-    throw std::invalid_argument("biped mode: robot '" + model.name + "' has no wings on its biped stance pair");
+    throw ConfigError(model.robot_dir + "/robot.yaml", "extras.wings",
+                      "the biped mode needs wings on limb_pairs.biped_stance (D 5.1)");
   if (!(config.min_height_m < config.max_height_m))
-    throw std::invalid_argument("biped mode: min_height_m must be below max_height_m");
+    throw ConfigError("biped mode", "min_height_m", "must be below max_height_m");
   height_ref_m_ = std::clamp(config.height_m, config.min_height_m, config.max_height_m);
 }
 

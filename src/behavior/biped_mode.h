@@ -63,7 +63,8 @@ struct BipedConfig {
 
 class BipedMode final : public ModeBehavior {
  public:
-  // Throws std::invalid_argument when the robot has no wings on its biped stance pair.
+  // Throws ConfigError (robot.yaml, extras.wings) when the robot has no wings on its biped
+  // stance pair.
   BipedMode(const RobotModel& model, const BipedConfig& config = {});
 
   const char* name() const override { return "biped"; }

@@ -7,9 +7,17 @@
 // the margin from SupportMargin over the contact points.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Geometry>
 
 #include "biped_driver.h"
+#include "core/config_error.h"
 #include "model/robot_model.h"
 
 namespace alphred::test {
@@ -61,6 +69,106 @@ TEST(BipedMode, HoldsTheBodyHeightItIsGiven) {
   EXPECT_GT(r.min_margin_m, 0.0);
   EXPECT_LT(r.max_height_error_m, 0.01);
   std::printf("biped heights: max |height - reference| %.4f m\n", r.max_height_error_m);
+}
+
+}  // namespace
+}  // namespace alphred::test
+
+namespace alphred::test {
+namespace {
+
+// The mode against synthetic readings (no simulator): the legs stay in omni's pose, the
+// wings follow their command, and the stepping foot's switch never closes. The step must
+// fail with its reason, hold a finite command and report the safe stand.
+struct Synthetic {
+  hal::SensorFrame sensors;
+  BodyState state;
+  ContactReport contacts;
+  explicit Synthetic(const RobotModel& m) {
+    const ModePose& omni = m.ModePoseByName("omni");
+    for (int i = 0; i < kNumLimbs; ++i) {
+      Vec3 q;
+      m.kinematics().InverseKinematics(i, omni.foot_pos_B_m[i], &q);
+      sensors.q_rad.segment<3>(3 * i) = q;
+      sensors.contact[i] = true;
+    }
+    state.p_WB_m = Vec3(0, 0, omni.base_height_m);
+    state.valid = true;
+  }
+  ControlInput In(double t) {
+    sensors.t_s = t;
+    ControlInput in;
+    in.t_s = t;
+    in.sensors = &sensors;
+    in.state = &state;
+    in.contacts = &contacts;
+    return in;
+  }
+};
+
+TEST(BipedMode, AStepThatFindsNoGroundFailsWithItsReason) {
+  const RobotModel& m = Model();
+  BipedMode mode(m);
+  Synthetic s(m);
+  const char* why = "x";
+  ASSERT_TRUE(mode.CanEnter(s.In(0.0), &why)) << why;
+  mode.Activate(s.In(0.0));
+  hal::JointCommand cmd;
+  const int stepping = m.roles.biped_stance[0];
+  ControlStatus status = ControlStatus::kRunning;
+  double t = 0.0;
+  bool lifted = false;
+  for (; t < 20.0 && mode.progress().phase != ModePhase::kFailed; t += 1.0 / 700.0) {
+    status = mode.Update(s.In(t), cmd);
+    for (int i = 0; i < kNumLimbs; ++i) s.sensors.wing_rad[i] = cmd.wing_des_rad[i];
+    if (mode.phase() == BipedMode::Phase::kStepSwing) lifted = true;
+    if (lifted) s.sensors.contact[stepping] = false;   // no ground where it goes
+    ASSERT_TRUE(cmd.q_des_rad.allFinite() && cmd.tau_ff_nm.allFinite());
+  }
+  EXPECT_TRUE(lifted);
+  ASSERT_EQ(mode.progress().phase, ModePhase::kFailed);
+  EXPECT_STREQ(mode.progress().reason, "a stepping foot found no ground");
+  status = mode.Update(s.In(t), cmd);
+  EXPECT_EQ(status, ControlStatus::kSafeStand);
+  EXPECT_TRUE(mode.stats().safe_stand);
+}
+
+TEST(BipedMode, RefusesEntryWithAFootOffTheGround) {
+  const RobotModel& m = Model();
+  BipedMode mode(m);
+  Synthetic s(m);
+  s.sensors.contact[m.roles.manipulation[1]] = false;
+  const char* why = "";
+  EXPECT_FALSE(mode.CanEnter(s.In(0.0), &why));
+  EXPECT_STREQ(why, "a foot is not on the ground");
+  s.sensors.contact[m.roles.manipulation[1]] = true;
+  s.state.q_WB = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()));
+  EXPECT_FALSE(mode.CanEnter(s.In(0.0), &why));
+  EXPECT_STREQ(why, "the body is not level");
+}
+
+// A robot without wings has no biped mode: a configuration error naming the key.
+TEST(BipedMode, NeedsWingsOnTheBipedStancePair) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("biped_no_wings_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path src = fs::path(ALPHRED_SOURCE_DIR) / "robots" / "alphred2";
+  fs::copy_file(src / "alphred2.xml", dir / "alphred2.xml", fs::copy_options::overwrite_existing);
+  std::ifstream in(src / "robot.yaml");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  text = text.substr(0, text.find("# Optional parts"));
+  std::ofstream(dir / "robot.yaml") << text;
+  const RobotModel bare = LoadRobotModel(dir.string());
+  ASSERT_EQ(bare.wings(), nullptr);
+  try {
+    BipedMode mode(bare);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "extras.wings");
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
