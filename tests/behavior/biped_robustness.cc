@@ -2,8 +2,9 @@
 // EKF, balances 10 s with the free limbs moving, takes one body-velocity impulse at 4 s and
 // exits; it holds when it returns to omni's stance without falling and with the CoM inside
 // the support polygon throughout. Three sweeps: seeds x directions at 0.3 m/s, push sizes x
-// directions, frictions x directions. Prints one line per run and the rates.
-//   build/tests/behavior/biped_robustness          # the full grid (~70 runs)
+// directions (0.4 to 1.0 m/s, past the acceptance's 0.3), frictions x directions. Prints one
+// line per run and the rates; exits 1 unless every run of the acceptance's size held.
+//   build/tests/behavior/biped_robustness          # the full grid (72 runs)
 //   build/tests/behavior/biped_robustness --quick  # a few runs
 #include <cmath>
 #include <cstdio>
@@ -28,11 +29,12 @@ int main(int argc, char** argv) {
   const int n_dir = quick ? 4 : 8;
   for (unsigned seed = 1; seed <= (quick ? 1u : 4u); ++seed)
     for (int k = 0; k < n_dir; ++k) cases.push_back({"seed", seed, 360.0 * k / n_dir, 0.3, 1.0});
-  for (double size : {0.4, 0.5})
+  for (double size : {0.4, 0.5, 0.7, 1.0})   // beyond the acceptance's 0.3 m/s: where it ends
     for (int k = 0; k < n_dir; ++k) cases.push_back({"size", 1, 360.0 * k / n_dir, size, 1.0});
   for (double mu : {0.4, 0.6})
     for (int k = 0; k < 4; ++k) cases.push_back({"friction", 2, 90.0 * k + 45.0, 0.3, mu});
   std::map<std::string, std::pair<int, int>> rate;   // key -> (held, runs)
+  int held_03 = 0, runs_03 = 0;                      // at the acceptance's size
   for (const Case& c : cases) {
     BipedRunConfig cfg;
     cfg.seed = c.seed;
@@ -45,12 +47,18 @@ int main(int argc, char** argv) {
     char key[96];
     std::snprintf(key, sizeof key, "%s seed=%u size=%.1f mu=%.1f", c.sweep.c_str(), c.sweep == "seed" ? c.seed : 0u,
                   c.size_mps, c.friction);
+    if (c.size_mps <= 0.3) {
+      held_03 += held ? 1 : 0;
+      ++runs_03;
+    }
     auto& [h, n] = rate[key];
     h += held ? 1 : 0;
     ++n;
-    std::printf("%-8s seed %u dir %5.1f deg size %.2f m/s mu %.1f: %s  min margin %.4f m  max tilt %.3f rad%s%s\n",
+    std::printf("%-8s seed %u dir %5.1f deg size %.2f m/s mu %.1f: %s  min margin %.4f m (balance %.4f m)  max tilt "
+                "%.3f rad%s%s%s\n",
                 c.sweep.c_str(), c.seed, c.dir_deg, c.size_mps, c.friction, held ? "held" : "LOST", r.min_margin_m,
-                r.max_tilt_rad, r.reason.empty() ? "" : "  ", r.reason.c_str());
+                r.min_margin_balance_m, r.max_tilt_rad, r.fell ? "  fell" : "", r.reason.empty() ? "" : "  ",
+                r.reason.c_str());
     std::fflush(stdout);
   }
   int held = 0, runs = 0;
@@ -61,5 +69,5 @@ int main(int argc, char** argv) {
     runs += hn.second;
   }
   std::printf("  %-40s %d / %d\n", "all", held, runs);
-  return held == runs ? 0 : 1;
+  return held_03 == runs_03 ? 0 : 1;
 }
