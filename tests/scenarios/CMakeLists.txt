@@ -10,3 +10,5 @@ alphred_test(contact_scenarios_test SOURCES contact_scenarios_test.cc DEPS alphr
 alphred_test(planner_scenarios_test SOURCES planner_scenarios_test.cc DEPS alphred::runtime)
 # Issue 12: the mode tour (scenarios/mode_tour.yaml) in one run.
 alphred_test(mode_tour_test SOURCES mode_tour_test.cc DEPS alphred::runtime)
+# Issue 12 item 4: the biped balance (scenarios/biped_balance.yaml) through the mode machine.
+alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runtime)
