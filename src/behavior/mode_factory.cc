@@ -1,5 +1,6 @@
 #include "behavior/mode_factory.h"
 
+#include "behavior/biped_mode.h"
 #include "behavior/caster_mode.h"
 #include "behavior/dynamic_mode.h"
 #include "behavior/pronk_mode.h"
@@ -18,7 +19,7 @@ std::unique_ptr<ModeBehavior> MakeModeBehavior(LocomotionMode mode, const ModeFa
     case LocomotionMode::kTripod: return std::make_unique<TripodMode>(model);
     case LocomotionMode::kPronk: return std::make_unique<PronkMode>(model, in.legged("dynamic"));
     case LocomotionMode::kCaster: return std::make_unique<CasterMode>(model);
-    case LocomotionMode::kBiped: return nullptr;
+    case LocomotionMode::kBiped: return std::make_unique<BipedMode>(model);
   }
   return nullptr;
 }

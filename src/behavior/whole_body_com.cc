@@ -1,6 +1,6 @@
 #include "behavior/whole_body_com.h"
 
-#include "model/leg_kinematics.h"
+#include <Eigen/Geometry>
 
 namespace alphred {
 namespace {
@@ -8,41 +8,45 @@ namespace {
 Mat3 Rz(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
 Mat3 Ry(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
 
+double LimbMass(const RobotModel& model, int limb) {
+  const Wings* wings = model.wings();
+  const double m_wings = wings != nullptr && wings->On(limb) ? 2.0 * wings->link.mass_kg : 0.0;
+  return model.yaw_link.mass_kg + model.femur.mass_kg + model.tibia.mass_kg + m_wings;
+}
+
 }  // namespace
 
-WholeBodyCom::WholeBodyCom(const RobotModel& params)
-    : kin_(params.kinematics()),
-      l0_(params.link_lengths.yaw_to_pitch_m),
-      l1_(params.link_lengths.femur_m),
-      l2_(params.link_lengths.tibia_m),
-      total_mass_kg_(params.total_mass_kg),
-      yaw_(params.yaw_link),
-      femur_(params.femur),
-      tibia_(params.tibia) {
-  if (const Wings* w = params.wings()) {
-    // Stowed (w = 0) both wings lie along the tibia from the foot centre (l2, 0, 0).
-    const double m_w = 2.0 * w->link.mass_kg;
-    const Vec3 c_w = Vec3(l2_, 0.0, 0.0) + w->link.com_m;
-    tibia_.com_m = (tibia_.mass_kg * tibia_.com_m + m_w * c_w) / (tibia_.mass_kg + m_w);
-    tibia_.mass_kg += m_w;
+Vec3 LimbMassMomentB(const RobotModel& model, int i, const Vec3& q, double wing_rad) {
+  const LinkLengths& l = model.link_lengths;
+  const Mat3 R_yaw = Rz(model.limbs[i].limb_angle_rad) * Rz(q[0]);
+  const Mat3 R_fem = R_yaw * Ry(q[1]);
+  const Mat3 R_tib = R_fem * Ry(q[2]);
+  const Vec3& h = model.limbs[i].hip_pos_B_m;
+  const Vec3 o_fem = h + R_yaw * Vec3(l.yaw_to_pitch_m, 0, 0);
+  const Vec3 o_tib = o_fem + R_fem * Vec3(l.femur_m, 0, 0);
+  Vec3 moment = model.yaw_link.mass_kg * (h + R_yaw * model.yaw_link.com_m) +
+                model.femur.mass_kg * (o_fem + R_fem * model.femur.com_m) +
+                model.tibia.mass_kg * (o_tib + R_tib * model.tibia.com_m);
+  const Wings* wings = model.wings();
+  if (wings != nullptr && wings->On(i)) {
+    const Vec3 foot = o_tib + R_tib * Vec3(l.tibia_m, 0, 0);
+    moment += wings->link.mass_kg * (foot + R_tib * Rz(wing_rad) * wings->link.com_m);
+    moment += wings->link.mass_kg * (foot + R_tib * Rz(-wing_rad) * wings->link.com_m);
   }
+  return moment;
 }
 
-Vec3 WholeBodyCom::LimbMoment(int limb, const Vec3& q) const {
-  const Mat3 R0 = kin_.R_BL(limb) * Rz(q[0]);
-  const Mat3 R1 = R0 * Ry(q[1]);
-  const Mat3 R2 = R1 * Ry(q[2]);
-  const Vec3 o0 = kin_.p_BH(limb);
-  const Vec3 o1 = o0 + R0 * Vec3(l0_, 0.0, 0.0);
-  const Vec3 o2 = o1 + R1 * Vec3(l1_, 0.0, 0.0);
-  return yaw_.mass_kg * (o0 + R0 * yaw_.com_m) + femur_.mass_kg * (o1 + R1 * femur_.com_m) +
-         tibia_.mass_kg * (o2 + R2 * tibia_.com_m);
-}
-
-Vec3 WholeBodyCom::InBody(const JointVector& q) const {
-  Vec3 moment = Vec3::Zero();   // the body's own CoM is at B's origin (robots/generate.py)
-  for (int i = 0; i < kNumLimbs; ++i) moment += LimbMoment(i, q.segment<3>(3 * i));
-  return moment / total_mass_kg_;
+Vec3 WholeBodyComB(const RobotModel& model, const JointVector& q_rad, const std::array<double, kNumLimbs>& wing_rad) {
+  double m_total = model.body_mass_kg;   // the body's CoM is its origin
+  // The caster balls (their own bodies on ball joints) on a ring centred under the origin:
+  // no horizontal moment; their height is neglected (a few grams-metres).
+  if (const Casters* c = model.casters()) m_total += c->count * c->ball_mass_kg;
+  Vec3 moment = Vec3::Zero();
+  for (int i = 0; i < kNumLimbs; ++i) {
+    m_total += LimbMass(model, i);
+    moment += LimbMassMomentB(model, i, q_rad.segment<3>(3 * i), wing_rad[i]);
+  }
+  return moment / m_total;
 }
 
 }  // namespace alphred

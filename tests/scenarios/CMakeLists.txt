@@ -12,3 +12,5 @@ alphred_test(planner_scenarios_test SOURCES planner_scenarios_test.cc DEPS alphr
 alphred_test(mode_tour_test SOURCES mode_tour_test.cc DEPS alphred::runtime)
 # Issue 12 item 3: scenarios/caster_roll.yaml through the mode machine.
 alphred_test(caster_scenario_test SOURCES caster_scenario_test.cc DEPS alphred::runtime)
+# Issue 12 item 4: the biped balance (scenarios/biped_balance.yaml) through the mode machine.
+alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runtime)
