@@ -5,6 +5,7 @@
 #include "app/plot_command.h"
 #include "app/report_command.h"
 #include "app/run_command.h"
+#include "app/serve_command.h"
 #include "app/sweep_command.h"
 #include "app/view_command.h"
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
       {"view", "run a scenario in the MuJoCo viewer (needs a display)", SetUpViewCommand},
       {"bench", "benchmark a part (sim, mpc, plan, perception)", SetUpBenchCommand},
       {"report", "PD vs MPC results table (docs/results.md)", SetUpReportCommand},
+      {"serve", "run a scenario against the wall clock, driven over TCP (docs/runtime.md)", SetUpServeCommand},
       {"sweep", "many runs over parameters and seeds, local or on Slurm (docs/sweeps.md)", SetUpSweepCommand},
   };
   Program program;

@@ -46,12 +46,17 @@ LockstepRates MakeRates(const Scenario& s, const Stack& stack) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario)
+Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, nullptr) {}
+
+Simulation::Simulation(const Scenario& scenario, CommandSource& commands) : Simulation(scenario, &commands) {}
+
+Simulation::Simulation(const Scenario& scenario, CommandSource* commands)
     : scenario_(scenario),
       params_(LoadRobotModel(scenario.robot_dir)),
       robot_(MakeRobot(params_, scenario)),
       timeline_(scenario.commands),
-      stack_(std::make_unique<Stack>(scenario, params_, *robot_, timeline_, robot_->start_ground_height_m())),
+      stack_(std::make_unique<Stack>(scenario, params_, *robot_, commands ? *commands : timeline_,
+                                     robot_->start_ground_height_m())),
       driver_(*stack_, robot_->tick_s(), MakeRates(scenario, *stack_)),
       log_(static_cast<std::size_t>(
                std::ceil(scenario.duration_s * std::min(scenario.log_rate_hz, 1.0 / robot_->tick_s()))) +

@@ -36,6 +36,9 @@ using LoopTimings = TimingBuffer;
 class Simulation final : private TickObserver {
  public:
   explicit Simulation(const Scenario& scenario);
+  // The same with the user's commands from `commands` (teleop, `alphred serve --teleop`)
+  // instead of the scenario's timeline; commands must outlive the simulation.
+  Simulation(const Scenario& scenario, CommandSource& commands);
   ~Simulation() override;
   // The robot, estimator and controllers keep references to params_: not copyable or movable.
   Simulation(const Simulation&) = delete;
@@ -53,6 +56,7 @@ class Simulation final : private TickObserver {
   sim::MujocoRobot& robot() { return *robot_; }
   const sim::MujocoRobot& robot_const() const { return *robot_; }
   const Stack& stack() const { return *stack_; }
+  const LockstepDriver& driver() const { return driver_; }
   const Controller& controller() const { return stack_->controller(); }
   const LogBuffer& log() const { return log_.log(); }
   const LoopTimings& controller_timings() const { return stack_->controller_timings(); }
@@ -77,6 +81,7 @@ class Simulation final : private TickObserver {
   bool WriteTimingCsv(const std::string& path) const;
 
  private:
+  Simulation(const Scenario& scenario, CommandSource* commands);   // nullptr: the timeline
   void OnEstimated() override;
   void OnLogDue() override;
   void OnStepped() override;

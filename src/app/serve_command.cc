@@ -1,0 +1,306 @@
+#include "app/serve_command.h"
+
+#include <sched.h>
+#include <sys/mman.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/run_mcap.h"
+#include "app/serve_loops.h"
+#include "app/summary_json.h"
+#include "core/atomic_file.h"
+#include "core/config_error.h"
+#include "core/json.h"
+#include "runtime/plan_record_io.h"
+#include "runtime/simulation.h"
+#include "teleop/monotonic_clock.h"
+#include "teleop/teleop_command_source.h"
+#include "teleop/teleop_server.h"
+
+namespace alphred::app {
+namespace {
+
+namespace fs = std::filesystem;
+using teleop::MonotonicSeconds;
+
+const char* kHelp =
+    "Runs the scenario's stack paced by the wall clock (--realtime) and, with --teleop, driven\n"
+    "by an operator over TCP (docs/teleop.md; `alphred teleop HOST:PORT`) instead of the\n"
+    "scenario's commands. Writes into DIR (default out/<scenario name>) what `alphred run`\n"
+    "writes (summary.json, log.csv, timing.csv, run.mcap, plans/), and in summary.json also:\n"
+    "  loops         per loop (hal, estimator, controller, mpc, teleop): rate_hz, runs,\n"
+    "                deadline_misses, period_error_us {p50, p99, max} (docs/runtime.md)\n"
+    "  safety_trips  [{t_s, kind, detail}]: the teleop safety rules that acted\n"
+    "  teleop        the server's counters (frames, rejections by kind, clients)\n"
+    "  runtime       processes, realtime, the machine's load average at start and end\n"
+    "The loops run in one process today (runtime: {processes: true} is not built yet).\n"
+    "--teleop needs --realtime: teleop frames are timed on the wall clock.\n"
+    "\n"
+    "Exit status: 0 the run ended (duration, or the operator's robot did not fall); 1 it fell\n"
+    "or failed; 2 bad input; 128 + the signal when stopped by SIGINT / SIGTERM (outputs\n"
+    "written, summary.json says interrupted).\n";
+
+struct Options {
+  std::string scenario;
+  std::string out_dir;
+  bool realtime = false;
+  std::string teleop;   // [ADDR:]PORT
+  double duration_s = 0.0;
+  int rt_priority = 0;   // SCHED_FIFO priority, 0: the default scheduler
+  int cpu = -1;          // pin to this CPU, -1: no pinning
+};
+
+// Real-time scheduling, CPU pinning and locked memory "where the OS allows" (issue 14 item 2):
+// each is tried, and what happened is reported in summary.json `runtime`.
+Json ApplyRealtime(const Options& o) {
+  Json r;
+  if (o.realtime) r["mlockall"] = mlockall(MCL_CURRENT | MCL_FUTURE) == 0 ? "ok" : std::strerror(errno);
+  if (o.rt_priority > 0) {
+    sched_param p = {};
+    p.sched_priority = o.rt_priority;
+    r["sched_fifo"] = sched_setscheduler(0, SCHED_FIFO, &p) == 0 ? Json(o.rt_priority) : Json(std::strerror(errno));
+  }
+  if (o.cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(o.cpu, &set);
+    r["cpu"] = sched_setaffinity(0, sizeof(set), &set) == 0 ? Json(o.cpu) : Json(std::strerror(errno));
+  }
+  return r;
+}
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void OnStopSignal(int sig) { g_stop_signal = sig; }
+
+// "PORT" (127.0.0.1) or "ADDR:PORT".
+bool ParseListen(const std::string& s, teleop::TeleopServerConfig* c) {
+  const std::size_t colon = s.rfind(':');
+  const std::string port = colon == std::string::npos ? s : s.substr(colon + 1);
+  if (colon != std::string::npos) c->address = s.substr(0, colon);
+  int p = -1;
+  const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), p);
+  if (ec != std::errc() || end != port.data() + port.size() || p < 1 || p > 65535) return false;
+  c->port = p;
+  return !c->address.empty();
+}
+
+Json LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  if (!(in >> a >> b >> c)) return nullptr;
+  return Json::array({a, b, c});
+}
+
+Json LoopJson(const LoopTimingStats& s) {
+  return {{"rate_hz", s.rate_hz},
+          {"nominal_rate_hz", s.nominal_rate_hz},
+          {"runs", s.runs},
+          {"deadline_misses", s.deadline_misses},
+          {"period_error_us", {{"p50", s.p50_us}, {"p99", s.p99_us}, {"max", s.max_us}}}};
+}
+
+void SleepUntil(double t_s) {
+  timespec ts;
+  ts.tv_sec = static_cast<time_t>(t_s);
+  ts.tv_nsec = static_cast<long>((t_s - static_cast<double>(ts.tv_sec)) * 1e9);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !g_stop_signal) {
+  }
+}
+
+// The robot's state for the operator (TeleopReply; the server adds its own fields).
+teleop::TeleopReply StateReply(const Simulation& sim, const teleop::TeleopCommandSource& source, bool fell) {
+  const BodyState& b = sim.stack().estimate();
+  const teleop::TeleopSafety& s = source.safety();
+  teleop::TeleopReply r;
+  r.t_s = static_cast<float>(sim.time_s());
+  r.x_m = static_cast<float>(b.p_WB_m.x());
+  r.y_m = static_cast<float>(b.p_WB_m.y());
+  r.z_m = static_cast<float>(b.p_WB_m.z());
+  const Mat3 R = b.q_WB.toRotationMatrix();
+  r.yaw_rad = static_cast<float>(std::atan2(R(1, 0), R(0, 0)));
+  const Vec3 v_B = R.transpose() * b.v_WB_mps;
+  r.vx_mps = static_cast<float>(v_B.x());
+  r.vy_mps = static_cast<float>(v_B.y());
+  r.yaw_rate_radps = static_cast<float>(b.w_B_radps.z());
+  r.state = s.state();
+  r.gait = s.last_gait();
+  r.mode = s.last_mode();
+  r.flags = static_cast<std::uint8_t>((s.estop_latched() ? teleop::kReplyEstopLatched : 0) | (fell ? teleop::kReplyFell : 0));
+  r.commanded_vx_mps = static_cast<float>(s.command().velocity.vx_mps);
+  return r;
+}
+
+int Serve(Options o) {
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<teleop::TeleopServer> server;
+  std::unique_ptr<teleop::TeleopCommandSource> source;
+  teleop::TeleopServerConfig tcfg;
+  if (!o.teleop.empty()) {
+    if (!ParseListen(o.teleop, &tcfg)) {
+      std::fprintf(stderr, "alphred serve: --teleop: '%s' is not PORT or ADDR:PORT (port 1..65535)\n", o.teleop.c_str());
+      return 2;
+    }
+    if (!o.realtime) {
+      std::fprintf(stderr, "alphred serve: --teleop needs --realtime (teleop frames are timed on the wall clock)\n");
+      return 2;
+    }
+  }
+  try {
+    Scenario scenario = LoadScenario(o.scenario);
+    if (o.duration_s > 0.0) scenario.duration_s = o.duration_s;
+    if (!o.teleop.empty()) {
+      try {
+        server = std::make_unique<teleop::TeleopServer>(tcfg);
+      } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "alphred serve: --teleop: %s\n", e.what());
+        return 2;
+      }
+      source = std::make_unique<teleop::TeleopCommandSource>(*server, tcfg.limits);
+      sim = std::make_unique<Simulation>(scenario, *source);
+    } else {
+      sim = std::make_unique<Simulation>(scenario);
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "alphred serve: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "alphred serve: %s: cannot set up the simulation: %s\n", o.scenario.c_str(), e.what());
+    return 1;
+  }
+  const Scenario& s = sim->scenario();
+  if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "alphred serve: --out: cannot create folder '%s': %s\n", o.out_dir.c_str(), ec.message().c_str());
+    return 2;
+  }
+  struct sigaction stop = {};
+  stop.sa_handler = OnStopSignal;
+  sigemptyset(&stop.sa_mask);
+  sigaction(SIGINT, &stop, nullptr);
+  sigaction(SIGTERM, &stop, nullptr);
+
+  const Json load_start = LoadAverage();
+  const Json realtime = ApplyRealtime(o);   // before the server's thread starts: it inherits
+  if (server) {
+    server->Start();
+    std::printf("%s: teleop on %s:%d, %.1f s\n", s.name.c_str(), tcfg.address.c_str(), server->port(), s.duration_s);
+    std::fflush(stdout);
+  }
+  ServeLoops loops(*sim);
+  const double dt = sim->robot_const().tick_s();
+  double t0 = MonotonicSeconds();   // the wall time of simulated time sim_t0
+  const double sim_t0 = sim->time_s();
+  const double wall_start = t0;
+  try {
+    while (!sim->Done() && !g_stop_signal) {
+      const double t_before = sim->time_s();
+      const double release = t0 + (t_before - sim_t0);
+      if (o.realtime) SleepUntil(release);
+      const double start = MonotonicSeconds();
+      sim->Tick();
+      loops.AfterTick(*sim, start, o.realtime ? release : start, t_before);
+      // Behind by more than a tick: carry on from now rather than run a burst to catch up
+      // (the miss is counted; the simulation falls behind the wall clock).
+      if (o.realtime && start > release + dt) t0 += start - release;
+      if (server) server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "alphred serve: simulation failed at t = %.3f s: %s\n", sim->time_s(), e.what());
+    return 1;
+  }
+  const double wall = MonotonicSeconds() - wall_start;
+  if (server) server->Stop();
+
+  const fs::path dir(o.out_dir);
+  bool ok = sim->log().WriteCsv((dir / "log.csv").string()) && sim->WriteTimingCsv((dir / "timing.csv").string());
+  std::string plans_error;
+  RemovePlanFiles((dir / "plans").string(), ".json");
+  const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
+  if (!plans_error.empty()) {
+    std::fprintf(stderr, "alphred serve: %s\n", plans_error.c_str());
+    ok = false;
+  }
+  if (std::string mcap_error; !WriteRunMcap(*sim, plans, (dir / "run.mcap").string(), &mcap_error)) {
+    std::fprintf(stderr, "alphred serve: %s\n", mcap_error.c_str());
+    ok = false;
+  }
+  Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
+  j["runtime"] = {{"processes", false}, {"realtime", o.realtime}, {"load_average_start", load_start},
+                  {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
+  Json& L = j["loops"];
+  L["hal"] = LoopJson(loops.hal.Stats());
+  L["estimator"] = LoopJson(loops.estimator.Stats());
+  L["controller"] = LoopJson(loops.controller.Stats());
+  if (sim->controller().stats().solve_timings) L["mpc"] = LoopJson(loops.mpc.Stats());
+  Json trips = Json::array();
+  if (source) {
+    L["teleop"] = LoopJson(server->timing());
+    const teleop::TeleopSafety& safety = source->safety();
+    for (std::size_t i = 0; i < std::min(safety.trips(), teleop::TeleopSafety::kMaxTrips); ++i) {
+      const teleop::SafetyTrip& t = safety.trip(i);
+      trips.push_back({{"t_s", t.t_s}, {"kind", teleop::ToString(t.kind)},
+                       {"detail", std::string("teleop: from ") + teleop::ToString(t.from)}});
+    }
+    const teleop::TeleopCounters c = server->counters();
+    j["teleop"] = {{"address", tcfg.address}, {"port", server->port()}, {"connections", c.connections},
+                   {"refused_clients", c.refused_clients}, {"disconnects", c.disconnects}, {"silent_drops", c.silent_drops},
+                   {"frames_ok", c.frames_ok}, {"malformed", c.malformed}, {"non_finite", c.non_finite},
+                   {"stale_sequence", c.stale_sequence}, {"out_of_range", c.out_of_range}, {"flood_frames", c.flood_frames},
+                   {"replies_sent", c.replies_sent}, {"replies_dropped", c.replies_dropped},
+                   {"requests", safety.requests()}, {"trips", safety.trips()},
+                   {"final_state", teleop::ToString(safety.state())}, {"estop_latched", safety.estop_latched()},
+                   {"last_gait_request", safety.last_gait() ? ToString(static_cast<GaitType>(safety.last_gait() - 1)) : "none"},
+                   {"last_planner_request", static_cast<int>(safety.last_planner())}};
+  }
+  j["safety_trips"] = trips;
+  ok = ok && WriteFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");
+  if (!ok) {
+    std::fprintf(stderr, "alphred serve: cannot write the results into '%s'\n", o.out_dir.c_str());
+    return 1;
+  }
+  const RunMetrics m = sim->metrics();
+  const LoopTimingStats hs = loops.hal.Stats();
+  std::printf("%s: %.2f s simulated in %.2f s wall (%s)\n", s.name.c_str(), m.sim_time_s, wall,
+              o.realtime ? "real time" : "as fast as possible");
+  std::printf("  hal loop %.1f Hz, %llu deadline misses, period error p50 %.0f us, p99 %.0f us, max %.0f us\n", hs.rate_hz,
+              static_cast<unsigned long long>(hs.deadline_misses), hs.p50_us, hs.p99_us, hs.max_us);
+  if (m.fell) std::printf("  FELL at %.2f s: %s\n", m.fall_time_s, m.fall_reason);
+  std::printf("  results in %s/\n", o.out_dir.c_str());
+  if (g_stop_signal) return 128 + g_stop_signal;
+  return m.fell || sim->simulation_failure() ? 1 : 0;
+}
+
+}  // namespace
+
+CommandRunner SetUpServeCommand(CLI::App& sub) {
+  auto o = std::make_shared<Options>();
+  sub.add_option("scenario", o->scenario, "the scenario file")->required()->type_name("FILE.yaml");
+  sub.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock");
+  sub.add_option("--teleop", o->teleop, "accept an operator on this TCP port (127.0.0.1) or ADDR:PORT")->type_name("[ADDR:]PORT");
+  sub.add_option("--out", o->out_dir, "the folder to write into (default out/<scenario name>)")->type_name("DIR");
+  sub.add_option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
+      ->type_name("N")
+      ->check(CLI::Range(1, 99));
+  sub.add_option("--cpu", o->cpu, "pin the loops to this CPU")->type_name("N")->check(CLI::NonNegativeNumber);
+  sub.footer(kHelp);
+  return [o] { return Serve(*o); };
+}
+
+}  // namespace alphred::app
