@@ -20,5 +20,5 @@ alphred_module(sweep
   DEPS alphred::core alphred::runtime alphred::render yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(alphred PRIVATE alphred::sweep)
 # `alphred serve` and `alphred teleop` (docs/runtime.md, docs/teleop.md).
-target_sources(alphred PRIVATE serve_command.cc serve_loops.cc)
+target_sources(alphred PRIVATE serve_command.cc serve_loops.cc teleop_command.cc)
 target_link_libraries(alphred PRIVATE alphred::teleop)

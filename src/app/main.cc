@@ -7,6 +7,7 @@
 #include "app/run_command.h"
 #include "app/serve_command.h"
 #include "app/sweep_command.h"
+#include "app/teleop_command.h"
 #include "app/view_command.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
       {"bench", "benchmark a part (sim, mpc, plan, perception)", SetUpBenchCommand},
       {"report", "PD vs MPC results table (docs/results.md)", SetUpReportCommand},
       {"serve", "run a scenario against the wall clock, driven over TCP (docs/runtime.md)", SetUpServeCommand},
+      {"teleop", "drive a served robot from the keyboard or a gamepad (docs/teleop.md)", SetUpTeleopCommand},
       {"sweep", "many runs over parameters and seeds, local or on Slurm (docs/sweeps.md)", SetUpSweepCommand},
   };
   Program program;

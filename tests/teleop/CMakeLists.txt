@@ -2,3 +2,17 @@ alphred_test(teleop_frame_test SOURCES teleop_frame_test.cc DEPS alphred::teleop
 alphred_test(frame_parser_test SOURCES frame_parser_test.cc DEPS alphred::teleop)
 alphred_test(teleop_safety_test SOURCES teleop_safety_test.cc DEPS alphred::teleop)
 alphred_test(teleop_server_fuzz_test SOURCES teleop_server_fuzz_test.cc DEPS alphred::teleop)
+alphred_test(operator_input_test SOURCES operator_input_test.cc DEPS alphred::teleop)
+# End to end, against the wall clock (issue 14 acceptance): serve driven by the keyboard client
+# in tmux, and by the gamepad client reading js_event records from a FIFO.
+find_program(TMUX tmux)
+if(TMUX)
+  add_test(NAME teleop_keyboard_tmux
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_keyboard_tmux_test.py $<TARGET_FILE:alphred>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/keyboard_tmux)
+  set_tests_properties(teleop_keyboard_tmux PROPERTIES TIMEOUT 400)
+endif()
+add_test(NAME teleop_gamepad_fifo
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_gamepad_fifo_test.py $<TARGET_FILE:alphred>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gamepad_fifo)
+set_tests_properties(teleop_gamepad_fifo PROPERTIES TIMEOUT 400)

@@ -1,0 +1,96 @@
+"""Shared pieces of the teleop end-to-end tests: a free port, `alphred serve` in the
+background, log.csv columns, the robot's state as the client's status line shows it."""
+import csv
+import json
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for(what, predicate, timeout_s):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.1)
+    raise AssertionError(f"timed out after {timeout_s} s waiting for {what}")
+
+
+class Serve:
+    """`alphred serve SCENARIO --realtime --teleop PORT` until stop()."""
+
+    def __init__(self, alphred, scenario, out_dir, port, duration_s=120):
+        self.out_dir = out_dir
+        self.proc = subprocess.Popen(
+            [alphred, "serve", scenario, "--realtime", "--teleop", str(port), "--out", out_dir,
+             "--duration", str(duration_s)],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+        out, _ = self.proc.communicate(timeout=60)
+        return self.proc.returncode, out
+
+    def summary(self):
+        with open(os.path.join(self.out_dir, "summary.json")) as f:
+            return json.load(f)
+
+    def log(self):
+        with open(os.path.join(self.out_dir, "log.csv")) as f:
+            rows = list(csv.DictReader(f))
+        return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+# The robot's part of the status line: "| robot t 3.43 x +0.75 y -0.04 yaw +0.01 vx +0.44 wz ... state gait walk"
+ROBOT = re.compile(r"\| robot t +(?P<t>[-+\d.]+) x +(?P<x>[-+\d.]+) y +(?P<y>[-+\d.]+) yaw +(?P<yaw>[-+\d.]+) "
+                   r"vx +(?P<vx>[-+\d.]+) wz +(?P<wz>[-+\d.]+) (?P<state>\w+).*? gait (?P<gait>\S+) cmd_vx +(?P<cmd_vx>[-+\d.]+)")
+
+
+def robot_state(text):
+    """The last robot state shown in text, as a dict of floats and strings, or None."""
+    matches = list(ROBOT.finditer(text))
+    if not matches:
+        return None
+    m = matches[-1].groupdict()
+    return {k: (v if k in ("state", "gait") else float(v)) for k, v in m.items()}
+
+
+def check(cond, message):
+    if not cond:
+        print("FAIL:", message)
+        sys.exit(1)
+    print("ok:", message)
+
+
+def check_drive(serve_summary, log, gait_expected):
+    """What both end-to-end tests expect of the run: walked forward, turned, the gait request
+    arrived, stopped, no fall."""
+    s = serve_summary
+    check(not s["fell"], "the robot did not fall")
+    t = s["teleop"]
+    check(t["frames_ok"] > 40, f"frames arrived ({t['frames_ok']})")
+    check(t["last_gait_request"] == gait_expected, f"gait request {t['last_gait_request']} == {gait_expected}")
+    check(max(log["cmd_vx_mps"]) > 0.25, f"a forward command reached the stack (max cmd_vx {max(log['cmd_vx_mps']):.2f})")
+    check(max(log["cmd_yaw_rate_radps"]) > 0.25, "a turn command reached the stack")
+    dx = max(log["base_x_m"]) - log["base_x_m"][0]
+    check(dx > 0.5, f"walked forward {dx:.2f} m")
+    dyaw = max(log["yaw_rad"]) - log["yaw_rad"][0]
+    check(dyaw > 0.25, f"turned {dyaw:.2f} rad")
+    # Stopped: the last 0.5 s of the log commands nothing and the body barely moves.
+    n = max(1, int(0.5 * 200))
+    check(all(v == 0.0 for v in log["cmd_vx_mps"][-n:]) and all(v == 0.0 for v in log["cmd_yaw_rate_radps"][-n:]),
+          "the command is zero at the end")
+    speed = [abs(v) for v in log["vx_W_mps"][-n:]] + [abs(v) for v in log["vy_W_mps"][-n:]]
+    check(sum(speed) / len(speed) < 0.1, f"the robot stopped (mean |v| {sum(speed) / len(speed):.3f} m/s)")
