@@ -45,7 +45,7 @@ const char* kHelp =
     "  safety_trips  [{t_s, kind, detail}]: the teleop safety rules that acted\n"
     "  teleop        the server's counters (frames, rejections by kind, clients)\n"
     "  runtime       processes, realtime, the machine's load average at start and end\n"
-    "The loops run in one process today (runtime: {processes: true} is not built yet).\n"
+    "The loops run in one process, the MPC in its own with runtime: {processes: true}.\n"
     "--teleop needs --realtime: teleop frames are timed on the wall clock.\n"
     "\n"
     "Exit status: 0 the run ended (duration, or the operator's robot did not fall); 1 it fell\n"
@@ -239,7 +239,7 @@ int Serve(Options o) {
     ok = false;
   }
   Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
-  j["runtime"] = {{"processes", false}, {"realtime", o.realtime}, {"load_average_start", load_start},
+  j["runtime"] = {{"processes", sim->process_mpc() != nullptr}, {"realtime", o.realtime}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
   Json& L = j["loops"];
   L["hal"] = LoopJson(loops.hal.Stats());

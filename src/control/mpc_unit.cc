@@ -11,7 +11,11 @@ MpcUnit::MpcUnit(const mpc::MpcConfig& config, double expected_solves, const Mai
 bool MpcUnit::Step() {
   const std::uint64_t seq = request_->sequence();
   if (seq == 0 || seq == solved_sequence_) return false;
-  const MpcRequest& r = request_->Latest();
+  Solve(request_->Latest(), seq);
+  return true;
+}
+
+const MpcSolution& MpcUnit::Solve(const MpcRequest& r, std::uint64_t seq) {
   if (r.reset_safety) mpc_->ResetSafety();
   MpcSolution& out = solution_->Loan();
   mpc_->Solve(r.input, &out.result);
@@ -20,7 +24,13 @@ bool MpcUnit::Step() {
   solution_->Publish(r.t_s);
   timings_.Record(out.result.formulate_us + out.result.solve_us);
   solved_sequence_ = seq;
-  return true;
+  return out;
+}
+
+void MpcUnit::Deliver(const MpcSolution& solution, double stamp_s) {
+  solution_->Write(solution, stamp_s);
+  timings_.Record(solution.result.formulate_us + solution.result.solve_us);
+  solved_sequence_ = solution.request_sequence;
 }
 
 }  // namespace alphred

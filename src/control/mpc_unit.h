@@ -21,7 +21,20 @@ class MpcUnit final : public MpcTrigger {
 
   // Solves the latest request if it has not been solved yet; false when there was none.
   bool Step();
-  void RequestPosted() override { Step(); }
+  void RequestPosted() override {
+    if (remote_) remote_->RequestPosted();
+    else Step();
+  }
+
+  // The MPC in another process (runtime/process_mpc.h). With a remote set, a posted request
+  // goes to it instead of being solved here; it answers through Deliver(), which publishes
+  // the solution as Step() would have. In the other process, the same unit (a fork of this
+  // one) solves with Solve().
+  void set_remote(MpcTrigger* remote) { remote_ = remote; }
+  const Mailbox<MpcRequest>& request() const { return *request_; }
+  void Deliver(const MpcSolution& solution, double stamp_s);
+  // Solves `request` (the request_sequence-th) as Step() does; returns the solution published.
+  const MpcSolution& Solve(const MpcRequest& request, std::uint64_t request_sequence);
 
   const TimingBuffer& timings() const { return timings_; }
   const mpc::Mpc& mpc() const { return *mpc_; }
@@ -32,6 +45,7 @@ class MpcUnit final : public MpcTrigger {
   Mailbox<MpcSolution>* solution_;
   TimingBuffer timings_;
   std::uint64_t solved_sequence_ = 0;
+  MpcTrigger* remote_ = nullptr;
 };
 
 }  // namespace alphred

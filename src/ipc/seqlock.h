@@ -50,11 +50,18 @@ constexpr std::size_t SeqlockBytes(std::size_t message_bytes) {
   return sizeof(SeqlockHead) + 8 * WordsFor(message_bytes);
 }
 
+// Which types may cross as bytes: trivially copyable ones, and those a message's owner
+// declares plain (a specialization beside the message; e.g. structs of Eigen fixed-size
+// matrices, whose storage is a plain array and whose copy is a copy of those bytes, but which
+// Eigen does not declare trivially copyable). Never a type holding a pointer.
+template <class T>
+struct ShmCopyable : std::is_trivially_copyable<T> {};
+
 // Writer and reader views over a slot at `memory` (SeqlockBytes(sizeof(T)) bytes, 64-aligned,
-// zeroed before the first writer attaches). T: trivially copyable, a fixed-size message.
+// zeroed before the first writer attaches). T: ShmCopyable, a fixed-size message.
 template <class T>
 class SeqlockView {
-  static_assert(std::is_trivially_copyable_v<T>, "a shared-memory message is trivially copyable");
+  static_assert(ShmCopyable<T>::value, "a shared-memory message is trivially copyable (or declared ShmCopyable)");
 
  public:
   static constexpr std::size_t kWords = WordsFor(sizeof(T));

@@ -101,6 +101,12 @@ struct Command {
   double yaw_rate_radps = 0.0;
 };
 
+// `runtime:` (docs/runtime.md): how the loops run. processes: the MPC unit in its own process
+// over shared memory (ipc/), in lockstep with the rest: the same log.csv, byte for byte.
+struct RuntimeConfig {
+  bool processes = false;
+};
+
 struct Scenario {
   std::string file;          // where it was loaded from, for messages
   std::string name;
@@ -127,6 +133,7 @@ struct Scenario {
   double estimator_rate_hz = 400.0;    // D 2.3
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log
+  RuntimeConfig runtime;               // `runtime:` block
 };
 
 // Loads and validates `path`. A robot name resolves to the nearest robots/<name> at or above

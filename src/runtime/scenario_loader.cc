@@ -615,6 +615,10 @@ Scenario LoadScenario(const std::string& path) {
   s.estimator_rate_hz = PositiveAtMost(top, "estimator_rate_hz", s.estimator_rate_hz, kMaxLoopRateHz);
   s.planner_rate_hz = PositiveAtMost(top, "planner_rate_hz", s.planner_rate_hz, kMaxLoopRateHz);
   s.log_rate_hz = PositiveAtMost(top, "log_rate_hz", s.log_rate_hz, kMaxLoopRateHz);
+  if (const auto runtime = top.Map("runtime")) {
+    s.runtime.processes = runtime->Bool("processes", s.runtime.processes);
+    runtime->Finish();
+  }
   top.Finish();
 
   CheckTimeline(s);

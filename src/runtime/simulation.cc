@@ -63,7 +63,9 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands)
            2),
       scorer_(FallCriteria{params_.ModePoseByName(ModePoseName(scenario.mode)).base_height_m, 1.0,
                            scenario.mode == Mode::kCaster, 3.0},
-              params_.total_mass_kg, params_.actuator.peak_torque_nm) {}
+              params_.total_mass_kg, params_.actuator.peak_torque_nm) {
+  if (scenario.runtime.processes && stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
+}
 
 Simulation::~Simulation() = default;
 

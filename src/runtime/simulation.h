@@ -24,6 +24,7 @@
 #include "runtime/log_buffer.h"
 #include "runtime/log_writer.h"
 #include "runtime/plan_record.h"
+#include "runtime/process_mpc.h"
 #include "runtime/planning_loop.h"
 #include "runtime/scenario.h"
 #include "runtime/stack.h"
@@ -57,6 +58,8 @@ class Simulation final : private TickObserver {
   const sim::MujocoRobot& robot_const() const { return *robot_; }
   const Stack& stack() const { return *stack_; }
   const LockstepDriver& driver() const { return driver_; }
+  // The MPC's own process (`runtime: {processes: true}` with controller: mpc), else nullptr.
+  const ProcessMpc* process_mpc() const { return process_mpc_.get(); }
   const Controller& controller() const { return stack_->controller(); }
   const LogBuffer& log() const { return log_.log(); }
   const LoopTimings& controller_timings() const { return stack_->controller_timings(); }
@@ -94,6 +97,7 @@ class Simulation final : private TickObserver {
   LockstepDriver driver_;
   LogWriter log_;
   Scorer scorer_;
+  std::unique_ptr<ProcessMpc> process_mpc_;   // last: forked from the built stack, stopped first
 };
 
 }  // namespace alphred

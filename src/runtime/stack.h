@@ -74,6 +74,7 @@ class Stack {
   const PlanningLoop* planning() const { return planning_.get(); }
   PlanningLoop* planning() { return planning_.get(); }
   const MpcUnit* mpc() const { return mpc_.get(); }
+  MpcUnit* mpc() { return mpc_.get(); }   // the runtime moves it to its own process (runtime/process_mpc.h)
   const ContactReport& contacts() const { return contacts_.Latest(); }
   // What went to the HAL last.
   const hal::JointCommand& joint_command() const { return joint_command_.Latest(); }

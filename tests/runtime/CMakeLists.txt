@@ -4,3 +4,8 @@ alphred_test(scenario_limits_test SOURCES scenario_limits_test.cc DEPS alphred::
 alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc DEPS alphred::runtime)
 alphred_test(plan_record_io_test SOURCES plan_record_io_test.cc DEPS alphred::runtime)
 alphred_test(stack_fake_hal_test SOURCES stack_fake_hal_test.cc DEPS alphred::runtime)
+# Issue 14: lockstep over processes (the MPC in its own process) gives the single-process run.
+add_test(NAME process_lockstep
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process_lockstep_test.py $<TARGET_FILE:alphred>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/process_lockstep)
+set_tests_properties(process_lockstep PROPERTIES TIMEOUT 1200)

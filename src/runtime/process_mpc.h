@@ -1,0 +1,73 @@
+// ProcessMpc: the MPC unit (control/mpc_unit.h) in its own process, over shared memory
+// (ipc/shm_topic.h), in lockstep with the controller (`runtime: {processes: true}`,
+// docs/runtime.md). The process is a fork of the fully built stack, so its MpcUnit starts in
+// exactly the parent's state; from then on:
+//   parent  the controller posts a request -> ProcessMpc::RequestPosted writes it to the
+//           topic "mpc_request" and waits for "mpc_solution" with the same sequence number,
+//           then delivers it to the controller's mailbox (MpcUnit::Deliver);
+//   child   waits for a new request, solves it (MpcUnit::Solve), writes the solution.
+// The same inputs reach the same solver in the same order, so the run is the single-process
+// run byte for byte: the proof that the transport loses and reorders nothing.
+//
+// Waiting spins, then sleeps 20 us between polls; a child that died or did not answer within
+// answer_timeout_s ends the run with an error (std::runtime_error) rather than a hang.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "control/mpc_messages.h"
+#include "control/mpc_unit.h"
+#include "ipc/shm_topic.h"
+
+namespace alphred {
+
+// The request with its mailbox sequence number (the solution's request_sequence).
+struct MpcRequestMessage {
+  std::uint64_t sequence = 0;   // UINT64_MAX: stop (the parent is done)
+  MpcRequest request;
+};
+
+}  // namespace alphred
+
+// MpcInput / MpcResult are fixed-size structs of numbers, enums and Eigen fixed-size
+// matrices (plain arrays of doubles): their bytes are their value.
+template <>
+struct alphred::ipc::ShmCopyable<alphred::MpcRequestMessage> : std::true_type {};
+template <>
+struct alphred::ipc::ShmCopyable<alphred::MpcSolution> : std::true_type {};
+
+namespace alphred {
+
+inline constexpr std::uint32_t kMpcRequestLayout = 1;    // bump with MpcRequest / MpcInput
+inline constexpr std::uint32_t kMpcSolutionLayout = 1;   // bump with MpcSolution / MpcResult
+
+class ProcessMpc final : public MpcTrigger {
+ public:
+  // Forks the MPC process from `unit` (call once the stack is built, before any thread starts)
+  // and routes the unit's requests to it. IpcError / std::runtime_error on failure.
+  explicit ProcessMpc(MpcUnit& unit, double answer_timeout_s = 10.0);
+  ~ProcessMpc() override;   // stops and reaps the process
+  ProcessMpc(const ProcessMpc&) = delete;
+  ProcessMpc& operator=(const ProcessMpc&) = delete;
+
+  void RequestPosted() override;
+  pid_t child() const { return child_; }
+
+ private:
+  [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session, pid_t parent);
+
+  MpcUnit& unit_;
+  double answer_timeout_s_;
+  std::string session_;
+  pid_t child_ = -1;
+  std::unique_ptr<ipc::ShmWriter<MpcRequestMessage>> requests_;
+  std::unique_ptr<ipc::ShmReader<MpcSolution>> solutions_;
+  std::unique_ptr<MpcRequestMessage> out_;   // heap: ~20 kB, built once
+  std::unique_ptr<MpcSolution> in_;
+};
+
+}  // namespace alphred

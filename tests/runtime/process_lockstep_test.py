@@ -1,0 +1,87 @@
+"""Lockstep over processes (issue 14 acceptance): every scenario of scenarios/ with an MPC,
+run with `runtime: {processes: true}` (the MPC in its own process over shared memory) and
+without, gives the same log.csv byte for byte and the same summary.json (but for wall-clock
+figures), and leaves no shared-memory segment behind.
+
+usage: process_lockstep_test.py ALPHRED SOURCE_DIR SCRATCH_DIR [--full]
+  CI shortens each scenario to 3 s; --full runs them at their own duration."""
+import filecmp
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+alphred, source, scratch = sys.argv[1:4]
+full = "--full" in sys.argv[4:]
+MAX_DURATION_S = 3.0
+WALL = {"wall_time_s", "real_time_factor", "cycle_us", "solve_us", "plan_solve_ms"}
+
+
+def strip(v):
+    if isinstance(v, dict):
+        return {k: strip(x) for k, x in v.items() if k not in WALL}
+    if isinstance(v, list):
+        return [strip(x) for x in v]
+    return v
+
+
+def run(scenario, out):
+    p = subprocess.Popen([alphred, "run", scenario, "--out", out, "--quiet"], stdout=subprocess.PIPE,
+                         stderr=subprocess.STDOUT, text=True)
+    text, _ = p.communicate(timeout=900)
+    leftovers = [f for f in os.listdir("/dev/shm") if f.startswith(f"alphred.mpc{p.pid}_")]
+    return p.returncode, text, leftovers
+
+
+shutil.rmtree(scratch, ignore_errors=True)
+os.makedirs(scratch)
+failures, checked = [], 0
+for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
+    if not name.endswith(".yaml"):
+        continue
+    original = open(os.path.join(source, "scenarios", name)).read()
+    if not re.search(r"^controller:\s*mpc\b", original, re.M):
+        continue   # no MPC unit: nothing runs in another process
+    stem = name[:-5]
+    # Shortened to 3 s in CI, unless the scenario has events later than that (exit 2): then whole.
+    for text in ([original] if full else [re.sub(r"^duration_s:\s*([\d.]+)",
+                                                 lambda m: f"duration_s: {min(float(m.group(1)), MAX_DURATION_S)}",
+                                                 original, flags=re.M), original]):
+        paths, outs, codes, logs = {}, {}, {}, {}
+        for processes in (False, True):
+            paths[processes] = os.path.join(scratch, f"{stem}_{'processes' if processes else 'single'}.yaml")
+            with open(paths[processes], "w") as f:
+                f.write(text + f"\nruntime: {{processes: {'true' if processes else 'false'}}}\n")
+            outs[processes] = os.path.join(scratch, "out", f"{stem}_{processes}")
+            codes[processes], logs[processes], leftovers = run(paths[processes], outs[processes])
+            if leftovers:
+                failures.append(f"{stem}: shared memory left behind: {leftovers}")
+            if "MPC process" in logs[processes]:
+                failures.append(f"{stem}: {logs[processes].strip()}")
+        if codes[False] != 2:
+            break
+    if codes[False] == 2 or codes[True] == 2:
+        failures.append(f"{stem}: cannot run: {logs[False].strip()} {logs[True].strip()}")
+        continue
+    checked += 1
+    if codes[False] != codes[True]:
+        failures.append(f"{stem}: exit {codes[False]} single, {codes[True]} processes")
+    a, b = (os.path.join(outs[p], "log.csv") for p in (False, True))
+    if not (os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)):
+        failures.append(f"{stem}: log.csv differs")
+    sa, sb = (strip(json.load(open(os.path.join(outs[p], "summary.json")))) for p in (False, True))
+    for s in (sa, sb):
+        s.pop("scenario_file", None)
+    if sa != sb:
+        keys = [k for k in sa if sa.get(k) != sb.get(k)]
+        failures.append(f"{stem}: summary.json differs in {keys}")
+    print(f"{stem}: {'same' if not any(f.startswith(stem + ':') for f in failures) else 'DIFFERENT'}", flush=True)
+
+print(f"{checked} scenarios with an MPC checked")
+if checked == 0:
+    failures.append("no scenario with an MPC found")
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
