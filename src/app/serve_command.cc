@@ -58,6 +58,7 @@ struct Options {
   bool realtime = false;
   std::string teleop;   // [ADDR:]PORT
   double duration_s = 0.0;
+  bool processes = false;   // as runtime: {processes: true}
   int rt_priority = 0;   // SCHED_FIFO priority, 0: the default scheduler
   int cpu = -1;          // pin to this CPU, -1: no pinning
 };
@@ -160,6 +161,7 @@ int Serve(Options o) {
   try {
     Scenario scenario = LoadScenario(o.scenario);
     if (o.duration_s > 0.0) scenario.duration_s = o.duration_s;
+    if (o.processes) scenario.runtime.processes = true;
     if (!o.teleop.empty()) {
       try {
         server = std::make_unique<teleop::TeleopServer>(tcfg);
@@ -295,6 +297,7 @@ CommandRunner SetUpServeCommand(CLI::App& sub) {
   sub.add_option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
       ->type_name("S")
       ->check(CLI::PositiveNumber);
+  sub.add_flag("--processes", o->processes, "the MPC in its own process (as runtime: {processes: true})");
   sub.add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
       ->type_name("N")
       ->check(CLI::Range(1, 99));

@@ -71,6 +71,7 @@ TEST(ShmHotPath, WriteAndReadMakeNoSystemCallAndNoAllocation) {
   EXPECT_EQ(r.allocations, 0);
   EXPECT_EQ(r.published, 10000u);
   EXPECT_EQ(r.last_read, 3u);
+  ShmSegment::Unlink(up);   // the child ended without destructors
 }
 
 }  // namespace

@@ -78,6 +78,7 @@ TEST(ShmTopic, MessageCrossesToAnotherProcessWholeAfterALateWriter) {
   EXPECT_EQ(stamp, 1.5);
   EXPECT_EQ(in.writer_pid(), static_cast<std::uint32_t>(child));
   EXPECT_EQ(WaitChild(child), 0);
+  ShmSegment::Unlink(topic);   // the child ended with _exit: no destructor removed its name
 }
 
 TEST(ShmTopic, PartialLastWordRoundTrips) {
@@ -140,6 +141,7 @@ TEST(ShmTopic, TornReadStressAcrossProcesses) {
   RecordProperty("accepted_reads", std::to_string(accepted));
   RecordProperty("distinct_messages_seen", std::to_string(distinct));
   RecordProperty("busy_reads", std::to_string(busy));
+  ShmSegment::Unlink(topic);
 }
 
 TEST(ShmTopic, LayoutVersionAndSizeMismatchAreRefusedNamingBoth) {
@@ -173,6 +175,7 @@ TEST(ShmTopic, LayoutVersionAndSizeMismatchAreRefusedNamingBoth) {
   EXPECT_NO_THROW(ShmReader<Stripe>(topic, kStripeVersion, 1.0));
   done.Send('x');
   EXPECT_EQ(WaitChild(child), 0);
+  ShmSegment::Unlink(topic);
 }
 
 TEST(ShmTopic, AttachGivesUpAfterItsTimeout) {
