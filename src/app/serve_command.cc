@@ -148,6 +148,7 @@ int Serve(Options o) {
   std::unique_ptr<teleop::TeleopServer> server;
   std::unique_ptr<teleop::TeleopCommandSource> source;
   teleop::TeleopServerConfig tcfg;
+  const SafetyLayerConfig safety;   // serve always drives the robot through the HAL-side safety layer
   if (!o.teleop.empty()) {
     if (!ParseListen(o.teleop, &tcfg)) {
       std::fprintf(stderr, "alphred serve: --teleop: '%s' is not PORT or ADDR:PORT (port 1..65535)\n", o.teleop.c_str());
@@ -158,6 +159,9 @@ int Serve(Options o) {
       return 2;
     }
   }
+  // Before the MPC process is forked and the server's thread starts: both inherit the policy.
+  const Json load_start = LoadAverage();
+  const Json realtime = ApplyRealtime(o);
   try {
     Scenario scenario = LoadScenario(o.scenario);
     if (o.duration_s > 0.0) scenario.duration_s = o.duration_s;
@@ -170,9 +174,9 @@ int Serve(Options o) {
         return 2;
       }
       source = std::make_unique<teleop::TeleopCommandSource>(*server, tcfg.limits);
-      sim = std::make_unique<Simulation>(scenario, *source);
+      sim = std::make_unique<Simulation>(scenario, *source, &safety);
     } else {
-      sim = std::make_unique<Simulation>(scenario);
+      sim = std::make_unique<Simulation>(scenario, &safety);
     }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "alphred serve: %s\n", e.what());
@@ -195,8 +199,6 @@ int Serve(Options o) {
   sigaction(SIGINT, &stop, nullptr);
   sigaction(SIGTERM, &stop, nullptr);
 
-  const Json load_start = LoadAverage();
-  const Json realtime = ApplyRealtime(o);   // before the server's thread starts: it inherits
   if (server) {
     server->Start();
     std::printf("%s: teleop on %s:%d, %.1f s\n", s.name.c_str(), tcfg.address.c_str(), server->port(), s.duration_s);
@@ -218,7 +220,10 @@ int Serve(Options o) {
       // Behind by more than a tick: carry on from now rather than run a burst to catch up
       // (the miss is counted; the simulation falls behind the wall clock).
       if (o.realtime && start > release + dt) t0 += start - release;
-      if (server) server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
+      if (server) {
+        sim->safety_layer()->EngageEstop(source->safety().estop_latched());   // e-stop: the motors damp
+        server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
+      }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "alphred serve: simulation failed at t = %.3f s: %s\n", sim->time_s(), e.what());
@@ -267,6 +272,11 @@ int Serve(Options o) {
                    {"final_state", teleop::ToString(safety.state())}, {"estop_latched", safety.estop_latched()},
                    {"last_gait_request", safety.last_gait() ? ToString(static_cast<GaitType>(safety.last_gait() - 1)) : "none"},
                    {"last_planner_request", static_cast<int>(safety.last_planner())}};
+  }
+  if (const SafetyLayer* hal = sim->safety_layer()) {
+    for (std::size_t i = 0; i < std::min(hal->trips(), SafetyLayer::kMaxTrips); ++i)
+      trips.push_back({{"t_s", hal->trip(i).t_s}, {"kind", ToString(hal->trip(i).kind)},
+                       {"detail", "hal: the motors damp (kd " + std::to_string(hal->config().damping_kd) + " N m s/rad)"}});
   }
   j["safety_trips"] = trips;
   ok = ok && WriteFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");

@@ -46,17 +46,19 @@ LockstepRates MakeRates(const Scenario& s, const Stack& stack) {
 
 }  // namespace
 
-Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, nullptr) {}
+Simulation::Simulation(const Scenario& scenario, const SafetyLayerConfig* safety) : Simulation(scenario, nullptr, safety) {}
 
-Simulation::Simulation(const Scenario& scenario, CommandSource& commands) : Simulation(scenario, &commands) {}
+Simulation::Simulation(const Scenario& scenario, CommandSource& commands, const SafetyLayerConfig* safety)
+    : Simulation(scenario, &commands, safety) {}
 
-Simulation::Simulation(const Scenario& scenario, CommandSource* commands)
+Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const SafetyLayerConfig* safety)
     : scenario_(scenario),
       params_(LoadRobotModel(scenario.robot_dir)),
       robot_(MakeRobot(params_, scenario)),
+      safety_(safety ? std::make_unique<SafetyLayer>(*robot_, *safety) : nullptr),
       timeline_(scenario.commands),
-      stack_(std::make_unique<Stack>(scenario, params_, *robot_, commands ? *commands : timeline_,
-                                     robot_->start_ground_height_m())),
+      stack_(std::make_unique<Stack>(scenario, params_, safety_ ? static_cast<hal::RobotInterface&>(*safety_) : *robot_,
+                                     commands ? *commands : timeline_, robot_->start_ground_height_m())),
       driver_(*stack_, robot_->tick_s(), MakeRates(scenario, *stack_)),
       log_(static_cast<std::size_t>(
                std::ceil(scenario.duration_s * std::min(scenario.log_rate_hz, 1.0 / robot_->tick_s()))) +
@@ -64,6 +66,7 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands)
       scorer_(FallCriteria{params_.ModePoseByName(ModePoseName(scenario.mode)).base_height_m, 1.0,
                            scenario.mode == Mode::kCaster, 3.0},
               params_.total_mass_kg, params_.actuator.peak_torque_nm) {
+  if (safety_) safety_->WatchAttitude(&stack_->estimate());
   if (scenario.runtime.processes && stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
 }
 

@@ -25,6 +25,7 @@
 #include "runtime/log_writer.h"
 #include "runtime/plan_record.h"
 #include "runtime/process_mpc.h"
+#include "runtime/safety_layer.h"
 #include "runtime/planning_loop.h"
 #include "runtime/scenario.h"
 #include "runtime/stack.h"
@@ -36,10 +37,11 @@ using LoopTimings = TimingBuffer;
 
 class Simulation final : private TickObserver {
  public:
-  explicit Simulation(const Scenario& scenario);
+  explicit Simulation(const Scenario& scenario, const SafetyLayerConfig* safety = nullptr);
   // The same with the user's commands from `commands` (teleop, `alphred serve --teleop`)
   // instead of the scenario's timeline; commands must outlive the simulation.
-  Simulation(const Scenario& scenario, CommandSource& commands);
+  // With `safety`, the stack drives the robot through a SafetyLayer (runtime/safety_layer.h).
+  Simulation(const Scenario& scenario, CommandSource& commands, const SafetyLayerConfig* safety = nullptr);
   ~Simulation() override;
   // The robot, estimator and controllers keep references to params_: not copyable or movable.
   Simulation(const Simulation&) = delete;
@@ -60,6 +62,9 @@ class Simulation final : private TickObserver {
   const LockstepDriver& driver() const { return driver_; }
   // The MPC's own process (`runtime: {processes: true}` with controller: mpc), else nullptr.
   const ProcessMpc* process_mpc() const { return process_mpc_.get(); }
+  // The HAL-side safety layer, when built with one.
+  SafetyLayer* safety_layer() { return safety_.get(); }
+  const SafetyLayer* safety_layer() const { return safety_.get(); }
   const Controller& controller() const { return stack_->controller(); }
   const LogBuffer& log() const { return log_.log(); }
   const LoopTimings& controller_timings() const { return stack_->controller_timings(); }
@@ -84,7 +89,7 @@ class Simulation final : private TickObserver {
   bool WriteTimingCsv(const std::string& path) const;
 
  private:
-  Simulation(const Scenario& scenario, CommandSource* commands);   // nullptr: the timeline
+  Simulation(const Scenario& scenario, CommandSource* commands, const SafetyLayerConfig* safety);
   void OnEstimated() override;
   void OnLogDue() override;
   void OnStepped() override;
@@ -92,6 +97,7 @@ class Simulation final : private TickObserver {
   Scenario scenario_;
   const RobotModel params_;   // loaded once; every part below shares it by const reference
   std::unique_ptr<sim::MujocoRobot> robot_;
+  std::unique_ptr<SafetyLayer> safety_;   // between the stack and robot_, when asked for
   ScenarioTimeline timeline_;
   std::unique_ptr<Stack> stack_;
   LockstepDriver driver_;

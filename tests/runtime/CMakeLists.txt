@@ -9,3 +9,4 @@ add_test(NAME process_lockstep
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process_lockstep_test.py $<TARGET_FILE:alphred>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/process_lockstep)
 set_tests_properties(process_lockstep PROPERTIES TIMEOUT 1200)
+alphred_test(safety_layer_test SOURCES safety_layer_test.cc DEPS alphred::runtime)
