@@ -16,3 +16,5 @@ add_test(NAME teleop_gamepad_fifo
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_gamepad_fifo_test.py $<TARGET_FILE:alphred>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gamepad_fifo)
 set_tests_properties(teleop_gamepad_fifo PROPERTIES TIMEOUT 400)
+# Its own binary: it replaces the global operator new to count allocations.
+alphred_test(teleop_alloc_test SOURCES teleop_alloc_test.cc DEPS alphred::teleop)
