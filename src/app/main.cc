@@ -5,7 +5,9 @@
 #include "app/plot_command.h"
 #include "app/report_command.h"
 #include "app/run_command.h"
+#include "app/serve_command.h"
 #include "app/sweep_command.h"
+#include "app/teleop_command.h"
 #include "app/view_command.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +18,8 @@ int main(int argc, char** argv) {
       {"view", "run a scenario in the MuJoCo viewer (needs a display)", SetUpViewCommand},
       {"bench", "benchmark a part (sim, mpc, plan, perception)", SetUpBenchCommand},
       {"report", "PD vs MPC results table (docs/results.md)", SetUpReportCommand},
+      {"serve", "run a scenario against the wall clock, driven over TCP (docs/runtime.md)", SetUpServeCommand},
+      {"teleop", "drive a served robot from the keyboard or a gamepad (docs/teleop.md)", SetUpTeleopCommand},
       {"sweep", "many runs over parameters and seeds, local or on Slurm (docs/sweeps.md)", SetUpSweepCommand},
   };
   Program program;

@@ -10,3 +10,9 @@ target_compile_definitions(scenario_fuzz_test PRIVATE ALPHRED_BINARY="$<TARGET_F
 add_dependencies(scenario_fuzz_test alphred)
 alphred_test(controller_rate_test SOURCES controller_rate_test.cc DEPS alphred::runtime)
 alphred_test(scenario_tasks_test SOURCES scenario_tasks_test.cc DEPS alphred::runtime)
+# Issue 14: lockstep over processes (the MPC in its own process) gives the single-process run.
+add_test(NAME process_lockstep
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process_lockstep_test.py $<TARGET_FILE:alphred>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/process_lockstep)
+set_tests_properties(process_lockstep PROPERTIES TIMEOUT 1200)
+alphred_test(safety_layer_test SOURCES safety_layer_test.cc DEPS alphred::runtime)
