@@ -90,7 +90,10 @@ void ModeMachine::Refuse(MachineState to, double t_start_s, double t_s, const ch
 }
 
 void ModeMachine::StopGait(double t_s) {
-  if (behavior_->schedule().gait() != GaitType::kStand) behavior_->RestartGait(GaitType::kStand, 0.0, 0.0, t_s);
+  const GaitSchedule& s = behavior_->schedule();
+  if (s.gait() == GaitType::kStand) return;
+  resume_ = GaitRequest{true, s.gait(), s.stance_s(), s.swing_s()};   // for a refusal in omni
+  behavior_->RestartGait(GaitType::kStand, 0.0, 0.0, t_s);
 }
 
 bool ModeMachine::AtRest(const ControlInput& in) const {
@@ -266,6 +269,7 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
       const char* why = "";
       if (CanLeaveOmni(in, &why) && target->CanEnter(c, &why)) {
         modes_.omni->Deactivate();
+        resume_.requested = false;
         Open(MachineState::kOmni, goal_, t);
         target->Activate(c);
         mode_ = target;
@@ -275,6 +279,9 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
         Refuse(goal_, t_goal_s_, t, why);
         has_goal_ = false;
         gait_pending_ = false;
+        // Refused in omni: the gait it was walking before the request comes back.
+        if (resume_.requested) behavior_->RestartGait(resume_.gait, resume_.stance_s, resume_.swing_s, t + config_.gait_lead_s);
+        resume_.requested = false;
       }
     }
     if (!has_goal_ && gait_pending_ && mode_ == nullptr) {   // arrived in omni with a gait for it

@@ -11,7 +11,8 @@
 //   - in omni with a goal: the common preconditions (estimator settled, four feet in
 //     contact, body near rest, `settle_s` in omni) and then the mode's CanEnter(); met: the
 //     mode is activated (its entry transition); not met within `request_timeout_s`: the
-//     request is refused with the reason, and the robot stays in omni's stand;
+//     request is refused with the reason, and the robot stays in omni under the user's
+//     command (with the gait it walked before the request);
 //   - a mode that reports kFailed has brought the robot to a safe state: omni's stance (the
 //     hub takes over) or, when its Update says kSafeStand, its own safe stand, which the
 //     machine then keeps (later requests are refused: "in a safe stand").
@@ -161,6 +162,7 @@ class ModeMachine {
   double t_goal_s_ = 0.0;          // when the goal was requested (or omni reached on the way)
   bool gait_pending_ = false;      // a gait to start on reaching the goal
   GaitRequest gait_;
+  GaitRequest resume_;             // the gait stood down for a request (back if it is refused in omni)
 
   std::vector<ModeInterval> timeline_;
   std::vector<TransitionRecord> transitions_;

@@ -366,10 +366,17 @@ TEST(ModeMachine, AGaitRequestRestartsTheScheduleWithALead) {
   EXPECT_DOUBLE_EQ(s.stance_s(), 0.2);
   EXPECT_DOUBLE_EQ(s.swing_s(), 0.3);
   EXPECT_DOUBLE_EQ(s.start_s(), r.t + r.config.gait_lead_s);
-  // A mode request stands the gait down at once.
+  // A mode request stands the gait down at once ...
   const LocomotionMode caster = LocomotionMode::kCaster;
+  r.Mode(caster).can_enter = false;
   r.Step(&caster);
   EXPECT_EQ(r.behavior->schedule().gait(), GaitType::kStand);
+  // ... and a refusal in omni brings it back.
+  r.Run(static_cast<int>(1000 * r.config.request_timeout_s) + 10);
+  ASSERT_EQ(r.machine->transitions_size(), 1);
+  EXPECT_FALSE(r.machine->transitions()[0].ok);
+  EXPECT_EQ(r.behavior->schedule().gait(), GaitType::kTrot);
+  EXPECT_DOUBLE_EQ(r.behavior->schedule().stance_s(), 0.2);
 }
 
 }  // namespace
