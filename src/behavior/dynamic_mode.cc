@@ -81,8 +81,6 @@ void DynamicMode::Reset() {
   active_ = false;
 }
 
-bool DynamicMode::Repositioning() const { return stage_ != Stage::kActive && stage_ != Stage::kWaitRest; }
-
 void DynamicMode::ReportSupport(double t_s) {
   if (context_.support == nullptr) return;
   SupportState& m = context_.support->Loan();

@@ -48,11 +48,14 @@ class DynamicMode final : public ModeBehavior {
   ControllerStats stats() const override { return legged_->stats(); }
 
   const FootReposition& reposition() const { return reposition_; }
+  // The controller commanding the limbs now: the legged controller while it runs (active, or
+  // standing down before the exit steps), this mode while it repositions the feet.
+  const Controller& commanding() const { return Repositioning() ? static_cast<const Controller&>(*this) : *legged_; }
 
  private:
   enum class Stage : std::uint8_t { kEnter, kReturn, kActive, kWaitRest, kExit, kExitRetry, kDone, kFailed, kSafe };
   void ReportSupport(double t_s);
-  bool Repositioning() const;
+  bool Repositioning() const { return stage_ != Stage::kActive && stage_ != Stage::kWaitRest; }
 
   const RobotModel& model_;
   DynamicModeConfig config_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behavior/dynamic_mode.h"
 #include "core/check.h"
 
 namespace alphred {
@@ -42,6 +43,12 @@ ModeMachine::ModeMachine(ModeSet modes, Behavior* behavior, const ControllerCont
   if (state_ != MachineState::kLying && state_ != MachineState::kOmni)
     ALPHRED_CHECK(Mode(state_) != nullptr, "the start mode is in this build (mode_factory.h checks)");
   current_ = modes_.omni.get();
+  dynamic_ = dynamic_cast<const DynamicMode*>(modes_.modes[static_cast<int>(LocomotionMode::kDynamic)].get());
+}
+
+const Controller& ModeMachine::commanding() const {
+  if (dynamic_ != nullptr && current_ == dynamic_) return dynamic_->commanding();
+  return *current_;
 }
 
 ModeBehavior* ModeMachine::Mode(MachineState s) const {

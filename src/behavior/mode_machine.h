@@ -89,6 +89,8 @@ struct ModeSet {
   std::array<bool, kNumLocomotionModes> on_schedule{};
 };
 
+class DynamicMode;   // behavior/dynamic_mode.h
+
 // What the machine needs besides the control input.
 struct MachineInput {
   ControlInput control;          // this cycle's; control.command carries the requests
@@ -118,8 +120,12 @@ class ModeMachine {
 
   MachineState state() const { return state_; }
   bool in_transition() const { return open_ >= 0; }
-  // The controller commanding the robot now (for its reference, name and stats).
+  // The controller the machine runs now (the hub, a ModeBehavior, the rise).
   const Controller& controller() const { return *current_; }
+  // The one commanding the limbs now, for its reference, name and stats: as controller(),
+  // but the legged controller itself while the dynamic mode runs it (a scenario that starts
+  // in dynamic sees its LocomotionController, as before the machine).
+  const Controller& commanding() const;
   const std::vector<ModeInterval>& timeline() const { return timeline_; }
   int timeline_size() const { return timeline_count_; }
   const std::vector<TransitionRecord>& transitions() const { return transitions_; }
@@ -144,6 +150,7 @@ class ModeMachine {
   void TakeRequests(const MachineInput& in);
 
   ModeSet modes_;
+  const DynamicMode* dynamic_ = nullptr;   // modes_'s dynamic mode, if built
   Behavior* behavior_;
   ModeMachineConfig config_;
 

@@ -69,8 +69,8 @@ class Stack {
   const ControlCommand& command() const { return command_.Latest(); }
   const StateEstimator& estimator() const { return *estimator_; }
   const BodyState& estimate() const { return estimate_.Latest(); }
-  // The controller commanding the robot now (the mode machine's).
-  const Controller& controller() const { return machine_->controller(); }
+  // The controller commanding the robot now (ModeMachine::commanding()).
+  const Controller& controller() const { return machine_->commanding(); }
   const ModeMachine& machine() const { return *machine_; }
   ModeMachine& machine() { return *machine_; }
   // Whether the scenario requests any mode (commands[].mode).
