@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behavior/dynamic_mode.h"
 #include "core/check.h"
 
 namespace alphred {
@@ -42,6 +43,12 @@ ModeMachine::ModeMachine(ModeSet modes, Behavior* behavior, const ControllerCont
   if (state_ != MachineState::kLying && state_ != MachineState::kOmni)
     ALPHRED_CHECK(Mode(state_) != nullptr, "the start mode is in this build (mode_factory.h checks)");
   current_ = modes_.omni.get();
+  dynamic_ = dynamic_cast<const DynamicMode*>(modes_.modes[static_cast<int>(LocomotionMode::kDynamic)].get());
+}
+
+const Controller& ModeMachine::commanding() const {
+  if (dynamic_ != nullptr && current_ == dynamic_) return dynamic_->commanding();
+  return *current_;
 }
 
 ModeBehavior* ModeMachine::Mode(MachineState s) const {
@@ -90,7 +97,10 @@ void ModeMachine::Refuse(MachineState to, double t_start_s, double t_s, const ch
 }
 
 void ModeMachine::StopGait(double t_s) {
-  if (behavior_->schedule().gait() != GaitType::kStand) behavior_->RestartGait(GaitType::kStand, 0.0, 0.0, t_s);
+  const GaitSchedule& s = behavior_->schedule();
+  if (s.gait() == GaitType::kStand) return;
+  resume_ = GaitRequest{true, s.gait(), s.stance_s(), s.swing_s()};   // for a refusal in omni
+  behavior_->RestartGait(GaitType::kStand, 0.0, 0.0, t_s);
 }
 
 bool ModeMachine::AtRest(const ControlInput& in) const {
@@ -266,6 +276,7 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
       const char* why = "";
       if (CanLeaveOmni(in, &why) && target->CanEnter(c, &why)) {
         modes_.omni->Deactivate();
+        resume_.requested = false;
         Open(MachineState::kOmni, goal_, t);
         target->Activate(c);
         mode_ = target;
@@ -275,6 +286,9 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
         Refuse(goal_, t_goal_s_, t, why);
         has_goal_ = false;
         gait_pending_ = false;
+        // Refused in omni: the gait it was walking before the request comes back.
+        if (resume_.requested) behavior_->RestartGait(resume_.gait, resume_.stance_s, resume_.swing_s, t + config_.gait_lead_s);
+        resume_.requested = false;
       }
     }
     if (!has_goal_ && gait_pending_ && mode_ == nullptr) {   // arrived in omni with a gait for it

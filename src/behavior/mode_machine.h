@@ -11,7 +11,8 @@
 //   - in omni with a goal: the common preconditions (estimator settled, four feet in
 //     contact, body near rest, `settle_s` in omni) and then the mode's CanEnter(); met: the
 //     mode is activated (its entry transition); not met within `request_timeout_s`: the
-//     request is refused with the reason, and the robot stays in omni's stand;
+//     request is refused with the reason, and the robot stays in omni under the user's
+//     command (with the gait it walked before the request);
 //   - a mode that reports kFailed has brought the robot to a safe state: omni's stance (the
 //     hub takes over) or, when its Update says kSafeStand, its own safe stand, which the
 //     machine then keeps (later requests are refused: "in a safe stand").
@@ -88,6 +89,8 @@ struct ModeSet {
   std::array<bool, kNumLocomotionModes> on_schedule{};
 };
 
+class DynamicMode;   // behavior/dynamic_mode.h
+
 // What the machine needs besides the control input.
 struct MachineInput {
   ControlInput control;          // this cycle's; control.command carries the requests
@@ -117,11 +120,15 @@ class ModeMachine {
 
   MachineState state() const { return state_; }
   bool in_transition() const { return open_ >= 0; }
-  // The controller commanding the robot now (for its reference, name and stats).
+  // The controller the machine runs now (the hub, a ModeBehavior, the rise).
   const Controller& controller() const { return *current_; }
   // The build's ModeBehavior of `mode` (nullptr for omni and for a mode not in this build),
   // e.g. for the tasks it performed (ModeBehavior::task).
   const ModeBehavior* mode_behavior(LocomotionMode mode) const { return modes_.modes[static_cast<int>(mode)].get(); }
+  // The one commanding the limbs now, for its reference, name and stats: as controller(),
+  // but the legged controller itself while the dynamic mode runs it (a scenario that starts
+  // in dynamic sees its LocomotionController, as before the machine).
+  const Controller& commanding() const;
   const std::vector<ModeInterval>& timeline() const { return timeline_; }
   int timeline_size() const { return timeline_count_; }
   const std::vector<TransitionRecord>& transitions() const { return transitions_; }
@@ -146,6 +153,7 @@ class ModeMachine {
   void TakeRequests(const MachineInput& in);
 
   ModeSet modes_;
+  const DynamicMode* dynamic_ = nullptr;   // modes_'s dynamic mode, if built
   Behavior* behavior_;
   ModeMachineConfig config_;
 
@@ -164,6 +172,7 @@ class ModeMachine {
   double t_goal_s_ = 0.0;          // when the goal was requested (or omni reached on the way)
   bool gait_pending_ = false;      // a gait to start on reaching the goal
   GaitRequest gait_;
+  GaitRequest resume_;             // the gait stood down for a request (back if it is refused in omni)
 
   std::vector<ModeInterval> timeline_;
   std::vector<TransitionRecord> transitions_;
