@@ -888,7 +888,11 @@ std::string Judge(const Case& c, const fs::path& dir, int status, bool hung) {
   const std::string file = (dir / "scenario.yaml").string();
   if (code == 2) {
     const std::string prefix = "alphred run: " + file + ": ";
-    if (c.expect == Expect::kRuns && !(c.may_refuse_terrain && err.rfind(prefix + "terrain: ", 0) == 0))
+    // A mode this build has no ModeBehavior for is refused at start, naming the key (the mode
+    // machine, runtime/stack.cc; the set grows as the modes land).
+    const bool unbuilt_mode = err.rfind(prefix + "mode: mode '", 0) == 0 &&
+                              err.find("' is not available in this build") != std::string::npos;
+    if (c.expect == Expect::kRuns && !unbuilt_mode && !(c.may_refuse_terrain && err.rfind(prefix + "terrain: ", 0) == 0))
       return "rejected a valid file: " + err;
     if (err.empty() || err.back() != '\n' || err.find('\n') != err.size() - 1) return "not one line on stderr: " + err;
     if (err.rfind(prefix, 0) != 0) return "the message does not name the file: " + err;
