@@ -614,7 +614,13 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
         down[i] = weight_n / kNumLimbs;
       }
       if (stage_ == Stage::kRiseSettle && elapsed >= config_.settle_s) {
-        if (x.p_WB_m.z() < config_.rise_min_height_fraction * omni_height_m_) {
+        // The height the legs hold the body at, from the joint angles and the tilt: not the
+        // estimate's z, which has drifted while rolling (no foot anchored the filter).
+        double legs_height_m = 0.0;
+        for (int i = 0; i < kNumLimbs; ++i)
+          legs_height_m -= (x.q_WB * kinematics_.FootPosition(i, in.sensors->q_rad.segment<3>(3 * i))).z();
+        legs_height_m = legs_height_m / kNumLimbs + params_.foot_radius_m;
+        if (legs_height_m < config_.rise_min_height_fraction * omni_height_m_) {
           Fail("the rise did not lift the body to omni's height: damping sit", t);
           WriteDamping(out);
           ReportSupport(t);

@@ -30,7 +30,7 @@ double ControllerRateHz(const Scenario& s) {
 }
 
 // The estimator is settled (a mode machine precondition) this long after the start, with a
-// velocity and attitude standard deviation below these (the filters' own covariance).
+// velocity and tilt standard deviation below these (the filters' own covariance).
 constexpr double kEstimatorSettleS = 0.5;
 constexpr double kSettledVelocityStd = 0.05;   // m/s
 constexpr double kSettledAttitudeStd = 0.02;   // rad
@@ -241,9 +241,11 @@ bool Stack::EstimatorSettled(double t_s) const {
   if (!x.valid || t_s - t_start_s_ < kEstimatorSettleS) return false;
   BodyCov P;
   if (!estimator_->BodyCovariance(&P)) return true;   // ground truth: nothing to settle
-  // Velocity and attitude uncertainty small enough to stand a quasi-static step on.
+  // Velocity and tilt uncertainty small enough to stand a quasi-static step on. Not yaw (the
+  // body-frame z of dth near level): no leg-kinematics filter observes it, its variance only
+  // grows, and after a trot it would keep every later mode from being entered.
   return P.block<3, 3>(3, 3).trace() < 3 * kSettledVelocityStd * kSettledVelocityStd &&
-         P.block<3, 3>(6, 6).trace() < 3 * kSettledAttitudeStd * kSettledAttitudeStd;
+         P(6, 6) + P(7, 7) < 2 * kSettledAttitudeStd * kSettledAttitudeStd;
 }
 
 std::array<double, kNumLimbs> Stack::AnchorProbabilities() const {
