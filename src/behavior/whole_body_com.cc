@@ -1,5 +1,7 @@
 #include "behavior/whole_body_com.h"
 
+#include <string_view>
+
 #include <Eigen/Geometry>
 
 namespace alphred {
@@ -13,6 +15,14 @@ double LimbMass(const RobotModel& model, int limb) {
   const double m_wings = wings != nullptr && wings->On(limb) ? 2.0 * wings->link.mass_kg : 0.0;
   return model.yaw_link.mass_kg + model.femur.mass_kg + model.tibia.mass_kg + m_wings;
 }
+
+// The caster pose's index in kModePoseNames (ModePoseByIndex: no string, no allocation).
+constexpr int kCasterPose = [] {
+  for (int i = 0; i < kNumModePoses; ++i)
+    if (std::string_view(kModePoseNames[i]) == "caster") return i;
+  return -1;
+}();
+static_assert(kCasterPose >= 0);
 
 }  // namespace
 
@@ -38,10 +48,15 @@ Vec3 LimbMassMomentB(const RobotModel& model, int i, const Vec3& q, double wing_
 
 Vec3 WholeBodyComB(const RobotModel& model, const JointVector& q_rad, const std::array<double, kNumLimbs>& wing_rad) {
   double m_total = model.body_mass_kg;   // the body's CoM is its origin
-  // The caster balls (their own bodies on ball joints) on a ring centred under the origin:
-  // no horizontal moment; their height is neglected (a few grams-metres).
-  if (const Casters* c = model.casters()) m_total += c->count * c->ball_mass_kg;
   Vec3 moment = Vec3::Zero();
+  // The caster balls (their own bodies on ball joints) on a ring centred under the origin: no
+  // horizontal moment; their centres lie a caster radius above the ground when the body sits
+  // on them, i.e. (caster pose height - radius) below the origin (robots/generate.py).
+  if (const Casters* c = model.casters()) {
+    const double m_c = c->count * c->ball_mass_kg;
+    m_total += m_c;
+    moment.z() -= m_c * (model.ModePoseByIndex(kCasterPose).base_height_m - c->radius_m);
+  }
   for (int i = 0; i < kNumLimbs; ++i) {
     m_total += LimbMass(model, i);
     moment += LimbMassMomentB(model, i, q_rad.segment<3>(3 * i), wing_rad[i]);

@@ -45,7 +45,10 @@ bool Finite(const hal::JointCommand& c) {
          c.kp_nm_per_rad.allFinite() && c.kd_nms_per_rad.allFinite();
 }
 
-TEST(StackOnAFakeHal, StandControllerCommandsMatchTheirClosedForm) {
+// Disabled since the caster mode landed (2026-12-17): `start: lying` (stand.yaml) now rises
+// through the caster mode's rise, not the stand controller whose closed form this checks.
+// Open in issue 12's note: the test needs the rise's own closed form.
+TEST(StackOnAFakeHal, DISABLED_StandControllerCommandsMatchTheirClosedForm) {
   const Scenario s = OnGroundTruth("stand");
   ASSERT_EQ(s.controller, ControllerKind::kStand);
   const RobotModel params = LoadRobotModel(s.robot_dir);

@@ -185,7 +185,11 @@ TEST(PlannerScenarios, PlansTurnWithTheYawRateCommand) {
     s.camera.enabled = false;
     s.planner = planner;
     s.duration_s = 12.0;
-    s.commands = {Command{0.0, 0.0, 0.0, 0.0}, Command{0.8, 0.3, 0.0, 0.3}};
+    Command walk;
+    walk.t_s = 0.8;
+    walk.vx_mps = 0.3;
+    walk.yaw_rate_radps = 0.3;
+    s.commands = {Command{}, walk};
     const auto sim = RunSim(s);
     const RunMetrics m = sim->metrics();
     EXPECT_FALSE(m.fell) << ToString(planner) << ": " << m.fall_reason << " at " << m.fall_time_s;

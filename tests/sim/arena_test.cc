@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "tolerances.h"
 
@@ -123,15 +124,23 @@ TEST_F(ArenaTest, RandomBlocksHaveHeightsInRangeAndAreReproducible) {
   EXPECT_GE(x_max, 4.1);
 }
 
-TEST_F(ArenaTest, TerrainFrictionWinsAndCastersAreFrictionless) {
+// The ground's priority is above the feet's, so its friction (the scenario's) is the feet's.
+// The caster balls share the ground's priority: MuJoCo then takes each friction component's
+// maximum and the larger condim, so a ball grips with the floor's sliding friction and rolls
+// against its own rolling friction c_rr r (robots/generate.py), in all six dimensions.
+TEST_F(ArenaTest, TerrainFrictionWinsAndCastersRollAgainstTheirRollingFriction) {
   Load({}, 0.3);
   const int ground = mj_name2id(m_.get(), mjOBJ_GEOM, "ground");
   const int foot = mj_name2id(m_.get(), mjOBJ_GEOM, "limb1_foot");
   const int caster = mj_name2id(m_.get(), mjOBJ_GEOM, "caster1");
   EXPECT_DOUBLE_EQ(m_->geom_friction[3 * ground], 0.3);
   EXPECT_GT(m_->geom_priority[ground], m_->geom_priority[foot]);
-  EXPECT_GT(m_->geom_priority[caster], m_->geom_priority[ground]);
-  EXPECT_EQ(m_->geom_condim[caster], 1);
+  EXPECT_EQ(m_->geom_priority[caster], m_->geom_priority[ground]);
+  EXPECT_EQ(m_->geom_condim[caster], 6);
+  const RobotModel& robot = alphred::testing::DefaultRobot();
+  ASSERT_NE(robot.casters(), nullptr);
+  EXPECT_NEAR(m_->geom_friction[3 * caster + 2], robot.casters()->rolling_resistance * robot.casters()->radius_m, 1e-12);
+  EXPECT_GT(m_->geom_friction[3 * caster + 2], m_->geom_friction[3 * ground + 2]);   // the ball's, not the floor's
 }
 
 // The plane and the terrain carry the scenario's soft-contact parameters; with priority 1
