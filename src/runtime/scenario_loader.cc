@@ -44,6 +44,10 @@ constexpr double kMaxCommandSpeedMps = 10.0;
 constexpr double kMaxCommandYawRateRadps = 10.0;
 constexpr double kMaxImpulseMps = 20.0;      // per axis; the robot's top speed is ~2 m/s
 constexpr double kMaxPushN = 5000.0;         // per axis; ~30 times the robot's weight
+constexpr double kMaxPayloadKg = 50.0;       // ~3 times the robot's mass
+constexpr double kMaxPayloadOffsetM = 1.0;   // per axis, from the body frame's origin
+constexpr double kMinActuatorStrength = 0.5;   // the sweep's range is ±15 %
+constexpr double kMaxActuatorStrength = 1.5;
 // The robot every scenario of this project drives, when the file does not say.
 constexpr const char* kDefaultRobot = "alphred2";
 
@@ -550,6 +554,19 @@ void CheckTimeline(const Scenario& s) {
 }
 
 // The default output folder is out/<name>: a name is one plain file name, never a path.
+// `payload:` (sim/plant_variation.h): a point mass the controller is not told of.
+sim::PayloadConfig ReadPayload(const YamlMap& m) {
+  sim::PayloadConfig p;
+  p.mass_kg = NonNegative(m, "mass_kg", p.mass_kg, kMaxPayloadKg);
+  if (m.Has("offset")) {
+    const std::array<double, 3> o = RequiredDoubles<3>(m, "offset");
+    CheckEach(m, "offset", o, kMaxPayloadOffsetM);
+    p.offset_B_m = Vec3(o[0], o[1], o[2]);
+  }
+  m.Finish();
+  return p;
+}
+
 void CheckPlainName(const YamlMap& top, const std::string& name) {
   if (name.empty()) top.Fail("name", "must not be empty");
   if (name == "." || name == ".." || name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
@@ -712,6 +729,8 @@ Scenario LoadScenario(const std::string& path) {
   }
 
   s.tasks = ReadTasks(top);
+  if (const auto payload = top.Map("payload")) s.payload = ReadPayload(*payload);
+  s.actuator_strength = Bounded(top, "actuator_strength", s.actuator_strength, kMinActuatorStrength, kMaxActuatorStrength);
 
   s.estimator_rate_hz = PositiveAtMost(top, "estimator_rate_hz", s.estimator_rate_hz, kMaxLoopRateHz);
   s.planner_rate_hz = PositiveAtMost(top, "planner_rate_hz", s.planner_rate_hz, kMaxLoopRateHz);

@@ -23,6 +23,8 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   c.seed = s.seed;
   c.start_mode = ModePoseName(s.mode);
   c.start_lying = s.start == StartPose::kLying;
+  c.payload = s.payload;
+  c.actuator_strength = s.actuator_strength;
   return c;
 }
 

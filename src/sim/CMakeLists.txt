@@ -1,2 +1,2 @@
-alphred_module(sim SOURCES arena.cc contact_switch.cc depth_camera.cc mujoco_errors.cc mujoco_robot.cc
+alphred_module(sim SOURCES arena.cc contact_switch.cc depth_camera.cc mujoco_errors.cc mujoco_robot.cc plant_variation.cc
                DEPS alphred::model alphred::hal mujoco::mujoco)

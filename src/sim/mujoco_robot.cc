@@ -37,11 +37,16 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
       disturbances_(config.disturbances),
       m_(LoadArena(params.mjcf_path, config.terrain, config.ground)),
       d_(mj_makeData(m_.get())),
+      actuator_strength_(config.actuator_strength),
       rng_(config.seed) {
+  body_id_ = IdOrThrow(m_.get(), mjOBJ_BODY, "body");
+  if (config.payload.mass_kg > 0.0) {
+    AddPointMassToBody(m_.get(), body_id_, config.payload.mass_kg, config.payload.offset_B_m);
+    mj_setConst(m_.get(), d_.get());
+  }
   const mjModel* m = m_.get();
   substeps_ = std::max(1, static_cast<int>(std::lround(tick_s_ / m->opt.timestep)));
   tick_s_ = substeps_ * m->opt.timestep;
-  body_id_ = IdOrThrow(m, mjOBJ_BODY, "body");
   for (int i = 0; i < kNumLimbs; ++i) {
     const std::string limb = params.limbs[i].name;
     for (int j = 0; j < kJointsPerLimb; ++j) {
@@ -50,6 +55,7 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
       qpos_adr_[3 * i + j] = m->jnt_qposadr[jid];
       dof_adr_[3 * i + j] = m->jnt_dofadr[jid];
       actuator_id_[3 * i + j] = IdOrThrow(m, mjOBJ_ACTUATOR, name);
+      m_->actuator_gear[6 * actuator_id_[3 * i + j]] *= actuator_strength_;   // force = gear · ctrl
     }
     if (params.wings() != nullptr && params.wings()->On(i)) {
       const char* wings[2] = {"_wing_a", "_wing_b"};
@@ -269,7 +275,9 @@ void MujocoRobot::ComputeActuation() {
     const Vec3 tau_joint = params_.MotorToJointTorques(tau_m);
     motor_tau_.segment<3>(3 * i) = tau_m;
     applied_tau_.segment<3>(3 * i) = tau_joint;
-    for (int j = 0; j < kJointsPerLimb; ++j) positive_power_w_ += std::max(tau_joint[j] * qd[j], 0.0);
+    // The torque the joints really get; the HAL still reports the commanded one, as a
+    // motor whose torque constant is off would (SimConfig::actuator_strength).
+    for (int j = 0; j < kJointsPerLimb; ++j) positive_power_w_ += std::max(actuator_strength_ * tau_joint[j] * qd[j], 0.0);
     if (const Wings* wings = params_.wings(); wings != nullptr && wings->On(i)) {
       for (int w = 0; w < 2; ++w) d->ctrl[wing_actuator_[i][w]] = wings->range.Clamp(command_.wing_des_rad[i]);
     }

@@ -27,6 +27,7 @@
 #include "sim/contact_switch.h"
 #include "sim/depth_camera.h"
 #include "sim/disturbance.h"
+#include "sim/plant_variation.h"
 #include "sim/terrain.h"
 
 namespace alphred::sim {
@@ -45,6 +46,10 @@ struct SimConfig {
   bool start_lying = false;
   bool settle = true;                      // standing starts: settle on the feet first
   Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height
+  // Unknown to the controller (sim/plant_variation.h): a point mass on the body, and every
+  // leg actuator delivering `actuator_strength` times the torque it is commanded.
+  PayloadConfig payload;
+  double actuator_strength = 1.0;
 };
 
 // The start pose cannot stand where the scenario puts it (feet over a terrain edge, terrain
@@ -136,6 +141,7 @@ class MujocoRobot final : public hal::RobotInterface {
   JointVector applied_tau_ = JointVector::Zero();
   JointVector motor_tau_ = JointVector::Zero();
   double positive_power_w_ = 0.0;
+  double actuator_strength_ = 1.0;
   int rejected_ = 0;
   const char* failure_ = nullptr;
   double start_ground_height_m_ = 0.0;

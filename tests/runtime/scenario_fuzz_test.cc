@@ -102,6 +102,8 @@ const NumberKey kNumbers[] = {
     {"estimator_rate_hz", 0, 1000, Bound::kOpen},
     {"planner_rate_hz", 0, 1000, Bound::kOpen},
     {"log_rate_hz", 0, 1000, Bound::kOpen},
+    {"payload.mass_kg", 0, 50},
+    {"actuator_strength", 0.5, 1.5},
 };
 struct VectorKey {
   const char* path;
@@ -116,6 +118,7 @@ const VectorKey kVectors[] = {
     {"pd.kp_attitude_position", 2, 0, 1e6}, {"pd.kd_attitude_position", 2, 0, 1e6},
     {"pd.joint_kp", 3, 0, 1e6},             {"pd.joint_kd", 3, 0, 1e6},
     {"camera.pos_B_m", 3, -2, 2},
+    {"payload.offset", 3, -1, 1},
 };
 struct IntKey {
   const char* path;

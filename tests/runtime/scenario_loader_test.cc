@@ -218,6 +218,9 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_DOUBLE_EQ(s.estimator_rate_hz, 500.0);
   EXPECT_DOUBLE_EQ(s.planner_rate_hz, 350.0);
   EXPECT_DOUBLE_EQ(s.log_rate_hz, 100.0);
+  EXPECT_DOUBLE_EQ(s.payload.mass_kg, 2.5);
+  EXPECT_EQ(s.payload.offset_B_m, Vec3(0.05, -0.02, 0.1));
+  EXPECT_DOUBLE_EQ(s.actuator_strength, 0.9);
 }
 
 TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
@@ -254,6 +257,8 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_DOUBLE_EQ(s.estimator_rate_hz, d.estimator_rate_hz);
   EXPECT_DOUBLE_EQ(s.planner_rate_hz, d.planner_rate_hz);
   EXPECT_DOUBLE_EQ(s.log_rate_hz, d.log_rate_hz);
+  EXPECT_DOUBLE_EQ(s.payload.mass_kg, 0.0);   // the plant is the model unless asked
+  EXPECT_DOUBLE_EQ(s.actuator_strength, 1.0);
   // No timeline: one zero command from t = 0.
   ASSERT_EQ(s.commands.size(), 1u);
   EXPECT_DOUBLE_EQ(s.commands[0].t_s, 0.0);
@@ -484,6 +489,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"terrain_negative_size", "terrain[0].size", "every size must be positive, got -1"},
         BadCase{"terrain_item_not_map", "terrain[0]", "expected a mapping, got 'box'"},
         BadCase{"friction_zero", "ground.friction", "value 0 out of range [0.01, 10]"},
+        BadCase{"payload_negative_mass", "payload.mass_kg", "must not be negative, got -1"},
+        BadCase{"payload_offset_off_the_robot", "payload.offset", "value 3 out of range [-1, 1]"},
+        BadCase{"payload_unknown_key", "payload.size", "unknown key"},
+        BadCase{"actuator_strength_too_high", "actuator_strength", "value 2 out of range [0.5, 1.5]"},
         BadCase{"contact_time_constant_zero", "ground.contact_time_constant_s", "value 0 out of range [0.002, 1]"},
         BadCase{"mpc_weight_negative", "mpc.weights.theta", "must not be negative, got -1"},
         BadCase{"mpc_weight_unknown", "mpc.weights.roll", "unknown key"},

@@ -58,3 +58,5 @@ disturbances:
 estimator_rate_hz: 500
 planner_rate_hz: 350
 log_rate_hz: 100
+payload: {mass_kg: 2.5, offset: [0.05, -0.02, 0.1]}
+actuator_strength: 0.9

@@ -1,0 +1,2 @@
+robot: alphred2
+actuator_strength: 2
