@@ -64,6 +64,9 @@ int RunPart(const char* part, const BenchOptions& o, const std::function<int(Jso
 
 }  // namespace
 
+constexpr long long kMaxMpcSamples = 100000;
+constexpr long long kMaxPlanSamples = 10000;
+
 CommandRunner SetUpBenchCommand(CLI::App& bench) {
   auto o = std::make_shared<BenchOptions>();
   bench.footer(std::string("`alphred bench PART --help` for what a part measures and its options.\n") + kHelp);
@@ -77,7 +80,11 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
   CLI::App* sim = part("sim", "physics and the HAL, no controller", kSim, "the scenario (default scenarios/stand.yaml)");
   CLI::App* mpc = part("mpc", "MPC cycle times, ours vs IPOPT", kMpc,
                        "the recorded scenario, with controller: mpc (default scenarios/mpc_trot.yaml)");
-  mpc->add_option("--samples", o->samples, "the number of recorded inputs (default 10000)")->type_name("N")->check(PositiveInteger());
+  // Every recorded input is kept for the comparisons, and the recording run lasts samples / rate:
+  // a cap keeps a typo (2000000000) from growing to gigabytes.
+  mpc->add_option("--samples", o->samples, "the number of recorded inputs (default 10000, at most 100000)")
+      ->type_name("N")
+      ->check(PositiveIntegerAtMost(kMaxMpcSamples));
   mpc->add_option("--ipopt-every", o->ipopt_every, "IPOPT on every K-th input (default 20)")->type_name("K")->check(PositiveInteger());
   mpc->add_option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
       ->type_name("INDEX:FILE")
@@ -90,7 +97,9 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
       });
   CLI::App* plan = part("plan", "ZMP QP, footstep NLP, map update, footstep adjustment", kPlan,
                         "the scenario of the vision cases, with a camera (default scenarios/nlp_obstacle.yaml)");
-  plan->add_option("--samples", o->samples, "the number of synthetic plans (default 100)")->type_name("N")->check(PositiveInteger());
+  plan->add_option("--samples", o->samples, "the number of synthetic plans (default 100, at most 10000)")
+      ->type_name("N")
+      ->check(PositiveIntegerAtMost(kMaxPlanSamples));
   CLI::App* perception = part("perception", "depth camera, elevation map, footstep adjuster", kPerception,
                               "the scenario, with a camera (default scenarios/perception_trot.yaml)");
   return [o, &bench, sim, mpc, plan, perception]() -> int {

@@ -96,6 +96,19 @@ CLI::Validator PositiveInteger() {
       "N > 0", "positive integer");
 }
 
+CLI::Validator PositiveIntegerAtMost(long long max) {
+  return CLI::Validator(
+      [max](std::string& v) -> std::string {
+        long long n = 0;
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+        if (ec != std::errc() || end != v.data() + v.size() || n <= 0)
+          return "expected a positive integer, got '" + v + "'";
+        if (n > max) return "at most " + std::to_string(max) + ", got " + v;
+        return "";
+      },
+      "0 < N <= " + std::to_string(max), "bounded positive integer");
+}
+
 void SetUpProgram(Program& p, const std::vector<Command>& commands) {
   p.app.formatter(std::make_shared<HelpFormatter>());
   p.app.footer("`alphred <command> --help` for a command's options. Exit status: 0 success, 1 run\n"

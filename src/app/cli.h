@@ -52,5 +52,7 @@ int ParseAndRun(Program& program, int argc, char** argv);
 
 // A validator for an integer option that must be positive.
 CLI::Validator PositiveInteger();
+// A positive integer of at most `max` (a count whose memory or time grows with it).
+CLI::Validator PositiveIntegerAtMost(long long max);
 
 }  // namespace alphred::app

@@ -34,6 +34,16 @@ TEST_F(EarlyErrors, BenchPlanRejectsAMissingScenarioFirst) {
   EXPECT_EQ(r.out, "") << "benchmarks ran first";
 }
 
+// Issue 15 item 4: `bench mpc --samples 2000000000` grew to 7.8 GB before the cap.
+TEST_F(EarlyErrors, BenchSampleCountsAreCappedBeforeAnyWork) {
+  const RunResult mpc = RunAlphred({"bench", "mpc", "--samples", "100001"}, cwd(), io());
+  ExpectOneLineExit2(mpc, "at most 100000, got 100001");
+  EXPECT_EQ(mpc.out, "") << "benchmarks ran first";
+  const RunResult plan = RunAlphred({"bench", "plan", "--samples", "2000000000"}, cwd(), io());
+  ExpectOneLineExit2(plan, "at most 10000, got 2000000000");
+  EXPECT_EQ(plan.out, "");
+}
+
 TEST_F(EarlyErrors, AListUsedAsAKeyIsBadInputForEveryCommandThatLoadsAScenario) {
   const fs::path bad = cwd() / "bad.yaml";
   std::ofstream(bad) << "? [a]\n: 1\n";
