@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/run_mcap.h"
 #include "app/summary_json.h"
 #include "core/atomic_file.h"
@@ -25,6 +27,7 @@
 #include "runtime/plan_record_io.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
+#include "runtime/step_watchdog.h"
 
 namespace alphred::app {
 namespace {
@@ -53,7 +56,23 @@ struct Options {
   bool video = false;
   bool plots = false;
   bool quiet = false;
+  double step_timeout_s = 60.0;   // a tick that takes longer ends the run (StepWatchdog)
 };
+
+// The watchdog's way out (issue 15 item 3): the loop is stuck inside a step and owns the
+// simulation, so nothing of it can be read safely. Say so on stderr and in a summary.json of
+// its own, atomically, and end the process; exit status 1, as for a failed simulation.
+[[noreturn]] void EndStalledRun(const std::string& dir, const std::string& scenario, double stalled_s, double sim_time_s) {
+  char reason[160];
+  std::snprintf(reason, sizeof(reason), "no simulation step finished for %.1f s (stalled after t = %.3f s)", stalled_s, sim_time_s);
+  std::fprintf(stderr, "\nalphred run: %s; stopping\n", reason);
+  const nlohmann::ordered_json j = {{"scenario", scenario},      {"sim_time_s", sim_time_s},
+                                    {"simulation_failed", true}, {"simulation_failure", reason},
+                                    {"stalled", true}};
+  WriteFileAtomic((fs::path(dir) / "summary.json").string(), j.dump(2) + "\n");
+  std::fflush(nullptr);
+  _exit(1);
+}
 
 void Progress(double t, double duration, double wall_s) {
   const int width = 30;
@@ -145,6 +164,10 @@ int Run(Options o) {
   const auto wall_start = std::chrono::steady_clock::now();
   auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   double next_progress = 0.0, next_frame = 0.0;
+  // Watches the simulation loop only: writing the outputs afterwards may take its time.
+  auto watchdog = std::make_unique<StepWatchdog>(o.step_timeout_s, [dir = o.out_dir, name = s.name](double stalled_s, double t_s) {
+    EndStalledRun(dir, name, stalled_s, t_s);
+  });
   try {
     while (!sim->Done() && !g_stop_signal) {
       if (video && sim->time_s() >= next_frame - 1e-9) {
@@ -156,6 +179,7 @@ int Run(Options o) {
         next_frame += 1.0 / kVideoFps;
       }
       sim->Tick();
+      watchdog->Beat(sim->time_s());
       if (progress && sim->time_s() >= next_progress) {
         Progress(sim->time_s(), s.duration_s, wall_s());
         next_progress += s.duration_s / 100.0;
@@ -165,6 +189,7 @@ int Run(Options o) {
     std::fprintf(stderr, "\nalphred run: simulation failed at t = %.3f s: %s\n", sim->time_s(), e.what());
     return 1;
   }
+  watchdog.reset();
   const double wall = wall_s();
   if (progress) {
     Progress(sim->time_s(), s.duration_s, wall);
@@ -270,6 +295,10 @@ CommandRunner SetUpRunCommand(CLI::App& sub) {
   sub.add_flag("--video", o->video, "also render video.mp4");
   sub.add_flag("--plots", o->plots, "also draw plots/*.png");
   sub.add_flag("--quiet", o->quiet, "no progress bar");
+  sub.add_option("--step-timeout", o->step_timeout_s,
+                 "end the run (exit 1, summary.json says stalled) if one simulation step takes longer (default 60)")
+      ->type_name("S")
+      ->check(CLI::Range(0.01, 86400.0));
   sub.footer(kHelp);
   return [o] { return Run(*o); };
 }

@@ -16,3 +16,4 @@ add_test(NAME process_lockstep
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/process_lockstep)
 set_tests_properties(process_lockstep PROPERTIES TIMEOUT 1200)
 alphred_test(safety_layer_test SOURCES safety_layer_test.cc DEPS alphred::runtime)
+alphred_test(step_watchdog_test SOURCES step_watchdog_test.cc DEPS alphred::runtime)
