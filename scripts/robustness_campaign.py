@@ -365,9 +365,21 @@ def main():
         print(f"robustness_campaign: {e}", file=sys.stderr)
         return 2
     out = os.path.abspath(args.out or os.path.join(ROOT, campaign.get("out", "out/robustness")))
+    todo = [(b, a) for b, a in parts(campaign) if args.only is None or part_name(b, a) in args.only]
+    # Every part is checked by the sweep's own --dry-run (which loads every generated
+    # scenario) before anything is run or written under OUT.
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="campaign_check_") as check_dir:
+        for b, a in todo:
+            sweep = write_part(args.campaign, b, a, check_dir)
+            r = subprocess.run([args.alphred, "sweep", sweep, "--dry-run"], capture_output=True, text=True)
+            if r.returncode != 0:
+                msg = (r.stderr.strip() or r.stdout.strip()).splitlines()
+                print(f"robustness_campaign: {args.campaign}: part {part_name(b, a)}: "
+                      f"{msg[-1] if msg else 'exit ' + str(r.returncode)}", file=sys.stderr)
+                return 2
     load_before = os.getloadavg()[0]
     start = time.monotonic()
-    todo = [(b, a) for b, a in parts(campaign) if args.only is None or part_name(b, a) in args.only]
     for i, (b, a) in enumerate(todo):
         sweep = write_part(args.campaign, b, a, out)
         cmd = [args.alphred, "sweep", sweep, "--jobs", str(args.jobs)] + (["--dry-run"] if args.dry_run else [])
@@ -379,7 +391,7 @@ def main():
         held = sum(1 for r in rows if r["hold"])
         print(f"[{i + 1}/{len(todo)}] {part_name(b, a)}: exit {rc}, {held}/{len(rows)} held, "
               f"{time.monotonic() - t0:.0f} s (log {os.path.relpath(log, ROOT)})", flush=True)
-        if rc == 2:
+        if rc == 2:   # checked above; the checkout changed under the campaign
             with open(log) as f:
                 print(f.read(), file=sys.stderr)
             return 2

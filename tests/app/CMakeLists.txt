@@ -21,3 +21,9 @@ alphred_test(sweep_cli_test SOURCES sweep_cli_test.cc sweep_slurm_test.cc DEPS a
 target_compile_definitions(sweep_cli_test PRIVATE ALPHRED_BINARY="$<TARGET_FILE:alphred>")
 target_link_libraries(sweep_cli_test PRIVATE util)   # forkpty: the progress bar on a terminal
 add_dependencies(sweep_cli_test alphred)
+
+# The robustness campaign's script (issue 16 item 3) on a campaign of 10 short runs.
+add_test(NAME robustness_campaign
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robustness_campaign_test.py $<TARGET_FILE:alphred>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/robustness_campaign)
+set_tests_properties(robustness_campaign PROPERTIES TIMEOUT 600)
