@@ -13,7 +13,10 @@ namespace {
 constexpr double kPlanYawGain_per_s = 2.0;   // heading error to yaw-rate command when tracking a plan
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kGravity_mps2 = 9.81;
-constexpr double kMaxPlanFootholdFeedback_m = 0.06;   // largest tracking-error shift of a planned foothold
+// Largest tracking-error shift of a planned foothold. 6 cm held 7 of 24 pushes of 0.5-0.7 m/s
+// on nlp_obstacle (a 0.7 m/s push asks for a capture-point shift of ~0.14 m); 0.3 m holds 19
+// (docs/robustness.md). Nominal runs never reach 6 cm: their logs are unchanged.
+constexpr double kMaxPlanFootholdFeedback_m = 0.3;
 }  // namespace
 
 LocomotionController::LocomotionController(const RobotModel& params, const LocomotionConfig& config,
