@@ -219,7 +219,12 @@ def plot_axis(axis_name, series, png):
     return ok
 
 
-def write_doc(campaign, campaign_path, out, doc, elapsed_s, load_before, load_after, jobs):
+def write_doc(campaign, campaign_path, out, doc):
+    timing_path = os.path.join(out, "timing.json")
+    timing = json.load(open(timing_path)) if os.path.isfile(timing_path) else {}
+    elapsed_s = sum(t["elapsed_s"] for t in timing.values())
+    jobs = sorted({t["jobs"] for t in timing.values()}) or ["?"]
+    loads = [t["load_after"] for t in timing.values() if t.get("load_after") is not None] or [float("nan")]
     env = campaign.get("envelope", {})
     figdir = os.path.join(os.path.dirname(doc), "robustness")
     os.makedirs(figdir, exist_ok=True)
@@ -292,7 +297,7 @@ def write_doc(campaign, campaign_path, out, doc, elapsed_s, load_before, load_af
         "`; do not edit by hand. Regenerate with",
         "",
         "```sh",
-        f"/usr/bin/python3 scripts/robustness_campaign.py --jobs {jobs}",
+        f"/usr/bin/python3 scripts/robustness_campaign.py --jobs {jobs[-1]}",
         "```",
         "",
         "Each base scenario (the MPC and PD trots at 0.4 and 1.0 m/s and the two planner scenarios, every one on the EKF) "
@@ -306,8 +311,9 @@ def write_doc(campaign, campaign_path, out, doc, elapsed_s, load_before, load_af
         f"{env.get('friction', {}).get('min', '-')}, blocks ≤ {100 * env.get('blocks', {}).get('max_height_m', 0):g} cm): "
         f"{envelope_total[0]}/{envelope_total[1]} = **{erate:.1f} %** (interval {100 * elo:.1f}-{100 * ehi:.1f} %). "
         f"Goal: 100 % — {'met' if envelope_total[0] == envelope_total[1] else 'not met'}.",
-        f"- **Wall time**: {elapsed_s / 60:.1f} min with `--jobs {jobs}` on this machine (2 cores); load average "
-        f"{load_before} before and {load_after} after (other work shared the machine when the load is above ~2). "
+        f"- **Wall time**: {elapsed_s / 60:.1f} min, the sum of the parts' times (`OUT/timing.json`), with "
+        f"`--jobs {', '.join(map(str, jobs))}` on this machine (2 cores); the load average after the parts was "
+        f"{min(loads):.1f}-{max(loads):.1f} where recorded (above ~2, other work shared the machine). "
         "Hold results do not depend on the load: every run is deterministic for its seed.",
         "",
         "## The weakest cells",
@@ -341,6 +347,20 @@ def write_doc(campaign, campaign_path, out, doc, elapsed_s, load_before, load_af
     os.replace(tmp, doc)
 
 
+def record_part_time(out, name, elapsed_s, jobs, log):
+    """OUT/timing.json: each part's last wall time, its --jobs and the load around it; a part
+    that ran nothing new (all complete) keeps its earlier entry."""
+    with open(log) as f:
+        if " 0 to run" in f.read():
+            return
+    path = os.path.join(out, "timing.json")
+    timing = json.load(open(path)) if os.path.isfile(path) else {}
+    timing[name] = {"elapsed_s": round(elapsed_s, 1), "jobs": jobs, "load_after": round(os.getloadavg()[0], 1)}
+    with open(path + ".tmp", "w") as f:
+        json.dump(timing, f, indent=1, sort_keys=True)
+    os.replace(path + ".tmp", path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--campaign", default=os.path.join(ROOT, "sweeps", "robustness.yaml"))
@@ -350,6 +370,7 @@ def main():
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "robustness.md"))
     ap.add_argument("--only", nargs="*", default=None, help="run only these BASE__AXIS parts")
     ap.add_argument("--dry-run", action="store_true", help="print the parts and their run counts")
+    ap.add_argument("--doc-only", action="store_true", help="rewrite the document from the results in OUT; run nothing")
     args = ap.parse_args()
     try:
         campaign = load_campaign(args.campaign)
@@ -378,8 +399,9 @@ def main():
                 print(f"robustness_campaign: {args.campaign}: part {part_name(b, a)}: "
                       f"{msg[-1] if msg else 'exit ' + str(r.returncode)}", file=sys.stderr)
                 return 2
+    if args.doc_only:
+        todo = []
     load_before = os.getloadavg()[0]
-    start = time.monotonic()
     for i, (b, a) in enumerate(todo):
         sweep = write_part(args.campaign, b, a, out)
         cmd = [args.alphred, "sweep", sweep, "--jobs", str(args.jobs)] + (["--dry-run"] if args.dry_run else [])
@@ -389,6 +411,8 @@ def main():
             rc = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT).returncode
         rows = read_results(os.path.join(out, "parts", part_name(b, a)))
         held = sum(1 for r in rows if r["hold"])
+        if rc == 0 and not args.dry_run:
+            record_part_time(out, part_name(b, a), time.monotonic() - t0, args.jobs, log)
         print(f"[{i + 1}/{len(todo)}] {part_name(b, a)}: exit {rc}, {held}/{len(rows)} held, "
               f"{time.monotonic() - t0:.0f} s (log {os.path.relpath(log, ROOT)})", flush=True)
         if rc == 2:   # checked above; the checkout changed under the campaign
@@ -397,8 +421,7 @@ def main():
             return 2
     if args.dry_run:
         return 0
-    write_doc(campaign, args.campaign, out, args.doc, time.monotonic() - start,
-              f"{load_before:.1f}", f"{os.getloadavg()[0]:.1f}", args.jobs)
+    write_doc(campaign, args.campaign, out, args.doc)
     print(f"wrote {os.path.relpath(args.doc, ROOT)}")
     return 0
 
