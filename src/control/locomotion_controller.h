@@ -139,6 +139,8 @@ class LocomotionController final : public Controller {
     return {stance_->solver_failures(), stance_->solve_timings(), safe_stand_};
   }
   const StanceStrategy& stance() const { return *stance_; }
+  // The stance strategy to reconfigure between cycles (e.g. MpcStance::SetBody with a payload).
+  StanceStrategy& stance() { return *stance_; }
 
  private:
   void SafeStand(const ControlInput& in, hal::JointCommand& out);

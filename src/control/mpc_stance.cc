@@ -25,6 +25,13 @@ void MpcStance::Reset() {
   cleared_sequence_ = port_.solution->sequence();
 }
 
+bool MpcStance::SetBody(const mpc::SrbBody& body) {
+  if (!mpc::IsValidSrbBody(body)) return false;
+  body_ = body;
+  has_body_ = true;
+  return true;
+}
+
 bool MpcStance::DesiredContact(int leg, double t_s, const LocomotionState& s, int stage) const {
   if (stage == 0) return s.limb[leg]->output().stance_owned;
   if (t_s < s.schedule->start_s() || t_s + 1e-9 >= s.stand_from_s[leg]) return true;
@@ -125,6 +132,25 @@ void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
       swing = mpc::PredictSwingLeg(dynamics_, i, q, qd, R_k.transpose() * sample.a_mps2, R_k, sample.p_m,
                                    config_.swing_point_mass_kg);
     }
+  }
+  if (has_body_) ApplyBody(s, &in);
+}
+
+void MpcStance::ApplyBody(const LocomotionState& s, mpc::MpcInput* input) const {
+  mpc::MpcInput& in = *input;
+  in.body_from_input = true;
+  in.body = body_.params;
+  // The MPC's state is the CoM's: the body origin's pose carried to p_BC (the feet's lever
+  // arms d_i = p_WF - p_WC follow). v_C = v_B + w x (R c), with the reference's own rates.
+  const Vec3& c_B = body_.p_BC_m;
+  const Vec3 c_W0 = s.R_WB * c_B;
+  in.x0.segment<3>(mpc::kPos) += c_W0;
+  in.x0.segment<3>(mpc::kVel) += Vec3(in.x0.segment<3>(mpc::kOmega)).cross(c_W0);
+  for (int k = 1; k <= config_.horizon; ++k) {
+    mpc::StateVec& r = in.x_ref[k];
+    const Vec3 c_W = mpc::RotationFromEuler(r.segment<3>(mpc::kTheta)) * c_B;
+    r.segment<3>(mpc::kPos) += c_W;
+    r.segment<3>(mpc::kVel) += Vec3(r.segment<3>(mpc::kOmega)).cross(c_W);
   }
 }
 

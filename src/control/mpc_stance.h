@@ -40,12 +40,26 @@ class MpcStance final : public StanceStrategy {
   // no longer counts, and the next cycle requests at once.
   void Reset() override;
 
+  // The rigid body the MPC plans for from the next request on: e.g. the robot with a package
+  // on its back (task/payload.h builds it, D 5.2.4). Its mass and inertia travel in the
+  // request (MpcInput::body, so an MPC in another process gets them too) and its CoM offset
+  // moves x0 and the reference from the body origin to the combined CoM. False (and the
+  // previous body kept) when !mpc::IsValidSrbBody(body). No allocation: callable between
+  // any two cycles.
+  bool SetBody(const mpc::SrbBody& body);
+  // Back to the robot alone (the config's body, CoM at the body origin).
+  void ClearBody() { has_body_ = false; }
+  // The body set by SetBody, or nullptr for the robot alone.
+  const mpc::SrbBody* body() const { return has_body_ ? &body_ : nullptr; }
+
   // The last input handed to the MPC (for recording benchmark inputs).
   const mpc::MpcInput& last_input() const { return port_.request->Latest().input; }
   const mpc::MpcResult& last_result() const { return port_.solution->Latest().result; }
 
  private:
   void BuildInput(const LocomotionState& s, mpc::MpcInput* input);
+  // Moves x0 and x_ref to the set body's CoM and puts its mass and inertia in the request.
+  void ApplyBody(const LocomotionState& s, mpc::MpcInput* input) const;
   bool DesiredContact(int leg, double t_s, const LocomotionState& s, int stage) const;
 
   mpc::MpcConfig config_;
@@ -57,6 +71,8 @@ class MpcStance final : public StanceStrategy {
   double next_solve_s_ = -1.0;
   bool reset_pending_ = false;
   std::uint64_t cleared_sequence_ = 0;
+  bool has_body_ = false;
+  mpc::SrbBody body_;
 };
 
 }  // namespace alphred

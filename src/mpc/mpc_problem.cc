@@ -44,6 +44,14 @@ double AverageReferenceYaw(const MpcInput& input, int horizon) {
 
 bool IsFinite(const MpcInput& input, int horizon) {
   if (!input.x0.allFinite()) return false;
+  if (input.body_from_input) {
+    const SrbParams& b = input.body;
+    // Not a full positive-definiteness check (that is the setter's, SetBody), but what keeps
+    // the formulation finite: 1/m and the diagonal of I_B.
+    if (!(std::isfinite(b.mass_kg) && b.mass_kg > 0.0 && b.inertia_kgm2.allFinite() &&
+          (b.inertia_kgm2.array() > 0.0).all() && b.inertia_products_kgm2.allFinite()))
+      return false;
+  }
   for (int k = 1; k <= horizon; ++k) {
     if (!input.x_ref[k].allFinite()) return false;
   }
@@ -57,17 +65,29 @@ bool IsFinite(const MpcInput& input, int horizon) {
   return true;
 }
 
+SrbParams RobotSrbParams(const MpcConfig& config) {
+  SrbParams srb;
+  srb.mass_kg = config.mass_kg;
+  srb.inertia_kgm2 = Vec3(config.inertia_kgm2.x(), config.inertia_kgm2.y(),
+                          config.EffectiveYawInertia());
+  srb.gravity_mps2 = config.gravity_mps2;
+  return srb;
+}
+
+SrbParams RequestSrbParams(const MpcConfig& config, const MpcInput& input) {
+  if (!input.body_from_input) return RobotSrbParams(config);
+  SrbParams srb = input.body;
+  srb.gravity_mps2 = config.gravity_mps2;   // gravity is the world's, not the payload's
+  return srb;
+}
+
 void FormulateDirect(const MpcConfig& config, const MpcInput& input, qp::StagewiseQp* qp) {
   const int N = config.horizon;
   const double dt = config.dt_s;
   qp->Resize(kNx, N);
   qp->x0 = input.x0;
 
-  SrbParams srb;
-  srb.mass_kg = config.mass_kg;
-  srb.inertia_kgm2 = Vec3(config.inertia_kgm2.x(), config.inertia_kgm2.y(),
-                          config.EffectiveYawInertia());
-  srb.gravity_mps2 = config.gravity_mps2;
+  const SrbParams srb = RequestSrbParams(config, input);
   const SrbLinearization lin = Linearize(srb, AverageReferenceYaw(input, N));
   const StateMat A_d = DiscreteA(lin, dt);   // D (4.33): the same for every stage
 

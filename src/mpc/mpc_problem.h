@@ -46,6 +46,12 @@ struct MpcInput {
   // swing[k][i]: predicted swing-leg effect (used only where contact[k][i] is false and
   // config.swing_dynamics is on; entries with valid == false add nothing).
   std::array<std::array<SwingLegPrediction, kNumLimbs>, kMaxHorizon> swing{};
+  // The rigid body for this request. false (the default): the config's, the robot alone
+  // (RobotSrbParams). true: `body`, e.g. the robot with a package on its back (D 5.2.4: the
+  // learned mass and inertia "passed to the locomotion controller"), set between solves
+  // without rebuilding the MPC; x0 and x_ref then hold that body's CoM (control/mpc_stance.h).
+  bool body_from_input = false;
+  SrbParams body;
 };
 
 // Desired motion from the user (D 4.3.5: the reference comes from velocities only).
@@ -74,8 +80,15 @@ void BuildReference(const MpcConfig& config, const StateVec& x0, const VelocityC
 // psi_bar: the mean of x_ref[1..N]'s yaw (D 4.3.3).
 double AverageReferenceYaw(const MpcInput& input, int horizon);
 
-// True when every number the MPC reads for `horizon` stages is finite.
+// True when every number the MPC reads for `horizon` stages is finite (and, with
+// body_from_input, the body has a positive mass and diagonal moments).
 bool IsFinite(const MpcInput& input, int horizon);
+
+// The robot alone as the MPC models it: config.mass_kg, diag(Ixx, Iyy, EffectiveYawInertia()).
+SrbParams RobotSrbParams(const MpcConfig& config);
+// The body a request is formulated with: input.body when input.body_from_input, else the
+// robot's (RobotSrbParams).
+SrbParams RequestSrbParams(const MpcConfig& config, const MpcInput& input);
 
 // The direct-form QP D (4.56)-(4.62) as described above, into `qp` (sizes, every stage).
 // No allocation. `input` must be finite (IsFinite).

@@ -35,14 +35,37 @@ int StanceCount(const ContactArray& stance) {
   return n;
 }
 
+Mat3 SrbParams::InertiaMatrix() const {
+  const Vec3& d = inertia_kgm2;
+  const Vec3& p = inertia_products_kgm2;   // (xy, xz, yz)
+  Mat3 I;
+  I << d.x(), p.x(), p.y(), p.x(), d.y(), p.z(), p.y(), p.z(), d.z();
+  return I;
+}
+
+bool IsValidSrbBody(const SrbBody& body) {
+  const SrbParams& p = body.params;
+  if (!(std::isfinite(p.mass_kg) && p.mass_kg > 0.0 && p.inertia_kgm2.allFinite() &&
+        p.inertia_products_kgm2.allFinite() && body.p_BC_m.allFinite()))
+    return false;
+  const Mat3 I = p.InertiaMatrix();
+  // Sylvester's criterion.
+  return I(0, 0) > 0.0 && I.topLeftCorner<2, 2>().determinant() > 0.0 && I.determinant() > 0.0;
+}
+
 SrbLinearization Linearize(const SrbParams& params, double yaw_bar_rad) {
   SrbLinearization lin;
   lin.yaw_rad = yaw_bar_rad;
   const Mat3 Rz = RotZ(yaw_bar_rad);
   lin.Rz_T = Rz.transpose();
-  // The body inertia is diagonal in B; with roll = pitch = 0, I_W = Rz I_B Rz^T, whose
-  // inverse needs no factorization.
-  lin.I_W_inv = Rz * params.inertia_kgm2.cwiseInverse().asDiagonal() * lin.Rz_T;
+  // With roll = pitch = 0, I_W = Rz I_B Rz^T, so I_W^-1 = Rz I_B^-1 Rz^T. The robot alone is
+  // diagonal in B and needs no factorization (and keeps its numbers bit for bit); a payload
+  // with products of inertia takes the 3x3 inverse (I_B is positive definite).
+  if (params.inertia_products_kgm2.isZero(0.0)) {
+    lin.I_W_inv = Rz * params.inertia_kgm2.cwiseInverse().asDiagonal() * lin.Rz_T;
+  } else {
+    lin.I_W_inv = Rz * params.InertiaMatrix().inverse() * lin.Rz_T;
+  }
   lin.inv_mass = 1.0 / params.mass_kg;
   return lin;
 }

@@ -56,12 +56,32 @@ Mat3 Skew(const Vec3& a);
 Mat3 RotationFromEuler(const Vec3& theta_rad);
 int StanceCount(const ContactArray& stance);
 
-// Physical parameters of the rigid body (from MpcConfig, which has them from the robot model).
+// Physical parameters of the rigid body (from MpcConfig, which has them from the robot model,
+// or per request from MpcInput::body when a payload changes them at run time).
+// I_B = [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]] about the CoM, body axes (kg m^2):
+// the robot alone is diagonal; a package off the body's axes adds products of inertia.
 struct SrbParams {
   double mass_kg = 0.0;
-  Vec3 inertia_kgm2 = Vec3::Zero();   // body-frame principal moments
+  Vec3 inertia_kgm2 = Vec3::Zero();            // diagonal (Ixx, Iyy, Izz)
   double gravity_mps2 = kGravity;
+  Vec3 inertia_products_kgm2 = Vec3::Zero();   // (Ixy, Ixz, Iyz); zero for the robot alone
+
+  // The full symmetric I_B.
+  Mat3 InertiaMatrix() const;
 };
+
+// A rigid body the MPC can be handed at run time (MpcStance::SetBody): mass and inertia about
+// its own CoM (SrbParams; its gravity is ignored, the config's is used) and that CoM in the
+// body frame, p_BC_m, from the body origin. The robot alone is the config's body with
+// p_BC_m = 0: the MPC's convention that the body origin stands for the CoM.
+struct SrbBody {
+  SrbParams params;
+  Vec3 p_BC_m = Vec3::Zero();
+};
+
+// True when the body can be used: finite, mass > 0, I_B symmetric positive definite (its
+// leading principal minors positive) and p_BC_m finite. No allocation.
+bool IsValidSrbBody(const SrbBody& body);
 
 // What is constant over one horizon once psi_bar is chosen.
 struct SrbLinearization {

@@ -42,7 +42,7 @@ struct alphred::ipc::ShmCopyable<alphred::MpcSolution> : std::true_type {};
 
 namespace alphred {
 
-inline constexpr std::uint32_t kMpcRequestLayout = 1;    // bump with MpcRequest / MpcInput
+inline constexpr std::uint32_t kMpcRequestLayout = 2;    // bump with MpcRequest / MpcInput
 inline constexpr std::uint32_t kMpcSolutionLayout = 1;   // bump with MpcSolution / MpcResult
 
 class ProcessMpc final : public MpcTrigger {

@@ -69,6 +69,14 @@ TEST_P(MpcAllocCase, SolveAllocatesNothing) {
     }
     {
       Window w;
+      // Mid-run a package comes on board (MpcInput::body, MpcStance::SetBody): heavier, with
+      // products of inertia (the 3x3 inverse path), from this request on.
+      if (n == 30) {
+        input->body_from_input = true;
+        input->body = RobotSrbParams(config);
+        input->body.mass_kg += 2.0;
+        input->body.inertia_products_kgm2 = Vec3(0.0, -0.02, 0.0);
+      }
       mpc.Solve(*input, result.get());
       solve_allocs += w.count();
     }

@@ -5,6 +5,8 @@
 #include "../testing/allocation_counter.h"
 #include "../testing/still_robot.h"
 #include "../behavior/biped_driver.h"
+#include "control/locomotion_controller.h"
+#include "control/mpc_stance.h"
 #include "core/mailbox.h"
 #include "runtime/lockstep_driver.h"
 #include "runtime/scenario.h"
@@ -167,6 +169,59 @@ TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(stack.mpc()->timings().count, solves + 200);   // the MPC unit ran in the window
   EXPECT_EQ(robot.writes, 1100);                            // 1100 ticks, the MPC controller at 1 kHz
+}
+
+TEST(ControlCycle, PayloadHandedToTheMpcMidRunAllocatesNothing) {
+  // The stack's units on a fake HAL standing still (its state does not change), the MPC
+  // controller running; mid-run a package's body is handed to its MPC (MpcStance::SetBody,
+  // what the pick-up behaviour does after D 5.2.4's estimate) and later taken away again.
+  // Nothing allocates, the requests carry the body, and their CoM moves by R_WB p_BC.
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  s.estimator = EstimatorKind::kGroundTruth;
+  const RobotModel params = LoadRobotModel(s.robot_dir);
+  testing::StillRobot robot(params, ModePoseName(s.mode));
+  robot.recording = false;
+  ScenarioTimeline timeline(s.commands);
+  auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);
+  Stack& stack = *stack_owner;
+  LockstepRates rates;
+  rates.estimator_hz = s.estimator_rate_hz;
+  rates.controller_hz = stack.controller_rate_hz();
+  LockstepDriver driver(stack, robot.tick_s(), rates);
+  for (int k = 0; k < 100; ++k) driver.Tick(nullptr);
+  // The stack hands out its controller read-only; the test owns the stack, so it may change it.
+  auto& loco = const_cast<LocomotionController&>(dynamic_cast<const LocomotionController&>(stack.controller()));
+  auto& stance = dynamic_cast<MpcStance&>(loco.stance());
+  const mpc::StateVec x0_alone = stance.last_input().x0;
+  mpc::SrbBody body;
+  body.params = mpc::RobotSrbParams(mpc::MakeMpcConfig(params));
+  body.params.mass_kg += 2.0;
+  body.params.inertia_kgm2 += Vec3(0.06, 0.08, 0.04);
+  body.params.inertia_products_kgm2 = Vec3(0.0, -0.01, 0.0);
+  body.p_BC_m = Vec3(-0.02, 0.0, 0.03);
+  long allocations = 0;
+  bool accepted = false;
+  mpc::StateVec x0_with_body;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 300; ++k) driver.Tick(nullptr);
+    accepted = stance.SetBody(body);
+    for (int k = 0; k < 300; ++k) driver.Tick(nullptr);
+    x0_with_body = stance.last_input().x0;
+    EXPECT_TRUE(stance.last_input().body_from_input);
+    stance.ClearBody();
+    for (int k = 0; k < 300; ++k) driver.Tick(nullptr);
+    allocations = window.count();
+  }
+  EXPECT_TRUE(accepted);
+  EXPECT_EQ(allocations, 0);
+  EXPECT_FALSE(stance.last_input().body_from_input);
+  const Mat3 R_WB = mpc::RotationFromEuler(x0_alone.segment<3>(mpc::kTheta));
+  const Vec3 shift = x0_with_body.segment<3>(mpc::kPos) - x0_alone.segment<3>(mpc::kPos);
+  EXPECT_LT((shift - R_WB * body.p_BC_m).cwiseAbs().maxCoeff(), 1e-6) << shift.transpose();
+  EXPECT_EQ(stance.last_input().x0, x0_alone);   // the robot alone again, bit for bit
+  EXPECT_FALSE(stance.SetBody(mpc::SrbBody{}));   // zero mass: refused, nothing changed
+  EXPECT_EQ(stance.body(), nullptr);
 }
 
 TEST(ControlCycle, BipedModeAllocatesNothingInAnyPhase) {
