@@ -133,6 +133,8 @@ void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
                                    config_.swing_point_mass_kg);
     }
   }
+  // The request buffer is reused (a mailbox's loan): say each time which body it is for.
+  in.body_from_input = false;
   if (has_body_) ApplyBody(s, &in);
 }
 
