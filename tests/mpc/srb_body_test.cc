@@ -4,6 +4,10 @@
 // (a package off the body's axes) enters the model as its exact inverse.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
 #include <Eigen/LU>
 
 #include "mpc/mpc_solver.h"
@@ -46,6 +50,7 @@ TEST_P(SrbBodyCase, BodySetAtRunTimePlansAsAnMpcBuiltWithIt) {
     const MpcInput before = testing::TrotInput(robot, &dyn, config, 0.01 * n, 0.1);
     ASSERT_EQ(with_robot.Solve(before).status, MpcStatus::kOk);
   }
+  double worst = 0.0;
   for (int n = 0; n < 5; ++n) {
     MpcInput input = testing::TrotInput(robot, &dyn, config, 0.05 + 0.02 * n, n % 2 ? 0.5 : 0.0);
     const MpcResult reference = built_with_body.Solve(input);
@@ -58,7 +63,10 @@ TEST_P(SrbBodyCase, BodySetAtRunTimePlansAsAnMpcBuiltWithIt) {
     for (int k = 0; k < set.horizon; ++k)
       for (int i = 0; i < kNumLimbs; ++i) max_diff = std::max(max_diff, (set.f_pred[k][i] - reference.f_pred[k][i]).cwiseAbs().maxCoeff());
     EXPECT_LE(max_diff, 1e-9) << "step " << n;
+    worst = std::max(worst, max_diff);
   }
+  std::printf("[figure] MPC (%s) with the body set per request vs built with it: max force difference %.1e N\n",
+              std::string(ToString(config.form)).c_str(), worst);
   // The body's weight shows: standing forces sum to (m + 2 kg) g, not m g.
   MpcInput stand = testing::TrotInput(robot, &dyn, config, 0.05, 0.0);
   double fz_robot = 0.0, fz_body = 0.0;
