@@ -299,6 +299,12 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
 
   // On the way somewhere the user's velocity waits: transitions are made at rest.
   if (has_goal_ || open_ >= 0 || rising_) c.command.velocity = VelocityCommand{};
+  // On the hub, the user's velocity within what omni's stance can do: a refused request
+  // leaves the robot standing in omni, and a stand cannot travel (omni_velocity_limit.h).
+  if (mode_ == nullptr && !rising_) {
+    const bool stepping = behavior_->schedule().gait() != GaitType::kStand;
+    c.command.velocity = LimitToOmni(c.command.velocity, stepping, config_.omni_limit);
+  }
   if (!current_->active()) current_->Activate(c);
   last_status_ = current_->Update(c, out);
   return last_status_;

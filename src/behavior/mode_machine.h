@@ -12,7 +12,8 @@
 //     contact, body near rest, `settle_s` in omni) and then the mode's CanEnter(); met: the
 //     mode is activated (its entry transition); not met within `request_timeout_s`: the
 //     request is refused with the reason, and the robot stays in omni under the user's
-//     command (with the gait it walked before the request);
+//     command (with the gait it walked before the request), limited to what omni's stance
+//     can do (omni_velocity_limit.h: zero on the stand gait);
 //   - a mode that reports kFailed has brought the robot to a safe state: omni's stance (the
 //     hub takes over) or, when its Update says kSafeStand, its own safe stand, which the
 //     machine then keeps (later requests are refused: "in a safe stand").
@@ -33,6 +34,7 @@
 
 #include "behavior/behavior.h"
 #include "behavior/mode_behavior.h"
+#include "behavior/omni_velocity_limit.h"
 #include "control/controller.h"
 
 namespace alphred {
@@ -74,6 +76,7 @@ struct ModeMachineConfig {
   double gait_lead_s = 0.3;            // a new gait starts this long after its request (every foot lands first)
   double rise_settle_s = 0.5;          // the stand-up rise is done this long after its profile ends
   double rise_time_s = 1.5;            // the stand controller's rise (control/stand_controller.h)
+  OmniVelocityLimit omni_limit;        // what the hub is asked to do (omni_velocity_limit.h)
 };
 
 // The modes a build has, by role (mode_factory.h builds them).

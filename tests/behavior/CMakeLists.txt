@@ -32,3 +32,5 @@ add_executable(biped_robustness biped_robustness.cc)
 target_link_libraries(biped_robustness PRIVATE alphred_biped_driver)
 target_compile_definitions(biped_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(biped_robustness)
+# A refused request, then a caster speed: omni stands (scenarios/mode_refused_request.yaml).
+alphred_test(omni_refusal_test SOURCES omni_refusal_test.cc DEPS alphred::runtime)

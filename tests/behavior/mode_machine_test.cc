@@ -96,8 +96,9 @@ class FakeMode final : public ModeBehavior {
 };
 
 struct Rig {
-  explicit Rig(MachineState start = MachineState::kOmni, std::size_t capacity = 16) {
+  explicit Rig(MachineState start = MachineState::kOmni, std::size_t capacity = 16, GaitType gait = GaitType::kStand) {
     BehaviorConfig bc;
+    bc.gait = gait;
     bc.roles = testing::DefaultRobot().roles;
     behavior = std::make_unique<Behavior>(bc);
     ModeSet set;
@@ -123,7 +124,7 @@ struct Rig {
     in.control.sensors = &sensors;
     in.control.state = &state;
     in.control.contacts = &contacts;
-    in.control.command.velocity.vx_mps = 0.5;
+    in.control.command.velocity = velocity;
     if (request) in.control.command.mode = ModeRequest{true, *request};
     in.estimator_settled = settled;
     return machine->Update(in, out);
@@ -134,6 +135,7 @@ struct Rig {
   FakeMode& Mode(LocomotionMode m) { return *mode[static_cast<int>(m)]; }
 
   ModeMachineConfig config;
+  VelocityCommand velocity{0.5, 0.0, 0.0};   // the user's, every cycle
   std::unique_ptr<Behavior> behavior;
   FakeHub* hub = nullptr;
   std::array<FakeMode*, kNumLocomotionModes> mode{};
@@ -147,7 +149,7 @@ struct Rig {
 };
 
 TEST(ModeMachine, StartsInOmniOnTheHub) {
-  Rig r;
+  Rig r(MachineState::kOmni, 16, GaitType::kTrot);
   r.Run(3);
   EXPECT_EQ(r.machine->state(), MachineState::kOmni);
   EXPECT_EQ(r.hub->activations, 1);
@@ -201,7 +203,7 @@ TEST(ModeMachine, AChangeBetweenTwoModesGoesThroughOmni) {
 }
 
 TEST(ModeMachine, ARequestWhoseEstimatorIsNotSettledIsRefusedAndTheRobotStaysInOmni) {
-  Rig r;
+  Rig r(MachineState::kOmni, 16, GaitType::kTrot);
   r.settled = false;
   r.Run(400);
   const LocomotionMode biped = LocomotionMode::kBiped;
@@ -217,6 +219,50 @@ TEST(ModeMachine, ARequestWhoseEstimatorIsNotSettledIsRefusedAndTheRobotStaysInO
   EXPECT_DOUBLE_EQ(tr.t_start_s, t_request);
   EXPECT_NEAR(tr.t_end_s - tr.t_start_s, r.config.request_timeout_s, 0.0015);
   EXPECT_DOUBLE_EQ(r.hub->last_velocity.vx_mps, 0.5);   // refused: the user's velocity again
+}
+
+// A refused request leaves the robot in omni under the user's velocity: never more than the
+// broad stance can do (omni_velocity_limit.h), so a caster speed cannot walk it off its feet.
+TEST(ModeMachine, AfterARefusalOmniOnTheStandGaitHoldsStillUnderAnyVelocity) {
+  Rig r;   // the stand gait: no foot steps
+  r.settled = false;
+  r.Run(400);
+  const LocomotionMode caster = LocomotionMode::kCaster;
+  r.Step(&caster);
+  r.velocity = VelocityCommand{2.1, 0.0, 0.5};
+  r.Run(static_cast<int>(1000 * r.config.request_timeout_s) + 10);
+  ASSERT_EQ(r.machine->transitions_size(), 1);
+  EXPECT_FALSE(r.machine->transitions()[0].ok);
+  EXPECT_EQ(r.machine->state(), MachineState::kOmni);
+  EXPECT_EQ(r.hub->last_velocity.vx_mps, 0.0);
+  EXPECT_EQ(r.hub->last_velocity.vy_mps, 0.0);
+  EXPECT_EQ(r.hub->last_velocity.yaw_rate_radps, 0.0);
+}
+
+TEST(ModeMachine, OmniSteppingIsLimitedToItsSpeedWithTheUsersDirection) {
+  Rig r(MachineState::kOmni, 16, GaitType::kTrot);
+  r.velocity = VelocityCommand{1.5, -2.0, -3.0};   // 2.5 m/s, direction (0.6, -0.8)
+  r.Run(50);
+  const OmniVelocityLimit& lim = r.config.omni_limit;
+  EXPECT_NEAR(r.hub->last_velocity.vx_mps, 0.6 * lim.max_speed_mps, 1e-12);
+  EXPECT_NEAR(r.hub->last_velocity.vy_mps, -0.8 * lim.max_speed_mps, 1e-12);
+  EXPECT_EQ(r.hub->last_velocity.yaw_rate_radps, -lim.max_yaw_rate_radps);
+  r.velocity = VelocityCommand{0.3, 0.4, 0.2};   // within: untouched
+  r.Step();
+  EXPECT_EQ(r.hub->last_velocity.vx_mps, 0.3);
+  EXPECT_EQ(r.hub->last_velocity.vy_mps, 0.4);
+  EXPECT_EQ(r.hub->last_velocity.yaw_rate_radps, 0.2);
+}
+
+TEST(ModeMachine, InAModeTheUsersVelocityIsTheModesToLimit) {
+  Rig r;
+  r.velocity = VelocityCommand{2.1, 0.0, 0.0};
+  const LocomotionMode caster = LocomotionMode::kCaster;
+  r.Run(400);
+  r.Step(&caster);
+  r.Run(20);
+  ASSERT_EQ(r.machine->state(), MachineState::kCaster);
+  EXPECT_EQ(r.Mode(caster).last_velocity.vx_mps, 2.1);   // caster rolls at 2.1 m/s (D 2.1)
 }
 
 TEST(ModeMachine, EachCommonPreconditionAndTheModesOwnAreReported) {
