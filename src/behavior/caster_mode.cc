@@ -119,6 +119,10 @@ void CasterMode::Activate(const ControlInput& in) {
     feet_[i].p_B_m = start_B_m_[i];
   }
   start_height_m_ = in.state->p_WB_m.z();
+  // The feet's sphere centres in the world as the estimate has them, before any roll.
+  const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
+  sit_feet_z_W_m_ = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) sit_feet_z_W_m_ += (in.state->p_WB_m + R_WB * start_B_m_[i]).z() / kNumLimbs;
   Begin(Stage::kSit, in.t_s);
 }
 
@@ -140,6 +144,7 @@ void CasterMode::ActivateInMode(const ControlInput& in) {
 void CasterMode::Reset() {
   active_ = false;
   stage_ = Stage::kDone;
+  sit_feet_z_W_m_ = std::numeric_limits<double>::quiet_NaN();
   exit_requested_ = false;
   failed_on_entry_ = false;
   reason_ = "";
@@ -177,6 +182,12 @@ ModeProgress CasterMode::progress() const {
   }
   // Sitting and rising are quasi-static on the four feet (and the casters at the bottom):
   // the body's centre over the feet's polygon (the limbs are placed symmetrically about it).
+  // Risen onto four loaded feet on the ground: the estimate's height, which drifted while
+  // rolling (parked feet anchor nothing), can be taken from them before the hub takes over.
+  // Caster mode rolls on flat ground (D 2.1: "across flat terrain"), so the feet come down on
+  // the ground they left when the robot sat down.
+  p.legs_anchor_height = stage_ == Stage::kRiseSettle && std::isfinite(sit_feet_z_W_m_);
+  p.anchor_feet_z_W_m = sit_feet_z_W_m_;
   if (stage_ == Stage::kSit || stage_ == Stage::kRise) {
     SupportPoints support;
     for (int i = 0; i < kNumLimbs; ++i) support.Add(feet_[i].p_B_m.head<2>());

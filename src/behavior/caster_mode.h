@@ -43,6 +43,7 @@
 #include <array>
 
 #include <cstdint>
+#include <limits>
 
 #include "behavior/mode_behavior.h"
 #include "model/leg_dynamics.h"
@@ -163,6 +164,9 @@ class CasterMode final : public ModeBehavior {
   const char* reason_ = "";
   std::array<Foot, kNumLimbs> feet_{};
   LimbArray3 start_B_m_{};              // feet when a sit or rise began
+  // The feet's mean sphere-centre height (world, the estimate's) when the sit began; NaN for
+  // a start on the casters (the filter starts anchored on the feet there).
+  double sit_feet_z_W_m_ = std::numeric_limits<double>::quiet_NaN();
   double start_height_m_ = 0.0;
 
   // Roll: the reference twist (body frame), the regulator's state, the stroke direction.

@@ -26,7 +26,7 @@ DynamicMode::DynamicMode(const RobotModel& model, std::unique_ptr<Controller> le
     : model_(model),
       config_(config),
       legged_(std::move(legged)),
-      reposition_(model, config.reposition),
+      sequence_(model, config.reposition),
       omni_(model.ModePoseByName("omni")),
       dynamic_(model.ModePoseByName("dynamic")),
       feasible_(QuasiStaticFeasible(omni_, config.reposition.margin_m) &&
@@ -47,7 +47,7 @@ bool DynamicMode::CanEnter(const ControlInput& /*in*/, const char** why) const {
 
 void DynamicMode::Activate(const ControlInput& in) {
   ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
-  reposition_.Start(in, dynamic_);
+  sequence_.Enter(in, dynamic_, omni_);
   stage_ = Stage::kEnter;
   exit_requested_ = false;
   reason_ = "";
@@ -84,7 +84,7 @@ void DynamicMode::Reset() {
 void DynamicMode::ReportSupport(double t_s) {
   if (context_.support == nullptr) return;
   SupportState& m = context_.support->Loan();
-  m.stance_owned = reposition_.stance();
+  m.stance_owned = sequence_.reposition().stance();
   m.ground = ground_;
   context_.support->Publish(t_s);
 }
@@ -105,55 +105,29 @@ ControlStatus DynamicMode::Update(const ControlInput& in, hal::JointCommand& out
     } else if (in.t_s - rest_since_s_ >= config_.rest_hold_s) {
       legged_->Deactivate();
       ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
-      reposition_.Start(in, omni_);
+      sequence_.Exit(in, omni_);
       stage_ = Stage::kExit;
     }
     return status;
   }
-  const RepositionStatus st = reposition_.Update(in, out);
+  const RepositionLeg leg = sequence_.Update(in, out);
   ReportSupport(in.t_s);
-  const bool failed = st == RepositionStatus::kFailed;
-  switch (stage_) {
-    case Stage::kEnter:
-      if (st == RepositionStatus::kDone) {
-        stage_ = Stage::kActive;
-        legged_->Activate(in);
-        if (exit_requested_) RequestExit();
-      } else if (failed && reposition_.recovered()) {   // back to where it came from
-        reason_ = reposition_.reason();
-        reposition_.Start(in, omni_);
-        stage_ = Stage::kReturn;
-      } else if (failed && reposition_.finished()) {
-        reason_ = reposition_.reason();
-        stage_ = Stage::kSafe;
-      }
+  switch (leg) {
+    case RepositionLeg::kEntered:
+      stage_ = Stage::kActive;
+      legged_->Activate(in);
+      if (exit_requested_) RequestExit();
       break;
-    case Stage::kReturn:
-      if (st == RepositionStatus::kDone) stage_ = Stage::kFailed;   // in omni's stance, says why
-      else if (failed && reposition_.finished()) stage_ = Stage::kSafe;
-      break;
-    case Stage::kExit:
-      if (st == RepositionStatus::kDone) {
-        stage_ = Stage::kDone;
-      } else if (failed && reposition_.recovered()) {   // once more, from the recovered stance
-        reason_ = reposition_.reason();
-        reposition_.Start(in, omni_);
-        stage_ = Stage::kExitRetry;
-      } else if (failed && reposition_.finished()) {
-        reason_ = reposition_.reason();
-        stage_ = Stage::kSafe;
-      }
-      break;
-    case Stage::kExitRetry:
-      if (st == RepositionStatus::kDone) stage_ = Stage::kDone;
-      else if (failed && reposition_.finished()) stage_ = Stage::kSafe;
-      break;
-    case Stage::kActive:
-    case Stage::kWaitRest:
-    case Stage::kDone:
-    case Stage::kFailed:
-    case Stage::kSafe: break;
+    case RepositionLeg::kReturn: stage_ = Stage::kReturn; break;
+    case RepositionLeg::kExitRetry: stage_ = Stage::kExitRetry; break;
+    case RepositionLeg::kReturned: stage_ = Stage::kFailed; break;   // in omni's stance, says why
+    case RepositionLeg::kExited: stage_ = Stage::kDone; break;
+    case RepositionLeg::kSafe: stage_ = Stage::kSafe; break;
+    case RepositionLeg::kIdle:
+    case RepositionLeg::kEnter:
+    case RepositionLeg::kExit: break;
   }
+  reason_ = sequence_.reason();
   return stage_ == Stage::kSafe ? ControlStatus::kSafeStand : ControlStatus::kRunning;
 }
 
@@ -171,20 +145,20 @@ ModeProgress DynamicMode::progress() const {
     case Stage::kSafe: p.phase = ModePhase::kFailed; break;
   }
   if (p.phase == ModePhase::kFailed) p.reason = reason_;
-  if (Repositioning()) p.support_margin_m = reposition_.support_margin_m();
+  if (Repositioning()) p.support_margin_m = sequence_.reposition().support_margin_m();
   return p;
 }
 
 void DynamicMode::Expect(double t_s, ContactExpectation* out) const {
   if (Repositioning()) {
-    reposition_.Expect(t_s, out);
+    sequence_.reposition().Expect(t_s, out);
   } else {
     ExpectFromSchedule(*context_.schedule, nullptr, model_.foot_radius_m, t_s, out);
   }
 }
 
 const BodyReference& DynamicMode::reference() const {
-  return Repositioning() ? reposition_.reference() : legged_->reference();
+  return Repositioning() ? sequence_.reposition().reference() : legged_->reference();
 }
 
 }  // namespace alphred

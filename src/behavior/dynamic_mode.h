@@ -16,6 +16,7 @@
 
 #include "behavior/foot_reposition.h"
 #include "behavior/mode_behavior.h"
+#include "behavior/reposition_sequence.h"
 
 namespace alphred {
 
@@ -47,7 +48,7 @@ class DynamicMode final : public ModeBehavior {
   const BodyReference& reference() const override;
   ControllerStats stats() const override { return legged_->stats(); }
 
-  const FootReposition& reposition() const { return reposition_; }
+  const FootReposition& reposition() const { return sequence_.reposition(); }
   // The controller commanding the limbs now: the legged controller while it runs (active, or
   // standing down before the exit steps), this mode while it repositions the feet.
   const Controller& commanding() const { return Repositioning() ? static_cast<const Controller&>(*this) : *legged_; }
@@ -60,7 +61,7 @@ class DynamicMode final : public ModeBehavior {
   const RobotModel& model_;
   DynamicModeConfig config_;
   std::unique_ptr<Controller> legged_;
-  FootReposition reposition_;
+  RepositionSequence sequence_;   // the entry, the return after a failed entry, the exit and its retry
   const ModePose& omni_;
   const ModePose& dynamic_;
   bool feasible_;   // both stances admit the support margin on every triangle

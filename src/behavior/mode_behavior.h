@@ -48,6 +48,12 @@ struct ModeProgress {
   // The CoM's margin inside the support polygon now (SupportMargin); NaN when the mode does
   // not hold a quasi-static support now (rolling, trotting, pronking).
   double support_margin_m = std::numeric_limits<double>::quiet_NaN();
+  // The legs hold the body on the ground again after a phase in which no foot anchored the
+  // estimator (the caster mode's rise, after rolling), their sphere centres at world height
+  // anchor_feet_z_W_m (where they stood before it): on the rising edge the machine asks the
+  // estimator to re-anchor its height on them (StateEstimator::ReanchorHeight).
+  bool legs_anchor_height = false;
+  double anchor_feet_z_W_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 class ModeBehavior : public Controller {

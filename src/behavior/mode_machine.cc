@@ -204,6 +204,11 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
 
   if (mode_ != nullptr) {
     const ModeProgress p = mode_->progress();
+    if (p.legs_anchor_height && !anchoring_) {
+      ++height_anchor_requests_;
+      height_anchor_z_W_m_ = p.anchor_feet_z_W_m;
+    }
+    anchoring_ = p.legs_anchor_height;
     if (open_ >= 0 && std::isfinite(p.support_margin_m)) {
       double& m = transitions_[open_].min_support_margin_m;
       if (std::isnan(m) || p.support_margin_m < m) m = p.support_margin_m;
@@ -296,6 +301,8 @@ ControlStatus ModeMachine::Update(const MachineInput& in, hal::JointCommand& out
       gait_pending_ = false;
     }
   }
+
+  if (mode_ == nullptr) anchoring_ = false;
 
   // On the way somewhere the user's velocity waits: transitions are made at rest.
   if (has_goal_ || open_ >= 0 || rising_) c.command.velocity = VelocityCommand{};

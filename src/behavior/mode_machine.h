@@ -137,6 +137,11 @@ class ModeMachine {
   const std::vector<TransitionRecord>& transitions() const { return transitions_; }
   int transitions_size() const { return transition_count_; }
   int dropped_records() const { return dropped_; }
+  // How often a mode has asked, so far, for the estimator's height to be re-anchored on the
+  // legs (ModeProgress::legs_anchor_height, counted on its rising edges); the Stack acts on
+  // each new one.
+  int height_anchor_requests() const { return height_anchor_requests_; }
+  double height_anchor_feet_z_W_m() const { return height_anchor_z_W_m_; }   // the last one's
   // The records as they stand at t_end_s, closed (outside the cycle: allocates): the last
   // mode's t_exit_s, an unfinished transition "not completed by the end of the run", a goal
   // still waiting for its preconditions "the run ended before its preconditions held".
@@ -181,6 +186,9 @@ class ModeMachine {
   std::vector<TransitionRecord> transitions_;
   int timeline_count_ = 0, transition_count_ = 0, dropped_ = 0;
   int open_ = -1;                  // the transition in progress (index), -1: none
+  bool anchoring_ = false;         // the mode's legs_anchor_height last cycle
+  int height_anchor_requests_ = 0;
+  double height_anchor_z_W_m_ = 0.0;
 };
 
 }  // namespace alphred

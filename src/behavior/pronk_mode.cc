@@ -68,7 +68,7 @@ PronkMode::PronkMode(const RobotModel& model, std::unique_ptr<Controller> legged
     : model_(model),
       config_((Validate(config), config)),
       legged_(std::move(legged)),
-      reposition_(model, config.reposition),
+      sequence_(model, config.reposition),
       omni_(model.ModePoseByName("omni")),
       dynamic_(model.ModePoseByName("dynamic")),
       feasible_(QuasiStaticFeasible(omni_, config.reposition.margin_m) &&
@@ -110,7 +110,7 @@ bool PronkMode::CanEnter(const ControlInput& in, const char** why) const {
 void PronkMode::Activate(const ControlInput& in) {
   ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
   schedule_ = GaitSchedule(GaitType::kStand, model_.roles, config_.stance_s, config_.flight_s);
-  reposition_.Start(in, dynamic_);
+  sequence_.Enter(in, dynamic_, omni_);
   stage_ = Stage::kEnter;
   reason_ = "";
   t_stage_s_ = t_last_s_ = in.t_s;
@@ -180,51 +180,26 @@ bool PronkMode::AllLanded() const {
 void PronkMode::ReportSupport(double t_s) {
   if (context_.support == nullptr) return;
   SupportState& m = context_.support->Loan();
-  m.stance_owned = reposition_.stance();
+  m.stance_owned = sequence_.reposition().stance();
   m.ground = ground_;
   context_.support->Publish(t_s);
 }
 
 ControlStatus PronkMode::UpdateReposition(const ControlInput& in, hal::JointCommand& out) {
-  const RepositionStatus st = reposition_.Update(in, out);
+  const RepositionLeg leg = sequence_.Update(in, out);
   ReportSupport(in.t_s);
-  const bool failed = st == RepositionStatus::kFailed;
-  switch (stage_) {
-    case Stage::kEnter:
-      if (st == RepositionStatus::kDone) {
-        StartHopping(in);
-      } else if (failed && reposition_.recovered()) {   // back to where it came from
-        reason_ = reposition_.reason();
-        reposition_.Start(in, omni_);
-        stage_ = Stage::kReturn;
-      } else if (failed && reposition_.finished()) {
-        reason_ = reposition_.reason();
-        stage_ = Stage::kSafe;
-      }
-      break;
-    case Stage::kReturn:
-      if (st == RepositionStatus::kDone) stage_ = Stage::kFailed;   // in omni's stance, says why
-      else if (failed && reposition_.finished()) stage_ = Stage::kSafe;
-      break;
-    case Stage::kExit:
-      if (st == RepositionStatus::kDone) {
-        stage_ = Stage::kDone;
-      } else if (failed && reposition_.recovered()) {   // once more, from the recovered stance
-        reason_ = reposition_.reason();
-        reposition_.Start(in, omni_);
-        stage_ = Stage::kExitRetry;
-      } else if (failed && reposition_.finished()) {
-        reason_ = reposition_.reason();
-        stage_ = Stage::kSafe;
-      }
-      break;
-    case Stage::kExitRetry:
-      if (st == RepositionStatus::kDone) stage_ = Stage::kDone;
-      else if (failed && reposition_.finished()) stage_ = Stage::kSafe;
-      break;
-    default:
-      break;
+  switch (leg) {
+    case RepositionLeg::kEntered: StartHopping(in); break;
+    case RepositionLeg::kReturn: stage_ = Stage::kReturn; break;
+    case RepositionLeg::kExitRetry: stage_ = Stage::kExitRetry; break;
+    case RepositionLeg::kReturned: stage_ = Stage::kFailed; break;   // in omni's stance, says why
+    case RepositionLeg::kExited: stage_ = Stage::kDone; break;
+    case RepositionLeg::kSafe: stage_ = Stage::kSafe; break;
+    case RepositionLeg::kIdle:
+    case RepositionLeg::kEnter:
+    case RepositionLeg::kExit: break;
   }
+  if (*sequence_.reason() != '\0') reason_ = sequence_.reason();
   return stage_ == Stage::kSafe ? ControlStatus::kSafeStand : ControlStatus::kRunning;
 }
 
@@ -274,7 +249,7 @@ ControlStatus PronkMode::Update(const ControlInput& in, hal::JointCommand& out) 
         legged_->Deactivate();
         ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground
                                                                 : GroundPlaneEstimate{};
-        reposition_.Start(in, omni_);
+        sequence_.Exit(in, omni_);
         stage_ = Stage::kExit;
         t_stage_s_ = in.t_s;
         return UpdateReposition(in, out);
@@ -313,20 +288,20 @@ ModeProgress PronkMode::progress() const {
     case Stage::kSafe: p.phase = ModePhase::kFailed; break;
   }
   if (p.phase == ModePhase::kFailed) p.reason = reason_;
-  if (Repositioning()) p.support_margin_m = reposition_.support_margin_m();
+  if (Repositioning()) p.support_margin_m = sequence_.reposition().support_margin_m();
   return p;
 }
 
 void PronkMode::Expect(double t_s, ContactExpectation* out) const {
   if (Repositioning() || (stage_ == Stage::kSafe && !legged_->active())) {
-    reposition_.Expect(t_s, out);
+    sequence_.reposition().Expect(t_s, out);
   } else {
     ExpectFromSchedule(schedule_, nullptr, model_.foot_radius_m, t_s, out);
   }
 }
 
 const BodyReference& PronkMode::reference() const {
-  return Repositioning() || !legged_->active() ? reposition_.reference() : legged_->reference();
+  return Repositioning() || !legged_->active() ? sequence_.reposition().reference() : legged_->reference();
 }
 
 }  // namespace alphred

@@ -37,6 +37,7 @@
 #include <memory>
 
 #include "behavior/foot_reposition.h"
+#include "behavior/reposition_sequence.h"
 #include "behavior/mode_behavior.h"
 #include "gait/gait_schedule.h"
 #include "model/robot_model.h"
@@ -96,7 +97,7 @@ class PronkMode final : public ModeBehavior {
   const GaitSchedule& schedule() const { return schedule_; }
   // The ramped command the legged controller runs on now.
   const VelocityCommand& ramped_command() const { return ramped_; }
-  const FootReposition& reposition() const { return reposition_; }
+  const FootReposition& reposition() const { return sequence_.reposition(); }
 
   static constexpr double kMaxEntryTilt_rad = 0.1;
 
@@ -111,7 +112,7 @@ class PronkMode final : public ModeBehavior {
   const RobotModel& model_;
   PronkConfig config_;
   std::unique_ptr<Controller> legged_;
-  FootReposition reposition_;
+  RepositionSequence sequence_;   // the entry, the return after a failed entry, the exit and its retry
   const ModePose& omni_;
   const ModePose& dynamic_;
   bool feasible_;              // both stances admit the support margin on every triangle

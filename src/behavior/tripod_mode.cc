@@ -51,7 +51,7 @@ TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config)
       qp_(config.forces),
       free_(model),
       dynamics_(model),
-      reposition_(model, config.reposition) {
+      sequence_(model, config.reposition) {
   for (int i = 0; i < kNumLimbs; ++i)
     if (!pose_.stance[i]) free_limb_ = i;
   int n_stance = 0;
@@ -97,7 +97,7 @@ void TripodMode::Activate(const ControlInput& in) {
   stage_ = TripodTaskStage::kIdle;
   force_cmd_n_ = 0.0;
   ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
-  reposition_.Start(in, pose_);
+  sequence_.Enter(in, pose_, omni_);
   stage_main_ = Stage::kEnter;
 }
 
@@ -116,7 +116,7 @@ bool TripodMode::Repositioning() const {
          stage_main_ == Stage::kFailed;
 }
 
-const BodyReference& TripodMode::reference() const { return Repositioning() ? reposition_.reference() : reference_; }
+const BodyReference& TripodMode::reference() const { return Repositioning() ? sequence_.reposition().reference() : reference_; }
 
 void TripodMode::ReportSupport(double t_s, const std::array<bool, kNumLimbs>& stance, const GroundPlaneEstimate& ground) {
   if (context_.support == nullptr) return;
@@ -155,7 +155,7 @@ void TripodMode::BeginHold(const ControlInput& in) {
   press_limit_n_ = 1e9;
   t_last_s_ = in.t_s;
   // Until the first balance cycle measures it: the entry's last (NaN when starting in mode).
-  margin_m_ = reposition_.support_margin_m();
+  margin_m_ = sequence_.reposition().support_margin_m();
 }
 
 void TripodMode::RequestExit() { exit_requested_ = true; }
@@ -175,7 +175,7 @@ ModeProgress TripodMode::progress() const {
     case Stage::kSafeRepo: p.phase = ModePhase::kFailed; break;
   }
   if (p.phase == ModePhase::kFailed) p.reason = reason_;
-  p.support_margin_m = Repositioning() ? reposition_.support_margin_m() : margin_m_;
+  p.support_margin_m = Repositioning() ? sequence_.reposition().support_margin_m() : margin_m_;
   return p;
 }
 
@@ -418,7 +418,7 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
     // Leave: the free foot down first, then the feet back to omni's stance (the reposition).
     RefuseQueued("the mode was left before the task ran", in.t_s);
     ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
-    reposition_.Start(in, omni_);
+    sequence_.Exit(in, omni_);
     stage_main_ = Stage::kExit;
   }
   if (stage_main_ == Stage::kHold || stage_main_ == Stage::kSafe) return UpdateHold(in, out);
@@ -426,49 +426,20 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
 }
 
 ControlStatus TripodMode::UpdateRepositioning(const ControlInput& in, hal::JointCommand& out) {
-  const RepositionStatus st = reposition_.Update(in, out);
-  ReportSupport(in.t_s, reposition_.stance(), ground_);
-  const bool failed = st == RepositionStatus::kFailed;
-  switch (stage_main_) {
-    case Stage::kEnter:
-      if (st == RepositionStatus::kDone) {
-        BeginHold(in);   // the free limb is up where the pose holds it
-      } else if (failed && reposition_.recovered()) {   // back to where it came from
-        reason_ = reposition_.reason();
-        reposition_.Start(in, omni_);
-        stage_main_ = Stage::kReturn;
-      } else if (failed && reposition_.finished()) {
-        reason_ = reposition_.reason();
-        stage_main_ = Stage::kSafeRepo;
-      }
-      break;
-    case Stage::kReturn:
-      if (st == RepositionStatus::kDone) stage_main_ = Stage::kFailed;   // in omni's stance, says why
-      else if (failed && reposition_.finished()) stage_main_ = Stage::kSafeRepo;
-      break;
-    case Stage::kExit:
-      if (st == RepositionStatus::kDone) {
-        stage_main_ = Stage::kDone;
-      } else if (failed && reposition_.recovered()) {   // once more, from the recovered stance
-        reason_ = reposition_.reason();
-        reposition_.Start(in, omni_);
-        stage_main_ = Stage::kExitRetry;
-      } else if (failed && reposition_.finished()) {
-        reason_ = reposition_.reason();
-        stage_main_ = Stage::kSafeRepo;
-      }
-      break;
-    case Stage::kExitRetry:
-      if (st == RepositionStatus::kDone) stage_main_ = Stage::kDone;
-      else if (failed && reposition_.finished()) stage_main_ = Stage::kSafeRepo;
-      break;
-    case Stage::kIdle:
-    case Stage::kHold:
-    case Stage::kDone:
-    case Stage::kFailed:
-    case Stage::kSafe:
-    case Stage::kSafeRepo: break;
+  const RepositionLeg leg = sequence_.Update(in, out);
+  ReportSupport(in.t_s, sequence_.reposition().stance(), ground_);
+  switch (leg) {
+    case RepositionLeg::kEntered: BeginHold(in); break;   // the free limb is up where the pose holds it
+    case RepositionLeg::kReturn: stage_main_ = Stage::kReturn; break;
+    case RepositionLeg::kExitRetry: stage_main_ = Stage::kExitRetry; break;
+    case RepositionLeg::kReturned: stage_main_ = Stage::kFailed; break;   // in omni's stance, says why
+    case RepositionLeg::kExited: stage_main_ = Stage::kDone; break;
+    case RepositionLeg::kSafe: stage_main_ = Stage::kSafeRepo; break;
+    case RepositionLeg::kIdle:
+    case RepositionLeg::kEnter:
+    case RepositionLeg::kExit: break;
   }
+  if (*sequence_.reason() != '\0') reason_ = sequence_.reason();
   if (stage_main_ == Stage::kSafeRepo) {
     RefuseQueued("the tripod failed before the task ran", in.t_s);
     return ControlStatus::kSafeStand;
@@ -662,7 +633,7 @@ TaskActivity TripodMode::task_activity() const {
 
 void TripodMode::Expect(double t_s, ContactExpectation* out) const {
   if (Repositioning()) {
-    reposition_.Expect(t_s, out);
+    sequence_.reposition().Expect(t_s, out);
     return;
   }
   for (int i = 0; i < kNumLimbs; ++i) {

@@ -36,6 +36,7 @@
 #include <limits>
 
 #include "behavior/foot_reposition.h"
+#include "behavior/reposition_sequence.h"
 #include "behavior/free_limb_control.h"
 #include "behavior/mode_behavior.h"
 #include "behavior/stance_force_qp.h"
@@ -150,7 +151,7 @@ class TripodMode final : public ModeBehavior {
   StanceForceQp qp_;
   FreeLimbController free_;
   LegDynamics dynamics_;
-  FootReposition reposition_;
+  RepositionSequence sequence_;   // the entry, the return after a failed entry, the exit and its retry
   GroundPlaneEstimate ground_;         // held while repositioning
   const char* reason_ = "";            // kFailed / kSafe / kSafeRepo: why
   Mat3 inertia_B_ = Mat3::Identity();  // nominal, D (4.63)

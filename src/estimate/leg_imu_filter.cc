@@ -157,6 +157,23 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
   WriteState(t_s, imu);
 }
 
+bool LegImuFilter::ReanchorHeight(double feet_z_W_m) {
+  if (!initialized_ || !std::isfinite(feet_z_W_m)) return false;
+  int n = 0;
+  double z_sum = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!contact_[i]) continue;
+    z_sum += x_.p_WF_m[i].z();
+    ++n;
+  }
+  if (n == 0) return false;
+  const double dz = feet_z_W_m - z_sum / n;
+  x_.r_W_m.z() += dz;
+  for (Vec3& p : x_.p_WF_m) p.z() += dz;
+  state_.p_WB_m = x_.r_W_m;
+  return true;
+}
+
 void LegImuFilter::Reseed(int foot, const Vec3& s_B_m) {
   // p_i = r + R s: a new landmark. Its cross-covariance is J P (J is zero on the old p_i, whose
   // correlations are dropped), its own covariance J P J^T + R_s.

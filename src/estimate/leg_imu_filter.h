@@ -66,6 +66,7 @@ class LegImuFilter : public StateEstimator {
   void Update(const EstimatorInput& in) override;
   const BodyState& state() const override { return state_; }
   bool BodyCovariance(BodyCov* P) const override;
+  bool ReanchorHeight(double feet_z_W_m) override;
 
   // The filter on readings directly (tests, replay): s_B_m are the feet in the body frame
   // (what forward kinematics gives), contact_probability as in EstimatorInput.

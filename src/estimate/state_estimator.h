@@ -31,6 +31,15 @@ class StateEstimator {
   // A filter writes its body covariance and returns true; an estimator without one (ground
   // truth) returns false.
   virtual bool BodyCovariance(BodyCov* /*P*/) const { return false; }
+  // The feet in contact stand where the caller knows their sphere centres are, at world height
+  // feet_z_W_m (e.g. the ground they left before a phase in which no foot anchored the
+  // filter, as on the belly casters): a filter whose height only leg kinematics anchors
+  // (absolute position is unobservable for it, and it drifts while no foot holds it) moves
+  // its body and every foot along z so that the mean height of the feet in contact is
+  // feet_z_W_m, and returns true. The covariance and everything relative stay: the shift is
+  // along the unobserved direction. false: nothing done (no filter, no foot in contact, a
+  // non-finite height). Never allocates.
+  virtual bool ReanchorHeight(double /*feet_z_W_m*/) { return false; }
 };
 
 // The normalised estimation error squared of the body estimate against the truth (p, q, v):

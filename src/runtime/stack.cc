@@ -266,6 +266,10 @@ void Stack::UpdateEstimator() {
   in.truth = robot_.ground_truth();
   in.contact_probability = AnchorProbabilities();
   estimator_->Update(in);
+  if (reanchor_height_) {
+    estimator_->ReanchorHeight(machine_->height_anchor_feet_z_W_m());
+    reanchor_height_ = false;
+  }
   estimate_.Write(estimator_->state(), sensors().t_s);
 }
 
@@ -297,6 +301,12 @@ void Stack::StepController(double t_s) {
   min.control = in;
   min.estimator_settled = EstimatorSettled(t_s);
   status_ = machine_->Update(min, joint_command_.Loan());
+  // A mode's legs hold the body on the ground again after no foot anchored the estimator
+  // (the caster's rise): its height is re-anchored on them at the estimator's next tick.
+  if (machine_->height_anchor_requests() != height_anchors_seen_) {
+    height_anchors_seen_ = machine_->height_anchor_requests();
+    reanchor_height_ = true;
+  }
   joint_command_.Publish(t_s);
   const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   if (ctrl_timing_.count < ctrl_timing_t_.size()) ctrl_timing_t_[ctrl_timing_.count] = static_cast<float>(t_s);

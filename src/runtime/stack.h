@@ -123,6 +123,8 @@ class Stack {
   GaitRequest pending_gait_;
   bool mode_requests_ = false;
   double t_start_s_ = 0.0;
+  int height_anchors_seen_ = 0;   // ModeMachine::height_anchor_requests() acted on
+  bool reanchor_height_ = false;  // StateEstimator::ReanchorHeight at the next estimator tick
 
   TimingBuffer ctrl_timing_, est_timing_;
   std::vector<float> ctrl_timing_t_;

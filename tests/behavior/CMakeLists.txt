@@ -1,4 +1,4 @@
-alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc foot_reposition_test.cc pronk_mode_test.cc bar_balance_test.cc DEPS alphred::behavior)
+alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc foot_reposition_test.cc reposition_sequence_test.cc pronk_mode_test.cc bar_balance_test.cc DEPS alphred::behavior)
 # Closed loop on MuJoCo: the quasi-static transitions against the simulator's own CoM and contacts.
 alphred_test(quasi_static_transition_test SOURCES quasi_static_transition_test.cc DEPS alphred::runtime)
 # Its own binary: it replaces the global operator new to count allocations.
@@ -34,3 +34,5 @@ target_compile_definitions(biped_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJEC
 alphred_warnings(biped_robustness)
 # A refused request, then a caster speed: omni stands (scenarios/mode_refused_request.yaml).
 alphred_test(omni_refusal_test SOURCES omni_refusal_test.cc DEPS alphred::runtime)
+# The estimate's height re-anchored on the legs after the caster's rise (no flat-ground measurement).
+alphred_test(caster_reanchor_test SOURCES caster_reanchor_test.cc DEPS alphred::runtime)

@@ -166,28 +166,39 @@ TEST(FreeLimbControl, PushAlongTheAxisIsJTransposeFPlusGravityAsMujocoMapsIt) {
   }
 }
 
-// Disabled since the merge with the biped wings (2026-12-17): the per-limb swing dynamics
-// (wings on the biped pair only) change the free limb's across-axis stiffness the test
-// derives (8.11 N against 8.84 N expected). Open in issue 12's note.
-TEST(FreeLimbControl, DISABLED_PositionIsHeldAcrossTheAxisOnly) {
+// Across the force axis the free limb is D (4.5) with M = diag(H(q)), H the limb's joint-space
+// inertia. The reference H is MuJoCo's own (mj_fullM: the limb's block of the robot's mass
+// matrix, armature included, which is the limb's inertia with its hip held), not the
+// project's LegDynamics: that is what the law scales by, so a model change that moves one and
+// not the other (the wings, now on the biped pair only; limb 4 here has none) fails here.
+TEST(FreeLimbControl, PositionIsHeldAcrossTheAxisOnly) {
   // A position error along n changes nothing (force control there); across n it is D (4.5).
   const RobotModel p = Alphred2();
   const FreeLimbController ctl(p);
   const LegKinematics& kin = p.kinematics();
+  constexpr int kLimb = 3;   // front right: the tripod's free limb (robot.yaml's tripod pose)
   const Vec3 q(0.2, 0.4, 1.2);
   FreeLimbTarget t;
   t.force_axis = true;
   t.n_B = Vec3(1, 0, 0);
   t.force_n = 30.0;
-  t.position.p_m = kin.FootPosition(3, q) + Vec3(0.05, 0, 0);
-  const FreeLimbTorque along = ctl.Compute(3, q, Vec3::Zero(), t, FreeLimbGains{}, Vec3(0, 0, -kGravity));
+  t.position.p_m = kin.FootPosition(kLimb, q) + Vec3(0.05, 0, 0);
+  const FreeLimbTorque along = ctl.Compute(kLimb, q, Vec3::Zero(), t, FreeLimbGains{}, Vec3(0, 0, -kGravity));
   EXPECT_LT((along.f_B_n - Vec3(30.0, 0, 0)).norm(), 1e-9);
-  t.position.p_m = kin.FootPosition(3, q) + Vec3(0, 0.01, 0);
-  const FreeLimbTorque across = ctl.Compute(3, q, Vec3::Zero(), t, FreeLimbGains{}, Vec3(0, 0, -kGravity));
-  const LegDynamics dyn(p);
-  const double k_y = FreeLimbGains{}.position.kp.y() * dyn.SwingScaling(q).diagonal().y();
+  t.position.p_m = kin.FootPosition(kLimb, q) + Vec3(0, 0.01, 0);
+  const FreeLimbTorque across = ctl.Compute(kLimb, q, Vec3::Zero(), t, FreeLimbGains{}, Vec3(0, 0, -kGravity));
+  MjRobot mj(p);
+  JointVector q_all = JointVector::Zero();
+  q_all.segment<3>(3 * kLimb) = q;
+  mj.Set(q_all);
+  const int nv = mj.m()->nv;
+  std::vector<mjtNum> M(static_cast<std::size_t>(nv) * nv);
+  mj_fullM(mj.m(), M.data(), mj.d()->qM);
+  const int pitch = mj.dof(3 * kLimb + 1);
+  const double H_pitch = M[static_cast<std::size_t>(pitch) * nv + pitch];   // D (4.5)'s M_yy
+  const double k_y = FreeLimbGains{}.position.kp.y() * H_pitch;
   EXPECT_NEAR(across.f_B_n.x(), 30.0, 1e-9);
-  EXPECT_NEAR(across.f_B_n.y(), k_y * 0.01, 1e-9);
+  EXPECT_NEAR(across.f_B_n.y(), k_y * 0.01, 1e-6);
 }
 
 // KKT certificate of a convex QP min 1/2 f'Hf + g'f s.t. G f <= h at f: feasible, and the

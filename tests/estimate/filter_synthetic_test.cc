@@ -306,3 +306,57 @@ TEST(EkfContacts, SwingFootFloatsAndTouchdownReseeds) {
 
 }  // namespace
 }  // namespace alphred::estimate
+
+namespace alphred::estimate {
+namespace {
+
+// ReanchorHeight moves the estimate along the one direction leg kinematics cannot see, the
+// body and every foot by the same dz: the mean of the feet in contact lands on the height
+// asked for, x-y, attitude, velocity, the feet relative to the body and the covariance stay.
+template <typename Filter>
+void ExpectReanchorShiftsAlongZOnly() {
+  const RobotModel& p = Params();
+  const LegKinematics& kin = p.kinematics();
+  NominalState truth;
+  truth.r_W_m = Vec3(0, 0, 0.40);
+  const ModePose& pose = p.ModePoseByName("omni");
+  for (int i = 0; i < kNumLimbs; ++i) truth.p_WF_m[i] = truth.r_W_m + pose.foot_pos_B_m[i];
+  Filter f(p, MakeFilterConfig(hal::SensorConfig{}));
+  std::mt19937 rng(6);
+  EstimatorInput in;
+  in.contact_probability = kAllContact;
+  hal::SensorFrame frame;
+  for (int k = 0; k < 20; ++k) {
+    frame = StandingFrame(kin, truth, k * kDt, rng);
+    in.sensors = &frame;
+    f.Update(in);
+  }
+  const NominalState before = f.x();
+  const ErrorCov P = f.P();
+  EXPECT_FALSE(f.ReanchorHeight(std::numeric_limits<double>::quiet_NaN()));
+  constexpr double kFeetZ = -0.0712;   // where the caller knows the feet stand
+  ASSERT_TRUE(f.ReanchorHeight(kFeetZ));
+  const NominalState& after = f.x();
+  double mean_z = 0.0, before_mean_z = 0.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    mean_z += after.p_WF_m[i].z() / kNumLimbs;
+    before_mean_z += before.p_WF_m[i].z() / kNumLimbs;
+  }
+  EXPECT_NEAR(mean_z, kFeetZ, 1e-12);
+  const double dz = kFeetZ - before_mean_z;
+  EXPECT_NEAR(after.r_W_m.z() - before.r_W_m.z(), dz, 1e-12);
+  EXPECT_EQ(after.r_W_m.head<2>(), before.r_W_m.head<2>());
+  for (int i = 0; i < kNumLimbs; ++i) {
+    EXPECT_LT(((after.p_WF_m[i] - after.r_W_m) - (before.p_WF_m[i] - before.r_W_m)).norm(), 1e-12) << "foot " << i;
+  }
+  EXPECT_EQ(after.v_W_mps, before.v_W_mps);
+  EXPECT_TRUE(after.q_WB.coeffs() == before.q_WB.coeffs());
+  EXPECT_EQ(f.P(), P);
+  EXPECT_NEAR(f.state().p_WB_m.z(), after.r_W_m.z(), 1e-15);   // the output too, before the next tick
+}
+
+TEST(EkfReanchor, HeightMovesBodyAndFeetTogether) { ExpectReanchorShiftsAlongZOnly<EkfEstimator>(); }
+TEST(UkfReanchor, HeightMovesBodyAndFeetTogether) { ExpectReanchorShiftsAlongZOnly<UkfEstimator>(); }
+
+}  // namespace
+}  // namespace alphred::estimate

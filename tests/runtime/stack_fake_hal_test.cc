@@ -45,12 +45,15 @@ bool Finite(const hal::JointCommand& c) {
          c.kp_nm_per_rad.allFinite() && c.kd_nms_per_rad.allFinite();
 }
 
-// Disabled since the caster mode landed (2026-12-17): `start: lying` (stand.yaml) now rises
-// through the caster mode's rise, not the stand controller whose closed form this checks.
-// Open in issue 12's note: the test needs the rise's own closed form.
-TEST(StackOnAFakeHal, DISABLED_StandControllerCommandsMatchTheirClosedForm) {
-  const Scenario s = OnGroundTruth("stand");
+// The stand controller as omni's hub (`controller: stand`, scenarios/stand.yaml) on a robot
+// the fake holds still in its omni stance: `start: standing`, so the machine starts in omni
+// and the hub itself rises in place. (stand.yaml starts lying, and a lying start rises through
+// the caster mode's rise since the caster mode landed: that rise is checked on MuJoCo in
+// tests/behavior/caster_mode_test.cc; the fake's robot does not lie on its casters.)
+TEST(StackOnAFakeHal, StandControllerCommandsMatchTheirClosedForm) {
+  Scenario s = OnGroundTruth("stand");
   ASSERT_EQ(s.controller, ControllerKind::kStand);
+  s.start = StartPose::kStanding;   // the fake's pose
   const RobotModel params = LoadRobotModel(s.robot_dir);
   const std::string mode = ModePoseName(s.mode);
   StillRobot robot(params, mode);
