@@ -144,6 +144,11 @@ void BipedMode::ActivateInMode(const ControlInput& in) {
   }
   wing_ref_rad_ = model_.wings()->deployed_rad;
   c_ref_W_m_.head<2>() = 0.5 * (p_WF_hold_m_[stance_pair_[0]] + p_WF_hold_m_[stance_pair_[1]]).head<2>();
+  // The ground is under the two bars only: Activate's mean over four feet counted the free
+  // feet, which are up (the exit then lowered them onto a ground 6 cm too high, "a free limb
+  // found no ground", and held the body there).
+  ground_z_m_ = 0.5 * (p_WF_hold_m_[stance_pair_[0]].z() + p_WF_hold_m_[stance_pair_[1]].z()) - model_.foot_radius_m;
+  height_now_m_ = height_from_m_ = in.state->p_WB_m.z() - ground_z_m_;
   progress_.phase = ModePhase::kActive;
   t_balance_start_s_ = in.t_s;
   Enter(Phase::kBalance, in.t_s);

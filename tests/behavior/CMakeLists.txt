@@ -36,3 +36,5 @@ alphred_warnings(biped_robustness)
 alphred_test(omni_refusal_test SOURCES omni_refusal_test.cc DEPS alphred::runtime)
 # The estimate's height re-anchored on the legs after the caster's rise (no flat-ground measurement).
 alphred_test(caster_reanchor_test SOURCES caster_reanchor_test.cc DEPS alphred::runtime)
+# A run that starts in the biped mode (ActivateInMode), then back to omni.
+alphred_test(biped_start_test SOURCES biped_start_test.cc DEPS alphred::runtime)
