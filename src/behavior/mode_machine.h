@@ -12,7 +12,8 @@
 //     contact, body near rest, `settle_s` in omni) and then the mode's CanEnter(); met: the
 //     mode is activated (its entry transition); not met within `request_timeout_s`: the
 //     request is refused with the reason, and the robot stays in omni under the user's
-//     command (with the gait it walked before the request);
+//     command (with the gait it walked before the request), limited to what omni's stance
+//     can do (omni_velocity_limit.h: zero on the stand gait);
 //   - a mode that reports kFailed has brought the robot to a safe state: omni's stance (the
 //     hub takes over) or, when its Update says kSafeStand, its own safe stand, which the
 //     machine then keeps (later requests are refused: "in a safe stand").
@@ -33,6 +34,7 @@
 
 #include "behavior/behavior.h"
 #include "behavior/mode_behavior.h"
+#include "behavior/omni_velocity_limit.h"
 #include "control/controller.h"
 
 namespace alphred {
@@ -74,6 +76,7 @@ struct ModeMachineConfig {
   double gait_lead_s = 0.3;            // a new gait starts this long after its request (every foot lands first)
   double rise_settle_s = 0.5;          // the stand-up rise is done this long after its profile ends
   double rise_time_s = 1.5;            // the stand controller's rise (control/stand_controller.h)
+  OmniVelocityLimit omni_limit;        // what the hub is asked to do (omni_velocity_limit.h)
 };
 
 // The modes a build has, by role (mode_factory.h builds them).
@@ -134,6 +137,11 @@ class ModeMachine {
   const std::vector<TransitionRecord>& transitions() const { return transitions_; }
   int transitions_size() const { return transition_count_; }
   int dropped_records() const { return dropped_; }
+  // How often a mode has asked, so far, for the estimator's height to be re-anchored on the
+  // legs (ModeProgress::legs_anchor_height, counted on its rising edges); the Stack acts on
+  // each new one.
+  int height_anchor_requests() const { return height_anchor_requests_; }
+  double height_anchor_feet_z_W_m() const { return height_anchor_z_W_m_; }   // the last one's
   // The records as they stand at t_end_s, closed (outside the cycle: allocates): the last
   // mode's t_exit_s, an unfinished transition "not completed by the end of the run", a goal
   // still waiting for its preconditions "the run ended before its preconditions held".
@@ -178,6 +186,9 @@ class ModeMachine {
   std::vector<TransitionRecord> transitions_;
   int timeline_count_ = 0, transition_count_ = 0, dropped_ = 0;
   int open_ = -1;                  // the transition in progress (index), -1: none
+  bool anchoring_ = false;         // the mode's legs_anchor_height last cycle
+  int height_anchor_requests_ = 0;
+  double height_anchor_z_W_m_ = 0.0;
 };
 
 }  // namespace alphred

@@ -1,4 +1,4 @@
-alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc foot_reposition_test.cc pronk_mode_test.cc bar_balance_test.cc DEPS alphred::behavior)
+alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc foot_reposition_test.cc reposition_sequence_test.cc pronk_mode_test.cc bar_balance_test.cc DEPS alphred::behavior)
 # Closed loop on MuJoCo: the quasi-static transitions against the simulator's own CoM and contacts.
 alphred_test(quasi_static_transition_test SOURCES quasi_static_transition_test.cc DEPS alphred::runtime)
 # Its own binary: it replaces the global operator new to count allocations.
@@ -32,3 +32,9 @@ add_executable(biped_robustness biped_robustness.cc)
 target_link_libraries(biped_robustness PRIVATE alphred_biped_driver)
 target_compile_definitions(biped_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(biped_robustness)
+# A refused request, then a caster speed: omni stands (scenarios/mode_refused_request.yaml).
+alphred_test(omni_refusal_test SOURCES omni_refusal_test.cc DEPS alphred::runtime)
+# The estimate's height re-anchored on the legs after the caster's rise (no flat-ground measurement).
+alphred_test(caster_reanchor_test SOURCES caster_reanchor_test.cc DEPS alphred::runtime)
+# A run that starts in the biped mode (ActivateInMode), then back to omni.
+alphred_test(biped_start_test SOURCES biped_start_test.cc DEPS alphred::runtime)
