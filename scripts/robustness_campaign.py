@@ -312,8 +312,9 @@ def write_doc(campaign, campaign_path, out, doc):
         f"{envelope_total[0]}/{envelope_total[1]} = **{erate:.1f} %** (interval {100 * elo:.1f}-{100 * ehi:.1f} %). "
         f"Goal: 100 % — {'met' if envelope_total[0] == envelope_total[1] else 'not met'}.",
         f"- **Wall time**: {elapsed_s / 60:.1f} min, the sum of the parts' times (`OUT/timing.json`), with "
-        f"`--jobs {', '.join(map(str, jobs))}` on this machine (2 cores); the load average after the parts was "
-        f"{min(loads):.1f}-{max(loads):.1f} where recorded (above ~2, other work shared the machine). "
+        f"`--jobs {', '.join(map(str, jobs))}` on this machine (2 cores); "
+        + (f"the load average after the parts was {min(loads):.1f}-{max(loads):.1f} where recorded (above ~2, other "
+           "work shared the machine). " if loads[0] == loads[0] else "the load was not recorded. ") +
         "Hold results do not depend on the load: every run is deterministic for its seed.",
         "",
         "## The weakest cells",
