@@ -173,7 +173,9 @@ int Serve(Options o) {
         std::fprintf(stderr, "alphred serve: --teleop: %s\n", e.what());
         return 2;
       }
-      source = std::make_unique<teleop::TeleopCommandSource>(*server, tcfg.limits);
+      // The operator's gait requests run at the scenario's gait times (the frame names no times).
+      source = std::make_unique<teleop::TeleopCommandSource>(
+          *server, tcfg.limits, teleop::TeleopGaitTiming{scenario.gait.stance_s, scenario.gait.swing_s});
       sim = std::make_unique<Simulation>(scenario, *source, &safety);
     } else {
       sim = std::make_unique<Simulation>(scenario, &safety);

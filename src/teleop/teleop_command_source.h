@@ -13,8 +13,9 @@ namespace alphred::teleop {
 class TeleopCommandSource final : public CommandSource {
  public:
   using Clock = double (*)();
-  TeleopCommandSource(const TeleopServer& server, const TeleopLimits& limits, Clock clock = &MonotonicSeconds)
-      : server_(server), safety_(limits), clock_(clock) {}
+  TeleopCommandSource(const TeleopServer& server, const TeleopLimits& limits, const TeleopGaitTiming& gait_timing = {},
+                      Clock clock = &MonotonicSeconds)
+      : server_(server), safety_(limits, gait_timing), clock_(clock) {}
 
   const ControlCommand& Poll(double t_s) override {
     // kBusy (the server overwrote it 64 times in a row) or kEmpty: keep the previous input.

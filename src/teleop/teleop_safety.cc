@@ -82,6 +82,8 @@ const ControlCommand& TeleopSafety::Update(double now_s, double t_s, const Teleo
     if (f.gait != 0 && f.gait != last_gait_) {
       command_.gait.requested = true;
       command_.gait.gait = static_cast<GaitType>(f.gait - 1);
+      command_.gait.stance_s = gait_timing_.stance_s;
+      command_.gait.swing_s = gait_timing_.swing_s;
       ++requests_;
     }
     if (f.mode != 0 && f.mode != last_mode_) {

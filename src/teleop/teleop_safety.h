@@ -9,7 +9,9 @@
 //     bit, the e-stop bit clear and the deadman released: a reset never starts motion by
 //     itself, the operator presses the deadman again. The latch outlives the connection.
 //   - mode / gait / task requests are edges: emitted on the first new frame that carries a
-//     value different from the previous one, and only while kActive.
+//     value different from the previous one, and only while kActive. The frame names a gait,
+//     not its timing: a gait request runs at TeleopGaitTiming (the scenario's `gait:` times,
+//     as a bare gait name in the scenario's `commands:` does).
 // Every change of state into a stopping state is a trip, kept in a fixed-capacity record.
 // Update allocates nothing.
 #pragma once
@@ -38,6 +40,13 @@ struct TeleopLimits {
   }
 };
 
+// The stance and swing times a teleop gait request runs at (the frame carries none). Both
+// must be > 0: a gait schedule with a zero time is refused, and the request would end the run.
+struct TeleopGaitTiming {
+  double stance_s = 0.25;
+  double swing_s = 0.25;
+};
+
 // What the server hands the robot side (a seqlock message).
 struct TeleopInput {
   TeleopFrame frame;
@@ -58,7 +67,8 @@ struct SafetyTrip {
 class TeleopSafety {
  public:
   static constexpr std::size_t kMaxTrips = 1024;
-  explicit TeleopSafety(const TeleopLimits& limits = {}) : limits_(limits) {}
+  explicit TeleopSafety(const TeleopLimits& limits = {}, const TeleopGaitTiming& gait_timing = {})
+      : limits_(limits), gait_timing_(gait_timing) {}
 
   // now_s: monotonic wall time (frame ages); t_s: the stack's time (for the trip record).
   const ControlCommand& Update(double now_s, double t_s, const TeleopInput& in);
@@ -79,6 +89,7 @@ class TeleopSafety {
   void Trip(double t_s, TripKind kind);
 
   TeleopLimits limits_;
+  TeleopGaitTiming gait_timing_;
   TeleopState state_ = TeleopState::kNoClient;
   bool estop_ = false;
   std::uint32_t last_connection_ = 0, last_sequence_ = 0;

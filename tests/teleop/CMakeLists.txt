@@ -18,10 +18,3 @@ add_test(NAME teleop_gamepad_fifo
 set_tests_properties(teleop_gamepad_fifo PROPERTIES TIMEOUT 400)
 # Its own binary: it replaces the global operator new to count allocations.
 alphred_test(teleop_alloc_test SOURCES teleop_alloc_test.cc DEPS alphred::teleop)
-# Disabled since the mode machine acts on gait requests (2026-12-17): the tests' "A twice:
-# stand, then walk" asks for the stand gait while the robot walks, and the reply stops
-# reporting the requested gait. Open in issue 14's note.
-set_tests_properties(teleop_gamepad_fifo PROPERTIES DISABLED TRUE)
-if(TEST teleop_keyboard_tmux)
-  set_tests_properties(teleop_keyboard_tmux PROPERTIES DISABLED TRUE)
-endif()

@@ -18,7 +18,7 @@ double FakeClock() { return g_now; }
 
 TEST(RuntimeAllocation, TeleopPollAndSafetyLayerAllocateNothing) {
   teleop::TeleopServer server(teleop::TeleopServerConfig{});   // not started: its inbox is read as is
-  teleop::TeleopCommandSource source(server, teleop::TeleopLimits{}, &FakeClock);
+  teleop::TeleopCommandSource source(server, teleop::TeleopLimits{}, teleop::TeleopGaitTiming{}, &FakeClock);
   testing::StillRobot robot(testing::DefaultRobot(), "omni");
   robot.recording = false;
   SafetyLayer layer(robot, SafetyLayerConfig{});

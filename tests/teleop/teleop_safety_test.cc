@@ -138,6 +138,22 @@ TEST(TeleopSafety, RequestsAreEdgesAndOnlyWhileActive) {
   EXPECT_EQ(s.requests(), 3u);
 }
 
+// The frame names a gait and no times: a request carries the configured ones. A request with
+// zero times (what it carried before) made the gait schedule throw mid-run in `serve`, the
+// cause of the disabled end-to-end tests' "A twice: stand, then walk".
+TEST(TeleopSafety, GaitRequestsCarryTheConfiguredTimes) {
+  TeleopSafety s(TeleopLimits{}, TeleopGaitTiming{0.3, 0.2});
+  TeleopInput in = Frame(1, 0.0, 0.0f);
+  in.frame.gait = 1 + static_cast<std::uint8_t>(GaitType::kWalk);
+  const ControlCommand& c = s.Update(0.0, 0.0, in);
+  ASSERT_TRUE(c.gait.requested);
+  EXPECT_EQ(c.gait.stance_s, 0.3);
+  EXPECT_EQ(c.gait.swing_s, 0.2);
+  const TeleopGaitTiming defaults;
+  EXPECT_GT(defaults.stance_s, 0.0);
+  EXPECT_GT(defaults.swing_s, 0.0);
+}
+
 TEST(TeleopSafety, OperatorLostIsATripAndStops) {
   TeleopSafety s;
   s.Update(0.0, 0.0, Frame(1, 0.0, 0.6f));
