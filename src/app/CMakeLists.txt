@@ -1,5 +1,6 @@
 add_executable(alphred main.cc cli.cc run_command.cc plot_command.cc view_command.cc bench_command.cc
-               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc report_modes.cc run_mcap.cc)
+               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc report_modes.cc run_mcap.cc
+               run_outputs.cc)
 target_link_libraries(alphred PRIVATE alphred::runtime alphred::render alphred::perception alphred::record CLI11::CLI11)
 target_compile_definitions(alphred PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET alphred_render_viewer)
@@ -20,5 +21,5 @@ alphred_module(sweep
   DEPS alphred::core alphred::runtime alphred::render yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(alphred PRIVATE alphred::sweep)
 # `alphred serve` and `alphred teleop` (docs/runtime.md, docs/teleop.md).
-target_sources(alphred PRIVATE serve_command.cc serve_loops.cc teleop_command.cc)
+target_sources(alphred PRIVATE serve_command.cc serve_loops.cc teleop_command.cc teleop_trips.cc)
 target_link_libraries(alphred PRIVATE alphred::teleop)

@@ -13,10 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "app/run_mcap.h"
+#include "app/run_outputs.h"
+#include "app/teleop_trips.h"
 #include "app/summary_json.h"
 #include "core/atomic_file.h"
 #include "core/config_error.h"
+#include "core/json.h"
 #include "render/footstep_plot.h"
 #include "render/mode_plot.h"
 #include "render/offscreen_renderer.h"
@@ -25,6 +27,7 @@
 #include "runtime/plan_record_io.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
+#include "teleop/teleop_timeline_source.h"
 
 namespace alphred::app {
 namespace {
@@ -92,9 +95,16 @@ void RemoveEarlierOutputs(const fs::path& dir) {
 int Run(Options o) {
   // Everything that can reject the input happens before the output folder is touched.
   std::unique_ptr<Simulation> sim;
+  std::unique_ptr<teleop::TeleopTimelineSource> operator_source;   // an operator in lockstep, for teleop faults
   try {
     const Scenario scenario = LoadScenario(o.scenario);
-    sim = std::make_unique<Simulation>(scenario);
+    const FaultSchedule faults(scenario.faults, 0.0);
+    if (faults.Has(FaultStream::kTeleop) || faults.Has(FaultProcess::kTeleop)) {
+      operator_source = std::make_unique<teleop::TeleopTimelineSource>(scenario);
+      sim = std::make_unique<Simulation>(scenario, *operator_source);
+    } else {
+      sim = std::make_unique<Simulation>(scenario);
+    }
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "alphred run: %s\n", e.what());
     return 2;
@@ -172,25 +182,14 @@ int Run(Options o) {
   }
 
   const fs::path dir(o.out_dir);
-  bool ok = sim->log().WriteCsv((dir / "log.csv").string()) && sim->WriteTimingCsv((dir / "timing.csv").string());
+  std::vector<PlanRecordW> plans;
+  bool ok = WriteRunOutputs(*sim, o.out_dir, "run", &plans);
   if (video) {
     const render::VideoStatus vs = video->Finish();
     if (vs != render::VideoStatus::kOk) {
       std::fprintf(stderr, "alphred run: video: %s (see %s)\n", std::string(render::to_string(vs)).c_str(), video->log_path().c_str());
       ok = false;
     }
-  }
-  // The planner's records, one file each (none without a planner).
-  std::string plans_error;
-  const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
-  if (!plans_error.empty()) {
-    std::fprintf(stderr, "alphred run: %s\n", plans_error.c_str());
-    ok = false;
-  }
-  // run.mcap (docs/log_format.md): the same run for Foxglove, built from what the run kept.
-  if (std::string mcap_error; !WriteRunMcap(*sim, plans, (dir / "run.mcap").string(), &mcap_error)) {
-    std::fprintf(stderr, "alphred run: %s\n", mcap_error.c_str());
-    ok = false;
   }
   if (o.plots) {
     const render::PlotResult pr = render::PlotLog((dir / "log.csv").string(), (dir / "plots").string());
@@ -224,7 +223,15 @@ int Run(Options o) {
       }
     }
   }
-  ok = ok && WriteFileAtomic((dir / "summary.json").string(), SummaryJson(*sim, wall, g_stop_signal != 0));
+  std::string summary = SummaryJson(*sim, wall, g_stop_signal != 0);
+  if (operator_source) {   // the teleop rules' trips beside the HAL's
+    Json j = ParseJson(summary, (dir / "summary.json").string());
+    Json trips = j.contains("safety_trips") ? j["safety_trips"] : Json::array();
+    AppendTeleopTrips(operator_source->safety(), &trips);
+    j["safety_trips"] = trips;
+    summary = j.dump(2) + "\n";
+  }
+  ok = ok && WriteFileAtomic((dir / "summary.json").string(), summary);
   if (!ok) {
     std::fprintf(stderr, "alphred run: cannot write the results into '%s'\n", o.out_dir.c_str());
     return 1;

@@ -17,13 +17,13 @@
 #include <optional>
 #include <string>
 
-#include "app/run_mcap.h"
+#include "app/run_outputs.h"
 #include "app/serve_loops.h"
+#include "app/teleop_trips.h"
 #include "app/summary_json.h"
 #include "core/atomic_file.h"
 #include "core/config_error.h"
 #include "core/json.h"
-#include "runtime/plan_record_io.h"
 #include "runtime/simulation.h"
 #include "teleop/monotonic_clock.h"
 #include "teleop/teleop_command_source.h"
@@ -177,6 +177,7 @@ int Serve(Options o) {
       source = std::make_unique<teleop::TeleopCommandSource>(
           *server, tcfg.limits, teleop::TeleopGaitTiming{scenario.gait.stance_s, scenario.gait.swing_s});
       sim = std::make_unique<Simulation>(scenario, *source, &safety);
+      source->InjectFaults(&sim->stack().faults());
     } else {
       sim = std::make_unique<Simulation>(scenario, &safety);
     }
@@ -235,18 +236,7 @@ int Serve(Options o) {
   if (server) server->Stop();
 
   const fs::path dir(o.out_dir);
-  bool ok = sim->log().WriteCsv((dir / "log.csv").string()) && sim->WriteTimingCsv((dir / "timing.csv").string());
-  std::string plans_error;
-  RemovePlanFiles((dir / "plans").string(), ".json");
-  const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
-  if (!plans_error.empty()) {
-    std::fprintf(stderr, "alphred serve: %s\n", plans_error.c_str());
-    ok = false;
-  }
-  if (std::string mcap_error; !WriteRunMcap(*sim, plans, (dir / "run.mcap").string(), &mcap_error)) {
-    std::fprintf(stderr, "alphred serve: %s\n", mcap_error.c_str());
-    ok = false;
-  }
+  bool ok = WriteRunOutputs(*sim, o.out_dir, "serve");
   Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
   j["runtime"] = {{"processes", sim->process_mpc() != nullptr}, {"realtime", o.realtime}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
@@ -255,15 +245,12 @@ int Serve(Options o) {
   L["estimator"] = LoopJson(loops.estimator.Stats());
   L["controller"] = LoopJson(loops.controller.Stats());
   if (sim->controller().stats().solve_timings) L["mpc"] = LoopJson(loops.mpc.Stats());
-  Json trips = Json::array();
+  // The HAL's trips (SummaryJson) and the teleop rules' own.
+  Json trips = j.contains("safety_trips") ? j["safety_trips"] : Json::array();
   if (source) {
     L["teleop"] = LoopJson(server->timing());
     const teleop::TeleopSafety& safety = source->safety();
-    for (std::size_t i = 0; i < std::min(safety.trips(), teleop::TeleopSafety::kMaxTrips); ++i) {
-      const teleop::SafetyTrip& t = safety.trip(i);
-      trips.push_back({{"t_s", t.t_s}, {"kind", teleop::ToString(t.kind)},
-                       {"detail", std::string("teleop: from ") + teleop::ToString(t.from)}});
-    }
+    AppendTeleopTrips(safety, &trips);
     const teleop::TeleopCounters c = server->counters();
     j["teleop"] = {{"address", tcfg.address}, {"port", server->port()}, {"connections", c.connections},
                    {"refused_clients", c.refused_clients}, {"disconnects", c.disconnects}, {"silent_drops", c.silent_drops},
@@ -274,11 +261,6 @@ int Serve(Options o) {
                    {"final_state", teleop::ToString(safety.state())}, {"estop_latched", safety.estop_latched()},
                    {"last_gait_request", safety.last_gait() ? ToString(static_cast<GaitType>(safety.last_gait() - 1)) : "none"},
                    {"last_planner_request", static_cast<int>(safety.last_planner())}};
-  }
-  if (const SafetyLayer* hal = sim->safety_layer()) {
-    for (std::size_t i = 0; i < std::min(hal->trips(), SafetyLayer::kMaxTrips); ++i)
-      trips.push_back({{"t_s", hal->trip(i).t_s}, {"kind", ToString(hal->trip(i).kind)},
-                       {"detail", "hal: the motors damp (kd " + std::to_string(hal->config().damping_kd) + " N m s/rad)"}});
   }
   j["safety_trips"] = trips;
   ok = ok && WriteFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");

@@ -1,5 +1,6 @@
 #include "app/summary_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -168,6 +169,34 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
   }
   j["rejected_commands"] = const_cast<Simulation&>(sim).robot().rejected_commands();
   j["mujoco_warnings"] = sim::MujocoWarningCount();
+  // The HAL-side safety layer's trips (serve adds the teleop rules' own) and the faults run.
+  if (const SafetyLayer* hal = sim.safety_layer()) {
+    Json trips = Json::array();
+    for (std::size_t i = 0; i < std::min(hal->trips(), SafetyLayer::kMaxTrips); ++i) {
+      const HalTripKind kind = hal->trip(i).kind;
+      trips.push_back({{"t_s", Sig9(hal->trip(i).t_s)}, {"kind", ToString(kind)},
+                       {"detail", kind == HalTripKind::kEstop || !hal->config().safe_sit
+                                      ? "hal: the motors damp (kd " + std::to_string(hal->config().damping_kd) + " N m s/rad)"
+                                      : "hal: the motors damp, then a safe sit, held until reset"}});
+    }
+    j["safety_trips"] = trips;
+    j["safety"] = {{"state", ToString(hal->state())},
+                   {"latched_s", hal->latched_since_s() >= 0.0 ? Json(Sig9(hal->latched_since_s())) : Json(nullptr)},
+                   {"sit_start_s", hal->sit_start_s() >= 0.0 ? Json(Sig9(hal->sit_start_s())) : Json(nullptr)},
+                   {"non_finite_commands", hal->rejected_commands() - sim.robot_const().rejected_commands()}};
+  }
+  if (!s.faults.empty()) {
+    Json list = Json::array();
+    for (const Fault& f : s.faults) {
+      Json e = {{"t_s", f.t_s}, {"type", ToString(f.type)}};
+      if (f.process != FaultProcess::kNone) e["process"] = ToString(f.process);
+      if (f.stream != FaultStream::kNone) e["stream"] = ToString(f.stream);
+      if (std::isfinite(f.duration_s)) e["duration_s"] = f.duration_s;
+      if (f.type == FaultType::kDelay) e["delay_s"] = f.delay_s;
+      list.push_back(e);
+    }
+    j["faults"] = list;
+  }
   return j.dump(2) + "\n";
 }
 

@@ -7,6 +7,9 @@
 namespace alphred::hal {
 
 struct SensorConfig {
+  // The sensor link's latency: the stack sees each frame this long after it was measured
+  // (0 to 0.5 s; the same delay line as the `delay stream: sensors` fault, runtime/faults.h).
+  double latency_s = 0.0;
   // IMU: white noise densities and bias random walk of a typical MEMS IMU (BMI088 class).
   bool imu_noise = true;
   double gyro_noise_radps = 0.003;          // white noise std per sample at 1 kHz

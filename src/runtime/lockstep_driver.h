@@ -3,7 +3,8 @@
 // same scenario and seed give the same log, bit for bit. One Tick():
 //   commands (every tick) -> estimator -> planner -> controller (the MPC unit solves when the
 //   controller posts its request) -> HAL write -> observer's log -> HAL step -> observer's score.
-// A unit that is due runs to completion in zero simulated time. The real-time runtime (the
+// A unit that is due runs to completion in zero simulated time; one that a fault has killed or
+// stalls (runtime/faults.h) does not run, and so publishes nothing and no heartbeat. The real-time runtime (the
 // runtime issue) runs the same units on threads or processes against the wall clock.
 #pragma once
 

@@ -76,7 +76,15 @@ ProcessMpc::~ProcessMpc() {
   }
 }
 
+void ProcessMpc::Kill() {
+  if (child_ <= 0) return;
+  kill(child_, SIGKILL);
+  waitpid(child_, nullptr, 0);   // reaped now: the kill has happened before the next request
+  child_ = -1;
+}
+
 void ProcessMpc::RequestPosted() {
+  if (child_ <= 0) return;   // killed (a fault): the request stays unanswered
   const Mailbox<MpcRequest>& box = unit_.request();
   out_->sequence = box.sequence();
   out_->request = box.Latest();

@@ -10,7 +10,8 @@
 // run byte for byte: the proof that the transport loses and reorders nothing.
 //
 // Waiting spins, then sleeps 20 us between polls; a child that died or did not answer within
-// answer_timeout_s ends the run with an error (std::runtime_error) rather than a hang.
+// answer_timeout_s ends the run with an error (std::runtime_error) rather than a hang. A child
+// killed on purpose (Kill(), a fault) is reaped at once, and nothing is asked of it after.
 #pragma once
 
 #include <sys/types.h>
@@ -56,6 +57,10 @@ class ProcessMpc final : public MpcTrigger {
 
   void RequestPosted() override;
   pid_t child() const { return child_; }
+  // Fault injection (`faults: [{type: kill, process: mpc}]`): SIGKILL the process and reap it.
+  // Requests from then on are not sent (the stack's gate holds them back; they stay unanswered).
+  void Kill();
+  bool alive() const { return child_ > 0; }
 
  private:
   [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session, pid_t parent);

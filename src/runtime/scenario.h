@@ -12,6 +12,7 @@
 #include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
 #include "mpc/mpc_config.h"
+#include "runtime/faults.h"
 #include "sim/disturbance.h"
 #include "sim/terrain.h"
 
@@ -148,6 +149,7 @@ struct Scenario {
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log
   RuntimeConfig runtime;               // `runtime:` block
+  std::vector<Fault> faults;           // `faults:` (runtime/faults.h), in file order
 };
 
 // Loads and validates `path`. A robot name resolves to the nearest robots/<name> at or above

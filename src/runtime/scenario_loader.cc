@@ -330,6 +330,8 @@ PdConfig ReadPd(const YamlMap& m) {
 
 hal::SensorConfig ReadSensors(const YamlMap& m) {
   hal::SensorConfig c;
+  c.latency_s = m.Double("latency_s", c.latency_s);
+  m.CheckRange("latency_s", c.latency_s, 0.0, kMaxSensorDelayS);
   c.imu_noise = m.Bool("imu_noise", c.imu_noise);
   // Noise far beyond any IMU's datasheet (x100 and more) only tests the filter's arithmetic.
   c.gyro_noise_radps = NonNegative(m, "gyro_noise_radps", c.gyro_noise_radps, 1.0);
@@ -720,6 +722,7 @@ Scenario LoadScenario(const std::string& path) {
     s.runtime.processes = runtime->Bool("processes", s.runtime.processes);
     runtime->Finish();
   }
+  s.faults = ReadFaults(top, s.duration_s);   // runtime/faults.h
   top.Finish();
 
   CheckTimeline(s);

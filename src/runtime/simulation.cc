@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/atomic_file.h"
+#include "runtime/safe_sit.h"
 
 namespace alphred {
 namespace {
@@ -35,6 +36,17 @@ std::unique_ptr<sim::MujocoRobot> MakeRobot(const RobotModel& p, const Scenario&
   }
 }
 
+// The HAL-side safety layer: the one asked for, or with `faults:` the default one (a fault
+// run is about what the safety layer does); with the safe sit to the robot's sit pose.
+std::unique_ptr<SafetyLayer> MakeSafety(const Scenario& s, const SafetyLayerConfig* asked, const RobotModel& p,
+                                        hal::RobotInterface& robot) {
+  if (!asked && s.faults.empty()) return nullptr;
+  SafetyLayerConfig c = asked ? *asked : SafetyLayerConfig{};
+  c.safe_sit = true;
+  c.sit_q_rad = SitPoseJoints(p);
+  return std::make_unique<SafetyLayer>(robot, c);
+}
+
 LockstepRates MakeRates(const Scenario& s, const Stack& stack) {
   LockstepRates r;
   r.estimator_hz = s.estimator_rate_hz;
@@ -55,7 +67,7 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
     : scenario_(scenario),
       params_(LoadRobotModel(scenario.robot_dir)),
       robot_(MakeRobot(params_, scenario)),
-      safety_(safety ? std::make_unique<SafetyLayer>(*robot_, *safety) : nullptr),
+      safety_(MakeSafety(scenario, safety, params_, *robot_)),
       timeline_(scenario.commands, scenario.tasks),
       stack_(std::make_unique<Stack>(scenario, params_, safety_ ? static_cast<hal::RobotInterface&>(*safety_) : *robot_,
                                      commands ? *commands : timeline_, robot_->start_ground_height_m())),
@@ -66,7 +78,10 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
       scorer_(FallCriteria{params_.ModePoseByName(ModePoseName(scenario.mode)).base_height_m, 1.0,
                            scenario.mode == Mode::kCaster, 3.0},
               params_.total_mass_kg, params_.actuator.peak_torque_nm) {
-  if (safety_) safety_->WatchAttitude(&stack_->estimate());
+  if (safety_) {
+    safety_->WatchAttitude(&stack_->estimate());
+    safety_->WatchHeartbeats(&stack_->heartbeats());
+  }
   if (scenario.runtime.processes && stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
 }
 
@@ -88,6 +103,8 @@ double Simulation::NominalHeightNow() const {
     }
     return params_.ModePoseByName("omni").base_height_m;
   };
+  // Damping or the safe sit lowers the body onto its casters on purpose: judged as lying.
+  if (safety_ && safety_->damping()) return height(MachineState::kLying);
   const ModeMachine& machine = stack_->machine();
   double h = height(machine.state());
   if (machine.in_transition() && machine.transitions_size() > 0) {
@@ -97,7 +114,12 @@ double Simulation::NominalHeightNow() const {
   return h;
 }
 
-void Simulation::Tick() { driver_.Tick(this); }
+void Simulation::Tick() {
+  // A killed MPC that is a process dies for real (SIGKILL), from the tick its fault starts.
+  if (process_mpc_ && process_mpc_->alive() && stack_->faults().Killed(FaultProcess::kMpc, robot_->sensors().t_s))
+    process_mpc_->Kill();
+  driver_.Tick(this);
+}
 
 void Simulation::OnEstimated() { scorer_.AddEstimate(stack_->estimator(), *robot_->ground_truth()); }
 

@@ -1,7 +1,9 @@
 #include "runtime/stack.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
@@ -147,7 +149,8 @@ void CheckModes(const Scenario& s, const ModeSet& set) {
 
 Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot, CommandSource& commands,
              double start_ground_z_m)
-    : robot_(robot),
+    : faults_(s.faults, s.sensors.latency_s),
+      robot_(robot),
       commands_(commands),
       controller_rate_hz_(ControllerRateHz(s)),
       behavior_(MakeBehaviorConfig(s, p)),
@@ -169,7 +172,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
         MpcPort port;
         port.request = &mpc_request_;
         port.solution = &mpc_solution_;
-        port.trigger = mpc_.get();   // lockstep: solved as posted
+        port.trigger = &mpc_gate_;   // lockstep: solved as posted (unless a fault stops the MPC)
         port.timings = &mpc_->timings();
         return std::make_unique<LocomotionController>(
             p, loco, std::make_unique<MpcStance>(p, mpc, s.mpc.rate_hz, loco.limb.step_height_m, port));
@@ -218,7 +221,11 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   ctrl_timing_.us.assign(calls, 0.0f);
   ctrl_timing_t_.assign(calls, 0.0f);
   est_timing_.us.assign(static_cast<std::size_t>(std::ceil(s.duration_s * s.estimator_rate_hz)) + 2, 0.0f);
+  if (const double delay = faults_.MaxSensorDelayS(); delay > 0.0)
+    delay_line_.resize(static_cast<std::size_t>(std::ceil(delay / robot_.tick_s())) + 2);
+  routed_ = !delay_line_.empty() || faults_.Has(FaultStream::kSensors);
   sensors_.Write(robot_.sensors(), robot_.sensors().t_s);
+  est_sensors_.Write(robot_.sensors(), robot_.sensors().t_s);
   t_start_s_ = time_s();
   StepCommands(time_s());
   // Start from a consistent state: the estimator has seen the first readings.
@@ -256,23 +263,27 @@ std::array<double, kNumLimbs> Stack::AnchorProbabilities() const {
 void Stack::StepEstimator() {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  // A beat only for an estimate of a new frame: one made again from the same (dropped
+  // sensors) is not news.
+  if (estimate_.empty() || estimator_sensors().t_s > estimate_.Latest().t_s) ++beats_.estimator;
   UpdateEstimator();
   est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
 }
 
 void Stack::UpdateEstimator() {
   EstimatorInput in;
-  in.sensors = &sensors();
+  in.sensors = &estimator_sensors();
   in.truth = robot_.ground_truth();
   in.contact_probability = AnchorProbabilities();
   estimator_->Update(in);
-  estimate_.Write(estimator_->state(), sensors().t_s);
+  estimate_.Write(estimator_->state(), in.sensors->t_s);
 }
 
 void Stack::StepPlanner(double t_s) {
   if (!planning_) return;
   behavior_.AdvancePlan(t_s);
   planning_->Step(t_s, estimate(), sensors(), robot_.depth_image(), command().velocity);
+  ++beats_.planner;
 }
 
 void Stack::StepController(double t_s) {
@@ -298,6 +309,8 @@ void Stack::StepController(double t_s) {
   min.estimator_settled = EstimatorSettled(t_s);
   status_ = machine_->Update(min, joint_command_.Loan());
   joint_command_.Publish(t_s);
+  ++beats_.controller;
+  BeatMpc();
   const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
   if (ctrl_timing_.count < ctrl_timing_t_.size()) ctrl_timing_t_[ctrl_timing_.count] = static_cast<float>(t_s);
   ctrl_timing_.Record(us);
@@ -305,13 +318,57 @@ void Stack::StepController(double t_s) {
 
 void Stack::StepHalWrite() {
   if (joint_command_.sequence() == written_command_) return;
-  robot_.Write(joint_command_.Latest());
+  const double t_hal = robot_.sensors().t_s;
   written_command_ = joint_command_.sequence();
+  if (faults_.Dropped(FaultStream::kCommand, t_hal)) return;   // lost on the way: the HAL keeps the last one
+  if (faults_.NanCommand(t_hal)) {
+    faulty_command_ = joint_command_.Latest();
+    faulty_command_.tau_ff_nm.setConstant(std::numeric_limits<double>::quiet_NaN());
+    robot_.Write(faulty_command_);
+    return;
+  }
+  robot_.Write(joint_command_.Latest());
 }
 
 void Stack::StepHal() {
   robot_.Step();
-  sensors_.Write(robot_.sensors(), robot_.sensors().t_s);
+  PublishSensors();
+}
+
+void Stack::PublishSensors() {
+  const hal::SensorFrame& now = robot_.sensors();
+  sensors_.Write(now, now.t_s);
+  if (!routed_) return;
+  if (delay_line_.empty()) {   // drops only: the frame as measured, or none
+    if (!faults_.Dropped(FaultStream::kSensors, now.t_s)) est_sensors_.Write(now, now.t_s);
+    return;
+  }
+  delay_line_[delay_next_] = now;
+  delay_next_ = (delay_next_ + 1) % delay_line_.size();
+  delay_count_ = std::min(delay_count_ + 1, delay_line_.size());
+  if (faults_.Dropped(FaultStream::kSensors, now.t_s)) return;
+  // The newest frame measured at least `delay` ago, if newer than what the stack has.
+  const double due_s = now.t_s - faults_.SensorDelayS(now.t_s) + 1e-9;
+  for (std::size_t k = 1; k <= delay_count_; ++k) {
+    const hal::SensorFrame& f = delay_line_[(delay_next_ + delay_line_.size() - k) % delay_line_.size()];
+    if (f.t_s > due_s) continue;
+    if (f.t_s > est_sensors_.Latest().t_s) est_sensors_.Write(f, f.t_s);
+    return;
+  }
+}
+
+void Stack::BeatMpc() {
+  if (!mpc_) return;
+  const std::uint64_t asked = mpc_request_.sequence();
+  const std::uint64_t answered = mpc_solution_.empty() ? 0 : mpc_solution_.Latest().request_sequence;
+  beats_.mpc_solutions = mpc_solution_.sequence();
+  if (asked == 0 || answered >= asked) beats_.mpc_waiting_since_s = -1.0;
+  else if (beats_.mpc_waiting_since_s < 0.0) beats_.mpc_waiting_since_s = robot_.sensors().t_s;
+}
+
+void Stack::MpcGate::RequestPosted() {
+  if (stack_.faults_.Stopped(FaultProcess::kMpc, stack_.robot_.sensors().t_s)) return;
+  stack_.mpc_->RequestPosted();
 }
 
 }  // namespace alphred

@@ -33,6 +33,8 @@
 #include "hal/robot_interface.h"
 #include "model/robot_model.h"
 #include "runtime/command_source.h"
+#include "runtime/faults.h"
+#include "runtime/heartbeat.h"
 #include "runtime/planning_loop.h"
 #include "runtime/scenario.h"
 
@@ -42,6 +44,16 @@ namespace alphred {
 const char* ModePoseName(Mode mode);
 
 class Stack {
+  // The MPC's trigger as the controller sees it: passes each request on to the unit, unless
+  // the MPC is killed or stalled (faults:), when the request is left unanswered.
+  class MpcGate final : public MpcTrigger {
+   public:
+    explicit MpcGate(const Stack& stack) : stack_(stack) {}
+    void RequestPosted() override;
+   private:
+    const Stack& stack_;
+  };
+
  public:
   // Builds every unit from the scenario (ConfigError on what cannot run) and runs the
   // estimator once on the first readings, so that the stack starts from a consistent state.
@@ -87,6 +99,18 @@ class Stack {
   // The contact probabilities the estimator anchors feet with now (switches before any report).
   std::array<double, kNumLimbs> AnchorProbabilities() const;
 
+  // The scenario's faults (`faults:`, `sensors.latency_s`; runtime/faults.h) and every loop's
+  // heartbeat (runtime/heartbeat.h). The streams' faults act here: sensor frames delayed or
+  // dropped on their way to the state estimator (StepHal), joint commands dropped or made NaN on their
+  // way to the HAL (StepHalWrite), MPC requests unanswered while the MPC is killed or stalled.
+  // Fault times are the HAL's (robot().sensors().t_s), the stack's own lags it by the delay.
+  const FaultSchedule& faults() const { return faults_; }
+  const LoopHeartbeats& heartbeats() const { return beats_; }
+  // The frame the state estimator sees: the HAL's newest, or with a sensor delay or drop the
+  // one the faults let through. The controller's joint feedback is the HAL's own (sensors()):
+  // the motor loop and the leg control beside it stay local, as in D 2.3's motor process.
+  const hal::SensorFrame& estimator_sensors() const { return routed_ ? est_sensors_.Latest() : sensors(); }
+
   // Wall-clock time of each controller cycle (contact stage, controller, MPC when it solves)
   // with its simulated time, and of each estimator update.
   const TimingBuffer& controller_timings() const { return ctrl_timing_; }
@@ -96,6 +120,17 @@ class Stack {
  private:
   void UpdateEstimator();
   bool EstimatorSettled(double t_s) const;
+  void PublishSensors();   // the HAL's newest frame to the stack, through the sensor faults
+  void BeatMpc();
+
+  FaultSchedule faults_;
+  LoopHeartbeats beats_;
+  MpcGate mpc_gate_{*this};
+  bool routed_ = false;                        // a sensor delay or drop is scheduled
+  Mailbox<hal::SensorFrame> est_sensors_;      // the estimator's frame when routed_
+  std::vector<hal::SensorFrame> delay_line_;   // a ring of the HAL's frames, when any delay is scheduled
+  std::size_t delay_next_ = 0, delay_count_ = 0;
+  hal::JointCommand faulty_command_;           // a NaN command's storage
 
   hal::RobotInterface& robot_;
   CommandSource& commands_;

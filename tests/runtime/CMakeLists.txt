@@ -16,3 +16,5 @@ add_test(NAME process_lockstep
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/process_lockstep)
 set_tests_properties(process_lockstep PROPERTIES TIMEOUT 1200)
 alphred_test(safety_layer_test SOURCES safety_layer_test.cc DEPS alphred::runtime)
+# Issue 14 item 5: faults in lockstep, heartbeats, damping and the safe sit (figures printed).
+alphred_test(fault_injection_test SOURCES fault_injection_test.cc DEPS alphred::runtime)
