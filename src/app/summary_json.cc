@@ -197,6 +197,10 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     }
     j["faults"] = list;
   }
+  // A loop that is a process and was killed by a fault: the real SIGKILL (docs/runtime.md).
+  if (const ProcessMpc* p = sim.process_mpc(); p && p->killed_pid() > 0)
+    j["killed_processes"] = Json::array({{{"process", "mpc"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"},
+                                          {"t_s", Sig9(p->killed_s())}}});
   return j.dump(2) + "\n";
 }
 

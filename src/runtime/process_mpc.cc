@@ -76,10 +76,12 @@ ProcessMpc::~ProcessMpc() {
   }
 }
 
-void ProcessMpc::Kill() {
+void ProcessMpc::Kill(double t_s) {
   if (child_ <= 0) return;
   kill(child_, SIGKILL);
   waitpid(child_, nullptr, 0);   // reaped now: the kill has happened before the next request
+  killed_pid_ = child_;
+  killed_s_ = t_s;
   child_ = -1;
 }
 

@@ -59,8 +59,10 @@ class ProcessMpc final : public MpcTrigger {
   pid_t child() const { return child_; }
   // Fault injection (`faults: [{type: kill, process: mpc}]`): SIGKILL the process and reap it.
   // Requests from then on are not sent (the stack's gate holds them back; they stay unanswered).
-  void Kill();
+  void Kill(double t_s);
   bool alive() const { return child_ > 0; }
+  pid_t killed_pid() const { return killed_pid_; }   // the process Kill() ended, -1: none
+  double killed_s() const { return killed_s_; }      // when (the stack time given to Kill)
 
  private:
   [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session, pid_t parent);
@@ -69,6 +71,8 @@ class ProcessMpc final : public MpcTrigger {
   double answer_timeout_s_;
   std::string session_;
   pid_t child_ = -1;
+  pid_t killed_pid_ = -1;
+  double killed_s_ = -1.0;
   std::unique_ptr<ipc::ShmWriter<MpcRequestMessage>> requests_;
   std::unique_ptr<ipc::ShmReader<MpcSolution>> solutions_;
   std::unique_ptr<MpcRequestMessage> out_;   // heap: ~20 kB, built once

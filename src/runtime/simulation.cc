@@ -117,7 +117,7 @@ double Simulation::NominalHeightNow() const {
 void Simulation::Tick() {
   // A killed MPC that is a process dies for real (SIGKILL), from the tick its fault starts.
   if (process_mpc_ && process_mpc_->alive() && stack_->faults().Killed(FaultProcess::kMpc, robot_->sensors().t_s))
-    process_mpc_->Kill();
+    process_mpc_->Kill(robot_->sensors().t_s);
   driver_.Tick(this);
 }
 

@@ -18,3 +18,5 @@ add_test(NAME teleop_gamepad_fifo
 set_tests_properties(teleop_gamepad_fifo PROPERTIES TIMEOUT 400)
 # Its own binary: it replaces the global operator new to count allocations.
 alphred_test(teleop_alloc_test SOURCES teleop_alloc_test.cc DEPS alphred::teleop)
+# Issue 14 item 5: teleop faults in lockstep (the client killed, its frames dropped).
+alphred_test(fault_teleop_test SOURCES fault_teleop_test.cc DEPS alphred::teleop)

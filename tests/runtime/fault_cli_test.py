@@ -1,0 +1,93 @@
+"""Faults through the command line (issue 14 item 5): bad `faults:` entries are refused with
+exit 2 naming the file, the key and the problem; `alphred run` with NaN injected into the
+command counts the rejection in summary.json `safety_trips` (and no NaN reaches log.csv);
+`alphred serve --processes` with the MPC killed sends it a real SIGKILL (the pid is gone
+afterwards) and the HAL-side safety layer trips on its heartbeat and sits the robot down.
+usage: fault_cli_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
+import csv
+import glob
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+alphred, source, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
+shutil.rmtree(scratch, ignore_errors=True)
+os.makedirs(scratch)
+TROT = open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read().replace("robot: alphred2", f"robot: {source}/robots/alphred2")
+failures = 0
+
+
+def check(cond, message):
+    global failures
+    print(("ok: " if cond else "FAIL: ") + message)
+    failures += 0 if cond else 1
+
+
+def scenario(name, extra, duration=6.0):
+    path = os.path.join(scratch, name + ".yaml")
+    with open(path, "w") as f:
+        f.write(TROT.replace("duration_s: 20.0", f"duration_s: {duration}").replace("name: mpc_trot", f"name: {name}") + extra)
+    return path
+
+
+BAD = [
+    ("faults:\n  - {t: 1.0, type: kill}\n", "faults[0].process", "required"),
+    ("faults:\n  - {t: 1.0, type: kill, process: brain}\n", "faults[0].process", "unknown value 'brain'"),
+    ("faults:\n  - {t: 1.0, type: stall, process: controller}\n", "faults[0].duration_s", "required"),
+    ("faults:\n  - {t: 1.0, type: delay, stream: sensors, delay_s: 0.9}\n", "faults[0].delay_s", ""),
+    ("faults:\n  - {t: 1.0, type: nan, stream: sensors}\n", "faults[0].stream", "unknown value 'sensors'"),
+    ("faults:\n  - {t: 1.0, type: explode}\n", "faults[0].type", "unknown value 'explode'"),
+    ("faults:\n  - {t: 1.0, type: kill, process: mpc, duration_s: 1}\n", "faults[0].duration_s", "stays dead"),
+    ("faults:\n  - {t: 1.0, type: drop, stream: teleop, colour: red}\n", "colour", ""),
+    ("sensors: {latency_s: -0.1}\n", "sensors.latency_s", ""),
+]
+for i, (extra, key, problem) in enumerate(BAD):
+    path = scenario(f"bad{i}", extra)
+    r = subprocess.run([alphred, "run", path, "--out", os.path.join(scratch, f"bad{i}")], capture_output=True, text=True)
+    check(r.returncode == 2 and path in r.stderr and key in r.stderr and problem in r.stderr,
+          f"refused (exit {r.returncode}): {r.stderr.strip()}")
+
+# NaN into the command at 3 s: rejected, counted, tripped; the motors never see it.
+out = os.path.join(scratch, "nan")
+r = subprocess.run([alphred, "run", scenario("nan", "faults:\n  - {t: 3.0, type: nan, stream: command}\n"), "--out", out],
+                   capture_output=True, text=True)
+print(r.stdout, r.stderr)
+s = json.load(open(os.path.join(out, "summary.json")))
+trips = [t for t in s["safety_trips"] if t["kind"] == "non_finite_command"]
+check(len(trips) == 1 and abs(trips[0]["t_s"] - 3.0) <= 0.0011, f"one non_finite_command trip at 3.0 s: {trips}")
+check(s["safety"]["non_finite_commands"] == 1, f"counted: {s['safety']['non_finite_commands']}")
+check(s["faults"] == [{"t_s": 3.0, "type": "nan", "stream": "command", "duration_s": 0.0}], f"the fault echoed: {s['faults']}")
+check(not s["fell"], "no fall: the layer sat the robot down")
+with open(os.path.join(out, "log.csv")) as f:
+    rows = list(csv.DictReader(f))
+taus = [k for k in rows[0] if k.startswith("tau_limb")]
+check(all(math.isfinite(float(r[k])) for r in rows for k in taus), "every applied torque in log.csv is finite")
+
+# serve --processes, the MPC killed at 2 s: a real SIGKILL of its process.
+out = os.path.join(scratch, "serve_kill")
+r = subprocess.run([alphred, "serve", scenario("serve_kill", "faults:\n  - {t: 2.0, type: kill, process: mpc}\n", 5.0),
+                    "--processes", "--out", out], capture_output=True, text=True, timeout=300)
+print(r.stdout, r.stderr)
+check(r.returncode == 0, f"serve ended (exit {r.returncode})")
+s = json.load(open(os.path.join(out, "summary.json")))
+killed = s.get("killed_processes", [])
+check(len(killed) == 1 and killed[0]["process"] == "mpc" and abs(killed[0]["t_s"] - 2.0) <= 0.0011,
+      f"the MPC process was killed at 2 s: {killed}")
+if killed:
+    try:
+        os.kill(killed[0]["pid"], 0)
+        gone = False
+    except ProcessLookupError:
+        gone = True
+    check(gone, f"pid {killed[0]['pid']} no longer exists")
+hal = [t for t in s["safety_trips"] if t["kind"] == "mpc_heartbeat"]
+check(len(hal) == 1 and 2.04 < hal[0]["t_s"] <= 2.05, f"the HAL tripped on the MPC's heartbeat: {hal}")
+check(s["safety"]["state"] == "sat" and not s["fell"], f"safe sit held, no fall ({s['safety']})")
+check(s["runtime"]["processes"] is True, "the MPC ran in its own process")
+left = glob.glob("/dev/shm/alphred.*")
+print("shared-memory names left (any run's):", len(left))
+print(f"{len(BAD) + 10 - failures} passed, {failures} failed")
+sys.exit(1 if failures else 0)
