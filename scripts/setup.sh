@@ -14,6 +14,7 @@ packages=(
   libzstd-dev
   ffmpeg gnuplot-nox python3
   slurm-wlm munge   # `alphred sweep --executor slurm` and its single-node test (docs/sweeps.md)
+  xvfb x11-apps tmux   # the viewer test under Xvfb (xwd screenshots), the keyboard teleop test in tmux
 )
 # Node.js and npm run the MCAP reader test; a Node.js already installed (with its own npm)
 # is used as it is.

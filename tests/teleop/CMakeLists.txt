@@ -20,3 +20,11 @@ set_tests_properties(teleop_gamepad_fifo PROPERTIES TIMEOUT 400)
 alphred_test(teleop_alloc_test SOURCES teleop_alloc_test.cc DEPS alphred::teleop)
 # Issue 14 item 5: teleop faults in lockstep (the client killed, its frames dropped).
 alphred_test(fault_teleop_test SOURCES fault_teleop_test.cc DEPS alphred::teleop)
+# Issue 14 item 6: `alphred view` under Xvfb, the robot found in xwd screenshots (skipped, with
+# the reason printed, only when no display can start).
+if(TARGET alphred_render_viewer)
+  add_test(NAME viewer_xvfb
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/viewer_xvfb_test.py $<TARGET_FILE:alphred>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer_xvfb)
+  set_tests_properties(viewer_xvfb PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+endif()

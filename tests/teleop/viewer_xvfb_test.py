@@ -1,0 +1,139 @@
+"""`alphred view` under Xvfb (issue 14 item 6): a virtual display, the MuJoCo viewer in a real
+GLFW window on it, screenshots with xwd (x11-apps), and the robot found in them: pixels of
+the body's colour (robots/alphred2: rgba 0.85 0.55 0.15, orange; the floor is grey-blue)
+near the middle of the window, where the viewer's camera looks at the body. The same
+classifier on the display before the viewer starts finds none (the test can fail).
+Skips (exit 77, the reason printed) only when no display can be started.
+usage: viewer_xvfb_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
+import os
+import shutil
+import signal
+import struct
+import subprocess
+import sys
+import time
+
+SKIP = 77
+alphred, source, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
+shutil.rmtree(scratch, ignore_errors=True)
+os.makedirs(scratch)
+W, H = 1280, 800   # the viewer's default window (render/viewer.h)
+
+
+def read_xwd(path):
+    """Pixels of an XWD file (X11/XWDFile.h) as a list of rows of (r, g, b) in 0..255."""
+    data = open(path, "rb").read()
+    f = struct.unpack(">25I", data[:100])
+    header_size, version, depth, width, height = f[0], f[1], f[3], f[4], f[5]
+    byte_order, bpp, bytes_per_line, ncolors = f[7], f[11], f[12], f[19]
+    masks = f[14:17]
+    assert version == 7 and bpp in (24, 32), f"unexpected XWD: version {version}, {bpp} bits per pixel, depth {depth}"
+    off = header_size + 12 * ncolors
+    shifts = [(m & -m).bit_length() - 1 for m in masks]
+    step = bpp // 8
+    rows = []
+    for y in range(height):
+        line = data[off + y * bytes_per_line: off + y * bytes_per_line + width * step]
+        row = []
+        for x in range(width):
+            b = line[x * step: x * step + step]
+            v = int.from_bytes(b, "little" if byte_order == 0 else "big")
+            row.append(tuple((v & m) >> s for m, s in zip(masks, shifts)))
+        rows.append(row)
+    return rows
+
+
+def orange(p):
+    r, g, b = p
+    return r > 150 and r - b > 90 and g > 0.35 * r and g < 0.85 * r
+
+
+def find_robot(rows, stride=2):
+    """Count, centroid and bounding box of body-coloured pixels (every stride-th pixel)."""
+    n, sx, sy = 0, 0, 0
+    box = [10 ** 9, 10 ** 9, -1, -1]
+    for y in range(0, len(rows), stride):
+        for x in range(0, len(rows[y]), stride):
+            if orange(rows[y][x]):
+                n += 1
+                sx += x
+                sy += y
+                box = [min(box[0], x), min(box[1], y), max(box[2], x), max(box[3], y)]
+    return n, (sx / n, sy / n) if n else None, box
+
+
+def shot(display, name):
+    path = os.path.join(scratch, name + ".xwd")
+    subprocess.run(["xwd", "-root", "-silent", "-display", display, "-out", path], check=True, timeout=30)
+    return read_xwd(path)
+
+
+if not shutil.which("Xvfb") or not shutil.which("xwd"):
+    print("SKIP: no display can start: Xvfb or xwd missing (scripts/setup.sh installs xvfb and x11-apps)")
+    sys.exit(SKIP)
+display, xvfb = None, None
+for n in range(90 + os.getpid() % 50, 200):
+    if os.path.exists(f"/tmp/.X11-unix/X{n}") or os.path.exists(f"/tmp/.X{n}-lock"):
+        continue
+    xvfb = subprocess.Popen(["Xvfb", f":{n}", "-screen", "0", f"{W}x{H}x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    end = time.monotonic() + 10
+    while time.monotonic() < end and xvfb.poll() is None:
+        if subprocess.run(["xdpyinfo", "-display", f":{n}"], capture_output=True).returncode == 0:
+            display = f":{n}"
+            break
+        time.sleep(0.2)
+    if display:
+        break
+    xvfb.kill()
+    xvfb.wait()
+if not display:
+    print("SKIP: no display can start: Xvfb did not come up on any display number tried")
+    sys.exit(SKIP)
+
+viewer = None
+failures = 0
+
+
+def check(cond, message):
+    global failures
+    print(("ok: " if cond else "FAIL: ") + message)
+    failures += 0 if cond else 1
+
+
+try:
+    empty = find_robot(shot(display, "before"))
+    check(empty[0] == 0, f"no body-coloured pixel on the display before the viewer ({empty[0]})")
+    env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
+    scenario = os.path.join(source, "scenarios", "mpc_trot.yaml")
+    log = open(os.path.join(scratch, "viewer.txt"), "w")
+    viewer = subprocess.Popen([alphred, "view", scenario], env=env, stdout=log, stderr=subprocess.STDOUT)
+    found = (0, None, None)
+    end = time.monotonic() + 90
+    k = 0
+    while time.monotonic() < end and viewer.poll() is None:
+        time.sleep(1.0)
+        found = find_robot(shot(display, f"viewer{k}"))
+        k += 1
+        if found[0] > 200:
+            break
+    check(viewer.poll() is None, "the viewer is running")
+    n, centre, box = found
+    check(n > 200, f"the robot's colour on screen: {n} sampled pixels (every 2nd pixel, 2nd row)")
+    if centre:
+        cx, cy = centre
+        check(0.25 * W < cx < 0.75 * W and 0.2 * H < cy < 0.8 * H,
+              f"near the middle of the window, where the camera looks at the body: centroid ({cx:.0f}, {cy:.0f}) px "
+              f"of {W}x{H}, box {box}")
+finally:
+    if viewer and viewer.poll() is None:
+        viewer.send_signal(signal.SIGTERM)
+        try:
+            viewer.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            viewer.kill()
+    if xvfb and xvfb.poll() is None:
+        xvfb.terminate()
+        xvfb.wait(timeout=10)
+print(f"{max(0, 4 - failures)} passed, {failures} failed")
+sys.exit(1 if failures else 0)
