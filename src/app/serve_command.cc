@@ -5,6 +5,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -20,6 +21,8 @@
 #include "app/run_outputs.h"
 #include "app/serve_loops.h"
 #include "app/teleop_trips.h"
+#include "app/view_state.h"
+#include "ipc/shm_topic.h"
 #include "app/summary_json.h"
 #include "core/atomic_file.h"
 #include "core/config_error.h"
@@ -61,6 +64,7 @@ struct Options {
   bool processes = false;   // as runtime: {processes: true}
   int rt_priority = 0;   // SCHED_FIFO priority, 0: the default scheduler
   int cpu = -1;          // pin to this CPU, -1: no pinning
+  std::string view;      // publish the simulation's state for `alphred view --attach NAME`
 };
 
 // Real-time scheduling, CPU pinning and locked memory "where the OS allows" (issue 14 item 2):
@@ -207,6 +211,25 @@ int Serve(Options o) {
     std::printf("%s: teleop on %s:%d, %.1f s\n", s.name.c_str(), tcfg.address.c_str(), server->port(), s.duration_s);
     std::fflush(stdout);
   }
+  // For a viewer attached by name (app/view_state.h): written every tick, read by whoever attaches.
+  std::unique_ptr<ipc::ShmWriter<ViewState>> view;
+  ViewState view_state;
+  if (!o.view.empty()) {
+    const mjModel* m = sim->robot_const().model();
+    if (m->nq > kMaxViewQpos) {
+      std::fprintf(stderr, "alphred serve: --view: the model has %d positions, a viewer takes at most %d\n", m->nq, kMaxViewQpos);
+      return 2;
+    }
+    try {
+      view = std::make_unique<ipc::ShmWriter<ViewState>>(ipc::TopicName(o.view, "view_state"), kViewStateLayout, "ViewState");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "alphred serve: --view: %s\n", e.what());
+      return 2;
+    }
+    view_state.nq = static_cast<std::uint32_t>(m->nq);
+    std::printf("%s: state published for `alphred view %s --attach %s`\n", s.name.c_str(), o.scenario.c_str(), o.view.c_str());
+    std::fflush(stdout);
+  }
   ServeLoops loops(*sim);
   const double dt = sim->robot_const().tick_s();
   double t0 = MonotonicSeconds();   // the wall time of simulated time sim_t0
@@ -223,6 +246,12 @@ int Serve(Options o) {
       // Behind by more than a tick: carry on from now rather than run a burst to catch up
       // (the miss is counted; the simulation falls behind the wall clock).
       if (o.realtime && start > release + dt) t0 += start - release;
+      if (view) {
+        const mjData* d = sim->robot_const().data();
+        std::copy(d->qpos, d->qpos + view_state.nq, view_state.qpos.begin());
+        view_state.t_s = sim->time_s();
+        view->Write(view_state, view_state.t_s);
+      }
       if (server) {
         sim->safety_layer()->EngageEstop(source->safety().estop_latched());   // e-stop: the motors damp
         server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
@@ -296,6 +325,7 @@ CommandRunner SetUpServeCommand(CLI::App& sub) {
       ->type_name("N")
       ->check(CLI::Range(1, 99));
   sub.add_option("--cpu", o->cpu, "pin the loops to this CPU")->type_name("N")->check(CLI::NonNegativeNumber);
+  sub.add_option("--view", o->view, "publish the state for `alphred view SCENARIO --attach NAME`")->type_name("NAME");
   sub.footer(kHelp);
   return [o] { return Serve(*o); };
 }

@@ -1,11 +1,14 @@
 #include "app/view_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "app/view_state.h"
 #include "core/config_error.h"
+#include "ipc/shm_topic.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 #if ALPHRED_HAVE_VIEWER
@@ -17,9 +20,18 @@ namespace {
 
 const char* kHelp =
     "Runs the scenario in real time in the MuJoCo viewer (needs a display; GLFW). Mouse:\n"
-    "left drag rotates, right drag pans, scroll zooms; space pauses; Esc quits.\n";
+    "left drag rotates, right drag pans, scroll zooms; space pauses; Esc quits.\n"
+    "With --attach NAME it runs nothing itself: it shows the robot of a running\n"
+    "`alphred serve SCENARIO --view NAME` (the same scenario), live, until Esc.\n";
 
-int View(const std::string& path) {
+struct ViewOptions {
+  std::string scenario;
+  std::string attach;   // the serve's --view NAME
+  double attach_timeout_s = 30.0;
+};
+
+int View(const ViewOptions& o) {
+  const std::string& path = o.scenario;
   std::unique_ptr<Simulation> sim;
   try {
     sim = std::make_unique<Simulation>(LoadScenario(path));
@@ -44,6 +56,40 @@ int View(const std::string& path) {
       anchor_sim_s = sim->time_s();
     }
   };
+  if (!o.attach.empty()) {   // another process simulates: copy its state in and draw
+    std::unique_ptr<ipc::ShmReader<ViewState>> in;
+    try {
+      in = std::make_unique<ipc::ShmReader<ViewState>>(ipc::TopicName(o.attach, "view_state"), kViewStateLayout,
+                                                       o.attach_timeout_s, "ViewState");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "alphred view: --attach %s: %s\n", o.attach.c_str(), e.what());
+      return 1;
+    }
+    const mjModel* m = robot.model();
+    auto state = std::make_unique<ViewState>();
+    options.title += " (attached to " + o.attach + ")";
+    std::uint64_t seen = 0;
+    double last_print = -1.0;
+    return render::RunViewer(const_cast<mjModel*>(m), robot.data(), [&](mjData* d) {
+      std::uint64_t count = 0;
+      if (in->Read(state.get(), nullptr, &count) != ipc::ReadStatus::kOk || count == seen) return true;
+      seen = count;
+      if (state->nq != static_cast<std::uint32_t>(m->nq)) {
+        std::fprintf(stderr, "alphred view: --attach %s: the served model has %u positions, %s has %d (another scenario?)\n",
+                     o.attach.c_str(), state->nq, path.c_str(), m->nq);
+        return false;
+      }
+      std::copy(state->qpos.begin(), state->qpos.begin() + m->nq, d->qpos);
+      d->time = state->t_s;
+      mj_forward(m, d);
+      if (state->t_s >= last_print + 0.25) {   // what the viewer shows, for a person or a test
+        std::printf("attached to %s: t = %.3f s, base x %.3f m\n", o.attach.c_str(), state->t_s, d->qpos[0]);
+        std::fflush(stdout);
+        last_print = state->t_s;
+      }
+      return true;
+    }, options);
+  }
   return render::RunViewer(const_cast<mjModel*>(robot.model()), robot.data(), [&](mjData*) {
     const double target = anchor_sim_s + std::chrono::duration<double>(Clock::now() - anchor).count();
     while (!sim->Done() && sim->time_s() < target) sim->Tick();
@@ -59,10 +105,14 @@ int View(const std::string& path) {
 }  // namespace
 
 CommandRunner SetUpViewCommand(CLI::App& sub) {
-  auto path = std::make_shared<std::string>();
-  sub.add_option("scenario", *path, "the scenario file")->required()->type_name("FILE.yaml");
+  auto o = std::make_shared<ViewOptions>();
+  sub.add_option("scenario", o->scenario, "the scenario file")->required()->type_name("FILE.yaml");
+  sub.add_option("--attach", o->attach, "show a running `alphred serve SCENARIO --view NAME` instead")->type_name("NAME");
+  sub.add_option("--attach-timeout", o->attach_timeout_s, "wait this long for the serve to publish")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
   sub.footer(kHelp);
-  return [path] { return View(*path); };
+  return [o] { return View(*o); };
 }
 
 }  // namespace alphred::app

@@ -62,6 +62,35 @@ TEST(ControlCycle, MpcTrotOnTheUkfTickAllocatesNothing) {
   EXPECT_STREQ(sim.estimator().name(), "ukf");
 }
 
+TEST(ControlCycle, FaultsHeartbeatTripsAndTheSafeSitAllocateNothing) {
+  // Issue 14: a sensor delay line from the start, the estimator killed at 2 s (heartbeat
+  // trip, damping, the safe sit from 2.33 s on), a NaN command at 2.5 s rejected.
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  Fault delay, kill, nan;
+  delay.type = FaultType::kDelay;
+  delay.stream = FaultStream::kSensors;
+  delay.delay_s = 0.01;
+  kill.t_s = 2.0;
+  kill.type = FaultType::kKill;
+  kill.process = FaultProcess::kEstimator;
+  nan.t_s = 2.5;
+  nan.type = FaultType::kNan;
+  nan.stream = FaultStream::kCommand;
+  nan.duration_s = 0.0;
+  s.faults = {delay, kill, nan};
+  Simulation sim(s);
+  for (int k = 0; k < 1500; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 2500; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  ASSERT_NE(sim.safety_layer(), nullptr);
+  EXPECT_EQ(sim.safety_layer()->state(), HalSafetyState::kSitting);
+}
+
 TEST(ControlCycle, PronkTickAllocatesNothing) {
   // The pronk (scenarios/pronk.yaml): flight stages with no force in the MPC's horizon, the
   // hop reference, every foot's liftoff and landing through the limb state machines, on the

@@ -244,7 +244,9 @@ TEST(FaultInjection, SensorDelayHoldsAt20ms) {
     const RunMetrics m = sim.metrics();
     EXPECT_FALSE(m.fell);
     EXPECT_EQ(sim.safety_layer() != nullptr, as_fault) << "a latency alone is no fault";
-    if (as_fault) EXPECT_EQ(sim.safety_layer()->trips(), 0u) << ToString(sim.safety_layer()->trip(0).kind);
+    if (as_fault) {
+      EXPECT_EQ(sim.safety_layer()->trips(), 0u) << ToString(sim.safety_layer()->trip(0).kind);
+    }
     EXPECT_LT(m.velocity_tracking_rmse_mps, 0.1);
     std::printf("sensor delay 20 ms (%s): no fall, no trip, velocity RMSE %.3f m/s, max |roll| %.3f, |pitch| %.3f rad, "
                 "%.2f m\n",

@@ -3,6 +3,7 @@
 // e-stop, a command timeout, a non-finite command and a tilt, naming and timing each trip.
 #include "runtime/safety_layer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -116,6 +117,80 @@ TEST_F(SafetyLayerTest, TiltBeyondTheTripValueDamps) {
   EXPECT_TRUE(layer.damping());
   ASSERT_EQ(layer.trips(), 1u);
   EXPECT_EQ(layer.trip(0).kind, HalTripKind::kTilt);
+}
+
+// Heartbeats: a counter that stops changing trips once the HAL's clock is past its last change
+// by more than the timeout (the first such 1 ms tick), and not before; Reset() releases.
+TEST_F(SafetyLayerTest, StaleHeartbeatTripsAfterItsTimeoutAndResetReleases) {
+  SafetyLayer layer(robot, config);
+  LoopHeartbeats beats;
+  layer.WatchHeartbeats(&beats);
+  double last_change_s = 0.0;
+  for (int i = 0; i < 100; ++i) {   // both loops beat every tick until 0.05 s, then the estimator stops
+    if (robot.sensors().t_s < 0.05 - 1e-9) {
+      ++beats.estimator;
+      last_change_s = robot.sensors().t_s;
+    }
+    ++beats.controller;
+    layer.Write(Command(0.0));
+    layer.Step();
+    if (layer.damping()) break;
+  }
+  ASSERT_EQ(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kEstimatorHeartbeat);
+  const double timeout_at = last_change_s + config.estimator_timeout_s;   // tripped on the first tick past it
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + 0.001 + 1e-9);
+  ExpectDamping(robot.commands.back(), robot, config.damping_kd);
+  layer.Reset();
+  ++beats.estimator;
+  layer.Write(Command(4.0));
+  EXPECT_TRUE((robot.commands.back().tau_ff_nm.array() == 4.0).all());
+}
+
+// The MPC is late when a request waits unanswered past its timeout.
+TEST_F(SafetyLayerTest, UnansweredMpcRequestTrips) {
+  SafetyLayer layer(robot, config);
+  LoopHeartbeats beats;
+  layer.WatchHeartbeats(&beats);
+  beats.mpc_waiting_since_s = 0.0;
+  while (!layer.damping() && robot.sensors().t_s < 1.0) {
+    layer.Write(Command(0.0));
+    layer.Step();
+  }
+  ASSERT_EQ(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kMpcHeartbeat);
+  EXPECT_GT(layer.trip(0).t_s, config.mpc_timeout_s - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, config.mpc_timeout_s + 0.001 + 1e-9);
+}
+
+// With the safe sit: damping for damping_s, then targets from the measured q to the sit pose
+// along a smoothstep (q_des = q0 + a(u) (q_sit - q0), a = 3u^2 - 2u^3), on sit_kp.
+TEST_F(SafetyLayerTest, SafeSitFollowsASmoothstepToTheSitPose) {
+  config.safe_sit = true;
+  config.sit_q_rad = robot.sensors().q_rad + JointVector::Constant(0.3);
+  SafetyLayer layer(robot, config);
+  hal::JointCommand bad = Command(0.0);
+  bad.tau_ff_nm[0] = std::numeric_limits<double>::infinity();
+  layer.Write(bad);   // latched at t = 0
+  const JointVector q0 = robot.sensors().q_rad;   // the still robot does not move
+  const double T = std::max(config.sit_min_s, 1.5 * 0.3 / config.sit_speed_radps);
+  for (int i = 0; i < 3000; ++i) {
+    layer.Step();
+    const double t = robot.written_at_s.back();   // the HAL time the layer wrote it at
+    const hal::JointCommand& c = robot.commands.back();
+    if (t < config.damping_s - 1e-9) {
+      EXPECT_TRUE(c.kp_nm_per_rad.isZero()) << t;
+      continue;
+    }
+    const double u = std::clamp((t - layer.sit_start_s()) / T, 0.0, 1.0);
+    const double a = u * u * (3 - 2 * u);
+    EXPECT_LT((c.q_des_rad - (q0 + a * (config.sit_q_rad - q0))).cwiseAbs().maxCoeff(), 1e-12) << t;
+    EXPECT_TRUE((c.kp_nm_per_rad.array() == config.sit_kp).all());
+  }
+  EXPECT_NEAR(layer.sit_start_s(), config.damping_s, 0.0011);
+  EXPECT_EQ(layer.state(), HalSafetyState::kSat);
+  EXPECT_TRUE(robot.commands.back().q_des_rad.isApprox(config.sit_q_rad));
 }
 
 }  // namespace

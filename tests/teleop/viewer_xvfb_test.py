@@ -3,6 +3,9 @@ GLFW window on it, screenshots with xwd (x11-apps), and the robot found in them:
 the body's colour (robots/alphred2: rgba 0.85 0.55 0.15, orange; the floor is grey-blue)
 near the middle of the window, where the viewer's camera looks at the body. The same
 classifier on the display before the viewer starts finds none (the test can fail).
+Then attached to a running serve (`alphred serve --realtime --view NAME`, `alphred view
+--attach NAME`): the viewer reports the served time advancing, and the robot, walking in
+the served run, moves on screen between two screenshots.
 Skips (exit 77, the reason printed) only when no display can be started.
 usage: viewer_xvfb_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import os
@@ -20,8 +23,9 @@ os.makedirs(scratch)
 W, H = 1280, 800   # the viewer's default window (render/viewer.h)
 
 
-def read_xwd(path):
-    """Pixels of an XWD file (X11/XWDFile.h) as a list of rows of (r, g, b) in 0..255."""
+def read_xwd(path, stride=2):
+    """Every stride-th pixel of every stride-th row of an XWD file (X11/XWDFile.h), as rows
+    of (r, g, b) in 0..255."""
     data = open(path, "rb").read()
     f = struct.unpack(">25I", data[:100])
     header_size, version, depth, width, height = f[0], f[1], f[3], f[4], f[5]
@@ -32,10 +36,10 @@ def read_xwd(path):
     shifts = [(m & -m).bit_length() - 1 for m in masks]
     step = bpp // 8
     rows = []
-    for y in range(height):
+    for y in range(0, height, stride):
         line = data[off + y * bytes_per_line: off + y * bytes_per_line + width * step]
         row = []
-        for x in range(width):
+        for x in range(0, width, stride):
             b = line[x * step: x * step + step]
             v = int.from_bytes(b, "little" if byte_order == 0 else "big")
             row.append(tuple((v & m) >> s for m, s in zip(masks, shifts)))
@@ -49,12 +53,14 @@ def orange(p):
 
 
 def find_robot(rows, stride=2):
-    """Count, centroid and bounding box of body-coloured pixels (every stride-th pixel)."""
+    """Count, centroid and bounding box (in screen pixels) of body-coloured pixels among the
+    sampled ones (rows as read_xwd(path, stride) gives them)."""
     n, sx, sy = 0, 0, 0
     box = [10 ** 9, 10 ** 9, -1, -1]
-    for y in range(0, len(rows), stride):
-        for x in range(0, len(rows[y]), stride):
-            if orange(rows[y][x]):
+    for j, row in enumerate(rows):
+        for i, p in enumerate(row):
+            x, y = i * stride, j * stride
+            if orange(p):
                 n += 1
                 sx += x
                 sy += y
@@ -63,9 +69,14 @@ def find_robot(rows, stride=2):
 
 
 def shot(display, name):
+    """A screenshot's file (parse it later: taking it is fast, reading it in Python is not)."""
     path = os.path.join(scratch, name + ".xwd")
     subprocess.run(["xwd", "-root", "-silent", "-display", display, "-out", path], check=True, timeout=30)
-    return read_xwd(path)
+    return path
+
+
+def robot_in(path):
+    return find_robot(read_xwd(path))
 
 
 if not shutil.which("Xvfb") or not shutil.which("xwd"):
@@ -91,7 +102,7 @@ if not display:
     print("SKIP: no display can start: Xvfb did not come up on any display number tried")
     sys.exit(SKIP)
 
-viewer = None
+viewer = serve = None
 failures = 0
 
 
@@ -102,10 +113,14 @@ def check(cond, message):
 
 
 try:
-    empty = find_robot(shot(display, "before"))
+    empty = robot_in(shot(display, "before"))
     check(empty[0] == 0, f"no body-coloured pixel on the display before the viewer ({empty[0]})")
     env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
-    scenario = os.path.join(source, "scenarios", "mpc_trot.yaml")
+    # The MPC trot, long enough for a slow machine's screenshots (the viewer ends with the run).
+    scenario = os.path.join(scratch, "mpc_trot_long.yaml")
+    with open(scenario, "w") as f:
+        f.write(open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read()
+                .replace("robot: alphred2", f"robot: {source}/robots/alphred2").replace("duration_s: 20.0", "duration_s: 120.0"))
     log = open(os.path.join(scratch, "viewer.txt"), "w")
     viewer = subprocess.Popen([alphred, "view", scenario], env=env, stdout=log, stderr=subprocess.STDOUT)
     found = (0, None, None)
@@ -113,7 +128,7 @@ try:
     k = 0
     while time.monotonic() < end and viewer.poll() is None:
         time.sleep(1.0)
-        found = find_robot(shot(display, f"viewer{k}"))
+        found = robot_in(shot(display, f"viewer{k}"))
         k += 1
         if found[0] > 200:
             break
@@ -125,7 +140,45 @@ try:
         check(0.25 * W < cx < 0.75 * W and 0.2 * H < cy < 0.8 * H,
               f"near the middle of the window, where the camera looks at the body: centroid ({cx:.0f}, {cy:.0f}) px "
               f"of {W}x{H}, box {box}")
+    viewer.send_signal(signal.SIGTERM)
+    viewer.wait(timeout=10)
+
+    # Attached to a running serve: the viewer steps nothing, it shows the served robot.
+    name = f"viewtest{os.getpid()}"
+    serve = subprocess.Popen([alphred, "serve", scenario, "--realtime", "--view", name, "--duration", "60",
+                              "--out", os.path.join(scratch, "serve")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             text=True)
+    log_path = os.path.join(scratch, "attached.txt")
+    viewer = subprocess.Popen([alphred, "view", scenario, "--attach", name], env=env, stdout=open(log_path, "w"),
+                              stderr=subprocess.STDOUT)
+
+    def served_times():
+        return [float(line.split("t = ")[1].split(" s")[0]) for line in open(log_path) if line.startswith("attached to")]
+
+    end = time.monotonic() + 60
+    while time.monotonic() < end and viewer.poll() is None and (not served_times() or served_times()[-1] < 1.5):
+        time.sleep(0.2)
+    shot_a = shot(display, "attached_a")   # walking since 1 s at 0.4 m/s, still in view
+    t_a = served_times()[-1] if served_times() else -1
+    time.sleep(1.5)
+    shot_b = shot(display, "attached_b")
+    end = time.monotonic() + 15   # the served clock lags the wall clock on a loaded machine
+    while time.monotonic() < end and (served_times() or [-1])[-1] < t_a + 0.5:
+        time.sleep(0.2)
+    t_b = served_times()[-1] if served_times() else -1
+    a, b = robot_in(shot_a), robot_in(shot_b)
+    check(viewer.poll() is None and t_a >= 1.5 and t_b >= t_a + 0.5,
+          f"attached: the viewer shows the served run's time advancing ({t_a:.2f} s, then {t_b:.2f} s)")
+    moved = ((a[1][0] - b[1][0]) ** 2 + (a[1][1] - b[1][1]) ** 2) ** 0.5 if a[1] and b[1] else 0
+    check(a[0] > 100 and b[0] > 100 and moved > 20,
+          f"attached: the robot on screen ({a[0]} and {b[0]} pixels) moved {moved:.0f} px as the served robot walked")
 finally:
+    if serve and serve.poll() is None:
+        serve.send_signal(signal.SIGINT)
+        try:
+            serve.communicate(timeout=30)
+        except subprocess.TimeoutExpired:
+            serve.kill()
     if viewer and viewer.poll() is None:
         viewer.send_signal(signal.SIGTERM)
         try:
@@ -135,5 +188,5 @@ finally:
     if xvfb and xvfb.poll() is None:
         xvfb.terminate()
         xvfb.wait(timeout=10)
-print(f"{max(0, 4 - failures)} passed, {failures} failed")
+print(f"{max(0, 6 - failures)} passed, {failures} failed")
 sys.exit(1 if failures else 0)
