@@ -220,8 +220,8 @@ INSTANTIATE_TEST_SUITE_P(
         // What only the scenario loader knows: keys it does not have, values it rejects.
         BadSweep{"no_such_block", "vary:\n  - {key: payload.mass_kg, values: [0, 1]}\n", "vary[0].key",
                  "'payload.mass_kg' names no scenario key (the scenario loader: payload: unknown key)"},
-        BadSweep{"no_such_key", "vary:\n  - {key: sensors.latency_s, values: [0.01]}\n", "vary[0].key",
-                 "'sensors.latency_s' names no scenario key (the scenario loader: sensors.latency_s: unknown key)"},
+        BadSweep{"no_such_key", "vary:\n  - {key: sensors.latency_ms, values: [10]}\n", "vary[0].key",
+                 "'sensors.latency_ms' names no scenario key (the scenario loader: sensors.latency_ms: unknown key)"},
         BadSweep{"no_such_item_key", "vary:\n  - {key: \"disturbances[0].magnitude\", values: [1]}\n", "vary[0].key",
                  "names no scenario key"},
         BadSweep{"no_such_list_item", "vary:\n  - {key: \"disturbances[1].t\", values: [0.1]}\n", "vary[0].key",

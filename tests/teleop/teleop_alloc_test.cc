@@ -36,6 +36,7 @@ TEST(RuntimeAllocation, TeleopPollAndSafetyLayerAllocateNothing) {
       g_now = 1e-3 * i;
       polls += source.Poll(g_now).velocity.vx_mps == 0.0;
       if (i == 1000) layer.EngageEstop(true);   // the damping path too
+      estimate.t_s = robot.sensors().t_s;        // a live estimator's (a stale one trips)
       layer.Write(cmd);
       layer.Step();
     }

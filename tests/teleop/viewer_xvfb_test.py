@@ -116,11 +116,17 @@ try:
     empty = robot_in(shot(display, "before"))
     check(empty[0] == 0, f"no body-coloured pixel on the display before the viewer ({empty[0]})")
     env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
-    # The MPC trot, long enough for a slow machine's screenshots (the viewer ends with the run).
-    scenario = os.path.join(scratch, "mpc_trot_long.yaml")
+    # The MPC trot, long enough for a slow machine's screenshots (the viewer ends with the run):
+    # trotting in place for the viewer alone (the robot stays where the camera looks), walking
+    # for the attached viewer (the robot must move on screen).
+    trot = (open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read()
+            .replace("robot: alphred2", f"robot: {source}/robots/alphred2").replace("duration_s: 20.0", "duration_s: 120.0"))
+    scenario = os.path.join(scratch, "mpc_trot_in_place.yaml")
     with open(scenario, "w") as f:
-        f.write(open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read()
-                .replace("robot: alphred2", f"robot: {source}/robots/alphred2").replace("duration_s: 20.0", "duration_s: 120.0"))
+        f.write(trot.replace("{t: 1.0, vx: 0.4}", "{t: 1.0, vx: 0.0}"))
+    walking = os.path.join(scratch, "mpc_trot_long.yaml")
+    with open(walking, "w") as f:
+        f.write(trot)
     log = open(os.path.join(scratch, "viewer.txt"), "w")
     viewer = subprocess.Popen([alphred, "view", scenario], env=env, stdout=log, stderr=subprocess.STDOUT)
     found = (0, None, None)
@@ -145,11 +151,11 @@ try:
 
     # Attached to a running serve: the viewer steps nothing, it shows the served robot.
     name = f"viewtest{os.getpid()}"
-    serve = subprocess.Popen([alphred, "serve", scenario, "--realtime", "--view", name, "--duration", "60",
+    serve = subprocess.Popen([alphred, "serve", walking, "--realtime", "--view", name, "--duration", "60",
                               "--out", os.path.join(scratch, "serve")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              text=True)
     log_path = os.path.join(scratch, "attached.txt")
-    viewer = subprocess.Popen([alphred, "view", scenario, "--attach", name], env=env, stdout=open(log_path, "w"),
+    viewer = subprocess.Popen([alphred, "view", walking, "--attach", name], env=env, stdout=open(log_path, "w"),
                               stderr=subprocess.STDOUT)
 
     def served_times():
