@@ -5,6 +5,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -17,13 +18,15 @@
 #include <optional>
 #include <string>
 
-#include "app/run_mcap.h"
+#include "app/run_outputs.h"
 #include "app/serve_loops.h"
+#include "app/teleop_trips.h"
+#include "app/view_state.h"
+#include "ipc/shm_topic.h"
 #include "app/summary_json.h"
 #include "core/atomic_file.h"
 #include "core/config_error.h"
 #include "core/json.h"
-#include "runtime/plan_record_io.h"
 #include "runtime/simulation.h"
 #include "teleop/monotonic_clock.h"
 #include "teleop/teleop_command_source.h"
@@ -61,6 +64,7 @@ struct Options {
   bool processes = false;   // as runtime: {processes: true}
   int rt_priority = 0;   // SCHED_FIFO priority, 0: the default scheduler
   int cpu = -1;          // pin to this CPU, -1: no pinning
+  std::string view;      // publish the simulation's state for `alphred view --attach NAME`
 };
 
 // Real-time scheduling, CPU pinning and locked memory "where the OS allows" (issue 14 item 2):
@@ -173,8 +177,11 @@ int Serve(Options o) {
         std::fprintf(stderr, "alphred serve: --teleop: %s\n", e.what());
         return 2;
       }
-      source = std::make_unique<teleop::TeleopCommandSource>(*server, tcfg.limits);
+      // The operator's gait requests run at the scenario's gait times (the frame names no times).
+      source = std::make_unique<teleop::TeleopCommandSource>(
+          *server, tcfg.limits, teleop::TeleopGaitTiming{scenario.gait.stance_s, scenario.gait.swing_s});
       sim = std::make_unique<Simulation>(scenario, *source, &safety);
+      source->InjectFaults(&sim->stack().faults());
     } else {
       sim = std::make_unique<Simulation>(scenario, &safety);
     }
@@ -204,6 +211,25 @@ int Serve(Options o) {
     std::printf("%s: teleop on %s:%d, %.1f s\n", s.name.c_str(), tcfg.address.c_str(), server->port(), s.duration_s);
     std::fflush(stdout);
   }
+  // For a viewer attached by name (app/view_state.h): written every tick, read by whoever attaches.
+  std::unique_ptr<ipc::ShmWriter<ViewState>> view;
+  ViewState view_state;
+  if (!o.view.empty()) {
+    const mjModel* m = sim->robot_const().model();
+    if (m->nq > kMaxViewQpos) {
+      std::fprintf(stderr, "alphred serve: --view: the model has %d positions, a viewer takes at most %d\n", m->nq, kMaxViewQpos);
+      return 2;
+    }
+    try {
+      view = std::make_unique<ipc::ShmWriter<ViewState>>(ipc::TopicName(o.view, "view_state"), kViewStateLayout, "ViewState");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "alphred serve: --view: %s\n", e.what());
+      return 2;
+    }
+    view_state.nq = static_cast<std::uint32_t>(m->nq);
+    std::printf("%s: state published for `alphred view %s --attach %s`\n", s.name.c_str(), o.scenario.c_str(), o.view.c_str());
+    std::fflush(stdout);
+  }
   ServeLoops loops(*sim);
   const double dt = sim->robot_const().tick_s();
   double t0 = MonotonicSeconds();   // the wall time of simulated time sim_t0
@@ -220,6 +246,12 @@ int Serve(Options o) {
       // Behind by more than a tick: carry on from now rather than run a burst to catch up
       // (the miss is counted; the simulation falls behind the wall clock).
       if (o.realtime && start > release + dt) t0 += start - release;
+      if (view) {
+        const mjData* d = sim->robot_const().data();
+        std::copy(d->qpos, d->qpos + view_state.nq, view_state.qpos.begin());
+        view_state.t_s = sim->time_s();
+        view->Write(view_state, view_state.t_s);
+      }
       if (server) {
         sim->safety_layer()->EngageEstop(source->safety().estop_latched());   // e-stop: the motors damp
         server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
@@ -233,18 +265,7 @@ int Serve(Options o) {
   if (server) server->Stop();
 
   const fs::path dir(o.out_dir);
-  bool ok = sim->log().WriteCsv((dir / "log.csv").string()) && sim->WriteTimingCsv((dir / "timing.csv").string());
-  std::string plans_error;
-  RemovePlanFiles((dir / "plans").string(), ".json");
-  const std::vector<PlanRecordW> plans = WritePlanRecords(sim->plan_records(), (dir / "plans").string(), &plans_error);
-  if (!plans_error.empty()) {
-    std::fprintf(stderr, "alphred serve: %s\n", plans_error.c_str());
-    ok = false;
-  }
-  if (std::string mcap_error; !WriteRunMcap(*sim, plans, (dir / "run.mcap").string(), &mcap_error)) {
-    std::fprintf(stderr, "alphred serve: %s\n", mcap_error.c_str());
-    ok = false;
-  }
+  bool ok = WriteRunOutputs(*sim, o.out_dir, "serve");
   Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
   j["runtime"] = {{"processes", sim->process_mpc() != nullptr}, {"realtime", o.realtime}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
@@ -253,15 +274,12 @@ int Serve(Options o) {
   L["estimator"] = LoopJson(loops.estimator.Stats());
   L["controller"] = LoopJson(loops.controller.Stats());
   if (sim->controller().stats().solve_timings) L["mpc"] = LoopJson(loops.mpc.Stats());
-  Json trips = Json::array();
+  // The HAL's trips (SummaryJson) and the teleop rules' own.
+  Json trips = j.contains("safety_trips") ? j["safety_trips"] : Json::array();
   if (source) {
     L["teleop"] = LoopJson(server->timing());
     const teleop::TeleopSafety& safety = source->safety();
-    for (std::size_t i = 0; i < std::min(safety.trips(), teleop::TeleopSafety::kMaxTrips); ++i) {
-      const teleop::SafetyTrip& t = safety.trip(i);
-      trips.push_back({{"t_s", t.t_s}, {"kind", teleop::ToString(t.kind)},
-                       {"detail", std::string("teleop: from ") + teleop::ToString(t.from)}});
-    }
+    AppendTeleopTrips(safety, &trips);
     const teleop::TeleopCounters c = server->counters();
     j["teleop"] = {{"address", tcfg.address}, {"port", server->port()}, {"connections", c.connections},
                    {"refused_clients", c.refused_clients}, {"disconnects", c.disconnects}, {"silent_drops", c.silent_drops},
@@ -272,11 +290,6 @@ int Serve(Options o) {
                    {"final_state", teleop::ToString(safety.state())}, {"estop_latched", safety.estop_latched()},
                    {"last_gait_request", safety.last_gait() ? ToString(static_cast<GaitType>(safety.last_gait() - 1)) : "none"},
                    {"last_planner_request", static_cast<int>(safety.last_planner())}};
-  }
-  if (const SafetyLayer* hal = sim->safety_layer()) {
-    for (std::size_t i = 0; i < std::min(hal->trips(), SafetyLayer::kMaxTrips); ++i)
-      trips.push_back({{"t_s", hal->trip(i).t_s}, {"kind", ToString(hal->trip(i).kind)},
-                       {"detail", "hal: the motors damp (kd " + std::to_string(hal->config().damping_kd) + " N m s/rad)"}});
   }
   j["safety_trips"] = trips;
   ok = ok && WriteFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");
@@ -312,6 +325,7 @@ CommandRunner SetUpServeCommand(CLI::App& sub) {
       ->type_name("N")
       ->check(CLI::Range(1, 99));
   sub.add_option("--cpu", o->cpu, "pin the loops to this CPU")->type_name("N")->check(CLI::NonNegativeNumber);
+  sub.add_option("--view", o->view, "publish the state for `alphred view SCENARIO --attach NAME`")->type_name("NAME");
   sub.footer(kHelp);
   return [o] { return Serve(*o); };
 }

@@ -18,7 +18,7 @@ double FakeClock() { return g_now; }
 
 TEST(RuntimeAllocation, TeleopPollAndSafetyLayerAllocateNothing) {
   teleop::TeleopServer server(teleop::TeleopServerConfig{});   // not started: its inbox is read as is
-  teleop::TeleopCommandSource source(server, teleop::TeleopLimits{}, &FakeClock);
+  teleop::TeleopCommandSource source(server, teleop::TeleopLimits{}, teleop::TeleopGaitTiming{}, &FakeClock);
   testing::StillRobot robot(testing::DefaultRobot(), "omni");
   robot.recording = false;
   SafetyLayer layer(robot, SafetyLayerConfig{});
@@ -36,6 +36,7 @@ TEST(RuntimeAllocation, TeleopPollAndSafetyLayerAllocateNothing) {
       g_now = 1e-3 * i;
       polls += source.Poll(g_now).velocity.vx_mps == 0.0;
       if (i == 1000) layer.EngageEstop(true);   // the damping path too
+      estimate.t_s = robot.sensors().t_s;        // a live estimator's (a stale one trips)
       layer.Write(cmd);
       layer.Step();
     }
