@@ -50,8 +50,7 @@ BAR_LENGTH = 0.245                       # D 5.1, end to end, rounded ends inclu
 WING_MASS = 0.025                        # aluminium wing, each
 WING_REACH = BAR_LENGTH / 2              # foot centre to a wing's tip
 # The capsule starts this far from the foot centre: stowed, the wing then lies along the
-# tibia above the IR sensor's ray (IR_SETBACK above the foot centre, looking along the tibia)
-# and clear of the ground; deployed, the foot sphere fills the bar's middle, and only the
+# tibia clear of the ground; deployed, the foot sphere fills the bar's middle, and only the
 # bar's ends matter for its line contact on the ground.
 WING_INNER = 0.072
 WING_RANGE = (0.0, 1.5708)               # 0 stowed along the tibia, pi/2 deployed across it
@@ -79,9 +78,43 @@ FULL_TORQUE_SPEED, NO_LOAD_SPEED = 12.0, 28.0  # rad/s: full torque below, zero 
 # is ~86 N x 0.1 m): a high-ratio, stiff servo, its rotor reflected through the gear as armature.
 WING_TORQUE, WING_KP = 12.0, 2000.0
 WING_ARMATURE, WING_DAMPING = 0.005, 0.5
-# IR range sensor on the tibia, this far above the foot centre, looking along the tibia
-# through the foot (MuJoCo rangefinders ignore their own body).
-IR_SETBACK = 0.05
+# Manipulation end-effectors (D 5.1, Fig. 5.2) on the feet of MANIPULATION_PAIR: the foot's
+# extra actuated degree of freedom is a hinge at the foot centre about the tibia's y axis (the
+# hip-pitch axis, so it sets the pitch of a clamped box: "allows the robot to control the pitch
+# of the box"), carrying a tool frame T (T = the tibia's axes at angle 0). On it: a circular pad
+# on the limb's inward side (toward the other limb of the pair when both hip yaws turn the limbs
+# towards FACED_LIMB, D 5.3) on a passive hinge about T's x (perpendicular to the actuated axis:
+# with the tool upright, x is vertical and the pad yaws to lie flush on a face the leg meets at
+# hip-yaw angle alpha, D (5.1)); a smooth hook opposite it (outward); and the IR sensor. D gives
+# no tool sizes: chosen here. The pad's centre sits PAD_UP up the tibia from the foot centre so
+# its rim stays 2.5 cm above the sole while walking. The tools' mass is part of D's 0.495 kg
+# "foot included" tibia (D 4.3.6.3): the tibia body of these limbs is the rest of it, so every
+# limb's tibia link (robot.yaml `links.tibia`) is unchanged with the tool at 0 and the tool's
+# CoM lies on its hinge axis (no gravity torque on the servo, the limb's CoM independent of it).
+FACED_LIMB = "front_left"                # the limb that faces the box (D 5.3 step 1)
+TOOL_RANGE = (-2.5, 2.5)                 # rad, the servo's range; 0: the tibia's axes
+PAD_RADIUS, PAD_THICKNESS = 0.025, 0.008   # a 5 cm rubber disc
+PAD_UP = 0.03                            # pad centre above the foot centre, along -x of T
+PAD_OUT = 0.035                          # pad hinge (its back face) inward of the foot centre, along y
+PAD_MASS = 0.02
+PAD_RANGE = (-0.6, 0.6)                  # rad, passive yaw of the pad
+PAD_STIFFNESS, PAD_DAMPING, PAD_ARMATURE = 0.05, 0.005, 0.0001   # N m/rad, N m s/rad, kg m^2: centres it when free
+PAD_FRICTION = 1.0                       # rubber; a package's own friction rules its contacts (priority)
+TOOL_MASS = 0.04                         # tool frame, hook and IR sensor on the servo
+TOOL_OWN_INERTIA = (5e-6, 5e-6, 5e-6)    # about the tool body's CoM
+HOOK_RADIUS, HOOK_OUT, HOOK_FINGER = 0.006, 0.05, 0.04   # arm along -inward y to HOOK_OUT; finger up the tibia
+# The Sharp GP2Y0A21YK (D 5.1) on the tool, looking inward along y, IR_RECESS behind the pad's
+# face (outward, by the hook) and IR_OFFSET_Z to the side along T's z, so its ray passes beside
+# the foot, the tibia and the pad. Its datasheet range is 10-80 cm; recessed 10 cm, the 5 cm
+# scan distance of D 5.2.3 reads 15 cm and a pad touching the box reads 10 cm: the sensor never
+# works on the fold-back side of its curve while the pad is outside the box (docs/manipulation.md).
+IR_RECESS = 0.10
+IR_OFFSET_Z = 0.035
+IR_MIN_RANGE, IR_MAX_RANGE = 0.10, 0.80  # m, GP2Y0A21YK datasheet
+IR_PERIOD = 0.0383                       # s, measurement period 38.3 ms (~26 Hz), datasheet typical
+# Magnet latch on the back (D 6.1): the site on the body's top face, the region a package's
+# centre must lie over (a 32 cm top; box 4 is 31 x 21.5 cm) and how close its bottom must be.
+MAGNET_RADIUS, LATCH_TOLERANCE = 0.08, 0.01
 CONTACT_THRESHOLD = 10.0                 # N, D 4.3.5
 NOMINAL_HEIGHT = 0.40                    # body origin above flat ground, standing modes
 PHYSICS_DT = 0.001
@@ -209,6 +242,93 @@ def wing_contact_half_span():
     return WING_REACH - FOOT_RADIUS
 
 
+def has_tools(i):
+    return LIMB_ROLES[i] in MANIPULATION_PAIR
+
+
+def inward_sign(i):
+    """+1 or -1: the side (along the limb's pitch axis y) facing the pair's other limb when
+    both hip yaws turn the limbs towards FACED_LIMB; the pad sits on it, the hook opposite."""
+    a_k = math.radians(LIMB_ANGLES_DEG[i])
+    a_f = math.radians(LIMB_ANGLES_DEG[LIMB_ROLES.index(FACED_LIMB)])
+    # Turned to point at a_f, the limb's y is a_f + 90 deg; its hip lies sin(a_k - a_f) of the
+    # hip radius along that y from the line through the centre at a_f.
+    return -1.0 if math.sin(a_k - a_f) > 0 else 1.0
+
+
+def pad_centre_T(i):
+    return [-PAD_UP, inward_sign(i) * (PAD_OUT + PAD_THICKNESS / 2), 0.0]
+
+
+def pad_face_T(i):
+    """Distance from the foot centre to the pad's contact face along the inward y."""
+    return PAD_OUT + PAD_THICKNESS
+
+
+def tool_com_T(i):
+    """The tool body's CoM in T: it balances the pad's in x so that their joint CoM lies on
+    the hinge axis (T's y); along y it sits outward, by the hook and the sensor."""
+    c = pad_centre_T(i)
+    return [-PAD_MASS * c[0] / TOOL_MASS, -inward_sign(i) * 0.02, 0.0]
+
+
+def pad_own_inertia():
+    """Disc about its centre, axes of T (its axis along y)."""
+    side = PAD_MASS * (3 * PAD_RADIUS ** 2 + PAD_THICKNESS ** 2) / 12
+    return (side, PAD_MASS * PAD_RADIUS ** 2 / 2, side)
+
+
+def point_inertia(m, d):
+    rr = sum(v * v for v in d)
+    return [[m * ((rr if a == b else 0.0) - d[a] * d[b]) for b in range(3)] for a in range(3)]
+
+
+def mat_add(a, b, sign=1.0):
+    return [[a[r][c] + sign * b[r][c] for c in range(3)] for r in range(3)]
+
+
+def tool_composite(i):
+    """(mass, com_T, inertia about the com in T's axes) of the tool and its pad at angles 0."""
+    m = TOOL_MASS + PAD_MASS
+    ct, cp = tool_com_T(i), pad_centre_T(i)
+    com = [(TOOL_MASS * ct[k] + PAD_MASS * cp[k]) / m for k in range(3)]
+    inertia = mat_add(diag(TOOL_OWN_INERTIA), point_inertia(TOOL_MASS, [ct[k] - com[k] for k in range(3)]))
+    inertia = mat_add(inertia, diag(pad_own_inertia()))
+    inertia = mat_add(inertia, point_inertia(PAD_MASS, [cp[k] - com[k] for k in range(3)]))
+    return m, com, inertia
+
+
+def tibia_remainder(i, tibia_mass):
+    """The tibia body of a tool limb: D's tibia (foot and tools included) less the tools at
+    angle 0, as (mass, com in the tibia frame, full inertia about it)."""
+    tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
+    mt, ct_T, it = tool_composite(i)
+    ct = [L2 + ct_T[0], ct_T[1], ct_T[2]]   # T sits at the foot centre, the tibia's axes at 0
+    m = tibia_mass - mt
+    c_tib = [TIBIA_COM, 0.0, 0.0]
+    com = [(tibia_mass * c_tib[k] - mt * ct[k]) / m for k in range(3)]
+    whole = mat_add(diag(tib_inertia), point_inertia(tibia_mass, [c_tib[k] - com[k] for k in range(3)]))
+    rest = mat_add(whole, mat_add(it, point_inertia(mt, [ct[k] - com[k] for k in range(3)])), -1.0)
+    check_inertia(rest, "tibia remainder of limb %d" % (i + 1))
+    return m, com, rest
+
+
+def check_inertia(a, what):
+    d = [a[k][k] for k in range(3)]
+    for k in range(3):
+        if d[k] <= 0 or d[k] > d[(k + 1) % 3] + d[(k + 2) % 3]:
+            raise ValueError("%s: no physical inertia %s" % (what, a))
+    det = (a[0][0] * (a[1][1] * a[2][2] - a[1][2] ** 2) - a[0][1] * (a[0][1] * a[2][2] - a[1][2] * a[0][2])
+           + a[0][2] * (a[0][1] * a[1][2] - a[1][1] * a[0][2]))
+    if det <= 0 or a[0][0] * a[1][1] - a[0][1] ** 2 <= 0:
+        raise ValueError("%s: inertia not positive definite %s" % (what, a))
+
+
+def full_inertia(a):
+    """MJCF fullinertia order: Ixx Iyy Izz Ixy Ixz Iyz."""
+    return (a[0][0], a[1][1], a[2][2], a[0][1], a[0][2], a[1][2])
+
+
 def limb_mass(i, tibia_mass):
     return YAW_LINK_MASS + FEMUR_MASS + tibia_mass + (2 * WING_MASS if has_wings(i) else 0.0)
 
@@ -271,6 +391,41 @@ def vec(v):
     return " ".join(f(x) for x in v)
 
 
+def tibia_inertial(i, tibia_mass, tib_inertia):
+    if not has_tools(i):
+        return '            <inertial pos="%s 0 0" mass="%s" diaginertia="%s"/>' % (f(TIBIA_COM), f(tibia_mass), vec(tib_inertia))
+    m, com, inertia = tibia_remainder(i, tibia_mass)
+    return '            <inertial pos="%s" mass="%s" fullinertia="%s"/>' % (vec(com), f(m), vec(full_inertia(inertia)))
+
+
+def tool_lines(i, n):
+    """The manipulation end-effector of limb i: tool body on the actuated foot hinge, the pad
+    on its passive hinge, the hook, the IR sensor's site."""
+    s = inward_sign(i)
+    mt, ct, it = tool_composite(i)
+    tool_inertia = mat_add(mat_add(it, point_inertia(mt, [ct[k] - tool_com_T(i)[k] for k in range(3)])),
+                           mat_add(diag(pad_own_inertia()), point_inertia(PAD_MASS, [pad_centre_T(i)[k] - tool_com_T(i)[k] for k in range(3)])), -1.0)
+    check_inertia(tool_inertia, "tool of limb %d" % (i + 1))
+    ir = [0.0, -s * (IR_RECESS - pad_face_T(i)), IR_OFFSET_Z]
+    return [
+        '            <body name="%s_tool" pos="%s 0 0">' % (n, f(L2)),
+        '              <joint name="%s_tool" class="tool" type="hinge" axis="0 1 0"/>' % n,
+        '              <inertial pos="%s" mass="%s" fullinertia="%s"/>' % (vec(tool_com_T(i)), f(TOOL_MASS), vec(full_inertia(tool_inertia))),
+        '              <geom name="%s_hook_arm" type="capsule" fromto="0 %s 0 0 %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
+        % (n, f(-s * (FOOT_RADIUS + HOOK_RADIUS)), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
+        '              <geom name="%s_hook" type="capsule" fromto="0 %s 0 %s %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
+        % (n, f(-s * HOOK_OUT), f(-HOOK_FINGER), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
+        '              <site name="%s_ir" pos="%s" zaxis="0 %s 0"/>' % (n, vec(ir), f(s)),
+        '              <body name="%s_pad" pos="%s %s 0">' % (n, f(-PAD_UP), f(s * PAD_OUT)),
+        '                <joint name="%s_pad" class="pad" type="hinge" axis="1 0 0"/>' % n,
+        '                <inertial pos="0 %s 0" mass="%s" diaginertia="%s"/>' % (f(s * PAD_THICKNESS / 2), f(PAD_MASS), vec(pad_own_inertia())),
+        '                <geom name="%s_pad" type="cylinder" fromto="0 0 0 0 %s 0" size="%s" condim="4" friction="%s 0.01 0.0001" rgba="0.1 0.1 0.1 1"/>'
+        % (n, f(s * PAD_THICKNESS), f(PAD_RADIUS), f(PAD_FRICTION)),
+        '              </body>',
+        '            </body>',
+    ]
+
+
 def mjcf(name, tibia_mass, body_inertia):
     tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
     jr = {k: math.radians(v) for k, v in JOINT_RANGE_DEG.items()}
@@ -289,6 +444,10 @@ def mjcf(name, tibia_mass, body_inertia):
         '    <geom contype="%d" conaffinity="%d" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>' % (CONTYPE_ROBOT, CONAFFINITY_ROBOT),
         '    <site group="3"/>',
         '    <default class="wing"><joint damping="%s" armature="%s" range="%s %s"/></default>' % (f(WING_DAMPING), f(WING_ARMATURE), f(WING_RANGE[0]), f(WING_RANGE[1])),
+        '    <!-- The tool servo is the wings\' (the same foot module, D 5.1); the pad turns freely but for a weak centring spring. -->',
+        '    <default class="tool"><joint damping="%s" armature="%s" range="%s %s"/></default>' % (f(WING_DAMPING), f(WING_ARMATURE), f(TOOL_RANGE[0]), f(TOOL_RANGE[1])),
+        '    <default class="pad"><joint damping="%s" armature="%s" stiffness="%s" range="%s %s"/></default>'
+        % (f(PAD_DAMPING), f(PAD_ARMATURE), f(PAD_STIFFNESS), f(PAD_RANGE[0]), f(PAD_RANGE[1])),
         '  </default>',
         '  <worldbody>',
         '    <body name="body" pos="0 0 %s">' % f(NOMINAL_HEIGHT),
@@ -296,6 +455,7 @@ def mjcf(name, tibia_mass, body_inertia):
         '      <inertial pos="0 0 0" mass="%s" fullinertia="%s"/>' % (f(body_mass()), vec(body_inertia)),
         '      <geom name="body" type="cylinder" size="%s %s" rgba="0.85 0.55 0.15 1"/>' % (f(BODY_RADIUS), f(BODY_HALF_HEIGHT)),
         '      <site name="imu" pos="0 0 0"/>',
+        '      <site name="magnet" pos="0 0 %s" type="cylinder" size="%s 0.002"/>' % (f(BODY_HALF_HEIGHT), f(MAGNET_RADIUS)),
     ]
     # Ball casters: the terrain's priority, so the contact takes the larger of each friction
     # coefficient: the floor's sliding grip (the ball's own is 0) and the ball's rolling
@@ -328,12 +488,13 @@ def mjcf(name, tibia_mass, body_inertia):
             '          <geom name="%s_femur" type="capsule" fromto="0 0 0 %s 0 0" size="0.025"/>' % (n, f(L1)),
             '          <body name="%s_tibia" pos="%s 0 0">' % (n, f(L1)),
             '            <joint name="%s_knee" type="hinge" axis="0 1 0" range="%s %s"/>' % (n, f(-jr["knee"]), f(jr["knee"])),
-            '            <inertial pos="%s 0 0" mass="%s" diaginertia="%s"/>' % (f(TIBIA_COM), f(tibia_mass), vec(tib_inertia)),
+            tibia_inertial(i, tibia_mass, tib_inertia),
             '            <geom name="%s_tibia" type="capsule" fromto="0.03 0 0 %s 0 0" size="0.015"/>' % (n, f(L2 - FOOT_RADIUS)),
             '            <geom name="%s_foot" type="sphere" pos="%s 0 0" size="%s" rgba="0.1 0.1 0.1 1"/>' % (n, f(L2), f(FOOT_RADIUS)),
             '            <site name="%s_foot" pos="%s 0 0" type="sphere" size="%s"/>' % (n, f(L2), f(FOOT_RADIUS * 1.1)),
-            '            <site name="%s_ir" pos="%s 0 0" zaxis="1 0 0"/>' % (n, f(L2 - IR_SETBACK)),
         ]
+        if has_tools(i):
+            lines += tool_lines(i, n)
         for wing, sign in (("a", 1), ("b", -1)):
             if not has_wings(i):
                 break
@@ -373,6 +534,9 @@ def mjcf(name, tibia_mass, body_inertia):
         for wing in ("a", "b") if has_wings(i) else ():
             lines.append('    <position name="%s_wing_%s" joint="%s_wing_%s" kp="%s" ctrlrange="%s %s" forcerange="%s %s"/>'
                          % (n, wing, n, wing, f(WING_KP), f(WING_RANGE[0]), f(WING_RANGE[1]), f(-WING_TORQUE), f(WING_TORQUE)))
+        if has_tools(i):
+            lines.append('    <position name="%s_tool" joint="%s_tool" kp="%s" ctrlrange="%s %s" forcerange="%s %s"/>'
+                         % (n, n, f(WING_KP), f(TOOL_RANGE[0]), f(TOOL_RANGE[1]), f(-WING_TORQUE), f(WING_TORQUE)))
     lines += ['  </actuator>', '  <sensor>',
               '    <accelerometer name="imu_acc" site="imu"/>',
               '    <gyro name="imu_gyro" site="imu"/>']
@@ -381,9 +545,6 @@ def mjcf(name, tibia_mass, body_inertia):
         lines.append('    <touch name="%s_contact" site="%s_foot"/>' % (n, n))
         for wing in ("a", "b") if has_wings(i) else ():   # the bar's load reaches the foot switch too
             lines.append('    <touch name="%s_wing_%s_contact" site="%s_wing_%s"/>' % (n, wing, n, wing))
-    for i in range(4):
-        n = "limb%d" % (i + 1)
-        lines.append('    <rangefinder name="%s_ir" site="%s_ir"/>' % (n, n))
     lines += ['  </sensor>', '</mujoco>', '']
     return "\n".join(l for l in lines if l != '')
 
@@ -462,7 +623,27 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  # coefficient c_rr (MuJoCo rolling friction c_rr * radius); ring: centres' distance from z.",
         "  casters: {count: %d, radius_m: %s, geom_prefix: %s, ring_radius_m: %s, ball_mass_kg: %s, rolling_resistance: %s}"
         % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX, f(CASTER_RING), f(CASTER_BALL_MASS), f(CASTER_RRC)),
-        "  ir_sensors: {setback_m: %s}   # on each tibia, looking through the foot" % f(IR_SETBACK),
+        "  # Manipulation end-effectors of `limbs` (D 5.1, Fig. 5.2): a servo hinge (the foot's extra degree",
+        "  # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad",
+        "  # (disc of pad_radius_m, pad_thickness_m) centred pad_up_m up the tibia (-x of T), its contact face",
+        "  # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a",
+        "  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm to hook_out_m, finger",
+        "  # hook_finger_m up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge",
+        "  # axis, part of links.tibia (the tibia body carries the rest). The pads face each other when",
+        "  # both hip yaws turn the limbs towards faced_limb (D 5.3).",
+        "  manipulation_tools: {limbs: [%s], pad_side: [%s], faced_limb: %s, range_rad: [%s, %s], torque_nm: %s, mass_kg: %s, pad_radius_m: %s, pad_thickness_m: %s, pad_up_m: %s, pad_face_m: %s, pad_range_rad: [%s, %s], hook_out_m: %s, hook_finger_m: %s, hook_radius_m: %s}"
+        % (", ".join(MANIPULATION_PAIR), ", ".join("%d" % inward_sign(LIMB_ROLES.index(r)) for r in MANIPULATION_PAIR), FACED_LIMB,
+           f(TOOL_RANGE[0]), f(TOOL_RANGE[1]), f(WING_TORQUE), f(TOOL_MASS + PAD_MASS), f(PAD_RADIUS), f(PAD_THICKNESS), f(PAD_UP),
+           f(pad_face_T(0)), f(PAD_RANGE[0]), f(PAD_RANGE[1]), f(HOOK_OUT), f(HOOK_FINGER), f(HOOK_RADIUS)),
+        "  # Sharp GP2Y0A21YK on each tool (D 5.1), MJCF site <limb>_ir: its ray along the site's z, the",
+        "  # inward y of T, starts recess_m behind the pad's face and offset_z_m along T's z (beside the",
+        "  # pad). Datasheet: range window [min_range_m, max_range_m], one measurement every period_s.",
+        "  ir_sensors: {limbs: [%s], recess_m: %s, offset_z_m: %s, min_range_m: %s, max_range_m: %s, period_s: %s}"
+        % (", ".join(MANIPULATION_PAIR), f(IR_RECESS), f(IR_OFFSET_Z), f(IR_MIN_RANGE), f(IR_MAX_RANGE), f(IR_PERIOD)),
+        "  # Magnet latch on the back (D 6.1: magnets in the package and on the robot's top): MJCF site",
+        "  # `magnet` at pos_B_m on the body's top face; it holds a package whose bottom lies within",
+        "  # latch_tolerance_m of the face and whose centre lies within radius_m of the site, when commanded.",
+        "  magnet: {pos_B_m: [0, 0, %s], radius_m: %s, latch_tolerance_m: %s}" % (f(BODY_HALF_HEIGHT), f(MAGNET_RADIUS), f(LATCH_TOLERANCE)),
     ]
     return "\n".join(y) + "\n"
 

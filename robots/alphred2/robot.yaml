@@ -92,4 +92,20 @@ extras:
   # Passive ball casters under the belly (D 2.1): balls on ball joints, rolling resistance
   # coefficient c_rr (MuJoCo rolling friction c_rr * radius); ring: centres' distance from z.
   casters: {count: 4, radius_m: 0.025, geom_prefix: caster, ring_radius_m: 0.12, ball_mass_kg: 0.074612825523, rolling_resistance: 0.015}
-  ir_sensors: {setback_m: 0.05}   # on each tibia, looking through the foot
+  # Manipulation end-effectors of `limbs` (D 5.1, Fig. 5.2): a servo hinge (the foot's extra degree
+  # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad
+  # (disc of pad_radius_m, pad_thickness_m) centred pad_up_m up the tibia (-x of T), its contact face
+  # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a
+  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm to hook_out_m, finger
+  # hook_finger_m up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge
+  # axis, part of links.tibia (the tibia body carries the rest). The pads face each other when
+  # both hip yaws turn the limbs towards faced_limb (D 5.3).
+  manipulation_tools: {limbs: [hind_left, front_right], pad_side: [-1, 1], faced_limb: front_left, range_rad: [-2.5, 2.5], torque_nm: 12, mass_kg: 0.06, pad_radius_m: 0.025, pad_thickness_m: 0.008, pad_up_m: 0.03, pad_face_m: 0.043, pad_range_rad: [-0.6, 0.6], hook_out_m: 0.05, hook_finger_m: 0.04, hook_radius_m: 0.006}
+  # Sharp GP2Y0A21YK on each tool (D 5.1), MJCF site <limb>_ir: its ray along the site's z, the
+  # inward y of T, starts recess_m behind the pad's face and offset_z_m along T's z (beside the
+  # pad). Datasheet: range window [min_range_m, max_range_m], one measurement every period_s.
+  ir_sensors: {limbs: [hind_left, front_right], recess_m: 0.1, offset_z_m: 0.035, min_range_m: 0.1, max_range_m: 0.8, period_s: 0.0383}
+  # Magnet latch on the back (D 6.1: magnets in the package and on the robot's top): MJCF site
+  # `magnet` at pos_B_m on the body's top face; it holds a package whose bottom lies within
+  # latch_tolerance_m of the face and whose centre lies within radius_m of the site, when commanded.
+  magnet: {pos_B_m: [0, 0, 0.06], radius_m: 0.08, latch_tolerance_m: 0.01}

@@ -12,6 +12,9 @@
     <geom contype="3" conaffinity="2" condim="3" friction="0.1 0.005 0.0001" rgba="0.25 0.3 0.35 1"/>
     <site group="3"/>
     <default class="wing"><joint damping="0.5" armature="0.005" range="0 1.5708"/></default>
+    <!-- The tool servo is the wings' (the same foot module, D 5.1); the pad turns freely but for a weak centring spring. -->
+    <default class="tool"><joint damping="0.5" armature="0.005" range="-2.5 2.5"/></default>
+    <default class="pad"><joint damping="0.005" armature="0.0001" stiffness="0.05" range="-0.6 0.6"/></default>
   </default>
   <worldbody>
     <body name="body" pos="0 0 0.4">
@@ -19,6 +22,7 @@
       <inertial pos="0 0 0" mass="9.571548697909" fullinertia="0.452743957345 0.48130351514 0.225091141948 0.008473487107 0 0"/>
       <geom name="body" type="cylinder" size="0.16 0.06" rgba="0.85 0.55 0.15 1"/>
       <site name="imu" pos="0 0 0"/>
+      <site name="magnet" pos="0 0 0.06" type="cylinder" size="0.08 0.002"/>
       <body name="caster1" pos="0.12 0 -0.07">
         <joint name="caster1_ball" type="ball" damping="0" armature="0"/>
         <inertial pos="0 0 0" mass="0.074612825523" diaginertia="0.000018653206 0.000018653206 0.000018653206"/>
@@ -53,7 +57,6 @@
             <geom name="limb1_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb1_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb1_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb1_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb1_wing_a" pos="0.3 0 0">
               <joint name="limb1_wing_a" class="wing" type="hinge" axis="0 0 1"/>
               <inertial pos="-0.08725 0 0" mass="0.025" diaginertia="0.000001 0.000010354688 0.000010354688"/>
@@ -79,11 +82,22 @@
           <geom name="limb2_femur" type="capsule" fromto="0 0 0 0.3 0 0" size="0.025"/>
           <body name="limb2_tibia" pos="0.3 0 0">
             <joint name="limb2_knee" type="hinge" axis="0 1 0" range="-2.96705972839 2.96705972839"/>
-            <inertial pos="0.19 0 0" mass="2.02" diaginertia="0.000816161616 0.013058585859 0.013058585859"/>
+            <inertial pos="0.186632653061 -0.000010204082 0" mass="1.96" fullinertia="0.000761509745 0.012272111369 0.012228709498 0.000037667347 0 0"/>
             <geom name="limb2_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb2_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb2_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb2_ir" pos="0.25 0 0" zaxis="1 0 0"/>
+            <body name="limb2_tool" pos="0.3 0 0">
+              <joint name="limb2_tool" class="tool" type="hinge" axis="0 1 0"/>
+              <inertial pos="0.015 0.02 0" mass="0.04" fullinertia="0.000005 0.000005 0.000005 0 0 0"/>
+              <geom name="limb2_hook_arm" type="capsule" fromto="0 0.026 0 0 0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <geom name="limb2_hook" type="capsule" fromto="0 0.05 0 -0.04 0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <site name="limb2_ir" pos="0 0.057 0.035" zaxis="0 -1 0"/>
+              <body name="limb2_pad" pos="-0.03 -0.035 0">
+                <joint name="limb2_pad" class="pad" type="hinge" axis="1 0 0"/>
+                <inertial pos="0 -0.004 0" mass="0.02" diaginertia="0.000003231667 0.00000625 0.000003231667"/>
+                <geom name="limb2_pad" type="cylinder" fromto="0 0 0 0 -0.008 0" size="0.025" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 1"/>
+              </body>
+            </body>
           </body>
         </body>
       </body>
@@ -101,7 +115,6 @@
             <geom name="limb3_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb3_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb3_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb3_ir" pos="0.25 0 0" zaxis="1 0 0"/>
             <body name="limb3_wing_a" pos="0.3 0 0">
               <joint name="limb3_wing_a" class="wing" type="hinge" axis="0 0 1"/>
               <inertial pos="-0.08725 0 0" mass="0.025" diaginertia="0.000001 0.000010354688 0.000010354688"/>
@@ -127,11 +140,22 @@
           <geom name="limb4_femur" type="capsule" fromto="0 0 0 0.3 0 0" size="0.025"/>
           <body name="limb4_tibia" pos="0.3 0 0">
             <joint name="limb4_knee" type="hinge" axis="0 1 0" range="-2.96705972839 2.96705972839"/>
-            <inertial pos="0.19 0 0" mass="2.02" diaginertia="0.000816161616 0.013058585859 0.013058585859"/>
+            <inertial pos="0.186632653061 0.000010204082 0" mass="1.96" fullinertia="0.000761509745 0.012272111369 0.012228709498 -0.000037667347 0 0"/>
             <geom name="limb4_tibia" type="capsule" fromto="0.03 0 0 0.28 0 0" size="0.015"/>
             <geom name="limb4_foot" type="sphere" pos="0.3 0 0" size="0.02" rgba="0.1 0.1 0.1 1"/>
             <site name="limb4_foot" pos="0.3 0 0" type="sphere" size="0.022"/>
-            <site name="limb4_ir" pos="0.25 0 0" zaxis="1 0 0"/>
+            <body name="limb4_tool" pos="0.3 0 0">
+              <joint name="limb4_tool" class="tool" type="hinge" axis="0 1 0"/>
+              <inertial pos="0.015 -0.02 0" mass="0.04" fullinertia="0.000005 0.000005 0.000005 0 0 0"/>
+              <geom name="limb4_hook_arm" type="capsule" fromto="0 -0.026 0 0 -0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <geom name="limb4_hook" type="capsule" fromto="0 -0.05 0 -0.04 -0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <site name="limb4_ir" pos="0 -0.057 0.035" zaxis="0 1 0"/>
+              <body name="limb4_pad" pos="-0.03 0.035 0">
+                <joint name="limb4_pad" class="pad" type="hinge" axis="1 0 0"/>
+                <inertial pos="0 0.004 0" mass="0.02" diaginertia="0.000003231667 0.00000625 0.000003231667"/>
+                <geom name="limb4_pad" type="cylinder" fromto="0 0 0 0 0.008 0" size="0.025" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 1"/>
+              </body>
+            </body>
           </body>
         </body>
       </body>
@@ -159,6 +183,7 @@
     <motor name="limb2_hip_yaw" joint="limb2_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb2_hip_pitch" joint="limb2_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb2_knee" tendon="limb2_knee_belt" ctrlrange="-32 32"/>
+    <position name="limb2_tool" joint="limb2_tool" kp="2000" ctrlrange="-2.5 2.5" forcerange="-12 12"/>
     <motor name="limb3_hip_yaw" joint="limb3_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb3_hip_pitch" joint="limb3_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb3_knee" tendon="limb3_knee_belt" ctrlrange="-32 32"/>
@@ -167,6 +192,7 @@
     <motor name="limb4_hip_yaw" joint="limb4_hip_yaw" ctrlrange="-32 32"/>
     <motor name="limb4_hip_pitch" joint="limb4_hip_pitch" ctrlrange="-32 32"/>
     <motor name="limb4_knee" tendon="limb4_knee_belt" ctrlrange="-32 32"/>
+    <position name="limb4_tool" joint="limb4_tool" kp="2000" ctrlrange="-2.5 2.5" forcerange="-12 12"/>
   </actuator>
   <sensor>
     <accelerometer name="imu_acc" site="imu"/>
@@ -179,9 +205,5 @@
     <touch name="limb3_wing_a_contact" site="limb3_wing_a"/>
     <touch name="limb3_wing_b_contact" site="limb3_wing_b"/>
     <touch name="limb4_contact" site="limb4_foot"/>
-    <rangefinder name="limb1_ir" site="limb1_ir"/>
-    <rangefinder name="limb2_ir" site="limb2_ir"/>
-    <rangefinder name="limb3_ir" site="limb3_ir"/>
-    <rangefinder name="limb4_ir" site="limb4_ir"/>
   </sensor>
 </mujoco>

@@ -166,6 +166,16 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     }
     j["tasks"] = list;
   }
+  if (!s.packages.empty()) {
+    // Where each package ended (DESIGN.md `packages`).
+    Json list = Json::array();
+    for (const sim::PackageState& p : sim.robot_const().PackageStates())
+      list.push_back({{"name", p.name},
+                      {"pos_m", {Sig9(p.pos_W_m.x()), Sig9(p.pos_W_m.y()), Sig9(p.pos_W_m.z())}},
+                      {"on_back", p.on_back},
+                      {"upright", p.upright}});
+    j["packages"] = list;
+  }
   j["rejected_commands"] = const_cast<Simulation&>(sim).robot().rejected_commands();
   j["mujoco_warnings"] = sim::MujocoWarningCount();
   return j.dump(2) + "\n";

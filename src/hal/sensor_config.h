@@ -33,6 +33,11 @@ struct SensorConfig {
   double contact_false_swing_fraction = 0.0;
   double contact_false_pulse_s = 0.02;
   std::array<double, 2> contact_false_pulse_start_s{0.02, 0.2};   // [earliest, latest]
+  // GP2Y0A21YK IR range sensors (sim/ir_range_sensor.h): white noise on the output voltage,
+  // std per reading (the datasheet's output ripple is of this order; 0.01 V is 1 mm at 15 cm,
+  // 2 cm at 80 cm through the curve's slope).
+  bool ir_noise = true;
+  double ir_noise_v = 0.01;
 };
 
 }  // namespace alphred::hal

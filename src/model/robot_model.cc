@@ -287,11 +287,66 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
       c->Finish();
       p.casters_ = casters;
     }
+    if (const auto t = extras->Map("manipulation_tools")) {
+      ManipulationTools tools;
+      // They are the manipulation pair's (D 5.1); the biped stance pair carries the wings.
+      const LimbPair on = ReadPair(*t, "limbs", p.roles);
+      const LimbPair& pair = p.roles.manipulation;
+      if (!((on[0] == pair[0] && on[1] == pair[1]) || (on[0] == pair[1] && on[1] == pair[0])))
+        t->Fail("limbs", "must be limb_pairs.manipulation, the limbs that carry packages");
+      const std::vector<double> side = t->DoubleList("pad_side", 2);
+      for (int k = 0; k < 2; ++k) {
+        if (side[k] != 1.0 && side[k] != -1.0) t->Fail("pad_side", "expected +1 or -1 per limb of `limbs`");
+        tools.on_limb[on[k]] = true;
+        tools.pad_side[on[k]] = side[k];
+      }
+      const std::string faced_role = t->RequiredString("faced_limb");
+      for (LimbRole r : kRoles)
+        if (faced_role == ToString(r)) tools.faced_limb = p.roles.Limb(r);
+      if (tools.faced_limb < 0)
+        t->Fail("faced_limb", "unknown role '" + faced_role + "' (front_left | front_right | hind_left | hind_right)");
+      if (tools.On(tools.faced_limb)) t->Fail("faced_limb", "must not be one of the tool limbs");
+      tools.range = ReadRange(*t, "range_rad");
+      if (!tools.range.Contains(0.0)) t->Fail("range_rad", "must contain 0 (the tool along the tibia)");
+      tools.torque_nm = Positive(*t, "torque_nm");
+      tools.mass_kg = Positive(*t, "mass_kg");
+      if (!(tools.mass_kg < p.tibia.mass_kg)) t->Fail("mass_kg", "must be below links.tibia.mass_kg (it is part of it)");
+      tools.pad_radius_m = Positive(*t, "pad_radius_m");
+      tools.pad_thickness_m = Positive(*t, "pad_thickness_m");
+      tools.pad_up_m = Positive(*t, "pad_up_m");
+      tools.pad_face_m = Positive(*t, "pad_face_m");
+      if (!(tools.pad_face_m > tools.pad_thickness_m)) t->Fail("pad_face_m", "must exceed pad_thickness_m");
+      tools.pad_range = ReadRange(*t, "pad_range_rad");
+      tools.hook_out_m = Positive(*t, "hook_out_m");
+      tools.hook_finger_m = Positive(*t, "hook_finger_m");
+      tools.hook_radius_m = Positive(*t, "hook_radius_m");
+      t->Finish();
+      p.tools_ = tools;
+    }
     if (const auto ir = extras->Map("ir_sensors")) {
       IrSensors sensors;
-      sensors.setback_m = Positive(*ir, "setback_m");
+      const LimbPair on = ReadPair(*ir, "limbs", p.roles);
+      for (int k : on) {
+        if (!p.tools_ || !p.tools_->On(k))
+          ir->Fail("limbs", "an IR sensor sits on a manipulation tool: list manipulation_tools.limbs first");
+        sensors.on_limb[k] = true;
+      }
+      sensors.recess_m = Positive(*ir, "recess_m");
+      sensors.offset_z_m = Positive(*ir, "offset_z_m");
+      sensors.min_range_m = Positive(*ir, "min_range_m");
+      sensors.max_range_m = Positive(*ir, "max_range_m");
+      if (!(sensors.min_range_m < sensors.max_range_m)) ir->Fail("max_range_m", "must exceed min_range_m");
+      sensors.period_s = Positive(*ir, "period_s");
       ir->Finish();
       p.ir_sensors_ = sensors;
+    }
+    if (const auto mg = extras->Map("magnet")) {
+      Magnet magnet;
+      magnet.pos_B_m = ReadVec3(*mg, "pos_B_m");
+      magnet.radius_m = Positive(*mg, "radius_m");
+      magnet.latch_tolerance_m = Positive(*mg, "latch_tolerance_m");
+      mg->Finish();
+      p.magnet_ = magnet;
     }
     extras->Finish();
   }

@@ -66,6 +66,8 @@ struct RobotModel {
   const Wings* wings() const { return wings_ ? &*wings_ : nullptr; }
   const Casters* casters() const { return casters_ ? &*casters_ : nullptr; }
   const IrSensors* ir_sensors() const { return ir_sensors_ ? &*ir_sensors_ : nullptr; }
+  const ManipulationTools* tools() const { return tools_ ? &*tools_ : nullptr; }
+  const Magnet* magnet() const { return magnet_ ? &*magnet_ : nullptr; }
 
   // The knee transmission of D 2 (Transmission): motor angles theta = T q, joint torques
   // tau_joint = T^T tau_motor (the belt-knee formulas below, or the identity).
@@ -81,6 +83,8 @@ struct RobotModel {
   std::optional<Wings> wings_;
   std::optional<Casters> casters_;
   std::optional<IrSensors> ir_sensors_;
+  std::optional<ManipulationTools> tools_;
+  std::optional<Magnet> magnet_;
 };
 
 // Reads robot_dir/robot.yaml strictly: a missing or unknown key, a wrong type or an

@@ -1,6 +1,6 @@
 // The parts of a robot description (robot_model.h), as plain immutable values: limbs with
 // their roles, link geometry and inertias, joint and actuator limits, mode poses, the MPC
-// tuning, and the optional extras (wings, casters, IR sensors). SI units; names carry frames
+// tuning, and the optional extras (wings, casters, manipulation tools, IR sensors, magnet). SI units; names carry frames
 // (docs/notation.md).
 #pragma once
 
@@ -154,10 +154,67 @@ struct Casters {
   double rolling_resistance = 0.0;    // c_rr, dimensionless
 };
 
-// One IR range sensor on each tibia (MJCF rangefinder `<limb>_ir`), `setback_m` above the
-// foot centre, looking along the tibia through the foot.
+// The manipulation end-effectors (D 5.1, Fig. 5.2) on the feet of LimbRoles::manipulation:
+// the foot's extra actuated degree of freedom, a servo hinge at the foot centre about the
+// tibia's y axis (the hip-pitch axis: it sets a clamped box's pitch), carrying the tool frame
+// T (the tibia's axes at angle 0, origin at the foot centre). On it a circular pad on a passive
+// hinge about T's x (perpendicular to the servo's axis, so the pad lies flush on a box face the
+// leg meets at a hip-yaw angle alpha, D (5.1)), a smooth hook opposite, and the IR sensor
+// (IrSensors). The pad sits on side pad_side (+1: +y of T) of its limb, the side that faces the
+// pair's other limb when both hip yaws turn the limbs towards faced_limb (D 5.3). The tool's and
+// pad's mass is part of `RobotModel::tibia` (D's "foot included" 0.495 kg) with their joint CoM
+// on the servo's axis: the limb's mass properties are the tibia link's at tool angle 0, and
+// its CoM does not move with the tool angle. MJCF: bodies `<limb>_tool` and `<limb>_pad`,
+// joints and actuator of those names, geoms `<limb>_pad`, `<limb>_hook_arm`, `<limb>_hook`.
+struct ManipulationTools {
+  std::array<bool, kNumLimbs> on_limb{};
+  std::array<double, kNumLimbs> pad_side{};   // +1 or -1 on a tool limb, 0 elsewhere
+  int faced_limb = -1;                        // the limb that faces the box
+  JointRange range;                           // servo angle, rad; 0: T along the tibia's axes
+  double torque_nm = 0.0;                     // the servo's force limit
+  double mass_kg = 0.0;                       // tool and pad together
+  double pad_radius_m = 0.0;
+  double pad_thickness_m = 0.0;
+  double pad_up_m = 0.0;                      // pad centre up the tibia from the foot centre (-x of T)
+  double pad_face_m = 0.0;                    // foot centre to the pad's contact face, along pad_side y
+  JointRange pad_range;                       // passive pad yaw about T's x, rad
+  double hook_out_m = 0.0;                    // the hook's arm reaches this far along -pad_side y
+  double hook_finger_m = 0.0;                 // its finger this far up the tibia (-x of T)
+  double hook_radius_m = 0.0;
+
+  bool On(int limb) const { return on_limb[limb]; }
+  // Centre of the pad's contact face in T, metres (pad at rest, passive angle 0).
+  Vec3 PadFaceCentreT(int limb) const { return Vec3(-pad_up_m, pad_side[limb] * pad_face_m, 0.0); }
+};
+
+// The Sharp GP2Y0A21YK infrared range sensor on each manipulation end-effector (D 5.1),
+// MJCF site `<limb>_ir` on the tool body: its ray runs along the site's z, T's pad_side y
+// (the pad's outward normal), from recess_m behind the pad's face and offset_z_m along T's z so
+// it passes beside the pad, the foot and the tibia. The datasheet's range window and its
+// measurement period (38.3 ms, ~26 Hz); the sensor model is src/sim/ir_range_sensor.h.
 struct IrSensors {
-  double setback_m = 0.0;
+  std::array<bool, kNumLimbs> on_limb{};
+  double recess_m = 0.0;       // ray origin behind the pad's face, along the ray
+  double offset_z_m = 0.0;     // ray origin along T's z
+  double min_range_m = 0.0;    // 0.10 m
+  double max_range_m = 0.0;    // 0.80 m
+  double period_s = 0.0;       // one new reading per period, held in between
+
+  bool On(int limb) const { return on_limb[limb]; }
+  // Ray origin in T of a limb with pad side `pad_side`, metres; the ray points along pad_side y.
+  Vec3 OriginT(double pad_side, double pad_face_m) const {
+    return Vec3(0.0, -pad_side * (recess_m - pad_face_m), offset_z_m);
+  }
+};
+
+// The magnet latch on the back (D 6.1: magnets in the package and on the robot's top), MJCF
+// site `magnet` on the body's top face: a package whose bottom lies within latch_tolerance_m of
+// the face and whose centre lies within radius_m of the site (horizontally, in B) is held when
+// the command asks (hal::JointCommand::magnet_on); released when it stops asking.
+struct Magnet {
+  Vec3 pos_B_m = Vec3::Zero();
+  double radius_m = 0.0;
+  double latch_tolerance_m = 0.0;
 };
 
 }  // namespace alphred

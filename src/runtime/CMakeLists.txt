@@ -1,4 +1,4 @@
-alphred_module(runtime SOURCES scenario_loader.cc scenario_names.cc log_buffer.cc log_writer.cc simulation.cc
+alphred_module(runtime SOURCES scenario_loader.cc scenario_names.cc scenario_packages.cc log_buffer.cc log_writer.cc simulation.cc
                stack.cc lockstep_driver.cc planning_loop.cc plan_record_io.cc process_mpc.cc safety_layer.cc
                DEPS alphred::record alphred::behavior alphred::control alphred::estimate alphred::eval alphred::sim alphred::model
                     alphred::plan alphred::perception alphred::ipc)

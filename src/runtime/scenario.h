@@ -13,6 +13,7 @@
 #include "hal/sensor_config.h"
 #include "mpc/mpc_config.h"
 #include "sim/disturbance.h"
+#include "sim/package.h"
 #include "sim/terrain.h"
 
 namespace alphred {
@@ -144,6 +145,7 @@ struct Scenario {
   std::vector<Command> commands;       // sorted by t_s, first at t = 0
   std::vector<sim::Disturbance> disturbances;
   std::vector<ScenarioTask> tasks;     // in file order, non-decreasing t_s
+  std::vector<sim::PackageConfig> packages;   // `packages:` (runtime/scenario_packages.h)
   double estimator_rate_hz = 400.0;    // D 2.3
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log

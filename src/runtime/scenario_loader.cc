@@ -19,6 +19,7 @@
 #include "core/config_error.h"
 #include "core/yaml_reader.h"
 #include "runtime/scenario.h"
+#include "runtime/scenario_packages.h"
 
 namespace alphred {
 namespace {
@@ -355,6 +356,9 @@ hal::SensorConfig ReadSensors(const YamlMap& m) {
   if (!(lo >= 0.0 && hi >= lo && hi <= 10.0))
     m.Fail("contact_false_pulse_start_s",
            "expected [lo, hi] seconds with 0 <= lo <= hi <= 10, got [" + Num(lo) + ", " + Num(hi) + "]");
+  // IR range sensors (manipulation, docs/manipulation.md): voltage noise up to 0.5 V.
+  c.ir_noise = m.Bool("ir_noise", c.ir_noise);
+  c.ir_noise_v = NonNegative(m, "ir_noise_v", c.ir_noise_v, 0.5);
   m.Finish();
   return c;
 }
@@ -711,6 +715,7 @@ Scenario LoadScenario(const std::string& path) {
     for (const YamlMap& item : items) s.disturbances.push_back(ReadDisturbance(item));
   }
 
+  s.packages = ReadPackages(top, kTickS);   // packages: (scenario_packages.h)
   s.tasks = ReadTasks(top);
 
   s.estimator_rate_hz = PositiveAtMost(top, "estimator_rate_hz", s.estimator_rate_hz, kMaxLoopRateHz);

@@ -23,6 +23,7 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   c.seed = s.seed;
   c.start_mode = ModePoseName(s.mode);
   c.start_lying = s.start == StartPose::kLying;
+  c.packages = s.packages;
   return c;
 }
 

@@ -94,8 +94,10 @@ std::vector<TerrainBox> ExpandTerrain(const std::vector<TerrainItem>& items) {
   return boxes;
 }
 
+std::string LatchName(const std::string& package_name) { return "latch_" + package_name; }
+
 std::string ArenaXml(const std::string& robot_file_name, const std::vector<TerrainBox>& boxes,
-                     const GroundConfig& ground) {
+                     const GroundConfig& ground, const std::vector<PackageConfig>& packages) {
   std::ostringstream x;
   x.precision(17);
   // Terrain geoms: contype 0 / conaffinity 1 so they touch the robot but not each other;
@@ -122,18 +124,28 @@ std::string ArenaXml(const std::string& robot_file_name, const std::vector<Terra
       << b.half_size_m[2] << "\" euler=\"0 " << b.pitch_rad << " 0\" contype=\"0\" conaffinity=\"1\""
       << " priority=\"1\"" << solref.str() << " friction=\"" << ground.friction << " 0.005 0.0001\" rgba=\".55 .5 .45 1\"/>\n";
   }
-  x << "  </worldbody>\n</mujoco>\n";
+  for (const PackageConfig& p : packages)
+    x << PackageXml(p, ground.contact_time_constant_s, ground.contact_damping_ratio);
+  x << "  </worldbody>\n";
+  if (!packages.empty()) {
+    x << "  <equality>\n";
+    for (const PackageConfig& p : packages)
+      x << "    <weld name=\"" << LatchName(p.name) << "\" body1=\"body\" body2=\"" << PackageBodyName(p.name)
+        << "\" active=\"false\"/>\n";
+    x << "  </equality>\n";
+  }
+  x << "</mujoco>\n";
   return x.str();
 }
 
 mjModel* LoadArena(const std::string& mjcf_path, const std::vector<TerrainItem>& terrain,
-                   const GroundConfig& ground) {
+                   const GroundConfig& ground, const std::vector<PackageConfig>& packages) {
   InstallMujocoHandlers();
   const std::string robot_name = "robot.xml";
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   AddToVfs(vfs.get(), robot_name, ReadFile(mjcf_path));
-  AddToVfs(vfs.get(), "arena.xml", ArenaXml(robot_name, ExpandTerrain(terrain), ground));
+  AddToVfs(vfs.get(), "arena.xml", ArenaXml(robot_name, ExpandTerrain(terrain), ground, packages));
   char error[1000] = "";
   mjModel* m = mj_loadXML("arena.xml", vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());

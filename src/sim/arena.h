@@ -8,6 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "sim/package.h"
 #include "sim/terrain.h"
 
 namespace alphred::sim {
@@ -22,9 +23,12 @@ struct TerrainBox {
 // Expands the scenario's terrain items into boxes (deterministic for a given item seed).
 std::vector<TerrainBox> ExpandTerrain(const std::vector<TerrainItem>& items);
 
-// Arena MJCF text that includes `robot_file_name` (a file in the same VFS).
+// Arena MJCF text that includes `robot_file_name` (a file in the same VFS). Packages
+// (sim/package.h) are free bodies, each with an inactive weld `LatchName(name)` from the
+// robot's `body` to it: the magnet latch (MujocoRobot switches eq_active).
 std::string ArenaXml(const std::string& robot_file_name, const std::vector<TerrainBox>& boxes,
-                     const GroundConfig& ground);
+                     const GroundConfig& ground, const std::vector<PackageConfig>& packages = {});
+std::string LatchName(const std::string& package_name);
 
 // Owns an mjModel; frees it on destruction.
 struct ModelDeleter {
@@ -37,6 +41,6 @@ struct DataDeleter {
 // Loads robot MJCF `mjcf_path` inside an arena. Throws std::runtime_error with MuJoCo's
 // message if the model does not compile.
 mjModel* LoadArena(const std::string& mjcf_path, const std::vector<TerrainItem>& terrain,
-                   const GroundConfig& ground);
+                   const GroundConfig& ground, const std::vector<PackageConfig>& packages = {});
 
 }  // namespace alphred::sim

@@ -26,7 +26,8 @@ bool AllFinite(const hal::JointCommand& c) {
   bool ok = c.tau_ff_nm.allFinite() && c.q_des_rad.allFinite() && c.qd_des_radps.allFinite() &&
             c.kp_nm_per_rad.allFinite() && c.kd_nms_per_rad.allFinite();
   for (double w : c.wing_des_rad) ok = ok && std::isfinite(w);
-  return ok;
+  for (double a : c.tool_des_rad) ok = ok && std::isfinite(a);
+  return ok && c.motor_torque_limit_nm.allFinite();
 }
 
 }  // namespace
@@ -35,7 +36,7 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
     : params_(params),
       sensor_config_(config.sensors),
       disturbances_(config.disturbances),
-      m_(LoadArena(params.mjcf_path, config.terrain, config.ground)),
+      m_(LoadArena(params.mjcf_path, config.terrain, config.ground, config.packages)),
       d_(mj_makeData(m_.get())),
       rng_(config.seed) {
   const mjModel* m = m_.get();
@@ -64,7 +65,25 @@ MujocoRobot::MujocoRobot(const RobotModel& params, const SimConfig& config)
     foot_site_[i] = IdOrThrow(m, mjOBJ_SITE, limb + "_foot");
     foot_geom_[i] = IdOrThrow(m, mjOBJ_GEOM, limb + "_foot");
     touch_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_contact")];
-    if (params.ir_sensors() != nullptr) range_adr_[i] = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, limb + "_ir")];
+    if (const ManipulationTools* tools = params.tools(); tools != nullptr && tools->On(i)) {
+      tool_actuator_[i] = IdOrThrow(m, mjOBJ_ACTUATOR, limb + "_tool");
+      tool_qpos_adr_[i] = m->jnt_qposadr[IdOrThrow(m, mjOBJ_JOINT, limb + "_tool")];
+    }
+    if (const IrSensors* ir = params.ir_sensors(); ir != nullptr && ir->On(i)) {
+      const int site = IdOrThrow(m, mjOBJ_SITE, limb + "_ir");
+      // Its own noise stream per sensor: the other sensors' readings stay as they were.
+      const double noise_v = config.sensors.ir_noise ? config.sensors.ir_noise_v : 0.0;
+      ir_[i].emplace(*ir, site, m->site_bodyid[site], noise_v, 0xC2B2AE3D27D4EB4FULL ^ (config.seed * 4 + i));
+    }
+  }
+  if (params.magnet() != nullptr) magnet_site_ = IdOrThrow(m, mjOBJ_SITE, "magnet");
+  body_geom_ = IdOrThrow(m, mjOBJ_GEOM, "body");
+  packages_ = config.packages;
+  for (const PackageConfig& pkg : packages_) {
+    const int b = IdOrThrow(m, mjOBJ_BODY, PackageBodyName(pkg.name));
+    package_body_.push_back(b);
+    package_qpos_adr_.push_back(m->jnt_qposadr[m->body_jntadr[b]]);
+    package_latch_eq_.push_back(IdOrThrow(m, mjOBJ_EQUALITY, LatchName(pkg.name)));
   }
   accel_adr_ = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, "imu_acc")];
   gyro_adr_ = m->sensor_adr[IdOrThrow(m, mjOBJ_SENSOR, "imu_gyro")];
@@ -237,7 +256,10 @@ void MujocoRobot::Write(const hal::JointCommand& command) {
     return;
   }
   ++rejected_;
+  // A bad command must not drop the package the magnet holds.
+  const bool magnet_on = command_.magnet_on;
   command_ = hal::JointCommand{};
+  command_.magnet_on = magnet_on;
   command_.mode = hal::CommandMode::kPositionPd;
   command_.kd_nms_per_rad.setConstant(kRejectDampingNms);
 }
@@ -262,7 +284,9 @@ void MujocoRobot::ComputeActuation() {
                command_.kd_nms_per_rad.segment<3>(3 * i).cwiseProduct(theta_dot_des - theta_dot);
     }
     for (int j = 0; j < kJointsPerLimb; ++j) {
-      const double limit = ActuatorTorqueLimit(params_.actuator, theta_dot[j], tau_m[j]);
+      // The module's torque-speed limit, and under it the command's max-torque setting.
+      const double setting = std::max(command_.motor_torque_limit_nm[3 * i + j], 0.0);
+      const double limit = std::min(ActuatorTorqueLimit(params_.actuator, theta_dot[j], tau_m[j]), setting);
       tau_m[j] = std::clamp(tau_m[j], -limit, limit);
       d->ctrl[actuator_id_[3 * i + j]] = tau_m[j];
     }
@@ -273,6 +297,7 @@ void MujocoRobot::ComputeActuation() {
     if (const Wings* wings = params_.wings(); wings != nullptr && wings->On(i)) {
       for (int w = 0; w < 2; ++w) d->ctrl[wing_actuator_[i][w]] = wings->range.Clamp(command_.wing_des_rad[i]);
     }
+    if (tool_actuator_[i] >= 0) d->ctrl[tool_actuator_[i]] = params_.tools()->range.Clamp(command_.tool_des_rad[i]);
   }
 }
 
@@ -310,6 +335,7 @@ void MujocoRobot::Step() {
   }
   ++tick_;
   CheckPhysics();
+  UpdateMagnet();
   if (!failure_ && !(d_->time > t_before)) failure_ = "simulated time went backwards (MuJoCo reset its state)";
   ReadSensors();
   ReadGroundTruth();
@@ -371,10 +397,89 @@ void MujocoRobot::ReadSensors() {
   // Foot switches with activation force and delay; IR ranges.
   for (int i = 0; i < kNumLimbs; ++i) {
     sensors_.contact[i] = switches_[i].Step(FootTouchN(i) > c.contact_threshold_n);
-    // Without the extra on the model its reading stays at the HAL's "not fitted" value.
-    sensors_.ir_range_m[i] = params_.ir_sensors() != nullptr ? d->sensordata[range_adr_[i]] : -1.0;
+    // Without the extra on the limb its reading stays at the HAL's "not fitted" value.
+    sensors_.ir_range_m[i] = ir_[i] ? ir_[i]->Update(m_.get(), d, d->time) : -1.0;
+    sensors_.tool_rad[i] = tool_qpos_adr_[i] >= 0 ? d->qpos[tool_qpos_adr_[i]] : 0.0;
     sensors_.wing_rad[i] = wing_qpos_adr_[i][0] >= 0 ? d->qpos[wing_qpos_adr_[i][0]] : 0.0;
   }
+  sensors_.magnet_latched = latched_ >= 0;
+}
+
+bool MujocoRobot::RestsOnBack(int k) const {
+  const mjData* d = d_.get();
+  const Magnet& magnet = *params_.magnet();
+  const mjtNum* b = d->qpos + m_->jnt_qposadr[m_->body_jntadr[body_id_]];
+  const mjtNum* p = d->qpos + package_qpos_adr_[k];
+  const Quat q_WB(b[3], b[4], b[5], b[6]), q_WP(p[3], p[4], p[5], p[6]);
+  const Mat3 R_WB = q_WB.normalized().toRotationMatrix();
+  const Mat3 R_BP = R_WB.transpose() * q_WP.normalized().toRotationMatrix();
+  // Upright on the back: the package's z within kUprightTiltRad of the body's.
+  if (R_BP(2, 2) < std::cos(kUprightTiltRad)) return false;
+  const Vec3 r_B = R_WB.transpose() * (Vec3(p[0], p[1], p[2]) - Vec3(b[0], b[1], b[2])) - magnet.pos_B_m;
+  const double bottom_m = r_B.z() - packages_[k].size_m[2] / 2;
+  return std::abs(bottom_m) <= magnet.latch_tolerance_m && std::hypot(r_B.x(), r_B.y()) <= magnet.radius_m;
+}
+
+void MujocoRobot::UpdateMagnet() {
+  if (magnet_site_ < 0 || packages_.empty()) return;
+  mjModel* m = m_.get();
+  const mjData* d = d_.get();
+  if (!command_.magnet_on) {
+    if (latched_ >= 0) m->eq_active[package_latch_eq_[latched_]] = 0;
+    latched_ = -1;
+    return;
+  }
+  if (latched_ >= 0) return;
+  for (int k = 0; k < static_cast<int>(packages_.size()); ++k) {
+    if (!RestsOnBack(k)) continue;
+    // Weld it flush on the magnet's face where it lies, turned only about the body's z (the
+    // magnet pulls a package resting within the tolerance down onto the face). eq_data: anchor
+    // 3, relpose (body2 in body1) position 3 and quaternion 4, torquescale.
+    const mjtNum* b = d->qpos + m->jnt_qposadr[m->body_jntadr[body_id_]];
+    const mjtNum* p = d->qpos + package_qpos_adr_[k];
+    const Mat3 R_WB = Quat(b[3], b[4], b[5], b[6]).normalized().toRotationMatrix();
+    const Mat3 R_BP = R_WB.transpose() * Quat(p[3], p[4], p[5], p[6]).normalized().toRotationMatrix();
+    const Vec3 r_B = R_WB.transpose() * (Vec3(p[0], p[1], p[2]) - Vec3(b[0], b[1], b[2]));
+    const double yaw = std::atan2(R_BP(1, 0), R_BP(0, 0));
+    mjtNum* data = m->eq_data + mjNEQDATA * package_latch_eq_[k];
+    data[0] = data[1] = data[2] = 0.0;
+    data[3] = r_B.x();
+    data[4] = r_B.y();
+    data[5] = params_.magnet()->pos_B_m.z() + packages_[k].size_m[2] / 2;
+    data[6] = std::cos(yaw / 2);
+    data[7] = data[8] = 0.0;
+    data[9] = std::sin(yaw / 2);
+    m->eq_active[package_latch_eq_[k]] = 1;
+    latched_ = k;
+    return;
+  }
+}
+
+std::vector<PackageState> MujocoRobot::PackageStates() const {
+  std::vector<PackageState> out;
+  const mjData* d = d_.get();
+  for (int k = 0; k < static_cast<int>(packages_.size()); ++k) {
+    const mjtNum* p = d->qpos + package_qpos_adr_[k];
+    PackageState st;
+    st.name = packages_[k].name;
+    st.pos_W_m = Vec3(p[0], p[1], p[2]);
+    st.q_WP = Quat(p[3], p[4], p[5], p[6]).normalized();
+    st.upright = st.q_WP.toRotationMatrix()(2, 2) >= std::cos(kUprightTiltRad);
+    st.on_back = latched_ == k || (magnet_site_ >= 0 && RestsOnBack(k));
+    if (!st.on_back) {
+      // Or lying on the body's top without the magnet: a contact with the body geom from above.
+      for (int c = 0; c < d->ncon; ++c) {
+        const mjContact& con = d->contact[c];
+        const int other = con.geom1 == body_geom_ ? con.geom2 : (con.geom2 == body_geom_ ? con.geom1 : -1);
+        if (other < 0) continue;
+        int b = m_->geom_bodyid[other];
+        while (b != 0 && b != package_body_[k]) b = m_->body_parentid[b];
+        if (b == package_body_[k] && st.pos_W_m.z() > truth_.p_WB_m.z()) st.on_back = true;
+      }
+    }
+    out.push_back(st);
+  }
+  return out;
 }
 
 double MujocoRobot::FootTouchN(int limb) const {

@@ -5,15 +5,20 @@
 // torque-speed line of each module, integrates physics, and produces sensor readings as the
 // robot's sensors would: IMU white noise and bias random walk, quantized encoders, foot
 // switches that close above the activation force and report after a delay (D 4.3.5), with
-// the faults of sim/contact_switch.h when the scenario asks for them, and IR
-// ranges along each tibia. Randomness comes from the scenario seed only: runs are
-// reproducible bit for bit.
+// the faults of sim/contact_switch.h when the scenario asks for them, and the GP2Y0A21YK IR
+// ranges of the manipulation end-effectors (sim/ir_range_sensor.h). Each module's torque is
+// also clamped to the command's max-torque setting (JointCommand::motor_torque_limit_nm).
+// Packages (sim/package.h) are free bodies in the arena; the back magnet latches one that
+// rests on the back when commanded (a MuJoCo weld switched through mjModel::eq_active).
+// Randomness comes from the scenario seed only: runs are reproducible bit for bit.
 #pragma once
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <mujoco/mujoco.h>
@@ -27,6 +32,8 @@
 #include "sim/contact_switch.h"
 #include "sim/depth_camera.h"
 #include "sim/disturbance.h"
+#include "sim/ir_range_sensor.h"
+#include "sim/package.h"
 #include "sim/terrain.h"
 
 namespace alphred::sim {
@@ -45,7 +52,18 @@ struct SimConfig {
   bool start_lying = false;
   bool settle = true;                      // standing starts: settle on the feet first
   Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height
+  std::vector<PackageConfig> packages;     // scenario `packages:`
 };
+
+// A package's state in the world (simulation only: scoring and summary.json `packages`).
+struct PackageState {
+  std::string name;
+  Vec3 pos_W_m = Vec3::Zero();
+  Quat q_WP = Quat::Identity();
+  bool on_back = false;    // latched by the magnet, or touching the body's top from above
+  bool upright = false;    // its z axis within kUprightTiltRad of the world's
+};
+inline constexpr double kUprightTiltRad = 0.1745329251994330;   // 10 degrees
 
 // The start pose cannot stand where the scenario puts it (feet over a terrain edge, terrain
 // through the body): a property of the scenario, reported as such.
@@ -80,6 +98,13 @@ class MujocoRobot final : public hal::RobotInterface {
   // Height of the surface the robot was set down on (PlaceOnTerrain), m: 0 on the plane.
   double start_ground_height_m() const { return start_ground_height_m_; }
 
+  // The packages now, in scenario order (allocates: for the end of a run, not the loop).
+  std::vector<PackageState> PackageStates() const;
+  // Index of the package the magnet holds, or -1.
+  int latched_package() const { return latched_; }
+  // The IR sensor of `limb`, or nullptr where it has none (for tests).
+  const IrRangeSensor* ir_sensor(int limb) const { return ir_[limb] ? &*ir_[limb] : nullptr; }
+
   // The foot switch of `limb` (its fault counters), for tests and reports.
   const ContactSwitch& contact_switch(int limb) const { return switches_[limb]; }
 
@@ -106,6 +131,10 @@ class MujocoRobot final : public hal::RobotInterface {
   void ReadSensors();
   void ReadGroundTruth();
   void CheckPhysics();
+  void UpdateMagnet();
+  // Where package k would sit on the magnet: true when it rests there (within the model's
+  // tolerance), upright on the back.
+  bool RestsOnBack(int k) const;
 
   const RobotModel& params_;   // shared, immutable; outlives this
   hal::SensorConfig sensor_config_;
@@ -126,8 +155,16 @@ class MujocoRobot final : public hal::RobotInterface {
                                              wing_touch_adr_ = wing_qpos_adr_;
   // The foot switch's force: the foot sphere's touch sensor, plus its wings' where it has them.
   double FootTouchN(int limb) const;
-  std::array<int, kNumLimbs> foot_site_{}, foot_geom_{}, touch_adr_{}, range_adr_{};
+  std::array<int, kNumLimbs> foot_site_{}, foot_geom_{}, touch_adr_{};
   int accel_adr_ = -1, gyro_adr_ = -1;
+  // Manipulation tools' servo (-1 on a limb without one) and IR sensors.
+  std::array<int, kNumLimbs> tool_actuator_{-1, -1, -1, -1}, tool_qpos_adr_{-1, -1, -1, -1};
+  std::array<std::optional<IrRangeSensor>, kNumLimbs> ir_;
+  // Packages: config, body, free-joint qpos address, latch weld; the latched one or -1.
+  std::vector<PackageConfig> packages_;
+  std::vector<int> package_body_, package_qpos_adr_, package_latch_eq_;
+  int magnet_site_ = -1, body_geom_ = -1;
+  int latched_ = -1;
   std::vector<char> geom_is_body_, geom_is_caster_, geom_is_terrain_;
 
   hal::JointCommand command_;

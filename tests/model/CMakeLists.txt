@@ -1,5 +1,5 @@
 alphred_test(model_test
-  SOURCES robot_model_test.cc leg_kinematics_test.cc leg_dynamics_test.cc no_alloc_test.cc mujoco_fixture.cc
+  SOURCES robot_model_test.cc manip_tools_test.cc leg_kinematics_test.cc leg_dynamics_test.cc no_alloc_test.cc mujoco_fixture.cc
   DEPS alphred::model mujoco::mujoco)
 
 # The committed MJCF and robot.yaml must be what robots/generate.py writes.

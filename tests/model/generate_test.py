@@ -68,7 +68,11 @@ class Written(unittest.TestCase):
         self.assertEqual({float(c) for c in casters}, {float(m.group(2))})
         self.assertEqual(m.group(3), generate.CASTER_PREFIX)
         self.assertEqual(len(re.findall(r'<joint name="limb\d_wing_[ab]"', xml)), 4)
-        self.assertEqual(len(re.findall(r'<rangefinder name="limb\d_ir"', xml)), 4)
+        # The IR sensors and the tools are on the manipulation pair only (D 5.1).
+        tool_limbs = sorted(int(n) for n in re.findall(r'<body name="limb(\d)_tool"', xml))
+        self.assertEqual(tool_limbs, sorted(generate.LIMB_ROLES.index(r) + 1 for r in generate.MANIPULATION_PAIR))
+        self.assertEqual(sorted(int(n) for n in re.findall(r'<site name="limb(\d)_ir"', xml)), tool_limbs)
+        self.assertIn("manipulation_tools: {limbs: [hind_left, front_right], pad_side: [-1, 1],", y)
         self.assertIn("wings: {limbs: [front_left, hind_right], mass_kg: 0.025,", y)
 
 
@@ -128,6 +132,44 @@ class Casters(unittest.TestCase):
             self.assertAlmostEqual(float(mass), float(m.group(5)), places=9)
             for i in inertia.split():
                 self.assertAlmostEqual(float(i), 0.4 * float(mass) * radius ** 2, places=12)
+
+    def test_pads_face_each_other_when_the_pair_turns_to_the_faced_limb(self):
+        # Independent of inward_sign's formula: turn each limb's x to the faced limb's angle
+        # and see which side of its pitch axis points at the other limb's hip.
+        a_f = math.radians(generate.LIMB_ANGLES_DEG[generate.LIMB_ROLES.index(generate.FACED_LIMB)])
+        i, k = (generate.LIMB_ROLES.index(r) for r in generate.MANIPULATION_PAIR)
+        for me, other in ((i, k), (k, i)):
+            y_W = (math.cos(a_f + math.pi / 2), math.sin(a_f + math.pi / 2))
+            hip, _ = generate.limb_frame(me)
+            hip_o, _ = generate.limb_frame(other)
+            towards = (hip_o[0] - hip[0]) * y_W[0] + (hip_o[1] - hip[1]) * y_W[1]
+            self.assertEqual(generate.inward_sign(me), 1.0 if towards > 0 else -1.0)
+
+    def test_tool_mass_is_part_of_the_tibia_and_balanced_on_its_hinge(self):
+        for i in range(4):
+            if not generate.has_tools(i):
+                continue
+            m, com, _ = generate.tool_composite(i)
+            self.assertAlmostEqual(com[0], 0.0, delta=1e-15)
+            self.assertAlmostEqual(com[2], 0.0, delta=1e-15)
+            mr, _, _ = generate.tibia_remainder(i, generate.TIBIA_MASS)
+            self.assertAlmostEqual(mr + m, generate.TIBIA_MASS, delta=1e-15)
+
+    def test_pad_and_hook_stay_above_the_sole_standing(self):
+        # With a vertical tibia (T's x down), the pad's lowest rim point and the hook's arm.
+        self.assertGreater(generate.PAD_UP - generate.PAD_RADIUS, -generate.FOOT_RADIUS + 0.02)
+        self.assertGreater(-generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.01)
+
+    def test_ir_ray_misses_the_tool_foot_and_tibia(self):
+        # The ray runs along y at x = 0, z = IR_OFFSET_Z of T: clear of the foot sphere and the
+        # tibia capsule (both on T's x axis), of the pad disc (centre at x = -PAD_UP, z = 0) at
+        # any passive yaw, and of the hook (on T's x-y plane).
+        z = generate.IR_OFFSET_Z
+        self.assertGreater(z, generate.FOOT_RADIUS)
+        self.assertGreater(z, 0.015)   # the tibia capsule's radius
+        self.assertGreater(math.hypot(generate.PAD_UP, z), generate.PAD_RADIUS + generate.PAD_THICKNESS)
+        self.assertGreater(z, generate.HOOK_RADIUS)
+        self.assertGreaterEqual(generate.IR_RECESS - generate.pad_face_T(0), generate.HOOK_OUT)
 
     def test_total_mass_is_d_table_4_1(self):
         masses = [float(v) for v in re.findall(r'<inertial [^>]*mass="([^"]+)"', self.xml)]
@@ -233,7 +275,7 @@ class Wings(unittest.TestCase):
                     z = target[2] + mat_vec(r_tib, mat_vec(rot, pt))[2] - rad
                     self.assertAlmostEqual(z, -height, delta=1e-4)
 
-    def test_stowed_wings_stay_above_the_sole_and_clear_of_the_ir_ray(self):
+    def test_stowed_wings_stay_above_the_sole(self):
         for role in generate.BIPED_STANCE_PAIR:
             i = self.by_role[role]
             for mode in ("omni", "dynamic", "biped"):
@@ -241,9 +283,44 @@ class Wings(unittest.TestCase):
                 for wing in ("a", "b"):
                     pa, pb, r = self.segment_world(i, wing, 0.0, mode)
                     self.assertGreater(min(pa[2], pb[2]) - r, sole + 0.005, (role, mode))
-            a, b, r = self.capsule(i, "a")
-            # Along the tibia from the IR site (IR_SETBACK above the foot centre) down: no wing.
-            self.assertGreater(-max(a[0], b[0]) - r, generate.IR_SETBACK)
+
+    def test_pads_face_each_other_when_the_pair_turns_to_the_faced_limb(self):
+        # Independent of inward_sign's formula: turn each limb's x to the faced limb's angle
+        # and see which side of its pitch axis points at the other limb's hip.
+        a_f = math.radians(generate.LIMB_ANGLES_DEG[generate.LIMB_ROLES.index(generate.FACED_LIMB)])
+        i, k = (generate.LIMB_ROLES.index(r) for r in generate.MANIPULATION_PAIR)
+        for me, other in ((i, k), (k, i)):
+            y_W = (math.cos(a_f + math.pi / 2), math.sin(a_f + math.pi / 2))
+            hip, _ = generate.limb_frame(me)
+            hip_o, _ = generate.limb_frame(other)
+            towards = (hip_o[0] - hip[0]) * y_W[0] + (hip_o[1] - hip[1]) * y_W[1]
+            self.assertEqual(generate.inward_sign(me), 1.0 if towards > 0 else -1.0)
+
+    def test_tool_mass_is_part_of_the_tibia_and_balanced_on_its_hinge(self):
+        for i in range(4):
+            if not generate.has_tools(i):
+                continue
+            m, com, _ = generate.tool_composite(i)
+            self.assertAlmostEqual(com[0], 0.0, delta=1e-15)
+            self.assertAlmostEqual(com[2], 0.0, delta=1e-15)
+            mr, _, _ = generate.tibia_remainder(i, generate.TIBIA_MASS)
+            self.assertAlmostEqual(mr + m, generate.TIBIA_MASS, delta=1e-15)
+
+    def test_pad_and_hook_stay_above_the_sole_standing(self):
+        # With a vertical tibia (T's x down), the pad's lowest rim point and the hook's arm.
+        self.assertGreater(generate.PAD_UP - generate.PAD_RADIUS, -generate.FOOT_RADIUS + 0.02)
+        self.assertGreater(-generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.01)
+
+    def test_ir_ray_misses_the_tool_foot_and_tibia(self):
+        # The ray runs along y at x = 0, z = IR_OFFSET_Z of T: clear of the foot sphere and the
+        # tibia capsule (both on T's x axis), of the pad disc (centre at x = -PAD_UP, z = 0) at
+        # any passive yaw, and of the hook (on T's x-y plane).
+        z = generate.IR_OFFSET_Z
+        self.assertGreater(z, generate.FOOT_RADIUS)
+        self.assertGreater(z, 0.015)   # the tibia capsule's radius
+        self.assertGreater(math.hypot(generate.PAD_UP, z), generate.PAD_RADIUS + generate.PAD_THICKNESS)
+        self.assertGreater(z, generate.HOOK_RADIUS)
+        self.assertGreaterEqual(generate.IR_RECESS - generate.pad_face_T(0), generate.HOOK_OUT)
 
     def test_total_mass_is_d_table_4_1(self):
         y = generate.outputs()[os.path.join(generate.HERE, "alphred2", "robot.yaml")]

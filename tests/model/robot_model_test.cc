@@ -37,8 +37,14 @@ TEST_F(RobotModelTest, HeavyFeetVariantHasHeavyTibiae) {
   const RobotModel p = LoadRobotModel(test::RobotDir("alphred2_heavy_feet"));
   Load(p.mjcf_path);
   EXPECT_NEAR(p.tibia.mass_kg, 2.02, test::kMassTolKg);   // D 4.3.6.3
-  for (int i = 0; i < kNumLimbs; ++i)
-    EXPECT_NEAR(model_->body_mass[BodyId(p.limbs[i].name + "_tibia")], 2.02, test::kMassTolKg);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    // On a tool limb the 2.02 kg hold the tibia body and its tools (manip_tools_test.cc).
+    const std::string n = p.limbs[i].name;
+    const bool tools = p.tools() != nullptr && p.tools()->On(i);
+    const double m = model_->body_mass[BodyId(n + "_tibia")] +
+                     (tools ? model_->body_mass[BodyId(n + "_tool")] + model_->body_mass[BodyId(n + "_pad")] : 0.0);
+    EXPECT_NEAR(m, 2.02, test::kMassTolKg) << n;
+  }
   EXPECT_NEAR(mj_getTotalmass(model_.get()), p.total_mass_kg, test::kMassTolKg);
 }
 
@@ -60,6 +66,8 @@ TEST_F(RobotModelTest, ParametersEqualTheCompiledMjcf) {
           std::pair{n + "_yaw_link", &p.yaw_link}, std::pair{n + "_femur", &p.femur},
           std::pair{n + "_tibia", &p.tibia}};
       for (const auto& [body, link] : links) {
+        // On a tool limb the tibia link is the tibia body with its tools: manip_tools_test.cc.
+        if (body == n + "_tibia" && p.tools() != nullptr && p.tools()->On(i)) continue;
         const int b = BodyId(body);
         EXPECT_NEAR(model_->body_mass[b], link->mass_kg, test::kMassTolKg) << body;
         for (int k = 0; k < 3; ++k) {
@@ -296,9 +304,9 @@ TEST_F(RobotModelTest, ExtrasEqualTheCompiledMjcf) {
       const int a = mj_name2id(model_.get(), mjOBJ_ACTUATOR, n.c_str());
       EXPECT_NEAR(model_->actuator_forcerange[2 * a + 1], w.torque_nm, 1e-12);
     }
+    // IR sensors on the manipulation tools only (D 5.1; tests/model/manip_tools_test.cc).
     const int site = mj_name2id(model_.get(), mjOBJ_SITE, (p.limbs[i].name + "_ir").c_str());
-    ASSERT_GE(site, 0);
-    EXPECT_NEAR(model_->site_pos[3 * site], p.link_lengths.tibia_m - p.ir_sensors()->setback_m, test::kFkTolM);
+    EXPECT_EQ(site >= 0, p.ir_sensors()->On(i)) << i;
   }
   int casters = 0;
   for (int g = 0; g < model_->ngeom; ++g) {
@@ -324,6 +332,8 @@ TEST_F(BadRobotYaml, ExtrasAreOptional) {
   EXPECT_EQ(without.wings(), nullptr);
   EXPECT_EQ(without.casters(), nullptr);
   EXPECT_EQ(without.ir_sensors(), nullptr);
+  EXPECT_EQ(without.tools(), nullptr);
+  EXPECT_EQ(without.magnet(), nullptr);
   // Without the extras the wings' (two winged feet) and the caster balls' mass is the body's.
   EXPECT_NEAR(without.body_mass_kg - with.body_mass_kg,
               2 * 2.0 * with.wings()->link.mass_kg + with.casters()->count * with.casters()->ball_mass_kg, 1e-12);

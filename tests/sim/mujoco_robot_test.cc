@@ -310,18 +310,15 @@ TEST_F(MujocoRobotTest, EncodersAreQuantized) {
   EXPECT_NEAR(q / res, std::round(q / res), 1e-6);
 }
 
-TEST_F(MujocoRobotTest, IrRangeIsTheDistanceAlongTheTibiaToTheGround) {
+// Without a sensor a limb reads the HAL's "not fitted" -1 (the IR model: manip_ir_test.cc).
+TEST_F(MujocoRobotTest, LimbsWithoutAnIrSensorReadMinusOne) {
   MujocoRobot robot(Params(), Quiet());
-  RunFor(robot, Hold(robot), 0.5);
-  const mjModel* m = robot.model();
-  const mjData* d = robot.data();
-  const int site = mj_name2id(m, mjOBJ_SITE, "limb1_ir");
-  // Closed form: ray from the site along its z axis to the plane z = 0.
-  const double* p = d->site_xpos + 3 * site;
-  const double* R = d->site_xmat + 9 * site;
-  const double dir_z = R[8];   // world z of the site's z axis
-  ASSERT_LT(dir_z, 0.0);
-  EXPECT_NEAR(robot.sensors().ir_range_m[0], p[2] / -dir_z, 1e-6);
+  RunFor(robot, Hold(robot), 0.1);
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!Params().ir_sensors()->On(i)) {
+      EXPECT_EQ(robot.sensors().ir_range_m[i], -1.0) << i;
+    }
+  }
 }
 
 TEST_F(MujocoRobotTest, StartsLyingOnTheCasters) {
