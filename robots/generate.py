@@ -102,7 +102,11 @@ PAD_STIFFNESS, PAD_DAMPING, PAD_ARMATURE = 0.05, 0.005, 0.0001   # N m/rad, N m 
 PAD_FRICTION = 1.0                       # rubber; a package's own friction rules its contacts (priority)
 TOOL_MASS = 0.04                         # tool frame, hook and IR sensor on the servo
 TOOL_OWN_INERTIA = (5e-6, 5e-6, 5e-6)    # about the tool body's CoM
-HOOK_RADIUS, HOOK_OUT, HOOK_FINGER = 0.006, 0.05, 0.04   # arm along -inward y to HOOK_OUT; finger up the tibia
+# The hook: an arm at the pad's height (PAD_UP up the tibia) along the outward y to HOOK_OUT, a
+# finger from its end HOOK_FINGER further up: 4.4 cm above the sole with a vertical tibia (at
+# the foot centre's height the arm touched pd_slope's 15 degree slope and tripped the robot).
+HOOK_RADIUS, HOOK_OUT, HOOK_FINGER = 0.006, 0.05, 0.04
+HOOK_UP = PAD_UP
 # The Sharp GP2Y0A21YK (D 5.1) on the tool, looking inward along y, IR_RECESS behind the pad's
 # face (outward, by the hook) and IR_OFFSET_Z to the side along T's z, so its ray passes beside
 # the foot, the tibia and the pad. Its datasheet range is 10-80 cm; recessed 10 cm, the 5 cm
@@ -411,10 +415,10 @@ def tool_lines(i, n):
         '            <body name="%s_tool" pos="%s 0 0">' % (n, f(L2)),
         '              <joint name="%s_tool" class="tool" type="hinge" axis="0 1 0"/>' % n,
         '              <inertial pos="%s" mass="%s" fullinertia="%s"/>' % (vec(tool_com_T(i)), f(TOOL_MASS), vec(full_inertia(tool_inertia))),
-        '              <geom name="%s_hook_arm" type="capsule" fromto="0 %s 0 0 %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
-        % (n, f(-s * (FOOT_RADIUS + HOOK_RADIUS)), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
-        '              <geom name="%s_hook" type="capsule" fromto="0 %s 0 %s %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
-        % (n, f(-s * HOOK_OUT), f(-HOOK_FINGER), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
+        '              <geom name="%s_hook_arm" type="capsule" fromto="%s %s 0 %s %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
+        % (n, f(-HOOK_UP), f(-s * 0.016), f(-HOOK_UP), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
+        '              <geom name="%s_hook" type="capsule" fromto="%s %s 0 %s %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
+        % (n, f(-HOOK_UP), f(-s * HOOK_OUT), f(-HOOK_UP - HOOK_FINGER), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
         '              <site name="%s_ir" pos="%s" zaxis="0 %s 0"/>' % (n, vec(ir), f(s)),
         '              <body name="%s_pad" pos="%s %s 0">' % (n, f(-PAD_UP), f(s * PAD_OUT)),
         '                <joint name="%s_pad" class="pad" type="hinge" axis="1 0 0"/>' % n,
@@ -627,8 +631,8 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad",
         "  # (disc of pad_radius_m, pad_thickness_m) centred pad_up_m up the tibia (-x of T), its contact face",
         "  # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a",
-        "  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm to hook_out_m, finger",
-        "  # hook_finger_m up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge",
+        "  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm at the pad's height out to",
+        "  # hook_out_m, finger hook_finger_m further up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge",
         "  # axis, part of links.tibia (the tibia body carries the rest). The pads face each other when",
         "  # both hip yaws turn the limbs towards faced_limb (D 5.3).",
         "  manipulation_tools: {limbs: [%s], pad_side: [%s], faced_limb: %s, range_rad: [%s, %s], torque_nm: %s, mass_kg: %s, pad_radius_m: %s, pad_thickness_m: %s, pad_up_m: %s, pad_face_m: %s, pad_range_rad: [%s, %s], hook_out_m: %s, hook_finger_m: %s, hook_radius_m: %s}"

@@ -89,8 +89,8 @@
             <body name="limb2_tool" pos="0.3 0 0">
               <joint name="limb2_tool" class="tool" type="hinge" axis="0 1 0"/>
               <inertial pos="0.015 0.02 0" mass="0.04" fullinertia="0.000005 0.000005 0.000005 0 0 0"/>
-              <geom name="limb2_hook_arm" type="capsule" fromto="0 0.026 0 0 0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
-              <geom name="limb2_hook" type="capsule" fromto="0 0.05 0 -0.04 0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <geom name="limb2_hook_arm" type="capsule" fromto="-0.03 0.016 0 -0.03 0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <geom name="limb2_hook" type="capsule" fromto="-0.03 0.05 0 -0.07 0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
               <site name="limb2_ir" pos="0 0.057 0.035" zaxis="0 -1 0"/>
               <body name="limb2_pad" pos="-0.03 -0.035 0">
                 <joint name="limb2_pad" class="pad" type="hinge" axis="1 0 0"/>
@@ -147,8 +147,8 @@
             <body name="limb4_tool" pos="0.3 0 0">
               <joint name="limb4_tool" class="tool" type="hinge" axis="0 1 0"/>
               <inertial pos="0.015 -0.02 0" mass="0.04" fullinertia="0.000005 0.000005 0.000005 0 0 0"/>
-              <geom name="limb4_hook_arm" type="capsule" fromto="0 -0.026 0 0 -0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
-              <geom name="limb4_hook" type="capsule" fromto="0 -0.05 0 -0.04 -0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <geom name="limb4_hook_arm" type="capsule" fromto="-0.03 -0.016 0 -0.03 -0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
+              <geom name="limb4_hook" type="capsule" fromto="-0.03 -0.05 0 -0.07 -0.05 0" size="0.006" rgba="0.7 0.7 0.75 1"/>
               <site name="limb4_ir" pos="0 -0.057 0.035" zaxis="0 1 0"/>
               <body name="limb4_pad" pos="-0.03 0.035 0">
                 <joint name="limb4_pad" class="pad" type="hinge" axis="1 0 0"/>

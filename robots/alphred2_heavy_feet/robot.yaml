@@ -96,8 +96,8 @@ extras:
   # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad
   # (disc of pad_radius_m, pad_thickness_m) centred pad_up_m up the tibia (-x of T), its contact face
   # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a
-  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm to hook_out_m, finger
-  # hook_finger_m up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge
+  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm at the pad's height out to
+  # hook_out_m, finger hook_finger_m further up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge
   # axis, part of links.tibia (the tibia body carries the rest). The pads face each other when
   # both hip yaws turn the limbs towards faced_limb (D 5.3).
   manipulation_tools: {limbs: [hind_left, front_right], pad_side: [-1, 1], faced_limb: front_left, range_rad: [-2.5, 2.5], torque_nm: 12, mass_kg: 0.06, pad_radius_m: 0.025, pad_thickness_m: 0.008, pad_up_m: 0.03, pad_face_m: 0.043, pad_range_rad: [-0.6, 0.6], hook_out_m: 0.05, hook_finger_m: 0.04, hook_radius_m: 0.006}

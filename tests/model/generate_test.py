@@ -158,7 +158,7 @@ class Casters(unittest.TestCase):
     def test_pad_and_hook_stay_above_the_sole_standing(self):
         # With a vertical tibia (T's x down), the pad's lowest rim point and the hook's arm.
         self.assertGreater(generate.PAD_UP - generate.PAD_RADIUS, -generate.FOOT_RADIUS + 0.02)
-        self.assertGreater(-generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.01)
+        self.assertGreater(generate.HOOK_UP - generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.03)
 
     def test_ir_ray_misses_the_tool_foot_and_tibia(self):
         # The ray runs along y at x = 0, z = IR_OFFSET_Z of T: clear of the foot sphere and the
@@ -168,7 +168,7 @@ class Casters(unittest.TestCase):
         self.assertGreater(z, generate.FOOT_RADIUS)
         self.assertGreater(z, 0.015)   # the tibia capsule's radius
         self.assertGreater(math.hypot(generate.PAD_UP, z), generate.PAD_RADIUS + generate.PAD_THICKNESS)
-        self.assertGreater(z, generate.HOOK_RADIUS)
+        self.assertGreater(z, generate.HOOK_RADIUS)   # the hook lies in T's x-y plane
         self.assertGreaterEqual(generate.IR_RECESS - generate.pad_face_T(0), generate.HOOK_OUT)
 
     def test_total_mass_is_d_table_4_1(self):
@@ -309,7 +309,7 @@ class Wings(unittest.TestCase):
     def test_pad_and_hook_stay_above_the_sole_standing(self):
         # With a vertical tibia (T's x down), the pad's lowest rim point and the hook's arm.
         self.assertGreater(generate.PAD_UP - generate.PAD_RADIUS, -generate.FOOT_RADIUS + 0.02)
-        self.assertGreater(-generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.01)
+        self.assertGreater(generate.HOOK_UP - generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.03)
 
     def test_ir_ray_misses_the_tool_foot_and_tibia(self):
         # The ray runs along y at x = 0, z = IR_OFFSET_Z of T: clear of the foot sphere and the
@@ -319,7 +319,7 @@ class Wings(unittest.TestCase):
         self.assertGreater(z, generate.FOOT_RADIUS)
         self.assertGreater(z, 0.015)   # the tibia capsule's radius
         self.assertGreater(math.hypot(generate.PAD_UP, z), generate.PAD_RADIUS + generate.PAD_THICKNESS)
-        self.assertGreater(z, generate.HOOK_RADIUS)
+        self.assertGreater(z, generate.HOOK_RADIUS)   # the hook lies in T's x-y plane
         self.assertGreaterEqual(generate.IR_RECESS - generate.pad_face_T(0), generate.HOOK_OUT)
 
     def test_total_mass_is_d_table_4_1(self):
