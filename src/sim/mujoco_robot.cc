@@ -515,7 +515,15 @@ void MujocoRobot::ReadGroundTruth() {
     if (geom_is_body_[robot_geom]) truth_.body_contact = true;
     if (geom_is_caster_[robot_geom]) truth_.caster_contact = true;
     for (int i = 0; i < kNumLimbs; ++i) {
-      if (robot_geom != foot_geom_[i] && robot_geom != wing_geom_[i][0] && robot_geom != wing_geom_[i][1]) continue;
+      // The foot sphere and what hangs on the foot (wings, the manipulation tools): the bodies
+      // below the tibia's.
+      const int tibia = m->geom_bodyid[foot_geom_[i]];
+      int b = m->geom_bodyid[robot_geom];
+      const bool on_foot = b != tibia && [&] {
+        while (b != 0 && b != tibia) b = m->body_parentid[b];
+        return b == tibia;
+      }();
+      if (robot_geom != foot_geom_[i] && !on_foot) continue;
       mjtNum f_c[6];
       mj_contactForce(m, d, c, f_c);
       // The normal (frame row 0) points from geom1 to geom2; the force acts on geom2.
