@@ -7,8 +7,11 @@ namespace alphred {
 namespace {
 
 bool Finite(const hal::JointCommand& c) {
-  return c.tau_ff_nm.allFinite() && c.q_des_rad.allFinite() && c.qd_des_radps.allFinite() && c.kp_nm_per_rad.allFinite() &&
-         c.kd_nms_per_rad.allFinite();
+  bool ok = c.tau_ff_nm.allFinite() && c.q_des_rad.allFinite() && c.qd_des_radps.allFinite() &&
+            c.kp_nm_per_rad.allFinite() && c.kd_nms_per_rad.allFinite() && c.motor_torque_limit_nm.allFinite();
+  for (double w : c.wing_des_rad) ok = ok && std::isfinite(w);
+  for (double a : c.tool_des_rad) ok = ok && std::isfinite(a);
+  return ok;
 }
 
 }  // namespace
@@ -92,6 +95,11 @@ void SafetyLayer::WriteSafe() {
   safe_.tau_ff_nm.setZero();
   safe_.kd_nms_per_rad.setConstant(config_.damping_kd);
   for (double& w : safe_.wing_des_rad) w = 0.0;
+  // A trip must not drop what the robot carries: the magnet and the tools keep the last good
+  // command's setting (a non-finite command never becomes one, Write()).
+  safe_.magnet_on = good_magnet_on_;
+  safe_.tool_des_rad = good_tool_des_rad_;
+  safe_.motor_torque_limit_nm = hal::JointCommand{}.motor_torque_limit_nm;
   const bool sit = latched_ && config_.safe_sit && !estop_;
   if (sit && sit_start_s_ < 0.0 && s.t_s >= latched_s_ + config_.damping_s) {
     sit_start_s_ = s.t_s;
@@ -122,6 +130,9 @@ void SafetyLayer::Write(const hal::JointCommand& command) {
   if (!Finite(command)) {
     ++non_finite_;
     Latch(HalTripKind::kNonFiniteCommand);
+  } else {
+    good_magnet_on_ = command.magnet_on;
+    good_tool_des_rad_ = command.tool_des_rad;
   }
   if (damping()) WriteSafe();
   else Pass(command);

@@ -130,6 +130,8 @@ class SafetyLayer final : public hal::RobotInterface {
   double last_command_s_ = 0.0;
   int non_finite_ = 0;
   hal::JointCommand safe_, passed_;
+  bool good_magnet_on_ = false;                       // the last finite command's, kept by a trip
+  std::array<double, kNumLimbs> good_tool_des_rad_{};
   std::array<HalTrip, kMaxTrips> trips_{};
   std::size_t trip_count_ = 0;
 };

@@ -15,6 +15,7 @@
 #include "runtime/faults.h"
 #include "sim/disturbance.h"
 #include "sim/plant_variation.h"
+#include "sim/package.h"
 #include "sim/terrain.h"
 
 namespace alphred {
@@ -148,6 +149,7 @@ struct Scenario {
   std::vector<ScenarioTask> tasks;     // in file order, non-decreasing t_s
   sim::PayloadConfig payload;          // `payload:`, unmodelled mass on the body (sim only)
   double actuator_strength = 1.0;      // delivered / commanded torque of every leg actuator (sim only)
+  std::vector<sim::PackageConfig> packages;   // `packages:` (runtime/scenario_packages.h)
   double estimator_rate_hz = 400.0;    // D 2.3
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log

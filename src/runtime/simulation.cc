@@ -26,6 +26,7 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   c.start_lying = s.start == StartPose::kLying;
   c.payload = s.payload;
   c.actuator_strength = s.actuator_strength;
+  c.packages = s.packages;
   return c;
 }
 

@@ -34,8 +34,8 @@ TEST_F(SweepCli, BadSweepFilesExitTwoAndWriteNothing) {
     std::string body, key, problem;
   };
   const std::vector<Case> cases = {
-      {"vary:\n  - {key: payload.mass_kg, values: [0, 1]}\n", "vary[0].key",
-       "'payload.mass_kg' names no scenario key (the scenario loader: payload: unknown key)"},
+      {"vary:\n  - {key: cargo.mass_kg, values: [0, 1]}\n", "vary[0].key",
+       "'cargo.mass_kg' names no scenario key (the scenario loader: cargo: unknown key)"},
       {"vary:\n  - {key: ground.friction, values: [0.5, 0]}\n", "vary[0]", "value 0 of 'ground.friction' makes an invalid scenario"},
       {"vary:\n  - {key: ground.friction, vaules: [0.5]}\n", "vary[0].vaules", "unknown key"},
       {"seeds: [1, 2000]\nvary:\n  - {key: ground.friction, range: [0.1, 1], steps: 60}\n", "vary", "the sweep has more than 100000 runs"},
