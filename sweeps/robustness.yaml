@@ -92,6 +92,10 @@ axes:
     seeds: [1, 5]
     vary:
       - {key: payload.mass_kg, range: [0.0, 3.0], steps: 4}
+  - name: latency             # the state estimator's sensor stream late by this much (docs/scenarios.md)
+    seeds: [1, 5]
+    vary:
+      - {key: sensors.latency_s, values: [0.0, 0.005, 0.01, 0.02]}
   - name: stiffness           # today's contact (0.005 s) to MuJoCo's default (0.02 s)
     seeds: [1, 5]
     vary:

@@ -143,15 +143,21 @@ TEST_F(PlantVariationTest, ActuatorStrengthScalesTheTorqueMuJoCoApplies) {
   const mjModel* m = nominal.model();
   int legs = 0;
   for (int v = 0; v < m->nv; ++v) {
-    // The wings are position servos of their own, not leg actuators: they keep their gain.
+    // The leg joints only: the wings' and the tools' servos are not leg actuators and keep
+    // their gain (the base's free joint gets no actuator force at all).
     const char* joint = mj_id2name(m, mjOBJ_JOINT, m->dof_jntid[v]);
-    if (joint == nullptr || std::string(joint).find("wing") != std::string::npos) continue;
+    const std::string j = joint == nullptr ? "" : joint;
+    const auto ends_with = [&](const char* suffix) {
+      const std::string x(suffix);
+      return j.size() >= x.size() && j.compare(j.size() - x.size(), x.size(), x) == 0;
+    };
+    if (!(ends_with("_hip_yaw") || ends_with("_hip_pitch") || ends_with("_knee"))) continue;
     ++legs;
     EXPECT_NEAR(dw->qfrc_actuator[v], 0.85 * dn->qfrc_actuator[v], 1e-12) << "dof " << v;
     largest = std::max(largest, std::abs(dn->qfrc_actuator[v]));
   }
   EXPECT_GT(largest, 0.05);   // the command reached the joints
-  EXPECT_GE(legs, kNumJoints);
+  EXPECT_EQ(legs, kNumJoints);
   // The HAL reports the commanded torque, as a motor with a wrong torque constant would.
   EXPECT_EQ(weak.applied_torque_nm(), nominal.applied_torque_nm());
 }
