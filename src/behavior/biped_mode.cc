@@ -315,6 +315,10 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
           load_[i] = 0.0;
           role_[i] = LegRole::kFree;
           p_BF_free_from_m_[i] = p_BF_now_m_[i];
+          // This cycle's command already treats the limb as free: hold it where it is
+          // (the lift's targets start next cycle).
+          p_BF_free_target_m_[i] = p_BF_now_m_[i];
+          a_BF_free_mps2_[i].setZero();
         }
         height_target_m_ = height_ref_m_;
         Enter(Phase::kFreeLift, t);

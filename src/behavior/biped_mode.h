@@ -140,12 +140,12 @@ class BipedMode final : public ModeBehavior {
   std::array<LegRole, kNumLimbs> role_{};
   std::array<double, kNumLimbs> load_{};         // fraction of fz_max in the balance QP
   std::array<double, kNumLimbs> load_from_{};
-  LimbArray3 p_WF_hold_m_{};                     // stance foot centres, world, latched
-  LimbArray3 p_WF_from_m_{}, p_WF_to_m_{};       // a step's start and goal
-  LimbArray3 p_BF_free_from_m_{};                // free-limb moves' start, body frame
-  LimbArray3 p_BF_free_target_m_{}, a_BF_free_mps2_{};
-  LimbArray3 p_BF_now_m_{}, p_WF_now_m_{};       // measured feet this cycle
-  LimbArray3 p_WF_target_m_{};                   // this cycle's foot targets, world
+  LimbArray3 p_WF_hold_m_ = ZeroLimbArray3();                     // stance foot centres, world, latched
+  LimbArray3 p_WF_from_m_ = ZeroLimbArray3(), p_WF_to_m_ = ZeroLimbArray3();       // a step's start and goal
+  LimbArray3 p_BF_free_from_m_ = ZeroLimbArray3();                // free-limb moves' start, body frame
+  LimbArray3 p_BF_free_target_m_ = ZeroLimbArray3(), a_BF_free_mps2_ = ZeroLimbArray3();
+  LimbArray3 p_BF_now_m_ = ZeroLimbArray3(), p_WF_now_m_ = ZeroLimbArray3();       // measured feet this cycle
+  LimbArray3 p_WF_target_m_ = ZeroLimbArray3();                   // this cycle's foot targets, world
   std::array<bool, kNumLimbs> in_support_{};     // counts in the support polygon now
   int step_limb_ = -1;
   int steps_done_ = 0;

@@ -152,9 +152,9 @@ class CasterMode final : public ModeBehavior {
   CasterModeConfig config_;
   double ground_z_B_m_ = 0.0;           // foot centre on the ground, body frame, on the casters
   double caster_height_m_ = 0.0, omni_height_m_ = 0.0;
-  LimbArray3 centre_B_m_{};             // where the tibia stands upright (on the ground)
-  LimbArray3 stroke_mid_B_m_{};         // the strokes' middles
-  LimbArray3 omni_B_m_{};               // omni's feet
+  LimbArray3 centre_B_m_ = ZeroLimbArray3();             // where the tibia stands upright (on the ground)
+  LimbArray3 stroke_mid_B_m_ = ZeroLimbArray3();         // the strokes' middles
+  LimbArray3 omni_B_m_ = ZeroLimbArray3();               // omni's feet
   std::array<LimbPair, 2> pairs_{};     // the diagonals that stroke together
 
   Stage stage_ = Stage::kDone;
@@ -163,7 +163,7 @@ class CasterMode final : public ModeBehavior {
   bool failed_on_entry_ = false;
   const char* reason_ = "";
   std::array<Foot, kNumLimbs> feet_{};
-  LimbArray3 start_B_m_{};              // feet when a sit or rise began
+  LimbArray3 start_B_m_ = ZeroLimbArray3();              // feet when a sit or rise began
   // The feet's mean sphere-centre height (world, the estimate's) when the sit began; NaN for
   // a start on the casters (the filter starts anchored on the feet there).
   double sit_feet_z_W_m_ = std::numeric_limits<double>::quiet_NaN();

@@ -54,7 +54,7 @@ struct StanceFoot {
 };
 
 struct StanceForceResult {
-  LimbArray3 f_W_n{};          // 0 for feet not in stance
+  LimbArray3 f_W_n = ZeroLimbArray3();          // 0 for feet not in stance
   bool ok = false;             // the QP converged; else f is the unconstrained least-squares clamped into bounds
   Vec6 wrench_error = Vec6::Zero();   // A f - w
 };

@@ -44,7 +44,7 @@ struct LocomotionState {
   Vec3 v_WB_mps = Vec3::Zero();
   Vec3 w_B_radps = Vec3::Zero();
   std::array<Vec3, kNumLimbs> q{}, qd{};
-  LimbArray3 p_WF_m{};                        // measured foot positions (kinematics + state)
+  LimbArray3 p_WF_m = ZeroLimbArray3();                        // measured foot positions (kinematics + state)
   std::array<LegPhase, kNumLimbs> phase{};    // schedule now
   std::array<const LimbStateMachine*, kNumLimbs> limb{};
   const FootstepPlan* plan = nullptr;
@@ -164,7 +164,7 @@ class LocomotionController final : public Controller {
   void UpdateGround(double dt);
 
   LocomotionState state_;
-  LimbArray3 stance_foot_W_m_{};          // where each foot last stood (sphere centre)
+  LimbArray3 stance_foot_W_m_ = ZeroLimbArray3();          // where each foot last stood (sphere centre)
   double start_foot_z_W_m_ = 0.0;          // mean foot-centre height at the start, on the ground
   BodyReference reference_;
   bool safe_stand_ = false;

@@ -42,7 +42,7 @@ class StandController final : public Controller {
   LegDynamics dynamics_;
   StandConfig config_;
   ModePose pose_;
-  LimbArray3 start_foot_B_m_{};
+  LimbArray3 start_foot_B_m_ = ZeroLimbArray3();
   double t_start_s_ = 0.0;
   double start_height_m_ = 0.0;
   Vec2 start_xy_W_m_ = Vec2::Zero();

@@ -43,7 +43,7 @@ class TaskScorer {
   std::array<TaskTruth, kMaxScoredTasks> tasks_{};
   std::array<double, kMaxScoredTasks> press_sum_{}, press_err2_{};
   int current_ = -1;
-  LimbArray3 feet_at_start_{};
+  LimbArray3 feet_at_start_ = ZeroLimbArray3();
   Vec3 prev_foot_W_ = Vec3::Zero();
   double speed_prev_ = 0.0, speed_prev2_ = 0.0;
   bool touched_ = false;

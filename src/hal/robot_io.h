@@ -74,8 +74,8 @@ struct GroundTruth {
   Quat q_WB = Quat::Identity();
   Vec3 v_WB_mps = Vec3::Zero();       // world frame
   Vec3 w_B_radps = Vec3::Zero();      // body frame
-  LimbArray3 p_WF_m{};                // foot-sphere centres
-  LimbArray3 f_WF_n{};                // contact force on each foot (from the ground), world frame
+  LimbArray3 p_WF_m = ZeroLimbArray3();                // foot-sphere centres
+  LimbArray3 f_WF_n = ZeroLimbArray3();                // contact force on each foot (from the ground), world frame
   bool body_contact = false;          // the body or a hip touches the ground or terrain
   bool caster_contact = false;        // a caster touches (always false without casters)
 };

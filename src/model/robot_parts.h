@@ -90,7 +90,7 @@ struct ModePose {
   std::string name;                        // omni | dynamic | tripod | biped | caster
   double base_height_m = 0.0;              // body origin above flat ground
   std::array<bool, kNumLimbs> stance{};    // true: the foot is on the ground
-  LimbArray3 foot_pos_B_m{};               // foot-sphere centres p_BF in B
+  LimbArray3 foot_pos_B_m = ZeroLimbArray3();               // foot-sphere centres p_BF in B
 };
 
 // The convex MPC's state weight diagonal L and force weight alpha of D (4.57), in the state

@@ -56,7 +56,7 @@ struct MpcResult {
   long total_failures = 0;      // since construction (for summary.json)
 
   // First-stage ground reaction forces on the robot, world frame (N), zero for swing feet.
-  LimbArray3 f_W{};
+  LimbArray3 f_W = ZeroLimbArray3();
   int horizon = 0;
   // Predicted states x_pred[0..N] (x_pred[0] = x0) and per-stage forces f_pred[k][i].
   std::array<StateVec, kMaxHorizon + 1> x_pred{};

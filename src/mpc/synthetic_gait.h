@@ -65,7 +65,7 @@ class SyntheticGait {
   std::array<double, kNumLimbs> offset_{};
   std::array<bool, kNumLimbs> initialized_{};
   std::array<long, kNumLimbs> stance_cycle_{};
-  LimbArray3 stance_foothold_{};    // foothold of the current / last stance
+  LimbArray3 stance_foothold_ = ZeroLimbArray3();    // foothold of the current / last stance
 };
 
 }  // namespace alphred::mpc

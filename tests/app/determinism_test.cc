@@ -2,6 +2,7 @@
 // log.csv, byte for byte, across processes and within one process.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "app_test_util.h"
@@ -55,6 +56,20 @@ TEST_F(Determinism, DisturbedRunOnBlocksTwiceGivesTheSameLog) {
   }
   EXPECT_GT(vx_after - vx_before, 0.2) << "impulse not seen in the log";
   EXPECT_LT(min_vy, -0.1) << "push not seen in the log";
+}
+
+// A read of memory before its first write makes a run follow whatever the heap held: glibc's
+// MALLOC_PERTURB_ fills every allocation with a byte of its choice, so such a run's log differs
+// from the plain one. The behaviour layer's modes allocate at set-up; the biped entry covers
+// the phases that once did this.
+TEST_F(Determinism, LogDoesNotDependOnWhatTheHeapHeld) {
+  const std::string scenario = kData + "/biped_entry.yaml";
+  const std::string plain = RunLog(scenario, "plain");
+  ASSERT_EQ(setenv("MALLOC_PERTURB_", "165", 1), 0);   // read by the child's glibc at start
+  const std::string perturbed = RunLog(scenario, "perturbed");
+  unsetenv("MALLOC_PERTURB_");
+  ASSERT_GT(plain.size(), 10000u);
+  EXPECT_TRUE(plain == perturbed) << "log.csv depends on the heap's contents (see " << dir_ << ")";
 }
 
 TEST_F(Determinism, InProcessRunsMatchEachOtherAndTheCli) {
