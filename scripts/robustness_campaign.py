@@ -225,6 +225,10 @@ def write_doc(campaign, campaign_path, out, doc):
     elapsed_s = sum(t["elapsed_s"] for t in timing.values())
     jobs = sorted({t["jobs"] for t in timing.values()}) or ["?"]
     loads = [t["load_after"] for t in timing.values() if t.get("load_after") is not None] or [float("nan")]
+    commits = {}
+    for t in timing.values():
+        if t.get("commit"):
+            commits[t["commit"]] = commits.get(t["commit"], 0) + 1
     env = campaign.get("envelope", {})
     figdir = os.path.join(os.path.dirname(doc), "robustness")
     os.makedirs(figdir, exist_ok=True)
@@ -316,6 +320,8 @@ def write_doc(campaign, campaign_path, out, doc):
         + (f"the load average after the parts was {min(loads):.1f}-{max(loads):.1f} where recorded (above ~2, other "
            "work shared the machine). " if loads[0] == loads[0] else "the load was not recorded. ") +
         "Hold results do not depend on the load: every run is deterministic for its seed.",
+        "- **Commits** the parts ran on (the checkout's HEAD when each part ran; `OUT/timing.json`): " +
+        (", ".join(f"`{c}` ({n} parts)" for c, n in sorted(commits.items())) if commits else "not recorded") + ".",
         "",
         "## The weakest cells",
         "",
@@ -356,7 +362,9 @@ def record_part_time(out, name, elapsed_s, jobs, log):
             return
     path = os.path.join(out, "timing.json")
     timing = json.load(open(path)) if os.path.isfile(path) else {}
-    timing[name] = {"elapsed_s": round(elapsed_s, 1), "jobs": jobs, "load_after": round(os.getloadavg()[0], 1)}
+    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    timing[name] = {"elapsed_s": round(elapsed_s, 1), "jobs": jobs, "load_after": round(os.getloadavg()[0], 1),
+                    "commit": commit or None}
     with open(path + ".tmp", "w") as f:
         json.dump(timing, f, indent=1, sort_keys=True)
     os.replace(path + ".tmp", path)
