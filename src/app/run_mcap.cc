@@ -453,8 +453,9 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
   {
     double prev_fail = 0, prev_reject = 0;
     for (std::size_t r = 0; r < log.rows(); ++r) {
-      const double t = log.value(r, t_col);
-      const double f = log.value(r, fail_col), rej = log.value(r, reject_col);
+      const double* row = log.Row(r);
+      const double t = row[t_col];
+      const double f = row[fail_col], rej = row[reject_col];
       if (f > prev_fail) {
         j.clear();
         j.BeginObject().Field("t_s", t).FieldString("kind", "solver_failure");
@@ -502,7 +503,6 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
   }
   const LinkLengths& len = model.link_lengths;
 
-  std::vector<double> row_values(log.columns());
   std::size_t next_timed = 0;
   auto flush_timed = [&](std::uint64_t up_to_ns) {
     for (; next_timed < timed.size() && timed[next_timed].ns <= up_to_ns; ++next_timed) {
@@ -510,8 +510,7 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
     }
   };
   for (std::size_t row = 0; row < log.rows(); ++row) {
-    for (std::size_t c = 0; c < log.columns(); ++c) row_values[c] = log.value(row, c);
-    const double* r = row_values.data();
+    const double* r = log.Row(row);   // valid until the next read of the log: none below
     const double t = r[t_col];
     const std::uint64_t ns = Nanoseconds(t);
     flush_timed(ns);

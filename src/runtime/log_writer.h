@@ -1,6 +1,7 @@
 // LogWriter: one row of log.csv (docs/log_format.md) per log tick from the stack's messages
-// and the HAL's ground truth, into memory preallocated for the whole run (LogBuffer); the
-// file is written at the end. Simulation only (the truth columns). No allocation per row.
+// and the HAL's ground truth, into a LogBuffer (whole in memory, or streamed through a
+// temporary file for a long run: runtime/log_buffer.h); log.csv is written at the end.
+// Simulation only (the truth columns). No allocation per row.
 #pragma once
 
 #include <cstddef>

@@ -17,6 +17,9 @@ add_test(NAME process_lockstep
 set_tests_properties(process_lockstep PROPERTIES TIMEOUT 1200)
 alphred_test(safety_layer_test SOURCES safety_layer_test.cc DEPS alphred::runtime)
 alphred_test(step_watchdog_test SOURCES step_watchdog_test.cc DEPS alphred::runtime)
+# Issue 15 item 4: a streamed log reads back and writes log.csv as a resident one; an hour-long
+# log stays under 1 GB.
+alphred_test(log_buffer_test SOURCES log_buffer_test.cc DEPS alphred::runtime)
 # Issue 14 item 5: faults in lockstep, heartbeats, damping and the safe sit (figures printed).
 alphred_test(fault_injection_test SOURCES fault_injection_test.cc DEPS alphred::runtime)
 add_test(NAME fault_cli
