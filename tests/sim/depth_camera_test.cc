@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/arena.h"
@@ -25,10 +26,7 @@ using alphred::testing::StrictMujocoTest;
 constexpr double kDepthExactM = 1e-5;
 
 // Loaded once; the robot and estimators keep references to it.
-const RobotModel& Params() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
+const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 SimConfig NoiseFreeCamera() {
   SimConfig c;

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
+#include "sim_fixture.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/ir_range_sensor.h"
@@ -16,10 +18,7 @@
 namespace alphred::sim {
 namespace {
 
-const RobotModel& Params() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
+const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 // Closed form of the datasheet fit: V = a / (d + b) through (0.10 m, 2.30 V), (0.80 m, 0.40 V).
 constexpr double kB = (0.40 * 0.80 - 2.30 * 0.10) / (2.30 - 0.40);   // 0.047368 m
@@ -80,9 +79,7 @@ Ray SiteRay(const MujocoRobot& robot, int limb) {
 }
 
 SimConfig Quiet() {
-  SimConfig c;
-  c.sensors.imu_noise = false;
-  c.sensors.encoder_quantization = false;
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.sensors.ir_noise = false;
   return c;
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
+#include "sim_fixture.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/arena.h"
@@ -14,10 +16,7 @@
 namespace alphred::sim {
 namespace {
 
-const RobotModel& Params() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
+const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 constexpr double kMassKg = 1.0;
 
@@ -33,16 +32,6 @@ SimConfig OnTheBack() {
   p.mass_kg = kMassKg;
   p.pos_W_m = {0.0, 0.0, caster.base_height_m + Params().magnet()->pos_B_m.z() + 0.05 + 0.02};
   c.packages.push_back(p);
-  return c;
-}
-
-hal::JointCommand Hold(const MujocoRobot& robot, bool magnet_on) {
-  hal::JointCommand c;
-  c.mode = hal::CommandMode::kPositionPd;
-  c.q_des_rad = robot.sensors().q_rad;
-  c.kp_nm_per_rad.setConstant(150.0);
-  c.kd_nms_per_rad.setConstant(3.0);
-  c.magnet_on = magnet_on;
   return c;
 }
 
@@ -66,7 +55,7 @@ using ManipMagnetTest = alphred::testing::StrictMujocoTest;
 
 TEST_F(ManipMagnetTest, LatchesOnlyWhenRestingAndCommanded) {
   MujocoRobot robot(Params(), OnTheBack());
-  const hal::JointCommand on = Hold(robot, true);
+  const hal::JointCommand on = ::alphred::testing::HoldPose(robot, true);
   robot.Write(on);
   robot.Step();
   // Still 2 cm up, beyond the 1 cm tolerance: not yet.
@@ -85,20 +74,20 @@ TEST_F(ManipMagnetTest, LatchesOnlyWhenRestingAndCommanded) {
 TEST_F(ManipMagnetTest, LatchedBoxStaysUnderAPullUnlatchedItLiftsOff) {
   const double pull = 3.0 * kMassKg * 9.81;
   MujocoRobot latched(Params(), OnTheBack()), free(Params(), OnTheBack());
-  RunFor(latched, Hold(latched, true), 0.5);
-  RunFor(free, Hold(free, false), 0.5);
+  RunFor(latched, ::alphred::testing::HoldPose(latched, true), 0.5);
+  RunFor(free, ::alphred::testing::HoldPose(free, false), 0.5);
   ASSERT_EQ(latched.latched_package(), 0);
   ASSERT_EQ(free.latched_package(), -1);
   // Latched flush on the magnet's face: where it rests unlatched, within the contact's give.
   const double rest = Above(latched);
   EXPECT_NEAR(rest, Params().magnet()->pos_B_m.z() + 0.05, 3e-3);
   EXPECT_NEAR(Above(free), rest, 3e-3);
-  RunFor(latched, Hold(latched, true), 0.3, pull);
-  RunFor(free, Hold(free, false), 0.3, pull);
+  RunFor(latched, ::alphred::testing::HoldPose(latched, true), 0.3, pull);
+  RunFor(free, ::alphred::testing::HoldPose(free, false), 0.3, pull);
   EXPECT_NEAR(Above(latched), rest, 0.003);   // the weld's softness under 2 m g net
   EXPECT_GT(Above(free), rest + 0.2);         // 2 g up for 0.3 s: ~0.9 m
   // Released, the latched one lifts off too.
-  RunFor(latched, Hold(latched, false), 0.3, pull);
+  RunFor(latched, ::alphred::testing::HoldPose(latched, false), 0.3, pull);
   EXPECT_EQ(latched.latched_package(), -1);
   EXPECT_GT(Above(latched), rest + 0.2);
   EXPECT_FALSE(latched.PackageStates()[0].on_back);
@@ -107,9 +96,9 @@ TEST_F(ManipMagnetTest, LatchedBoxStaysUnderAPullUnlatchedItLiftsOff) {
 // A non-finite command is rejected but keeps the magnet's state: a bad cycle drops nothing.
 TEST_F(ManipMagnetTest, RejectedCommandKeepsTheLatch) {
   MujocoRobot robot(Params(), OnTheBack());
-  RunFor(robot, Hold(robot, true), 0.5);
+  RunFor(robot, ::alphred::testing::HoldPose(robot, true), 0.5);
   ASSERT_EQ(robot.latched_package(), 0);
-  hal::JointCommand bad = Hold(robot, true);
+  hal::JointCommand bad = ::alphred::testing::HoldPose(robot, true);
   bad.tau_ff_nm[0] = NAN;
   RunFor(robot, bad, 0.01);
   EXPECT_EQ(robot.rejected_commands(), 10);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/arena.h"
@@ -14,10 +15,7 @@
 namespace alphred::sim {
 namespace {
 
-const RobotModel& Params() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
+const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 PackageConfig Box4(double mass_kg, double yaw_deg) {
   PackageConfig p;

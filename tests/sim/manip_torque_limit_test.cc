@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
+#include "sim_fixture.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/mujoco_robot.h"
@@ -15,27 +17,7 @@
 namespace alphred::sim {
 namespace {
 
-const RobotModel& Params() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
-
-SimConfig Quiet() {
-  SimConfig c;
-  c.sensors.imu_noise = false;
-  c.sensors.encoder_quantization = false;
-  c.sensors.contact_delay_s = 0.0;
-  return c;
-}
-
-hal::JointCommand Hold(const MujocoRobot& robot) {
-  hal::JointCommand c;
-  c.mode = hal::CommandMode::kPositionPd;
-  c.q_des_rad = robot.sensors().q_rad;
-  c.kp_nm_per_rad.setConstant(150.0);
-  c.kd_nms_per_rad.setConstant(3.0);
-  return c;
-}
+const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 double ActuatorForce(const MujocoRobot& robot, const std::string& name) {
   const int a = mj_name2id(robot.model(), mjOBJ_ACTUATOR, name.c_str());
@@ -46,8 +28,8 @@ using ManipTorqueLimitTest = alphred::testing::StrictMujocoTest;
 
 // A position command 1 rad away asks 150 N m of limb 1's hip yaw; the setting caps it.
 TEST_F(ManipTorqueLimitTest, PositionModeIsClampedToTheSetting) {
-  MujocoRobot robot(Params(), Quiet());
-  hal::JointCommand c = Hold(robot);
+  MujocoRobot robot(Params(), ::alphred::testing::QuietSensors());
+  hal::JointCommand c = ::alphred::testing::HoldPose(robot);
   c.q_des_rad[0] += 1.0;    // hip yaw of limb 1: +150 N m asked
   c.q_des_rad[3] -= 1.0;    // hip yaw of limb 2: -150 N m asked
   c.motor_torque_limit_nm[0] = 3.0;   // D 5.2.1's initial clamp torque
@@ -60,7 +42,7 @@ TEST_F(ManipTorqueLimitTest, PositionModeIsClampedToTheSetting) {
 }
 
 TEST_F(ManipTorqueLimitTest, TorqueModeIsClampedPerModule) {
-  MujocoRobot robot(Params(), Quiet());
+  MujocoRobot robot(Params(), ::alphred::testing::QuietSensors());
   hal::JointCommand c;
   c.mode = hal::CommandMode::kTorque;
   // Joint torques whose knee module torque is 20 N m (tau_knee_joint = tau_knee_motor).
@@ -77,7 +59,7 @@ TEST_F(ManipTorqueLimitTest, TorqueModeIsClampedPerModule) {
 // The default is the module's own limit (peak torque at low speed); a negative setting acts as
 // 0; a non-finite one rejects the command as any non-finite field does.
 TEST_F(ManipTorqueLimitTest, DefaultIsTheActuatorLimitAndBadSettingsAreSafe) {
-  MujocoRobot robot(Params(), Quiet());
+  MujocoRobot robot(Params(), ::alphred::testing::QuietSensors());
   hal::JointCommand c;
   c.mode = hal::CommandMode::kTorque;
   c.tau_ff_nm[0] = 100.0;

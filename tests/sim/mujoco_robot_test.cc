@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
+#include "sim_fixture.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/leg_kinematics.h"
 #include "model/robot_model.h"
@@ -18,29 +20,9 @@ namespace {
 using alphred::testing::StrictMujocoTest;
 
 // Loaded once; the robot and estimators keep references to it.
-const RobotModel& Params() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
-
-SimConfig Quiet() {
-  SimConfig c;
-  c.sensors.imu_noise = false;
-  c.sensors.encoder_quantization = false;
-  c.sensors.contact_delay_s = 0.0;
-  return c;
-}
+const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 // The nominal pose held by the HAL's motor-level PD.
-hal::JointCommand Hold(const MujocoRobot& robot) {
-  hal::JointCommand c;
-  c.mode = hal::CommandMode::kPositionPd;
-  c.q_des_rad = robot.sensors().q_rad;
-  c.kp_nm_per_rad.setConstant(150.0);
-  c.kd_nms_per_rad.setConstant(3.0);
-  return c;
-}
-
 void RunFor(MujocoRobot& robot, const hal::JointCommand& c, double seconds) {
   const long n = std::lround(seconds / robot.tick_s());
   for (long k = 0; k < n; ++k) {
@@ -53,8 +35,8 @@ using MujocoRobotTest = StrictMujocoTest;
 
 TEST_F(MujocoRobotTest, StandingFeetCarryTheWeight) {
   const RobotModel& p = Params();
-  MujocoRobot robot(p, Quiet());
-  RunFor(robot, Hold(robot), 1.0);
+  MujocoRobot robot(p, ::alphred::testing::QuietSensors());
+  RunFor(robot, ::alphred::testing::HoldPose(robot), 1.0);
   const hal::GroundTruth& x = *robot.ground_truth();
   Vec3 total = Vec3::Zero();
   for (const Vec3& f : x.f_WF_n) total += f;
@@ -67,12 +49,12 @@ TEST_F(MujocoRobotTest, StandingFeetCarryTheWeight) {
 
 TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
   const RobotModel& p = Params();
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.sensors.contact_delay_s = 0.005;
   c.start_pos_W_m = Vec3(0, 0, 0.05);   // dropped from 5 cm
   c.settle = false;
   MujocoRobot robot(p, c);
-  const hal::JointCommand hold = Hold(robot);
+  const hal::JointCommand hold = ::alphred::testing::HoldPose(robot);
   long raw_tick = -1, switch_tick = -1;
   for (long k = 0; k < 400 && switch_tick < 0; ++k) {
     robot.Write(hold);
@@ -91,13 +73,13 @@ TEST_F(MujocoRobotTest, ContactSwitchClosesAboveThresholdAfterDelay) {
 
 TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
   const RobotModel& p = Params();
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.sensors.contact_delay_s = 0.005;
   c.sensors.contact_touchdown_delay_s = 0.010;
   c.start_pos_W_m = Vec3(0, 0, 0.05);   // dropped from 5 cm
   c.settle = false;
   MujocoRobot robot(p, c);
-  const hal::JointCommand hold = Hold(robot);
+  const hal::JointCommand hold = ::alphred::testing::HoldPose(robot);
   long raw_tick = -1, switch_tick = -1;
   for (long k = 0; k < 400 && switch_tick < 0; ++k) {
     robot.Write(hold);
@@ -113,7 +95,7 @@ TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
 
 // The nominal pose with every foot pulled up by `lift_m` in the body frame.
 hal::JointCommand Retract(const RobotModel& p, const MujocoRobot& robot, double lift_m) {
-  hal::JointCommand c = Hold(robot);
+  hal::JointCommand c = ::alphred::testing::HoldPose(robot);
   const LegKinematics& kin = p.kinematics();
   const ModePose& pose = p.ModePoseByName("omni");
   for (int i = 0; i < kNumLimbs; ++i) {
@@ -126,14 +108,14 @@ hal::JointCommand Retract(const RobotModel& p, const MujocoRobot& robot, double 
 
 TEST_F(MujocoRobotTest, FalseSwitchPulsesOnlyWhileTheFootIsOffTheGround) {
   const RobotModel& p = Params();
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.sensors.contact_delay_s = 0.005;
   c.sensors.contact_false_swing_fraction = 1.0;   // every swing
   c.sensors.contact_false_pulse_s = 0.01;
   c.sensors.contact_false_pulse_start_s = {0.01, 0.03};
   MujocoRobot robot(p, c);
   // Standing: no swing, so no pulse, however long.
-  RunFor(robot, Hold(robot), 1.0);
+  RunFor(robot, ::alphred::testing::HoldPose(robot), 1.0);
   for (int i = 0; i < kNumLimbs; ++i) {
     EXPECT_EQ(robot.contact_switch(i).false_pulses(), 0);
     EXPECT_TRUE(robot.sensors().contact[i]);
@@ -163,14 +145,14 @@ TEST_F(MujocoRobotTest, FalseSwitchPulsesOnlyWhileTheFootIsOffTheGround) {
 }
 
 TEST_F(MujocoRobotTest, ImpulseChangesBodyVelocity) {
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   Disturbance d;
   d.t_s = 0.5;
   d.type = DisturbanceType::kImpulse;
   d.delta_v_W_mps = {0.0, 0.7, 0.0};
   c.disturbances = {d};
   MujocoRobot robot(Params(), c);
-  const hal::JointCommand hold = Hold(robot);
+  const hal::JointCommand hold = ::alphred::testing::HoldPose(robot);
   RunFor(robot, hold, 0.5 - 0.5 * robot.tick_s());
   const Vec3 before = robot.ground_truth()->v_WB_mps;
   RunFor(robot, hold, robot.tick_s());
@@ -180,7 +162,7 @@ TEST_F(MujocoRobotTest, ImpulseChangesBodyVelocity) {
 }
 
 TEST_F(MujocoRobotTest, PushAppliesForceForItsDuration) {
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   Disturbance d;
   d.t_s = 0.2;
   d.type = DisturbanceType::kPush;
@@ -188,7 +170,7 @@ TEST_F(MujocoRobotTest, PushAppliesForceForItsDuration) {
   d.duration_s = 0.1;
   c.disturbances = {d};
   MujocoRobot robot(Params(), c);
-  const hal::JointCommand hold = Hold(robot);
+  const hal::JointCommand hold = ::alphred::testing::HoldPose(robot);
   const int body = mj_name2id(robot.model(), mjOBJ_BODY, "body");
   int ticks_pushed = 0;
   for (int k = 0; k < 500; ++k) {
@@ -208,7 +190,7 @@ TEST_F(MujocoRobotTest, PushAppliesForceForItsDuration) {
 
 TEST_F(MujocoRobotTest, TorqueCommandMapsThroughTheBeltAndIsLimited) {
   const RobotModel& p = Params();
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.start_pos_W_m = Vec3(0, 0, 1.0);   // in the air: no contact forces
   MujocoRobot robot(p, c);
   hal::JointCommand cmd;
@@ -235,7 +217,7 @@ TEST_F(MujocoRobotTest, TorqueCommandMapsThroughTheBeltAndIsLimited) {
 
 TEST_F(MujocoRobotTest, MotorLevelPdLaw) {
   const RobotModel& p = Params();
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.start_pos_W_m = Vec3(0, 0, 1.0);
   MujocoRobot robot(p, c);
   hal::JointCommand cmd;
@@ -255,8 +237,8 @@ TEST_F(MujocoRobotTest, MotorLevelPdLaw) {
 }
 
 TEST_F(MujocoRobotTest, NonFiniteCommandNeverReachesTheMotors) {
-  MujocoRobot robot(Params(), Quiet());
-  hal::JointCommand cmd = Hold(robot);
+  MujocoRobot robot(Params(), ::alphred::testing::QuietSensors());
+  hal::JointCommand cmd = ::alphred::testing::HoldPose(robot);
   cmd.tau_ff_nm[4] = std::nan("");
   robot.Write(cmd);
   robot.Step();
@@ -267,19 +249,19 @@ TEST_F(MujocoRobotTest, NonFiniteCommandNeverReachesTheMotors) {
 
 TEST_F(MujocoRobotTest, ImuAtRestReadsGravityAndNoiseHasConfiguredStd) {
   {
-    MujocoRobot robot(Params(), Quiet());
-    RunFor(robot, Hold(robot), 3.0);   // the unloaded PD hold sags and settles in ~2 s
+    MujocoRobot robot(Params(), ::alphred::testing::QuietSensors());
+    RunFor(robot, ::alphred::testing::HoldPose(robot), 3.0);   // the unloaded PD hold sags and settles in ~2 s
     EXPECT_NEAR(robot.sensors().imu.accel_B_mps2.z(), 9.81, 0.05);
     EXPECT_NEAR(robot.sensors().imu.accel_B_mps2.head<2>().norm(), 0.0, 0.05);
     EXPECT_NEAR(robot.sensors().imu.gyro_B_radps.norm(), 0.0, 1e-3);
   }
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.sensors.imu_noise = true;
   c.sensors.gyro_bias_walk_radps = 0.0;
   c.sensors.accel_bias_walk_mps2 = 0.0;
   c.start_pos_W_m = Vec3(0, 0, 0.0);
   MujocoRobot robot(Params(), c);
-  const hal::JointCommand hold = Hold(robot);
+  const hal::JointCommand hold = ::alphred::testing::HoldPose(robot);
   RunFor(robot, hold, 1.0);
   // Gyro noise about the constant bias: the truth is ~0 at rest, so the sample std of the
   // reading minus the true rate is the white-noise std.
@@ -297,10 +279,10 @@ TEST_F(MujocoRobotTest, ImuAtRestReadsGravityAndNoiseHasConfiguredStd) {
 }
 
 TEST_F(MujocoRobotTest, EncodersAreQuantized) {
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.sensors.encoder_quantization = true;
   MujocoRobot robot(Params(), c);
-  RunFor(robot, Hold(robot), 0.2);
+  RunFor(robot, ::alphred::testing::HoldPose(robot), 0.2);
   const double res = c.sensors.encoder_resolution_rad;
   const mjModel* m = robot.model();
   const int adr = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "limb2_knee")];
@@ -312,8 +294,8 @@ TEST_F(MujocoRobotTest, EncodersAreQuantized) {
 
 // Without a sensor a limb reads the HAL's "not fitted" -1 (the IR model: manip_ir_test.cc).
 TEST_F(MujocoRobotTest, LimbsWithoutAnIrSensorReadMinusOne) {
-  MujocoRobot robot(Params(), Quiet());
-  RunFor(robot, Hold(robot), 0.1);
+  MujocoRobot robot(Params(), ::alphred::testing::QuietSensors());
+  RunFor(robot, ::alphred::testing::HoldPose(robot), 0.1);
   for (int i = 0; i < kNumLimbs; ++i) {
     if (!Params().ir_sensors()->On(i)) {
       EXPECT_EQ(robot.sensors().ir_range_m[i], -1.0) << i;
@@ -323,10 +305,10 @@ TEST_F(MujocoRobotTest, LimbsWithoutAnIrSensorReadMinusOne) {
 
 TEST_F(MujocoRobotTest, StartsLyingOnTheCasters) {
   const RobotModel& p = Params();
-  SimConfig c = Quiet();
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.start_lying = true;
   MujocoRobot robot(p, c);
-  RunFor(robot, Hold(robot), 0.5);
+  RunFor(robot, ::alphred::testing::HoldPose(robot), 0.5);
   EXPECT_TRUE(robot.ground_truth()->caster_contact);
   EXPECT_FALSE(robot.ground_truth()->body_contact);
   EXPECT_NEAR(robot.ground_truth()->p_WB_m.z(), p.ModePoseByName("caster").base_height_m, 0.005);

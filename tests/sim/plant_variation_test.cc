@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/default_robot.h"
+#include "sim_fixture.h"
 #include "../testing/mujoco_fixture.h"
 #include "model/robot_model.h"
 #include "sim/arena.h"
@@ -92,16 +94,10 @@ TEST_F(PlantVariationTest, ZeroPayloadLeavesTheBodyAlone) {
   EXPECT_EQ(a.m->body_mass[b], ref.m->body_mass[b]);
 }
 
-const RobotModel& Robot() {
-  static const RobotModel params = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
-  return params;
-}
+const RobotModel& Robot() { return ::alphred::testing::DefaultRobot(); }
 
 SimConfig Quiet() {
-  SimConfig c;
-  c.sensors.imu_noise = false;
-  c.sensors.encoder_quantization = false;
-  c.sensors.contact_delay_s = 0.0;
+  SimConfig c = ::alphred::testing::QuietSensors();
   c.settle = false;
   return c;
 }
