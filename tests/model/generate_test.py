@@ -133,49 +133,6 @@ class Casters(unittest.TestCase):
             for i in inertia.split():
                 self.assertAlmostEqual(float(i), 0.4 * float(mass) * radius ** 2, places=12)
 
-    def test_pads_face_each_other_when_the_pair_turns_to_the_faced_limb(self):
-        # Independent of inward_sign's formula: turn each limb's x to the faced limb's angle
-        # and see which side of its pitch axis points at the other limb's hip.
-        a_f = math.radians(generate.LIMB_ANGLES_DEG[generate.LIMB_ROLES.index(generate.FACED_LIMB)])
-        i, k = (generate.LIMB_ROLES.index(r) for r in generate.MANIPULATION_PAIR)
-        for me, other in ((i, k), (k, i)):
-            y_W = (math.cos(a_f + math.pi / 2), math.sin(a_f + math.pi / 2))
-            hip, _ = generate.limb_frame(me)
-            hip_o, _ = generate.limb_frame(other)
-            towards = (hip_o[0] - hip[0]) * y_W[0] + (hip_o[1] - hip[1]) * y_W[1]
-            self.assertEqual(generate.inward_sign(me), 1.0 if towards > 0 else -1.0)
-
-    def test_tool_mass_is_part_of_the_tibia_and_balanced_on_its_hinge(self):
-        for i in range(4):
-            if not generate.has_tools(i):
-                continue
-            m, com, _ = generate.tool_composite(i)
-            self.assertAlmostEqual(com[0], 0.0, delta=1e-15)
-            self.assertAlmostEqual(com[2], 0.0, delta=1e-15)
-            mr, _, _ = generate.tibia_remainder(i, generate.TIBIA_MASS)
-            self.assertAlmostEqual(mr + m, generate.TIBIA_MASS, delta=1e-15)
-
-    def test_pad_and_hook_stay_above_the_sole_standing(self):
-        # With a vertical tibia (T's x down), the pad's lowest rim point and the hook's arm.
-        self.assertGreater(generate.PAD_UP - generate.PAD_RADIUS, -generate.FOOT_RADIUS + 0.02)
-        self.assertGreater(generate.HOOK_UP - generate.HOOK_RADIUS, -generate.FOOT_RADIUS + 0.03)
-
-    def test_ir_ray_misses_the_tool_foot_and_tibia(self):
-        # The ray runs along y at x = 0, z = IR_OFFSET_Z of T: clear of the foot sphere and the
-        # tibia capsule (both on T's x axis), of the pad disc (centre at x = -PAD_UP, z = 0) at
-        # any passive yaw, and of the hook (on T's x-y plane).
-        z = generate.IR_OFFSET_Z
-        self.assertGreater(z, generate.FOOT_RADIUS)
-        self.assertGreater(z, 0.015)   # the tibia capsule's radius
-        self.assertGreater(math.hypot(generate.PAD_UP, z), generate.PAD_RADIUS + generate.PAD_THICKNESS)
-        self.assertGreater(z, generate.HOOK_RADIUS)   # the hook lies in T's x-y plane
-        self.assertGreaterEqual(generate.IR_RECESS - generate.pad_face_T(0), generate.HOOK_OUT)
-
-    def test_total_mass_is_d_table_4_1(self):
-        masses = [float(v) for v in re.findall(r'<inertial [^>]*mass="([^"]+)"', self.xml)]
-        self.assertAlmostEqual(sum(masses), 17.55, places=9)
-        self.assertAlmostEqual(float(re.search(r"^total_mass_kg: (\S+)", self.yaml, re.M).group(1)), 17.55, places=9)
-
     def test_the_balls_are_the_lowest_part_of_the_body_and_hips(self):
         half = float(re.search(r'<geom name="body" type="cylinder" size="\S+ ([^"]+)"', self.xml).group(1))
         hip_r = float(re.search(r'<geom name="limb1_yaw_link" type="capsule" fromto="[^"]+" size="([^"]+)"', self.xml).group(1))
@@ -284,6 +241,16 @@ class Wings(unittest.TestCase):
                     pa, pb, r = self.segment_world(i, wing, 0.0, mode)
                     self.assertGreater(min(pa[2], pb[2]) - r, sole + 0.005, (role, mode))
 
+
+class Tools(unittest.TestCase):
+    """The manipulation pair's tools (D 5.1): pads that face each other, a tool mass balanced on
+    its hinge, clear of the ground and of the IR ray; and the whole robot's mass, D Table 4.1."""
+
+    def setUp(self):
+        files = generate.outputs()
+        self.xml = files[os.path.join(generate.HERE, "alphred2", "alphred2.xml")]
+        self.yaml = files[os.path.join(generate.HERE, "alphred2", "robot.yaml")]
+
     def test_pads_face_each_other_when_the_pair_turns_to_the_faced_limb(self):
         # Independent of inward_sign's formula: turn each limb's x to the faced limb's angle
         # and see which side of its pitch axis points at the other limb's hip.
@@ -323,10 +290,10 @@ class Wings(unittest.TestCase):
         self.assertGreaterEqual(generate.IR_RECESS - generate.pad_face_T(0), generate.HOOK_OUT)
 
     def test_total_mass_is_d_table_4_1(self):
-        y = generate.outputs()[os.path.join(generate.HERE, "alphred2", "robot.yaml")]
-        self.assertIn("total_mass_kg: 17.55 ", y)
-        masses = [float(v) for v in re.findall(r'<inertial pos="[^"]+" mass="([^"]+)"', self.xml)]
-        self.assertAlmostEqual(sum(masses), 17.55, delta=1e-9)
+        masses = [float(v) for v in re.findall(r'<inertial [^>]*mass="([^"]+)"', self.xml)]
+        self.assertAlmostEqual(sum(masses), 17.55, places=9)
+        self.assertAlmostEqual(float(re.search(r"^total_mass_kg: (\S+)", self.yaml, re.M).group(1)), 17.55, places=9)
+
 
 if __name__ == "__main__":
     unittest.main()
