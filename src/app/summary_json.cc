@@ -208,9 +208,12 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     j["faults"] = list;
   }
   // A loop that is a process and was killed by a fault: the real SIGKILL (docs/runtime.md).
+  Json killed = Json::array();
+  if (const ProcessEstimator* p = sim.process_estimator(); p && p->killed_pid() > 0)
+    killed.push_back({{"process", "estimator"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
   if (const ProcessMpc* p = sim.process_mpc(); p && p->killed_pid() > 0)
-    j["killed_processes"] = Json::array({{{"process", "mpc"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"},
-                                          {"t_s", Sig9(p->killed_s())}}});
+    killed.push_back({{"process", "mpc"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
+  if (!killed.empty()) j["killed_processes"] = killed;
   return j.dump(2) + "\n";
 }
 

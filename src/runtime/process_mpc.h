@@ -9,7 +9,7 @@
 // The same inputs reach the same solver in the same order, so the run is the single-process
 // run byte for byte: the proof that the transport loses and reorders nothing.
 //
-// Waiting spins, then sleeps 20 us between polls; a child that died or did not answer within
+// Waiting spins, then sleeps 20 us between polls (runtime/process_link.h); a child that died or did not answer within
 // answer_timeout_s ends the run with an error (std::runtime_error) rather than a hang. A child
 // killed on purpose (Kill(), a fault) is reaped at once, and nothing is asked of it after.
 #pragma once
@@ -60,6 +60,9 @@ class ProcessMpc final : public MpcTrigger {
   // Fault injection (`faults: [{type: kill, process: mpc}]`): SIGKILL the process and reap it.
   // Requests from then on are not sent (the stack's gate holds them back; they stay unanswered).
   void Kill(double t_s);
+  // Fault injection (`stall`): SIGSTOP / SIGCONT. The stack's gate sends nothing meanwhile.
+  void Pause(bool paused);
+  bool paused() const { return paused_; }
   bool alive() const { return child_ > 0; }
   pid_t killed_pid() const { return killed_pid_; }   // the process Kill() ended, -1: none
   double killed_s() const { return killed_s_; }      // when (the stack time given to Kill)
@@ -73,6 +76,7 @@ class ProcessMpc final : public MpcTrigger {
   pid_t child_ = -1;
   pid_t killed_pid_ = -1;
   double killed_s_ = -1.0;
+  bool paused_ = false;
   std::unique_ptr<ipc::ShmWriter<MpcRequestMessage>> requests_;
   std::unique_ptr<ipc::ShmReader<MpcSolution>> solutions_;
   std::unique_ptr<MpcRequestMessage> out_;   // heap: ~20 kB, built once

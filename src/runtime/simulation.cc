@@ -85,10 +85,17 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
     safety_->WatchAttitude(&stack_->estimate());
     safety_->WatchHeartbeats(&stack_->heartbeats());
   }
-  if (scenario.runtime.processes && stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
+  if (scenario.runtime.processes) {
+    process_estimator_ =
+        std::make_unique<ProcessEstimator>(stack_->local_estimator(), stack_->heartbeats().estimator);
+    stack_->UseRemoteEstimator(process_estimator_.get(), process_estimator_.get());
+    if (stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
+  }
 }
 
-Simulation::~Simulation() = default;
+Simulation::~Simulation() {
+  if (stack_) stack_->UseRemoteEstimator(nullptr, nullptr);   // the proxy goes first
+}
 
 // The nominal base height of the machine's state now (DESIGN.md: "fell" is below half the
 // current mode's nominal); in a transition the lower of its two ends' (sitting down onto the
@@ -118,9 +125,19 @@ double Simulation::NominalHeightNow() const {
 }
 
 void Simulation::Tick() {
-  // A killed MPC that is a process dies for real (SIGKILL), from the tick its fault starts.
-  if (process_mpc_ && process_mpc_->alive() && stack_->faults().Killed(FaultProcess::kMpc, robot_->sensors().t_s))
-    process_mpc_->Kill(robot_->sensors().t_s);
+  // A loop that is a process is killed for real (SIGKILL, reaped) from the tick its `kill`
+  // fault starts, and stopped (SIGSTOP, then SIGCONT) for its `stall`. The stack sends it
+  // nothing meanwhile (the same schedule), so lockstep never waits on a stopped process.
+  const double t = robot_->sensors().t_s;
+  const FaultSchedule& faults = stack_->faults();
+  if (process_estimator_ && process_estimator_->alive()) {
+    if (faults.Killed(FaultProcess::kEstimator, t)) process_estimator_->Kill(t);
+    else process_estimator_->Pause(faults.Stopped(FaultProcess::kEstimator, t));
+  }
+  if (process_mpc_ && process_mpc_->alive()) {
+    if (faults.Killed(FaultProcess::kMpc, t)) process_mpc_->Kill(t);
+    else process_mpc_->Pause(faults.Stopped(FaultProcess::kMpc, t));
+  }
   driver_.Tick(this);
 }
 

@@ -25,6 +25,7 @@
 #include "runtime/log_buffer.h"
 #include "runtime/log_writer.h"
 #include "runtime/plan_record.h"
+#include "runtime/process_estimator.h"
 #include "runtime/process_mpc.h"
 #include "runtime/safety_layer.h"
 #include "runtime/planning_loop.h"
@@ -63,6 +64,8 @@ class Simulation final : private TickObserver {
   const LockstepDriver& driver() const { return driver_; }
   // The MPC's own process (`runtime: {processes: true}` with controller: mpc), else nullptr.
   const ProcessMpc* process_mpc() const { return process_mpc_.get(); }
+  // The estimator's own process (`runtime: {processes: true}`), else nullptr.
+  const ProcessEstimator* process_estimator() const { return process_estimator_.get(); }
   // The HAL-side safety layer, when built with one.
   SafetyLayer* safety_layer() { return safety_.get(); }
   const SafetyLayer* safety_layer() const { return safety_.get(); }
@@ -108,7 +111,9 @@ class Simulation final : private TickObserver {
   LogWriter log_;
   Scorer scorer_;
   TaskScorer task_scorer_;
-  std::unique_ptr<ProcessMpc> process_mpc_;   // last: forked from the built stack, stopped first
+  // Last: forked from the built stack, stopped first.
+  std::unique_ptr<ProcessEstimator> process_estimator_;
+  std::unique_ptr<ProcessMpc> process_mpc_;
 };
 
 }  // namespace alphred

@@ -247,7 +247,7 @@ bool Stack::EstimatorSettled(double t_s) const {
   const BodyState& x = estimate();
   if (!x.valid || t_s - t_start_s_ < kEstimatorSettleS) return false;
   BodyCov P;
-  if (!estimator_->BodyCovariance(&P)) return true;   // ground truth: nothing to settle
+  if (!estimator().BodyCovariance(&P)) return true;   // ground truth: nothing to settle
   // Velocity and tilt uncertainty small enough to stand a quasi-static step on. Not yaw (the
   // body-frame z of dth near level): no leg-kinematics filter observes it, its variance only
   // grows, and after a trot it would keep every later mode from being entered.
@@ -264,9 +264,10 @@ void Stack::StepEstimator() {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   // A beat only for an estimate of a new frame: one made again from the same (dropped
-  // sensors) is not news.
-  if (estimate_.empty() || estimator_sensors().t_s > estimate_.Latest().t_s) ++beats_.estimator;
+  // sensors) is not news. An estimator process counts its own (the same rule) in shared memory.
+  if (!remote_beats_ && (estimate_.empty() || estimator_sensors().t_s > estimate_.Latest().t_s)) ++beats_.estimator;
   UpdateEstimator();
+  if (remote_beats_) beats_.estimator = remote_beats_->beats();
   est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
 }
 
@@ -275,12 +276,13 @@ void Stack::UpdateEstimator() {
   in.sensors = &estimator_sensors();
   in.truth = robot_.ground_truth();
   in.contact_probability = AnchorProbabilities();
-  estimator_->Update(in);
+  StateEstimator& estimator = remote_estimator_ ? *remote_estimator_ : *estimator_;
+  estimator.Update(in);
   if (reanchor_height_) {
-    estimator_->ReanchorHeight(machine_->height_anchor_feet_z_W_m());
+    estimator.ReanchorHeight(machine_->height_anchor_feet_z_W_m());
     reanchor_height_ = false;
   }
-  estimate_.Write(estimator_->state(), in.sensors->t_s);
+  estimate_.Write(estimator.state(), in.sensors->t_s);
 }
 
 void Stack::StepPlanner(double t_s) {

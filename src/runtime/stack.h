@@ -79,7 +79,17 @@ class Stack {
   const hal::RobotInterface& robot() const { return robot_; }
   const hal::SensorFrame& sensors() const { return sensors_.Latest(); }
   const ControlCommand& command() const { return command_.Latest(); }
-  const StateEstimator& estimator() const { return *estimator_; }
+  // The estimator the stack runs: its own, or the proxy of the estimator's process.
+  const StateEstimator& estimator() const { return remote_estimator_ ? *remote_estimator_ : *estimator_; }
+  // The stack's own estimator (what the estimator's process is forked from).
+  StateEstimator& local_estimator() { return *estimator_; }
+  // The estimator in its own process (runtime/process_estimator.h): the stack updates `proxy`
+  // instead of its own and takes the estimator's heartbeat from `beats` (shared memory).
+  // nullptr, nullptr: back to its own.
+  void UseRemoteEstimator(StateEstimator* proxy, const HeartbeatSource* beats) {
+    remote_estimator_ = proxy;
+    remote_beats_ = beats;
+  }
   const BodyState& estimate() const { return estimate_.Latest(); }
   // The controller commanding the robot now (ModeMachine::commanding()).
   const Controller& controller() const { return machine_->commanding(); }
@@ -137,6 +147,8 @@ class Stack {
   const double controller_rate_hz_;   // ControllerRateHz(scenario), fixed at construction
   Behavior behavior_;
   std::unique_ptr<StateEstimator> estimator_;
+  StateEstimator* remote_estimator_ = nullptr;      // UseRemoteEstimator
+  const HeartbeatSource* remote_beats_ = nullptr;
   ContactStage contact_stage_;
   // MPC link (controller: mpc), before the controller that posts to it.
   Mailbox<MpcRequest> mpc_request_;

@@ -1,7 +1,8 @@
-"""Lockstep over processes (issue 14 acceptance): every scenario of scenarios/ with an MPC,
-run with `runtime: {processes: true}` (the MPC in its own process over shared memory) and
-without, gives the same log.csv byte for byte and the same summary.json (but for wall-clock
-figures), and leaves no shared-memory segment behind.
+"""Lockstep over processes (issue 14 acceptance): every scenario of scenarios/, run with
+`runtime: {processes: true}` (the state estimator, and the MPC where there is one, each in
+its own process over shared memory) and without, gives the same log.csv byte for byte and
+the same summary.json (but for wall-clock figures), and leaves no shared-memory segment
+behind.
 
 usage: process_lockstep_test.py ALPHRED SOURCE_DIR SCRATCH_DIR [--full]
   CI shortens each scenario to 3 s; --full runs them at their own duration."""
@@ -31,7 +32,8 @@ def run(scenario, out):
     p = subprocess.Popen([alphred, "run", scenario, "--out", out, "--quiet"], stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, text=True)
     text, _ = p.communicate(timeout=900)
-    leftovers = [f for f in os.listdir("/dev/shm") if f.startswith(f"alphred.mpc{p.pid}_")]
+    leftovers = [f for f in os.listdir("/dev/shm")
+                 if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_"))]
     return p.returncode, text, leftovers
 
 
@@ -42,8 +44,6 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
     if not name.endswith(".yaml"):
         continue
     original = open(os.path.join(source, "scenarios", name)).read()
-    if not re.search(r"^controller:\s*mpc\b", original, re.M):
-        continue   # no MPC unit: nothing runs in another process
     stem = name[:-5]
     # Shortened to 3 s in CI, unless the scenario has events later than that (exit 2): then whole.
     for text in ([original] if full else [re.sub(r"^duration_s:\s*([\d.]+)",
@@ -58,7 +58,7 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
             codes[processes], logs[processes], leftovers = run(paths[processes], outs[processes])
             if leftovers:
                 failures.append(f"{stem}: shared memory left behind: {leftovers}")
-            if "MPC process" in logs[processes]:
+            if "MPC process" in logs[processes] or "estimator process" in logs[processes]:
                 failures.append(f"{stem}: {logs[processes].strip()}")
         if codes[False] != 2:
             break
@@ -79,9 +79,9 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
         failures.append(f"{stem}: summary.json differs in {keys}")
     print(f"{stem}: {'same' if not any(f.startswith(stem + ':') for f in failures) else 'DIFFERENT'}", flush=True)
 
-print(f"{checked} scenarios with an MPC checked")
+print(f"{checked} scenarios checked")
 if checked == 0:
-    failures.append("no scenario with an MPC found")
+    failures.append("no scenario found")
 for f in failures:
     print("FAIL:", f)
 sys.exit(1 if failures else 0)

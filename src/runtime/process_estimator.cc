@@ -1,0 +1,150 @@
+#include "runtime/process_estimator.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "runtime/process_link.h"
+
+namespace alphred {
+namespace {
+
+constexpr const char* kWhat = "estimator";
+
+}  // namespace
+
+ProcessEstimator::ProcessEstimator(StateEstimator& estimator, std::uint64_t beats_so_far, double answer_timeout_s)
+    : estimator_(estimator),
+      answer_timeout_s_(answer_timeout_s),
+      session_(process_link::NewSession("est")),
+      out_(std::make_unique<EstimatorInputMessage>()),
+      in_(std::make_unique<EstimateMessage>()) {
+  beat_.count = beats_so_far;
+  in_->state = estimator_.state();
+  in_->has_covariance = estimator_.BodyCovariance(&in_->P);
+  inputs_ = std::make_unique<ipc::ShmWriter<EstimatorInputMessage>>(ipc::TopicName(session_, "estimator_input"),
+                                                                     kEstimatorInputLayout, "EstimatorInputMessage");
+  child_ = process_link::ForkChild(kWhat);
+  if (child_ == 0) ChildMain(estimator_, session_, beats_so_far);
+  try {
+    estimates_ = std::make_unique<ipc::ShmReader<EstimateMessage>>(ipc::TopicName(session_, "estimate"),
+                                                                   kEstimateLayout, 10.0, "EstimateMessage");
+    heartbeat_ = std::make_unique<ipc::ShmReader<HeartbeatMessage>>(ipc::TopicName(session_, "estimator_heartbeat"),
+                                                                    kHeartbeatLayout, 10.0, "HeartbeatMessage");
+  } catch (...) {
+    process_link::KillAndReap(child_);
+    throw;
+  }
+}
+
+ProcessEstimator::~ProcessEstimator() {
+  if (child_ <= 0) return;
+  if (paused_) kill(child_, SIGCONT);
+  out_->op = EstimatorOp::kStop;
+  ++out_->sequence;
+  inputs_->Write(*out_, 0.0);
+  process_link::Reap(child_, 2.0);
+}
+
+void ProcessEstimator::Update(const EstimatorInput& in) {
+  if (child_ <= 0 || paused_) return;   // killed or stopped (a fault): no estimate, no beat
+  out_->op = EstimatorOp::kUpdate;
+  out_->sensors = *in.sensors;
+  out_->has_truth = in.truth != nullptr;
+  if (in.truth) out_->truth = *in.truth;
+  out_->contact_probability = in.contact_probability;
+  Exchange();
+}
+
+bool ProcessEstimator::ReanchorHeight(double feet_z_W_m) {
+  if (child_ <= 0 || paused_) return false;
+  out_->op = EstimatorOp::kReanchorHeight;
+  out_->feet_z_W_m = feet_z_W_m;
+  Exchange();
+  return true;
+}
+
+bool ProcessEstimator::BodyCovariance(BodyCov* P) const {
+  if (!in_->has_covariance) return false;
+  *P = in_->P;
+  return true;
+}
+
+std::uint64_t ProcessEstimator::beats() const {
+  HeartbeatMessage m;
+  if (heartbeat_ && heartbeat_->Read(&m) == ipc::ReadStatus::kOk) beat_ = m;
+  return beat_.count;
+}
+
+void ProcessEstimator::Exchange() {
+  ++out_->sequence;
+  inputs_->Write(*out_, out_->sensors.t_s);
+  const std::uint64_t asked = out_->sequence;
+  EstimateMessage* in = in_.get();
+  const ipc::ShmReader<EstimateMessage>& estimates = *estimates_;
+  process_link::WaitFor([&] { return estimates.Read(in) == ipc::ReadStatus::kOk && in->input_sequence == asked; },
+                        &child_, answer_timeout_s_, kWhat);
+}
+
+void ProcessEstimator::Kill(double t_s) {
+  if (child_ <= 0) return;
+  process_link::KillAndReap(child_);
+  killed_pid_ = child_;
+  killed_s_ = t_s;
+  child_ = -1;
+  paused_ = false;
+}
+
+void ProcessEstimator::Pause(bool paused) {
+  if (child_ <= 0 || paused == paused_) return;
+  kill(child_, paused ? SIGSTOP : SIGCONT);
+  paused_ = paused;
+}
+
+void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats) {
+  int code = 0;
+  try {
+    ipc::ShmReader<EstimatorInputMessage> inputs(ipc::TopicName(session, "estimator_input"), kEstimatorInputLayout,
+                                                 10.0, "EstimatorInputMessage");
+    ipc::ShmWriter<EstimateMessage> estimates(ipc::TopicName(session, "estimate"), kEstimateLayout, "EstimateMessage");
+    ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "estimator_heartbeat"), kHeartbeatLayout,
+                                               "HeartbeatMessage");
+    HeartbeatMessage beat{beats};
+    heartbeat.Write(beat, estimator.state().t_s);
+    auto msg = std::make_unique<EstimatorInputMessage>();
+    auto out = std::make_unique<EstimateMessage>();
+    std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
+    for (int polls = 0;; ++polls) {
+      if (inputs.Read(msg.get()) != ipc::ReadStatus::kOk || msg->sequence == handled) {
+        if (polls >= 2000) process_link::Nap();
+        continue;
+      }
+      polls = 0;
+      handled = msg->sequence;
+      if (msg->op == EstimatorOp::kStop) break;
+      if (msg->op == EstimatorOp::kReanchorHeight) {
+        estimator.ReanchorHeight(msg->feet_z_W_m);
+      } else {
+        // A beat only for an estimate of a new frame (as Stack::StepEstimator counts in one process).
+        if (msg->sensors.t_s > estimator.state().t_s) ++beat.count;
+        EstimatorInput in;
+        in.sensors = &msg->sensors;
+        in.truth = msg->has_truth ? &msg->truth : nullptr;
+        in.contact_probability = msg->contact_probability;
+        estimator.Update(in);
+        heartbeat.Write(beat, msg->sensors.t_s);
+      }
+      out->input_sequence = msg->sequence;
+      out->state = estimator.state();
+      out->has_covariance = estimator.BodyCovariance(&out->P);
+      estimates.Write(*out, out->state.t_s);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "alphred: estimator process: %s\n", e.what());
+    code = 1;
+  }
+  _exit(code);   // no destructors of the parent's objects, no atexit handlers
+}
+
+}  // namespace alphred

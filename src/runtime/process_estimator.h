@@ -1,0 +1,114 @@
+// ProcessEstimator: the state estimator in its own process, over shared memory
+// (ipc/shm_topic.h), in lockstep with the HAL loop (`runtime: {processes: true}`,
+// docs/runtime.md), as D 2.3 runs it (400 Hz). A fork of the built stack, so the child's
+// estimator starts in exactly the parent's state; from then on:
+//   parent  Stack::UpdateEstimator calls Update on this proxy (a StateEstimator): the frame,
+//           the truth (simulation only) and the contact probabilities go to the topic
+//           "estimator_input" with a sequence number; it waits for "estimate" with that
+//           number and serves state() and BodyCovariance() from it.
+//   child   waits for a new input, runs the real estimator (Update or ReanchorHeight),
+//           publishes its heartbeat (runtime/heartbeat.h, topic "estimator_heartbeat": one
+//           beat per estimate of a new frame) and then the estimate.
+// The HAL-side safety layer reads that heartbeat from shared memory (Stack::heartbeats):
+// a real SIGKILL (`kill` fault) or SIGSTOP (`stall`) of this process stops it.
+// The same inputs reach the same filter in the same order: the run is the single-process run
+// byte for byte. A child that died or did not answer within answer_timeout_s ends the run
+// with an error (std::runtime_error), never a hang.
+#pragma once
+
+#include <sys/types.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "estimate/state_estimator.h"
+#include "hal/robot_io.h"
+#include "ipc/shm_topic.h"
+#include "runtime/heartbeat.h"
+
+namespace alphred {
+
+enum class EstimatorOp : std::uint32_t { kUpdate, kReanchorHeight, kStop };
+
+struct EstimatorInputMessage {
+  std::uint64_t sequence = 0;
+  EstimatorOp op = EstimatorOp::kUpdate;
+  bool has_truth = false;
+  hal::SensorFrame sensors;
+  hal::GroundTruth truth;
+  std::array<double, kNumLimbs> contact_probability{};
+  double feet_z_W_m = 0.0;   // kReanchorHeight only
+};
+
+struct EstimateMessage {
+  std::uint64_t input_sequence = 0;
+  BodyState state;
+  bool has_covariance = false;
+  BodyCov P;   // BodyCov's order (r, v, th)
+};
+
+}  // namespace alphred
+
+// Numbers, bools, enums and Eigen fixed-size matrices (plain arrays of doubles).
+template <>
+struct alphred::ipc::ShmCopyable<alphred::EstimatorInputMessage> : std::true_type {};
+template <>
+struct alphred::ipc::ShmCopyable<alphred::EstimateMessage> : std::true_type {};
+
+namespace alphred {
+
+inline constexpr std::uint32_t kEstimatorInputLayout = 1;   // bump with SensorFrame / GroundTruth / this
+inline constexpr std::uint32_t kEstimateLayout = 1;         // bump with BodyState / BodyCov / this
+
+class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
+ public:
+  // Forks the estimator process from `estimator` (the stack's, fully built; call before any
+  // thread starts). beats_so_far: the stack's estimator heartbeat at the fork.
+  ProcessEstimator(StateEstimator& estimator, std::uint64_t beats_so_far, double answer_timeout_s = 10.0);
+  ~ProcessEstimator() override;   // stops and reaps the process
+  ProcessEstimator(const ProcessEstimator&) = delete;
+  ProcessEstimator& operator=(const ProcessEstimator&) = delete;
+
+  // StateEstimator, served by the process. After Kill() nothing is sent: the estimate stays
+  // the last one (the safety layer sees the heartbeat stop).
+  const char* name() const override { return estimator_.name(); }
+  void Update(const EstimatorInput& in) override;
+  const BodyState& state() const override { return in_->state; }
+  bool BodyCovariance(BodyCov* P) const override;
+  bool ReanchorHeight(double feet_z_W_m) override;
+
+  // HeartbeatSource: the child's counter, as it last published it to shared memory.
+  std::uint64_t beats() const override;
+
+  // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`; the stack sends nothing
+  // while stalled, so lockstep never waits on a stopped process).
+  void Kill(double t_s);
+  void Pause(bool paused);
+  bool alive() const { return child_ > 0; }
+  bool paused() const { return paused_; }
+  pid_t child() const { return child_; }
+  pid_t killed_pid() const { return killed_pid_; }   // -1: none
+  double killed_s() const { return killed_s_; }
+
+ private:
+  [[noreturn]] static void ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats);
+  void Exchange();   // writes out_, waits for its estimate in in_
+
+  StateEstimator& estimator_;   // the parent's copy: not run here, its name only
+  double answer_timeout_s_;
+  std::string session_;
+  pid_t child_ = -1;
+  pid_t killed_pid_ = -1;
+  double killed_s_ = -1.0;
+  bool paused_ = false;
+  std::unique_ptr<ipc::ShmWriter<EstimatorInputMessage>> inputs_;
+  std::unique_ptr<ipc::ShmReader<EstimateMessage>> estimates_;
+  std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
+  std::unique_ptr<EstimatorInputMessage> out_;
+  std::unique_ptr<EstimateMessage> in_;
+  mutable HeartbeatMessage beat_;   // the last heartbeat read (kept when a read is busy)
+};
+
+}  // namespace alphred

@@ -1,0 +1,73 @@
+#include "runtime/process_link.h"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <stdexcept>
+
+namespace alphred::process_link {
+
+double MonotonicNowS() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void Nap() {
+  const timespec ts = {0, 20000};
+  nanosleep(&ts, nullptr);
+}
+
+std::string NewSession(const char* prefix) {
+  static std::atomic<int> count{0};
+  return prefix + std::to_string(getpid()) + "_" + std::to_string(count++);
+}
+
+pid_t ForkChild(const char* what) {
+  std::fflush(nullptr);
+  const pid_t parent = getpid();
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error(std::string("runtime: cannot start the ") + what + " process (fork failed)");
+  if (child == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);   // never outlive the run
+    if (getppid() != parent) _exit(0);
+    signal(SIGINT, SIG_IGN);            // the parent decides when the run ends
+    signal(SIGTERM, SIG_DFL);
+  }
+  return child;
+}
+
+void Reap(pid_t child, double grace_s) {
+  if (child <= 0) return;
+  const double end = MonotonicNowS() + grace_s;
+  int status = 0;
+  while (waitpid(child, &status, WNOHANG) == 0) {
+    if (MonotonicNowS() > end) {
+      kill(child, SIGKILL);
+      waitpid(child, &status, 0);
+      return;
+    }
+    Nap();
+  }
+}
+
+void KillAndReap(pid_t child) {
+  if (child <= 0) return;
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+}
+
+bool ReapedDead(pid_t child) { return child > 0 && waitpid(child, nullptr, WNOHANG) == child; }
+
+void ThrowDied(const char* what) { throw std::runtime_error(std::string("runtime: the ") + what + " process died"); }
+
+void ThrowLate(const char* what) {
+  throw std::runtime_error(std::string("runtime: the ") + what + " process did not answer in time");
+}
+
+}  // namespace alphred::process_link
