@@ -132,24 +132,7 @@ int Run(Options o) {
     return 1;
   }
   const Scenario& s = sim->scenario();
-  if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "alphred run: --out: cannot create folder '%s': %s\n", o.out_dir.c_str(), ec.message().c_str());
-    return 2;
-  }
-  // Found now, not after the whole run (issue 15 item 8): the folder must take a file.
-  {
-    const fs::path probe = fs::path(o.out_dir) / ".alphred_write_probe";
-    std::FILE* f = std::fopen(probe.c_str(), "w");
-    if (!f) {
-      std::fprintf(stderr, "alphred run: --out: cannot write into '%s': %s\n", o.out_dir.c_str(), std::strerror(errno));
-      return 2;
-    }
-    std::fclose(f);
-    fs::remove(probe, ec);
-  }
+  if (!PrepareOutputFolder(s.name, &o.out_dir, "run")) return 2;
   RemoveEarlierOutputs(o.out_dir);
   struct sigaction stop = {};
   stop.sa_handler = OnStopSignal;
@@ -234,6 +217,7 @@ int Run(Options o) {
     std::vector<ModeInterval> timeline;
     std::vector<TransitionRecord> records;
     sim->stack().machine().Report(sim->time_s(), &timeline, &records);
+    std::error_code ec;
     fs::remove(dir / "plots" / "modes.png", ec);   // an earlier run's
     if (!records.empty()) {
       std::vector<render::ModeSpan> spans;

@@ -1,11 +1,35 @@
 #include "app/run_outputs.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "app/run_mcap.h"
 
 namespace alphred::app {
+
+bool PrepareOutputFolder(const std::string& scenario_name, std::string* out_dir, const char* command) {
+  namespace fs = std::filesystem;
+  if (out_dir->empty()) *out_dir = "out/" + scenario_name;
+  std::error_code ec;
+  fs::create_directories(*out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "alphred %s: --out: cannot create folder '%s': %s\n", command, out_dir->c_str(),
+                 ec.message().c_str());
+    return false;
+  }
+  const fs::path probe = fs::path(*out_dir) / ".alphred_write_probe";
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f) {
+    std::fprintf(stderr, "alphred %s: --out: cannot write into '%s': %s\n", command, out_dir->c_str(),
+                 std::strerror(errno));
+    return false;
+  }
+  std::fclose(f);
+  fs::remove(probe, ec);
+  return true;
+}
 
 bool WriteRunOutputs(const Simulation& sim, const std::string& dir, const char* command,
                      std::vector<PlanRecordW>* plans_out) {

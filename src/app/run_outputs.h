@@ -11,6 +11,13 @@
 
 namespace alphred::app {
 
+// The output folder of `alphred run` and `alphred serve`, made ready before the run (issue 15
+// item 8: a folder that cannot take a file is found now, not after the run): `*out_dir`, or
+// out/<scenario_name> when empty (written back), created, and a probe file written and
+// removed in it. Each failure is printed on stderr as "alphred COMMAND: --out: what"; returns
+// false after it (the caller exits 2).
+bool PrepareOutputFolder(const std::string& scenario_name, std::string* out_dir, const char* command);
+
 // Writes them into `dir` (which exists); an earlier run's plan files there are removed first.
 // Each failure is printed on stderr as "alphred COMMAND: what"; returns false after any.
 // `plans` (may be nullptr) receives the plans in the world frame, for plots.

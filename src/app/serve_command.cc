@@ -48,7 +48,7 @@ const char* kHelp =
     "  safety_trips  [{t_s, kind, detail}]: the teleop safety rules that acted\n"
     "  teleop        the server's counters (frames, rejections by kind, clients)\n"
     "  runtime       processes, realtime, the machine's load average at start and end\n"
-    "The loops run in one process, the MPC in its own with runtime: {processes: true}.\n"
+    "The loops run in one process; with runtime: {processes: true} the estimator and the MPC in their own.\n"
     "--teleop needs --realtime: teleop frames are timed on the wall clock.\n"
     "\n"
     "Exit status: 0 the run ended (duration, or the operator's robot did not fall); 1 it fell\n"
@@ -193,13 +193,7 @@ int Serve(Options o) {
     return 1;
   }
   const Scenario& s = sim->scenario();
-  if (o.out_dir.empty()) o.out_dir = "out/" + s.name;
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "alphred serve: --out: cannot create folder '%s': %s\n", o.out_dir.c_str(), ec.message().c_str());
-    return 2;
-  }
+  if (!PrepareOutputFolder(s.name, &o.out_dir, "serve")) return 2;
   struct sigaction stop = {};
   stop.sa_handler = OnStopSignal;
   sigemptyset(&stop.sa_mask);
@@ -267,7 +261,7 @@ int Serve(Options o) {
   const fs::path dir(o.out_dir);
   bool ok = WriteRunOutputs(*sim, o.out_dir, "serve");
   Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
-  j["runtime"] = {{"processes", sim->process_mpc() != nullptr}, {"realtime", o.realtime}, {"load_average_start", load_start},
+  j["runtime"] = {{"processes", sim->process_estimator() != nullptr}, {"realtime", o.realtime}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
   Json& L = j["loops"];
   L["hal"] = LoopJson(loops.hal.Stats());
@@ -320,7 +314,7 @@ CommandRunner SetUpServeCommand(CLI::App& sub) {
   sub.add_option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
       ->type_name("S")
       ->check(CLI::PositiveNumber);
-  sub.add_flag("--processes", o->processes, "the MPC in its own process (as runtime: {processes: true})");
+  sub.add_flag("--processes", o->processes, "the estimator and the MPC in their own processes (as runtime: {processes: true})");
   sub.add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
       ->type_name("N")
       ->check(CLI::Range(1, 99));
