@@ -11,7 +11,7 @@
 namespace alphred {
 
 struct LoopHeartbeats {
-  std::uint64_t estimator = 0;    // estimates of a new sensor frame published
+  std::uint64_t estimator = 0;    // estimates published (the sensor frames' age: SafetyLayer's estimate_stale)
   std::uint64_t controller = 0;   // control cycles (joint commands published)
   std::uint64_t planner = 0;      // planning cycles (watched by the plan, not the HAL: its safe stop)
   // The MPC answers requests: it is late when a request has waited since mpc_waiting_since_s

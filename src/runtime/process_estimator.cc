@@ -126,8 +126,7 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
       if (msg->op == EstimatorOp::kReanchorHeight) {
         estimator.ReanchorHeight(msg->feet_z_W_m);
       } else {
-        // A beat only for an estimate of a new frame (as Stack::StepEstimator counts in one process).
-        if (msg->sensors.t_s > estimator.state().t_s) ++beat.count;
+        ++beat.count;   // one per estimate published, as Stack::StepEstimator counts in one process
         EstimatorInput in;
         in.sensors = &msg->sensors;
         in.truth = msg->has_truth ? &msg->truth : nullptr;

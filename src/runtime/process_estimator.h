@@ -8,7 +8,7 @@
 //           number and serves state() and BodyCovariance() from it.
 //   child   waits for a new input, runs the real estimator (Update or ReanchorHeight),
 //           publishes its heartbeat (runtime/heartbeat.h, topic "estimator_heartbeat": one
-//           beat per estimate of a new frame) and then the estimate.
+//           beat per estimate published) and then the estimate.
 // The HAL-side safety layer reads that heartbeat from shared memory (Stack::heartbeats):
 // a real SIGKILL (`kill` fault) or SIGSTOP (`stall`) of this process stops it.
 // The same inputs reach the same filter in the same order: the run is the single-process run

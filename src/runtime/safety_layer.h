@@ -33,10 +33,12 @@ struct SafetyLayerConfig {
   double command_timeout_s = 0.05;   // tens of ms: 35 controller periods at 700 Hz, 12 MPC periods at 250 Hz
   double max_tilt_rad = 0.8;         // ~46 deg: well past any gait's attitude (max |roll| 0.04 rad in mpc_trot)
   double damping_kd = 2.0;           // per motor, N m s / rad
-  // Heartbeat timeouts (docs/runtime.md "Heartbeats"): 12 estimator periods at 400 Hz (a
-  // 20 ms jump in the sensor latency is not a dead estimator), 20 controller periods at 1 kHz
-  // (14 at 700 Hz), 10 MPC periods at 250 Hz; the estimate's age: 20 ms latency + a period pass.
-  double estimator_timeout_s = 0.03;
+  // Heartbeat timeouts (docs/runtime.md "Heartbeats"): 8 estimator periods at 400 Hz (the
+  // issue's 20 ms; the heartbeat is the loop's, one beat per estimate published, so a gap in
+  // the sensor stream is the estimate's age below, not a dead estimator), 20 controller periods
+  // at 1 kHz (14 at 700 Hz), 10 MPC periods at 250 Hz; the estimate's age: 20 ms latency + a
+  // period pass.
+  double estimator_timeout_s = 0.02;
   double estimate_age_s = 0.05;
   double controller_timeout_s = 0.02;
   double mpc_timeout_s = 0.04;

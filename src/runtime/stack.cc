@@ -263,9 +263,12 @@ std::array<double, kNumLimbs> Stack::AnchorProbabilities() const {
 void Stack::StepEstimator() {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  // A beat only for an estimate of a new frame: one made again from the same (dropped
-  // sensors) is not news. An estimator process counts its own (the same rule) in shared memory.
-  if (!remote_beats_ && (estimate_.empty() || estimator_sensors().t_s > estimate_.Latest().t_s)) ++beats_.estimator;
+  // One beat per estimate published: the loop's liveness. Not only per estimate of a new frame:
+  // then a sensor-latency step of L stopped the beat for L + 1 ms (the first frame after the
+  // step, 1 ms newer than the last, arrives L later) + up to one estimator period (seen at
+  // 400 Hz), 21-23.5 ms for 20 ms, so the data's age (SafetyLayer's estimate_stale) read as a
+  // dead estimator. An estimator process counts its own the same way, in shared memory.
+  if (!remote_beats_) ++beats_.estimator;
   UpdateEstimator();
   if (remote_beats_) beats_.estimator = remote_beats_->beats();
   est_timing_.Record(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());

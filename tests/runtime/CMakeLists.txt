@@ -19,6 +19,8 @@ alphred_test(safety_layer_test SOURCES safety_layer_test.cc DEPS alphred::runtim
 alphred_test(step_watchdog_test SOURCES step_watchdog_test.cc DEPS alphred::runtime)
 # Issue 14 item 5: faults in lockstep, heartbeats, damping and the safe sit (figures printed).
 alphred_test(fault_injection_test SOURCES fault_injection_test.cc DEPS alphred::runtime)
+# The same on the loops as processes: real SIGKILL / SIGSTOP, heartbeats in shared memory.
+alphred_test(fault_process_test SOURCES fault_process_test.cc DEPS alphred::runtime)
 add_test(NAME fault_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_cli_test.py $<TARGET_FILE:alphred>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fault_cli)

@@ -1,8 +1,9 @@
 """Faults through the command line (issue 14 item 5): bad `faults:` entries are refused with
 exit 2 naming the file, the key and the problem; `alphred run` with NaN injected into the
 command counts the rejection in summary.json `safety_trips` (and no NaN reaches log.csv);
-`alphred serve --processes` with the MPC killed sends it a real SIGKILL (the pid is gone
-afterwards) and the HAL-side safety layer trips on its heartbeat and sits the robot down.
+`alphred serve --processes` with the MPC killed, and with the estimator killed, sends that
+process a real SIGKILL (the pid is gone afterwards) and the HAL-side safety layer trips on its
+heartbeat (the estimator's read from shared memory) and sits the robot down.
 usage: fault_cli_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import csv
 import glob
@@ -17,13 +18,14 @@ alphred, source, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
 shutil.rmtree(scratch, ignore_errors=True)
 os.makedirs(scratch)
 TROT = open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read().replace("robot: alphred2", f"robot: {source}/robots/alphred2")
-failures = 0
+failures, passes = 0, 0
 
 
 def check(cond, message):
-    global failures
+    global failures, passes
     print(("ok: " if cond else "FAIL: ") + message)
     failures += 0 if cond else 1
+    passes += 1 if cond else 0
 
 
 def scenario(name, extra, duration=6.0):
@@ -66,28 +68,32 @@ with open(os.path.join(out, "log.csv")) as f:
 taus = [k for k in rows[0] if k.startswith("tau_limb")]
 check(all(math.isfinite(float(r[k])) for r in rows for k in taus), "every applied torque in log.csv is finite")
 
-# serve --processes, the MPC killed at 2 s: a real SIGKILL of its process.
-out = os.path.join(scratch, "serve_kill")
-r = subprocess.run([alphred, "serve", scenario("serve_kill", "faults:\n  - {t: 2.0, type: kill, process: mpc}\n", 5.0),
-                    "--processes", "--out", out], capture_output=True, text=True, timeout=300)
-print(r.stdout, r.stderr)
-check(r.returncode == 0, f"serve ended (exit {r.returncode})")
-s = json.load(open(os.path.join(out, "summary.json")))
-killed = s.get("killed_processes", [])
-check(len(killed) == 1 and killed[0]["process"] == "mpc" and abs(killed[0]["t_s"] - 2.0) <= 0.0011,
-      f"the MPC process was killed at 2 s: {killed}")
-if killed:
-    try:
-        os.kill(killed[0]["pid"], 0)
-        gone = False
-    except ProcessLookupError:
-        gone = True
-    check(gone, f"pid {killed[0]['pid']} no longer exists")
-hal = [t for t in s["safety_trips"] if t["kind"] == "mpc_heartbeat"]
-check(len(hal) == 1 and 2.04 < hal[0]["t_s"] <= 2.05, f"the HAL tripped on the MPC's heartbeat: {hal}")
-check(s["safety"]["state"] == "sat" and not s["fell"], f"safe sit held, no fall ({s['safety']})")
-check(s["runtime"]["processes"] is True, "the MPC ran in its own process")
+# serve --processes, the MPC / the estimator killed at 2 s: a real SIGKILL of its process.
+# The HAL's trip: the MPC's request unanswered for 40 ms (posted at 2.000 s or the next MPC
+# period); the estimator's heartbeat unchanged for 20 ms after its last estimate (<= 2.000 s).
+for process, kind, lo, hi in (("mpc", "mpc_heartbeat", 2.04, 2.05), ("estimator", "estimator_heartbeat", 2.0175, 2.0211)):
+    out = os.path.join(scratch, f"serve_kill_{process}")
+    r = subprocess.run([alphred, "serve", scenario(f"serve_kill_{process}",
+                                                   f"faults:\n  - {{t: 2.0, type: kill, process: {process}}}\n", 5.0),
+                        "--processes", "--out", out], capture_output=True, text=True, timeout=300)
+    print(r.stdout, r.stderr)
+    check(r.returncode == 0, f"serve ended (exit {r.returncode})")
+    s = json.load(open(os.path.join(out, "summary.json")))
+    killed = s.get("killed_processes", [])
+    check(len(killed) == 1 and killed[0]["process"] == process and abs(killed[0]["t_s"] - 2.0) <= 0.0011,
+          f"the {process} process was killed at 2 s: {killed}")
+    if killed:
+        try:
+            os.kill(killed[0]["pid"], 0)
+            gone = False
+        except ProcessLookupError:
+            gone = True
+        check(gone, f"pid {killed[0]['pid']} no longer exists")
+    hal = [t for t in s["safety_trips"] if t["kind"] == kind]
+    check(len(hal) == 1 and lo < hal[0]["t_s"] <= hi, f"the HAL tripped on the {process}'s heartbeat: {hal}")
+    check(s["safety"]["state"] == "sat" and not s["fell"], f"safe sit held, no fall ({s['safety']})")
+    check(s["runtime"]["processes"] is True, "the loops ran in their own processes")
 left = glob.glob("/dev/shm/alphred.*")
 print("shared-memory names left (any run's):", len(left))
-print(f"{len(BAD) + 10 - failures} passed, {failures} failed")
+print(f"{passes} passed, {failures} failed")
 sys.exit(1 if failures else 0)

@@ -9,94 +9,23 @@
 //   sensor delay 20 ms / 100 ms -> the trot holds at 20 ms; at 100 ms it holds or ends in a
 //                                 controlled stop (no fall).
 // References: the loop's last output time (the estimate's stamp, the joint command's), the
-// documented timeouts, the robot model's sit pose and caster height, MuJoCo's ground truth.
+// documented timeouts, the robot model's sit pose and caster height, MuJoCo's ground truth
+// (fault_test_util.h). The same faults on the loops as processes: fault_process_test.cc.
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "runtime/safe_sit.h"
-#include "runtime/scenario.h"
-#include "runtime/simulation.h"
+#include "fault_test_util.h"
 
 namespace alphred {
 namespace {
 
-constexpr double kFaultT = 3.0;
-constexpr double kTickS = 0.001;
-constexpr double kMaxDampingLagS = 0.020;    // the acceptance: damping within 20 ms of the timeout
-constexpr double kRunawaySpeedMps = 0.8;     // twice the trot's 0.4 m/s: faster is a runaway
-constexpr double kSitHeightTolM = 0.02;      // the body on its casters
-constexpr double kSitJointTolRad = 0.1;
-
-Scenario Trot(double duration_s) {
-  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
-  s.duration_s = duration_s;
-  return s;
-}
-
-Fault Kill(FaultProcess p, double t) {
-  Fault f;
-  f.t_s = t;
-  f.type = FaultType::kKill;
-  f.process = p;
-  return f;
-}
-
-bool Finite(const hal::JointCommand& c) {
-  return c.tau_ff_nm.allFinite() && c.q_des_rad.allFinite() && c.qd_des_radps.allFinite() && c.kp_nm_per_rad.allFinite() &&
-         c.kd_nms_per_rad.allFinite();
-}
-
-// What a faulty run did, tick by tick.
-struct Outcome {
-  double first_damping_s = -1;        // the first tick the motors got the damping command
-  double max_speed_after_mps = 0;     // ground-truth horizontal body speed after the fault
-  double travel_after_m = 0;          // ground-truth horizontal travel from the fault to the end
-  bool all_finite = true;             // every command passed to the motors
-  double estimate_stamp_s = -1, command_stamp_s = -1;
-};
-
-Outcome RunFaulty(Simulation& sim) {
-  Outcome o;
-  const SafetyLayer* layer = sim.safety_layer();
-  EXPECT_NE(layer, nullptr) << "faults: builds the HAL-side safety layer";
-  Vec3 p_fault = Vec3::Zero();
-  while (!sim.Done()) {
-    const double t = sim.time_s();
-    sim.Tick();
-    if (!layer) continue;
-    o.all_finite = o.all_finite && Finite(layer->last_passed());
-    const hal::JointCommand& c = layer->last_passed();
-    if (o.first_damping_s < 0 && layer->damping() && c.mode == hal::CommandMode::kPositionPd && c.kp_nm_per_rad.isZero())
-      o.first_damping_s = t;
-    const hal::GroundTruth& g = *sim.robot_const().ground_truth();
-    if (t < kFaultT) p_fault = g.p_WB_m;
-    else o.max_speed_after_mps = std::max(o.max_speed_after_mps, g.v_WB_mps.head<2>().norm());
-  }
-  o.travel_after_m = (sim.robot_const().ground_truth()->p_WB_m - p_fault).head<2>().norm();
-  o.estimate_stamp_s = sim.stack().estimate().t_s;
-  return o;
-}
-
-// The safe sit's end state: held, the body on its casters, the joints at the sit pose.
-void ExpectSat(const Simulation& sim) {
-  const SafetyLayer& layer = *sim.safety_layer();
-  EXPECT_EQ(layer.state(), HalSafetyState::kSat);
-  const double caster_h = sim.params().ModePoseByName("caster").base_height_m;
-  const double h = sim.robot_const().ground_truth()->p_WB_m.z();
-  EXPECT_NEAR(h, caster_h, kSitHeightTolM);
-  const JointVector err = sim.robot_const().sensors().q_rad - SitPoseJoints(sim.params());
-  EXPECT_LT(err.cwiseAbs().maxCoeff(), kSitJointTolRad);
-  EXPECT_FALSE(sim.metrics().fell) << sim.metrics().fall_reason;
-  std::printf("  safe sit from %.3f s, held: base %.3f m (caster pose %.3f m), joints within %.3f rad of the sit pose\n",
-              layer.sit_start_s(), h, caster_h, err.cwiseAbs().maxCoeff());
-}
+using namespace fault_test;
 
 TEST(FaultInjection, EstimatorKilledMidTrotDampsThenSits) {
-  Scenario s = Trot(7.0);
-  s.faults = {Kill(FaultProcess::kEstimator, kFaultT)};
+  Scenario s = Trot(7.0, {ProcessFault(FaultType::kKill, FaultProcess::kEstimator, kFaultT)});
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
   const SafetyLayer& layer = *sim.safety_layer();
@@ -119,13 +48,7 @@ TEST(FaultInjection, EstimatorKilledMidTrotDampsThenSits) {
 }
 
 TEST(FaultInjection, ControllerStalled200msDampsThenSits) {
-  Scenario s = Trot(7.0);
-  Fault stall;
-  stall.t_s = kFaultT;
-  stall.type = FaultType::kStall;
-  stall.process = FaultProcess::kController;
-  stall.duration_s = 0.2;
-  s.faults = {stall};
+  Scenario s = Trot(7.0, {ProcessFault(FaultType::kStall, FaultProcess::kController, kFaultT, 0.2)});
   Simulation sim(s);
   double last_command_s = -1;   // the controller's last output before the stall
   const SafetyLayer& layer = *sim.safety_layer();
@@ -156,8 +79,7 @@ TEST(FaultInjection, ControllerStalled200msDampsThenSits) {
 }
 
 TEST(FaultInjection, MpcKilledDampsThenSits) {
-  Scenario s = Trot(7.0);
-  s.faults = {Kill(FaultProcess::kMpc, kFaultT)};
+  Scenario s = Trot(7.0, {ProcessFault(FaultType::kKill, FaultProcess::kMpc, kFaultT)});
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
   const SafetyLayer& layer = *sim.safety_layer();
@@ -178,7 +100,7 @@ TEST(FaultInjection, PlannerKilledEndsInThePlansSafeStop) {
   s.terrain.clear();   // flat: the stop is the plan's, not the block's
   s.camera = hal::DepthCameraConfig{};
   s.duration_s = 7.0;
-  s.faults = {Kill(FaultProcess::kPlanner, kFaultT)};
+  s.faults = {ProcessFault(FaultType::kKill, FaultProcess::kPlanner, kFaultT)};
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
   // Every plan was made before the kill; the robot came to rest at the last plan's end.
@@ -196,13 +118,7 @@ TEST(FaultInjection, PlannerKilledEndsInThePlansSafeStop) {
 }
 
 TEST(FaultInjection, NanIntoTheCommandIsRejectedAndCounted) {
-  Scenario s = Trot(7.0);
-  Fault nan;
-  nan.t_s = kFaultT;
-  nan.type = FaultType::kNan;
-  nan.stream = FaultStream::kCommand;
-  nan.duration_s = 0.0;
-  s.faults = {nan};
+  Scenario s = Trot(7.0, {StreamFault(FaultType::kNan, FaultStream::kCommand, kFaultT, 0.0)});
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
   const SafetyLayer& layer = *sim.safety_layer();
@@ -217,21 +133,12 @@ TEST(FaultInjection, NanIntoTheCommandIsRejectedAndCounted) {
   ExpectSat(sim);
 }
 
-Fault Delay(double t, double delay_s) {
-  Fault f;
-  f.t_s = t;
-  f.type = FaultType::kDelay;
-  f.stream = FaultStream::kSensors;
-  f.delay_s = delay_s;
-  return f;
-}
-
 // The delay line: the estimator's frame is the HAL's of delay_s ago, to the tick. 20 ms as the
 // plain key from the start (sensors.latency_s, issue 16's sweep) and as a fault mid-trot.
 TEST(FaultInjection, SensorDelayHoldsAt20ms) {
   for (const bool as_fault : {false, true}) {
     Scenario s = Trot(6.0);
-    if (as_fault) s.faults = {Delay(kFaultT, 0.02)};
+    if (as_fault) s.faults = {StreamFault(FaultType::kDelay, FaultStream::kSensors, kFaultT, kForever, 0.02)};
     else s.sensors.latency_s = 0.02;
     Simulation sim(s);
     bool lag_ok = true;
@@ -256,8 +163,7 @@ TEST(FaultInjection, SensorDelayHoldsAt20ms) {
 }
 
 TEST(FaultInjection, SensorDelay100msHoldsOrStopsInControl) {
-  Scenario s = Trot(8.0);
-  s.faults = {Delay(kFaultT, 0.1)};
+  Scenario s = Trot(8.0, {StreamFault(FaultType::kDelay, FaultStream::kSensors, kFaultT, kForever, 0.1)});
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
   const RunMetrics m = sim.metrics();

@@ -1,0 +1,165 @@
+// Faults on the loops as processes (issue 14 items 2 and 4, `runtime: {processes: true}`):
+// the state estimator and the MPC each run in their own process and publish their heartbeat
+// in shared memory; a `kill` is a real SIGKILL, a `stall` a real SIGSTOP then SIGCONT. On the
+// MPC trot (scenarios/mpc_trot.yaml, EKF), each printing its figure:
+//   estimator process SIGKILLed mid-trot -> the pid is gone; the HAL damps within 20 ms of the
+//                                           heartbeat timeout, then a safe sit; no runaway, no
+//                                           non-finite command reaches the motors;
+//   estimator process stopped 200 ms    -> the kernel reports it stopped ('T') in the stall and
+//                                           running after; the same trip, its beat back after;
+//   MPC process stopped 200 ms          -> the same, on the MPC's heartbeat.
+// References: the kernel's process state (/proc/PID/stat), the documented timeouts, and the
+// same fault in one process (fault_injection_test.cc): the lockstep run over processes must
+// trip at the same tick.
+#include <signal.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "fault_test_util.h"
+
+namespace alphred {
+namespace {
+
+using namespace fault_test;
+
+// The state letter of /proc/PID/stat ('R', 'S', 'T' stopped, ...), '?' if there is none.
+char ProcessState(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(f, line)) return '?';
+  const std::size_t close = line.rfind(')');   // the name may hold spaces
+  return close == std::string::npos || close + 2 >= line.size() ? '?' : line[close + 2];
+}
+
+// The first trip of the same scenario in one process (the reference for the tick).
+HalTrip SingleProcessTrip(Scenario s) {
+  s.runtime.processes = false;
+  Simulation sim(s);
+  while (!sim.Done()) sim.Tick();
+  EXPECT_GE(sim.safety_layer()->trips(), 1u);
+  return sim.safety_layer()->trips() ? sim.safety_layer()->trip(0) : HalTrip{};
+}
+
+TEST(FaultProcess, EstimatorProcessSigkilledDampsThenSits) {
+  const Scenario s = Trot(7.0, {ProcessFault(FaultType::kKill, FaultProcess::kEstimator, kFaultT)}, true);
+  Simulation sim(s);
+  ASSERT_NE(sim.process_estimator(), nullptr);
+  const pid_t pid = sim.process_estimator()->child();
+  ASSERT_GT(pid, 0);
+  EXPECT_NE(ProcessState(pid), '?');
+  const Outcome o = RunFaulty(sim);
+  EXPECT_EQ(sim.process_estimator()->killed_pid(), pid);
+  EXPECT_NEAR(sim.process_estimator()->killed_s(), kFaultT, kTickS + 1e-9);
+  errno = 0;
+  EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
+  EXPECT_EQ(errno, ESRCH);
+  const SafetyLayer& layer = *sim.safety_layer();
+  ASSERT_GE(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kEstimatorHeartbeat);
+  // The process's last beat went with its last estimate: the timeout runs from its stamp.
+  const double timeout_at = o.estimate_stamp_s + layer.config().estimator_timeout_s;
+  EXPECT_LT(o.estimate_stamp_s, kFaultT);
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
+  ASSERT_GE(o.first_damping_s, 0.0);
+  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  const HalTrip single = SingleProcessTrip(s);
+  EXPECT_EQ(single.kind, layer.trip(0).kind);
+  EXPECT_EQ(single.t_s, layer.trip(0).t_s) << "lockstep over processes trips at the single-process tick";
+  std::printf("estimator process (pid %d) SIGKILLed at %.3f s, gone; last estimate %.4f s, trip '%s' at %.3f s (one "
+              "process: %.3f s), damping %.1f ms after the %.0f ms timeout; max body speed after %.3f m/s, travel "
+              "%.3f m; every command finite\n",
+              static_cast<int>(pid), kFaultT, o.estimate_stamp_s, ToString(layer.trip(0).kind), layer.trip(0).t_s,
+              single.t_s, 1e3 * std::max(0.0, o.first_damping_s - timeout_at),
+              1e3 * layer.config().estimator_timeout_s, o.max_speed_after_mps, o.travel_after_m);
+  ExpectSat(sim);
+}
+
+// A stall of `process` for 200 ms from kFaultT: SIGSTOP seen by the kernel, SIGCONT after.
+struct StallSeen {
+  char in_stall = '?', after = '?';
+  double last_output_before_s = -1;   // the loop's last output before the stall
+};
+
+StallSeen RunStalled(Simulation& sim, pid_t pid, Outcome* o, const std::function<double()>& last_output_s) {
+  StallSeen seen;
+  *o = RunFaulty(sim, [&](double t) {
+    if (t < kFaultT) seen.last_output_before_s = last_output_s();
+    if (std::abs(t - (kFaultT + 0.1)) < 0.5 * kTickS) seen.in_stall = ProcessState(pid);
+    if (std::abs(t - (kFaultT + 0.3)) < 0.5 * kTickS) seen.after = ProcessState(pid);
+  });
+  return seen;
+}
+
+TEST(FaultProcess, EstimatorProcessStopped200msDampsThenSits) {
+  const Scenario s =
+      Trot(7.0, {ProcessFault(FaultType::kStall, FaultProcess::kEstimator, kFaultT, 0.2)}, true);
+  Simulation sim(s);
+  ASSERT_NE(sim.process_estimator(), nullptr);
+  const pid_t pid = sim.process_estimator()->child();
+  Outcome o;
+  const StallSeen seen = RunStalled(sim, pid, &o, [&] { return sim.stack().estimate().t_s; });
+  EXPECT_EQ(seen.in_stall, 'T') << "SIGSTOP: the kernel has it stopped";
+  EXPECT_NE(seen.after, 'T') << "SIGCONT after the stall";
+  EXPECT_NE(seen.after, '?');
+  EXPECT_GT(o.estimate_stamp_s, kFaultT + 0.2) << "it estimates again after the stall";
+  const SafetyLayer& layer = *sim.safety_layer();
+  ASSERT_GE(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kEstimatorHeartbeat);
+  const double timeout_at = seen.last_output_before_s + layer.config().estimator_timeout_s;
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
+  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  const HalTrip single = SingleProcessTrip(s);
+  EXPECT_EQ(single.t_s, layer.trip(0).t_s);
+  std::printf("estimator process (pid %d) stopped %.3f..%.3f s (state '%c' in the stall, '%c' after): last estimate "
+              "%.4f s, trip '%s' at %.3f s (one process: %.3f s), damping %.1f ms after the %.0f ms timeout; max body "
+              "speed after %.3f m/s; it estimated again (last %.3f s) and the latch held\n",
+              static_cast<int>(pid), kFaultT, kFaultT + 0.2, seen.in_stall, seen.after, seen.last_output_before_s,
+              ToString(layer.trip(0).kind), layer.trip(0).t_s, single.t_s,
+              1e3 * std::max(0.0, o.first_damping_s - timeout_at), 1e3 * layer.config().estimator_timeout_s,
+              o.max_speed_after_mps, o.estimate_stamp_s);
+  ExpectSat(sim);
+}
+
+TEST(FaultProcess, MpcProcessStopped200msDampsThenSits) {
+  const Scenario s = Trot(7.0, {ProcessFault(FaultType::kStall, FaultProcess::kMpc, kFaultT, 0.2)}, true);
+  Simulation sim(s);
+  ASSERT_NE(sim.process_mpc(), nullptr);
+  const pid_t pid = sim.process_mpc()->child();
+  Outcome o;
+  const StallSeen seen = RunStalled(sim, pid, &o, [] { return 0.0; });
+  EXPECT_EQ(seen.in_stall, 'T');
+  EXPECT_NE(seen.after, 'T');
+  EXPECT_NE(seen.after, '?');
+  const SafetyLayer& layer = *sim.safety_layer();
+  ASSERT_GE(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kMpcHeartbeat);
+  // The first request left unanswered is the first posted from kFaultT on (one MPC period).
+  const double timeout_at = kFaultT + layer.config().mpc_timeout_s;
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + 1.0 / s.mpc.rate_hz + kTickS + 1e-9);
+  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  const HalTrip single = SingleProcessTrip(s);
+  EXPECT_EQ(single.t_s, layer.trip(0).t_s);
+  std::printf("MPC process (pid %d) stopped %.3f..%.3f s (state '%c' in the stall, '%c' after): trip '%s' at %.3f s "
+              "(one process: %.3f s, timeout %.0f ms), damping %.1f ms after it; max body speed after %.3f m/s\n",
+              static_cast<int>(pid), kFaultT, kFaultT + 0.2, seen.in_stall, seen.after, ToString(layer.trip(0).kind),
+              layer.trip(0).t_s, single.t_s, 1e3 * layer.config().mpc_timeout_s,
+              1e3 * std::max(0.0, o.first_damping_s - timeout_at), o.max_speed_after_mps);
+  ExpectSat(sim);
+}
+
+}  // namespace
+}  // namespace alphred

@@ -1,0 +1,115 @@
+// What the fault tests share (fault_injection_test.cc in one process, fault_process_test.cc
+// with the loops as processes): the MPC trot of scenarios/mpc_trot.yaml with a fault list,
+// a run that records what reached the motors tick by tick, and the safe sit's end state.
+// References: the documented timeouts, the robot model's sit pose and caster height,
+// MuJoCo's ground truth.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "runtime/safe_sit.h"
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
+
+namespace alphred::fault_test {
+
+inline constexpr double kFaultT = 3.0;
+inline constexpr double kTickS = 0.001;
+inline constexpr double kMaxDampingLagS = 0.020;    // the acceptance: damping within 20 ms of the timeout
+inline constexpr double kRunawaySpeedMps = 0.8;     // twice the trot's 0.4 m/s: faster is a runaway
+inline constexpr double kSitHeightTolM = 0.02;      // the body on its casters
+inline constexpr double kSitJointTolRad = 0.1;
+inline constexpr double kForever = std::numeric_limits<double>::infinity();
+
+// scenarios/mpc_trot.yaml for duration_s with `faults`; processes: runtime: {processes: true}.
+inline Scenario Trot(double duration_s, std::vector<Fault> faults = {}, bool processes = false) {
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  s.duration_s = duration_s;
+  s.faults = std::move(faults);
+  s.runtime.processes = processes;
+  return s;
+}
+
+// A kill or stall of a loop (kill: duration_s stays infinite).
+inline Fault ProcessFault(FaultType type, FaultProcess p, double t_s, double duration_s = kForever) {
+  Fault f;
+  f.t_s = t_s;
+  f.type = type;
+  f.process = p;
+  f.duration_s = duration_s;
+  return f;
+}
+
+// A delay, drop or NaN of a stream.
+inline Fault StreamFault(FaultType type, FaultStream stream, double t_s, double duration_s = kForever,
+                         double delay_s = 0.0) {
+  Fault f;
+  f.t_s = t_s;
+  f.type = type;
+  f.stream = stream;
+  f.duration_s = duration_s;
+  f.delay_s = delay_s;
+  return f;
+}
+
+inline bool Finite(const hal::JointCommand& c) {
+  return c.tau_ff_nm.allFinite() && c.q_des_rad.allFinite() && c.qd_des_radps.allFinite() &&
+         c.kp_nm_per_rad.allFinite() && c.kd_nms_per_rad.allFinite();
+}
+
+// What a faulty run did, tick by tick.
+struct Outcome {
+  double first_damping_s = -1;        // the first tick the motors got the damping command
+  double max_speed_after_mps = 0;     // ground-truth horizontal body speed after the fault
+  double travel_after_m = 0;          // ground-truth horizontal travel from the fault to the end
+  bool all_finite = true;             // every command passed to the motors
+  double estimate_stamp_s = -1;       // the last estimate's stamp at the end
+};
+
+// Runs `sim` to the end; each_tick(t) after each tick of simulated time t (may be empty).
+inline Outcome RunFaulty(Simulation& sim, const std::function<void(double)>& each_tick = {}) {
+  Outcome o;
+  const SafetyLayer* layer = sim.safety_layer();
+  EXPECT_NE(layer, nullptr) << "faults: builds the HAL-side safety layer";
+  Vec3 p_fault = Vec3::Zero();
+  while (!sim.Done()) {
+    const double t = sim.time_s();
+    sim.Tick();
+    if (each_tick) each_tick(t);
+    if (!layer) continue;
+    o.all_finite = o.all_finite && Finite(layer->last_passed());
+    const hal::JointCommand& c = layer->last_passed();
+    if (o.first_damping_s < 0 && layer->damping() && c.mode == hal::CommandMode::kPositionPd && c.kp_nm_per_rad.isZero())
+      o.first_damping_s = t;
+    const hal::GroundTruth& g = *sim.robot_const().ground_truth();
+    if (t < kFaultT) p_fault = g.p_WB_m;
+    else o.max_speed_after_mps = std::max(o.max_speed_after_mps, g.v_WB_mps.head<2>().norm());
+  }
+  o.travel_after_m = (sim.robot_const().ground_truth()->p_WB_m - p_fault).head<2>().norm();
+  o.estimate_stamp_s = sim.stack().estimate().t_s;
+  return o;
+}
+
+// The safe sit's end state: held, the body on its casters, the joints at the sit pose.
+inline void ExpectSat(const Simulation& sim) {
+  const SafetyLayer& layer = *sim.safety_layer();
+  EXPECT_EQ(layer.state(), HalSafetyState::kSat);
+  const double caster_h = sim.params().ModePoseByName("caster").base_height_m;
+  const double h = sim.robot_const().ground_truth()->p_WB_m.z();
+  EXPECT_NEAR(h, caster_h, kSitHeightTolM);
+  const JointVector err = sim.robot_const().sensors().q_rad - SitPoseJoints(sim.params());
+  EXPECT_LT(err.cwiseAbs().maxCoeff(), kSitJointTolRad);
+  EXPECT_FALSE(sim.metrics().fell) << sim.metrics().fall_reason;
+  std::printf("  safe sit from %.3f s, held: base %.3f m (caster pose %.3f m), joints within %.3f rad of the sit pose\n",
+              layer.sit_start_s(), h, caster_h, err.cwiseAbs().maxCoeff());
+}
+
+}  // namespace alphred::fault_test
