@@ -127,6 +127,39 @@ TEST(ControlCycle, ContactEstimatorAndSwitchFaultsAllocateNothing) {
   EXPECT_FALSE(sim.metrics().fell);
 }
 
+TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
+  // Issue 14: runtime: {processes: true}, the HAL's side of the estimator's and the MPC's
+  // processes (every message out and back over shared memory, the heartbeat read from it):
+  // the MPC process stopped (SIGSTOP) at 2 s for 0.2 s, then the estimator process SIGKILLed
+  // at 2.6 s (reaped; the trip, damping, the sit). The children are other processes: this
+  // counts the parent's ticks.
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  s.runtime.processes = true;
+  Fault stall, kill;
+  stall.t_s = 2.0;
+  stall.type = FaultType::kStall;
+  stall.process = FaultProcess::kMpc;
+  stall.duration_s = 0.2;
+  kill.t_s = 2.6;
+  kill.type = FaultType::kKill;
+  kill.process = FaultProcess::kEstimator;
+  s.faults = {stall, kill};
+  Simulation sim(s);
+  ASSERT_NE(sim.process_estimator(), nullptr);
+  ASSERT_NE(sim.process_mpc(), nullptr);
+  for (int k = 0; k < 1500; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    for (int k = 0; k < 2000; ++k) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(sim.process_estimator()->killed_pid(), 0);
+  ASSERT_NE(sim.safety_layer(), nullptr);
+  EXPECT_GE(sim.safety_layer()->trips(), 1u);
+}
+
 // Runs ticks [warmup, warmup + n) of a scenario under the counter; the simulation is kept.
 std::unique_ptr<Simulation> RunCounted(const Scenario& s, int warmup, int n, long* allocations) {
   auto sim = std::make_unique<Simulation>(s);
