@@ -117,8 +117,8 @@ struct ScenarioTask {
   TaskRequest request;   // request.index: the entry's index
 };
 
-// `runtime:` (docs/runtime.md): how the loops run. processes: the MPC unit in its own process
-// over shared memory (ipc/), in lockstep with the rest: the same log.csv, byte for byte.
+// `runtime:` (docs/runtime.md): how the loops run. processes: the estimator and the MPC unit each
+// in its own process over shared memory (ipc/), in lockstep with the rest: the same log.csv.
 struct RuntimeConfig {
   bool processes = false;
 };
