@@ -39,12 +39,15 @@ ProcessEstimator::ProcessEstimator(StateEstimator& estimator, std::uint64_t beat
 }
 
 ProcessEstimator::~ProcessEstimator() {
-  if (child_ <= 0) return;
-  if (paused_) kill(child_, SIGCONT);
-  out_->op = EstimatorOp::kStop;
-  ++out_->sequence;
-  inputs_->Write(*out_, 0.0);
-  process_link::Reap(child_, 2.0);
+  if (child_ > 0) {
+    if (paused_) kill(child_, SIGCONT);
+    out_->op = EstimatorOp::kStop;
+    ++out_->sequence;
+    inputs_->Write(*out_, 0.0);
+    process_link::Reap(child_, 2.0);
+  }
+  // A child that was killed (or died) could not remove the topics it wrote.
+  for (const char* topic : {"estimate", "estimator_heartbeat"}) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
 }
 
 void ProcessEstimator::Update(const EstimatorInput& in) {

@@ -39,11 +39,14 @@ ProcessMpc::ProcessMpc(MpcUnit& unit, double answer_timeout_s)
 
 ProcessMpc::~ProcessMpc() {
   unit_.set_remote(nullptr);
-  if (child_ <= 0) return;
-  if (paused_) kill(child_, SIGCONT);
-  out_->sequence = kStop;
-  requests_->Write(*out_, 0.0);
-  process_link::Reap(child_, 2.0);
+  if (child_ > 0) {
+    if (paused_) kill(child_, SIGCONT);
+    out_->sequence = kStop;
+    requests_->Write(*out_, 0.0);
+    process_link::Reap(child_, 2.0);
+  }
+  // A child that was killed (or died) could not remove the topic it wrote.
+  ipc::ShmSegment::Unlink(ipc::TopicName(session_, "mpc_solution"));
 }
 
 void ProcessMpc::Kill(double t_s) {

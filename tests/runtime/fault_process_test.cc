@@ -12,10 +12,13 @@
 // same fault in one process (fault_injection_test.cc): the lockstep run over processes must
 // trip at the same tick.
 #include <signal.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -45,9 +48,22 @@ HalTrip SingleProcessTrip(Scenario s) {
   return sim.safety_layer()->trips() ? sim.safety_layer()->trip(0) : HalTrip{};
 }
 
+// The shared-memory names of this test process's children ("/alphred.est<pid>_*", "mpc<pid>_*").
+int OurSharedMemoryNames() {
+  const std::string est = "alphred.est" + std::to_string(getpid()) + "_";
+  const std::string mpc = "alphred.mpc" + std::to_string(getpid()) + "_";
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = e.path().filename().string();
+    n += name.rfind(est, 0) == 0 || name.rfind(mpc, 0) == 0;
+  }
+  return n;
+}
+
 TEST(FaultProcess, EstimatorProcessSigkilledDampsThenSits) {
   const Scenario s = Trot(7.0, {ProcessFault(FaultType::kKill, FaultProcess::kEstimator, kFaultT)}, true);
-  Simulation sim(s);
+  auto owned = std::make_unique<Simulation>(s);
+  Simulation& sim = *owned;
   ASSERT_NE(sim.process_estimator(), nullptr);
   const pid_t pid = sim.process_estimator()->child();
   ASSERT_GT(pid, 0);
@@ -80,6 +96,8 @@ TEST(FaultProcess, EstimatorProcessSigkilledDampsThenSits) {
               single.t_s, 1e3 * std::max(0.0, o.first_damping_s - timeout_at),
               1e3 * layer.config().estimator_timeout_s, o.max_speed_after_mps, o.travel_after_m);
   ExpectSat(sim);
+  owned.reset();
+  EXPECT_EQ(OurSharedMemoryNames(), 0) << "the killed child's topics are removed with the run";
 }
 
 // A stall of `process` for 200 ms from kFaultT: SIGSTOP seen by the kernel, SIGCONT after.
