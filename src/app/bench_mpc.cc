@@ -106,6 +106,8 @@ ReferenceSet ComputeReferences(const mpc::MpcConfig& config, const std::vector<m
 struct Samples {
   std::vector<double> formulate, solve, total, iters;
   std::vector<double> c_solve, c_total;   // constrained problems only
+  std::vector<double> c_eqps;             // active_set: working-set solves, constrained only
+  int c_fallbacks = 0;                     // active_set: interior-point fallbacks
   double max_df = 0.0;                     // against the exact reference, every input
   std::size_t worst = 0;                   // input of max_df
   double max_df_ipopt = 0.0;               // against IPOPT, every ipopt_every-th input
@@ -141,6 +143,10 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
     j["failures"] = c.failures;
     j["worst_input"] = c.worst;
     j["max_error_bound_n"] = c.max_error_bound;
+    if (std::string(backend) == "active_set") {
+      j["constrained_working_set_solves"] = stat(Stats(c.c_eqps));
+      j["ipm_fallbacks"] = c.c_fallbacks;
+    }
     j["constrained"] = {
         {"share", static_cast<double>(c.c_solve.size()) / static_cast<double>(std::max<std::size_t>(1, inputs))},
         {"solve_us", stat(Stats(c.c_solve))},
@@ -224,7 +230,9 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
           if (ref.constrained[i]) {
             c.c_solve.push_back(result->solve_us);
             c.c_total.push_back(result->formulate_us + result->solve_us);
+            c.c_eqps.push_back(result->active_set_iterations);
           }
+          if (result->ipm_fallback) ++c.c_fallbacks;
           const double df = MaxForceDiff(result->f_W, ref.forces[i]);
           if (df > c.max_df) c.max_df = df, c.worst = i;
           if (i % o.ipopt_every == 0) {
@@ -235,6 +243,11 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
         const std::string form = std::string(mpc::ToString(cs.form));
         const std::string backend = std::string(qp::ToString(cs.backend));
         if (!o.quiet) PrintRow(form.c_str(), horizon, swing, backend.c_str(), c, inputs.size());
+        if (!o.quiet && cs.backend == qp::QpBackendKind::kActiveSet) {
+          const Stat e = Stats(c.c_eqps);
+          std::printf("  %31s   constrained: working-set solves med/p90/p99/max %.0f/%.0f/%.0f/%.0f, interior-point fallbacks %d\n",
+                      "", e.median, e.p90, e.p99, e.max, c.c_fallbacks);
+        }
         WriteJson(json, form.c_str(), horizon, swing, backend.c_str(), c, inputs.size(), ref, true);
       }
       if (!o.quiet) PrintRow("direct", horizon, swing, "ipopt", ip, ip.total.size());

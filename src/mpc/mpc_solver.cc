@@ -99,6 +99,8 @@ bool Mpc::SolveQp(MpcResult* result) {
   }
   result->qp_status = qr.status;
   result->iterations = qr.iterations;
+  result->active_set_iterations = qr.active_set_iterations;
+  result->ipm_fallback = qr.ipm_fallback;
   result->error_bound_n = qr.error_bound;
   return qr.status == qp::QpStatus::kConverged;
 }
@@ -155,6 +157,8 @@ void Mpc::Solve(const MpcInput& input, MpcResult* result) {
   const auto t0 = Clock::now();
   result->horizon = config_.horizon;
   result->iterations = 0;
+  result->active_set_iterations = 0;
+  result->ipm_fallback = false;
   result->error_bound_n = qp::kInf;
   result->formulate_us = 0.0;
   result->solve_us = 0.0;

@@ -65,6 +65,10 @@ struct MpcResult {
   double formulate_us = 0.0;   // FormulateDirect (+ Condense for the indirect form)
   double solve_us = 0.0;       // the QP solve (+ rollout of the states for the indirect form)
   int iterations = 0;          // interior-point iterations (0: unconstrained shortcut)
+  // kActiveSet: working-set (equality-constrained) solves, and whether the interior point
+  // had to take over (qp::QpResult::active_set_iterations / ipm_fallback).
+  int active_set_iterations = 0;
+  bool ipm_fallback = false;
   // The backend's bound on |u - u*|_2 of the QP's inputs (N; inf when it gives none: only
   // kActiveSet does, qp/active_set_solver.h).
   double error_bound_n = qp::kInf;

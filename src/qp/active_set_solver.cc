@@ -42,6 +42,8 @@ class Engine {
     N_ = qp.horizon;
     m_ = full_.m();
     prepared_ = false;
+    reduced_built_ = false;
+    full_factored_ = false;
     sigma_ = InputCurvature(qp);
 
     // Initial working set: the previous one where the stage's rows are the same.
@@ -85,6 +87,7 @@ class Engine {
     use_full_ = true;
     w0_.setZero(m_);
     if (!full_.Factorize(w0_)) return false;
+    full_factored_ = true;
     u_.setZero(full_.n());
     full_.Gradient(u_, g_);
     full_.Solve(g_, u_);
@@ -138,25 +141,36 @@ class Engine {
   bool SolveEqp(const StagewiseQp& qp) {
     PrepareReduced(qp);
     use_full_ = false;
+    // Only stages whose working rows changed since the last solve in this Solve() are
+    // rebuilt, and only stages top..0 refactorized (Riccati runs backwards: the stages
+    // above the highest changed one keep their factors).
+    const bool first = !reduced_built_;
+    int top = -1;
     for (int k = 0; k < N_; ++k) {
       const QpStage& s = qp.stages[k];
       QpStage& t = red_.stages[k];
       const int nu = s.nu();
       const int rb = full_.row_begin(k), re = full_.row_begin(k + 1);
-      // The stage's working rows as columns of C' (at most nu of them); a row whose QR
-      // diagonal shows it (nearly) dependent on the rows before it leaves W, and the QR is
-      // redone without it (rare: one QR per stage otherwise).
+      std::array<int, kMaxNu> cand;
       int mk = 0;
-      ct_.resize(nu, nu);
       for (int r = rb; r < re; ++r) {
         if (!active_[r]) continue;
         if (mk == nu) {
           active_[r] = 0;   // more rows than inputs: dependent
           continue;
         }
-        RowVector(s, k, r, ct_.col(mk));
-        rows_[k][mk] = r;
-        ++mk;
+        cand[mk++] = r;
+      }
+      if (!first && mk == mk_[k] && std::equal(cand.begin(), cand.begin() + mk, rows_[k].begin())) {
+        continue;   // unchanged: red_'s stage k and its factors stand
+      }
+      // The stage's working rows as columns of C'; a row whose QR diagonal shows it (nearly)
+      // dependent on the rows before it leaves W, and the QR is redone without it (rare: one
+      // QR per stage otherwise).
+      ct_.resize(nu, nu);
+      for (int j = 0; j < mk; ++j) {
+        RowVector(s, k, cand[j], ct_.col(j));
+        rows_[k][j] = cand[j];
       }
       bool independent = false;
       while (mk > 0 && !independent) {
@@ -177,6 +191,8 @@ class Engine {
       }
       for (int j = 0; j < mk; ++j) c_[k][j] = full_.h()[rows_[k][j]];
       mk_[k] = mk;
+      // On the first build, stages without working rows equal full_'s (its factors reusable).
+      if (!first || mk > 0) top = k;
       t.b = s.b;
       if (mk == 0) {
         t.B = s.B;
@@ -211,9 +227,21 @@ class Engine {
       t.ubu.setConstant(t.B.cols(), kInf);
       t.D.resize(0, t.B.cols());
     }
-    if (!reduced_.Setup(red_)) return false;
+    if (!reduced_.Setup(red_, reduced_built_)) return false;
     w0_.resize(0);
-    if (!reduced_.Factorize(w0_)) return false;
+    if (first) {
+      if (full_factored_) {
+        // full_ holds the unconstrained factors: stages above top (and P_{top+1}) are these.
+        for (int k = std::max(top, 0); k < N_; ++k) reduced_.CopyFactors(full_, k);
+      } else {
+        top = N_ - 1;
+      }
+    }
+    reduced_built_ = true;
+    if (!reduced_.Factorize(w0_, top)) {
+      reduced_built_ = false;
+      return false;
+    }
     v_.setZero(reduced_.n());
     reduced_.Gradient(v_, g_);
     reduced_.Solve(g_, v_);
@@ -376,19 +404,26 @@ class Engine {
 
   // The interior point, then the active-set method from its active rows.
   QpResult FallBack(const StagewiseQp& qp, StagewiseSolution& sol, int eqps) {
+    full_factored_ = false;   // the interior point refactorizes full_ with its weights
     const internal::IpmOutcome out = internal::SolveIpm(full_, *opt_, ipm_);
     if (out.status == QpStatus::kNumericalFailure || out.status == QpStatus::kInfeasible) {
       QpResult result;
       result.status = out.status;
       result.iterations = out.iterations;
       result.active_set_iterations = eqps;
+      result.ipm_fallback = true;
       have_prev_ = false;
       return result;
     }
     for (int r = 0; r < m_; ++r) active_[r] = ipm_.lam[r] > ipm_.s[r] ? 1 : 0;
-    if (Iterate(qp, &eqps) == Outcome::kSolved) return Finish(qp, sol, eqps, out.iterations);
+    if (Iterate(qp, &eqps) == Outcome::kSolved) {
+      QpResult result = Finish(qp, sol, eqps, out.iterations);
+      result.ipm_fallback = true;
+      return result;
+    }
     // The interior point's own answer (its KKT tolerances met, no exact bound).
     QpResult result;
+    result.ipm_fallback = true;
     result.status = out.status;
     result.iterations = out.iterations;
     result.active_set_iterations = eqps;
@@ -416,6 +451,8 @@ class Engine {
   int N_ = 0, m_ = 0;
   bool prepared_ = false;   // red_ holds this problem's A, Q, q, x0
   bool use_full_ = false;   // the last solve ran on full_ (W empty), not on reduced_
+  bool full_factored_ = false;   // full_ holds the factors of the unconstrained problem
+  bool reduced_built_ = false;   // red_ and reduced_'s factors hold this solve's last W
   double sigma_ = 0.0, viol_ = 0.0, excess_ = 0.0, neg_lam_ = 0.0, comp_ = 0.0;
 
   std::array<std::uint8_t, kMaxIpmSize> active_{};

@@ -74,6 +74,7 @@ struct QpResult {
   // kActiveSet: equality-constrained (working-set) solves, and the bound on |u - u*|_2 of
   // active_set_solver.h (inf: no bound available, e.g. from the other backends).
   int active_set_iterations = 0;
+  bool ipm_fallback = false;      // kActiveSet: the interior point ran (the working set did not settle)
   double error_bound = kInf;
 };
 

@@ -123,8 +123,10 @@ class StagewiseSystem {
   using MapXU = Eigen::Map<const MatXU>;
   using MapVX = Eigen::Map<const VecX>;
 
-  // Returns false when some lbu_i > ubu_i (infeasible without iterating).
-  bool Setup(const StagewiseQp& qp) {
+  // Returns false when some lbu_i > ubu_i (infeasible without iterating). With
+  // reuse_a_analysis, the stages' A are those of the previous Setup (the active-set method's
+  // reduced problems within one solve): their comparison and analysis are skipped.
+  bool Setup(const StagewiseQp& qp, bool reuse_a_analysis = false) {
     qp_ = &qp;
     N_ = qp.horizon;
     nx_ = qp.nx;
@@ -152,7 +154,9 @@ class StagewiseSystem {
       }
       n += s.nu();
       // Stages usually share one A (the MPC's A_d): analyse each distinct A once.
-      if (k > 0 && s.A == qp.stages[a_index_[k - 1]].A) {
+      if (reuse_a_analysis) {
+        // a_index_[k], a_[k] kept.
+      } else if (k > 0 && s.A == qp.stages[a_index_[k - 1]].A) {
         a_index_[k] = a_index_[k - 1];
       } else {
         a_index_[k] = k;
@@ -246,12 +250,18 @@ class StagewiseSystem {
   // Square-root form: with H_uu = L L' and Lbar = L^{-1} H_ux, K = -L^{-T} Lbar and
   // P_k = Q_k + A' P A - Lbar' Lbar: one triangular solve per stage, symmetric updates. Lbar is
   // kept as its transpose LbarT_ (nx x nu).
-  bool Factorize(const IpmVector& w) {
-    if (N_ == 0) return true;
-    P_ = MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_);
-    for (int k = N_ - 1; k >= 0; --k) {
+  //
+  // With top < N - 1 only stages top..0 are factorized again: stages above top (and the
+  // P_{top+1} they give) are kept from the previous call, valid when their data and
+  // weights are unchanged since (the active-set method changes a few stages per step).
+  bool Factorize(const IpmVector& w) { return Factorize(w, N_ - 1); }
+  bool Factorize(const IpmVector& w, int top) {
+    if (N_ == 0 || top < 0) return true;
+    P_ = top == N_ - 1 ? MatX(MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_)) : p_next_[top];
+    for (int k = top; k >= 0; --k) {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
+      p_next_[k] = P_;
       if (nu > 0) {
         huu_ = s.R;
         for (int r = row_begin_[k]; r < box_end_[k]; ++r) huu_(index_[r], index_[r]) += w[r];
@@ -352,6 +362,14 @@ class StagewiseSystem {
     }
   }
 
+  // Stage k's factors (and the P_{k+1} they were made with) from `other`, which must have
+  // factorized the same stage data on the same stages above k.
+  void CopyFactors(const StagewiseSystem& other, int k) {
+    llt_[k] = other.llt_[k];
+    LbarT_[k] = other.LbarT_[k];
+    p_next_[k] = other.p_next_[k];
+  }
+
   // Writes u, the cached x and pi, and the multipliers into `sol` (already resized).
   void Extract(const IpmVector& u, const IpmVector& lam, StagewiseSolution& sol) const {
     for (int k = 0; k < N_; ++k) {
@@ -412,6 +430,7 @@ class StagewiseSystem {
   std::array<VecX, kMaxHorizon> pi_;
   std::array<SmallCholesky, kMaxHorizon> llt_;
   std::array<MatXU, kMaxHorizon> LbarT_;
+  std::array<MatX, kMaxHorizon> p_next_;   // P_{k+1}, the input of stage k's factorization
   std::array<InputVector, kMaxHorizon> l_;
   ConstraintMatrix wd_ = ConstraintMatrix(kMaxNg, kMaxNu);
   MatX P_, pa_, sym_, wt_;
