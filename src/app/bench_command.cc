@@ -46,6 +46,7 @@ struct BenchOptions {
   std::string scenario;
   int samples = 0;   // 0: the part's default
   int ipopt_every = 0;   // bench mpc; 0: the part's default
+  int repeat = 1;        // bench mpc: solver instances in lockstep, the fastest kept
   std::vector<std::string> save_qps;   // bench mpc: INDEX:FILE
 };
 
@@ -86,6 +87,11 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
       ->type_name("N")
       ->check(PositiveIntegerAtMost(kMaxMpcSamples));
   mpc->add_option("--ipopt-every", o->ipopt_every, "IPOPT on every K-th input (default 20)")->type_name("K")->check(PositiveInteger());
+  mpc->add_option("--repeat", o->repeat,
+                  "R identical solver instances replay the inputs in lockstep; each input's time is the fastest of the R "
+                  "(filters preemption on a shared machine; default 1)")
+      ->type_name("R")
+      ->check(PositiveIntegerAtMost(16));
   mpc->add_option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
       ->type_name("INDEX:FILE")
       ->check([](const std::string& v) {
@@ -116,6 +122,7 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
         b.scenario = Default(o->scenario, "mpc_trot.yaml");
         if (o->samples > 0) b.samples = o->samples;
         if (o->ipopt_every > 0) b.ipopt_every = o->ipopt_every;
+        b.repeat = o->repeat;
         for (const std::string& v : o->save_qps) {
           const auto colon = v.find(':');
           b.save_qps.emplace_back(std::stoi(v.substr(0, colon)), v.substr(colon + 1));

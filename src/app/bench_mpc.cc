@@ -113,6 +113,7 @@ struct Samples {
   double max_df_ipopt = 0.0;               // against IPOPT, every ipopt_every-th input
   double max_error_bound = 0.0;            // the backend's own bound (active_set only)
   int failures = 0;
+  int repeat = 1;                          // solver instances, the fastest time kept
 };
 
 void PrintRow(const char* form, int horizon, bool swing, const char* backend, const Samples& c,
@@ -133,7 +134,7 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
   auto stat = [](const Stat& s) { return Json{{"median", s.median}, {"p90", s.p90}, {"p99", s.p99}, {"max", s.max}}; };
   Json j = {{"form", form}, {"horizon", horizon}, {"swing_dynamics", swing}, {"backend", backend},
             {"samples", c.total.size()}, {"formulate_us", stat(sf)}, {"solve_us", stat(ss)},
-            {"total_us", stat(st)}, {"iterations", stat(si)}};
+            {"total_us", stat(st)}, {"iterations", stat(si)}, {"repeat", ours ? c.repeat : 1}};
   // Against the exact active-set reference on every sample (IPOPT: on its own samples).
   j["max_force_diff_n"] = c.max_df;
   j["reference"] = "exact_active_set";
@@ -173,6 +174,9 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
   if (!o.quiet) {
     std::printf("bench mpc: %zu inputs recorded from %s (closed loop, N = %d, swing dynamics on)\n",
                 inputs.size(), o.scenario.c_str(), kRecordHorizon);
+    if (o.repeat > 1) {
+      std::printf("  our backends: %d instances in lockstep, each input's fastest time\n", o.repeat);
+    }
     std::printf("  reference: the exact active-set solution (qp/exact_reference.h) on every input; IPOPT on every %d-th (%zu)\n",
                 o.ipopt_every, (inputs.size() + o.ipopt_every - 1) / o.ipopt_every);
     std::printf("  %-8s %3s %5s %10s | %12s | %27s | %27s | %26s | %4s | %16s %9s\n", "form", "N", "swing", "backend",
@@ -216,20 +220,28 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
         mpc::MpcConfig config = base;
         config.form = cs.form;
         config.backend = cs.backend;
-        mpc::Mpc ours(config);
+        std::vector<std::unique_ptr<mpc::Mpc>> ours;
+        for (int r = 0; r < o.repeat; ++r) ours.push_back(std::make_unique<mpc::Mpc>(config));
         Samples c;
+        c.repeat = o.repeat;
         c.formulate.reserve(inputs.size());
         auto result = std::make_unique<mpc::MpcResult>();
         for (std::size_t i = 0; i < inputs.size(); ++i) {
-          ours.Solve(inputs[i], result.get());
+          double f_us = qp::kInf, s_us = qp::kInf, t_us = qp::kInf;
+          for (auto& m : ours) {   // identical results: the last instance's is checked below
+            m->Solve(inputs[i], result.get());
+            f_us = std::min(f_us, result->formulate_us);
+            s_us = std::min(s_us, result->solve_us);
+            t_us = std::min(t_us, result->formulate_us + result->solve_us);
+          }
           if (result->status != mpc::MpcStatus::kOk) ++c.failures;
-          c.formulate.push_back(result->formulate_us);
-          c.solve.push_back(result->solve_us);
-          c.total.push_back(result->formulate_us + result->solve_us);
+          c.formulate.push_back(f_us);
+          c.solve.push_back(s_us);
+          c.total.push_back(t_us);
           c.iters.push_back(result->iterations);
           if (ref.constrained[i]) {
-            c.c_solve.push_back(result->solve_us);
-            c.c_total.push_back(result->formulate_us + result->solve_us);
+            c.c_solve.push_back(s_us);
+            c.c_total.push_back(t_us);
             c.c_eqps.push_back(result->active_set_iterations);
           }
           if (result->ipm_fallback) ++c.c_fallbacks;

@@ -20,6 +20,11 @@ struct BenchMpcOptions {
   std::string scenario;          // default: <repo>/scenarios/mpc_trot.yaml
   int samples = 10000;           // recorded inputs (the scenario is lengthened to reach them)
   int ipopt_every = 20;          // IPOPT cases and force agreement on every k-th input
+  // Our backends' cases run `repeat` identical Mpc instances, each solving every input in
+  // turn (so each carries the same warm start); an input's times are the fastest of the
+  // instances. The solvers are deterministic, so every instance does the same work: the
+  // minimum removes preemption by other processes, not solver work.
+  int repeat = 1;
   bool quiet = false;
   // Input index and file: the N = 16, swing-dynamics direct QP of that input is saved in
   // qp::SaveStagewiseQp's format (test data of issue 17).

@@ -315,11 +315,14 @@ class Engine {
         // Violation beyond rounding: of evaluating the row (gamma_n of a dot product of n = nu
         // terms) and of computing u itself (QR, recursion: ~16 ulp of the row's terms). No
         // floating-point solution, the reference's included, is more feasible than that.
-        const double terms = r < full_.box_end(k)
-                                 ? std::abs(u[full_.row_index(r)])
-                                 : s.D.row(full_.row_index(r)).cwiseAbs().dot(u.cwiseAbs());
-        const double rounding = 16.0 * (s.nu() + 2) * kEps * (std::abs(h[r]) + terms);
-        excess_ = std::max(excess_, excess - rounding);
+        // Only a positive excess can raise excess_ (>= 0): the rest skip the terms' sum.
+        if (excess > excess_) {
+          const double terms = r < full_.box_end(k)
+                                   ? std::abs(u[full_.row_index(r)])
+                                   : s.D.row(full_.row_index(r)).cwiseAbs().dot(u.cwiseAbs());
+          const double rounding = 16.0 * (s.nu() + 2) * kEps * (std::abs(h[r]) + terms);
+          excess_ = std::max(excess_, excess - rounding);
+        }
         if (active_[r]) {
           comp_ = std::max(comp_, std::abs(lam_[r] * excess));
           if (lam_[r] < -tol_d) {
