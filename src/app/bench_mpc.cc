@@ -106,11 +106,14 @@ ReferenceSet ComputeReferences(const mpc::MpcConfig& config, const std::vector<m
 struct Samples {
   std::vector<double> formulate, solve, total, iters;
   std::vector<double> c_solve, c_total;   // constrained problems only
+  std::vector<double> c_eqps;             // active_set: working-set solves, constrained only
+  int c_fallbacks = 0;                     // active_set: interior-point fallbacks
   double max_df = 0.0;                     // against the exact reference, every input
   std::size_t worst = 0;                   // input of max_df
   double max_df_ipopt = 0.0;               // against IPOPT, every ipopt_every-th input
   double max_error_bound = 0.0;            // the backend's own bound (active_set only)
   int failures = 0;
+  int repeat = 1;                          // solver instances, the fastest time kept
 };
 
 void PrintRow(const char* form, int horizon, bool swing, const char* backend, const Samples& c,
@@ -131,7 +134,7 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
   auto stat = [](const Stat& s) { return Json{{"median", s.median}, {"p90", s.p90}, {"p99", s.p99}, {"max", s.max}}; };
   Json j = {{"form", form}, {"horizon", horizon}, {"swing_dynamics", swing}, {"backend", backend},
             {"samples", c.total.size()}, {"formulate_us", stat(sf)}, {"solve_us", stat(ss)},
-            {"total_us", stat(st)}, {"iterations", stat(si)}};
+            {"total_us", stat(st)}, {"iterations", stat(si)}, {"repeat", ours ? c.repeat : 1}};
   // Against the exact active-set reference on every sample (IPOPT: on its own samples).
   j["max_force_diff_n"] = c.max_df;
   j["reference"] = "exact_active_set";
@@ -141,6 +144,10 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
     j["failures"] = c.failures;
     j["worst_input"] = c.worst;
     j["max_error_bound_n"] = c.max_error_bound;
+    if (std::string(backend) == "active_set") {
+      j["constrained_working_set_solves"] = stat(Stats(c.c_eqps));
+      j["ipm_fallbacks"] = c.c_fallbacks;
+    }
     j["constrained"] = {
         {"share", static_cast<double>(c.c_solve.size()) / static_cast<double>(std::max<std::size_t>(1, inputs))},
         {"solve_us", stat(Stats(c.c_solve))},
@@ -167,6 +174,9 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
   if (!o.quiet) {
     std::printf("bench mpc: %zu inputs recorded from %s (closed loop, N = %d, swing dynamics on)\n",
                 inputs.size(), o.scenario.c_str(), kRecordHorizon);
+    if (o.repeat > 1) {
+      std::printf("  our backends: %d instances in lockstep, each input's fastest time\n", o.repeat);
+    }
     std::printf("  reference: the exact active-set solution (qp/exact_reference.h) on every input; IPOPT on every %d-th (%zu)\n",
                 o.ipopt_every, (inputs.size() + o.ipopt_every - 1) / o.ipopt_every);
     std::printf("  %-8s %3s %5s %10s | %12s | %27s | %27s | %26s | %4s | %16s %9s\n", "form", "N", "swing", "backend",
@@ -210,21 +220,31 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
         mpc::MpcConfig config = base;
         config.form = cs.form;
         config.backend = cs.backend;
-        mpc::Mpc ours(config);
+        std::vector<std::unique_ptr<mpc::Mpc>> ours;
+        for (int r = 0; r < o.repeat; ++r) ours.push_back(std::make_unique<mpc::Mpc>(config));
         Samples c;
+        c.repeat = o.repeat;
         c.formulate.reserve(inputs.size());
         auto result = std::make_unique<mpc::MpcResult>();
         for (std::size_t i = 0; i < inputs.size(); ++i) {
-          ours.Solve(inputs[i], result.get());
+          double f_us = qp::kInf, s_us = qp::kInf, t_us = qp::kInf;
+          for (auto& m : ours) {   // identical results: the last instance's is checked below
+            m->Solve(inputs[i], result.get());
+            f_us = std::min(f_us, result->formulate_us);
+            s_us = std::min(s_us, result->solve_us);
+            t_us = std::min(t_us, result->formulate_us + result->solve_us);
+          }
           if (result->status != mpc::MpcStatus::kOk) ++c.failures;
-          c.formulate.push_back(result->formulate_us);
-          c.solve.push_back(result->solve_us);
-          c.total.push_back(result->formulate_us + result->solve_us);
+          c.formulate.push_back(f_us);
+          c.solve.push_back(s_us);
+          c.total.push_back(t_us);
           c.iters.push_back(result->iterations);
           if (ref.constrained[i]) {
-            c.c_solve.push_back(result->solve_us);
-            c.c_total.push_back(result->formulate_us + result->solve_us);
+            c.c_solve.push_back(s_us);
+            c.c_total.push_back(t_us);
+            c.c_eqps.push_back(result->active_set_iterations);
           }
+          if (result->ipm_fallback) ++c.c_fallbacks;
           const double df = MaxForceDiff(result->f_W, ref.forces[i]);
           if (df > c.max_df) c.max_df = df, c.worst = i;
           if (i % o.ipopt_every == 0) {
@@ -235,6 +255,11 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
         const std::string form = std::string(mpc::ToString(cs.form));
         const std::string backend = std::string(qp::ToString(cs.backend));
         if (!o.quiet) PrintRow(form.c_str(), horizon, swing, backend.c_str(), c, inputs.size());
+        if (!o.quiet && cs.backend == qp::QpBackendKind::kActiveSet) {
+          const Stat e = Stats(c.c_eqps);
+          std::printf("  %31s   constrained: working-set solves med/p90/p99/max %.0f/%.0f/%.0f/%.0f, interior-point fallbacks %d\n",
+                      "", e.median, e.p90, e.p99, e.max, c.c_fallbacks);
+        }
         WriteJson(json, form.c_str(), horizon, swing, backend.c_str(), c, inputs.size(), ref, true);
       }
       if (!o.quiet) PrintRow("direct", horizon, swing, "ipopt", ip, ip.total.size());
