@@ -1,3 +1,4 @@
 alphred_test(task_test
   SOURCES clamp_force_test.cc payload_test.cc mass_estimator_test.cc slip_detector_test.cc scan_geometry_test.cc
+          grasp_feasibility_test.cc
   DEPS alphred::task alphred::sim mujoco::mujoco)

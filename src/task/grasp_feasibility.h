@@ -1,0 +1,96 @@
+// Can the manipulation pair clamp a box at all? The geometry of D 5.3 step 4 and D 5.4's
+// "if the limbs go past 90 deg ... the robot will be unable to transfer the package": before
+// any contact, the pick-up is refused when no joint configuration inside the robot's limits
+// puts both pads flush on the box's side faces (D 5.2.1), with the box in front of the faced
+// limb on the ground (the belly pick-up) and again centred on the back under the magnet (D 6.1).
+//
+// One pad (SolvePadContact), body frame B with z up (the body lying level on its casters):
+// the tool servo keeps T's x pointing down (servo angle s = pi/2 - (q2 + q3): the pad's
+// passive hinge axis vertical, D 5.1), so with the leg's heading psi = limb_angle + q1,
+// e = (cos psi, sin psi, 0) and e_perp = z x e = T's y:
+//   hinge   H = p_F + pad_up z + side (pad_face - pad_thickness) e_perp       (MJCF limb<i>_pad)
+//   face    C = H + pad_thickness n_pad,   n_pad = side (cos phi e_perp + sin phi e)
+// with p_F = h + rho e + z_F z the foot-sphere centre (h the hip, rho the signed horizontal
+// reach of the leg plane, FootPositionLimb's rho) and phi the passive pad angle. For a contact
+// point C with the face normal n (horizontal, pointing into the box): n_pad = n fixes phi; H
+// follows; d = H_xy - h_xy = rho e + side a e_perp (a = pad_face - pad_thickness) gives
+// |rho| = sqrt(|d|^2 - a^2) and psi = atan2(d) - atan2(side a, rho), two branches (rho > 0:
+// the foot beyond the yaw axis; rho < 0: folded behind it). The hip pitch and knee then place
+// the foot at (rho, z_F) in the leg plane (the planar two-link inverse, both knee branches).
+// A branch is feasible when q1, q2, q3, s and phi all lie inside their ranges.
+//
+// Pure functions; no allocation, no exceptions.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/types.h"
+#include "model/robot_model.h"
+
+namespace alphred::task {
+
+enum class PadReach : std::uint8_t {
+  kOk,
+  kPadAngleLimit,   // the face is turned further from the leg's side than the passive pad turns
+  kHipYawLimit,     // only a hip yaw outside its range points the pad at the face
+  kOutOfReach,      // the foot point is beyond the leg (or inside its folded reach)
+  kLegJointLimit,   // reachable only with the hip pitch or the knee outside its range
+  kToolLimit,       // the servo cannot keep the pad's hinge vertical
+  kInvalidInput,    // no tool on this limb, non-finite input, or a normal that is not horizontal
+};
+const char* ToString(PadReach reach);
+
+struct PadSolution {
+  PadReach status = PadReach::kInvalidInput;
+  Vec3 q_rad = Vec3::Zero();    // hip yaw, hip pitch, knee (the feasible branch, else the closest)
+  double tool_rad = 0.0;        // servo angle s
+  double pad_rad = 0.0;         // passive pad angle phi
+  Vec3 p_BF_m = Vec3::Zero();   // foot-sphere centre
+  // The hip yaw the best branch needs, whatever its limit (diagnosis: how far past it).
+  double hip_yaw_needed_rad = 0.0;
+};
+
+// Limb `limb`'s joint configuration that puts its pad's face centre at p_BC_m (B) flush on a
+// face of unit horizontal normal n_B (pointing into the box). `yaw_limit_scale` widens (> 1)
+// or narrows the hip-yaw range (1: the robot's), for the "what robot change fixes it" study.
+PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_m, const Vec3& n_B,
+                            double yaw_limit_scale = 1.0);
+
+// Where the pick-up places the box (K: X along the faced limb's heading u, Y = z x X).
+struct GraspStudy {
+  double ground_z_B_m = -0.095;   // the support under the box, B (the caster pose: -base height)
+  double top_z_B_m = 0.06;        // the body's top face (the magnet's site), B
+  double magnet_radius_m = 0.08;  // the box centre within this of the site, horizontally
+  double front_min_m = 0.25;      // box centre along u from the body centre: the search window
+  double front_max_m = 0.90;
+  double step_m = 0.005;
+  double yaw_limit_scale = 1.0;
+};
+
+enum class GraspVerdict : std::uint8_t {
+  kGraspable,        // a pad pose on both faces in front, and on the back
+  kNoFrontGrasp,     // no distance in front where both pads reach the faces
+  kNoBackPlacement,  // clamped in front, but the pads cannot hold it centred on the back
+  kInvalidInput,
+};
+const char* ToString(GraspVerdict verdict);
+
+struct GraspCheck {
+  GraspVerdict verdict = GraspVerdict::kInvalidInput;
+  PadReach front_reason = PadReach::kInvalidInput;   // the first limiting pad reach in front
+  PadReach back_reason = PadReach::kInvalidInput;
+  double front_d_min_m = 0.0, front_d_max_m = 0.0;   // the feasible centre distances (kGraspable)
+  double back_x_m = 0.0;                             // a feasible centre along u on the back
+  double front_yaw_needed_rad = 0.0;   // smallest over d of the larger |q1| of the pair
+  double back_yaw_needed_rad = 0.0;    // the same on the back
+  // A literal for summary.json: why the pick-up is refused ("" when graspable).
+  const char* reason = "";
+};
+
+// Box of full sizes size_m (length along X = u, width across the clamped faces, height),
+// clamped at its faces' centres (the CoM assumed at the centre, D 5.2.3) by the robot's
+// manipulation pair, the box in front on the support and then on the back.
+GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study = {});
+
+}  // namespace alphred::task

@@ -1,0 +1,227 @@
+// The belly pick-up's geometry check (task/grasp_feasibility.h) against MuJoCo's own forward
+// kinematics of the robot's MJCF: every pad configuration the solver calls feasible, set as
+// qpos (hip yaw, hip pitch, knee, servo, passive pad), puts MuJoCo's pad geom's face centre on
+// the wanted contact point with its axis along the face normal; every configuration it calls
+// infeasible has no joint configuration inside the limits near it (a random-restart search
+// over the limits, through the same MuJoCo kinematics). Then D Table 5.1's nine boxes, whose verdicts
+// docs/manipulation.md tabulates from the [figure] lines printed here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "../testing/default_robot.h"
+#include "../testing/mujoco_fixture.h"
+#include "task/grasp_feasibility.h"
+
+namespace alphred::task {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct MjRobot {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  explicit MjRobot(const RobotModel& robot) {
+    char error[1000] = "";
+    m = mj_loadXML(robot.mjcf_path.c_str(), nullptr, error, sizeof(error));
+    if (m) d = mj_makeData(m);
+  }
+  ~MjRobot() {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+  int Qadr(const std::string& joint) const { return m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, joint.c_str())]; }
+  // The body at the origin, level; limb `name` at q, servo s, pad phi. Returns the pad geom's
+  // face centre (the cylinder's end away from its hinge) and its axis (outward), in B.
+  void PadFace(const std::string& name, const Vec3& q, double s, double phi, Vec3* face, Vec3* axis) {
+    mj_resetData(m, d);
+    const int root = Qadr("root");
+    for (int k = 0; k < 3; ++k) d->qpos[root + k] = 0.0;
+    d->qpos[root + 3] = 1.0;
+    for (int k = 4; k < 7; ++k) d->qpos[root + k] = 0.0;
+    d->qpos[Qadr(name + "_hip_yaw")] = q[0];
+    d->qpos[Qadr(name + "_hip_pitch")] = q[1];
+    d->qpos[Qadr(name + "_knee")] = q[2];
+    d->qpos[Qadr(name + "_tool")] = s;
+    d->qpos[Qadr(name + "_pad")] = phi;
+    mj_kinematics(m, d);
+    const int g = mj_name2id(m, mjOBJ_GEOM, (name + "_pad").c_str());
+    const Vec3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+    // The cylinder's axis is its frame's z; the face away from the hinge is at +half height
+    // along whichever sign points away from the pad body's origin.
+    Vec3 z(d->geom_xmat[9 * g + 2], d->geom_xmat[9 * g + 5], d->geom_xmat[9 * g + 8]);
+    const int b = m->geom_bodyid[g];
+    const Vec3 hinge(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    if ((c - hinge).dot(z) < 0.0) z = -z;
+    *face = c + m->geom_size[3 * g + 1] * z;
+    *axis = z;
+  }
+};
+
+class GraspFeasibility : public testing::StrictMujocoTest {};
+
+TEST_F(GraspFeasibility, FeasiblePadPosesLandOnTheFaceInMujoco) {
+  const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int feasible = 0, tried = 0;
+  for (const int limb : robot.roles.manipulation) {
+    const std::string name = robot.limbs[limb].name;
+    for (int n = 0; n < 3000; ++n) {
+      // Contact points around the leg's natural workspace, faces turned within +-50 deg.
+      const double a = robot.limbs[limb].limb_angle_rad + 1.6 * u(rng);
+      const Vec3 p = robot.limbs[limb].hip_pos_B_m + (0.15 + 0.4 * std::abs(u(rng))) * Vec3(std::cos(a), std::sin(a), 0.0) +
+                     Vec3(0, 0, 0.15 * u(rng));
+      const double b = 2.0 * kPi * u(rng);
+      const Vec3 n_B(std::cos(b), std::sin(b), 0.0);
+      const PadSolution s = SolvePadContact(robot, limb, p, n_B, 1.0);
+      ++tried;
+      if (s.status != PadReach::kOk) continue;
+      ++feasible;
+      Vec3 face, axis;
+      mj.PadFace(name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
+      ASSERT_LT((face - p).norm(), 1e-9) << name << " n " << n;
+      ASSERT_GT(axis.dot(n_B), 1.0 - 1e-9) << name << " n " << n;
+      EXPECT_TRUE(robot.joint_limits.hip_yaw.Contains(s.q_rad[0]));
+      EXPECT_TRUE(robot.joint_limits.hip_pitch.Contains(s.q_rad[1]));
+      EXPECT_TRUE(robot.joint_limits.knee.Contains(s.q_rad[2]));
+      EXPECT_NEAR(robot.kinematics().FootPosition(limb, s.q_rad).x(), s.p_BF_m.x(), 1e-12);
+    }
+  }
+  std::printf("[figure] grasp geometry vs MuJoCo: %d of %d random pad contacts feasible, all on the face to 1e-9 m\n",
+              feasible, tried);
+  EXPECT_GT(feasible, 200);
+}
+
+// The closest any configuration inside the limits (servo keeping the hinge vertical, pad at
+// any angle of its range, the face's direction not even required: a superset of the
+// feasible ones) brings the pad's face centre to p: a random-restart local search through
+// MuJoCo's kinematics, each joint clamped to its range, the step shrinking on failure.
+double ClosestBySearch(MjRobot& mj, const RobotModel& robot, int limb, const Vec3& p) {
+  const std::string name = robot.limbs[limb].name;
+  const JointLimits& lim = robot.joint_limits;
+  const ManipulationTools& t = *robot.tools();
+  const std::array<JointRange, 4> ranges = {lim.hip_yaw, lim.hip_pitch, lim.knee, t.pad_range};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  auto distance = [&](const std::array<double, 4>& x) {
+    const double s = std::remainder(kPi / 2.0 - x[1] - x[2], 2.0 * kPi);
+    if (!t.range.Contains(s)) return 1e9;
+    Vec3 face, axis;
+    mj.PadFace(name, Vec3(x[0], x[1], x[2]), s, x[3], &face, &axis);
+    return (face - p).norm();
+  };
+  double best = 1e9;
+  for (int start = 0; start < 24; ++start) {
+    std::array<double, 4> x;
+    for (int k = 0; k < 4; ++k) x[k] = ranges[k].lo_rad + unit(rng) * (ranges[k].hi_rad - ranges[k].lo_rad);
+    double f = distance(x), step = 0.3;
+    for (int it = 0; it < 1500 && step > 1e-5; ++it) {
+      std::array<double, 4> y = x;
+      for (int k = 0; k < 4; ++k) y[k] = ranges[k].Clamp(y[k] + step * normal(rng));
+      const double g = distance(y);
+      if (g < f) {
+        x = y;
+        f = g;
+      } else if (it % 20 == 19) {
+        step *= 0.7;
+      }
+    }
+    best = std::min(best, f);
+  }
+  return best;
+}
+
+TEST_F(GraspFeasibility, InfeasibleFacesHaveNoConfigurationInsideTheLimits) {
+  const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  const Vec3 u(std::cos(kPi / 4), std::sin(kPi / 4), 0.0), y(-u.y(), u.x(), 0.0);
+  // Box 4's faces in front on the ground: the pads would need the hip yaw past its range.
+  const int limb = robot.roles.manipulation[0];
+  const double s = (robot.limbs[limb].hip_pos_B_m).dot(y) >= 0 ? 1.0 : -1.0;
+  const Vec3 c = 0.48 * u + Vec3(0, 0, -0.095 + 0.07);
+  const Vec3 p = c + s * 0.1075 * y;
+  const PadSolution sol = SolvePadContact(robot, limb, p, -s * y, 1.0);
+  EXPECT_EQ(sol.status, PadReach::kHipYawLimit);
+  EXPECT_GT(sol.hip_yaw_needed_rad, robot.joint_limits.hip_yaw.hi_rad);
+  const double closest = ClosestBySearch(mj, robot, limb, p);
+  std::printf("[figure] box 4 in front: pad needs hip yaw %.1f deg (limit %.1f); closest in-limit pad face %.1f cm away\n",
+              sol.hip_yaw_needed_rad * 180 / kPi, robot.joint_limits.hip_yaw.hi_rad * 180 / kPi, 100 * closest);
+  EXPECT_GT(closest, 0.005);
+  // Widened, the same face is reachable and MuJoCo puts the pad on it.
+  const PadSolution wide = SolvePadContact(robot, limb, p, -s * y, 1.2);
+  ASSERT_EQ(wide.status, PadReach::kOk);
+  Vec3 face, axis;
+  mj.PadFace(robot.limbs[limb].name, wide.q_rad, wide.tool_rad, wide.pad_rad, &face, &axis);
+  EXPECT_LT((face - p).norm(), 1e-9);
+}
+
+struct Box {
+  int number;
+  Vec3 size_m;   // D Table 5.1: length x width x height (edge lengths, cm in D)
+};
+const std::array<Box, 9> kTable51 = {{{1, Vec3(0.48, 0.345, 0.175)},
+                                         {2, Vec3(0.415, 0.33, 0.14)},
+                                         {3, Vec3(0.39, 0.32, 0.27)},
+                                         {4, Vec3(0.31, 0.215, 0.14)},
+                                         {5, Vec3(0.26, 0.195, 0.14)},
+                                         {6, Vec3(0.254, 0.178, 0.133)},
+                                         {7, Vec3(0.23, 0.23, 0.10)},
+                                         {8, Vec3(0.22, 0.21, 0.135)},
+                                         {9, Vec3(0.16, 0.132, 0.11)}}};
+
+// The smallest hip-yaw range scale (of +-92 deg) at which the box is graspable, by bisection.
+double ScaleNeeded(const RobotModel& robot, const Vec3& size) {
+  double lo = 1.0, hi = 1.9;
+  GraspStudy study;
+  study.yaw_limit_scale = hi;
+  if (CheckBellyGrasp(robot, size, study).verdict != GraspVerdict::kGraspable) return -1.0;
+  for (int k = 0; k < 30; ++k) {
+    study.yaw_limit_scale = 0.5 * (lo + hi);
+    (CheckBellyGrasp(robot, size, study).verdict == GraspVerdict::kGraspable ? hi : lo) = study.yaw_limit_scale;
+  }
+  return hi;
+}
+
+TEST(GraspTable51, EveryBoxHasAVerdictAndTheRefusedOnesAReason) {
+  const RobotModel& robot = testing::DefaultRobot();
+  const double limit_deg = robot.joint_limits.hip_yaw.hi_rad * 180 / kPi;
+  for (const Box& b : kTable51) {
+    const GraspCheck c = CheckBellyGrasp(robot, b.size_m);
+    ASSERT_NE(c.verdict, GraspVerdict::kInvalidInput);
+    if (c.verdict == GraspVerdict::kGraspable) {
+      EXPECT_STREQ(c.reason, "");
+      EXPECT_LE(c.front_d_min_m, c.front_d_max_m);
+    } else {
+      EXPECT_GT(std::string(c.reason).size(), 10u);
+    }
+    const double scale = c.verdict == GraspVerdict::kGraspable ? 1.0 : ScaleNeeded(robot, b.size_m);
+    std::printf("[figure] table 5.1 box %d %.1f x %.1f x %.1f cm: %s (front %s, back %s), hip yaw needed front %.1f / back %.1f deg; "
+                "graspable with hip yaw +-%.1f deg\n",
+                b.number, 100 * b.size_m.x(), 100 * b.size_m.y(), 100 * b.size_m.z(), ToString(c.verdict),
+                ToString(c.front_reason), ToString(c.back_reason), c.front_yaw_needed_rad * 180 / kPi,
+                c.back_yaw_needed_rad * 180 / kPi, scale > 0 ? scale * limit_deg : -1.0);
+  }
+}
+
+TEST(GraspTable51, BadInputIsInvalidNotANumber) {
+  const RobotModel& robot = testing::DefaultRobot();
+  EXPECT_EQ(CheckBellyGrasp(robot, Vec3(0.3, -0.2, 0.1)).verdict, GraspVerdict::kInvalidInput);
+  EXPECT_EQ(SolvePadContact(robot, robot.roles.manipulation[0], Vec3(0.3, 0.1, 0.0), Vec3(0, 0, 1)).status,
+            PadReach::kInvalidInput);
+  EXPECT_EQ(SolvePadContact(robot, robot.tools()->faced_limb, Vec3(0.3, 0.1, 0.0), Vec3(0, 1, 0)).status,
+            PadReach::kInvalidInput);   // no tool on the faced limb
+}
+
+}  // namespace
+}  // namespace alphred::task
