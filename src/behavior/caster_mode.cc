@@ -45,7 +45,7 @@ const char* ToString(CasterMode::Stage stage) {
 }
 
 CasterMode::CasterMode(const RobotModel& params, const CasterModeConfig& config)
-    : params_(params), kinematics_(params.kinematics()), dynamics_(params), config_(config) {
+    : params_(params), kinematics_(params.kinematics()), dynamics_(params), config_(config), desk_(params) {
   if (params.casters() == nullptr) throw std::invalid_argument(params.name + " has no casters (extras.casters)");
   const ModePose& caster = params.ModePoseByName("caster");
   const ModePose& omni = params.ModePoseByName("omni");
@@ -561,6 +561,8 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
     case Stage::kRoll:
     case Stage::kBrake: {
       const bool braking = stage_ == Stage::kBrake;
+      if (!braking) desk_.Take(in, v_ref_B_mps_.norm() < 1e-9 && std::abs(w_ref_radps_) < 1e-9 &&
+                                   x.v_WB_mps.head<2>().norm() < config_.stop_speed_mps);
       Roll(in, dt, braking);
       int n_stance = 0;
       for (const Foot& f : feet_) n_stance += f.phase == FootPhase::kStance ? 1 : 0;

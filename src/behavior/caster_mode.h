@@ -45,6 +45,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "behavior/manip_task_desk.h"
 #include "behavior/mode_behavior.h"
 #include "model/leg_dynamics.h"
 #include "model/leg_kinematics.h"
@@ -103,6 +104,10 @@ class CasterMode final : public ModeBehavior {
   ControlStatus Update(const ControlInput& in, hal::JointCommand& out) override;
   const BodyReference& reference() const override { return reference_; }
   ControllerStats stats() const override;
+  // The manipulation tasks taken while sitting on the casters (behavior/manip_task_desk.h).
+  int task_count() const override { return desk_.count(); }
+  const TaskRecord& task(int k) const override { return desk_.record(k); }
+  const ManipTaskDesk& manipulation_tasks() const { return desk_; }
 
   // The centre-of-mass velocity the regulator saw last (body frame xy), m/s.
   const Vec2& com_velocity_B_mps() const { return last_v_com_B_mps_; }
@@ -185,6 +190,7 @@ class CasterMode final : public ModeBehavior {
   bool safe_ = false;
 
   BodyReference reference_;
+  ManipTaskDesk desk_;
 };
 
 const char* ToString(CasterMode::Stage stage);

@@ -50,6 +50,9 @@ struct TaskRequest {
   // horizontal direction from the robot's CoM to the point.
   Vec3 direction_W = Vec3::Zero();
   double speed_mps = 0.0;              // strike: foot speed at the plate
+  // pick: the package's full sizes (length, width, height), m, as the scenario knows them
+  // (D 5.2.3's a-priori package information); point_W_m its centre, world. Zero otherwise.
+  Vec3 package_size_m = Vec3::Zero();
   // The entry's index in the scenario's `tasks:` (-1: none). The timeline holds the latest
   // task in the command until the next one, so a consumer slower than the timeline still
   // sees it: a new index is a new request.

@@ -471,15 +471,47 @@ constexpr double kMaxTaskForceN = 500.0;
 constexpr double kMaxStrikeSpeedMps = 5.0;
 constexpr int kMaxTasks = 1000;
 
+// The manipulation tasks of issue 13 (D 5.3): pick a named package, carry_to a point on the
+// ground, drop the package held. `package` names an entry of `packages:`; the request carries
+// its scenario size as the a-priori package information D 5.2.3 allows the robot to know.
+void ReadManipulationTask(const YamlMap& m, const std::string& type,
+                          const std::vector<sim::PackageConfig>& packages, TaskRequest* r) {
+  if (type == "pick") {
+    OnlyKeys(m, {"t", "type", "package"});
+    r->kind = TaskKind::kPick;
+    const std::string name = m.RequiredString("package");
+    for (std::size_t k = 0; k < packages.size(); ++k)
+      if (packages[k].name == name) {
+        r->package = static_cast<int>(k);
+        const auto& size = packages[k].size_m;
+        r->package_size_m = Vec3(size[0], size[1], size[2]);
+        r->point_W_m = Vec3(packages[k].pos_W_m[0], packages[k].pos_W_m[1], packages[k].pos_W_m[2]);
+      }
+    if (r->package < 0) m.Fail("package", "'" + name + "' is not the name of an entry of packages:");
+  } else if (type == "carry_to") {
+    OnlyKeys(m, {"t", "type", "pos"});
+    r->kind = TaskKind::kCarryTo;
+    const auto pos = RequiredDoubles<2>(m, "pos");
+    CheckEach(m, "pos", pos, kMaxArenaM);
+    r->point_W_m = Vec3(pos[0], pos[1], 0.0);
+  } else {
+    OnlyKeys(m, {"t", "type"});
+    r->kind = TaskKind::kDrop;
+  }
+}
+
 // One `tasks:` entry. t defaults to the previous entry's (tasks run in order).
-ScenarioTask ReadTask(const YamlMap& m, double previous_t_s, int index) {
+ScenarioTask ReadTask(const YamlMap& m, double previous_t_s, int index, const std::vector<sim::PackageConfig>& packages) {
   ScenarioTask task;
   TaskRequest& r = task.request;
   r.index = index;
-  if (!m.Has("type")) m.Fail("type", "missing required key (press | strike)");
+  if (!m.Has("type")) m.Fail("type", "missing required key (press | strike | pick | carry_to | drop)");
   const std::string type = m.Choice("type", {"press", "strike", "pick", "carry_to", "drop"}, "");
-  if (type == "pick" || type == "carry_to" || type == "drop")
-    m.Fail("type", "'" + type + "' is not available in this build (the manipulation tasks of issue 13)");
+  if (type == "pick" || type == "carry_to" || type == "drop") {
+    task.t_s = m.Has("t") ? m.RequiredDouble("t") : previous_t_s;
+    ReadManipulationTask(m, type, packages, &r);
+    return task;
+  }
   const bool press = type == "press";
   if (press)
     OnlyKeys(m, {"t", "type", "limb", "point", "force_n", "duration_s", "direction"});
@@ -512,14 +544,14 @@ ScenarioTask ReadTask(const YamlMap& m, double previous_t_s, int index) {
   return task;
 }
 
-std::vector<ScenarioTask> ReadTasks(const YamlMap& top) {
+std::vector<ScenarioTask> ReadTasks(const YamlMap& top, const std::vector<sim::PackageConfig>& packages) {
   const std::vector<YamlMap> items = top.MapList("tasks");
   if (items.size() > static_cast<std::size_t>(kMaxTasks))
     top.Fail("tasks", std::to_string(items.size()) + " entries; at most " + std::to_string(kMaxTasks));
   std::vector<ScenarioTask> out;
   double t = 0.0;
   for (const YamlMap& m : items) {
-    out.push_back(ReadTask(m, t, static_cast<int>(out.size())));
+    out.push_back(ReadTask(m, t, static_cast<int>(out.size()), packages));
     t = out.back().t_s;
   }
   return out;
@@ -735,7 +767,7 @@ Scenario LoadScenario(const std::string& path) {
   }
 
   s.packages = ReadPackages(top, kTickS);   // packages: (scenario_packages.h)
-  s.tasks = ReadTasks(top);
+  s.tasks = ReadTasks(top, s.packages);
   if (const auto payload = top.Map("payload")) s.payload = ReadPayload(*payload);
   s.actuator_strength = Bounded(top, "actuator_strength", s.actuator_strength, kMinActuatorStrength, kMaxActuatorStrength);
 

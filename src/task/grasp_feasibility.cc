@@ -162,7 +162,7 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
   GraspCheck out;
   const ManipulationTools* tools = model.tools();
   if (tools == nullptr || tools->faced_limb < 0 || !size_m.allFinite() || (size_m.array() <= 0.0).any() ||
-      !(study.step_m > 0.0) || !(study.front_max_m >= study.front_min_m)) {
+      !(study.step_m > 0.0) || !(study.front_max_m >= study.near_face_min_m + 0.5 * size_m.x())) {
     out.reason = "the robot has no manipulation tools, or the box's size is not positive";
     return out;
   }
@@ -172,9 +172,10 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
   out.front_yaw_needed_rad = std::numeric_limits<double>::infinity();
   out.front_reason = PadReach::kInvalidInput;
   bool front = false;
-  const int n_front = static_cast<int>(std::floor((study.front_max_m - study.front_min_m) / study.step_m)) + 1;
+  const double front_min_m = study.near_face_min_m + 0.5 * size_m.x();
+  const int n_front = static_cast<int>(std::floor((study.front_max_m - front_min_m) / study.step_m)) + 1;
   for (int k = 0; k < n_front; ++k) {
-    const double d = study.front_min_m + k * study.step_m;
+    const double d = front_min_m + k * study.step_m;
     const Vec3 c = d * u + Vec3(0.0, 0.0, study.ground_z_B_m + 0.5 * size_m.z());
     const PairResult r = SolvePair(model, c, u, size_m.y(), study.yaw_limit_scale);
     out.front_yaw_needed_rad = std::min(out.front_yaw_needed_rad, r.yaw_needed_rad);
@@ -189,9 +190,10 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
   out.back_yaw_needed_rad = std::numeric_limits<double>::infinity();
   out.back_reason = PadReach::kInvalidInput;
   bool back = false;
-  const int n_back = static_cast<int>(std::floor(2.0 * study.magnet_radius_m / study.step_m)) + 1;
+  // From the site outward, alternating sides: the first feasible one is the nearest.
+  const int n_back = 2 * static_cast<int>(std::floor(study.magnet_radius_m / study.step_m)) + 1;
   for (int k = 0; k < n_back && !back; ++k) {
-    const double x = -study.magnet_radius_m + k * study.step_m;
+    const double x = (k % 2 == 0 ? 1.0 : -1.0) * ((k + 1) / 2) * study.step_m;
     const Vec3 c = x * u + Vec3(0.0, 0.0, study.top_z_B_m + 0.5 * size_m.z());
     const PairResult r = SolvePair(model, c, u, size_m.y(), study.yaw_limit_scale);
     out.back_yaw_needed_rad = std::min(out.back_yaw_needed_rad, r.yaw_needed_rad);
@@ -215,6 +217,18 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
                      : "refused before contact: the legs cannot hold the box centred on the back";
   } else {
     out.verdict = GraspVerdict::kGraspable;
+  }
+  return out;
+}
+
+GraspChoice ChooseBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study) {
+  GraspChoice out;
+  out.check = CheckBellyGrasp(model, size_m, study);
+  if (out.check.verdict == GraspVerdict::kGraspable || out.check.verdict == GraspVerdict::kInvalidInput) return out;
+  const GraspCheck turned = CheckBellyGrasp(model, Vec3(size_m.y(), size_m.x(), size_m.z()), study);
+  if (turned.verdict == GraspVerdict::kGraspable) {
+    out.check = turned;
+    out.turned = true;
   }
   return out;
 }

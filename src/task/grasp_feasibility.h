@@ -62,8 +62,10 @@ struct GraspStudy {
   double ground_z_B_m = -0.095;   // the support under the box, B (the caster pose: -base height)
   double top_z_B_m = 0.06;        // the body's top face (the magnet's site), B
   double magnet_radius_m = 0.08;  // the box centre within this of the site, horizontally
-  double front_min_m = 0.25;      // box centre along u from the body centre: the search window
-  double front_max_m = 0.90;
+  // The box's near face at least this far along u from the body centre: clear of the body
+  // (radius 0.16 m) and of the faced limb's yaw link turned aside (to 0.245 m), with 1.5 cm.
+  double near_face_min_m = 0.26;
+  double front_max_m = 0.90;      // box centre along u from the body centre: the search's end
   double step_m = 0.005;
   double yaw_limit_scale = 1.0;
 };
@@ -81,7 +83,7 @@ struct GraspCheck {
   PadReach front_reason = PadReach::kInvalidInput;   // the first limiting pad reach in front
   PadReach back_reason = PadReach::kInvalidInput;
   double front_d_min_m = 0.0, front_d_max_m = 0.0;   // the feasible centre distances (kGraspable)
-  double back_x_m = 0.0;                             // a feasible centre along u on the back
+  double back_x_m = 0.0;                             // the feasible centre along u on the back nearest the site
   double front_yaw_needed_rad = 0.0;   // smallest over d of the larger |q1| of the pair
   double back_yaw_needed_rad = 0.0;    // the same on the back
   // A literal for summary.json: why the pick-up is refused ("" when graspable).
@@ -92,5 +94,14 @@ struct GraspCheck {
 // clamped at its faces' centres (the CoM assumed at the centre, D 5.2.3) by the robot's
 // manipulation pair, the box in front on the support and then on the back.
 GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study = {});
+
+// D 5.3 step 1 leaves the approach to the robot: the box as given (pads on its width faces),
+// else turned 90 deg about z (the robot faces its long side, the pads on its ends). `turned`
+// says which; the reason of a refusal is the one as given.
+struct GraspChoice {
+  GraspCheck check;     // of the orientation taken (as given when neither is graspable)
+  bool turned = false;  // the pads clamp the box's length faces (its ends)
+};
+GraspChoice ChooseBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study = {});
 
 }  // namespace alphred::task

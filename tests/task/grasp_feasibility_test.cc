@@ -193,28 +193,79 @@ double ScaleNeeded(const RobotModel& robot, const Vec3& size) {
   return hi;
 }
 
-TEST(GraspTable51, EveryBoxHasAVerdictAndTheRefusedOnesAReason) {
+// The pads' faces in MuJoCo for the pair's solution with the box centred at c_B: their
+// distance along the face normal (the box's clamped width if the solution is right).
+double PadGapInMujoco(MjRobot& mj, const RobotModel& robot, const Vec3& c_B, const Vec3& u, double width_m) {
+  const Vec3 y = Vec3::UnitZ().cross(u);
+  std::array<Vec3, 2> faces;
+  for (int k = 0; k < 2; ++k) {
+    const int limb = robot.roles.manipulation[k];
+    const double s = (robot.limbs[limb].hip_pos_B_m - c_B).dot(y) >= 0.0 ? 1.0 : -1.0;
+    const PadSolution p = SolvePadContact(robot, limb, c_B + s * 0.5 * width_m * y, -s * y);
+    if (p.status != PadReach::kOk) return -1.0;
+    Vec3 axis;
+    mj.PadFace(robot.limbs[limb].name, p.q_rad, p.tool_rad, p.pad_rad, &faces[k], &axis);
+  }
+  return std::abs((faces[0] - faces[1]).dot(y));
+}
+
+class GraspTable51 : public testing::StrictMujocoTest {};
+
+TEST_F(GraspTable51, EveryBoxHasAVerdictTheGraspableOnesHoldInMujoco) {
   const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
   const double limit_deg = robot.joint_limits.hip_yaw.hi_rad * 180 / kPi;
+  const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
+  const Vec3 u(std::cos(a), std::sin(a), 0.0);
+  const GraspStudy study;
+  int graspable = 0;
   for (const Box& b : kTable51) {
-    const GraspCheck c = CheckBellyGrasp(robot, b.size_m);
+    const GraspChoice choice = ChooseBellyGrasp(robot, b.size_m, study);
+    const GraspCheck& c = choice.check;
     ASSERT_NE(c.verdict, GraspVerdict::kInvalidInput);
+    const Vec3 size = choice.turned ? Vec3(b.size_m.y(), b.size_m.x(), b.size_m.z()) : b.size_m;
     if (c.verdict == GraspVerdict::kGraspable) {
+      ++graspable;
       EXPECT_STREQ(c.reason, "");
-      EXPECT_LE(c.front_d_min_m, c.front_d_max_m);
+      ASSERT_LE(c.front_d_min_m, c.front_d_max_m);
+      // Both ends of the front window and the back placement: MuJoCo's pads a width apart.
+      for (const double d : {c.front_d_min_m, c.front_d_max_m})
+        EXPECT_NEAR(PadGapInMujoco(mj, robot, d * u + Vec3(0, 0, study.ground_z_B_m + 0.5 * size.z()), u, size.y()),
+                    size.y(), 1e-9)
+            << "box " << b.number << " d " << d;
+      EXPECT_NEAR(PadGapInMujoco(mj, robot, c.back_x_m * u + Vec3(0, 0, study.top_z_B_m + 0.5 * size.z()), u, size.y()),
+                  size.y(), 1e-9)
+          << "box " << b.number << " on the back";
     } else {
       EXPECT_GT(std::string(c.reason).size(), 10u);
+      EXPECT_FALSE(choice.turned);
     }
-    const double scale = c.verdict == GraspVerdict::kGraspable ? 1.0 : ScaleNeeded(robot, b.size_m);
-    std::printf("[figure] table 5.1 box %d %.1f x %.1f x %.1f cm: %s (front %s, back %s), hip yaw needed front %.1f / back %.1f deg; "
-                "graspable with hip yaw +-%.1f deg\n",
+    const bool as_given = CheckBellyGrasp(robot, b.size_m, study).verdict == GraspVerdict::kGraspable;
+    const double scale = as_given ? 1.0 : ScaleNeeded(robot, b.size_m);
+    std::printf("[figure] table 5.1 box %d %.1f x %.1f x %.1f cm: %s%s; front %s (hip yaw needed %.1f deg), back %s (%.1f deg); "
+                "centre %.3f-%.3f m in front, %.3f m on the back; as given graspable with hip yaw +-%.1f deg (-1: none up to +-175)\n",
                 b.number, 100 * b.size_m.x(), 100 * b.size_m.y(), 100 * b.size_m.z(), ToString(c.verdict),
-                ToString(c.front_reason), ToString(c.back_reason), c.front_yaw_needed_rad * 180 / kPi,
-                c.back_yaw_needed_rad * 180 / kPi, scale > 0 ? scale * limit_deg : -1.0);
+                choice.turned ? " turned 90 deg (pads on its ends)" : "", ToString(c.front_reason),
+                c.front_yaw_needed_rad * 180 / kPi, ToString(c.back_reason), c.back_yaw_needed_rad * 180 / kPi,
+                c.front_d_min_m, c.front_d_max_m, c.back_x_m, scale > 0 ? scale * limit_deg : -1.0);
+  }
+  std::printf("[figure] table 5.1: %d of 9 boxes graspable on the belly with the model's geometry\n", graspable);
+  // Box 4, the nominal box, is graspable only turned: its 21.5 cm width needs the hip yaw past +-92 deg.
+  const GraspChoice box4 = ChooseBellyGrasp(robot, kTable51[3].size_m, study);
+  EXPECT_EQ(box4.check.verdict, GraspVerdict::kGraspable);
+  EXPECT_TRUE(box4.turned);
+  // A wider hip-yaw range never makes a box ungraspable.
+  for (const Box& b : kTable51) {
+    GraspStudy wide = study;
+    wide.yaw_limit_scale = 1.1;
+    if (CheckBellyGrasp(robot, b.size_m, study).verdict == GraspVerdict::kGraspable) {
+      EXPECT_EQ(CheckBellyGrasp(robot, b.size_m, wide).verdict, GraspVerdict::kGraspable) << "box " << b.number;
+    }
   }
 }
 
-TEST(GraspTable51, BadInputIsInvalidNotANumber) {
+TEST(GraspBadInput, IsInvalidNotANumber) {
   const RobotModel& robot = testing::DefaultRobot();
   EXPECT_EQ(CheckBellyGrasp(robot, Vec3(0.3, -0.2, 0.1)).verdict, GraspVerdict::kInvalidInput);
   EXPECT_EQ(SolvePadContact(robot, robot.roles.manipulation[0], Vec3(0.3, 0.1, 0.0), Vec3(0, 0, 1)).status,

@@ -1,0 +1,50 @@
+// The manipulation tasks (the scenario's `tasks:` pick / carry_to / drop, D 5.3) as the mode
+// lying on its belly casters takes them (D 5.3 step 2: "if the box is on the ground ALPHRED
+// will lower himself onto his belly"). Each new request gets a TaskRecord at once:
+//   pick      the package's a-priori size (TaskRequest::package_size_m, D 5.2.3) through the
+//             geometry check task/grasp_feasibility.h, before any contact (D 5.4: boxes the
+//             limbs cannot transfer); refused with its reason when the manipulation pair
+//             cannot clamp the box in front or hold it on the back. A box that passes is
+//             refused too: the scan, clamp and lift behaviours are not in this build, and the
+//             record says so.
+//   carry_to  refused: no package is held (no pick-up has completed).
+//   drop      refused: no package is held.
+// Requests while the robot is rolling are refused ("stop on the casters first"). Fixed
+// storage, no allocation: Take() runs in the control cycle.
+#pragma once
+
+#include <array>
+
+#include "behavior/task_activity.h"
+#include "control/controller.h"
+#include "model/robot_model.h"
+#include "task/grasp_feasibility.h"
+
+namespace alphred {
+
+class ManipTaskDesk {
+ public:
+  // Keeps a reference to params.
+  explicit ManipTaskDesk(const RobotModel& params);
+  ManipTaskDesk(RobotModel&&) = delete;
+
+  // A new manipulation request in in.command (a new TaskRequest::index of kind pick,
+  // carry_to or drop) gets its record. at_rest: the robot sits still on its casters.
+  void Take(const ControlInput& in, bool at_rest);
+  void Reset();   // forgets the last request taken (the records stay)
+
+  int count() const { return count_; }
+  const TaskRecord& record(int k) const { return records_[k]; }   // 0 <= k < count()
+  // The grasp check of record k (a pick); check.verdict kInvalidInput for the other kinds.
+  const task::GraspChoice& grasp(int k) const { return grasps_[k]; }
+
+ private:
+  const RobotModel& params_;
+  task::GraspStudy study_;
+  int last_index_ = -1;
+  int count_ = 0;
+  std::array<TaskRecord, kMaxTaskRecords> records_{};
+  std::array<task::GraspChoice, kMaxTaskRecords> grasps_{};
+};
+
+}  // namespace alphred
