@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 
+#include "behavior/caster_mode.h"
 #include "core/json.h"
 #include "core/order_stats.h"
 #include "sim/mujoco_errors.h"
@@ -153,8 +155,36 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
         truth["peak_contact_force_n"] = Sig9(t.strike_peak_force_n);
       }
       const bool ran = rec != nullptr && rec->status != TaskStatus::kQueued;
-      list.push_back({{"type", ToString(task.request.kind)},
-                      {"package", nullptr},
+      // A manipulation task: its package (the scenario's truth beside what the robot found)
+      // and, for a pick, the geometry check the robot ran before contact.
+      Json package = nullptr;
+      Json estimate = Json::object();
+      Json grasp = nullptr;
+      if (task.request.package >= 0 && task.request.package < static_cast<int>(s.packages.size())) {
+        const sim::PackageConfig& p = s.packages[task.request.package];
+        package = p.name;
+        truth["size_m"] = {p.size_m[0], p.size_m[1], p.size_m[2]};
+        truth["mass_kg"] = p.mass_kg;
+      }
+      if (const auto* caster = dynamic_cast<const CasterMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kCaster))) {
+        const ManipTaskDesk& desk = caster->manipulation_tasks();
+        for (int k = 0; k < desk.count(); ++k) {
+          if (desk.record(k).index != index || desk.record(k).kind != TaskKind::kPick) continue;
+          const task::GraspChoice& g = desk.grasp(k);
+          grasp = {{"verdict", task::ToString(g.check.verdict)},
+                   {"turned_90_deg", g.turned},
+                   {"front", task::ToString(g.check.front_reason)},
+                   {"back", task::ToString(g.check.back_reason)},
+                   {"hip_yaw_needed_front_deg", Sig9(g.check.front_yaw_needed_rad * 180.0 / std::numbers::pi)},
+                   {"hip_yaw_needed_back_deg", Sig9(g.check.back_yaw_needed_rad * 180.0 / std::numbers::pi)},
+                   {"front_window_m", {Sig9(g.check.front_d_min_m), Sig9(g.check.front_d_max_m)}},
+                   {"box_along_heading_m", Sig9(desk.placement(k).x())},
+                   {"box_across_heading_m", Sig9(desk.placement(k).y())},
+                   {"box_yaw_off_deg", Sig9(desk.placement(k).z() * 180.0 / std::numbers::pi)}};
+        }
+      }
+      Json entry = {{"type", ToString(task.request.kind)},
+                      {"package", package},
                       {"limb", task.request.limb + 1},
                       {"status", rec ? ToString(rec->status) : "refused"},
                       {"reason", rec ? rec->reason : "no mode that performs it was active"},
@@ -162,8 +192,10 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                       {"t_start_s", ran ? Json(Sig9(rec->t_start_s)) : Json()},
                       {"t_contact_s", ran && rec->t_contact_s >= 0.0 ? Json(Sig9(rec->t_contact_s)) : Json()},
                       {"t_end_s", ran && rec->t_end_s >= 0.0 ? Json(Sig9(rec->t_end_s)) : Json()},
-                      {"estimate", Json::object()},
-                      {"truth", truth}});
+                      {"estimate", estimate},
+                      {"truth", truth}};
+      if (!grasp.is_null()) entry["grasp"] = grasp;
+      list.push_back(entry);
     }
     j["tasks"] = list;
   }

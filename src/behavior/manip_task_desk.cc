@@ -1,5 +1,9 @@
 #include "behavior/manip_task_desk.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 namespace alphred {
 
 ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params) {
@@ -25,6 +29,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   ++count_;
   rec = TaskRecord{};
   grasp = task::GraspChoice{};
+  placements_[count_ - 1] = Vec3::Zero();
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
@@ -37,9 +42,31 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
     rec.reason = "no package is held (no pick-up has completed)";
   } else {
     grasp = task::ChooseBellyGrasp(params_, r.package_size_m, study_);
-    rec.reason = grasp.check.verdict == task::GraspVerdict::kGraspable
-                     ? "the box passes the geometry check, but the scan, clamp and lift behaviours are not in this build"
-                     : grasp.check.reason;
+    if (grasp.check.verdict != task::GraspVerdict::kGraspable) {
+      rec.reason = grasp.check.reason;
+    } else {
+      // Where the box is, in the body's heading: along u, across it, and the yaw of the
+      // clamped faces' normal off u's normal (the box's y axis, or its x axis when turned).
+      const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
+      const Vec3 c_B = R_WB.transpose() * (r.point_W_m - in.state->p_WB_m);
+      const double a = params_.limbs[params_.tools()->faced_limb].limb_angle_rad;
+      const Vec3 u(std::cos(a), std::sin(a), 0.0), y = Vec3::UnitZ().cross(u);
+      const double body_yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+      // The clamped faces' normal: the box's y (as given) or x (turned), in B's heading.
+      const double normal_yaw = r.package_yaw_rad + (grasp.turned ? 0.0 : 0.5 * std::numbers::pi) - body_yaw;
+      const Vec3 n(std::cos(normal_yaw), std::sin(normal_yaw), 0.0);
+      const double yaw_off = std::acos(std::min(1.0, std::abs(n.dot(y))));
+      const Vec3 placement(c_B.dot(u), c_B.dot(y), yaw_off);
+      placements_[count_ - 1] = placement;
+      if (std::abs(placement.y()) > kLateralTolM)
+        rec.reason = "refused before contact: the box is not on the faced limb's heading (more than 5 cm off): position the robot first";
+      else if (placement.x() < grasp.check.front_d_min_m || placement.x() > grasp.check.front_d_max_m)
+        rec.reason = "refused before contact: the box is outside the pads' reach along the faced limb's heading: position the robot first";
+      else if (yaw_off > kYawTolRad)
+        rec.reason = "refused before contact: the box's clamped faces are turned more than 10 deg from the pads: position the robot first";
+      else
+        rec.reason = "the box passes the geometry check, but the scan, clamp and lift behaviours are not in this build";
+    }
   }
 }
 

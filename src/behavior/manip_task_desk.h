@@ -4,9 +4,13 @@
 //   pick      the package's a-priori size (TaskRequest::package_size_m, D 5.2.3) through the
 //             geometry check task/grasp_feasibility.h, before any contact (D 5.4: boxes the
 //             limbs cannot transfer); refused with its reason when the manipulation pair
-//             cannot clamp the box in front or hold it on the back. A box that passes is
-//             refused too: the scan, clamp and lift behaviours are not in this build, and the
-//             record says so.
+//             cannot clamp the box in front or hold it on the back. Then where the box is
+//             (its scenario pose seen from the state estimate): its centre on the faced
+//             limb's heading within lateral_tol_m, inside the reachable window of distances,
+//             its clamped faces across the heading within yaw_tol_rad; else refused with
+//             which of them fails (D 5.3 step 1: the robot positions itself first). A box
+//             that passes is refused too: the scan, clamp and lift behaviours are not in this
+//             build, and the record says so.
 //   carry_to  refused: no package is held (no pick-up has completed).
 //   drop      refused: no package is held.
 // Requests while the robot is rolling are refused ("stop on the casters first"). Fixed
@@ -33,7 +37,14 @@ class ManipTaskDesk {
   void Take(const ControlInput& in, bool at_rest);
   void Reset();   // forgets the last request taken (the records stay)
 
+  // A pick's placement tolerances (the scan's reach about the nominal pose, D 5.2.3).
+  static constexpr double kLateralTolM = 0.05;
+  static constexpr double kYawTolRad = 0.1745;   // 10 deg
+
   int count() const { return count_; }
+  // Record k's box centre along the faced limb's heading and across it, and its yaw off the
+  // orientation the grasp needs (rad), body frame at the request (a pick; 0 otherwise).
+  const Vec3& placement(int k) const { return placements_[k]; }
   const TaskRecord& record(int k) const { return records_[k]; }   // 0 <= k < count()
   // The grasp check of record k (a pick); check.verdict kInvalidInput for the other kinds.
   const task::GraspChoice& grasp(int k) const { return grasps_[k]; }
@@ -45,6 +56,7 @@ class ManipTaskDesk {
   int count_ = 0;
   std::array<TaskRecord, kMaxTaskRecords> records_{};
   std::array<task::GraspChoice, kMaxTaskRecords> grasps_{};
+  std::array<Vec3, kMaxTaskRecords> placements_{};
 };
 
 }  // namespace alphred

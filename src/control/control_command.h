@@ -53,6 +53,7 @@ struct TaskRequest {
   // pick: the package's full sizes (length, width, height), m, as the scenario knows them
   // (D 5.2.3's a-priori package information); point_W_m its centre, world. Zero otherwise.
   Vec3 package_size_m = Vec3::Zero();
+  double package_yaw_rad = 0.0;        // pick: the package's x axis from the world's, about z
   // The entry's index in the scenario's `tasks:` (-1: none). The timeline holds the latest
   // task in the command until the next one, so a consumer slower than the timeline still
   // sees it: a new index is a new request.

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -486,6 +487,7 @@ void ReadManipulationTask(const YamlMap& m, const std::string& type,
         const auto& size = packages[k].size_m;
         r->package_size_m = Vec3(size[0], size[1], size[2]);
         r->point_W_m = Vec3(packages[k].pos_W_m[0], packages[k].pos_W_m[1], packages[k].pos_W_m[2]);
+        r->package_yaw_rad = packages[k].yaw_deg * std::numbers::pi / 180.0;
       }
     if (r->package < 0) m.Fail("package", "'" + name + "' is not the name of an entry of packages:");
   } else if (type == "carry_to") {

@@ -14,3 +14,5 @@ alphred_test(mode_tour_test SOURCES mode_tour_test.cc DEPS alphred::runtime)
 alphred_test(caster_scenario_test SOURCES caster_scenario_test.cc DEPS alphred::runtime)
 # Issue 12 item 4: the biped balance (scenarios/biped_balance.yaml) through the mode machine.
 alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runtime)
+# Issue 13: scenarios/pick_box4.yaml, the pick's geometry check before contact, on the EKF.
+alphred_test(manip_pick_scenario_test SOURCES manip_pick_scenario_test.cc DEPS alphred::runtime)

@@ -1,0 +1,24 @@
+# The belly pick-up of box 4 (issue 13, D 5.3), box 4 = D Table 5.1's nominal 31 x 21.5 x 14 cm,
+# on the ground in front of the faced limb (front_left, 45 deg), turned so that the robot faces
+# its long side: the manipulation pair (limbs 2 and 4) can clamp it only on its ends, 31 cm
+# apart (its 21.5 cm width needs a hip yaw of 93.1 deg, past D Table 2.1's +-92 deg;
+# docs/manipulation.md "Which boxes the geometry can grasp"). From omni the robot lies down on
+# its belly casters, then the pick: the geometry check runs before any contact. In this build
+# the scan, clamp and lift behaviours are not there, so the pick ends `refused` with that
+# reason (summary.json tasks[0]); the box stays where it is. The mass is a scenario override
+# (packages[0].mass_kg: 0, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
+name: pick_box4
+robot: alphred2
+duration_s: 7.0
+seed: 1
+mode: omni
+gait: {name: stand, stance_s: 0.25, swing_s: 0.25}
+controller: mpc
+estimator: ekf
+packages:
+  - {name: box4, size: [0.31, 0.215, 0.14], mass_kg: 2.0, pos: [0.5303, 0.5303, 0.07], yaw_deg: 135, friction: 0.6}
+commands:
+  - {t: 0.0, vx: 0.0}
+  - {t: 0.5, mode: caster}
+tasks:
+  - {t: 4.5, type: pick, package: box4}

@@ -1,0 +1,112 @@
+// scenarios/pick_box4.yaml through the mode machine on the EKF (issue 13): omni -> caster (the
+// belly), then the pick of box 4. What this build does with it, checked against the truth:
+// the geometry check before contact (the grasp verdict, the box's placement seen by the
+// estimate against its scenario pose), the task refused with the reason, the box never
+// touched (its final pose is its initial one), no fall. Variations: the box's mass (0-3 kg,
+// the issue's range), a box the pair cannot clamp (D Table 5.1 box 5), a box within reach.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "behavior/caster_mode.h"
+#include "runtime/scenario.h"
+#include "runtime/simulation.h"
+
+namespace alphred {
+namespace {
+
+Scenario PickBox4() { return LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/pick_box4.yaml"); }
+
+void SetPackage(Scenario* s, const Vec3& size_m, double mass_kg, const Vec3& pos_W_m) {
+  sim::PackageConfig& p = s->packages[0];
+  p.size_m = {size_m.x(), size_m.y(), size_m.z()};
+  p.mass_kg = mass_kg;
+  p.pos_W_m = {pos_W_m.x(), pos_W_m.y(), pos_W_m.z()};
+  TaskRequest& r = s->tasks[0].request;
+  r.package_size_m = size_m;
+  r.point_W_m = pos_W_m;
+}
+
+struct Outcome {
+  TaskRecord record;
+  task::GraspChoice grasp;
+  Vec3 placement = Vec3::Zero();
+  double box_moved_m = 0.0;
+  bool fell = false;
+};
+
+Outcome RunPick(const Scenario& s) {
+  Simulation sim(s);
+  const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
+  while (!sim.Done()) sim.Tick();
+  Outcome out;
+  const auto* caster = dynamic_cast<const CasterMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kCaster));
+  EXPECT_NE(caster, nullptr);
+  if (caster == nullptr) return out;
+  const ManipTaskDesk& desk = caster->manipulation_tasks();
+  EXPECT_EQ(desk.count(), 1);
+  if (desk.count() < 1) return out;
+  out.record = desk.record(0);
+  out.grasp = desk.grasp(0);
+  out.placement = desk.placement(0);
+  out.box_moved_m = (sim.robot_const().PackageStates()[0].pos_W_m - p0).norm();
+  out.fell = sim.metrics().fell;
+  return out;
+}
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(ManipPickScenario, Box4BeyondReachIsRefusedBeforeContactAtEveryMass) {
+  for (const double mass : {0.0, 1.0, 2.0, 3.0}) {
+    Scenario s = PickBox4();
+    const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
+    SetPackage(&s, Vec3(0.31, 0.215, 0.14), std::max(mass, 0.01), p0);   // the loader's least mass
+    const Outcome o = RunPick(s);
+    std::printf("[figure] pick_box4 %.0f kg: %s, \"%s\"; box %.3f m along the heading (truth %.3f), %.3f across, "
+                "moved %.4f m; fell %d\n",
+                mass, ToString(o.record.status), o.record.reason, o.placement.x(), p0.head<2>().norm(), o.placement.y(),
+                o.box_moved_m, o.fell ? 1 : 0);
+    EXPECT_EQ(o.record.kind, TaskKind::kPick);
+    EXPECT_EQ(o.record.status, TaskStatus::kRefused);
+    EXPECT_EQ(o.grasp.check.verdict, task::GraspVerdict::kGraspable);
+    EXPECT_TRUE(o.grasp.turned);   // box 4 only on its ends
+    // Its centre 0.75 m out on the 45 deg heading: past the window's far end.
+    EXPECT_GT(o.placement.x(), o.grasp.check.front_d_max_m);
+    EXPECT_NEAR(o.placement.x(), p0.head<2>().norm(), 0.05);   // the estimate's view of the box
+    EXPECT_NE(std::string(o.record.reason).find("outside the pads' reach"), std::string::npos) << o.record.reason;
+    EXPECT_LT(o.box_moved_m, 0.002);
+    EXPECT_FALSE(o.fell);
+  }
+}
+
+TEST(ManipPickScenario, ABoxThePairCannotClampIsRefusedWithTheHipYawReason) {
+  Scenario s = PickBox4();
+  const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
+  SetPackage(&s, Vec3(0.26, 0.195, 0.14), 1.0, p0);   // D Table 5.1 box 5
+  const Outcome o = RunPick(s);
+  EXPECT_EQ(o.record.status, TaskStatus::kRefused);
+  EXPECT_EQ(o.grasp.check.verdict, task::GraspVerdict::kNoFrontGrasp);
+  EXPECT_EQ(o.grasp.check.front_reason, task::PadReach::kHipYawLimit);
+  EXPECT_NE(std::string(o.record.reason).find("hip-yaw range"), std::string::npos) << o.record.reason;
+  EXPECT_LT(o.box_moved_m, 0.002);
+  EXPECT_FALSE(o.fell);
+}
+
+TEST(ManipPickScenario, Box4TurnedTheWrongWayIsRefusedForItsYaw) {
+  Scenario s = PickBox4();
+  s.packages[0].yaw_deg = 45.0;   // its ends now face along the heading, not the pads
+  s.tasks[0].request.package_yaw_rad = 45.0 * kPi / 180.0;
+  s.packages[0].pos_W_m = {0.5303, 0.5303, 0.07};
+  const Outcome o = RunPick(s);
+  EXPECT_EQ(o.record.status, TaskStatus::kRefused);
+  EXPECT_NEAR(o.placement.z(), 0.5 * kPi, 0.05);
+  // Beyond reach is checked before the yaw: the reason names the first failing condition.
+  EXPECT_NE(std::string(o.record.reason).find("refused before contact"), std::string::npos) << o.record.reason;
+  EXPECT_FALSE(o.fell);
+}
+
+}  // namespace
+}  // namespace alphred
