@@ -46,5 +46,39 @@ TEST(CasterModeAllocation, EveryStageOfTheCycleAllocatesNothing) {
     EXPECT_TRUE(saw[static_cast<int>(s)]) << ToString(s) << " was not run";
 }
 
+// The manipulation tasks taken while lying at rest (behavior/manip_task_desk.h): the pick's
+// grasp check and placement, carry_to and drop, all inside the cycle, allocate nothing.
+TEST(CasterModeAllocation, TakingManipulationTasksAllocatesNothing) {
+  testing::CasterRig rig(alphred::testing::DefaultRobot(), testing::CasterRigConfig{});
+  rig.RunFor(0.3, Velocity(0, 0));
+  rig.Start();
+  rig.RunFor(3.5, Velocity(0, 0));   // sat down and at rest on the casters
+  ASSERT_EQ(rig.mode().stage(), CasterMode::Stage::kRoll);
+  ControlCommand pick = Velocity(0, 0);
+  pick.task.kind = TaskKind::kPick;
+  pick.task.index = 0;
+  pick.task.package = 0;
+  pick.task.package_size_m = Vec3(0.31, 0.215, 0.14);   // box 4
+  pick.task.package_yaw_rad = 0.75 * 3.14159265358979323846;
+  pick.task.point_W_m = Vec3(0.35, 0.35, 0.07);
+  ControlCommand carry = Velocity(0, 0), drop = Velocity(0, 0);
+  carry.task.kind = TaskKind::kCarryTo;
+  carry.task.index = 1;
+  carry.task.point_W_m = Vec3(3.0, 0.0, 0.0);
+  drop.task.kind = TaskKind::kDrop;
+  drop.task.index = 2;
+  long allocations = 0;
+  {
+    alphred::testing::AllocationWindow window;
+    for (const ControlCommand* c : {&pick, &carry, &drop})
+      for (int k = 0; k < 300; ++k) rig.Tick(*c);
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  ASSERT_EQ(rig.mode().manipulation_tasks().count(), 3);
+  EXPECT_EQ(rig.mode().manipulation_tasks().grasp(0).check.verdict, task::GraspVerdict::kGraspable);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(rig.mode().task(k).status, TaskStatus::kRefused) << k;
+}
+
 }  // namespace
 }  // namespace alphred

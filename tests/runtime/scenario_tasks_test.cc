@@ -65,13 +65,13 @@ TEST_F(Tasks, PressAndStrikeLoadIntoTaskRequests) {
   EXPECT_EQ(k.index, 1);
 }
 
-TEST_F(Tasks, ManipulationTasksAreNotAvailableInThisBuild) {
-  for (const char* type : {"pick", "carry_to", "drop"}) {
-    const ConfigError e = ErrorOf(std::string("  - {t: 1.0, type: ") + type + "}\n");
-    EXPECT_EQ(e.key(), "tasks[0].type") << e.what();
-    EXPECT_NE(e.problem().find("not available in this build"), std::string::npos) << e.what();
-    EXPECT_NE(e.problem().find(type), std::string::npos) << e.what();
-  }
+// The manipulation tasks' own keys (tests/task/manip_task_loader_test.cc has the rest): a
+// pick names a package, a carry_to its point; each refuses the other kinds' keys.
+TEST_F(Tasks, ManipulationTasksNeedTheirOwnKeys) {
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: pick}\n").key(), "tasks[0].package");
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: pick, package: nobox}\n").key(), "tasks[0].package");
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: carry_to}\n").key(), "tasks[0].pos");
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: drop, limb: 2}\n").key(), "tasks[0].limb");
 }
 
 TEST_F(Tasks, BadEntriesNameTheirKey) {

@@ -1,0 +1,90 @@
+// The scenario's manipulation tasks (`tasks:` pick / carry_to / drop, runtime/scenario_loader.cc):
+// they load with the package's scenario facts in the request, and bad entries are refused
+// naming the file, the key and the problem (alphred run exits 2 on it).
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/config_error.h"
+#include "runtime/scenario.h"
+
+namespace alphred {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ManipTaskLoader : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("alphred_manip_tasks_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& tasks) {
+    const fs::path p = dir_ / "s.yaml";
+    std::ofstream(p) << "robot: " << ALPHRED_SOURCE_DIR << "/robots/alphred2\nduration_s: 10\npackages:\n"
+                     << "  - {name: box4, size: [0.31, 0.215, 0.14], mass_kg: 2.0, pos: [0.5, 0.4, 0.07], yaw_deg: 135}\n"
+                     << "tasks:\n"
+                     << tasks;
+    return p.string();
+  }
+  std::string Error(const std::string& tasks) {
+    const std::string path = Write(tasks);
+    try {
+      LoadScenario(path);
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      return what;
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ManipTaskLoader, PickCarryToAndDropLoadWithThePackagesFacts) {
+  const Scenario s = LoadScenario(
+      Write("  - {t: 1.5, type: pick, package: box4}\n  - {type: carry_to, pos: [3.0, -0.5]}\n  - {type: drop}\n"));
+  ASSERT_EQ(s.tasks.size(), 3u);
+  const TaskRequest& pick = s.tasks[0].request;
+  EXPECT_EQ(pick.kind, TaskKind::kPick);
+  EXPECT_EQ(pick.package, 0);
+  EXPECT_EQ(pick.index, 0);
+  EXPECT_DOUBLE_EQ(s.tasks[0].t_s, 1.5);
+  EXPECT_EQ(pick.package_size_m, Vec3(0.31, 0.215, 0.14));
+  EXPECT_EQ(pick.point_W_m, Vec3(0.5, 0.4, 0.07));
+  EXPECT_DOUBLE_EQ(pick.package_yaw_rad, 135.0 * std::numbers::pi / 180.0);
+  EXPECT_EQ(s.tasks[1].request.kind, TaskKind::kCarryTo);
+  EXPECT_EQ(s.tasks[1].request.point_W_m, Vec3(3.0, -0.5, 0.0));
+  EXPECT_DOUBLE_EQ(s.tasks[1].t_s, 1.5);   // the previous entry's t
+  EXPECT_EQ(s.tasks[2].request.kind, TaskKind::kDrop);
+  EXPECT_EQ(s.tasks[2].request.index, 2);
+}
+
+TEST_F(ManipTaskLoader, BadEntriesNameTheKeyAndTheProblem) {
+  const std::string unknown = Error("  - {type: pick, package: box5}\n");
+  EXPECT_NE(unknown.find("tasks[0].package"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("box5"), std::string::npos) << unknown;
+  const std::string missing = Error("  - {type: pick}\n");
+  EXPECT_NE(missing.find("tasks[0].package"), std::string::npos) << missing;
+  const std::string extra = Error("  - {type: pick, package: box4, limb: 2}\n");
+  EXPECT_NE(extra.find("tasks[0].limb"), std::string::npos) << extra;
+  const std::string far = Error("  - {type: carry_to, pos: [1e6, 0]}\n");
+  EXPECT_NE(far.find("tasks[0].pos"), std::string::npos) << far;
+  const std::string short_pos = Error("  - {type: carry_to, pos: [1.0]}\n");
+  EXPECT_NE(short_pos.find("tasks[0].pos"), std::string::npos) << short_pos;
+  const std::string drop = Error("  - {type: drop, pos: [1, 0]}\n");
+  EXPECT_NE(drop.find("tasks[0].pos"), std::string::npos) << drop;
+  const std::string nan = Error("  - {type: carry_to, pos: [.nan, 0]}\n");
+  EXPECT_NE(nan.find("tasks[0].pos"), std::string::npos) << nan;
+}
+
+}  // namespace
+}  // namespace alphred
