@@ -1,5 +1,5 @@
 add_executable(alphred main.cc cli.cc run_command.cc plot_command.cc view_command.cc bench_command.cc
-               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc report_modes.cc run_mcap.cc
+               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc report_modes.cc report_manip.cc run_mcap.cc
                run_outputs.cc)
 target_link_libraries(alphred PRIVATE alphred::runtime alphred::render alphred::perception alphred::record CLI11::CLI11)
 target_compile_definitions(alphred PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,6 +15,7 @@
 
 #include "core/config_error.h"
 #include "core/atomic_file.h"
+#include "app/report_manip.h"
 #include "app/report_modes.h"
 #include "core/order_stats.h"
 #include "runtime/scenario.h"
@@ -230,7 +231,22 @@ int Report(const std::string& out, const std::string& dir) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  if (!WriteFileAtomic(out, Document(rows, ModesSection(modes, transitions)))) {
+  // The manipulation table (issue 13): D Table 5.1 through the geometry check, and the pick.
+  std::string manipulation;
+  try {
+    const std::string path = dir + "/pick_box4.yaml";
+    if (access(path.c_str(), R_OK) == 0) {
+      Simulation sim(LoadScenario(path));
+      while (!sim.Done()) sim.Tick();
+      manipulation = ManipulationSection(sim.params(), &sim);
+      std::printf("%-18s %s\n", "pick_box4", sim.metrics().fell ? "fell" : "no fall");
+      std::fflush(stdout);
+    }
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  if (!WriteFileAtomic(out, Document(rows, ModesSection(modes, transitions) + manipulation))) {
     std::fprintf(stderr, "alphred report: cannot write %s\n", out.c_str());
     return 2;
   }

@@ -18,6 +18,7 @@
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "task/grasp_feasibility.h"
+#include "task/table_5_1.h"
 
 namespace alphred::task {
 namespace {
@@ -170,15 +171,14 @@ struct Box {
   int number;
   Vec3 size_m;   // D Table 5.1: length x width x height (edge lengths, cm in D)
 };
-const std::array<Box, 9> kTable51 = {{{1, Vec3(0.48, 0.345, 0.175)},
-                                         {2, Vec3(0.415, 0.33, 0.14)},
-                                         {3, Vec3(0.39, 0.32, 0.27)},
-                                         {4, Vec3(0.31, 0.215, 0.14)},
-                                         {5, Vec3(0.26, 0.195, 0.14)},
-                                         {6, Vec3(0.254, 0.178, 0.133)},
-                                         {7, Vec3(0.23, 0.23, 0.10)},
-                                         {8, Vec3(0.22, 0.21, 0.135)},
-                                         {9, Vec3(0.16, 0.132, 0.11)}}};
+const std::array<Box, 9> kBoxes = [] {
+  std::array<Box, 9> out{};
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const Table51Box& b = task::kTable51[k];
+    out[k] = {b.number, Vec3(b.length_m, b.width_m, b.height_m)};
+  }
+  return out;
+}();
 
 // The smallest hip-yaw range scale (of +-92 deg) at which the box is graspable, by bisection.
 double ScaleNeeded(const RobotModel& robot, const Vec3& size) {
@@ -220,7 +220,7 @@ TEST_F(GraspTable51, EveryBoxHasAVerdictTheGraspableOnesHoldInMujoco) {
   const Vec3 u(std::cos(a), std::sin(a), 0.0);
   const GraspStudy study;
   int graspable = 0;
-  for (const Box& b : kTable51) {
+  for (const Box& b : kBoxes) {
     const GraspChoice choice = ChooseBellyGrasp(robot, b.size_m, study);
     const GraspCheck& c = choice.check;
     ASSERT_NE(c.verdict, GraspVerdict::kInvalidInput);
@@ -252,11 +252,11 @@ TEST_F(GraspTable51, EveryBoxHasAVerdictTheGraspableOnesHoldInMujoco) {
   }
   std::printf("[figure] table 5.1: %d of 9 boxes graspable on the belly with the model's geometry\n", graspable);
   // Box 4, the nominal box, is graspable only turned: its 21.5 cm width needs the hip yaw past +-92 deg.
-  const GraspChoice box4 = ChooseBellyGrasp(robot, kTable51[3].size_m, study);
+  const GraspChoice box4 = ChooseBellyGrasp(robot, kBoxes[3].size_m, study);
   EXPECT_EQ(box4.check.verdict, GraspVerdict::kGraspable);
   EXPECT_TRUE(box4.turned);
   // A wider hip-yaw range never makes a box ungraspable.
-  for (const Box& b : kTable51) {
+  for (const Box& b : kBoxes) {
     GraspStudy wide = study;
     wide.yaw_limit_scale = 1.1;
     if (CheckBellyGrasp(robot, b.size_m, study).verdict == GraspVerdict::kGraspable) {

@@ -1,0 +1,57 @@
+#include "app/report_manip.h"
+
+#include <cstdio>
+#include <numbers>
+
+#include "behavior/caster_mode.h"
+#include "task/grasp_feasibility.h"
+#include "task/table_5_1.h"
+
+namespace alphred::app {
+namespace {
+
+std::string Fmt(const char* format, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+}  // namespace
+
+std::string ManipulationSection(const RobotModel& robot, const Simulation* pick_run) {
+  if (robot.tools() == nullptr) return "";
+  std::string d =
+      "\n## Manipulation (D chapter 5)\n\n"
+      "D Table 5.1's boxes through the belly pick-up's geometry check (src/task/grasp_feasibility.h,\n"
+      "docs/manipulation.md): both pads flush on the clamped faces' centres with every joint in its\n"
+      "range, the box in front of the faced limb and again on the back. A box not graspable across its\n"
+      "width is tried turned 90 deg (pads on its ends).\n\n"
+      "| box | size (cm) | verdict | front window (m) | hip yaw needed, front / back (deg) |\n"
+      "| --- | --- | --- | --- | --- |\n";
+  const double limit_deg = robot.joint_limits.hip_yaw.hi_rad * kDeg;
+  for (const task::Table51Box& b : task::kTable51) {
+    const task::GraspChoice c = task::ChooseBellyGrasp(robot, Vec3(b.length_m, b.width_m, b.height_m));
+    const bool ok = c.check.verdict == task::GraspVerdict::kGraspable;
+    d += "| " + std::to_string(b.number) + " | " + Fmt("%.1f", 100 * b.length_m) + " x " + Fmt("%.1f", 100 * b.width_m) +
+         " x " + Fmt("%.1f", 100 * b.height_m) + " | " +
+         (ok ? std::string(c.turned ? "graspable, turned 90 deg" : "graspable") : "refused: " + std::string(c.check.reason)) +
+         " | " + (ok ? Fmt("%.3f", c.check.front_d_min_m) + "-" + Fmt("%.3f", c.check.front_d_max_m) : "-") + " | " +
+         Fmt("%.1f", c.check.front_yaw_needed_rad * kDeg) + " / " +
+         (c.check.back_yaw_needed_rad < 3.0 ? Fmt("%.1f", c.check.back_yaw_needed_rad * kDeg) : "-") + " |\n";
+  }
+  d += "\nHip-yaw range: +-" + Fmt("%.0f", limit_deg) + " deg (D Table 2.1).\n";
+  if (pick_run != nullptr) {
+    const auto* caster =
+        dynamic_cast<const CasterMode*>(pick_run->stack().machine().mode_behavior(LocomotionMode::kCaster));
+    if (caster != nullptr && caster->manipulation_tasks().count() > 0) {
+      const TaskRecord& r = caster->manipulation_tasks().record(0);
+      d += "\nscenarios/pick_box4.yaml: the pick ended " + std::string(ToString(r.status)) + ": " + r.reason + " (" +
+           (pick_run->metrics().fell ? "fell" : "no fall") + ").\n";
+    }
+  }
+  return d;
+}
+
+}  // namespace alphred::app
