@@ -4,12 +4,40 @@
 #include <cmath>
 
 #include "core/so3.h"
+#include "core/yaml_values.h"
 
 namespace alphred {
 
 namespace {
 double SignOf(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 }  // namespace
+
+void ReadPdStanceGains(const YamlMap& m, PdStanceConfig* gains) {
+  PdStanceConfig& g = *gains;
+  g.kp_height_npm = yaml::NonNegative(m, "kp_height", g.kp_height_npm);
+  g.kd_height_nspm = yaml::NonNegative(m, "kd_height", g.kd_height_nspm);
+  g.kp_attitude_nprad = yaml::NonNegativeN<2>(m, "kp_attitude", g.kp_attitude_nprad);
+  g.kd_attitude_nsprad = yaml::NonNegativeN<2>(m, "kd_attitude", g.kd_attitude_nsprad);
+  g.kp_xy = yaml::NonNegativeN<2>(m, "kp_xy", g.kp_xy);
+  g.kd_xy_nspm = yaml::NonNegativeN<2>(m, "kd_xy", g.kd_xy_nspm);
+  g.kd_yaw_rate_nmsprad = yaml::NonNegative(m, "kd_yaw_rate", g.kd_yaw_rate_nmsprad);
+  g.max_yaw_moment_nm = yaml::NonNegative(m, "max_yaw_moment", g.max_yaw_moment_nm);
+  g.yaw_friction_use = yaml::NonNegative(m, "yaw_friction_use", g.yaw_friction_use);
+  g.kp_height_position_ps = yaml::NonNegative(m, "kp_height_position", g.kp_height_position_ps);
+  g.kd_height_position = yaml::NonNegative(m, "kd_height_position", g.kd_height_position);
+  g.kp_attitude_position_mpsprad = yaml::NonNegativeN<2>(m, "kp_attitude_position", g.kp_attitude_position_mpsprad);
+  g.kd_attitude_position_mprad = yaml::NonNegativeN<2>(m, "kd_attitude_position", g.kd_attitude_position_mprad);
+  const std::array<double, 3> jkp = m.Doubles<3>("joint_kp", {g.joint_kp_nm_per_rad.x(), g.joint_kp_nm_per_rad.y(), g.joint_kp_nm_per_rad.z()});
+  const std::array<double, 3> jkd = m.Doubles<3>("joint_kd", {g.joint_kd_nms_per_rad.x(), g.joint_kd_nms_per_rad.y(), g.joint_kd_nms_per_rad.z()});
+  for (int k = 0; k < 3; ++k) {
+    if (!(jkp[k] >= 0.0)) m.Fail("joint_kp", "must not be negative, got " + yaml::Num(jkp[k]));
+    if (!(jkd[k] >= 0.0)) m.Fail("joint_kd", "must not be negative, got " + yaml::Num(jkd[k]));
+    m.CheckRange("joint_kp", jkp[k], 0.0, yaml::kMaxWeight);
+    m.CheckRange("joint_kd", jkd[k], 0.0, yaml::kMaxWeight);
+  }
+  g.joint_kp_nm_per_rad = Vec3(jkp[0], jkp[1], jkp[2]);
+  g.joint_kd_nms_per_rad = Vec3(jkd[0], jkd[1], jkd[2]);
+}
 
 PdStance::PdStance(const RobotModel& params, const PdStanceConfig& config)
     : config_(config), dynamics_(params), total_mass_kg_(params.total_mass_kg) {

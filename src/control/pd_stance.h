@@ -60,6 +60,7 @@
 #include <string>
 
 #include "control/locomotion_controller.h"
+#include "core/yaml_reader.h"
 #include "model/leg_dynamics.h"
 #include "model/robot_model.h"
 
@@ -92,6 +93,11 @@ struct PdStanceConfig {
   Vec3 joint_kd_nms_per_rad = Vec3(5.0, 5.0, 5.0);
   double yaw_friction_use = 0.6;         // of mu = 1 ... per foot, against its own push f_z
 };
+
+// The gains above from the scenario's `pd:` block, each non-negative and at most
+// yaml::kMaxWeight (mode and position_output come from elsewhere). Reads only its own keys:
+// the caller Finish()es the block it shares with them.
+void ReadPdStanceGains(const YamlMap& m, PdStanceConfig* gains);
 
 // What the last Compute() did for one leg (diagnostics and tests).
 struct PdLegOutput {

@@ -2,6 +2,10 @@
 
 namespace alphred {
 
+const char* ToString(ContactSource source) {
+  return source == ContactSource::kSwitch ? "switch" : "fused";
+}
+
 ContactStage::ContactStage(const RobotModel& params, const ContactStageConfig& config)
     : config_(config), kinematics_(params.kinematics()), estimator_(params, config.estimator) {}
 

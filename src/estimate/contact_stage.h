@@ -31,6 +31,8 @@ enum class ContactSource {
   kFused,    // ContactEstimator's decision (with hysteresis)
   kSwitch,   // the raw foot switch, for comparison
 };
+// The scenario's spelling (`contact_estimator:`): "fused", "switch".
+const char* ToString(ContactSource source);
 
 struct FootExpectation {
   bool scheduled_stance = true;   // C_i(t) of the contact schedule, D (3.2); true while standing

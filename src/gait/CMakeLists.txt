@@ -1,1 +1,1 @@
-alphred_module(gait SOURCES gait_schedule.cc footstep_planner.cc DEPS alphred::core alphred::model)
+alphred_module(gait SOURCES gait_schedule.cc gait_config.cc footstep_planner.cc DEPS alphred::core alphred::model)

@@ -36,9 +36,7 @@
 
 namespace alphred {
 
-// The same enumerators, in the same order, as runtime's GaitName (runtime/scenario.h), which
-// gait cannot include (core <- model <- gait <- ... <- runtime): the runtime maps by name or
-// by static_cast.
+// The gait, the one enum for the scenario (`gait:`), the commands and the schedules.
 enum class GaitType { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyingTrot };
 
 inline constexpr int kNumGaitTypes = 8;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "core/types.h"
+#include "core/yaml_reader.h"
 #include "hal/depth_image.h"
 
 namespace alphred::hal {
@@ -35,5 +36,9 @@ struct DepthCameraConfig {
   Vec3 p_BC_m = Vec3(0.17, 0.0, 0.0);
   double pitch_deg = 45.0;
 };
+
+// `camera:` by key and range: its presence switches the camera on unless `enabled: false`;
+// rate_hz at most max_rate_hz (one frame per loop tick).
+DepthCameraConfig ReadDepthCameraConfig(const YamlMap& m, double max_rate_hz);
 
 }  // namespace alphred::hal

@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include "core/yaml_reader.h"
+
 namespace alphred::hal {
 
 struct SensorConfig {
@@ -42,5 +44,8 @@ struct SensorConfig {
   bool ir_noise = true;
   double ir_noise_v = 0.01;
 };
+
+// `sensors:` by key and range; latency_s at most max_latency_s (the stack's delay line).
+SensorConfig ReadSensorConfig(const YamlMap& m, double max_latency_s);
 
 }  // namespace alphred::hal

@@ -39,7 +39,7 @@ class ScenarioTimeline final : public CommandSource {
       current_.velocity = {c.vx_mps, c.vy_mps, c.yaw_rate_radps};
       if (c.has_mode) current_.mode = ModeRequest{true, c.mode};
       if (c.has_gait)
-        current_.gait = GaitRequest{true, static_cast<GaitType>(c.gait.name), c.gait.stance_s, c.gait.swing_s};
+        current_.gait = GaitRequest{true, c.gait.name, c.gait.stance_s, c.gait.swing_s};
     }
     if (next_task_ < tasks_.size() && tasks_[next_task_].t_s <= t_s + 1e-12 &&
         (next_task_ == 0 || t_s >= task_since_s_ + kTaskHoldS - 1e-12)) {

@@ -9,9 +9,12 @@
 
 #include "control/control_command.h"
 #include "control/pd_stance.h"
+#include "estimate/contact_stage.h"
+#include "gait/gait_config.h"
 #include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
 #include "mpc/mpc_config.h"
+#include "qp/qp_types.h"
 #include "runtime/faults.h"
 #include "sim/disturbance.h"
 #include "sim/plant_variation.h"
@@ -21,34 +24,22 @@
 namespace alphred {
 
 using Mode = LocomotionMode;   // control/control_command.h, one enum for the scenario and the commands
-enum class GaitName { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyingTrot };
 enum class ControllerKind { kStand, kMpc, kPd };
 enum class PdOutput { kPosition, kTorque };
 enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
 enum class PlanTiming { kFixed, kMeasured };   // planning: timing (docs/planning.md "Planning loop")
 enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
-// Measured contact for the locomotion stack: the contact estimator (switch, schedule, foot
-// height, leg force fused) or the raw foot switch, for comparison.
-enum class ContactEstimatorKind { kFused, kSwitch };
-enum class MpcForm { kDirect, kIndirect };
-enum class MpcBackend { kRiccati, kDense, kIpopt, kActiveSet };   // ours (stagewise IPM), ours (dense), reference, ours (stagewise active set)
 enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
 
 const char* ToString(Mode m);
-const char* ToString(GaitName g);
 const char* ToString(ControllerKind c);
 const char* ToString(PlannerKind p);
 const char* ToString(PlanTiming t);
 const char* ToString(EstimatorKind e);
-const char* ToString(ContactEstimatorKind c);   // "fused", "switch"
-const char* ToString(MpcForm f);
-const char* ToString(MpcBackend b);
 
-struct GaitConfig {
-  GaitName name = GaitName::kStand;
-  double stance_s = 0.25;
-  double swing_s = 0.25;
-};
+// The enums of the modules that own them, spelled by those modules: the gait (GaitType,
+// gait/gait_config.h), the MPC's form (mpc::MpcForm) and QP backend (qp::QpBackendKind),
+// the measured contact's source (ContactSource, estimate/contact_stage.h).
 
 // The planning loop of planner: zmp_qp | nlp (docs/planning.md "Planning loop"): how its
 // compute time is accounted for in simulated time.
@@ -78,16 +69,15 @@ struct MpcWeightOverrides {
   }
 };
 
-struct MpcConfig {
-  int horizon = 10;
-  double dt_s = 0.03;
-  MpcForm form = MpcForm::kDirect;
-  bool swing_dynamics = true;
+// `mpc:` (docs/scenarios.md): the MPC's own configuration (mpc/mpc_config.h), of which a
+// file sets horizon, dt_s, form, backend and swing_dynamics (their defaults are the MPC's);
+// the stack adds the robot's body and weights (mpc::MakeMpcConfig) with `weights:` over them,
+// and runs the MPC unit at rate_hz. The direct form's backend: active_set by default, IPOPT
+// the reference (correct but ~1000x slower, for comparisons); the indirect form always
+// condenses onto our dense solver.
+struct MpcConfig : mpc::MpcConfig {
   double rate_hz = 250.0;
-  // QP backend of the direct form (the indirect form always condenses onto our dense
-  // solver). IPOPT is the reference: correct but ~1000x slower, for comparisons.
-  MpcBackend backend = MpcBackend::kActiveSet;
-  MpcWeightOverrides weights;   // over the robot's MPC weights
+  MpcWeightOverrides weight_overrides;   // `weights:`, over the robot's MPC weights
 };
 
 struct PdConfig {
@@ -141,7 +131,9 @@ struct Scenario {
   PlannerKind planner = PlannerKind::kStraightLine;
   PlanningConfig planning;             // `planning:` block
   EstimatorKind estimator = EstimatorKind::kEkf;   // fused IMU + leg kinematics (D 2.3.1)
-  ContactEstimatorKind contact_estimator = ContactEstimatorKind::kFused;
+  // Measured contact for the locomotion stack: the contact estimator (switch, schedule, foot
+  // height, leg force fused) or the raw foot switch, for comparison.
+  ContactSource contact_estimator = ContactSource::kFused;
   hal::SensorConfig sensors;
   hal::DepthCameraConfig camera;       // `camera:` block; present means on (docs/perception.md)
   std::vector<Command> commands;       // sorted by t_s, first at t = 0

@@ -18,20 +18,6 @@ const char* ToString(Mode m) {
   FailCheck("valid Mode", __FILE__, __LINE__, std::to_string(static_cast<int>(m)));
 }
 
-const char* ToString(GaitName g) {
-  switch (g) {
-    case GaitName::kStand: return "stand";
-    case GaitName::kWalk: return "walk";
-    case GaitName::kTrot: return "trot";
-    case GaitName::kPace: return "pace";
-    case GaitName::kBound: return "bound";
-    case GaitName::kAmble: return "amble";
-    case GaitName::kPronk: return "pronk";
-    case GaitName::kFlyingTrot: return "flying_trot";
-  }
-  FailCheck("valid GaitName", __FILE__, __LINE__, std::to_string(static_cast<int>(g)));
-}
-
 const char* ToString(ControllerKind c) {
   switch (c) {
     case ControllerKind::kStand: return "stand";
@@ -65,32 +51,6 @@ const char* ToString(EstimatorKind e) {
     case EstimatorKind::kUkf: return "ukf";
   }
   FailCheck("valid EstimatorKind", __FILE__, __LINE__, std::to_string(static_cast<int>(e)));
-}
-
-const char* ToString(ContactEstimatorKind c) {
-  switch (c) {
-    case ContactEstimatorKind::kFused: return "fused";
-    case ContactEstimatorKind::kSwitch: return "switch";
-  }
-  FailCheck("valid ContactEstimatorKind", __FILE__, __LINE__, std::to_string(static_cast<int>(c)));
-}
-
-const char* ToString(MpcForm f) {
-  switch (f) {
-    case MpcForm::kDirect: return "direct";
-    case MpcForm::kIndirect: return "indirect";
-  }
-  FailCheck("valid MpcForm", __FILE__, __LINE__, std::to_string(static_cast<int>(f)));
-}
-
-const char* ToString(MpcBackend b) {
-  switch (b) {
-    case MpcBackend::kRiccati: return "riccati";
-    case MpcBackend::kDense: return "dense";
-    case MpcBackend::kIpopt: return "ipopt";
-    case MpcBackend::kActiveSet: return "active_set";
-  }
-  FailCheck("valid MpcBackend", __FILE__, __LINE__, std::to_string(static_cast<int>(b)));
 }
 
 }  // namespace alphred

@@ -39,7 +39,7 @@ constexpr double kSettledAttitudeStd = 0.02;   // rad
 
 BehaviorConfig MakeBehaviorConfig(const Scenario& s, const RobotModel& p) {
   BehaviorConfig b;
-  b.gait = ParseGaitType(ToString(s.gait.name));
+  b.gait = s.gait.name;
   b.stance_s = s.gait.stance_s;
   b.swing_s = s.gait.swing_s;
   b.plans = s.planner != PlannerKind::kStraightLine;
@@ -63,8 +63,7 @@ std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotMode
 ContactStageConfig MakeContactStageConfig(const Scenario& s) {
   ContactStageConfig c;
   // The stand controller has no schedule to fuse with: its limbs run on the switches.
-  const bool fused = s.controller != ControllerKind::kStand && s.contact_estimator == ContactEstimatorKind::kFused;
-  c.source = fused ? ContactSource::kFused : ContactSource::kSwitch;
+  c.source = s.controller == ControllerKind::kStand ? ContactSource::kSwitch : s.contact_estimator;
   return c;
 }
 
@@ -72,23 +71,21 @@ ContactStageConfig MakeContactStageConfig(const Scenario& s) {
 LocomotionConfig MakeLocomotionConfig(const Scenario& s) {
   LocomotionConfig loco;
   loco.mode = ModePoseName(s.mode);
-  loco.gait = ParseGaitType(ToString(s.gait.name));
+  loco.gait = s.gait.name;
   loco.stance_s = s.gait.stance_s;
   loco.swing_s = s.gait.swing_s;
   return loco;
 }
 
 mpc::MpcConfig MakeMpcConfig(const Scenario& s, const RobotModel& p) {
+  // The robot's body and weights (mpc::MakeMpcConfig), with what the file's `mpc:` sets.
   mpc::MpcConfig mpc = mpc::MakeMpcConfig(p);
   mpc.horizon = s.mpc.horizon;
   mpc.dt_s = s.mpc.dt_s;
-  mpc.form = s.mpc.form == MpcForm::kDirect ? mpc::MpcForm::kDirect : mpc::MpcForm::kIndirect;
+  mpc.form = s.mpc.form;
+  mpc.backend = s.mpc.backend;
   mpc.swing_dynamics = s.mpc.swing_dynamics;
-  mpc.weights = s.mpc.weights.Over(mpc.weights);
-  mpc.backend = s.mpc.backend == MpcBackend::kIpopt       ? qp::QpBackendKind::kIpopt
-                : s.mpc.backend == MpcBackend::kDense     ? qp::QpBackendKind::kDense
-                : s.mpc.backend == MpcBackend::kActiveSet ? qp::QpBackendKind::kActiveSet
-                                                          : qp::QpBackendKind::kRiccati;
+  mpc.weights = s.mpc.weight_overrides.Over(mpc.weights);
   // Lockstep simulation: simulated time stands still while the MPC computes, so a
   // wall-clock deadline would only make runs depend on the machine's load (and break the
   // bit-for-bit determinism). Deadlines belong to real-time mode.

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "core/yaml_values.h"
+
 namespace alphred::sim {
 namespace {
 
@@ -11,6 +13,18 @@ Mat3 PointInertia(double mass_kg, const Vec3& r_m) {
 }
 
 }  // namespace
+
+PayloadConfig ReadPayloadConfig(const YamlMap& m) {
+  PayloadConfig p;
+  p.mass_kg = yaml::NonNegative(m, "mass_kg", p.mass_kg, kMaxPayloadKg);
+  if (m.Has("offset")) {
+    const std::array<double, 3> o = yaml::RequiredDoubles<3>(m, "offset");
+    yaml::CheckEach(m, "offset", o, kMaxPayloadOffsetM);
+    p.offset_B_m = Vec3(o[0], o[1], o[2]);
+  }
+  m.Finish();
+  return p;
+}
 
 void AddPointMassToBody(mjModel* m, int body_id, double mass_kg, const Vec3& offset_B_m) {
   if (mass_kg <= 0.0) return;

@@ -6,6 +6,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/types.h"
+#include "core/yaml_reader.h"
 
 namespace alphred::sim {
 
@@ -14,6 +15,12 @@ struct PayloadConfig {
   double mass_kg = 0.0;
   Vec3 offset_B_m = Vec3::Zero();   // from the body frame's origin, body frame
 };
+
+inline constexpr double kMaxPayloadKg = 50.0;       // ~3 times the robot's mass
+inline constexpr double kMaxPayloadOffsetM = 1.0;   // per axis, from the body frame's origin
+
+// `payload:` within the limits above, by key.
+PayloadConfig ReadPayloadConfig(const YamlMap& m);
 
 // Adds a point mass to body `body_id` of `m`: its mass, centre of mass (body_ipos) and
 // principal inertia (body_inertia, body_iquat) become those of the rigid union, by the

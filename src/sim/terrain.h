@@ -8,9 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "core/yaml_reader.h"
+
 namespace alphred::sim {
 
 enum class TerrainType { kBox, kStep, kSlope, kRandomBlocks };
+const char* ToString(TerrainType t);   // the file's spelling: box, step, slope, random_blocks
+
+// The arena: terrain, disturbances and commands within what the physics represents well in
+// double precision at 1 ms steps (docs/scenarios.md "Ranges and limits").
+inline constexpr double kMaxArenaM = 100.0;         // |x|, |y| of any terrain item
+inline constexpr double kMaxTerrainSizeM = 50.0;    // a box's or block's edge
+inline constexpr double kMaxTerrainHeightM = 5.0;   // a step's height, a slope's top, a block
+inline constexpr long kMaxRandomBlocks = 10000;     // blocks one random_blocks item may place
 
 struct TerrainItem {
   TerrainType type = TerrainType::kBox;
@@ -57,5 +67,10 @@ struct GroundConfig {
   bool elliptic_cone = false;
   double impratio = 1.0;
 };
+
+// One `terrain:` item; rejects unknown keys and values out of the ranges above by key.
+TerrainItem ReadTerrainItem(const YamlMap& m);
+// `ground:`; `tick_s` the simulator's step (the contact time constant spans at least two).
+GroundConfig ReadGroundConfig(const YamlMap& m, double tick_s);
 
 }  // namespace alphred::sim

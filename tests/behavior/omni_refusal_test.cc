@@ -56,7 +56,7 @@ TEST(OmniRefusal, ARefusedBipedRequestThenACasterSpeedLeavesTheRobotStanding) {
 // 2.1 m/s (the MPC in omni's pose fell at 2.1 m/s).
 TEST(OmniRefusal, ARefusedRequestThenACasterSpeedOnATrotWalksAtOmnisLimit) {
   Scenario s = Load();
-  s.gait.name = GaitName::kTrot;
+  s.gait.name = GaitType::kTrot;
   const Outcome o = RunScenario(s);
   ASSERT_EQ(o.transitions.size(), 1u);
   EXPECT_FALSE(o.transitions[0].ok);

@@ -87,13 +87,13 @@ TEST(ScenarioLoader, DesignExampleLoadsWithEveryValue) {
   EXPECT_EQ(blocks.seed, 3u);
 
   EXPECT_EQ(s.mode, Mode::kDynamic);
-  EXPECT_EQ(s.gait.name, GaitName::kTrot);
+  EXPECT_EQ(s.gait.name, GaitType::kTrot);
   EXPECT_DOUBLE_EQ(s.gait.stance_s, 0.25);
   EXPECT_DOUBLE_EQ(s.gait.swing_s, 0.25);
   EXPECT_EQ(s.controller, ControllerKind::kMpc);
   EXPECT_EQ(s.mpc.horizon, 10);
   EXPECT_DOUBLE_EQ(s.mpc.dt_s, 0.03);
-  EXPECT_EQ(s.mpc.form, MpcForm::kDirect);
+  EXPECT_EQ(s.mpc.form, mpc::MpcForm::kDirect);
   EXPECT_TRUE(s.mpc.swing_dynamics);
   EXPECT_DOUBLE_EQ(s.mpc.rate_hz, 250.0);
   EXPECT_EQ(s.pd.mode, PdOutput::kTorque);
@@ -138,20 +138,20 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_DOUBLE_EQ(s.terrain[0].angle_deg, 10.0);
   EXPECT_DOUBLE_EQ(s.terrain[0].length_m, 1.5);
   EXPECT_EQ(s.mode, Mode::kTripod);
-  EXPECT_EQ(s.gait.name, GaitName::kFlyingTrot);
+  EXPECT_EQ(s.gait.name, GaitType::kFlyingTrot);
   EXPECT_DOUBLE_EQ(s.gait.stance_s, 0.2);
   EXPECT_DOUBLE_EQ(s.gait.swing_s, 0.3);
   EXPECT_EQ(s.controller, ControllerKind::kPd);
   EXPECT_EQ(s.mpc.horizon, 20);
   EXPECT_DOUBLE_EQ(s.mpc.dt_s, 0.02);
-  EXPECT_EQ(s.mpc.form, MpcForm::kIndirect);
+  EXPECT_EQ(s.mpc.form, mpc::MpcForm::kIndirect);
   EXPECT_FALSE(s.mpc.swing_dynamics);
   EXPECT_DOUBLE_EQ(s.mpc.rate_hz, 300.0);
-  EXPECT_EQ(s.mpc.weights.theta.value_or(Vec3::Zero()), Vec3(2, 3, 4));
-  EXPECT_EQ(s.mpc.weights.position.value_or(Vec3::Zero()), Vec3(5, 6, 7));
-  EXPECT_EQ(s.mpc.weights.omega.value_or(Vec3::Zero()), Vec3(0.1, 0.2, 0.3));
-  EXPECT_EQ(s.mpc.weights.velocity.value_or(Vec3::Zero()), Vec3(0.4, 0.5, 0.6));
-  EXPECT_DOUBLE_EQ(s.mpc.weights.force.value_or(0.0), 2e-6);
+  EXPECT_EQ(s.mpc.weight_overrides.theta.value_or(Vec3::Zero()), Vec3(2, 3, 4));
+  EXPECT_EQ(s.mpc.weight_overrides.position.value_or(Vec3::Zero()), Vec3(5, 6, 7));
+  EXPECT_EQ(s.mpc.weight_overrides.omega.value_or(Vec3::Zero()), Vec3(0.1, 0.2, 0.3));
+  EXPECT_EQ(s.mpc.weight_overrides.velocity.value_or(Vec3::Zero()), Vec3(0.4, 0.5, 0.6));
+  EXPECT_DOUBLE_EQ(s.mpc.weight_overrides.force.value_or(0.0), 2e-6);
   EXPECT_EQ(s.pd.mode, PdOutput::kPosition);
   EXPECT_DOUBLE_EQ(s.pd.rate_hz, 500.0);
   EXPECT_EQ(s.planner, PlannerKind::kNlp);
@@ -160,7 +160,7 @@ TEST(ScenarioLoader, EveryKeyLandsInItsField) {
   EXPECT_EQ(s.planning.fail_plan, 3);
   EXPECT_FALSE(s.planning.restart_after_stop);
   EXPECT_EQ(s.estimator, EstimatorKind::kUkf);
-  EXPECT_EQ(s.contact_estimator, ContactEstimatorKind::kSwitch);
+  EXPECT_EQ(s.contact_estimator, ContactSource::kSwitch);
 
   const hal::DepthCameraConfig& k = s.camera;
   EXPECT_TRUE(k.enabled);
@@ -232,8 +232,8 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.start, d.start);
   EXPECT_DOUBLE_EQ(s.ground.friction, d.ground.friction);
   EXPECT_DOUBLE_EQ(s.ground.contact_time_constant_s, d.ground.contact_time_constant_s);
-  EXPECT_FALSE(s.mpc.weights.theta.has_value());   // the robot's own weights apply
-  EXPECT_FALSE(d.mpc.weights.force.has_value());
+  EXPECT_FALSE(s.mpc.weight_overrides.theta.has_value());   // the robot's own weights apply
+  EXPECT_FALSE(d.mpc.weight_overrides.force.has_value());
   EXPECT_TRUE(s.terrain.empty());
   EXPECT_EQ(s.mode, d.mode);
   EXPECT_EQ(s.gait.name, d.gait.name);
@@ -247,7 +247,7 @@ TEST(ScenarioLoader, AbsentKeysTakeTheHeaderDefaults) {
   EXPECT_EQ(s.planning.fail_plan, -1);
   EXPECT_TRUE(s.planning.restart_after_stop);
   EXPECT_EQ(s.estimator, d.estimator);
-  EXPECT_EQ(s.contact_estimator, ContactEstimatorKind::kFused);   // fused by default
+  EXPECT_EQ(s.contact_estimator, ContactSource::kFused);   // fused by default
   EXPECT_EQ(s.sensors.imu_noise, d.sensors.imu_noise);
   // Faults are off unless asked for.
   EXPECT_DOUBLE_EQ(s.sensors.contact_touchdown_delay_s, 0.0);
@@ -274,14 +274,14 @@ TEST(ScenarioLoader, NamesAreTheFileSpellings) {
   EXPECT_STREQ(ToString(Mode::kTripod), "tripod");
   EXPECT_STREQ(ToString(Mode::kBiped), "biped");
   EXPECT_STREQ(ToString(Mode::kPronk), "pronk");
-  EXPECT_STREQ(ToString(GaitName::kStand), "stand");
-  EXPECT_STREQ(ToString(GaitName::kWalk), "walk");
-  EXPECT_STREQ(ToString(GaitName::kTrot), "trot");
-  EXPECT_STREQ(ToString(GaitName::kPace), "pace");
-  EXPECT_STREQ(ToString(GaitName::kBound), "bound");
-  EXPECT_STREQ(ToString(GaitName::kAmble), "amble");
-  EXPECT_STREQ(ToString(GaitName::kPronk), "pronk");
-  EXPECT_STREQ(ToString(GaitName::kFlyingTrot), "flying_trot");
+  EXPECT_STREQ(ToString(GaitType::kStand), "stand");
+  EXPECT_STREQ(ToString(GaitType::kWalk), "walk");
+  EXPECT_STREQ(ToString(GaitType::kTrot), "trot");
+  EXPECT_STREQ(ToString(GaitType::kPace), "pace");
+  EXPECT_STREQ(ToString(GaitType::kBound), "bound");
+  EXPECT_STREQ(ToString(GaitType::kAmble), "amble");
+  EXPECT_STREQ(ToString(GaitType::kPronk), "pronk");
+  EXPECT_STREQ(ToString(GaitType::kFlyingTrot), "flying_trot");
   EXPECT_STREQ(ToString(ControllerKind::kStand), "stand");
   EXPECT_STREQ(ToString(ControllerKind::kMpc), "mpc");
   EXPECT_STREQ(ToString(ControllerKind::kPd), "pd");
@@ -291,8 +291,8 @@ TEST(ScenarioLoader, NamesAreTheFileSpellings) {
   EXPECT_STREQ(ToString(EstimatorKind::kGroundTruth), "ground_truth");
   EXPECT_STREQ(ToString(EstimatorKind::kEkf), "ekf");
   EXPECT_STREQ(ToString(EstimatorKind::kUkf), "ukf");
-  EXPECT_STREQ(ToString(ContactEstimatorKind::kFused), "fused");
-  EXPECT_STREQ(ToString(ContactEstimatorKind::kSwitch), "switch");
+  EXPECT_STREQ(ToString(ContactSource::kFused), "fused");
+  EXPECT_STREQ(ToString(ContactSource::kSwitch), "switch");
 }
 
 TEST_F(ScratchDir, EveryModeAndGaitSpellingLoads) {
@@ -302,8 +302,8 @@ TEST_F(ScratchDir, EveryModeAndGaitSpellingLoads) {
                                                  ToString(m) + "\n");
     EXPECT_EQ(LoadScenario(path).mode, m) << ToString(m);
   }
-  for (GaitName g : {GaitName::kStand, GaitName::kWalk, GaitName::kTrot, GaitName::kPace,
-                     GaitName::kBound, GaitName::kAmble, GaitName::kPronk, GaitName::kFlyingTrot}) {
+  for (GaitType g : {GaitType::kStand, GaitType::kWalk, GaitType::kTrot, GaitType::kPace,
+                     GaitType::kBound, GaitType::kAmble, GaitType::kPronk, GaitType::kFlyingTrot}) {
     const std::string path = Write("g.yaml", "robot: " + kSource + "/robots/alphred2\ngait: {name: " +
                                                  ToString(g) + "}\n");
     EXPECT_EQ(LoadScenario(path).gait.name, g) << ToString(g);
@@ -311,10 +311,11 @@ TEST_F(ScratchDir, EveryModeAndGaitSpellingLoads) {
 }
 
 TEST_F(ScratchDir, MpcBackendSpellings) {
-  for (MpcBackend b : {MpcBackend::kRiccati, MpcBackend::kDense, MpcBackend::kIpopt}) {
+  for (qp::QpBackendKind b : {qp::QpBackendKind::kRiccati, qp::QpBackendKind::kDense, qp::QpBackendKind::kIpopt,
+                              qp::QpBackendKind::kActiveSet}) {
     const std::string path = Write("b.yaml", "robot: " + kSource + "/robots/alphred2\nmpc: {backend: " +
-                                                 ToString(b) + "}\n");
-    EXPECT_EQ(LoadScenario(path).mpc.backend, b) << ToString(b);
+                                                 std::string(qp::ToString(b)) + "}\n");
+    EXPECT_EQ(LoadScenario(path).mpc.backend, b) << qp::ToString(b);
   }
   const std::string bad = Write("b.yaml", "robot: " + kSource + "/robots/alphred2\nmpc: {backend: osqp}\n");
   try {
@@ -347,7 +348,7 @@ TEST_F(ScratchDir, StandGaitIgnoresPhaseTimes) {
   const std::string path = Write("s.yaml", "robot: " + kSource +
                                                "/robots/alphred2\ngait: {name: stand, stance_s: 0, "
                                                "swing_s: -1}\n");
-  EXPECT_EQ(LoadScenario(path).gait.name, GaitName::kStand);
+  EXPECT_EQ(LoadScenario(path).gait.name, GaitType::kStand);
 }
 
 TEST_F(ScratchDir, EmptyCommandListIsOneZeroCommand) {
@@ -559,13 +560,13 @@ TEST_F(ScratchDir, CommandsCarryModeAndGaitRequestsOnTheirOwnEntryOnly) {
   EXPECT_EQ(s.commands[1].mode, Mode::kDynamic);
   EXPECT_DOUBLE_EQ(s.commands[1].vx_mps, 0.1);   // velocity held
   ASSERT_TRUE(s.commands[1].has_gait);
-  EXPECT_EQ(s.commands[1].gait.name, GaitName::kTrot);
+  EXPECT_EQ(s.commands[1].gait.name, GaitType::kTrot);
   EXPECT_DOUBLE_EQ(s.commands[1].gait.stance_s, 0.3);   // the scenario's gait times
   EXPECT_DOUBLE_EQ(s.commands[1].gait.swing_s, 0.2);
   EXPECT_FALSE(s.commands[2].has_mode);   // requests are not held
   EXPECT_FALSE(s.commands[2].has_gait);
   ASSERT_TRUE(s.commands[3].has_gait);
-  EXPECT_EQ(s.commands[3].gait.name, GaitName::kWalk);
+  EXPECT_EQ(s.commands[3].gait.name, GaitType::kWalk);
   EXPECT_DOUBLE_EQ(s.commands[3].gait.stance_s, 0.3);
   EXPECT_DOUBLE_EQ(s.commands[3].gait.swing_s, 0.15);
   EXPECT_EQ(s.commands[4].mode, Mode::kCaster);

@@ -60,7 +60,7 @@ void Report(const char* what, const RunMetrics& m) {
 
 TEST(ContactScenarios, FaultySwitchesNoFallWithTheContactEstimator) {
   const Scenario s = Load("mpc_contact_faults");
-  ASSERT_EQ(s.contact_estimator, ContactEstimatorKind::kFused);
+  ASSERT_EQ(s.contact_estimator, ContactSource::kFused);
   const auto sim = Simulate(s);
   const RunMetrics m = sim->metrics();
   Report("fused", m);
@@ -93,10 +93,10 @@ TEST(ContactScenarios, FaultySwitchesWithoutTheContactEstimatorIsReported) {
   // the landing pair is never stance-owned), but that is the switch path's behaviour, not a
   // contract. What is asserted is that the fused run does at least as well.
   Scenario s = Load("mpc_contact_faults");
-  s.contact_estimator = ContactEstimatorKind::kSwitch;
+  s.contact_estimator = ContactSource::kSwitch;
   const RunMetrics without = Simulate(s)->metrics();
   Report("switch", without);
-  s.contact_estimator = ContactEstimatorKind::kFused;
+  s.contact_estimator = ContactSource::kFused;
   const RunMetrics with = Simulate(s)->metrics();
   EXPECT_FALSE(with.fell);
   EXPECT_LE(with.velocity_tracking_rmse_mps, without.velocity_tracking_rmse_mps);
