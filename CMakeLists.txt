@@ -37,7 +37,14 @@ find_package(nlohmann_json 3.10 REQUIRED)   # JSON files (core/json.h)
 find_package(CLI11 2.1 REQUIRED)           # the command line (app/cli.h)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# IPOPT (Debian's coinor-libipopt-dev) serves the QP reference backend (qp/ipopt_solver.h),
+# the CoM + footstep NLP (plan/footstep_nlp.h) and the benches' references; nothing of the
+# control cycle. OFF: those parts say "not in this build" by name (exit 2), and the tests
+# that need them are skipped (tests/testing/ipopt.h).
+option(ALPHRED_WITH_IPOPT "Build the parts that use IPOPT (reference QP backend, NLP planner)" ON)
+if(ALPHRED_WITH_IPOPT)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+endif()
 find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

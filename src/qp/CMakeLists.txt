@@ -1,8 +1,14 @@
 alphred_module(qp SOURCES qp_types.cc stagewise_qp.cc dense_qp.cc riccati_solver.cc active_set_solver.cc exact_reference.cc random_qp.cc
-               dense_solver.cc ipopt_solver.cc qp_solver.cc
+               dense_solver.cc qp_solver.cc
                DEPS alphred::core)
-# IPOPT is only the reference backend: keep it out of the public interface.
-target_link_libraries(alphred_qp PRIVATE PkgConfig::IPOPT)
+# IPOPT is only the reference backend: keep it out of the public interface. Without it the
+# backend refuses to be made, by name (ipopt_absent.cc).
+if(ALPHRED_WITH_IPOPT)
+  target_sources(alphred_qp PRIVATE ipopt_solver.cc)
+  target_link_libraries(alphred_qp PRIVATE PkgConfig::IPOPT)
+else()
+  target_sources(alphred_qp PRIVATE ipopt_absent.cc)
+endif()
 
 # Benchmark program (not a test): alphred bench times go through the MPC; this one times the
 # backends alone on random MPC-sized problems.

@@ -208,6 +208,8 @@ class StagewiseTnlp : public Ipopt::TNLP {
 
 }  // namespace
 
+bool IpoptAvailable() { return true; }
+
 IpoptQpSolver::IpoptQpSolver(const QpSolverOptions& options) : options_(options) {}
 
 QpResult IpoptQpSolver::Solve(const StagewiseQp& qp, StagewiseSolution& sol) {

@@ -9,6 +9,14 @@
 
 namespace alphred::qp {
 
+// False in a build configured with -DALPHRED_WITH_IPOPT=OFF: then IpoptQpSolver's constructor
+// and plan::FootstepNlpPlanner's throw ConfigError saying so, and the scenario loader
+// rejects `mpc.backend: ipopt` and `planner: nlp` by key.
+bool IpoptAvailable();
+// The one line those errors say.
+inline constexpr const char* kNoIpoptMessage =
+    "is not available in this build: it needs IPOPT (configured with -DALPHRED_WITH_IPOPT=OFF)";
+
 class IpoptQpSolver final : public StagewiseQpSolver {
  public:
   // options.max_iterations is scaled up (IPOPT needs more iterations than Mehrotra's method);

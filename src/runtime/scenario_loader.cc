@@ -19,6 +19,7 @@
 #include "core/config_error.h"
 #include "core/yaml_reader.h"
 #include "core/yaml_values.h"
+#include "qp/ipopt_solver.h"
 #include "runtime/scenario.h"
 #include "runtime/scenario_packages.h"
 
@@ -73,7 +74,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
   MpcConfig c;
   c.horizon = m.Int("horizon", c.horizon);
   // The MPC's matrices are sized for at most 20 stages at compile time (STYLE 10).
-  m.CheckRange("horizon", c.horizon, 1, 20);
+  m.CheckRange("horizon", c.horizon, 1, qp::kMaxHorizon);
   c.dt_s = Bounded(m, "dt_s", c.dt_s, kTickS, 0.5);
   c.form = ReadEnum(m, "form", {mpc::MpcForm::kDirect, mpc::MpcForm::kIndirect}, c.form);
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
@@ -82,6 +83,8 @@ MpcConfig ReadMpc(const YamlMap& m) {
                        {qp::QpBackendKind::kRiccati, qp::QpBackendKind::kDense, qp::QpBackendKind::kIpopt,
                         qp::QpBackendKind::kActiveSet},
                        c.backend);
+  if (c.backend == qp::QpBackendKind::kIpopt && !qp::IpoptAvailable())
+    m.Fail("backend", std::string("'ipopt' ") + qp::kNoIpoptMessage);
   if (const auto w = m.Map("weights")) {   // the diagonal L and alpha of D (4.57)
     MpcWeightOverrides& q = c.weight_overrides;   // over the robot's own (robot.yaml mpc_weights)
     for (auto [key, entry] : {std::pair{"theta", &q.theta}, std::pair{"position", &q.position},
@@ -370,6 +373,8 @@ Scenario LoadScenario(const std::string& path) {
   s.planner = ReadEnum(top, "planner",
                        {PlannerKind::kStraightLine, PlannerKind::kZmpQp, PlannerKind::kNlp},
                        s.planner);
+  if (s.planner == PlannerKind::kNlp && !qp::IpoptAvailable())
+    top.Fail("planner", std::string("'nlp' ") + qp::kNoIpoptMessage);
   if (const auto planning = top.Map("planning")) {
     s.planning.timing = ReadEnum(*planning, "timing", {PlanTiming::kFixed, PlanTiming::kMeasured}, s.planning.timing);
     s.planning.latency_s = NonNegative(*planning, "latency_s", s.planning.latency_s, 10.0);
