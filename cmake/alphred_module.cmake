@@ -8,11 +8,12 @@ function(alphred_module name)
   alphred_warnings(alphred_${name})
 endfunction()
 
-# alphred_test(<name> SOURCES ... DEPS ...): a GoogleTest binary registered with ctest.
+# alphred_test(<name> SOURCES ... DEPS ...): a GoogleTest binary registered with ctest, with
+# the shared test support (alphred::testing, tests/testing/CMakeLists.txt).
 function(alphred_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} alphred::testing GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   alphred_warnings(${name})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -21,7 +21,7 @@
 #include "model/leg_dynamics.h"
 #include "model/robot_model.h"
 #include "mpc/mpc_solver.h"
-#include "mpc/synthetic_gait.h"
+#include "testing/synthetic_gait.h"
 #include "qp/qp_solver.h"
 
 namespace {

@@ -14,7 +14,7 @@
 
 #include "model/robot_model.h"
 #include "qp/qp_solver.h"
-#include "qp/random_qp.h"
+#include "testing/random_qp.h"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "control/mpc_unit.h"
-#include "mpc/synthetic_gait.h"
+#include "testing/synthetic_gait.h"
 
 namespace alphred {
 namespace {

@@ -1,6 +1,6 @@
 alphred_test(model_test
-  SOURCES robot_model_test.cc manip_tools_test.cc leg_kinematics_test.cc leg_dynamics_test.cc no_alloc_test.cc mujoco_fixture.cc
-  DEPS alphred::model mujoco::mujoco)
+  SOURCES robot_model_test.cc manip_tools_test.cc leg_kinematics_test.cc leg_dynamics_test.cc no_alloc_test.cc
+  DEPS alphred::model alphred::testing mujoco::mujoco)
 
 # The committed MJCF and robot.yaml must be what robots/generate.py writes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

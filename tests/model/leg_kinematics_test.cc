@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mujoco_fixture.h"
+#include "testing/mujoco_fixture.h"
 #include "tolerances.h"
 
 namespace alphred {

@@ -10,7 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "model/robot_model.h"
-#include "mujoco_fixture.h"
+#include "testing/mujoco_fixture.h"
 #include "tolerances.h"
 
 namespace alphred {

@@ -10,7 +10,7 @@
 #include "model/leg_dynamics.h"
 #include "model/leg_kinematics.h"
 #include "model/robot_model.h"
-#include "mujoco_fixture.h"
+#include "testing/mujoco_fixture.h"
 
 #include "../testing/allocation_counter.h"
 

@@ -13,7 +13,7 @@
 #include "core/check.h"
 #include "core/config_error.h"
 #include "model/leg_kinematics.h"
-#include "mujoco_fixture.h"
+#include "testing/mujoco_fixture.h"
 #include "tolerances.h"
 
 namespace alphred {

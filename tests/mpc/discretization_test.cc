@@ -10,7 +10,7 @@
 #include "model/robot_model.h"
 #include "mpc/discretization.h"
 #include "mpc/mpc_problem.h"
-#include "mpc/synthetic_gait.h"
+#include "testing/synthetic_gait.h"
 #include "mpc_tolerances.h"
 
 namespace alphred::mpc {

@@ -12,7 +12,7 @@
 #include "model/robot_model.h"
 #include "mpc/condensing.h"
 #include "mpc/mpc_problem.h"
-#include "mpc/synthetic_gait.h"
+#include "testing/synthetic_gait.h"
 #include "mpc_tolerances.h"
 #include "qp/dense_qp.h"
 

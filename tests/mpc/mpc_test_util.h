@@ -7,7 +7,7 @@
 #include "model/robot_model.h"
 #include "mpc/mpc_config.h"
 #include "mpc/mpc_problem.h"
-#include "mpc/synthetic_gait.h"
+#include "testing/synthetic_gait.h"
 
 namespace alphred::mpc::testing {
 

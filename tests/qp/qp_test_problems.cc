@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "qp/random_qp.h"
+#include "testing/random_qp.h"
 
 namespace alphred::qp::testing {
 

@@ -1,21 +1,8 @@
-#include "mujoco_fixture.h"
+#include "testing/mujoco_fixture.h"
 
 #include <stdexcept>
 
-namespace alphred::test {
-namespace {
-
-int g_warnings = 0;
-std::string g_last_warning;
-
-void ThrowOnError(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
-
-void CountWarning(const char* msg) {
-  ++g_warnings;
-  g_last_warning = msg;
-}
-
-}  // namespace
+namespace alphred::testing {
 
 std::string RobotDir(const std::string& robot) {
   return std::string(ALPHRED_SOURCE_DIR) + "/robots/" + robot;
@@ -23,23 +10,14 @@ std::string RobotDir(const std::string& robot) {
 
 std::string MjcfPath(const std::string& robot) { return RobotDir(robot) + "/" + robot + ".xml"; }
 
-void MujocoTest::SetUp() {
-  mju_user_error = ThrowOnError;
-  mju_user_warning = CountWarning;
-  g_warnings = 0;
-  g_last_warning.clear();
-}
-
 void MujocoTest::TearDown() {
-  EXPECT_EQ(g_warnings, 0) << "MuJoCo warning: " << g_last_warning;
   if (data_) {
     for (int i = 0; i < mjNWARNING; ++i)
       EXPECT_EQ(data_->warning[i].number, 0) << "mjData warning " << i;
   }
   data_.reset();
   model_.reset();
-  mju_user_error = nullptr;
-  mju_user_warning = nullptr;
+  StrictMujocoTest::TearDown();
 }
 
 void MujocoTest::Load(const std::string& mjcf_path) {
@@ -107,4 +85,4 @@ Vec3 MujocoTest::p_WB() const {
   return Vec3(p[0], p[1], p[2]);
 }
 
-}  // namespace alphred::test
+}  // namespace alphred::testing

@@ -1,4 +1,4 @@
-#include "qp/random_qp.h"
+#include "testing/random_qp.h"
 
 #include <cmath>
 #include <random>

@@ -1,4 +1,4 @@
-#include "mpc/synthetic_gait.h"
+#include "testing/synthetic_gait.h"
 
 #include <cmath>
 #include <numbers>
