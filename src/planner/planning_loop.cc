@@ -1,4 +1,4 @@
-#include "runtime/planning_loop.h"
+#include "planner/planning_loop.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,9 +40,10 @@ double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 
 }  // namespace
 
-PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-                           const GaitSchedule& schedule, const PlanTracker& tracker, Mailbox<WorldPlan>& plans)
-    : scenario_(scenario),
+PlanningLoop::PlanningLoop(const PlanningConfig& config, PlannerKind planner, double duration_s,
+                           const RobotModel& params, const std::string& mode, const GaitSchedule& schedule,
+                           const PlanTracker& tracker, Mailbox<WorldPlan>& plans)
+    : config_(config),
       params_(params),
       kinematics_(params.kinematics()),
       schedule_(schedule),
@@ -59,13 +60,13 @@ PlanningLoop::PlanningLoop(const Scenario& scenario, const RobotModel& params, c
     v_nominal_B_m_[i] = pose.foot_pos_B_m[i].head<2>();
     hip_B_m_[i] = kinematics_.p_BH(i).head<2>();
   }
-  if (scenario.planner == PlannerKind::kNlp)
+  if (planner == PlannerKind::kNlp)
     nlp_ = std::make_unique<plan::FootstepNlpPlanner>();
   else
     qp_ = std::make_unique<plan::ZmpQpPlanner>();
   // One plan per first step of a foot (t_s1 >= one stance or swing), and the restarts.
-  const double t_s1_min = std::min(scenario.gait.stance_s, scenario.gait.swing_s);
-  const std::size_t expected = static_cast<std::size_t>(scenario.duration_s / t_s1_min) + 4;
+  const double t_s1_min = std::min(schedule.stance_s(), schedule.swing_s());
+  const std::size_t expected = static_cast<std::size_t>(duration_s / t_s1_min) + 4;
   records_.reserve(expected);
   solve_ms_.reserve(expected);
 }
@@ -95,7 +96,7 @@ void PlanningLoop::Step(double t_s, const BodyState& x, const hal::SensorFrame& 
     if (t_s >= t_start_s_ + plan_.duration_s) {
       stopping_ = false;
       have_plan_ = false;
-      next_rest_plan_s_ = scenario_.planning.restart_after_stop ? t_s + kRestBeforeReplanS
+      next_rest_plan_s_ = config_.restart_after_stop ? t_s + kRestBeforeReplanS
                                                                 : std::numeric_limits<double>::infinity();
     }
     return;
@@ -110,7 +111,7 @@ void PlanningLoop::Step(double t_s, const BodyState& x, const hal::SensorFrame& 
 void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::SensorFrame& sensors,
                                 const VelocityCommand& cmd) {
   const double T = schedule_.period_s();
-  const double m = std::max(0.0, std::ceil((t_s + scenario_.planning.latency_s - gait_start_s_) / T - 1e-9));
+  const double m = std::max(0.0, std::ceil((t_s + config_.latency_s - gait_start_s_) / T - 1e-9));
   const double t_start = gait_start_s_ + m * T;
   const Mat3 R_WB = x.q_WB.toRotationMatrix();
   yaw_W_ = YawOf(R_WB);
@@ -246,14 +247,14 @@ bool PlanningLoop::SolveAndSchedule(double t_s, const plan::GaitPlanSpec& spec_i
       if (warm) problem_sink_->back().warm = *warm;
     }
     result = nlp_ ? nlp_->Solve(pb, warm, &solved_) : qp_->Solve(pb, &solved_);
-    if (rec.index == scenario_.planning.fail_plan) result.status = plan::PlanStatus::kSolverFailure;
+    if (rec.index == config_.fail_plan) result.status = plan::PlanStatus::kSolverFailure;
     ok = result.status == plan::PlanStatus::kSolved;
-    rec.status = rec.index == scenario_.planning.fail_plan ? "forced failure (planning.fail_plan)"
+    rec.status = rec.index == config_.fail_plan ? "forced failure (planning.fail_plan)"
                                                            : plan::ToString(result.status);
   }
   const double wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - wall0).count();
   const double compute_s =
-      scenario_.planning.timing == PlanTiming::kFixed ? scenario_.planning.latency_s : 1e-3 * wall_ms;
+      config_.timing == PlanTiming::kFixed ? config_.latency_s : 1e-3 * wall_ms;
   rec.solve_ms = wall_ms;
   rec.iterations = result.iterations;
   rec.t_ready_s = t_s + compute_s;

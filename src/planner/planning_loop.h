@@ -23,6 +23,7 @@
 #include <memory>
 #include <vector>
 
+#include "control/control_command.h"
 #include "control/plan_tracker.h"
 #include "core/mailbox.h"
 #include "estimate/body_state.h"
@@ -36,8 +37,8 @@
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
 #include "plan/zmp_qp.h"
-#include "runtime/plan_record.h"
-#include "runtime/scenario.h"
+#include "planner/plan_record.h"
+#include "planner/planning_config.h"
 
 namespace alphred {
 
@@ -60,9 +61,11 @@ class PlanningLoop {
   // `schedule`: the behaviour layer's contact schedule, the one the controllers run (so
   // liftoff and touchdown times agree); `tracker`: the plan being executed, which the
   // behaviour layer advances (before each Step()); new plans are published to `plans`.
-  // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j).
-  PlanningLoop(const Scenario& scenario, const RobotModel& params, const std::string& mode,
-               const GaitSchedule& schedule, const PlanTracker& tracker, Mailbox<WorldPlan>& plans);
+  // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j). `planner`: zmp_qp
+  // or nlp; `duration_s`: the run's length (the records are reserved for it).
+  PlanningLoop(const PlanningConfig& config, PlannerKind planner, double duration_s, const RobotModel& params,
+               const std::string& mode, const GaitSchedule& schedule, const PlanTracker& tracker,
+               Mailbox<WorldPlan>& plans);
   ~PlanningLoop();
 
   // One planning cycle at simulated time t_s. `image` may be nullptr (no camera: nominal
@@ -90,7 +93,7 @@ class PlanningLoop {
                         const plan::ComPlan* warm);
   Vec2 CommandInP(const BodyState& x, const VelocityCommand& cmd) const;
 
-  Scenario scenario_;
+  PlanningConfig config_;
   const RobotModel& params_;   // shared, immutable; outlives this
   const LegKinematics& kinematics_;   // the model's
   const GaitSchedule& schedule_;

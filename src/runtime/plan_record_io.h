@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "record/plan_file.h"
-#include "runtime/plan_record.h"
+#include "planner/plan_record.h"
 
 namespace alphred {
 

@@ -14,6 +14,7 @@
 #include "hal/depth_camera_config.h"
 #include "hal/sensor_config.h"
 #include "mpc/mpc_config.h"
+#include "planner/planning_config.h"
 #include "qp/qp_types.h"
 #include "runtime/faults.h"
 #include "sim/disturbance.h"
@@ -26,33 +27,16 @@ namespace alphred {
 using Mode = LocomotionMode;   // control/control_command.h, one enum for the scenario and the commands
 enum class ControllerKind { kStand, kMpc, kPd };
 enum class PdOutput { kPosition, kTorque };
-enum class PlannerKind { kStraightLine, kZmpQp, kNlp };
-enum class PlanTiming { kFixed, kMeasured };   // planning: timing (docs/planning.md "Planning loop")
 enum class EstimatorKind { kGroundTruth, kEkf, kUkf };
 enum class StartPose { kStanding, kLying };   // lying: on the belly casters, legs folded
 
 const char* ToString(Mode m);
 const char* ToString(ControllerKind c);
-const char* ToString(PlannerKind p);
-const char* ToString(PlanTiming t);
 const char* ToString(EstimatorKind e);
 
 // The enums of the modules that own them, spelled by those modules: the gait (GaitType,
 // gait/gait_config.h), the MPC's form (mpc::MpcForm) and QP backend (qp::QpBackendKind),
 // the measured contact's source (ContactSource, estimate/contact_stage.h).
-
-// The planning loop of planner: zmp_qp | nlp (docs/planning.md "Planning loop"): how its
-// compute time is accounted for in simulated time.
-struct PlanningConfig {
-  // fixed: every plan is ready latency_s after its request (deterministic, the default);
-  // measured: after the wall time its footstep adjustment and solve took (machine dependent).
-  PlanTiming timing = PlanTiming::kFixed;
-  double latency_s = 0.05;   // D 3.5 measured ~0.3 s in Python; ours solves in ~20 ms
-  // Test hook: the plan with this index (0, 1, ...) reports a solver failure. -1: none.
-  int fail_plan = -1;
-  // After a safe stop, plan again from rest (at the next gait-period boundary).
-  bool restart_after_stop = true;
-};
 
 // `mpc.weights: {theta, position, omega, velocity, force}`: the entries a scenario gives
 // replace the robot's own (robot.yaml `mpc_weights`, D Table 4.1 for ALPHRED-2).
@@ -129,7 +113,7 @@ struct Scenario {
   MpcConfig mpc;
   PdConfig pd;
   PlannerKind planner = PlannerKind::kStraightLine;
-  PlanningConfig planning;             // `planning:` block
+  PlanningConfig planning;             // `planning:` block (planner/planning_config.h)
   EstimatorKind estimator = EstimatorKind::kEkf;   // fused IMU + leg kinematics (D 2.3.1)
   // Measured contact for the locomotion stack: the contact estimator (switch, schedule, foot
   // height, leg force fused) or the raw foot switch, for comparison.

@@ -62,7 +62,6 @@ const char* Name(Mode m) { return ToString(m); }
 const char* Name(ControllerKind c) { return ToString(c); }
 const char* Name(PlannerKind p) { return ToString(p); }
 const char* Name(EstimatorKind e) { return ToString(e); }
-const char* Name(PlanTiming t) { return ToString(t); }
 
 // Reads `key` as one of `values`, spelled by Name() above.
 template <class E>
@@ -375,14 +374,7 @@ Scenario LoadScenario(const std::string& path) {
                        s.planner);
   if (s.planner == PlannerKind::kNlp && !qp::IpoptAvailable())
     top.Fail("planner", std::string("'nlp' ") + qp::kNoIpoptMessage);
-  if (const auto planning = top.Map("planning")) {
-    s.planning.timing = ReadEnum(*planning, "timing", {PlanTiming::kFixed, PlanTiming::kMeasured}, s.planning.timing);
-    s.planning.latency_s = NonNegative(*planning, "latency_s", s.planning.latency_s, 10.0);
-    s.planning.fail_plan = planning->Int("fail_plan", s.planning.fail_plan);
-    if (s.planning.fail_plan < -1) planning->Fail("fail_plan", "must be -1 (none) or a plan index >= 0");
-    s.planning.restart_after_stop = planning->Bool("restart_after_stop", s.planning.restart_after_stop);
-    planning->Finish();
-  }
+  if (const auto planning = top.Map("planning")) s.planning = ReadPlanningConfig(*planning);
   s.estimator = ReadEnum(top, "estimator",
                          {EstimatorKind::kGroundTruth, EstimatorKind::kEkf, EstimatorKind::kUkf},
                          s.estimator);

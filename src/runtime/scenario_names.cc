@@ -27,23 +27,6 @@ const char* ToString(ControllerKind c) {
   FailCheck("valid ControllerKind", __FILE__, __LINE__, std::to_string(static_cast<int>(c)));
 }
 
-const char* ToString(PlannerKind p) {
-  switch (p) {
-    case PlannerKind::kStraightLine: return "straight_line";
-    case PlannerKind::kZmpQp: return "zmp_qp";
-    case PlannerKind::kNlp: return "nlp";
-  }
-  FailCheck("valid PlannerKind", __FILE__, __LINE__, std::to_string(static_cast<int>(p)));
-}
-
-const char* ToString(PlanTiming t) {
-  switch (t) {
-    case PlanTiming::kFixed: return "fixed";
-    case PlanTiming::kMeasured: return "measured";
-  }
-  FailCheck("valid PlanTiming", __FILE__, __LINE__, std::to_string(static_cast<int>(t)));
-}
-
 const char* ToString(EstimatorKind e) {
   switch (e) {
     case EstimatorKind::kGroundTruth: return "ground_truth";

@@ -211,7 +211,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
     if (s.controller == ControllerKind::kStand)
       throw ConfigError(s.file, "planner",
                         std::string("'") + ToString(s.planner) + "' needs a locomotion controller (mpc | pd)");
-    planning_ = std::make_unique<PlanningLoop>(s, p, ModePoseName(s.mode), behavior_.schedule(), *behavior_.plan(),
+    planning_ = std::make_unique<PlanningLoop>(s.planning, s.planner, s.duration_s, p, ModePoseName(s.mode), behavior_.schedule(), *behavior_.plan(),
                                                *behavior_.plan_inbox());
   }
   const std::size_t calls = static_cast<std::size_t>(std::ceil(s.duration_s * controller_rate_hz_)) + 2;

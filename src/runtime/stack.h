@@ -35,7 +35,7 @@
 #include "runtime/command_source.h"
 #include "runtime/faults.h"
 #include "runtime/heartbeat.h"
-#include "runtime/planning_loop.h"
+#include "planner/planning_loop.h"
 #include "runtime/scenario.h"
 
 namespace alphred {

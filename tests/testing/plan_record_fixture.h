@@ -12,7 +12,7 @@
 
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
-#include "runtime/plan_record.h"
+#include "planner/plan_record.h"
 #include "default_robot.h"
 
 namespace alphred::testing {
