@@ -6,6 +6,7 @@
 #include "../testing/plan_record_fixture.h"
 #include "app_test_util.h"
 #include "runtime/plan_record_io.h"
+#include "testing/ipopt.h"
 
 namespace alphred::app_test {
 namespace {
@@ -111,6 +112,7 @@ TEST_F(Bench, PerceptionJsonHasCameraMapAndAdjusterCases) {
 }
 
 TEST_F(Bench, PlanJsonHasPlannerAndVisionCases) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const RunResult r = RunAlphred({"bench", "plan", "--json", "--samples", "3"}, cwd(), io());
   ASSERT_EQ(r.exit_status, 0) << Describe(r);
   Json j;

@@ -11,6 +11,7 @@
 #include "mpc_test_util.h"
 #include "mpc_tolerances.h"
 #include "qp/qp_solver.h"
+#include "testing/ipopt.h"
 
 namespace alphred::mpc {
 namespace {
@@ -25,6 +26,7 @@ using Case = std::tuple<MpcForm, bool, bool, double, double>;
 class MpcVsIpopt : public ::testing::TestWithParam<Case> {};
 
 TEST_P(MpcVsIpopt, FirstStageForcesMatch) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const auto [form, swing, joint_space, push, t] = GetParam();
   const RobotModel robot = TestRobot();
   const LegDynamics dyn(robot);

@@ -13,6 +13,7 @@
 #include "plan/plan_frame.h"
 #include "plan/zmp_qp.h"
 #include "plan_test_problems.h"
+#include "testing/ipopt.h"
 
 namespace alphred::plan {
 namespace {
@@ -137,6 +138,7 @@ std::vector<PinnedCase> PinnedCases() {
 }
 
 TEST(FootstepNlp, PinnedFootholdsReproduceTheZmpQp) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   // alpha = 1 everywhere: the footholds are the targets and the NLP is the QP of D 3.2 in
   // the full variables of D (3.26), solved by IPOPT: the two must agree.
   int constrained_cases = 0;
@@ -184,6 +186,7 @@ TEST(FootstepNlp, PinnedFootholdsReproduceTheZmpQp) {
 }
 
 TEST(FootstepNlp, FreeFootholdsLowerTheCostAndKeepTheConstraints) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const PlanProblem pinned = FreeTrot(0.4, 1.0), free = FreeTrot(0.4, 0.0);
   FootstepNlpPlanner nlp;
   ComPlan a, b;
@@ -211,6 +214,7 @@ PlanProblem NextProblem(const ComPlan& prev, double vx, double alpha, ComPlan* p
 }
 
 TEST(FootstepNlp, WarmStartFromTheShiftedPlanTakesFewerIterations) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const double vx = 0.3, alpha = 0.5;
   FootstepNlpPlanner nlp;
   PlanProblem first = FreeTrot(vx, alpha);
@@ -236,6 +240,7 @@ TEST(FootstepNlp, WarmStartFromTheShiftedPlanTakesFewerIterations) {
 }
 
 TEST(FootstepNlp, ImpossibleProblemsReturnAStatus) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   // A kinematic box no plan can keep (the CoM cannot follow the feet): both planners say so.
   PlanProblem pb = FreeTrot(0.3, 1.0);
   pb.kinematic_half_box_m = Vec2(0.02, 0.02);
@@ -250,6 +255,7 @@ TEST(FootstepNlp, ImpossibleProblemsReturnAStatus) {
 }
 
 TEST(FootstepNlp, IgnoresAStrayIpoptOptionFile) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   // IPOPT reads ./ipopt.opt by default; the planner must not.
   const std::filesystem::path old_dir = std::filesystem::current_path();
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "alphred_plan_ipopt_opt";

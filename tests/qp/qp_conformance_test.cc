@@ -13,6 +13,7 @@
 #include "qp/qp_solver.h"
 #include "qp_test_problems.h"
 #include "qp_tolerances.h"
+#include "testing/ipopt.h"
 
 namespace alphred::qp::testing {
 namespace {
@@ -60,6 +61,7 @@ double GradientScale(const StagewiseQp& qp, const StagewiseSolution& sol) {
 class QpConformance : public ::testing::TestWithParam<std::tuple<QpBackendKind, int>> {};
 
 TEST_P(QpConformance, MatchesKktAndIpopt) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const auto [kind, index] = GetParam();
   const ProblemCase& c = ConformanceProblems()[index];
   const StagewiseQp& qp = *c.qp;
@@ -161,6 +163,7 @@ TEST(RiccatiQpSolver, ShortcutOffGivesSameSolution) {
 
 // IPOPT reads ./ipopt.opt unless told not to: a stray one must not change the reference.
 TEST(IpoptQpSolver, IgnoresStrayOptionFile) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const ProblemCase& c = ConformanceProblems()[4];   // has active rows: needs iterations
   {
     std::ofstream opt("ipopt.opt");

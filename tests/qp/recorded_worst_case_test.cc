@@ -14,6 +14,7 @@
 #include "qp/ipopt_solver.h"
 #include "qp/qp_solver.h"
 #include "qp/stagewise_qp.h"
+#include "testing/ipopt.h"
 
 namespace alphred::qp::testing {
 namespace {
@@ -38,6 +39,7 @@ double FirstStageDiff(const StagewiseQp& qp, const StagewiseSolution& sol, const
 class WorstCase : public ::testing::TestWithParam<int> {};
 
 TEST_P(WorstCase, ActiveSetFirstStepForcesMatchTheReferences) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   auto qp = std::make_unique<StagewiseQp>();
   LoadStagewiseQp(DataFile(GetParam()), *qp);
   ASSERT_EQ(qp->horizon, 16);

@@ -22,6 +22,7 @@
 #include "model/leg_kinematics.h"
 #include "runtime/scenario.h"
 #include "sim/arena.h"
+#include "testing/ipopt.h"
 
 namespace alphred::record_test {
 namespace {
@@ -70,6 +71,7 @@ class RunMcap : public app_test::ScratchTest, public ::testing::WithParamInterfa
 TEST_P(RunMcap, ReferenceReaderAgreesWithLogCsvAndPlans) {
   const std::string missing = ReaderMissing();
   ASSERT_TRUE(missing.empty()) << missing;
+  if (std::string(GetParam()) == "scenarios/nlp_obstacle") ALPHRED_SKIP_WITHOUT_IPOPT();
   const std::string scenario_file = app_test::kSource + "/" + GetParam() + ".yaml";
   const std::string name = fs::path(GetParam()).filename().string();
   const fs::path out = dir_ / "out";

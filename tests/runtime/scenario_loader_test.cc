@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/config_error.h"
+#include "testing/ipopt.h"
 
 namespace alphred {
 namespace {
@@ -122,6 +123,7 @@ TEST(ScenarioLoader, DesignExampleLoadsWithEveryValue) {
 
 // every_key.yaml sets each key to a value that differs from its default.
 TEST(ScenarioLoader, EveryKeyLandsInItsField) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const Scenario s = LoadScenario(kData + "/every_key.yaml");
   EXPECT_EQ(s.name, "every_key");
   EXPECT_EQ(s.robot, "../../../robots/alphred2_heavy_feet");
@@ -313,6 +315,7 @@ TEST_F(ScratchDir, EveryModeAndGaitSpellingLoads) {
 TEST_F(ScratchDir, MpcBackendSpellings) {
   for (qp::QpBackendKind b : {qp::QpBackendKind::kRiccati, qp::QpBackendKind::kDense, qp::QpBackendKind::kIpopt,
                               qp::QpBackendKind::kActiveSet}) {
+    if (b == qp::QpBackendKind::kIpopt && !qp::IpoptAvailable()) continue;   // rejected by name: tested below
     const std::string path = Write("b.yaml", "robot: " + kSource + "/robots/alphred2\nmpc: {backend: " +
                                                  std::string(qp::ToString(b)) + "}\n");
     EXPECT_EQ(LoadScenario(path).mpc.backend, b) << qp::ToString(b);
@@ -323,6 +326,32 @@ TEST_F(ScratchDir, MpcBackendSpellings) {
     ADD_FAILURE() << "osqp accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), bad + ": mpc.backend: unknown value 'osqp' (expected riccati | dense | ipopt | active_set)");
+  }
+}
+
+// What needs IPOPT is accepted with it and rejected by file and key without it
+// (-DALPHRED_WITH_IPOPT=OFF), before anything runs.
+TEST_F(ScratchDir, PartsThatNeedIpoptAreNamedWithoutIt) {
+  const std::string robot = "robot: " + kSource + "/robots/alphred2\n";
+  const std::string backend = Write("i.yaml", robot + "mpc: {backend: ipopt}\n");
+  const std::string planner = Write("n.yaml", robot + "planner: nlp\ngait: {name: trot}\n");
+  if (qp::IpoptAvailable()) {
+    EXPECT_EQ(LoadScenario(backend).mpc.backend, qp::QpBackendKind::kIpopt);
+    EXPECT_EQ(LoadScenario(planner).planner, PlannerKind::kNlp);
+    return;
+  }
+  const std::string needs = "is not available in this build: it needs IPOPT (configured with -DALPHRED_WITH_IPOPT=OFF)";
+  try {
+    LoadScenario(backend);
+    ADD_FAILURE() << "ipopt accepted without IPOPT";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), backend + ": mpc.backend: 'ipopt' " + needs);
+  }
+  try {
+    LoadScenario(planner);
+    ADD_FAILURE() << "nlp accepted without IPOPT";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), planner + ": planner: 'nlp' " + needs);
   }
 }
 

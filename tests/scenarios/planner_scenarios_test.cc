@@ -13,6 +13,7 @@
 #include "plan/com_plan.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
+#include "testing/ipopt.h"
 
 namespace alphred {
 namespace {
@@ -64,6 +65,7 @@ int UsedPlans(const Simulation& sim) {
 
 // D 3.5: trot 1 m on flat ground, then onto and over a 0.04 m obstacle on the NLP with vision.
 TEST(PlannerScenarios, NlpObstacleStitchesPlansWithNoFootOnAnEdge) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const auto sim = RunSim(LoadScenario(ScenarioPath("nlp_obstacle")));
   const RunMetrics m = sim->metrics();
   EXPECT_FALSE(m.fell) << m.fall_reason << " at " << m.fall_time_s;
@@ -158,6 +160,7 @@ TEST(PlannerScenarios, ZmpCinderBlockUpOntoAndOver) {
 // (sensor noise, IMU biases, depth noise) too, and on the UKF. A sweep over more seeds is in
 // docs/planning.md ("Robustness").
 TEST(PlannerScenarios, BothHoldOnOtherSeedsAndTheUkf) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   struct Case { const char* name; std::uint32_t seed; EstimatorKind estimator; };
   for (const Case& c : {Case{"nlp_obstacle", 2, EstimatorKind::kEkf}, Case{"nlp_obstacle", 3, EstimatorKind::kEkf},
                         Case{"nlp_obstacle", 4, EstimatorKind::kUkf}, Case{"zmp_cinder_block", 2, EstimatorKind::kEkf},
@@ -179,6 +182,7 @@ TEST(PlannerScenarios, BothHoldOnOtherSeedsAndTheUkf) {
 // t_s1: both planners turn the trot (0.3 m/s, 0.3 rad/s) through half a circle, plan by
 // plan, the heading one plan (0.18 rad) behind the command at most, plus the tracking lag.
 TEST(PlannerScenarios, PlansTurnWithTheYawRateCommand) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   for (PlannerKind planner : {PlannerKind::kNlp, PlannerKind::kZmpQp}) {
     Scenario s = LoadScenario(ScenarioPath("nlp_obstacle"));
     s.terrain.clear();
@@ -207,6 +211,7 @@ TEST(PlannerScenarios, PlansTurnWithTheYawRateCommand) {
 // The default compute-time accounting (a fixed latency per plan) keeps runs deterministic:
 // the same scenario twice gives the same log and the same plans, bit for bit, NLP included.
 TEST(PlannerScenarios, NlpRunsAreBitIdentical) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   Scenario s = LoadScenario(ScenarioPath("nlp_obstacle"));
   s.duration_s = 3.0;
   const auto a = RunSim(s);
@@ -265,6 +270,7 @@ TEST(PlannerScenarios, MeasuredTimingCountsTheWallTime) {
 // The NLP fails mid-walk (planning.fail_plan): the robot executes the current plan's safe stop,
 // comes to rest at that plan's final rest point on its nominal path, and stands.
 TEST(PlannerScenarios, NlpFailureMidWalkEndsInTheSafeStop) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   Scenario s = LoadScenario(ScenarioPath("nlp_obstacle"));
   s.terrain.clear();
   s.camera.enabled = false;

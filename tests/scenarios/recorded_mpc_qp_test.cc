@@ -17,6 +17,7 @@
 #include "qp/stagewise_qp.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
+#include "testing/ipopt.h"
 
 namespace alphred {
 namespace {
@@ -48,6 +49,7 @@ std::vector<mpc::MpcInput> RecordInputs(mpc::MpcConfig* config) {
 }
 
 TEST(RecordedMpcQp, OursAgreeWithIpopt) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   mpc::MpcConfig config;
   const std::vector<mpc::MpcInput> inputs = RecordInputs(&config);
   ASSERT_EQ(static_cast<int>(inputs.size()), kProblems);
