@@ -20,6 +20,7 @@ bool IsPng(const fs::path& p) {
 class Plot : public ScratchTest {};
 
 TEST_F(Plot, PlotsAFinishedRun) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   const fs::path run = dir_ / "run";
   const RunResult r = RunAlphred({"run", kStandScenario, "--out", run.string(), "--quiet"}, cwd(), io());
   ASSERT_EQ(r.exit_status, 0) << Describe(r);

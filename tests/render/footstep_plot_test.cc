@@ -12,6 +12,7 @@
 #include "render/child_process.h"
 #include "render_test_util.h"
 #include "runtime/plan_record_io.h"
+#include "testing/ipopt.h"
 
 namespace alphred::render {
 namespace {
@@ -68,6 +69,7 @@ const PlanRecordW& World() {
 }
 
 TEST(FootstepPlot, DrawsTheThreeFootholdKindsOverTheMap) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   TempDir dir;
   const std::string png = (dir.path() / "plots" / "plan_007.png").string();
   const PlotResult r = PlotFootsteps({World()}, {png});
@@ -92,6 +94,7 @@ TEST(FootstepPlot, DrawsTheThreeFootholdKindsOverTheMap) {
 }
 
 TEST(FootstepPlot, WithoutStepsNoMarkerColourAppears) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   // The check above would pass on an image that has those colours anyway (palette, CoP
   // dots, paths): a plan without steps must show none of them.
   TempDir dir;
@@ -108,6 +111,7 @@ TEST(FootstepPlot, WithoutStepsNoMarkerColourAppears) {
 }
 
 TEST(FootstepPlot, PlanFolderDrawsEveryPlanFile) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   TempDir dir;
   const fs::path plans = dir.path() / "plans";
   fs::create_directories(plans);
@@ -136,6 +140,7 @@ TEST(FootstepPlot, BadPlanFileIsReportedWithItsName) {
 }
 
 TEST(FootstepPlot, MissingGnuplotIsReported) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   TempDir dir;
   FootstepPlotOptions o;
   o.gnuplot = "alphred-no-such-gnuplot";

@@ -14,6 +14,7 @@
 
 #include "core/config_error.h"
 #include "../testing/plan_record_fixture.h"
+#include "testing/ipopt.h"
 
 namespace alphred {
 namespace {
@@ -49,6 +50,7 @@ Vec3 ExpectedW(const Vec3& p_P) {
 }
 
 TEST(PlanRecordIo, WorldPathsAreThePlansSamplesMovedByTheFrame) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   const PlanRecord& r = Record();
   const PlanRecordW w = ToWorld(r);
   const int expected_samples = static_cast<int>(std::floor(r.plan.duration_s / kPlanPathStep_s + 1e-9)) + 1 +
@@ -93,6 +95,7 @@ TEST(PlanRecordIo, WorldPathsAreThePlansSamplesMovedByTheFrame) {
 }
 
 TEST(PlanRecordIo, RoundTripGivesBackTheSameRecord) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   TempDir dir;
   const PlanRecordW w = ToWorld(Record());
   const std::string path = (dir.path() / PlanFileName(w.index)).string();
@@ -114,6 +117,7 @@ TEST(PlanRecordIo, RoundTripGivesBackTheSameRecord) {
 }
 
 TEST(PlanRecordIo, RunFolderGetsOneFilePerRecordAndNoFolderWithoutRecords) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   TempDir dir;
   std::string error;
   EXPECT_TRUE(WritePlanRecords({}, (dir.path() / "plans").string(), &error).empty());
@@ -143,6 +147,7 @@ TEST(PlanRecordIo, RunFolderGetsOneFilePerRecordAndNoFolderWithoutRecords) {
 }
 
 TEST(PlanRecordIo, NonFiniteNumbersComeBackAsNan) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   TempDir dir;
   PlanRecordW w = ToWorld(Record());
   w.map[0].sigma_m = std::numeric_limits<float>::infinity();
@@ -180,6 +185,7 @@ std::string Edited(const std::function<void(nlohmann::ordered_json&)>& edit) {
 }
 
 TEST(PlanRecordIo, ReadingIsStrictAndNamesTheField) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   using J = nlohmann::ordered_json;
   ExpectRejected(Edited([](J& j) { j["index"] = 7.5; }), "index", "integer");
   ExpectRejected(Edited([](J& j) { j.erase("index"); }), "index", "missing");

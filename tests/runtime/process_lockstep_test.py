@@ -62,6 +62,9 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
                 failures.append(f"{stem}: {logs[processes].strip()}")
         if codes[False] != 2:
             break
+    if "needs IPOPT" in logs[False] and "needs IPOPT" in logs[True]:
+        print(f"{stem}: skipped, needs IPOPT (a build with -DALPHRED_WITH_IPOPT=OFF)")
+        continue
     if codes[False] == 2 or codes[True] == 2:
         failures.append(f"{stem}: cannot run: {logs[False].strip()} {logs[True].strip()}")
         continue

@@ -41,6 +41,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "qp/ipopt_solver.h"
 #include <nlohmann/json.hpp>
 
 namespace alphred {
@@ -140,7 +142,8 @@ const WordKey kWords[] = {
     {"mpc.form", {"direct", "indirect"}},
     {"mpc.backend", {"active_set", "riccati", "dense"}},   // ipopt: valid, but slow and allocating
     {"pd.mode", {"position", "torque"}},
-    {"planner", {"straight_line", "zmp_qp", "nlp"}},
+    {"planner", qp::IpoptAvailable() ? std::vector<const char*>{"straight_line", "zmp_qp", "nlp"}
+                                     : std::vector<const char*>{"straight_line", "zmp_qp"}},   // nlp needs IPOPT
     {"planning.timing", {"fixed", "measured"}},
     {"estimator", {"ground_truth", "ekf", "ukf"}},
     {"contact_estimator", {"fused", "switch"}},
