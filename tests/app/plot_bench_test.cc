@@ -6,6 +6,7 @@
 #include "../testing/plan_record_fixture.h"
 #include "app_test_util.h"
 #include "runtime/plan_record_io.h"
+#include "testing/ipopt.h"
 
 namespace alphred::app_test {
 namespace {
@@ -19,6 +20,7 @@ bool IsPng(const fs::path& p) {
 class Plot : public ScratchTest {};
 
 TEST_F(Plot, PlotsAFinishedRun) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();   // its plan record comes from the NLP (testing/plan_record_fixture.h)
   const fs::path run = dir_ / "run";
   const RunResult r = RunAlphred({"run", kStandScenario, "--out", run.string(), "--quiet"}, cwd(), io());
   ASSERT_EQ(r.exit_status, 0) << Describe(r);
@@ -111,6 +113,7 @@ TEST_F(Bench, PerceptionJsonHasCameraMapAndAdjusterCases) {
 }
 
 TEST_F(Bench, PlanJsonHasPlannerAndVisionCases) {
+  ALPHRED_SKIP_WITHOUT_IPOPT();
   const RunResult r = RunAlphred({"bench", "plan", "--json", "--samples", "3"}, cwd(), io());
   ASSERT_EQ(r.exit_status, 0) << Describe(r);
   Json j;
