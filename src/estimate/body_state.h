@@ -1,6 +1,8 @@
 // The floating-base state every planner and controller works from.
 #pragma once
 
+#include <cmath>
+
 #include "core/types.h"
 
 namespace alphred {
@@ -13,5 +15,10 @@ struct BodyState {
   Vec3 w_B_radps = Vec3::Zero();     // angular velocity, body frame
   bool valid = false;                // false until the estimator has converged
 };
+
+inline bool AllFinite(const BodyState& s) {
+  return std::isfinite(s.t_s) && s.p_WB_m.allFinite() && s.q_WB.coeffs().allFinite() && s.v_WB_mps.allFinite() &&
+         s.w_B_radps.allFinite();
+}
 
 }  // namespace alphred

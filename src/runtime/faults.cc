@@ -34,6 +34,7 @@ const char* ToString(FaultStream s) {
     case FaultStream::kSensors: return "sensors";
     case FaultStream::kCommand: return "command";
     case FaultStream::kTeleop: return "teleop";
+    case FaultStream::kEstimate: return "estimate";
   }
   return "?";
 }
@@ -59,6 +60,7 @@ FaultStream ReadStream(const YamlMap& m, const std::vector<std::string>& allowed
   const std::string s = m.Choice("stream", allowed, "");
   if (s == "sensors") return FaultStream::kSensors;
   if (s == "command") return FaultStream::kCommand;
+  if (s == "estimate") return FaultStream::kEstimate;
   return FaultStream::kTeleop;
 }
 
@@ -89,7 +91,7 @@ Fault ReadFault(const YamlMap& m, double duration_s) {
     f.stream = ReadStream(m, {"sensors", "command", "teleop"}, "drop");
   } else {
     f.type = FaultType::kNan;
-    f.stream = ReadStream(m, {"command"}, "nan");
+    f.stream = ReadStream(m, {"command", "estimate"}, "nan");
     if (!has_duration) f.duration_s = 0.0;   // one command
   }
   m.Finish();
@@ -127,9 +129,12 @@ bool FaultSchedule::Dropped(FaultStream s, double t) const {
   return false;
 }
 
-bool FaultSchedule::NanCommand(double t) const {
+bool FaultSchedule::NanCommand(double t) const { return Nan(FaultStream::kCommand, t); }
+bool FaultSchedule::NanEstimate(double t) const { return Nan(FaultStream::kEstimate, t); }
+
+bool FaultSchedule::Nan(FaultStream s, double t) const {
   for (const Fault& f : faults_)
-    if (f.type == FaultType::kNan && t >= f.t_s - 1e-12 && t <= f.t_s + f.duration_s + 1e-12) return true;
+    if (f.type == FaultType::kNan && f.stream == s && t >= f.t_s - 1e-12 && t <= f.t_s + f.duration_s + 1e-12) return true;
   return false;
 }
 

@@ -6,7 +6,8 @@
 //   stall process: (the same), duration_s                           the loop stops, then resumes
 //   delay stream: sensors, delay_s [, duration_s]                   the stack sees frames late
 //   drop  stream: sensors | command | teleop [, duration_s]         messages lost
-//   nan   stream: command [, duration_s]                            the joint command made NaN
+//   nan   stream: command | estimate [, duration_s]                 the joint command or the state
+//                                                                   estimate made NaN
 // A fault without duration_s lasts to the end of the run (nan: one command). A "killed" loop in
 // lockstep is one that stops running and so stops publishing its heartbeat (runtime/heartbeat.h).
 // FaultSchedule answers "is this loop running / this stream dropped now" from a fixed list:
@@ -23,7 +24,7 @@ namespace alphred {
 
 enum class FaultType : std::uint8_t { kKill, kStall, kDelay, kDrop, kNan };
 enum class FaultProcess : std::uint8_t { kNone, kEstimator, kController, kPlanner, kMpc, kTeleop };
-enum class FaultStream : std::uint8_t { kNone, kSensors, kCommand, kTeleop };
+enum class FaultStream : std::uint8_t { kNone, kSensors, kCommand, kTeleop, kEstimate };
 const char* ToString(FaultType t);
 const char* ToString(FaultProcess p);
 const char* ToString(FaultStream s);
@@ -56,6 +57,7 @@ class FaultSchedule {
   bool Killed(FaultProcess p, double t) const;
   bool Dropped(FaultStream s, double t) const;
   bool NanCommand(double t) const;
+  bool NanEstimate(double t) const;
   // The sensor frames' delay at t: the largest active delay fault, or latency_s.
   double SensorDelayS(double t) const;
   double MaxSensorDelayS() const;   // over the whole run (the delay line's length)
@@ -64,6 +66,7 @@ class FaultSchedule {
   bool Has(FaultProcess p) const;
 
  private:
+  bool Nan(FaultStream s, double t) const;
   std::vector<Fault> faults_;
   double latency_s_ = 0.0;
 };

@@ -141,7 +141,10 @@ void Simulation::Tick() {
   driver_.Tick(this);
 }
 
-void Simulation::OnEstimated() { scorer_.AddEstimate(stack_->estimator(), *robot_->ground_truth()); }
+void Simulation::OnEstimated() {
+  if (!estimate_failure_ && !AllFinite(stack_->estimate())) estimate_failure_ = "the state estimate became non-finite";
+  scorer_.AddEstimate(stack_->estimator(), *robot_->ground_truth());
+}
 
 void Simulation::OnLogDue() { log_.Row(*stack_, *robot_); }
 
@@ -158,7 +161,7 @@ void Simulation::OnStepped() {
 }
 
 bool Simulation::Done() const {
-  if (robot_->failure()) return true;   // nothing after a blow-up is physics
+  if (simulation_failure()) return true;   // nothing after a blow-up is physics, nor after a NaN estimate control
   const double t = robot_->sensors().t_s;
   if (t >= scenario_.duration_s - 1e-9) return true;
   return scorer_.fell() && t >= scorer_.fall_time_s() + kRunOnAfterFallS;

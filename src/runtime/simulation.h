@@ -53,7 +53,8 @@ class Simulation final : private TickObserver {
   void Tick();
   bool Done() const;             // duration reached, 1 s after a fall, or a simulation failure
   // Why the simulation failed (a blow-up, sim::MujocoRobot::failure()), or nullptr.
-  const char* simulation_failure() const { return robot_->failure(); }
+  // Or a state estimate that went non-finite (issue 15 item 9): nothing after it is control.
+  const char* simulation_failure() const { return robot_->failure() ? robot_->failure() : estimate_failure_; }
   double time_s() const { return robot_->sensors().t_s; }
 
   const Scenario& scenario() const { return scenario_; }
@@ -113,6 +114,7 @@ class Simulation final : private TickObserver {
   TaskScorer task_scorer_;
   // Last: forked from the built stack, stopped first.
   std::unique_ptr<ProcessEstimator> process_estimator_;
+  const char* estimate_failure_ = nullptr;
   std::unique_ptr<ProcessMpc> process_mpc_;
 };
 

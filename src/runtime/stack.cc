@@ -282,7 +282,13 @@ void Stack::UpdateEstimator() {
     estimator.ReanchorHeight(machine_->height_anchor_feet_z_W_m());
     reanchor_height_ = false;
   }
-  estimate_.Write(estimator.state(), in.sensors->t_s);
+  if (faults_.NanEstimate(in.sensors->t_s)) {
+    BodyState nan = estimator.state();   // a fault (faults.h): the estimate made NaN on its way out
+    nan.v_WB_mps.setConstant(std::numeric_limits<double>::quiet_NaN());
+    estimate_.Write(nan, in.sensors->t_s);
+  } else {
+    estimate_.Write(estimator.state(), in.sensors->t_s);
+  }
 }
 
 void Stack::StepPlanner(double t_s) {

@@ -26,6 +26,23 @@ TEST_F(SimulationFailure, ABodyThrownOutOfTheArenaEndsTheRunWithExit1) {
   EXPECT_LT(s.at("sim_time_s").get<double>(), 1.6);
 }
 
+// A state estimate gone non-finite (issue 15 item 9) ends the run the same way: the fault
+// `nan stream: estimate` makes the estimate published at t = 1.0 s NaN; the run must stop at
+// that estimate (the 400 Hz estimator's next update after 1.0 s), not carry on or score it.
+TEST_F(SimulationFailure, ANonFiniteEstimateEndsTheRunWithExit1) {
+  const fs::path scenario = cwd() / "nan_estimate.yaml";
+  std::ofstream(scenario) << "robot: " << kSource << "/robots/alphred2\nduration_s: 3\n"
+                          << "faults: [{type: nan, stream: estimate, t: 1.0}]\n";
+  const RunResult r = RunAlphred({"run", scenario.string(), "--out", "out"}, cwd(), io());
+  ASSERT_EQ(r.exit_status, 1) << Describe(r);
+  EXPECT_NE(r.out.find("SIMULATION FAILED"), std::string::npos) << Describe(r);
+  const nlohmann::json s = nlohmann::json::parse(ReadFile(cwd() / "out" / "summary.json"));
+  EXPECT_TRUE(s.at("simulation_failed").get<bool>());
+  EXPECT_EQ(s.at("simulation_failure").get<std::string>(), "the state estimate became non-finite");
+  EXPECT_GE(s.at("sim_time_s").get<double>(), 1.0 - 1e-9);
+  EXPECT_LE(s.at("sim_time_s").get<double>(), 1.0 + 1.0 / 400 + 1e-3);
+}
+
 TEST_F(SimulationFailure, AnOrdinaryRunReportsNoFailure) {
   const fs::path scenario = cwd() / "still.yaml";
   std::ofstream(scenario) << "robot: " << kSource << "/robots/alphred2\nduration_s: 0.2\n";
