@@ -261,13 +261,15 @@ int Serve(Options o) {
   const fs::path dir(o.out_dir);
   bool ok = WriteRunOutputs(*sim, o.out_dir, "serve");
   Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
-  j["runtime"] = {{"processes", sim->process_estimator() != nullptr}, {"realtime", o.realtime}, {"load_average_start", load_start},
+  j["runtime"] = {{"processes", sim->process_estimator() != nullptr},
+                  {"controller_process", sim->process_controller() != nullptr},
+                  {"realtime", o.realtime}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
   Json& L = j["loops"];
   L["hal"] = LoopJson(loops.hal.Stats());
   L["estimator"] = LoopJson(loops.estimator.Stats());
   L["controller"] = LoopJson(loops.controller.Stats());
-  if (sim->controller().stats().solve_timings) L["mpc"] = LoopJson(loops.mpc.Stats());
+  if (sim->controller_stats().solve_timings) L["mpc"] = LoopJson(loops.mpc.Stats());
   // The HAL's trips (SummaryJson) and the teleop rules' own.
   Json trips = j.contains("safety_trips") ? j["safety_trips"] : Json::array();
   if (source) {

@@ -4,7 +4,7 @@ namespace alphred::app {
 namespace {
 
 std::size_t MpcSolves(const Simulation& sim) {
-  const TimingBuffer* t = sim.controller().stats().solve_timings;
+  const TimingBuffer* t = sim.controller_stats().solve_timings;   // wherever the controller runs
   return t ? t->count : 0;
 }
 

@@ -71,7 +71,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
   c["configured_rate_hz"] = Sig9(sim.controller_rate_hz());
   c["achieved_rate_hz"] = Sig9(m.sim_time_s > 0 ? calls / m.sim_time_s : 0.0);
   c["cycle_us"] = Timings(sim.controller_timings());
-  const ControllerStats stats = sim.controller().stats();
+  const ControllerStats stats = sim.controller_stats();
   c["solver_failures"] = stats.solver_failures;
   if (const TimingBuffer* solve = stats.solve_timings) {
     c["solves"] = solve->count;
@@ -113,7 +113,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     // The mode machine's record (DESIGN.md "With modes, tasks and the runtime").
     std::vector<ModeInterval> timeline;
     std::vector<TransitionRecord> transitions;
-    sim.stack().machine().Report(m.sim_time_s, &timeline, &transitions);
+    sim.stack().ReportModes(m.sim_time_s, &timeline, &transitions);
     Json modes = Json::array();
     for (const ModeInterval& i : timeline)
       modes.push_back({{"mode", ToString(i.mode)}, {"t_enter_s", Sig9(i.t_enter_s)}, {"t_exit_s", Sig9(i.t_exit_s)}});
@@ -128,7 +128,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                       {"reason", r.reason},
                       {"min_support_margin_m", Sig9(r.min_support_margin_m)}});
     j["transitions"] = list;
-    j["mode_records_dropped"] = sim.stack().machine().dropped_records();
+    j["mode_records_dropped"] = sim.stack().mode_records_dropped();
   }
   if (!s.tasks.empty()) {
     // The scenario's tasks (DESIGN.md): how each ended, by the mode that took it, and what
@@ -243,6 +243,8 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
   Json killed = Json::array();
   if (const ProcessEstimator* p = sim.process_estimator(); p && p->killed_pid() > 0)
     killed.push_back({{"process", "estimator"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
+  if (const ProcessController* p = sim.process_controller(); p && p->killed_pid() > 0)
+    killed.push_back({{"process", "controller"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
   if (const ProcessMpc* p = sim.process_mpc(); p && p->killed_pid() > 0)
     killed.push_back({{"process", "mpc"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
   if (!killed.empty()) j["killed_processes"] = killed;

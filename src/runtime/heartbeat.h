@@ -23,8 +23,11 @@ struct LoopHeartbeats {
 // A process's heartbeat topic ("<loop>_heartbeat"): its counter, written by its own loop.
 struct HeartbeatMessage {
   std::uint64_t count = 0;
+  // The loop's heap allocations since its start-up, as a test's probe counts them in that
+  // process (process_link::LoopAllocations); -1: not counted (production).
+  std::int64_t loop_allocations = -1;
 };
-inline constexpr std::uint32_t kHeartbeatLayout = 1;
+inline constexpr std::uint32_t kHeartbeatLayout = 2;
 
 // Where the stack reads the counter of a loop that runs in another process.
 class HeartbeatSource {

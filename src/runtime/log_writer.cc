@@ -9,7 +9,7 @@ void LogWriter::Row(const Stack& stack, const hal::RobotInterface& robot) {
   if (!r) return;
   const hal::GroundTruth& x = *robot.ground_truth();
   const hal::SensorFrame& s = stack.sensors();
-  const BodyReference& ref = stack.controller().reference();
+  const BodyReference& ref = stack.reference();
   const VelocityCommand& v = stack.command().velocity;
   const hal::JointCommand& command = stack.joint_command();
   std::size_t k = 0;
@@ -44,7 +44,7 @@ void LogWriter::Row(const Stack& stack, const hal::RobotInterface& robot) {
     for (int a = 0; a < 3; ++a) r[k++] = x.p_WF_m[i][a];
     r[k++] = ref.limb_state[i];
   }
-  r[k++] = stack.controller().stats().solver_failures;
+  r[k++] = stack.controller_stats().solver_failures;
   r[k++] = robot.rejected_commands();
   const BodyState& e = stack.estimator().state();
   const Vec3 est_rpy = RollPitchYaw(e.q_WB.toRotationMatrix());

@@ -80,14 +80,24 @@ std::uint64_t ProcessEstimator::beats() const {
   return beat_.count;
 }
 
+std::int64_t ProcessEstimator::loop_allocations() const {
+  beats();
+  return beat_.loop_allocations;
+}
+
 void ProcessEstimator::Exchange() {
+  const ipc::ShmReader<EstimateMessage>& estimates = *estimates_;
+  const std::uint64_t before = estimates.published();   // before asking; polls copy only a newer message
   ++out_->sequence;
   inputs_->Write(*out_, out_->sensors.t_s);
   const std::uint64_t asked = out_->sequence;
   EstimateMessage* in = in_.get();
-  const ipc::ShmReader<EstimateMessage>& estimates = *estimates_;
-  process_link::WaitFor([&] { return estimates.Read(in) == ipc::ReadStatus::kOk && in->input_sequence == asked; },
-                        &child_, answer_timeout_s_, kWhat);
+  process_link::WaitFor(
+      [&] {
+        return estimates.published() > before && estimates.Read(in) == ipc::ReadStatus::kOk &&
+               in->input_sequence == asked;
+      },
+      &child_, answer_timeout_s_, kWhat);
 }
 
 void ProcessEstimator::Kill(double t_s) {
@@ -118,11 +128,16 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
     auto msg = std::make_unique<EstimatorInputMessage>();
     auto out = std::make_unique<EstimateMessage>();
     std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
+    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
+    process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
     for (int polls = 0;; ++polls) {
-      if (inputs.Read(msg.get()) != ipc::ReadStatus::kOk || msg->sequence == handled) {
+      std::uint64_t count = 0;
+      if (inputs.published() == seen || inputs.Read(msg.get(), nullptr, &count) != ipc::ReadStatus::kOk ||
+          msg->sequence == handled) {
         if (polls >= 2000) process_link::Nap();
         continue;
       }
+      seen = count;
       polls = 0;
       handled = msg->sequence;
       if (msg->op == EstimatorOp::kStop) break;
@@ -135,6 +150,7 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
         in.truth = msg->has_truth ? &msg->truth : nullptr;
         in.contact_probability = msg->contact_probability;
         estimator.Update(in);
+        beat.loop_allocations = process_link::LoopAllocations();
         heartbeat.Write(beat, msg->sensors.t_s);
       }
       out->input_sequence = msg->sequence;

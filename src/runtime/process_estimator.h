@@ -81,6 +81,9 @@ class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
 
   // HeartbeatSource: the child's counter, as it last published it to shared memory.
   std::uint64_t beats() const override;
+  // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
+  // process_link::SetChildAllocationProbe).
+  std::int64_t loop_allocations() const;
 
   // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`; the stack sends nothing
   // while stalled, so lockstep never waits on a stopped process).

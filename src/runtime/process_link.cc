@@ -12,6 +12,18 @@
 
 namespace alphred::process_link {
 
+namespace {
+AllocationProbe g_probe;   // set by a test before the fork, read in the children
+}  // namespace
+
+void SetChildAllocationProbe(AllocationProbe probe) { g_probe = probe; }
+
+void StartLoopAllocationCount() {
+  if (g_probe.start && g_probe.count) g_probe.start();
+}
+
+std::int64_t LoopAllocations() { return g_probe.start && g_probe.count ? g_probe.count() : -1; }
+
 double MonotonicNowS() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);

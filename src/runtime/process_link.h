@@ -6,6 +6,7 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
 #include <string>
 
 namespace alphred::process_link {
@@ -15,6 +16,21 @@ void Nap();   // 20 us: the poll period once the spins are spent
 
 // "<prefix><pid>_<n>": the session of one child's topics (ipc::TopicName), unique per run.
 std::string NewSession(const char* prefix);
+
+// The children's loops count their own heap allocations after start-up when a test asks
+// (tests/testing/allocation_counter.h; STYLE 11 across processes): start() counts from zero
+// in the calling process, count() returns the allocations since. Set before the fork (the
+// children inherit it); unset (production) the loops report -1, not counted.
+struct AllocationProbe {
+  void (*start)() = nullptr;
+  long (*count)() = nullptr;
+};
+void SetChildAllocationProbe(AllocationProbe probe);
+// In a child, where its loop starts (its topics and buffers made): counting from here on.
+void StartLoopAllocationCount();
+// In a child: its loop's allocations since StartLoopAllocationCount, or -1 without a probe.
+// Published with the loop's heartbeat (HeartbeatMessage::loop_allocations).
+std::int64_t LoopAllocations();
 
 // fork() after flushing stdio (nothing buffered is written twice). In the child: dies with
 // the parent (PR_SET_PDEATHSIG), ignores SIGINT (the parent ends the run). Returns the pid

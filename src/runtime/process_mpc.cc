@@ -30,6 +30,8 @@ ProcessMpc::ProcessMpc(MpcUnit& unit, double answer_timeout_s)
   try {
     solutions_ = std::make_unique<ipc::ShmReader<MpcSolution>>(ipc::TopicName(session_, "mpc_solution"),
                                                                kMpcSolutionLayout, 10.0, "MpcSolution");
+    heartbeat_ = std::make_unique<ipc::ShmReader<HeartbeatMessage>>(ipc::TopicName(session_, "mpc_heartbeat"),
+                                                                    kHeartbeatLayout, 10.0, "HeartbeatMessage");
   } catch (...) {
     process_link::KillAndReap(child_);
     throw;
@@ -45,8 +47,8 @@ ProcessMpc::~ProcessMpc() {
     requests_->Write(*out_, 0.0);
     process_link::Reap(child_, 2.0);
   }
-  // A child that was killed (or died) could not remove the topic it wrote.
-  ipc::ShmSegment::Unlink(ipc::TopicName(session_, "mpc_solution"));
+  // A child that was killed (or died) could not remove the topics it wrote.
+  for (const char* topic : {"mpc_solution", "mpc_heartbeat"}) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
 }
 
 void ProcessMpc::Kill(double t_s) {
@@ -64,19 +66,29 @@ void ProcessMpc::Pause(bool paused) {
   paused_ = paused;
 }
 
+std::int64_t ProcessMpc::loop_allocations() const {
+  HeartbeatMessage m;
+  if (heartbeat_ && heartbeat_->Read(&m) == ipc::ReadStatus::kOk) beat_ = m;
+  return beat_.loop_allocations;
+}
+
 void ProcessMpc::RequestPosted() {
   if (child_ <= 0 || paused_) return;   // killed or stopped (a fault): the request stays unanswered
   const Mailbox<MpcRequest>& box = unit_.request();
+  const ipc::ShmReader<MpcSolution>& solutions = *solutions_;
+  const std::uint64_t before = solutions.published();   // before asking; polls copy only a newer message
   out_->sequence = box.sequence();
   out_->request = box.Latest();
   requests_->Write(*out_, box.stamp_s());
   const std::uint64_t asked = out_->sequence;
   MpcSolution* in = in_.get();
-  const ipc::ShmReader<MpcSolution>& solutions = *solutions_;
   double stamp = 0.0;
   process_link::WaitFor(
-      [&] { return solutions.Read(in, &stamp) == ipc::ReadStatus::kOk && in->request_sequence == asked; }, &child_,
-      answer_timeout_s_, kWhat);
+      [&] {
+        return solutions.published() > before && solutions.Read(in, &stamp) == ipc::ReadStatus::kOk &&
+               in->request_sequence == asked;
+      },
+      &child_, answer_timeout_s_, kWhat);
   unit_.Deliver(*in_, stamp);
 }
 
@@ -86,13 +98,25 @@ void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session, pid_t /*pa
     ipc::ShmReader<MpcRequestMessage> requests(ipc::TopicName(session, "mpc_request"), kMpcRequestLayout, 10.0,
                                                "MpcRequestMessage");
     ipc::ShmWriter<MpcSolution> solutions(ipc::TopicName(session, "mpc_solution"), kMpcSolutionLayout, "MpcSolution");
+    ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "mpc_heartbeat"), kHeartbeatLayout,
+                                               "HeartbeatMessage");
     auto msg = std::make_unique<MpcRequestMessage>();
     std::uint64_t solved = unit.request().sequence();   // what the fork already had
     double stamp = 0.0;
+    HeartbeatMessage beat;
+    heartbeat.Write(beat, 0.0);
+    std::uint64_t seen = requests.published();   // polls read the count, copy only a new message (~27 kB)
+    process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
     for (int polls = 0;; ++polls) {
-      if (requests.Read(msg.get(), &stamp) == ipc::ReadStatus::kOk && msg->sequence != solved) {
+      std::uint64_t count = 0;
+      if (requests.published() != seen && requests.Read(msg.get(), &stamp, &count) == ipc::ReadStatus::kOk &&
+          msg->sequence != solved) {
+        seen = count;
         if (msg->sequence == kStop) break;
         const MpcSolution& s = unit.Solve(msg->request, msg->sequence);
+        ++beat.count;   // one per solve; the safety layer's MPC beat stays the answer (heartbeat.h)
+        beat.loop_allocations = process_link::LoopAllocations();
+        heartbeat.Write(beat, msg->request.t_s);
         solutions.Write(s, msg->request.t_s);
         solved = msg->sequence;
         polls = 0;

@@ -23,6 +23,7 @@
 #include "control/mpc_messages.h"
 #include "control/mpc_unit.h"
 #include "ipc/shm_topic.h"
+#include "runtime/heartbeat.h"
 
 namespace alphred {
 
@@ -66,6 +67,9 @@ class ProcessMpc final : public MpcTrigger {
   bool alive() const { return child_ > 0; }
   pid_t killed_pid() const { return killed_pid_; }   // the process Kill() ended, -1: none
   double killed_s() const { return killed_s_; }      // when (the stack time given to Kill)
+  // The child's loop's allocations after its start-up, with its last solve (topic
+  // "mpc_heartbeat"; -1: not counted, process_link::SetChildAllocationProbe).
+  std::int64_t loop_allocations() const;
 
  private:
   [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session, pid_t parent);
@@ -79,6 +83,8 @@ class ProcessMpc final : public MpcTrigger {
   bool paused_ = false;
   std::unique_ptr<ipc::ShmWriter<MpcRequestMessage>> requests_;
   std::unique_ptr<ipc::ShmReader<MpcSolution>> solutions_;
+  std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
+  mutable HeartbeatMessage beat_;   // the last heartbeat read
   std::unique_ptr<MpcRequestMessage> out_;   // heap: ~20 kB, built once
   std::unique_ptr<MpcSolution> in_;
 };

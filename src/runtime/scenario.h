@@ -91,8 +91,9 @@ struct ScenarioTask {
   TaskRequest request;   // request.index: the entry's index
 };
 
-// `runtime:` (docs/runtime.md): how the loops run. processes: the estimator and the MPC unit each
-// in its own process over shared memory (ipc/), in lockstep with the rest: the same log.csv.
+// `runtime:` (docs/runtime.md): how the loops run. processes: the estimator, the MPC unit and
+// (ControllerProcessFits, runtime/simulation.h) the controller each in its own process over
+// shared memory (ipc/), in lockstep with the rest: the same log.csv.
 struct RuntimeConfig {
   bool processes = false;
 };

@@ -90,11 +90,25 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
         std::make_unique<ProcessEstimator>(stack_->local_estimator(), stack_->heartbeats().estimator);
     stack_->UseRemoteEstimator(process_estimator_.get(), process_estimator_.get());
     if (stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
+    if (!commands && ControllerProcessFits(scenario)) {   // teleop may request modes: not yet
+      process_controller_ = std::make_unique<ProcessController>(*stack_);
+      stack_->UseRemoteController(process_controller_.get());
+    }
   }
 }
 
 Simulation::~Simulation() {
-  if (stack_) stack_->UseRemoteEstimator(nullptr, nullptr);   // the proxy goes first
+  if (stack_) {   // the proxies go first
+    stack_->UseRemoteController(nullptr);
+    stack_->UseRemoteEstimator(nullptr, nullptr);
+  }
+}
+
+bool ControllerProcessFits(const Scenario& s) {
+  return s.planner == PlannerKind::kStraightLine && s.tasks.empty() && s.start != StartPose::kLying &&
+         s.mode != Mode::kCaster && std::none_of(s.commands.begin(), s.commands.end(), [](const Command& c) {
+           return c.has_mode;
+         });
 }
 
 // The nominal base height of the machine's state now (DESIGN.md: "fell" is below half the
@@ -134,6 +148,10 @@ void Simulation::Tick() {
     if (faults.Killed(FaultProcess::kEstimator, t)) process_estimator_->Kill(t);
     else process_estimator_->Pause(faults.Stopped(FaultProcess::kEstimator, t));
   }
+  if (process_controller_ && process_controller_->alive()) {
+    if (faults.Killed(FaultProcess::kController, t)) process_controller_->Kill(t);
+    else process_controller_->Pause(faults.Stopped(FaultProcess::kController, t));
+  }
   if (process_mpc_ && process_mpc_->alive()) {
     if (faults.Killed(FaultProcess::kMpc, t)) process_mpc_->Kill(t);
     else process_mpc_->Pause(faults.Stopped(FaultProcess::kMpc, t));
@@ -150,7 +168,7 @@ void Simulation::OnLogDue() { log_.Row(*stack_, *robot_); }
 
 void Simulation::OnStepped() {
   scorer_.SetNominalHeight(NominalHeightNow());
-  scorer_.AddTick(*robot_->ground_truth(), stack_->command().velocity, stack_->controller().reference(),
+  scorer_.AddTick(*robot_->ground_truth(), stack_->command().velocity, stack_->reference(),
                   robot_->motor_torque_nm(), robot_->positive_power_w(), robot_->tick_s());
   // The task the running mode performs, if any (tasks are scored from the truth).
   TaskActivity activity;

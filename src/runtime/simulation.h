@@ -25,6 +25,7 @@
 #include "runtime/log_buffer.h"
 #include "runtime/log_writer.h"
 #include "planner/plan_record.h"
+#include "runtime/process_controller.h"
 #include "runtime/process_estimator.h"
 #include "runtime/process_mpc.h"
 #include "runtime/safety_layer.h"
@@ -65,12 +66,15 @@ class Simulation final : private TickObserver {
   const LockstepDriver& driver() const { return driver_; }
   // The MPC's own process (`runtime: {processes: true}` with controller: mpc), else nullptr.
   const ProcessMpc* process_mpc() const { return process_mpc_.get(); }
+  // The controller's own process (`runtime: {processes: true}` where ControllerProcessFits), else nullptr.
+  const ProcessController* process_controller() const { return process_controller_.get(); }
   // The estimator's own process (`runtime: {processes: true}`), else nullptr.
   const ProcessEstimator* process_estimator() const { return process_estimator_.get(); }
   // The HAL-side safety layer, when built with one.
   SafetyLayer* safety_layer() { return safety_.get(); }
   const SafetyLayer* safety_layer() const { return safety_.get(); }
-  const Controller& controller() const { return stack_->controller(); }
+  const Controller& controller() const { return stack_->controller(); }   // its name and kind (Stack::controller)
+  ControllerStats controller_stats() const { return stack_->controller_stats(); }
   const LogBuffer& log() const { return log_.log(); }
   const LoopTimings& controller_timings() const { return stack_->controller_timings(); }
   const LoopTimings& estimator_timings() const { return stack_->estimator_timings(); }
@@ -116,6 +120,14 @@ class Simulation final : private TickObserver {
   std::unique_ptr<ProcessEstimator> process_estimator_;
   const char* estimate_failure_ = nullptr;
   std::unique_ptr<ProcessMpc> process_mpc_;
+  std::unique_ptr<ProcessController> process_controller_;   // forked after the MPC's: inherits its topics
 };
+
+// Whether the scenario's control cycle can run in its own process: one mode from start to end
+// (no mode requests, no tasks, not lying at the start, not the caster mode) on the straight
+// line (no trajectory planner). Otherwise the controller stays in the HAL's process: the
+// summary reads the mode machine's record (modes, transitions, tasks) and the planner writes
+// the behaviour layer's plan, and neither crosses to another process yet (docs/runtime.md).
+bool ControllerProcessFits(const Scenario& scenario);
 
 }  // namespace alphred

@@ -279,7 +279,7 @@ void Stack::UpdateEstimator() {
   StateEstimator& estimator = remote_estimator_ ? *remote_estimator_ : *estimator_;
   estimator.Update(in);
   if (reanchor_height_) {
-    estimator.ReanchorHeight(machine_->height_anchor_feet_z_W_m());
+    estimator.ReanchorHeight(remote_controller_ ? remote_anchor_z_W_m_ : machine_->height_anchor_feet_z_W_m());
     reanchor_height_ = false;
   }
   if (faults_.NanEstimate(in.sensors->t_s)) {
@@ -301,6 +301,15 @@ void Stack::StepPlanner(double t_s) {
 void Stack::StepController(double t_s) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  if (remote_controller_) StepRemoteController(t_s);
+  else ControlCycle(t_s, robot_.sensors().t_s, EstimatorSettled(t_s));
+  const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  if (ctrl_timing_.count < ctrl_timing_t_.size()) ctrl_timing_t_[ctrl_timing_.count] = static_cast<float>(t_s);
+  ctrl_timing_.Record(us);
+}
+
+void Stack::ControlCycle(double t_s, double t_hal_s, bool estimator_settled) {
+  cycle_t_hal_s_ = t_hal_s;
   behavior_.AdvancePlan(t_s);
   machine_->Expect(t_s, &expectation_);
   const GroundPlaneEstimate ground = support_.Latest().ground;
@@ -318,7 +327,7 @@ void Stack::StepController(double t_s) {
   pending_gait_ = GaitRequest{};
   MachineInput min;
   min.control = in;
-  min.estimator_settled = EstimatorSettled(t_s);
+  min.estimator_settled = estimator_settled;
   status_ = machine_->Update(min, joint_command_.Loan());
   // A mode's legs hold the body on the ground again after no foot anchored the estimator
   // (the caster's rise): its height is re-anchored on them at the estimator's next tick.
@@ -328,10 +337,119 @@ void Stack::StepController(double t_s) {
   }
   joint_command_.Publish(t_s);
   ++beats_.controller;
-  BeatMpc();
-  const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-  if (ctrl_timing_.count < ctrl_timing_t_.size()) ctrl_timing_t_[ctrl_timing_.count] = static_cast<float>(t_s);
-  ctrl_timing_.Record(us);
+  if (mpc_)
+    BeatMpc(mpc_request_.sequence(), mpc_solution_.empty() ? 0 : mpc_solution_.Latest().request_sequence,
+            mpc_solution_.sequence(), t_hal_s);
+}
+
+// The HAL process's side of a control cycle in the controller's process: the mailboxes'
+// values out, the cycle's outputs back into the same mailboxes, as ControlCycle leaves them.
+void Stack::StepRemoteController(double t_s) {
+  ControlCycleInput& in = remote_controller_->input();
+  in.t_s = t_s;
+  in.t_hal_s = robot_.sensors().t_s;
+  in.sensors = sensors();
+  in.estimate = estimate();
+  in.estimate_stamp_s = estimate_.stamp_s();
+  in.command = command();
+  in.command.mode = pending_mode_;
+  in.command.gait = pending_gait_;
+  in.command_stamp_s = command_.stamp_s();
+  in.estimator_settled = EstimatorSettled(t_s);
+  pending_mode_ = ModeRequest{};
+  pending_gait_ = GaitRequest{};
+  const ControlCycleOutput& out = remote_controller_->Run();
+  remote_cycle_ = &out;
+  contacts_.Write(out.contacts, t_s);
+  if (out.support_sequence != remote_support_seen_) {   // the controller reported its support anew
+    remote_support_seen_ = out.support_sequence;
+    support_.Write(out.support, out.support_stamp_s);
+  }
+  status_ = out.status;
+  if (out.height_anchor_requests != height_anchors_seen_) {
+    height_anchors_seen_ = out.height_anchor_requests;
+    remote_anchor_z_W_m_ = out.height_anchor_feet_z_W_m;
+    reanchor_height_ = true;
+  }
+  joint_command_.Write(out.joint_command, t_s);
+  while (remote_solve_timings_.count < out.solves) remote_solve_timings_.Record(out.last_solve_us);
+  beats_.controller = remote_controller_->beats();
+  if (mpc_) BeatMpc(out.mpc_requests, out.mpc_answered, out.mpc_solutions, in.t_hal_s);
+}
+
+void Stack::RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out) {
+  sensors_.Write(in.sensors, in.sensors.t_s);
+  estimate_.Write(in.estimate, in.estimate_stamp_s);
+  command_.Write(in.command, in.command_stamp_s);
+  pending_mode_ = in.command.mode;
+  pending_gait_ = in.command.gait;
+  ControlCycle(in.t_s, in.t_hal_s, in.estimator_settled);
+  out->input_sequence = in.sequence;
+  out->joint_command = joint_command_.Latest();
+  out->status = status_;
+  const Controller& c = machine_->commanding();
+  out->reference = c.reference();
+  const ControllerStats stats = c.stats();
+  out->solver_failures = stats.solver_failures;
+  out->safe_stand = stats.safe_stand;
+  out->contacts = contacts_.Latest();
+  out->support_sequence = support_.sequence();
+  out->support = support_.Latest();
+  out->support_stamp_s = support_.stamp_s();
+  out->height_anchor_requests = machine_->height_anchor_requests();
+  out->height_anchor_feet_z_W_m = machine_->height_anchor_feet_z_W_m();
+  out->mpc_requests = mpc_request_.sequence();
+  out->mpc_answered = mpc_solution_.empty() ? 0 : mpc_solution_.Latest().request_sequence;
+  out->mpc_solutions = mpc_solution_.sequence();
+  out->solves = stats.solve_timings ? stats.solve_timings->count : 0;
+  const std::size_t kept = stats.solve_timings ? std::min(out->solves, stats.solve_timings->us.size()) : 0;
+  out->last_solve_us = kept > 0 ? stats.solve_timings->us[kept - 1] : 0.0f;
+  out->timeline_size = machine_->timeline_size();
+  for (int i = 0; i < std::min(out->timeline_size, ControlCycleOutput::kModeRecords); ++i)
+    out->timeline[i] = machine_->timeline()[i];
+  out->transitions_size = machine_->transitions_size();
+  for (int i = 0; i < std::min(out->transitions_size, ControlCycleOutput::kModeRecords); ++i)
+    out->transitions[i] = machine_->transitions()[i];
+  out->dropped_records = machine_->dropped_records();
+}
+
+const BodyReference& Stack::reference() const {
+  return remote_cycle_ ? remote_cycle_->reference : machine_->commanding().reference();
+}
+
+ControllerStats Stack::controller_stats() const {
+  ControllerStats stats = machine_->commanding().stats();
+  if (remote_cycle_) {
+    stats.solver_failures = remote_cycle_->solver_failures;
+    stats.safe_stand = remote_cycle_->safe_stand;
+    if (stats.solve_timings) stats.solve_timings = &remote_solve_timings_;
+  }
+  return stats;
+}
+
+void Stack::ReportModes(double t_end_s, std::vector<ModeInterval>* timeline,
+                        std::vector<TransitionRecord>* transitions) const {
+  if (!remote_cycle_) {
+    machine_->Report(t_end_s, timeline, transitions);
+    return;
+  }
+  // ModeMachine::Report's closing of the open records, on the controller process's copy. (A
+  // goal still waiting needs a mode request, which keeps the controller here.)
+  const ControlCycleOutput& o = *remote_cycle_;
+  timeline->assign(o.timeline.begin(), o.timeline.begin() + std::min(o.timeline_size, ControlCycleOutput::kModeRecords));
+  if (!timeline->empty() && std::isnan(timeline->back().t_exit_s)) timeline->back().t_exit_s = t_end_s;
+  transitions->assign(o.transitions.begin(),
+                      o.transitions.begin() + std::min(o.transitions_size, ControlCycleOutput::kModeRecords));
+  for (TransitionRecord& r : *transitions) {
+    if (!std::isnan(r.t_end_s)) continue;
+    r.t_end_s = t_end_s;
+    r.ok = false;
+    r.reason = "not completed by the end of the run";
+  }
+}
+
+int Stack::mode_records_dropped() const {
+  return remote_cycle_ ? remote_cycle_->dropped_records : machine_->dropped_records();
 }
 
 void Stack::StepHalWrite() {
@@ -375,17 +493,15 @@ void Stack::PublishSensors() {
   }
 }
 
-void Stack::BeatMpc() {
-  if (!mpc_) return;
-  const std::uint64_t asked = mpc_request_.sequence();
-  const std::uint64_t answered = mpc_solution_.empty() ? 0 : mpc_solution_.Latest().request_sequence;
-  beats_.mpc_solutions = mpc_solution_.sequence();
+void Stack::BeatMpc(std::uint64_t asked, std::uint64_t answered, std::uint64_t solutions, double t_hal_s) {
+  beats_.mpc_solutions = solutions;
   if (asked == 0 || answered >= asked) beats_.mpc_waiting_since_s = -1.0;
-  else if (beats_.mpc_waiting_since_s < 0.0) beats_.mpc_waiting_since_s = robot_.sensors().t_s;
+  else if (beats_.mpc_waiting_since_s < 0.0) beats_.mpc_waiting_since_s = t_hal_s;
 }
 
+// In the control cycle: the HAL's time of that cycle (the controller's process has no HAL).
 void Stack::MpcGate::RequestPosted() {
-  if (stack_.faults_.Stopped(FaultProcess::kMpc, stack_.robot_.sensors().t_s)) return;
+  if (stack_.faults_.Stopped(FaultProcess::kMpc, stack_.cycle_t_hal_s_)) return;
   stack_.mpc_->RequestPosted();
 }
 

@@ -33,12 +33,22 @@
 #include "hal/robot_interface.h"
 #include "model/robot_model.h"
 #include "runtime/command_source.h"
+#include "runtime/control_cycle.h"
 #include "runtime/faults.h"
 #include "runtime/heartbeat.h"
 #include "planner/planning_loop.h"
 #include "runtime/scenario.h"
 
 namespace alphred {
+
+// A control cycle run in another process (runtime/process_controller.h): the stack fills
+// input(), Run() sends it and returns the cycle's output; beats() is that process's own
+// controller heartbeat, from shared memory. No allocation, no blocking but the lockstep wait.
+class RemoteControlCycle : public HeartbeatSource {
+ public:
+  virtual ControlCycleInput& input() = 0;
+  virtual const ControlCycleOutput& Run() = 0;
+};
 
 // The mode's stance pose name (kModePoseNames) of a locomotion mode.
 const char* ModePoseName(Mode mode);
@@ -91,8 +101,30 @@ class Stack {
     remote_beats_ = beats;
   }
   const BodyState& estimate() const { return estimate_.Latest(); }
-  // The controller commanding the robot now (ModeMachine::commanding()).
+  // The controller commanding the robot now (ModeMachine::commanding()). With the controller
+  // in its own process this is the HAL process's copy, for its name and kind only: read the
+  // cycle's outputs through reference() and controller_stats().
   const Controller& controller() const { return machine_->commanding(); }
+  // The commanding controller's reference and stats after the latest control cycle, wherever
+  // the cycle ran (this process, or the controller's: UseRemoteController).
+  const BodyReference& reference() const;
+  ControllerStats controller_stats() const;
+  // The mode machine's record closed at t_end_s (ModeMachine::Report; outside the cycle: allocates),
+  // and the records it dropped, wherever the cycle ran.
+  void ReportModes(double t_end_s, std::vector<ModeInterval>* timeline, std::vector<TransitionRecord>* transitions) const;
+  int mode_records_dropped() const;
+  // The control cycle in its own process: StepController sends its inputs to `remote` and
+  // publishes the answer in this stack's mailboxes; the controller heartbeat is `remote`'s.
+  // nullptr: back to this process. The process runs RunControlCycle on its copy of the stack.
+  void UseRemoteController(RemoteControlCycle* remote) {
+    remote_controller_ = remote;
+    remote_cycle_ = nullptr;
+    remote_support_seen_ = support_.sequence();
+    if (const TimingBuffer* t = machine_->commanding().stats().solve_timings) remote_solve_timings_ = *t;
+  }
+  // The controller's process side: one cycle on `in` (the HAL process's mailboxes' values),
+  // its outputs into `out`. Allocates nothing.
+  void RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out);
   const ModeMachine& machine() const { return *machine_; }
   ModeMachine& machine() { return *machine_; }
   // Whether the scenario requests any mode (commands[].mode).
@@ -131,7 +163,11 @@ class Stack {
   void UpdateEstimator();
   bool EstimatorSettled(double t_s) const;
   void PublishSensors();   // the HAL's newest frame to the stack, through the sensor faults
-  void BeatMpc();
+  // The control cycle proper (behaviour, contact stage, mode machine, heartbeat); t_hal_s: the
+  // HAL's time, for the MPC's fault gate.
+  void ControlCycle(double t_s, double t_hal_s, bool estimator_settled);
+  void StepRemoteController(double t_s);
+  void BeatMpc(std::uint64_t asked, std::uint64_t answered, std::uint64_t solutions, double t_hal_s);
 
   FaultSchedule faults_;
   LoopHeartbeats beats_;
@@ -149,6 +185,12 @@ class Stack {
   std::unique_ptr<StateEstimator> estimator_;
   StateEstimator* remote_estimator_ = nullptr;      // UseRemoteEstimator
   const HeartbeatSource* remote_beats_ = nullptr;
+  RemoteControlCycle* remote_controller_ = nullptr;   // UseRemoteController
+  const ControlCycleOutput* remote_cycle_ = nullptr;  // its latest answer
+  double remote_anchor_z_W_m_ = 0.0;                  // the height anchor it asked for
+  std::uint64_t remote_support_seen_ = 0;             // its support report's sequence, as last copied
+  TimingBuffer remote_solve_timings_;                 // its optimizer's solve times, as reported
+  double cycle_t_hal_s_ = 0.0;                        // the HAL's time of the control cycle running
   ContactStage contact_stage_;
   // MPC link (controller: mpc), before the controller that posts to it.
   Mailbox<MpcRequest> mpc_request_;

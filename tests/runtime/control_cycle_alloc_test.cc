@@ -9,10 +9,17 @@
 #include "control/mpc_stance.h"
 #include "core/mailbox.h"
 #include "runtime/lockstep_driver.h"
+#include "runtime/process_link.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 #include "runtime/stack.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
 #include <memory>
 
 namespace alphred {
@@ -127,12 +134,54 @@ TEST(ControlCycle, ContactEstimatorAndSwitchFaultsAllocateNothing) {
   EXPECT_FALSE(sim.metrics().fell);
 }
 
+// The probe the children's loops count with (process_link::AllocationProbe): this binary's
+// counter, started afresh in the child that calls it (the fork copied the parent's).
+void StartCountingHere() {
+  testing::g_allocations = 0;
+  testing::g_counting = true;
+}
+long CountedHere() { return testing::g_allocations.load(); }
+
+// The children's counts of their own loops' allocations after start-up.
+struct ChildAllocations {
+  std::int64_t estimator = -1, controller = -1, mpc = -1;
+};
+ChildAllocations ChildCounts(const Simulation& sim) {
+  return {sim.process_estimator()->loop_allocations(), sim.process_controller()->loop_allocations(),
+          sim.process_mpc()->loop_allocations()};
+}
+
+TEST(ControlCycle, ChildProbeSeesAChildsAllocation) {
+  // The probe can fail: a forked child that allocates after its start counts it, and one that
+  // does not counts zero (its exit code carries the count).
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
+  for (const int n : {0, 3}) {
+    const pid_t child = process_link::ForkChild("probe");
+    if (child == 0) {
+      process_link::StartLoopAllocationCount();
+      for (int k = 0; k < n; ++k) {
+        std::array<double, 64>* volatile block = new std::array<double, 64>;   // volatile: not elided
+        delete block;
+      }
+      _exit(static_cast<int>(process_link::LoopAllocations()));
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), n);
+  }
+  process_link::SetChildAllocationProbe({});
+  EXPECT_EQ(process_link::LoopAllocations(), -1) << "without a probe: not counted";
+}
+
 TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
-  // Issue 14: runtime: {processes: true}, the HAL's side of the estimator's and the MPC's
-  // processes (every message out and back over shared memory, the heartbeat read from it):
-  // the MPC process stopped (SIGSTOP) at 2 s for 0.2 s, then the estimator process SIGKILLed
-  // at 2.6 s (reaped; the trip, damping, the sit). The children are other processes: this
-  // counts the parent's ticks.
+  // Issue 14: runtime: {processes: true}, the HAL's side of the estimator's, the controller's
+  // and the MPC's processes (every message out and back over shared memory, the heartbeats
+  // read from it): the MPC process stopped (SIGSTOP) at 2 s for 0.2 s, then the estimator
+  // process SIGKILLed at 2.6 s (reaped; the trip, damping, the sit). This counts the parent's
+  // ticks; each child counts its own loop with the probe and publishes the count with its
+  // heartbeat: over the same window, every child's count stays where it was.
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
   Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
   s.runtime.processes = true;
   Fault stall, kill;
@@ -145,19 +194,38 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
   kill.process = FaultProcess::kEstimator;
   s.faults = {stall, kill};
   Simulation sim(s);
+  process_link::SetChildAllocationProbe({});   // the children have it; later forks need not
   ASSERT_NE(sim.process_estimator(), nullptr);
   ASSERT_NE(sim.process_mpc(), nullptr);
+  ASSERT_NE(sim.process_controller(), nullptr);
   for (int k = 0; k < 1500; ++k) sim.Tick();
+  const ChildAllocations before = ChildCounts(sim);
   long allocations = 0;
   {
     testing::AllocationWindow window;
     for (int k = 0; k < 2000; ++k) sim.Tick();
     allocations = window.count();
   }
+  const ChildAllocations after = ChildCounts(sim);
   EXPECT_EQ(allocations, 0);
   EXPECT_GT(sim.process_estimator()->killed_pid(), 0);
   ASSERT_NE(sim.safety_layer(), nullptr);
   EXPECT_GE(sim.safety_layer()->trips(), 1u);
+  // Counted (not -1), none from each loop's start to the window (the children start at t = 0,
+  // their loops from the first message), and none in it: the estimator's up to its SIGKILL at
+  // 2.6 s (its last beat), the MPC's through its stall, the controller's through the trip and the sit.
+  EXPECT_EQ(before.estimator, 0) << "-1: not counted";
+  EXPECT_EQ(before.controller, 0);
+  EXPECT_EQ(before.mpc, 0);
+  EXPECT_EQ(after.estimator, before.estimator);
+  EXPECT_EQ(after.controller, before.controller);
+  EXPECT_EQ(after.mpc, before.mpc);
+  std::printf("children's loops, allocations after start-up: estimator %lld, controller %lld, MPC %lld in the first "
+              "1.5 s; %lld, %lld, %lld more in the counted 2 s\n",
+              static_cast<long long>(before.estimator), static_cast<long long>(before.controller),
+              static_cast<long long>(before.mpc), static_cast<long long>(after.estimator - before.estimator),
+              static_cast<long long>(after.controller - before.controller),
+              static_cast<long long>(after.mpc - before.mpc));
 }
 
 // Runs ticks [warmup, warmup + n) of a scenario under the counter; the simulation is kept.

@@ -7,7 +7,9 @@
 //                                           non-finite command reaches the motors;
 //   estimator process stopped 200 ms    -> the kernel reports it stopped ('T') in the stall and
 //                                           running after; the same trip, its beat back after;
-//   MPC process stopped 200 ms          -> the same, on the MPC's heartbeat.
+//   MPC process stopped 200 ms          -> the same, on the MPC's heartbeat;
+//   controller process stopped 200 ms   -> the same, on the controller's heartbeat (20 ms);
+//   controller process SIGKILLed        -> the pid is gone; the same trip.
 // References: the kernel's process state (/proc/PID/stat), the documented timeouts, and the
 // same fault in one process (fault_injection_test.cc): the lockstep run over processes must
 // trip at the same tick.
@@ -48,14 +50,14 @@ HalTrip SingleProcessTrip(Scenario s) {
   return sim.safety_layer()->trips() ? sim.safety_layer()->trip(0) : HalTrip{};
 }
 
-// The shared-memory names of this test process's children ("/alphred.est<pid>_*", "mpc<pid>_*").
+// The shared-memory names of this test process's children ("/alphred.est<pid>_*", "mpc<pid>_*",
+// "ctl<pid>_*").
 int OurSharedMemoryNames() {
-  const std::string est = "alphred.est" + std::to_string(getpid()) + "_";
-  const std::string mpc = "alphred.mpc" + std::to_string(getpid()) + "_";
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
     const std::string name = e.path().filename().string();
-    n += name.rfind(est, 0) == 0 || name.rfind(mpc, 0) == 0;
+    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl"})
+      n += name.rfind(prefix + std::to_string(getpid()) + "_", 0) == 0;
   }
   return n;
 }
@@ -177,6 +179,92 @@ TEST(FaultProcess, MpcProcessStopped200msDampsThenSits) {
               layer.trip(0).t_s, single.t_s, 1e3 * layer.config().mpc_timeout_s,
               1e3 * std::max(0.0, o.first_damping_s - timeout_at), o.max_speed_after_mps);
   ExpectSat(sim);
+}
+
+// The controller's last cycle before the stall, from its heartbeat: the stack's count changes
+// only when the controller's process has published a cycle.
+struct ControllerBeatWatch {
+  std::uint64_t last_count = 0;
+  double last_change_s = -1;
+};
+
+TEST(FaultProcess, ControllerProcessStopped200msDampsThenSits) {
+  const Scenario s =
+      Trot(7.0, {ProcessFault(FaultType::kStall, FaultProcess::kController, kFaultT, 0.2)}, true);
+  Simulation sim(s);
+  ASSERT_NE(sim.process_controller(), nullptr) << "the MPC trot fits the controller's process";
+  ASSERT_NE(sim.process_mpc(), nullptr);
+  const pid_t pid = sim.process_controller()->child();
+  ASSERT_GT(pid, 0);
+  ControllerBeatWatch watch;
+  watch.last_count = sim.stack().heartbeats().controller;
+  Outcome o;
+  const StallSeen seen = RunStalled(sim, pid, &o, [&] {
+    if (sim.stack().heartbeats().controller != watch.last_count) {
+      watch.last_count = sim.stack().heartbeats().controller;
+      watch.last_change_s = sim.time_s() - kTickS;   // the tick just run
+    }
+    return watch.last_change_s;
+  });
+  EXPECT_EQ(seen.in_stall, 'T') << "SIGSTOP: the kernel has it stopped";
+  EXPECT_NE(seen.after, 'T') << "SIGCONT after the stall";
+  EXPECT_NE(seen.after, '?');
+  EXPECT_GT(sim.stack().heartbeats().controller, watch.last_count) << "it runs cycles again after the stall";
+  const SafetyLayer& layer = *sim.safety_layer();
+  ASSERT_GE(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kControllerHeartbeat);
+  ASSERT_GE(seen.last_output_before_s, 0.0);
+  const double timeout_at = seen.last_output_before_s + layer.config().controller_timeout_s;
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
+  ASSERT_GE(o.first_damping_s, 0.0);
+  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  const HalTrip single = SingleProcessTrip(s);
+  EXPECT_EQ(single.kind, layer.trip(0).kind);
+  EXPECT_EQ(single.t_s, layer.trip(0).t_s) << "lockstep over processes trips at the single-process tick";
+  std::printf("controller process (pid %d) stopped %.3f..%.3f s (state '%c' in the stall, '%c' after): last cycle "
+              "%.3f s, trip '%s' at %.3f s (one process: %.3f s), damping %.1f ms after the %.0f ms timeout; max body "
+              "speed after %.3f m/s, travel %.3f m; every command finite; it ran again after and the latch held\n",
+              static_cast<int>(pid), kFaultT, kFaultT + 0.2, seen.in_stall, seen.after, seen.last_output_before_s,
+              ToString(layer.trip(0).kind), layer.trip(0).t_s, single.t_s,
+              1e3 * std::max(0.0, o.first_damping_s - timeout_at), 1e3 * layer.config().controller_timeout_s,
+              o.max_speed_after_mps, o.travel_after_m);
+  ExpectSat(sim);
+}
+
+TEST(FaultProcess, ControllerProcessSigkilledDampsThenSits) {
+  const Scenario s = Trot(7.0, {ProcessFault(FaultType::kKill, FaultProcess::kController, kFaultT)}, true);
+  auto owned = std::make_unique<Simulation>(s);
+  Simulation& sim = *owned;
+  ASSERT_NE(sim.process_controller(), nullptr);
+  const pid_t pid = sim.process_controller()->child();
+  ASSERT_GT(pid, 0);
+  const Outcome o = RunFaulty(sim);
+  EXPECT_EQ(sim.process_controller()->killed_pid(), pid);
+  errno = 0;
+  EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
+  EXPECT_EQ(errno, ESRCH);
+  const SafetyLayer& layer = *sim.safety_layer();
+  ASSERT_GE(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kControllerHeartbeat);
+  // The last cycle ran in the tick before the kill (1 kHz limb control): the timeout runs from it.
+  const double timeout_at = kFaultT - kTickS + layer.config().controller_timeout_s;
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
+  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  const HalTrip single = SingleProcessTrip(s);
+  EXPECT_EQ(single.t_s, layer.trip(0).t_s);
+  std::printf("controller process (pid %d) SIGKILLed at %.3f s, gone; trip '%s' at %.3f s (one process: %.3f s), "
+              "damping %.1f ms after the timeout; max body speed after %.3f m/s; every command finite\n",
+              static_cast<int>(pid), kFaultT, ToString(layer.trip(0).kind), layer.trip(0).t_s, single.t_s,
+              1e3 * std::max(0.0, o.first_damping_s - timeout_at), o.max_speed_after_mps);
+  ExpectSat(sim);
+  owned.reset();
+  EXPECT_EQ(OurSharedMemoryNames(), 0) << "the killed child's topics are removed with the run";
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ def run(scenario, out):
                          stderr=subprocess.STDOUT, text=True)
     text, _ = p.communicate(timeout=900)
     leftovers = [f for f in os.listdir("/dev/shm")
-                 if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_"))]
+                 if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_", f"alphred.ctl{p.pid}_"))]
     return p.returncode, text, leftovers
 
 
@@ -58,7 +58,7 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
             codes[processes], logs[processes], leftovers = run(paths[processes], outs[processes])
             if leftovers:
                 failures.append(f"{stem}: shared memory left behind: {leftovers}")
-            if "MPC process" in logs[processes] or "estimator process" in logs[processes]:
+            if any(w in logs[processes] for w in ("MPC process", "estimator process", "controller process")):
                 failures.append(f"{stem}: {logs[processes].strip()}")
         if codes[False] != 2:
             break

@@ -1,0 +1,74 @@
+// One control cycle's messages (Stack::StepController): what the cycle reads from the other
+// loops (ControlCycleInput) and what it publishes to them (ControlCycleOutput). In one
+// process the stack's mailboxes carry them; with the controller in its own process
+// (runtime/process_controller.h) they cross shared memory, so these are fixed-size structs of
+// numbers, bools, enums and Eigen fixed-size matrices (plain arrays of doubles).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "control/control_command.h"
+#include "behavior/mode_machine.h"
+#include "control/controller.h"
+#include "estimate/body_state.h"
+#include "estimate/contact_stage.h"
+#include "hal/robot_io.h"
+#include "ipc/shm_topic.h"
+
+namespace alphred {
+
+struct ControlCycleInput {
+  std::uint64_t sequence = 0;   // UINT64_MAX: stop (the parent is done)
+  double t_s = 0.0;             // the stack's time (the latest sensor frame's)
+  double t_hal_s = 0.0;         // the HAL's time (fault times: runtime/faults.h)
+  hal::SensorFrame sensors;     // the controller's joint feedback: the HAL's own frame
+  BodyState estimate;
+  double estimate_stamp_s = 0.0;
+  ControlCommand command;       // the command in force, with the requests waiting for this cycle
+  double command_stamp_s = 0.0;
+  bool estimator_settled = false;
+};
+
+struct ControlCycleOutput {
+  std::uint64_t input_sequence = 0;
+  hal::JointCommand joint_command;
+  ControlStatus status = ControlStatus::kInactive;
+  BodyReference reference;      // the commanding controller's, for the log and the score
+  int solver_failures = 0;
+  bool safe_stand = false;
+  ContactReport contacts;       // this cycle's contact stage (the estimator's anchors)
+  std::uint64_t support_sequence = 0;   // the controller's support report (0: none yet)
+  SupportState support;
+  double support_stamp_s = 0.0;
+  int height_anchor_requests = 0;       // ModeMachine::height_anchor_requests()
+  double height_anchor_feet_z_W_m = 0.0;
+  // The MPC link's state after the cycle (Stack's MPC heartbeat): requests posted, the
+  // request the latest solution answers, solutions delivered.
+  std::uint64_t mpc_requests = 0;
+  std::uint64_t mpc_answered = 0;
+  std::uint64_t mpc_solutions = 0;
+  // The optimizer's solves so far and the wall time of the latest (ControllerStats::solve_timings).
+  std::size_t solves = 0;
+  float last_solve_us = 0.0f;
+  // The mode machine's record (ModeMachine::timeline / transitions), its first kModeRecords
+  // entries: the controller runs in its own process only for one-mode runs (one interval, no
+  // transition: ControllerProcessFits), so these hold all of it. `reason` points at a string
+  // literal of the same binary image: valid across the fork.
+  static constexpr int kModeRecords = 4;
+  int timeline_size = 0;
+  std::array<ModeInterval, kModeRecords> timeline{};
+  int transitions_size = 0;
+  std::array<TransitionRecord, kModeRecords> transitions{};
+  int dropped_records = 0;
+};
+
+inline constexpr std::uint32_t kControlCycleInputLayout = 1;    // bump with SensorFrame / BodyState / ControlCommand / this
+inline constexpr std::uint32_t kControlCycleOutputLayout = 1;   // bump with JointCommand / BodyReference / ContactReport / the records / this
+
+}  // namespace alphred
+
+template <>
+struct alphred::ipc::ShmCopyable<alphred::ControlCycleInput> : std::true_type {};
+template <>
+struct alphred::ipc::ShmCopyable<alphred::ControlCycleOutput> : std::true_type {};
