@@ -21,5 +21,5 @@ alphred_module(sweep
   DEPS alphred::core alphred::runtime alphred::render yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(alphred PRIVATE alphred::sweep)
 # `alphred serve` and `alphred teleop` (docs/runtime.md, docs/teleop.md).
-target_sources(alphred PRIVATE serve_command.cc serve_loops.cc teleop_command.cc teleop_trips.cc)
+target_sources(alphred PRIVATE serve_command.cc serve_loops.cc serve_teleop_process.cc teleop_command.cc teleop_trips.cc)
 target_link_libraries(alphred PRIVATE alphred::teleop)

@@ -30,6 +30,7 @@
 #include "runtime/simulation.h"
 #include "teleop/monotonic_clock.h"
 #include "teleop/teleop_command_source.h"
+#include "app/serve_teleop_process.h"
 #include "teleop/teleop_server.h"
 
 namespace alphred::app {
@@ -149,7 +150,7 @@ teleop::TeleopReply StateReply(const Simulation& sim, const teleop::TeleopComman
 
 int Serve(Options o) {
   std::unique_ptr<Simulation> sim;
-  std::unique_ptr<teleop::TeleopServer> server;
+  std::unique_ptr<TeleopServerProcess> server;   // the teleop server in its own process
   std::unique_ptr<teleop::TeleopCommandSource> source;
   teleop::TeleopServerConfig tcfg;
   const SafetyLayerConfig safety;   // serve always drives the robot through the HAL-side safety layer
@@ -172,7 +173,7 @@ int Serve(Options o) {
     if (o.processes) scenario.runtime.processes = true;
     if (!o.teleop.empty()) {
       try {
-        server = std::make_unique<teleop::TeleopServer>(tcfg);
+        server = std::make_unique<TeleopServerProcess>(tcfg);
       } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "alphred serve: --teleop: %s\n", e.what());
         return 2;

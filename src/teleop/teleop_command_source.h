@@ -14,7 +14,7 @@ namespace alphred::teleop {
 class TeleopCommandSource final : public CommandSource {
  public:
   using Clock = double (*)();
-  TeleopCommandSource(const TeleopServer& server, const TeleopLimits& limits, const TeleopGaitTiming& gait_timing = {},
+  TeleopCommandSource(const TeleopInputReader& server, const TeleopLimits& limits, const TeleopGaitTiming& gait_timing = {},
                       Clock clock = &MonotonicSeconds)
       : server_(server), safety_(limits, gait_timing), clock_(clock) {}
   // The scenario's teleop faults (runtime/faults.h), on the stack's clock t_s: while frames
@@ -27,14 +27,14 @@ class TeleopCommandSource final : public CommandSource {
       input_.connection = 0;
     } else if (!faults_ || !(faults_->Stopped(FaultProcess::kTeleop, t_s) || faults_->Dropped(FaultStream::kTeleop, t_s))) {
       // kBusy (the server overwrote it 64 times in a row) or kEmpty: keep the previous input.
-      server_.input().Read(&input_);
+      server_.ReadInput(&input_);
     }
     return safety_.Update(clock_(), t_s, input_);
   }
   const TeleopSafety& safety() const { return safety_; }
 
  private:
-  const TeleopServer& server_;
+  const TeleopInputReader& server_;
   TeleopSafety safety_;
   Clock clock_;
   const FaultSchedule* faults_ = nullptr;

@@ -55,11 +55,19 @@ struct TeleopCounters {
   std::uint64_t rejected() const { return malformed + non_finite + stale_sequence; }
 };
 
-class TeleopServer {
+// Where the robot side reads the operator's latest input (TeleopCommandSource): the server in
+// this process, or the server's own process (app/serve_teleop_process.h). Loads only.
+class TeleopInputReader {
+ public:
+  virtual ~TeleopInputReader() = default;
+  virtual ipc::ReadStatus ReadInput(TeleopInput* out) const = 0;
+};
+
+class TeleopServer final : public TeleopInputReader {
  public:
   // Binds and listens (std::runtime_error naming the address on failure); Start() runs the loop.
   explicit TeleopServer(const TeleopServerConfig& config);
-  ~TeleopServer();   // stops the loop, closes every socket
+  ~TeleopServer() override;   // stops the loop, closes every socket
   TeleopServer(const TeleopServer&) = delete;
   TeleopServer& operator=(const TeleopServer&) = delete;
 
@@ -70,6 +78,7 @@ class TeleopServer {
   // Robot side, any thread: the operator's latest input (loads only), and the state to
   // report (the server fills the sequence, tick, rejected count and refused flag).
   const ipc::LocalTopic<TeleopInput>& input() const { return input_; }
+  ipc::ReadStatus ReadInput(TeleopInput* out) const override { return input_.Read(out); }
   void PublishState(const TeleopReply& state, double stamp_s) { state_.Write(state, stamp_s); }
 
   // A consistent copy of the counters, any thread (published by the server every tick).

@@ -11,6 +11,11 @@ if(TMUX)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_keyboard_tmux_test.py $<TARGET_FILE:alphred>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/keyboard_tmux)
   set_tests_properties(teleop_keyboard_tmux PROPERTIES TIMEOUT 400)
+  # The keyboard client SIGKILLed mid-trot: the robot's command is zero within 0.5 s.
+  add_test(NAME teleop_client_killed
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_client_killed_test.py $<TARGET_FILE:alphred>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/client_killed)
+  set_tests_properties(teleop_client_killed PROPERTIES TIMEOUT 400)
 endif()
 add_test(NAME teleop_gamepad_fifo
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_gamepad_fifo_test.py $<TARGET_FILE:alphred>

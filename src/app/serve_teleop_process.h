@@ -1,0 +1,85 @@
+// TeleopServerProcess: the teleop server (teleop/teleop_server.h, D 2.3's 40 Hz user-input
+// loop) in its own process, so that nothing the operator's side does (a socket that blocks, a
+// flood, a crash of the server) can stall the HAL's process (`alphred serve --teleop`,
+// docs/runtime.md). Forked before the simulation (a small image, before any thread starts);
+// the child binds, serves and bridges every 1 ms over shared memory:
+//   "teleop_input"    child -> HAL   the operator's latest input (TeleopInput, as the server's
+//                                    seqlock holds it; its rx_s is CLOCK_MONOTONIC, one clock
+//                                    for both processes)
+//   "teleop_state"    HAL -> child   the robot's state for the replies (TeleopReply)
+//   "teleop_status"   child -> HAL   the port bound (or why not), the counters, at the end the
+//                                    loop's timing
+//   "teleop_control"  HAL -> child   start, stop
+// The HAL side (ReadInput, PublishState, counters) is loads and stores only. A server that dies
+// reads as no operator: its input topic stops changing, TeleopSafety ages the last frame out
+// (0.5 s: the stop) and the operator's connection is gone with the process.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "ipc/shm_topic.h"
+#include "runtime/loop_timing.h"
+#include "teleop/teleop_server.h"
+
+namespace alphred::app {
+
+struct TeleopStatusMessage {
+  int port = 0;          // bound (0: not yet)
+  bool failed = false;   // could not bind: error holds why
+  char error[240] = {};
+  teleop::TeleopCounters counters;
+  bool stopped = false;  // the loop has ended: timing is final
+  LoopTimingStats timing;
+};
+
+struct TeleopControlMessage {
+  bool start = false;
+  bool stop = false;
+};
+
+// Every message here (and TeleopInput, TeleopReply) is trivially copyable: ipc::ShmCopyable.
+inline constexpr std::uint32_t kTeleopInputLayout = 1;     // bump with TeleopInput / TeleopFrame
+inline constexpr std::uint32_t kTeleopStateLayout = 1;     // bump with TeleopReply
+inline constexpr std::uint32_t kTeleopStatusLayout = 1;    // bump with TeleopCounters / LoopTimingStats / this
+inline constexpr std::uint32_t kTeleopControlLayout = 1;
+
+class TeleopServerProcess final : public teleop::TeleopInputReader {
+ public:
+  // Forks the server's process and waits (up to 10 s) for it to bind: std::runtime_error with
+  // the server's own message when it cannot (an address in use, a bad address).
+  explicit TeleopServerProcess(const teleop::TeleopServerConfig& config);
+  ~TeleopServerProcess() override;   // stops (if not yet) and reaps
+  TeleopServerProcess(const TeleopServerProcess&) = delete;
+  TeleopServerProcess& operator=(const TeleopServerProcess&) = delete;
+
+  void Start();   // the server's loop starts accepting
+  void Stop();    // ends its loop, keeps its final counters and timing, reaps the process
+  int port() const { return port_; }
+  pid_t child() const { return child_; }
+
+  // Robot side: loads and stores only.
+  ipc::ReadStatus ReadInput(teleop::TeleopInput* out) const override { return input_->Read(out); }
+  void PublishState(const teleop::TeleopReply& state, double stamp_s) { state_->Write(state, stamp_s); }
+  teleop::TeleopCounters counters() const;
+  LoopTimingStats timing() const { return final_.timing; }   // after Stop()
+
+ private:
+  [[noreturn]] static void ChildMain(const teleop::TeleopServerConfig& config, const std::string& session);
+
+  std::string session_;
+  pid_t child_ = -1;
+  int port_ = 0;
+  std::unique_ptr<ipc::ShmWriter<teleop::TeleopReply>> state_;
+  std::unique_ptr<ipc::ShmWriter<TeleopControlMessage>> control_;
+  std::unique_ptr<ipc::ShmReader<teleop::TeleopInput>> input_;
+  std::unique_ptr<ipc::ShmReader<TeleopStatusMessage>> status_;
+  mutable TeleopStatusMessage last_;   // the last status read
+  TeleopStatusMessage final_;
+  bool stopped_ = false;
+};
+
+}  // namespace alphred::app
