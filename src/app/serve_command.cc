@@ -248,6 +248,10 @@ int Serve(Options o) {
         view->Write(view_state, view_state.t_s);
       }
       if (server) {
+        // `kill process: teleop`: the server's process gets a real SIGKILL (the source reads
+        // no operator from the same tick on, as in lockstep).
+        if (server->alive() && sim->stack().faults().Killed(FaultProcess::kTeleop, sim->time_s()))
+          server->Kill(sim->time_s());
         sim->safety_layer()->EngageEstop(source->safety().estop_latched());   // e-stop: the motors damp
         server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
       }
@@ -287,6 +291,12 @@ int Serve(Options o) {
                    {"final_state", teleop::ToString(safety.state())}, {"estop_latched", safety.estop_latched()},
                    {"last_gait_request", safety.last_gait() ? ToString(static_cast<GaitType>(safety.last_gait() - 1)) : "none"},
                    {"last_planner_request", static_cast<int>(safety.last_planner())}};
+  }
+  if (server && server->killed_pid() > 0) {
+    Json& killed = j["killed_processes"];
+    if (!killed.is_array()) killed = Json::array();
+    killed.push_back({{"process", "teleop"}, {"pid", server->killed_pid()}, {"signal", "SIGKILL"},
+                      {"t_s", server->killed_s()}});
   }
   j["safety_trips"] = trips;
   ok = ok && WriteFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");

@@ -82,6 +82,15 @@ void TeleopServerProcess::Stop() {
   child_ = -1;
 }
 
+void TeleopServerProcess::Kill(double t_s) {
+  if (child_ <= 0) return;
+  counters();   // the last counters it bridged
+  process_link::KillAndReap(child_);
+  killed_pid_ = child_;
+  killed_s_ = t_s;
+  child_ = -1;
+}
+
 teleop::TeleopCounters TeleopServerProcess::counters() const {
   if (stopped_) return final_.counters;
   TeleopStatusMessage m;

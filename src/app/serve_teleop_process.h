@@ -58,6 +58,12 @@ class TeleopServerProcess final : public teleop::TeleopInputReader {
 
   void Start();   // the server's loop starts accepting
   void Stop();    // ends its loop, keeps its final counters and timing, reaps the process
+  // Fault injection (`kill process: teleop`): SIGKILL and reap. Its input then stops changing
+  // (the command source reads no operator) and its timing is lost (counters: the last bridged).
+  void Kill(double t_s);
+  bool alive() const { return child_ > 0; }
+  pid_t killed_pid() const { return killed_pid_; }   // -1: none
+  double killed_s() const { return killed_s_; }
   int port() const { return port_; }
   pid_t child() const { return child_; }
 
@@ -72,6 +78,8 @@ class TeleopServerProcess final : public teleop::TeleopInputReader {
 
   std::string session_;
   pid_t child_ = -1;
+  pid_t killed_pid_ = -1;
+  double killed_s_ = -1.0;
   int port_ = 0;
   std::unique_ptr<ipc::ShmWriter<teleop::TeleopReply>> state_;
   std::unique_ptr<ipc::ShmWriter<TeleopControlMessage>> control_;

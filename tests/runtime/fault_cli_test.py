@@ -3,7 +3,9 @@ exit 2 naming the file, the key and the problem; `alphred run` with NaN injected
 command counts the rejection in summary.json `safety_trips` (and no NaN reaches log.csv);
 `alphred serve --processes` with the MPC killed, and with the estimator killed, sends that
 process a real SIGKILL (the pid is gone afterwards) and the HAL-side safety layer trips on its
-heartbeat (the estimator's read from shared memory) and sits the robot down.
+heartbeat (the estimator's read from shared memory) and sits the robot down; the same for the
+controller's process; `serve --teleop` with the teleop loop killed SIGKILLs the teleop server's
+process.
 usage: fault_cli_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import csv
 import glob
@@ -11,6 +13,7 @@ import json
 import math
 import os
 import shutil
+import socket
 import subprocess
 import sys
 
@@ -71,7 +74,9 @@ check(all(math.isfinite(float(r[k])) for r in rows for k in taus), "every applie
 # serve --processes, the MPC / the estimator killed at 2 s: a real SIGKILL of its process.
 # The HAL's trip: the MPC's request unanswered for 40 ms (posted at 2.000 s or the next MPC
 # period); the estimator's heartbeat unchanged for 20 ms after its last estimate (<= 2.000 s).
-for process, kind, lo, hi in (("mpc", "mpc_heartbeat", 2.04, 2.05), ("estimator", "estimator_heartbeat", 2.0175, 2.0211)):
+# The controller's: its counter unchanged for 20 ms after its last cycle (1.999 s, 1 kHz limb control).
+for process, kind, lo, hi in (("mpc", "mpc_heartbeat", 2.04, 2.05), ("estimator", "estimator_heartbeat", 2.0175, 2.0211),
+                              ("controller", "controller_heartbeat", 2.0185, 2.0211)):
     out = os.path.join(scratch, f"serve_kill_{process}")
     r = subprocess.run([alphred, "serve", scenario(f"serve_kill_{process}",
                                                    f"faults:\n  - {{t: 2.0, type: kill, process: {process}}}\n", 5.0),
@@ -93,6 +98,26 @@ for process, kind, lo, hi in (("mpc", "mpc_heartbeat", 2.04, 2.05), ("estimator"
     check(len(hal) == 1 and lo < hal[0]["t_s"] <= hi, f"the HAL tripped on the {process}'s heartbeat: {hal}")
     check(s["safety"]["state"] == "sat" and not s["fell"], f"safe sit held, no fall ({s['safety']})")
     check(s["runtime"]["processes"] is True, "the loops ran in their own processes")
+# serve --teleop: the teleop server in its own process, killed at 1 s by the fault: a real SIGKILL.
+out = os.path.join(scratch, "serve_kill_teleop")
+with socket.socket() as sock:
+    sock.bind(("127.0.0.1", 0))
+    port = sock.getsockname()[1]
+r = subprocess.run([alphred, "serve", scenario("serve_kill_teleop", "faults:\n  - {t: 1.0, type: kill, process: teleop}\n", 2.0),
+                    "--realtime", "--teleop", str(port), "--out", out], capture_output=True, text=True, timeout=300)
+print(r.stdout, r.stderr)
+check(r.returncode == 0, f"serve --teleop ended (exit {r.returncode})")
+s = json.load(open(os.path.join(out, "summary.json")))
+killed = [k for k in s.get("killed_processes", []) if k["process"] == "teleop"]
+check(len(killed) == 1 and abs(killed[0]["t_s"] - 1.0) <= 0.0011, f"the teleop server's process was killed at 1 s: {killed}")
+if killed:
+    try:
+        os.kill(killed[0]["pid"], 0)
+        gone = False
+    except ProcessLookupError:
+        gone = True
+    check(gone, f"pid {killed[0]['pid']} no longer exists")
+check(not s["fell"] and "teleop" in s, "no fall; the teleop counters are in summary.json")
 left = glob.glob("/dev/shm/alphred.*")
 print("shared-memory names left (any run's):", len(left))
 print(f"{passes} passed, {failures} failed")
