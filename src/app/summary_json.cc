@@ -181,6 +181,17 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                    {"box_along_heading_m", Sig9(desk.placement(k).x())},
                    {"box_across_heading_m", Sig9(desk.placement(k).y())},
                    {"box_yaw_off_deg", Sig9(desk.placement(k).z() * 180.0 / std::numbers::pi)}};
+          if (desk.scanned(k)) {
+            // The scan's sizes in the package's own axes (length, width, height: truth's
+            // order); turned, K's Y (across the clamped faces) is the package's length.
+            const task::BoxScan& b = desk.scan(k);
+            const int ax = g.turned ? 1 : 0, ay = g.turned ? 0 : 1;
+            const auto how = [&](int a) { return b.measured[a] ? "measured" : (b.deduced[a] ? "deduced" : "unknown"); };
+            estimate["size_m"] = {Sig9(b.size_m[ax]), Sig9(b.size_m[ay]), Sig9(b.size_m.z())};
+            estimate["size_source"] = {how(ax), how(ay), how(2)};
+            estimate["centre_K_m"] = {Sig9(b.centre_K_m.x()), Sig9(b.centre_K_m.y()), Sig9(b.centre_K_m.z())};
+            estimate["face_std_m"] = {Sig9(desk.scan_width(k).left_std_m), Sig9(desk.scan_width(k).right_std_m)};
+          }
         }
       }
       Json entry = {{"type", ToString(task.request.kind)},

@@ -158,6 +158,7 @@ void CasterMode::Reset() {
   travel_dir_B_ = Vec2(1.0, 0.0);
   yaw_des_rad_ = 0.0;
   safe_ = false;
+  manip_busy_ = false;
 }
 
 void CasterMode::RequestExit() {
@@ -563,7 +564,26 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
       const bool braking = stage_ == Stage::kBrake;
       if (!braking) desk_.Take(in, v_ref_B_mps_.norm() < 1e-9 && std::abs(w_ref_radps_) < 1e-9 &&
                                    x.v_WB_mps.head<2>().norm() < config_.stop_speed_mps);
-      Roll(in, dt, braking);
+      if (desk_.active() || manip_busy_) {
+        // A pick under way (D 5.3): the manipulation pair is the desk's, the other feet hold
+        // where they are; back in stance where the pair left the ground once it is done.
+        for (const int limb : desk_.busy_limbs()) {
+          Foot& f = feet_[limb];
+          if (desk_.active()) {
+            f.phase = FootPhase::kParked;
+            manip_busy_ = true;
+          } else {
+            f = Foot{};
+            f.t0_s = t;
+            f.p_B_m = kinematics_.FootPosition(limb, in.sensors->q_rad.segment<3>(3 * limb));
+            f.p_B_m.z() = ground_z_B_m_ - config_.press_depth_m;
+          }
+          f.v_B_mps.setZero();
+        }
+        if (!desk_.active()) manip_busy_ = false;
+      } else {
+        Roll(in, dt, braking);
+      }
       int n_stance = 0;
       for (const Foot& f : feet_) n_stance += f.phase == FootPhase::kStance ? 1 : 0;
       const bool stopping = braking || (std::abs(in.command.velocity.vx_mps) < 1e-3 && std::abs(in.command.velocity.yaw_rate_radps) < 1e-3);
@@ -646,6 +666,7 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
       break;
   }
   WriteLimbs(in, down, accel_ff, out);
+  if (desk_.active()) desk_.Step(in, out);
   ReportSupport(t);
   bool finite = true;
   for (int i = 0; i < kNumLimbs; ++i) {

@@ -188,6 +188,7 @@ class CasterMode final : public ModeBehavior {
   double leg_effective_mass_kg_ = 0.0;  // a stroking leg's momentum over its foot's speed
   double brake_t0_s_ = 0.0;
   bool safe_ = false;
+  bool manip_busy_ = false;             // the desk's pick held the manipulation pair last cycle
 
   BodyReference reference_;
   ManipTaskDesk desk_;

@@ -6,7 +6,7 @@
 
 namespace alphred {
 
-ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params) {
+ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params), scan_(params) {
   // The belly pose: the support (the ground) lies the caster pose's base height below B; the
   // box goes onto the body's top face at the magnet's site.
   study_.ground_z_B_m = -params.ModePoseByName("caster").base_height_m;
@@ -17,6 +17,22 @@ ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params) {
 }
 
 void ManipTaskDesk::Reset() { last_index_ = -1; }
+
+void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
+  if (running_ < 0) return;
+  const ManipScan::Phase p = scan_.Update(in, out);
+  if (p != ManipScan::Phase::kDone && p != ManipScan::Phase::kFailed) return;
+  TaskRecord& rec = records_[running_];
+  scanned_[running_] = true;
+  scans_[running_] = scan_.result();
+  scan_widths_[running_] = scan_.width();
+  rec.t_end_s = in.t_s;
+  rec.status = TaskStatus::kFailed;
+  rec.reason = p == ManipScan::Phase::kFailed
+                   ? scan_.failure()
+                   : "scanned (the estimate beside the truth); the clamp and lift behaviours are not in this build";
+  running_ = -1;
+}
 
 void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   const TaskRequest& r = in.command.task;
@@ -30,13 +46,16 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   rec = TaskRecord{};
   grasp = task::GraspChoice{};
   placements_[count_ - 1] = Vec3::Zero();
+  scanned_[count_ - 1] = false;
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
   rec.t_start_s = in.t_s;
   rec.t_end_s = in.t_s;
   rec.status = TaskStatus::kRefused;
-  if (!at_rest) {
+  if (running_ >= 0) {
+    rec.reason = "a pick is under way";
+  } else if (!at_rest) {
     rec.reason = "the robot is rolling: stop on the casters before a manipulation task";
   } else if (r.kind != TaskKind::kPick) {
     rec.reason = "no package is held (no pick-up has completed)";
@@ -60,12 +79,25 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
       placements_[count_ - 1] = placement;
       if (std::abs(placement.y()) > kLateralTolM)
         rec.reason = "refused before contact: the box is not on the faced limb's heading (more than 5 cm off): position the robot first";
-      else if (placement.x() < grasp.check.front_d_min_m || placement.x() > grasp.check.front_d_max_m)
+      else if (placement.x() < grasp.check.front_d_min_m - kReachTolM || placement.x() > grasp.check.front_d_max_m + kReachTolM)
         rec.reason = "refused before contact: the box is outside the pads' reach along the faced limb's heading: position the robot first";
       else if (yaw_off > kYawTolRad)
         rec.reason = "refused before contact: the box's clamped faces are turned more than 10 deg from the pads: position the robot first";
-      else
-        rec.reason = "the box passes the geometry check, but the scan, clamp and lift behaviours are not in this build";
+      else {
+        // D 5.2.3 on the a-priori sizes along K: X the extent along u, Y across the clamped faces.
+        const Vec3& size = r.package_size_m;
+        const Vec3 size_K = grasp.turned ? Vec3(size.y(), size.x(), size.z()) : size;
+        scan_.Start(in, Vec3(placement.x(), placement.y(), 0.0), size_K);
+        if (scan_.phase() == ManipScan::Phase::kFailed) {
+          rec.status = TaskStatus::kFailed;
+          rec.reason = scan_.failure();
+        } else {
+          rec.status = TaskStatus::kRunning;
+          rec.reason = "scanning";
+          rec.t_end_s = -1.0;
+          running_ = count_ - 1;
+        }
+      }
     }
   }
 }

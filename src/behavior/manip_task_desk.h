@@ -9,8 +9,9 @@
 //             limb's heading within lateral_tol_m, inside the reachable window of distances,
 //             its clamped faces across the heading within yaw_tol_rad; else refused with
 //             which of them fails (D 5.3 step 1: the robot positions itself first). A box
-//             that passes is refused too: the scan, clamp and lift behaviours are not in this
-//             build, and the record says so.
+//             that passes is scanned (behavior/manip_scan.h, D 5.2.3): the record runs, the
+//             scan's estimate is kept beside it; after the scan the task ends `failed`: the
+//             clamp and lift behaviours are not in this build, and the record says so.
 //   carry_to  refused: no package is held (no pick-up has completed).
 //   drop      refused: no package is held.
 // Requests while the robot is rolling are refused ("stop on the casters first"). Fixed
@@ -19,6 +20,7 @@
 
 #include <array>
 
+#include "behavior/manip_scan.h"
 #include "behavior/task_activity.h"
 #include "control/controller.h"
 #include "model/robot_model.h"
@@ -35,11 +37,20 @@ class ManipTaskDesk {
   // A new manipulation request in in.command (a new TaskRequest::index of kind pick,
   // carry_to or drop) gets its record. at_rest: the robot sits still on its casters.
   void Take(const ControlInput& in, bool at_rest);
+  // A pick under way (the scan) commands the manipulation pair: Step() writes their joints
+  // and tools into out each cycle while active(); the other limbs are the caller's.
+  bool active() const { return scan_.active(); }
+  void Step(const ControlInput& in, hal::JointCommand& out);
+  const LimbPair& busy_limbs() const { return params_.roles.manipulation; }
   void Reset();   // forgets the last request taken (the records stay)
 
   // A pick's placement tolerances (the scan's reach about the nominal pose, D 5.2.3).
   static constexpr double kLateralTolM = 0.05;
   static constexpr double kYawTolRad = 0.1745;   // 10 deg
+  // The a-priori pose is seen through the state estimate, whose position drifts (1.4 cm over
+  // the sit onto the casters in pick_box4): the window is widened by this, and the scan
+  // measures where the box is.
+  static constexpr double kReachTolM = 0.02;
 
   int count() const { return count_; }
   // Record k's box centre along the faced limb's heading and across it, and its yaw off the
@@ -48,6 +59,11 @@ class ManipTaskDesk {
   const TaskRecord& record(int k) const { return records_[k]; }   // 0 <= k < count()
   // The grasp check of record k (a pick); check.verdict kInvalidInput for the other kinds.
   const task::GraspChoice& grasp(int k) const { return grasps_[k]; }
+  // Record k's scan (a pick that got to it; scanned(k) false otherwise): sizes along K (X the
+  // approach, Y across the clamped faces, Z up) and the box's centre in K (scan geometry).
+  bool scanned(int k) const { return scanned_[k]; }
+  const task::BoxScan& scan(int k) const { return scans_[k]; }
+  const task::WidthScan& scan_width(int k) const { return scan_widths_[k]; }
 
  private:
   const RobotModel& params_;
@@ -57,6 +73,11 @@ class ManipTaskDesk {
   std::array<TaskRecord, kMaxTaskRecords> records_{};
   std::array<task::GraspChoice, kMaxTaskRecords> grasps_{};
   std::array<Vec3, kMaxTaskRecords> placements_{};
+  std::array<bool, kMaxTaskRecords> scanned_{};
+  std::array<task::BoxScan, kMaxTaskRecords> scans_{};
+  std::array<task::WidthScan, kMaxTaskRecords> scan_widths_{};
+  ManipScan scan_;
+  int running_ = -1;   // the record the scan fills
 };
 
 }  // namespace alphred

@@ -70,14 +70,21 @@ TEST(CasterModeAllocation, TakingManipulationTasksAllocatesNothing) {
   long allocations = 0;
   {
     alphred::testing::AllocationWindow window;
+    // The pick inside the reach window runs the whole IR scan (behavior/manip_scan.h: reach,
+    // width, rise, length, retreat, return; ~17 s), then carry and drop come.
     for (const ControlCommand* c : {&pick, &carry, &drop})
-      for (int k = 0; k < 300; ++k) rig.Tick(*c);
+      for (int k = 0, n = c == &pick ? 25000 : 300; k < n && (c != &pick || k < 300 || rig.mode().manipulation_tasks().active()); ++k)
+        rig.Tick(*c);
     allocations = window.count();
   }
   EXPECT_EQ(allocations, 0);
   ASSERT_EQ(rig.mode().manipulation_tasks().count(), 3);
   EXPECT_EQ(rig.mode().manipulation_tasks().grasp(0).check.verdict, task::GraspVerdict::kGraspable);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(rig.mode().task(k).status, TaskStatus::kRefused) << k;
+  // No box in the rig: the scan sees no face and says so; carry and drop: nothing is held.
+  EXPECT_FALSE(rig.mode().manipulation_tasks().active());
+  EXPECT_EQ(rig.mode().task(0).status, TaskStatus::kFailed);
+  EXPECT_STREQ(rig.mode().task(0).reason, "the scan did not see both clamped faces");
+  for (int k = 1; k < 3; ++k) EXPECT_EQ(rig.mode().task(k).status, TaskStatus::kRefused) << k;
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // scenarios/pick_box4.yaml through the mode machine on the EKF (issue 13): omni -> caster (the
 // belly), then the pick of box 4. What this build does with it, checked against the truth:
-// the geometry check before contact (the grasp verdict, the box's placement seen by the
-// estimate against its scenario pose), the task refused with the reason, the box never
-// touched (its final pose is its initial one), no fall. Variations: the box's mass (0-3 kg,
+// the geometry check before contact (the grasp verdict), the IR scan of D 5.2.3 (dimensions
+// against the scenario's box), the box never touched by the scan (its final pose is its
+// initial one), no fall. Variations: the box's mass (0-3 kg,
 // the issue's range), a box the pair cannot clamp (D Table 5.1 box 5), a box within reach.
 #include <cmath>
 #include <cstdio>
@@ -34,6 +34,8 @@ struct Outcome {
   TaskRecord record;
   task::GraspChoice grasp;
   Vec3 placement = Vec3::Zero();
+  bool scanned = false;
+  task::BoxScan scan;
   double box_moved_m = 0.0;
   bool fell = false;
 };
@@ -52,6 +54,8 @@ Outcome RunPick(const Scenario& s) {
   out.record = desk.record(0);
   out.grasp = desk.grasp(0);
   out.placement = desk.placement(0);
+  out.scanned = desk.scanned(0);
+  out.scan = desk.scan(0);
   out.box_moved_m = (sim.robot_const().PackageStates()[0].pos_W_m - p0).norm();
   out.fell = sim.metrics().fell;
   return out;
@@ -59,25 +63,33 @@ Outcome RunPick(const Scenario& s) {
 
 constexpr double kPi = std::numbers::pi;
 
-TEST(ManipPickScenario, Box4BeyondReachIsRefusedBeforeContactAtEveryMass) {
+TEST(ManipPickScenario, Box4IsScannedWithin1cmAtEveryMass) {
   for (const double mass : {0.0, 1.0, 2.0, 3.0}) {
     Scenario s = PickBox4();
     const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
     SetPackage(&s, Vec3(0.31, 0.215, 0.14), std::max(mass, 0.01), p0);   // the loader's least mass
     const Outcome o = RunPick(s);
-    std::printf("[figure] pick_box4 %.0f kg: %s, \"%s\"; box %.3f m along the heading (truth %.3f), %.3f across, "
-                "moved %.4f m; fell %d\n",
-                mass, ToString(o.record.status), o.record.reason, o.placement.x(), p0.head<2>().norm(), o.placement.y(),
-                o.box_moved_m, o.fell ? 1 : 0);
+    // K: X along the heading = the box's width (turned), Y across the pads = its length.
+    std::printf("[figure] pick_box4 %.0f kg: %s, \"%s\"; scan length %.4f (%s) width %.4f height %.4f m "
+                "(truth 0.31 0.215 0.14); box moved %.4f m; fell %d\n",
+                mass, ToString(o.record.status), o.record.reason, o.scan.size_m.y(),
+                o.scan.measured[1] ? "measured" : "?", o.scan.size_m.x(), o.scan.size_m.z(), o.box_moved_m, o.fell ? 1 : 0);
     EXPECT_EQ(o.record.kind, TaskKind::kPick);
-    EXPECT_EQ(o.record.status, TaskStatus::kRefused);
     EXPECT_EQ(o.grasp.check.verdict, task::GraspVerdict::kGraspable);
     EXPECT_TRUE(o.grasp.turned);   // box 4 only on its ends
-    // Its centre 0.75 m out on the 45 deg heading: past the window's far end.
-    EXPECT_GT(o.placement.x(), o.grasp.check.front_d_max_m);
-    EXPECT_NEAR(o.placement.x(), p0.head<2>().norm(), 0.05);   // the estimate's view of the box
-    EXPECT_NE(std::string(o.record.reason).find("outside the pads' reach"), std::string::npos) << o.record.reason;
-    EXPECT_LT(o.box_moved_m, 0.002);
+    ASSERT_TRUE(o.scanned);
+    // The clamped faces (the box's 31 cm length) from the two sides, the height by rising.
+    EXPECT_TRUE(o.scan.measured[1]);
+    EXPECT_TRUE(o.scan.measured[2]);
+    EXPECT_NEAR(o.scan.size_m.y(), 0.31, 0.01);
+    EXPECT_NEAR(o.scan.size_m.z(), 0.14, 0.01);
+    // Its far end along the heading lies beyond the legs' reach: deduced from Table 5.1.
+    EXPECT_TRUE(o.scan.deduced[0]);
+    EXPECT_NEAR(o.scan.size_m.x(), 0.215, 0.01);
+    EXPECT_EQ(o.record.status, TaskStatus::kFailed);
+    EXPECT_NE(std::string(o.record.reason).find("clamp and lift behaviours are not in this build"), std::string::npos)
+        << o.record.reason;
+    EXPECT_LT(o.box_moved_m, 0.002);   // the scan touches nothing
     EXPECT_FALSE(o.fell);
   }
 }

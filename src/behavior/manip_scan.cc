@@ -1,0 +1,325 @@
+#include "behavior/manip_scan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <span>
+#include <stdexcept>
+
+#include "core/so3.h"
+#include "model/leg_dynamics.h"
+#include "task/grasp_feasibility.h"
+#include "task/table_5_1.h"
+
+namespace alphred {
+namespace {
+
+double CosineRamp(double s) { return s <= 0.0 ? 0.0 : (s >= 1.0 ? 1.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * s))); }
+
+// D Table 5.1's boxes as sizes, for a dimension the legs cannot reach (D 5.2.3).
+std::array<Vec3, task::kTable51.size()> KnownSizes() {
+  std::array<Vec3, task::kTable51.size()> out{};
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = Vec3(task::kTable51[i].length_m, task::kTable51[i].width_m, task::kTable51[i].height_m);
+  return out;
+}
+const std::array<Vec3, task::kTable51.size()> kKnownSizes = KnownSizes();
+
+}  // namespace
+
+const char* ToString(ManipScan::Phase phase) {
+  switch (phase) {
+    case ManipScan::Phase::kIdle: return "idle";
+    case ManipScan::Phase::kReach: return "reach";
+    case ManipScan::Phase::kWidth: return "width";
+    case ManipScan::Phase::kRise: return "rise";
+    case ManipScan::Phase::kDescend: return "descend";
+    case ManipScan::Phase::kLength: return "length";
+    case ManipScan::Phase::kRetreat: return "retreat";
+    case ManipScan::Phase::kReturn: return "return";
+    case ManipScan::Phase::kDone: return "done";
+    case ManipScan::Phase::kFailed: return "failed";
+  }
+  return "?";
+}
+
+ManipScan::ManipScan(const RobotModel& params, const ManipScanConfig& config)
+    : params_(params), config_(config), dynamics_(params) {
+  const ManipulationTools* tools = params.tools();
+  const IrSensors* ir = params.ir_sensors();
+  if (tools == nullptr || ir == nullptr || tools->faced_limb < 0)
+    throw std::invalid_argument(params.name + ": the scan needs the manipulation tools and their IR sensors");
+  for (const int limb : params.roles.manipulation)
+    if (limb < 0 || !tools->On(limb) || !ir->On(limb))
+      throw std::invalid_argument(params.name + ": a manipulation limb has no tool or no IR sensor");
+  // Left (+Y of K) is the manipulation limb whose hip lies on the faced heading's left.
+  const double a = params.limbs[tools->faced_limb].limb_angle_rad;
+  const Vec3 y_K(-std::sin(a), std::cos(a), 0.0);
+  const int m0 = params.roles.manipulation[0], m1 = params.roles.manipulation[1];
+  const bool m0_left = params.limbs[m0].hip_pos_B_m.dot(y_K) >= params.limbs[m1].hip_pos_B_m.dot(y_K);
+  limbs_ = m0_left ? std::array<int, 2>{m0, m1} : std::array<int, 2>{m1, m0};
+  scan_params_.min_range_m = ir->min_range_m;
+  scan_params_.max_range_m = ir->max_range_m;
+}
+
+void ManipScan::Begin(Phase p, double t_s) {
+  phase_ = p;
+  t0_s_ = t_s;
+}
+
+void ManipScan::Frame(const ControlInput& in, Mat3* R_KB, Vec3* p_BK_m) const {
+  const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
+  const double yaw = YawOf(R_WB);
+  const Mat3 R_LB = Eigen::AngleAxisd(-yaw, Vec3::UnitZ()).toRotationMatrix() * R_WB;   // level, B's heading
+  const double a = params_.limbs[params_.tools()->faced_limb].limb_angle_rad;
+  Vec3 x_L = R_LB * Vec3(std::cos(a), std::sin(a), 0.0);
+  x_L.z() = 0.0;
+  x_L.normalize();
+  const Vec3 y_L = Vec3::UnitZ().cross(x_L);
+  Mat3 R_KL;
+  R_KL.row(0) = x_L.transpose();
+  R_KL.row(1) = y_L.transpose();
+  R_KL.row(2) = Vec3::UnitZ().transpose();
+  *R_KB = R_KL * R_LB;
+  // The support: the ground under the feet that stay down (every limb but the pair).
+  double z_L = 0.0;
+  int n = 0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (i == limbs_[0] || i == limbs_[1]) continue;
+    z_L += (R_LB * params_.kinematics().FootPosition(i, in.sensors->q_rad.segment<3>(3 * i))).z();
+    ++n;
+  }
+  z_L = z_L / std::max(1, n) - params_.foot_radius_m;
+  *p_BK_m = R_LB.transpose() * Vec3(0.0, 0.0, z_L);
+}
+
+void ManipScan::RayInBody(int limb, const Vec3& q_rad, double tool_rad, Vec3* p_BS_m, Vec3* d_B) const {
+  const ManipulationTools& tools = *params_.tools();
+  const IrSensors& ir = *params_.ir_sensors();
+  const double psi = params_.limbs[limb].limb_angle_rad + q_rad[0];
+  const Vec3 e(std::cos(psi), std::sin(psi), 0.0), e_perp(-std::sin(psi), std::cos(psi), 0.0);
+  // T at servo angle s: x = cos(s + th) e - sin(s + th) z, z_T = sin(s + th) e + cos(s + th) z,
+  // th = q2 + q3 the tibia's pitch (x along the tibia at s = 0), y = e_perp.
+  const double th = q_rad[1] + q_rad[2] + tool_rad;
+  const Vec3 x_T = std::cos(th) * e - std::sin(th) * Vec3::UnitZ();
+  const Vec3 z_T = std::sin(th) * e + std::cos(th) * Vec3::UnitZ();
+  const Vec3 o_T = ir.OriginT(tools.pad_side[limb], tools.pad_face_m);
+  *p_BS_m = params_.kinematics().FootPosition(limb, q_rad) + o_T.x() * x_T + o_T.y() * e_perp + o_T.z() * z_T;
+  *d_B = tools.pad_side[limb] * e_perp;
+}
+
+bool ManipScan::PadJoints(int side, const Vec3& c_K_m, Vec3* q, double* tool) const {
+  const Vec3 c_B = R_KB_.transpose() * c_K_m + p_BK_m_;
+  Vec3 n_B = R_KB_.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);   // into the box
+  n_B.z() = 0.0;
+  n_B.normalize();
+  const task::PadSolution p = task::SolvePadContact(params_, limbs_[side], c_B, n_B);
+  if (p.status != task::PadReach::kOk) return false;
+  *q = p.q_rad;
+  *tool = p.tool_rad;
+  return true;
+}
+
+void ManipScan::Start(const ControlInput& in, const Vec3& centre_K_m, const Vec3& size_K_m) {
+  Frame(in, &R_KB_, &p_BK_m_);
+  R_MB_ = R_KB_;
+  p_BM_m_ = p_BK_m_;
+  centre_K_m_ = centre_K_m;
+  size_K_m_ = size_K_m;
+  failure_ = "";
+  for (auto* sweeps : {&width_sweep_, &rise_sweep_, &length_sweep_})
+    for (Sweep& w : *sweeps) w.n = 0;
+  count_ = {0, 0};
+  result_ = task::BoxScan{};
+  width_ = task::WidthScan{};
+  top_ = near_ = far_ = task::EdgeScan{};
+  last_tick_ = -1;
+  const ManipulationTools& tools = *params_.tools();
+  const double ray_dx = params_.ir_sensors()->offset_z_m;   // ray origin ahead of the pad's centre (T's z = e)
+  const double mid_z = 0.5 * size_K_m.z() + tools.pad_up_m;  // pad centre: the ray at half height
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    c_K_m_[side] = Vec3(centre_K_m.x() - ray_dx, centre_K_m.y() + sign * (0.5 * size_K_m.y() + config_.standoff_m), mid_z);
+    c_start_K_m_[side] = c_K_m_[side];
+    q_home_[side] = q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+    tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
+    if (!PadJoints(side, c_K_m_[side], &q_to_[side], &tool_to_[side])) {
+      failure_ = "the scan's start (the pads 5 cm off the a-priori faces) is out of the manipulation legs' reach";
+      Begin(Phase::kFailed, in.t_s);
+      return;
+    }
+  }
+  // The length sweep ends past the far face, or where either pad stops reaching.
+  const double x0 = centre_K_m.x() - 0.5 * size_K_m.x() - config_.length_before_m - ray_dx;
+  const double x1 = centre_K_m.x() + 0.5 * size_K_m.x() + config_.length_after_m - ray_dx;
+  length_end_x_m_ = x0;
+  for (double x = x0; x <= x1 + 1e-9; x += 0.005) {
+    bool ok = true;
+    for (int side = 0; side < 2 && ok; ++side) {
+      Vec3 q;
+      double s;
+      ok = PadJoints(side, Vec3(x, c_K_m_[side].y(), mid_z), &q, &s);
+    }
+    if (!ok) break;
+    length_end_x_m_ = x;
+  }
+  Begin(Phase::kReach, in.t_s);
+}
+
+void ManipScan::Record(const ControlInput& in, std::array<Sweep, 2>& sweeps) {
+  const double period = params_.ir_sensors()->period_s;
+  const long tick = static_cast<long>(std::floor(in.t_s / period + 1e-9));
+  if (tick == last_tick_) return;   // the sensor holds its reading until its next period
+  last_tick_ = tick;
+  for (int side = 0; side < 2; ++side) {
+    Sweep& w = sweeps[side];
+    if (w.n >= kMaxSamples) continue;
+    const int limb = limbs_[side];
+    Vec3 p_B, d_B;
+    RayInBody(limb, in.sensors->q_rad.segment<3>(3 * limb), in.sensors->tool_rad[limb], &p_B, &d_B);
+    task::RangeSample& s = w.s[w.n++];
+    s.p_KS_m = R_MB_ * (p_B - p_BM_m_);
+    s.d_K = R_MB_ * d_B;
+    s.range_m = in.sensors->ir_range_m[limb];
+    s.valid = std::isfinite(s.range_m) && s.range_m >= 0.0;
+    ++count_[side];
+  }
+}
+
+void ManipScan::Finish() {
+  const auto span = [](const Sweep& w) { return std::span<const task::RangeSample>(w.s.data(), w.n); };
+  width_ = task::EstimateWidth(span(width_sweep_[0]), span(width_sweep_[1]), scan_params_);
+  if (width_.status == task::ScanStatus::kOk) {
+    // The top: both sides' edges, averaged where both found it.
+    const task::EdgeScan l = task::FindFaceEdge(span(rise_sweep_[0]), width_.left_face_y_m, 2, true, scan_params_);
+    const task::EdgeScan r = task::FindFaceEdge(span(rise_sweep_[1]), width_.right_face_y_m, 2, true, scan_params_);
+    top_ = l.status == task::ScanStatus::kOk ? l : r;
+    if (l.status == task::ScanStatus::kOk && r.status == task::ScanStatus::kOk) top_.edge_m = 0.5 * (l.edge_m + r.edge_m);
+    // Near and far ends along X, from the left sensor (the right one where the left saw none).
+    for (int side = 0; side < 2; ++side) {
+      const Sweep& w = length_sweep_[side];
+      const double face_y = side == 0 ? width_.left_face_y_m : width_.right_face_y_m;
+      const task::EdgeScan n = task::FindFaceEdge(span(w), face_y, 0, false, scan_params_);
+      if (n.status != task::ScanStatus::kOk) continue;
+      near_ = n;
+      far_ = task::FindFaceEdge(span(w).subspan(n.last_hit), face_y, 0, true, scan_params_);
+      break;
+    }
+  }
+  result_ = task::CombineScan(width_, top_, near_, far_);
+  if (!result_.measured[0] && task::DeduceFromKnownSizes(kKnownSizes, config_.known_size_tol_m, &result_) &&
+      near_.status == task::ScanStatus::kOk)
+    result_.centre_K_m.x() = near_.edge_m + 0.5 * result_.size_m.x();   // from the near end
+  if (!result_.measured[1]) failure_ = "the scan did not see both clamped faces";
+}
+
+// Back out to the scan's start in K (the way in was clear), then joint space home.
+void ManipScan::BeginReturn(const ControlInput& in) {
+  c_from_K_m_ = c_K_m_;
+  Begin(Phase::kRetreat, in.t_s);
+}
+
+ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& out) {
+  if (!active()) return phase_;
+  const double t = in.t_s, elapsed = t - t0_s_;
+  const double ray_dx = params_.ir_sensors()->offset_z_m;
+  const double mid_z = 0.5 * size_K_m_.z() + params_.tools()->pad_up_m;
+  const double top_z = size_K_m_.z() + config_.rise_above_m + params_.tools()->pad_up_m;
+  const double x_start = centre_K_m_.x() - 0.5 * size_K_m_.x() - config_.length_before_m - ray_dx;
+  // Joint space (reach, return) between q_from and q_to, or Cartesian pad targets c_K_m_.
+  bool joint_space = false;
+  double s = 0.0;
+  switch (phase_) {
+    case Phase::kReach:
+      joint_space = true;
+      s = CosineRamp(elapsed / config_.reach_time_s);
+      if (elapsed >= config_.reach_time_s + 0.3) {   // 0.3 s to settle
+        Frame(in, &R_MB_, &p_BM_m_);
+        Begin(Phase::kWidth, t);
+      }
+      break;
+    case Phase::kWidth:
+      Record(in, width_sweep_);
+      if (elapsed >= config_.width_hold_s) Begin(Phase::kRise, t);
+      break;
+    case Phase::kRise: {
+      Record(in, rise_sweep_);
+      const double z = std::min(top_z, mid_z + config_.rise_speed_mps * elapsed);
+      for (Vec3& c : c_K_m_) c.z() = z;
+      if (z >= top_z) {
+        c_from_K_m_ = c_K_m_;
+        Begin(Phase::kDescend, t);
+      }
+      break;
+    }
+    case Phase::kDescend: {
+      const double r = CosineRamp(elapsed / config_.move_time_s);
+      for (int side = 0; side < 2; ++side) {
+        const Vec3 to(x_start, c_from_K_m_[side].y(), mid_z);
+        c_K_m_[side] = c_from_K_m_[side] + r * (to - c_from_K_m_[side]);
+      }
+      if (elapsed >= config_.move_time_s + 0.3) Begin(Phase::kLength, t);
+      break;
+    }
+    case Phase::kLength: {
+      Record(in, length_sweep_);
+      const double x = std::min(length_end_x_m_, x_start + config_.length_speed_mps * elapsed);
+      for (Vec3& c : c_K_m_) c.x() = x;
+      if (x >= length_end_x_m_) {
+        Finish();
+        BeginReturn(in);
+      }
+      break;
+    }
+    case Phase::kRetreat: {
+      const double r = CosineRamp(elapsed / config_.move_time_s);
+      for (int side = 0; side < 2; ++side)
+        c_K_m_[side] = c_from_K_m_[side] + r * (c_start_K_m_[side] - c_from_K_m_[side]);
+      if (elapsed >= config_.move_time_s + 0.2) {
+        for (int side = 0; side < 2; ++side) {
+          q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+          tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
+          q_to_[side] = q_home_[side];
+          tool_to_[side] = 0.0;
+        }
+        Begin(Phase::kReturn, t);
+      }
+      break;
+    }
+    case Phase::kReturn:
+      joint_space = true;
+      s = CosineRamp(elapsed / config_.reach_time_s);
+      if (elapsed >= config_.reach_time_s) Begin(failure_[0] != '\0' ? Phase::kFailed : Phase::kDone, t);
+      break;
+    case Phase::kIdle: case Phase::kDone: case Phase::kFailed:
+      return phase_;
+  }
+  if (failure_[0] != '\0' && phase_ != Phase::kRetreat && phase_ != Phase::kReturn && phase_ != Phase::kFailed)
+    BeginReturn(in);
+  const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
+  const Vec3 g_B = GravityInBody(R_WB);
+  for (int side = 0; side < 2; ++side) {
+    const int limb = limbs_[side];
+    Vec3 q_des;
+    double tool_des;
+    if (joint_space) {
+      q_des = q_from_[side] + s * (q_to_[side] - q_from_[side]);
+      tool_des = tool_from_[side] + s * (tool_to_[side] - tool_from_[side]);
+    } else if (!PadJoints(side, c_K_m_[side], &q_des, &tool_des)) {
+      // Checked at Start for every target of the sweeps; a pose change since then can end here.
+      failure_ = "a scan target left the manipulation legs' reach";
+      q_des = in.sensors->q_rad.segment<3>(3 * limb);
+      tool_des = in.sensors->tool_rad[limb];
+    }
+    const Vec3 q = in.sensors->q_rad.segment<3>(3 * limb);
+    out.q_des_rad.segment<3>(3 * limb) = q_des;
+    out.qd_des_radps.segment<3>(3 * limb).setZero();
+    out.tau_ff_nm.segment<3>(3 * limb) = dynamics_.Gravity(limb, q, g_B, in.sensors->wing_rad[limb]);
+    out.kp_nm_per_rad.segment<3>(3 * limb).setConstant(config_.kp_nm_per_rad);
+    out.kd_nms_per_rad.segment<3>(3 * limb).setConstant(config_.kd_nms_per_rad);
+    out.tool_des_rad[limb] = tool_des;
+  }
+  return phase_;
+}
+
+}  // namespace alphred

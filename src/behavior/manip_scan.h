@@ -1,0 +1,135 @@
+// The auto-scan of D 5.2.3 on the belly: the manipulation pair's IR sensors (Sharp
+// GP2Y0A21YK, hal::SensorFrame::ir_range_m) swept over the box's two clamped faces. "The
+// end-effectors are moved to approximately 5 cm from the box ... the width is found from the
+// two sides, the height by moving up until the box is no longer seen, then the length along
+// X." The readings go through task/scan_geometry.h (window, face gate, edges).
+//
+// Frame K (task/scan_geometry.h): X along the faced limb's heading u, Y = z x X, Z up from the
+// support; origin on the support under B. K is level: its Z is the world's vertical from the
+// estimate's roll and pitch (the body on its casters pitches up to 0.013 rad, 8 mm over the
+// legs' reach), and the support is the stance feet's ground (the faced limb and the one
+// opposite stay down): ground z = mean foot-centre z - foot radius.
+//
+// The sequence, pad-face targets in K for each manipulation limb (task::SolvePadContact:
+// the servo keeps the pad's hinge vertical, the pad flush with a face of normal -+Y):
+//   reach    joint space from where the legs are to the pads `standoff_m` off the a-priori
+//            faces at the box's a-priori centre, the IR ray at half the a-priori height
+//   width    hold, both sensors read their faces: width from the two sides
+//   rise     both up at rise_speed until the ray is `rise_above_m` over the a-priori top:
+//            the top edge (leaving the face)
+//   descend  back to the ray at half height, at the near end (X below the near face)
+//   length   along +X at length_speed to the far end or the legs' reach: the near edge
+//            (entering), the far edge (leaving) when it is reached
+//   retreat  Cartesian back to the scan's start (clear of the box on the way in)
+//   return   joint space back to where the legs started
+// The readings are expressed in K as it stands once the pads are out (the body on its casters
+// tilts by ~0.02 rad when the pair leaves the ground): the measurement frame M, taken at the
+// width's start; the targets stay in K of the start.
+// Readings are taken once per sensor period (the sensor holds its value in between), with
+// the sensor's pose from the measured joint angles (forward kinematics of the tool frame T).
+// A length whose far edge lies beyond the legs' reach is deduced from D Table 5.1's boxes
+// (D 5.2.3: "a side that cannot be scanned is deduced from known package information").
+//
+// Fixed storage: Update() never allocates; every command it writes is finite.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "control/controller.h"
+#include "hal/robot_io.h"
+#include "model/leg_dynamics.h"
+#include "model/robot_model.h"
+#include "task/scan_geometry.h"
+
+namespace alphred {
+
+struct ManipScanConfig {
+  double standoff_m = 0.05;        // pad face to box face (D 5.2.3 "approximately 5 cm")
+  double reach_time_s = 1.5;       // joint-space move to the scan's start, and back
+  double width_hold_s = 0.8;       // ~20 readings per side at 26 Hz
+  double rise_speed_mps = 0.03;    // 1.15 mm between readings: the edge to 0.6 mm
+  double rise_above_m = 0.05;      // over the a-priori top
+  double move_time_s = 1.0;        // rise's end -> the length sweep's start
+  double length_speed_mps = 0.03;
+  double length_before_m = 0.05;   // the length sweep starts this far before the near face
+  double length_after_m = 0.04;    // and ends this far past the far face (or at the reach)
+  double kp_nm_per_rad = 150.0;    // joint PD (as the caster's)
+  double kd_nms_per_rad = 3.0;
+  double known_size_tol_m = 0.01;  // a missing dimension from a Table 5.1 box within this
+};
+
+class ManipScan {
+ public:
+  enum class Phase : std::uint8_t { kIdle, kReach, kWidth, kRise, kDescend, kLength, kRetreat, kReturn, kDone, kFailed };
+
+  // Keeps a reference to params. Needs the tools and the IR sensors on the manipulation pair.
+  explicit ManipScan(const RobotModel& params, const ManipScanConfig& config = {});
+  ManipScan(RobotModel&&, const ManipScanConfig& = {}) = delete;
+
+  // Begins at in.t_s. centre_K_m: the box's a-priori centre in K (x along u, y across,
+  // z ignored); size_K_m its a-priori sizes along K (X, Y the clamped faces apart, Z).
+  void Start(const ControlInput& in, const Vec3& centre_K_m, const Vec3& size_K_m);
+  // One cycle: writes the manipulation limbs' joints and tools into out (the others are
+  // the caller's). Returns the phase after the step.
+  Phase Update(const ControlInput& in, hal::JointCommand& out);
+
+  Phase phase() const { return phase_; }
+  bool active() const { return phase_ != Phase::kIdle && phase_ != Phase::kDone && phase_ != Phase::kFailed; }
+  const char* failure() const { return failure_; }   // string literal; "" unless kFailed
+  // The scan's result (kDone): dimensions along K, centre in K; which were measured.
+  const task::BoxScan& result() const { return result_; }
+  const task::WidthScan& width() const { return width_; }
+  const task::EdgeScan& top() const { return top_; }
+  const task::EdgeScan& near_edge() const { return near_; }
+  const task::EdgeScan& far_edge() const { return far_; }
+  int samples(int side) const { return count_[side]; }   // side 0 left (+Y), 1 right
+
+  // The IR ray's origin and direction in B for limb at joints q and servo angle tool_rad
+  // (IrSensors::OriginT through the tool frame T; T's x along the tibia at servo 0, y the
+  // pitch axis z x e, rotated by the servo about y).
+  void RayInBody(int limb, const Vec3& q_rad, double tool_rad, Vec3* p_BS_m, Vec3* d_B) const;
+
+ private:
+  static constexpr int kMaxSamples = 512;   // per side and sweep: 19 s at 26 Hz
+  struct Sweep {
+    std::array<task::RangeSample, kMaxSamples> s{};
+    int n = 0;
+  };
+  void Begin(Phase p, double t_s);
+  // K from the estimate's attitude and the stance feet: rotation R_KB and origin p_BK.
+  void Frame(const ControlInput& in, Mat3* R_KB, Vec3* p_BK_m) const;
+  bool PadJoints(int side, const Vec3& c_K_m, Vec3* q, double* tool) const;
+  void Record(const ControlInput& in, std::array<Sweep, 2>& sweeps);
+  void Finish();
+  void BeginReturn(const ControlInput& in);
+
+  const RobotModel& params_;
+  ManipScanConfig config_;
+  LegDynamics dynamics_;
+  std::array<int, 2> limbs_{};         // left (+Y of K) and right manipulation limbs
+  Phase phase_ = Phase::kIdle;
+  const char* failure_ = "";
+  double t0_s_ = 0.0;
+  long last_tick_ = -1;
+  Vec3 centre_K_m_ = Vec3::Zero(), size_K_m_ = Vec3::Zero();
+  Mat3 R_KB_ = Mat3::Identity();
+  Vec3 p_BK_m_ = Vec3::Zero();          // K's origin in B
+  Mat3 R_MB_ = Mat3::Identity();        // the measurement frame (K after the reach)
+  Vec3 p_BM_m_ = Vec3::Zero();
+  double length_end_x_m_ = 0.0;         // the length sweep's last ray X (reach or past the far face)
+  std::array<Vec3, 2> q_from_{}, q_to_{}, q_home_{};
+  std::array<double, 2> tool_from_{}, tool_to_{};
+  std::array<Vec3, 2> c_K_m_{};         // the pad targets now
+  std::array<Vec3, 2> c_from_K_m_{}, c_start_K_m_{};
+  std::array<Sweep, 2> width_sweep_{}, rise_sweep_{}, length_sweep_{};   // left, right
+  std::array<int, 2> count_{};
+  task::ScanParams scan_params_;
+  task::WidthScan width_;
+  task::EdgeScan top_, near_, far_;
+  task::BoxScan result_;
+};
+
+const char* ToString(ManipScan::Phase phase);
+
+}  // namespace alphred
