@@ -9,14 +9,14 @@
 # (packages[0].mass_kg: 0, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
 name: pick_box4
 robot: alphred2
-duration_s: 30.0
+duration_s: 40.0
 seed: 1
 mode: omni
 gait: {name: stand, stance_s: 0.25, swing_s: 0.25}
 controller: mpc
 estimator: ekf
 packages:
-  - {name: box4, size: [0.31, 0.215, 0.14], mass_kg: 2.0, pos: [0.46315, 0.46315, 0.07], yaw_deg: 135, friction: 0.6}
+  - {name: box4, size: [0.215, 0.31, 0.14], mass_kg: 2.0, pos: [0.4452, 0.4604, 0.07], yaw_deg: 44.7, friction: 0.6}
 commands:
   - {t: 0.0, vx: 0.0}
   - {t: 0.5, mode: caster}

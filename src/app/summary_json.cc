@@ -165,6 +165,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
         package = p.name;
         truth["size_m"] = {p.size_m[0], p.size_m[1], p.size_m[2]};
         truth["mass_kg"] = p.mass_kg;
+        truth["face_yield_n"] = p.face_yield_n;
       }
       if (const auto* caster = dynamic_cast<const CasterMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kCaster))) {
         const ManipTaskDesk& desk = caster->manipulation_tasks();
@@ -191,6 +192,8 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
             estimate["size_source"] = {how(ax), how(ay), how(2)};
             estimate["centre_K_m"] = {Sig9(b.centre_K_m.x()), Sig9(b.centre_K_m.y()), Sig9(b.centre_K_m.z())};
             estimate["face_std_m"] = {Sig9(desk.scan_width(k).left_std_m), Sig9(desk.scan_width(k).right_std_m)};
+            estimate["clamp_torque_cap_nm"] = Sig9(desk.clamp_torque_nm(k));
+            estimate["clamp_force_n"] = {Sig9(desk.clamp_force_n(k)[0]), Sig9(desk.clamp_force_n(k)[1])};
           }
         }
       }

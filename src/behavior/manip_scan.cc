@@ -35,6 +35,10 @@ const char* ToString(ManipScan::Phase phase) {
     case ManipScan::Phase::kRise: return "rise";
     case ManipScan::Phase::kDescend: return "descend";
     case ManipScan::Phase::kLength: return "length";
+    case ManipScan::Phase::kClampApproach: return "clamp_approach";
+    case ManipScan::Phase::kClose: return "close";
+    case ManipScan::Phase::kHold: return "hold";
+    case ManipScan::Phase::kRelease: return "release";
     case ManipScan::Phase::kRetreat: return "retreat";
     case ManipScan::Phase::kReturn: return "return";
     case ManipScan::Phase::kDone: return "done";
@@ -44,7 +48,7 @@ const char* ToString(ManipScan::Phase phase) {
 }
 
 ManipScan::ManipScan(const RobotModel& params, const ManipScanConfig& config)
-    : params_(params), config_(config), dynamics_(params) {
+    : params_(params), config_(config), dynamics_(params), clamp_(config.clamp) {
   const ManipulationTools* tools = params.tools();
   const IrSensors* ir = params.ir_sensors();
   if (tools == nullptr || ir == nullptr || tools->faced_limb < 0)
@@ -134,6 +138,10 @@ void ManipScan::Start(const ControlInput& in, const Vec3& centre_K_m, const Vec3
   width_ = task::WidthScan{};
   top_ = near_ = far_ = task::EdgeScan{};
   last_tick_ = -1;
+  clamp_force_n_ = {0.0, 0.0};
+  clamp_geometry_ = {};
+  clamp_ = task::AutoClamp(config_.clamp);
+  t_prev_s_ = in.t_s;
   const ManipulationTools& tools = *params_.tools();
   const double ray_dx = params_.ir_sensors()->offset_z_m;   // ray origin ahead of the pad's centre (T's z = e)
   const double mid_z = 0.5 * size_K_m.z() + tools.pad_up_m;  // pad centre: the ray at half height
@@ -219,6 +227,41 @@ void ManipScan::BeginReturn(const ControlInput& in) {
   Begin(Phase::kRetreat, in.t_s);
 }
 
+// The targets from here on in M, where the scan measured the box: continuous, the current
+// targets carried over from K. The pads' centres at the faces' centres (D 5.2.3's CoM).
+void ManipScan::BeginClamp(const ControlInput& in) {
+  for (Vec3& c : c_K_m_) c = R_MB_ * (R_KB_.transpose() * c + p_BK_m_ - p_BM_m_);
+  for (Vec3& c : c_start_K_m_) c = R_MB_ * (R_KB_.transpose() * c + p_BK_m_ - p_BM_m_);
+  R_KB_ = R_MB_;
+  p_BK_m_ = p_BM_m_;
+  c_from_K_m_ = c_K_m_;
+  face_y_m_ = {width_.left_face_y_m, width_.right_face_y_m};
+  centre_K_m_.x() = result_.measured[0] || result_.deduced[0] ? result_.centre_K_m.x() : centre_K_m_.x();
+  size_K_m_ = result_.size_m;
+  // The pads at the faces' centres, or as near as they reach (up to a quarter of the box's
+  // extent along X toward the body: the box still pivots little about the pads).
+  const double x_centre = centre_K_m_.x();
+  bool reach = false;
+  for (double x = x_centre; x >= x_centre - 0.25 * size_K_m_.x() && !reach; x -= 0.005) {
+    reach = true;
+    for (int side = 0; side < 2 && reach; ++side) {
+      const double out_sign = side == 0 ? 1.0 : -1.0;
+      for (const double y : {face_y_m_[side] + out_sign * config_.standoff_m, face_y_m_[side] - out_sign * config_.inside_m}) {
+        Vec3 q;
+        double tool;
+        reach = reach && PadJoints(side, Vec3(x, y, 0.5 * size_K_m_.z()), &q, &tool);
+      }
+    }
+    if (reach) clamp_x_m_ = x;
+  }
+  if (!reach) {
+    failure_ = "the scanned faces are out of the pads' reach for the clamp";
+    BeginReturn(in);
+    return;
+  }
+  Begin(Phase::kClampApproach, in.t_s);
+}
+
 ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& out) {
   if (!active()) return phase_;
   const double t = in.t_s, elapsed = t - t0_s_;
@@ -267,7 +310,67 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
       for (Vec3& c : c_K_m_) c.x() = x;
       if (x >= length_end_x_m_) {
         Finish();
-        BeginReturn(in);
+        if (failure_[0] != '\0') BeginReturn(in);
+        else BeginClamp(in);
+      }
+      break;
+    }
+    case Phase::kClampApproach: {
+      const double r = CosineRamp(elapsed / config_.move_time_s);
+      for (int side = 0; side < 2; ++side) {
+        const double out_sign = side == 0 ? 1.0 : -1.0;
+        const Vec3 to(clamp_x_m_, face_y_m_[side] + out_sign * config_.standoff_m, 0.5 * size_K_m_.z());
+        c_K_m_[side] = c_from_K_m_[side] + r * (to - c_from_K_m_[side]);
+      }
+      if (elapsed >= config_.move_time_s + 0.3) {
+        c_from_K_m_ = c_K_m_;
+        clamp_.Start(t);
+        Begin(Phase::kClose, t);
+      }
+      break;
+    }
+    case Phase::kClose: {
+      const double r = CosineRamp(elapsed / config_.close_time_s);
+      std::array<double, 2> e{};
+      for (int side = 0; side < 2; ++side) {
+        const double out_sign = side == 0 ? 1.0 : -1.0;
+        c_K_m_[side].y() = c_from_K_m_[side].y() + r * (face_y_m_[side] - out_sign * config_.inside_m - c_from_K_m_[side].y());
+        // The pad on the face: D (5.1)'s lever and angle; its yaw error carried to the pad.
+        const Vec3 p_BP = R_KB_.transpose() * Vec3(c_K_m_[side].x(), face_y_m_[side], c_K_m_[side].z()) + p_BK_m_;
+        Vec3 n_B = R_KB_.transpose() * Vec3(0.0, -out_sign, 0.0);
+        clamp_geometry_[side] = task::ComputeClampGeometry(params_.kinematics(), limbs_[side], p_BP, n_B);
+        const double q1 = in.sensors->q_rad[3 * limbs_[side]];
+        e[side] = clamp_geometry_[side].lever_m * (yaw_cmd_rad_[side] - q1) * clamp_geometry_[side].press_sign;
+      }
+      // Judged once the targets stand inside the faces: while they move the yaw lags them.
+      const task::AutoClampState c =
+          elapsed < config_.close_time_s ? clamp_.state() : clamp_.Update(t, t - t_prev_s_, e);
+      if (c == task::AutoClampState::kClamped) {
+        for (int side = 0; side < 2; ++side)
+          clamp_force_n_[side] = task::ClampForce(clamp_geometry_[side], clamp_.clamp_cap_nm(), task::ClampForceModel::kLeverProjection).value;
+        Begin(Phase::kHold, t);
+      } else if (c == task::AutoClampState::kFailed) {
+        failure_ = clamp_.failure();
+        c_from_K_m_ = c_K_m_;
+        Begin(Phase::kRelease, t);
+      }
+      break;
+    }
+    case Phase::kHold:
+      if (elapsed >= config_.hold_s) {
+        c_from_K_m_ = c_K_m_;
+        Begin(Phase::kRelease, t);
+      }
+      break;
+    case Phase::kRelease: {
+      const double r = CosineRamp(elapsed / config_.close_time_s);
+      for (int side = 0; side < 2; ++side) {
+        const double out_sign = side == 0 ? 1.0 : -1.0;
+        c_K_m_[side].y() = c_from_K_m_[side].y() + r * (face_y_m_[side] + out_sign * config_.standoff_m - c_from_K_m_[side].y());
+      }
+      if (elapsed >= config_.close_time_s + 0.2) {
+        c_from_K_m_ = c_K_m_;
+        Begin(Phase::kRetreat, t);
       }
       break;
     }
@@ -294,8 +397,12 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     case Phase::kIdle: case Phase::kDone: case Phase::kFailed:
       return phase_;
   }
-  if (failure_[0] != '\0' && phase_ != Phase::kRetreat && phase_ != Phase::kReturn && phase_ != Phase::kFailed)
+  if (failure_[0] != '\0' && phase_ != Phase::kRetreat && phase_ != Phase::kReturn && phase_ != Phase::kFailed &&
+      phase_ != Phase::kRelease)
     BeginReturn(in);
+  t_prev_s_ = t;
+  // The clamping module's torque cap (D 5.2.1); the BEAR's own limit otherwise.
+  const bool capped = phase_ == Phase::kClose || phase_ == Phase::kHold || phase_ == Phase::kRelease;
   const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
   const Vec3 g_B = GravityInBody(R_WB);
   for (int side = 0; side < 2; ++side) {
@@ -318,6 +425,12 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     out.kp_nm_per_rad.segment<3>(3 * limb).setConstant(config_.kp_nm_per_rad);
     out.kd_nms_per_rad.segment<3>(3 * limb).setConstant(config_.kd_nms_per_rad);
     out.tool_des_rad[limb] = tool_des;
+    out.motor_torque_limit_nm[3 * limb] = capped ? clamp_.cap_nm() : hal::kNoTorqueSettingNm;
+    if (capped) {
+      out.kp_nm_per_rad[3 * limb] = config_.clamp_kp_nm_per_rad;
+      out.kd_nms_per_rad[3 * limb] = config_.clamp_kd_nms_per_rad;
+    }
+    yaw_cmd_rad_[side] = q_des[0];
   }
   return phase_;
 }

@@ -20,6 +20,13 @@
 //   descend  back to the ray at half height, at the near end (X below the near face)
 //   length   along +X at length_speed to the far end or the legs' reach: the near edge
 //            (entering), the far edge (leaving) when it is reached
+// Then the auto-clamp of D 5.2.1 (task/auto_clamp.h), targets in M at the scanned faces:
+//   approach the pads `standoff_m` off the measured faces, their centres at the face centres
+//   close    the targets 1 cm inside the faces (D 5.2.2) under the hip-yaw torque cap, 3 N m
+//            first, raised until a pad's position error decreases (the face flexes); the
+//            clamping force of each pad from that cap by D (5.1) (task/clamp_force.h)
+//   hold     hold_s at the cap
+//   release  the targets back out to the standoff (the lift is not in this build)
 //   retreat  Cartesian back to the scan's start (clear of the box on the way in)
 //   return   joint space back to where the legs started
 // The readings are expressed in K as it stands once the pads are out (the body on its casters
@@ -40,6 +47,8 @@
 #include "hal/robot_io.h"
 #include "model/leg_dynamics.h"
 #include "model/robot_model.h"
+#include "task/auto_clamp.h"
+#include "task/clamp_force.h"
 #include "task/scan_geometry.h"
 
 namespace alphred {
@@ -57,11 +66,23 @@ struct ManipScanConfig {
   double kp_nm_per_rad = 150.0;    // joint PD (as the caster's)
   double kd_nms_per_rad = 3.0;
   double known_size_tol_m = 0.01;  // a missing dimension from a Table 5.1 box within this
+  double inside_m = 0.01;          // D 5.2.2: the pad commanded this far inside the face
+  double close_time_s = 1.0;       // standoff -> inside
+  double hold_s = 0.5;
+  // The clamping module in position mode (the BEAR's): stiff enough that 1 cm inside the face
+  // asks more than any cap (kp 0.01 m / L ~ 33 N m at L = 0.6 m), so the cap sets the force.
+  double clamp_kp_nm_per_rad = 2000.0;
+  double clamp_kd_nms_per_rad = 12.0;
+  task::AutoClampConfig clamp;
 };
 
 class ManipScan {
  public:
-  enum class Phase : std::uint8_t { kIdle, kReach, kWidth, kRise, kDescend, kLength, kRetreat, kReturn, kDone, kFailed };
+  enum class Phase : std::uint8_t {
+    kIdle, kReach, kWidth, kRise, kDescend, kLength,   // the scan
+    kClampApproach, kClose, kHold, kRelease,           // the auto-clamp
+    kRetreat, kReturn, kDone, kFailed,
+  };
 
   // Keeps a reference to params. Needs the tools and the IR sensors on the manipulation pair.
   explicit ManipScan(const RobotModel& params, const ManipScanConfig& config = {});
@@ -84,6 +105,12 @@ class ManipScan {
   const task::EdgeScan& near_edge() const { return near_; }
   const task::EdgeScan& far_edge() const { return far_; }
   int samples(int side) const { return count_[side]; }   // side 0 left (+Y), 1 right
+  // The auto-clamp: its state, the yaw torque cap at the flex (N m), each pad's clamping force
+  // at that cap by D (5.1) (N; lever projection) and its lever geometry.
+  const task::AutoClamp& clamp() const { return clamp_; }
+  double clamp_force_n(int side) const { return clamp_force_n_[side]; }
+  const task::ClampGeometry& clamp_geometry(int side) const { return clamp_geometry_[side]; }
+  double clamp_x_m() const { return clamp_x_m_; }   // the pads' centres along X (M)
 
   // The IR ray's origin and direction in B for limb at joints q and servo angle tool_rad
   // (IrSensors::OriginT through the tool frame T; T's x along the tibia at servo 0, y the
@@ -103,6 +130,7 @@ class ManipScan {
   void Record(const ControlInput& in, std::array<Sweep, 2>& sweeps);
   void Finish();
   void BeginReturn(const ControlInput& in);
+  void BeginClamp(const ControlInput& in);
 
   const RobotModel& params_;
   ManipScanConfig config_;
@@ -128,6 +156,12 @@ class ManipScan {
   task::WidthScan width_;
   task::EdgeScan top_, near_, far_;
   task::BoxScan result_;
+  task::AutoClamp clamp_;
+  std::array<double, 2> face_y_m_{}, clamp_force_n_{};
+  std::array<task::ClampGeometry, 2> clamp_geometry_{};
+  std::array<double, 2> yaw_cmd_rad_{};   // the hip yaw commanded last cycle
+  double t_prev_s_ = 0.0;
+  double clamp_x_m_ = 0.0;                // the pads' centres along X in M
 };
 
 const char* ToString(ManipScan::Phase phase);

@@ -28,9 +28,13 @@ void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   scan_widths_[running_] = scan_.width();
   rec.t_end_s = in.t_s;
   rec.status = TaskStatus::kFailed;
+  const bool clamped = scan_.clamp().state() == task::AutoClampState::kClamped;
+  clamp_torque_nm_[running_] = clamped ? scan_.clamp().clamp_cap_nm() : 0.0;
+  clamp_force_n_[running_] = {scan_.clamp_force_n(0), scan_.clamp_force_n(1)};
+  if (clamped) rec.t_contact_s = scan_.clamp().t_contact_s();
   rec.reason = p == ManipScan::Phase::kFailed
                    ? scan_.failure()
-                   : "scanned (the estimate beside the truth); the clamp and lift behaviours are not in this build";
+                   : "scanned and clamped (the estimates beside the truth), then released: the lift is not in this build";
   running_ = -1;
 }
 
@@ -47,6 +51,8 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   grasp = task::GraspChoice{};
   placements_[count_ - 1] = Vec3::Zero();
   scanned_[count_ - 1] = false;
+  clamp_torque_nm_[count_ - 1] = 0.0;
+  clamp_force_n_[count_ - 1] = {0.0, 0.0};
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;

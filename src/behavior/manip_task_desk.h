@@ -64,6 +64,10 @@ class ManipTaskDesk {
   bool scanned(int k) const { return scanned_[k]; }
   const task::BoxScan& scan(int k) const { return scans_[k]; }
   const task::WidthScan& scan_width(int k) const { return scan_widths_[k]; }
+  // Record k's auto-clamp (D 5.2.1): the yaw torque cap at the flex (N m, 0: not clamped)
+  // and each pad's clamping force by D (5.1), N (left, right of K).
+  double clamp_torque_nm(int k) const { return clamp_torque_nm_[k]; }
+  const std::array<double, 2>& clamp_force_n(int k) const { return clamp_force_n_[k]; }
 
  private:
   const RobotModel& params_;
@@ -76,6 +80,8 @@ class ManipTaskDesk {
   std::array<bool, kMaxTaskRecords> scanned_{};
   std::array<task::BoxScan, kMaxTaskRecords> scans_{};
   std::array<task::WidthScan, kMaxTaskRecords> scan_widths_{};
+  std::array<double, kMaxTaskRecords> clamp_torque_nm_{};
+  std::array<std::array<double, 2>, kMaxTaskRecords> clamp_force_n_{};
   ManipScan scan_;
   int running_ = -1;   // the record the scan fills
 };

@@ -4,6 +4,7 @@
 // against the scenario's box), the box never touched by the scan (its final pose is its
 // initial one), no fall. Variations: the box's mass (0-3 kg,
 // the range), a box the pair cannot clamp (D Table 5.1 box 5), a box within reach.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -36,6 +37,8 @@ struct Outcome {
   Vec3 placement = Vec3::Zero();
   bool scanned = false;
   task::BoxScan scan;
+  double clamp_nm = 0.0;
+  std::array<double, 2> clamp_n{};
   double box_moved_m = 0.0;
   bool fell = false;
 };
@@ -56,6 +59,8 @@ Outcome RunPick(const Scenario& s) {
   out.placement = desk.placement(0);
   out.scanned = desk.scanned(0);
   out.scan = desk.scan(0);
+  out.clamp_nm = desk.clamp_torque_nm(0);
+  out.clamp_n = desk.clamp_force_n(0);
   out.box_moved_m = (sim.robot_const().PackageStates()[0].pos_W_m - p0).norm();
   out.fell = sim.metrics().fell;
   return out;
@@ -63,22 +68,23 @@ Outcome RunPick(const Scenario& s) {
 
 constexpr double kPi = std::numbers::pi;
 
-TEST(ManipPickScenario, Box4IsScannedWithin1cmAtEveryMass) {
-  for (const double mass : {0.0, 1.0, 2.0, 3.0}) {
+TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEveryMass) {
+  for (const double mass : {1.0, 2.0, 3.0}) {
     Scenario s = PickBox4();
     const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
-    SetPackage(&s, Vec3(0.31, 0.215, 0.14), std::max(mass, 0.01), p0);   // the loader's least mass
+    // Box 4 (31 x 21.5 x 14 cm) given with its 31 cm across the pads: its y faces (the sprung ones) clamped.
+    SetPackage(&s, Vec3(0.215, 0.31, 0.14), mass, p0);
     const Outcome o = RunPick(s);
-    // K: X along the heading = the box's width (turned), Y across the pads = its length.
-    std::printf("[figure] pick_box4 %.0f kg: %s, \"%s\"; scan length %.4f (%s) width %.4f height %.4f m "
-                "(truth 0.31 0.215 0.14); box moved %.4f m; fell %d\n",
-                mass, ToString(o.record.status), o.record.reason, o.scan.size_m.y(),
-                o.scan.measured[1] ? "measured" : "?", o.scan.size_m.x(), o.scan.size_m.z(), o.box_moved_m, o.fell ? 1 : 0);
+    std::printf("[figure] pick_box4 %.1f kg: %s, \"%s\"; scan X %.4f (%s) Y %.4f Z %.4f m (truth 0.215 0.31 0.14); "
+                "clamp cap %.2f N m, D (5.1) %.1f / %.1f N (face yield %.0f N); box moved %.4f m; fell %d\n",
+                mass, ToString(o.record.status), o.record.reason, o.scan.size_m.x(), o.scan.deduced[0] ? "deduced" : "measured",
+                o.scan.size_m.y(), o.scan.size_m.z(), o.clamp_nm, o.clamp_n[0], o.clamp_n[1], s.packages[0].face_yield_n,
+                o.box_moved_m, o.fell ? 1 : 0);
     EXPECT_EQ(o.record.kind, TaskKind::kPick);
     EXPECT_EQ(o.grasp.check.verdict, task::GraspVerdict::kGraspable);
-    EXPECT_TRUE(o.grasp.turned);   // box 4 only on its ends
+    EXPECT_FALSE(o.grasp.turned);
     ASSERT_TRUE(o.scanned);
-    // The clamped faces (the box's 31 cm length) from the two sides, the height by rising.
+    // The clamped faces from the two sides, the height by rising (D 5.2.3).
     EXPECT_TRUE(o.scan.measured[1]);
     EXPECT_TRUE(o.scan.measured[2]);
     EXPECT_NEAR(o.scan.size_m.y(), 0.31, 0.01);
@@ -86,17 +92,46 @@ TEST(ManipPickScenario, Box4IsScannedWithin1cmAtEveryMass) {
     // Its far end along the heading lies beyond the legs' reach: deduced from Table 5.1.
     EXPECT_TRUE(o.scan.deduced[0]);
     EXPECT_NEAR(o.scan.size_m.x(), 0.215, 0.01);
+    // Auto-clamp (D 5.2.1): the cap rose from 3 N m until the faces flexed; D (5.1)'s force
+    // at that cap against the faces' yield force F_y (the package's spring preload). The flex
+    // is seen past F_y: 1 mm of the pair's error is k x 0.5 mm = 1 N more per face, plus the
+    // cap's 2 N m/s ramp over the encoders' steps; (5.1) itself reads the lever's force, not
+    // the face's (docs/manipulation.md "Not done: the static check"). Band: -20 % .. +30 %.
+    EXPECT_GT(o.clamp_nm, 3.0);
+    for (const double f : o.clamp_n) {
+      EXPECT_GT(f, 0.8 * s.packages[0].face_yield_n);
+      EXPECT_LT(f, 1.3 * s.packages[0].face_yield_n);
+    }
     EXPECT_EQ(o.record.status, TaskStatus::kFailed);
-    EXPECT_NE(std::string(o.record.reason).find("clamp and lift behaviours are not in this build"), std::string::npos)
-        << o.record.reason;
-    EXPECT_LT(o.box_moved_m, 0.002);   // the scan touches nothing
+    EXPECT_NE(std::string(o.record.reason).find("the lift is not in this build"), std::string::npos) << o.record.reason;
+    EXPECT_LT(o.box_moved_m, 0.005);   // the scan touches nothing; the clamp nudges it
     EXPECT_FALSE(o.fell);
   }
 }
 
-TEST(ManipPickScenario, ABoxThePairCannotClampIsRefusedWithTheHipYawReason) {
+// "Empty" is the cardboard alone, 0.1 kg (the loader's least mass for the faces' springs, 1 ms
+// integrator stability, is 0.08 kg). Its scan is as good; its clamp is not: ground friction
+// holds it with 0.6 N, so the pads' unequal pushes slide and turn it between them before its
+// faces yield, and the auto-clamp says so (docs/manipulation.md "What is left").
+TEST(ManipPickScenario, TheEmptyBox4IsScannedWithin1cmAndItsClampFailsWithTheReason) {
   Scenario s = PickBox4();
   const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
+  SetPackage(&s, Vec3(0.215, 0.31, 0.14), 0.1, p0);
+  const Outcome o = RunPick(s);
+  std::printf("[figure] pick_box4 0.1 kg: %s, \"%s\"; scan Y %.4f Z %.4f m; box moved %.4f m; fell %d\n",
+              ToString(o.record.status), o.record.reason, o.scan.size_m.y(), o.scan.size_m.z(), o.box_moved_m, o.fell ? 1 : 0);
+  ASSERT_TRUE(o.scanned);
+  EXPECT_NEAR(o.scan.size_m.y(), 0.31, 0.01);
+  EXPECT_NEAR(o.scan.size_m.z(), 0.14, 0.01);
+  EXPECT_EQ(o.record.status, TaskStatus::kFailed);
+  EXPECT_NE(std::string(o.record.reason).find("auto-clamp: a pad lost the face"), std::string::npos) << o.record.reason;
+  EXPECT_LT(o.box_moved_m, 0.02);
+  EXPECT_FALSE(o.fell);
+}
+
+TEST(ManipPickScenario, ABoxThePairCannotClampIsRefusedWithTheHipYawReason) {
+  Scenario s = PickBox4();
+  const Vec3 p0(0.5303, 0.5303, 0.07);   // 0.75 m out: clear of the faced limb's parked foot (box 5 is 26 cm long)
   SetPackage(&s, Vec3(0.26, 0.195, 0.14), 1.0, p0);   // D Table 5.1 box 5
   const Outcome o = RunPick(s);
   EXPECT_EQ(o.record.status, TaskStatus::kRefused);
@@ -109,8 +144,8 @@ TEST(ManipPickScenario, ABoxThePairCannotClampIsRefusedWithTheHipYawReason) {
 
 TEST(ManipPickScenario, Box4TurnedTheWrongWayIsRefusedForItsYaw) {
   Scenario s = PickBox4();
-  s.packages[0].yaw_deg = 45.0;   // its ends now face along the heading, not the pads
-  s.tasks[0].request.package_yaw_rad = 45.0 * kPi / 180.0;
+  s.packages[0].yaw_deg = 135.0;   // its 31 cm faces now face along the heading, not the pads
+  s.tasks[0].request.package_yaw_rad = 135.0 * kPi / 180.0;
   s.packages[0].pos_W_m = {0.5303, 0.5303, 0.07};
   const Outcome o = RunPick(s);
   EXPECT_EQ(o.record.status, TaskStatus::kRefused);
