@@ -1,12 +1,14 @@
 # The belly pick-up of box 4 (issue 13, D 5.3), box 4 = D Table 5.1's nominal 31 x 21.5 x 14 cm,
-# on the ground in front of the faced limb (front_left, 45 deg), turned so that the robot faces
-# its long side: the manipulation pair (limbs 2 and 4) can clamp it only on its ends, 31 cm
-# apart (its 21.5 cm width needs a hip yaw of 93.1 deg, past D Table 2.1's +-92 deg;
-# docs/manipulation.md "Which boxes the geometry can grasp"). From omni the robot lies down on
-# its belly casters, then the pick: the geometry check runs before any contact. In this build
-# the scan, clamp and lift behaviours are not there, so the pick ends `refused` with that
-# reason (summary.json tasks[0]); the box stays where it is. The mass is a scenario override
-# (packages[0].mass_kg: 0, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
+# on the ground in front of the faced limb (front_left, 45 deg), its 31 cm across the heading:
+# the manipulation pair (limbs 2 and 4) can clamp it only there (its 21.5 cm width needs a hip
+# yaw of 93.1 deg, past D Table 2.1's +-92 deg; docs/manipulation.md "Which boxes the geometry
+# can grasp"). Given as 0.215 x 0.31 x 0.14 m so that its sprung y faces are the clamped ones.
+# Its centre 0.655 m out on the heading as the body sits after lying down (the sit moves it
+# 2 cm back), clear of the faced limb's parked foot. From omni the robot lies down on its belly
+# casters, then the pick: the geometry check, the IR scan (D 5.2.3) and the auto-clamp (D 5.2.1);
+# the lift is not in this build, so the pads release and the pick ends `failed` with that
+# reason, the estimates in summary.json tasks[0].estimate. The mass is a scenario override
+# (packages[0].mass_kg: 0.1, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
 name: pick_box4
 robot: alphred2
 duration_s: 40.0

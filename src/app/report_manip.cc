@@ -49,6 +49,23 @@ std::string ManipulationSection(const RobotModel& robot, const Simulation* pick_
       const TaskRecord& r = caster->manipulation_tasks().record(0);
       d += "\nscenarios/pick_box4.yaml: the pick ended " + std::string(ToString(r.status)) + ": " + r.reason + " (" +
            (pick_run->metrics().fell ? "fell" : "no fall") + ").\n";
+      const ManipTaskDesk& desk = caster->manipulation_tasks();
+      if (desk.scanned(0) && !pick_run->scenario().packages.empty()) {
+        // The scan (D 5.2.3) in K: X along the heading, Y across the pads, Z up; the truth in
+        // the package's axes, which pick_box4 aligns with K (not turned).
+        const task::BoxScan& b = desk.scan(0);
+        const auto& truth = pick_run->scenario().packages[0].size_m;
+        const auto how = [&](int a) { return std::string(b.measured[a] ? "scanned" : (b.deduced[a] ? "deduced" : "unknown")); };
+        d += "\n| dimension | estimate (cm) | truth (cm) | source |\n| --- | --- | --- | --- |\n";
+        const char* names[3] = {"along the heading (X)", "across the pads (Y)", "height (Z)"};
+        for (int a = 0; a < 3; ++a)
+          d += std::string("| ") + names[a] + " | " + Fmt("%.2f", 100 * b.size_m[a]) + " | " + Fmt("%.2f", 100 * truth[a]) +
+               " | " + how(a) + " |\n";
+        d += "\nAuto-clamp (D 5.2.1): yaw torque cap at the flex " + Fmt("%.2f", desk.clamp_torque_nm(0)) +
+             " N m; clamping force by D (5.1) " + Fmt("%.1f", desk.clamp_force_n(0)[0]) + " / " +
+             Fmt("%.1f", desk.clamp_force_n(0)[1]) + " N (the faces yield at " +
+             Fmt("%.0f", pick_run->scenario().packages[0].face_yield_n) + " N).\n";
+      }
     }
   }
   return d;
