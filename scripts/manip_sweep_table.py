@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""The belly pick's scan and clamp over a sweep's runs (issue 13): one row per run of
+`alphred sweep sweeps/manip_pick_box4.yaml`, from each run's summary.json tasks[0].
+
+usage: scripts/manip_sweep_table.py out/sweeps/manip_pick_box4
+"""
+import json
+import sys
+from pathlib import Path
+
+
+def cm(v):
+    return " x ".join(f"{100 * x:.2f}" for x in v) if v else "-"
+
+
+def main() -> int:
+    if len(sys.argv) != 2:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    root = Path(sys.argv[1])
+    manifest = root / "manifest.jsonl"
+    if not manifest.is_file():
+        print(f"{manifest}: not found (run the sweep first)", file=sys.stderr)
+        return 2
+    print("| run | seed | values | fell | status | reason | scan size (cm) | truth (cm) | clamp cap (N m) | D (5.1) force (N) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    runs = scanned = clamped = 0
+    for line in manifest.read_text().splitlines():
+        entry = json.loads(line)
+        values = ", ".join(f"{k} {v}" for k, v in entry["values"].items())
+        summary = root / entry["dir"] / "summary.json"
+        runs += 1
+        if not summary.is_file():
+            print(f"| {entry['run']} | {entry['seed']} | {values} | - | no summary | | | | | |")
+            continue
+        s = json.loads(summary.read_text())
+        task = s["tasks"][0]
+        est = task.get("estimate", {})
+        size = est.get("size_m")
+        cap = est.get("clamp_torque_cap_nm", 0.0)
+        scanned += 1 if size else 0
+        clamped += 1 if cap else 0
+        force = " / ".join(f"{f:.1f}" for f in est.get("clamp_force_n", [])) if cap else "-"
+        print(f"| {entry['run']} | {entry['seed']} | {values} | {s.get('fell')} | {task['status']} | {task['reason']} | "
+              f"{cm(size)} | {cm(task['truth'].get('size_m'))} | {cap if cap else '-'} | {force} |")
+    print(f"\nscanned {scanned} of {runs}, clamped {clamped} of {runs}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
