@@ -10,16 +10,10 @@
 #include <cstdint>
 
 #include "core/types.h"
+#include "core/velocity_command.h"
 #include "gait/gait_schedule.h"
 
 namespace alphred {
-
-// Desired body velocity from the user (body frame, D 2.3).
-struct VelocityCommand {
-  double vx_mps = 0.0;
-  double vy_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-};
 
 // ALPHRED-2's kinds of locomotion (D 2.1, Fig. 2.4); the scenario's `mode:`.
 enum class LocomotionMode : std::uint8_t { kOmni, kDynamic, kCaster, kTripod, kBiped, kPronk };

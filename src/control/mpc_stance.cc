@@ -46,10 +46,8 @@ void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
   x0.segment<3>(mpc::kOmega) = s.R_WB * s.w_B_radps;
   x0.segment<3>(mpc::kVel) = s.v_WB_mps;
   x0[mpc::kGrav] = config_.gravity_mps2;
-  mpc::VelocityCommand cmd;
-  cmd.vx_mps = s.command.vx_mps;
-  cmd.vy_mps = s.command.vy_mps;
-  cmd.yaw_rate_radps = s.command.yaw_rate_radps;
+  mpc::ReferenceCommand cmd;
+  cmd.velocity = s.command;
   cmd.height_m = s.ground_z_W_m + s.height_des_m;
   cmd.roll_rad = s.roll_des_rad;
   cmd.pitch_rad = s.pitch_des_rad;

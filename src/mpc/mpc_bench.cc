@@ -54,13 +54,13 @@ std::vector<MpcInput> Record(const RobotModel& robot, const LegDynamics& dynamic
   StateVec x = StateVec::Zero();
   x[kPos + 2] = 0.4;
   x[kGrav] = config.gravity_mps2;
-  VelocityCommand cmd;
+  ReferenceCommand cmd;
   std::vector<MpcInput> inputs;
   inputs.reserve(samples);
   MpcInput input;
   for (int s = 0; s < samples; ++s) {
     const double t = s * dt_ctrl;
-    cmd.vx_mps = std::min(0.4, 0.4 * t / 1.0);   // ramp to 0.4 m/s over the first second
+    cmd.velocity.vx_mps = std::min(0.4, 0.4 * t / 1.0);   // ramp to 0.4 m/s over the first second
     const auto a = std::chrono::steady_clock::now();
     gait.Fill(t, x, cmd, &input);
     const auto b = std::chrono::steady_clock::now();

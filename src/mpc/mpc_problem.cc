@@ -6,7 +6,7 @@
 
 namespace alphred::mpc {
 
-void BuildReference(const MpcConfig& config, const StateVec& x0, const VelocityCommand& command,
+void BuildReference(const MpcConfig& config, const StateVec& x0, const ReferenceCommand& command,
                     const Vec2& start_xy_W, MpcInput* input) {
   input->x0 = x0;
   const double dt = config.dt_s;
@@ -19,9 +19,9 @@ void BuildReference(const MpcConfig& config, const StateVec& x0, const VelocityC
     beta_k *= beta;
     // D (4.64): the reference yaw rate moves from the measured one to the user's over a few
     // steps, the damping the yaw axis lacks (D 4.3.5).
-    const double yaw_rate = (1.0 - beta_k) * command.yaw_rate_radps + beta_k * yaw_rate_actual;
+    const double yaw_rate = (1.0 - beta_k) * command.velocity.yaw_rate_radps + beta_k * yaw_rate_actual;
     yaw += dt * yaw_rate;
-    const Vec3 v = RotZ(yaw) * Vec3(command.vx_mps, command.vy_mps, 0.0);
+    const Vec3 v = RotZ(yaw) * Vec3(command.velocity.vx_mps, command.velocity.vy_mps, 0.0);
     p += dt * v;
     p.z() = command.height_m + command.ground_slope_W.dot(p.head<2>() - start_xy_W);
     StateVec& r = input->x_ref[k];

@@ -27,6 +27,7 @@
 #include <array>
 
 #include "core/types.h"
+#include "core/velocity_command.h"
 #include "mpc/mpc_config.h"
 #include "mpc/srb_model.h"
 #include "qp/stagewise_qp.h"
@@ -54,11 +55,10 @@ struct MpcInput {
   SrbParams body;
 };
 
-// Desired motion from the user (D 4.3.5: the reference comes from velocities only).
-struct VelocityCommand {
-  double vx_mps = 0.0;        // heading-frame forward velocity
-  double vy_mps = 0.0;        // heading-frame lateral velocity
-  double yaw_rate_radps = 0.0;
+// What the reference is built from (D 4.3.5: the reference comes from velocities only): the
+// user's velocity and the terrain-following targets.
+struct ReferenceCommand {
+  VelocityCommand velocity;   // heading frame (the body's yaw only)
   double height_m = 0.4;      // desired CoM height, world z (ground under the body + height)
   // Terrain following: the body's roll and pitch, and the ground's slope (dz/dx, dz/dy,
   // world), along which the reference height rises or falls over the horizon.
@@ -74,7 +74,7 @@ struct VelocityCommand {
 //   v_k = Rz(psi_k) (vx, vy, 0),  p_k = p_{k-1} + dt v_k,  p_0 = (start_xy, height)
 //   Theta_k = (0, 0, psi_k), w_k = (0, 0, psi'_k), z_k = height, g = gravity.
 // Also sets input->x0 = x0. No allocation.
-void BuildReference(const MpcConfig& config, const StateVec& x0, const VelocityCommand& command,
+void BuildReference(const MpcConfig& config, const StateVec& x0, const ReferenceCommand& command,
                     const Vec2& start_xy_W, MpcInput* input);
 
 // psi_bar: the mean of x_ref[1..N]'s yaw (D 4.3.3).

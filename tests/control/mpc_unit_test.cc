@@ -33,7 +33,7 @@ class MpcUnitTest : public ::testing::Test {
     mpc::StateVec x0 = mpc::StateVec::Zero();
     x0[mpc::kPos + 2] = 0.4;
     x0[mpc::kGrav] = config_.gravity_mps2;
-    gait_->Fill(t_s, x0, mpc::VelocityCommand{}, &r.input);
+    gait_->Fill(t_s, x0, mpc::ReferenceCommand{}, &r.input);
     if (!valid) r.input.x0[mpc::kVel] = std::numeric_limits<double>::quiet_NaN();
     r.t_s = t_s;
     r.reset_safety = reset;

@@ -21,7 +21,7 @@ struct LoopOutcome {
   long failures = 0;
 };
 
-LoopOutcome RunLoop(MpcForm form, SyntheticGaitKind kind, const VelocityCommand& cmd, double push_vy) {
+LoopOutcome RunLoop(MpcForm form, SyntheticGaitKind kind, const ReferenceCommand& cmd, double push_vy) {
   const RobotModel robot = testing::TestRobot();
   const LegDynamics dyn(robot);
   MpcConfig config = MakeMpcConfig(robot);
@@ -74,7 +74,7 @@ LoopOutcome RunLoop(MpcForm form, SyntheticGaitKind kind, const VelocityCommand&
 class ClosedLoop : public ::testing::TestWithParam<MpcForm> {};
 
 TEST_P(ClosedLoop, StandingRecoversFromALateralPush) {
-  VelocityCommand cmd;
+  ReferenceCommand cmd;
   const LoopOutcome o = RunLoop(GetParam(), SyntheticGaitKind::kStand, cmd, 0.3);
   EXPECT_EQ(o.failures, 0);
   EXPECT_LE(o.mean_v_last_half_s.head<2>().norm(), testing::kClosedLoopVelTol);
@@ -83,8 +83,8 @@ TEST_P(ClosedLoop, StandingRecoversFromALateralPush) {
 }
 
 TEST_P(ClosedLoop, TrotConvergesToTheCommandedVelocity) {
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.4;
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.4;
   const LoopOutcome o = RunLoop(GetParam(), SyntheticGaitKind::kTrot, cmd, 0.0);
   EXPECT_EQ(o.failures, 0);
   EXPECT_NEAR(o.mean_v_last_half_s.x(), 0.4, testing::kClosedLoopVelTol);
@@ -94,9 +94,9 @@ TEST_P(ClosedLoop, TrotConvergesToTheCommandedVelocity) {
 }
 
 TEST_P(ClosedLoop, TrotTurnsAtTheCommandedYawRate) {
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.2;
-  cmd.yaw_rate_radps = 0.5;
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.2;
+  cmd.velocity.yaw_rate_radps = 0.5;
   const LoopOutcome o = RunLoop(GetParam(), SyntheticGaitKind::kTrot, cmd, 0.0);
   EXPECT_EQ(o.failures, 0);
   EXPECT_NEAR(o.mean_yaw_rate_last_half_s, 0.5, 0.1);

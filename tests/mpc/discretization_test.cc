@@ -44,9 +44,9 @@ std::vector<TrotStage> TrotStages() {
   StateVec x0 = StateVec::Zero();
   x0 << 0.02, -0.03, 0.8, 0.1, 0.2, 0.41, 0.1, -0.2, 0.3, 0.35, 0.05, -0.1, 9.81;
   MpcInput input;
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.4;
-  cmd.yaw_rate_radps = 0.3;
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.4;
+  cmd.velocity.yaw_rate_radps = 0.3;
   gait.Fill(0.0, x0, cmd, &input);
   gait.Fill(0.37, x0, cmd, &input);
   SrbParams p{config.mass_kg, config.inertia_kgm2, config.gravity_mps2};

@@ -53,8 +53,8 @@ TEST_P(MpcAllocCase, SolveAllocatesNothing) {
   SyntheticGait gait(robot, config, SyntheticGaitParams{}, &dyn);
   auto input = std::make_unique<MpcInput>();
   auto result = std::make_unique<MpcResult>();
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.4;
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.4;
   StateVec x = testing::StandingState();
   gait.Fill(0.0, x, cmd, input.get());
   mpc.Solve(*input, result.get());   // first cycle outside the window

@@ -29,9 +29,9 @@ struct Fixture {
   explicit Fixture(double t) {
     SyntheticGait gait(robot, config, SyntheticGaitParams{}, &dyn);
     x0 << 0.02, -0.03, 0.8, 0.1, 0.2, 0.41, 0.1, -0.2, 0.3, 0.35, 0.05, -0.1, 9.81;
-    VelocityCommand cmd;
-    cmd.vx_mps = 0.4;
-    cmd.yaw_rate_radps = 0.3;
+    ReferenceCommand cmd;
+    cmd.velocity.vx_mps = 0.4;
+    cmd.velocity.yaw_rate_radps = 0.3;
     gait.Fill(0.0, x0, cmd, &input);
     gait.Fill(t, x0, cmd, &input);
   }
@@ -88,9 +88,9 @@ TEST(MpcProblem, ReferenceBlendsYawRate) {
   x0[kTheta + 2] = 0.5;
   x0[kOmega + 2] = -0.4;   // turning the other way
   x0[kGrav] = 9.81;
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.3;
-  cmd.yaw_rate_radps = 0.6;
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.3;
+  cmd.velocity.yaw_rate_radps = 0.6;
   MpcInput input;
   BuildReference(config, x0, cmd, Vec2(1.0, 2.0), &input);
   double yaw = 0.5;

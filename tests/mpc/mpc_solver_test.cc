@@ -94,7 +94,7 @@ void CheckStanding(double alpha, double sum_tol) {
     SyntheticGait gait(robot, config, stand, nullptr);
     MpcInput input;
     const StateVec x0 = StandingState();
-    gait.Fill(0.0, x0, VelocityCommand{}, &input);
+    gait.Fill(0.0, x0, ReferenceCommand{}, &input);
     for (int k = 1; k <= config.horizon; ++k) {
       ASSERT_LE((input.x_ref[k] - x0).cwiseAbs().maxCoeff(), 1e-15);
     }
@@ -128,8 +128,8 @@ MpcInput StandingInput(const MpcConfig& config, const RobotModel& robot) {
   stand.kind = SyntheticGaitKind::kStand;
   SyntheticGait gait(robot, config, stand, nullptr);
   MpcInput input;
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.2;   // a moving plan, so that shifting it is visible
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.2;   // a moving plan, so that shifting it is visible
   gait.Fill(0.0, StandingState(), cmd, &input);
   return input;
 }

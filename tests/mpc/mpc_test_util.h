@@ -30,9 +30,9 @@ inline MpcInput TrotInput(const RobotModel& robot, const LegDynamics* dyn, const
   SyntheticGait gait(robot, config, SyntheticGaitParams{}, dyn);
   StateVec x0;
   x0 << 0.02, -0.03, 0.1, 0.0, 0.0, 0.39, 0.05, -0.1, 0.2, 0.38, push_mps, -0.05, kGravity;
-  VelocityCommand cmd;
-  cmd.vx_mps = 0.4;
-  cmd.yaw_rate_radps = 0.2;
+  ReferenceCommand cmd;
+  cmd.velocity.vx_mps = 0.4;
+  cmd.velocity.yaw_rate_radps = 0.2;
   MpcInput input;
   gait.Fill(0.0, x0, cmd, &input);
   gait.Fill(t, x0, cmd, &input);

@@ -54,9 +54,9 @@ bool SyntheticGait::InStance(int limb, double t) const {
 }
 
 Vec3 SyntheticGait::Foothold(int limb, double t_td, double t, const StateVec& x0,
-                             const Vec3& v_cmd_W, const VelocityCommand& command) const {
+                             const Vec3& v_cmd_W, const ReferenceCommand& command) const {
   const double dt = t_td - t;
-  const double yaw_td = x0[kTheta + 2] + command.yaw_rate_radps * dt;
+  const double yaw_td = x0[kTheta + 2] + command.velocity.yaw_rate_radps * dt;
   const Vec2 p_C = x0.segment<2>(kPos) + dt * v_cmd_W.head<2>();
   const double k_v = std::sqrt(command.height_m / config_.gravity_mps2);
   const Vec2 r = RotZ(yaw_td).topLeftCorner<2, 2>() * nominal_xy_B_[limb];
@@ -83,10 +83,10 @@ void SyntheticGait::SwingFoot(const Vec3& p0, const Vec3& p1, double tau, Vec3* 
   a->z() = 0.5 * h * w * w * std::cos(w * tau) / (T * T);
 }
 
-void SyntheticGait::Fill(double t, const StateVec& x0, const VelocityCommand& command,
+void SyntheticGait::Fill(double t, const StateVec& x0, const ReferenceCommand& command,
                          MpcInput* input) {
   BuildReference(config_, x0, command, x0.segment<2>(kPos), input);
-  const Vec3 v_cmd_W = RotZ(x0[kTheta + 2]) * Vec3(command.vx_mps, command.vy_mps, 0.0);
+  const Vec3 v_cmd_W = RotZ(x0[kTheta + 2]) * Vec3(command.velocity.vx_mps, command.velocity.vy_mps, 0.0);
   const double T = gait_.stance_s + gait_.swing_s;
   const double stance_frac = gait_.stance_s / T;
   const bool stand = gait_.kind == SyntheticGaitKind::kStand;

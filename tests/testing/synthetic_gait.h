@@ -46,13 +46,13 @@ class SyntheticGait {
   // The MPC input for time t and state x0: BuildReference (start at x0's x, y), contacts at
   // t + k dt, footholds and swing predictions. Remembers each stance foot's foothold from
   // its touchdown on, so call it with increasing t. No allocation.
-  void Fill(double t, const StateVec& x0, const VelocityCommand& command, MpcInput* input);
+  void Fill(double t, const StateVec& x0, const ReferenceCommand& command, MpcInput* input);
 
  private:
   // Gait phase in [0, 1) of `limb` at t and the index of its cycle.
   double Phase(int limb, double t, long* cycle) const;
   Vec3 Foothold(int limb, double t_td, double t, const StateVec& x0, const Vec3& v_cmd_W,
-                const VelocityCommand& command) const;
+                const ReferenceCommand& command) const;
   // Swing foot position and acceleration at time t between liftoff at t_lo from p0 and
   // touchdown at p1.
   void SwingFoot(const Vec3& p0, const Vec3& p1, double tau, Vec3* p, Vec3* v, Vec3* a) const;
