@@ -34,7 +34,7 @@ PerceptionRecording RecordPerception(const std::string& scenario) {
   rec.rate_hz = s.camera.rate_hz;
   Simulation sim(s);
   const RobotModel& robot = sim.params();
-  const ModePose& pose = robot.ModePoseByName(s.mode == Mode::kPronk ? "dynamic" : ToString(s.mode));
+  const ModePose& pose = robot.mode_pose(PoseOf(s.mode));
   const double reach_m = 0.9 * perception::LegLengthM(robot);
   // A second camera of the same config on the same model, for timing the ray casts without
   // touching the run's own noise stream.

@@ -53,7 +53,7 @@ plan::GaitPlanSpec GaitSpec(GaitType gait, double stance_s, double swing_s, doub
   s.swing_s = swing_s;
   s.steps_per_foot = 2;
   s.v_cmd_P_mps = Vec2(vx_mps, 0.0);
-  s.v_nominal_P_m = plan::NominalOffsets(DefaultRobot().ModePoseByName("dynamic"));
+  s.v_nominal_P_m = plan::NominalOffsets(DefaultRobot().mode_pose(ModePoseId::kDynamic));
   for (int j = 0; j < kNumLimbs; ++j) s.p0_P_m[j] << s.v_nominal_P_m[j], 0.0;
   return s;
 }

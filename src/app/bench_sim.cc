@@ -30,10 +30,10 @@ int BenchSim(const BenchSimOptions& options, Json* cases, bool quiet) {
   config.ground = s.ground;
   config.sensors = s.sensors;
   config.seed = s.seed;
-  config.start_mode = "omni";
+  config.start_pose = ModePoseId::kOmni;
 
   // Hold the nominal omni pose with the HAL's motor-level PD: no controller runs.
-  const ModePose& pose = params.ModePoseByName("omni");
+  const ModePose& pose = params.mode_pose(ModePoseId::kOmni);
   const LegKinematics& kin = params.kinematics();
   hal::JointCommand hold;
   hold.mode = hal::CommandMode::kPositionPd;

@@ -62,8 +62,8 @@ BipedMode::BipedMode(const RobotModel& model, const BipedConfig& config)
       dynamics_(model),
       config_(config),
       balance_(model, config.balance),
-      omni_(model.ModePoseByName("omni")),
-      biped_(model.ModePoseByName("biped")) {
+      omni_(model.mode_pose(ModePoseId::kOmni)),
+      biped_(model.mode_pose(ModePoseId::kBiped)) {
   stance_pair_ = model.roles.biped_stance;
   int k = 0;
   for (int i = 0; i < kNumLimbs; ++i)

@@ -47,8 +47,8 @@ const char* ToString(CasterMode::Stage stage) {
 CasterMode::CasterMode(const RobotModel& params, const CasterModeConfig& config)
     : params_(params), kinematics_(params.kinematics()), dynamics_(params), config_(config), desk_(params) {
   if (params.casters() == nullptr) throw std::invalid_argument(params.name + " has no casters (extras.casters)");
-  const ModePose& caster = params.ModePoseByName("caster");
-  const ModePose& omni = params.ModePoseByName("omni");
+  const ModePose& caster = params.mode_pose(ModePoseId::kCaster);
+  const ModePose& omni = params.mode_pose(ModePoseId::kOmni);
   caster_height_m_ = caster.base_height_m;
   omni_height_m_ = omni.base_height_m;
   ground_z_B_m_ = -(caster_height_m_ - params.foot_radius_m);

@@ -27,8 +27,8 @@ DynamicMode::DynamicMode(const RobotModel& model, std::unique_ptr<Controller> le
       config_(config),
       legged_(std::move(legged)),
       sequence_(model, config.reposition),
-      omni_(model.ModePoseByName("omni")),
-      dynamic_(model.ModePoseByName("dynamic")),
+      omni_(model.mode_pose(ModePoseId::kOmni)),
+      dynamic_(model.mode_pose(ModePoseId::kDynamic)),
       feasible_(QuasiStaticFeasible(omni_, config.reposition.margin_m) &&
                 QuasiStaticFeasible(dynamic_, config.reposition.margin_m)) {}
 

@@ -9,7 +9,7 @@ namespace alphred {
 ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params) {
   // The belly pose: the support (the ground) lies the caster pose's base height below B; the
   // box goes onto the body's top face at the magnet's site.
-  study_.ground_z_B_m = -params.ModePoseByName("caster").base_height_m;
+  study_.ground_z_B_m = -params.mode_pose(ModePoseId::kCaster).base_height_m;
   if (const Magnet* magnet = params.magnet()) {
     study_.top_z_B_m = magnet->pos_B_m.z();
     study_.magnet_radius_m = magnet->radius_m;

@@ -19,9 +19,9 @@
 
 namespace alphred {
 
-// Builds the scenario's legged controller (controller: mpc | pd | stand) in the pose named
-// `pose` (kModePoseNames), unconfigured. The Stack's: it owns the MPC link they share.
-using LeggedControllerBuilder = std::function<std::unique_ptr<Controller>(const std::string& pose)>;
+// Builds the scenario's legged controller (controller: mpc | pd | stand) in the nominal
+// stance `pose`, unconfigured. The Stack's: it owns the MPC link they share.
+using LeggedControllerBuilder = std::function<std::unique_ptr<Controller>(ModePoseId pose)>;
 
 struct ModeFactoryInput {
   const RobotModel* model = nullptr;

@@ -69,8 +69,8 @@ PronkMode::PronkMode(const RobotModel& model, std::unique_ptr<Controller> legged
       config_((Validate(config), config)),
       legged_(std::move(legged)),
       sequence_(model, config.reposition),
-      omni_(model.ModePoseByName("omni")),
-      dynamic_(model.ModePoseByName("dynamic")),
+      omni_(model.mode_pose(ModePoseId::kOmni)),
+      dynamic_(model.mode_pose(ModePoseId::kDynamic)),
       feasible_(QuasiStaticFeasible(omni_, config.reposition.margin_m) &&
                 QuasiStaticFeasible(dynamic_, config.reposition.margin_m)),
       schedule_(GaitType::kStand, model.roles, config.stance_s, config.flight_s) {}

@@ -1,6 +1,5 @@
 #include "behavior/whole_body_com.h"
 
-#include <string_view>
 
 #include <Eigen/Geometry>
 
@@ -15,14 +14,6 @@ double LimbMass(const RobotModel& model, int limb) {
   const double m_wings = wings != nullptr && wings->On(limb) ? 2.0 * wings->link.mass_kg : 0.0;
   return model.yaw_link.mass_kg + model.femur.mass_kg + model.tibia.mass_kg + m_wings;
 }
-
-// The caster pose's index in kModePoseNames (ModePoseByIndex: no string, no allocation).
-constexpr int kCasterPose = [] {
-  for (int i = 0; i < kNumModePoses; ++i)
-    if (std::string_view(kModePoseNames[i]) == "caster") return i;
-  return -1;
-}();
-static_assert(kCasterPose >= 0);
 
 }  // namespace
 
@@ -55,7 +46,7 @@ Vec3 WholeBodyComB(const RobotModel& model, const JointVector& q_rad, const std:
   if (const Casters* c = model.casters()) {
     const double m_c = c->count * c->ball_mass_kg;
     m_total += m_c;
-    moment.z() -= m_c * (model.ModePoseByIndex(kCasterPose).base_height_m - c->radius_m);
+    moment.z() -= m_c * (model.mode_pose(ModePoseId::kCaster).base_height_m - c->radius_m);
   }
   for (int i = 0; i < kNumLimbs; ++i) {
     m_total += LimbMass(model, i);

@@ -12,11 +12,26 @@
 #include "core/types.h"
 #include "core/velocity_command.h"
 #include "gait/gait_schedule.h"
+#include "model/robot_model.h"
 
 namespace alphred {
 
 // ALPHRED-2's kinds of locomotion (D 2.1, Fig. 2.4); the scenario's `mode:`.
 enum class LocomotionMode : std::uint8_t { kOmni, kDynamic, kCaster, kTripod, kBiped, kPronk };
+
+// The nominal stance a mode's controllers, the footstep rule and the start pose use: its
+// own, except that pronking starts from the dynamic stance.
+constexpr ModePoseId PoseOf(LocomotionMode mode) {
+  switch (mode) {
+    case LocomotionMode::kOmni: return ModePoseId::kOmni;
+    case LocomotionMode::kDynamic: return ModePoseId::kDynamic;
+    case LocomotionMode::kCaster: return ModePoseId::kCaster;
+    case LocomotionMode::kTripod: return ModePoseId::kTripod;
+    case LocomotionMode::kBiped: return ModePoseId::kBiped;
+    case LocomotionMode::kPronk: return ModePoseId::kDynamic;
+  }
+  return ModePoseId::kOmni;
+}
 
 struct ModeRequest {
   bool requested = false;

@@ -25,12 +25,12 @@ LocomotionController::LocomotionController(const RobotModel& params, const Locom
       config_(config),
       kinematics_(params.kinematics()),
       swing_(params),
-      planner_(params, config.mode, config.footsteps),
+      planner_(params, config.pose, config.footsteps),
       stance_(std::move(stance)) {
   for (auto& l : limbs_) l = LimbStateMachine(config.limb);
   state_.plan = &plan_;
   for (int i = 0; i < kNumLimbs; ++i) state_.limb[i] = &limbs_[i];
-  state_.height_des_m = params.ModePoseByName(config.mode).base_height_m;
+  state_.height_des_m = params.mode_pose(config.pose).base_height_m;
 }
 
 void LocomotionController::Configure(const ControllerContext& context) {

@@ -98,7 +98,7 @@ class StanceStrategy {
 };
 
 struct LocomotionConfig {
-  std::string mode = "dynamic";          // nominal stance (kModePoseNames)
+  ModePoseId pose = ModePoseId::kDynamic;   // nominal stance
   GaitType gait = GaitType::kTrot;
   double stance_s = 0.25;
   double swing_s = 0.25;

@@ -41,7 +41,7 @@ void ReadPdStanceGains(const YamlMap& m, PdStanceConfig* gains) {
 
 PdStance::PdStance(const RobotModel& params, const PdStanceConfig& config)
     : config_(config), dynamics_(params), total_mass_kg_(params.total_mass_kg) {
-  const ModePose& pose = params.ModePoseByName(config.mode);
+  const ModePose& pose = params.mode_pose(config.pose);
   pose_height_m_ = pose.base_height_m;
   const LegKinematics& kin = dynamics_.kinematics();
   for (int i = 0; i < kNumLimbs; ++i) {

@@ -67,7 +67,7 @@
 namespace alphred {
 
 struct PdStanceConfig {
-  std::string mode = "dynamic";          // nominal stance pose giving p0z (kModePoseNames)
+  ModePoseId pose = ModePoseId::kDynamic;   // nominal stance giving p0z
   bool position_output = false;          // D 4.2 position mode (else torque, through D (4.5))
   double kp_height_npm = 1500.0;         // k_ph, N/m
   double kd_height_nspm = 100.0;         // k_dh, N s/m

@@ -18,13 +18,12 @@ double CosineRamp(double s) {
 
 }  // namespace
 
-StandController::StandController(const RobotModel& params, const std::string& mode,
-                                 const StandConfig& config)
+StandController::StandController(const RobotModel& params, ModePoseId pose, const StandConfig& config)
     : params_(params),
       kinematics_(params.kinematics()),
       dynamics_(params),
       config_(config),
-      pose_(params.ModePoseByName(mode)) {}
+      pose_(params.mode_pose(pose)) {}
 
 void StandController::Activate(const ControlInput& in) {
   const hal::SensorFrame& s = *in.sensors;

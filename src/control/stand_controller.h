@@ -25,9 +25,9 @@ struct StandConfig {
 
 class StandController final : public Controller {
  public:
-  // `mode` is one of kModePoseNames. Allocation happens here, never in Update().
-  StandController(const RobotModel& params, const std::string& mode, const StandConfig& config = {});
-  StandController(RobotModel&&, const std::string&, const StandConfig& = {}) = delete;   // keeps a reference to the model
+  // Rises to the nominal stance `pose`. Allocation happens here, never in Update().
+  StandController(const RobotModel& params, ModePoseId pose, const StandConfig& config = {});
+  StandController(RobotModel&&, ModePoseId, const StandConfig& = {}) = delete;   // keeps a reference to the model
 
   const char* name() const override { return "stand"; }
   // Latches the measured foot positions as the start of the rise.

@@ -16,10 +16,9 @@ Eigen::Matrix2d Rot2(double a) {
 
 }  // namespace
 
-FootstepPlanner::FootstepPlanner(const RobotModel& params, const std::string& mode,
-                                 const FootstepConfig& config)
+FootstepPlanner::FootstepPlanner(const RobotModel& params, ModePoseId pose_id, const FootstepConfig& config)
     : config_(config) {
-  const ModePose& pose = params.ModePoseByName(mode);
+  const ModePose& pose = params.mode_pose(pose_id);
   for (int i = 0; i < kNumLimbs; ++i) nominal_xy_B_[i] = pose.foot_pos_B_m[i].head<2>();
   nominal_height_m_ = pose.base_height_m;
   foot_radius_m_ = params.foot_radius_m;

@@ -88,10 +88,9 @@ struct FootstepInput {
 
 class FootstepPlanner {
  public:
-  // `mode` is one of kModePoseNames (ConfigError otherwise); its nominal foot positions and
-  // base height (z0 of the capture point) are used. Throws ConfigError for a config value
-  // out of range, naming it.
-  FootstepPlanner(const RobotModel& params, const std::string& mode, const FootstepConfig& config = {});
+  // `pose`: the nominal stance whose foot positions and base height (z0 of the capture
+  // point) are used. Throws ConfigError for a config value out of range, naming it.
+  FootstepPlanner(const RobotModel& params, ModePoseId pose, const FootstepConfig& config = {});
 
   void Plan(const GaitSchedule& schedule, const FootstepInput& in, FootstepPlan* out) const;
 

@@ -22,16 +22,6 @@ const char* ToString(GaitType gait) {
   FailCheck("valid GaitType", __FILE__, __LINE__, std::to_string(static_cast<int>(gait)));
 }
 
-GaitType ParseGaitType(const std::string& name) {
-  for (int g = 0; g < kNumGaitTypes; ++g) {
-    const auto gait = static_cast<GaitType>(g);
-    if (name == ToString(gait)) return gait;
-  }
-  throw ConfigError("gait", "gait.name",
-                    "unknown gait '" + name +
-                        "' (stand | walk | trot | pace | bound | amble | pronk | flying_trot)");
-}
-
 std::array<double, kNumLimbRoles> GaitPhaseOffsetsByRole(GaitType gait) {
   // In LimbRole order: front-left, front-right, hind-left, hind-right.
   switch (gait) {

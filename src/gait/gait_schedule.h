@@ -42,9 +42,9 @@ enum class GaitType { kStand, kWalk, kTrot, kPace, kBound, kAmble, kPronk, kFlyi
 inline constexpr int kNumGaitTypes = 8;
 
 // The scenario spelling: "stand", "walk", "trot", "pace", "bound", "amble", "pronk", "flying_trot".
+// Its inverse is the reader's (gait/gait_config.h ReadGaitType): a gait is a GaitType
+// everywhere past the file.
 const char* ToString(GaitType gait);
-// Inverse of ToString; throws ConfigError(key "gait.name") naming the value otherwise.
-GaitType ParseGaitType(const std::string& name);
 
 // Phase offsets o in [0, 1) per role, indexed by LimbRole (see the table above).
 std::array<double, kNumLimbRoles> GaitPhaseOffsetsByRole(GaitType gait);

@@ -244,7 +244,7 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
     p.mpc_weights = ReadMpcWeights(*m);
   }
   // The biped stance pair stands in the biped pose, and only it.
-  const ModePose& biped = p.ModePoseByName("biped");
+  const ModePose& biped = p.mode_pose(ModePoseId::kBiped);
   for (int i = 0; i < kNumLimbs; ++i) {
     const bool in_pair = i == p.roles.biped_stance[0] || i == p.roles.biped_stance[1];
     if (biped.stance[i] != in_pair)
@@ -368,15 +368,9 @@ RobotModel LoadRobotModel(const std::string& robot_dir) {
   return p;
 }
 
-const ModePose& RobotModel::ModePoseByName(const std::string& mode) const {
-  for (const ModePose& pose : modes)
-    if (pose.name == mode) return pose;
-  throw ConfigError(robot_dir + "/robot.yaml", "modes",
-                    "unknown mode '" + mode + "' (expected omni | dynamic | tripod | biped | caster)");
-}
-
-const ModePose& RobotModel::ModePoseByIndex(int index) const {
-  ALPHRED_CHECK(index >= 0 && index < kNumModePoses, "mode index out of range");
+const ModePose& RobotModel::mode_pose(ModePoseId pose) const {
+  const int index = static_cast<int>(pose);
+  ALPHRED_CHECK(index >= 0 && index < kNumModePoses, "mode pose out of range");
   return modes[index];
 }
 

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
@@ -20,10 +21,16 @@
 
 namespace alphred {
 
+// The robot's nominal stances (robot.yaml `modes:`), named in code by this enum: the mode
+// reaches every module as a value, never as a name (strings only in robot.yaml and output).
+enum class ModePoseId : std::uint8_t { kOmni, kDynamic, kTripod, kBiped, kCaster };
 inline constexpr int kNumModePoses = 5;
-// Order of RobotModel::modes and of ModePoseByIndex().
+// The poses' keys in robot.yaml, in ModePoseId order (the order of RobotModel::modes).
 inline constexpr std::array<const char*, kNumModePoses> kModePoseNames = {
     "omni", "dynamic", "tripod", "biped", "caster"};
+inline constexpr std::array<ModePoseId, kNumModePoses> kModePoseIds = {
+    ModePoseId::kOmni, ModePoseId::kDynamic, ModePoseId::kTripod, ModePoseId::kBiped, ModePoseId::kCaster};
+inline const char* ToString(ModePoseId pose) { return kModePoseNames[static_cast<int>(pose)]; }
 
 // Read-only by convention: LoadRobotModel is its one builder, and kinematics() is built from
 // the fields it loaded (a copy edited afterwards would disagree with its own kinematics).
@@ -48,13 +55,11 @@ struct RobotModel {
   Transmission transmission = Transmission::kBeltKnee;
   ActuatorParams actuator;
   double contact_threshold_n = 0.0;     // foot switch activation force (D 4.3.5)
-  std::array<ModePose, kNumModePoses> modes{};   // in kModePoseNames order
+  std::array<ModePose, kNumModePoses> modes{};   // in ModePoseId order
   MpcWeights mpc_weights;               // the robot's MPC tuning (D Table 4.1 for ALPHRED-2)
 
-  // The pose of the mode named `mode` (one of kModePoseNames); throws ConfigError otherwise.
-  const ModePose& ModePoseByName(const std::string& mode) const;
-  // The pose at `index` 0..4 in kModePoseNames order; ALPHRED_CHECK on the range.
-  const ModePose& ModePoseByIndex(int index) const;
+  // The nominal stance `pose`; ALPHRED_CHECK on the range. No string, no allocation.
+  const ModePose& mode_pose(ModePoseId pose) const;
 
   // The legs' kinematics, of the kind robot.yaml's `leg_kinematics` names.
   const LegKinematics& kinematics() const {

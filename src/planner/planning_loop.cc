@@ -41,7 +41,7 @@ double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 }  // namespace
 
 PlanningLoop::PlanningLoop(const PlanningConfig& config, PlannerKind planner, double duration_s,
-                           const RobotModel& params, const std::string& mode, const GaitSchedule& schedule,
+                           const RobotModel& params, ModePoseId pose_id, const GaitSchedule& schedule,
                            const PlanTracker& tracker, Mailbox<WorldPlan>& plans)
     : config_(config),
       params_(params),
@@ -52,7 +52,7 @@ PlanningLoop::PlanningLoop(const PlanningConfig& config, PlannerKind planner, do
       plans_(plans),
       map_(perception::ElevationMapConfig{}),
       adjuster_(perception::MakeFootholdAdjusterConfig(params), map_.resolution_m()) {
-  const ModePose& pose = params.ModePoseByName(mode);
+  const ModePose& pose = params.mode_pose(pose_id);
   base_height_m_ = pose.base_height_m;
   foot_radius_m_ = params.foot_radius_m;
   reach_m_ = kReachFraction * perception::LegLengthM(params);

@@ -61,10 +61,10 @@ class PlanningLoop {
   // `schedule`: the behaviour layer's contact schedule, the one the controllers run (so
   // liftoff and touchdown times agree); `tracker`: the plan being executed, which the
   // behaviour layer advances (before each Step()); new plans are published to `plans`.
-  // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j). `planner`: zmp_qp
+  // `pose`: the nominal stance (footholds around the CoM, D (3.17)'s v_j). `planner`: zmp_qp
   // or nlp; `duration_s`: the run's length (the records are reserved for it).
   PlanningLoop(const PlanningConfig& config, PlannerKind planner, double duration_s, const RobotModel& params,
-               const std::string& mode, const GaitSchedule& schedule, const PlanTracker& tracker,
+               ModePoseId pose, const GaitSchedule& schedule, const PlanTracker& tracker,
                Mailbox<WorldPlan>& plans);
   ~PlanningLoop();
 

@@ -5,8 +5,8 @@
 namespace alphred {
 
 JointVector SitPoseJoints(const RobotModel& model) {
-  const ModePose& omni = model.ModePoseByName("omni");
-  const ModePose& caster = model.ModePoseByName("caster");
+  const ModePose& omni = model.mode_pose(ModePoseId::kOmni);
+  const ModePose& caster = model.mode_pose(ModePoseId::kCaster);
   const LegKinematics& kin = model.kinematics();
   JointVector q = JointVector::Zero();
   for (int i = 0; i < kNumLimbs; ++i) {

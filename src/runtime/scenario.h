@@ -67,7 +67,7 @@ struct MpcConfig : mpc::MpcConfig {
 struct PdConfig {
   PdOutput mode = PdOutput::kTorque;
   double rate_hz = 700.0;
-  PdStanceConfig gains;   // D (4.11) gains; `mode` of it is set from the scenario's mode
+  PdStanceConfig gains;   // D (4.11) gains; `pose` of it is set from the scenario's mode
 };
 
 // Desired body velocity, piecewise constant from t_s until the next entry; an entry may also

@@ -22,7 +22,7 @@ sim::SimConfig MakeSimConfig(const Scenario& s) {
   c.camera = s.camera;
   c.disturbances = s.disturbances;
   c.seed = s.seed;
-  c.start_mode = ModePoseName(s.mode);
+  c.start_pose = PoseOf(s.mode);
   c.start_lying = s.start == StartPose::kLying;
   c.payload = s.payload;
   c.actuator_strength = s.actuator_strength;
@@ -78,7 +78,7 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
       log_(static_cast<std::size_t>(
                std::ceil(scenario.duration_s * std::min(scenario.log_rate_hz, 1.0 / robot_->tick_s()))) +
            2),
-      scorer_(FallCriteria{params_.ModePoseByName(ModePoseName(scenario.mode)).base_height_m, 1.0,
+      scorer_(FallCriteria{params_.mode_pose(PoseOf(scenario.mode)).base_height_m, 1.0,
                            scenario.mode == Mode::kCaster, 3.0},
               params_.total_mass_kg, params_.actuator.peak_torque_nm) {
   if (safety_) {
@@ -104,14 +104,14 @@ double Simulation::NominalHeightNow() const {
   auto height = [&](MachineState s) {
     switch (s) {
       case MachineState::kLying:
-      case MachineState::kCaster: return params_.ModePoseByName("caster").base_height_m;
-      case MachineState::kOmni: return params_.ModePoseByName("omni").base_height_m;
+      case MachineState::kCaster: return params_.mode_pose(ModePoseId::kCaster).base_height_m;
+      case MachineState::kOmni: return params_.mode_pose(ModePoseId::kOmni).base_height_m;
       case MachineState::kDynamic:
-      case MachineState::kPronk: return params_.ModePoseByName("dynamic").base_height_m;
-      case MachineState::kTripod: return params_.ModePoseByName("tripod").base_height_m;
-      case MachineState::kBiped: return params_.ModePoseByName("biped").base_height_m;
+      case MachineState::kPronk: return params_.mode_pose(ModePoseId::kDynamic).base_height_m;
+      case MachineState::kTripod: return params_.mode_pose(ModePoseId::kTripod).base_height_m;
+      case MachineState::kBiped: return params_.mode_pose(ModePoseId::kBiped).base_height_m;
     }
-    return params_.ModePoseByName("omni").base_height_m;
+    return params_.mode_pose(ModePoseId::kOmni).base_height_m;
   };
   // Damping or the safe sit lowers the body onto its casters on purpose: judged as lying.
   if (safety_ && safety_->damping()) return height(MachineState::kLying);

@@ -70,7 +70,7 @@ ContactStageConfig MakeContactStageConfig(const Scenario& s) {
 // The locomotion controllers' common part (MPC and PD stance).
 LocomotionConfig MakeLocomotionConfig(const Scenario& s) {
   LocomotionConfig loco;
-  loco.mode = ModePoseName(s.mode);
+  loco.pose = PoseOf(s.mode);
   loco.gait = s.gait.name;
   loco.stance_s = s.gait.stance_s;
   loco.swing_s = s.gait.swing_s;
@@ -92,22 +92,6 @@ mpc::MpcConfig MakeMpcConfig(const Scenario& s, const RobotModel& p) {
   mpc.deadline_us = 1e12;
   return mpc;
 }
-
-}  // namespace
-
-const char* ModePoseName(Mode mode) {
-  switch (mode) {
-    case Mode::kOmni: return "omni";
-    case Mode::kDynamic: return "dynamic";
-    case Mode::kCaster: return "caster";
-    case Mode::kTripod: return "tripod";
-    case Mode::kBiped: return "biped";
-    case Mode::kPronk: return "dynamic";   // pronking starts from the dynamic stance
-  }
-  return "omni";
-}
-
-namespace {
 
 // The modes the scenario uses: its `mode:`, every `commands[].mode`, and the caster mode's
 // rise for `start: lying` when this build has one.
@@ -159,12 +143,12 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   }
   // The scenario's legged controller in a pose: omni's hub and the legged modes share it
   // (and, with the MPC, the one MPC unit: only the active controller posts to it).
-  const LeggedControllerBuilder legged = [this, &s, &p](const std::string& pose) -> std::unique_ptr<Controller> {
+  const LeggedControllerBuilder legged = [this, &s, &p](ModePoseId pose) -> std::unique_ptr<Controller> {
     switch (s.controller) {
       case ControllerKind::kStand: return std::make_unique<StandController>(p, pose);
       case ControllerKind::kMpc: {
         LocomotionConfig loco = MakeLocomotionConfig(s);
-        loco.mode = pose;
+        loco.pose = pose;
         const mpc::MpcConfig mpc = MakeMpcConfig(s, p);
         MpcPort port;
         port.request = &mpc_request_;
@@ -176,9 +160,9 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
       }
       case ControllerKind::kPd: {
         LocomotionConfig loco = MakeLocomotionConfig(s);
-        loco.mode = pose;
+        loco.pose = pose;
         PdStanceConfig pd = s.pd.gains;
-        pd.mode = loco.mode;
+        pd.pose = pose;
         pd.position_output = s.pd.mode == PdOutput::kPosition;
         return std::make_unique<LocomotionController>(p, loco, std::make_unique<PdStance>(p, pd));
       }
@@ -211,7 +195,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
     if (s.controller == ControllerKind::kStand)
       throw ConfigError(s.file, "planner",
                         std::string("'") + ToString(s.planner) + "' needs a locomotion controller (mpc | pd)");
-    planning_ = std::make_unique<PlanningLoop>(s.planning, s.planner, s.duration_s, p, ModePoseName(s.mode), behavior_.schedule(), *behavior_.plan(),
+    planning_ = std::make_unique<PlanningLoop>(s.planning, s.planner, s.duration_s, p, PoseOf(s.mode), behavior_.schedule(), *behavior_.plan(),
                                                *behavior_.plan_inbox());
   }
   const std::size_t calls = static_cast<std::size_t>(std::ceil(s.duration_s * controller_rate_hz_)) + 2;

@@ -40,9 +40,6 @@
 
 namespace alphred {
 
-// The mode's stance pose name (kModePoseNames) of a locomotion mode.
-const char* ModePoseName(Mode mode);
-
 class Stack {
   // The MPC's trigger as the controller sees it: passes each request on to the unit, unless
   // the MPC is killed or stalled (faults:), when the request is left unanswered.

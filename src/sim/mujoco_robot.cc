@@ -138,12 +138,12 @@ void MujocoRobot::SetInitialState(const SimConfig& config) {
   const mjModel* m = m_.get();
   mjData* d = d_.get();
   mj_resetData(m, d);
-  const ModePose& pose = params_.ModePoseByName(config.start_lying ? "omni" : config.start_mode);
+  const ModePose& pose = params_.mode_pose(config.start_lying ? ModePoseId::kOmni : config.start_pose);
   double height = pose.base_height_m;
   LimbArray3 feet = pose.foot_pos_B_m;
   if (config.start_lying) {
     // On the belly casters, feet on the ground where the omni stance puts them in x-y.
-    const ModePose& caster = params_.ModePoseByName("caster");
+    const ModePose& caster = params_.mode_pose(ModePoseId::kCaster);
     height = caster.base_height_m;
     for (auto& p : feet) p.z() = caster.foot_pos_B_m[0].z();
   }

@@ -46,10 +46,10 @@ struct SimConfig {
   hal::DepthCameraConfig camera;           // off by default (scenario `camera:` block)
   std::vector<Disturbance> disturbances;   // sorted by t_s
   unsigned seed = 1;
-  // Initial pose: the named mode's nominal stance at its base height, settled for 0.3 s
+  // Initial pose: the mode's nominal stance at its base height, settled for 0.3 s
   // under a stiff PD hold so the feet carry the weight at t = 0; or lying on the belly
   // casters with the feet on the ground around the body (`lying`).
-  std::string start_mode = "omni";
+  ModePoseId start_pose = ModePoseId::kOmni;
   bool start_lying = false;
   bool settle = true;                      // standing starts: settle on the feet first
   Vec3 start_pos_W_m = Vec3::Zero();       // base x, y; z is added to the pose height

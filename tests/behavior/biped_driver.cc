@@ -20,7 +20,7 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
   sim::SimConfig sc;
   sc.seed = config.seed;
   sc.ground.friction = config.friction;
-  sc.start_mode = "omni";
+  sc.start_pose = ModePoseId::kOmni;
   sim::MujocoRobot robot(model, sc);
 
   std::unique_ptr<StateEstimator> est;
@@ -33,7 +33,7 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
   }
   ContactStage stage(model, ContactStageConfig{});
   Mailbox<SupportState> support;
-  StandController stand(model, "omni");
+  StandController stand(model, ModePoseId::kOmni);
   BipedMode mode(model, config.mode);
   ControllerContext ctx;
   ctx.support = &support;
@@ -55,7 +55,7 @@ BipedRunResult RunBiped(const RobotModel& model, const BipedRunConfig& config) {
     free_hi[i].setConstant(-1e9);
   }
   double height_ref = config.mode.height_m, t_height_set = 0.0;
-  const double nominal_h = model.ModePoseByName("omni").base_height_m;
+  const double nominal_h = model.mode_pose(ModePoseId::kOmni).base_height_m;
 
   auto estimate = [&] {
     EstimatorInput in;

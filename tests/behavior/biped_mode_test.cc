@@ -85,7 +85,7 @@ struct Synthetic {
   BodyState state;
   ContactReport contacts;
   explicit Synthetic(const RobotModel& m) {
-    const ModePose& omni = m.ModePoseByName("omni");
+    const ModePose& omni = m.mode_pose(ModePoseId::kOmni);
     for (int i = 0; i < kNumLimbs; ++i) {
       Vec3 q;
       m.kinematics().InverseKinematics(i, omni.foot_pos_B_m[i], &q);

@@ -20,8 +20,8 @@ TEST(BipedStart, ActivateInModeBalancesAtThePoseHeightAndTheExitReachesOmni) {
   const Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mode_biped_start.yaml");
   ASSERT_EQ(s.mode, LocomotionMode::kBiped);
   Simulation sim(s);
-  const double biped_height_m = sim.params().ModePoseByName("biped").base_height_m;
-  const double omni_height_m = sim.params().ModePoseByName("omni").base_height_m;
+  const double biped_height_m = sim.params().mode_pose(ModePoseId::kBiped).base_height_m;
+  const double omni_height_m = sim.params().mode_pose(ModePoseId::kOmni).base_height_m;
   double max_height_error_m = 0.0;
   while (!sim.Done()) {
     sim.Tick();

@@ -110,7 +110,7 @@ TEST(CasterMode, SitsRollsAtDsSpeedTurnsStopsAndRisesOnTheEkf) {
   EXPECT_NEAR(r.course_turn_rad, 0.5 * kPi, 15.0 * kPi / 180.0);
   EXPECT_LE(r.stop_distance_m, 2.0);
   EXPECT_EQ(r.final_phase, ModePhase::kDone);
-  EXPECT_NEAR(r.final_height_m, alphred::testing::DefaultRobot().ModePoseByName("omni").base_height_m, 0.03);
+  EXPECT_NEAR(r.final_height_m, alphred::testing::DefaultRobot().mode_pose(ModePoseId::kOmni).base_height_m, 0.03);
   EXPECT_FALSE(r.body_touched);
   EXPECT_LT(r.max_tilt_rad, 0.2);
   EXPECT_TRUE(r.finite);
@@ -131,7 +131,7 @@ TEST(CasterMode, RisesFromLyingToOmnisStance) {
   rig.StartLying();
   rig.RunFor(0.5, Velocity(0, 0));
   EXPECT_EQ(rig.mode().progress().phase, ModePhase::kActive);
-  EXPECT_NEAR(rig.truth().p_WB_m.z(), p.ModePoseByName("caster").base_height_m, 0.01);   // still on the casters
+  EXPECT_NEAR(rig.truth().p_WB_m.z(), p.mode_pose(ModePoseId::kCaster).base_height_m, 0.01);   // still on the casters
   rig.mutable_mode().RequestExit();
   bool touched = false;
   double min_margin = 1e9;
@@ -142,7 +142,7 @@ TEST(CasterMode, RisesFromLyingToOmnisStance) {
     if (std::isfinite(m)) min_margin = std::min(min_margin, m);
   }
   EXPECT_EQ(rig.mode().progress().phase, ModePhase::kDone) << ToString(rig.mode().stage());
-  EXPECT_NEAR(rig.truth().p_WB_m.z(), p.ModePoseByName("omni").base_height_m, 0.03);
+  EXPECT_NEAR(rig.truth().p_WB_m.z(), p.mode_pose(ModePoseId::kOmni).base_height_m, 0.03);
   EXPECT_LT(rig.truth().p_WB_m.head<2>().norm(), 0.05);   // rose in place
   EXPECT_FALSE(touched);
   // The rise is quasi-static over omni's four feet: the body's centre deep inside them.
@@ -155,7 +155,7 @@ TEST(CasterMode, RisesFromLyingToOmnisStance) {
 TEST(CasterMode, StrokeCentresStandTheTibiaUpright) {
   const RobotModel& p = alphred::testing::DefaultRobot();
   const CasterMode mode(p);
-  const double ground = -(p.ModePoseByName("caster").base_height_m - p.foot_radius_m);
+  const double ground = -(p.mode_pose(ModePoseId::kCaster).base_height_m - p.foot_radius_m);
   EXPECT_NEAR(mode.ground_z_B_m(), ground, 1e-12);
   for (int i = 0; i < kNumLimbs; ++i) {
     Vec3 q;

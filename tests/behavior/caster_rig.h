@@ -38,7 +38,7 @@ class CasterRig {
         robot_(params, MakeSim(config)),
         contact_stage_(params, ContactStageConfig{}),
         mode_(params, config.mode),
-        stand_(params, "omni"),
+        stand_(params, ModePoseId::kOmni),
         estimator_div_(400.0, robot_.tick_s()),
         controller_div_(700.0, robot_.tick_s()) {
     if (config.ekf) {
@@ -81,7 +81,7 @@ class CasterRig {
   // Scores from now (summary.json's definitions), until Score().
   void OpenWindow() {
     FallCriteria criteria;
-    criteria.nominal_height_m = params_.ModePoseByName("caster").base_height_m;
+    criteria.nominal_height_m = params_.mode_pose(ModePoseId::kCaster).base_height_m;
     criteria.body_contact_allowed = false;
     metrics_.emplace(criteria, params_.total_mass_kg, params_.actuator.peak_torque_nm);
   }

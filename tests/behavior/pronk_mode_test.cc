@@ -41,7 +41,7 @@ class FakeStance final : public StanceStrategy {
 struct StillRobot {
   StillRobot() {
     const RobotModel& m = testing::DefaultRobot();
-    const ModePose& pose = m.ModePoseByName("dynamic");
+    const ModePose& pose = m.mode_pose(ModePoseId::kDynamic);
     for (int i = 0; i < kNumLimbs; ++i) {
       Vec3 q;
       m.kinematics().InverseKinematics(i, pose.foot_pos_B_m[i], &q);
@@ -73,7 +73,7 @@ struct Fixture {
     stance->safe_stand = &safe_stand;
     stance->name_ = stance_name;
     LocomotionConfig loco;
-    loco.mode = "dynamic";
+    loco.pose = ModePoseId::kDynamic;
     auto legged = std::make_unique<LocomotionController>(testing::DefaultRobot(), loco, std::move(stance));
     mode = std::make_unique<PronkMode>(testing::DefaultRobot(), std::move(legged), config);
     mode->Configure(ControllerContext{});

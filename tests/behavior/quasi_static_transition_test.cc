@@ -104,7 +104,7 @@ TEST(QuasiStaticTransition, APushWithAFootUpFailsTheStepAndTheRobotReturnsToOmni
   EXPECT_EQ(machine.state(), MachineState::kOmni);
   EXPECT_EQ(sim.controller().name(), std::string("mpc"));   // omni's controller holds the robot
   // Back in omni's stance: every foot within 3 cm of the pose (body frame, from the joints).
-  const ModePose& omni = sim.params().ModePoseByName("omni");
+  const ModePose& omni = sim.params().mode_pose(ModePoseId::kOmni);
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3 p_BF = sim.params().kinematics().FootPosition(i, sim.robot_const().sensors().q_rad.segment<3>(3 * i));
     EXPECT_LT((p_BF - omni.foot_pos_B_m[i]).head<2>().norm(), 0.03) << "limb " << i;

@@ -20,7 +20,7 @@ namespace {
 class KinematicPlant {
  public:
   explicit KinematicPlant(const RobotModel& model) : kin_(model.kinematics()) {
-    const ModePose& omni = model.ModePoseByName("omni");
+    const ModePose& omni = model.mode_pose(ModePoseId::kOmni);
     state_.p_WB_m = Vec3(0.0, 0.0, omni.base_height_m);
     state_.valid = true;
     for (int i = 0; i < kNumLimbs; ++i) {
@@ -115,8 +115,8 @@ struct Rig {
 
 TEST(RepositionSequence, EntersAndExitsThroughItsLegsAndEndsInEachPose) {
   Rig r;
-  const ModePose& omni = r.model.ModePoseByName("omni");
-  const ModePose& dynamic = r.model.ModePoseByName("dynamic");
+  const ModePose& omni = r.model.mode_pose(ModePoseId::kOmni);
+  const ModePose& dynamic = r.model.mode_pose(ModePoseId::kDynamic);
   EXPECT_EQ(r.sequence.leg(), RepositionLeg::kIdle);
   EXPECT_FALSE(r.sequence.repositioning());
   r.sequence.Enter(r.plant.Input(), dynamic, omni);
@@ -141,8 +141,8 @@ TEST(RepositionSequence, EntersAndExitsThroughItsLegsAndEndsInEachPose) {
 // failed, with the step's reason.
 TEST(RepositionSequence, AFailedEntryStepReturnsHomeAndFailsSayingWhy) {
   Rig r;
-  const ModePose& omni = r.model.ModePoseByName("omni");
-  const ModePose& dynamic = r.model.ModePoseByName("dynamic");
+  const ModePose& omni = r.model.mode_pose(ModePoseId::kOmni);
+  const ModePose& dynamic = r.model.mode_pose(ModePoseId::kDynamic);
   r.plant.AddHole(dynamic.foot_pos_B_m[0].head<2>(), 0.03);
   r.sequence.Enter(r.plant.Input(), dynamic, omni);
   EXPECT_EQ(r.RunToEnd(), RepositionLeg::kReturned);
@@ -157,8 +157,8 @@ TEST(RepositionSequence, AFailedEntryStepReturnsHomeAndFailsSayingWhy) {
 // recovered stance, fails again at the same hole, and holds the recovered stand (kSafe).
 TEST(RepositionSequence, AnExitThatFailsTwiceHoldsItsRecoveredStand) {
   Rig r;
-  const ModePose& omni = r.model.ModePoseByName("omni");
-  const ModePose& dynamic = r.model.ModePoseByName("dynamic");
+  const ModePose& omni = r.model.mode_pose(ModePoseId::kOmni);
+  const ModePose& dynamic = r.model.mode_pose(ModePoseId::kDynamic);
   r.sequence.Enter(r.plant.Input(), dynamic, omni);
   ASSERT_EQ(r.RunToEnd(), RepositionLeg::kEntered);
   r.plant.AddHole(omni.foot_pos_B_m[0].head<2>(), 0.03);

@@ -30,11 +30,12 @@ int SelfContacts(const mjModel* m, const mjData* d, std::string* pairs) {
 
 TEST(SelfCollision, NoStartPoseTouchesItself) {
   const RobotModel& model = testing::DefaultRobot();
-  for (const char* mode : kModePoseNames) {
+  for (const ModePoseId pose : kModePoseIds) {
+    const char* mode = ToString(pose);
     for (bool lying : {false, true}) {
-      if (lying && std::string(mode) != "omni") continue;
+      if (lying && pose != ModePoseId::kOmni) continue;
       sim::SimConfig c;
-      c.start_mode = mode;
+      c.start_pose = pose;
       c.start_lying = lying;
       sim::MujocoRobot robot(model, c);
       mj_forward(robot.model(), robot.data());

@@ -17,7 +17,7 @@ namespace {
 TEST(TripodNoAlloc, PressAndStrikeCyclesAllocateNothing) {
   const RobotModel model = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
   sim::SimConfig c;
-  c.start_mode = "tripod";
+  c.start_pose = ModePoseId::kTripod;
   c.ground.elliptic_cone = true;
   c.ground.impratio = 10.0;
   sim::TerrainItem wall;

@@ -18,7 +18,7 @@ RobotModel Alphred2() { return LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphre
 // A wall in front of the free limb (front right): its face at x = face_x, 0.6 m high.
 sim::SimConfig WallArena(double face_x, double friction, unsigned seed) {
   sim::SimConfig c;
-  c.start_mode = "tripod";
+  c.start_pose = ModePoseId::kTripod;
   c.seed = seed;
   c.ground.friction = friction;
   c.ground.elliptic_cone = true;   // MuJoCo's pyramidal soft friction creeps (sim/terrain.h)

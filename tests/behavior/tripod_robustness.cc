@@ -24,7 +24,7 @@ struct Outcome {
 Outcome RunOne(const RobotModel& model, double wall_offset_m, double force_n, double friction, unsigned seed) {
   constexpr double kPointX = 0.55;
   sim::SimConfig c;
-  c.start_mode = "tripod";
+  c.start_pose = ModePoseId::kTripod;
   c.seed = seed;
   c.ground.friction = friction;
   c.ground.elliptic_cone = true;

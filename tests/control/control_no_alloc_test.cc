@@ -31,10 +31,10 @@ TEST(ControlNoAlloc, CounterSeesAllocations) {
 TEST(ControlNoAlloc, GaitPlannerStateMachinesAndSwingControlDoNotAllocate) {
   const RobotModel params = LoadRobotModel(ALPHRED_SOURCE_DIR "/robots/alphred2");
   const GaitSchedule schedule(GaitType::kTrot, params.roles, 0.25, 0.25);
-  const FootstepPlanner planner(params, "dynamic");
+  const FootstepPlanner planner(params, ModePoseId::kDynamic);
   const SwingController swing(params);
   const LegKinematics& kin = swing.dynamics().kinematics();
-  const ModePose& pose = params.ModePoseByName("dynamic");
+  const ModePose& pose = params.mode_pose(ModePoseId::kDynamic);
   std::array<LimbStateMachine, kNumLimbs> fsm;
   std::array<Vec3, kNumLimbs> q{};
   const Vec3 p_WB(0.0, 0.0, pose.base_height_m);

@@ -37,7 +37,7 @@ class SwitchableStance final : public StanceStrategy {
 // The robot standing in the dynamic stance, every foot on the ground.
 struct Standing {
   Standing() {
-    const ModePose& pose = Params().ModePoseByName("dynamic");
+    const ModePose& pose = Params().mode_pose(ModePoseId::kDynamic);
     const LegKinematics& kin = Params().kinematics();
     for (int i = 0; i < kNumLimbs; ++i) {
       Vec3 q;
@@ -64,7 +64,7 @@ struct Standing {
 };
 
 TEST(ControllerLifecycle, StandControllerCommandsNothingBeforeActivate) {
-  StandController stand(Params(), "omni");
+  StandController stand(Params(), ModePoseId::kOmni);
   Standing robot;
   hal::JointCommand out;
   out.tau_ff_nm.setConstant(7.0);

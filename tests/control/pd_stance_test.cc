@@ -28,7 +28,7 @@ const RobotModel& Params() {
 // A body at the dynamic pose's nominal height, all four legs in ST at the nominal feet.
 struct Fixture {
   Fixture() : kin(Params().kinematics()) {
-    const ModePose& pose = Params().ModePoseByName("dynamic");
+    const ModePose& pose = Params().mode_pose(ModePoseId::kDynamic);
     s.height_des_m = pose.base_height_m;
     s.p_WB_m = Vec3(0, 0, pose.base_height_m);
     for (int i = 0; i < kNumLimbs; ++i) {
@@ -109,7 +109,7 @@ TEST(PdStance, RollErrorGivesOppositeZCorrectionsOnTheTwoSidesThatReduceIt) {
     // below the body (for roll > 0). Leveling means moving the feet toward equal z, i.e.
     // the +y - (-y) difference of dz opposes that of p_z.
     const Mat3& R = fx.s.R_WB;
-    const ModePose& pose = Params().ModePoseByName("dynamic");
+    const ModePose& pose = Params().mode_pose(ModePoseId::kDynamic);
     const double pz_plus = (R.transpose() * (Vec3(pose.foot_pos_B_m[0].x(), pose.foot_pos_B_m[0].y(), 0) -
                                              fx.s.p_WB_m)).z();
     const double pz_minus = (R.transpose() * (Vec3(pose.foot_pos_B_m[3].x(), pose.foot_pos_B_m[3].y(), 0) -

@@ -67,8 +67,8 @@ FootTruth CleanCycle(double t, const Vec3& p0_W, double radius) {
 class ContactEstimatorTest : public ::testing::Test {
  protected:
   ContactEstimatorTest() : params_(Params()), kin_(params_.kinematics()), dyn_(params_), est_(params_) {
-    p_WB_ = Vec3(0, 0, params_.ModePoseByName("dynamic").base_height_m);
-    for (int i = 0; i < kNumLimbs; ++i) p0_W_[i] = p_WB_ + params_.ModePoseByName("dynamic").foot_pos_B_m[i];
+    p_WB_ = Vec3(0, 0, params_.mode_pose(ModePoseId::kDynamic).base_height_m);
+    for (int i = 0; i < kNumLimbs; ++i) p0_W_[i] = p_WB_ + params_.mode_pose(ModePoseId::kDynamic).foot_pos_B_m[i];
   }
 
   // The estimator's input for the walking foot's truth, its switch, and the schedule.

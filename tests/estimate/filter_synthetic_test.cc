@@ -198,7 +198,7 @@ TEST(EkfStanding, InitialisesFromTheAccelerometerAndTheFeet) {
   NominalState truth;
   truth.q_WB = Quat(RotationFromRollPitchYaw(0.05, -0.03, 0.0));
   truth.r_W_m = Vec3(0, 0, 0.40);
-  const ModePose& pose = p.ModePoseByName("dynamic");
+  const ModePose& pose = p.mode_pose(ModePoseId::kDynamic);
   for (int i = 0; i < kNumLimbs; ++i) {
     truth.p_WF_m[i] = truth.r_W_m + Vec3(RotationFromRollPitchYaw(0, 0, 0) * pose.foot_pos_B_m[i]);
     truth.p_WF_m[i].z() = p.foot_radius_m;   // on the plane z = 0
@@ -240,7 +240,7 @@ TEST(EkfStanding, SkipsANonFiniteReading) {
   const LegKinematics& kin = p.kinematics();
   NominalState truth;
   truth.r_W_m = Vec3(0, 0, 0.40);
-  const ModePose& pose = p.ModePoseByName("dynamic");
+  const ModePose& pose = p.mode_pose(ModePoseId::kDynamic);
   for (int i = 0; i < kNumLimbs; ++i) truth.p_WF_m[i] = truth.r_W_m + pose.foot_pos_B_m[i];
   EkfEstimator f(p, MakeFilterConfig(hal::SensorConfig{}));
   std::mt19937 rng(4);
@@ -319,7 +319,7 @@ void ExpectReanchorShiftsAlongZOnly() {
   const LegKinematics& kin = p.kinematics();
   NominalState truth;
   truth.r_W_m = Vec3(0, 0, 0.40);
-  const ModePose& pose = p.ModePoseByName("omni");
+  const ModePose& pose = p.mode_pose(ModePoseId::kOmni);
   for (int i = 0; i < kNumLimbs; ++i) truth.p_WF_m[i] = truth.r_W_m + pose.foot_pos_B_m[i];
   Filter f(p, MakeFilterConfig(hal::SensorConfig{}));
   std::mt19937 rng(6);

@@ -24,7 +24,7 @@ Vec2 Rotate(double a, const Vec2& p) {
 // 0.40 s), legs 1, 3 in swing (touchdown in 0.15 s).
 class FootstepPlannerTest : public ::testing::Test {
  protected:
-  FootstepPlannerTest() : planner_(Params(), "dynamic"), schedule_(GaitType::kTrot, Params().roles, 0.25, 0.25) {
+  FootstepPlannerTest() : planner_(Params(), ModePoseId::kDynamic), schedule_(GaitType::kTrot, Params().roles, 0.25, 0.25) {
     in_.t_s = 0.1;
     in_.p_WB_m = Vec3(1.0, 2.0, 0.4);
   }
@@ -130,7 +130,7 @@ TEST_F(FootstepPlannerTest, CapturePointOnlyAboveThresholdAndOnlyForTheFirstStep
   const Vec2 dv(0.12, 0.12);
   in_.v_WB_mps = world_velocity(Vec2(0.2, 0.0) + dv);
   const FootstepPlan big = Plan();
-  const double z0 = Params().ModePoseByName("dynamic").base_height_m;
+  const double z0 = Params().mode_pose(ModePoseId::kDynamic).base_height_m;
   const Vec2 shift_W = Rotate(0.5, std::sqrt(z0 / kGravity) * dv);
   for (int leg = 0; leg < kNumLimbs; ++leg) {
     for (int j = 0; j < 2; ++j) {
@@ -163,16 +163,16 @@ TEST_F(FootstepPlannerTest, FootholdsOutsideTheReachDiscAreClamped) {
 }
 
 TEST(FootstepPlanner, StandPlansNoStepsAndBadConfigThrows) {
-  const FootstepPlanner planner(Params(), "dynamic");
+  const FootstepPlanner planner(Params(), ModePoseId::kDynamic);
   FootstepPlan plan;
   planner.Plan(GaitSchedule(GaitType::kStand, Params().roles, 0.25, 0.25), FootstepInput{}, &plan);
   for (const LegFootsteps& l : plan.legs) EXPECT_EQ(l.num_steps, 0);
   FootstepConfig bad;
   bad.num_steps = kMaxStepsPerLeg + 1;
-  EXPECT_THROW(FootstepPlanner(Params(), "dynamic", bad), ConfigError);
+  EXPECT_THROW(FootstepPlanner(Params(), ModePoseId::kDynamic, bad), ConfigError);
   bad = FootstepConfig{};
   bad.reach_radius_m = 0.0;
-  EXPECT_THROW(FootstepPlanner(Params(), "dynamic", bad), ConfigError);
+  EXPECT_THROW(FootstepPlanner(Params(), ModePoseId::kDynamic, bad), ConfigError);
 }
 
 }  // namespace

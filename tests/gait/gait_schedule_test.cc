@@ -13,6 +13,8 @@
 
 #include "core/check.h"
 #include "core/config_error.h"
+#include "core/yaml_reader.h"
+#include "gait/gait_config.h"
 #include "model/robot_model.h"
 #include "tolerances.h"
 
@@ -33,14 +35,19 @@ double MeasuredDuty(const GaitSchedule& s, int leg, int n) {
   return static_cast<double>(in_stance) / n;
 }
 
-TEST(GaitType, ParseRoundTripsAndRejectsUnknownNames) {
+// The reader is ToString's inverse (the only place a gait's name is parsed).
+TEST(GaitType, ReaderRoundTripsAndRejectsUnknownNames) {
+  const auto gait_block = [](const std::string& name) {
+    return YamlMap(YAML::Load("name: " + name), "f.yaml", "gait");
+  };
   for (int g = 0; g < kNumGaitTypes; ++g) {
     const auto gait = static_cast<GaitType>(g);
-    EXPECT_EQ(ParseGaitType(ToString(gait)), gait);
+    EXPECT_EQ(ReadGaitType(gait_block(ToString(gait)), "name", gait == GaitType::kStand ? GaitType::kTrot : GaitType::kStand),
+              gait);
   }
   EXPECT_STREQ(ToString(GaitType::kFlyingTrot), "flying_trot");
   try {
-    ParseGaitType("gallop");
+    ReadGaitType(gait_block("gallop"), "name", GaitType::kStand);
     FAIL() << "gallop parsed";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "gait.name");

@@ -202,8 +202,8 @@ TEST_F(LegKinematicsTest, EveryModeNominalFootPositionIsReachable) {
   for (const std::string robot : {"alphred2", "alphred2_heavy_feet"}) {
     const RobotModel params = LoadRobotModel(test::RobotDir(robot));
     const LegKinematics& kin = params.kinematics();
-    for (int m = 0; m < kNumModePoses; ++m) {
-      const ModePose& pose = params.ModePoseByIndex(m);
+    for (const ModePoseId m : kModePoseIds) {
+      const ModePose& pose = params.mode_pose(m);
       for (int i = 0; i < kNumLimbs; ++i) {
         Vec3 q;
         ASSERT_EQ(kin.InverseKinematics(i, pose.foot_pos_B_m[i], &q), IkStatus::kOk)

@@ -100,7 +100,7 @@ TEST_F(RobotModelTest, DynamicPoseInertiaIsD463) {
   Load(p.mjcf_path);
   std::mt19937 rng(21);
   SetRandomBase(rng);   // any base pose: the result is in body axes
-  const ModePose& pose = p.ModePoseByName("dynamic");
+  const ModePose& pose = p.mode_pose(ModePoseId::kDynamic);
   for (int i = 0; i < kNumLimbs; ++i) {
     Vec3 q;
     ASSERT_EQ(kin.InverseKinematics(i, pose.foot_pos_B_m[i], &q), IkStatus::kOk);
@@ -131,18 +131,19 @@ TEST_F(RobotModelTest, DynamicPoseInertiaIsD463) {
   EXPECT_LT((p.nominal_inertia_kgm2 - I_D.diagonal()).norm(), 1e-12);
 }
 
-TEST(RobotModel, ModeLookupByNameAndIndex) {
+TEST(RobotModel, ModePoseLookupByEnum) {
   const RobotModel p = LoadRobotModel(test::RobotDir("alphred2"));
   for (int k = 0; k < kNumModePoses; ++k) {
-    EXPECT_EQ(p.ModePoseByIndex(k).name, kModePoseNames[k]);
-    EXPECT_EQ(&p.ModePoseByName(kModePoseNames[k]), &p.ModePoseByIndex(k));
+    EXPECT_EQ(static_cast<int>(kModePoseIds[k]), k);
+    EXPECT_EQ(p.mode_pose(kModePoseIds[k]).name, kModePoseNames[k]);   // the key robot.yaml gave it
+    EXPECT_STREQ(ToString(kModePoseIds[k]), kModePoseNames[k]);
+    EXPECT_EQ(&p.mode_pose(kModePoseIds[k]), &p.modes[k]);
   }
-  EXPECT_THROW(p.ModePoseByName("pronk"), ConfigError);
-  EXPECT_THROW(p.ModePoseByIndex(5), InvariantError);
-  const ModePose& tripod = p.ModePoseByName("tripod");
+  EXPECT_THROW(p.mode_pose(static_cast<ModePoseId>(5)), InvariantError);
+  const ModePose& tripod = p.mode_pose(ModePoseId::kTripod);
   EXPECT_TRUE(tripod.stance[0] && tripod.stance[1] && tripod.stance[2] && !tripod.stance[3]);
-  EXPECT_NEAR(p.ModePoseByName("caster").base_height_m, 0.095, 1e-12);
-  EXPECT_NEAR(p.ModePoseByName("dynamic").foot_pos_B_m[1].x(), -0.38, 1e-12);
+  EXPECT_NEAR(p.mode_pose(ModePoseId::kCaster).base_height_m, 0.095, 1e-12);
+  EXPECT_NEAR(p.mode_pose(ModePoseId::kDynamic).foot_pos_B_m[1].x(), -0.38, 1e-12);
 }
 
 TEST(RobotModel, ActuatorTorqueSpeedLine) {
@@ -260,7 +261,7 @@ TEST(RobotModel, RolesAndPairsMatchTheGeometryAndTheModes) {
       // A trot pair is a diagonal: its hips are opposite through the body centre.
       EXPECT_LT((p.limbs[pair[0]].hip_pos_B_m + p.limbs[pair[1]].hip_pos_B_m).norm(), 1e-12);
     }
-    const ModePose& biped = p.ModePoseByName("biped");
+    const ModePose& biped = p.mode_pose(ModePoseId::kBiped);
     for (int k = 0; k < 2; ++k) {
       EXPECT_TRUE(biped.stance[r.biped_stance[k]]);
       EXPECT_FALSE(biped.stance[r.manipulation[k]]);

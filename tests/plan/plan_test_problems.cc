@@ -16,7 +16,7 @@ GaitPlanSpec GaitSpec(GaitType gait, double stance_s, double swing_s, double vx_
   s.steps_per_foot = steps_per_foot;
   s.v_cmd_P_mps = Vec2(vx_mps, 0.0);
   s.roles = alphred::testing::DefaultRobot().roles;
-  s.v_nominal_P_m = NominalOffsets(alphred::testing::DefaultRobot().ModePoseByName("dynamic"));
+  s.v_nominal_P_m = NominalOffsets(alphred::testing::DefaultRobot().mode_pose(ModePoseId::kDynamic));
   for (int j = 0; j < kNumLimbs; ++j) s.p0_P_m[j] << s.v_nominal_P_m[j], 0.0;
   return s;
 }

@@ -67,7 +67,7 @@ TEST(ZmpQp, StepUpUsesThe3dDynamics) {
 // the line, is the same with or without the cost: the smoothing is in the transition.)
 PlanProblem PaceTransition(double transition_s) {
   PlanProblem pb;
-  pb.v_nominal_P_m = NominalOffsets(alphred::testing::DefaultRobot().ModePoseByName("dynamic"));
+  pb.v_nominal_P_m = NominalOffsets(alphred::testing::DefaultRobot().mode_pose(ModePoseId::kDynamic));
   const double t1 = 0.3, line = 0.2;
   pb.duration_s = t1 + 2 * line + transition_s + 0.5;
   for (int j = 0; j < kNumLimbs; ++j) {

@@ -211,7 +211,7 @@ TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
   Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
   s.estimator = EstimatorKind::kGroundTruth;
   const RobotModel params = LoadRobotModel(s.robot_dir);
-  testing::StillRobot robot(params, ModePoseName(s.mode));
+  testing::StillRobot robot(params, PoseOf(s.mode));
   robot.recording = false;
   ScenarioTimeline timeline(s.commands);
   auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
@@ -241,7 +241,7 @@ TEST(ControlCycle, PayloadHandedToTheMpcMidRunAllocatesNothing) {
   Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
   s.estimator = EstimatorKind::kGroundTruth;
   const RobotModel params = LoadRobotModel(s.robot_dir);
-  testing::StillRobot robot(params, ModePoseName(s.mode));
+  testing::StillRobot robot(params, PoseOf(s.mode));
   robot.recording = false;
   ScenarioTimeline timeline(s.commands);
   auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);

@@ -102,7 +102,7 @@ inline Outcome RunFaulty(Simulation& sim, const std::function<void(double)>& eac
 inline void ExpectSat(const Simulation& sim) {
   const SafetyLayer& layer = *sim.safety_layer();
   EXPECT_EQ(layer.state(), HalSafetyState::kSat);
-  const double caster_h = sim.params().ModePoseByName("caster").base_height_m;
+  const double caster_h = sim.params().mode_pose(ModePoseId::kCaster).base_height_m;
   const double h = sim.robot_const().ground_truth()->p_WB_m.z();
   EXPECT_NEAR(h, caster_h, kSitHeightTolM);
   const JointVector err = sim.robot_const().sensors().q_rad - SitPoseJoints(sim.params());

@@ -35,7 +35,7 @@ void ExpectDamping(const hal::JointCommand& c, const StillRobot& robot, double k
 class SafetyLayerTest : public ::testing::Test {
  protected:
   const RobotModel& params = testing::DefaultRobot();
-  StillRobot robot{params, "omni"};
+  StillRobot robot{params, ModePoseId::kOmni};
   SafetyLayerConfig config;
 };
 

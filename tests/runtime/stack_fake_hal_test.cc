@@ -55,8 +55,7 @@ TEST(StackOnAFakeHal, StandControllerCommandsMatchTheirClosedForm) {
   ASSERT_EQ(s.controller, ControllerKind::kStand);
   s.start = StartPose::kStanding;   // the fake's pose
   const RobotModel params = LoadRobotModel(s.robot_dir);
-  const std::string mode = ModePoseName(s.mode);
-  StillRobot robot(params, mode);
+  StillRobot robot(params, PoseOf(s.mode));
   ScenarioTimeline timeline(s.commands);
   auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
   Stack& stack = *stack_owner;
@@ -67,7 +66,7 @@ TEST(StackOnAFakeHal, StandControllerCommandsMatchTheirClosedForm) {
   // 700 Hz on the 1 kHz clock: 700 commands in the first 1000 ticks, the first at t = 0.
   ASSERT_EQ(robot.commands.size(), 700u);
   EXPECT_EQ(robot.written_at_s.front(), 0.0);
-  const ModePose& pose = params.ModePoseByName(mode);
+  const ModePose& pose = params.mode_pose(PoseOf(s.mode));
   const LegKinematics& kin = params.kinematics();
   const LegDynamics dyn(params);
   int n_stance = 0;
@@ -111,7 +110,7 @@ TEST(StackOnAFakeHal, MpcTrotRunsItsMpcUnitAtItsRateAndSendsFiniteCommands) {
   const Scenario s = OnGroundTruth("mpc_trot");
   ASSERT_EQ(s.controller, ControllerKind::kMpc);
   const RobotModel params = LoadRobotModel(s.robot_dir);
-  StillRobot robot(params, ModePoseName(s.mode));
+  StillRobot robot(params, PoseOf(s.mode));
   ScenarioTimeline timeline(s.commands);
   auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
   Stack& stack = *stack_owner;

@@ -65,7 +65,7 @@ TEST(CasterScenario, SitsRollsTurnsStopsAndRisesThroughTheModeMachine) {
   EXPECT_TRUE(machine.transitions()[1].ok) << machine.transitions()[1].reason;
   EXPECT_EQ(machine.transitions()[1].to, MachineState::kOmni);
   EXPECT_EQ(machine.state(), MachineState::kOmni);
-  EXPECT_NEAR(m.final_base_height_m, sim.params().ModePoseByName("omni").base_height_m, 0.03);
+  EXPECT_NEAR(m.final_base_height_m, sim.params().mode_pose(ModePoseId::kOmni).base_height_m, 0.03);
 }
 
 }  // namespace

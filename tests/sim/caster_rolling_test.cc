@@ -42,7 +42,7 @@ Coast CoastAfterPush(const Vec3& v_W_mps) {
   MujocoRobot robot(p, config);
   hal::JointCommand fold;
   fold.mode = hal::CommandMode::kPositionPd;
-  const ModePose& lying = p.ModePoseByName("caster");
+  const ModePose& lying = p.mode_pose(ModePoseId::kCaster);
   for (int i = 0; i < kNumLimbs; ++i) {
     Vec3 foot = lying.foot_pos_B_m[i];
     foot.z() += 0.08;

@@ -25,7 +25,7 @@ SimConfig OnTheBack() {
   SimConfig c;
   c.sensors.imu_noise = false;
   c.start_lying = true;
-  const ModePose& caster = Params().ModePoseByName("caster");
+  const ModePose& caster = Params().mode_pose(ModePoseId::kCaster);
   PackageConfig p;
   p.name = "box";
   p.size_m = {0.30, 0.20, 0.10};

@@ -97,7 +97,7 @@ TEST_F(MujocoRobotTest, TouchdownDelayAddsToTheSwitchDelayOnClosing) {
 hal::JointCommand Retract(const RobotModel& p, const MujocoRobot& robot, double lift_m) {
   hal::JointCommand c = ::alphred::testing::HoldPose(robot);
   const LegKinematics& kin = p.kinematics();
-  const ModePose& pose = p.ModePoseByName("omni");
+  const ModePose& pose = p.mode_pose(ModePoseId::kOmni);
   for (int i = 0; i < kNumLimbs; ++i) {
     Vec3 q;
     EXPECT_EQ(kin.InverseKinematics(i, pose.foot_pos_B_m[i] + Vec3(0, 0, lift_m), &q), IkStatus::kOk);
@@ -311,7 +311,7 @@ TEST_F(MujocoRobotTest, StartsLyingOnTheCasters) {
   RunFor(robot, ::alphred::testing::HoldPose(robot), 0.5);
   EXPECT_TRUE(robot.ground_truth()->caster_contact);
   EXPECT_FALSE(robot.ground_truth()->body_contact);
-  EXPECT_NEAR(robot.ground_truth()->p_WB_m.z(), p.ModePoseByName("caster").base_height_m, 0.005);
+  EXPECT_NEAR(robot.ground_truth()->p_WB_m.z(), p.mode_pose(ModePoseId::kCaster).base_height_m, 0.005);
 }
 
 }  // namespace

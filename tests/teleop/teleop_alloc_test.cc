@@ -19,7 +19,7 @@ double FakeClock() { return g_now; }
 TEST(RuntimeAllocation, TeleopPollAndSafetyLayerAllocateNothing) {
   teleop::TeleopServer server(teleop::TeleopServerConfig{});   // not started: its inbox is read as is
   teleop::TeleopCommandSource source(server, teleop::TeleopLimits{}, teleop::TeleopGaitTiming{}, &FakeClock);
-  testing::StillRobot robot(testing::DefaultRobot(), "omni");
+  testing::StillRobot robot(testing::DefaultRobot(), ModePoseId::kOmni);
   robot.recording = false;
   SafetyLayer layer(robot, SafetyLayerConfig{});
   BodyState estimate;

@@ -28,7 +28,7 @@ inline PlanRecord MakeTestPlanRecord() {
   spec.steps_per_foot = 2;
   spec.v_cmd_P_mps = Vec2(0.3, 0.0);
   spec.roles = DefaultRobot().roles;
-  spec.v_nominal_P_m = plan::NominalOffsets(DefaultRobot().ModePoseByName("dynamic"));
+  spec.v_nominal_P_m = plan::NominalOffsets(DefaultRobot().mode_pose(ModePoseId::kDynamic));
   for (int j = 0; j < kNumLimbs; ++j) spec.p0_P_m[j] << spec.v_nominal_P_m[j], 0.0;
   plan::PlanProblem problem = plan::MakeGaitPlanProblem(spec);
 

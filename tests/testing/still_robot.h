@@ -1,7 +1,6 @@
 // StillRobot: a fake hal::RobotInterface, no simulator behind it, for tests of the stack.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "hal/robot_interface.h"
@@ -15,8 +14,8 @@ namespace alphred::testing {
 // records every command written and what time it was written at.
 class StillRobot final : public hal::RobotInterface {
  public:
-  StillRobot(const RobotModel& params, const std::string& mode) {
-    const ModePose& pose = params.ModePoseByName(mode);
+  StillRobot(const RobotModel& params, ModePoseId pose_id) {
+    const ModePose& pose = params.mode_pose(pose_id);
     const LegKinematics& kin = params.kinematics();
     for (int i = 0; i < kNumLimbs; ++i) {
       Vec3 q;

@@ -28,7 +28,7 @@ SyntheticGaitKind ParseSyntheticGaitKind(std::string_view text) {
 SyntheticGait::SyntheticGait(const RobotModel& robot, const MpcConfig& config,
                              const SyntheticGaitParams& gait, const LegDynamics* dynamics)
     : config_(config), gait_(gait), dynamics_(dynamics) {
-  const ModePose& pose = robot.ModePoseByName("dynamic");
+  const ModePose& pose = robot.mode_pose(ModePoseId::kDynamic);
   for (int i = 0; i < kNumLimbs; ++i) nominal_xy_B_[i] = pose.foot_pos_B_m[i].head<2>();
   foot_z_m_ = pose.base_height_m + pose.foot_pos_B_m[0].z();   // sphere centre above ground
   // The robot's diagonals (by role) half a cycle apart.
