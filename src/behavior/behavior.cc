@@ -6,7 +6,7 @@ namespace alphred {
 
 Behavior::Behavior(const BehaviorConfig& config)
     : config_(config),
-      schedule_(config.gait, config.roles, config.stance_s, config.swing_s, config.gait_start_s),
+      schedule_(config.gait.name, config.roles, config.gait.stance_s, config.gait.swing_s, config.gait_start_s),
       tracker_(config.plans ? std::make_unique<PlanTracker>() : nullptr) {}
 
 void Behavior::AdvancePlan(double t_s) {

@@ -18,14 +18,15 @@
 #include "control/plan_tracker.h"
 #include "core/mailbox.h"
 #include "estimate/contact_stage.h"
+#include "gait/gait_config.h"
 #include "gait/gait_schedule.h"
 
 namespace alphred {
 
 struct BehaviorConfig {
-  GaitType gait = GaitType::kStand;
-  double stance_s = 0.25;
-  double swing_s = 0.25;
+  // The scenario's gait (read once, by ReadGaitConfig): the schedule's pattern and phase
+  // times. Everything below reads them from schedule(), never from a copy.
+  GaitConfig gait;
   double gait_start_s = 0.3;     // every foot stands until then; the schedule's phase origin
   bool plans = false;            // a trajectory planner hands plans over (planner: zmp_qp | nlp)
   double foot_radius_m = 0.0;    // plan footholds are foot-sphere centres; the ground is below

@@ -53,7 +53,7 @@ void LocomotionController::Activate(const ControlInput& in) {
   start_foot_z_W_m_ = 0.0;
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3 p_W = x.p_WB_m + R_WB * kinematics_.FootPosition(i, in.sensors->q_rad.segment<3>(3 * i));
-    limbs_[i].Reset(LimbState::kStance, in.t_s, p_W, config_.swing_s);
+    limbs_[i].Reset(LimbState::kStance, in.t_s, p_W, schedule_->swing_s());
     stance_foot_W_m_[i] = p_W;
     start_foot_z_W_m_ += p_W.z() / kNumLimbs;
   }

@@ -99,9 +99,8 @@ class StanceStrategy {
 
 struct LocomotionConfig {
   ModePoseId pose = ModePoseId::kDynamic;   // nominal stance
-  GaitType gait = GaitType::kTrot;
-  double stance_s = 0.25;
-  double swing_s = 0.25;
+  // The gait and its times are the contact schedule's (ControllerContext::schedule, the
+  // behaviour layer's), never a copy here.
   FootstepConfig footsteps;
   LimbStateMachineConfig limb;
   SwingGains swing_gains{Vec3::Constant(30000.0), Vec3::Constant(60.0)};   // ~1.5 kN/m at the foot

@@ -47,7 +47,6 @@ PlanningLoop::PlanningLoop(const PlanningConfig& config, PlannerKind planner, do
       params_(params),
       kinematics_(params.kinematics()),
       schedule_(schedule),
-      gait_start_s_(schedule.start_s()),
       tracker_(tracker),
       plans_(plans),
       map_(perception::ElevationMapConfig{}),
@@ -111,8 +110,8 @@ void PlanningLoop::Step(double t_s, const BodyState& x, const hal::SensorFrame& 
 void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::SensorFrame& sensors,
                                 const VelocityCommand& cmd) {
   const double T = schedule_.period_s();
-  const double m = std::max(0.0, std::ceil((t_s + config_.latency_s - gait_start_s_) / T - 1e-9));
-  const double t_start = gait_start_s_ + m * T;
+  const double m = std::max(0.0, std::ceil((t_s + config_.latency_s - schedule_.start_s()) / T - 1e-9));
+  const double t_start = schedule_.start_s() + m * T;
   const Mat3 R_WB = x.q_WB.toRotationMatrix();
   yaw_W_ = YawOf(R_WB);
   const Vec2 origin_W = x.p_WB_m.head<2>();

@@ -96,8 +96,7 @@ class PlanningLoop {
   PlanningConfig config_;
   const RobotModel& params_;   // shared, immutable; outlives this
   const LegKinematics& kinematics_;   // the model's
-  const GaitSchedule& schedule_;
-  double gait_start_s_;
+  const GaitSchedule& schedule_;   // the behaviour layer's: its gait, times and phase origin
   double base_height_m_, foot_radius_m_, reach_m_;
   const PlanTracker& tracker_;
   Mailbox<WorldPlan>& plans_;

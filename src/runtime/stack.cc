@@ -39,9 +39,7 @@ constexpr double kSettledAttitudeStd = 0.02;   // rad
 
 BehaviorConfig MakeBehaviorConfig(const Scenario& s, const RobotModel& p) {
   BehaviorConfig b;
-  b.gait = s.gait.name;
-  b.stance_s = s.gait.stance_s;
-  b.swing_s = s.gait.swing_s;
+  b.gait = s.gait;
   b.plans = s.planner != PlannerKind::kStraightLine;
   b.foot_radius_m = p.foot_radius_m;
   b.roles = p.roles;
@@ -71,9 +69,6 @@ ContactStageConfig MakeContactStageConfig(const Scenario& s) {
 LocomotionConfig MakeLocomotionConfig(const Scenario& s) {
   LocomotionConfig loco;
   loco.pose = PoseOf(s.mode);
-  loco.gait = s.gait.name;
-  loco.stance_s = s.gait.stance_s;
-  loco.swing_s = s.gait.swing_s;
   return loco;
 }
 

@@ -98,7 +98,7 @@ class FakeMode final : public ModeBehavior {
 struct Rig {
   explicit Rig(MachineState start = MachineState::kOmni, std::size_t capacity = 16, GaitType gait = GaitType::kStand) {
     BehaviorConfig bc;
-    bc.gait = gait;
+    bc.gait.name = gait;
     bc.roles = testing::DefaultRobot().roles;
     behavior = std::make_unique<Behavior>(bc);
     ModeSet set;
