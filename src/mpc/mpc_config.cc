@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/check.h"
 #include "core/config_error.h"
 
 namespace alphred::mpc {
@@ -60,9 +61,9 @@ void RequirePositive(const std::string& key, double value) {
 }  // namespace
 
 void Validate(const MpcConfig& c) {
-  if (c.horizon < 1 || c.horizon > qp::kMaxHorizon) {
-    Reject("horizon", c.horizon, "must be in [1, " + std::to_string(qp::kMaxHorizon) + "]");
-  }
+  // The horizon is the reader's to check, with the file's name (runtime/scenario_loader.cc
+  // ReadMpc); one out of range here is a programming error.
+  ALPHRED_CHECK(c.horizon >= 1 && c.horizon <= qp::kMaxHorizon, "MPC horizon outside [1, qp::kMaxHorizon]");
   RequirePositive("dt_s", c.dt_s);
   RequirePositive("mass_kg", c.mass_kg);
   for (int i = 0; i < 3; ++i) RequirePositive("inertia_kgm2", c.inertia_kgm2[i]);

@@ -85,7 +85,8 @@ struct MpcConfig {
 // mass from its link masses.
 MpcConfig MakeMpcConfig(const RobotModel& params);
 
-// Throws ConfigError(file "mpc", key) naming the offending key and value.
+// Throws ConfigError(file "mpc", key) naming the offending key and value; the horizon, which
+// the scenario reader range-checks with its file's name, only by ALPHRED_CHECK (InvariantError).
 void Validate(const MpcConfig& config);
 
 }  // namespace alphred::mpc

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 
+#include "core/check.h"
 #include "core/config_error.h"
 
 #include "model/leg_dynamics.h"
@@ -180,13 +181,10 @@ TEST(MpcConfig, EnumsRoundTripAndBadValuesAreNamed) {
   }
   const RobotModel robot = LoadRobotModel(RobotDir());
   MpcConfig c = MakeMpcConfig(robot);
+  // The horizon is the scenario reader's to reject with the file's name
+  // (scenario_loader_test's horizon_too_long); past it, one out of range is a bug.
   c.horizon = 21;
-  try {
-    Validate(c);
-    FAIL() << "no throw";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "horizon");
-  }
+  EXPECT_THROW(Validate(c), InvariantError);
   c = MakeMpcConfig(robot);
   c.f_min_n = 300.0;
   EXPECT_THROW(Validate(c), ConfigError);
