@@ -29,17 +29,9 @@ TEST(FaultInjection, EstimatorKilledMidTrotDampsThenSits) {
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
   const SafetyLayer& layer = *sim.safety_layer();
-  ASSERT_GE(layer.trips(), 1u);
-  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kEstimatorHeartbeat);
   // The estimator's last output is its last estimate's stamp: the timeout runs from there.
-  const double timeout_at = o.estimate_stamp_s + layer.config().estimator_timeout_s;
-  EXPECT_LT(o.estimate_stamp_s, kFaultT);
-  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
-  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
-  ASSERT_GE(o.first_damping_s, 0.0);
-  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
-  EXPECT_TRUE(o.all_finite);
-  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  double timeout_at = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectDampedAfterTimeout(layer, o, &timeout_at));
   std::printf("estimator killed at %.3f s (last estimate %.4f s, timeout %.0f ms): trip at %.3f s, damping %.1f ms after "
               "the timeout; max body speed after %.3f m/s, travel %.3f m\n",
               kFaultT, o.estimate_stamp_s, 1e3 * layer.config().estimator_timeout_s, layer.trip(0).t_s,

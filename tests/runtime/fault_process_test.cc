@@ -75,17 +75,9 @@ TEST(FaultProcess, EstimatorProcessSigkilledDampsThenSits) {
   EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
   EXPECT_EQ(errno, ESRCH);
   const SafetyLayer& layer = *sim.safety_layer();
-  ASSERT_GE(layer.trips(), 1u);
-  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kEstimatorHeartbeat);
   // The process's last beat went with its last estimate: the timeout runs from its stamp.
-  const double timeout_at = o.estimate_stamp_s + layer.config().estimator_timeout_s;
-  EXPECT_LT(o.estimate_stamp_s, kFaultT);
-  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
-  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
-  ASSERT_GE(o.first_damping_s, 0.0);
-  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
-  EXPECT_TRUE(o.all_finite);
-  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+  double timeout_at = 0.0;
+  ASSERT_NO_FATAL_FAILURE(ExpectDampedAfterTimeout(layer, o, &timeout_at));
   const HalTrip single = SingleProcessTrip(s);
   EXPECT_EQ(single.kind, layer.trip(0).kind);
   EXPECT_EQ(single.t_s, layer.trip(0).t_s) << "lockstep over processes trips at the single-process tick";

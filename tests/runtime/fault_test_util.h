@@ -98,6 +98,25 @@ inline Outcome RunFaulty(Simulation& sim, const std::function<void(double)>& eac
   return o;
 }
 
+// After the estimator stopped (killed in one process or as a process): the HAL tripped on its
+// heartbeat within a tick of the timeout, counted from the last estimate's stamp; the
+// damping command reached the motors within kMaxDampingLagS of it; every command was
+// finite; no runaway. Returns the timeout's time through *timeout_at_s. Call it inside
+// ASSERT_NO_FATAL_FAILURE: it stops at a missing trip or missing damping.
+inline void ExpectDampedAfterTimeout(const SafetyLayer& layer, const Outcome& o, double* timeout_at_s) {
+  ASSERT_GE(layer.trips(), 1u);
+  EXPECT_EQ(layer.trip(0).kind, HalTripKind::kEstimatorHeartbeat);
+  const double timeout_at = o.estimate_stamp_s + layer.config().estimator_timeout_s;
+  *timeout_at_s = timeout_at;
+  EXPECT_LT(o.estimate_stamp_s, kFaultT);
+  EXPECT_GT(layer.trip(0).t_s, timeout_at - 1e-9);
+  EXPECT_LE(layer.trip(0).t_s, timeout_at + kTickS + 1e-9);
+  ASSERT_GE(o.first_damping_s, 0.0);
+  EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
+  EXPECT_TRUE(o.all_finite);
+  EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+}
+
 // The safe sit's end state: held, the body on its casters, the joints at the sit pose.
 inline void ExpectSat(const Simulation& sim) {
   const SafetyLayer& layer = *sim.safety_layer();
