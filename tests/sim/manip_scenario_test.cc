@@ -1,50 +1,21 @@
 // The scenario's `packages:` (runtime/scenario_packages.h): entries load with their values,
 // and bad entries are refused naming the file, the key and the problem.
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "core/config_error.h"
 #include "runtime/scenario.h"
+#include "testing/scenario_scratch.h"
 
 namespace alphred {
 namespace {
 
-namespace fs = std::filesystem;
-
-class ManipScenarioTest : public ::testing::Test {
+// Write(entries) / Error(entries): a scenario whose `packages:` list is `entries`.
+class ManipScenarioTest : public testing::ScenarioScratch {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("alphred_manip_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  // A scenario whose `packages:` list is `entries`.
-  std::string Write(const std::string& entries) {
-    const fs::path p = dir_ / "s.yaml";
-    std::ofstream(p) << "robot: " << ALPHRED_SOURCE_DIR << "/robots/alphred2\nduration_s: 1\npackages:\n" << entries;
-    return p.string();
-  }
-  // The message LoadScenario throws, or "" when it loads.
-  std::string Error(const std::string& entries) {
-    const std::string path = Write(entries);
-    try {
-      LoadScenario(path);
-    } catch (const ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(path), std::string::npos) << what;
-      return what;
-    }
-    return "";
-  }
-  fs::path dir_;
+  ManipScenarioTest()
+      : ScenarioScratch("manip", std::string("robot: ") + ALPHRED_SOURCE_DIR +
+                                     "/robots/alphred2\nduration_s: 1\npackages:\n") {}
 };
 
 constexpr const char* kBox4 =

@@ -1,52 +1,25 @@
 // The scenario's manipulation tasks (`tasks:` pick / carry_to / drop, runtime/scenario_loader.cc):
 // they load with the package's scenario facts in the request, and bad entries are refused
 // naming the file, the key and the problem (alphred run exits 2 on it).
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "core/config_error.h"
 #include "runtime/scenario.h"
+#include "testing/scenario_scratch.h"
 
 namespace alphred {
 namespace {
 
-namespace fs = std::filesystem;
-
-class ManipTaskLoader : public ::testing::Test {
+// Write(tasks) / Error(tasks): a scenario with one package, box4, whose `tasks:` are `tasks`.
+class ManipTaskLoader : public testing::ScenarioScratch {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("alphred_manip_tasks_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Write(const std::string& tasks) {
-    const fs::path p = dir_ / "s.yaml";
-    std::ofstream(p) << "robot: " << ALPHRED_SOURCE_DIR << "/robots/alphred2\nduration_s: 10\npackages:\n"
-                     << "  - {name: box4, size: [0.31, 0.215, 0.14], mass_kg: 2.0, pos: [0.5, 0.4, 0.07], yaw_deg: 135}\n"
-                     << "tasks:\n"
-                     << tasks;
-    return p.string();
-  }
-  std::string Error(const std::string& tasks) {
-    const std::string path = Write(tasks);
-    try {
-      LoadScenario(path);
-    } catch (const ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(path), std::string::npos) << what;
-      return what;
-    }
-    return "";
-  }
-  fs::path dir_;
+  ManipTaskLoader()
+      : ScenarioScratch("manip_tasks",
+                        std::string("robot: ") + ALPHRED_SOURCE_DIR + "/robots/alphred2\nduration_s: 10\npackages:\n" +
+                            "  - {name: box4, size: [0.31, 0.215, 0.14], mass_kg: 2.0, pos: [0.5, 0.4, 0.07], yaw_deg: 135}\n" +
+                            "tasks:\n") {}
 };
 
 TEST_F(ManipTaskLoader, PickCarryToAndDropLoadWithThePackagesFacts) {
