@@ -43,7 +43,7 @@ struct BalanceContacts {
   void Clear() { count = 0; }
 };
 
-// Gains and limits; tuned on the biped stance of alphred2 (17.55 kg on two bars), kept
+// Gains and limits; tuned on the biped stance of alphred2 (its full mass on two bars), kept
 // moderate so the same values hold the four-foot and three-foot stances of the transitions.
 struct BarBalanceConfig {
   Vec3 kp_com = Vec3(40.0, 40.0, 150.0);     // 1/s^2
