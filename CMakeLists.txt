@@ -48,7 +48,6 @@ endif()
 find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(benchmark QUIET)
 find_package(glfw3 QUIET)
 find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
 
@@ -56,7 +55,14 @@ include(cmake/alphred_module.cmake)
 enable_testing()
 
 add_subdirectory(src)
+add_subdirectory(bench)   # the benches, apart from src/ (issue 11 item 5)
 add_subdirectory(tests)
+
+# What each target of src/ and bench/ is made of and links, for the architecture test.
+include(${PROJECT_SOURCE_DIR}/cmake/alphred_module_deps.cmake)
+alphred_write_module_deps(${PROJECT_BINARY_DIR}/module_deps.tsv
+  core ipc record model hal qp sim render gait estimate perception plan mpc control behavior task planner eval runtime teleop
+  app bench)
 
 # `cmake --install build --prefix DIR`: DIR/bin/alphred with its robots in
 # DIR/share/alphred/robots, where the installed binary looks for them (robot lookup order:

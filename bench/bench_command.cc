@@ -1,4 +1,4 @@
-#include "app/bench_command.h"
+#include "bench/bench_command.h"
 
 #include <cstdio>
 #include <functional>
@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_mpc.h"
-#include "app/bench_perception.h"
-#include "app/bench_plan.h"
-#include "app/bench_sim.h"
+#include "bench/bench_mpc.h"
+#include "bench/bench_perception.h"
+#include "bench/bench_plan.h"
+#include "bench/bench_sim.h"
 #include "core/json.h"
 
 namespace alphred::app {

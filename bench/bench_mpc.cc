@@ -1,4 +1,4 @@
-#include "app/bench_mpc.h"
+#include "bench/bench_mpc.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "mpc/mpc_config.h"
 #include "mpc/mpc_problem.h"
 #include "mpc/mpc_solver.h"
-#include "qp/exact_reference.h"
+#include "bench/exact_reference.h"
 #include "qp/stagewise_qp.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
@@ -76,7 +76,7 @@ double MaxForceDiff(const LimbArray3& a, const LimbArray3& b) {
   return d;
 }
 
-// The exact reference (qp/exact_reference.h) of one horizon / swing setting, every input.
+// The exact reference (bench/exact_reference.h) of one horizon / swing setting, every input.
 struct ReferenceSet {
   std::vector<LimbArray3> forces;
   std::vector<char> constrained;   // the reference has an active row
@@ -177,7 +177,7 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
     if (o.repeat > 1) {
       std::printf("  our backends: %d instances in lockstep, each input's fastest time\n", o.repeat);
     }
-    std::printf("  reference: the exact active-set solution (qp/exact_reference.h) on every input; IPOPT on every %d-th (%zu)\n",
+    std::printf("  reference: the exact active-set solution (bench/exact_reference.h) on every input; IPOPT on every %d-th (%zu)\n",
                 o.ipopt_every, (inputs.size() + o.ipopt_every - 1) / o.ipopt_every);
     std::printf("  %-8s %3s %5s %10s | %12s | %27s | %27s | %26s | %4s | %16s %9s\n", "form", "N", "swing", "backend",
                 "form med/p99", "solve med/p90/p99/max", "total med/p90/p99/max", "constrained %/solve med/p99/total p99",

@@ -3,7 +3,7 @@
 // MuJoCo with N = 16 and swing dynamics) once and replays them to every case:
 // form (direct, indirect) x swing dynamics (on, off) x horizon (10, 16) x backend (ours,
 // IPOPT). Shorter horizons use the first N stages of each recorded input. Every solution is
-// compared with the exact active-set reference (qp/exact_reference.h) on every input, and
+// compared with the exact active-set reference (bench/exact_reference.h) on every input, and
 // with IPOPT on every ipopt_every-th; "constrained" problems are those whose reference has
 // an active row.
 #pragma once

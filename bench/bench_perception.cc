@@ -1,4 +1,4 @@
-#include "app/bench_perception.h"
+#include "bench/bench_perception.h"
 
 #include <chrono>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "core/config_error.h"
 #include "perception/foothold_adjuster.h"
-#include "perception/perception_bench.h"
+#include "bench/perception_bench.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 #include "sim/depth_camera.h"

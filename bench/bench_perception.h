@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/json.h"
-#include "perception/perception_bench.h"
+#include "bench/perception_bench.h"
 
 namespace alphred::app {
 

@@ -1,4 +1,4 @@
-#include "app/bench_plan.h"
+#include "bench/bench_plan.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,10 +12,10 @@
 
 #include <time.h>
 
-#include "app/bench_perception.h"
+#include "bench/bench_perception.h"
 #include "core/config_error.h"
 #include "core/order_stats.h"
-#include "perception/perception_bench.h"
+#include "bench/perception_bench.h"
 #include "plan/footstep_nlp.h"
 #include "plan/gait_problem.h"
 #include "plan/zmp_qp.h"

@@ -1,4 +1,4 @@
-#include "app/bench_sim.h"
+#include "bench/bench_sim.h"
 
 #include <algorithm>
 #include <chrono>

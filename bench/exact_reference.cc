@@ -1,4 +1,4 @@
-#include "qp/exact_reference.h"
+#include "bench/exact_reference.h"
 
 #include <algorithm>
 #include <cmath>

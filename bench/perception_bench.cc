@@ -1,4 +1,4 @@
-#include "perception/perception_bench.h"
+#include "bench/perception_bench.h"
 
 #include <algorithm>
 #include <chrono>

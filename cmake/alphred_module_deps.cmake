@@ -1,4 +1,4 @@
-# alphred_write_module_deps(<file> <folder>...): after every target of src/ is defined, writes
+# alphred_write_module_deps(<file> <folder>...): after every target of src/ and bench/ is defined, writes
 # one line per target in those folders — "target<TAB>folder<TAB>sources;...<TAB>deps;..." —
 # for the architecture test (tests/architecture/module_deps_test.cc), which checks every
 # #include against the dependencies the build declares. Read from the targets themselves, so
@@ -7,6 +7,9 @@ function(alphred_write_module_deps file)
   set(lines "")
   foreach(folder ${ARGN})
     set(dir ${PROJECT_SOURCE_DIR}/src/${folder})
+    if(NOT EXISTS ${dir}/CMakeLists.txt)
+      set(dir ${PROJECT_SOURCE_DIR}/${folder})   # bench/ sits beside src/
+    endif()
     if(NOT EXISTS ${dir}/CMakeLists.txt)
       continue()
     endif()

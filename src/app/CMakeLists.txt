@@ -1,7 +1,10 @@
-add_executable(alphred main.cc cli.cc run_command.cc plot_command.cc view_command.cc bench_command.cc
-               bench_sim.cc bench_mpc.cc bench_perception.cc summary_json.cc report_command.cc report_modes.cc report_manip.cc run_mcap.cc
+# The command line (app/cli.h): a library, so that the commands' libraries (sweep, bench/) use it.
+alphred_module(cli SOURCES cli.cc DEPS alphred::core CLI11::CLI11)
+add_executable(alphred main.cc run_command.cc plot_command.cc view_command.cc
+               summary_json.cc report_command.cc report_modes.cc report_manip.cc run_mcap.cc
                run_outputs.cc)
-target_link_libraries(alphred PRIVATE alphred::runtime alphred::render alphred::perception alphred::record CLI11::CLI11)
+target_link_libraries(alphred PRIVATE alphred::cli alphred::runtime alphred::render alphred::perception alphred::record
+                      CLI11::CLI11)
 target_compile_definitions(alphred PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET alphred_render_viewer)
   target_link_libraries(alphred PRIVATE alphred::render_viewer)
@@ -10,15 +13,14 @@ endif()
 alphred_warnings(alphred)
 # The binary sits at the top of the build folder: build/alphred.
 set_target_properties(alphred PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# `alphred bench plan` (the CoM planners of D 3.2 / 3.4).
-target_sources(alphred PRIVATE bench_plan.cc)
-target_link_libraries(alphred PRIVATE alphred::plan)
+# `alphred bench sim | mpc | plan | perception` (bench/CMakeLists.txt).
+target_link_libraries(alphred PRIVATE alphred::bench)
 # `alphred sweep` (docs/sweeps.md): a library so that tests reach the expansion directly.
 alphred_module(sweep
   SOURCES sweep_spec.cc sweep_values.cc sweep_scenario.cc sweep_process.cc sweep_run_folder.cc
           sweep_progress.cc sweep_executor_local.cc sweep_executor_slurm.cc sweep_results.cc
           sweep_plots.cc sweep_command.cc
-  DEPS alphred::core alphred::runtime alphred::render yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+  DEPS alphred::core alphred::cli alphred::runtime alphred::render yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 target_link_libraries(alphred PRIVATE alphred::sweep)
 # `alphred serve` and `alphred teleop` (docs/runtime.md, docs/teleop.md).
 target_sources(alphred PRIVATE serve_command.cc serve_loops.cc teleop_command.cc teleop_trips.cc)

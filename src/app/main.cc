@@ -1,6 +1,6 @@
 // alphred: the command-line front end. Each command lives in its own file and declares its
 // arguments there; app/cli.h says how to add one.
-#include "app/bench_command.h"
+#include "bench/bench_command.h"
 #include "app/cli.h"
 #include "app/plot_command.h"
 #include "app/report_command.h"

@@ -1,2 +1,2 @@
-alphred_module(perception SOURCES elevation_map.cc foothold_adjuster.cc perception_bench.cc
+alphred_module(perception SOURCES elevation_map.cc foothold_adjuster.cc
                DEPS alphred::model alphred::hal alphred::estimate)

@@ -1,4 +1,4 @@
-alphred_module(qp SOURCES qp_types.cc stagewise_qp.cc dense_qp.cc riccati_solver.cc active_set_solver.cc exact_reference.cc
+alphred_module(qp SOURCES qp_types.cc stagewise_qp.cc dense_qp.cc riccati_solver.cc active_set_solver.cc
                dense_solver.cc qp_solver.cc
                DEPS alphred::core)
 # IPOPT is only the reference backend: keep it out of the public interface. Without it the
@@ -9,10 +9,3 @@ if(ALPHRED_WITH_IPOPT)
 else()
   target_sources(alphred_qp PRIVATE ipopt_absent.cc)
 endif()
-
-# Benchmark program (not a test): alphred bench times go through the MPC; this one times the
-# backends alone on random MPC-sized problems.
-add_executable(qp_bench qp_bench.cc)
-target_link_libraries(qp_bench PRIVATE alphred::qp alphred::model alphred::testing CLI11::CLI11)
-target_compile_definitions(qp_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-alphred_warnings(qp_bench)

@@ -79,13 +79,23 @@ std::vector<std::string> ProjectIncludes(const fs::path& file) {
 }
 
 fs::path SrcDir() { return fs::path(ALPHRED_SOURCE_DIR) / "src"; }
+fs::path BenchDir() { return fs::path(ALPHRED_SOURCE_DIR) / "bench"; }
 
-std::vector<fs::path> SourceFiles() {
+// The .h and .cc files under `dir` (src/ or bench/).
+std::vector<fs::path> SourceFiles(const fs::path& dir) {
   std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(SrcDir())) {
+  if (!fs::exists(dir)) return files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string ext = e.path().extension().string();
     if (e.is_regular_file() && (ext == ".h" || ext == ".cc")) files.push_back(e.path());
   }
+  return files;
+}
+
+// The production code and the benches: both are built from declared targets.
+std::vector<fs::path> BuiltFiles() {
+  std::vector<fs::path> files = SourceFiles(SrcDir());
+  for (const fs::path& f : SourceFiles(BenchDir())) files.push_back(f);
   return files;
 }
 
@@ -115,7 +125,7 @@ TEST(ModuleDeps, EveryIncludeNamesADeclaredDependency) {
   for (const auto& [t, info] : targets) folders.insert(info.folder);
   std::vector<std::string> violations;
   int checked = 0;
-  for (const fs::path& file : SourceFiles()) {
+  for (const fs::path& file : BuiltFiles()) {
     const std::string folder = file.parent_path().filename().string();
     const std::vector<std::string> owners = OwnersOf(targets, folder, file.filename().string());
     if (owners.empty()) {
@@ -132,7 +142,7 @@ TEST(ModuleDeps, EveryIncludeNamesADeclaredDependency) {
       if (!folders.count(to)) continue;   // a system or third-party header
       ++checked;
       if (!allowed.count(to))
-        violations.push_back(fs::relative(file, SrcDir()).string() + " includes " + inc + " but " + owners[0] +
+        violations.push_back(fs::relative(file, ALPHRED_SOURCE_DIR).string() + " includes " + inc + " but " + owners[0] +
                              " does not link alphred::" + to);
     }
   }
@@ -148,6 +158,14 @@ TEST(ModuleDeps, RenderLinksNoPartOfTheStack) {
       EXPECT_NE(t, forbidden) << "render links " << forbidden;
 }
 
+// The benches are bench/'s (issue 11 item 5): no source under src/ is a bench.
+TEST(ModuleDeps, BenchesLiveInBench) {
+  for (const fs::path& file : SourceFiles(SrcDir()))
+    EXPECT_EQ(file.filename().string().find("bench"), std::string::npos)
+        << fs::relative(file, ALPHRED_SOURCE_DIR).string() << " is a bench: it belongs in bench/";
+  EXPECT_FALSE(SourceFiles(BenchDir()).empty()) << "bench/ holds the benches";
+}
+
 // Folders whose libraries are written ahead of their callers, each with the caller that is
 // to come; an entry goes when that caller lands.
 //   task: issue 13 item 3's estimators (clamp force, payload, mass, slip, scan), called by the
@@ -155,10 +173,10 @@ TEST(ModuleDeps, RenderLinksNoPartOfTheStack) {
 const std::set<std::string> kAwaitingCallers = {"task"};
 
 // A header under src/ that nothing else under src/ includes serves only tests or benches,
-// which belong in tests/testing or bench/.
+// which belong in tests/testing or bench/ (an include from bench/ or tests/ does not count).
 TEST(ModuleDeps, NoSourceFileServesOnlyTestsOrBenches) {
   std::map<std::string, int> included;   // "folder/name.h" -> includers other than its own .cc
-  const std::vector<fs::path> files = SourceFiles();
+  const std::vector<fs::path> files = SourceFiles(SrcDir());
   for (const fs::path& file : files) {
     const std::string self = file.parent_path().filename().string() + "/" + file.stem().string() + ".h";
     for (const std::string& inc : ProjectIncludes(file))

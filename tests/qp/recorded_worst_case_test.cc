@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "qp/exact_reference.h"
+#include "bench/exact_reference.h"
 #include "qp/ipopt_solver.h"
 #include "qp/qp_solver.h"
 #include "qp/stagewise_qp.h"
