@@ -25,12 +25,12 @@ LocomotionController::LocomotionController(const RobotModel& params, const Locom
       config_(config),
       kinematics_(params.kinematics()),
       swing_(params),
-      planner_(params, config.mode, config.footsteps),
+      planner_(params, config.pose, config.footsteps),
       stance_(std::move(stance)) {
   for (auto& l : limbs_) l = LimbStateMachine(config.limb);
   state_.plan = &plan_;
   for (int i = 0; i < kNumLimbs; ++i) state_.limb[i] = &limbs_[i];
-  state_.height_des_m = params.ModePoseByName(config.mode).base_height_m;
+  state_.height_des_m = params.mode_pose(config.pose).base_height_m;
 }
 
 void LocomotionController::Configure(const ControllerContext& context) {
@@ -53,7 +53,7 @@ void LocomotionController::Activate(const ControlInput& in) {
   start_foot_z_W_m_ = 0.0;
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3 p_W = x.p_WB_m + R_WB * kinematics_.FootPosition(i, in.sensors->q_rad.segment<3>(3 * i));
-    limbs_[i].Reset(LimbState::kStance, in.t_s, p_W, config_.swing_s);
+    limbs_[i].Reset(LimbState::kStance, in.t_s, p_W, schedule_->swing_s());
     stance_foot_W_m_[i] = p_W;
     start_foot_z_W_m_ += p_W.z() / kNumLimbs;
   }

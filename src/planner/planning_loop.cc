@@ -41,18 +41,17 @@ double EventTime(double t0_s) { return std::round(t0_s * 1e6) * 1e-6 + 1e-9; }
 }  // namespace
 
 PlanningLoop::PlanningLoop(const PlanningConfig& config, PlannerKind planner, double duration_s,
-                           const RobotModel& params, const std::string& mode, const GaitSchedule& schedule,
+                           const RobotModel& params, ModePoseId pose_id, const GaitSchedule& schedule,
                            const PlanTracker& tracker, Mailbox<WorldPlan>& plans)
     : config_(config),
       params_(params),
       kinematics_(params.kinematics()),
       schedule_(schedule),
-      gait_start_s_(schedule.start_s()),
       tracker_(tracker),
       plans_(plans),
       map_(perception::ElevationMapConfig{}),
       adjuster_(perception::MakeFootholdAdjusterConfig(params), map_.resolution_m()) {
-  const ModePose& pose = params.ModePoseByName(mode);
+  const ModePose& pose = params.mode_pose(pose_id);
   base_height_m_ = pose.base_height_m;
   foot_radius_m_ = params.foot_radius_m;
   reach_m_ = kReachFraction * perception::LegLengthM(params);
@@ -111,8 +110,8 @@ void PlanningLoop::Step(double t_s, const BodyState& x, const hal::SensorFrame& 
 void PlanningLoop::PlanFromRest(double t_s, const BodyState& x, const hal::SensorFrame& sensors,
                                 const VelocityCommand& cmd) {
   const double T = schedule_.period_s();
-  const double m = std::max(0.0, std::ceil((t_s + config_.latency_s - gait_start_s_) / T - 1e-9));
-  const double t_start = gait_start_s_ + m * T;
+  const double m = std::max(0.0, std::ceil((t_s + config_.latency_s - schedule_.start_s()) / T - 1e-9));
+  const double t_start = schedule_.start_s() + m * T;
   const Mat3 R_WB = x.q_WB.toRotationMatrix();
   yaw_W_ = YawOf(R_WB);
   const Vec2 origin_W = x.p_WB_m.head<2>();

@@ -61,10 +61,10 @@ class PlanningLoop {
   // `schedule`: the behaviour layer's contact schedule, the one the controllers run (so
   // liftoff and touchdown times agree); `tracker`: the plan being executed, which the
   // behaviour layer advances (before each Step()); new plans are published to `plans`.
-  // `mode`: the nominal stance (footholds around the CoM, D (3.17)'s v_j). `planner`: zmp_qp
+  // `pose`: the nominal stance (footholds around the CoM, D (3.17)'s v_j). `planner`: zmp_qp
   // or nlp; `duration_s`: the run's length (the records are reserved for it).
   PlanningLoop(const PlanningConfig& config, PlannerKind planner, double duration_s, const RobotModel& params,
-               const std::string& mode, const GaitSchedule& schedule, const PlanTracker& tracker,
+               ModePoseId pose, const GaitSchedule& schedule, const PlanTracker& tracker,
                Mailbox<WorldPlan>& plans);
   ~PlanningLoop();
 
@@ -96,8 +96,7 @@ class PlanningLoop {
   PlanningConfig config_;
   const RobotModel& params_;   // shared, immutable; outlives this
   const LegKinematics& kinematics_;   // the model's
-  const GaitSchedule& schedule_;
-  double gait_start_s_;
+  const GaitSchedule& schedule_;   // the behaviour layer's: its gait, times and phase origin
   double base_height_m_, foot_radius_m_, reach_m_;
   const PlanTracker& tracker_;
   Mailbox<WorldPlan>& plans_;

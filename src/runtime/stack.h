@@ -50,9 +50,6 @@ class RemoteControlCycle : public HeartbeatSource {
   virtual const ControlCycleOutput& Run() = 0;
 };
 
-// The mode's stance pose name (kModePoseNames) of a locomotion mode.
-const char* ModePoseName(Mode mode);
-
 class Stack {
   // The MPC's trigger as the controller sees it: passes each request on to the unit, unless
   // the MPC is killed or stalled (faults:), when the request is left unanswered.
