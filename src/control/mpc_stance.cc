@@ -130,7 +130,7 @@ void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
       const Vec3 v_B = R_k.transpose() * (sample.v_mps - v_C);
       const Vec3 qd = J.partialPivLu().solve(v_B);
       swing = mpc::PredictSwingLeg(dynamics_, i, q, qd, R_k.transpose() * sample.a_mps2, R_k, sample.p_m,
-                                   config_.swing_point_mass_kg);
+                                   config_.swing_point_mass_kg, config_.swing_reaction);
     }
   }
   // The request buffer is reused (a mailbox's loan): say each time which body it is for.

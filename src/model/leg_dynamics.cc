@@ -56,7 +56,7 @@ LegDynamics::Link LegDynamics::TibiaComposite(bool with_wings, double wing_angle
 }
 
 Vec3 LegDynamics::Rnea(const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& a_base_L,
-                       const Link& tibia) const {
+                       const Link& tibia, HipWrench* hip) const {
   const std::array<const Link*, 3> links = {&yaw_, &femur_, &tibia};
   // Kinematics of the chain in L: link frames R[i], joint origins o[i], joint axes z[i].
   std::array<Mat3, 3> R;
@@ -105,7 +105,22 @@ Vec3 LegDynamics::Rnea(const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec
     f_child = f;
     n_child = n;
   }
+  if (hip != nullptr) {   // o[0] is the limb origin: f_child, n_child are now link 0's
+    hip->f_B_n = f_child;
+    hip->n_B_nm = n_child;
+  }
   return tau;
+}
+
+LegDynamics::HipWrench LegDynamics::MotionHipWrench(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd,
+                                                    double wing_angle_rad) const {
+  HipWrench w_L;
+  Rnea(q, qd, qdd, Vec3::Zero(), TibiaComposite(Winged(limb), wing_angle_rad), &w_L);
+  const Mat3& R_BL = kin_.R_BL(limb);
+  HipWrench w_B;
+  w_B.f_B_n = R_BL * w_L.f_B_n;
+  w_B.n_B_nm = R_BL * w_L.n_B_nm;
+  return w_B;
 }
 
 Vec3 LegDynamics::InverseDynamics(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd,

@@ -69,6 +69,18 @@ class LegDynamics {
   FeedForwardStatus FeedForwardTorque(int limb, const Vec3& q, const Vec3& qd, const Vec3& xdd_ref_B,
                                       const Vec3& g_B, Vec3* tau_ff, double wing_angle_rad = 0.0) const;
 
+  // The wrench the body exerts on the limb at the hip (the limb frame's origin h_limb) to
+  // move it with (q, qd, qdd) and no gravity, body frame: f_B (N) and the moment n_B (N m)
+  // about h_limb, the first RNEA link's transmitted force. Equal to the rate of change of the
+  // limb's linear momentum, and of its angular momentum about h_limb (hip fixed in B). The
+  // limb's reaction on the body is its negative. Armature (rotor) torques are not part of it.
+  struct HipWrench {
+    Vec3 f_B_n = Vec3::Zero();
+    Vec3 n_B_nm = Vec3::Zero();
+  };
+  HipWrench MotionHipWrench(int limb, const Vec3& q, const Vec3& qd, const Vec3& qdd,
+                            double wing_angle_rad = 0.0) const;
+
   // D (4.5) M: diag(H(q)), scales the swing stiffness K_p so it is the same in every pose.
   Mat3 SwingScaling(int limb, const Vec3& q, double wing_angle_rad = 0.0) const;
   Mat3 SwingScaling(const Vec3& q, double wing_angle_rad = 0.0) const;   // a winged limb's
@@ -85,8 +97,10 @@ class LegDynamics {
   Link TibiaComposite(bool with_wings, double wing_angle_rad) const;
   bool Winged(int limb) const { return winged_[limb]; }
   // RNEA in limb-frame coordinates; a_base_L = -g_L models gravity (the usual trick).
+  // With `hip` set, also the force and moment (about the limb origin, limb frame) that the
+  // base transmits to the first link.
   Vec3 Rnea(const Vec3& q, const Vec3& qd, const Vec3& qdd, const Vec3& a_base_L,
-            const Link& tibia) const;
+            const Link& tibia, HipWrench* hip = nullptr) const;
 
   const LegKinematics& kin_;   // the model's
   double l0_, l1_, l2_;

@@ -23,6 +23,22 @@ MpcForm ParseMpcForm(std::string_view text) {
   throw ConfigError("mpc", "form", "unknown form '" + std::string(text) + "' (direct | indirect)");
 }
 
+std::string_view ToString(SwingReaction reaction) {
+  switch (reaction) {
+    case SwingReaction::kFootForce: return "foot_force";
+    case SwingReaction::kHipWrench: return "hip_wrench";
+  }
+  return "unknown";
+}
+
+SwingReaction ParseSwingReaction(std::string_view text) {
+  for (SwingReaction r : {SwingReaction::kFootForce, SwingReaction::kHipWrench}) {
+    if (text == ToString(r)) return r;
+  }
+  throw ConfigError("mpc", "swing_reaction",
+                    "unknown swing reaction '" + std::string(text) + "' (foot_force | hip_wrench)");
+}
+
 MpcConfig MakeMpcConfig(const RobotModel& params) {
   MpcConfig config;
   config.mass_kg = params.total_mass_kg;

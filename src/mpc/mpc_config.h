@@ -21,6 +21,16 @@ std::string_view ToString(MpcForm form);
 // Accepts "direct", "indirect"; throws ConfigError(file "mpc", key "form") otherwise.
 MpcForm ParseMpcForm(std::string_view text);
 
+// How a swing leg's predicted motion acts on the body (srb_model.h, PredictSwingLeg):
+// kFootForce: the equivalent foot force -J^-T (tau_ff - G) at the foot, exact for a point
+// mass at the foot on massless links (the default since issue 3); kHipWrench: the limb's
+// momentum rates by RNEA, at the hip (exact for the fixed-base limb of D 4.1.2, checked
+// against MuJoCo).
+enum class SwingReaction { kFootForce, kHipWrench };
+std::string_view ToString(SwingReaction reaction);
+// Accepts "foot_force", "hip_wrench"; throws ConfigError(file "mpc", key "swing_reaction").
+SwingReaction ParseSwingReaction(std::string_view text);
+
 // The state weight diagonal L and force weight alpha of D (4.57) (model/robot_parts.h): the
 // robot's tuning, robot.yaml `mpc_weights`.
 using MpcWeights = alphred::MpcWeights;
@@ -41,6 +51,8 @@ struct MpcConfig {
 
   // Include the predicted swing-leg forces and moments D (4.26)-(4.28).
   bool swing_dynamics = true;
+  // Its reaction on the body (see SwingReaction; docs/performance.md "1 kHz tracking").
+  SwingReaction swing_reaction = SwingReaction::kFootForce;
   // Point mass (kg) carried by a swing foot when no joint-space prediction is given (the
   // fallback of srb_model.h): tibia with the wings plus half the femur (MakeMpcConfig).
   double swing_point_mass_kg = 0.0;

@@ -101,7 +101,9 @@ SwingLegPrediction PredictSwingLegPointMass(double mass_kg, const Vec3& p_WF, co
 
 SwingLegPrediction PredictSwingLeg(const LegDynamics& dynamics, int limb, const Vec3& q,
                                    const Vec3& qd, const Vec3& xdd_B, const Mat3& R_WB,
-                                   const Vec3& p_WF, double fallback_mass_kg) {
+                                   const Vec3& p_WF, double fallback_mass_kg, SwingReaction reaction) {
+  if (reaction == SwingReaction::kHipWrench) return PredictSwingLegHipWrench(dynamics, limb, q, qd, xdd_B, R_WB, p_WF,
+                                                                              fallback_mass_kg);
   const Vec3 g_B = GravityInBody(R_WB);
   Vec3 tau_ff;
   const FeedForwardStatus status =
@@ -119,6 +121,27 @@ SwingLegPrediction PredictSwingLeg(const LegDynamics& dynamics, int limb, const 
   p.p_WF = p_WF;
   p.a_WF = R_WB * xdd_B;
   p.f_W = R_WB * f_B;
+  return p;
+}
+
+SwingLegPrediction PredictSwingLegHipWrench(const LegDynamics& dynamics, int limb, const Vec3& q, const Vec3& qd,
+                                            const Vec3& xdd_B, const Mat3& R_WB, const Vec3& p_WF,
+                                            double fallback_mass_kg) {
+  const LegKinematics& kin = dynamics.kinematics();
+  const Mat3 J = kin.Jacobian(limb, q);
+  if (std::abs(J.determinant()) < LegDynamics::kMinJacobianDet) {
+    return PredictSwingLegPointMass(fallback_mass_kg, p_WF, R_WB * xdd_B);
+  }
+  // D (4.9), then (**) of srb_model.h: the limb's momentum rates without gravity (m g
+  // already carries its weight), flipped onto the body at the hip.
+  const Vec3 qdd = J.partialPivLu().solve(xdd_B - kin.JacobianDot(limb, q, qd) * qd);
+  const LegDynamics::HipWrench w = dynamics.MotionHipWrench(limb, q, qd, qdd);
+  SwingLegPrediction p;
+  p.valid = true;
+  p.p_WF = p_WF + R_WB * (kin.p_BH(limb) - kin.FootPosition(limb, q));   // the hip, W
+  p.a_WF = R_WB * xdd_B;
+  p.f_W = -(R_WB * w.f_B_n);
+  p.m_W = -(R_WB * w.n_B_nm);
   return p;
 }
 

@@ -30,6 +30,7 @@
 
 #include "core/types.h"
 #include "model/leg_dynamics.h"
+#include "mpc/mpc_config.h"
 
 namespace alphred::mpc {
 
@@ -105,27 +106,39 @@ void ContinuousB(const SrbLinearization& lin, const Vec3& p_WC, const ContactArr
 //
 // D (4.26)-(4.27) print F = -J^-T tau_ff and M = -tau_ff; the latter adds joint torques to
 // a body moment, and the former includes the leg's weight (G in tau_ff), which the single
-// rigid body already carries in m g (m is the whole robot). We use instead the equivalent
-// foot force
+// rigid body already carries in m g (m is the whole robot). SwingReaction::kFootForce (the
+// default) uses instead the equivalent foot force
 //     f_B = -J^-T (tau_ff - G) = -J^-T (H J^-1 (xdd_B - Jdot qd) + C qd)        (*)
 // acting on the body at the foot point p_WF, so its moment about the CoM is d x f. For a
 // point mass m_f at the foot on massless links (*) is exactly -m_f xdd: the reaction of
 // accelerating the foot, and the moment is that of the foot's angular momentum change.
+// SwingReaction::kHipWrench (issue 17) is the exact reaction of the limb with its hip fixed
+// in B (the swing model of D 4.1.2): the negated wrench the body applies at the hip h to give
+// the links their planned motion without gravity (LegDynamics::MotionHipWrench, RNEA),
+//     f_B = -dP_leg/dt,   m_B = -dL_leg,h/dt   (linear momentum; angular about h)    (**)
+// acting at the hip p_WH, moment (p_WH - p_WC) x f + m. ALPHRED-2's limbs carry most of
+// their mass near the hip, where (*) puts it at the foot (docs/performance.md, "1 kHz").
 struct SwingLegPrediction {
   bool valid = false;          // false: this leg adds nothing at this stage
-  Vec3 p_WF = Vec3::Zero();    // foot position (m), the point where f_W acts
+  Vec3 p_WF = Vec3::Zero();    // the point where f_W acts (m): the hip (PredictSwingLeg), the foot (point mass)
   Vec3 a_WF = Vec3::Zero();    // planned foot acceleration relative to the body, in W (m/s^2)
   Vec3 f_W = Vec3::Zero();     // force of the leg on the body (N)
-  Vec3 m_W = Vec3::Zero();     // extra pure couple on the body (N m); 0 for the models here
+  Vec3 m_W = Vec3::Zero();     // pure couple on the body (N m); 0 for the point mass
 };
 
-// (*) from the leg dynamics: joint state q, qd (rad, rad/s) planned for this stage, planned
-// foot acceleration xdd_B relative to the body in B (m/s^2), body attitude R_WB, foot
-// position p_WF. When J is singular (FeedForwardStatus::kSingularJacobian) it falls back to
-// the point mass `fallback_mass_kg`. No allocation.
+// (*) or (**) from the leg dynamics: joint state q, qd (rad, rad/s) planned for this stage,
+// planned foot acceleration xdd_B relative to the body in B (m/s^2) (qdd = J^-1 (xdd_B -
+// Jdot qd), D (4.9)), body attitude R_WB, planned foot position p_WF ((**): the hip is p_WF
+// carried back by R_WB (h - p_BF(q))). When J is singular (|det J| < kMinJacobianDet) it
+// falls back to the point mass `fallback_mass_kg` at the foot. No allocation.
 SwingLegPrediction PredictSwingLeg(const LegDynamics& dynamics, int limb, const Vec3& q,
                                    const Vec3& qd, const Vec3& xdd_B, const Mat3& R_WB,
-                                   const Vec3& p_WF, double fallback_mass_kg);
+                                   const Vec3& p_WF, double fallback_mass_kg,
+                                   SwingReaction reaction = SwingReaction::kFootForce);
+// (**) alone (PredictSwingLeg with kHipWrench).
+SwingLegPrediction PredictSwingLegHipWrench(const LegDynamics& dynamics, int limb, const Vec3& q, const Vec3& qd,
+                                            const Vec3& xdd_B, const Mat3& R_WB, const Vec3& p_WF,
+                                            double fallback_mass_kg);
 
 // Point-mass fallback: f_W = -m a_WF, for a planner that has foot trajectories but no joint
 // states.

@@ -57,6 +57,7 @@ const char* Name(StartPose s) { return s == StartPose::kStanding ? "standing" : 
 // The rest are spelled by the modules that own them (scenario_names.cc for the runtime's
 // own), the one place logs and summaries also use.
 std::string Name(mpc::MpcForm f) { return std::string(mpc::ToString(f)); }
+std::string Name(mpc::SwingReaction r) { return std::string(mpc::ToString(r)); }
 std::string Name(qp::QpBackendKind b) { return std::string(qp::ToString(b)); }
 const char* Name(ContactSource c) { return ToString(c); }
 const char* Name(Mode m) { return ToString(m); }
@@ -78,6 +79,8 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.dt_s = Bounded(m, "dt_s", c.dt_s, kTickS, 0.5);
   c.form = ReadEnum(m, "form", {mpc::MpcForm::kDirect, mpc::MpcForm::kIndirect}, c.form);
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
+  c.swing_reaction = ReadEnum(m, "swing_reaction", {mpc::SwingReaction::kFootForce, mpc::SwingReaction::kHipWrench},
+                              c.swing_reaction);
   c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
   c.backend = ReadEnum(m, "backend",
                        {qp::QpBackendKind::kRiccati, qp::QpBackendKind::kDense, qp::QpBackendKind::kIpopt,

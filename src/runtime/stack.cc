@@ -85,6 +85,7 @@ mpc::MpcConfig MakeMpcConfig(const Scenario& s, const RobotModel& p) {
   mpc.form = s.mpc.form;
   mpc.backend = s.mpc.backend;
   mpc.swing_dynamics = s.mpc.swing_dynamics;
+  mpc.swing_reaction = s.mpc.swing_reaction;
   mpc.weights = s.mpc.weight_overrides.Over(mpc.weights);
   // Lockstep simulation: simulated time stands still while the MPC computes, so a
   // wall-clock deadline would only make runs depend on the machine's load (and break the

@@ -76,6 +76,50 @@ TEST_P(LegDynamicsTest, MassMatrixAndBiasEqualMujoco) {
   }
 }
 
+// MotionHipWrench against MuJoCo's own interaction force: base at rest and not accelerating,
+// no gravity, no contact, random limb q, qd, qdd; mj_rnePostConstraint's cfrc_int of the hip-yaw link is
+// the wrench its parent (the body) exerts on it, about the root's subtree CoM, world axes.
+// Carried to the hip h (M_h = M_c + (c - h) x f) it is f_B, n_B of ours in W.
+TEST_P(LegDynamicsTest, HipWrenchEqualsMujocoInteractionForce) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> speed(-8.0, 8.0), accel(-80.0, 80.0);
+  model_->opt.gravity[0] = model_->opt.gravity[1] = model_->opt.gravity[2] = 0.0;
+  model_->opt.disableflags |= mjDSBL_CONTACT;   // random poses put links through the body
+  for (int n = 0; n < 100; ++n) {
+    mj_resetData(model_.get(), data_.get());
+    SetRandomBase(rng);
+    std::array<Vec3, kNumLimbs> q, qd, qdd;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      q[i] = RandomJoints(rng);
+      qd[i] = Vec3(speed(rng), speed(rng), speed(rng));
+      qdd[i] = Vec3(accel(rng), accel(rng), accel(rng));
+      SetLimb(i, q[i], qd[i]);
+    }
+    mj_forward(model_.get(), data_.get());
+    for (int k = 0; k < model_->nv; ++k) data_->qacc[k] = 0.0;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const auto joints = LimbJoints(i);
+      for (int a = 0; a < 3; ++a) data_->qacc[DofAddress(joints[a])] = qdd[i][a];
+    }
+    mj_rnePostConstraint(model_.get(), data_.get());
+    const Mat3 R = R_WB();
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const int body = model_->jnt_bodyid[JointId(LimbJoints(i)[0])];
+      const mjtNum* w = data_->cfrc_int + 6 * body;   // [moment; force] about subtree_com[root]
+      const Vec3 m_c(w[0], w[1], w[2]), f(w[3], w[4], w[5]);
+      const mjtNum* c_ptr = data_->subtree_com + 3 * model_->body_rootid[body];
+      const Vec3 c(c_ptr[0], c_ptr[1], c_ptr[2]);
+      const Vec3 h = p_WB() + R * params_.kinematics().p_BH(i);
+      const Vec3 m_h = m_c + (c - h).cross(f);
+      const LegDynamics::HipWrench ours = dyn_->MotionHipWrench(i, q[i], qd[i], qdd[i]);
+      ASSERT_LT((R * ours.f_B_n - f).cwiseAbs().maxCoeff(), test::kDynamicsTol)
+          << "limb " << i << " ours " << (R * ours.f_B_n).transpose() << " mujoco " << f.transpose();
+      ASSERT_LT((R * ours.n_B_nm - m_h).cwiseAbs().maxCoeff(), test::kDynamicsTol)
+          << "limb " << i << " ours " << (R * ours.n_B_nm).transpose() << " mujoco " << m_h.transpose();
+    }
+  }
+}
+
 TEST_P(LegDynamicsTest, GravityAloneEqualsMujocoBiasAtRest) {
   std::mt19937 rng(12);
   for (int n = 0; n < 200; ++n) {

@@ -151,6 +151,38 @@ TEST(SrbModel, SwingPredictionFromLegDynamics) {
   }
 }
 
+// (**) of srb_model.h by other routes: about the hip-yaw axis (z of B through the hip) the
+// body's moment on the limb is the hip-yaw joint torque of inverse dynamics without gravity
+// (less the rotor's armature torque, which acts inside the body); the force acts at the hip;
+// and a leg held still exerts nothing. MotionHipWrench itself is checked against MuJoCo in
+// tests/model/leg_dynamics_test.cc.
+TEST(SrbModel, HipWrenchSwingPredictionFromLegDynamics) {
+  const RobotModel robot = LoadRobotModel(RobotDir());
+  const LegDynamics dyn(robot);
+  const LegKinematics& kin = dyn.kinematics();
+  const Vec3 q(0.2, 0.5, 1.1), qd(0.5, -1.0, 2.0), xdd_B(1.5, -0.5, 12.0);
+  const Mat3 R_WB = RotationFromEuler(Vec3(0.05, -0.03, 0.4));
+  const Vec3 p_WF(0.3, 0.2, 0.1);
+  for (int limb = 0; limb < kNumLimbs; ++limb) {
+    const SwingLegPrediction p = PredictSwingLeg(dyn, limb, q, qd, xdd_B, R_WB, p_WF, 0.7, SwingReaction::kHipWrench);
+    const Mat3 J = kin.Jacobian(limb, q);
+    const Mat3 Jd = kin.JacobianDot(limb, q, qd);
+    const Vec3 qdd = J.inverse() * (xdd_B - Jd * qd);
+    const Vec3 tau = dyn.InverseDynamics(limb, q, qd, qdd, Vec3::Zero());
+    EXPECT_TRUE(p.valid);
+    // The hip-yaw axis is z_B (every limb frame is a rotation about z): -m . z = tau_yaw - I_a qdd_yaw.
+    const Vec3 m_B = R_WB.transpose() * p.m_W;
+    const double I_a = robot.joint_armature_kgm2;
+    EXPECT_NEAR(-m_B.z(), tau[0] - I_a * qdd[0], testing::kSwingForceTol) << "limb " << limb;
+    EXPECT_LE((p.p_WF - (p_WF + R_WB * (kin.p_BH(limb) - kin.FootPosition(limb, q)))).norm(), kModelTol);
+    EXPECT_LE((p.a_WF - R_WB * xdd_B).cwiseAbs().maxCoeff(), kModelTol);
+    EXPECT_GT(p.f_W.norm(), 1e-3);
+    const SwingLegPrediction still =
+        PredictSwingLeg(dyn, limb, q, Vec3::Zero(), Vec3::Zero(), R_WB, p_WF, 0.7, SwingReaction::kHipWrench);
+    EXPECT_LE(still.f_W.norm() + still.m_W.norm(), testing::kSwingForceTol);
+  }
+}
+
 // tau = -J^T R^T f by virtual work with a finite-difference foot displacement: the joints'
 // work tau . dq balances the ground force's work on the foot f_B . dp_B.
 TEST(StanceTorques, VirtualWorkByFiniteDifferences) {
@@ -177,6 +209,14 @@ TEST(MpcConfig, EnumsRoundTripAndBadValuesAreNamed) {
     FAIL() << "no throw";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "form");
+  }
+  EXPECT_EQ(ParseSwingReaction(ToString(SwingReaction::kHipWrench)), SwingReaction::kHipWrench);
+  EXPECT_EQ(ParseSwingReaction("foot_force"), SwingReaction::kFootForce);
+  try {
+    ParseSwingReaction("point_mass");
+    FAIL() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "swing_reaction");
   }
   const RobotModel robot = LoadRobotModel(RobotDir());
   MpcConfig c = MakeMpcConfig(robot);
