@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -52,13 +53,23 @@ HalTrip SingleProcessTrip(Scenario s) {
 
 // The shared-memory names of this test process's children ("/alphred.est<pid>_*", "mpc<pid>_*",
 // "ctl<pid>_*").
-int OurSharedMemoryNames() {
-  int n = 0;
+std::set<std::string> SharedMemoryNamesOfOurPid() {
+  std::set<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
     const std::string name = e.path().filename().string();
     for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl"})
-      n += name.rfind(prefix + std::to_string(getpid()) + "_", 0) == 0;
+      if (name.rfind(prefix + std::to_string(getpid()) + "_", 0) == 0) names.insert(name);
   }
+  return names;
+}
+
+// Names of our pid that were there before this process made any: left by an earlier process
+// that had the same pid (pids are reused), not by this test's children.
+const std::set<std::string> kNamesAtStart = SharedMemoryNamesOfOurPid();
+
+int OurSharedMemoryNames() {
+  int n = 0;
+  for (const std::string& name : SharedMemoryNamesOfOurPid()) n += kNamesAtStart.count(name) == 0;
   return n;
 }
 

@@ -29,10 +29,13 @@ def strip(v):
 
 
 def run(scenario, out):
+    # Only segments the run made count: a pid is reused (pid_max 32768), and a segment left by an
+    # earlier process of the same pid (a killed test) must not be taken for this run's.
+    before = set(os.listdir("/dev/shm"))
     p = subprocess.Popen([alphred, "run", scenario, "--out", out, "--quiet"], stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, text=True)
     text, _ = p.communicate(timeout=900)
-    leftovers = [f for f in os.listdir("/dev/shm")
+    leftovers = [f for f in set(os.listdir("/dev/shm")) - before
                  if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_", f"alphred.ctl{p.pid}_"))]
     return p.returncode, text, leftovers
 
