@@ -24,37 +24,33 @@ void Publish(ipc::ShmWriter<TeleopStatusMessage>& status, const TeleopStatusMess
 }  // namespace
 
 TeleopServerProcess::TeleopServerProcess(const teleop::TeleopServerConfig& config)
-    : session_(process_link::NewSession("tel")) {
-  state_ = std::make_unique<ipc::ShmWriter<teleop::TeleopReply>>(ipc::TopicName(session_, "teleop_state"),
+    : child_(process_link::NewSession("tel"), {"teleop_status", "teleop_input"}) {
+  const std::string& session = child_.session();
+  state_ = std::make_unique<ipc::ShmWriter<teleop::TeleopReply>>(ipc::TopicName(session, "teleop_state"),
                                                                   kTeleopStateLayout, "TeleopReply");
-  control_ = std::make_unique<ipc::ShmWriter<TeleopControlMessage>>(ipc::TopicName(session_, "teleop_control"),
+  control_ = std::make_unique<ipc::ShmWriter<TeleopControlMessage>>(ipc::TopicName(session, "teleop_control"),
                                                                      kTeleopControlLayout, "TeleopControlMessage");
   control_->Write(TeleopControlMessage{}, 0.0);
-  child_ = process_link::ForkChild(kWhat);
-  if (child_ == 0) ChildMain(config, session_);
+  if (child_.Fork(kWhat)) ChildMain(config, session);
   try {
-    status_ = std::make_unique<ipc::ShmReader<TeleopStatusMessage>>(ipc::TopicName(session_, "teleop_status"),
-                                                                    kTeleopStatusLayout, kAttachS, "TeleopStatusMessage");
+    status_ = process_link::AttachToChild<TeleopStatusMessage>(child_, "teleop_status", kTeleopStatusLayout, kAttachS,
+                                                               "TeleopStatusMessage", kWhat);
     TeleopStatusMessage* m = &last_;
     const ipc::ShmReader<TeleopStatusMessage>& status = *status_;
     process_link::WaitFor([&] { return status.Read(m) == ipc::ReadStatus::kOk && (m->port > 0 || m->failed); },
-                          &child_, kAttachS, kWhat);
+                          child_.pid_slot(), kAttachS, kWhat);
     if (last_.failed) throw std::runtime_error(last_.error);
     port_ = last_.port;
-    input_ = std::make_unique<ipc::ShmReader<teleop::TeleopInput>>(ipc::TopicName(session_, "teleop_input"),
-                                                                   kTeleopInputLayout, kAttachS, "TeleopInput");
+    input_ = process_link::AttachToChild<teleop::TeleopInput>(child_, "teleop_input", kTeleopInputLayout, kAttachS,
+                                                              "TeleopInput", kWhat);
   } catch (...) {
-    process_link::KillAndReap(child_);
-    child_ = -1;
-    for (const char* topic : {"teleop_status", "teleop_input"}) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
+    child_.Stop(0.0);   // the topics it made before the failure go with it
+    stopped_ = true;
     throw;
   }
 }
 
-TeleopServerProcess::~TeleopServerProcess() {
-  Stop();
-  for (const char* topic : {"teleop_status", "teleop_input"}) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
-}
+TeleopServerProcess::~TeleopServerProcess() { Stop(); }
 
 void TeleopServerProcess::Start() {
   TeleopControlMessage c;
@@ -66,7 +62,10 @@ void TeleopServerProcess::Stop() {
   if (stopped_) return;
   stopped_ = true;
   final_ = last_;
-  if (child_ <= 0) return;
+  if (!child_.alive()) {
+    child_.Stop(0.0);
+    return;
+  }
   TeleopControlMessage c;
   c.start = true;
   c.stop = true;
@@ -74,21 +73,18 @@ void TeleopServerProcess::Stop() {
   TeleopStatusMessage* m = &final_;
   const ipc::ShmReader<TeleopStatusMessage>& status = *status_;
   try {
-    process_link::WaitFor([&] { return status.Read(m) == ipc::ReadStatus::kOk && m->stopped; }, &child_, 5.0, kWhat);
+    process_link::WaitFor([&] { return status.Read(m) == ipc::ReadStatus::kOk && m->stopped; }, child_.pid_slot(),
+                          5.0, kWhat);
   } catch (const std::runtime_error& e) {   // died or late: its last counters stand, no timing
     std::fprintf(stderr, "alphred serve: %s\n", e.what());
   }
-  process_link::Reap(child_, 2.0);
-  child_ = -1;
+  child_.Stop(2.0);
 }
 
 void TeleopServerProcess::Kill(double t_s) {
-  if (child_ <= 0) return;
+  if (!child_.alive()) return;
   counters();   // the last counters it bridged
-  process_link::KillAndReap(child_);
-  killed_pid_ = child_;
-  killed_s_ = t_s;
-  child_ = -1;
+  child_.Kill(t_s);
 }
 
 teleop::TeleopCounters TeleopServerProcess::counters() const {

@@ -23,6 +23,7 @@
 
 #include "ipc/shm_topic.h"
 #include "runtime/loop_timing.h"
+#include "runtime/process_link.h"
 #include "teleop/teleop_server.h"
 
 namespace alphred::app {
@@ -61,11 +62,11 @@ class TeleopServerProcess final : public teleop::TeleopInputReader {
   // Fault injection (`kill process: teleop`): SIGKILL and reap. Its input then stops changing
   // (the command source reads no operator) and its timing is lost (counters: the last bridged).
   void Kill(double t_s);
-  bool alive() const { return child_ > 0; }
-  pid_t killed_pid() const { return killed_pid_; }   // -1: none
-  double killed_s() const { return killed_s_; }
+  bool alive() const { return child_.alive(); }
+  pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
+  double killed_s() const { return child_.killed_s(); }
   int port() const { return port_; }
-  pid_t child() const { return child_; }
+  pid_t child() const { return child_.pid(); }
 
   // Robot side: loads and stores only.
   ipc::ReadStatus ReadInput(teleop::TeleopInput* out) const override { return input_->Read(out); }
@@ -76,10 +77,7 @@ class TeleopServerProcess final : public teleop::TeleopInputReader {
  private:
   [[noreturn]] static void ChildMain(const teleop::TeleopServerConfig& config, const std::string& session);
 
-  std::string session_;
-  pid_t child_ = -1;
-  pid_t killed_pid_ = -1;
-  double killed_s_ = -1.0;
+  process_link::Child child_;
   int port_ = 0;
   std::unique_ptr<ipc::ShmWriter<teleop::TeleopReply>> state_;
   std::unique_ptr<ipc::ShmWriter<TeleopControlMessage>> control_;

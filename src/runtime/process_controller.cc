@@ -1,12 +1,9 @@
 #include "runtime/process_controller.h"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <limits>
-
-#include "runtime/process_link.h"
 
 namespace alphred {
 namespace {
@@ -18,40 +15,35 @@ constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 
 ProcessController::ProcessController(Stack& stack, double answer_timeout_s)
     : answer_timeout_s_(answer_timeout_s),
-      session_(process_link::NewSession("ctl")),
+      child_(process_link::NewSession("ctl"), {"controller_output", "controller_heartbeat"}),
       out_(std::make_unique<ControlCycleInput>()),
       in_(std::make_unique<ControlCycleOutput>()) {
   const std::uint64_t beats_so_far = stack.heartbeats().controller;
   beat_.count = beats_so_far;
-  inputs_ = std::make_unique<ipc::ShmWriter<ControlCycleInput>>(ipc::TopicName(session_, "controller_input"),
+  inputs_ = std::make_unique<ipc::ShmWriter<ControlCycleInput>>(ipc::TopicName(child_.session(), "controller_input"),
                                                                 kControlCycleInputLayout, "ControlCycleInput");
-  child_ = process_link::ForkChild(kWhat);
-  if (child_ == 0) ChildMain(stack, session_, beats_so_far);
+  if (child_.Fork(kWhat)) ChildMain(stack, child_.session(), beats_so_far);
   try {
-    outputs_ = std::make_unique<ipc::ShmReader<ControlCycleOutput>>(ipc::TopicName(session_, "controller_output"),
-                                                                    kControlCycleOutputLayout, 10.0, "ControlCycleOutput");
-    heartbeat_ = std::make_unique<ipc::ShmReader<HeartbeatMessage>>(ipc::TopicName(session_, "controller_heartbeat"),
-                                                                    kHeartbeatLayout, 10.0, "HeartbeatMessage");
+    outputs_ = process_link::AttachToChild<ControlCycleOutput>(child_, "controller_output", kControlCycleOutputLayout,
+                                                               10.0, "ControlCycleOutput", kWhat);
+    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "controller_heartbeat", kHeartbeatLayout, 10.0,
+                                                               "HeartbeatMessage", kWhat);
   } catch (...) {
-    process_link::KillAndReap(child_);
+    child_.Stop(0.0);   // the topics it made before the failure go with it
     throw;
   }
 }
 
 ProcessController::~ProcessController() {
-  if (child_ > 0) {
-    if (paused_) kill(child_, SIGCONT);
+  if (child_.alive()) {
     out_->sequence = kStop;
     inputs_->Write(*out_, 0.0);
-    process_link::Reap(child_, 2.0);
   }
-  // A child that was killed (or died) could not remove the topics it wrote.
-  for (const char* topic : {"controller_output", "controller_heartbeat"})
-    ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
+  child_.Stop(2.0);
 }
 
 const ControlCycleOutput& ProcessController::Run() {
-  if (child_ <= 0 || paused_) return *in_;   // not asked by the stack (its fault gate); the last answer
+  if (!child_.alive() || child_.paused()) return *in_;   // not asked by the stack (its fault gate); the last answer
   const ipc::ShmReader<ControlCycleOutput>& outputs = *outputs_;
   const std::uint64_t before = outputs.published();   // before asking; polls copy only a newer message
   ++out_->sequence;
@@ -62,7 +54,7 @@ const ControlCycleOutput& ProcessController::Run() {
       [&] {
         return outputs.published() > before && outputs.Read(in) == ipc::ReadStatus::kOk && in->input_sequence == asked;
       },
-      &child_, answer_timeout_s_, kWhat);
+      child_.pid_slot(), answer_timeout_s_, kWhat);
   return *in_;
 }
 
@@ -75,21 +67,6 @@ std::uint64_t ProcessController::beats() const {
 std::int64_t ProcessController::loop_allocations() const {
   beats();
   return beat_.loop_allocations;
-}
-
-void ProcessController::Kill(double t_s) {
-  if (child_ <= 0) return;
-  process_link::KillAndReap(child_);
-  killed_pid_ = child_;
-  killed_s_ = t_s;
-  child_ = -1;
-  paused_ = false;
-}
-
-void ProcessController::Pause(bool paused) {
-  if (child_ <= 0 || paused == paused_) return;
-  kill(child_, paused ? SIGSTOP : SIGCONT);
-  paused_ = paused;
 }
 
 void ProcessController::ChildMain(Stack& stack, const std::string& session, std::uint64_t beats) {

@@ -27,6 +27,7 @@
 #include "ipc/shm_topic.h"
 #include "runtime/control_cycle.h"
 #include "runtime/heartbeat.h"
+#include "runtime/process_link.h"
 #include "runtime/stack.h"
 
 namespace alphred {
@@ -51,23 +52,19 @@ class ProcessController final : public RemoteControlCycle {
   std::int64_t loop_allocations() const;
 
   // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`).
-  void Kill(double t_s);
-  void Pause(bool paused);
-  bool alive() const { return child_ > 0; }
-  bool paused() const { return paused_; }
-  pid_t child() const { return child_; }
-  pid_t killed_pid() const { return killed_pid_; }   // -1: none
-  double killed_s() const { return killed_s_; }
+  void Kill(double t_s) { child_.Kill(t_s); }
+  void Pause(bool paused) { child_.Pause(paused); }
+  bool alive() const { return child_.alive(); }
+  bool paused() const { return child_.paused(); }
+  pid_t child() const { return child_.pid(); }
+  pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
+  double killed_s() const { return child_.killed_s(); }
 
  private:
   [[noreturn]] static void ChildMain(Stack& stack, const std::string& session, std::uint64_t beats);
 
   double answer_timeout_s_;
-  std::string session_;
-  pid_t child_ = -1;
-  pid_t killed_pid_ = -1;
-  double killed_s_ = -1.0;
-  bool paused_ = false;
+  process_link::Child child_;
   std::unique_ptr<ipc::ShmWriter<ControlCycleInput>> inputs_;
   std::unique_ptr<ipc::ShmReader<ControlCycleOutput>> outputs_;
   std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;

@@ -1,11 +1,8 @@
 #include "runtime/process_estimator.h"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
-
-#include "runtime/process_link.h"
 
 namespace alphred {
 namespace {
@@ -17,41 +14,37 @@ constexpr const char* kWhat = "estimator";
 ProcessEstimator::ProcessEstimator(StateEstimator& estimator, std::uint64_t beats_so_far, double answer_timeout_s)
     : estimator_(estimator),
       answer_timeout_s_(answer_timeout_s),
-      session_(process_link::NewSession("est")),
+      child_(process_link::NewSession("est"), {"estimate", "estimator_heartbeat"}),
       out_(std::make_unique<EstimatorInputMessage>()),
       in_(std::make_unique<EstimateMessage>()) {
   beat_.count = beats_so_far;
   in_->state = estimator_.state();
   in_->has_covariance = estimator_.BodyCovariance(&in_->P);
-  inputs_ = std::make_unique<ipc::ShmWriter<EstimatorInputMessage>>(ipc::TopicName(session_, "estimator_input"),
-                                                                     kEstimatorInputLayout, "EstimatorInputMessage");
-  child_ = process_link::ForkChild(kWhat);
-  if (child_ == 0) ChildMain(estimator_, session_, beats_so_far);
+  inputs_ = std::make_unique<ipc::ShmWriter<EstimatorInputMessage>>(
+      ipc::TopicName(child_.session(), "estimator_input"), kEstimatorInputLayout, "EstimatorInputMessage");
+  if (child_.Fork(kWhat)) ChildMain(estimator_, child_.session(), beats_so_far);
   try {
-    estimates_ = std::make_unique<ipc::ShmReader<EstimateMessage>>(ipc::TopicName(session_, "estimate"),
-                                                                   kEstimateLayout, 10.0, "EstimateMessage");
-    heartbeat_ = std::make_unique<ipc::ShmReader<HeartbeatMessage>>(ipc::TopicName(session_, "estimator_heartbeat"),
-                                                                    kHeartbeatLayout, 10.0, "HeartbeatMessage");
+    estimates_ =
+        process_link::AttachToChild<EstimateMessage>(child_, "estimate", kEstimateLayout, 10.0, "EstimateMessage", kWhat);
+    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "estimator_heartbeat", kHeartbeatLayout, 10.0,
+                                                               "HeartbeatMessage", kWhat);
   } catch (...) {
-    process_link::KillAndReap(child_);
+    child_.Stop(0.0);   // the topics it made before the failure go with it
     throw;
   }
 }
 
 ProcessEstimator::~ProcessEstimator() {
-  if (child_ > 0) {
-    if (paused_) kill(child_, SIGCONT);
+  if (child_.alive()) {
     out_->op = EstimatorOp::kStop;
     ++out_->sequence;
     inputs_->Write(*out_, 0.0);
-    process_link::Reap(child_, 2.0);
   }
-  // A child that was killed (or died) could not remove the topics it wrote.
-  for (const char* topic : {"estimate", "estimator_heartbeat"}) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
+  child_.Stop(2.0);
 }
 
 void ProcessEstimator::Update(const EstimatorInput& in) {
-  if (child_ <= 0 || paused_) return;   // killed or stopped (a fault): no estimate, no beat
+  if (!child_.alive() || child_.paused()) return;   // killed or stopped (a fault): no estimate, no beat
   out_->op = EstimatorOp::kUpdate;
   out_->sensors = *in.sensors;
   out_->has_truth = in.truth != nullptr;
@@ -61,7 +54,7 @@ void ProcessEstimator::Update(const EstimatorInput& in) {
 }
 
 bool ProcessEstimator::ReanchorHeight(double feet_z_W_m) {
-  if (child_ <= 0 || paused_) return false;
+  if (!child_.alive() || child_.paused()) return false;
   out_->op = EstimatorOp::kReanchorHeight;
   out_->feet_z_W_m = feet_z_W_m;
   Exchange();
@@ -97,22 +90,7 @@ void ProcessEstimator::Exchange() {
         return estimates.published() > before && estimates.Read(in) == ipc::ReadStatus::kOk &&
                in->input_sequence == asked;
       },
-      &child_, answer_timeout_s_, kWhat);
-}
-
-void ProcessEstimator::Kill(double t_s) {
-  if (child_ <= 0) return;
-  process_link::KillAndReap(child_);
-  killed_pid_ = child_;
-  killed_s_ = t_s;
-  child_ = -1;
-  paused_ = false;
-}
-
-void ProcessEstimator::Pause(bool paused) {
-  if (child_ <= 0 || paused == paused_) return;
-  kill(child_, paused ? SIGSTOP : SIGCONT);
-  paused_ = paused;
+      child_.pid_slot(), answer_timeout_s_, kWhat);
 }
 
 void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats) {

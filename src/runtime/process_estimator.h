@@ -27,6 +27,7 @@
 #include "hal/robot_io.h"
 #include "ipc/shm_topic.h"
 #include "runtime/heartbeat.h"
+#include "runtime/process_link.h"
 
 namespace alphred {
 
@@ -87,13 +88,13 @@ class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
 
   // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`; the stack sends nothing
   // while stalled, so lockstep never waits on a stopped process).
-  void Kill(double t_s);
-  void Pause(bool paused);
-  bool alive() const { return child_ > 0; }
-  bool paused() const { return paused_; }
-  pid_t child() const { return child_; }
-  pid_t killed_pid() const { return killed_pid_; }   // -1: none
-  double killed_s() const { return killed_s_; }
+  void Kill(double t_s) { child_.Kill(t_s); }
+  void Pause(bool paused) { child_.Pause(paused); }
+  bool alive() const { return child_.alive(); }
+  bool paused() const { return child_.paused(); }
+  pid_t child() const { return child_.pid(); }
+  pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
+  double killed_s() const { return child_.killed_s(); }
 
  private:
   [[noreturn]] static void ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats);
@@ -101,11 +102,7 @@ class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
 
   StateEstimator& estimator_;   // the parent's copy: not run here, its name only
   double answer_timeout_s_;
-  std::string session_;
-  pid_t child_ = -1;
-  pid_t killed_pid_ = -1;
-  double killed_s_ = -1.0;
-  bool paused_ = false;
+  process_link::Child child_;
   std::unique_ptr<ipc::ShmWriter<EstimatorInputMessage>> inputs_;
   std::unique_ptr<ipc::ShmReader<EstimateMessage>> estimates_;
   std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;

@@ -1,6 +1,8 @@
 #include "runtime/process_link.h"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -75,6 +77,52 @@ void KillAndReap(pid_t child) {
 }
 
 bool ReapedDead(pid_t child) { return child > 0 && waitpid(child, nullptr, WNOHANG) == child; }
+
+bool TopicExists(const std::string& topic) {
+  const int fd = shm_open(topic.c_str(), O_RDONLY, 0);
+  if (fd < 0) return false;
+  close(fd);
+  return true;
+}
+
+Child::Child(std::string session, std::initializer_list<const char*> child_topics) : session_(std::move(session)) {
+  if (child_topics.size() > topics_.size()) throw std::logic_error("process_link::Child: more than 4 topics");
+  std::size_t i = 0;
+  for (const char* t : child_topics) topics_[i++] = t;
+}
+
+Child::~Child() { Stop(0.0); }
+
+bool Child::Fork(const char* what) {
+  pid_ = ForkChild(what);
+  return pid_ == 0;
+}
+
+void Child::Kill(double t_s) {
+  if (pid_ <= 0) return;
+  KillAndReap(pid_);
+  killed_pid_ = pid_;
+  killed_s_ = t_s;
+  pid_ = -1;
+  paused_ = false;
+}
+
+void Child::Pause(bool paused) {
+  if (pid_ <= 0 || paused == paused_) return;
+  kill(pid_, paused ? SIGSTOP : SIGCONT);
+  paused_ = paused;
+}
+
+void Child::Stop(double grace_s) {
+  if (pid_ > 0) {
+    if (paused_) kill(pid_, SIGCONT);
+    Reap(pid_, grace_s);
+    pid_ = -1;
+    paused_ = false;
+  }
+  for (const char* topic : topics_)
+    if (topic) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
+}
 
 void ThrowDied(const char* what) { throw std::runtime_error(std::string("runtime: the ") + what + " process died"); }
 

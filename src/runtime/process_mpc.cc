@@ -1,13 +1,10 @@
 #include "runtime/process_mpc.h"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
-
-#include "runtime/process_link.h"
 
 namespace alphred {
 namespace {
@@ -20,20 +17,19 @@ constexpr const char* kWhat = "MPC";
 ProcessMpc::ProcessMpc(MpcUnit& unit, double answer_timeout_s)
     : unit_(unit),
       answer_timeout_s_(answer_timeout_s),
-      session_(process_link::NewSession("mpc")),
+      child_(process_link::NewSession("mpc"), {"mpc_solution", "mpc_heartbeat"}),
       out_(std::make_unique<MpcRequestMessage>()),
       in_(std::make_unique<MpcSolution>()) {
-  requests_ = std::make_unique<ipc::ShmWriter<MpcRequestMessage>>(ipc::TopicName(session_, "mpc_request"),
+  requests_ = std::make_unique<ipc::ShmWriter<MpcRequestMessage>>(ipc::TopicName(child_.session(), "mpc_request"),
                                                                    kMpcRequestLayout, "MpcRequestMessage");
-  child_ = process_link::ForkChild(kWhat);
-  if (child_ == 0) ChildMain(unit_, session_, 0);
+  if (child_.Fork(kWhat)) ChildMain(unit_, child_.session(), 0);
   try {
-    solutions_ = std::make_unique<ipc::ShmReader<MpcSolution>>(ipc::TopicName(session_, "mpc_solution"),
-                                                               kMpcSolutionLayout, 10.0, "MpcSolution");
-    heartbeat_ = std::make_unique<ipc::ShmReader<HeartbeatMessage>>(ipc::TopicName(session_, "mpc_heartbeat"),
-                                                                    kHeartbeatLayout, 10.0, "HeartbeatMessage");
+    solutions_ =
+        process_link::AttachToChild<MpcSolution>(child_, "mpc_solution", kMpcSolutionLayout, 10.0, "MpcSolution", kWhat);
+    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "mpc_heartbeat", kHeartbeatLayout, 10.0,
+                                                               "HeartbeatMessage", kWhat);
   } catch (...) {
-    process_link::KillAndReap(child_);
+    child_.Stop(0.0);   // the topics it made before the failure (mpc_solution) go with it
     throw;
   }
   unit_.set_remote(this);
@@ -41,29 +37,11 @@ ProcessMpc::ProcessMpc(MpcUnit& unit, double answer_timeout_s)
 
 ProcessMpc::~ProcessMpc() {
   unit_.set_remote(nullptr);
-  if (child_ > 0) {
-    if (paused_) kill(child_, SIGCONT);
+  if (child_.alive()) {
     out_->sequence = kStop;
     requests_->Write(*out_, 0.0);
-    process_link::Reap(child_, 2.0);
   }
-  // A child that was killed (or died) could not remove the topics it wrote.
-  for (const char* topic : {"mpc_solution", "mpc_heartbeat"}) ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
-}
-
-void ProcessMpc::Kill(double t_s) {
-  if (child_ <= 0) return;
-  process_link::KillAndReap(child_);   // reaped now: the kill has happened before the next request
-  killed_pid_ = child_;
-  killed_s_ = t_s;
-  child_ = -1;
-  paused_ = false;
-}
-
-void ProcessMpc::Pause(bool paused) {
-  if (child_ <= 0 || paused == paused_) return;
-  kill(child_, paused ? SIGSTOP : SIGCONT);
-  paused_ = paused;
+  child_.Stop(2.0);
 }
 
 std::int64_t ProcessMpc::loop_allocations() const {
@@ -73,7 +51,7 @@ std::int64_t ProcessMpc::loop_allocations() const {
 }
 
 void ProcessMpc::RequestPosted() {
-  if (child_ <= 0 || paused_) return;   // killed or stopped (a fault): the request stays unanswered
+  if (!child_.alive() || child_.paused()) return;   // killed or stopped (a fault): the request stays unanswered
   const Mailbox<MpcRequest>& box = unit_.request();
   const ipc::ShmReader<MpcSolution>& solutions = *solutions_;
   const std::uint64_t before = solutions.published();   // before asking; polls copy only a newer message
@@ -88,7 +66,7 @@ void ProcessMpc::RequestPosted() {
         return solutions.published() > before && solutions.Read(in, &stamp) == ipc::ReadStatus::kOk &&
                in->request_sequence == asked;
       },
-      &child_, answer_timeout_s_, kWhat);
+      child_.pid_slot(), answer_timeout_s_, kWhat);
   unit_.Deliver(*in_, stamp);
 }
 

@@ -24,6 +24,7 @@
 #include "control/mpc_unit.h"
 #include "ipc/shm_topic.h"
 #include "runtime/heartbeat.h"
+#include "runtime/process_link.h"
 
 namespace alphred {
 
@@ -57,16 +58,16 @@ class ProcessMpc final : public MpcTrigger {
   ProcessMpc& operator=(const ProcessMpc&) = delete;
 
   void RequestPosted() override;
-  pid_t child() const { return child_; }
+  pid_t child() const { return child_.pid(); }
   // Fault injection (`faults: [{type: kill, process: mpc}]`): SIGKILL the process and reap it.
   // Requests from then on are not sent (the stack's gate holds them back; they stay unanswered).
-  void Kill(double t_s);
+  void Kill(double t_s) { child_.Kill(t_s); }
   // Fault injection (`stall`): SIGSTOP / SIGCONT. The stack's gate sends nothing meanwhile.
-  void Pause(bool paused);
-  bool paused() const { return paused_; }
-  bool alive() const { return child_ > 0; }
-  pid_t killed_pid() const { return killed_pid_; }   // the process Kill() ended, -1: none
-  double killed_s() const { return killed_s_; }      // when (the stack time given to Kill)
+  void Pause(bool paused) { child_.Pause(paused); }
+  bool paused() const { return child_.paused(); }
+  bool alive() const { return child_.alive(); }
+  pid_t killed_pid() const { return child_.killed_pid(); }   // the process Kill() ended, -1: none
+  double killed_s() const { return child_.killed_s(); }      // when (the stack time given to Kill)
   // The child's loop's allocations after its start-up, with its last solve (topic
   // "mpc_heartbeat"; -1: not counted, process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const;
@@ -76,11 +77,7 @@ class ProcessMpc final : public MpcTrigger {
 
   MpcUnit& unit_;
   double answer_timeout_s_;
-  std::string session_;
-  pid_t child_ = -1;
-  pid_t killed_pid_ = -1;
-  double killed_s_ = -1.0;
-  bool paused_ = false;
+  process_link::Child child_;
   std::unique_ptr<ipc::ShmWriter<MpcRequestMessage>> requests_;
   std::unique_ptr<ipc::ShmReader<MpcSolution>> solutions_;
   std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
