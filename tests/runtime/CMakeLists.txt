@@ -24,6 +24,9 @@ alphred_test(log_buffer_test SOURCES log_buffer_test.cc DEPS alphred::runtime)
 alphred_test(fault_injection_test SOURCES fault_injection_test.cc DEPS alphred::runtime)
 # The same on the loops as processes: real SIGKILL / SIGSTOP, heartbeats in shared memory.
 alphred_test(fault_process_test SOURCES fault_process_test.cc DEPS alphred::runtime)
+# A child that dies after its first topic: the attach fails at once, no segment left. Its own
+# binary: it interposes its own shm_open.
+alphred_test(process_attach_test SOURCES process_attach_test.cc DEPS alphred::runtime)
 add_test(NAME fault_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_cli_test.py $<TARGET_FILE:alphred>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fault_cli)
