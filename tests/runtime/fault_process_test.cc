@@ -106,11 +106,6 @@ TEST(FaultProcess, EstimatorProcessSigkilledDampsThenSits) {
 }
 
 // A stall of `process` for 200 ms from kFaultT: SIGSTOP seen by the kernel, SIGCONT after.
-struct StallSeen {
-  char in_stall = '?', after = '?';
-  double last_output_before_s = -1;   // the loop's last output before the stall
-};
-
 StallSeen RunStalled(Simulation& sim, pid_t pid, Outcome* o, const std::function<double()>& last_output_s) {
   StallSeen seen;
   *o = RunFaulty(sim, [&](double t) {
@@ -144,13 +139,10 @@ TEST(FaultProcess, EstimatorProcessStopped200msDampsThenSits) {
   EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
   const HalTrip single = SingleProcessTrip(s);
   EXPECT_EQ(single.t_s, layer.trip(0).t_s);
-  std::printf("estimator process (pid %d) stopped %.3f..%.3f s (state '%c' in the stall, '%c' after): last estimate "
-              "%.4f s, trip '%s' at %.3f s (one process: %.3f s), damping %.1f ms after the %.0f ms timeout; max body "
-              "speed after %.3f m/s; it estimated again (last %.3f s) and the latch held\n",
-              static_cast<int>(pid), kFaultT, kFaultT + 0.2, seen.in_stall, seen.after, seen.last_output_before_s,
-              ToString(layer.trip(0).kind), layer.trip(0).t_s, single.t_s,
-              1e3 * std::max(0.0, o.first_damping_s - timeout_at), 1e3 * layer.config().estimator_timeout_s,
-              o.max_speed_after_mps, o.estimate_stamp_s);
+  char then[96];
+  std::snprintf(then, sizeof(then), "it estimated again (last %.3f s) and the latch held", o.estimate_stamp_s);
+  PrintFaultFigure("estimator", pid, 0.2, seen, "last estimate", layer, single.t_s, layer.config().estimator_timeout_s,
+                   timeout_at, o, then);
   ExpectSat(sim);
 }
 
@@ -227,13 +219,8 @@ TEST(FaultProcess, ControllerProcessStopped200msDampsThenSits) {
   const HalTrip single = SingleProcessTrip(s);
   EXPECT_EQ(single.kind, layer.trip(0).kind);
   EXPECT_EQ(single.t_s, layer.trip(0).t_s) << "lockstep over processes trips at the single-process tick";
-  std::printf("controller process (pid %d) stopped %.3f..%.3f s (state '%c' in the stall, '%c' after): last cycle "
-              "%.3f s, trip '%s' at %.3f s (one process: %.3f s), damping %.1f ms after the %.0f ms timeout; max body "
-              "speed after %.3f m/s, travel %.3f m; every command finite; it ran again after and the latch held\n",
-              static_cast<int>(pid), kFaultT, kFaultT + 0.2, seen.in_stall, seen.after, seen.last_output_before_s,
-              ToString(layer.trip(0).kind), layer.trip(0).t_s, single.t_s,
-              1e3 * std::max(0.0, o.first_damping_s - timeout_at), 1e3 * layer.config().controller_timeout_s,
-              o.max_speed_after_mps, o.travel_after_m);
+  PrintFaultFigure("controller", pid, 0.2, seen, "last cycle", layer, single.t_s, layer.config().controller_timeout_s,
+                   timeout_at, o, "it ran again after and the latch held");
   ExpectSat(sim);
 }
 

@@ -5,6 +5,8 @@
 // MuJoCo's ground truth.
 #pragma once
 
+#include <sys/types.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -115,6 +117,29 @@ inline void ExpectDampedAfterTimeout(const SafetyLayer& layer, const Outcome& o,
   EXPECT_LE(o.first_damping_s - timeout_at, kMaxDampingLagS);
   EXPECT_TRUE(o.all_finite);
   EXPECT_LT(o.max_speed_after_mps, kRunawaySpeedMps);
+}
+
+// A stall of a process for stall_s from kFaultT, as the kernel showed it (/proc/PID/stat's state
+// letter: 'T' stopped) in the stall and after.
+struct StallSeen {
+  char in_stall = '?', after = '?';
+  double last_output_before_s = -1;   // the loop's last output before the stall
+};
+
+// The figure of a stalled process's trip (docs/runtime.md "Measured"): the stall as the kernel
+// showed it, the loop's last output (`last_output`: "last estimate", "last cycle"), the trip
+// against the same run in one process, the damping's lag after the heartbeat's timeout (from
+// timeout_at_s), the body's speed and travel after, then `then` (what happened after the stall).
+inline void PrintFaultFigure(const char* process, pid_t pid, double stall_s, const StallSeen& seen,
+                             const char* last_output, const SafetyLayer& layer, double single_process_trip_s,
+                             double timeout_s, double timeout_at_s, const Outcome& o, const std::string& then) {
+  std::printf("%s process (pid %d) stopped %.3f..%.3f s (state '%c' in the stall, '%c' after): %s %.4f s, trip '%s' at "
+              "%.3f s (one process: %.3f s), damping %.1f ms after the %.0f ms timeout; max body speed after %.3f m/s, "
+              "travel %.3f m; every command finite: %s; %s\n",
+              process, static_cast<int>(pid), kFaultT, kFaultT + stall_s, seen.in_stall, seen.after, last_output,
+              seen.last_output_before_s, ToString(layer.trip(0).kind), layer.trip(0).t_s, single_process_trip_s,
+              1e3 * std::max(0.0, o.first_damping_s - timeout_at_s), 1e3 * timeout_s, o.max_speed_after_mps,
+              o.travel_after_m, o.all_finite ? "yes" : "NO", then.c_str());
 }
 
 // The safe sit's end state: held, the body on its casters, the joints at the sit pose.
