@@ -7,35 +7,21 @@ log.csv must be zero within 0.5 s, the summary must name the operator_lost trip,
 must slow down without a fall. Every wait is bounded.
 usage: teleop_client_killed_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import os
-import shutil
 import signal
-import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from teleop_e2e_util import Serve, check, free_port, robot_state, wait_for  # noqa: E402
+from teleop_e2e_util import check, keyboard_client, robot_state, serve_for_keyboard, wait_for  # noqa: E402
 
-alphred, source, scratch = sys.argv[1:4]
-shutil.rmtree(scratch, ignore_errors=True)
-os.makedirs(scratch)
-port = free_port()
-session = f"alphred_teleop_kill_{os.getpid()}"
-serve = Serve(alphred, os.path.join(source, "scenarios", "mpc_trot.yaml"), os.path.join(scratch, "out"), port)
+alphred, port, serve, tmux = serve_for_keyboard(sys.argv, "alphred_teleop_kill")
+pane = tmux.pane
 LIMIT_S = 0.5
-
-
-def tmux(*args):
-    return subprocess.run(["tmux", *args], check=True, capture_output=True, text=True).stdout
-
-
-def pane():
-    return tmux("capture-pane", "-p", "-t", session)
 
 
 def client_pid():
     """The `alphred teleop` process: the child of the pane's shell."""
-    shell = int(tmux("display-message", "-p", "-t", session, "#{pane_pid}").strip())
+    shell = tmux.pane_pid()
     with open(f"/proc/{shell}/task/{shell}/children") as f:
         kids = [int(p) for p in f.read().split()]
     for pid in kids:
@@ -46,10 +32,9 @@ def client_pid():
 
 
 try:
-    tmux("new-session", "-d", "-s", session, "-x", "250", "-y", "12",
-         f"{alphred} teleop 127.0.0.1:{port} --keyboard --connect-timeout 60; sleep 60")
+    tmux.start(keyboard_client(alphred, port, 60))
     x0 = wait_for("the robot's first reply", lambda: robot_state(pane()), 60)["x"]
-    tmux("send-keys", "-t", session, "k", "w", "w", "w", "w")
+    tmux.keys("k", "w", "w", "w", "w")
     wait_for("the robot commanded 0.4 m/s and 0.3 m on its way",
              lambda: (robot_state(pane()) or {}).get("cmd_vx", 0) > 0.35
              and (robot_state(pane()) or {}).get("x", x0) - x0 > 0.3, 60)
@@ -60,7 +45,7 @@ try:
     time.sleep(3.0)
 finally:
     code, out = serve.stop()
-    subprocess.run(["tmux", "kill-session", "-t", session], capture_output=True)
+    tmux.kill()
 print(out)
 check(code in (0, 130), f"serve ended cleanly (exit {code})")
 s = serve.summary()

@@ -1,9 +1,11 @@
 """Shared pieces of the teleop end-to-end tests: a free port, `alphred serve` in the
-background, log.csv columns, the robot's state as the client's status line shows it."""
+background, a tmux session for the keyboard client, log.csv columns, the robot's state as the
+client's status line shows it."""
 import csv
 import json
 import os
 import re
+import shutil
 import signal
 import socket
 import subprocess
@@ -51,6 +53,48 @@ class Serve:
         with open(os.path.join(self.out_dir, "log.csv")) as f:
             rows = list(csv.DictReader(f))
         return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+class Tmux:
+    """A detached tmux session (the keyboard client's terminal): send-keys, capture-pane."""
+
+    def __init__(self, name):
+        self.session = f"{name}_{os.getpid()}"
+
+    def run(self, *args):
+        return subprocess.run(["tmux", *args], check=True, capture_output=True, text=True).stdout
+
+    def start(self, command):
+        self.run("new-session", "-d", "-s", self.session, "-x", "250", "-y", "12", command)
+
+    def pane(self):
+        return self.run("capture-pane", "-p", "-t", self.session)
+
+    def keys(self, *k):
+        self.run("send-keys", "-t", self.session, *k)
+
+    def pane_pid(self):
+        return int(self.run("display-message", "-p", "-t", self.session, "#{pane_pid}").strip())
+
+    def kill(self):
+        subprocess.run(["tmux", "kill-session", "-t", self.session], capture_output=True)
+
+
+def serve_for_keyboard(argv, name):
+    """What the keyboard tests start with: ALPHRED SOURCE_DIR SCRATCH_DIR from argv, the scratch
+    folder made afresh, `alphred serve scenarios/mpc_trot.yaml --realtime --teleop` on a free
+    port, and the tmux session the client will run in. Returns (alphred, port, serve, tmux)."""
+    alphred, source, scratch = argv[1:4]
+    shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch)
+    port = free_port()
+    serve = Serve(alphred, os.path.join(source, "scenarios", "mpc_trot.yaml"), os.path.join(scratch, "out"), port)
+    return alphred, port, serve, Tmux(name)
+
+
+def keyboard_client(alphred, port, linger_s):
+    """The pane's command: the keyboard client, then a sleep that keeps its last lines readable."""
+    return f"{alphred} teleop 127.0.0.1:{port} --keyboard --connect-timeout 60; sleep {linger_s}"
 
 
 # The robot's part of the status line: "| robot t 3.43 x +0.75 y -0.04 yaw +0.01 vx +0.44 wz ... state gait walk"

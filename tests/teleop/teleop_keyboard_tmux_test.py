@@ -3,37 +3,17 @@ inside tmux (send-keys, capture-pane): the robot walks forward, turns, changes g
 Every wait is bounded; positions are read in simulated time, so a slow machine only slows it.
 usage: teleop_keyboard_tmux_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import os
-import shutil
-import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from teleop_e2e_util import Serve, check, check_drive, free_port, robot_state, wait_for  # noqa: E402
+from teleop_e2e_util import check, check_drive, keyboard_client, robot_state, serve_for_keyboard, wait_for  # noqa: E402
 
-alphred, source, scratch = sys.argv[1:4]
-shutil.rmtree(scratch, ignore_errors=True)
-os.makedirs(scratch)
-port = free_port()
-session = f"alphred_teleop_{os.getpid()}"
-serve = Serve(alphred, os.path.join(source, "scenarios", "mpc_trot.yaml"), os.path.join(scratch, "out"), port)
-
-
-def tmux(*args):
-    return subprocess.run(["tmux", *args], check=True, capture_output=True, text=True).stdout
-
-
-def pane():
-    return tmux("capture-pane", "-p", "-t", session)
-
-
-def keys(*k):
-    tmux("send-keys", "-t", session, *k)
-
+alphred, port, serve, tmux = serve_for_keyboard(sys.argv, "alphred_teleop")
+pane, keys = tmux.pane, tmux.keys
 
 try:
-    tmux("new-session", "-d", "-s", session, "-x", "250", "-y", "12",
-         f"{alphred} teleop 127.0.0.1:{port} --keyboard --connect-timeout 60; sleep 30")
+    tmux.start(keyboard_client(alphred, port, 30))
     wait_for("the robot's first reply", lambda: robot_state(pane()), 60)
     keys("k", "w", "w", "w", "w")
     wait_for("sending vx +0.40 with the deadman", lambda: "vx +0.40" in pane() and "DEADMAN" in pane(), 10)
@@ -54,7 +34,7 @@ try:
     time.sleep(1.0)
 finally:
     code, out = serve.stop()
-    subprocess.run(["tmux", "kill-session", "-t", session], capture_output=True)
+    tmux.kill()
 print(out)
 check(code in (0, 130), f"serve ended cleanly (exit {code})")
 s = serve.summary()
