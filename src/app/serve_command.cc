@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/run_outputs.h"
 #include "app/serve_loops.h"
@@ -49,7 +50,8 @@ const char* kHelp =
     "  safety_trips  [{t_s, kind, detail}]: the teleop safety rules that acted\n"
     "  teleop        the server's counters (frames, rejections by kind, clients)\n"
     "  runtime       processes, realtime, the machine's load average at start and end\n"
-    "The loops run in one process; with runtime: {processes: true} the estimator and the MPC in their own.\n"
+    "The loops run in one process; with runtime: {processes: true} the estimator, the MPC and the\n"
+    "controller in their own; the teleop server always in its own.\n"
     "--teleop needs --realtime: teleop frames are timed on the wall clock.\n"
     "\n"
     "Exit status: 0 the run ended (duration, or the operator's robot did not fall); 1 it fell\n"
@@ -226,6 +228,13 @@ int Serve(Options o) {
     std::fflush(stdout);
   }
   ServeLoops loops(*sim);
+  // `stall process: teleop`: each SIGSTOP of the server's process (summary.json `stalled_processes`).
+  struct Stall {
+    pid_t pid;
+    double t_s, resumed_s;   // resumed_s -1: stopped to the end
+  };
+  std::vector<Stall> teleop_stalls;
+  teleop_stalls.reserve(kMaxFaults);
   const double dt = sim->robot_const().tick_s();
   double t0 = MonotonicSeconds();   // the wall time of simulated time sim_t0
   const double sim_t0 = sim->time_s();
@@ -249,9 +258,15 @@ int Serve(Options o) {
       }
       if (server) {
         // `kill process: teleop`: the server's process gets a real SIGKILL (the source reads
-        // no operator from the same tick on, as in lockstep).
-        if (server->alive() && sim->stack().faults().Killed(FaultProcess::kTeleop, sim->time_s()))
+        // no operator from the same tick on, as in lockstep); `stall`: SIGSTOP, then SIGCONT.
+        const FaultSchedule& faults = sim->stack().faults();
+        if (server->alive() && faults.Killed(FaultProcess::kTeleop, sim->time_s())) {
           server->Kill(sim->time_s());
+        } else if (server->alive() && faults.Stopped(FaultProcess::kTeleop, sim->time_s()) != server->paused()) {
+          server->Pause(!server->paused());
+          if (server->paused()) teleop_stalls.push_back({server->child(), sim->time_s(), -1.0});
+          else teleop_stalls.back().resumed_s = sim->time_s();
+        }
         sim->safety_layer()->EngageEstop(source->safety().estop_latched());   // e-stop: the motors damp
         server->PublishState(StateReply(*sim, *source, sim->metrics().fell), start);
       }
@@ -297,6 +312,13 @@ int Serve(Options o) {
     if (!killed.is_array()) killed = Json::array();
     killed.push_back({{"process", "teleop"}, {"pid", server->killed_pid()}, {"signal", "SIGKILL"},
                       {"t_s", server->killed_s()}});
+  }
+  if (!teleop_stalls.empty()) {
+    Json& stalled = j["stalled_processes"];
+    stalled = Json::array();
+    for (const Stall& st : teleop_stalls)
+      stalled.push_back({{"process", "teleop"}, {"pid", st.pid}, {"signal", "SIGSTOP"}, {"t_s", st.t_s},
+                         {"resumed_s", st.resumed_s < 0.0 ? Json(nullptr) : Json(st.resumed_s)}});
   }
   j["safety_trips"] = trips;
   ok = ok && WriteFileAtomic((dir / "summary.json").string(), j.dump(2) + "\n");

@@ -87,6 +87,11 @@ void TeleopServerProcess::Kill(double t_s) {
   child_.Kill(t_s);
 }
 
+HeartbeatMessage TeleopServerProcess::beat() const {
+  counters();   // reads the status
+  return stopped_ ? final_.beat : last_.beat;
+}
+
 teleop::TeleopCounters TeleopServerProcess::counters() const {
   if (stopped_) return final_.counters;
   TeleopStatusMessage m;
@@ -129,6 +134,7 @@ void TeleopServerProcess::ChildMain(const teleop::TeleopServerConfig& config, co
         if (c.start && !started) {
           server->Start();
           started = true;
+          process_link::StartLoopAllocationCount();   // its thread runs: from here on, nothing allocates
         }
         if (c.stop) break;
       }
@@ -143,6 +149,8 @@ void TeleopServerProcess::ChildMain(const teleop::TeleopServerConfig& config, co
         server->PublishState(reply, stamp);
       }
       st.counters = server->counters();
+      ++st.beat.count;
+      st.beat.loop_allocations = started ? process_link::LoopAllocations() : -1;
       Publish(status, st);
       next.tv_nsec += kBridgeNs;
       if (next.tv_nsec >= 1000000000L) {

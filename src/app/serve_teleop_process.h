@@ -7,8 +7,11 @@
 //                                    seqlock holds it; its rx_s is CLOCK_MONOTONIC, one clock
 //                                    for both processes)
 //   "teleop_state"    HAL -> child   the robot's state for the replies (TeleopReply)
-//   "teleop_status"   child -> HAL   the port bound (or why not), the counters, at the end the
-//                                    loop's timing
+//   "teleop_status"   child -> HAL   the port bound (or why not), the counters, the bridge's
+//                                    heartbeat (one beat per 1 ms bridge cycle, with the
+//                                    process's allocations since its server started: a test's
+//                                    probe, process_link::SetChildAllocationProbe), at the end
+//                                    the loop's timing
 //   "teleop_control"  HAL -> child   start, stop
 // The HAL side (ReadInput, PublishState, counters) is loads and stores only. A server that dies
 // reads as no operator: its input topic stops changing, TeleopSafety ages the last frame out
@@ -22,6 +25,7 @@
 #include <string>
 
 #include "ipc/shm_topic.h"
+#include "runtime/heartbeat.h"
 #include "runtime/loop_timing.h"
 #include "runtime/process_link.h"
 #include "teleop/teleop_server.h"
@@ -33,6 +37,7 @@ struct TeleopStatusMessage {
   bool failed = false;   // could not bind: error holds why
   char error[240] = {};
   teleop::TeleopCounters counters;
+  HeartbeatMessage beat;   // bridge cycles; loop_allocations from the server's start (-1: not counted)
   bool stopped = false;  // the loop has ended: timing is final
   LoopTimingStats timing;
 };
@@ -45,7 +50,7 @@ struct TeleopControlMessage {
 // Every message here (and TeleopInput, TeleopReply) is trivially copyable: ipc::ShmCopyable.
 inline constexpr std::uint32_t kTeleopInputLayout = 1;     // bump with TeleopInput / TeleopFrame
 inline constexpr std::uint32_t kTeleopStateLayout = 1;     // bump with TeleopReply
-inline constexpr std::uint32_t kTeleopStatusLayout = 1;    // bump with TeleopCounters / LoopTimingStats / this
+inline constexpr std::uint32_t kTeleopStatusLayout = 2;    // bump with TeleopCounters / LoopTimingStats / HeartbeatMessage / this
 inline constexpr std::uint32_t kTeleopControlLayout = 1;
 
 class TeleopServerProcess final : public teleop::TeleopInputReader {
@@ -62,6 +67,11 @@ class TeleopServerProcess final : public teleop::TeleopInputReader {
   // Fault injection (`kill process: teleop`): SIGKILL and reap. Its input then stops changing
   // (the command source reads no operator) and its timing is lost (counters: the last bridged).
   void Kill(double t_s);
+  // Fault injection (`stall process: teleop`): SIGSTOP / SIGCONT, as the stack's children. Its
+  // input stops changing meanwhile (the teleop rules ramp the command to zero, then stop) and
+  // its operator's frames wait in the socket.
+  void Pause(bool paused) { child_.Pause(paused); }
+  bool paused() const { return child_.paused(); }
   bool alive() const { return child_.alive(); }
   pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
   double killed_s() const { return child_.killed_s(); }
@@ -72,6 +82,9 @@ class TeleopServerProcess final : public teleop::TeleopInputReader {
   ipc::ReadStatus ReadInput(teleop::TeleopInput* out) const override { return input_->Read(out); }
   void PublishState(const teleop::TeleopReply& state, double stamp_s) { state_->Write(state, stamp_s); }
   teleop::TeleopCounters counters() const;
+  // The bridge's heartbeat as last published (after Stop(): the final one): its count and the
+  // process's allocations since its server started (-1: not counted).
+  HeartbeatMessage beat() const;
   LoopTimingStats timing() const { return final_.timing; }   // after Stop()
 
  private:

@@ -1,7 +1,9 @@
 alphred_test(scenario_loader_test SOURCES scenario_loader_test.cc DEPS alphred::runtime)
 alphred_test(scenario_limits_test SOURCES scenario_limits_test.cc DEPS alphred::runtime)
 # Its own binary: it replaces the global operator new to count allocations.
-alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc DEPS alphred::runtime alphred_biped_driver)
+# With the teleop server's process (app/serve_teleop_process.cc, a source of the alphred binary).
+alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc ${PROJECT_SOURCE_DIR}/src/app/serve_teleop_process.cc
+             DEPS alphred::runtime alphred::teleop alphred_biped_driver)
 alphred_test(plan_record_io_test SOURCES plan_record_io_test.cc DEPS alphred::runtime)
 alphred_test(stack_fake_hal_test SOURCES stack_fake_hal_test.cc DEPS alphred::runtime)
 # Issue 15: generated scenario files through `alphred run` (seed and case count in its output).

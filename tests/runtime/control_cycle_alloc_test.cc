@@ -5,6 +5,8 @@
 #include "../testing/allocation_counter.h"
 #include "../testing/still_robot.h"
 #include "../behavior/biped_driver.h"
+#include "../teleop/teleop_test_client.h"
+#include "app/serve_teleop_process.h"
 #include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
 #include "core/mailbox.h"
@@ -15,6 +17,7 @@
 #include "runtime/stack.h"
 
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <array>
@@ -226,6 +229,47 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
               static_cast<long long>(before.mpc), static_cast<long long>(after.estimator - before.estimator),
               static_cast<long long>(after.controller - before.controller),
               static_cast<long long>(after.mpc - before.mpc));
+}
+
+TEST(ControlCycle, TeleopServerProcessAllocatesNothingAfterItsStart) {
+  // The teleop server's process (app/serve_teleop_process.h, `serve --teleop`): from its
+  // server's start on, its 40 Hz server thread (accepting, reading frames, replying) and its
+  // 1 ms bridge to shared memory count their allocations with the probe and publish the count
+  // with the bridge's heartbeat. An operator connects and sends 1.5 s of 40 Hz frames with the
+  // deadman held while the robot side publishes its state every 1 ms.
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
+  app::TeleopServerProcess server(teleop::TeleopServerConfig{});   // port 0: any free port
+  process_link::SetChildAllocationProbe({});
+  EXPECT_EQ(server.beat().loop_allocations, -1) << "not counted before its server starts";
+  server.Start();
+  teleop::testing::Client op(server.port());
+  ASSERT_TRUE(op.ok());
+  teleop::TeleopFrame f;
+  f.flags = teleop::kFlagDeadman;
+  f.vx_mps = 0.3f;
+  teleop::TeleopReply state;
+  const timespec ms = {0, 1000000};
+  for (int k = 0; k < 1500; ++k) {
+    if (k % 25 == 0) {
+      ++f.sequence;
+      ASSERT_TRUE(op.Send(f));
+    }
+    state.t_s = 1e-3f * static_cast<float>(k);
+    server.PublishState(state, 1e-3 * k);
+    nanosleep(&ms, nullptr);
+  }
+  const HeartbeatMessage beat = server.beat();
+  const teleop::TeleopCounters c = server.counters();
+  server.Stop();
+  EXPECT_GE(c.connections, 1u);
+  EXPECT_GE(c.frames_ok, 50u) << "the frames reached the server";
+  EXPECT_GT(c.replies_sent, 0u);
+  EXPECT_GT(beat.count, 500u) << "the bridge ran";
+  EXPECT_EQ(beat.loop_allocations, 0) << "-1: not counted";
+  std::printf("teleop server's process: %llu frames, %llu replies, %llu bridge cycles, %lld allocations after its "
+              "server's start\n",
+              static_cast<unsigned long long>(c.frames_ok), static_cast<unsigned long long>(c.replies_sent),
+              static_cast<unsigned long long>(beat.count), static_cast<long long>(beat.loop_allocations));
 }
 
 // Runs ticks [warmup, warmup + n) of a scenario under the counter; the simulation is kept.

@@ -16,6 +16,11 @@ if(TMUX)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_client_killed_test.py $<TARGET_FILE:alphred>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/client_killed)
   set_tests_properties(teleop_client_killed PROPERTIES TIMEOUT 400)
+  # `stall process: teleop`: the server's process SIGSTOPped 1.5 s mid-trot: zero command within 0.5 s.
+  add_test(NAME teleop_server_stalled
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_server_stalled_test.py $<TARGET_FILE:alphred>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/server_stalled)
+  set_tests_properties(teleop_server_stalled PROPERTIES TIMEOUT 400)
 endif()
 add_test(NAME teleop_gamepad_fifo
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_gamepad_fifo_test.py $<TARGET_FILE:alphred>

@@ -80,16 +80,46 @@ class Tmux:
         subprocess.run(["tmux", "kill-session", "-t", self.session], capture_output=True)
 
 
-def serve_for_keyboard(argv, name):
+def serve_for_keyboard(argv, name, extra_yaml=""):
     """What the keyboard tests start with: ALPHRED SOURCE_DIR SCRATCH_DIR from argv, the scratch
     folder made afresh, `alphred serve scenarios/mpc_trot.yaml --realtime --teleop` on a free
-    port, and the tmux session the client will run in. Returns (alphred, port, serve, tmux)."""
+    port (with extra_yaml, e.g. a `faults:` block, appended to a copy of the scenario), and the
+    tmux session the client will run in. Returns (alphred, port, serve, tmux)."""
     alphred, source, scratch = argv[1:4]
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
     port = free_port()
-    serve = Serve(alphred, os.path.join(source, "scenarios", "mpc_trot.yaml"), os.path.join(scratch, "out"), port)
+    scenario = os.path.join(source, "scenarios", "mpc_trot.yaml")
+    if extra_yaml:
+        with open(scenario) as f:
+            text = f.read().replace("robot: alphred2", f"robot: {os.path.abspath(source)}/robots/alphred2")
+        scenario = os.path.join(scratch, "scenario.yaml")
+        with open(scenario, "w") as f:
+            f.write(text + extra_yaml)
+    serve = Serve(alphred, scenario, os.path.join(scratch, "out"), port)
     return alphred, port, serve, Tmux(name)
+
+
+def process_state(pid):
+    """The state letter of /proc/PID/stat ('T': stopped), '?' when there is no such process."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            line = f.read()
+    except OSError:
+        return "?"
+    return line[line.rfind(")") + 2]
+
+
+def children(pid):
+    """The pids of a process's children (every thread's)."""
+    kids = []
+    try:
+        for task in os.listdir(f"/proc/{pid}/task"):
+            with open(f"/proc/{pid}/task/{task}/children") as f:
+                kids += [int(p) for p in f.read().split()]
+    except OSError:
+        pass
+    return kids
 
 
 def keyboard_client(alphred, port, linger_s):
