@@ -77,6 +77,12 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
     a, b = (os.path.join(outs[p], "log.csv") for p in (False, True))
     if not (os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)):
         failures.append(f"{stem}: log.csv differs")
+    missing = [p for p in (False, True) if not os.path.exists(os.path.join(outs[p], "summary.json"))]
+    if missing:
+        failures.append(f"{stem}: no summary.json ({'processes' if missing[0] else 'single'}, exit "
+                        f"{codes[missing[0]]}): {logs[missing[0]].strip()}")
+        print(f"{stem}: DIFFERENT", flush=True)
+        continue
     sa, sb = (strip(json.load(open(os.path.join(outs[p], "summary.json")))) for p in (False, True))
     for s in (sa, sb):
         s.pop("scenario_file", None)
