@@ -98,6 +98,10 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
   try {
     ipc::ShmReader<EstimatorInputMessage> inputs(ipc::TopicName(session, "estimator_input"), kEstimatorInputLayout,
                                                  10.0, "EstimatorInputMessage");
+    // The count before this child makes its topics: the parent sends its first message only
+    // once it has attached to them, so no message can be missed (read after them, the count
+    // could already hold the first one, which would never be answered).
+    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
     ipc::ShmWriter<EstimateMessage> estimates(ipc::TopicName(session, "estimate"), kEstimateLayout, "EstimateMessage");
     ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "estimator_heartbeat"), kHeartbeatLayout,
                                                "HeartbeatMessage");
@@ -106,7 +110,6 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
     auto msg = std::make_unique<EstimatorInputMessage>();
     auto out = std::make_unique<EstimateMessage>();
     std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
-    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
     process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
     for (int polls = 0;; ++polls) {
       std::uint64_t count = 0;

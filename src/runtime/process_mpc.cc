@@ -75,6 +75,10 @@ void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session, pid_t /*pa
   try {
     ipc::ShmReader<MpcRequestMessage> requests(ipc::TopicName(session, "mpc_request"), kMpcRequestLayout, 10.0,
                                                "MpcRequestMessage");
+    // The count before this child makes its topics: the parent sends its first message only
+    // once it has attached to them, so no message can be missed (read after them, the count
+    // could already hold the first one, which would never be answered).
+    std::uint64_t seen = requests.published();   // polls read the count, copy only a new message
     ipc::ShmWriter<MpcSolution> solutions(ipc::TopicName(session, "mpc_solution"), kMpcSolutionLayout, "MpcSolution");
     ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "mpc_heartbeat"), kHeartbeatLayout,
                                                "HeartbeatMessage");
@@ -83,7 +87,6 @@ void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session, pid_t /*pa
     double stamp = 0.0;
     HeartbeatMessage beat;
     heartbeat.Write(beat, 0.0);
-    std::uint64_t seen = requests.published();   // polls read the count, copy only a new message (~27 kB)
     process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
     for (int polls = 0;; ++polls) {
       std::uint64_t count = 0;
