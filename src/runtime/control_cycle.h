@@ -11,6 +11,7 @@
 #include "control/control_command.h"
 #include "behavior/mode_machine.h"
 #include "control/controller.h"
+#include "control/plan_tracker.h"
 #include "estimate/body_state.h"
 #include "estimate/contact_stage.h"
 #include "hal/robot_io.h"
@@ -28,6 +29,17 @@ struct ControlCycleInput {
   ControlCommand command;       // the command in force, with the requests waiting for this cycle
   double command_stamp_s = 0.0;
   bool estimator_settled = false;
+  // The behaviour layer's plan inbox's count in the HAL's process (planner: zmp_qp | nlp): a
+  // change means a new plan, sent before this input on the topic "controller_plan".
+  std::uint64_t plan_sequence = 0;
+};
+
+// A plan the planner published in the HAL's process, for the controller's process's behaviour
+// layer (its plan inbox: Behavior::plan_inbox). WorldPlan is fixed size.
+struct ControllerPlanMessage {
+  std::uint64_t sequence = 0;   // the HAL-side inbox's count with this plan
+  double stamp_s = 0.0;         // the inbox's stamp
+  WorldPlan plan;
 };
 
 struct ControlCycleOutput {
@@ -51,11 +63,15 @@ struct ControlCycleOutput {
   // The optimizer's solves so far and the wall time of the latest (ControllerStats::solve_timings).
   std::size_t solves = 0;
   float last_solve_us = 0.0f;
+  // The mode machine after the cycle: its state and whether a transition is open (the fall
+  // test's nominal height, Simulation::NominalHeightNow).
+  MachineState machine_state = MachineState::kOmni;
+  bool in_transition = false;
   // The mode machine's record (ModeMachine::timeline / transitions), its first kModeRecords
-  // entries: the controller runs in its own process only for one-mode runs (one interval, no
-  // transition: ControllerProcessFits), so these hold all of it. `reason` points at a string
-  // literal of the same binary image: valid across the fork.
-  static constexpr int kModeRecords = 4;
+  // entries: the controller runs in its own process only when the machine's capacity (2 per
+  // mode request + 4, Stack) fits (ControllerProcessFits), so these hold all of it. `reason`
+  // points at a string literal of the same binary image: valid across the fork.
+  static constexpr int kModeRecords = 32;
   int timeline_size = 0;
   std::array<ModeInterval, kModeRecords> timeline{};
   int transitions_size = 0;
@@ -63,8 +79,9 @@ struct ControlCycleOutput {
   int dropped_records = 0;
 };
 
-inline constexpr std::uint32_t kControlCycleInputLayout = 1;    // bump with SensorFrame / BodyState / ControlCommand / this
-inline constexpr std::uint32_t kControlCycleOutputLayout = 1;   // bump with JointCommand / BodyReference / ContactReport / the records / this
+inline constexpr std::uint32_t kControlCycleInputLayout = 2;    // bump with SensorFrame / BodyState / ControlCommand / this
+inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
+inline constexpr std::uint32_t kControlCycleOutputLayout = 2;   // bump with JointCommand / BodyReference / ContactReport / the records / this
 
 }  // namespace alphred
 
@@ -72,3 +89,5 @@ template <>
 struct alphred::ipc::ShmCopyable<alphred::ControlCycleInput> : std::true_type {};
 template <>
 struct alphred::ipc::ShmCopyable<alphred::ControlCycleOutput> : std::true_type {};
+template <>
+struct alphred::ipc::ShmCopyable<alphred::ControllerPlanMessage> : std::true_type {};

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace alphred {
 namespace {
@@ -22,6 +24,9 @@ ProcessController::ProcessController(Stack& stack, double answer_timeout_s)
   beat_.count = beats_so_far;
   inputs_ = std::make_unique<ipc::ShmWriter<ControlCycleInput>>(ipc::TopicName(child_.session(), "controller_input"),
                                                                 kControlCycleInputLayout, "ControlCycleInput");
+  plans_ = std::make_unique<ipc::ShmWriter<ControllerPlanMessage>>(ipc::TopicName(child_.session(), "controller_plan"),
+                                                                    kControllerPlanLayout, "ControllerPlanMessage");
+  plan_out_ = std::make_unique<ControllerPlanMessage>();
   if (child_.Fork(kWhat)) ChildMain(stack, child_.session(), beats_so_far);
   try {
     outputs_ = process_link::AttachToChild<ControlCycleOutput>(child_, "controller_output", kControlCycleOutputLayout,
@@ -58,6 +63,13 @@ const ControlCycleOutput& ProcessController::Run() {
   return *in_;
 }
 
+void ProcessController::SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) {
+  plan_out_->sequence = sequence;
+  plan_out_->stamp_s = stamp_s;
+  plan_out_->plan = plan;
+  plans_->Write(*plan_out_, stamp_s);   // before the input that counts it: the child reads it first
+}
+
 std::uint64_t ProcessController::beats() const {
   HeartbeatMessage m;
   if (heartbeat_ && heartbeat_->Read(&m) == ipc::ReadStatus::kOk) beat_ = m;
@@ -74,16 +86,23 @@ void ProcessController::ChildMain(Stack& stack, const std::string& session, std:
   try {
     ipc::ShmReader<ControlCycleInput> inputs(ipc::TopicName(session, "controller_input"), kControlCycleInputLayout,
                                              10.0, "ControlCycleInput");
+    // The count before this child makes its topics: the parent sends its first message only
+    // once it has attached to them, so no message can be missed (read after them, the count
+    // could already hold the first one, which would never be answered).
+    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
     ipc::ShmWriter<ControlCycleOutput> outputs(ipc::TopicName(session, "controller_output"),
                                                kControlCycleOutputLayout, "ControlCycleOutput");
     ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "controller_heartbeat"), kHeartbeatLayout,
                                                "HeartbeatMessage");
+    ipc::ShmReader<ControllerPlanMessage> plans(ipc::TopicName(session, "controller_plan"), kControllerPlanLayout,
+                                                10.0, "ControllerPlanMessage");
     HeartbeatMessage beat{beats};
     heartbeat.Write(beat, stack.time_s());
+    auto plan = std::make_unique<ControllerPlanMessage>();
+    std::uint64_t plan_seen = stack.plan_inbox_sequence();   // what the fork already had
     auto msg = std::make_unique<ControlCycleInput>();
     auto out = std::make_unique<ControlCycleOutput>();
     std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
-    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
     process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
     for (int polls = 0;; ++polls) {
       std::uint64_t count = 0;
@@ -96,6 +115,15 @@ void ProcessController::ChildMain(Stack& stack, const std::string& session, std:
       seen = count;
       handled = msg->sequence;
       if (msg->sequence == kStop) break;
+      // A new plan: written before this input, so it is there (the parent waits for each
+      // answer, so no later plan has replaced it).
+      if (msg->plan_sequence != plan_seen) {
+        plan_seen = msg->plan_sequence;
+        if (plans.Read(plan.get()) == ipc::ReadStatus::kOk && plan->sequence == plan_seen)
+          stack.ReceivePlan(plan->plan, plan->stamp_s);
+        else
+          throw std::runtime_error("plan " + std::to_string(plan_seen) + " missing from controller_plan");
+      }
       stack.RunControlCycle(*msg, out.get());
       ++beat.count;   // one per control cycle, as Stack::ControlCycle counts in one process
       beat.loop_allocations = process_link::LoopAllocations();

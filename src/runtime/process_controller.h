@@ -46,6 +46,7 @@ class ProcessController final : public RemoteControlCycle {
   // the controller while a fault kills or stalls it).
   ControlCycleInput& input() override { return *out_; }
   const ControlCycleOutput& Run() override;
+  void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) override;
   std::uint64_t beats() const override;   // the child's counter, as last published
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
@@ -66,6 +67,8 @@ class ProcessController final : public RemoteControlCycle {
   double answer_timeout_s_;
   process_link::Child child_;
   std::unique_ptr<ipc::ShmWriter<ControlCycleInput>> inputs_;
+  std::unique_ptr<ipc::ShmWriter<ControllerPlanMessage>> plans_;
+  std::unique_ptr<ControllerPlanMessage> plan_out_;   // heap: a WorldPlan is large
   std::unique_ptr<ipc::ShmReader<ControlCycleOutput>> outputs_;
   std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
   std::unique_ptr<ControlCycleInput> out_;

@@ -90,7 +90,7 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
         std::make_unique<ProcessEstimator>(stack_->local_estimator(), stack_->heartbeats().estimator);
     stack_->UseRemoteEstimator(process_estimator_.get(), process_estimator_.get());
     if (stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
-    if (!commands && ControllerProcessFits(scenario)) {   // teleop may request modes: not yet
+    if (ControllerProcessFits(scenario)) {   // an operator's mode requests cross in ControlCycleInput
       process_controller_ = std::make_unique<ProcessController>(*stack_);
       stack_->UseRemoteController(process_controller_.get());
     }
@@ -105,10 +105,10 @@ Simulation::~Simulation() {
 }
 
 bool ControllerProcessFits(const Scenario& s) {
-  return s.planner == PlannerKind::kStraightLine && s.tasks.empty() && s.start != StartPose::kLying &&
-         s.mode != Mode::kCaster && std::none_of(s.commands.begin(), s.commands.end(), [](const Command& c) {
-           return c.has_mode;
-         });
+  // The mode machine's capacity (Stack: 2 records per mode request + 4) within what a control
+  // cycle's output carries back; a trajectory planner's plans cross in ControllerPlanMessage.
+  const auto requests = std::count_if(s.commands.begin(), s.commands.end(), [](const Command& c) { return c.has_mode; });
+  return s.tasks.empty() && 2 * requests + 4 <= ControlCycleOutput::kModeRecords;
 }
 
 // The nominal base height of the machine's state now (DESIGN.md: "fell" is below half the
@@ -129,12 +129,9 @@ double Simulation::NominalHeightNow() const {
   };
   // Damping or the safe sit lowers the body onto its casters on purpose: judged as lying.
   if (safety_ && safety_->damping()) return height(MachineState::kLying);
-  const ModeMachine& machine = stack_->machine();
-  double h = height(machine.state());
-  if (machine.in_transition() && machine.transitions_size() > 0) {
-    const TransitionRecord& open = machine.transitions()[machine.transitions_size() - 1];
-    h = std::min({h, height(open.from), height(open.to)});
-  }
+  // The machine's, wherever the control cycle runs (the controller's process reports it).
+  double h = height(stack_->machine_state());
+  if (const TransitionRecord* open = stack_->open_transition()) h = std::min({h, height(open->from), height(open->to)});
   return h;
 }
 

@@ -123,11 +123,11 @@ class Simulation final : private TickObserver {
   std::unique_ptr<ProcessController> process_controller_;   // forked after the MPC's: inherits its topics
 };
 
-// Whether the scenario's control cycle can run in its own process: one mode from start to end
-// (no mode requests, no tasks, not lying at the start, not the caster mode) on the straight
-// line (no trajectory planner). Otherwise the controller stays in the HAL's process: the
-// summary reads the mode machine's record (modes, transitions, tasks) and the planner writes
-// the behaviour layer's plan, and neither crosses to another process yet (docs/runtime.md).
+// Whether the scenario's control cycle can run in its own process: no tasks and at most 14
+// mode requests (the mode machine's record, its state and open transition cross back in each
+// ControlCycleOutput; a trajectory planner's plans go to it in ControllerPlanMessage).
+// Otherwise the controller stays in the HAL's process: the summary and the scorer read the
+// modes' task records and activity, which do not cross yet (docs/runtime.md).
 bool ControllerProcessFits(const Scenario& scenario);
 
 }  // namespace alphred

@@ -338,6 +338,12 @@ void Stack::StepRemoteController(double t_s) {
   in.estimator_settled = EstimatorSettled(t_s);
   pending_mode_ = ModeRequest{};
   pending_gait_ = GaitRequest{};
+  // A plan published since the last cycle (the planner runs in this process) goes first.
+  if (const Mailbox<WorldPlan>* inbox = behavior_.plan_inbox(); inbox && inbox->sequence() != remote_plan_sent_) {
+    remote_plan_sent_ = inbox->sequence();
+    remote_controller_->SendPlan(inbox->Latest(), remote_plan_sent_, inbox->stamp_s());
+  }
+  in.plan_sequence = remote_plan_sent_;
   const ControlCycleOutput& out = remote_controller_->Run();
   remote_cycle_ = &out;
   contacts_.Write(out.contacts, t_s);
@@ -384,6 +390,8 @@ void Stack::RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out
   out->solves = stats.solve_timings ? stats.solve_timings->count : 0;
   const std::size_t kept = stats.solve_timings ? std::min(out->solves, stats.solve_timings->us.size()) : 0;
   out->last_solve_us = kept > 0 ? stats.solve_timings->us[kept - 1] : 0.0f;
+  out->machine_state = machine_->state();
+  out->in_transition = machine_->in_transition();
   out->timeline_size = machine_->timeline_size();
   for (int i = 0; i < std::min(out->timeline_size, ControlCycleOutput::kModeRecords); ++i)
     out->timeline[i] = machine_->timeline()[i];
@@ -426,6 +434,17 @@ void Stack::ReportModes(double t_end_s, std::vector<ModeInterval>* timeline,
     r.ok = false;
     r.reason = "not completed by the end of the run";
   }
+}
+
+MachineState Stack::machine_state() const { return remote_cycle_ ? remote_cycle_->machine_state : machine_->state(); }
+
+const TransitionRecord* Stack::open_transition() const {
+  if (remote_cycle_) {
+    const int n = std::min(remote_cycle_->transitions_size, ControlCycleOutput::kModeRecords);
+    return remote_cycle_->in_transition && n > 0 ? &remote_cycle_->transitions[n - 1] : nullptr;
+  }
+  const int n = machine_->transitions_size();
+  return machine_->in_transition() && n > 0 ? &machine_->transitions()[n - 1] : nullptr;
 }
 
 int Stack::mode_records_dropped() const {

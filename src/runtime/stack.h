@@ -48,6 +48,8 @@ class RemoteControlCycle : public HeartbeatSource {
  public:
   virtual ControlCycleInput& input() = 0;
   virtual const ControlCycleOutput& Run() = 0;
+  // A new plan for the process's behaviour layer, before the input that counts it.
+  virtual void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) = 0;
 };
 
 class Stack {
@@ -110,6 +112,10 @@ class Stack {
   // and the records it dropped, wherever the cycle ran.
   void ReportModes(double t_end_s, std::vector<ModeInterval>* timeline, std::vector<TransitionRecord>* transitions) const;
   int mode_records_dropped() const;
+  // The mode machine's state after the latest control cycle, and its open transition's record
+  // (nullptr: none open), wherever the cycle ran.
+  MachineState machine_state() const;
+  const TransitionRecord* open_transition() const;
   // The control cycle in its own process: StepController sends its inputs to `remote` and
   // publishes the answer in this stack's mailboxes; the controller heartbeat is `remote`'s.
   // nullptr: back to this process. The process runs RunControlCycle on its copy of the stack.
@@ -117,11 +123,27 @@ class Stack {
     remote_controller_ = remote;
     remote_cycle_ = nullptr;
     remote_support_seen_ = support_.sequence();
+    remote_plan_sent_ = behavior_.plan_inbox() ? behavior_.plan_inbox()->sequence() : 0;
     if (const TimingBuffer* t = machine_->commanding().stats().solve_timings) remote_solve_timings_ = *t;
   }
   // The controller's process side: one cycle on `in` (the HAL process's mailboxes' values),
   // its outputs into `out`. Allocates nothing.
   void RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out);
+  // The controller's process side: a plan the HAL's process's planner published at stamp_s,
+  // into this stack's plan inbox (taken over by the next cycle, as in one process). First the
+  // tracker advances to stamp_s, as StepPlanner's AdvancePlan did there before the planner
+  // ran: a plan due then starts before the new one could replace it as the pending one.
+  // Allocates nothing.
+  void ReceivePlan(const WorldPlan& plan, double stamp_s) {
+    Mailbox<WorldPlan>* inbox = behavior_.plan_inbox();
+    if (!inbox) return;
+    behavior_.AdvancePlan(stamp_s);
+    inbox->Write(plan, stamp_s);
+  }
+  std::uint64_t plan_inbox_sequence() {   // 0 without a trajectory planner
+    const Mailbox<WorldPlan>* inbox = behavior_.plan_inbox();
+    return inbox ? inbox->sequence() : 0;
+  }
   const ModeMachine& machine() const { return *machine_; }
   ModeMachine& machine() { return *machine_; }
   // Whether the scenario requests any mode (commands[].mode).
@@ -186,6 +208,7 @@ class Stack {
   const ControlCycleOutput* remote_cycle_ = nullptr;  // its latest answer
   double remote_anchor_z_W_m_ = 0.0;                  // the height anchor it asked for
   std::uint64_t remote_support_seen_ = 0;             // its support report's sequence, as last copied
+  std::uint64_t remote_plan_sent_ = 0;                // the plan inbox's count as last sent to it
   TimingBuffer remote_solve_timings_;                 // its optimizer's solve times, as reported
   double cycle_t_hal_s_ = 0.0;                        // the HAL's time of the control cycle running
   ContactStage contact_stage_;

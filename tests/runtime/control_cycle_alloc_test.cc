@@ -231,6 +231,33 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
               static_cast<long long>(after.mpc - before.mpc));
 }
 
+TEST(ControlCycle, ControllerProcessTrackingPlansAllocatesNothing) {
+  // planner: zmp_qp (zmp_cinder_block.yaml) with runtime: {processes: true}: the planner runs
+  // in the HAL's process (and allocates there, at each plan); the controller's process
+  // receives each plan over shared memory (topic controller_plan, every 0.6 s from 0.3 s)
+  // and tracks it. Its loop, and the estimator's and the MPC's, count their own allocations.
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/zmp_cinder_block.yaml");
+  s.runtime.processes = true;
+  s.duration_s = 2.0;
+  Simulation sim(s);
+  process_link::SetChildAllocationProbe({});
+  ASSERT_NE(sim.process_controller(), nullptr) << "a planning scenario's controller runs in its own process";
+  ASSERT_NE(sim.process_mpc(), nullptr);
+  while (!sim.Done()) sim.Tick();
+  const ChildAllocations c = ChildCounts(sim);
+  ASSERT_NE(sim.stack().planning(), nullptr);
+  EXPECT_GE(sim.stack().planning()->records().size(), 3u) << "plans were made and sent";
+  EXPECT_EQ(c.estimator, 0) << "-1: not counted";
+  EXPECT_EQ(c.controller, 0);
+  EXPECT_EQ(c.mpc, 0);
+  EXPECT_FALSE(sim.metrics().fell);
+  std::printf("zmp_qp plans over processes: %zu plans; allocations after start-up: estimator %lld, controller %lld, "
+              "MPC %lld\n",
+              sim.stack().planning()->records().size(), static_cast<long long>(c.estimator),
+              static_cast<long long>(c.controller), static_cast<long long>(c.mpc));
+}
+
 TEST(ControlCycle, TeleopServerProcessAllocatesNothingAfterItsStart) {
   // The teleop server's process (app/serve_teleop_process.h, `serve --teleop`): from its
   // server's start on, its 40 Hz server thread (accepting, reading frames, replying) and its
