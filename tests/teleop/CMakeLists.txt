@@ -11,6 +11,11 @@ if(TMUX)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_keyboard_tmux_test.py $<TARGET_FILE:alphred>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/keyboard_tmux)
   set_tests_properties(teleop_keyboard_tmux PROPERTIES TIMEOUT 400)
+  # The same with the estimator, the MPC and the controller in their own processes.
+  add_test(NAME teleop_keyboard_tmux_processes
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_keyboard_tmux_test.py $<TARGET_FILE:alphred>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/keyboard_tmux_processes --processes)
+  set_tests_properties(teleop_keyboard_tmux_processes PROPERTIES TIMEOUT 400)
   # The keyboard client SIGKILLed mid-trot: the robot's command is zero within 0.5 s.
   add_test(NAME teleop_client_killed
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/teleop_client_killed_test.py $<TARGET_FILE:alphred>

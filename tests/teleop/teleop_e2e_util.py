@@ -32,11 +32,11 @@ def wait_for(what, predicate, timeout_s):
 class Serve:
     """`alphred serve SCENARIO --realtime --teleop PORT` until stop()."""
 
-    def __init__(self, alphred, scenario, out_dir, port, duration_s=120):
+    def __init__(self, alphred, scenario, out_dir, port, duration_s=120, processes=False):
         self.out_dir = out_dir
         self.proc = subprocess.Popen(
             [alphred, "serve", scenario, "--realtime", "--teleop", str(port), "--out", out_dir,
-             "--duration", str(duration_s)],
+             "--duration", str(duration_s)] + (["--processes"] if processes else []),
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
     def stop(self):
@@ -81,10 +81,11 @@ class Tmux:
 
 
 def serve_for_keyboard(argv, name, extra_yaml=""):
-    """What the keyboard tests start with: ALPHRED SOURCE_DIR SCRATCH_DIR from argv, the scratch
-    folder made afresh, `alphred serve scenarios/mpc_trot.yaml --realtime --teleop` on a free
-    port (with extra_yaml, e.g. a `faults:` block, appended to a copy of the scenario), and the
-    tmux session the client will run in. Returns (alphred, port, serve, tmux)."""
+    """What the keyboard tests start with: ALPHRED SOURCE_DIR SCRATCH_DIR [--processes] from argv,
+    the scratch folder made afresh, `alphred serve scenarios/mpc_trot.yaml --realtime --teleop`
+    on a free port (with extra_yaml, e.g. a `faults:` block, appended to a copy of the
+    scenario; with --processes the estimator, the MPC and the controller in their own
+    processes), and the tmux session the client will run in. Returns (alphred, port, serve, tmux)."""
     alphred, source, scratch = argv[1:4]
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
@@ -96,7 +97,7 @@ def serve_for_keyboard(argv, name, extra_yaml=""):
         scenario = os.path.join(scratch, "scenario.yaml")
         with open(scenario, "w") as f:
             f.write(text + extra_yaml)
-    serve = Serve(alphred, scenario, os.path.join(scratch, "out"), port)
+    serve = Serve(alphred, scenario, os.path.join(scratch, "out"), port, processes="--processes" in argv[4:])
     return alphred, port, serve, Tmux(name)
 
 

@@ -1,7 +1,9 @@
 """Teleop end to end (issue 14 acceptance): `alphred serve` driven by `alphred teleop --keyboard`
 inside tmux (send-keys, capture-pane): the robot walks forward, turns, changes gait, stops.
 Every wait is bounded; positions are read in simulated time, so a slow machine only slows it.
-usage: teleop_keyboard_tmux_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
+With --processes, serve runs the estimator, the MPC and the controller in their own processes
+(the operator's gait request then crosses to the controller's process).
+usage: teleop_keyboard_tmux_test.py ALPHRED SOURCE_DIR SCRATCH_DIR [--processes]"""
 import os
 import sys
 import time
@@ -38,6 +40,8 @@ finally:
 print(out)
 check(code in (0, 130), f"serve ended cleanly (exit {code})")
 s = serve.summary()
+processes = "--processes" in sys.argv[4:]
+check(s["runtime"]["controller_process"] == processes, f"the controller in its own process: {processes}")
 check(s["teleop"]["connections"] == 1 and s["teleop"]["malformed"] == 0, "one operator, nothing malformed")
 check(any(t["kind"] == "operator_lost" for t in s["safety_trips"]), "the client quitting is an operator_lost trip")
 check_drive(s, serve.log(), "walk")
