@@ -349,7 +349,7 @@ CommandRunner SetUpServeCommand(CLI::App& sub) {
   sub.add_option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
       ->type_name("S")
       ->check(CLI::PositiveNumber);
-  sub.add_flag("--processes", o->processes, "the estimator and the MPC in their own processes (as runtime: {processes: true})");
+  sub.add_flag("--processes", o->processes, "the estimator, the MPC and the controller in their own processes (as runtime: {processes: true})");
   sub.add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
       ->type_name("N")
       ->check(CLI::Range(1, 99));
