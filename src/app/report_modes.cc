@@ -36,7 +36,7 @@ double ModeRow::velocity_rmse_mps() const { return time_s > 0 ? std::sqrt(speed_
 void ModeRows(const Simulation& sim, std::vector<ModeRow>* modes, std::vector<TransitionRow>* transitions) {
   std::vector<ModeInterval> timeline;
   std::vector<TransitionRecord> records;
-  sim.stack().machine().Report(sim.time_s(), &timeline, &records);
+  sim.stack().ReportModes(sim.time_s(), &timeline, &records);   // wherever the control cycle ran
   if (records.empty()) return;
   const std::string scenario = sim.scenario().name;
   for (const TransitionRecord& r : records) {

@@ -7,8 +7,11 @@
 //           sensor frame, estimate, command and requests, the HAL's time) and Run() writes it
 //           to the topic "controller_input" with a sequence number, waits for
 //           "controller_output" with that number, and the stack publishes the joint command,
-//           reference, contacts and support from it in its own mailboxes.
-//   child   waits for a new input, runs Stack::RunControlCycle on its copy of the stack,
+//           reference, contacts, support and the mode machine's state and record from it in
+//           its own mailboxes. A plan its planner published (planner: zmp_qp | nlp) goes
+//           first, to the topic "controller_plan" (SendPlan), and the input counts it.
+//   child   waits for a new input, takes a new plan over (Stack::ReceivePlan), runs
+//           Stack::RunControlCycle on its copy of the stack,
 //           publishes its heartbeat (topic "controller_heartbeat": one beat per control
 //           cycle) and then the output. The MPC process (runtime/process_mpc.h), forked
 //           before this one, answers this child's requests: the child inherits its topics.
