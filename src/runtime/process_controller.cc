@@ -1,12 +1,11 @@
 #include "runtime/process_controller.h"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <limits>
-
-#include "runtime/process_link.h"
+#include <stdexcept>
+#include <string>
 
 namespace alphred {
 namespace {
@@ -18,40 +17,38 @@ constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 
 ProcessController::ProcessController(Stack& stack, double answer_timeout_s)
     : answer_timeout_s_(answer_timeout_s),
-      session_(process_link::NewSession("ctl")),
+      child_(process_link::NewSession("ctl"), {"controller_output", "controller_heartbeat"}),
       out_(std::make_unique<ControlCycleInput>()),
       in_(std::make_unique<ControlCycleOutput>()) {
   const std::uint64_t beats_so_far = stack.heartbeats().controller;
   beat_.count = beats_so_far;
-  inputs_ = std::make_unique<ipc::ShmWriter<ControlCycleInput>>(ipc::TopicName(session_, "controller_input"),
+  inputs_ = std::make_unique<ipc::ShmWriter<ControlCycleInput>>(ipc::TopicName(child_.session(), "controller_input"),
                                                                 kControlCycleInputLayout, "ControlCycleInput");
-  child_ = process_link::ForkChild(kWhat);
-  if (child_ == 0) ChildMain(stack, session_, beats_so_far);
+  plans_ = std::make_unique<ipc::ShmWriter<ControllerPlanMessage>>(ipc::TopicName(child_.session(), "controller_plan"),
+                                                                    kControllerPlanLayout, "ControllerPlanMessage");
+  plan_out_ = std::make_unique<ControllerPlanMessage>();
+  if (child_.Fork(kWhat)) ChildMain(stack, child_.session(), beats_so_far);
   try {
-    outputs_ = std::make_unique<ipc::ShmReader<ControlCycleOutput>>(ipc::TopicName(session_, "controller_output"),
-                                                                    kControlCycleOutputLayout, 10.0, "ControlCycleOutput");
-    heartbeat_ = std::make_unique<ipc::ShmReader<HeartbeatMessage>>(ipc::TopicName(session_, "controller_heartbeat"),
-                                                                    kHeartbeatLayout, 10.0, "HeartbeatMessage");
+    outputs_ = process_link::AttachToChild<ControlCycleOutput>(child_, "controller_output", kControlCycleOutputLayout,
+                                                               10.0, "ControlCycleOutput", kWhat);
+    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "controller_heartbeat", kHeartbeatLayout, 10.0,
+                                                               "HeartbeatMessage", kWhat);
   } catch (...) {
-    process_link::KillAndReap(child_);
+    child_.Stop(0.0);   // the topics it made before the failure go with it
     throw;
   }
 }
 
 ProcessController::~ProcessController() {
-  if (child_ > 0) {
-    if (paused_) kill(child_, SIGCONT);
+  if (child_.alive()) {
     out_->sequence = kStop;
     inputs_->Write(*out_, 0.0);
-    process_link::Reap(child_, 2.0);
   }
-  // A child that was killed (or died) could not remove the topics it wrote.
-  for (const char* topic : {"controller_output", "controller_heartbeat"})
-    ipc::ShmSegment::Unlink(ipc::TopicName(session_, topic));
+  child_.Stop(2.0);
 }
 
 const ControlCycleOutput& ProcessController::Run() {
-  if (child_ <= 0 || paused_) return *in_;   // not asked by the stack (its fault gate); the last answer
+  if (!child_.alive() || child_.paused()) return *in_;   // not asked by the stack (its fault gate); the last answer
   const ipc::ShmReader<ControlCycleOutput>& outputs = *outputs_;
   const std::uint64_t before = outputs.published();   // before asking; polls copy only a newer message
   ++out_->sequence;
@@ -62,8 +59,15 @@ const ControlCycleOutput& ProcessController::Run() {
       [&] {
         return outputs.published() > before && outputs.Read(in) == ipc::ReadStatus::kOk && in->input_sequence == asked;
       },
-      &child_, answer_timeout_s_, kWhat);
+      child_.pid_slot(), answer_timeout_s_, kWhat);
   return *in_;
+}
+
+void ProcessController::SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) {
+  plan_out_->sequence = sequence;
+  plan_out_->stamp_s = stamp_s;
+  plan_out_->plan = plan;
+  plans_->Write(*plan_out_, stamp_s);   // before the input that counts it: the child reads it first
 }
 
 std::uint64_t ProcessController::beats() const {
@@ -77,36 +81,28 @@ std::int64_t ProcessController::loop_allocations() const {
   return beat_.loop_allocations;
 }
 
-void ProcessController::Kill(double t_s) {
-  if (child_ <= 0) return;
-  process_link::KillAndReap(child_);
-  killed_pid_ = child_;
-  killed_s_ = t_s;
-  child_ = -1;
-  paused_ = false;
-}
-
-void ProcessController::Pause(bool paused) {
-  if (child_ <= 0 || paused == paused_) return;
-  kill(child_, paused ? SIGSTOP : SIGCONT);
-  paused_ = paused;
-}
-
 void ProcessController::ChildMain(Stack& stack, const std::string& session, std::uint64_t beats) {
   int code = 0;
   try {
     ipc::ShmReader<ControlCycleInput> inputs(ipc::TopicName(session, "controller_input"), kControlCycleInputLayout,
                                              10.0, "ControlCycleInput");
+    // The count before this child makes its topics: the parent sends its first message only
+    // once it has attached to them, so no message can be missed (read after them, the count
+    // could already hold the first one, which would never be answered).
+    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
     ipc::ShmWriter<ControlCycleOutput> outputs(ipc::TopicName(session, "controller_output"),
                                                kControlCycleOutputLayout, "ControlCycleOutput");
     ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "controller_heartbeat"), kHeartbeatLayout,
                                                "HeartbeatMessage");
+    ipc::ShmReader<ControllerPlanMessage> plans(ipc::TopicName(session, "controller_plan"), kControllerPlanLayout,
+                                                10.0, "ControllerPlanMessage");
     HeartbeatMessage beat{beats};
     heartbeat.Write(beat, stack.time_s());
+    auto plan = std::make_unique<ControllerPlanMessage>();
+    std::uint64_t plan_seen = stack.plan_inbox_sequence();   // what the fork already had
     auto msg = std::make_unique<ControlCycleInput>();
     auto out = std::make_unique<ControlCycleOutput>();
     std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
-    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
     process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
     for (int polls = 0;; ++polls) {
       std::uint64_t count = 0;
@@ -119,6 +115,15 @@ void ProcessController::ChildMain(Stack& stack, const std::string& session, std:
       seen = count;
       handled = msg->sequence;
       if (msg->sequence == kStop) break;
+      // A new plan: written before this input, so it is there (the parent waits for each
+      // answer, so no later plan has replaced it).
+      if (msg->plan_sequence != plan_seen) {
+        plan_seen = msg->plan_sequence;
+        if (plans.Read(plan.get()) == ipc::ReadStatus::kOk && plan->sequence == plan_seen)
+          stack.ReceivePlan(plan->plan, plan->stamp_s);
+        else
+          throw std::runtime_error("plan " + std::to_string(plan_seen) + " missing from controller_plan");
+      }
       stack.RunControlCycle(*msg, out.get());
       ++beat.count;   // one per control cycle, as Stack::ControlCycle counts in one process
       beat.loop_allocations = process_link::LoopAllocations();

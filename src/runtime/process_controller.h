@@ -7,8 +7,11 @@
 //           sensor frame, estimate, command and requests, the HAL's time) and Run() writes it
 //           to the topic "controller_input" with a sequence number, waits for
 //           "controller_output" with that number, and the stack publishes the joint command,
-//           reference, contacts and support from it in its own mailboxes.
-//   child   waits for a new input, runs Stack::RunControlCycle on its copy of the stack,
+//           reference, contacts, support and the mode machine's state and record from it in
+//           its own mailboxes. A plan its planner published (planner: zmp_qp | nlp) goes
+//           first, to the topic "controller_plan" (SendPlan), and the input counts it.
+//   child   waits for a new input, takes a new plan over (Stack::ReceivePlan), runs
+//           Stack::RunControlCycle on its copy of the stack,
 //           publishes its heartbeat (topic "controller_heartbeat": one beat per control
 //           cycle) and then the output. The MPC process (runtime/process_mpc.h), forked
 //           before this one, answers this child's requests: the child inherits its topics.
@@ -27,6 +30,7 @@
 #include "ipc/shm_topic.h"
 #include "runtime/control_cycle.h"
 #include "runtime/heartbeat.h"
+#include "runtime/process_link.h"
 #include "runtime/stack.h"
 
 namespace alphred {
@@ -45,30 +49,29 @@ class ProcessController final : public RemoteControlCycle {
   // the controller while a fault kills or stalls it).
   ControlCycleInput& input() override { return *out_; }
   const ControlCycleOutput& Run() override;
+  void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) override;
   std::uint64_t beats() const override;   // the child's counter, as last published
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const;
 
   // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`).
-  void Kill(double t_s);
-  void Pause(bool paused);
-  bool alive() const { return child_ > 0; }
-  bool paused() const { return paused_; }
-  pid_t child() const { return child_; }
-  pid_t killed_pid() const { return killed_pid_; }   // -1: none
-  double killed_s() const { return killed_s_; }
+  void Kill(double t_s) { child_.Kill(t_s); }
+  void Pause(bool paused) { child_.Pause(paused); }
+  bool alive() const { return child_.alive(); }
+  bool paused() const { return child_.paused(); }
+  pid_t child() const { return child_.pid(); }
+  pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
+  double killed_s() const { return child_.killed_s(); }
 
  private:
   [[noreturn]] static void ChildMain(Stack& stack, const std::string& session, std::uint64_t beats);
 
   double answer_timeout_s_;
-  std::string session_;
-  pid_t child_ = -1;
-  pid_t killed_pid_ = -1;
-  double killed_s_ = -1.0;
-  bool paused_ = false;
+  process_link::Child child_;
   std::unique_ptr<ipc::ShmWriter<ControlCycleInput>> inputs_;
+  std::unique_ptr<ipc::ShmWriter<ControllerPlanMessage>> plans_;
+  std::unique_ptr<ControllerPlanMessage> plan_out_;   // heap: a WorldPlan is large
   std::unique_ptr<ipc::ShmReader<ControlCycleOutput>> outputs_;
   std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
   std::unique_ptr<ControlCycleInput> out_;

@@ -1,7 +1,9 @@
 alphred_test(scenario_loader_test SOURCES scenario_loader_test.cc DEPS alphred::runtime)
 alphred_test(scenario_limits_test SOURCES scenario_limits_test.cc DEPS alphred::runtime)
 # Its own binary: it replaces the global operator new to count allocations.
-alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc DEPS alphred::runtime alphred_biped_driver)
+# With the teleop server's process (app/serve_teleop_process.cc, a source of the alphred binary).
+alphred_test(control_cycle_alloc_test SOURCES control_cycle_alloc_test.cc ${PROJECT_SOURCE_DIR}/src/app/serve_teleop_process.cc
+             DEPS alphred::runtime alphred::teleop alphred_biped_driver)
 alphred_test(plan_record_io_test SOURCES plan_record_io_test.cc DEPS alphred::runtime)
 alphred_test(stack_fake_hal_test SOURCES stack_fake_hal_test.cc DEPS alphred::runtime)
 # Issue 15: generated scenario files through `alphred run` (seed and case count in its output).
@@ -24,6 +26,11 @@ alphred_test(log_buffer_test SOURCES log_buffer_test.cc DEPS alphred::runtime)
 alphred_test(fault_injection_test SOURCES fault_injection_test.cc DEPS alphred::runtime)
 # The same on the loops as processes: real SIGKILL / SIGSTOP, heartbeats in shared memory.
 alphred_test(fault_process_test SOURCES fault_process_test.cc DEPS alphred::runtime)
+# A child that dies after its first topic: the attach fails at once, no segment left. Its own
+# binary: it interposes its own shm_open.
+alphred_test(process_attach_test SOURCES process_attach_test.cc DEPS alphred::runtime)
+# Which scenarios run their controller in its own process (every one without tasks).
+alphred_test(process_controller_scenarios_test SOURCES process_controller_scenarios_test.cc DEPS alphred::runtime)
 add_test(NAME fault_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_cli_test.py $<TARGET_FILE:alphred>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fault_cli)

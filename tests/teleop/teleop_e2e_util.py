@@ -1,9 +1,11 @@
 """Shared pieces of the teleop end-to-end tests: a free port, `alphred serve` in the
-background, log.csv columns, the robot's state as the client's status line shows it."""
+background, a tmux session for the keyboard client, log.csv columns, the robot's state as the
+client's status line shows it."""
 import csv
 import json
 import os
 import re
+import shutil
 import signal
 import socket
 import subprocess
@@ -30,11 +32,11 @@ def wait_for(what, predicate, timeout_s):
 class Serve:
     """`alphred serve SCENARIO --realtime --teleop PORT` until stop()."""
 
-    def __init__(self, alphred, scenario, out_dir, port, duration_s=120):
+    def __init__(self, alphred, scenario, out_dir, port, duration_s=120, processes=False):
         self.out_dir = out_dir
         self.proc = subprocess.Popen(
             [alphred, "serve", scenario, "--realtime", "--teleop", str(port), "--out", out_dir,
-             "--duration", str(duration_s)],
+             "--duration", str(duration_s)] + (["--processes"] if processes else []),
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 
     def stop(self):
@@ -51,6 +53,79 @@ class Serve:
         with open(os.path.join(self.out_dir, "log.csv")) as f:
             rows = list(csv.DictReader(f))
         return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+class Tmux:
+    """A detached tmux session (the keyboard client's terminal): send-keys, capture-pane."""
+
+    def __init__(self, name):
+        self.session = f"{name}_{os.getpid()}"
+
+    def run(self, *args):
+        return subprocess.run(["tmux", *args], check=True, capture_output=True, text=True).stdout
+
+    def start(self, command):
+        self.run("new-session", "-d", "-s", self.session, "-x", "250", "-y", "12", command)
+
+    def pane(self):
+        return self.run("capture-pane", "-p", "-t", self.session)
+
+    def keys(self, *k):
+        self.run("send-keys", "-t", self.session, *k)
+
+    def pane_pid(self):
+        return int(self.run("display-message", "-p", "-t", self.session, "#{pane_pid}").strip())
+
+    def kill(self):
+        subprocess.run(["tmux", "kill-session", "-t", self.session], capture_output=True)
+
+
+def serve_for_keyboard(argv, name, extra_yaml=""):
+    """What the keyboard tests start with: ALPHRED SOURCE_DIR SCRATCH_DIR [--processes] from argv,
+    the scratch folder made afresh, `alphred serve scenarios/mpc_trot.yaml --realtime --teleop`
+    on a free port (with extra_yaml, e.g. a `faults:` block, appended to a copy of the
+    scenario; with --processes the estimator, the MPC and the controller in their own
+    processes), and the tmux session the client will run in. Returns (alphred, port, serve, tmux)."""
+    alphred, source, scratch = argv[1:4]
+    shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch)
+    port = free_port()
+    scenario = os.path.join(source, "scenarios", "mpc_trot.yaml")
+    if extra_yaml:
+        with open(scenario) as f:
+            text = f.read().replace("robot: alphred2", f"robot: {os.path.abspath(source)}/robots/alphred2")
+        scenario = os.path.join(scratch, "scenario.yaml")
+        with open(scenario, "w") as f:
+            f.write(text + extra_yaml)
+    serve = Serve(alphred, scenario, os.path.join(scratch, "out"), port, processes="--processes" in argv[4:])
+    return alphred, port, serve, Tmux(name)
+
+
+def process_state(pid):
+    """The state letter of /proc/PID/stat ('T': stopped), '?' when there is no such process."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            line = f.read()
+    except OSError:
+        return "?"
+    return line[line.rfind(")") + 2]
+
+
+def children(pid):
+    """The pids of a process's children (every thread's)."""
+    kids = []
+    try:
+        for task in os.listdir(f"/proc/{pid}/task"):
+            with open(f"/proc/{pid}/task/{task}/children") as f:
+                kids += [int(p) for p in f.read().split()]
+    except OSError:
+        pass
+    return kids
+
+
+def keyboard_client(alphred, port, linger_s):
+    """The pane's command: the keyboard client, then a sleep that keeps its last lines readable."""
+    return f"{alphred} teleop 127.0.0.1:{port} --keyboard --connect-timeout 60; sleep {linger_s}"
 
 
 # The robot's part of the status line: "| robot t 3.43 x +0.75 y -0.04 yaw +0.01 vx +0.44 wz ... state gait walk"
