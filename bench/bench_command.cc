@@ -48,7 +48,21 @@ struct BenchOptions {
   int ipopt_every = 0;   // bench mpc; 0: the part's default
   int repeat = 1;        // bench mpc: solver instances in lockstep, the fastest kept
   std::vector<std::string> save_qps;   // bench mpc: INDEX:FILE
+  std::vector<std::string> callgrind_inputs;   // bench mpc: I or I-J, counted alone under callgrind
 };
+
+// "I" or "I-J" (0 <= I <= J): input indices, both ends included.
+bool ParseRange(const std::string& v, int* first, int* last) {
+  const auto dash = v.find('-');
+  const std::string a = v.substr(0, dash), b = dash == std::string::npos ? a : v.substr(dash + 1);
+  auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 6 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (!digits(a) || !digits(b)) return false;
+  *first = std::stoi(a);
+  *last = std::stoi(b);
+  return *first <= *last;
+}
 
 std::string Default(const std::string& given, const char* scenario) {
   return given.empty() ? std::string(ALPHRED_SOURCE_DIR) + "/scenarios/" + scenario : given;
@@ -88,10 +102,18 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
       ->check(PositiveIntegerAtMost(kMaxMpcSamples));
   mpc->add_option("--ipopt-every", o->ipopt_every, "IPOPT on every K-th input (default 20)")->type_name("K")->check(PositiveInteger());
   mpc->add_option("--repeat", o->repeat,
-                  "R identical solver instances replay the inputs in lockstep; each input's time is the fastest of the R "
-                  "(filters preemption on a shared machine; default 1)")
+                  "R identical solver instances replay the inputs in lockstep; the table is the first instance's times, "
+                  "the fastest of the R per input is printed apart (default 1)")
       ->type_name("R")
       ->check(PositiveIntegerAtMost(16));
+  mpc->add_option("--callgrind-inputs", o->callgrind_inputs,
+                  "under valgrind --tool=callgrind --instr-atstart=no: count these inputs' solves alone, one dump each")
+      ->type_name("I[-J],...")
+      ->delimiter(',')
+      ->check([](const std::string& v) {
+        int first = 0, last = 0;
+        return ParseRange(v, &first, &last) ? std::string() : "expected INDEX or FIRST-LAST, got '" + v + "'";
+      });
   mpc->add_option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
       ->type_name("INDEX:FILE")
       ->check([](const std::string& v) {
@@ -123,6 +145,11 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
         if (o->samples > 0) b.samples = o->samples;
         if (o->ipopt_every > 0) b.ipopt_every = o->ipopt_every;
         b.repeat = o->repeat;
+        for (const std::string& v : o->callgrind_inputs) {
+          int first = 0, last = 0;
+          ParseRange(v, &first, &last);
+          b.callgrind_inputs.emplace_back(first, last);
+        }
         for (const std::string& v : o->save_qps) {
           const auto colon = v.find(':');
           b.save_qps.emplace_back(std::stoi(v.substr(0, colon)), v.substr(colon + 1));

@@ -19,6 +19,13 @@
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
+#include <sys/resource.h>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#define ALPHRED_BENCH_CALLGRIND 1
+#endif
+
 namespace alphred::app {
 namespace {
 
@@ -113,8 +120,72 @@ struct Samples {
   double max_df_ipopt = 0.0;               // against IPOPT, every ipopt_every-th input
   double max_error_bound = 0.0;            // the backend's own bound (active_set only)
   int failures = 0;
-  int repeat = 1;                          // solver instances, the fastest time kept
+  int repeat = 1;                          // solver instances in lockstep
+  // Per input, the first instance's solve (what one controller cycle sees): its total time,
+  // its minor page faults, and the working-set solves it took (active_set).
+  std::vector<double> fastest_total;       // per input, the fastest of the `repeat` instances
+  std::vector<long> faults;
+  std::vector<int> eqps;
 };
+
+// Minor page faults of this thread so far (load-independent: first touches of memory).
+long MinorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_THREAD, &u);
+  return u.ru_minflt;
+}
+
+// The 1 % slowest inputs by the first instance's total time: where in the run they are and
+// what they solved, to tell first-use cost (start of the run, page faults) from real work
+// (constrained, several working-set solves) and from noise (spread, unconstrained).
+struct Tail {
+  double threshold_us = 0.0;
+  std::vector<std::size_t> inputs;   // slowest first
+  int constrained = 0, in_first_percent = 0, faulting = 0;
+  long faults = 0, faults_all = 0;
+  double eqps_mean = 0.0, eqps_mean_all = 0.0;
+};
+
+Tail TailOf(const Samples& c, const ReferenceSet& ref) {
+  Tail t;
+  const std::size_t n = c.total.size();
+  if (n == 0) return t;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const std::size_t k = std::max<std::size_t>(1, n / 100);
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k), order.end(),
+                    [&](std::size_t a, std::size_t b) { return c.total[a] > c.total[b]; });
+  t.inputs.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
+  t.threshold_us = c.total[t.inputs.back()];
+  for (std::size_t i : t.inputs) {
+    t.constrained += ref.constrained[i];
+    t.in_first_percent += i < k ? 1 : 0;
+    t.faulting += c.faults[i] > 0 ? 1 : 0;
+    t.faults += c.faults[i];
+    t.eqps_mean += c.eqps[i];
+  }
+  t.eqps_mean /= static_cast<double>(k);
+  for (std::size_t i = 0; i < n; ++i) {
+    t.faults_all += c.faults[i];
+    t.eqps_mean_all += c.eqps[i];
+  }
+  t.eqps_mean_all /= static_cast<double>(n);
+  return t;
+}
+
+void PrintTail(const Tail& t, const Samples& c) {
+  std::printf("  %31s   slowest 1 %% (%zu, total >= %.1f us): %d constrained, %d in the first 1 %% of inputs, "
+              "%d with page faults (%ld of the run's %ld), working-set solves %.2f (all inputs %.2f); inputs",
+              "", t.inputs.size(), t.threshold_us, t.constrained, t.in_first_percent, t.faulting, t.faults,
+              t.faults_all, t.eqps_mean, t.eqps_mean_all);
+  for (std::size_t j = 0; j < std::min<std::size_t>(12, t.inputs.size()); ++j) std::printf(" #%zu", t.inputs[j]);
+  std::printf(" ...\n");
+  if (c.repeat > 1) {
+    const Stat f = Stats(c.fastest_total);
+    std::printf("  %31s   fastest of %d identical solves per input (not a controller's cycle): total med/p90/p99/max "
+                "%.1f %.1f %.1f %.1f\n", "", c.repeat, f.median, f.p90, f.p99, f.max);
+  }
+}
 
 void PrintRow(const char* form, int horizon, bool swing, const char* backend, const Samples& c,
               std::size_t inputs) {
@@ -129,7 +200,7 @@ void PrintRow(const char* form, int horizon, bool swing, const char* backend, co
 }
 
 void WriteJson(Json* cases, const char* form, int horizon, bool swing, const char* backend, const Samples& c,
-               std::size_t inputs, const ReferenceSet& ref, bool ours) {
+               std::size_t inputs, const ReferenceSet& ref, bool ours, const Tail* tail = nullptr) {
   const Stat sf = Stats(c.formulate), ss = Stats(c.solve), st = Stats(c.total), si = Stats(c.iters);
   auto stat = [](const Stat& s) { return Json{{"median", s.median}, {"p90", s.p90}, {"p99", s.p99}, {"max", s.max}}; };
   Json j = {{"form", form}, {"horizon", horizon}, {"swing_dynamics", swing}, {"backend", backend},
@@ -147,6 +218,13 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
     if (std::string(backend) == "active_set") {
       j["constrained_working_set_solves"] = stat(Stats(c.c_eqps));
       j["ipm_fallbacks"] = c.c_fallbacks;
+    }
+    if (c.repeat > 1) j["total_us_fastest_of_repeat"] = stat(Stats(c.fastest_total));
+    if (tail) {
+      j["slowest_percent"] = {{"threshold_us", tail->threshold_us},     {"inputs", tail->inputs},
+                              {"constrained", tail->constrained},       {"in_first_percent", tail->in_first_percent},
+                              {"with_page_faults", tail->faulting},     {"page_faults", tail->faults},
+                              {"page_faults_all_inputs", tail->faults_all}, {"working_set_solves_mean", tail->eqps_mean}};
     }
     j["constrained"] = {
         {"share", static_cast<double>(c.c_solve.size()) / static_cast<double>(std::max<std::size_t>(1, inputs))},
@@ -175,7 +253,8 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
     std::printf("bench mpc: %zu inputs recorded from %s (closed loop, N = %d, swing dynamics on)\n",
                 inputs.size(), o.scenario.c_str(), kRecordHorizon);
     if (o.repeat > 1) {
-      std::printf("  our backends: %d instances in lockstep, each input's fastest time\n", o.repeat);
+      std::printf("  our backends: %d instances in lockstep; the table is the first instance's (one solve per input), "
+                  "the fastest of the %d is printed below each row\n", o.repeat, o.repeat);
     }
     std::printf("  reference: the exact active-set solution (bench/exact_reference.h) on every input; IPOPT on every %d-th (%zu)\n",
                 o.ipopt_every, (inputs.size() + o.ipopt_every - 1) / o.ipopt_every);
@@ -226,18 +305,50 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
         c.repeat = o.repeat;
         c.formulate.reserve(inputs.size());
         auto result = std::make_unique<mpc::MpcResult>();
+        const std::string form = std::string(mpc::ToString(cs.form));
+        const std::string backend = std::string(qp::ToString(cs.backend));
+        // Counted inputs (direct form, swing dynamics: the headline rows): instrumentation runs
+        // for the whole case (toggling
+        // it flushes valgrind's translations), costs are zeroed before and dumped after each.
+        std::vector<char> dump(inputs.size(), 0);
+        bool dumping = false;
+        if (cs.form == mpc::MpcForm::kDirect && swing) {
+          for (const auto& [first, last] : o.callgrind_inputs) {
+            for (int i = first; i <= last && static_cast<std::size_t>(i) < inputs.size(); ++i) dump[i] = 1, dumping = true;
+          }
+        }
+#ifdef ALPHRED_BENCH_CALLGRIND
+        if (dumping) CALLGRIND_START_INSTRUMENTATION;
+#endif
         for (std::size_t i = 0; i < inputs.size(); ++i) {
-          double f_us = qp::kInf, s_us = qp::kInf, t_us = qp::kInf;
-          for (auto& m : ours) {   // identical results: the last instance's is checked below
-            m->Solve(inputs[i], result.get());
-            f_us = std::min(f_us, result->formulate_us);
-            s_us = std::min(s_us, result->solve_us);
-            t_us = std::min(t_us, result->formulate_us + result->solve_us);
+          // The first instance's times are the single solve a controller cycle makes; the
+          // others see this input's data and branches just run (the fastest is shown apart).
+          const long faults0 = MinorFaults();
+#ifdef ALPHRED_BENCH_CALLGRIND
+          if (dump[i]) CALLGRIND_ZERO_STATS;
+#endif
+          ours[0]->Solve(inputs[i], result.get());
+#ifdef ALPHRED_BENCH_CALLGRIND
+          if (dump[i]) {
+            const std::string name = "input " + std::to_string(i) + " " + form + " N" + std::to_string(horizon) +
+                                     " swing_" + (swing ? "on " : "off ") + backend;
+            CALLGRIND_DUMP_STATS_AT(name.c_str());
+          }
+#endif
+          c.faults.push_back(MinorFaults() - faults0);
+          const double f_us = result->formulate_us, s_us = result->solve_us;
+          const double t_us = f_us + s_us;
+          double fastest = t_us;
+          for (std::size_t r = 1; r < ours.size(); ++r) {   // identical results: the last is checked below
+            ours[r]->Solve(inputs[i], result.get());
+            fastest = std::min(fastest, result->formulate_us + result->solve_us);
           }
           if (result->status != mpc::MpcStatus::kOk) ++c.failures;
           c.formulate.push_back(f_us);
           c.solve.push_back(s_us);
           c.total.push_back(t_us);
+          c.fastest_total.push_back(fastest);
+          c.eqps.push_back(result->active_set_iterations);
           c.iters.push_back(result->iterations);
           if (ref.constrained[i]) {
             c.c_solve.push_back(s_us);
@@ -252,15 +363,20 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
           }
           if (std::isfinite(result->error_bound_n)) c.max_error_bound = std::max(c.max_error_bound, result->error_bound_n);
         }
-        const std::string form = std::string(mpc::ToString(cs.form));
-        const std::string backend = std::string(qp::ToString(cs.backend));
+#ifdef ALPHRED_BENCH_CALLGRIND
+        if (dumping) CALLGRIND_STOP_INSTRUMENTATION;
+#else
+        if (dumping) std::fprintf(stderr, "bench mpc: --callgrind-inputs ignored: built without valgrind/callgrind.h\n");
+#endif
+        const Tail tail = TailOf(c, ref);
         if (!o.quiet) PrintRow(form.c_str(), horizon, swing, backend.c_str(), c, inputs.size());
         if (!o.quiet && cs.backend == qp::QpBackendKind::kActiveSet) {
           const Stat e = Stats(c.c_eqps);
           std::printf("  %31s   constrained: working-set solves med/p90/p99/max %.0f/%.0f/%.0f/%.0f, interior-point fallbacks %d\n",
                       "", e.median, e.p90, e.p99, e.max, c.c_fallbacks);
         }
-        WriteJson(json, form.c_str(), horizon, swing, backend.c_str(), c, inputs.size(), ref, true);
+        if (!o.quiet) PrintTail(tail, c);
+        WriteJson(json, form.c_str(), horizon, swing, backend.c_str(), c, inputs.size(), ref, true, &tail);
       }
       if (!o.quiet) PrintRow("direct", horizon, swing, "ipopt", ip, ip.total.size());
       WriteJson(json, "direct", horizon, swing, "ipopt", ip, ip.total.size(), ref, false);

@@ -21,10 +21,16 @@ struct BenchMpcOptions {
   int samples = 10000;           // recorded inputs (the scenario is lengthened to reach them)
   int ipopt_every = 20;          // IPOPT cases and force agreement on every k-th input
   // Our backends' cases run `repeat` identical Mpc instances, each solving every input in
-  // turn (so each carries the same warm start); an input's times are the fastest of the
-  // instances. The solvers are deterministic, so every instance does the same work: the
-  // minimum removes preemption by other processes, not solver work.
+  // turn (so each carries the same warm start). The table's times are the first instance's:
+  // one solve per input, as a controller cycle makes. The fastest of the instances per input
+  // is printed apart: the later instances solve an input whose data, code and branch history
+  // the first one just ran, so that minimum removes preemption and is optimistic too.
   int repeat = 1;
+  // Under `valgrind --tool=callgrind --instr-atstart=no`: each listed input's first-instance
+  // direct-form solve with swing dynamics (active_set, riccati) is counted alone and dumped as "input I FORM NN swing_S BACKEND"
+  // (callgrind's per-dump totals: that input's instructions, load-independent). Ranges of
+  // input indices, first and last included. Without valgrind: no effect.
+  std::vector<std::pair<int, int>> callgrind_inputs;
   bool quiet = false;
   // Input index and file: the N = 16, swing-dynamics direct QP of that input is saved in
   // qp::SaveStagewiseQp's format (test data of issue 17).

@@ -1,8 +1,11 @@
 // qp_bench: times each QP backend on random MPC-sized stagewise problems (random_qp.h) and
 // prints median / p99 solve time in microseconds, iterations and the share of problems the
 // unconstrained check solved.
-// Usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend riccati|dense|ipopt]
+// Usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend riccati|dense|ipopt|active_set]
 //                 [--disturbance D]   (initial velocity error scale; larger: more active rows)
+//                 [--mass-kg M --inertia-kgm2 IXX,IYY,IZZ]   (the rigid body; default robots/alphred2's.
+//                 82c521b's qp_bench used 17.55 and 0.845,1.296,0.75, D Table 4.1: pass these to
+//                 solve the same problems as that build)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -39,7 +42,15 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "solves of each problem")->check(CLI::Range(1, 1000))->capture_default_str();
   bool no_ipopt = false;
   app.add_flag("--no-ipopt", no_ipopt, "skip the IPOPT backend");
-  app.add_option("--backend", only, "run one backend only")->check(CLI::IsMember({"riccati", "dense", "ipopt"}));
+  app.add_option("--backend", only, "run one backend only")
+      ->check(CLI::IsMember({"riccati", "dense", "ipopt", "active_set"}));
+  double mass_kg = 0.0;
+  std::vector<double> inertia;
+  app.add_option("--mass-kg", mass_kg, "the rigid body's mass (default: robots/alphred2's)")->check(CLI::PositiveNumber);
+  app.add_option("--inertia-kgm2", inertia, "the rigid body's principal inertia (default: robots/alphred2's)")
+      ->expected(3)
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   app.add_option("--disturbance", disturbance, "initial velocity error scale (larger: more active rows)")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -51,8 +62,9 @@ int main(int argc, char** argv) {
   for (int horizon : {10, 16}) {
     for (int feet : {2}) {
       RandomQpOptions ro;
-      ro.mass_kg = robot.total_mass_kg;
-      ro.inertia_kgm2 = robot.nominal_inertia_kgm2;
+      ro.mass_kg = mass_kg > 0.0 ? mass_kg : robot.total_mass_kg;
+      ro.inertia_kgm2 = inertia.size() == 3 ? Eigen::Vector3d(inertia[0], inertia[1], inertia[2])
+                                            : Eigen::Vector3d(robot.nominal_inertia_kgm2);
       ro.horizon = horizon;
       ro.stance_feet = feet;
       ro.disturbance = disturbance;
@@ -70,7 +82,7 @@ int main(int argc, char** argv) {
       }
       struct Case { QpBackendKind kind; bool warm; };
       std::vector<Case> cases = {{QpBackendKind::kRiccati, false}, {QpBackendKind::kRiccati, true},
-                                 {QpBackendKind::kDense, false}};
+                                 {QpBackendKind::kDense, false}, {QpBackendKind::kActiveSet, false}};
       if (ipopt) cases.push_back({QpBackendKind::kIpopt, false});
       for (const Case& c : cases) {
         if (!only.empty() && only != ToString(c.kind)) continue;

@@ -257,11 +257,13 @@ class StagewiseSystem {
   bool Factorize(const IpmVector& w) { return Factorize(w, N_ - 1); }
   bool Factorize(const IpmVector& w, int top) {
     if (N_ == 0 || top < 0) return true;
-    P_ = top == N_ - 1 ? MatX(MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_)) : p_next_[top];
+    // P_{k+1} is built in place in p_next_[k] (no copy per stage): stage k reads it, and
+    // writes P_k into p_next_[k - 1].
+    if (top == N_ - 1) p_next_[top] = MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_);
     for (int k = top; k >= 0; --k) {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
-      p_next_[k] = P_;
+      const MatX& P = p_next_[k];
       if (nu > 0) {
         huu_ = s.R;
         for (int r = row_begin_[k]; r < box_end_[k]; ++r) huu_(index_[r], index_[r]) += w[r];
@@ -276,7 +278,7 @@ class StagewiseSystem {
           huu_.noalias() += wd_.topLeftCorner(rows, nu).transpose().lazyProduct(
               wd_.topLeftCorner(rows, nu));
         }
-        pb_.noalias() = P_.lazyProduct(B(s));
+        pb_.noalias() = P.lazyProduct(B(s));
         huu_.noalias() += B(s).transpose().lazyProduct(pb_);
         if (!llt_[k].Compute(huu_)) return false;
       }
@@ -284,16 +286,17 @@ class StagewiseSystem {
       const OffIdentity& a = a_[a_index_[k]];
       if (a.sparse) {
         // A' P A = (W' A)' with W = P A = P + P N: two passes of column operations.
-        pa_ = P_;
-        AddTimesN(a, P_, pa_);
+        pa_ = P;
+        AddTimesN(a, P, pa_);
         wt_ = pa_.transpose();
         sym_ = wt_;
         AddTimesN(a, wt_, sym_);
       } else {
-        pa_.noalias() = P_.lazyProduct(A(s));
+        pa_.noalias() = P.lazyProduct(A(s));
         sym_.noalias() = A(s).transpose().lazyProduct(pa_);
       }
-      P_ = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
+      MatX& P_k = p_next_[k - 1];
+      P_k = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
       if (nu > 0) {
         // Stored transposed, LbarT = Lbar' = H_ux' L^{-T} (nx x nu): its columns have the
         // fixed length nx, so the products below vectorize along them.
@@ -310,7 +313,7 @@ class StagewiseSystem {
         LbarT_[k].resize(nx_, 0);
       }
       // Symmetrize: rounding would otherwise let P drift from symmetric over the horizon.
-      P_ += 0.5 * (sym_ + sym_.transpose());
+      P_k += 0.5 * (sym_ + sym_.transpose());
     }
     return true;
   }
@@ -433,7 +436,7 @@ class StagewiseSystem {
   std::array<MatX, kMaxHorizon> p_next_;   // P_{k+1}, the input of stage k's factorization
   std::array<InputVector, kMaxHorizon> l_;
   ConstraintMatrix wd_ = ConstraintMatrix(kMaxNg, kMaxNu);
-  MatX P_, pa_, sym_, wt_;
+  MatX pa_, sym_, wt_;
   MatXU pb_;
   InputWeight huu_;
   VecX p_, dx_, tmp_x_;

@@ -238,6 +238,8 @@ TEST_F(CommandLine, EveryCommandRefusesBadArgumentsInOneLine) {
       {{"bench", "mpc", "--repeat", "0"}, "--repeat"},
       {{"bench", "mpc", "--repeat", "17"}, "--repeat"},
       {{"bench", "mpc", "--repeat", "x"}, "--repeat"},
+      {{"bench", "mpc", "--callgrind-inputs", "5-2"}, "--callgrind-inputs"},
+      {{"bench", "mpc", "--callgrind-inputs", "x"}, "--callgrind-inputs"},
       {{"bench", "plan", "--bogus"}, "--bogus"},
       {{"bench", "plan", "--samples"}, "--samples"},
       {{"bench", "plan", "--scenario"}, "--scenario"},
