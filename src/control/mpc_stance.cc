@@ -116,7 +116,7 @@ void MpcStance::BuildInput(const LocomotionState& s, mpc::MpcInput* input) {
         traj.step_height_m = swing_height_m_;
         t_lo = t_liftoff;
       }
-      const double tau = std::clamp(t_k - t_lo, 0.0, traj.duration_s);
+      const double tau = std::clamp(t_k - config_.swing_prediction_delay_s - t_lo, 0.0, traj.duration_s);
       const SwingSample sample = traj.Evaluate(tau);
       in.p_WF[k][i] = sample.p_m;
       if (!config_.swing_dynamics) continue;

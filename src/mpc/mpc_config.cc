@@ -86,6 +86,7 @@ void Validate(const MpcConfig& c) {
   RequirePositive("body_yaw_inertia_kgm2", c.body_yaw_inertia_kgm2);
   RequirePositive("gravity_mps2", c.gravity_mps2);
   RequireNonNegative("swing_point_mass_kg", c.swing_point_mass_kg);
+  RequireNonNegative("swing_prediction_delay_s", c.swing_prediction_delay_s);
   RequirePositive("mu", c.mu);
   RequireNonNegative("f_min_n", c.f_min_n);
   RequirePositive("f_max_n", c.f_max_n);

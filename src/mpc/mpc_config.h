@@ -53,6 +53,10 @@ struct MpcConfig {
   bool swing_dynamics = true;
   // Its reaction on the body (see SwingReaction; docs/performance.md "1 kHz tracking").
   SwingReaction swing_reaction = SwingReaction::kFootForce;
+  // The swing motion predicted for stage k is the planned one at t_k - this delay instead
+  // of t_k (control/mpc_stance.cc). 0: as planned. A diagnostic of the yaw-rate gap at high
+  // MPC rates (docs/performance.md "fourth pass"): not a tuned default.
+  double swing_prediction_delay_s = 0.0;
   // Point mass (kg) carried by a swing foot when no joint-space prediction is given (the
   // fallback of srb_model.h): tibia with the wings plus half the femur (MakeMpcConfig).
   double swing_point_mass_kg = 0.0;

@@ -5,6 +5,7 @@
 
 #include "core/config_error.h"
 #include "mpc/condensing.h"
+#include "qp/pre_touch.h"
 
 namespace alphred::mpc {
 
@@ -59,6 +60,9 @@ Mpc::Mpc(const MpcConfig& config)
       qp_(std::make_unique<qp::StagewiseQp>()),
       sol_(std::make_unique<qp::StagewiseSolution>()) {
   Validate(config_);
+  // FormulateDirect and the solver write these on every cycle: mapped now, not by the first.
+  qp::PreTouch(qp_.get(), sizeof(qp::StagewiseQp));
+  qp::PreTouch(sol_.get(), sizeof(qp::StagewiseSolution));
   if (config_.form == MpcForm::kDirect) {
     stagewise_solver_ = qp::MakeStagewiseQpSolver(config_.backend, config_.solver);
   } else {

@@ -9,6 +9,7 @@
 #include <Eigen/QR>
 
 #include "qp/mehrotra_ipm.h"
+#include "qp/pre_touch.h"
 #include "qp/stagewise_system.h"
 
 namespace alphred::qp {
@@ -393,7 +394,7 @@ class Engine {
     }
     for (int r = 0; r < m_; ++r) active += active_[r];
     result.num_active = active;
-    result.objective = StagewiseObjective(qp, sol);
+    result.objective = full_.Objective(sol);
     if (!std::isfinite(result.objective)) {
       result = QpResult{};
       result.status = QpStatus::kNumericalFailure;
@@ -449,7 +450,7 @@ class Engine {
     result.error_bound = sigma_ > 0.0 ? std::sqrt(2.0 * std::max(ipm_.s.dot(ipm_.lam), 0.0) / sigma_) : kInf;
     full_.Gradient(ipm_.u, ipm_.grad);   // caches x, pi at the returned u
     full_.Extract(ipm_.u, ipm_.lam, sol);
-    result.objective = StagewiseObjective(qp, sol);
+    result.objective = full_.Objective(sol);
     result.num_active = internal::CountActive(ipm_.lam);
     have_prev_ = false;
     if (!std::isfinite(result.objective)) {
@@ -495,7 +496,9 @@ struct ActiveSetQpSolver::Workspace {
 };
 
 ActiveSetQpSolver::ActiveSetQpSolver(const QpSolverOptions& options)
-    : options_(options), ws_(std::make_unique<Workspace>()) {}
+    : options_(options), ws_(std::make_unique<Workspace>()) {
+  PreTouch(ws_.get(), sizeof(Workspace));
+}
 
 ActiveSetQpSolver::~ActiveSetQpSolver() = default;
 

@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "qp/mehrotra_ipm.h"
+#include "qp/pre_touch.h"
 #include "qp/stagewise_system.h"
 
 namespace alphred::qp {
@@ -38,7 +39,7 @@ QpResult SolveWith(System& sys, const StagewiseQp& qp, const QpSolverOptions& op
   result.complementarity = out.complementarity;
   if (out.status == QpStatus::kNumericalFailure) return result;
   sys.Extract(ipm.u, ipm.lam, sol);
-  result.objective = StagewiseObjective(qp, sol);
+  result.objective = sys.Objective(sol);
   result.num_active = CountActive(ipm.lam);
   if (!std::isfinite(result.objective)) {
     result = QpResult{};
@@ -50,7 +51,9 @@ QpResult SolveWith(System& sys, const StagewiseQp& qp, const QpSolverOptions& op
 }  // namespace
 
 RiccatiQpSolver::RiccatiQpSolver(const QpSolverOptions& options)
-    : options_(options), ws_(std::make_unique<Workspace>()) {}
+    : options_(options), ws_(std::make_unique<Workspace>()) {
+  PreTouch(ws_.get(), sizeof(Workspace));
+}
 
 RiccatiQpSolver::~RiccatiQpSolver() = default;
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "core/check.h"
 #include "qp/mehrotra_ipm.h"
@@ -156,7 +157,7 @@ class StagewiseSystem {
       // Stages usually share one A (the MPC's A_d): analyse each distinct A once.
       if (reuse_a_analysis) {
         // a_index_[k], a_[k] kept.
-      } else if (k > 0 && s.A == qp.stages[a_index_[k - 1]].A) {
+      } else if (k > 0 && SameBits(s.A, qp.stages[a_index_[k - 1]].A)) {
         a_index_[k] = a_index_[k - 1];
       } else {
         a_index_[k] = k;
@@ -373,6 +374,20 @@ class StagewiseSystem {
     p_next_[k] = other.p_next_[k];
   }
 
+  // StagewiseObjective(qp, sol) of the problem given to Setup, with the fixed-size state
+  // products of the recursion (the generic one's Q x is a run-time-size product, ~5x the cost).
+  double Objective(const StagewiseSolution& sol) const {
+    double j = 0.0;
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const MapVX x(sol.x[k + 1].data(), nx_);
+      j += 0.5 * x.dot(MapX(s.Q.data(), nx_, nx_).lazyProduct(x)) + MapVX(s.q.data(), nx_).dot(x);
+      const auto& u = sol.u[k];
+      if (s.nu() > 0) j += 0.5 * u.dot(s.R * u) + s.r.dot(u);
+    }
+    return j;
+  }
+
   // Writes u, the cached x and pi, and the multipliers into `sol` (already resized).
   void Extract(const IpmVector& u, const IpmVector& lam, StagewiseSolution& sol) const {
     for (int k = 0; k < N_; ++k) {
@@ -393,6 +408,13 @@ class StagewiseSystem {
  private:
   MapX A(const QpStage& s) const { return MapX(s.A.data(), nx_, nx_); }
   MapXU B(const QpStage& s) const { return MapXU(s.B.data(), nx_, s.nu()); }
+
+  // Identical bits give an identical analysis (a bitwise compare of the 169 entries instead
+  // of element-wise ==; +0 / -0 or NaN only cost a fresh analysis).
+  static bool SameBits(const StateMatrix& a, const StateMatrix& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  }
 
   void AnalyseA(const QpStage& s, OffIdentity& a) const {
     a.nnz = 0;

@@ -81,6 +81,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
   c.swing_dynamics = m.Bool("swing_dynamics", c.swing_dynamics);
   c.swing_reaction = ReadEnum(m, "swing_reaction", {mpc::SwingReaction::kFootForce, mpc::SwingReaction::kHipWrench},
                               c.swing_reaction);
+  c.swing_prediction_delay_s = Bounded(m, "swing_prediction_delay_s", c.swing_prediction_delay_s, 0.0, 0.1);
   c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
   c.backend = ReadEnum(m, "backend",
                        {qp::QpBackendKind::kRiccati, qp::QpBackendKind::kDense, qp::QpBackendKind::kIpopt,
