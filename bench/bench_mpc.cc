@@ -121,9 +121,9 @@ struct Samples {
   double max_error_bound = 0.0;            // the backend's own bound (active_set only)
   int failures = 0;
   int repeat = 1;                          // solver instances in lockstep
-  // Per input, the first instance's solve (what one controller cycle sees): its total time,
-  // its minor page faults, and the working-set solves it took (active_set).
   std::vector<double> fastest_total;       // per input, the fastest of the `repeat` instances
+  // Per input, of the first instance's solve (what one controller cycle sees): its minor page
+  // faults, and the working-set solves it took (active_set).
   std::vector<long> faults;
   std::vector<int> eqps;
 };
