@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "core/check.h"
 #include "qp/mehrotra_ipm.h"
@@ -156,7 +157,7 @@ class StagewiseSystem {
       // Stages usually share one A (the MPC's A_d): analyse each distinct A once.
       if (reuse_a_analysis) {
         // a_index_[k], a_[k] kept.
-      } else if (k > 0 && s.A == qp.stages[a_index_[k - 1]].A) {
+      } else if (k > 0 && SameBits(s.A, qp.stages[a_index_[k - 1]].A)) {
         a_index_[k] = a_index_[k - 1];
       } else {
         a_index_[k] = k;
@@ -257,11 +258,13 @@ class StagewiseSystem {
   bool Factorize(const IpmVector& w) { return Factorize(w, N_ - 1); }
   bool Factorize(const IpmVector& w, int top) {
     if (N_ == 0 || top < 0) return true;
-    P_ = top == N_ - 1 ? MatX(MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_)) : p_next_[top];
+    // P_{k+1} is built in place in p_next_[k] (no copy per stage): stage k reads it, and
+    // writes P_k into p_next_[k - 1].
+    if (top == N_ - 1) p_next_[top] = MapX(qp_->stages[N_ - 1].Q.data(), nx_, nx_);
     for (int k = top; k >= 0; --k) {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
-      p_next_[k] = P_;
+      const MatX& P = p_next_[k];
       if (nu > 0) {
         huu_ = s.R;
         for (int r = row_begin_[k]; r < box_end_[k]; ++r) huu_(index_[r], index_[r]) += w[r];
@@ -276,7 +279,7 @@ class StagewiseSystem {
           huu_.noalias() += wd_.topLeftCorner(rows, nu).transpose().lazyProduct(
               wd_.topLeftCorner(rows, nu));
         }
-        pb_.noalias() = P_.lazyProduct(B(s));
+        pb_.noalias() = P.lazyProduct(B(s));
         huu_.noalias() += B(s).transpose().lazyProduct(pb_);
         if (!llt_[k].Compute(huu_)) return false;
       }
@@ -284,16 +287,17 @@ class StagewiseSystem {
       const OffIdentity& a = a_[a_index_[k]];
       if (a.sparse) {
         // A' P A = (W' A)' with W = P A = P + P N: two passes of column operations.
-        pa_ = P_;
-        AddTimesN(a, P_, pa_);
+        pa_ = P;
+        AddTimesN(a, P, pa_);
         wt_ = pa_.transpose();
         sym_ = wt_;
         AddTimesN(a, wt_, sym_);
       } else {
-        pa_.noalias() = P_.lazyProduct(A(s));
+        pa_.noalias() = P.lazyProduct(A(s));
         sym_.noalias() = A(s).transpose().lazyProduct(pa_);
       }
-      P_ = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
+      MatX& P_k = p_next_[k - 1];
+      P_k = MapX(qp_->stages[k - 1].Q.data(), nx_, nx_);
       if (nu > 0) {
         // Stored transposed, LbarT = Lbar' = H_ux' L^{-T} (nx x nu): its columns have the
         // fixed length nx, so the products below vectorize along them.
@@ -310,7 +314,7 @@ class StagewiseSystem {
         LbarT_[k].resize(nx_, 0);
       }
       // Symmetrize: rounding would otherwise let P drift from symmetric over the horizon.
-      P_ += 0.5 * (sym_ + sym_.transpose());
+      P_k += 0.5 * (sym_ + sym_.transpose());
     }
     return true;
   }
@@ -370,6 +374,20 @@ class StagewiseSystem {
     p_next_[k] = other.p_next_[k];
   }
 
+  // StagewiseObjective(qp, sol) of the problem given to Setup, with the fixed-size state
+  // products of the recursion (the generic one's Q x is a run-time-size product, ~5x the cost).
+  double Objective(const StagewiseSolution& sol) const {
+    double j = 0.0;
+    for (int k = 0; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const MapVX x(sol.x[k + 1].data(), nx_);
+      j += 0.5 * x.dot(MapX(s.Q.data(), nx_, nx_).lazyProduct(x)) + MapVX(s.q.data(), nx_).dot(x);
+      const auto& u = sol.u[k];
+      if (s.nu() > 0) j += 0.5 * u.dot(s.R * u) + s.r.dot(u);
+    }
+    return j;
+  }
+
   // Writes u, the cached x and pi, and the multipliers into `sol` (already resized).
   void Extract(const IpmVector& u, const IpmVector& lam, StagewiseSolution& sol) const {
     for (int k = 0; k < N_; ++k) {
@@ -390,6 +408,13 @@ class StagewiseSystem {
  private:
   MapX A(const QpStage& s) const { return MapX(s.A.data(), nx_, nx_); }
   MapXU B(const QpStage& s) const { return MapXU(s.B.data(), nx_, s.nu()); }
+
+  // Identical bits give an identical analysis (a bitwise compare of the 169 entries instead
+  // of element-wise ==; +0 / -0 or NaN only cost a fresh analysis).
+  static bool SameBits(const StateMatrix& a, const StateMatrix& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  }
 
   void AnalyseA(const QpStage& s, OffIdentity& a) const {
     a.nnz = 0;
@@ -433,7 +458,7 @@ class StagewiseSystem {
   std::array<MatX, kMaxHorizon> p_next_;   // P_{k+1}, the input of stage k's factorization
   std::array<InputVector, kMaxHorizon> l_;
   ConstraintMatrix wd_ = ConstraintMatrix(kMaxNg, kMaxNu);
-  MatX P_, pa_, sym_, wt_;
+  MatX pa_, sym_, wt_;
   MatXU pb_;
   InputWeight huu_;
   VecX p_, dx_, tmp_x_;
