@@ -29,14 +29,16 @@ int Rank(PadReach r) {
 // The hip pitch and knee that put the foot at (rho, z) of the leg plane (FootPositionLimb's
 // rho = l0 + l1 c2 + l2 c23, z = -(l1 s2 + l2 s23)); both knee branches, the first inside the
 // limits taken. Returns the reach status.
-PadReach PlanarLeg(const RobotModel& model, double rho, double z, Vec3* q) {
+PadReach PlanarLeg(const RobotModel& model, double rho, double z, Vec3* q, int knee_sign = 0, bool stretch = false) {
   const double l0 = model.link_lengths.yaw_to_pitch_m, l1 = model.link_lengths.femur_m, l2 = model.link_lengths.tibia_m;
   const double u = rho - l0, w = -z;
   const double r2 = u * u + w * w;
-  const double c3 = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+  double c3 = (r2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+  if (stretch && c3 > 1.0) c3 = 1.0;   // straight, pointing at the point
   if (!(std::abs(c3) <= 1.0)) return PadReach::kOutOfReach;
   PadReach best = PadReach::kLegJointLimit;
   for (const double sign : {1.0, -1.0}) {
+    if (knee_sign != 0 && sign * knee_sign < 0.0) continue;
     const double q3 = sign * std::acos(c3);
     const double q2 = std::atan2(w, u) - std::atan2(l2 * std::sin(q3), l1 + l2 * std::cos(q3));
     const Vec3 candidate((*q)[0], Wrap(q2), q3);
@@ -76,6 +78,11 @@ const char* ToString(GraspVerdict verdict) {
 
 PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_m, const Vec3& n_B,
                             double yaw_limit_scale) {
+  return SolvePadContact(model, limb, p_BC_m, n_B, PadPose{}, yaw_limit_scale);
+}
+
+PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_m, const Vec3& n_B,
+                            const PadPose& pose, double yaw_limit_scale) {
   PadSolution out;
   const ManipulationTools* tools = model.tools();
   if (tools == nullptr || limb < 0 || limb >= kNumLimbs || !tools->On(limb) || !p_BC_m.allFinite() ||
@@ -107,15 +114,16 @@ PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_
     Vec3 q(q1, 0.0, 0.0);
     PadReach r = PadReach::kOk;
     double tool = 0.0;
-    const double z_F = H.z() - tools->pad_up_m - hip.z();
+    const double up = pose.hinge_up ? -1.0 : 1.0;   // the pad's centre above (+) or below the foot
+    const double z_F = H.z() - up * tools->pad_up_m - hip.z();
     if (!tools->pad_range.Contains(phi)) {
       r = PadReach::kPadAngleLimit;
     } else if (!yaw.Contains(q1)) {
       r = PadReach::kHipYawLimit;
     } else {
-      r = PlanarLeg(model, rho, z_F, &q);
+      r = PlanarLeg(model, rho, z_F, &q, pose.knee_sign, pose.stretch);
       if (r == PadReach::kOk) {
-        tool = Wrap(kPi / 2.0 - (q[1] + q[2]));
+        tool = Wrap(up * kPi / 2.0 - (q[1] + q[2]));
         if (!tools->range.Contains(tool)) r = PadReach::kToolLimit;
       }
     }
@@ -125,7 +133,7 @@ PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_
       best = r;
       out.q_rad = q;
       out.tool_rad = tool;
-      out.pad_rad = phi;
+      out.pad_rad = pose.hinge_up ? -phi : phi;
       out.p_BF_m = hip + rho * e + Vec3(0.0, 0.0, z_F);
     }
   }

@@ -57,6 +57,25 @@ struct PadSolution {
 PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_m, const Vec3& n_B,
                             double yaw_limit_scale = 1.0);
 
+// How the lift (D 5.2.2) holds a pad, beyond SolvePadContact's default:
+//   hinge_up     the servo turned by pi: T's x points up, the pad's hinge still vertical, its
+//                centre pad_up below the foot (s = -pi/2 - (q2 + q3)). The box's level pitch
+//                then needs s to follow the tibia's pitch q2 + q3 continuously from the
+//                knee-up pose in front (q2 + q3 ~ 0.7) to the knee-down one over the back
+//                (~ -3.6): s in [-2.3, 2.1], inside the servo's +-2.5 rad, where the default
+//                (s = pi/2 - (q2 + q3)) would have to pass through pi.
+//   knee_sign    +1 / -1: only that knee branch (q3 >= 0 / <= 0); 0 either, the first in range.
+//   stretch      a foot point beyond the leg's reach gives the straight leg pointing at it
+//                (q3 = 0) instead of kOutOfReach: the pad falls short along the leg, which is how
+//                the lift passes from one knee branch to the other (D Fig. 5.5's stretch).
+struct PadPose {
+  bool hinge_up = false;
+  int knee_sign = 0;
+  bool stretch = false;
+};
+PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_m, const Vec3& n_B,
+                            const PadPose& pose, double yaw_limit_scale = 1.0);
+
 // Where the pick-up places the box (K: X along the faced limb's heading u, Y = z x X).
 struct GraspStudy {
   double ground_z_B_m = -0.095;   // the support under the box, B (the caster pose: -base height)

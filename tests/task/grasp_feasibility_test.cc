@@ -102,6 +102,63 @@ TEST_F(GraspFeasibility, FeasiblePadPosesLandOnTheFaceInMujoco) {
   EXPECT_GT(feasible, 200);
 }
 
+// The lift's pad poses (PadPose): the servo turned by pi (the pad's centre below the foot, its
+// hinge still vertical) on either knee branch. Every configuration called feasible puts
+// MuJoCo's pad face centre on the contact point, flush, with the knee on the branch asked and
+// every joint in range; a target past the leg's reach with `stretch` gives the straight leg.
+TEST_F(GraspFeasibility, LiftPadPosesLandOnTheFaceInMujoco) {
+  const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int feasible = 0, tried = 0;
+  PadSolution first_ok;
+  Vec3 first_p = Vec3::Zero(), first_n = Vec3::Zero();
+  for (const int limb : robot.roles.manipulation) {
+    const std::string name = robot.limbs[limb].name;
+    for (const int knee : {1, -1}) {
+      for (int n = 0; n < 2000; ++n) {
+        const double a = robot.limbs[limb].limb_angle_rad + 1.6 * u(rng);
+        const Vec3 p = robot.limbs[limb].hip_pos_B_m + (0.15 + 0.4 * std::abs(u(rng))) * Vec3(std::cos(a), std::sin(a), 0.0) +
+                       Vec3(0, 0, 0.3 * u(rng));
+        const double b = 2.0 * kPi * u(rng);
+        const Vec3 n_B(std::cos(b), std::sin(b), 0.0);
+        const PadSolution s = SolvePadContact(robot, limb, p, n_B, PadPose{true, knee, false});
+        ++tried;
+        if (s.status != PadReach::kOk) continue;
+        ++feasible;
+        if (first_ok.status != PadReach::kOk && knee > 0) {
+          first_ok = s;
+          first_p = p;
+          first_n = n_B;
+        }
+        Vec3 face, axis;
+        mj.PadFace(name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
+        ASSERT_LT((face - p).norm(), 1e-9) << name << " knee " << knee << " n " << n;
+        ASSERT_GT(axis.dot(n_B), 1.0 - 1e-9) << name << " knee " << knee << " n " << n;
+        EXPECT_GE(knee * s.q_rad[2], 0.0);
+        EXPECT_TRUE(robot.tools()->range.Contains(s.tool_rad));
+        EXPECT_TRUE(robot.joint_limits.hip_pitch.Contains(s.q_rad[1]));
+        EXPECT_TRUE(robot.joint_limits.knee.Contains(s.q_rad[2]));
+      }
+    }
+    // Past the reach: a feasible contact moved 0.4 m further along its leg's heading is
+    // kOutOfReach, and with stretch the straight leg (knee 0) on the same heading.
+    ASSERT_TRUE(first_ok.status == PadReach::kOk) << name;
+    const double psi = robot.limbs[limb].limb_angle_rad + first_ok.q_rad[0];
+    const Vec3 far = first_p + 0.4 * Vec3(std::cos(psi), std::sin(psi), 0.0);
+    EXPECT_EQ(SolvePadContact(robot, limb, far, first_n, PadPose{true, 1, false}).status, PadReach::kOutOfReach);
+    const PadSolution st = SolvePadContact(robot, limb, far, first_n, PadPose{true, 1, true});
+    EXPECT_EQ(st.status, PadReach::kOk);
+    EXPECT_NEAR(st.q_rad[2], 0.0, 1e-9);
+    first_ok = PadSolution{};
+  }
+  std::printf("[figure] lift pad poses (servo turned by pi, both knee branches) vs MuJoCo: %d of %d feasible, "
+              "all on the face to 1e-9 m\n", feasible, tried);
+  EXPECT_GT(feasible, 200);
+}
+
 // The closest any configuration inside the limits (servo keeping the hinge vertical, pad at
 // any angle of its range, the face's direction not even required: a superset of the
 // feasible ones) brings the pad's face centre to p: a random-restart local search through
