@@ -1,5 +1,6 @@
 #include "sim/package.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -17,7 +18,11 @@ PackageParts PackagePartsOf(const PackageConfig& p) {
   const double t = kFacePlateThicknessM;
   out.plate_mass_kg = kFacePlateMassFraction * p.mass_kg;
   out.core_mass_kg = p.mass_kg - 2.0 * out.plate_mass_kg;
-  out.core_half_size_m = Vec3(p.size_m[0] / 2, p.size_m[1] / 2 - t, p.size_m[2] / 2);
+  // The core's collision box lies a face travel inside the plates: a plate pushed in slides
+  // into it (the two do not collide) and a pad meets only the plate, whatever the flex. With
+  // the core just behind the plates, a pad met the core 4 mm in (23 N at the defaults): the
+  // face stopped yielding there and the pad's rim contacts on plate and core fought each other.
+  out.core_half_size_m = Vec3(p.size_m[0] / 2, std::max(p.size_m[1] / 2 - t - kFaceTravelM, 0.25 * p.size_m[1]), p.size_m[2] / 2);
   out.plate_half_size_m = Vec3(p.size_m[0] / 2, t / 2, p.size_m[2] / 2 - kFacePlateGapM);
   out.plate_centre_y_m = p.size_m[1] / 2 - t / 2;
   const Vec3 h2 = out.plate_half_size_m.cwiseProduct(out.plate_half_size_m) * 4.0;   // full edges squared

@@ -113,5 +113,42 @@ TEST_F(ManipPackageTest, FaceForceDeflectionIsThePreloadedSpring) {
   EXPECT_LT(std::abs(FaceDeflectionM(0.0, p)), 2e-4);
 }
 
+// A face pushed in to its full travel is still what a pad meets: a ray along -y (and +y) at
+// points over the whole face (1 cm inside its edges) hits the plate, not the core. With the
+// core's collision box just behind the plates, a pad met the core 4 mm in (the plate's thickness)
+// and the face stopped yielding at F_y + 4 mm k (23 N at the defaults), far short of its travel.
+TEST_F(ManipPackageTest, AFacePushedToItsFullTravelIsStillTheOutermostSurface) {
+  for (const double width : {0.215, 0.31}) {
+    PackageConfig p = Box4(2.0, 0.0);
+    p.size_m = {0.31, width, 0.14};
+    std::unique_ptr<mjModel, ModelDeleter> m(LoadArena(Params().mjcf_path, {}, GroundConfig{}, {p}));
+    std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
+    const std::string n = PackageBodyName(p.name);
+    for (const char* face : {"_face_p", "_face_n"})
+      d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, (n + face).c_str())]] = -kFaceTravelM;
+    mj_forward(m.get(), d.get());
+    const int core = mj_name2id(m.get(), mjOBJ_GEOM, n.c_str());
+    const int plate_p = mj_name2id(m.get(), mjOBJ_GEOM, (n + "_face_p").c_str());
+    const int plate_n = mj_name2id(m.get(), mjOBJ_GEOM, (n + "_face_n").c_str());
+    ASSERT_GE(core, 0);
+    int hits = 0;
+    for (double x = -0.145; x <= 0.1451; x += 0.029) {
+      for (double z = 0.01; z <= 0.1301; z += 0.02) {
+        for (const int side : {1, -1}) {
+          const mjtNum from[3] = {1.5 + x, 0.3 + side * 0.5, z};
+          const mjtNum dir[3] = {0.0, -static_cast<double>(side), 0.0};
+          int geom = -1;
+          const mjtNum dist = mj_ray(m.get(), d.get(), from, dir, nullptr, 1, -1, &geom);
+          ASSERT_GT(dist, 0.0);
+          EXPECT_EQ(geom, side > 0 ? plate_p : plate_n) << "width " << width << " x " << x << " z " << z << " side " << side;
+          EXPECT_NEAR(dist, 0.5 - (0.5 * width - kFaceTravelM), 1e-9);
+          ++hits;
+        }
+      }
+    }
+    EXPECT_GT(hits, 100);
+  }
+}
+
 }  // namespace
 }  // namespace alphred::sim
