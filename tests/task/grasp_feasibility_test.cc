@@ -159,6 +159,52 @@ TEST_F(GraspFeasibility, LiftPadPosesLandOnTheFaceInMujoco) {
   EXPECT_GT(feasible, 200);
 }
 
+// Why box 4 does not reach the back in this model (docs/manipulation.md "The lift"): the pads
+// hold it at its faces' centres in the lift's pose (servo turned by pi, knee down: the branch
+// that reaches over the body); going in from the front along the heading at the back's height,
+// the nearest pad X (K, from the body centre along the faced limb's heading) connected to the
+// front, for the box held at half-widths from its nominal 15.5 cm down to a 35 N grip's squeeze
+// (1 cm per face at the packages' default 2000 N/m past 15 N). The box's centre must rest within
+// the magnet's radius of the site (D 6.1; 8 cm). Closed form only (SolvePadContact), no MuJoCo.
+TEST(GraspFeasibilityLift, Box4ReachesTheMagnetOnlyUnsqueezed) {
+  const RobotModel& robot = testing::DefaultRobot();
+  const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
+  const Vec3 u(std::cos(a), std::sin(a), 0.0), y = Vec3::UnitZ().cross(u);
+  ASSERT_NE(robot.magnet(), nullptr);
+  const double top_z = robot.magnet()->pos_B_m.z(), radius = robot.magnet()->radius_m, h = 0.14;
+  const auto feasible = [&](double x, double z, double half_width) {
+    for (const int limb : robot.roles.manipulation) {
+      const Vec3 c = x * u + Vec3(0.0, 0.0, z);
+      const double side = (robot.limbs[limb].hip_pos_B_m - c).dot(y) >= 0.0 ? 1.0 : -1.0;
+      if (SolvePadContact(robot, limb, c + side * half_width * y, -side * y, PadPose{true, -1, false}).status != PadReach::kOk)
+        return false;
+    }
+    return true;
+  };
+  // The nearest X connected to the front (every X from it out to 0.3 m feasible), at the height
+  // the box rests on the back and 5 cm over it; 1 mm steps.
+  const auto nearest = [&](double half_width) {
+    double best = 1.0;
+    for (double x = 0.3; x >= -1e-9; x -= 0.001) {
+      if (!feasible(x, top_z + 0.5 * h, half_width) || !feasible(x, top_z + 0.5 * h + 0.05, half_width)) break;
+      best = x;
+    }
+    return best;
+  };
+  double previous = -1.0;
+  for (const double w : {0.155, 0.1545, 0.1539, 0.150, 0.145}) {
+    const double x = nearest(w);
+    std::printf("[figure] lift onto the back, box 4 held at half-width %.4f m: nearest pad X connected to the front %s"
+                " (the magnet takes the centre within %.2f m)\n",
+                w, x < 0.9 ? (std::to_string(x).substr(0, 5) + " m").c_str() : "none up to 0.3 m", radius);
+    EXPECT_GE(x, previous - 1e-9) << w;   // a narrower box needs the pads further out
+    previous = x;
+  }
+  EXPECT_LE(nearest(0.155), radius);    // unsqueezed, the box reaches the magnet
+  EXPECT_GT(nearest(0.1539), radius);   // as the auto-clamp leaves it (~1 mm per face), no longer
+  EXPECT_GT(nearest(0.145), 0.3);       // a 35 N grip: nowhere near the body
+}
+
 // The closest any configuration inside the limits (servo keeping the hinge vertical, pad at
 // any angle of its range, the face's direction not even required: a superset of the
 // feasible ones) brings the pad's face centre to p: a random-restart local search through
