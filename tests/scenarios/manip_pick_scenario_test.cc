@@ -4,6 +4,7 @@
 // against the scenario's box), the box never touched by the scan (its final pose is its
 // initial one), no fall. Variations: the box's mass (0-3 kg,
 // the range), a box the pair cannot clamp (D Table 5.1 box 5), a box within reach.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -11,10 +12,12 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include "behavior/caster_mode.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
+#include "sim/package.h"
 
 namespace alphred {
 namespace {
@@ -41,13 +44,65 @@ struct Outcome {
   std::array<double, 2> clamp_n{};
   double box_moved_m = 0.0;
   bool fell = false;
+  // MuJoCo's own pad-face contacts (mj_contactForce) over the first 0.3 s with both pads on
+  // the faces (the auto-clamp's cap still at its initial 3 N m): mean normal force and contact
+  // height of each pad (by limb order), and the box's largest tilt from upright then.
+  std::array<double, 2> pad_normal_n{}, pad_contact_z_m{};
+  int pad_samples = 0;
+  double box_tilt_deg = 0.0;
 };
+
+// Adds one sample of the pads' contacts with the package to o (both pads must touch).
+void ProbePads(const sim::MujocoRobot& robot, const std::string& package_body, Outcome* o) {
+  const mjModel* m = robot.model();
+  const mjData* d = robot.data();
+  const int box = mj_name2id(m, mjOBJ_BODY, package_body.c_str());
+  int first_pad = -1;   // the pads by geom id: slot 0 the lower id (the lower limb number)
+  for (int g = 0; g < m->ngeom && first_pad < 0; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    if (n.size() >= 4 && n.compare(n.size() - 4, 4, "_pad") == 0) first_pad = g;
+  }
+  std::array<double, 2> f{}, z{};
+  std::array<int, 2> seen{};
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    for (const auto& [pad_geom, other] : {std::pair{con.geom1, con.geom2}, std::pair{con.geom2, con.geom1}}) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, pad_geom);
+      if (name == nullptr || m->body_rootid[m->geom_bodyid[other]] != box) continue;
+      const std::string n(name);
+      if (n.size() < 4 || n.compare(n.size() - 4, 4, "_pad") != 0) continue;
+      const int slot = pad_geom == first_pad ? 0 : 1;
+      mjtNum w[6];
+      mj_contactForce(m, d, c, w);
+      f[slot] += w[0];
+      z[slot] = con.pos[2];
+      ++seen[slot];
+    }
+  }
+  if (seen[0] == 0 || seen[1] == 0) return;
+  for (int i = 0; i < 2; ++i) {
+    o->pad_normal_n[i] += f[i];
+    o->pad_contact_z_m[i] += z[i];
+  }
+  ++o->pad_samples;
+  const double zz = d->xmat[9 * box + 8];   // the box's z axis . world z
+  o->box_tilt_deg = std::max(o->box_tilt_deg, std::acos(std::min(1.0, zz)) * 180.0 / std::numbers::pi);
+}
 
 Outcome RunPick(const Scenario& s) {
   Simulation sim(s);
   const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
-  while (!sim.Done()) sim.Tick();
   Outcome out;
+  const std::string package_body = sim::PackageBodyName(s.packages[0].name);
+  while (!sim.Done()) {
+    sim.Tick();
+    if (out.pad_samples < 300) ProbePads(sim.robot_const(), package_body, &out);
+  }
+  for (int i = 0; i < 2 && out.pad_samples > 0; ++i) {
+    out.pad_normal_n[i] /= out.pad_samples;
+    out.pad_contact_z_m[i] /= out.pad_samples;
+  }
   const auto* caster = dynamic_cast<const CasterMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kCaster));
   EXPECT_NE(caster, nullptr);
   if (caster == nullptr) return out;
@@ -96,7 +151,7 @@ TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEvery
     // at that cap against the faces' yield force F_y (the package's spring preload). The flex
     // is seen past F_y: 1 mm of the pair's error is k x 0.5 mm = 1 N more per face, plus the
     // cap's 2 N m/s ramp over the encoders' steps; (5.1) itself reads the lever's force, not
-    // the face's (docs/manipulation.md "Not done: the static check"). Band: -20 % .. +30 %.
+    // the face's (docs/manipulation.md "The static check of D (5.1)"). Band: -20 % .. +30 %.
     EXPECT_GT(o.clamp_nm, 3.0);
     for (const double f : o.clamp_n) {
       EXPECT_GT(f, 0.8 * s.packages[0].face_yield_n);
@@ -120,6 +175,11 @@ TEST(ManipPickScenario, TheEmptyBox4IsScannedWithin1cmAndItsClampFailsWithTheRea
   const Outcome o = RunPick(s);
   std::printf("[figure] pick_box4 0.1 kg: %s, \"%s\"; scan Y %.4f Z %.4f m; box moved %.4f m; fell %d\n",
               ToString(o.record.status), o.record.reason, o.scan.size_m.y(), o.scan.size_m.z(), o.box_moved_m, o.fell ? 1 : 0);
+  // Why it slides (docs/manipulation.md "The empty box"): MuJoCo's pad forces at the 3 N m cap.
+  std::printf("[figure] pick_box4 0.1 kg, first 0.3 s of both pads on the faces at the 3 N m cap (MuJoCo contacts): "
+              "normal force %.3f / %.3f N, contact height %.4f / %.4f m, box tilt up to %.2f deg\n",
+              o.pad_normal_n[0], o.pad_normal_n[1], o.pad_contact_z_m[0], o.pad_contact_z_m[1], o.box_tilt_deg);
+  ASSERT_EQ(o.pad_samples, 300);
   ASSERT_TRUE(o.scanned);
   EXPECT_NEAR(o.scan.size_m.y(), 0.31, 0.01);
   EXPECT_NEAR(o.scan.size_m.z(), 0.14, 0.01);
