@@ -38,6 +38,15 @@ def scenario(name, extra, duration=6.0):
     return path
 
 
+def pid_gone(pid):
+    """True when no process has this pid (a killed child that was reaped)."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    return False
+
+
 BAD = [
     ("faults:\n  - {t: 1.0, type: kill}\n", "faults[0].process", "required"),
     ("faults:\n  - {t: 1.0, type: kill, process: brain}\n", "faults[0].process", "unknown value 'brain'"),
@@ -88,12 +97,7 @@ for process, kind, lo, hi in (("mpc", "mpc_heartbeat", 2.04, 2.05), ("estimator"
     check(len(killed) == 1 and killed[0]["process"] == process and abs(killed[0]["t_s"] - 2.0) <= 0.0011,
           f"the {process} process was killed at 2 s: {killed}")
     if killed:
-        try:
-            os.kill(killed[0]["pid"], 0)
-            gone = False
-        except ProcessLookupError:
-            gone = True
-        check(gone, f"pid {killed[0]['pid']} no longer exists")
+        check(pid_gone(killed[0]["pid"]), f"pid {killed[0]['pid']} no longer exists")
     hal = [t for t in s["safety_trips"] if t["kind"] == kind]
     check(len(hal) == 1 and lo < hal[0]["t_s"] <= hi, f"the HAL tripped on the {process}'s heartbeat: {hal}")
     check(s["safety"]["state"] == "sat" and not s["fell"], f"safe sit held, no fall ({s['safety']})")
@@ -111,12 +115,7 @@ s = json.load(open(os.path.join(out, "summary.json")))
 killed = [k for k in s.get("killed_processes", []) if k["process"] == "teleop"]
 check(len(killed) == 1 and abs(killed[0]["t_s"] - 1.0) <= 0.0011, f"the teleop server's process was killed at 1 s: {killed}")
 if killed:
-    try:
-        os.kill(killed[0]["pid"], 0)
-        gone = False
-    except ProcessLookupError:
-        gone = True
-    check(gone, f"pid {killed[0]['pid']} no longer exists")
+    check(pid_gone(killed[0]["pid"]), f"pid {killed[0]['pid']} no longer exists")
 check(not s["fell"] and "teleop" in s, "no fall; the teleop counters are in summary.json")
 left = glob.glob("/dev/shm/alphred.*")
 print("shared-memory names left (any run's):", len(left))

@@ -12,7 +12,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from teleop_e2e_util import check, keyboard_client, robot_state, serve_for_keyboard, wait_for  # noqa: E402
+from teleop_e2e_util import check, keyboard_client, robot_state, serve_for_keyboard, serve_until_done, wait_for  # noqa: E402
 
 alphred, port, serve, tmux = serve_for_keyboard(sys.argv, "alphred_teleop_kill")
 pane = tmux.pane
@@ -31,7 +31,7 @@ def client_pid():
     return None
 
 
-try:
+with serve_until_done(serve, tmux):
     tmux.start(keyboard_client(alphred, port, 60))
     x0 = wait_for("the robot's first reply", lambda: robot_state(pane()), 60)["x"]
     tmux.keys("k", "w", "w", "w", "w")
@@ -43,11 +43,6 @@ try:
     t_before_kill = state_before_kill["t"]
     os.kill(pid, signal.SIGKILL)
     time.sleep(3.0)
-finally:
-    code, out = serve.stop()
-    tmux.kill()
-print(out)
-check(code in (0, 130), f"serve ended cleanly (exit {code})")
 s = serve.summary()
 log = serve.log()
 lost = [t for t in s["safety_trips"] if t["kind"] == "operator_lost"]

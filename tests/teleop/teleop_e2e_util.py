@@ -1,6 +1,7 @@
 """Shared pieces of the teleop end-to-end tests: a free port, `alphred serve` in the
 background, a tmux session for the keyboard client, log.csv columns, the robot's state as the
 client's status line shows it."""
+import contextlib
 import csv
 import json
 import os
@@ -99,6 +100,20 @@ def serve_for_keyboard(argv, name, extra_yaml=""):
             f.write(text + extra_yaml)
     serve = Serve(alphred, scenario, os.path.join(scratch, "out"), port, processes="--processes" in argv[4:])
     return alphred, port, serve, Tmux(name)
+
+
+@contextlib.contextmanager
+def serve_until_done(serve, tmux):
+    """The with-block drives a running serve; on leaving it (an exception too) serve is stopped
+    with SIGINT, the tmux session killed and serve's output printed; after a block that ended
+    normally, serve's exit is checked (0, or 130 for the SIGINT)."""
+    try:
+        yield
+    finally:
+        code, out = serve.stop()
+        tmux.kill()
+        print(out)
+    check(code in (0, 130), f"serve ended cleanly (exit {code})")
 
 
 def process_state(pid):

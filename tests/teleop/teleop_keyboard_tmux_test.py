@@ -9,12 +9,13 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from teleop_e2e_util import check, check_drive, keyboard_client, robot_state, serve_for_keyboard, wait_for  # noqa: E402
+from teleop_e2e_util import (check, check_drive, keyboard_client, robot_state,  # noqa: E402
+                             serve_for_keyboard, serve_until_done, wait_for)
 
 alphred, port, serve, tmux = serve_for_keyboard(sys.argv, "alphred_teleop")
 pane, keys = tmux.pane, tmux.keys
 
-try:
+with serve_until_done(serve, tmux):
     tmux.start(keyboard_client(alphred, port, 30))
     wait_for("the robot's first reply", lambda: robot_state(pane()), 60)
     keys("k", "w", "w", "w", "w")
@@ -34,11 +35,6 @@ try:
     keys("C-c")
     wait_for("the client to quit", lambda: "frames sent" in pane(), 10)
     time.sleep(1.0)
-finally:
-    code, out = serve.stop()
-    tmux.kill()
-print(out)
-check(code in (0, 130), f"serve ended cleanly (exit {code})")
 s = serve.summary()
 processes = "--processes" in sys.argv[4:]
 check(s["runtime"]["controller_process"] == processes, f"the controller in its own process: {processes}")

@@ -12,7 +12,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from teleop_e2e_util import (check, children, keyboard_client, process_state, robot_state,  # noqa: E402
-                             serve_for_keyboard, wait_for)
+                             serve_for_keyboard, serve_until_done, wait_for)
 
 STALL_T, STALL_S, LIMIT_S = 10.0, 1.5, 0.5
 alphred, port, serve, tmux = serve_for_keyboard(
@@ -20,7 +20,7 @@ alphred, port, serve, tmux = serve_for_keyboard(
     f"faults:\n  - {{t: {STALL_T}, type: stall, process: teleop, duration_s: {STALL_S}}}\n")
 pane = tmux.pane
 seen_stopped, state_after, server_pid = False, "?", None
-try:
+with serve_until_done(serve, tmux):
     tmux.start(keyboard_client(alphred, port, 60))
     wait_for("the robot's first reply", lambda: robot_state(pane()), 60)
     server_pid = wait_for("the teleop server's process (serve's only child)", lambda: (children(serve.proc.pid) or [None])[0], 10)
@@ -36,11 +36,6 @@ try:
             state_after = state
             break
         time.sleep(0.05)
-finally:
-    code, out = serve.stop()
-    tmux.kill()
-print(out)
-check(code in (0, 130), f"serve ended cleanly (exit {code})")
 s = serve.summary()
 log = serve.log()
 stalls = s.get("stalled_processes", [])
