@@ -94,6 +94,12 @@ WING_ARMATURE, WING_DAMPING = 0.005, 0.5
 FACED_LIMB = "front_left"                # the limb that faces the box (D 5.3 step 1)
 TOOL_RANGE = (-2.5, 2.5)                 # rad, the servo's range; 0: the tibia's axes
 PAD_RADIUS, PAD_THICKNESS = 0.025, 0.008   # a 5 cm rubber disc
+# MuJoCo 2.2.2 meets a cylinder and a box at ONE point, which sits on the disc's rim and wanders
+# (a held box pitches and slides, an empty one rolls on the rims): the disc is visual only and
+# the pad collides as a thin box, the square inscribed in the disc (it reaches nowhere the disc
+# did not), which box-box contact meets at its four corners when flush on a face: the pressure
+# centre at the pad's centre (docs/manipulation.md, "The pad's contact").
+PAD_CONTACT_HALF = PAD_RADIUS / math.sqrt(2.0)
 PAD_UP = 0.03                            # pad centre above the foot centre, along -x of T
 PAD_OUT = 0.035                          # pad hinge (its back face) inward of the foot centre, along y
 PAD_MASS = 0.02
@@ -423,8 +429,10 @@ def tool_lines(i, n):
         '              <body name="%s_pad" pos="%s %s 0">' % (n, f(-PAD_UP), f(s * PAD_OUT)),
         '                <joint name="%s_pad" class="pad" type="hinge" axis="1 0 0"/>' % n,
         '                <inertial pos="0 %s 0" mass="%s" diaginertia="%s"/>' % (f(s * PAD_THICKNESS / 2), f(PAD_MASS), vec(pad_own_inertia())),
-        '                <geom name="%s_pad" type="cylinder" fromto="0 0 0 0 %s 0" size="%s" condim="4" friction="%s 0.01 0.0001" rgba="0.1 0.1 0.1 1"/>'
-        % (n, f(s * PAD_THICKNESS), f(PAD_RADIUS), f(PAD_FRICTION)),
+        '                <geom name="%s_pad" type="cylinder" fromto="0 0 0 0 %s 0" size="%s" contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>'
+        % (n, f(s * PAD_THICKNESS), f(PAD_RADIUS)),
+        '                <geom name="%s_pad_contact" type="box" pos="0 %s 0" size="%s %s %s" condim="4" friction="%s 0.01 0.0001" rgba="0.1 0.1 0.1 0"/>'
+        % (n, f(s * PAD_THICKNESS / 2), f(PAD_CONTACT_HALF), f(PAD_THICKNESS / 2), f(PAD_CONTACT_HALF), f(PAD_FRICTION)),
         '              </body>',
         '            </body>',
     ]
@@ -629,7 +637,8 @@ def robot_yaml(name, tibia_mass, body_inertia):
         % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX, f(CASTER_RING), f(CASTER_BALL_MASS), f(CASTER_RRC)),
         "  # Manipulation end-effectors of `limbs` (D 5.1, Fig. 5.2): a servo hinge (the foot's extra degree",
         "  # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad",
-        "  # (disc of pad_radius_m, pad_thickness_m) centred pad_up_m up the tibia (-x of T), its contact face",
+        "  # (disc of pad_radius_m, pad_thickness_m; it collides as the inscribed square, MJCF <limb>_pad_contact)",
+        "  # centred pad_up_m up the tibia (-x of T), its contact face",
         "  # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a",
         "  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm at the pad's height out to",
         "  # hook_out_m, finger hook_finger_m further up the tibia, radius hook_radius_m. mass_kg: tool and pad, CoM on the hinge",

@@ -95,7 +95,8 @@
               <body name="limb2_pad" pos="-0.03 -0.035 0">
                 <joint name="limb2_pad" class="pad" type="hinge" axis="1 0 0"/>
                 <inertial pos="0 -0.004 0" mass="0.02" diaginertia="0.000003231667 0.00000625 0.000003231667"/>
-                <geom name="limb2_pad" type="cylinder" fromto="0 0 0 0 -0.008 0" size="0.025" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 1"/>
+                <geom name="limb2_pad" type="cylinder" fromto="0 0 0 0 -0.008 0" size="0.025" contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
+                <geom name="limb2_pad_contact" type="box" pos="0 -0.004 0" size="0.01767766953 0.004 0.01767766953" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 0"/>
               </body>
             </body>
           </body>
@@ -153,7 +154,8 @@
               <body name="limb4_pad" pos="-0.03 0.035 0">
                 <joint name="limb4_pad" class="pad" type="hinge" axis="1 0 0"/>
                 <inertial pos="0 0.004 0" mass="0.02" diaginertia="0.000003231667 0.00000625 0.000003231667"/>
-                <geom name="limb4_pad" type="cylinder" fromto="0 0 0 0 0.008 0" size="0.025" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 1"/>
+                <geom name="limb4_pad" type="cylinder" fromto="0 0 0 0 0.008 0" size="0.025" contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
+                <geom name="limb4_pad_contact" type="box" pos="0 0.004 0" size="0.01767766953 0.004 0.01767766953" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 0"/>
               </body>
             </body>
           </body>
