@@ -100,6 +100,15 @@ PAD_RADIUS, PAD_THICKNESS = 0.025, 0.008   # a 5 cm rubber disc
 # did not), which box-box contact meets at its four corners when flush on a face: the pressure
 # centre at the pad's centre (docs/manipulation.md, "The pad's contact").
 PAD_CONTACT_HALF = PAD_RADIUS / math.sqrt(2.0)
+# Flush needs the pad to follow the face about its other in-face axis too: the one passive hinge
+# (about T's x) cannot tilt the pad's normal, which lies along the hip-pitch axis and so tilts
+# with the body (0.02 rad on the casters); rigid box-box contact then meets at one edge (2 points,
+# 1.8 cm off centre, at 0.005 rad). The rubber's compliance is modelled as a second, stiffer
+# passive hinge about T's z through the face's centre (limited to +-0.1 rad; there, it turns the
+# face without sliding it on the box): the face's moment lays the pad flush, the pressure
+# centre k theta / F off the centre (< 1 mm at 0.02 rad, 4.5 N).
+PAD_TILT_RANGE = (-0.1, 0.1)             # rad
+PAD_TILT_STIFFNESS = 0.2                 # N m/rad
 PAD_UP = 0.03                            # pad centre above the foot centre, along -x of T
 PAD_OUT = 0.035                          # pad hinge (its back face) inward of the foot centre, along y
 PAD_MASS = 0.02
@@ -428,6 +437,7 @@ def tool_lines(i, n):
         '              <site name="%s_ir" pos="%s" zaxis="0 %s 0"/>' % (n, vec(ir), f(s)),
         '              <body name="%s_pad" pos="%s %s 0">' % (n, f(-PAD_UP), f(s * PAD_OUT)),
         '                <joint name="%s_pad" class="pad" type="hinge" axis="1 0 0"/>' % n,
+        '                <joint name="%s_pad_tilt" class="pad_tilt" type="hinge" pos="0 %s 0" axis="0 0 1"/>' % (n, f(s * PAD_THICKNESS)),
         '                <inertial pos="0 %s 0" mass="%s" diaginertia="%s"/>' % (f(s * PAD_THICKNESS / 2), f(PAD_MASS), vec(pad_own_inertia())),
         '                <geom name="%s_pad" type="cylinder" fromto="0 0 0 0 %s 0" size="%s" contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>'
         % (n, f(s * PAD_THICKNESS), f(PAD_RADIUS)),
@@ -460,6 +470,9 @@ def mjcf(name, tibia_mass, body_inertia):
         '    <default class="tool"><joint damping="%s" armature="%s" range="%s %s"/></default>' % (f(WING_DAMPING), f(WING_ARMATURE), f(TOOL_RANGE[0]), f(TOOL_RANGE[1])),
         '    <default class="pad"><joint damping="%s" armature="%s" stiffness="%s" range="%s %s"/></default>'
         % (f(PAD_DAMPING), f(PAD_ARMATURE), f(PAD_STIFFNESS), f(PAD_RANGE[0]), f(PAD_RANGE[1])),
+        '    <!-- The pad rubber\'s tilt compliance about T\'s z (robots/generate.py PAD_TILT_*): it lies flush on a face. -->',
+        '    <default class="pad_tilt"><joint damping="%s" armature="%s" stiffness="%s" range="%s %s"/></default>'
+        % (f(PAD_DAMPING), f(PAD_ARMATURE), f(PAD_TILT_STIFFNESS), f(PAD_TILT_RANGE[0]), f(PAD_TILT_RANGE[1])),
         '  </default>',
         '  <worldbody>',
         '    <body name="body" pos="0 0 %s">' % f(NOMINAL_HEIGHT),
@@ -637,7 +650,8 @@ def robot_yaml(name, tibia_mass, body_inertia):
         % (CASTER_COUNT, f(CASTER_RADIUS), CASTER_PREFIX, f(CASTER_RING), f(CASTER_BALL_MASS), f(CASTER_RRC)),
         "  # Manipulation end-effectors of `limbs` (D 5.1, Fig. 5.2): a servo hinge (the foot's extra degree",
         "  # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad",
-        "  # (disc of pad_radius_m, pad_thickness_m; it collides as the inscribed square, MJCF <limb>_pad_contact)",
+        "  # (disc of pad_radius_m, pad_thickness_m; it collides as the inscribed square, MJCF <limb>_pad_contact,",
+        "  # and tilts on a stiff passive hinge <limb>_pad_tilt about T's z, the rubber's compliance)",
         "  # centred pad_up_m up the tibia (-x of T), its contact face",
         "  # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a",
         "  # passive hinge about T's x (range pad_range_rad); a hook opposite: arm at the pad's height out to",

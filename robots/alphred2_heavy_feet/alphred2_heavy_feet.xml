@@ -15,6 +15,8 @@
     <!-- The tool servo is the wings' (the same foot module, D 5.1); the pad turns freely but for a weak centring spring. -->
     <default class="tool"><joint damping="0.5" armature="0.005" range="-2.5 2.5"/></default>
     <default class="pad"><joint damping="0.005" armature="0.0001" stiffness="0.05" range="-0.6 0.6"/></default>
+    <!-- The pad rubber's tilt compliance about T's z (robots/generate.py PAD_TILT_*): it lies flush on a face. -->
+    <default class="pad_tilt"><joint damping="0.005" armature="0.0001" stiffness="0.2" range="-0.1 0.1"/></default>
   </default>
   <worldbody>
     <body name="body" pos="0 0 0.4">
@@ -94,6 +96,7 @@
               <site name="limb2_ir" pos="0 0.057 0.035" zaxis="0 -1 0"/>
               <body name="limb2_pad" pos="-0.03 -0.035 0">
                 <joint name="limb2_pad" class="pad" type="hinge" axis="1 0 0"/>
+                <joint name="limb2_pad_tilt" class="pad_tilt" type="hinge" pos="0 -0.008 0" axis="0 0 1"/>
                 <inertial pos="0 -0.004 0" mass="0.02" diaginertia="0.000003231667 0.00000625 0.000003231667"/>
                 <geom name="limb2_pad" type="cylinder" fromto="0 0 0 0 -0.008 0" size="0.025" contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
                 <geom name="limb2_pad_contact" type="box" pos="0 -0.004 0" size="0.01767766953 0.004 0.01767766953" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 0"/>
@@ -153,6 +156,7 @@
               <site name="limb4_ir" pos="0 -0.057 0.035" zaxis="0 1 0"/>
               <body name="limb4_pad" pos="-0.03 0.035 0">
                 <joint name="limb4_pad" class="pad" type="hinge" axis="1 0 0"/>
+                <joint name="limb4_pad_tilt" class="pad_tilt" type="hinge" pos="0 0.008 0" axis="0 0 1"/>
                 <inertial pos="0 0.004 0" mass="0.02" diaginertia="0.000003231667 0.00000625 0.000003231667"/>
                 <geom name="limb4_pad" type="cylinder" fromto="0 0 0 0 0.008 0" size="0.025" contype="0" conaffinity="0" rgba="0.1 0.1 0.1 1"/>
                 <geom name="limb4_pad_contact" type="box" pos="0 0.004 0" size="0.01767766953 0.004 0.01767766953" condim="4" friction="1 0.01 0.0001" rgba="0.1 0.1 0.1 0"/>

@@ -94,7 +94,8 @@ extras:
   casters: {count: 4, radius_m: 0.025, geom_prefix: caster, ring_radius_m: 0.12, ball_mass_kg: 0.074612825523, rolling_resistance: 0.015}
   # Manipulation end-effectors of `limbs` (D 5.1, Fig. 5.2): a servo hinge (the foot's extra degree
   # of freedom) at the foot centre about the tibia's y, frame T = the tibia's axes at angle 0; a pad
-  # (disc of pad_radius_m, pad_thickness_m; it collides as the inscribed square, MJCF <limb>_pad_contact)
+  # (disc of pad_radius_m, pad_thickness_m; it collides as the inscribed square, MJCF <limb>_pad_contact,
+  # and tilts on a stiff passive hinge <limb>_pad_tilt about T's z, the rubber's compliance)
   # centred pad_up_m up the tibia (-x of T), its contact face
   # pad_face_m from the foot centre on side pad_side (+1: +y of T) of each limb of `limbs`, on a
   # passive hinge about T's x (range pad_range_rad); a hook opposite: arm at the pad's height out to

@@ -222,6 +222,18 @@ void ManipScan::Finish() {
 }
 
 // Back out to the scan's start in K (the way in was clear), then joint space home.
+// The two manipulation feet's mean X in M from the measured joints (the box slides, they go
+// with it; the faces' flex moves them across, along Y).
+double ManipScan::FeetMeanX(const ControlInput& in) const {
+  double x = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const int limb = limbs_[side];
+    const Vec3 p_B = params_.kinematics().FootPosition(limb, in.sensors->q_rad.segment<3>(3 * limb));
+    x += 0.5 * (R_MB_ * (p_B - p_BM_m_)).x();
+  }
+  return x;
+}
+
 void ManipScan::BeginReturn(const ControlInput& in) {
   c_from_K_m_ = c_K_m_;
   Begin(Phase::kRetreat, in.t_s);
@@ -325,6 +337,8 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
       if (elapsed >= config_.move_time_s + 0.3) {
         c_from_K_m_ = c_K_m_;
         clamp_.Start(t);
+        clamp_judging_ = false;
+        clamp_slide_max_m_ = 0.0;
         Begin(Phase::kClose, t);
       }
       break;
@@ -343,8 +357,20 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
         e[side] = clamp_geometry_[side].lever_m * (yaw_cmd_rad_[side] - q1) * clamp_geometry_[side].press_sign;
       }
       // Judged once the targets stand inside the faces: while they move the yaw lags them.
-      const task::AutoClampState c =
-          elapsed < config_.close_time_s ? clamp_.state() : clamp_.Update(t, t - t_prev_s_, e);
+      const bool judging = elapsed >= config_.close_time_s;
+      if (judging && !clamp_judging_) clamp_x0_m_ = FeetMeanX(in);
+      clamp_judging_ = judging;
+      if (judging) {
+        const double slide = std::abs(FeetMeanX(in) - clamp_x0_m_);
+        clamp_slide_max_m_ = std::max(clamp_slide_max_m_, slide);
+        if (slide > config_.clamp_slide_m) {
+          failure_ = "auto-clamp: the box slid along the heading between the pads before its faces flexed";
+          c_from_K_m_ = c_K_m_;
+          Begin(Phase::kRelease, t);
+          break;
+        }
+      }
+      const task::AutoClampState c = judging ? clamp_.Update(t, t - t_prev_s_, e) : clamp_.state();
       if (c == task::AutoClampState::kClamped) {
         for (int side = 0; side < 2; ++side)
           clamp_force_n_[side] = task::ClampForce(clamp_geometry_[side], clamp_.clamp_cap_nm(), task::ClampForceModel::kLeverProjection).value;
@@ -425,7 +451,13 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     out.kp_nm_per_rad.segment<3>(3 * limb).setConstant(config_.kp_nm_per_rad);
     out.kd_nms_per_rad.segment<3>(3 * limb).setConstant(config_.kd_nms_per_rad);
     out.tool_des_rad[limb] = tool_des;
-    out.motor_torque_limit_nm[3 * limb] = capped ? clamp_.cap_nm() : hal::kNoTorqueSettingNm;
+    // Per pad: the module caps the whole yaw torque, feed-forward included, so the face gets the
+    // cap less s tau_ff (the body's tilt on the casters loads the two yaws alike while they press
+    // in opposite senses: 4.41 against 4.64 N on the empty box at 3 N m). The limit cap + s tau_ff
+    // gives each face the cap (docs/manipulation.md "The empty box"); the yaw motor is the joint.
+    const double press_sign = clamp_geometry_[side].press_sign;
+    out.motor_torque_limit_nm[3 * limb] =
+        capped ? std::max(0.0, clamp_.cap_nm() + press_sign * out.tau_ff_nm[3 * limb]) : hal::kNoTorqueSettingNm;
     if (capped) {
       out.kp_nm_per_rad[3 * limb] = config_.clamp_kp_nm_per_rad;
       out.kd_nms_per_rad[3 * limb] = config_.clamp_kd_nms_per_rad;

@@ -69,6 +69,11 @@ struct ManipScanConfig {
   double inside_m = 0.01;          // D 5.2.2: the pad commanded this far inside the face
   double close_time_s = 1.0;       // standoff -> inside
   double hold_s = 0.5;
+  // A box the pads push along the heading (the levers' force has a component F sin(alpha) along
+  // the face; a light box's ground friction cannot hold it) closes both pads as the levers swing
+  // in, which reads as a flex: the feet's mean X in M moving this far while the cap rises fails
+  // the clamp (docs/manipulation.md "The empty box").
+  double clamp_slide_m = 0.0015;
   // The clamping module in position mode (the BEAR's): stiff enough that 1 cm inside the face
   // asks more than any cap (kp 0.01 m / L ~ 33 N m at L = 0.6 m), so the cap sets the force.
   double clamp_kp_nm_per_rad = 2000.0;
@@ -111,6 +116,8 @@ class ManipScan {
   double clamp_force_n(int side) const { return clamp_force_n_[side]; }
   const task::ClampGeometry& clamp_geometry(int side) const { return clamp_geometry_[side]; }
   double clamp_x_m() const { return clamp_x_m_; }   // the pads' centres along X (M)
+  // The largest move of the feet's mean X in M while the cap rose (the slide watch), m.
+  double clamp_slide_m() const { return clamp_slide_max_m_; }
 
   // The IR ray's origin and direction in B for limb at joints q and servo angle tool_rad
   // (IrSensors::OriginT through the tool frame T; T's x along the tibia at servo 0, y the
@@ -162,6 +169,10 @@ class ManipScan {
   std::array<double, 2> yaw_cmd_rad_{};   // the hip yaw commanded last cycle
   double t_prev_s_ = 0.0;
   double clamp_x_m_ = 0.0;                // the pads' centres along X in M
+  double clamp_x0_m_ = 0.0;               // the feet's mean X in M when the cap began to rise
+  double clamp_slide_max_m_ = 0.0;
+  bool clamp_judging_ = false;
+  double FeetMeanX(const ControlInput& in) const;
 };
 
 const char* ToString(ManipScan::Phase phase);

@@ -31,6 +31,7 @@ void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   const bool clamped = scan_.clamp().state() == task::AutoClampState::kClamped;
   clamp_torque_nm_[running_] = clamped ? scan_.clamp().clamp_cap_nm() : 0.0;
   clamp_force_n_[running_] = {scan_.clamp_force_n(0), scan_.clamp_force_n(1)};
+  clamp_slide_m_[running_] = scan_.clamp_slide_m();
   if (clamped) rec.t_contact_s = scan_.clamp().t_contact_s();
   rec.reason = p == ManipScan::Phase::kFailed
                    ? scan_.failure()
@@ -53,6 +54,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   scanned_[count_ - 1] = false;
   clamp_torque_nm_[count_ - 1] = 0.0;
   clamp_force_n_[count_ - 1] = {0.0, 0.0};
+  clamp_slide_m_[count_ - 1] = 0.0;
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;

@@ -68,6 +68,7 @@ class ManipTaskDesk {
   // and each pad's clamping force by D (5.1), N (left, right of K).
   double clamp_torque_nm(int k) const { return clamp_torque_nm_[k]; }
   const std::array<double, 2>& clamp_force_n(int k) const { return clamp_force_n_[k]; }
+  double clamp_slide_m(int k) const { return clamp_slide_m_[k]; }   // ManipScan::clamp_slide_m
 
  private:
   const RobotModel& params_;
@@ -82,6 +83,7 @@ class ManipTaskDesk {
   std::array<task::WidthScan, kMaxTaskRecords> scan_widths_{};
   std::array<double, kMaxTaskRecords> clamp_torque_nm_{};
   std::array<std::array<double, 2>, kMaxTaskRecords> clamp_force_n_{};
+  std::array<double, kMaxTaskRecords> clamp_slide_m_{};
   ManipScan scan_;
   int running_ = -1;   // the record the scan fills
 };

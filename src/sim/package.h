@@ -29,6 +29,11 @@ inline constexpr double kPackageTorsionArmM = 0.015;    // torsional friction mu
 // The faces' travel limit holds the spring's preload: MuJoCo's default (0.02 s) would let it
 // sink centimetres into the limit; 2 ms (two steps, the stiffest MuJoCo advises) a fraction of a mm.
 inline constexpr double kFaceLimitTimeConstantS = 0.002;
+// MuJoCo's limit force scales with the plate's mass: with the default impedance (dmax 0.95) an
+// empty box's 0.01 kg plate rested 0.5 mm out past its travel's end under the 15 N preload and
+// came back as the pads pressed, 1 mm of the pair below the yield, which auto-clamp read as the
+// flex (at 13.1 N). dmax 0.995 keeps it to a third of that: the flex is the yield's.
+inline constexpr double kFaceLimitImpedanceMax = 0.995;
 
 struct PackageConfig {
   std::string name;                            // [A-Za-z0-9_]+, unique

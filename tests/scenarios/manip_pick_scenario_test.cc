@@ -42,6 +42,7 @@ struct Outcome {
   task::BoxScan scan;
   double clamp_nm = 0.0;
   std::array<double, 2> clamp_n{};
+  double clamp_slide_m = 0.0;   // the feet's mean X move while the cap rose (the slide watch)
   double box_moved_m = 0.0;
   bool fell = false;
   // MuJoCo's own pad-face contacts (mj_contactForce) over the first 0.3 s with both pads on
@@ -50,44 +51,80 @@ struct Outcome {
   std::array<double, 2> pad_normal_n{}, pad_contact_z_m{};
   int pad_samples = 0;
   double box_tilt_deg = 0.0;
+  // Over the same samples: the pads' samples (two per sample) with at least 3 contacts with
+  // the box, and the mean distance of a pad's pressure centre (normal forces' centre) from its
+  // centre, along its face.
+  int pad_multi_samples = 0;
+  double pad_centre_off_m = 0.0;
+  // The box's largest tilt from upright while both pads touched it (the whole run), and how far
+  // its sprung faces were pushed in at most (MuJoCo's slide joints; 0 until F_y).
+  double box_tilt_all_deg = 0.0;
+  double face_in_max_m = 0.0;
+  double pad_depth_max_m = 0.0;
+  double face_q_max_m = -1.0;     // the plates' slide at most (> 0: out past the travel's end, the soft limit)   // the deepest pad-box contact (MuJoCo's soft contact's penetration)
 };
 
-// Adds one sample of the pads' contacts with the package to o (both pads must touch).
-void ProbePads(const sim::MujocoRobot& robot, const std::string& package_body, Outcome* o) {
+bool IsPadContactGeom(const mjModel* m, int g) {
+  const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+  const std::string n = name ? name : "";
+  const std::string suffix = "_pad_contact";
+  return n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Adds one sample of the pads' contacts with the package to o (both pads must touch): the
+// pads are the robot's collision geoms <limb>_pad_contact (robots/generate.py).
+void ProbePads(const sim::MujocoRobot& robot, const std::string& package_body, bool first_samples, Outcome* o) {
   const mjModel* m = robot.model();
   const mjData* d = robot.data();
   const int box = mj_name2id(m, mjOBJ_BODY, package_body.c_str());
   int first_pad = -1;   // the pads by geom id: slot 0 the lower id (the lower limb number)
-  for (int g = 0; g < m->ngeom && first_pad < 0; ++g) {
-    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-    const std::string n = name ? name : "";
-    if (n.size() >= 4 && n.compare(n.size() - 4, 4, "_pad") == 0) first_pad = g;
-  }
+  for (int g = 0; g < m->ngeom && first_pad < 0; ++g)
+    if (IsPadContactGeom(m, g)) first_pad = g;
   std::array<double, 2> f{}, z{};
-  std::array<int, 2> seen{};
+  std::array<Vec3, 2> centre{Vec3::Zero(), Vec3::Zero()};
+  std::array<int, 2> seen{}, geom{};
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
     for (const auto& [pad_geom, other] : {std::pair{con.geom1, con.geom2}, std::pair{con.geom2, con.geom1}}) {
-      const char* name = mj_id2name(m, mjOBJ_GEOM, pad_geom);
-      if (name == nullptr || m->body_rootid[m->geom_bodyid[other]] != box) continue;
-      const std::string n(name);
-      if (n.size() < 4 || n.compare(n.size() - 4, 4, "_pad") != 0) continue;
+      if (m->body_rootid[m->geom_bodyid[other]] != box || !IsPadContactGeom(m, pad_geom)) continue;
       const int slot = pad_geom == first_pad ? 0 : 1;
       mjtNum w[6];
       mj_contactForce(m, d, c, w);
       f[slot] += w[0];
-      z[slot] = con.pos[2];
+      z[slot] += w[0] * con.pos[2];
+      centre[slot] += w[0] * Vec3(con.pos[0], con.pos[1], con.pos[2]);
+      geom[slot] = pad_geom;
       ++seen[slot];
+      o->pad_depth_max_m = std::max(o->pad_depth_max_m, -con.dist);
     }
   }
   if (seen[0] == 0 || seen[1] == 0) return;
+  for (const char* face : {"_face_p", "_face_n"}) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, (package_body + face).c_str());
+    if (j < 0) continue;
+    const double q = d->qpos[m->jnt_qposadr[j]];
+    o->face_in_max_m = std::max(o->face_in_max_m, -q);
+    o->face_q_max_m = std::max(o->face_q_max_m, q);
+  }
+  const double zz = d->xmat[9 * box + 8];   // the box's z axis . world z
+  const double tilt_deg = std::acos(std::min(1.0, zz)) * 180.0 / std::numbers::pi;
+  o->box_tilt_all_deg = std::max(o->box_tilt_all_deg, tilt_deg);
+  if (!first_samples) return;
   for (int i = 0; i < 2; ++i) {
+    if (f[i] <= 0.0) continue;
     o->pad_normal_n[i] += f[i];
-    o->pad_contact_z_m[i] += z[i];
+    o->pad_contact_z_m[i] += z[i] / f[i];
+    // The pressure centre off the pad's centre, in the face's plane (the geom's y is its normal).
+    const int g = geom[i];
+    const Vec3 c_W(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+    const Vec3 n_W(d->geom_xmat[9 * g + 1], d->geom_xmat[9 * g + 4], d->geom_xmat[9 * g + 7]);
+    Vec3 off = centre[i] / f[i] - c_W;
+    off -= off.dot(n_W) * n_W;
+    o->pad_centre_off_m += off.norm() / 2;
+    if (seen[i] >= 3) ++o->pad_multi_samples;
   }
   ++o->pad_samples;
-  const double zz = d->xmat[9 * box + 8];   // the box's z axis . world z
-  o->box_tilt_deg = std::max(o->box_tilt_deg, std::acos(std::min(1.0, zz)) * 180.0 / std::numbers::pi);
+  o->box_tilt_deg = std::max(o->box_tilt_deg, tilt_deg);
 }
 
 Outcome RunPick(const Scenario& s) {
@@ -97,12 +134,13 @@ Outcome RunPick(const Scenario& s) {
   const std::string package_body = sim::PackageBodyName(s.packages[0].name);
   while (!sim.Done()) {
     sim.Tick();
-    if (out.pad_samples < 300) ProbePads(sim.robot_const(), package_body, &out);
+    ProbePads(sim.robot_const(), package_body, out.pad_samples < 300, &out);
   }
   for (int i = 0; i < 2 && out.pad_samples > 0; ++i) {
     out.pad_normal_n[i] /= out.pad_samples;
     out.pad_contact_z_m[i] /= out.pad_samples;
   }
+  if (out.pad_samples > 0) out.pad_centre_off_m /= out.pad_samples;
   const auto* caster = dynamic_cast<const CasterMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kCaster));
   EXPECT_NE(caster, nullptr);
   if (caster == nullptr) return out;
@@ -116,6 +154,7 @@ Outcome RunPick(const Scenario& s) {
   out.scan = desk.scan(0);
   out.clamp_nm = desk.clamp_torque_nm(0);
   out.clamp_n = desk.clamp_force_n(0);
+  out.clamp_slide_m = desk.clamp_slide_m(0);
   out.box_moved_m = (sim.robot_const().PackageStates()[0].pos_W_m - p0).norm();
   out.fell = sim.metrics().fell;
   return out;
@@ -135,6 +174,11 @@ TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEvery
                 mass, ToString(o.record.status), o.record.reason, o.scan.size_m.x(), o.scan.deduced[0] ? "deduced" : "measured",
                 o.scan.size_m.y(), o.scan.size_m.z(), o.clamp_nm, o.clamp_n[0], o.clamp_n[1], s.packages[0].face_yield_n,
                 o.box_moved_m, o.fell ? 1 : 0);
+    std::printf("[figure] pick_box4 %.1f kg, first 0.3 s of both pads on the faces (MuJoCo contacts): %d of %d pad "
+                "samples with >= 3 contacts, pressure centre on average %.1f mm off the pad's centre, box tilt up to "
+                "%.2f deg (%.2f deg while clamped), faces pushed in up to %.2f mm, pad contacts up to %.2f mm deep, feet moved along X %.2f mm while the cap rose\n",
+                mass, o.pad_multi_samples, 2 * o.pad_samples, 1e3 * o.pad_centre_off_m, o.box_tilt_deg, o.box_tilt_all_deg, 1e3 * o.face_in_max_m,
+                1e3 * o.pad_depth_max_m, 1e3 * o.clamp_slide_m);
     EXPECT_EQ(o.record.kind, TaskKind::kPick);
     EXPECT_EQ(o.grasp.check.verdict, task::GraspVerdict::kGraspable);
     EXPECT_FALSE(o.grasp.turned);
@@ -165,27 +209,45 @@ TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEvery
 }
 
 // "Empty" is the cardboard alone, 0.1 kg (the loader's least mass for the faces' springs, 1 ms
-// integrator stability, is 0.08 kg). Its scan is as good; its clamp is not: ground friction
-// holds it with 0.6 N, so the pads' unequal pushes slide and turn it between them before its
-// faces yield, and the auto-clamp says so (docs/manipulation.md "What is left").
-TEST(ManipPickScenario, TheEmptyBox4IsScannedWithin1cmAndItsClampFailsWithTheReason) {
+// integrator stability, is 0.08 kg). Ground friction holds it with 0.6 N and its weight resists
+// a roll about its bottom edge with 0.15 N m: the pads must press alike (the per-pad torque
+// limit with the yaws' gravity term) and at the box's centre height (the multi-point pad), or it
+// slides and rolls between them and a roll's closure reads as a flex (docs/manipulation.md "The
+// empty box"). Checked in MuJoCo: the box's tilt from upright while both pads touch it.
+TEST(ManipPickScenario, TheEmptyBox4IsScannedAndClampedWhereItsFacesFlexWithoutRolling) {
   Scenario s = PickBox4();
   const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
   SetPackage(&s, Vec3(0.215, 0.31, 0.14), 0.1, p0);
   const Outcome o = RunPick(s);
-  std::printf("[figure] pick_box4 0.1 kg: %s, \"%s\"; scan Y %.4f Z %.4f m; box moved %.4f m; fell %d\n",
-              ToString(o.record.status), o.record.reason, o.scan.size_m.y(), o.scan.size_m.z(), o.box_moved_m, o.fell ? 1 : 0);
-  // Why it slides (docs/manipulation.md "The empty box"): MuJoCo's pad forces at the 3 N m cap.
+  std::printf("[figure] pick_box4 0.1 kg: %s, \"%s\"; scan Y %.4f Z %.4f m; clamp cap %.2f N m, D (5.1) %.1f / %.1f N "
+              "(face yield %.0f N); box moved %.4f m; fell %d\n",
+              ToString(o.record.status), o.record.reason, o.scan.size_m.y(), o.scan.size_m.z(), o.clamp_nm, o.clamp_n[0],
+              o.clamp_n[1], s.packages[0].face_yield_n, o.box_moved_m, o.fell ? 1 : 0);
   std::printf("[figure] pick_box4 0.1 kg, first 0.3 s of both pads on the faces at the 3 N m cap (MuJoCo contacts): "
-              "normal force %.3f / %.3f N, contact height %.4f / %.4f m, box tilt up to %.2f deg\n",
-              o.pad_normal_n[0], o.pad_normal_n[1], o.pad_contact_z_m[0], o.pad_contact_z_m[1], o.box_tilt_deg);
+              "normal force %.3f / %.3f N, pressure centre height %.4f / %.4f m (box centre %.3f), %d of %d pad samples "
+              "with >= 3 contacts, pressure centre on average %.1f mm off the pad's centre, box tilt up to %.2f deg "
+              "(%.2f deg while clamped), faces pushed in up to %.2f mm (out past the limit up to %.2f mm), pad contacts up to %.2f mm deep, feet moved along X %.2f mm while the cap rose\n",
+              o.pad_normal_n[0], o.pad_normal_n[1], o.pad_contact_z_m[0], o.pad_contact_z_m[1], p0.z(), o.pad_multi_samples,
+              2 * o.pad_samples, 1e3 * o.pad_centre_off_m, o.box_tilt_deg, o.box_tilt_all_deg, 1e3 * o.face_in_max_m,
+              1e3 * o.face_q_max_m, 1e3 * o.pad_depth_max_m, 1e3 * o.clamp_slide_m);
   ASSERT_EQ(o.pad_samples, 300);
   ASSERT_TRUE(o.scanned);
   EXPECT_NEAR(o.scan.size_m.y(), 0.31, 0.01);
   EXPECT_NEAR(o.scan.size_m.z(), 0.14, 0.01);
+  // The pads press alike (to 2 %: before the gravity term 4.41 against 4.64 N, 5 %) and at the
+  // box's centre height, to 5 mm (the disc's one point sat on opposite rims, 4.8 cm apart).
+  EXPECT_NEAR(o.pad_normal_n[0] / o.pad_normal_n[1], 1.0, 0.02);
+  for (const double z : o.pad_contact_z_m) EXPECT_NEAR(z, p0.z(), 0.005);
+  // No roll: the box stays upright while clamped (the roll that read as a flex was 0.7-1.3 deg).
+  EXPECT_LT(o.box_tilt_all_deg, 0.2);
+  // Clamped where its faces flex, as the loaded boxes (the same band), then released.
   EXPECT_EQ(o.record.status, TaskStatus::kFailed);
-  EXPECT_NE(std::string(o.record.reason).find("auto-clamp: a pad lost the face"), std::string::npos) << o.record.reason;
-  EXPECT_LT(o.box_moved_m, 0.02);
+  EXPECT_NE(std::string(o.record.reason).find("the lift is not in this build"), std::string::npos) << o.record.reason;
+  for (const double f : o.clamp_n) {
+    EXPECT_GT(f, 0.8 * s.packages[0].face_yield_n);
+    EXPECT_LT(f, 1.3 * s.packages[0].face_yield_n);
+  }
+  EXPECT_LT(o.box_moved_m, 0.005);
   EXPECT_FALSE(o.fell);
 }
 
