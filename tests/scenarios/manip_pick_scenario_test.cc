@@ -204,6 +204,13 @@ TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEvery
     EXPECT_EQ(o.record.status, TaskStatus::kFailed);
     EXPECT_NE(std::string(o.record.reason).find("the lift is not in this build"), std::string::npos) << o.record.reason;
     EXPECT_LT(o.box_moved_m, 0.005);   // the scan touches nothing; the clamp nudges it
+    // The multi-point pad (robots/generate.py): most samples of both pads on the faces have >= 3
+    // contacts (the rest: the first touch, before the tilt hinge lays the pad flush), the
+    // pressure centre near the pad's centre (the disc's one point sat up to 2.5 cm off it).
+    EXPECT_GT(o.pad_multi_samples, 0.9 * 2 * o.pad_samples);
+    EXPECT_LT(o.pad_centre_off_m, 0.005);
+    EXPECT_LT(o.box_tilt_all_deg, 0.2);
+    EXPECT_LT(o.clamp_slide_m, 0.0005);   // the slide watch's figure, far under its 1.5 mm
     EXPECT_FALSE(o.fell);
   }
 }
@@ -247,6 +254,8 @@ TEST(ManipPickScenario, TheEmptyBox4IsScannedAndClampedWhereItsFacesFlexWithoutR
     EXPECT_GT(f, 0.8 * s.packages[0].face_yield_n);
     EXPECT_LT(f, 1.3 * s.packages[0].face_yield_n);
   }
+  EXPECT_GT(o.pad_multi_samples, 0.9 * 2 * o.pad_samples);
+  EXPECT_LT(o.clamp_slide_m, 0.0005);
   EXPECT_LT(o.box_moved_m, 0.005);
   EXPECT_FALSE(o.fell);
 }
