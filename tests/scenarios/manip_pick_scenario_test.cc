@@ -226,9 +226,10 @@ TEST(ManipPickScenario, TheEmptyBox4IsScannedAndClampedWhereItsFacesFlexWithoutR
   const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
   SetPackage(&s, Vec3(0.215, 0.31, 0.14), 0.1, p0);
   const Outcome o = RunPick(s);
-  std::printf("[figure] pick_box4 0.1 kg: %s, \"%s\"; scan Y %.4f Z %.4f m; clamp cap %.2f N m, D (5.1) %.1f / %.1f N "
+  std::printf("[figure] pick_box4 0.1 kg: %s, \"%s\"; scan X %.4f (%s) Y %.4f Z %.4f m; clamp cap %.2f N m, D (5.1) %.1f / %.1f N "
               "(face yield %.0f N); box moved %.4f m; fell %d\n",
-              ToString(o.record.status), o.record.reason, o.scan.size_m.y(), o.scan.size_m.z(), o.clamp_nm, o.clamp_n[0],
+              ToString(o.record.status), o.record.reason, o.scan.size_m.x(), o.scan.deduced[0] ? "deduced" : "measured",
+              o.scan.size_m.y(), o.scan.size_m.z(), o.clamp_nm, o.clamp_n[0],
               o.clamp_n[1], s.packages[0].face_yield_n, o.box_moved_m, o.fell ? 1 : 0);
   std::printf("[figure] pick_box4 0.1 kg, first 0.3 s of both pads on the faces at the 3 N m cap (MuJoCo contacts): "
               "normal force %.3f / %.3f N, pressure centre height %.4f / %.4f m (box centre %.3f), %d of %d pad samples "
