@@ -90,9 +90,12 @@ class Written(unittest.TestCase):
             self.assertTrue(touch(geom, terrain), robot)
             self.assertTrue(touch(geom, geom), robot)          # self-collision
             self.assertFalse(touch(terrain, terrain), robot)
-            # No geom overrides the default bits, and the only pairs excluded are each foot's
-            # two wings: every other pair MuJoCo does not filter as parent and child can meet.
-            self.assertEqual(len(re.findall(r"contype=", xml)), 1, robot)
+            # No geom overrides the default bits but the pads' visual discs, which collide not at
+            # all (the pad collides as <limb>_pad_contact), and the only pairs excluded are each
+            # foot's two wings: every other pair MuJoCo does not filter as parent and child can meet.
+            visual = re.findall(r'<geom name="(\w+)_pad" type="cylinder" [^>]*contype="0" conaffinity="0"', xml)
+            self.assertEqual(sorted(visual), sorted("limb%d" % (generate.LIMB_ROLES.index(r) + 1) for r in generate.MANIPULATION_PAIR), robot)
+            self.assertEqual(len(re.findall(r"contype=", xml)), 1 + len(visual), robot)
             excluded = re.findall(r'<exclude body1="(\w+)" body2="(\w+)"/>', xml)
             winged = [i + 1 for i in range(4) if generate.LIMB_ROLES[i] in generate.BIPED_STANCE_PAIR]
             self.assertEqual(sorted(excluded), [("limb%d_wing_a" % i, "limb%d_wing_b" % i) for i in winged], robot)
