@@ -13,54 +13,29 @@ namespace {
 constexpr const char* kWhat = "controller";
 constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 
+const process_link::ProxySpec<ControlCycleInput, ControlCycleOutput> kSpec{
+    kWhat, "ctl", "controller_input", kControlCycleInputLayout, "ControlCycleInput", "controller_output",
+    kControlCycleOutputLayout, "ControlCycleOutput", "controller_heartbeat",
+    [](ControlCycleInput* m) { m->sequence = kStop; }, [](const ControlCycleOutput& m) { return m.input_sequence; }};
+
 }  // namespace
 
 ProcessController::ProcessController(Stack& stack, double answer_timeout_s)
-    : answer_timeout_s_(answer_timeout_s),
-      child_(process_link::NewSession("ctl"), {"controller_output", "controller_heartbeat"}),
-      out_(std::make_unique<ControlCycleInput>()),
-      in_(std::make_unique<ControlCycleOutput>()) {
+    : proxy_(kSpec, answer_timeout_s, stack.heartbeats().controller) {
   const std::uint64_t beats_so_far = stack.heartbeats().controller;
-  beat_.count = beats_so_far;
-  inputs_ = std::make_unique<ipc::ShmWriter<ControlCycleInput>>(ipc::TopicName(child_.session(), "controller_input"),
-                                                                kControlCycleInputLayout, "ControlCycleInput");
-  plans_ = std::make_unique<ipc::ShmWriter<ControllerPlanMessage>>(ipc::TopicName(child_.session(), "controller_plan"),
-                                                                    kControllerPlanLayout, "ControllerPlanMessage");
+  plans_ = std::make_unique<ipc::ShmWriter<ControllerPlanMessage>>(
+      ipc::TopicName(proxy_.child().session(), "controller_plan"), kControllerPlanLayout, "ControllerPlanMessage");
   plan_out_ = std::make_unique<ControllerPlanMessage>();
-  if (child_.Fork(kWhat)) ChildMain(stack, child_.session(), beats_so_far);
-  try {
-    outputs_ = process_link::AttachToChild<ControlCycleOutput>(child_, "controller_output", kControlCycleOutputLayout,
-                                                               10.0, "ControlCycleOutput", kWhat);
-    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "controller_heartbeat", kHeartbeatLayout, 10.0,
-                                                               "HeartbeatMessage", kWhat);
-  } catch (...) {
-    child_.Stop(0.0);   // the topics it made before the failure go with it
-    throw;
-  }
+  proxy_.Start([&](const std::string& session) { ChildMain(stack, session, beats_so_far); });
 }
 
-ProcessController::~ProcessController() {
-  if (child_.alive()) {
-    out_->sequence = kStop;
-    inputs_->Write(*out_, 0.0);
-  }
-  child_.Stop(2.0);
-}
+ProcessController::~ProcessController() = default;   // the proxy sends the stop and reaps
 
 const ControlCycleOutput& ProcessController::Run() {
-  if (!child_.alive() || child_.paused()) return *in_;   // not asked by the stack (its fault gate); the last answer
-  const ipc::ShmReader<ControlCycleOutput>& outputs = *outputs_;
-  const std::uint64_t before = outputs.published();   // before asking; polls copy only a newer message
-  ++out_->sequence;
-  inputs_->Write(*out_, out_->t_s);
-  const std::uint64_t asked = out_->sequence;
-  ControlCycleOutput* in = in_.get();
-  process_link::WaitFor(
-      [&] {
-        return outputs.published() > before && outputs.Read(in) == ipc::ReadStatus::kOk && in->input_sequence == asked;
-      },
-      child_.pid_slot(), answer_timeout_s_, kWhat);
-  return *in_;
+  if (!alive() || paused()) return proxy_.answer();   // not asked by the stack (its fault gate); the last answer
+  ControlCycleInput& out = proxy_.out();
+  ++out.sequence;
+  return proxy_.Ask(out.sequence, out.t_s);
 }
 
 void ProcessController::SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) {
@@ -68,17 +43,6 @@ void ProcessController::SendPlan(const WorldPlan& plan, std::uint64_t sequence, 
   plan_out_->stamp_s = stamp_s;
   plan_out_->plan = plan;
   plans_->Write(*plan_out_, stamp_s);   // before the input that counts it: the child reads it first
-}
-
-std::uint64_t ProcessController::beats() const {
-  HeartbeatMessage m;
-  if (heartbeat_ && heartbeat_->Read(&m) == ipc::ReadStatus::kOk) beat_ = m;
-  return beat_.count;
-}
-
-std::int64_t ProcessController::loop_allocations() const {
-  beats();
-  return beat_.loop_allocations;
 }
 
 void ProcessController::ChildMain(Stack& stack, const std::string& session, std::uint64_t beats) {

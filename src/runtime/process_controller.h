@@ -31,6 +31,7 @@
 #include "runtime/control_cycle.h"
 #include "runtime/heartbeat.h"
 #include "runtime/process_link.h"
+#include "runtime/process_proxy.h"
 #include "runtime/stack.h"
 
 namespace alphred {
@@ -47,36 +48,29 @@ class ProcessController final : public RemoteControlCycle {
 
   // RemoteControlCycle. Run() is only called while the process runs (the stack's driver skips
   // the controller while a fault kills or stalls it).
-  ControlCycleInput& input() override { return *out_; }
+  ControlCycleInput& input() override { return proxy_.out(); }
   const ControlCycleOutput& Run() override;
   void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) override;
-  std::uint64_t beats() const override;   // the child's counter, as last published
+  std::uint64_t beats() const override { return proxy_.beats(); }   // the child's counter, as last published
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
-  std::int64_t loop_allocations() const;
+  std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
 
   // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`).
-  void Kill(double t_s) { child_.Kill(t_s); }
-  void Pause(bool paused) { child_.Pause(paused); }
-  bool alive() const { return child_.alive(); }
-  bool paused() const { return child_.paused(); }
-  pid_t child() const { return child_.pid(); }
-  pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
-  double killed_s() const { return child_.killed_s(); }
+  void Kill(double t_s) { proxy_.child().Kill(t_s); }
+  void Pause(bool paused) { proxy_.child().Pause(paused); }
+  bool alive() const { return proxy_.child().alive(); }
+  bool paused() const { return proxy_.child().paused(); }
+  pid_t child() const { return proxy_.child().pid(); }
+  pid_t killed_pid() const { return proxy_.child().killed_pid(); }   // -1: none
+  double killed_s() const { return proxy_.child().killed_s(); }
 
  private:
   [[noreturn]] static void ChildMain(Stack& stack, const std::string& session, std::uint64_t beats);
 
-  double answer_timeout_s_;
-  process_link::Child child_;
-  std::unique_ptr<ipc::ShmWriter<ControlCycleInput>> inputs_;
-  std::unique_ptr<ipc::ShmWriter<ControllerPlanMessage>> plans_;
-  std::unique_ptr<ControllerPlanMessage> plan_out_;   // heap: a WorldPlan is large
-  std::unique_ptr<ipc::ShmReader<ControlCycleOutput>> outputs_;
-  std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
-  std::unique_ptr<ControlCycleInput> out_;
-  std::unique_ptr<ControlCycleOutput> in_;
-  mutable HeartbeatMessage beat_;   // the last heartbeat read (kept when a read is busy)
+  process_link::ChildProxy<ControlCycleInput, ControlCycleOutput> proxy_;
+  std::unique_ptr<ipc::ShmWriter<ControllerPlanMessage>> plans_;   // before the fork: the child attaches
+  std::unique_ptr<ControllerPlanMessage> plan_out_;                // heap: a WorldPlan is large
 };
 
 }  // namespace alphred

@@ -9,88 +9,58 @@ namespace {
 
 constexpr const char* kWhat = "estimator";
 
+const process_link::ProxySpec<EstimatorInputMessage, EstimateMessage> kSpec{
+    kWhat, "est", "estimator_input", kEstimatorInputLayout, "EstimatorInputMessage", "estimate", kEstimateLayout,
+    "EstimateMessage", "estimator_heartbeat",
+    [](EstimatorInputMessage* m) {
+      m->op = EstimatorOp::kStop;
+      ++m->sequence;
+    },
+    [](const EstimateMessage& m) { return m.input_sequence; }};
+
 }  // namespace
 
 ProcessEstimator::ProcessEstimator(StateEstimator& estimator, std::uint64_t beats_so_far, double answer_timeout_s)
-    : estimator_(estimator),
-      answer_timeout_s_(answer_timeout_s),
-      child_(process_link::NewSession("est"), {"estimate", "estimator_heartbeat"}),
-      out_(std::make_unique<EstimatorInputMessage>()),
-      in_(std::make_unique<EstimateMessage>()) {
-  beat_.count = beats_so_far;
-  in_->state = estimator_.state();
-  in_->has_covariance = estimator_.BodyCovariance(&in_->P);
-  inputs_ = std::make_unique<ipc::ShmWriter<EstimatorInputMessage>>(
-      ipc::TopicName(child_.session(), "estimator_input"), kEstimatorInputLayout, "EstimatorInputMessage");
-  if (child_.Fork(kWhat)) ChildMain(estimator_, child_.session(), beats_so_far);
-  try {
-    estimates_ =
-        process_link::AttachToChild<EstimateMessage>(child_, "estimate", kEstimateLayout, 10.0, "EstimateMessage", kWhat);
-    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "estimator_heartbeat", kHeartbeatLayout, 10.0,
-                                                               "HeartbeatMessage", kWhat);
-  } catch (...) {
-    child_.Stop(0.0);   // the topics it made before the failure go with it
-    throw;
-  }
+    : estimator_(estimator), proxy_(kSpec, answer_timeout_s, beats_so_far) {
+  EstimateMessage& first = proxy_.answer();
+  first.state = estimator_.state();
+  first.has_covariance = estimator_.BodyCovariance(&first.P);
+  proxy_.Start([&](const std::string& session) { ChildMain(estimator_, session, beats_so_far); });
 }
 
-ProcessEstimator::~ProcessEstimator() {
-  if (child_.alive()) {
-    out_->op = EstimatorOp::kStop;
-    ++out_->sequence;
-    inputs_->Write(*out_, 0.0);
-  }
-  child_.Stop(2.0);
-}
+ProcessEstimator::~ProcessEstimator() = default;   // the proxy sends the stop and reaps
 
 void ProcessEstimator::Update(const EstimatorInput& in) {
-  if (!child_.alive() || child_.paused()) return;   // killed or stopped (a fault): no estimate, no beat
-  out_->op = EstimatorOp::kUpdate;
-  out_->sensors = *in.sensors;
-  out_->has_truth = in.truth != nullptr;
-  if (in.truth) out_->truth = *in.truth;
-  out_->contact_probability = in.contact_probability;
+  if (!alive() || paused()) return;   // killed or stopped (a fault): no estimate, no beat
+  EstimatorInputMessage& out = proxy_.out();
+  out.op = EstimatorOp::kUpdate;
+  out.sensors = *in.sensors;
+  out.has_truth = in.truth != nullptr;
+  if (in.truth) out.truth = *in.truth;
+  out.contact_probability = in.contact_probability;
   Exchange();
 }
 
 bool ProcessEstimator::ReanchorHeight(double feet_z_W_m) {
-  if (!child_.alive() || child_.paused()) return false;
-  out_->op = EstimatorOp::kReanchorHeight;
-  out_->feet_z_W_m = feet_z_W_m;
+  if (!alive() || paused()) return false;
+  EstimatorInputMessage& out = proxy_.out();
+  out.op = EstimatorOp::kReanchorHeight;
+  out.feet_z_W_m = feet_z_W_m;
   Exchange();
   return true;
 }
 
 bool ProcessEstimator::BodyCovariance(BodyCov* P) const {
-  if (!in_->has_covariance) return false;
-  *P = in_->P;
+  const EstimateMessage& in = proxy_.answer();
+  if (!in.has_covariance) return false;
+  *P = in.P;
   return true;
 }
 
-std::uint64_t ProcessEstimator::beats() const {
-  HeartbeatMessage m;
-  if (heartbeat_ && heartbeat_->Read(&m) == ipc::ReadStatus::kOk) beat_ = m;
-  return beat_.count;
-}
-
-std::int64_t ProcessEstimator::loop_allocations() const {
-  beats();
-  return beat_.loop_allocations;
-}
-
 void ProcessEstimator::Exchange() {
-  const ipc::ShmReader<EstimateMessage>& estimates = *estimates_;
-  const std::uint64_t before = estimates.published();   // before asking; polls copy only a newer message
-  ++out_->sequence;
-  inputs_->Write(*out_, out_->sensors.t_s);
-  const std::uint64_t asked = out_->sequence;
-  EstimateMessage* in = in_.get();
-  process_link::WaitFor(
-      [&] {
-        return estimates.published() > before && estimates.Read(in) == ipc::ReadStatus::kOk &&
-               in->input_sequence == asked;
-      },
-      child_.pid_slot(), answer_timeout_s_, kWhat);
+  EstimatorInputMessage& out = proxy_.out();
+  ++out.sequence;
+  proxy_.Ask(out.sequence, out.sensors.t_s);
 }
 
 void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats) {

@@ -28,6 +28,7 @@
 #include "ipc/shm_topic.h"
 #include "runtime/heartbeat.h"
 #include "runtime/process_link.h"
+#include "runtime/process_proxy.h"
 
 namespace alphred {
 
@@ -76,39 +77,32 @@ class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
   // the last one (the safety layer sees the heartbeat stop).
   const char* name() const override { return estimator_.name(); }
   void Update(const EstimatorInput& in) override;
-  const BodyState& state() const override { return in_->state; }
+  const BodyState& state() const override { return proxy_.answer().state; }
   bool BodyCovariance(BodyCov* P) const override;
   bool ReanchorHeight(double feet_z_W_m) override;
 
   // HeartbeatSource: the child's counter, as it last published it to shared memory.
-  std::uint64_t beats() const override;
+  std::uint64_t beats() const override { return proxy_.beats(); }
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
-  std::int64_t loop_allocations() const;
+  std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
 
   // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`; the stack sends nothing
   // while stalled, so lockstep never waits on a stopped process).
-  void Kill(double t_s) { child_.Kill(t_s); }
-  void Pause(bool paused) { child_.Pause(paused); }
-  bool alive() const { return child_.alive(); }
-  bool paused() const { return child_.paused(); }
-  pid_t child() const { return child_.pid(); }
-  pid_t killed_pid() const { return child_.killed_pid(); }   // -1: none
-  double killed_s() const { return child_.killed_s(); }
+  void Kill(double t_s) { proxy_.child().Kill(t_s); }
+  void Pause(bool paused) { proxy_.child().Pause(paused); }
+  bool alive() const { return proxy_.child().alive(); }
+  bool paused() const { return proxy_.child().paused(); }
+  pid_t child() const { return proxy_.child().pid(); }
+  pid_t killed_pid() const { return proxy_.child().killed_pid(); }   // -1: none
+  double killed_s() const { return proxy_.child().killed_s(); }
 
  private:
   [[noreturn]] static void ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats);
-  void Exchange();   // writes out_, waits for its estimate in in_
+  void Exchange();   // sends the input, waits for its estimate
 
   StateEstimator& estimator_;   // the parent's copy: not run here, its name only
-  double answer_timeout_s_;
-  process_link::Child child_;
-  std::unique_ptr<ipc::ShmWriter<EstimatorInputMessage>> inputs_;
-  std::unique_ptr<ipc::ShmReader<EstimateMessage>> estimates_;
-  std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
-  std::unique_ptr<EstimatorInputMessage> out_;
-  std::unique_ptr<EstimateMessage> in_;
-  mutable HeartbeatMessage beat_;   // the last heartbeat read (kept when a read is busy)
+  process_link::ChildProxy<EstimatorInputMessage, EstimateMessage> proxy_;
 };
 
 }  // namespace alphred

@@ -12,65 +12,32 @@ namespace {
 constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 constexpr const char* kWhat = "MPC";
 
+const process_link::ProxySpec<MpcRequestMessage, MpcSolution> kSpec{
+    kWhat, "mpc", "mpc_request", kMpcRequestLayout, "MpcRequestMessage", "mpc_solution", kMpcSolutionLayout,
+    "MpcSolution", "mpc_heartbeat", [](MpcRequestMessage* m) { m->sequence = kStop; },
+    [](const MpcSolution& m) { return m.request_sequence; }};
+
 }  // namespace
 
-ProcessMpc::ProcessMpc(MpcUnit& unit, double answer_timeout_s)
-    : unit_(unit),
-      answer_timeout_s_(answer_timeout_s),
-      child_(process_link::NewSession("mpc"), {"mpc_solution", "mpc_heartbeat"}),
-      out_(std::make_unique<MpcRequestMessage>()),
-      in_(std::make_unique<MpcSolution>()) {
-  requests_ = std::make_unique<ipc::ShmWriter<MpcRequestMessage>>(ipc::TopicName(child_.session(), "mpc_request"),
-                                                                   kMpcRequestLayout, "MpcRequestMessage");
-  if (child_.Fork(kWhat)) ChildMain(unit_, child_.session(), 0);
-  try {
-    solutions_ =
-        process_link::AttachToChild<MpcSolution>(child_, "mpc_solution", kMpcSolutionLayout, 10.0, "MpcSolution", kWhat);
-    heartbeat_ = process_link::AttachToChild<HeartbeatMessage>(child_, "mpc_heartbeat", kHeartbeatLayout, 10.0,
-                                                               "HeartbeatMessage", kWhat);
-  } catch (...) {
-    child_.Stop(0.0);   // the topics it made before the failure (mpc_solution) go with it
-    throw;
-  }
+ProcessMpc::ProcessMpc(MpcUnit& unit, double answer_timeout_s) : unit_(unit), proxy_(kSpec, answer_timeout_s) {
+  proxy_.Start([&](const std::string& session) { ChildMain(unit_, session); });
   unit_.set_remote(this);
 }
 
-ProcessMpc::~ProcessMpc() {
-  unit_.set_remote(nullptr);
-  if (child_.alive()) {
-    out_->sequence = kStop;
-    requests_->Write(*out_, 0.0);
-  }
-  child_.Stop(2.0);
-}
-
-std::int64_t ProcessMpc::loop_allocations() const {
-  HeartbeatMessage m;
-  if (heartbeat_ && heartbeat_->Read(&m) == ipc::ReadStatus::kOk) beat_ = m;
-  return beat_.loop_allocations;
-}
+ProcessMpc::~ProcessMpc() { unit_.set_remote(nullptr); }   // then the proxy sends the stop and reaps
 
 void ProcessMpc::RequestPosted() {
-  if (!child_.alive() || child_.paused()) return;   // killed or stopped (a fault): the request stays unanswered
+  if (!alive() || paused()) return;   // killed or stopped (a fault): the request stays unanswered
   const Mailbox<MpcRequest>& box = unit_.request();
-  const ipc::ShmReader<MpcSolution>& solutions = *solutions_;
-  const std::uint64_t before = solutions.published();   // before asking; polls copy only a newer message
-  out_->sequence = box.sequence();
-  out_->request = box.Latest();
-  requests_->Write(*out_, box.stamp_s());
-  const std::uint64_t asked = out_->sequence;
-  MpcSolution* in = in_.get();
+  MpcRequestMessage& out = proxy_.out();
+  out.sequence = box.sequence();
+  out.request = box.Latest();
   double stamp = 0.0;
-  process_link::WaitFor(
-      [&] {
-        return solutions.published() > before && solutions.Read(in, &stamp) == ipc::ReadStatus::kOk &&
-               in->request_sequence == asked;
-      },
-      child_.pid_slot(), answer_timeout_s_, kWhat);
-  unit_.Deliver(*in_, stamp);
+  const MpcSolution& in = proxy_.Ask(out.sequence, box.stamp_s(), &stamp);
+  unit_.Deliver(in, stamp);
 }
 
-void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session, pid_t /*parent*/) {
+void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session) {
   int code = 0;
   try {
     ipc::ShmReader<MpcRequestMessage> requests(ipc::TopicName(session, "mpc_request"), kMpcRequestLayout, 10.0,

@@ -25,6 +25,7 @@
 #include "ipc/shm_topic.h"
 #include "runtime/heartbeat.h"
 #include "runtime/process_link.h"
+#include "runtime/process_proxy.h"
 
 namespace alphred {
 
@@ -58,32 +59,25 @@ class ProcessMpc final : public MpcTrigger {
   ProcessMpc& operator=(const ProcessMpc&) = delete;
 
   void RequestPosted() override;
-  pid_t child() const { return child_.pid(); }
+  pid_t child() const { return proxy_.child().pid(); }
   // Fault injection (`faults: [{type: kill, process: mpc}]`): SIGKILL the process and reap it.
   // Requests from then on are not sent (the stack's gate holds them back; they stay unanswered).
-  void Kill(double t_s) { child_.Kill(t_s); }
+  void Kill(double t_s) { proxy_.child().Kill(t_s); }
   // Fault injection (`stall`): SIGSTOP / SIGCONT. The stack's gate sends nothing meanwhile.
-  void Pause(bool paused) { child_.Pause(paused); }
-  bool paused() const { return child_.paused(); }
-  bool alive() const { return child_.alive(); }
-  pid_t killed_pid() const { return child_.killed_pid(); }   // the process Kill() ended, -1: none
-  double killed_s() const { return child_.killed_s(); }      // when (the stack time given to Kill)
+  void Pause(bool paused) { proxy_.child().Pause(paused); }
+  bool paused() const { return proxy_.child().paused(); }
+  bool alive() const { return proxy_.child().alive(); }
+  pid_t killed_pid() const { return proxy_.child().killed_pid(); }   // the process Kill() ended, -1: none
+  double killed_s() const { return proxy_.child().killed_s(); }      // when (the stack time given to Kill)
   // The child's loop's allocations after its start-up, with its last solve (topic
   // "mpc_heartbeat"; -1: not counted, process_link::SetChildAllocationProbe).
-  std::int64_t loop_allocations() const;
+  std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
 
  private:
-  [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session, pid_t parent);
+  [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session);
 
   MpcUnit& unit_;
-  double answer_timeout_s_;
-  process_link::Child child_;
-  std::unique_ptr<ipc::ShmWriter<MpcRequestMessage>> requests_;
-  std::unique_ptr<ipc::ShmReader<MpcSolution>> solutions_;
-  std::unique_ptr<ipc::ShmReader<HeartbeatMessage>> heartbeat_;
-  mutable HeartbeatMessage beat_;   // the last heartbeat read
-  std::unique_ptr<MpcRequestMessage> out_;   // heap: ~20 kB, built once
-  std::unique_ptr<MpcSolution> in_;
+  process_link::ChildProxy<MpcRequestMessage, MpcSolution> proxy_;
 };
 
 }  // namespace alphred
