@@ -50,8 +50,8 @@ const char* kHelp =
     "  safety_trips  [{t_s, kind, detail}]: the teleop safety rules that acted\n"
     "  teleop        the server's counters (frames, rejections by kind, clients)\n"
     "  runtime       processes, realtime, the machine's load average at start and end\n"
-    "The loops run in one process; with runtime: {processes: true} the estimator, the MPC and the\n"
-    "controller in their own; the teleop server always in its own.\n"
+    "The loops run in one process; with runtime: {processes: true} the estimator, the MPC, the\n"
+    "controller and the trajectory planner in their own; the teleop server always in its own.\n"
     "--teleop needs --realtime: teleop frames are timed on the wall clock.\n"
     "\n"
     "Exit status: 0 the run ended (duration, or the operator's robot did not fall); 1 it fell\n"
@@ -283,6 +283,7 @@ int Serve(Options o) {
   Json j = ParseJson(SummaryJson(*sim, wall, g_stop_signal != 0), (dir / "summary.json").string());
   j["runtime"] = {{"processes", sim->process_estimator() != nullptr},
                   {"controller_process", sim->process_controller() != nullptr},
+                  {"planner_process", sim->process_planner() != nullptr},
                   {"realtime", o.realtime}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
   Json& L = j["loops"];
@@ -349,7 +350,7 @@ CommandRunner SetUpServeCommand(CLI::App& sub) {
   sub.add_option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
       ->type_name("S")
       ->check(CLI::PositiveNumber);
-  sub.add_flag("--processes", o->processes, "the estimator, the MPC and the controller in their own processes (as runtime: {processes: true})");
+  sub.add_flag("--processes", o->processes, "the estimator, the MPC, the controller and the planner in their own processes (as runtime: {processes: true})");
   sub.add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
       ->type_name("N")
       ->check(CLI::Range(1, 99));

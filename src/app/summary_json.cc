@@ -259,6 +259,8 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
     killed.push_back({{"process", "estimator"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
   if (const ProcessController* p = sim.process_controller(); p && p->killed_pid() > 0)
     killed.push_back({{"process", "controller"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
+  if (const ProcessPlanner* p = sim.process_planner(); p && p->killed_pid() > 0)
+    killed.push_back({{"process", "planner"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
   if (const ProcessMpc* p = sim.process_mpc(); p && p->killed_pid() > 0)
     killed.push_back({{"process", "mpc"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
   if (!killed.empty()) j["killed_processes"] = killed;

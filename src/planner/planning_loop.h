@@ -21,6 +21,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "control/control_command.h"
@@ -78,6 +79,14 @@ class PlanningLoop {
   const perception::ElevationMap& map() const { return map_; }
   // Wall time of each plan (adjustment + solve), ms, in plan order.
   const std::vector<double>& solve_ms() const { return solve_ms_; }
+  // The loop run in another process (runtime/process_planner.h) and this one kept for its
+  // records: its stats as it counts them, and each record it made (into records() and
+  // solve_ms(), for plans/ and summary.json; allocates, as making the plan did).
+  void SetRemoteStats(const PlanningStats& stats) { stats_ = stats; }
+  void AddRemoteRecord(PlanRecord record) {
+    solve_ms_.push_back(record.solve_ms);
+    records_.push_back(std::move(record));
+  }
   // From now on, append every solved problem to `sink` (nullptr: stop). Allocates.
   void RecordProblems(std::vector<RecordedPlanProblem>* sink) { problem_sink_ = sink; }
 

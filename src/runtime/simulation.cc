@@ -94,11 +94,16 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
       process_controller_ = std::make_unique<ProcessController>(*stack_);
       stack_->UseRemoteController(process_controller_.get());
     }
+    if (stack_->has_planner()) {   // planner: zmp_qp | nlp
+      process_planner_ = std::make_unique<ProcessPlanner>(*stack_);
+      stack_->UseRemotePlanner(process_planner_.get());
+    }
   }
 }
 
 Simulation::~Simulation() {
   if (stack_) {   // the proxies go first
+    stack_->UseRemotePlanner(nullptr);
     stack_->UseRemoteController(nullptr);
     stack_->UseRemoteEstimator(nullptr, nullptr);
   }
@@ -148,6 +153,10 @@ void Simulation::Tick() {
   if (process_controller_ && process_controller_->alive()) {
     if (faults.Killed(FaultProcess::kController, t)) process_controller_->Kill(t);
     else process_controller_->Pause(faults.Stopped(FaultProcess::kController, t));
+  }
+  if (process_planner_ && process_planner_->alive()) {
+    if (faults.Killed(FaultProcess::kPlanner, t)) process_planner_->Kill(t);
+    else process_planner_->Pause(faults.Stopped(FaultProcess::kPlanner, t));
   }
   if (process_mpc_ && process_mpc_->alive()) {
     if (faults.Killed(FaultProcess::kMpc, t)) process_mpc_->Kill(t);

@@ -28,6 +28,7 @@
 #include "runtime/process_controller.h"
 #include "runtime/process_estimator.h"
 #include "runtime/process_mpc.h"
+#include "runtime/process_planner.h"
 #include "runtime/safety_layer.h"
 #include "planner/planning_loop.h"
 #include "runtime/scenario.h"
@@ -68,6 +69,8 @@ class Simulation final : private TickObserver {
   const ProcessMpc* process_mpc() const { return process_mpc_.get(); }
   // The controller's own process (`runtime: {processes: true}` where ControllerProcessFits), else nullptr.
   const ProcessController* process_controller() const { return process_controller_.get(); }
+  // The trajectory planner's own process (`runtime: {processes: true}` with planner: zmp_qp | nlp), else nullptr.
+  const ProcessPlanner* process_planner() const { return process_planner_.get(); }
   // The estimator's own process (`runtime: {processes: true}`), else nullptr.
   const ProcessEstimator* process_estimator() const { return process_estimator_.get(); }
   // The HAL-side safety layer, when built with one.
@@ -121,6 +124,7 @@ class Simulation final : private TickObserver {
   const char* estimate_failure_ = nullptr;
   std::unique_ptr<ProcessMpc> process_mpc_;
   std::unique_ptr<ProcessController> process_controller_;   // forked after the MPC's: inherits its topics
+  std::unique_ptr<ProcessPlanner> process_planner_;         // forked last, stopped first
 };
 
 // Whether the scenario's control cycle can run in its own process: no tasks and at most 14

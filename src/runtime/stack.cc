@@ -275,6 +275,12 @@ void Stack::UpdateEstimator() {
 void Stack::StepPlanner(double t_s) {
   if (!planning_) return;
   behavior_.AdvancePlan(t_s);
+  if (remote_planner_) {   // the planner's process: the same inputs, its plan into the same inbox
+    remote_planner_->Run(t_s, estimate(), sensors(), robot_.depth_image(), command().velocity,
+                         *behavior_.plan_inbox(), *planning_);
+    beats_.planner = remote_planner_->beats();
+    return;
+  }
   planning_->Step(t_s, estimate(), sensors(), robot_.depth_image(), command().velocity);
   ++beats_.planner;
 }

@@ -52,6 +52,16 @@ class RemoteControlCycle : public HeartbeatSource {
   virtual void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) = 0;
 };
 
+// The planning cycle run in another process (runtime/process_planner.h): Run() sends the
+// planner's inputs, waits for its answer, publishes a plan it made to `inbox` (with the
+// stamp it had there) and gives its records and stats to the HAL process's `planning` (for
+// plans/ and summary.json); beats() is that process's planner heartbeat, from shared memory.
+class RemotePlanner : public HeartbeatSource {
+ public:
+  virtual void Run(double t_s, const BodyState& x, const hal::SensorFrame& sensors, const hal::DepthImage* image,
+                   const VelocityCommand& command_B, Mailbox<WorldPlan>& inbox, PlanningLoop& planning) = 0;
+};
+
 class Stack {
   // The MPC's trigger as the controller sees it: passes each request on to the unit, unless
   // the MPC is killed or stalled (faults:), when the request is left unanswered.
@@ -144,6 +154,18 @@ class Stack {
     const Mailbox<WorldPlan>* inbox = behavior_.plan_inbox();
     return inbox ? inbox->sequence() : 0;
   }
+  // The planning cycle in its own process: StepPlanner advances this stack's plan and hands
+  // the planner's inputs to `remote`, which publishes its plans in this stack's inbox; the
+  // planner heartbeat is `remote`'s. nullptr: back to this process.
+  void UseRemotePlanner(RemotePlanner* remote) { remote_planner_ = remote; }
+  // The planner's process side: one planning cycle on the HAL process's values (as
+  // StepPlanner runs it in one process); its plans go to this stack's plan inbox.
+  void RunPlannerCycle(double t_s, const BodyState& x, const hal::SensorFrame& sensors, const hal::DepthImage* image,
+                       const VelocityCommand& command_B) {
+    behavior_.AdvancePlan(t_s);
+    planning_->Step(t_s, x, sensors, image, command_B);
+  }
+  const Mailbox<WorldPlan>* plan_inbox() { return behavior_.plan_inbox(); }
   const ModeMachine& machine() const { return *machine_; }
   ModeMachine& machine() { return *machine_; }
   // Whether the scenario requests any mode (commands[].mode).
@@ -205,6 +227,7 @@ class Stack {
   StateEstimator* remote_estimator_ = nullptr;      // UseRemoteEstimator
   const HeartbeatSource* remote_beats_ = nullptr;
   RemoteControlCycle* remote_controller_ = nullptr;   // UseRemoteController
+  RemotePlanner* remote_planner_ = nullptr;           // UseRemotePlanner
   const ControlCycleOutput* remote_cycle_ = nullptr;  // its latest answer
   double remote_anchor_z_W_m_ = 0.0;                  // the height anchor it asked for
   std::uint64_t remote_support_seen_ = 0;             // its support report's sequence, as last copied

@@ -233,9 +233,10 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
 
 TEST(ControlCycle, ControllerProcessTrackingPlansAllocatesNothing) {
   // planner: zmp_qp (zmp_cinder_block.yaml) with runtime: {processes: true}: the planner runs
-  // in the HAL's process (and allocates there, at each plan); the controller's process
-  // receives each plan over shared memory (topic controller_plan, every 0.6 s from 0.3 s)
-  // and tracks it. Its loop, and the estimator's and the MPC's, count their own allocations.
+  // in its own process (and allocates there, at each plan: its records); the HAL's process
+  // passes each plan on to the controller's process over shared memory (topic
+  // controller_plan, every 0.6 s from 0.3 s), which tracks it. Its loop, and the
+  // estimator's and the MPC's, count their own allocations; the planner's counts its own.
   process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
   Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/zmp_cinder_block.yaml");
   s.runtime.processes = true;
@@ -244,8 +245,11 @@ TEST(ControlCycle, ControllerProcessTrackingPlansAllocatesNothing) {
   process_link::SetChildAllocationProbe({});
   ASSERT_NE(sim.process_controller(), nullptr) << "a planning scenario's controller runs in its own process";
   ASSERT_NE(sim.process_mpc(), nullptr);
+  ASSERT_NE(sim.process_planner(), nullptr) << "a planning scenario's planner runs in its own process";
   while (!sim.Done()) sim.Tick();
   const ChildAllocations c = ChildCounts(sim);
+  const std::int64_t planner = sim.process_planner()->loop_allocations();
+  EXPECT_GT(planner, 0) << "counted in the planner's process (-1: not), where each plan allocates";
   ASSERT_NE(sim.stack().planning(), nullptr);
   EXPECT_GE(sim.stack().planning()->records().size(), 3u) << "plans were made and sent";
   EXPECT_EQ(c.estimator, 0) << "-1: not counted";
@@ -253,9 +257,9 @@ TEST(ControlCycle, ControllerProcessTrackingPlansAllocatesNothing) {
   EXPECT_EQ(c.mpc, 0);
   EXPECT_FALSE(sim.metrics().fell);
   std::printf("zmp_qp plans over processes: %zu plans; allocations after start-up: estimator %lld, controller %lld, "
-              "MPC %lld\n",
+              "MPC %lld (planner, which allocates as it plans: %lld)\n",
               sim.stack().planning()->records().size(), static_cast<long long>(c.estimator),
-              static_cast<long long>(c.controller), static_cast<long long>(c.mpc));
+              static_cast<long long>(c.controller), static_cast<long long>(c.mpc), static_cast<long long>(planner));
 }
 
 TEST(ControlCycle, TeleopServerProcessAllocatesNothingAfterItsStart) {
@@ -342,6 +346,39 @@ TEST(ControlCycle, TrackingAPlanAllocatesNothingBetweenPlans) {
   EXPECT_EQ(sim.plan_records().size(), plans);
   EXPECT_GE(plans, 3u);
   EXPECT_FALSE(sim.metrics().fell);
+}
+
+TEST(ControlCycle, PlannerProcessAllocatesNothingBetweenPlans) {
+  // The same window with runtime: {processes: true}: the planner in its own process fuses the
+  // depth frames the HAL's process sends it (topic planner_image) every cycle and plans only at
+  // each plan's start. Between plans neither the HAL's process (its side of the planner's,
+  // the controller's, the estimator's and the MPC's exchanges) nor the planner's loop allocates.
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/zmp_cinder_block.yaml");
+  s.runtime.processes = true;
+  Simulation sim(s);
+  process_link::SetChildAllocationProbe({});
+  ASSERT_NE(sim.process_planner(), nullptr);
+  while (sim.time_s() < 1.52) sim.Tick();   // plans requested at 0.3, 0.9, 1.5 s
+  const std::size_t plans = sim.plan_records().size();
+  const std::int64_t planner_before = sim.process_planner()->loop_allocations();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (sim.time_s() < 2.08) sim.Tick();   // the next request is at 2.1 s
+    allocations = window.count();
+  }
+  const std::int64_t planner_after = sim.process_planner()->loop_allocations();
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(planner_before, 0) << "counted in the planner's process (-1: not), where each plan allocates";
+  EXPECT_EQ(planner_after, planner_before) << "the planner's loop between plans";
+  EXPECT_EQ(sim.plan_records().size(), plans);
+  EXPECT_GE(plans, 3u);
+  EXPECT_FALSE(sim.metrics().fell);
+  std::printf("planner process between plans (1.52-2.08 s): HAL process %ld allocations, planner's loop %lld "
+              "(%lld over the %zu plans before)\n",
+              allocations, static_cast<long long>(planner_after - planner_before),
+              static_cast<long long>(planner_before), plans);
 }
 
 TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {

@@ -9,7 +9,11 @@
 //                                           running after; the same trip, its beat back after;
 //   MPC process stopped 200 ms          -> the same, on the MPC's heartbeat;
 //   controller process stopped 200 ms   -> the same, on the controller's heartbeat (20 ms);
-//   controller process SIGKILLed        -> the pid is gone; the same trip.
+//   controller process SIGKILLed        -> the pid is gone; the same trip;
+//   planner process SIGKILLed (zmp_qp)  -> the pid is gone; no plan after it; the robot runs
+//                                           the last plan to its end at rest (its safe stop,
+//                                           D 3.4.3.2): no fall, no HAL trip, finite commands,
+//                                           the single-process run's log byte for byte.
 // References: the kernel's process state (/proc/PID/stat), the documented timeouts, and the
 // same fault in one process (fault_injection_test.cc): the lockstep run over processes must
 // trip at the same tick.
@@ -57,7 +61,7 @@ std::set<std::string> SharedMemoryNamesOfOurPid() {
   std::set<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
     const std::string name = e.path().filename().string();
-    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl"})
+    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl", "alphred.pln"})
       if (name.rfind(prefix + std::to_string(getpid()) + "_", 0) == 0) names.insert(name);
   }
   return names;
@@ -253,6 +257,58 @@ TEST(FaultProcess, ControllerProcessSigkilledDampsThenSits) {
               static_cast<int>(pid), kFaultT, ToString(layer.trip(0).kind), layer.trip(0).t_s, single.t_s,
               1e3 * std::max(0.0, o.first_damping_s - timeout_at), o.max_speed_after_mps);
   ExpectSat(sim);
+  owned.reset();
+  EXPECT_EQ(OurSharedMemoryNames(), 0) << "the killed child's topics are removed with the run";
+}
+
+TEST(FaultProcess, PlannerProcessSigkilledEndsInThePlansSafeStop) {
+  // planner: zmp_qp (zmp_cinder_block.yaml) on flat ground, its camera on (depth frames cross
+  // to the planner's process): plans every 0.6 s from 0.3 s, the planner's process SIGKILLed
+  // mid-trot. Reference: the same fault in one process (fault_injection_test.cc's
+  // PlannerKilledEndsInThePlansSafeStop), which the run over processes must repeat exactly.
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/zmp_cinder_block.yaml");
+  s.terrain.clear();   // flat: the stop is the plan's, not the block's
+  s.duration_s = 7.0;
+  s.faults = {ProcessFault(FaultType::kKill, FaultProcess::kPlanner, kFaultT)};
+  s.runtime.processes = true;
+  auto owned = std::make_unique<Simulation>(s);
+  Simulation& sim = *owned;
+  ASSERT_NE(sim.process_planner(), nullptr);
+  const pid_t pid = sim.process_planner()->child();
+  ASSERT_GT(pid, 0);
+  const Outcome o = RunFaulty(sim);
+  EXPECT_EQ(sim.process_planner()->killed_pid(), pid);
+  errno = 0;
+  EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
+  EXPECT_EQ(errno, ESRCH);
+  // Every plan was made (in the planner's process) before the kill; the robot came to rest at
+  // the last plan's end, with no HAL trip.
+  ASSERT_NE(sim.planning(), nullptr);
+  ASSERT_GE(sim.plan_records().size(), 3u) << "plans crossed from the planner's process";
+  for (const PlanRecord& r : sim.plan_records()) EXPECT_LT(r.t_request_s, kFaultT);
+  const double v_end = sim.robot_const().ground_truth()->v_WB_mps.head<2>().norm();
+  EXPECT_LT(v_end, 0.05);
+  EXPECT_FALSE(sim.metrics().fell);
+  EXPECT_EQ(sim.safety_layer()->trips(), 0u) << "the plan's stop needs no HAL trip";
+  EXPECT_TRUE(o.all_finite);
+  // The same run in one process: the same plans, the same robot at the end, to the bit.
+  Scenario one = s;
+  one.runtime.processes = false;
+  Simulation single(one);
+  while (!single.Done()) single.Tick();
+  ASSERT_EQ(single.plan_records().size(), sim.plan_records().size());
+  for (std::size_t i = 0; i < sim.plan_records().size(); ++i) {
+    EXPECT_EQ(single.plan_records()[i].t_start_s, sim.plan_records()[i].t_start_s);
+    EXPECT_STREQ(single.plan_records()[i].status, sim.plan_records()[i].status);
+    EXPECT_EQ(single.plan_records()[i].map.size(), sim.plan_records()[i].map.size());
+  }
+  EXPECT_EQ(single.robot_const().ground_truth()->p_WB_m, sim.robot_const().ground_truth()->p_WB_m);
+  EXPECT_EQ(single.time_s(), sim.time_s());
+  std::printf("planner process (pid %d) SIGKILLed at %.3f s, gone; %zu plans before it (one process: %zu); the last "
+              "one's safe stop: body speed %.4f m/s at %.1f s, travel after the kill %.3f m, no HAL trip, every "
+              "command finite, final position as in one process\n",
+              static_cast<int>(pid), kFaultT, sim.plan_records().size(), single.plan_records().size(), v_end,
+              sim.time_s(), o.travel_after_m);
   owned.reset();
   EXPECT_EQ(OurSharedMemoryNames(), 0) << "the killed child's topics are removed with the run";
 }

@@ -1,6 +1,6 @@
 """Lockstep over processes (issue 14 acceptance): every scenario of scenarios/, run with
-`runtime: {processes: true}` (the state estimator, and the MPC where there is one, each in
-its own process over shared memory) and without, gives the same log.csv byte for byte and
+`runtime: {processes: true}` (the state estimator, the controller, and the MPC and the
+trajectory planner where there is one, each in its own process over shared memory) and without, gives the same log.csv byte for byte and
 the same summary.json (but for wall-clock figures), and leaves no shared-memory segment
 behind.
 
@@ -36,7 +36,8 @@ def run(scenario, out):
                          stderr=subprocess.STDOUT, text=True)
     text, _ = p.communicate(timeout=900)
     leftovers = [f for f in set(os.listdir("/dev/shm")) - before
-                 if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_", f"alphred.ctl{p.pid}_"))]
+                 if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_", f"alphred.ctl{p.pid}_",
+                                        f"alphred.pln{p.pid}_"))]
     return p.returncode, text, leftovers
 
 
@@ -61,7 +62,7 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
             codes[processes], logs[processes], leftovers = run(paths[processes], outs[processes])
             if leftovers:
                 failures.append(f"{stem}: shared memory left behind: {leftovers}")
-            if any(w in logs[processes] for w in ("MPC process", "estimator process", "controller process")):
+            if any(w in logs[processes] for w in ("MPC process", "estimator process", "controller process", "planner process")):
                 failures.append(f"{stem}: {logs[processes].strip()}")
         if codes[False] != 2:
             break
