@@ -4,8 +4,10 @@ trajectory planner where there is one, each in its own process over shared memor
 the same summary.json (but for wall-clock figures), and leaves no shared-memory segment
 behind.
 
-usage: process_lockstep_test.py ALPHRED SOURCE_DIR SCRATCH_DIR [--full]
-  CI shortens each scenario to 3 s; --full runs them at their own duration."""
+usage: process_lockstep_test.py ALPHRED SOURCE_DIR SCRATCH_DIR [--full] [--only NAME,NAME]
+  CI shortens each scenario to 3 s; --full runs them at their own duration; --only runs the
+  named scenarios (file stems) alone. A trajectory planner's plans/ must match too, by value
+  but for each plan's wall-clock solve_ms."""
 import filecmp
 import json
 import os
@@ -16,8 +18,10 @@ import sys
 
 alphred, source, scratch = sys.argv[1:4]
 full = "--full" in sys.argv[4:]
+only = set(sys.argv[sys.argv.index("--only") + 1].split(",")) if "--only" in sys.argv[4:] else None
 MAX_DURATION_S = 3.0
 WALL = {"wall_time_s", "real_time_factor", "cycle_us", "solve_us", "plan_solve_ms"}
+PLAN_WALL = {"solve_ms"}   # a plan file's wall-clock figure (plans/plan_NNN.json)
 
 
 def strip(v):
@@ -49,6 +53,8 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
         continue
     original = open(os.path.join(source, "scenarios", name)).read()
     stem = name[:-5]
+    if only is not None and stem not in only:
+        continue
     # Shortened to 3 s in CI, unless the scenario has events later than that (exit 2): then whole.
     for text in ([original] if full else [re.sub(r"^duration_s:\s*([\d.]+)",
                                                  lambda m: f"duration_s: {min(float(m.group(1)), MAX_DURATION_S)}",
@@ -90,6 +96,16 @@ for name in sorted(os.listdir(os.path.join(source, "scenarios"))):
     if sa != sb:
         keys = [k for k in sa if sa.get(k) != sb.get(k)]
         failures.append(f"{stem}: summary.json differs in {keys}")
+    plan_dirs = [os.path.join(outs[p], "plans") for p in (False, True)]
+    plan_files = [sorted(os.listdir(d)) if os.path.isdir(d) else [] for d in plan_dirs]
+    if plan_files[0] != plan_files[1]:
+        failures.append(f"{stem}: plans/ differ: {len(plan_files[0])} files single, {len(plan_files[1])} processes")
+    else:
+        for f in plan_files[0]:
+            pa, pb = ({k: v for k, v in json.load(open(os.path.join(d, f))).items() if k not in PLAN_WALL}
+                      for d in plan_dirs)
+            if pa != pb:
+                failures.append(f"{stem}: plans/{f} differs in {[k for k in pa if pa.get(k) != pb.get(k)]}")
     print(f"{stem}: {'same' if not any(f.startswith(stem + ':') for f in failures) else 'DIFFERENT'}", flush=True)
 
 print(f"{checked} scenarios checked")
