@@ -1,6 +1,7 @@
 // A child process that dies at start-up, after it made its first topic and before its second
 // (issue 14 review: the stale one-topic segment left in /dev/shm). For each of the stack's
-// child processes (estimator, MPC, controller) on scenarios/mpc_trot.yaml with
+// child processes (estimator, MPC, controller on scenarios/mpc_trot.yaml; the planner on
+// scenarios/zmp_cinder_block.yaml, whose plan and record topics come before these) with
 // `runtime: {processes: true}`: the child _exit()s (no destructor removes its topic) when it
 // creates its second topic; the proxy's attach must fail at once, naming the process that
 // died, and the run must leave none of its shared-memory names behind.
@@ -58,7 +59,7 @@ std::set<std::string> NamesOfOurPid() {
   const std::string pid = std::to_string(getpid()) + "_";
   for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
     const std::string name = e.path().filename().string();
-    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl"})
+    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl", "alphred.pln"})
       if (name.rfind(prefix + pid, 0) == 0) names.insert(name);
   }
   return names;
@@ -68,13 +69,14 @@ struct ChildCase {
   const char* process;       // in the error message: "runtime: the <process> process died"
   const char* first_topic;   // made by the child, then left behind by the old code
   const char* second_topic;  // the child exits when it creates this one
+  const char* scenario = "mpc_trot.yaml";
 };
 
 class ProcessAttach : public ::testing::TestWithParam<ChildCase> {};
 
 TEST_P(ProcessAttach, ChildDeadAfterItsFirstTopicFailsAtOnceAndLeavesNoSegment) {
   const ChildCase c = GetParam();
-  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/" + c.scenario);
   s.duration_s = 0.5;
   s.runtime.processes = true;
   const std::set<std::string> before = NamesOfOurPid();
@@ -103,7 +105,9 @@ TEST_P(ProcessAttach, ChildDeadAfterItsFirstTopicFailsAtOnceAndLeavesNoSegment) 
 INSTANTIATE_TEST_SUITE_P(Children, ProcessAttach,
                          ::testing::Values(ChildCase{"estimator", "estimate", "estimator_heartbeat"},
                                            ChildCase{"MPC", "mpc_solution", "mpc_heartbeat"},
-                                           ChildCase{"controller", "controller_output", "controller_heartbeat"}),
+                                           ChildCase{"controller", "controller_output", "controller_heartbeat"},
+                                           ChildCase{"planner", "planner_output", "planner_heartbeat",
+                                                     "zmp_cinder_block.yaml"}),
                          [](const ::testing::TestParamInfo<ChildCase>& i) { return std::string(i.param.second_topic); });
 
 }  // namespace
