@@ -19,7 +19,8 @@ constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 const process_link::ProxySpec<PlannerInputMessage, PlannerOutputMessage> kSpec{
     kWhat, "pln", "planner_input", kPlannerInputLayout, "PlannerInputMessage", "planner_output",
     kPlannerOutputLayout, "PlannerOutputMessage", "planner_heartbeat",
-    [](PlannerInputMessage* m) { m->sequence = kStop; }, [](const PlannerOutputMessage& m) { return m.input_sequence; }};
+    [](PlannerInputMessage* m) { m->sequence = kStop; },
+    [](const PlannerOutputMessage& m) { return m.input_sequence; }};
 
 // A record's status is a static string (PlanRecord::status): the texts that came from the
 // planner's process, kept for the run (planning side: allocates once per new text).
@@ -32,7 +33,9 @@ const char* Interned(const char* text) {
 
 void ToMessage(const PlanRecord& r, std::uint64_t count, PlanRecordMessage* m) {
   if (r.map.size() > static_cast<std::size_t>(PlanRecordMessage::kMaxCells))
-    throw std::logic_error("plan record: more map cells than the largest map holds");
+    throw std::logic_error("plan record: " + std::to_string(r.map.size()) +
+                           " map cells, more than PlanRecordMessage holds (" +
+                           std::to_string(PlanRecordMessage::kMaxCells) + ": the default ElevationMapConfig's)");
   m->count = count;
   m->index = r.index;
   m->t_request_s = r.t_request_s;
@@ -129,7 +132,8 @@ void ProcessPlanner::Run(double t_s, const BodyState& x, const hal::SensorFrame&
   if (in.records != records_seen_) {
     records_seen_ = in.records;
     if (records_->Read(record_in_.get()) != ipc::ReadStatus::kOk || record_in_->count != records_seen_)
-      throw std::runtime_error("runtime: plan record " + std::to_string(records_seen_) + " missing from planner_record");
+      throw std::runtime_error("runtime: plan record " + std::to_string(records_seen_) +
+                               " missing from planner_record");
     planning.AddRemoteRecord(FromMessage(*record_in_));
   }
   planning.SetRemoteStats(in.stats);

@@ -66,9 +66,12 @@ struct PlannerOutputMessage {
   PlanningStats stats;
 };
 
-// A PlanRecord as fixed-size bytes: its status as text, its map cells in a fixed array.
+// A PlanRecord as fixed-size bytes: its status as text, its map cells in a fixed array as
+// large as the planning loop's map (PlanningLoop builds it with ElevationMapConfig's default:
+// 150 x 150 cells, 360 kB; a larger map would be refused by ToMessage, naming it).
 struct PlanRecordMessage {
-  static constexpr int kMaxCells = perception::kMaxMapCells * perception::kMaxMapCells;
+  static constexpr int kMapSide = perception::ElevationMapConfig{}.size_cells;
+  static constexpr int kMaxCells = kMapSide * kMapSide;
   std::uint64_t count = 0;   // the loop's records with this one
   int index = 0;
   double t_request_s = 0.0, t_ready_s = 0.0, t_start_s = 0.0, solve_ms = 0.0;
@@ -147,7 +150,7 @@ class ProcessPlanner final : public RemotePlanner {
   std::unique_ptr<ipc::ShmReader<ControllerPlanMessage>> plans_;
   std::unique_ptr<ipc::ShmReader<PlanRecordMessage>> records_;
   std::unique_ptr<ControllerPlanMessage> plan_in_;   // heap: a WorldPlan is large
-  std::unique_ptr<PlanRecordMessage> record_in_;     // heap: ~4 MB (the largest map)
+  std::unique_ptr<PlanRecordMessage> record_in_;     // heap: ~370 kB (the map's cells)
   std::uint64_t plan_seen_ = 0;                      // the child's plan inbox count, as last taken
   std::uint64_t records_seen_ = 0;
 };

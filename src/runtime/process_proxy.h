@@ -69,7 +69,8 @@ class ChildProxy {
   void Start(ChildMain child_main) {
     if (child_.Fork(spec_.what)) child_main(child_.session());
     try {
-      outputs_ = AttachToChild<Out>(child_, spec_.output_topic, spec_.output_layout, 10.0, spec_.output_type, spec_.what);
+      outputs_ =
+          AttachToChild<Out>(child_, spec_.output_topic, spec_.output_layout, 10.0, spec_.output_type, spec_.what);
       heartbeat_ = AttachToChild<HeartbeatMessage>(child_, spec_.heartbeat_topic, kHeartbeatLayout, 10.0,
                                                    "HeartbeatMessage", spec_.what);
     } catch (...) {
