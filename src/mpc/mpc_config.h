@@ -57,6 +57,11 @@ struct MpcConfig {
   // of t_k (control/mpc_stance.cc). 0: as planned. A diagnostic of the yaw-rate gap at high
   // MPC rates (docs/performance.md "fourth pass"): not a tuned default.
   double swing_prediction_delay_s = 0.0;
+  // Charge the forces' weight alpha on their deviation from the stance forces that cancel
+  // the predicted swing wrench (mpc/srb_model.h SwingCancellingForces) rather than on the
+  // forces themselves, so the MPC undoes the swing instead of trading it against force
+  // (issue 17; docs/performance.md "fifth pass"). false: D (4.57)'s alpha |f|^2 as before.
+  bool swing_force_reference = true;
   // Point mass (kg) carried by a swing foot when no joint-space prediction is given (the
   // fallback of srb_model.h): tibia with the wings plus half the femur (MakeMpcConfig).
   double swing_point_mass_kg = 0.0;

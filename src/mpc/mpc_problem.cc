@@ -115,6 +115,10 @@ void FormulateDirect(const MpcConfig& config, const MpcInput& input, qp::Stagewi
     s.Q.diagonal() = L;
     s.q = -L.cwiseProduct(input.x_ref[k + 1]);
     s.R.diagonal().setConstant(config.weights.force);
+    if (config.swing_dynamics && config.swing_force_reference && n_stance < kNumLimbs) {
+      // alpha |f - f_sw|^2 = alpha |f|^2 - 2 alpha f_sw' f + const (srb_model.h).
+      s.r = -config.weights.force * SwingCancellingForces(p_WC, stance, input.p_WF[k], input.swing[k]);
+    }
     for (int j = 0; j < n_stance; ++j) {
       const int c = 3 * j;
       s.lbu[c + 2] = config.f_min_n;

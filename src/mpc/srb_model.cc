@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include "mpc/discretization.h"
@@ -157,6 +158,39 @@ StateVec SwingAffineTerm(const SrbLinearization& lin, const Vec3& p_WC, const Co
   c.segment<3>(kOmega) = lin.I_W_inv * moment;   // D (4.28): I^-1 M_ext
   c.segment<3>(kVel) = lin.inv_mass * force;     // D (4.28): F_ext / m
   return c;
+}
+
+namespace {
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+}  // namespace
+
+InputVec SwingCancellingForces(const Vec3& p_WC, const ContactArray& stance, const LimbArray3& p_WF,
+                               const std::array<SwingLegPrediction, kNumLimbs>& swing) {
+  const int n_stance = StanceCount(stance);
+  InputVec f = InputVec::Zero(3 * n_stance);
+  Vec6 wrench = Vec6::Zero();   // [F_sw; M_sw], as SwingAffineTerm sums them
+  bool any = false;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (stance[i] || !swing[i].valid) continue;
+    wrench.head<3>() += swing[i].f_W;
+    wrench.tail<3>() += (swing[i].p_WF - p_WC).cross(swing[i].f_W) + swing[i].m_W;
+    any = true;
+  }
+  if (n_stance == 0 || !any) return f;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxNu> W(6, 3 * n_stance);
+  int col = 0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!stance[i]) continue;
+    W.block<3, 3>(0, col).setIdentity();
+    W.block<3, 3>(3, col) = Skew(p_WF[i] - p_WC);
+    col += 3;
+  }
+  Mat6 WWt = W * W.transpose();
+  WWt.diagonal().array() += 1e-9 * WWt.trace() / 6.0;
+  const Vec6 y = WWt.ldlt().solve(-wrench);
+  f.noalias() = W.transpose() * y;
+  return f;
 }
 
 StateVec SrbStep(const SrbParams& params, const StateVec& x, const ContactArray& stance,

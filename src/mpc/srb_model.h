@@ -47,6 +47,8 @@ using StateVec = Eigen::Matrix<double, kNx, 1>;
 using StateMat = Eigen::Matrix<double, kNx, kNx>;
 // nx x nu, nu = 3 * stance count <= 12.
 using InputMat = Eigen::Matrix<double, kNx, Eigen::Dynamic, 0, kNx, kMaxNu>;
+// nu = 3 * stance count <= 12: the stance feet's forces, 3 per foot in limb order.
+using InputVec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxNu, 1>;
 using ContactArray = std::array<bool, kNumLimbs>;
 
 // Rz(psi): rotation about the world z axis.
@@ -148,6 +150,23 @@ SwingLegPrediction PredictSwingLegPointMass(double mass_kg, const Vec3& p_WF, co
 // that swing at this stage (stance[i] false) with a valid prediction; moments about p_WC.
 StateVec SwingAffineTerm(const SrbLinearization& lin, const Vec3& p_WC, const ContactArray& stance,
                          const std::array<SwingLegPrediction, kNumLimbs>& swing);
+
+// The stance forces that cancel this stage's predicted swing wrench (issue 17), the
+// least-norm ones, since D (4.57) weighs forces by alpha |f|^2:
+//     f_sw = -W^T (W W^T + eps I)^-1 [F_sw; M_sw],   W = [I ... I; [d_1]x ... [d_n]x]
+// with d_j = p_WF_j - p_WC for the stance feet (n = stance count, f_sw 3n, limb order) and
+// F_sw, M_sw the sums of SwingAffineTerm (moments about p_WC). eps = 1e-9 tr(W W^T) / 6
+// keeps the solve defined where the feet cannot make a wrench (two feet: no moment about
+// the line through them), and that part of the swing wrench is left uncancelled. Zero
+// with no stance foot or no valid swing prediction. No allocation.
+//
+// Why (docs/performance.md, "Issue 17, fifth pass"): the input cost alpha |f|^2 also
+// charges the forces that only undo the predicted swing wrench, so the optimum undoes 3/4 of
+// this stage's swing moment and a third of the next stage's in advance: the commanded stance
+// yaw moment leads the swing moment by about 12 ms, and more so the more often the MPC is
+// re-solved. FormulateDirect charges alpha |f - f_sw|^2 instead (r = -alpha f_sw).
+InputVec SwingCancellingForces(const Vec3& p_WC, const ContactArray& stance, const LimbArray3& p_WF,
+                               const std::array<SwingLegPrediction, kNumLimbs>& swing);
 
 // A closed-loop plant for checks without MuJoCo: advances x by T under the world-frame forces
 // f_W of the stance feet at p_WF (swing entries ignored) with the model re-linearized at x's

@@ -54,7 +54,7 @@ struct MpcWeightOverrides {
 };
 
 // `mpc:` (docs/scenarios.md): the MPC's own configuration (mpc/mpc_config.h), of which a
-// file sets horizon, dt_s, form, backend, swing_dynamics, swing_reaction and swing_prediction_delay_s (their
+// file sets horizon, dt_s, form, backend, swing_dynamics, swing_reaction, swing_prediction_delay_s and swing_force_reference (their
 // defaults are the MPC's);
 // the stack adds the robot's body and weights (mpc::MakeMpcConfig) with `weights:` over them,
 // and runs the MPC unit at rate_hz. The direct form's backend: active_set by default, IPOPT

@@ -82,6 +82,7 @@ mpc::MpcConfig MakeMpcConfig(const Scenario& s, const RobotModel& p) {
   mpc.swing_dynamics = s.mpc.swing_dynamics;
   mpc.swing_reaction = s.mpc.swing_reaction;
   mpc.swing_prediction_delay_s = s.mpc.swing_prediction_delay_s;
+  mpc.swing_force_reference = s.mpc.swing_force_reference;
   mpc.weights = s.mpc.weight_overrides.Over(mpc.weights);
   // Lockstep simulation: simulated time stands still while the MPC computes, so a
   // wall-clock deadline would only make runs depend on the machine's load (and break the
