@@ -49,6 +49,7 @@ struct BenchOptions {
   int repeat = 1;        // bench mpc: solver instances in lockstep, the fastest kept
   std::vector<std::string> save_qps;   // bench mpc: INDEX:FILE
   std::vector<std::string> callgrind_inputs;   // bench mpc: I or I-J, counted alone under callgrind
+  bool yaw_lead = false;                       // bench mpc: the yaw-moment lead instead of the timings
 };
 
 // "I" or "I-J" (0 <= I <= J): input indices, both ends included.
@@ -114,6 +115,9 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
         int first = 0, last = 0;
         return ParseRange(v, &first, &last) ? std::string() : "expected INDEX or FIRST-LAST, got '" + v + "'";
       });
+  mpc->add_flag("--yaw-lead", o->yaw_lead,
+                "instead of the timings: how far the stance forces' yaw moment leads the predicted swing yaw moment "
+                "(the scenario as it is, its horizon and rate; issue 17)");
   mpc->add_option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
       ->type_name("INDEX:FILE")
       ->check([](const std::string& v) {
@@ -155,6 +159,7 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
           b.save_qps.emplace_back(std::stoi(v.substr(0, colon)), v.substr(colon + 1));
         }
         b.quiet = quiet;
+        b.yaw_lead = o->yaw_lead;
         return BenchMpc(b, cases);
       });
     }

@@ -236,7 +236,85 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
 
 }  // namespace
 
+// BenchMpcOptions::yaw_lead.
+int YawLead(const BenchMpcOptions& o, Json* json) {
+  constexpr double kAfterS = 3.0;
+  const Scenario s = LoadScenario(o.scenario);
+  if (s.controller != ControllerKind::kMpc) throw ConfigError(o.scenario, "controller", "bench mpc needs controller: mpc");
+  Simulation sim(s);
+  const auto* loco = dynamic_cast<const LocomotionController*>(&sim.controller());
+  const auto* stance = loco ? dynamic_cast<const MpcStance*>(&loco->stance()) : nullptr;
+  if (!stance) return 2;
+  std::vector<double> m_stance, m_swing;   // N m, about the CoM of x0, z
+  std::size_t seen = 0;
+  while (!sim.Done()) {
+    sim.Tick();
+    if (stance->solve_timings()->count == seen) continue;
+    seen = stance->solve_timings()->count;
+    if (sim.time_s() < kAfterS) continue;
+    const mpc::MpcInput& in = stance->last_input();
+    const mpc::MpcResult& r = stance->last_result();
+    const Vec3 p_WC = in.x0.segment<3>(mpc::kPos);
+    double st = 0.0, sw = 0.0;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const mpc::SwingLegPrediction& p = in.swing[0][i];
+      if (in.contact[0][i]) st += (in.p_WF[0][i] - p_WC).cross(r.f_W[i]).z();
+      else if (p.valid) sw += ((p.p_WF - p_WC).cross(p.f_W) + p.m_W).z();
+    }
+    m_stance.push_back(st);
+    m_swing.push_back(-sw);
+  }
+  const int n = static_cast<int>(m_stance.size());
+  const double period_s = 1.0 / s.mpc.rate_hz;
+  const int max_lag = static_cast<int>(std::ceil(0.04 / period_s));
+  if (n < 4 * max_lag + 10) {
+    std::fprintf(stderr, "alphred bench mpc: %s: too few MPC solves after %.0f s for --yaw-lead\n", o.scenario.c_str(),
+                 kAfterS);
+    return 2;
+  }
+  // corr(M_st(t), -M_sw(t + L)) over the same rows for every lag L.
+  auto corr = [&](int lag, double* gain) {
+    double a = 0, b = 0, ab = 0, aa = 0, bb = 0;
+    int m = 0;
+    for (int i = max_lag; i < n - max_lag; ++i, ++m) {
+      const double x = m_stance[i], y = m_swing[i + lag];
+      a += x, b += y, ab += x * y, aa += x * x, bb += y * y;
+    }
+    const double cab = ab - a * b / m, caa = aa - a * a / m, cbb = bb - b * b / m;
+    *gain = cab / cbb;
+    return cab / std::sqrt(caa * cbb);
+  };
+  int best = -max_lag + 1;
+  double best_c = -2.0, gain = 0.0;
+  for (int lag = -max_lag + 1; lag < max_lag; ++lag) {
+    double g = 0.0;
+    const double c = corr(lag, &g);
+    if (c > best_c) best_c = c, best = lag, gain = g;
+  }
+  double g = 0.0;
+  const double c0 = corr(best - 1, &g), c2 = corr(best + 1, &g);
+  const double den = c0 - 2.0 * best_c + c2;
+  const double lead_s = (best + (den != 0.0 ? 0.5 * (c0 - c2) / den : 0.0)) * period_s;
+  if (!o.quiet) {
+    std::printf("bench mpc --yaw-lead: %s, %d MPC solves after %.0f s at %.0f Hz\n", o.scenario.c_str(), n, kAfterS,
+                s.mpc.rate_hz);
+    std::printf("  first-stage stance yaw moment leads the negated stage-0 swing yaw moment by %.1f ms "
+                "(correlation %.3f), gain %.2f\n", 1e3 * lead_s, best_c, gain);
+  }
+  json->push_back(Json{{"scenario", o.scenario}, {"rate_hz", s.mpc.rate_hz}, {"solves", n}, {"lead_ms", 1e3 * lead_s},
+                       {"correlation", best_c}, {"gain", gain}});
+  return 0;
+}
+
 int BenchMpc(const BenchMpcOptions& o, Json* json) {
+  if (o.yaw_lead) {
+    try {
+      return YawLead(o, json);
+    } catch (const ConfigError& e) {
+      std::fprintf(stderr, "alphred bench mpc: %s\n", e.what());
+      return 2;
+    }
+  }
   std::vector<mpc::MpcInput> inputs;
   std::string robot_dir;
   try {

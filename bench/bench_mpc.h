@@ -35,6 +35,12 @@ struct BenchMpcOptions {
   // Input index and file: the N = 16, swing-dynamics direct QP of that input is saved in
   // qp::SaveStagewiseQp's format (test data of issue 17).
   std::vector<std::pair<int, std::string>> save_qps;
+  // Instead of the timing cases: run the scenario as it is (its horizon and rate) and, over
+  // its MPC solves after 3 s, how far the first-stage stance forces' yaw moment about the CoM
+  // leads the negated predicted stage-0 swing yaw moment (D (4.27)), by cross-correlation at
+  // the MPC's rate with parabolic interpolation, and the least-squares gain at that lead
+  // (issue 17, docs/performance.md "fifth pass"). Simulation figures: load-independent.
+  bool yaw_lead = false;
 };
 
 int BenchMpc(const BenchMpcOptions& options, Json* cases);

@@ -82,6 +82,31 @@ TEST(MpcProblem, CostAndConstraintsAreTheDerivedOnes) {
   }
 }
 
+// The input cost's linear term: -alpha times the swing-cancelling forces on stages with a
+// swing foot (mpc_config.h swing_force_reference), zero without the reference or swing dynamics.
+TEST(MpcProblem, InputCostIsCentredOnTheSwingCancellingForces) {
+  Fixture f(0.1);
+  auto qp = std::make_unique<qp::StagewiseQp>();
+  FormulateDirect(f.config, f.input, qp.get());
+  int with_swing = 0;
+  for (int k = 0; k < qp->horizon; ++k) {
+    const qp::QpStage& s = qp->stages[k];
+    if (s.nu() == 0) continue;
+    const Vec3 p_WC = k == 0 ? Vec3(f.input.x0.segment<3>(kPos)) : Vec3(f.input.x_ref[k].segment<3>(kPos));
+    const InputVec f_sw = SwingCancellingForces(p_WC, f.input.contact[k], f.input.p_WF[k], f.input.swing[k]);
+    EXPECT_LE((s.r + f.config.weights.force * f_sw).cwiseAbs().maxCoeff(), 1e-15) << "stage " << k;
+    with_swing += f_sw.cwiseAbs().maxCoeff() > 1.0 ? 1 : 0;
+  }
+  EXPECT_GT(with_swing, 0);   // the fixture's trot has swing feet to cancel
+  for (const bool swing_dynamics : {true, false}) {
+    f.config.swing_force_reference = !swing_dynamics;
+    f.config.swing_dynamics = swing_dynamics;
+    FormulateDirect(f.config, f.input, qp.get());
+    for (int k = 0; k < qp->horizon; ++k)
+      if (qp->stages[k].nu() > 0) EXPECT_EQ(qp->stages[k].r.cwiseAbs().maxCoeff(), 0.0) << "stage " << k;
+  }
+}
+
 TEST(MpcProblem, ReferenceBlendsYawRate) {
   MpcConfig config;
   StateVec x0 = StateVec::Zero();
@@ -121,6 +146,7 @@ TEST(MpcProblem, CondensedFormIsDerivedCost) {
   Eigen::MatrixXd Aqp = Eigen::MatrixXd::Zero(13 * N, 13), Bqp = Eigen::MatrixXd::Zero(13 * N, n);
   Eigen::VectorXd caff = Eigen::VectorXd::Zero(13 * N), Xref(13 * N);
   Eigen::MatrixXd Qbig = Eigen::MatrixXd::Zero(13 * N, 13 * N), Rbig = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd rbig = Eigen::VectorXd::Zero(n);   // the input cost's linear term (swing_force_reference)
   Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(13, 13);
   Eigen::VectorXd c = Eigen::VectorXd::Zero(13);
   int col = 0;
@@ -136,10 +162,11 @@ TEST(MpcProblem, CondensedFormIsDerivedCost) {
     Xref.segment(13 * k, 13) = f.input.x_ref[k + 1];
     Qbig.block(13 * k, 13 * k, 13, 13) = s.Q;
     Rbig.block(col, col, s.nu(), s.nu()) = s.R;
+    rbig.segment(col, s.nu()) = s.r;
     col += s.nu();
   }
   const Eigen::MatrixXd H = Bqp.transpose() * Qbig * Bqp + Rbig;
-  const Eigen::VectorXd g = Bqp.transpose() * Qbig * (Aqp * f.input.x0 + caff - Xref);
+  const Eigen::VectorXd g = Bqp.transpose() * Qbig * (Aqp * f.input.x0 + caff - Xref) + rbig;
   auto dense = std::make_unique<qp::DenseQp>();
   qp::Condense(*qp, *dense);
   ASSERT_EQ(dense->n(), n);

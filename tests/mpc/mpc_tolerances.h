@@ -15,6 +15,7 @@ inline constexpr double kAlphaForceSagTol = 1.5;
 inline constexpr double kMomentBalanceTol = 0.05;   // N m, standing: sum d x f about the CoM
 inline constexpr double kTorqueFdTol = 1e-5;        // N m, stance torques by virtual work (FD)
 inline constexpr double kSwingForceTol = 1e-9;      // N, swing prediction vs RNEA
+inline constexpr double kSwingCancelTol = 1e-5;     // N (and its B_c image), swing-cancelling forces vs pinv (eps damping)
 inline constexpr double kClosedLoopVelTol = 0.05;   // m/s, mean velocity vs command
 inline constexpr double kClosedLoopHeightTol = 0.02;// m, height vs command
 

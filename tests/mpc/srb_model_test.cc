@@ -5,6 +5,7 @@
 #include <string>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include "core/check.h"
 #include "core/config_error.h"
@@ -126,6 +127,51 @@ TEST(SrbModel, SwingAffineTermIsForceAtTheFoot) {
   EXPECT_LE((term.segment<3>(kVel) - (f1 + f3) / c.params.mass_kg).cwiseAbs().maxCoeff(), kModelTol);
   EXPECT_EQ(term.segment<6>(kTheta).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(term[kGrav], 0.0);
+}
+
+// The swing-cancelling stance forces against the minimum-norm least-squares solution by a
+// complete orthogonal decomposition of the same wrench map (another algorithm than the
+// damped normal equations), and, with three feet (a full-rank map), against exact
+// cancellation of SwingAffineTerm through ContinuousB.
+TEST(SrbModel, SwingCancellingForcesAreTheLeastNormCancellation) {
+  Chosen c;
+  const SrbLinearization lin = Linearize(c.params, c.yaw);
+  std::array<SwingLegPrediction, kNumLimbs> swing{};
+  swing[1] = PredictSwingLegPointMass(0.7, c.p_WF[1], Vec3(1.0, -2.0, 30.0));
+  swing[3] = PredictSwingLegPointMass(0.7, c.p_WF[3], Vec3(-3.0, 0.5, -20.0));
+  swing[3].m_W = Vec3(0.1, -0.2, 0.3);
+  for (const ContactArray stance : {ContactArray{true, false, true, false}, ContactArray{true, false, true, true},
+                                    ContactArray{true, true, true, false}}) {
+    const int n = StanceCount(stance);
+    const InputVec f = SwingCancellingForces(c.p_WC, stance, c.p_WF, swing);
+    ASSERT_EQ(f.size(), 3 * n);
+    Eigen::MatrixXd W = Eigen::MatrixXd::Zero(6, 3 * n);
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(6);
+    int col = 0;
+    for (int i = 0; i < kNumLimbs; ++i) {
+      if (stance[i]) {
+        W.block(0, col, 3, 3).setIdentity();
+        const Vec3 d = c.p_WF[i] - c.p_WC;
+        W.block(3, col, 3, 3) << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
+        col += 3;
+      } else if (swing[i].valid) {
+        w.head(3) += swing[i].f_W;
+        w.tail(3) += (swing[i].p_WF - c.p_WC).cross(swing[i].f_W) + swing[i].m_W;
+      }
+    }
+    const Eigen::VectorXd ref = W.completeOrthogonalDecomposition().solve(-w);
+    EXPECT_LE((Eigen::VectorXd(f) - ref).cwiseAbs().maxCoeff(), testing::kSwingCancelTol) << "feet " << n;
+    if (n == 3) {
+      InputMat B_c;
+      ContinuousB(lin, c.p_WC, stance, c.p_WF, &B_c);
+      const StateVec residual = B_c * f + SwingAffineTerm(lin, c.p_WC, stance, swing);
+      EXPECT_LE(residual.cwiseAbs().maxCoeff(), testing::kSwingCancelTol);
+    }
+  }
+  // Nothing to cancel, or no foot to cancel it with.
+  const ContactArray two = {true, false, true, false};
+  EXPECT_EQ(SwingCancellingForces(c.p_WC, two, c.p_WF, {}).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(SwingCancellingForces(c.p_WC, ContactArray{}, c.p_WF, swing).size(), 0);
 }
 
 // (*) of srb_model.h by another route: RNEA without gravity at qdd = J^-1 (xdd - Jdot qd)

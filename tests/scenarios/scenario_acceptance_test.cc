@@ -106,15 +106,19 @@ TEST(MpcScenarios, FlyingTrotReaches1MetrePerSecond) {
 }
 
 // Issue 17: the MPC at 1 kHz (scenarios/*_1khz.yaml, otherwise the same files) holds and
-// tracks the commanded velocity at least as well as at 250 Hz.
+// tracks the commanded velocity and yaw rate at least as well as at 250 Hz (the yaw rate
+// since mpc: swing_force_reference, docs/performance.md "fifth pass").
 TEST(MpcScenarios, OneKilohertzTracksAtLeastAsWellAs250Hz) {
   for (const std::string name : {"mpc_trot", "mpc_flying_trot"}) {
     const ScenarioRun slow = Simulate(name);
     const ScenarioRun fast = Simulate(name + "_1khz");
     EXPECT_FALSE(fast.metrics.fell) << name << ": " << fast.metrics.fall_reason << " at " << fast.metrics.fall_time_s;
     EXPECT_LE(fast.metrics.velocity_tracking_rmse_mps, slow.metrics.velocity_tracking_rmse_mps) << name;
+    EXPECT_LE(fast.metrics.yaw_rate_tracking_rmse_radps, slow.metrics.yaw_rate_tracking_rmse_radps) << name;
     RecordProperty(name + "_velocity_rmse_250hz", std::to_string(slow.metrics.velocity_tracking_rmse_mps));
     RecordProperty(name + "_velocity_rmse_1khz", std::to_string(fast.metrics.velocity_tracking_rmse_mps));
+    RecordProperty(name + "_yaw_rate_rmse_250hz", std::to_string(slow.metrics.yaw_rate_tracking_rmse_radps));
+    RecordProperty(name + "_yaw_rate_rmse_1khz", std::to_string(fast.metrics.yaw_rate_tracking_rmse_radps));
   }
 }
 
