@@ -60,8 +60,10 @@ struct MpcConfig {
   // Charge the forces' weight alpha on their deviation from the stance forces that cancel
   // the predicted swing wrench (mpc/srb_model.h SwingCancellingForces) rather than on the
   // forces themselves, so the MPC undoes the swing instead of trading it against force
-  // (issue 17; docs/performance.md "fifth pass"). false: D (4.57)'s alpha |f|^2 as before.
-  bool swing_force_reference = true;
+  // (issue 17; docs/performance.md "fifth pass"). false: D (4.57)'s alpha |f|^2. Off by
+  // default: it triples the constrained QPs of the recorded trot and leaves an unexplained
+  // 6 % weight deficit standing before a gait (the same section).
+  bool swing_force_reference = false;
   // Point mass (kg) carried by a swing foot when no joint-space prediction is given (the
   // fallback of srb_model.h): tibia with the wings plus half the femur (MakeMpcConfig).
   double swing_point_mass_kg = 0.0;

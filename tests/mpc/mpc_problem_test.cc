@@ -86,6 +86,7 @@ TEST(MpcProblem, CostAndConstraintsAreTheDerivedOnes) {
 // swing foot (mpc_config.h swing_force_reference), zero without the reference or swing dynamics.
 TEST(MpcProblem, InputCostIsCentredOnTheSwingCancellingForces) {
   Fixture f(0.1);
+  f.config.swing_force_reference = true;   // off by default (mpc_config.h)
   auto qp = std::make_unique<qp::StagewiseQp>();
   FormulateDirect(f.config, f.input, qp.get());
   int with_swing = 0;
@@ -102,8 +103,11 @@ TEST(MpcProblem, InputCostIsCentredOnTheSwingCancellingForces) {
     f.config.swing_force_reference = !swing_dynamics;
     f.config.swing_dynamics = swing_dynamics;
     FormulateDirect(f.config, f.input, qp.get());
-    for (int k = 0; k < qp->horizon; ++k)
-      if (qp->stages[k].nu() > 0) EXPECT_EQ(qp->stages[k].r.cwiseAbs().maxCoeff(), 0.0) << "stage " << k;
+    for (int k = 0; k < qp->horizon; ++k) {
+      if (qp->stages[k].nu() > 0) {
+        EXPECT_EQ(qp->stages[k].r.cwiseAbs().maxCoeff(), 0.0) << "stage " << k;
+      }
+    }
   }
 }
 
@@ -140,6 +144,7 @@ TEST(MpcProblem, ReferenceBlendsYawRate) {
 // qp::Condense of our stagewise QP: H = B_qp' Q B_qp + R, g = B_qp' Q (A_qp x0 + c - X_ref).
 TEST(MpcProblem, CondensedFormIsDerivedCost) {
   Fixture f(0.3);
+  f.config.swing_force_reference = true;   // the linear input term too
   auto qp = std::make_unique<qp::StagewiseQp>();
   FormulateDirect(f.config, f.input, qp.get());
   const int N = qp->horizon, n = qp->TotalInputs();

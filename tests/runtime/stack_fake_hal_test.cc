@@ -107,10 +107,7 @@ TEST(StackOnAFakeHal, StandControllerCommandsMatchTheirClosedForm) {
 }
 
 TEST(StackOnAFakeHal, MpcTrotRunsItsMpcUnitAtItsRateAndSendsFiniteCommands) {
-  Scenario s = OnGroundTruth("mpc_trot");
-  // The weight check below is of D (4.57)'s cost: with the swing-centred one (issue 17) the
-  // swings 50 ms ahead pull the stage-0 f_z to 0.94 m g (docs/performance.md "fifth pass").
-  s.mpc.swing_force_reference = false;
+  const Scenario s = OnGroundTruth("mpc_trot");
   ASSERT_EQ(s.controller, ControllerKind::kMpc);
   const RobotModel params = LoadRobotModel(s.robot_dir);
   StillRobot robot(params, PoseOf(s.mode));

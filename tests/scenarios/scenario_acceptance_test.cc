@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,9 +20,13 @@ struct ScenarioRun {
   std::unique_ptr<Simulation> sim;
 };
 
-ScenarioRun Simulate(const std::string& name) {
+// scenarios/NAME.yaml run to its end; with swing_force_reference the MPC's force weight on the
+// swing-centred forces (mpc: swing_force_reference, off in the files).
+ScenarioRun Simulate(const std::string& name, bool swing_force_reference = false) {
   ScenarioRun r;
-  r.sim = std::make_unique<Simulation>(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/" + name + ".yaml"));
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  s.mpc.swing_force_reference = swing_force_reference;
+  r.sim = std::make_unique<Simulation>(std::move(s));
   while (!r.sim->Done()) r.sim->Tick();
   r.metrics = r.sim->metrics();
   return r;
@@ -106,19 +111,24 @@ TEST(MpcScenarios, FlyingTrotReaches1MetrePerSecond) {
 }
 
 // Issue 17: the MPC at 1 kHz (scenarios/*_1khz.yaml, otherwise the same files) holds and
-// tracks the commanded velocity and yaw rate at least as well as at 250 Hz (the yaw rate
-// since mpc: swing_force_reference, docs/performance.md "fifth pass").
+// tracks the commanded velocity at least as well as at 250 Hz; with the swing-centred force
+// cost (mpc: swing_force_reference, docs/performance.md "fifth pass") the yaw rate too.
 TEST(MpcScenarios, OneKilohertzTracksAtLeastAsWellAs250Hz) {
   for (const std::string name : {"mpc_trot", "mpc_flying_trot"}) {
-    const ScenarioRun slow = Simulate(name);
-    const ScenarioRun fast = Simulate(name + "_1khz");
-    EXPECT_FALSE(fast.metrics.fell) << name << ": " << fast.metrics.fall_reason << " at " << fast.metrics.fall_time_s;
-    EXPECT_LE(fast.metrics.velocity_tracking_rmse_mps, slow.metrics.velocity_tracking_rmse_mps) << name;
-    EXPECT_LE(fast.metrics.yaw_rate_tracking_rmse_radps, slow.metrics.yaw_rate_tracking_rmse_radps) << name;
-    RecordProperty(name + "_velocity_rmse_250hz", std::to_string(slow.metrics.velocity_tracking_rmse_mps));
-    RecordProperty(name + "_velocity_rmse_1khz", std::to_string(fast.metrics.velocity_tracking_rmse_mps));
-    RecordProperty(name + "_yaw_rate_rmse_250hz", std::to_string(slow.metrics.yaw_rate_tracking_rmse_radps));
-    RecordProperty(name + "_yaw_rate_rmse_1khz", std::to_string(fast.metrics.yaw_rate_tracking_rmse_radps));
+    for (const bool centred : {false, true}) {
+      const std::string label = name + (centred ? "_swing_centred" : "");
+      const ScenarioRun slow = Simulate(name, centred);
+      const ScenarioRun fast = Simulate(name + "_1khz", centred);
+      EXPECT_FALSE(fast.metrics.fell) << label << ": " << fast.metrics.fall_reason << " at " << fast.metrics.fall_time_s;
+      EXPECT_LE(fast.metrics.velocity_tracking_rmse_mps, slow.metrics.velocity_tracking_rmse_mps) << label;
+      if (centred) {
+        EXPECT_LE(fast.metrics.yaw_rate_tracking_rmse_radps, slow.metrics.yaw_rate_tracking_rmse_radps) << label;
+      }
+      RecordProperty(label + "_velocity_rmse_250hz", std::to_string(slow.metrics.velocity_tracking_rmse_mps));
+      RecordProperty(label + "_velocity_rmse_1khz", std::to_string(fast.metrics.velocity_tracking_rmse_mps));
+      RecordProperty(label + "_yaw_rate_rmse_250hz", std::to_string(slow.metrics.yaw_rate_tracking_rmse_radps));
+      RecordProperty(label + "_yaw_rate_rmse_1khz", std::to_string(fast.metrics.yaw_rate_tracking_rmse_radps));
+    }
   }
 }
 
