@@ -164,7 +164,8 @@ StateVec SwingAffineTerm(const SrbLinearization& lin, const Vec3& p_WC, const Co
 // charges the forces that only undo the predicted swing wrench, so the optimum undoes 3/4 of
 // this stage's swing moment and a third of the next stage's in advance: the commanded stance
 // yaw moment leads the swing moment by about 12 ms, and more so the more often the MPC is
-// re-solved. FormulateDirect charges alpha |f - f_sw|^2 instead (r = -alpha f_sw).
+// re-solved. With mpc.swing_force_reference (off by default) FormulateDirect charges
+// alpha |f - f_sw|^2 instead (r = -alpha f_sw).
 InputVec SwingCancellingForces(const Vec3& p_WC, const ContactArray& stance, const LimbArray3& p_WF,
                                const std::array<SwingLegPrediction, kNumLimbs>& swing);
 
