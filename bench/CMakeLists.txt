@@ -6,18 +6,18 @@ alphred_module(bench
   SOURCES bench_command.cc bench_sim.cc bench_mpc.cc bench_perception.cc bench_plan.cc perception_bench.cc
           exact_reference.cc
   DEPS alphred::cli alphred::core alphred::model alphred::qp alphred::mpc alphred::control alphred::plan
-       alphred::perception alphred::sim alphred::runtime CLI11::CLI11)
+       alphred::perception alphred::sim alphred::runtime)
 target_include_directories(alphred_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(alphred_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The QP backends alone on random MPC-sized problems (alphred bench times them through the MPC).
 add_executable(qp_bench qp_bench.cc)
-target_link_libraries(qp_bench PRIVATE alphred::qp alphred::model alphred::testing CLI11::CLI11)
+target_link_libraries(qp_bench PRIVATE alphred::qp alphred::model alphred::testing alphred::cli)
 target_compile_definitions(qp_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(qp_bench)
 
 # The MPC's formulate and solve times on synthetic trot inputs.
 add_executable(mpc_bench mpc_bench.cc)
-target_link_libraries(mpc_bench PRIVATE alphred::mpc alphred::testing CLI11::CLI11)
+target_link_libraries(mpc_bench PRIVATE alphred::mpc alphred::testing alphred::cli)
 target_compile_definitions(mpc_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(mpc_bench)

@@ -83,66 +83,66 @@ int RunPart(const char* part, const BenchOptions& o, const std::function<int(Jso
 constexpr long long kMaxMpcSamples = 100000;
 constexpr long long kMaxPlanSamples = 10000;
 
-CommandRunner SetUpBenchCommand(CLI::App& bench) {
+CommandRunner SetUpBenchCommand(Arguments& bench) {
   auto o = std::make_shared<BenchOptions>();
-  bench.footer(std::string("`alphred bench PART --help` for what a part measures and its options.\n") + kHelp);
+  bench.Footer(std::string("`alphred bench PART --help` for what a part measures and its options.\n") + kHelp);
   auto part = [&](const char* name, const char* summary, const char* details, const char* scenario_help) {
-    CLI::App* sub = bench.add_subcommand(name, summary);
-    sub->add_flag("--json", o->json, "print the cases as JSON instead of the table");
-    sub->add_option("--scenario", o->scenario, scenario_help)->type_name("FILE");
-    sub->footer(std::string(details) + "\n" + kHelp);
+    Arguments sub = bench.Subcommand(name, summary);
+    sub.Flag("--json", o->json, "print the cases as JSON instead of the table");
+    sub.Option("--scenario", o->scenario, scenario_help).TypeName("FILE");
+    sub.Footer(std::string(details) + "\n" + kHelp);
     return sub;
   };
-  CLI::App* sim = part("sim", "physics and the HAL, no controller", kSim, "the scenario (default scenarios/stand.yaml)");
-  CLI::App* mpc = part("mpc", "MPC cycle times, ours vs IPOPT", kMpc,
+  Arguments sim = part("sim", "physics and the HAL, no controller", kSim, "the scenario (default scenarios/stand.yaml)");
+  Arguments mpc = part("mpc", "MPC cycle times, ours vs IPOPT", kMpc,
                        "the recorded scenario, with controller: mpc (default scenarios/mpc_trot.yaml)");
   // Every recorded input is kept for the comparisons, and the recording run lasts samples / rate:
   // a cap keeps a typo (2000000000) from growing to gigabytes.
-  mpc->add_option("--samples", o->samples, "the number of recorded inputs (default 10000, at most 100000)")
-      ->type_name("N")
-      ->check(PositiveIntegerAtMost(kMaxMpcSamples));
-  mpc->add_option("--ipopt-every", o->ipopt_every, "IPOPT on every K-th input (default 20)")->type_name("K")->check(PositiveInteger());
-  mpc->add_option("--repeat", o->repeat,
-                  "R identical solver instances replay the inputs in lockstep; the table is the first instance's times, "
-                  "the fastest of the R per input is printed apart (default 1)")
-      ->type_name("R")
-      ->check(PositiveIntegerAtMost(16));
-  mpc->add_option("--callgrind-inputs", o->callgrind_inputs,
-                  "under valgrind --tool=callgrind --instr-atstart=no: count these inputs' solves alone, one dump each")
-      ->type_name("I[-J],...")
-      ->delimiter(',')
-      ->check([](const std::string& v) {
+  mpc.Option("--samples", o->samples, "the number of recorded inputs (default 10000, at most 100000)")
+      .TypeName("N")
+      .Check(ValueCheck::PositiveIntegerAtMost(kMaxMpcSamples));
+  mpc.Option("--ipopt-every", o->ipopt_every, "IPOPT on every K-th input (default 20)").TypeName("K").Check(ValueCheck::PositiveInteger());
+  mpc.Option("--repeat", o->repeat,
+             "R identical solver instances replay the inputs in lockstep; the table is the first instance's times, "
+             "the fastest of the R per input is printed apart (default 1)")
+      .TypeName("R")
+      .Check(ValueCheck::PositiveIntegerAtMost(16));
+  mpc.Option("--callgrind-inputs", o->callgrind_inputs,
+             "under valgrind --tool=callgrind --instr-atstart=no: count these inputs' solves alone, one dump each")
+      .TypeName("I[-J],...")
+      .Delimiter(',')
+      .Check(ValueCheck::Custom([](const std::string& v) {
         int first = 0, last = 0;
         return ParseRange(v, &first, &last) ? std::string() : "expected INDEX or FIRST-LAST, got '" + v + "'";
-      });
-  mpc->add_flag("--yaw-lead", o->yaw_lead,
-                "instead of the timings: how far the stance forces' yaw moment leads the predicted swing yaw moment "
-                "(the scenario as it is, its horizon and rate; issue 17)");
-  mpc->add_option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
-      ->type_name("INDEX:FILE")
-      ->check([](const std::string& v) {
+      }));
+  mpc.Flag("--yaw-lead", o->yaw_lead,
+           "instead of the timings: how far the stance forces' yaw moment leads the predicted swing yaw moment "
+           "(the scenario as it is, its horizon and rate; issue 17)");
+  mpc.Option("--save-qp", o->save_qps, "save input INDEX's N = 16 direct QP (swing dynamics) to FILE")
+      .TypeName("INDEX:FILE")
+      .Check(ValueCheck::Custom([](const std::string& v) {
         const auto colon = v.find(':');
         if (colon == std::string::npos || colon == 0 || colon + 1 == v.size() ||
             v.find_first_not_of("0123456789") < colon)
           return std::string("expected INDEX:FILE, got '") + v + "'";
         return std::string();
-      });
-  CLI::App* plan = part("plan", "ZMP QP, footstep NLP, map update, footstep adjustment", kPlan,
+      }));
+  Arguments plan = part("plan", "ZMP QP, footstep NLP, map update, footstep adjustment", kPlan,
                         "the scenario of the vision cases, with a camera (default scenarios/nlp_obstacle.yaml)");
-  plan->add_option("--samples", o->samples, "the number of synthetic plans (default 100, at most 10000)")
-      ->type_name("N")
-      ->check(PositiveIntegerAtMost(kMaxPlanSamples));
-  CLI::App* perception = part("perception", "depth camera, elevation map, footstep adjuster", kPerception,
+  plan.Option("--samples", o->samples, "the number of synthetic plans (default 100, at most 10000)")
+      .TypeName("N")
+      .Check(ValueCheck::PositiveIntegerAtMost(kMaxPlanSamples));
+  Arguments perception = part("perception", "depth camera, elevation map, footstep adjuster", kPerception,
                               "the scenario, with a camera (default scenarios/perception_trot.yaml)");
-  return [o, &bench, sim, mpc, plan, perception]() -> int {
-    if (sim->parsed()) {
+  return [o, sim, mpc, plan, perception]() -> int {
+    if (sim.parsed()) {
       return RunPart("sim", *o, [&](Json* cases, bool quiet) {
         BenchSimOptions b;
         b.scenario = Default(o->scenario, "stand.yaml");
         return BenchSim(b, cases, quiet);
       });
     }
-    if (mpc->parsed()) {
+    if (mpc.parsed()) {
       return RunPart("mpc", *o, [&](Json* cases, bool quiet) {
         BenchMpcOptions b;
         b.scenario = Default(o->scenario, "mpc_trot.yaml");
@@ -163,7 +163,7 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
         return BenchMpc(b, cases);
       });
     }
-    if (plan->parsed()) {
+    if (plan.parsed()) {
       return RunPart("plan", *o, [&](Json* cases, bool quiet) {
         BenchPlanOptions b;
         if (o->samples > 0) b.plans = o->samples;
@@ -172,7 +172,7 @@ CommandRunner SetUpBenchCommand(CLI::App& bench) {
         return BenchPlan(b, cases);
       });
     }
-    if (perception->parsed()) {
+    if (perception.parsed()) {
       return RunPart("perception", *o, [&](Json* cases, bool quiet) {
         BenchPerceptionOptions b;
         b.scenario = Default(o->scenario, "perception_trot.yaml");

@@ -6,5 +6,5 @@
 #include "app/cli.h"
 
 namespace alphred::app {
-CommandRunner SetUpBenchCommand(CLI::App& bench);
+CommandRunner SetUpBenchCommand(Arguments& bench);
 }  // namespace alphred::app

@@ -16,8 +16,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "app/cli.h"
 #include "model/leg_dynamics.h"
 #include "model/robot_model.h"
 #include "mpc/mpc_solver.h"
@@ -84,14 +83,16 @@ int main(int argc, char** argv) {
   bool ipopt = true;
   std::string only_form;
   int repeat = 1;
-  CLI::App app{"formulate and solve times of the MPC on synthetic trot inputs", "mpc_bench"};
-  app.add_option("robot_dir", robot_dir, "the robot folder")->capture_default_str();
-  app.add_option("--samples", samples, "synthetic inputs")->check(CLI::Range(1, 1000000))->capture_default_str();
-  app.add_option("--form", only_form, "run one form only")->check(CLI::IsMember({"direct", "indirect"}));
-  app.add_option("--repeat", repeat, "solves per input, the fastest kept")->check(CLI::Range(1, 1000));
+  using alphred::app::ValueCheck;
+  alphred::app::Program program("formulate and solve times of the MPC on synthetic trot inputs", "mpc_bench");
+  alphred::app::Arguments args = program.arguments();
+  args.Option("robot_dir", robot_dir, "the robot folder").ShowDefault();
+  args.Option("--samples", samples, "synthetic inputs").Check(ValueCheck::Range(1, 1000000)).ShowDefault();
+  args.Option("--form", only_form, "run one form only").Check(ValueCheck::OneOf({"direct", "indirect"}));
+  args.Option("--repeat", repeat, "solves per input, the fastest kept").Check(ValueCheck::Range(1, 1000));
   bool no_ipopt = false;
-  app.add_flag("--no-ipopt", no_ipopt, "skip the reference check against IPOPT");
-  CLI11_PARSE(app, argc, argv);
+  args.Flag("--no-ipopt", no_ipopt, "skip the reference check against IPOPT");
+  if (const auto status = alphred::app::ParseStandalone(program, argc, argv)) return *status;
   ipopt = !no_ipopt;
   const RobotModel robot = LoadRobotModel(robot_dir);
   const LegDynamics dynamics(robot);

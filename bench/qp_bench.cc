@@ -13,8 +13,7 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
+#include "app/cli.h"
 #include "model/robot_model.h"
 #include "qp/qp_solver.h"
 #include "testing/random_qp.h"
@@ -37,23 +36,24 @@ int main(int argc, char** argv) {
   bool ipopt = true;
   std::string only;
   double disturbance = RandomQpOptions{}.disturbance;
-  CLI::App app{"solve times of each QP backend on random MPC-sized stagewise problems", "qp_bench"};
-  app.add_option("--problems", problems, "random problems")->check(CLI::Range(1, 1000000))->capture_default_str();
-  app.add_option("--repeats", repeats, "solves of each problem")->check(CLI::Range(1, 1000))->capture_default_str();
+  using alphred::app::ValueCheck;
+  alphred::app::Program program("solve times of each QP backend on random MPC-sized stagewise problems", "qp_bench");
+  alphred::app::Arguments args = program.arguments();
+  args.Option("--problems", problems, "random problems").Check(ValueCheck::Range(1, 1000000)).ShowDefault();
+  args.Option("--repeats", repeats, "solves of each problem").Check(ValueCheck::Range(1, 1000)).ShowDefault();
   bool no_ipopt = false;
-  app.add_flag("--no-ipopt", no_ipopt, "skip the IPOPT backend");
-  app.add_option("--backend", only, "run one backend only")
-      ->check(CLI::IsMember({"riccati", "dense", "ipopt", "active_set"}));
+  args.Flag("--no-ipopt", no_ipopt, "skip the IPOPT backend");
+  args.Option("--backend", only, "run one backend only")
+      .Check(ValueCheck::OneOf({"riccati", "dense", "ipopt", "active_set"}));
   double mass_kg = 0.0;
   std::vector<double> inertia;
-  app.add_option("--mass-kg", mass_kg, "the rigid body's mass (default: robots/alphred2's)")->check(CLI::PositiveNumber);
-  app.add_option("--inertia-kgm2", inertia, "the rigid body's principal inertia (default: robots/alphred2's)")
-      ->expected(3)
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber);
-  app.add_option("--disturbance", disturbance, "initial velocity error scale (larger: more active rows)")
-      ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  args.Option("--mass-kg", mass_kg, "the rigid body's mass (default: robots/alphred2's)").Check(ValueCheck::PositiveNumber());
+  args.Option("--inertia-kgm2", inertia, "the rigid body's principal inertia (default: robots/alphred2's)")
+      .Expected(3)
+      .Delimiter(',')
+      .Check(ValueCheck::PositiveNumber());
+  args.Option("--disturbance", disturbance, "initial velocity error scale (larger: more active rows)").ShowDefault();
+  if (const auto status = alphred::app::ParseStandalone(program, argc, argv)) return *status;
   ipopt = !no_ipopt;
   // The rigid body of the default robot (robots/alphred2).
   const alphred::RobotModel robot = alphred::LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");

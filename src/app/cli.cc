@@ -1,14 +1,15 @@
 #include "app/cli.h"
 
-#include <new>
-
-#include "core/config_error.h"
-
 #include <charconv>
 #include <cstdio>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/config_error.h"
 
 namespace alphred::app {
 namespace {
@@ -82,10 +83,17 @@ std::string Message(const CLI::App& command, const CLI::ParseError& e) {
 
 }  // namespace
 
-void GuardValues(CLI::App& app) { Guard(app); }
+ValueCheck ValueCheck::Range(int min, int max) { return ValueCheck(std::make_shared<CLI::Validator>(CLI::Range(min, max))); }
+ValueCheck ValueCheck::Range(double min, double max) {
+  return ValueCheck(std::make_shared<CLI::Validator>(CLI::Range(min, max)));
+}
+ValueCheck ValueCheck::PositiveNumber() { return ValueCheck(std::make_shared<CLI::Validator>(CLI::PositiveNumber)); }
+ValueCheck ValueCheck::NonNegativeNumber() {
+  return ValueCheck(std::make_shared<CLI::Validator>(CLI::NonNegativeNumber));
+}
 
-CLI::Validator PositiveInteger() {
-  return CLI::Validator(
+ValueCheck ValueCheck::PositiveInteger() {
+  return ValueCheck(std::make_shared<CLI::Validator>(
       [](std::string& v) -> std::string {
         long long n = 0;
         const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
@@ -93,11 +101,11 @@ CLI::Validator PositiveInteger() {
           return "expected a positive integer, got '" + v + "'";
         return "";
       },
-      "N > 0", "positive integer");
+      "N > 0", "positive integer"));
 }
 
-CLI::Validator PositiveIntegerAtMost(long long max) {
-  return CLI::Validator(
+ValueCheck ValueCheck::PositiveIntegerAtMost(long long max) {
+  return ValueCheck(std::make_shared<CLI::Validator>(
       [max](std::string& v) -> std::string {
         long long n = 0;
         const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
@@ -106,35 +114,96 @@ CLI::Validator PositiveIntegerAtMost(long long max) {
         if (n > max) return "at most " + std::to_string(max) + ", got " + v;
         return "";
       },
-      "0 < N <= " + std::to_string(max), "bounded positive integer");
+      "0 < N <= " + std::to_string(max), "bounded positive integer"));
 }
 
+ValueCheck ValueCheck::OneOf(std::vector<std::string> values) {
+  return ValueCheck(std::make_shared<CLI::Validator>(CLI::IsMember(std::move(values))));
+}
+
+ValueCheck ValueCheck::Custom(std::function<std::string(const std::string& value)> problem) {
+  return ValueCheck(std::make_shared<CLI::Validator>(
+      [problem = std::move(problem)](std::string& v) { return problem(v); }, "", ""));
+}
+
+OptionRef& OptionRef::Required() {
+  option_->required();
+  return *this;
+}
+OptionRef& OptionRef::TypeName(const std::string& name) {
+  option_->type_name(name);
+  return *this;
+}
+OptionRef& OptionRef::Check(const ValueCheck& check) {
+  option_->check(check.validator());
+  return *this;
+}
+OptionRef& OptionRef::ShowDefault() {
+  option_->capture_default_str();
+  return *this;
+}
+OptionRef& OptionRef::Delimiter(char c) {
+  option_->delimiter(c);
+  return *this;
+}
+OptionRef& OptionRef::Expected(int count) {
+  option_->expected(count);
+  return *this;
+}
+
+template <class T>
+OptionRef Arguments::Option(const std::string& name, T& value, const std::string& help) {
+  return OptionRef(app_->add_option(name, value, help));
+}
+template OptionRef Arguments::Option(const std::string&, std::string&, const std::string&);
+template OptionRef Arguments::Option(const std::string&, int&, const std::string&);
+template OptionRef Arguments::Option(const std::string&, long long&, const std::string&);
+template OptionRef Arguments::Option(const std::string&, double&, const std::string&);
+template OptionRef Arguments::Option(const std::string&, std::vector<std::string>&, const std::string&);
+template OptionRef Arguments::Option(const std::string&, std::vector<double>&, const std::string&);
+
+OptionRef Arguments::Flag(const std::string& name, bool& value, const std::string& help) {
+  return OptionRef(app_->add_flag(name, value, help));
+}
+Arguments Arguments::Subcommand(const std::string& name, const std::string& summary) {
+  return Arguments(app_->add_subcommand(name, summary));
+}
+void Arguments::Footer(const std::string& text) { app_->footer(text); }
+bool Arguments::parsed() const { return app_->parsed(); }
+
+Program::Program(const std::string& description, const std::string& name)
+    : app_(std::make_unique<CLI::App>(description, name)) {}
+Program::~Program() = default;
+
 void SetUpProgram(Program& p, const std::vector<Command>& commands) {
-  p.app.formatter(std::make_shared<HelpFormatter>());
-  p.app.footer("`alphred <command> --help` for a command's options. Exit status: 0 success, 1 run\n"
+  CLI::App& app = *p.app_;
+  app.formatter(std::make_shared<HelpFormatter>());
+  app.footer("`alphred <command> --help` for a command's options. Exit status: 0 success, 1 run\n"
                "failure, 2 bad input.");
-  p.app.add_subcommand("help", "")->group("");   // `alphred help`: the same as --help
+  app.add_subcommand("help", "")->group("");   // `alphred help`: the same as --help
   for (const Command& c : commands) {
-    CLI::App* sub = p.app.add_subcommand(c.name, c.summary);
-    p.runners.emplace_back(sub, c.set_up(*sub));
+    CLI::App* sub = app.add_subcommand(c.name, c.summary);
+    Arguments args(sub);
+    p.runners_.emplace_back(sub, c.set_up(args));
   }
-  GuardValues(p.app);
+  Guard(app);
 }
 
 int ParseAndRun(Program& p, int argc, char** argv) {
+  CLI::App& app = *p.app_;
   try {
-    p.app.parse(argc, argv);
+    app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
-    std::fputs(p.app.help().c_str(), stdout);   // the help of the command --help followed
+    std::fputs(app.help().c_str(), stdout);   // the help of the command --help followed
     return 0;
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return p.app.exit(e);   // --help-all, --version
+    if (e.get_exit_code() == 0) return app.exit(e);   // --help-all, --version
     std::string name;
-    const CLI::App* command = Deepest(p.app, &name);
+    const CLI::App* command = Deepest(app, &name);
     std::fprintf(stderr, "%s: %s (%s --help)\n", name.c_str(), Message(*command, e).c_str(), name.c_str());
     return 2;
   }
-  for (auto& [sub, run] : p.runners) {
+  for (auto& [sub, run] : p.runners_) {
     if (!sub->parsed()) continue;
     // Every command ends with one line and an exit status, never an abort (issue 15 item 5):
     // what a command does not catch itself is reported here.
@@ -153,10 +222,21 @@ int ParseAndRun(Program& p, int argc, char** argv) {
     }
   }
   // The program's own help (App::help() would describe the `help` subcommand).
-  const std::string help = p.app.get_formatter()->make_help(&p.app, p.app.get_name(), CLI::AppFormatMode::Normal);
-  const bool asked = p.app.got_subcommand("help");
+  const std::string help = app.get_formatter()->make_help(&app, app.get_name(), CLI::AppFormatMode::Normal);
+  const bool asked = app.got_subcommand("help");
   std::fputs(help.c_str(), asked ? stdout : stderr);
   return asked ? 0 : 2;
+}
+
+std::optional<int> ParseStandalone(Program& p, int argc, char** argv) {
+  CLI::App& app = *p.app_;
+  Guard(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);   // --help: the help, 0; an error: CLI11's message, its status
+  }
+  return std::nullopt;
 }
 
 }  // namespace alphred::app

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
       {"teleop", "drive a served robot from the keyboard or a gamepad (docs/teleop.md)", SetUpTeleopCommand},
       {"sweep", "many runs over parameters and seeds, local or on Slurm (docs/sweeps.md)", SetUpSweepCommand},
   };
-  Program program;
+  Program program("alphred: simulation and control of the quadruped ALPHRED-2", "alphred");
   SetUpProgram(program, kCommands);
   return ParseAndRun(program, argc, argv);
 }

@@ -55,14 +55,14 @@ int Plot(const std::string& input, std::string out) {
 
 }  // namespace
 
-CommandRunner SetUpPlotCommand(CLI::App& sub) {
+CommandRunner SetUpPlotCommand(Arguments& sub) {
   struct Options {
     std::string log, out;
   };
   auto o = std::make_shared<Options>();
-  sub.add_option("log", o->log, "a run's folder or its log.csv")->required()->type_name("DIR|LOG.csv");
-  sub.add_option("--out", o->out, "the folder for the PNGs (default <run folder>/plots)")->type_name("DIR");
-  sub.footer(kHelp);
+  sub.Option("log", o->log, "a run's folder or its log.csv").Required().TypeName("DIR|LOG.csv");
+  sub.Option("--out", o->out, "the folder for the PNGs (default <run folder>/plots)").TypeName("DIR");
+  sub.Footer(kHelp);
   return [o] { return Plot(o->log, o->out); };
 }
 

@@ -4,5 +4,5 @@
 #include "app/cli.h"
 
 namespace alphred::app {
-CommandRunner SetUpPlotCommand(CLI::App& sub);
+CommandRunner SetUpPlotCommand(Arguments& sub);
 }  // namespace alphred::app

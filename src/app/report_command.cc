@@ -256,15 +256,15 @@ int Report(const std::string& out, const std::string& dir) {
 
 }  // namespace
 
-CommandRunner SetUpReportCommand(CLI::App& sub) {
+CommandRunner SetUpReportCommand(Arguments& sub) {
   struct Options {
     std::string out = "docs/results.md";
     std::string scenarios = std::string(ALPHRED_SOURCE_DIR) + "/scenarios";
   };
   auto o = std::make_shared<Options>();
-  sub.add_option("--out", o->out, "the Markdown file to write")->type_name("FILE")->capture_default_str();
-  sub.add_option("--scenarios", o->scenarios, "the folder of the scenario files")->type_name("DIR")->capture_default_str();
-  sub.footer(kHelp);
+  sub.Option("--out", o->out, "the Markdown file to write").TypeName("FILE").ShowDefault();
+  sub.Option("--scenarios", o->scenarios, "the folder of the scenario files").TypeName("DIR").ShowDefault();
+  sub.Footer(kHelp);
   return [o] { return Report(o->out, o->scenarios); };
 }
 

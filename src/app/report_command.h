@@ -5,5 +5,5 @@
 #include "app/cli.h"
 
 namespace alphred::app {
-CommandRunner SetUpReportCommand(CLI::App& sub);
+CommandRunner SetUpReportCommand(Arguments& sub);
 }  // namespace alphred::app

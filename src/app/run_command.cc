@@ -279,18 +279,18 @@ int Run(Options o) {
 
 }  // namespace
 
-CommandRunner SetUpRunCommand(CLI::App& sub) {
+CommandRunner SetUpRunCommand(Arguments& sub) {
   auto o = std::make_shared<Options>();
-  sub.add_option("scenario", o->scenario, "the scenario file")->required()->type_name("FILE.yaml");
-  sub.add_option("--out", o->out_dir, "the folder to write into (default out/<scenario name>)")->type_name("DIR");
-  sub.add_flag("--video", o->video, "also render video.mp4");
-  sub.add_flag("--plots", o->plots, "also draw plots/*.png");
-  sub.add_flag("--quiet", o->quiet, "no progress bar");
-  sub.add_option("--step-timeout", o->step_timeout_s,
-                 "end the run (exit 1, summary.json says stalled) if one simulation step takes longer (default 60)")
-      ->type_name("S")
-      ->check(CLI::Range(0.01, 86400.0));
-  sub.footer(kHelp);
+  sub.Option("scenario", o->scenario, "the scenario file").Required().TypeName("FILE.yaml");
+  sub.Option("--out", o->out_dir, "the folder to write into (default out/<scenario name>)").TypeName("DIR");
+  sub.Flag("--video", o->video, "also render video.mp4");
+  sub.Flag("--plots", o->plots, "also draw plots/*.png");
+  sub.Flag("--quiet", o->quiet, "no progress bar");
+  sub.Option("--step-timeout", o->step_timeout_s,
+             "end the run (exit 1, summary.json says stalled) if one simulation step takes longer (default 60)")
+      .TypeName("S")
+      .Check(ValueCheck::Range(0.01, 86400.0));
+  sub.Footer(kHelp);
   return [o] { return Run(*o); };
 }
 

@@ -6,6 +6,6 @@
 namespace alphred::app {
 
 // Exit status: 0 success, 1 run failure (the robot fell, or the simulator failed), 2 bad input.
-CommandRunner SetUpRunCommand(CLI::App& sub);
+CommandRunner SetUpRunCommand(Arguments& sub);
 
 }  // namespace alphred::app

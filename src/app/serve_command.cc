@@ -341,22 +341,22 @@ int Serve(Options o) {
 
 }  // namespace
 
-CommandRunner SetUpServeCommand(CLI::App& sub) {
+CommandRunner SetUpServeCommand(Arguments& sub) {
   auto o = std::make_shared<Options>();
-  sub.add_option("scenario", o->scenario, "the scenario file")->required()->type_name("FILE.yaml");
-  sub.add_flag("--realtime", o->realtime, "pace the simulation to the wall clock");
-  sub.add_option("--teleop", o->teleop, "accept an operator on this TCP port (127.0.0.1) or ADDR:PORT")->type_name("[ADDR:]PORT");
-  sub.add_option("--out", o->out_dir, "the folder to write into (default out/<scenario name>)")->type_name("DIR");
-  sub.add_option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
-      ->type_name("S")
-      ->check(CLI::PositiveNumber);
-  sub.add_flag("--processes", o->processes, "the estimator, the MPC, the controller and the planner in their own processes (as runtime: {processes: true})");
-  sub.add_option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
-      ->type_name("N")
-      ->check(CLI::Range(1, 99));
-  sub.add_option("--cpu", o->cpu, "pin the loops to this CPU")->type_name("N")->check(CLI::NonNegativeNumber);
-  sub.add_option("--view", o->view, "publish the state for `alphred view SCENARIO --attach NAME`")->type_name("NAME");
-  sub.footer(kHelp);
+  sub.Option("scenario", o->scenario, "the scenario file").Required().TypeName("FILE.yaml");
+  sub.Flag("--realtime", o->realtime, "pace the simulation to the wall clock");
+  sub.Option("--teleop", o->teleop, "accept an operator on this TCP port (127.0.0.1) or ADDR:PORT").TypeName("[ADDR:]PORT");
+  sub.Option("--out", o->out_dir, "the folder to write into (default out/<scenario name>)").TypeName("DIR");
+  sub.Option("--duration", o->duration_s, "run this long instead of the scenario's duration_s")
+      .TypeName("S")
+      .Check(ValueCheck::PositiveNumber());
+  sub.Flag("--processes", o->processes, "the estimator, the MPC, the controller and the planner in their own processes (as runtime: {processes: true})");
+  sub.Option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
+      .TypeName("N")
+      .Check(ValueCheck::Range(1, 99));
+  sub.Option("--cpu", o->cpu, "pin the loops to this CPU").TypeName("N").Check(ValueCheck::NonNegativeNumber());
+  sub.Option("--view", o->view, "publish the state for `alphred view SCENARIO --attach NAME`").TypeName("NAME");
+  sub.Footer(kHelp);
   return [o] { return Serve(*o); };
 }
 

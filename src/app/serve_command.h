@@ -7,6 +7,6 @@ namespace alphred::app {
 
 // Exit status: 0 success, 1 run failure (fell, simulation failed, cannot write), 2 bad input
 // (scenario, options, a teleop port that cannot be bound), 128 + signal when interrupted.
-CommandRunner SetUpServeCommand(CLI::App& sub);
+CommandRunner SetUpServeCommand(Arguments& sub);
 
 }  // namespace alphred::app

@@ -10,8 +10,6 @@
 #include <thread>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "app/sweep_executor.h"
 #include "app/sweep_process.h"
 #include "app/sweep_results.h"
@@ -206,17 +204,17 @@ int RunSweep(SweepOptions o) {
 
 }  // namespace
 
-CommandRunner SetUpSweepCommand(CLI::App& app) {
+CommandRunner SetUpSweepCommand(Arguments& app) {
   auto o = std::make_shared<SweepOptions>();
-  app.add_option("SWEEP.yaml", o->file, "the sweep file")->required();
-  app.add_option("--executor", o->executor, "local (child processes) or slurm (one sbatch --array job)")
-      ->check(CLI::IsMember({"local", "slurm"}));
-  app.add_option("--jobs,-j", o->jobs,
-                 "local: parallel runs (default: the CPU count); slurm: array tasks at a time (default: no limit)")
-      ->check(CLI::Range(1, 4096));
-  app.add_flag("--dry-run", o->dry_run, "print the plan, write nothing");
-  app.add_option("--out", o->out_option, "output folder");
-  app.footer(kFooter);
+  app.Option("SWEEP.yaml", o->file, "the sweep file").Required();
+  app.Option("--executor", o->executor, "local (child processes) or slurm (one sbatch --array job)")
+      .Check(ValueCheck::OneOf({"local", "slurm"}));
+  app.Option("--jobs,-j", o->jobs,
+             "local: parallel runs (default: the CPU count); slurm: array tasks at a time (default: no limit)")
+      .Check(ValueCheck::Range(1, 4096));
+  app.Flag("--dry-run", o->dry_run, "print the plan, write nothing");
+  app.Option("--out", o->out_option, "output folder");
+  app.Footer(kFooter);
   return [o] { return RunSweep(*o); };
 }
 

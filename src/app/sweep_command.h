@@ -9,6 +9,6 @@ namespace alphred::app {
 // Exit status: 0 the sweep ran (falls and crashed runs are results, reported in the tables),
 // 1 it could not finish (Slurm timeout or submission failure, results or plots not written),
 // 2 bad input (the message names the file, the key and the problem; nothing is written).
-CommandRunner SetUpSweepCommand(CLI::App& sub);
+CommandRunner SetUpSweepCommand(Arguments& sub);
 
 }  // namespace alphred::app

@@ -219,15 +219,15 @@ int Teleop(const Options& o) {
 
 }  // namespace
 
-CommandRunner SetUpTeleopCommand(CLI::App& sub) {
+CommandRunner SetUpTeleopCommand(Arguments& sub) {
   auto o = std::make_shared<Options>();
-  sub.add_option("target", o->target, "the robot's teleop server")->required()->type_name("HOST:PORT");
-  sub.add_flag("--keyboard", o->keyboard, "drive with the keyboard (the default)");
-  sub.add_option("--gamepad", o->gamepad, "drive with this joystick device (/dev/input/jsN)")->type_name("DEV");
-  sub.add_option("--connect-timeout", o->connect_timeout_s, "keep trying to connect this long")
-      ->type_name("S")
-      ->check(CLI::NonNegativeNumber);
-  sub.footer(kHelp);
+  sub.Option("target", o->target, "the robot's teleop server").Required().TypeName("HOST:PORT");
+  sub.Flag("--keyboard", o->keyboard, "drive with the keyboard (the default)");
+  sub.Option("--gamepad", o->gamepad, "drive with this joystick device (/dev/input/jsN)").TypeName("DEV");
+  sub.Option("--connect-timeout", o->connect_timeout_s, "keep trying to connect this long")
+      .TypeName("S")
+      .Check(ValueCheck::NonNegativeNumber());
+  sub.Footer(kHelp);
   return [o] { return Teleop(*o); };
 }
 

@@ -7,6 +7,6 @@ namespace alphred::app {
 
 // Exit status: 0 the operator quit; 1 the connection could not be made or the device failed;
 // 2 bad input.
-CommandRunner SetUpTeleopCommand(CLI::App& sub);
+CommandRunner SetUpTeleopCommand(Arguments& sub);
 
 }  // namespace alphred::app

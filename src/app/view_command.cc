@@ -104,14 +104,14 @@ int View(const ViewOptions& o) {
 
 }  // namespace
 
-CommandRunner SetUpViewCommand(CLI::App& sub) {
+CommandRunner SetUpViewCommand(Arguments& sub) {
   auto o = std::make_shared<ViewOptions>();
-  sub.add_option("scenario", o->scenario, "the scenario file")->required()->type_name("FILE.yaml");
-  sub.add_option("--attach", o->attach, "show a running `alphred serve SCENARIO --view NAME` instead")->type_name("NAME");
-  sub.add_option("--attach-timeout", o->attach_timeout_s, "wait this long for the serve to publish")
-      ->type_name("S")
-      ->check(CLI::PositiveNumber);
-  sub.footer(kHelp);
+  sub.Option("scenario", o->scenario, "the scenario file").Required().TypeName("FILE.yaml");
+  sub.Option("--attach", o->attach, "show a running `alphred serve SCENARIO --view NAME` instead").TypeName("NAME");
+  sub.Option("--attach-timeout", o->attach_timeout_s, "wait this long for the serve to publish")
+      .TypeName("S")
+      .Check(ValueCheck::PositiveNumber());
+  sub.Footer(kHelp);
   return [o] { return View(*o); };
 }
 

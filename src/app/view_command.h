@@ -4,5 +4,5 @@
 #include "app/cli.h"
 
 namespace alphred::app {
-CommandRunner SetUpViewCommand(CLI::App& sub);
+CommandRunner SetUpViewCommand(Arguments& sub);
 }  // namespace alphred::app
