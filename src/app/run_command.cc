@@ -259,7 +259,7 @@ int Run(Options o) {
   std::printf("  distance %.2f m, mean speed %.3f m/s, velocity RMSE %.3f m/s, yaw-rate RMSE %.3f rad/s\n",
               m.distance_m, m.mean_speed_mps, m.velocity_tracking_rmse_mps, m.yaw_rate_tracking_rmse_radps);
   std::printf("  controller %s: cycle median %.1f us, p99 %.1f us, max %.1f us; %d solver failures\n",
-              sim->controller().name(), median, p99, max, sim->controller_stats().solver_failures);
+              sim->controller_name(), median, p99, max, sim->controller_stats().solver_failures);
   if (std::string(sim->estimator().name()) != "ground_truth") {
     const EstimationMetrics e = sim->estimation_metrics();
     char drift[48] = "no travel";

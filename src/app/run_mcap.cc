@@ -459,7 +459,7 @@ bool WriteRunMcap(const Simulation& sim, const std::vector<PlanRecordW>& plans, 
       if (f > prev_fail) {
         j.clear();
         j.BeginObject().Field("t_s", t).FieldString("kind", "solver_failure");
-        j.FieldString("detail", std::string(sim.controller().name()) + ": solver failed");
+        j.FieldString("detail", std::string(sim.controller_name()) + ": solver failed");
         j.FieldInt("count", static_cast<long long>(f)).EndObject();
         timed.push_back({Nanoseconds(t), c_event, j.str()});
       }

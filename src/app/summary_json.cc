@@ -67,7 +67,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                                {"hip_pitch", Sig9(m.peak_torque_fraction[1])},
                                {"knee", Sig9(m.peak_torque_fraction[2])}};
   Json& c = j["controller"];
-  c["name"] = sim.controller().name();
+  c["name"] = sim.controller_name();
   c["configured_rate_hz"] = Sig9(sim.controller_rate_hz());
   c["achieved_rate_hz"] = Sig9(m.sim_time_s > 0 ? calls / m.sim_time_s : 0.0);
   c["cycle_us"] = Timings(sim.controller_timings());
@@ -255,14 +255,14 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
   }
   // A loop that is a process and was killed by a fault: the real SIGKILL (docs/runtime.md).
   Json killed = Json::array();
-  if (const ProcessEstimator* p = sim.process_estimator(); p && p->killed_pid() > 0)
-    killed.push_back({{"process", "estimator"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
-  if (const ProcessController* p = sim.process_controller(); p && p->killed_pid() > 0)
-    killed.push_back({{"process", "controller"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
-  if (const ProcessPlanner* p = sim.process_planner(); p && p->killed_pid() > 0)
-    killed.push_back({{"process", "planner"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
-  if (const ProcessMpc* p = sim.process_mpc(); p && p->killed_pid() > 0)
-    killed.push_back({{"process", "mpc"}, {"pid", p->killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(p->killed_s())}});
+  auto add_killed = [&](const char* name, const process_link::Child& c) {
+    if (c.killed_pid() > 0)
+      killed.push_back({{"process", name}, {"pid", c.killed_pid()}, {"signal", "SIGKILL"}, {"t_s", Sig9(c.killed_s())}});
+  };
+  if (const ProcessEstimator* p = sim.process_estimator()) add_killed("estimator", p->process());
+  if (const ProcessController* p = sim.process_controller()) add_killed("controller", p->process());
+  if (const ProcessPlanner* p = sim.process_planner()) add_killed("planner", p->process());
+  if (const ProcessMpc* p = sim.process_mpc()) add_killed("mpc", p->process());
   if (!killed.empty()) j["killed_processes"] = killed;
   return j.dump(2) + "\n";
 }

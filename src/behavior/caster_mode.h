@@ -107,6 +107,8 @@ class CasterMode final : public ModeBehavior {
   // The manipulation tasks taken while sitting on the casters (behavior/manip_task_desk.h).
   int task_count() const override { return desk_.count(); }
   const TaskRecord& task(int k) const override { return desk_.record(k); }
+  void SaveTasks(ModeTaskState* out) const override { desk_.SaveResults(out); }
+  void LoadTasks(const ModeTaskState& in) override { desk_.LoadResults(in); }
   const ManipTaskDesk& manipulation_tasks() const { return desk_; }
 
   // The centre-of-mass velocity the regulator saw last (body frame xy), m/s.

@@ -28,6 +28,8 @@
 
 namespace alphred {
 
+struct ModeTaskState;   // behavior/mode_task_state.h
+
 class ManipTaskDesk {
  public:
   // Keeps a reference to params.
@@ -43,6 +45,10 @@ class ManipTaskDesk {
   void Step(const ControlInput& in, hal::JointCommand& out);
   const LimbPair& busy_limbs() const { return params_.roles.manipulation; }
   void Reset();   // forgets the last request taken (the records stay)
+  // The records and their results as one value and back (behavior/mode_task_state.h; defined
+  // in mode_task_state.cc): what the accessors below report, nothing of a scan under way.
+  void SaveResults(ModeTaskState* out) const;
+  void LoadResults(const ModeTaskState& in);
 
   // A pick's placement tolerances (the scan's reach about the nominal pose, D 5.2.3).
   static constexpr double kLateralTolM = 0.05;

@@ -39,6 +39,8 @@
 
 namespace alphred {
 
+struct ModeTaskState;   // behavior/mode_task_state.h
+
 enum class ModePhase : std::uint8_t { kEntering, kActive, kExiting, kDone, kFailed };
 
 struct ModeProgress {
@@ -75,6 +77,11 @@ class ModeBehavior : public Controller {
     static const TaskRecord none;
     return none;
   }
+  // The records above as one fixed-size value, and back (the controller's process sends them
+  // to the HAL's copy of the mode, which reports them; behavior/mode_task_state.h). LoadTasks
+  // replaces only what task_count / task and the mode's own result accessors report.
+  virtual void SaveTasks(ModeTaskState* /*out*/) const {}
+  virtual void LoadTasks(const ModeTaskState& /*in*/) {}
 };
 
 }  // namespace alphred

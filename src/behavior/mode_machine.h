@@ -128,6 +128,7 @@ class ModeMachine {
   // The build's ModeBehavior of `mode` (nullptr for omni and for a mode not in this build),
   // e.g. for the tasks it performed (ModeBehavior::task).
   const ModeBehavior* mode_behavior(LocomotionMode mode) const { return modes_.modes[static_cast<int>(mode)].get(); }
+  ModeBehavior* mode_behavior(LocomotionMode mode) { return modes_.modes[static_cast<int>(mode)].get(); }
   // The one commanding the limbs now, for its reference, name and stats: as controller(),
   // but the legged controller itself while the dynamic mode runs it (a scenario that starts
   // in dynamic sees its LocomotionController, as before the machine).

@@ -117,6 +117,8 @@ class TripodMode final : public ModeBehavior {
   TaskActivity task_activity() const override;
   int task_count() const override { return record_count_; }
   const TaskRecord& task(int k) const override { return records_[k]; }
+  void SaveTasks(ModeTaskState* out) const override;   // behavior/mode_task_state.cc
+  void LoadTasks(const ModeTaskState& in) override;
 
  private:
   // kEnter: the reposition into the tripod; kReturn: back to omni after a failed entry;

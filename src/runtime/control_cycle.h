@@ -10,6 +10,8 @@
 
 #include "control/control_command.h"
 #include "behavior/mode_machine.h"
+#include "behavior/mode_task_state.h"
+#include "behavior/task_activity.h"
 #include "control/controller.h"
 #include "control/plan_tracker.h"
 #include "estimate/body_state.h"
@@ -60,7 +62,9 @@ struct ControlCycleOutput {
   std::uint64_t mpc_requests = 0;
   std::uint64_t mpc_answered = 0;
   std::uint64_t mpc_solutions = 0;
-  // The optimizer's solves so far and the wall time of the latest (ControllerStats::solve_timings).
+  // The optimizer's solves so far and the wall time of the latest (ControllerStats::solve_timings;
+  // has_solve_timings false: the commanding controller has none, as the caster).
+  bool has_solve_timings = false;
   std::size_t solves = 0;
   float last_solve_us = 0.0f;
   // The mode machine after the cycle: its state and whether a transition is open (the fall
@@ -77,11 +81,29 @@ struct ControlCycleOutput {
   int transitions_size = 0;
   std::array<TransitionRecord, kModeRecords> transitions{};
   int dropped_records = 0;
+  // The scenario's tasks (`tasks:`): the running mode's task after the cycle (the task
+  // scorer's, Stack::task_activity), and the count of the modes' task records sent on the
+  // topic "controller_tasks" (ControllerTasksMessage: a change means new records, written
+  // before this output).
+  TaskActivity task_activity;
+  std::uint64_t tasks_sequence = 0;
+  // The commanding controller's name after the cycle (Controller::name: a string literal of
+  // the same binary image, valid across the fork): summary.json's, whichever mode commands.
+  const char* controller_name = "";
+};
+
+// Every mode's task records (ModeBehavior::SaveTasks, by LocomotionMode) after a control cycle
+// that changed them, for the HAL process's copy of the modes (Stack::LoadTasks). ~30 kB:
+// sent only when they change.
+struct ControllerTasksMessage {
+  std::uint64_t sequence = 0;
+  std::array<ModeTaskState, kNumLocomotionModes> modes{};
 };
 
 inline constexpr std::uint32_t kControlCycleInputLayout = 2;    // bump with SensorFrame / BodyState / ControlCommand / this
 inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
-inline constexpr std::uint32_t kControlCycleOutputLayout = 2;   // bump with JointCommand / BodyReference / ContactReport / the records / this
+inline constexpr std::uint32_t kControlCycleOutputLayout = 3;   // bump with JointCommand / BodyReference / ContactReport / the records / this
+inline constexpr std::uint32_t kControllerTasksLayout = 1;      // bump with ModeTaskState / TaskRecord / the desk's results / this
 
 }  // namespace alphred
 
@@ -91,3 +113,5 @@ template <>
 struct alphred::ipc::ShmCopyable<alphred::ControlCycleOutput> : std::true_type {};
 template <>
 struct alphred::ipc::ShmCopyable<alphred::ControllerPlanMessage> : std::true_type {};
+template <>
+struct alphred::ipc::ShmCopyable<alphred::ControllerTasksMessage> : std::true_type {};

@@ -51,19 +51,19 @@ class ProcessController final : public RemoteControlCycle {
   ControlCycleInput& input() override { return proxy_.out(); }
   const ControlCycleOutput& Run() override;
   void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) override;
+  // The task records the child sent with `sequence` (topic "controller_tasks", a scenario with
+  // tasks); std::runtime_error when they are not there.
+  const ControllerTasksMessage& tasks(std::uint64_t sequence) override;
   std::uint64_t beats() const override { return proxy_.beats(); }   // the child's counter, as last published
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
 
-  // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`).
-  void Kill(double t_s) { proxy_.child().Kill(t_s); }
-  void Pause(bool paused) { proxy_.child().Pause(paused); }
-  bool alive() const { return proxy_.child().alive(); }
-  bool paused() const { return proxy_.child().paused(); }
-  pid_t child() const { return proxy_.child().pid(); }
-  pid_t killed_pid() const { return proxy_.child().killed_pid(); }   // -1: none
-  double killed_s() const { return proxy_.child().killed_s(); }
+  // Its process, for the faults (process_link::Child: Kill = SIGKILL and reap, `kill`;
+  // Pause = SIGSTOP / SIGCONT, `stall`) and what summary.json reports of them (pid,
+  // killed_pid, killed_s). The stack's driver sends nothing while it is killed or stalled.
+  process_link::Child& process() { return proxy_.child(); }
+  const process_link::Child& process() const { return proxy_.child(); }
 
  private:
   [[noreturn]] static void ChildMain(Stack& stack, const std::string& session, std::uint64_t beats);
@@ -71,6 +71,8 @@ class ProcessController final : public RemoteControlCycle {
   process_link::ChildProxy<ControlCycleInput, ControlCycleOutput> proxy_;
   std::unique_ptr<ipc::ShmWriter<ControllerPlanMessage>> plans_;   // before the fork: the child attaches
   std::unique_ptr<ControllerPlanMessage> plan_out_;                // heap: a WorldPlan is large
+  std::unique_ptr<ipc::ShmReader<ControllerTasksMessage>> tasks_;   // a scenario with tasks only
+  std::unique_ptr<ControllerTasksMessage> tasks_in_;                // heap: ~30 kB
 };
 
 }  // namespace alphred

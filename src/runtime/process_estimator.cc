@@ -16,6 +16,7 @@ const process_link::ProxySpec<EstimatorInputMessage, EstimateMessage> kSpec{
       m->op = EstimatorOp::kStop;
       ++m->sequence;
     },
+    [](const EstimatorInputMessage& m) { return m.op == EstimatorOp::kStop; },
     [](const EstimateMessage& m) { return m.input_sequence; }};
 
 }  // namespace
@@ -31,7 +32,8 @@ ProcessEstimator::ProcessEstimator(StateEstimator& estimator, std::uint64_t beat
 ProcessEstimator::~ProcessEstimator() = default;   // the proxy sends the stop and reaps
 
 void ProcessEstimator::Update(const EstimatorInput& in) {
-  if (!alive() || paused()) return;   // killed or stopped (a fault): no estimate, no beat
+  // killed or stopped (a fault): no estimate, no beat
+  if (!proxy_.child().alive() || proxy_.child().paused()) return;
   EstimatorInputMessage& out = proxy_.out();
   out.op = EstimatorOp::kUpdate;
   out.sensors = *in.sensors;
@@ -42,7 +44,7 @@ void ProcessEstimator::Update(const EstimatorInput& in) {
 }
 
 bool ProcessEstimator::ReanchorHeight(double feet_z_W_m) {
-  if (!alive() || paused()) return false;
+  if (!proxy_.child().alive() || proxy_.child().paused()) return false;
   EstimatorInputMessage& out = proxy_.out();
   out.op = EstimatorOp::kReanchorHeight;
   out.feet_z_W_m = feet_z_W_m;
@@ -71,7 +73,7 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
     // The count before this child makes its topics: the parent sends its first message only
     // once it has attached to them, so no message can be missed (read after them, the count
     // could already hold the first one, which would never be answered).
-    std::uint64_t seen = inputs.published();   // polls read the count, copy only a new message
+    const std::uint64_t seen = inputs.published();
     ipc::ShmWriter<EstimateMessage> estimates(ipc::TopicName(session, "estimate"), kEstimateLayout, "EstimateMessage");
     ipc::ShmWriter<HeartbeatMessage> heartbeat(ipc::TopicName(session, "estimator_heartbeat"), kHeartbeatLayout,
                                                "HeartbeatMessage");
@@ -79,36 +81,25 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
     heartbeat.Write(beat, estimator.state().t_s);
     auto msg = std::make_unique<EstimatorInputMessage>();
     auto out = std::make_unique<EstimateMessage>();
-    std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
     process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
-    for (int polls = 0;; ++polls) {
-      std::uint64_t count = 0;
-      if (inputs.published() == seen || inputs.Read(msg.get(), nullptr, &count) != ipc::ReadStatus::kOk ||
-          msg->sequence == handled) {
-        if (polls >= 2000) process_link::Nap();
-        continue;
-      }
-      seen = count;
-      polls = 0;
-      handled = msg->sequence;
-      if (msg->op == EstimatorOp::kStop) break;
-      if (msg->op == EstimatorOp::kReanchorHeight) {
-        estimator.ReanchorHeight(msg->feet_z_W_m);
+    process_link::ServeInputs(kSpec, inputs, seen, 0, msg.get(), [&](const EstimatorInputMessage& in) {
+      if (in.op == EstimatorOp::kReanchorHeight) {
+        estimator.ReanchorHeight(in.feet_z_W_m);
       } else {
         ++beat.count;   // one per estimate published, as Stack::StepEstimator counts in one process
-        EstimatorInput in;
-        in.sensors = &msg->sensors;
-        in.truth = msg->has_truth ? &msg->truth : nullptr;
-        in.contact_probability = msg->contact_probability;
-        estimator.Update(in);
+        EstimatorInput update;
+        update.sensors = &in.sensors;
+        update.truth = in.has_truth ? &in.truth : nullptr;
+        update.contact_probability = in.contact_probability;
+        estimator.Update(update);
         beat.loop_allocations = process_link::LoopAllocations();
-        heartbeat.Write(beat, msg->sensors.t_s);
+        heartbeat.Write(beat, in.sensors.t_s);
       }
-      out->input_sequence = msg->sequence;
+      out->input_sequence = in.sequence;
       out->state = estimator.state();
       out->has_covariance = estimator.BodyCovariance(&out->P);
       estimates.Write(*out, out->state.t_s);
-    }
+    });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "alphred: estimator process: %s\n", e.what());
     code = 1;

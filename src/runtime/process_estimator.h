@@ -87,15 +87,11 @@ class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
   // process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
 
-  // Faults: SIGKILL and reap (`kill`); SIGSTOP / SIGCONT (`stall`; the stack sends nothing
-  // while stalled, so lockstep never waits on a stopped process).
-  void Kill(double t_s) { proxy_.child().Kill(t_s); }
-  void Pause(bool paused) { proxy_.child().Pause(paused); }
-  bool alive() const { return proxy_.child().alive(); }
-  bool paused() const { return proxy_.child().paused(); }
-  pid_t child() const { return proxy_.child().pid(); }
-  pid_t killed_pid() const { return proxy_.child().killed_pid(); }   // -1: none
-  double killed_s() const { return proxy_.child().killed_s(); }
+  // Its process, for the faults (process_link::Child: Kill = SIGKILL and reap, `kill`;
+  // Pause = SIGSTOP / SIGCONT, `stall`) and what summary.json reports of them (pid,
+  // killed_pid, killed_s). The stack's driver sends nothing while it is killed or stalled.
+  process_link::Child& process() { return proxy_.child(); }
+  const process_link::Child& process() const { return proxy_.child(); }
 
  private:
   [[noreturn]] static void ChildMain(StateEstimator& estimator, const std::string& session, std::uint64_t beats);

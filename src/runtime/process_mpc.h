@@ -59,16 +59,12 @@ class ProcessMpc final : public MpcTrigger {
   ProcessMpc& operator=(const ProcessMpc&) = delete;
 
   void RequestPosted() override;
-  pid_t child() const { return proxy_.child().pid(); }
-  // Fault injection (`faults: [{type: kill, process: mpc}]`): SIGKILL the process and reap it.
-  // Requests from then on are not sent (the stack's gate holds them back; they stay unanswered).
-  void Kill(double t_s) { proxy_.child().Kill(t_s); }
-  // Fault injection (`stall`): SIGSTOP / SIGCONT. The stack's gate sends nothing meanwhile.
-  void Pause(bool paused) { proxy_.child().Pause(paused); }
-  bool paused() const { return proxy_.child().paused(); }
-  bool alive() const { return proxy_.child().alive(); }
-  pid_t killed_pid() const { return proxy_.child().killed_pid(); }   // the process Kill() ended, -1: none
-  double killed_s() const { return proxy_.child().killed_s(); }      // when (the stack time given to Kill)
+  // Its process, for the faults (process_link::Child: Kill = SIGKILL and reap, `kill`;
+  // Pause = SIGSTOP / SIGCONT, `stall`) and what summary.json reports of them (pid,
+  // killed_pid, killed_s). The stack's gate sends no request while it is killed or stalled
+  // (they stay unanswered).
+  process_link::Child& process() { return proxy_.child(); }
+  const process_link::Child& process() const { return proxy_.child(); }
   // The child's loop's allocations after its start-up, with its last solve (topic
   // "mpc_heartbeat"; -1: not counted, process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }

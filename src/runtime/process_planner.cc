@@ -19,7 +19,7 @@ constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 const process_link::ProxySpec<PlannerInputMessage, PlannerOutputMessage> kSpec{
     kWhat, "pln", "planner_input", kPlannerInputLayout, "PlannerInputMessage", "planner_output",
     kPlannerOutputLayout, "PlannerOutputMessage", "planner_heartbeat",
-    [](PlannerInputMessage* m) { m->sequence = kStop; },
+    [](PlannerInputMessage* m) { m->sequence = kStop; }, [](const PlannerInputMessage& m) { return m.sequence == kStop; },
     [](const PlannerOutputMessage& m) { return m.input_sequence; }};
 
 // A record's status is a static string (PlanRecord::status): the texts that came from the
@@ -106,7 +106,8 @@ ProcessPlanner::~ProcessPlanner() = default;   // the proxy sends the stop and r
 
 void ProcessPlanner::Run(double t_s, const BodyState& x, const hal::SensorFrame& sensors, const hal::DepthImage* image,
                          const VelocityCommand& command_B, Mailbox<WorldPlan>& inbox, PlanningLoop& planning) {
-  if (!alive() || paused()) return;   // not asked by the stack (its fault gate)
+  // not asked by the stack (its fault gate)
+  if (!proxy_.child().alive() || proxy_.child().paused()) return;
   PlannerInputMessage& out = proxy_.out();
   if (image && image->sequence != image_sent_) {   // a new frame, before the input that names it
     image_out_->image = *image;
@@ -146,7 +147,7 @@ void ProcessPlanner::ChildMain(Stack& stack, const std::string& session, std::ui
                                                "PlannerInputMessage");
     // The count before this child makes its topics: the parent sends its first message only
     // once it has attached to them, so no message can be missed.
-    std::uint64_t seen = inputs.published();
+    const std::uint64_t seen = inputs.published();
     ipc::ShmReader<PlannerImageMessage> images(ipc::TopicName(session, "planner_image"), kPlannerImageLayout, 10.0,
                                                "PlannerImageMessage");
     ipc::ShmWriter<ControllerPlanMessage> plans(ipc::TopicName(session, "planner_plan"), kControllerPlanLayout,
@@ -169,26 +170,14 @@ void ProcessPlanner::ChildMain(Stack& stack, const std::string& session, std::ui
     out.plan_sequence = inbox.sequence();   // what the fork already had
     out.records = planning.records().size();
     long image_seen = -1;
-    std::uint64_t handled = 0;   // the parent's sequence numbers start at 1
     process_link::StartLoopAllocationCount();   // counted, not claimed zero: a plan allocates
-    for (int polls = 0;; ++polls) {
-      std::uint64_t count = 0;
-      if (inputs.published() == seen || inputs.Read(msg.get(), nullptr, &count) != ipc::ReadStatus::kOk ||
-          msg->sequence == handled) {
-        if (polls >= 2000) process_link::Nap();
-        continue;
-      }
-      polls = 0;
-      seen = count;
-      handled = msg->sequence;
-      if (msg->sequence == kStop) break;
-      if (msg->has_image && msg->image_sequence != image_seen) {
-        image_seen = msg->image_sequence;
+    process_link::ServeInputs(kSpec, inputs, seen, 0, msg.get(), [&](const PlannerInputMessage& in) {
+      if (in.has_image && in.image_sequence != image_seen) {
+        image_seen = in.image_sequence;
         if (images.Read(image.get()) != ipc::ReadStatus::kOk || image->image.sequence != image_seen)
           throw std::runtime_error("depth frame " + std::to_string(image_seen) + " missing from planner_image");
       }
-      stack.RunPlannerCycle(msg->t_s, msg->estimate, msg->sensors, msg->has_image ? &image->image : nullptr,
-                            msg->command_B);
+      stack.RunPlannerCycle(in.t_s, in.estimate, in.sensors, in.has_image ? &image->image : nullptr, in.command_B);
       if (inbox.sequence() != out.plan_sequence) {   // a plan published: before the output that counts it
         out.plan_sequence = inbox.sequence();
         plan->sequence = out.plan_sequence;
@@ -201,15 +190,15 @@ void ProcessPlanner::ChildMain(Stack& stack, const std::string& session, std::ui
         if (made != out.records + 1) throw std::logic_error("more than one plan record in one planning cycle");
         out.records = made;
         ToMessage(planning.records().back(), made, record.get());
-        records.Write(*record, msg->t_s);
+        records.Write(*record, in.t_s);
       }
       ++beat.count;   // one per planning cycle, as Stack::StepPlanner counts in one process
       beat.loop_allocations = process_link::LoopAllocations();
-      heartbeat.Write(beat, msg->t_s);
-      out.input_sequence = msg->sequence;
+      heartbeat.Write(beat, in.t_s);
+      out.input_sequence = in.sequence;
       out.stats = planning.stats();
-      outputs.Write(out, msg->t_s);
-    }
+      outputs.Write(out, in.t_s);
+    });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "alphred: planner process: %s\n", e.what());
     code = 1;

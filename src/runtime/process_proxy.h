@@ -3,8 +3,9 @@
 // (runtime/process_{estimator,mpc,controller,planner}.h): the writer of the child's input
 // topic, the fork, the readers of its output and heartbeat topics (the child is stopped and
 // its topics removed if attaching fails), one lockstep question and answer, and the stop
-// message then Child::Stop(2.0) at the end. Start-up and shut-down allocate; Ask, beats and
-// loop_allocations allocate nothing (the 1 kHz path).
+// message then Child::Stop(2.0) at the end; and the child's side of the same loop, ServeInputs.
+// Start-up and shut-down allocate; Ask, beats, loop_allocations and ServeInputs' polls
+// allocate nothing (the 1 kHz path).
 #pragma once
 
 #include <array>
@@ -31,6 +32,7 @@ struct ProxySpec {
   const char* output_type;
   const char* heartbeat_topic;   // written by the child (HeartbeatMessage)
   void (*mark_stop)(In* message);                     // makes `message` the stop message
+  bool (*is_stop)(const In& message);                 // mark_stop's message (the child ends)
   std::uint64_t (*answers)(const Out& message);       // the input sequence `message` answers
 };
 
@@ -125,5 +127,30 @@ class ChildProxy {
   std::unique_ptr<Out> in_;
   mutable HeartbeatMessage beat_;   // the last heartbeat read (kept when a read is busy)
 };
+
+// The child's input loop, as every child of a ChildProxy runs it: polls `inputs` (2000 spins,
+// then a nap between polls: Nap) for a message published after count `seen` whose sequence is
+// not `handled`, copies it into *msg and returns at spec.is_stop's message, else calls
+// handle(*msg) (which publishes the answer) and polls again. `seen`: the input topic's count
+// read before the child made its own topics (the parent sends its first message only once it
+// has attached to them, so none is missed); `handled`: the sequence the fork already answered
+// (0: the parent's sequences start at 1). Polls read the count and copy only a new message.
+template <class In, class Out, class Handle>
+void ServeInputs(const ProxySpec<In, Out>& spec, const ipc::ShmReader<In>& inputs, std::uint64_t seen,
+                 std::uint64_t handled, In* msg, Handle handle) {
+  for (int polls = 0;; ++polls) {
+    std::uint64_t count = 0;
+    if (inputs.published() == seen || inputs.Read(msg, nullptr, &count) != ipc::ReadStatus::kOk ||
+        msg->sequence == handled) {
+      if (polls >= 2000) Nap();
+      continue;
+    }
+    polls = 0;
+    seen = count;
+    handled = msg->sequence;
+    if (spec.is_stop(*msg)) return;
+    handle(*msg);
+  }
+}
 
 }  // namespace alphred::process_link

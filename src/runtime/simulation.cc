@@ -113,7 +113,7 @@ bool ControllerProcessFits(const Scenario& s) {
   // The mode machine's capacity (Stack: 2 records per mode request + 4) within what a control
   // cycle's output carries back; a trajectory planner's plans cross in ControllerPlanMessage.
   const auto requests = std::count_if(s.commands.begin(), s.commands.end(), [](const Command& c) { return c.has_mode; });
-  return s.tasks.empty() && 2 * requests + 4 <= ControlCycleOutput::kModeRecords;
+  return 2 * requests + 4 <= ControlCycleOutput::kModeRecords;
 }
 
 // The nominal base height of the machine's state now (DESIGN.md: "fell" is below half the
@@ -146,22 +146,15 @@ void Simulation::Tick() {
   // nothing meanwhile (the same schedule), so lockstep never waits on a stopped process.
   const double t = robot_->sensors().t_s;
   const FaultSchedule& faults = stack_->faults();
-  if (process_estimator_ && process_estimator_->alive()) {
-    if (faults.Killed(FaultProcess::kEstimator, t)) process_estimator_->Kill(t);
-    else process_estimator_->Pause(faults.Stopped(FaultProcess::kEstimator, t));
-  }
-  if (process_controller_ && process_controller_->alive()) {
-    if (faults.Killed(FaultProcess::kController, t)) process_controller_->Kill(t);
-    else process_controller_->Pause(faults.Stopped(FaultProcess::kController, t));
-  }
-  if (process_planner_ && process_planner_->alive()) {
-    if (faults.Killed(FaultProcess::kPlanner, t)) process_planner_->Kill(t);
-    else process_planner_->Pause(faults.Stopped(FaultProcess::kPlanner, t));
-  }
-  if (process_mpc_ && process_mpc_->alive()) {
-    if (faults.Killed(FaultProcess::kMpc, t)) process_mpc_->Kill(t);
-    else process_mpc_->Pause(faults.Stopped(FaultProcess::kMpc, t));
-  }
+  auto apply = [&](process_link::Child& process, FaultProcess which) {
+    if (!process.alive()) return;
+    if (faults.Killed(which, t)) process.Kill(t);
+    else process.Pause(faults.Stopped(which, t));
+  };
+  if (process_estimator_) apply(process_estimator_->process(), FaultProcess::kEstimator);
+  if (process_controller_) apply(process_controller_->process(), FaultProcess::kController);
+  if (process_planner_) apply(process_planner_->process(), FaultProcess::kPlanner);
+  if (process_mpc_) apply(process_mpc_->process(), FaultProcess::kMpc);
   driver_.Tick(this);
 }
 
@@ -176,12 +169,9 @@ void Simulation::OnStepped() {
   scorer_.SetNominalHeight(NominalHeightNow());
   scorer_.AddTick(*robot_->ground_truth(), stack_->command().velocity, stack_->reference(),
                   robot_->motor_torque_nm(), robot_->positive_power_w(), robot_->tick_s());
-  // The task the running mode performs, if any (tasks are scored from the truth).
-  TaskActivity activity;
-  for (int m = 0; m < kNumLocomotionModes && activity.task < 0; ++m)
-    if (const ModeBehavior* mode = stack_->machine().mode_behavior(static_cast<LocomotionMode>(m)))
-      activity = mode->task_activity();
-  task_scorer_.Add(activity, *robot_->ground_truth(), robot_->tick_s());
+  // The task the running mode performs, if any (tasks are scored from the truth), wherever
+  // the control cycle runs.
+  task_scorer_.Add(stack_->task_activity(), *robot_->ground_truth(), robot_->tick_s());
 }
 
 bool Simulation::Done() const {

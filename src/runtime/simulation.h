@@ -77,6 +77,7 @@ class Simulation final : private TickObserver {
   SafetyLayer* safety_layer() { return safety_.get(); }
   const SafetyLayer* safety_layer() const { return safety_.get(); }
   const Controller& controller() const { return stack_->controller(); }   // its name and kind (Stack::controller)
+  const char* controller_name() const { return stack_->controller_name(); }   // wherever the cycle ran
   ControllerStats controller_stats() const { return stack_->controller_stats(); }
   const LogBuffer& log() const { return log_.log(); }
   const LoopTimings& controller_timings() const { return stack_->controller_timings(); }
@@ -127,11 +128,11 @@ class Simulation final : private TickObserver {
   std::unique_ptr<ProcessPlanner> process_planner_;         // forked last, stopped first
 };
 
-// Whether the scenario's control cycle can run in its own process: no tasks and at most 14
-// mode requests (the mode machine's record, its state and open transition cross back in each
-// ControlCycleOutput; a trajectory planner's plans go to it in ControllerPlanMessage).
-// Otherwise the controller stays in the HAL's process: the summary and the scorer read the
-// modes' task records and activity, which do not cross yet (docs/runtime.md).
+// Whether the scenario's control cycle can run in its own process: at most 14 mode requests
+// (the mode machine's record, its state and open transition cross back in each
+// ControlCycleOutput, with the running task's activity; the modes' task records cross in
+// ControllerTasksMessage when they change; a trajectory planner's plans go to it in
+// ControllerPlanMessage). Otherwise the controller stays in the HAL's process.
 bool ControllerProcessFits(const Scenario& scenario);
 
 }  // namespace alphred

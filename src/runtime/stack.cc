@@ -189,6 +189,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   start.capacity = 2 * requests + 4;
   machine_ = std::make_unique<ModeMachine>(std::move(modes), &behavior_, context, start);
   mode_requests_ = HasModeRequests(s);
+  tasks_ = !s.tasks.empty();
   if (behavior_.plan()) {
     if (s.controller == ControllerKind::kStand)
       throw ConfigError(s.file, "planner",
@@ -367,6 +368,10 @@ void Stack::StepRemoteController(double t_s) {
   }
   joint_command_.Write(out.joint_command, t_s);
   while (remote_solve_timings_.count < out.solves) remote_solve_timings_.Record(out.last_solve_us);
+  if (out.tasks_sequence != remote_tasks_seen_) {   // the modes' task records changed there
+    remote_tasks_seen_ = out.tasks_sequence;
+    LoadTasks(remote_controller_->tasks(remote_tasks_seen_));
+  }
   beats_.controller = remote_controller_->beats();
   if (mpc_) BeatMpc(out.mpc_requests, out.mpc_answered, out.mpc_solutions, in.t_hal_s);
 }
@@ -395,6 +400,7 @@ void Stack::RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out
   out->mpc_requests = mpc_request_.sequence();
   out->mpc_answered = mpc_solution_.empty() ? 0 : mpc_solution_.Latest().request_sequence;
   out->mpc_solutions = mpc_solution_.sequence();
+  out->has_solve_timings = stats.solve_timings != nullptr;
   out->solves = stats.solve_timings ? stats.solve_timings->count : 0;
   const std::size_t kept = stats.solve_timings ? std::min(out->solves, stats.solve_timings->us.size()) : 0;
   out->last_solve_us = kept > 0 ? stats.solve_timings->us[kept - 1] : 0.0f;
@@ -407,6 +413,28 @@ void Stack::RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out
   for (int i = 0; i < std::min(out->transitions_size, ControlCycleOutput::kModeRecords); ++i)
     out->transitions[i] = machine_->transitions()[i];
   out->dropped_records = machine_->dropped_records();
+  out->task_activity = task_activity();
+  out->controller_name = c.name();
+}
+
+TaskActivity Stack::task_activity() const {
+  if (remote_cycle_) return remote_cycle_->task_activity;
+  TaskActivity activity;
+  for (int m = 0; m < kNumLocomotionModes && activity.task < 0; ++m)
+    if (const ModeBehavior* mode = machine_->mode_behavior(static_cast<LocomotionMode>(m)))
+      activity = mode->task_activity();
+  return activity;
+}
+
+void Stack::SaveTasks(ControllerTasksMessage* out) const {
+  for (int m = 0; m < kNumLocomotionModes; ++m)
+    if (const ModeBehavior* mode = machine_->mode_behavior(static_cast<LocomotionMode>(m)))
+      mode->SaveTasks(&out->modes[m]);
+}
+
+void Stack::LoadTasks(const ControllerTasksMessage& in) {
+  for (int m = 0; m < kNumLocomotionModes; ++m)
+    if (ModeBehavior* mode = machine_->mode_behavior(static_cast<LocomotionMode>(m))) mode->LoadTasks(in.modes[m]);
 }
 
 const BodyReference& Stack::reference() const {
@@ -418,7 +446,7 @@ ControllerStats Stack::controller_stats() const {
   if (remote_cycle_) {
     stats.solver_failures = remote_cycle_->solver_failures;
     stats.safe_stand = remote_cycle_->safe_stand;
-    if (stats.solve_timings) stats.solve_timings = &remote_solve_timings_;
+    stats.solve_timings = remote_cycle_->has_solve_timings ? &remote_solve_timings_ : nullptr;
   }
   return stats;
 }

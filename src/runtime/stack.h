@@ -50,6 +50,9 @@ class RemoteControlCycle : public HeartbeatSource {
   virtual const ControlCycleOutput& Run() = 0;
   // A new plan for the process's behaviour layer, before the input that counts it.
   virtual void SendPlan(const WorldPlan& plan, std::uint64_t sequence, double stamp_s) = 0;
+  // The modes' task records the process sent with `sequence` (ControlCycleOutput::
+  // tasks_sequence; written before the output that counts it).
+  virtual const ControllerTasksMessage& tasks(std::uint64_t sequence) = 0;
 };
 
 // The planning cycle run in another process (runtime/process_planner.h): Run() sends the
@@ -114,6 +117,8 @@ class Stack {
   // in its own process this is the HAL process's copy, for its name and kind only: read the
   // cycle's outputs through reference() and controller_stats().
   const Controller& controller() const { return machine_->commanding(); }
+  // The commanding controller's name after the latest control cycle, wherever it ran.
+  const char* controller_name() const { return remote_cycle_ ? remote_cycle_->controller_name : controller().name(); }
   // The commanding controller's reference and stats after the latest control cycle, wherever
   // the cycle ran (this process, or the controller's: UseRemoteController).
   const BodyReference& reference() const;
@@ -132,6 +137,7 @@ class Stack {
   void UseRemoteController(RemoteControlCycle* remote) {
     remote_controller_ = remote;
     remote_cycle_ = nullptr;
+    remote_tasks_seen_ = 0;
     remote_support_seen_ = support_.sequence();
     remote_plan_sent_ = behavior_.plan_inbox() ? behavior_.plan_inbox()->sequence() : 0;
     if (const TimingBuffer* t = machine_->commanding().stats().solve_timings) remote_solve_timings_ = *t;
@@ -170,6 +176,14 @@ class Stack {
   ModeMachine& machine() { return *machine_; }
   // Whether the scenario requests any mode (commands[].mode).
   bool mode_requests() const { return mode_requests_; }
+  // Whether the scenario has tasks (`tasks:`): then the controller's process sends the modes'
+  // task records back after each cycle that changed them (SaveTasks there, LoadTasks here).
+  bool tasks() const { return tasks_; }
+  // The task the running mode performs after the latest control cycle (the first mode with
+  // one; none: task -1), wherever the cycle ran.
+  TaskActivity task_activity() const;
+  void SaveTasks(ControllerTasksMessage* out) const;   // every mode's task records
+  void LoadTasks(const ControllerTasksMessage& in);    // into this stack's copy of the modes
   ControlStatus controller_status() const { return status_; }
   const Behavior& behavior() const { return behavior_; }
   const PlanningLoop* planning() const { return planning_.get(); }
@@ -232,6 +246,7 @@ class Stack {
   double remote_anchor_z_W_m_ = 0.0;                  // the height anchor it asked for
   std::uint64_t remote_support_seen_ = 0;             // its support report's sequence, as last copied
   std::uint64_t remote_plan_sent_ = 0;                // the plan inbox's count as last sent to it
+  std::uint64_t remote_tasks_seen_ = 0;               // its task records' count, as last loaded
   TimingBuffer remote_solve_timings_;                 // its optimizer's solve times, as reported
   double cycle_t_hal_s_ = 0.0;                        // the HAL's time of the control cycle running
   ContactStage contact_stage_;
@@ -254,6 +269,7 @@ class Stack {
   ModeRequest pending_mode_;   // requests waiting for the next control cycle
   GaitRequest pending_gait_;
   bool mode_requests_ = false;
+  bool tasks_ = false;
   double t_start_s_ = 0.0;
   int height_anchors_seen_ = 0;   // ModeMachine::height_anchor_requests() acted on
   bool reanchor_height_ = false;  // StateEstimator::ReanchorHeight at the next estimator tick

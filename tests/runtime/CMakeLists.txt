@@ -29,7 +29,7 @@ alphred_test(fault_process_test SOURCES fault_process_test.cc DEPS alphred::runt
 # A child that dies after its first topic: the attach fails at once, no segment left. Its own
 # binary: it interposes its own shm_open.
 alphred_test(process_attach_test SOURCES process_attach_test.cc DEPS alphred::runtime)
-# Which scenarios run their controller in its own process (every one without tasks).
+# Which scenarios run their controller in its own process (every one).
 alphred_test(process_controller_scenarios_test SOURCES process_controller_scenarios_test.cc DEPS alphred::runtime)
 add_test(NAME fault_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_cli_test.py $<TARGET_FILE:alphred>

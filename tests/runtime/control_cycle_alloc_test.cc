@@ -211,7 +211,7 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
   }
   const ChildAllocations after = ChildCounts(sim);
   EXPECT_EQ(allocations, 0);
-  EXPECT_GT(sim.process_estimator()->killed_pid(), 0);
+  EXPECT_GT(sim.process_estimator()->process().killed_pid(), 0);
   ASSERT_NE(sim.safety_layer(), nullptr);
   EXPECT_GE(sim.safety_layer()->trips(), 1u);
   // Counted (not -1), none from each loop's start to the window (the children start at t = 0,
@@ -229,6 +229,49 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
               static_cast<long long>(before.mpc), static_cast<long long>(after.estimator - before.estimator),
               static_cast<long long>(after.controller - before.controller),
               static_cast<long long>(after.mpc - before.mpc));
+}
+
+TEST(ControlCycle, ControllerProcessRunningTasksAllocatesNothing) {
+  // tripod_press.yaml with runtime: {processes: true}: the controller's process runs the
+  // tripod's press (from 9 s, 3 s at 60 N); after each cycle that changed the modes' task
+  // records it sends them on the topic controller_tasks, and the HAL's process loads them into
+  // its copy of the modes (Stack::LoadTasks) and scores the running task's activity each tick.
+  // The HAL's ticks are counted from 8 s to 12.5 s, the children count their own loops.
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/tripod_press.yaml");
+  s.runtime.processes = true;
+  s.duration_s = 12.5;
+  Simulation sim(s);
+  process_link::SetChildAllocationProbe({});
+  ASSERT_NE(sim.process_controller(), nullptr) << "a scenario with tasks runs its controller in its own process";
+  ASSERT_TRUE(sim.stack().tasks());
+  const ModeBehavior* tripod = sim.stack().machine().mode_behavior(LocomotionMode::kTripod);
+  ASSERT_NE(tripod, nullptr);
+  while (sim.time_s() < 8.0 && !sim.Done()) sim.Tick();
+  EXPECT_EQ(tripod->task_count(), 0) << "no task before 9 s";
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (!sim.Done()) sim.Tick();
+    allocations = window.count();
+  }
+  const ChildAllocations c = ChildCounts(sim);
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(c.estimator, 0) << "-1: not counted";
+  EXPECT_EQ(c.controller, 0);
+  EXPECT_EQ(c.mpc, 0);
+  // The HAL's copy of the tripod never ran a cycle: its record came from the controller's process.
+  ASSERT_GE(tripod->task_count(), 1);
+  const TaskRecord& press = tripod->task(0);
+  EXPECT_EQ(press.kind, TaskKind::kPress);
+  EXPECT_GT(press.t_start_s, 9.0 - 1e-9);
+  EXPECT_GT(press.t_hold_start_s, press.t_start_s) << "the force reached 60 N (the record updated as the task ran)";
+  EXPECT_GT(sim.task_scores().truth(press.index).press_samples, 0) << "scored from the activity that crossed";
+  EXPECT_FALSE(sim.metrics().fell);
+  std::printf("tripod press over processes: record %s, hold from %.3f s; ControllerTasksMessage %zu bytes; "
+              "allocations: HAL ticks 8-12.5 s %ld, estimator %lld, controller %lld, MPC %lld\n",
+              ToString(press.status), press.t_hold_start_s, sizeof(ControllerTasksMessage), allocations,
+              static_cast<long long>(c.estimator), static_cast<long long>(c.controller), static_cast<long long>(c.mpc));
 }
 
 TEST(ControlCycle, ControllerProcessTrackingPlansAllocatesNothing) {

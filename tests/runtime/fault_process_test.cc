@@ -82,12 +82,12 @@ TEST(FaultProcess, EstimatorProcessSigkilledDampsThenSits) {
   auto owned = std::make_unique<Simulation>(s);
   Simulation& sim = *owned;
   ASSERT_NE(sim.process_estimator(), nullptr);
-  const pid_t pid = sim.process_estimator()->child();
+  const pid_t pid = sim.process_estimator()->process().pid();
   ASSERT_GT(pid, 0);
   EXPECT_NE(ProcessState(pid), '?');
   const Outcome o = RunFaulty(sim);
-  EXPECT_EQ(sim.process_estimator()->killed_pid(), pid);
-  EXPECT_NEAR(sim.process_estimator()->killed_s(), kFaultT, kTickS + 1e-9);
+  EXPECT_EQ(sim.process_estimator()->process().killed_pid(), pid);
+  EXPECT_NEAR(sim.process_estimator()->process().killed_s(), kFaultT, kTickS + 1e-9);
   errno = 0;
   EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
   EXPECT_EQ(errno, ESRCH);
@@ -125,7 +125,7 @@ TEST(FaultProcess, EstimatorProcessStopped200msDampsThenSits) {
       Trot(7.0, {ProcessFault(FaultType::kStall, FaultProcess::kEstimator, kFaultT, 0.2)}, true);
   Simulation sim(s);
   ASSERT_NE(sim.process_estimator(), nullptr);
-  const pid_t pid = sim.process_estimator()->child();
+  const pid_t pid = sim.process_estimator()->process().pid();
   Outcome o;
   const StallSeen seen = RunStalled(sim, pid, &o, [&] { return sim.stack().estimate().t_s; });
   EXPECT_EQ(seen.in_stall, 'T') << "SIGSTOP: the kernel has it stopped";
@@ -154,7 +154,7 @@ TEST(FaultProcess, MpcProcessStopped200msDampsThenSits) {
   const Scenario s = Trot(7.0, {ProcessFault(FaultType::kStall, FaultProcess::kMpc, kFaultT, 0.2)}, true);
   Simulation sim(s);
   ASSERT_NE(sim.process_mpc(), nullptr);
-  const pid_t pid = sim.process_mpc()->child();
+  const pid_t pid = sim.process_mpc()->process().pid();
   Outcome o;
   const StallSeen seen = RunStalled(sim, pid, &o, [] { return 0.0; });
   EXPECT_EQ(seen.in_stall, 'T');
@@ -193,7 +193,7 @@ TEST(FaultProcess, ControllerProcessStopped200msDampsThenSits) {
   Simulation sim(s);
   ASSERT_NE(sim.process_controller(), nullptr) << "the MPC trot fits the controller's process";
   ASSERT_NE(sim.process_mpc(), nullptr);
-  const pid_t pid = sim.process_controller()->child();
+  const pid_t pid = sim.process_controller()->process().pid();
   ASSERT_GT(pid, 0);
   ControllerBeatWatch watch;
   watch.last_count = sim.stack().heartbeats().controller;
@@ -233,10 +233,10 @@ TEST(FaultProcess, ControllerProcessSigkilledDampsThenSits) {
   auto owned = std::make_unique<Simulation>(s);
   Simulation& sim = *owned;
   ASSERT_NE(sim.process_controller(), nullptr);
-  const pid_t pid = sim.process_controller()->child();
+  const pid_t pid = sim.process_controller()->process().pid();
   ASSERT_GT(pid, 0);
   const Outcome o = RunFaulty(sim);
-  EXPECT_EQ(sim.process_controller()->killed_pid(), pid);
+  EXPECT_EQ(sim.process_controller()->process().killed_pid(), pid);
   errno = 0;
   EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
   EXPECT_EQ(errno, ESRCH);
@@ -274,10 +274,10 @@ TEST(FaultProcess, PlannerProcessSigkilledEndsInThePlansSafeStop) {
   auto owned = std::make_unique<Simulation>(s);
   Simulation& sim = *owned;
   ASSERT_NE(sim.process_planner(), nullptr);
-  const pid_t pid = sim.process_planner()->child();
+  const pid_t pid = sim.process_planner()->process().pid();
   ASSERT_GT(pid, 0);
   const Outcome o = RunFaulty(sim);
-  EXPECT_EQ(sim.process_planner()->killed_pid(), pid);
+  EXPECT_EQ(sim.process_planner()->process().killed_pid(), pid);
   errno = 0;
   EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
   EXPECT_EQ(errno, ESRCH);

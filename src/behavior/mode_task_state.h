@@ -1,0 +1,38 @@
+// A mode's task records as one fixed-size value (ModeBehavior::SaveTasks / LoadTasks): with
+// the controller in its own process (runtime/process_controller.h) the modes run there, and
+// after a control cycle that changed them the records cross to the HAL's process, where the
+// stack's copy of each mode takes them (LoadTasks) for summary.json and the reports, which
+// read them off the mode as in one process. Numbers, enums, bools, Eigen fixed-size vectors
+// and string literals (`reason`: static storage of the same binary image, valid across the
+// fork); nothing here allocates.
+#pragma once
+
+#include <array>
+
+#include "behavior/task_activity.h"
+#include "core/types.h"
+#include "task/grasp_feasibility.h"
+#include "task/scan_geometry.h"
+
+namespace alphred {
+
+// The manipulation desk's per-record results beside its TaskRecords (ManipTaskDesk, the
+// caster mode's: grasp check, placement, scan, clamp), record k in entry k.
+struct ManipDeskResults {
+  std::array<task::GraspChoice, kMaxTaskRecords> grasps{};
+  std::array<Vec3, kMaxTaskRecords> placements{};
+  std::array<bool, kMaxTaskRecords> scanned{};
+  std::array<task::BoxScan, kMaxTaskRecords> scans{};
+  std::array<task::WidthScan, kMaxTaskRecords> scan_widths{};
+  std::array<double, kMaxTaskRecords> clamp_torque_nm{};
+  std::array<std::array<double, 2>, kMaxTaskRecords> clamp_force_n{};
+  std::array<double, kMaxTaskRecords> clamp_slide_m{};
+};
+
+struct ModeTaskState {
+  int count = 0;   // ModeBehavior::task_count()
+  std::array<TaskRecord, kMaxTaskRecords> records{};   // task(k), k < count
+  ManipDeskResults desk;   // the caster mode's; untouched by the other modes
+};
+
+}  // namespace alphred
