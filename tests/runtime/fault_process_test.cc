@@ -10,6 +10,9 @@
 //   MPC process stopped 200 ms          -> the same, on the MPC's heartbeat;
 //   controller process stopped 200 ms   -> the same, on the controller's heartbeat (20 ms);
 //   controller process SIGKILLed        -> the pid is gone; the same trip;
+//   controller process SIGKILLed in the tripod press (tripod_press.yaml, a scenario with
+//                                           tasks) -> the same trip; the HAL keeps the
+//                                           record the child last sent, as one process;
 //   planner process SIGKILLed (zmp_qp)  -> the pid is gone; no plan after it; the robot runs
 //                                           the last plan to its end at rest (its safe stop,
 //                                           D 3.4.3.2): no fall, no HAL trip, finite commands,
@@ -311,6 +314,73 @@ TEST(FaultProcess, PlannerProcessSigkilledEndsInThePlansSafeStop) {
               sim.time_s(), o.travel_after_m);
   owned.reset();
   EXPECT_EQ(OurSharedMemoryNames(), 0) << "the killed child's topics are removed with the run";
+}
+
+}  // namespace
+}  // namespace alphred
+
+namespace alphred {
+namespace {
+
+using namespace fault_test;
+
+// A scenario with tasks (tripod_press.yaml) runs its controller in its own process too: killed
+// mid-press (10.5 s; the press started after 9 s), the process is gone, the HAL trips on its
+// heartbeat, every command stays finite, and the HAL's copy of the tripod keeps the press's
+// record as the child last sent it: the reference is the same fault in one process, where the
+// unit stops running at the same tick and its record stays as it was.
+TEST(FaultProcess, ControllerProcessSigkilledMidTaskKeepsItsRecord) {
+  constexpr double kKillT = 10.5;
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/tripod_press.yaml");
+  s.duration_s = 11.5;
+  s.faults = {ProcessFault(FaultType::kKill, FaultProcess::kController, kKillT)};
+  auto run = [](Scenario sc, bool processes, TaskRecord* press, HalTrip* trip, bool* finite, pid_t* pid) {
+    sc.runtime.processes = processes;
+    Simulation sim(sc);
+    ASSERT_NE(sim.safety_layer(), nullptr) << "faults: builds the HAL-side safety layer";
+    *pid = processes && sim.process_controller() ? sim.process_controller()->process().pid() : -1;
+    *finite = true;
+    while (!sim.Done()) {
+      sim.Tick();
+      *finite = *finite && Finite(sim.safety_layer()->last_passed());
+    }
+    const ModeBehavior* tripod = sim.stack().machine().mode_behavior(LocomotionMode::kTripod);
+    ASSERT_NE(tripod, nullptr);
+    ASSERT_GE(tripod->task_count(), 1);
+    *press = tripod->task(0);
+    ASSERT_GE(sim.safety_layer()->trips(), 1u);
+    *trip = sim.safety_layer()->trip(0);
+    if (processes) {
+      EXPECT_EQ(sim.process_controller()->process().killed_pid(), *pid);
+      errno = 0;
+      EXPECT_EQ(kill(*pid, 0), -1);   // SIGKILLed and reaped
+      EXPECT_EQ(errno, ESRCH);
+    }
+  };
+  TaskRecord over, single;
+  HalTrip trip_over, trip_single;
+  bool finite_over = false, finite_single = false;
+  pid_t pid = -1, none = -1;
+  run(s, true, &over, &trip_over, &finite_over, &pid);
+  run(s, false, &single, &trip_single, &finite_single, &none);
+  ASSERT_GT(pid, 0) << "the controller ran in its own process";
+  EXPECT_EQ(trip_over.kind, HalTripKind::kControllerHeartbeat);
+  EXPECT_EQ(trip_over.t_s, trip_single.t_s) << "lockstep over processes trips at the single-process tick";
+  EXPECT_TRUE(finite_over);
+  EXPECT_EQ(over.kind, TaskKind::kPress);
+  EXPECT_GT(over.t_start_s, 9.0 - 1e-9);
+  EXPECT_LT(over.t_start_s, kKillT);
+  EXPECT_EQ(over.status, single.status);
+  EXPECT_EQ(over.t_start_s, single.t_start_s);
+  EXPECT_EQ(over.t_contact_s, single.t_contact_s);
+  EXPECT_EQ(over.t_hold_start_s, single.t_hold_start_s);
+  EXPECT_EQ(over.t_end_s, single.t_end_s);
+  std::printf("tripod press, controller process (pid %d) SIGKILLed at %.1f s: trip '%s' at %.3f s (one process: "
+              "%.3f s); the press's record in the HAL's process: %s, started %.3f s, contact %.3f s (one process: "
+              "%s, %.3f s, %.3f s); every command finite\n",
+              static_cast<int>(pid), kKillT, ToString(trip_over.kind), trip_over.t_s, trip_single.t_s,
+              ToString(over.status), over.t_start_s, over.t_contact_s, ToString(single.status), single.t_start_s,
+              single.t_contact_s);
 }
 
 }  // namespace
