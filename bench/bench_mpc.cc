@@ -126,6 +126,9 @@ struct Samples {
   // faults, and the working-set solves it took (active_set).
   std::vector<long> faults;
   std::vector<int> eqps;
+  // Per input, the first instance's QP work (qp::QpWork, load-independent): estimated kflop
+  // and Riccati stage factorizations; c_kflop for the constrained inputs only.
+  std::vector<double> kflop, factorized, c_kflop;
 };
 
 // Minor page faults of this thread so far (load-independent: first touches of memory).
@@ -144,6 +147,14 @@ struct Tail {
   int constrained = 0, in_first_percent = 0, faulting = 0;
   long faults = 0, faults_all = 0;
   double eqps_mean = 0.0, eqps_mean_all = 0.0;
+  // Work against time. An input is slow by work when, at the run's median time per kflop of
+  // the solve (median solve / median kflop) plus the median formulation, its kflop alone
+  // would put it at or above threshold_us; `top_work` are those also among the 1 % of inputs
+  // with the most kflop. The rest of the slowest took time that their work does not explain.
+  std::vector<std::size_t> slow_by_work;
+  int top_work = 0;
+  // Which part made them slow: formulation above its own p99, solve above its own p99.
+  int form_above_p99 = 0, solve_above_p99 = 0, both_above_p99 = 0;
 };
 
 Tail TailOf(const Samples& c, const ReferenceSet& ref) {
@@ -170,6 +181,22 @@ Tail TailOf(const Samples& c, const ReferenceSet& ref) {
     t.eqps_mean_all += c.eqps[i];
   }
   t.eqps_mean_all /= static_cast<double>(n);
+  if (c.kflop.size() == n) {
+    const double med_kflop = OrderStatsOf(c.kflop).median, med_solve = OrderStatsOf(c.solve).median;
+    const double med_form = OrderStatsOf(c.formulate).median;
+    std::vector<double> by_work = c.kflop;
+    std::nth_element(by_work.begin(), by_work.end() - static_cast<std::ptrdiff_t>(k), by_work.end());
+    const double top_work_threshold = by_work[n - k];
+    const double form_p99 = OrderStatsOf(c.formulate).p99, solve_p99 = OrderStatsOf(c.solve).p99;
+    for (std::size_t i : t.inputs) {
+      if (med_kflop > 0.0 && med_form + med_solve * c.kflop[i] / med_kflop >= t.threshold_us) t.slow_by_work.push_back(i);
+      t.top_work += c.kflop[i] >= top_work_threshold ? 1 : 0;
+      const bool f = c.formulate[i] > form_p99, sv = c.solve[i] > solve_p99;
+      t.form_above_p99 += f ? 1 : 0;
+      t.solve_above_p99 += sv ? 1 : 0;
+      t.both_above_p99 += f && sv ? 1 : 0;
+    }
+  }
   return t;
 }
 
@@ -180,6 +207,19 @@ void PrintTail(const Tail& t, const Samples& c) {
               t.faults_all, t.eqps_mean, t.eqps_mean_all);
   for (std::size_t j = 0; j < std::min<std::size_t>(12, t.inputs.size()); ++j) std::printf(" #%zu", t.inputs[j]);
   std::printf(" ...\n");
+  if (!c.kflop.empty()) {
+    const Stat w = Stats(c.kflop), fs = Stats(c.factorized), cw = Stats(c.c_kflop);
+    std::printf("  %31s   work per input (load-independent): kflop med/p90/p99/max %.1f %.1f %.1f %.1f (p99/med %.2f; "
+                "constrained med/p99 %.1f %.1f), Riccati stage factorizations med/p99/max %.0f/%.0f/%.0f\n",
+                "", w.median, w.p90, w.p99, w.max, w.median > 0.0 ? w.p99 / w.median : 0.0, cw.median, cw.p99,
+                fs.median, fs.p99, fs.max);
+    std::printf("  %31s   slowest 1 %% against work: %zu slow by work (their kflop at the median time per kflop reach "
+                "%.1f us), %d among the 1 %% most work; formulation above its p99 in %d, solve above its p99 in %d "
+                "(both %d); slow by work:", "", t.slow_by_work.size(), t.threshold_us, t.top_work, t.form_above_p99,
+                t.solve_above_p99, t.both_above_p99);
+    for (std::size_t j = 0; j < std::min<std::size_t>(12, t.slow_by_work.size()); ++j) std::printf(" #%zu", t.slow_by_work[j]);
+    std::printf(t.slow_by_work.size() > 12 ? " ...\n" : "\n");
+  }
   if (c.repeat > 1) {
     const Stat f = Stats(c.fastest_total);
     std::printf("  %31s   fastest of %d identical solves per input (not a controller's cycle): total med/p90/p99/max "
@@ -219,9 +259,16 @@ void WriteJson(Json* cases, const char* form, int horizon, bool swing, const cha
       j["constrained_working_set_solves"] = stat(Stats(c.c_eqps));
       j["ipm_fallbacks"] = c.c_fallbacks;
     }
+    if (!c.kflop.empty()) {
+      j["work"] = {{"kflop", stat(Stats(c.kflop))}, {"constrained_kflop", stat(Stats(c.c_kflop))},
+                   {"factorized_stages", stat(Stats(c.factorized))}};
+    }
     if (c.repeat > 1) j["total_us_fastest_of_repeat"] = stat(Stats(c.fastest_total));
     if (tail) {
       j["slowest_percent"] = {{"threshold_us", tail->threshold_us},     {"inputs", tail->inputs},
+                              {"slow_by_work", tail->slow_by_work},     {"among_most_work", tail->top_work},
+                              {"formulate_above_p99", tail->form_above_p99}, {"solve_above_p99", tail->solve_above_p99},
+                              {"both_above_p99", tail->both_above_p99},
                               {"constrained", tail->constrained},       {"in_first_percent", tail->in_first_percent},
                               {"with_page_faults", tail->faulting},     {"page_faults", tail->faults},
                               {"page_faults_all_inputs", tail->faults_all}, {"working_set_solves_mean", tail->eqps_mean}};
@@ -414,6 +461,11 @@ int BenchMpc(const BenchMpcOptions& o, Json* json) {
           }
 #endif
           c.faults.push_back(MinorFaults() - faults0);
+          if (cs.form == mpc::MpcForm::kDirect) {   // the stagewise backends count their work
+            c.kflop.push_back(1e-3 * result->work.flops);
+            c.factorized.push_back(result->work.factorized_stages);
+            if (ref.constrained[i]) c.c_kflop.push_back(1e-3 * result->work.flops);
+          }
           const double f_us = result->formulate_us, s_us = result->solve_us;
           const double t_us = f_us + s_us;
           double fastest = t_us;

@@ -106,6 +106,7 @@ bool Mpc::SolveQp(MpcResult* result) {
   result->active_set_iterations = qr.active_set_iterations;
   result->ipm_fallback = qr.ipm_fallback;
   result->error_bound_n = qr.error_bound;
+  result->work = qr.work;
   return qr.status == qp::QpStatus::kConverged;
 }
 
@@ -164,6 +165,7 @@ void Mpc::Solve(const MpcInput& input, MpcResult* result) {
   result->active_set_iterations = 0;
   result->ipm_fallback = false;
   result->error_bound_n = qp::kInf;
+  result->work = qp::QpWork{};
   result->formulate_us = 0.0;
   result->solve_us = 0.0;
   result->qp_status = qp::QpStatus::kNumericalFailure;

@@ -72,6 +72,8 @@ struct MpcResult {
   // The backend's bound on |u - u*|_2 of the QP's inputs (N; inf when it gives none: only
   // kActiveSet does, qp/active_set_solver.h).
   double error_bound_n = qp::kInf;
+  // The QP solve's load-independent work (qp::QpWork; kRiccati and kActiveSet only).
+  qp::QpWork work;
 };
 
 class Mpc {

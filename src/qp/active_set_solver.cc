@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 
 #include <Eigen/Householder>
 #include <Eigen/QR>
@@ -35,6 +36,9 @@ class Engine {
   QpResult Solve(const StagewiseQp& qp, const QpSolverOptions& opt, StagewiseSolution& sol) {
     QpResult result;
     opt_ = &opt;
+    full_.ResetWork();
+    reduced_.ResetWork();
+    own_work_ = QpWork{};
     if (!full_.Setup(qp)) {
       result.status = QpStatus::kInfeasible;
       have_prev_ = false;
@@ -194,6 +198,7 @@ class Engine {
       }
       for (int j = 0; j < mk; ++j) c_[k][j] = full_.h()[rows_[k][j]];
       mk_[k] = mk;
+      ++own_work_.rebuilt_stages;
       // On the first build, stages without working rows equal full_'s (its factors reusable).
       if (!first || mk > 0) top = k;
       t.b = s.b;
@@ -225,6 +230,10 @@ class Engine {
         tmp_u_.noalias() += s.R.lazyProduct(up_[k]);
         t.r.resize(nv);
         t.r.noalias() = Z.transpose().lazyProduct(tmp_u_);
+        // QR of C' (nu x mk), [Y Z] formed, Y T^{-T} c, B Z, B u_p, R Z, Z' R Z, Z' (r + R u_p).
+        own_work_.flops += 2.0 * mk * mk * (nu - mk / 3.0) + 4.0 * nu * nu * mk + mk * mk + 2.0 * nu * mk +
+                           2.0 * qp.nx * nu * nv + 2.0 * qp.nx * nu + 2.0 * nu * nu * nv + 2.0 * nu * nv * nv +
+                           2.0 * nu * nu + 2.0 * nu * nv;
       }
       t.lbu.setConstant(t.B.cols(), -kInf);
       t.ubu.setConstant(t.B.cols(), kInf);
@@ -277,6 +286,8 @@ class Engine {
         y_[i] = v_i / t_[k](i, i);
       }
       for (int i = 0; i < mk; ++i) lam_[rows_[k][i]] = y_[i];
+      // u = u_p + Z v, r + R u + B' pi, Y' of it, T lam = -Y' g.
+      own_work_.flops += 2.0 * nu * (nu - mk) + 2.0 * nu * nu + 2.0 * qp.nx * nu + 2.0 * nu * mk + mk * mk;
     }
     return u_.allFinite() && lam_.allFinite();
   }
@@ -353,6 +364,18 @@ class Engine {
     return changes;
   }
 
+  // This solve's work: both recursions' and the null-space rebuilds'.
+  QpWork Work() const {
+    QpWork w = own_work_;
+    for (const QpWork* s : {&full_.work(), &reduced_.work()}) {
+      w.factorized_stages += s->factorized_stages;
+      w.solved_stages += s->solved_stages;
+      w.rollout_stages += s->rollout_stages;
+      w.flops += s->flops;
+    }
+    return w;
+  }
+
   double ErrorBound() const {
     if (!(sigma_ > 0.0)) return kInf;
     if (std::isinf(sigma_)) return 0.0;
@@ -366,6 +389,7 @@ class Engine {
 
   QpResult Finish(const StagewiseQp& qp, StagewiseSolution& sol, int eqps, int ipm_iterations) {
     QpResult result;
+    result.work = Work();
     result.error_bound = ErrorBound();
     // As the interior point counts them (0: the unconstrained minimizer was the answer).
     result.iterations = ipm_iterations + eqps - 1;
@@ -398,6 +422,7 @@ class Engine {
     if (!std::isfinite(result.objective)) {
       result = QpResult{};
       result.status = QpStatus::kNumericalFailure;
+      result.work = Work();
       have_prev_ = false;
       return result;
     }
@@ -428,6 +453,7 @@ class Engine {
       result.iterations = out.iterations;
       result.active_set_iterations = eqps;
       result.ipm_fallback = true;
+      result.work = Work();
       have_prev_ = false;
       return result;
     }
@@ -452,10 +478,12 @@ class Engine {
     full_.Extract(ipm_.u, ipm_.lam, sol);
     result.objective = full_.Objective(sol);
     result.num_active = internal::CountActive(ipm_.lam);
+    result.work = Work();
     have_prev_ = false;
     if (!std::isfinite(result.objective)) {
       result = QpResult{};
       result.status = QpStatus::kNumericalFailure;
+      result.work = Work();
     }
     return result;
   }
@@ -469,6 +497,7 @@ class Engine {
   bool use_full_ = false;   // the last solve ran on full_ (W empty), not on reduced_
   bool full_factored_ = false;   // full_ holds the factors of the unconstrained problem
   bool reduced_built_ = false;   // red_ and reduced_'s factors hold this solve's last W
+  QpWork own_work_;   // the null-space rebuilds and multipliers (the recursions count their own)
   double sigma_ = 0.0, viol_ = 0.0, excess_ = 0.0, neg_lam_ = 0.0, comp_ = 0.0;
 
   std::array<std::uint8_t, kMaxIpmSize> active_{};

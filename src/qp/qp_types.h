@@ -63,6 +63,23 @@ struct QpSolverOptions {
   double solution_tolerance = 1e-4;
 };
 
+// Work of one solve that does not depend on the machine's load (issue 17): what the stagewise
+// backends (kRiccati, kActiveSet) did, counted as they do it; zero from the others. flops is
+// an estimate from the sizes of the products each step makes (a multiply-add counts 2, nx
+// and nu the stage's sizes, A's off-identity entries nnz when A is sparse):
+//   stage factorization  2 nx^2 nu (P B) + 2 nx nu^2 (B' P B) + nu^3 / 3 (Cholesky)
+//                        + 4 nx nnz (A' P A) + nx nu^2 (L^{-T}) + 2 nx^2 nu (Lbar' Lbar) + 3 nx^2
+//   stage solve          8 nx nu + 2 nu^2 + 4 nnz (backward and forward sweep)
+//   stage rollout        4 nx nu + 2 nx^2 + 2 nu^2 + 4 nnz + 2 nx (x, pi and the gradient)
+//   stage rebuild        the working rows' QR and null-space products (active_set_solver.cc)
+struct QpWork {
+  int factorized_stages = 0;   // stage steps of Riccati factorizations
+  int solved_stages = 0;       // stage steps of Riccati solves (backward + forward sweep)
+  int rollout_stages = 0;      // stage steps of state rollouts with adjoints (gradients)
+  int rebuilt_stages = 0;      // kActiveSet: stages whose working rows' null space was rebuilt
+  double flops = 0.0;          // estimated floating-point operations of the above
+};
+
 struct QpResult {
   QpStatus status = QpStatus::kNumericalFailure;
   int iterations = 0;             // interior-point iterations (0: unconstrained shortcut)
@@ -76,6 +93,7 @@ struct QpResult {
   int active_set_iterations = 0;
   bool ipm_fallback = false;      // kActiveSet: the interior point ran (the working set did not settle)
   double error_bound = kInf;
+  QpWork work;                    // kRiccati, kActiveSet (zero from the others)
 };
 
 }  // namespace alphred::qp

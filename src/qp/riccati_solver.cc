@@ -31,7 +31,9 @@ QpResult SolveWith(System& sys, const StagewiseQp& qp, const QpSolverOptions& op
     result.status = QpStatus::kInfeasible;
     return result;
   }
+  sys.ResetWork();
   const internal::IpmOutcome out = internal::SolveIpm(sys, options, ipm);
+  result.work = sys.work();
   result.status = out.status;
   result.iterations = out.iterations;
   result.primal_residual = out.primal;
@@ -44,6 +46,7 @@ QpResult SolveWith(System& sys, const StagewiseQp& qp, const QpSolverOptions& op
   if (!std::isfinite(result.objective)) {
     result = QpResult{};
     result.status = QpStatus::kNumericalFailure;
+    result.work = sys.work();
   }
   return result;
 }

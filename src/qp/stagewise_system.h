@@ -186,6 +186,9 @@ class StagewiseSystem {
   // The trajectory cached by the last Gradient() call.
   const VecX& x(int k) const { return x_[k]; }
   const VecX& pi(int k) const { return pi_[k]; }
+  // Work counted since the last ResetWork() (qp_types.h QpWork: stage steps and flops).
+  const QpWork& work() const { return work_; }
+  void ResetWork() { work_ = QpWork{}; }
 
   void Gu(const IpmVector& u, IpmVector& out) const {
     out.resize(m_);
@@ -218,6 +221,8 @@ class StagewiseSystem {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
       const OffIdentity& a = a_[a_index_[k]];
+      ++work_.rollout_stages;
+      work_.flops += 4.0 * nx_ * nu + 2.0 * nx_ * nx_ + 2.0 * nu * nu + 4.0 * Nnz(a) + 2.0 * nx_;
       if (a.sparse) {
         ApplyA(a, x_[k], x_[k + 1]);
       } else {
@@ -265,6 +270,8 @@ class StagewiseSystem {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
       const MatX& P = p_next_[k];
+      ++work_.factorized_stages;
+      work_.flops += 2.0 * nx_ * nx_ * nu + 2.0 * nx_ * nu * nu + nu * nu * nu / 3.0;
       if (nu > 0) {
         huu_ = s.R;
         for (int r = row_begin_[k]; r < box_end_[k]; ++r) huu_(index_[r], index_[r]) += w[r];
@@ -275,6 +282,7 @@ class StagewiseSystem {
           wd_.row(rows).head(nu) = std::sqrt(w[r]) * s.D.row(index_[r]);
           ++rows;
         }
+        work_.flops += 2.0 * rows * nu * nu;
         if (rows > 0) {
           huu_.noalias() += wd_.topLeftCorner(rows, nu).transpose().lazyProduct(
               wd_.topLeftCorner(rows, nu));
@@ -285,6 +293,7 @@ class StagewiseSystem {
       }
       if (k == 0) break;   // x_0 is fixed: P_0 and K_0 are never used
       const OffIdentity& a = a_[a_index_[k]];
+      work_.flops += 4.0 * nx_ * Nnz(a) + nx_ * nu * nu + 2.0 * nx_ * nx_ * nu + 3.0 * nx_ * nx_;
       if (a.sparse) {
         // A' P A = (W' A)' with W = P A = P + P N: two passes of column operations.
         pa_ = P;
@@ -327,6 +336,8 @@ class StagewiseSystem {
     for (int k = N_ - 1; k >= 0; --k) {
       const QpStage& s = qp_->stages[k];
       const int nu = s.nu();
+      ++work_.solved_stages;
+      work_.flops += 8.0 * nx_ * nu + 2.0 * nu * nu + 4.0 * Nnz(a_[a_index_[k]]);
       if (nu > 0) {
         l_[k] = rhs.segment(u_begin_[k], nu);
         l_[k].noalias() += B(s).transpose().lazyProduct(p_);
@@ -407,6 +418,8 @@ class StagewiseSystem {
 
  private:
   MapX A(const QpStage& s) const { return MapX(s.A.data(), nx_, nx_); }
+  // A's entries in products: off-identity ones when sparse, all when dense.
+  int Nnz(const OffIdentity& a) const { return a.sparse ? a.nnz : nx_ * nx_; }
   MapXU B(const QpStage& s) const { return MapXU(s.B.data(), nx_, s.nu()); }
 
   // Identical bits give an identical analysis (a bitwise compare of the 169 entries instead
@@ -442,6 +455,7 @@ class StagewiseSystem {
   }
 
   const StagewiseQp* qp_ = nullptr;
+  QpWork work_;
   int N_ = 0, nx_ = 0, n_ = 0, m_ = 0;
   std::array<int, kMaxHorizon + 1> u_begin_{}, row_begin_{};
   std::array<int, kMaxHorizon> box_end_{};
