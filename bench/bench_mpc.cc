@@ -218,7 +218,7 @@ void PrintTail(const Tail& t, const Samples& c) {
                 "(both %d); slow by work:", "", t.slow_by_work.size(), t.threshold_us, t.top_work, t.form_above_p99,
                 t.solve_above_p99, t.both_above_p99);
     for (std::size_t j = 0; j < std::min<std::size_t>(12, t.slow_by_work.size()); ++j) std::printf(" #%zu", t.slow_by_work[j]);
-    std::printf(t.slow_by_work.size() > 12 ? " ...\n" : "\n");
+    std::fputs(t.slow_by_work.size() > 12 ? " ...\n" : "\n", stdout);
   }
   if (c.repeat > 1) {
     const Stat f = Stats(c.fastest_total);
