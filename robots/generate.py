@@ -133,7 +133,11 @@ IR_MIN_RANGE, IR_MAX_RANGE = 0.10, 0.80  # m, GP2Y0A21YK datasheet
 IR_PERIOD = 0.0383                       # s, measurement period 38.3 ms (~26 Hz), datasheet typical
 # Magnet latch on the back (D 6.1): the site on the body's top face, the region a package's
 # centre must lie over (a 32 cm top; box 4 is 31 x 21.5 cm) and how close its bottom must be.
+# D gives neither size nor place. The site sits MAGNET_AHEAD from the centre towards FACED_LIMB,
+# its region reaching the top's rim: the held path of the lift puts box 4's centre there, not
+# over the centre (the manipulation hip yaws' +-92 deg: docs/manipulation.md "The magnet's place").
 MAGNET_RADIUS, LATCH_TOLERANCE = 0.08, 0.01
+MAGNET_AHEAD = BODY_RADIUS - MAGNET_RADIUS
 CONTACT_THRESHOLD = 10.0                 # N, D 4.3.5
 NOMINAL_HEIGHT = 0.40                    # body origin above flat ground, standing modes
 PHYSICS_DT = 0.001
@@ -205,6 +209,12 @@ def leg_ik(p_leg):
     q3 = math.acos(c3)
     q2 = math.atan2(w, u) - math.atan2(L2 * math.sin(q3), L1 + L2 * math.cos(q3))
     return (q1, q2, q3)
+
+
+def magnet_pos():
+    """The magnet site on the body's top face, MAGNET_AHEAD towards FACED_LIMB's hip."""
+    a = math.radians(LIMB_ANGLES_DEG[LIMB_ROLES.index(FACED_LIMB)])
+    return [MAGNET_AHEAD * math.cos(a), MAGNET_AHEAD * math.sin(a), BODY_HALF_HEIGHT]
 
 
 def limb_frame(i):
@@ -480,7 +490,7 @@ def mjcf(name, tibia_mass, body_inertia):
         '      <inertial pos="0 0 0" mass="%s" fullinertia="%s"/>' % (f(body_mass()), vec(body_inertia)),
         '      <geom name="body" type="cylinder" size="%s %s" rgba="0.85 0.55 0.15 1"/>' % (f(BODY_RADIUS), f(BODY_HALF_HEIGHT)),
         '      <site name="imu" pos="0 0 0"/>',
-        '      <site name="magnet" pos="0 0 %s" type="cylinder" size="%s 0.002"/>' % (f(BODY_HALF_HEIGHT), f(MAGNET_RADIUS)),
+        '      <site name="magnet" pos="%s" type="cylinder" size="%s 0.002"/>' % (vec(magnet_pos()), f(MAGNET_RADIUS)),
     ]
     # Ball casters: the terrain's priority, so the contact takes the larger of each friction
     # coefficient: the floor's sliding grip (the ball's own is 0) and the ball's rolling
@@ -670,7 +680,7 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  # Magnet latch on the back (D 6.1: magnets in the package and on the robot's top): MJCF site",
         "  # `magnet` at pos_B_m on the body's top face; it holds a package whose bottom lies within",
         "  # latch_tolerance_m of the face and whose centre lies within radius_m of the site, when commanded.",
-        "  magnet: {pos_B_m: [0, 0, %s], radius_m: %s, latch_tolerance_m: %s}" % (f(BODY_HALF_HEIGHT), f(MAGNET_RADIUS), f(LATCH_TOLERANCE)),
+        "  magnet: {pos_B_m: [%s], radius_m: %s, latch_tolerance_m: %s}" % (", ".join(f(v) for v in magnet_pos()), f(MAGNET_RADIUS), f(LATCH_TOLERANCE)),
     ]
     return "\n".join(y) + "\n"
 

@@ -5,13 +5,16 @@
 # can grasp"). Given as 0.215 x 0.31 x 0.14 m so that its sprung y faces are the clamped ones.
 # Its centre 0.655 m out on the heading as the body sits after lying down (the sit moves it
 # 2 cm back), clear of the faced limb's parked foot. From omni the robot lies down on its belly
-# casters, then the pick: the geometry check, the IR scan (D 5.2.3) and the auto-clamp (D 5.2.1);
-# the lift is not in this build, so the pads release and the pick ends `failed` with that
-# reason, the estimates in summary.json tasks[0].estimate. The mass is a scenario override
-# (packages[0].mass_kg: 0.1, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
+# casters, then the pick: the geometry check, the IR scan (D 5.2.3), the auto-clamp (D 5.2.1),
+# the lift-off and the pause that weighs it (D 5.2.4), the lift onto the back with the faced limb
+# folded out of the way (task/lift_path.h) and the magnet latch (D 6.1): the pick ends `ok` with
+# the box latched at 0-1 kg; at 2 kg and more the lift-off grip (14 N, under the faces' 15 N
+# yield so the box keeps the width the back needs) slips, the box is set down and the pick ends
+# `failed` (docs/manipulation.md "The lift"). The mass is a scenario override (packages[0].mass_kg:
+# 0.1, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
 name: pick_box4
 robot: alphred2
-duration_s: 40.0
+duration_s: 60.0
 seed: 1
 mode: omni
 gait: {name: stand, stance_s: 0.25, swing_s: 0.25}

@@ -110,4 +110,4 @@ extras:
   # Magnet latch on the back (D 6.1: magnets in the package and on the robot's top): MJCF site
   # `magnet` at pos_B_m on the body's top face; it holds a package whose bottom lies within
   # latch_tolerance_m of the face and whose centre lies within radius_m of the site, when commanded.
-  magnet: {pos_B_m: [0, 0, 0.06], radius_m: 0.08, latch_tolerance_m: 0.01}
+  magnet: {pos_B_m: [0.056568542495, 0.056568542495, 0.06], radius_m: 0.08, latch_tolerance_m: 0.01}

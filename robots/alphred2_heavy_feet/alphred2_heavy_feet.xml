@@ -24,7 +24,7 @@
       <inertial pos="0 0 0" mass="9.571548697909" fullinertia="0.452743957345 0.48130351514 0.225091141948 0.008473487107 0 0"/>
       <geom name="body" type="cylinder" size="0.16 0.06" rgba="0.85 0.55 0.15 1"/>
       <site name="imu" pos="0 0 0"/>
-      <site name="magnet" pos="0 0 0.06" type="cylinder" size="0.08 0.002"/>
+      <site name="magnet" pos="0.056568542495 0.056568542495 0.06" type="cylinder" size="0.08 0.002"/>
       <body name="caster1" pos="0.12 0 -0.07">
         <joint name="caster1_ball" type="ball" damping="0" armature="0"/>
         <inertial pos="0 0 0" mass="0.074612825523" diaginertia="0.000018653206 0.000018653206 0.000018653206"/>

@@ -194,6 +194,14 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
             estimate["face_std_m"] = {Sig9(desk.scan_width(k).left_std_m), Sig9(desk.scan_width(k).right_std_m)};
             estimate["clamp_torque_cap_nm"] = Sig9(desk.clamp_torque_nm(k));
             estimate["clamp_force_n"] = {Sig9(desk.clamp_force_n(k)[0]), Sig9(desk.clamp_force_n(k)[1])};
+            if (desk.lifted(k)) {   // the pause after lift-off (D 5.2.4); NaN-free: -1 when not estimated
+              const auto mass = [](const task::MassEstimate& e) {
+                return e.status == task::MassEstimateStatus::kOk ? Sig9(e.mass_kg) : -1.0;
+              };
+              estimate["mass_kg_hip_pitch"] = mass(desk.mass_hip_pitch(k));
+              estimate["mass_kg_least_squares"] = mass(desk.mass_least_squares(k));
+              estimate["grip_force_n"] = Sig9(desk.grip_force_n(k));
+            }
           }
         }
       }

@@ -158,7 +158,7 @@ void CasterMode::Reset() {
   travel_dir_B_ = Vec2(1.0, 0.0);
   yaw_des_rad_ = 0.0;
   safe_ = false;
-  manip_busy_ = false;
+  manip_busy_ = faced_busy_ = false;
 }
 
 void CasterMode::RequestExit() {
@@ -581,6 +581,31 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
           f.v_B_mps.setZero();
         }
         if (!desk_.active()) manip_busy_ = false;
+        // The faced limb while the lift folds it out of the box's way: off the ground, the
+        // desk's; the opposite foot then stays down but hardly presses (pressed alone it tipped
+        // the body forward over the front casters: 50 N at 0.5 m against ~3 N m of margin), so
+        // the estimate keeps a contact. Both back in stance where they are after.
+        if (const ManipulationTools* tools = params_.tools(); tools != nullptr && tools->faced_limb >= 0) {
+          const LimbPair& pair = params_.roles.manipulation;
+          for (int limb = 0; limb < kNumLimbs; ++limb) {
+            if (limb == pair[0] || limb == pair[1]) continue;   // the faced limb and the opposite
+            Foot& f = feet_[limb];
+            if (desk_.faced_limb_busy()) {
+              f.v_B_mps.setZero();
+              if (limb == tools->faced_limb) {
+                f.phase = FootPhase::kParked;
+              } else {
+                f.p_B_m.z() = ground_z_B_m_;   // on the ground, not into it: a light press below
+              }
+            } else if (faced_busy_) {
+              f = Foot{};
+              f.t0_s = t;
+              f.p_B_m = kinematics_.FootPosition(limb, in.sensors->q_rad.segment<3>(3 * limb));
+              f.p_B_m.z() = ground_z_B_m_ - config_.press_depth_m;
+            }
+          }
+          faced_busy_ = desk_.faced_limb_busy();
+        }
       } else {
         Roll(in, dt, braking);
       }
@@ -592,6 +617,8 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
       // a brake) press less each.
       const double capped = n_stance > 0 ? std::min(press, 0.6 * weight_n / n_stance) : 0.0;
       for (int i = 0; i < kNumLimbs; ++i) down[i] = feet_[i].phase == FootPhase::kStance ? capped : 0.0;
+      if (faced_busy_)
+        for (int i = 0; i < kNumLimbs; ++i) down[i] = std::min(down[i], config_.fold_press_force_n);
       if (n_stance > 0) accel_ff = a_ref_B_mps2_ * (params_.total_mass_kg / n_stance);
       if (braking && Stopped()) {
         for (int i = 0; i < kNumLimbs; ++i) {
@@ -667,6 +694,7 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
   }
   WriteLimbs(in, down, accel_ff, out);
   if (desk_.active()) desk_.Step(in, out);
+  out.magnet_on = out.magnet_on || desk_.holding();   // a picked package stays latched (D 6.1)
   ReportSupport(t);
   bool finite = true;
   for (int i = 0; i < kNumLimbs; ++i) {

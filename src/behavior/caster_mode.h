@@ -64,6 +64,7 @@ struct CasterModeConfig {
   double swing_time_s = 0.2;        // lift-off -> park
   double touchdown_time_s = 0.08;   // park -> ground, reaching the ground's speed
   double press_depth_m = 0.005;     // stance target below the ground: the foot stays down
+  double fold_press_force_n = 12.0;  // the opposite foot's press while a pick folds the faced limb
   double press_force_n = 50.0;      // normal force per stance foot: mu N above the push
   double accel_mps2 = 1.5;          // reference twist's acceleration while pushing
   double brake_mps2 = 3.0;          // and while braking
@@ -189,6 +190,7 @@ class CasterMode final : public ModeBehavior {
   double brake_t0_s_ = 0.0;
   bool safe_ = false;
   bool manip_busy_ = false;             // the desk's pick held the manipulation pair last cycle
+  bool faced_busy_ = false;             // the pick held the faced limb (folded) last cycle
 
   BodyReference reference_;
   ManipTaskDesk desk_;

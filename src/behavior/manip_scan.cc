@@ -39,6 +39,16 @@ const char* ToString(ManipScan::Phase phase) {
     case ManipScan::Phase::kClose: return "close";
     case ManipScan::Phase::kHold: return "hold";
     case ManipScan::Phase::kRelease: return "release";
+    case ManipScan::Phase::kRegrip: return "regrip";
+    case ManipScan::Phase::kLiftOff: return "lift_off";
+    case ManipScan::Phase::kWeigh: return "weigh";
+    case ManipScan::Phase::kCarry: return "carry";
+    case ManipScan::Phase::kTuck: return "tuck";
+    case ManipScan::Phase::kUntuck: return "untuck";
+    case ManipScan::Phase::kLatch: return "latch";
+    case ManipScan::Phase::kOpen: return "open";
+    case ManipScan::Phase::kClear: return "clear";
+    case ManipScan::Phase::kSetDown: return "set_down";
     case ManipScan::Phase::kRetreat: return "retreat";
     case ManipScan::Phase::kReturn: return "return";
     case ManipScan::Phase::kDone: return "done";
@@ -117,7 +127,7 @@ bool ManipScan::PadJoints(int side, const Vec3& c_K_m, Vec3* q, double* tool) co
   Vec3 n_B = R_KB_.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);   // into the box
   n_B.z() = 0.0;
   n_B.normalize();
-  const task::PadSolution p = task::SolvePadContact(params_, limbs_[side], c_B, n_B);
+  const task::PadSolution p = task::SolvePadContact(params_, limbs_[side], c_B, n_B, pose_);
   if (p.status != task::PadReach::kOk) return false;
   *q = p.q_rad;
   *tool = p.tool_rad;
@@ -142,6 +152,17 @@ void ManipScan::Start(const ControlInput& in, const Vec3& centre_K_m, const Vec3
   clamp_geometry_ = {};
   clamp_ = task::AutoClamp(config_.clamp);
   t_prev_s_ = in.t_s;
+  pose_ = task::PadPose{};
+  leg_ = 0;
+  plan_ = task::LiftPlan{};
+  lift_q_ = latched_ = set_down_ = tucked_ = faced_busy_ = false;
+  faced_s_ = 0.0;
+  grip_n_ = weight_ff_kg_ = mass_kg_ = open_m_ = 0.0;
+  cap_nm_ = {0.0, 0.0};
+  mass_pitch_ = mass_ls_ = task::MassEstimate{};
+  payload_ = task::PackageOnBody{};
+  slip_.Disarm();
+  t_lift_off_s_ = -1.0;
   const ManipulationTools& tools = *params_.tools();
   const double ray_dx = params_.ir_sensors()->offset_z_m;   // ray origin ahead of the pad's centre (T's z = e)
   const double mid_z = 0.5 * size_K_m.z() + tools.pad_up_m;  // pad centre: the ray at half height
@@ -250,6 +271,9 @@ void ManipScan::BeginClamp(const ControlInput& in) {
   face_y_m_ = {width_.left_face_y_m, width_.right_face_y_m};
   centre_K_m_.x() = result_.measured[0] || result_.deduced[0] ? result_.centre_K_m.x() : centre_K_m_.x();
   size_K_m_ = result_.size_m;
+  // The lift holds the pads with the servo turned by pi (task::PadPose: the box stays level
+  // from the knee-up pose in front to the knee-down one on the back).
+  if (config_.lift) pose_ = task::PadPose{true, config_.lift_path.knee_sign, false};
   // The pads at the faces' centres, or as near as they reach (up to a quarter of the box's
   // extent along X toward the body: the box still pivots little about the pads).
   const double x_centre = centre_K_m_.x();
@@ -271,7 +295,100 @@ void ManipScan::BeginClamp(const ControlInput& in) {
     BeginReturn(in);
     return;
   }
+  for (int side = 0; side < 2; ++side) {
+    const double out_sign = side == 0 ? 1.0 : -1.0;
+    q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+    tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
+    PadJoints(side, Vec3(clamp_x_m_, face_y_m_[side] + out_sign * config_.standoff_m, 0.5 * size_K_m_.z()), &q_to_[side],
+              &tool_to_[side]);
+  }
   Begin(Phase::kClampApproach, in.t_s);
+}
+
+Vec3 ManipScan::PadFaceInK(int side, const ControlInput& in) const {
+  const ManipulationTools& tools = *params_.tools();
+  const int limb = limbs_[side];
+  const Vec3 q = in.sensors->q_rad.segment<3>(3 * limb);
+  const double psi = params_.limbs[limb].limb_angle_rad + q[0];
+  const Vec3 e_perp(-std::sin(psi), std::cos(psi), 0.0);
+  const double up = pose_.hinge_up ? -1.0 : 1.0;
+  const Vec3 p_B = params_.kinematics().FootPosition(limb, q) + tools.pad_side[limb] * tools.pad_face_m * e_perp +
+                   up * tools.pad_up_m * Vec3::UnitZ();
+  return R_KB_ * (p_B - p_BK_m_);
+}
+
+task::LiftScene ManipScan::Scene() const {
+  task::LiftScene scene;
+  scene.R_KB = R_KB_;
+  scene.p_BK_m = p_BK_m_;
+  scene.limbs = limbs_;
+  scene.face_y_m = face_ref_y_m_;
+  scene.size_K_m = size_K_m_;
+  scene.clamp_x_m = clamp_x_m_;
+  scene.clamp_z_m = 0.5 * size_K_m_.z();
+  scene.centre_dx_m = centre_K_m_.x() - clamp_x_m_;
+  if (const Magnet* magnet = params_.magnet()) {
+    scene.magnet_K_m = R_KB_ * (magnet->pos_B_m - p_BK_m_);
+    scene.magnet_radius_m = magnet->radius_m;
+  }
+  return scene;
+}
+
+double ManipScan::LegTime(const task::LiftWaypoint& to) const {
+  return std::max(0.5, std::hypot(to.x_m - at_.x_m, to.z_m - at_.z_m) / config_.path_speed_mps);
+}
+
+void ManipScan::BeginFacedMove(const ControlInput& in, const Vec3& to_q_rad) {
+  const int faced = params_.tools()->faced_limb;
+  faced_from_q_ = in.sensors->q_rad.segment<3>(3 * faced);
+  if (!faced_busy_) faced_park_q_ = faced_from_q_;
+  faced_to_q_ = to_q_rad;
+  faced_s_ = 0.0;
+  faced_busy_ = true;
+}
+
+void ManipScan::Weigh(const ControlInput& in) {
+  (void)in;
+  const ManipulationTools& tools = *params_.tools();
+  std::array<task::GripperLimbSample, 2> limbs{};
+  for (int side = 0; side < 2; ++side) {
+    const int limb = limbs_[side];
+    task::GripperLimbSample& g = limbs[side];
+    g.limb = limb;
+    g.q_rad = sum_q_[side] / std::max(1, n_weigh_);
+    g.tau_nm = sum_tau_[side] / std::max(1, n_weigh_);
+    // The face centre's Jacobian: the foot's, plus the pad's offset turning with the hip yaw.
+    const double psi = params_.limbs[limb].limb_angle_rad + g.q_rad[0];
+    const Vec3 e(std::cos(psi), std::sin(psi), 0.0);
+    g.J_BP = params_.kinematics().Jacobian(limb, g.q_rad);
+    g.J_BP.col(0) += -tools.pad_side[limb] * tools.pad_face_m * e;
+    Vec3 n_B = R_KB_.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);
+    n_B.z() = 0.0;
+    g.n_B = n_B.normalized();
+  }
+  const Vec3 g_B = sum_g_B_ / std::max(1, n_weigh_);
+  mass_pitch_ = task::HipPitchMassEstimate(dynamics_, limbs, g_B, grip_n_);
+  mass_ls_ = task::LeastSquaresMassEstimate(dynamics_, limbs, g_B, false);
+  mass_kg_ = mass_ls_.status == task::MassEstimateStatus::kOk     ? mass_ls_.mass_kg
+             : mass_pitch_.status == task::MassEstimateStatus::kOk ? mass_pitch_.mass_kg
+                                                                   : -1.0;
+}
+
+void ManipScan::BeginSetDown(const ControlInput& in, const char* why) {
+  failure_ = why;
+  set_down_ = true;
+  slip_.Disarm();
+  from_ = at_;
+  if (phase_ == Phase::kTuck) {
+    // The box is still away from the body: the faced limb first back down where it stood.
+    BeginFacedMove(in, faced_park_q_);
+    Begin(Phase::kUntuck, in.t_s);
+    return;
+  }
+  // Back along the path, waypoint by waypoint, to the support.
+  leg_ = std::max(0, leg_ - 1);
+  leg_time_s_ = LegTime(plan_.w[leg_]);
+  Begin(Phase::kSetDown, in.t_s);
 }
 
 ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& out) {
@@ -328,13 +445,16 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
       break;
     }
     case Phase::kClampApproach: {
-      const double r = CosineRamp(elapsed / config_.move_time_s);
+      // The lift's pose turns the servo by pi: joint space there (the pads clear of the faces).
+      const double r = CosineRamp(elapsed / (config_.lift ? config_.reach_time_s : config_.move_time_s));
+      joint_space = config_.lift && elapsed < config_.reach_time_s;
+      s = r;
       for (int side = 0; side < 2; ++side) {
         const double out_sign = side == 0 ? 1.0 : -1.0;
         const Vec3 to(clamp_x_m_, face_y_m_[side] + out_sign * config_.standoff_m, 0.5 * size_K_m_.z());
-        c_K_m_[side] = c_from_K_m_[side] + r * (to - c_from_K_m_[side]);
+        c_K_m_[side] = config_.lift ? to : c_from_K_m_[side] + r * (to - c_from_K_m_[side]);
       }
-      if (elapsed >= config_.move_time_s + 0.3) {
+      if (elapsed >= (config_.lift ? config_.reach_time_s : config_.move_time_s) + 0.3) {
         c_from_K_m_ = c_K_m_;
         clamp_.Start(t);
         clamp_judging_ = false;
@@ -385,7 +505,264 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     case Phase::kHold:
       if (elapsed >= config_.hold_s) {
         c_from_K_m_ = c_K_m_;
-        Begin(Phase::kRelease, t);
+        if (!config_.lift) {
+          Begin(Phase::kRelease, t);
+          break;
+        }
+        // The faces as the pads hold them now (flexed): D 5.2.2's centimetre inside is from here.
+        for (int side = 0; side < 2; ++side) {
+          face_ref_y_m_[side] = PadFaceInK(side, in).y();
+          cap_nm_[side] = clamp_.clamp_cap_nm();
+        }
+        // The lift-off first; the path onto the back is planned once the grip for the weighed
+        // mass has squeezed the faces to where the pads will hold them (task/lift_path.h).
+        scene_ = Scene();
+        plan_ = task::LiftPlan{};
+        plan_.w[0] = {clamp_x_m_, scene_.clamp_z_m};
+        plan_.w[1] = {clamp_x_m_, scene_.clamp_z_m + config_.lift_path.lift_off_m};
+        bool off_ok = true;
+        for (int side = 0; side < 2; ++side) {
+          Vec3 q;
+          double tool;
+          task::ClampGeometry g;
+          off_ok = off_ok && task::LiftPadJoints(params_, scene_, side, plan_.w[1].x_m, plan_.w[1].z_m, face_ref_y_m_[side],
+                                                 config_.lift_path.knee_sign, &q, &tool, &g);
+        }
+        if (!off_ok) {
+          failure_ = "the lift-off is out of the pads' reach";
+          Begin(Phase::kRelease, t);
+          break;
+        }
+        at_ = plan_.w[0];
+        leg_ = 0;
+        grip_from_n_ = 0.5 * (clamp_force_n_[0] + clamp_force_n_[1]);
+        grip_to_n_ = config_.lift_off_grip_n;
+        after_regrip_ = Phase::kLiftOff;
+        Begin(Phase::kRegrip, t);
+      }
+      break;
+    case Phase::kRegrip:
+    case Phase::kLiftOff:
+    case Phase::kWeigh:
+    case Phase::kCarry:
+    case Phase::kTuck:
+    case Phase::kUntuck:
+    case Phase::kLatch:
+    case Phase::kOpen:
+    case Phase::kSetDown: {
+      bool arrived = false;
+      // After the latch the faced limb comes down with the pair already home (kClear).
+      const bool home = phase_ == Phase::kUntuck && !set_down_;
+      if (home) {
+        joint_space = true;
+        s = 1.0;
+      }
+      if (phase_ == Phase::kRegrip) {
+        grip_n_ = grip_from_n_ + CosineRamp(elapsed / config_.regrip_s) * (grip_to_n_ - grip_from_n_);
+        // The pads close as the faces yield to the new force: the reference follows them.
+        for (int side = 0; side < 2; ++side) face_ref_y_m_[side] = PadFaceInK(side, in).y() -
+                                                            (task::FaceY(scene_, plan_, side, at_.shift, at_.z_m) - scene_.face_y_m[side]);
+        scene_.face_y_m = face_ref_y_m_;
+        if (elapsed >= config_.regrip_s + 0.2) {
+          bool planned = true;
+          if (after_regrip_ == Phase::kCarry) {
+            scene_ = Scene();
+            const task::LiftPlan plan = task::PlanLift(params_, scene_, config_.lift_path);
+            planned = plan.ok;
+            if (plan.ok) {
+              plan_ = plan;
+            } else {
+              BeginSetDown(in, plan.reason);
+            }
+          }
+          if (planned) {
+            from_ = at_;
+            leg_ = after_regrip_ == Phase::kLiftOff ? 1 : 2;
+            leg_time_s_ = after_regrip_ == Phase::kLiftOff ? config_.lift_off_time_s : LegTime(plan_.w[leg_]);
+            if (after_regrip_ == Phase::kLiftOff) t_lift_off_s_ = t;
+            slip_.Arm(t);
+            Begin(after_regrip_, t);
+          }
+        }
+      } else if (phase_ == Phase::kLiftOff || phase_ == Phase::kCarry || phase_ == Phase::kSetDown) {
+        const task::LiftWaypoint& to = plan_.w[leg_];
+        const double r = CosineRamp(elapsed / leg_time_s_);
+        at_.x_m = from_.x_m + r * (to.x_m - from_.x_m);
+        at_.z_m = from_.z_m + r * (to.z_m - from_.z_m);
+        at_.shift = from_.shift + r * (to.shift - from_.shift);
+        arrived = elapsed >= leg_time_s_ + 0.1;
+      } else if (phase_ == Phase::kTuck || phase_ == Phase::kUntuck) {
+        faced_s_ = CosineRamp(elapsed / config_.tuck_time_s);
+        arrived = elapsed >= config_.tuck_time_s + 0.3;
+      }
+      if (phase_ == Phase::kLiftOff && arrived) {
+        n_weigh_ = 0;
+        sum_q_ = sum_tau_ = {Vec3::Zero(), Vec3::Zero()};
+        sum_g_B_.setZero();
+        Begin(Phase::kWeigh, t);
+      } else if (phase_ == Phase::kWeigh) {
+        if (elapsed >= config_.weigh_settle_s) {
+          for (int side = 0; side < 2; ++side) {
+            sum_q_[side] += in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+            sum_tau_[side] += in.sensors->tau_nm.segment<3>(3 * limbs_[side]);
+          }
+          sum_g_B_ += GravityInBody(in.state->q_WB.toRotationMatrix());
+          ++n_weigh_;
+        }
+        if (elapsed >= config_.weigh_settle_s + config_.weigh_s) {
+          Weigh(in);
+          if (!(mass_kg_ > 0.0)) {
+            BeginSetDown(in, "the mass could not be estimated in the pause after lift-off: set down");
+          } else {
+            // D 5.2.2: the grip for the weight, weight / (2 mu) with a margin.
+            const double need = config_.grip_margin * mass_kg_ * 9.81 / (2.0 * config_.assumed_friction);
+            grip_from_n_ = grip_n_;
+            grip_to_n_ = std::clamp(need, 0.5 * config_.lift_off_grip_n, config_.grip_max_n);
+            weight_ff_kg_ = mass_kg_;
+            slip_.Disarm();
+            after_regrip_ = Phase::kCarry;
+            Begin(Phase::kRegrip, t);
+          }
+        }
+      } else if (phase_ == Phase::kCarry && arrived) {
+        if (leg_ == 2 && !tucked_) {
+          // The box lifted away: the faced limb folds out of its way (task/lift_path.h).
+          BeginFacedMove(in, config_.lift_path.tuck_q_rad);
+          tucked_ = true;
+          // The slip watch covers the lift-off and the first leg (D 5.2.2's slips came at the
+          // lift-off); further on the yaw commands stand at their limit, where the pads' error
+          // is the command's clamp, not a closure.
+          slip_.Disarm();
+          Begin(Phase::kTuck, t);
+        } else if (leg_ + 1 < task::LiftPlan::kWaypoints) {
+          from_ = at_;
+          ++leg_;
+          leg_time_s_ = LegTime(plan_.w[leg_]);
+          Begin(Phase::kCarry, t);
+        } else {
+          Begin(Phase::kLatch, t);
+        }
+      } else if (phase_ == Phase::kTuck && arrived) {
+        from_ = at_;
+        leg_ = 3;
+        leg_time_s_ = LegTime(plan_.w[leg_]);
+        Begin(Phase::kCarry, t);
+      } else if (phase_ == Phase::kUntuck && arrived) {
+        faced_busy_ = tucked_ = false;
+        if (set_down_) {
+          from_ = at_;
+          leg_ = 1;
+          leg_time_s_ = LegTime(plan_.w[leg_]);
+          Begin(Phase::kSetDown, t);
+        } else {
+          Begin(failure_[0] != '\0' ? Phase::kFailed : Phase::kDone, t);
+          break;
+        }
+      } else if (phase_ == Phase::kLatch) {
+        if (in.sensors->magnet_latched && !latched_) {
+          latched_ = true;
+          t0_s_ = t;   // wait latch_wait_s from the latch
+          // The payload (task/payload.h): the box's centre from the pads holding it, its
+          // scanned size along K, the mass from the pause.
+          const Vec3 a = PadFaceInK(0, in), b = PadFaceInK(1, in);
+          const Vec3 c_K(0.5 * (a.x() + b.x()) + scene_.centre_dx_m, 0.5 * (a.y() + b.y()), 0.5 * (a.z() + b.z()));
+          payload_.mass_kg = mass_kg_;
+          payload_.size_m = size_K_m_;
+          payload_.R_BK = R_KB_.transpose();
+          payload_.p_BK_m = R_KB_.transpose() * c_K + p_BK_m_;
+        }
+        if (latched_ && t - t0_s_ >= config_.latch_wait_s) {
+          weight_ff_kg_ = 0.0;
+          slip_.Disarm();
+          Begin(Phase::kOpen, t);
+        } else if (!latched_ && elapsed >= 2.0) {
+          failure_ = "the box on the back did not latch";
+          slip_.Disarm();
+          Begin(Phase::kOpen, t);
+        }
+      } else if (phase_ == Phase::kOpen) {
+        open_m_ = CosineRamp(elapsed / config_.close_time_s) * (config_.standoff_m + config_.inside_m);
+        if (elapsed >= config_.close_time_s + 0.2) {
+          // Joint space home with the pads open, then the faced limb back down.
+          for (int side = 0; side < 2; ++side) {
+            q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+            tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
+            q_to_[side] = q_home_[side];
+            tool_to_[side] = 0.0;
+          }
+          Begin(Phase::kClear, t);
+        }
+      } else if (phase_ == Phase::kSetDown && arrived) {
+        if (leg_ == 0) {
+          for (int side = 0; side < 2; ++side) {
+            const double out_sign = side == 0 ? 1.0 : -1.0;
+            face_y_m_[side] = task::FaceY(scene_, plan_, side, at_.shift, at_.z_m);
+            c_K_m_[side] = Vec3(at_.x_m, face_y_m_[side] - out_sign * config_.inside_m, at_.z_m);
+          }
+          c_from_K_m_ = c_K_m_;
+          Begin(Phase::kRelease, t);
+          break;
+        }
+        if (leg_ == 2 && tucked_) {
+          BeginFacedMove(in, faced_park_q_);
+          Begin(Phase::kUntuck, t);
+        } else {
+          from_ = at_;
+          --leg_;
+          leg_time_s_ = LegTime(plan_.w[leg_]);
+          Begin(Phase::kSetDown, t);
+        }
+      }
+      // The slip watch (D 5.2.2): each pad's yaw error carried to the pad.
+      if (slip_.state() != task::SlipState::kDisarmed && slip_.state() != task::SlipState::kSlipped) {
+        std::array<double, 2> e{};
+        for (int side = 0; side < 2; ++side)
+          e[side] = grip_geometry_[side].lever_m * (yaw_cmd_rad_[side] - in.sensors->q_rad[3 * limbs_[side]]) *
+                    grip_geometry_[side].press_sign;
+        // The pair's closure, on both: a slip closes both pads; the clamped box shifting
+        // sideways (the two levers' forces differ) closes one as much as it opens the other
+        // (the reading auto-clamp takes of D 5.2.1, task/auto_clamp.h).
+        const double mean = 0.5 * (e[0] + e[1]);
+        e = {mean, mean};
+        if (slip_.Update(t, e) == task::SlipState::kSlipped && !set_down_)
+          BeginSetDown(in, "grip slip detected (the pads closed toward the commanded centimetre inside the faces): set down and released");
+      }
+      if (home || phase_ == Phase::kDone || phase_ == Phase::kFailed) break;
+      // The pads' joints for the box's pose now; each pad's torque limit from its own lever
+      // for the grip force, D (5.1) inverted (D 5.2.2).
+      lift_q_ = true;
+      for (int side = 0; side < 2; ++side) {
+        const double out_sign = side == 0 ? 1.0 : -1.0;
+        const double y_face = task::FaceY(scene_, plan_, side, at_.shift, at_.z_m) + out_sign * open_m_;
+        task::ClampGeometry g;
+        Vec3 q;
+        double tool;
+        if (!task::LiftPadJoints(params_, scene_, side, at_.x_m, at_.z_m, y_face, config_.lift_path.knee_sign, &q, &tool, &g)) {
+          // Checked by the plan every 5 mm; between samples or with the faces squeezed further.
+          q = q_lift_[side];
+          tool = tool_lift_[side];
+          g = grip_geometry_[side];
+        } else {
+          // The centimetre inside the face (D 5.2.2) as a hip-yaw offset, inside the yaw range.
+          const double inside = phase_ == Phase::kOpen ? 0.0 : config_.inside_m;
+          const JointRange& yr = params_.joint_limits.hip_yaw;
+          q[0] = std::clamp(q[0] + g.press_sign * inside / g.lever_m, yr.lo_rad + 0.002, yr.hi_rad - 0.002);
+        }
+        q_lift_[side] = q;
+        tool_lift_[side] = tool;
+        grip_geometry_[side] = g;
+        press_sign_[side] = g.press_sign;
+        const task::ClampResult tau = task::YawTorqueForClampForce(g, grip_n_, task::ClampForceModel::kLeverProjection);
+        if (phase_ != Phase::kOpen) cap_nm_[side] = tau.status == task::ClampStatus::kOk ? std::min(tau.value, config_.clamp.cap_max_nm) : cap_nm_[side];
+      }
+      break;
+    }
+    case Phase::kClear:
+      joint_space = true;
+      s = CosineRamp(elapsed / config_.reach_time_s);
+      if (elapsed >= config_.reach_time_s + 0.2) {
+        BeginFacedMove(in, faced_park_q_);
+        Begin(Phase::kUntuck, t);
       }
       break;
     case Phase::kRelease: {
@@ -424,11 +801,16 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
       return phase_;
   }
   if (failure_[0] != '\0' && phase_ != Phase::kRetreat && phase_ != Phase::kReturn && phase_ != Phase::kFailed &&
-      phase_ != Phase::kRelease)
+      phase_ != Phase::kRelease && phase_ != Phase::kSetDown && phase_ != Phase::kOpen && phase_ != Phase::kClear &&
+      phase_ != Phase::kTuck && phase_ != Phase::kUntuck)
     BeginReturn(in);
+  const bool lifting = lift_q_ && (phase_ == Phase::kRegrip || phase_ == Phase::kLiftOff || phase_ == Phase::kWeigh ||
+                                   phase_ == Phase::kCarry || phase_ == Phase::kLatch || phase_ == Phase::kOpen ||
+                                   phase_ == Phase::kSetDown || phase_ == Phase::kTuck || phase_ == Phase::kUntuck);
+  lift_q_ = false;
   t_prev_s_ = t;
   // The clamping module's torque cap (D 5.2.1); the BEAR's own limit otherwise.
-  const bool capped = phase_ == Phase::kClose || phase_ == Phase::kHold || phase_ == Phase::kRelease;
+  const bool capped = phase_ == Phase::kClose || phase_ == Phase::kHold || phase_ == Phase::kRelease || lifting;
   const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
   const Vec3 g_B = GravityInBody(R_WB);
   for (int side = 0; side < 2; ++side) {
@@ -438,6 +820,9 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     if (joint_space) {
       q_des = q_from_[side] + s * (q_to_[side] - q_from_[side]);
       tool_des = tool_from_[side] + s * (tool_to_[side] - tool_from_[side]);
+    } else if (lifting) {
+      q_des = q_lift_[side];
+      tool_des = tool_lift_[side];
     } else if (!PadJoints(side, c_K_m_[side], &q_des, &tool_des)) {
       // Checked at Start for every target of the sweeps; a pose change since then can end here.
       failure_ = "a scan target left the manipulation legs' reach";
@@ -455,14 +840,43 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     // cap less s tau_ff (the body's tilt on the casters loads the two yaws alike while they press
     // in opposite senses: 4.41 against 4.64 N on the empty box at 3 N m). The limit cap + s tau_ff
     // gives each face the cap (docs/manipulation.md "The empty box"); the yaw motor is the joint.
-    const double press_sign = clamp_geometry_[side].press_sign;
-    out.motor_torque_limit_nm[3 * limb] =
-        capped ? std::max(0.0, clamp_.cap_nm() + press_sign * out.tau_ff_nm[3 * limb]) : hal::kNoTorqueSettingNm;
+    const double press_sign = lifting ? press_sign_[side] : clamp_geometry_[side].press_sign;
+    const double face_cap_nm = lifting ? cap_nm_[side] : clamp_.cap_nm();
+    out.motor_torque_limit_nm[3 * limb] = lifting || capped
+                                              ? std::max(0.0, face_cap_nm + press_sign * out.tau_ff_nm[3 * limb])
+                                              : hal::kNoTorqueSettingNm;
     if (capped) {
       out.kp_nm_per_rad[3 * limb] = config_.clamp_kp_nm_per_rad;
       out.kd_nms_per_rad[3 * limb] = config_.clamp_kd_nms_per_rad;
     }
+    if (lifting) {
+      // The hip yaw stiffer still: a pad whose command stands at the yaw's limit (box 4 needs
+      // 90-92 deg of the 92) presses by its position error alone, kp (q_limit - q).
+      out.kp_nm_per_rad[3 * limb] = config_.lift_yaw_kp_nm_per_rad;
+      // Hip pitch and knee carry the box: stiffer, its weight's share fed forward once weighed
+      // (the statics of task/mass_estimator.h: tau = J^T f, f = -m g_B / 2 at each pad).
+      out.kp_nm_per_rad[3 * limb + 1] = out.kp_nm_per_rad[3 * limb + 2] = config_.carry_kp_nm_per_rad;
+      if (weight_ff_kg_ > 0.0) {
+        const ManipulationTools& tools = *params_.tools();
+        const double psi = params_.limbs[limb].limb_angle_rad + q[0];
+        Mat3 J = params_.kinematics().Jacobian(limb, q);
+        J.col(0) += -tools.pad_side[limb] * tools.pad_face_m * Vec3(std::cos(psi), std::sin(psi), 0.0);
+        out.tau_ff_nm.segment<3>(3 * limb) += J.transpose() * (-0.5 * weight_ff_kg_ * g_B);
+      }
+    }
+    out.magnet_on = latched_ || phase_ == Phase::kLatch;
     yaw_cmd_rad_[side] = q_des[0];
+  }
+  if (faced_busy_) {
+    // The faced limb folded out of the box's way and back (task/lift_path.h), in joint space.
+    const int limb = params_.tools()->faced_limb;
+    const Vec3 q = in.sensors->q_rad.segment<3>(3 * limb);
+    out.q_des_rad.segment<3>(3 * limb) = faced_from_q_ + faced_s_ * (faced_to_q_ - faced_from_q_);
+    out.qd_des_radps.segment<3>(3 * limb).setZero();
+    out.tau_ff_nm.segment<3>(3 * limb) = dynamics_.Gravity(limb, q, g_B, in.sensors->wing_rad[limb]);
+    out.kp_nm_per_rad.segment<3>(3 * limb).setConstant(config_.kp_nm_per_rad);
+    out.kd_nms_per_rad.segment<3>(3 * limb).setConstant(config_.kd_nms_per_rad);
+    for (int j = 0; j < 3; ++j) out.motor_torque_limit_nm[3 * limb + j] = hal::kNoTorqueSettingNm;
   }
   return phase_;
 }

@@ -26,9 +26,17 @@
 //            first, raised until a pad's position error decreases (the face flexes); the
 //            clamping force of each pad from that cap by D (5.1) (task/clamp_force.h)
 //   hold     hold_s at the cap
-//   release  the targets back out to the standoff (the lift is not in this build)
+//   release  the targets back out to the standoff (without `lift`, or after a set-down)
 //   retreat  Cartesian back to the scan's start (clear of the box on the way in)
 //   return   joint space back to where the legs started
+// With `lift` (the pick of ManipTaskDesk), after the hold (D 5.2.2, D 5.3, task/lift_path.h):
+//   regrip   the pads' torque limits ramp to the lift-off grip, through D (5.1) inverted
+//   lift_off straight up, then weigh: the pause whose joint torques give the mass (D 5.2.4)
+//   carry    away from the support; tuck: the faced limb folds out of the box's way; carry over
+//            the folded leg and down onto the back over the magnet
+//   latch    the magnet on (D 6.1); open: the pads off the faces; clear: the pair home; untuck:
+//            the faced limb back down; a slip or a path out of reach sets the box down the way
+//            it came (set_down, untuck on the way) and releases it
 // The readings are expressed in K as it stands once the pads are out (the body on its casters
 // tilts by ~0.02 rad when the pair leaves the ground): the measurement frame M, taken at the
 // width's start; the targets stay in K of the start.
@@ -49,7 +57,12 @@
 #include "model/robot_model.h"
 #include "task/auto_clamp.h"
 #include "task/clamp_force.h"
+#include "task/grasp_feasibility.h"
+#include "task/lift_path.h"
+#include "task/mass_estimator.h"
+#include "task/payload.h"
 #include "task/scan_geometry.h"
+#include "task/slip_detector.h"
 
 namespace alphred {
 
@@ -79,6 +92,24 @@ struct ManipScanConfig {
   double clamp_kp_nm_per_rad = 2000.0;
   double clamp_kd_nms_per_rad = 12.0;
   task::AutoClampConfig clamp;
+  // The lift (D 5.2.2 pseudo force-position, D 5.3 Fig. 5.5), when `lift` is set: the grip
+  // force per pad each cycle through the inverse of D (5.1), the pads 1 cm inside the faces,
+  // along task::PlanLift's path (the faced limb folded out of the way on it).
+  bool lift = false;
+  task::LiftPathConfig lift_path;
+  double lift_off_grip_n = 14.0;     // before the mass is known: under the faces' yield (no squeeze)
+  double grip_margin = 1.5;          // over weight / (2 mu) once the mass is known
+  double assumed_friction = 0.5;     // mu of that rule (the low end D's boxes met)
+  double grip_max_n = 14.5;          // under the default faces' 15 N yield: the box keeps its width
+  double regrip_s = 0.6;             // the cap ramps to the new force, the face reference follows
+  double lift_off_time_s = 1.0;
+  double weigh_settle_s = 0.5;       // then averaged for weigh_s
+  double weigh_s = 1.0;
+  double path_speed_mps = 0.08;      // along the box's path
+  double tuck_time_s = 1.5;          // the faced limb folding (and unfolding), joint space
+  double latch_wait_s = 0.6;         // the magnet holds: then the pads open
+  double carry_kp_nm_per_rad = 800.0;   // hip pitch and knee while the box is held
+  double lift_yaw_kp_nm_per_rad = 5000.0;
 };
 
 class ManipScan {
@@ -86,6 +117,9 @@ class ManipScan {
   enum class Phase : std::uint8_t {
     kIdle, kReach, kWidth, kRise, kDescend, kLength,   // the scan
     kClampApproach, kClose, kHold, kRelease,           // the auto-clamp
+    kRegrip, kLiftOff, kWeigh, kCarry, kTuck, kLatch,  // the lift onto the back (config.lift)
+    kOpen, kClear,                                     // the pads off the latched box
+    kSetDown, kUntuck,                                 // an abort: back onto the support; the faced limb down
     kRetreat, kReturn, kDone, kFailed,
   };
 
@@ -119,6 +153,24 @@ class ManipScan {
   // The largest move of the feet's mean X in M while the cap rose (the slide watch), m.
   double clamp_slide_m() const { return clamp_slide_max_m_; }
 
+  // The lift (config.lift). The box on the back, latched (the pick's success).
+  bool latched() const { return latched_; }
+  // The mass from the pause after lift-off (D 5.2.4), hip pitch only with F from D (5.1) and
+  // least squares over all joints (task/mass_estimator.h); status kInvalidInput until weighed.
+  const task::MassEstimate& mass_hip_pitch() const { return mass_pitch_; }
+  const task::MassEstimate& mass_least_squares() const { return mass_ls_; }
+  double mass_kg() const { return mass_kg_; }          // the one the lift uses (least squares, else hip pitch)
+  double grip_force_n() const { return grip_n_; }      // the grip force asked after the weighing
+  // The box as it rides on the back (B): the scanned size, the mass estimate, its centre where
+  // the pads set it down (task/payload.h, D (5.2) for its inertia).
+  const task::PackageOnBody& payload() const { return payload_; }
+  const task::SlipDetector& slip() const { return slip_; }
+  double lift_off_time_s() const { return t_lift_off_s_; }
+  // The faced limb is the scan's (folded out of the box's way, task/lift_path.h): its stance
+  // foot is off the ground and commanded here.
+  bool faced_limb_busy() const { return faced_busy_; }
+  const task::LiftPlan& lift_plan() const { return plan_; }
+
   // The IR ray's origin and direction in B for limb at joints q and servo angle tool_rad
   // (IrSensors::OriginT through the tool frame T; T's x along the tibia at servo 0, y the
   // pitch axis z x e, rotated by the servo about y).
@@ -138,6 +190,13 @@ class ManipScan {
   void Finish();
   void BeginReturn(const ControlInput& in);
   void BeginClamp(const ControlInput& in);
+  // The lift (task/lift_path.h): the scene as the pads hold the box now; a leg's time to `to`.
+  task::LiftScene Scene() const;
+  double LegTime(const task::LiftWaypoint& to) const;
+  void BeginFacedMove(const ControlInput& in, const Vec3& to_q_rad);
+  Vec3 PadFaceInK(int side, const ControlInput& in) const;   // measured, from the joints
+  void Weigh(const ControlInput& in);
+  void BeginSetDown(const ControlInput& in, const char* why);
 
   const RobotModel& params_;
   ManipScanConfig config_;
@@ -173,6 +232,35 @@ class ManipScan {
   double clamp_slide_max_m_ = 0.0;
   bool clamp_judging_ = false;
   double FeetMeanX(const ControlInput& in) const;
+  // The lift.
+  task::PadPose pose_;                    // how PadJoints holds the pads (the scan's default)
+  task::LiftScene scene_;
+  task::LiftPlan plan_;
+  int leg_ = 0;                           // the waypoint being reached (back to it, setting down)
+  double leg_time_s_ = 0.0;
+  task::LiftWaypoint at_{}, from_{};      // the pads' centres commanded now, and at the leg's start
+  bool lift_q_ = false;                   // this cycle's pad joints come from the lift
+  std::array<Vec3, 2> q_lift_{};
+  std::array<double, 2> tool_lift_{}, cap_nm_{}, face_ref_y_m_{}, press_sign_{};
+  std::array<task::ClampGeometry, 2> grip_geometry_{};
+  double grip_n_ = 0.0, grip_from_n_ = 0.0, grip_to_n_ = 0.0;
+  double open_m_ = 0.0;                   // the pads' targets outside the faces (opening)
+  double weight_ff_kg_ = 0.0;             // the box's weight fed forward to the legs
+  // The faced limb, the scan's while it folds (kTuck) and unfolds (kUntuck): joint space.
+  bool faced_busy_ = false, tucked_ = false;
+  Vec3 faced_from_q_ = Vec3::Zero(), faced_to_q_ = Vec3::Zero(), faced_park_q_ = Vec3::Zero();
+  double faced_s_ = 0.0;
+  task::SlipDetector slip_;
+  double t_lift_off_s_ = -1.0;
+  std::array<Vec3, 2> sum_q_{}, sum_tau_{};
+  Vec3 sum_g_B_ = Vec3::Zero();
+  int n_weigh_ = 0;
+  task::MassEstimate mass_pitch_, mass_ls_;
+  double mass_kg_ = 0.0;
+  task::PackageOnBody payload_;
+  bool latched_ = false;
+  bool set_down_ = false;                 // the path runs backwards to the support
+  Phase after_regrip_ = Phase::kLiftOff;
 };
 
 const char* ToString(ManipScan::Phase phase);

@@ -6,13 +6,26 @@
 
 namespace alphred {
 
-ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params), scan_(params) {
+namespace {
+ManipScanConfig LiftConfig() {
+  ManipScanConfig c;
+  c.lift = true;
+  return c;
+}
+}  // namespace
+
+ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params), scan_(params, LiftConfig()) {
   // The belly pose: the support (the ground) lies the caster pose's base height below B; the
   // box goes onto the body's top face at the magnet's site.
   study_.ground_z_B_m = -params.mode_pose(ModePoseId::kCaster).base_height_m;
   if (const Magnet* magnet = params.magnet()) {
     study_.top_z_B_m = magnet->pos_B_m.z();
     study_.magnet_radius_m = magnet->radius_m;
+    // The site along the faced limb's heading u (K's X): the back's search is centred on it.
+    if (const ManipulationTools* tools = params.tools()) {
+      const double a = params.limbs[tools->faced_limb].limb_angle_rad;
+      study_.magnet_x_m = magnet->pos_B_m.x() * std::cos(a) + magnet->pos_B_m.y() * std::sin(a);
+    }
   }
 }
 
@@ -33,9 +46,19 @@ void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   clamp_force_n_[running_] = {scan_.clamp_force_n(0), scan_.clamp_force_n(1)};
   clamp_slide_m_[running_] = scan_.clamp_slide_m();
   if (clamped) rec.t_contact_s = scan_.clamp().t_contact_s();
-  rec.reason = p == ManipScan::Phase::kFailed
-                   ? scan_.failure()
-                   : "scanned and clamped (the estimates beside the truth), then released: the lift is not in this build";
+  lifted_[running_] = scan_.lift_off_time_s() >= 0.0;
+  mass_pitch_[running_] = scan_.mass_hip_pitch();
+  mass_ls_[running_] = scan_.mass_least_squares();
+  grip_n_[running_] = scan_.grip_force_n();
+  payload_[running_] = scan_.payload();
+  if (p == ManipScan::Phase::kDone && scan_.latched()) {
+    rec.status = TaskStatus::kOk;
+    rec.reason = "scanned, clamped, lifted onto the back and latched; mass and inertia estimated";
+    holding_ = true;
+    held_ = running_;
+  } else {
+    rec.reason = p == ManipScan::Phase::kFailed ? scan_.failure() : "the pick ended without the box latched on the back";
+  }
   running_ = -1;
 }
 
@@ -55,6 +78,10 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   clamp_torque_nm_[count_ - 1] = 0.0;
   clamp_force_n_[count_ - 1] = {0.0, 0.0};
   clamp_slide_m_[count_ - 1] = 0.0;
+  lifted_[count_ - 1] = false;
+  mass_pitch_[count_ - 1] = mass_ls_[count_ - 1] = task::MassEstimate{};
+  grip_n_[count_ - 1] = 0.0;
+  payload_[count_ - 1] = task::PackageOnBody{};
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
@@ -66,7 +93,10 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   } else if (!at_rest) {
     rec.reason = "the robot is rolling: stop on the casters before a manipulation task";
   } else if (r.kind != TaskKind::kPick) {
-    rec.reason = "no package is held (no pick-up has completed)";
+    rec.reason = holding_ ? "carry_to and drop are not in this build: the box stays latched on the back"
+                          : "no package is held (no pick-up has completed)";
+  } else if (holding_) {
+    rec.reason = "a package is already latched on the back";
   } else {
     grasp = task::ChooseBellyGrasp(params_, r.package_size_m, study_);
     if (grasp.check.verdict != task::GraspVerdict::kGraspable) {

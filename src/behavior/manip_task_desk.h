@@ -69,6 +69,18 @@ class ManipTaskDesk {
   double clamp_torque_nm(int k) const { return clamp_torque_nm_[k]; }
   const std::array<double, 2>& clamp_force_n(int k) const { return clamp_force_n_[k]; }
   double clamp_slide_m(int k) const { return clamp_slide_m_[k]; }   // ManipScan::clamp_slide_m
+  // Record k's lift (D 5.2.2, 5.2.4): lifted off at all; the mass estimates of the pause; the
+  // grip force asked for the carry (N per pad); the payload on the back (B) when latched.
+  bool lifted(int k) const { return lifted_[k]; }
+  const task::MassEstimate& mass_hip_pitch(int k) const { return mass_pitch_[k]; }
+  const task::MassEstimate& mass_least_squares(int k) const { return mass_ls_[k]; }
+  double grip_force_n(int k) const { return grip_n_[k]; }
+  const task::PackageOnBody& payload(int k) const { return payload_[k]; }
+  // A package rides latched on the back (a pick completed): the magnet stays on.
+  bool holding() const { return holding_; }
+  // While a pick folds the faced limb out of the box's way (ManipScan::faced_limb_busy).
+  bool faced_limb_busy() const { return running_ >= 0 && scan_.faced_limb_busy(); }
+  int held_record() const { return held_; }
 
  private:
   const RobotModel& params_;
@@ -84,8 +96,14 @@ class ManipTaskDesk {
   std::array<double, kMaxTaskRecords> clamp_torque_nm_{};
   std::array<std::array<double, 2>, kMaxTaskRecords> clamp_force_n_{};
   std::array<double, kMaxTaskRecords> clamp_slide_m_{};
+  std::array<bool, kMaxTaskRecords> lifted_{};
+  std::array<task::MassEstimate, kMaxTaskRecords> mass_pitch_{}, mass_ls_{};
+  std::array<double, kMaxTaskRecords> grip_n_{};
+  std::array<task::PackageOnBody, kMaxTaskRecords> payload_{};
   ManipScan scan_;
   int running_ = -1;   // the record the scan fills
+  bool holding_ = false;
+  int held_ = -1;
 };
 
 }  // namespace alphred

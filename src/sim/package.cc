@@ -73,7 +73,7 @@ std::string PackageXml(const PackageConfig& p, double tc_s, double damping_ratio
   geom.precision(17);
   geom << " contype=\"1\" conaffinity=\"3\" priority=\"2\" condim=\"4\" friction=\"" << p.friction << " "
        << p.friction * kPackageTorsionArmM << " 0.0001\" solref=\"" << tc_s << " " << damping_ratio
-       << "\" rgba=\".75 .6 .4 1\"";
+       << "\" solimp=\"" << kPackageImpedanceMin << " " << kPackageImpedanceMax << " 0.001\" rgba=\".75 .6 .4 1\"";
   const double yaw = p.yaw_deg * 3.14159265358979323846 / 180.0;
   x << "    <body name=\"" << n << "\" pos=\"" << p.pos_W_m[0] << " " << p.pos_W_m[1] << " " << p.pos_W_m[2]
     << "\" quat=\"" << std::cos(yaw / 2) << " 0 0 " << std::sin(yaw / 2) << "\">\n"

@@ -34,6 +34,11 @@ inline constexpr double kFaceLimitTimeConstantS = 0.002;
 // came back as the pads pressed, 1 mm of the pair below the yield, which auto-clamp read as the
 // flex (at 13.1 N). dmax 0.995 keeps it to a third of that: the flex is the yield's.
 inline constexpr double kFaceLimitImpedanceMax = 0.995;
+// The package's contacts (with the pads above all): MuJoCo's soft friction lets a held box
+// creep down through a grip well inside the cone (1 kg between two 14 N pads at mu 0.6 slid
+// 1.4 cm in 1.5 s with MuJoCo's default solimp, dmin 0.9 / dmax 0.95): the creep scales with
+// (1 - d) / d, so the package's geoms take d 0.99-0.999 (docs/manipulation.md "The grip's creep").
+inline constexpr double kPackageImpedanceMin = 0.99, kPackageImpedanceMax = 0.999;
 
 struct PackageConfig {
   std::string name;                            // [A-Za-z0-9_]+, unique

@@ -201,7 +201,7 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
   // From the site outward, alternating sides: the first feasible one is the nearest.
   const int n_back = 2 * static_cast<int>(std::floor(study.magnet_radius_m / study.step_m)) + 1;
   for (int k = 0; k < n_back && !back; ++k) {
-    const double x = (k % 2 == 0 ? 1.0 : -1.0) * ((k + 1) / 2) * study.step_m;
+    const double x = study.magnet_x_m + (k % 2 == 0 ? 1.0 : -1.0) * ((k + 1) / 2) * study.step_m;
     const Vec3 c = x * u + Vec3(0.0, 0.0, study.top_z_B_m + 0.5 * size_m.z());
     const PairResult r = SolvePair(model, c, u, size_m.y(), study.yaw_limit_scale);
     out.back_yaw_needed_rad = std::min(out.back_yaw_needed_rad, r.yaw_needed_rad);

@@ -2,7 +2,7 @@
 // "if the limbs go past 90 deg ... the robot will be unable to transfer the package": before
 // any contact, the pick-up is refused when no joint configuration inside the robot's limits
 // puts both pads flush on the box's side faces (D 5.2.1), with the box in front of the faced
-// limb on the ground (the belly pick-up) and again centred on the back under the magnet (D 6.1).
+// limb on the ground (the belly pick-up) and again on the back over the magnet (D 6.1).
 //
 // One pad (SolvePadContact), body frame B with z up (the body lying level on its casters):
 // the tool servo keeps T's x pointing down (servo angle s = pi/2 - (q2 + q3): the pad's
@@ -81,6 +81,7 @@ struct GraspStudy {
   double ground_z_B_m = -0.095;   // the support under the box, B (the caster pose: -base height)
   double top_z_B_m = 0.06;        // the body's top face (the magnet's site), B
   double magnet_radius_m = 0.08;  // the box centre within this of the site, horizontally
+  double magnet_x_m = 0.0;        // the site along u from the body centre (robot.yaml extras.magnet)
   // The box's near face at least this far along u from the body centre: clear of the body
   // (radius 0.16 m) and of the faced limb's yaw link turned aside (to 0.245 m), with 1.5 cm.
   double near_face_min_m = 0.26;

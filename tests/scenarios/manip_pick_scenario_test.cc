@@ -61,6 +61,14 @@ struct Outcome {
   double box_tilt_all_deg = 0.0;
   double face_in_max_m = 0.0;
   double pad_depth_max_m = 0.0;
+  // The end of the run: the package on the back (latched, or resting as the latch takes it) and
+  // upright (sim::PackageState), its height, the magnet's report; the mass estimates of the
+  // pause after lift-off; the largest excess of any hinge joint over its MuJoCo range.
+  bool on_back = false, upright = false, latched = false, lifted = false;
+  double box_z_m = 0.0;
+  task::MassEstimate mass_pitch, mass_ls;
+  double joint_over_limit_rad = 0.0;
+  std::string joint_over_limit = "none";
   double face_q_max_m = -1.0;     // the plates' slide at most (> 0: out past the travel's end, the soft limit)   // the deepest pad-box contact (MuJoCo's soft contact's penetration)
 };
 
@@ -132,10 +140,29 @@ Outcome RunPick(const Scenario& s) {
   const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
   Outcome out;
   const std::string package_body = sim::PackageBodyName(s.packages[0].name);
+  const mjModel* m = sim.robot_const().model();
   while (!sim.Done()) {
     sim.Tick();
     ProbePads(sim.robot_const(), package_body, out.pad_samples < 300, &out);
+    const mjData* d = sim.robot_const().data();
+    // The actuated joints (the pads' passive hinges are pushed into their soft stops by a box
+    // that slips between them).
+    for (int a = 0; a < m->nu; ++a) {
+      const int j = m->actuator_trnid[2 * a];
+      if (m->actuator_trntype[a] != mjTRN_JOINT || m->jnt_type[j] != mjJNT_HINGE || !m->jnt_limited[j]) continue;
+      const double q = d->qpos[m->jnt_qposadr[j]];
+      const double over = std::max(m->jnt_range[2 * j] - q, q - m->jnt_range[2 * j + 1]);
+      if (over > out.joint_over_limit_rad) {
+        out.joint_over_limit_rad = over;
+        out.joint_over_limit = mj_id2name(m, mjOBJ_JOINT, j);
+      }
+    }
   }
+  const sim::PackageState end = sim.robot_const().PackageStates()[0];
+  out.on_back = end.on_back;
+  out.upright = end.upright;
+  out.box_z_m = end.pos_W_m.z();
+  out.latched = sim.robot_const().sensors().magnet_latched;
   for (int i = 0; i < 2 && out.pad_samples > 0; ++i) {
     out.pad_normal_n[i] /= out.pad_samples;
     out.pad_contact_z_m[i] /= out.pad_samples;
@@ -155,12 +182,44 @@ Outcome RunPick(const Scenario& s) {
   out.clamp_nm = desk.clamp_torque_nm(0);
   out.clamp_n = desk.clamp_force_n(0);
   out.clamp_slide_m = desk.clamp_slide_m(0);
+  out.lifted = desk.lifted(0);
+  out.mass_pitch = desk.mass_hip_pitch(0);
+  out.mass_ls = desk.mass_least_squares(0);
   out.box_moved_m = (sim.robot_const().PackageStates()[0].pos_W_m - p0).norm();
   out.fell = sim.metrics().fell;
   return out;
 }
 
 constexpr double kPi = std::numbers::pi;
+
+// The lift (D 5.2.2, 5.2.4, 6.1; docs/manipulation.md "The lift"): up to 1 kg the box ends on
+// the back, latched and upright, its mass from the pause after lift-off within 10 % or 0.15 kg
+// (the band); heavier, the lift-off grip (14 N a pad, under the faces' 15 N yield so the
+// box keeps the width the back needs; 2 mu F = 16.8 N at mu 0.6) slips: the slip watch sets the
+// box down, upright on the ground, and the pick fails with that reason. No actuated joint over
+// its range (MuJoCo's qpos against jnt_range), no fall.
+void ExpectLift(const Outcome& o, double mass_kg) {
+  std::printf("[figure] pick_box4 %.1f kg lift: %s, \"%s\"; lifted %d, mass %.3f kg (least squares) / %.3f kg (hip "
+              "pitch); latched %d, on the back %d, upright %d, box at z %.3f m; joints over their range by %.4f rad at most (%s)\n",
+              mass_kg, ToString(o.record.status), o.record.reason, o.lifted ? 1 : 0, o.mass_ls.mass_kg, o.mass_pitch.mass_kg,
+              o.latched ? 1 : 0, o.on_back ? 1 : 0, o.upright ? 1 : 0, o.box_z_m, o.joint_over_limit_rad,
+              o.joint_over_limit.c_str());
+  EXPECT_TRUE(o.lifted);
+  EXPECT_TRUE(o.upright);
+  EXPECT_LT(o.joint_over_limit_rad, 0.01);
+  if (mass_kg <= 1.0) {
+    EXPECT_EQ(o.record.status, TaskStatus::kOk) << o.record.reason;
+    EXPECT_TRUE(o.latched);
+    EXPECT_TRUE(o.on_back);
+    ASSERT_EQ(o.mass_ls.status, task::MassEstimateStatus::kOk);
+    EXPECT_NEAR(o.mass_ls.mass_kg, mass_kg, std::max(0.1 * mass_kg, 0.15));
+  } else {
+    EXPECT_EQ(o.record.status, TaskStatus::kFailed);
+    EXPECT_NE(std::string(o.record.reason).find("slip"), std::string::npos) << o.record.reason;
+    EXPECT_FALSE(o.on_back);
+    EXPECT_NEAR(o.box_z_m, 0.07, 0.01);   // set down on the ground
+  }
+}
 
 TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEveryMass) {
   for (const double mass : {1.0, 2.0, 3.0}) {
@@ -201,15 +260,13 @@ TEST(ManipPickScenario, Box4IsScannedWithin1cmAndClampedWhereItsFacesFlexAtEvery
       EXPECT_GT(f, 0.8 * s.packages[0].face_yield_n);
       EXPECT_LT(f, 1.3 * s.packages[0].face_yield_n);
     }
-    EXPECT_EQ(o.record.status, TaskStatus::kFailed);
-    EXPECT_NE(std::string(o.record.reason).find("the lift is not in this build"), std::string::npos) << o.record.reason;
-    EXPECT_LT(o.box_moved_m, 0.005);   // the scan touches nothing; the clamp nudges it
+    ExpectLift(o, mass);
     // The multi-point pad (robots/generate.py): most samples of both pads on the faces have >= 3
     // contacts (the rest: the first touch, before the tilt hinge lays the pad flush), the
     // pressure centre near the pad's centre (the disc's one point sat up to 2.5 cm off it).
     EXPECT_GT(o.pad_multi_samples, 0.9 * 2 * o.pad_samples);
     EXPECT_LT(o.pad_centre_off_m, 0.005);
-    EXPECT_LT(o.box_tilt_all_deg, 0.2);
+    EXPECT_LT(o.box_tilt_deg, 0.2);
     EXPECT_LT(o.clamp_slide_m, 0.0005);   // the slide watch's figure, far under its 1.5 mm
     EXPECT_FALSE(o.fell);
   }
@@ -246,18 +303,17 @@ TEST(ManipPickScenario, TheEmptyBox4IsScannedAndClampedWhereItsFacesFlexWithoutR
   // box's centre height, to 5 mm (the disc's one point sat on opposite rims, 4.8 cm apart).
   EXPECT_NEAR(o.pad_normal_n[0] / o.pad_normal_n[1], 1.0, 0.02);
   for (const double z : o.pad_contact_z_m) EXPECT_NEAR(z, p0.z(), 0.005);
-  // No roll: the box stays upright while clamped (the roll that read as a flex was 0.7-1.3 deg).
-  EXPECT_LT(o.box_tilt_all_deg, 0.2);
-  // Clamped where its faces flex, as the loaded boxes (the same band), then released.
-  EXPECT_EQ(o.record.status, TaskStatus::kFailed);
-  EXPECT_NE(std::string(o.record.reason).find("the lift is not in this build"), std::string::npos) << o.record.reason;
+  // No roll: the box stays upright as the pads close (the roll that read as a flex was 0.7-1.3
+  // deg); the lift then pitches it a few degrees on its way over.
+  EXPECT_LT(o.box_tilt_deg, 0.2);
+  // Clamped where its faces flex, as the loaded boxes (the same band), then lifted and latched.
+  ExpectLift(o, 0.1);
   for (const double f : o.clamp_n) {
     EXPECT_GT(f, 0.8 * s.packages[0].face_yield_n);
     EXPECT_LT(f, 1.3 * s.packages[0].face_yield_n);
   }
   EXPECT_GT(o.pad_multi_samples, 0.9 * 2 * o.pad_samples);
   EXPECT_LT(o.clamp_slide_m, 0.0005);
-  EXPECT_LT(o.box_moved_m, 0.005);
   EXPECT_FALSE(o.fell);
 }
 

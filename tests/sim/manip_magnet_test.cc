@@ -20,7 +20,7 @@ const RobotModel& Params() { return ::alphred::testing::DefaultRobot(); }
 
 constexpr double kMassKg = 1.0;
 
-// Lying on the casters with a 30 x 20 x 10 cm box dropped from 2 cm above the back.
+// Lying on the casters with a 30 x 20 x 10 cm box dropped from 2 cm above the back, over the magnet.
 SimConfig OnTheBack() {
   SimConfig c;
   c.sensors.imu_noise = false;
@@ -30,7 +30,9 @@ SimConfig OnTheBack() {
   p.name = "box";
   p.size_m = {0.30, 0.20, 0.10};
   p.mass_kg = kMassKg;
-  p.pos_W_m = {0.0, 0.0, caster.base_height_m + Params().magnet()->pos_B_m.z() + 0.05 + 0.02};
+  // Over the magnet's site (robots/generate.py: 8 cm ahead towards the faced limb).
+  const Vec3& site = Params().magnet()->pos_B_m;
+  p.pos_W_m = {site.x(), site.y(), caster.base_height_m + site.z() + 0.05 + 0.02};
   c.packages.push_back(p);
   return c;
 }

@@ -12,12 +12,15 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "task/grasp_feasibility.h"
+#include "task/lift_path.h"
 #include "task/table_5_1.h"
 
 namespace alphred::task {
@@ -159,14 +162,15 @@ TEST_F(GraspFeasibility, LiftPadPosesLandOnTheFaceInMujoco) {
   EXPECT_GT(feasible, 200);
 }
 
-// Why box 4 does not reach the back in this model (docs/manipulation.md "The lift"): the pads
+// Where box 4 reaches the back in this model (docs/manipulation.md "The lift"): the pads
 // hold it at its faces' centres in the lift's pose (servo turned by pi, knee down: the branch
 // that reaches over the body); going in from the front along the heading at the back's height,
 // the nearest pad X (K, from the body centre along the faced limb's heading) connected to the
 // front, for the box held at half-widths from its nominal 15.5 cm down to a 35 N grip's squeeze
 // (1 cm per face at the packages' default 2000 N/m past 15 N). The box's centre must rest within
-// the magnet's radius of the site (D 6.1; 8 cm). Closed form only (SolvePadContact), no MuJoCo.
-TEST(GraspFeasibilityLift, Box4ReachesTheMagnetOnlyUnsqueezed) {
+// the magnet's radius of the site (D 6.1; 8 cm). Closed form only (SolvePadContact); MuJoCo's
+// check of the path is LiftPathHoldsBox4OverTheFoldedFacedLimbOntoTheMagnet.
+TEST(GraspFeasibilityLift, Box4ReachesTheMagnetUnlessSqueezed) {
   const RobotModel& robot = testing::DefaultRobot();
   const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
   const Vec3 u(std::cos(a), std::sin(a), 0.0), y = Vec3::UnitZ().cross(u);
@@ -200,9 +204,127 @@ TEST(GraspFeasibilityLift, Box4ReachesTheMagnetOnlyUnsqueezed) {
     EXPECT_GE(x, previous - 1e-9) << w;   // a narrower box needs the pads further out
     previous = x;
   }
-  EXPECT_LE(nearest(0.155), radius);    // unsqueezed, the box reaches the magnet
-  EXPECT_GT(nearest(0.1539), radius);   // as the auto-clamp leaves it (~1 mm per face), no longer
-  EXPECT_GT(nearest(0.145), 0.3);       // a 35 N grip: nowhere near the body
+  // The magnet's site sits ahead towards the faced limb (robots/generate.py MAGNET_AHEAD), its
+  // region [site - r, site + r] along the heading: held unsqueezed, as the auto-clamp leaves it
+  // (~1 mm per face past the yield) and up to the 15 N yield, the box reaches it; squeezed 5 mm
+  // a face (a 25 N grip on the default faces) no longer; a 35 N grip nowhere near the body.
+  const double site = robot.magnet()->pos_B_m.dot(u);
+  std::printf("[figure] the magnet's region along the heading: %.3f to %.3f m\n", site - radius, site + radius);
+  for (const double w : {0.155, 0.1545, 0.1539}) {
+    EXPECT_LE(nearest(w), site + radius) << w;
+    EXPECT_GE(nearest(w), site - radius) << w;
+  }
+  EXPECT_GT(nearest(0.150), site + radius);
+  EXPECT_GT(nearest(0.145), 0.3);
+}
+
+// The lift's path (task/lift_path.h) for box 4 as pick_box4 holds it (faces 31.0 cm apart, 3.5
+// mm off centre), with the body level and rolled 0.0216 rad as it lies on its casters in that
+// run, checked through MuJoCo's own kinematics of the MJCF: at every sample (5 mm) both pads'
+// configurations put MuJoCo's pad face centres on the faces to 1e-9 m, flush, with every joint
+// in range and no jump between samples (one knee branch all the way); the folded faced limb's
+// capsules (MuJoCo's geoms at the tuck) stay clear of the box at every sample; the box ends over
+// the magnet within its radius, its bottom on the top face.
+TEST_F(GraspFeasibility, LiftPathHoldsBox4OverTheFoldedFacedLimbOntoTheMagnet) {
+  const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  const int faced = robot.tools()->faced_limb;
+  const double a = robot.limbs[faced].limb_angle_rad;
+  for (const double roll : {0.0, 0.0216}) {
+    LiftScene sc;
+    sc.R_KB = (Eigen::AngleAxisd(roll, Vec3::UnitX()) * Eigen::AngleAxisd(-a, Vec3::UnitZ())).toRotationMatrix();
+    sc.p_BK_m = Vec3(0.0, 0.0, -0.098);   // the support 9.8 cm under B (the casters' pose)
+    sc.limbs = robot.roles.manipulation;
+    if ((sc.R_KB * robot.limbs[sc.limbs[0]].hip_pos_B_m).y() < 0.0) std::swap(sc.limbs[0], sc.limbs[1]);
+    sc.face_y_m = {0.1583, -0.1514};
+    sc.size_K_m = Vec3(0.215, 0.31, 0.14);
+    sc.clamp_x_m = 0.658;
+    sc.clamp_z_m = 0.07;
+    sc.magnet_K_m = sc.R_KB * (robot.magnet()->pos_B_m - sc.p_BK_m);
+    sc.magnet_radius_m = robot.magnet()->radius_m;
+    const LiftPathConfig config;
+    const LiftPlan plan = PlanLift(robot, sc, config);
+    ASSERT_TRUE(plan.ok) << plan.reason << " at " << plan.fail_x_m << ", " << plan.fail_z_m;
+    // The folded faced limb's capsules through MuJoCo (femur from the pitch axis to the knee,
+    // tibia to the foot, the foot sphere), as points in K with their radii.
+    mj_resetData(mj.m, mj.d);
+    const std::string fn = robot.limbs[faced].name;
+    for (int k = 0; k < 7; ++k) mj.d->qpos[mj.Qadr("root") + k] = k == 3 ? 1.0 : 0.0;   // B at the origin, level
+    mj.d->qpos[mj.Qadr(fn + "_hip_yaw")] = config.tuck_q_rad[0];
+    mj.d->qpos[mj.Qadr(fn + "_hip_pitch")] = config.tuck_q_rad[1];
+    mj.d->qpos[mj.Qadr(fn + "_knee")] = config.tuck_q_rad[2];
+    mj_kinematics(mj.m, mj.d);
+    std::vector<std::pair<Vec3, double>> leg;
+    for (const char* g : {"_femur", "_tibia", "_foot"}) {
+      const int id = mj_name2id(mj.m, mjOBJ_GEOM, (fn + g).c_str());
+      ASSERT_GE(id, 0) << g;
+      const Vec3 c(mj.d->geom_xpos[3 * id], mj.d->geom_xpos[3 * id + 1], mj.d->geom_xpos[3 * id + 2]);
+      const Vec3 ax(mj.d->geom_xmat[9 * id + 2], mj.d->geom_xmat[9 * id + 5], mj.d->geom_xmat[9 * id + 8]);
+      const double half = mj.m->geom_type[id] == mjGEOM_CAPSULE ? mj.m->geom_size[3 * id + 1] : 0.0;
+      for (int k = 0; k <= 20; ++k)
+        leg.emplace_back(sc.R_KB * (c + (-1.0 + 0.1 * k) * half * ax - sc.p_BK_m), mj.m->geom_size[3 * id]);
+    }
+    double leg_clear = 1e9, joint_step = 0.0;
+    int samples = 0;
+    std::array<Vec3, 2> q_prev{};
+    for (int k = 1; k < LiftPlan::kWaypoints; ++k) {
+      const LiftWaypoint& w0 = plan.w[k - 1];
+      const LiftWaypoint& w1 = plan.w[k];
+      const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(w1.x_m - w0.x_m, w1.z_m - w0.z_m) / 0.005)));
+      for (int i = (k == 1 ? 0 : 1); i <= n; ++i) {
+        const double r = static_cast<double>(i) / n;
+        const LiftWaypoint p{w0.x_m + r * (w1.x_m - w0.x_m), w0.z_m + r * (w1.z_m - w0.z_m), w0.shift + r * (w1.shift - w0.shift)};
+        ++samples;
+        for (int side = 0; side < 2; ++side) {
+          Vec3 q;
+          double tool;
+          ClampGeometry g;
+          const double y = FaceY(sc, plan, side, p.shift, p.z_m);
+          ASSERT_TRUE(LiftPadJoints(robot, sc, side, p.x_m, p.z_m, y, config.knee_sign, &q, &tool, &g)) << k << " " << i;
+          const Vec3 c_B = sc.R_KB.transpose() * Vec3(p.x_m, y, p.z_m) + sc.p_BK_m;
+          Vec3 n_B = sc.R_KB.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);
+          n_B.z() = 0.0;
+          n_B.normalize();
+          const PadSolution s = SolvePadContact(robot, sc.limbs[side], c_B, n_B, PadPose{true, config.knee_sign, false});
+          Vec3 face, axis;
+          mj.PadFace(robot.limbs[sc.limbs[side]].name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
+          ASSERT_LT((face - c_B).norm(), 1e-9) << k << " " << i;
+          ASSERT_GT(axis.dot(n_B), 1.0 - 1e-9);
+          if (samples > 1) joint_step = std::max(joint_step, (q - q_prev[side]).cwiseAbs().maxCoeff());
+          q_prev[side] = q;
+        }
+        // The box (level in K) against the folded leg: its centre sits centre_dx ahead of the
+        // pads; only from `over` on (the leg folds once the box is `away`).
+        if (k >= 3) {
+          const Vec3 c(p.x_m + sc.centre_dx_m, 0.5 * (FaceY(sc, plan, 0, p.shift, p.z_m) + FaceY(sc, plan, 1, p.shift, p.z_m)), p.z_m);
+          for (const auto& [pt, radius] : leg) {
+            const Vec3 d = ((pt - c).cwiseAbs() - 0.5 * sc.size_K_m).cwiseMax(0.0);
+            leg_clear = std::min(leg_clear, d.norm() - radius);
+          }
+        }
+      }
+    }
+    const LiftWaypoint& rest = plan.w[LiftPlan::kWaypoints - 1];
+    const double off_site = std::hypot(rest.x_m + sc.centre_dx_m - sc.magnet_K_m.x(),
+                                       0.5 * (FaceY(sc, plan, 0, 1.0, rest.z_m) + FaceY(sc, plan, 1, 1.0, rest.z_m)) - sc.magnet_K_m.y());
+    std::printf("[figure] lift path box 4, body roll %.4f rad: %d samples on MuJoCo's pad faces to 1e-9 m, joint step at most "
+                "%.4f rad, folded faced limb %.1f mm clear of the box at least, box centre on the back %.1f cm from the "
+                "magnet's site (radius %.0f cm), its bottom %.1f mm into the top face\n",
+                roll, samples, joint_step, 1e3 * leg_clear, 1e2 * off_site, 1e2 * sc.magnet_radius_m,
+                1e3 * (sc.magnet_K_m.z() - (rest.z_m - 0.5 * sc.size_K_m.z())));
+    EXPECT_LT(joint_step, 0.2);           // continuous: one branch (a flip moves the knee by > 1 rad)
+    EXPECT_GT(leg_clear, 0.005);
+    EXPECT_LT(off_site, sc.magnet_radius_m);
+    // The planner's bounds of the folded leg against MuJoCo's geoms (TuckedFacedLeg).
+    double x_max = -1e9, top = -1e9;
+    for (const auto& [pt, radius] : leg) {
+      x_max = std::max(x_max, pt.x() + radius);
+      top = std::max(top, pt.z() + radius);
+    }
+    EXPECT_NEAR(plan.tucked.x_max_m, x_max, 0.002);
+    EXPECT_NEAR(plan.tucked.top_z_m, top, 0.002);
+  }
 }
 
 // The closest any configuration inside the limits (servo keeping the hinge vertical, pad at
