@@ -30,6 +30,13 @@ void ManipTaskDesk::SaveResults(ModeTaskState* out) const {
   d.clamp_torque_nm = clamp_torque_nm_;
   d.clamp_force_n = clamp_force_n_;
   d.clamp_slide_m = clamp_slide_m_;
+  d.lifted = lifted_;
+  d.mass_hip_pitch = mass_pitch_;
+  d.mass_least_squares = mass_ls_;
+  d.grip_force_n = grip_n_;
+  d.payload = payload_;
+  d.holding = holding_;
+  d.held_record = held_;
 }
 
 void ManipTaskDesk::LoadResults(const ModeTaskState& in) {
@@ -44,6 +51,13 @@ void ManipTaskDesk::LoadResults(const ModeTaskState& in) {
   clamp_torque_nm_ = d.clamp_torque_nm;
   clamp_force_n_ = d.clamp_force_n;
   clamp_slide_m_ = d.clamp_slide_m;
+  lifted_ = d.lifted;
+  mass_pitch_ = d.mass_hip_pitch;
+  mass_ls_ = d.mass_least_squares;
+  grip_n_ = d.grip_force_n;
+  payload_ = d.payload;
+  holding_ = d.holding;
+  held_ = d.held_record;
 }
 
 }  // namespace alphred

@@ -12,12 +12,14 @@
 #include "behavior/task_activity.h"
 #include "core/types.h"
 #include "task/grasp_feasibility.h"
+#include "task/mass_estimator.h"
+#include "task/payload.h"
 #include "task/scan_geometry.h"
 
 namespace alphred {
 
 // The manipulation desk's per-record results beside its TaskRecords (ManipTaskDesk, the
-// caster mode's: grasp check, placement, scan, clamp), record k in entry k.
+// caster mode's: grasp check, placement, scan, clamp, lift), record k in entry k.
 struct ManipDeskResults {
   std::array<task::GraspChoice, kMaxTaskRecords> grasps{};
   std::array<Vec3, kMaxTaskRecords> placements{};
@@ -27,6 +29,12 @@ struct ManipDeskResults {
   std::array<double, kMaxTaskRecords> clamp_torque_nm{};
   std::array<std::array<double, 2>, kMaxTaskRecords> clamp_force_n{};
   std::array<double, kMaxTaskRecords> clamp_slide_m{};
+  std::array<bool, kMaxTaskRecords> lifted{};
+  std::array<task::MassEstimate, kMaxTaskRecords> mass_hip_pitch{}, mass_least_squares{};
+  std::array<double, kMaxTaskRecords> grip_force_n{};
+  std::array<task::PackageOnBody, kMaxTaskRecords> payload{};
+  bool holding = false;   // a package rides latched on the back
+  int held_record = -1;
 };
 
 struct ModeTaskState {

@@ -103,7 +103,7 @@ struct ControllerTasksMessage {
 inline constexpr std::uint32_t kControlCycleInputLayout = 2;    // bump with SensorFrame / BodyState / ControlCommand / this
 inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
 inline constexpr std::uint32_t kControlCycleOutputLayout = 3;   // bump with JointCommand / BodyReference / ContactReport / the records / this
-inline constexpr std::uint32_t kControllerTasksLayout = 1;      // bump with ModeTaskState / TaskRecord / the desk's results / this
+inline constexpr std::uint32_t kControllerTasksLayout = 2;      // bump with ModeTaskState / TaskRecord / the desk's results / this
 
 }  // namespace alphred
 
