@@ -52,6 +52,7 @@ find_package(glfw3 QUIET)
 find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
 
 include(cmake/alphred_module.cmake)
+include(cmake/alphred_pch.cmake)
 enable_testing()
 
 add_subdirectory(src)

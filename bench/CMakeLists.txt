@@ -15,9 +15,11 @@ add_executable(qp_bench qp_bench.cc)
 target_link_libraries(qp_bench PRIVATE alphred::qp alphred::model alphred::testing alphred::cli)
 target_compile_definitions(qp_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(qp_bench)
+alphred_precompiled_headers(qp_bench SRC)
 
 # The MPC's formulate and solve times on synthetic trot inputs.
 add_executable(mpc_bench mpc_bench.cc)
 target_link_libraries(mpc_bench PRIVATE alphred::mpc alphred::testing alphred::cli)
 target_compile_definitions(mpc_bench PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(mpc_bench)
+alphred_precompiled_headers(mpc_bench SRC)

@@ -6,6 +6,7 @@ function(alphred_module name)
   target_include_directories(alphred_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(alphred_${name} PUBLIC ${ARG_DEPS})
   alphred_warnings(alphred_${name})
+  alphred_precompiled_headers(alphred_${name} SRC)
 endfunction()
 
 # alphred_test(<name> SOURCES ... DEPS ...): a GoogleTest binary registered with ctest, with
@@ -16,6 +17,7 @@ function(alphred_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} alphred::testing GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   alphred_warnings(${name})
+  alphred_precompiled_headers(${name} TEST)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 

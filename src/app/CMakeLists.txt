@@ -11,6 +11,7 @@ if(TARGET alphred_render_viewer)
   target_compile_definitions(alphred PRIVATE ALPHRED_HAVE_VIEWER=1)
 endif()
 alphred_warnings(alphred)
+alphred_precompiled_headers(alphred SRC)
 # The binary sits at the top of the build folder: build/alphred.
 set_target_properties(alphred PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # `alphred bench sim | mpc | plan | perception` (bench/CMakeLists.txt).

@@ -15,6 +15,7 @@ add_executable(tripod_robustness tripod_robustness.cc)
 target_link_libraries(tripod_robustness PRIVATE alphred::behavior alphred::sim alphred::estimate alphred::eval)
 target_compile_definitions(tripod_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(tripod_robustness)
+alphred_precompiled_headers(tripod_robustness SRC)
 alphred_test(tripod_scenario_test SOURCES tripod_scenario_test.cc DEPS alphred::runtime)
 # The caster mode on MuJoCo + EKF without the machine (caster_rig.h), and its allocation count.
 alphred_test(caster_mode_test SOURCES caster_mode_test.cc DEPS alphred::behavior alphred::sim alphred::estimate alphred::eval alphred::runtime)
@@ -25,6 +26,7 @@ add_library(alphred_biped_driver STATIC biped_driver.cc)
 target_link_libraries(alphred_biped_driver PUBLIC alphred::behavior alphred::sim alphred::estimate)
 target_include_directories(alphred_biped_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 alphred_warnings(alphred_biped_driver)
+alphred_precompiled_headers(alphred_biped_driver SRC)
 alphred_test(biped_mode_test SOURCES biped_mode_test.cc DEPS alphred_biped_driver)
 # Hold rates over seeds, push directions and sizes, frictions (docs/modes.md):
 #   build/tests/behavior/biped_robustness [--quick]
@@ -32,6 +34,7 @@ add_executable(biped_robustness biped_robustness.cc)
 target_link_libraries(biped_robustness PRIVATE alphred_biped_driver)
 target_compile_definitions(biped_robustness PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(biped_robustness)
+alphred_precompiled_headers(biped_robustness SRC)
 # A refused request, then a caster speed: omni stands (scenarios/mode_refused_request.yaml).
 alphred_test(omni_refusal_test SOURCES omni_refusal_test.cc DEPS alphred::runtime)
 # The estimate's height re-anchored on the legs after the caster's rise (no flat-ground measurement).

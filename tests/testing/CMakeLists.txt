@@ -11,3 +11,4 @@ target_link_libraries(alphred_testing PUBLIC alphred::mpc alphred::qp alphred::m
                       mujoco::mujoco GTest::gtest)
 target_compile_definitions(alphred_testing PRIVATE ALPHRED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 alphred_warnings(alphred_testing)
+alphred_precompiled_headers(alphred_testing TEST)
