@@ -6,7 +6,14 @@
 # again building one header per target. A precompiled header changes no generated code;
 # GCC falls back to the header text if a target's flags make it unusable.
 # -DALPHRED_PCH=OFF builds without them (e.g. to check that every file includes what it uses).
-option(ALPHRED_PCH "Build with precompiled headers for Eigen, yaml-cpp and GoogleTest" ON)
+# Off by default under ccache: ccache does not cache a compile that uses a precompiled header
+# unless told to be sloppy about it, and its cache hits save more than the header does.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(_alphred_pch_default OFF)
+else()
+  set(_alphred_pch_default ON)
+endif()
+option(ALPHRED_PCH "Build with precompiled headers for Eigen, yaml-cpp and GoogleTest" ${_alphred_pch_default})
 
 set(_alphred_pch_headers
   <algorithm> <array> <cmath> <cstdint> <functional> <memory> <optional> <string>
