@@ -95,15 +95,8 @@ TEST(FaultInjection, PlannerKilledEndsInThePlansSafeStop) {
   s.faults = {ProcessFault(FaultType::kKill, FaultProcess::kPlanner, kFaultT)};
   Simulation sim(s);
   const Outcome o = RunFaulty(sim);
-  // Every plan was made before the kill; the robot came to rest at the last plan's end.
   ASSERT_NE(sim.planning(), nullptr);
-  ASSERT_FALSE(sim.plan_records().empty());
-  for (const PlanRecord& r : sim.plan_records()) EXPECT_LT(r.t_request_s, kFaultT);
-  const double v_end = sim.robot_const().ground_truth()->v_WB_mps.head<2>().norm();
-  EXPECT_LT(v_end, 0.05);
-  EXPECT_FALSE(sim.metrics().fell);
-  EXPECT_EQ(sim.safety_layer()->trips(), 0u) << "the plan's stop needs no HAL trip";
-  EXPECT_TRUE(o.all_finite);
+  const double v_end = ExpectPlansSafeStop(sim, kFaultT, o);
   std::printf("planner killed at %.3f s: %zu plans before it, the last one's safe stop: body speed %.4f m/s at %.1f s, "
               "travel after the kill %.3f m, no HAL trip\n",
               kFaultT, sim.plan_records().size(), v_end, sim.time_s(), o.travel_after_m);

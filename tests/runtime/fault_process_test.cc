@@ -284,16 +284,10 @@ TEST(FaultProcess, PlannerProcessSigkilledEndsInThePlansSafeStop) {
   errno = 0;
   EXPECT_EQ(kill(pid, 0), -1);   // SIGKILLed and reaped: no such process
   EXPECT_EQ(errno, ESRCH);
-  // Every plan was made (in the planner's process) before the kill; the robot came to rest at
-  // the last plan's end, with no HAL trip.
+  // Every plan was made (in the planner's process: at least 3 crossed) before the kill; the
+  // robot came to rest at the last plan's end, with no HAL trip.
   ASSERT_NE(sim.planning(), nullptr);
-  ASSERT_GE(sim.plan_records().size(), 3u) << "plans crossed from the planner's process";
-  for (const PlanRecord& r : sim.plan_records()) EXPECT_LT(r.t_request_s, kFaultT);
-  const double v_end = sim.robot_const().ground_truth()->v_WB_mps.head<2>().norm();
-  EXPECT_LT(v_end, 0.05);
-  EXPECT_FALSE(sim.metrics().fell);
-  EXPECT_EQ(sim.safety_layer()->trips(), 0u) << "the plan's stop needs no HAL trip";
-  EXPECT_TRUE(o.all_finite);
+  const double v_end = ExpectPlansSafeStop(sim, kFaultT, o, 3);
   // The same run in one process: the same plans, the same robot at the end, to the bit.
   Scenario one = s;
   one.runtime.processes = false;

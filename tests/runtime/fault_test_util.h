@@ -142,6 +142,23 @@ inline void PrintFaultFigure(const char* process, pid_t pid, double stall_s, con
               o.travel_after_m, o.all_finite ? "yes" : "NO", then.c_str());
 }
 
+// After the planner stopped at kill_s (killed in one process or as a process): every plan was
+// made before the kill, the robot came to rest at the last plan's end (the plan's safe stop,
+// D 3.4.3.2: ground-truth horizontal speed under 0.05 m/s), with no fall, no HAL trip and
+// every command finite. min_plans: the plans the run must hold. Returns the final speed.
+inline constexpr double kPlanStopSpeedMps = 0.05;
+inline double ExpectPlansSafeStop(const Simulation& sim, double kill_s, const Outcome& o, std::size_t min_plans = 1) {
+  EXPECT_NE(sim.planning(), nullptr);
+  EXPECT_GE(sim.plan_records().size(), min_plans);
+  for (const PlanRecord& r : sim.plan_records()) EXPECT_LT(r.t_request_s, kill_s);
+  const double v_end = sim.robot_const().ground_truth()->v_WB_mps.head<2>().norm();
+  EXPECT_LT(v_end, kPlanStopSpeedMps);
+  EXPECT_FALSE(sim.metrics().fell) << sim.metrics().fall_reason;
+  EXPECT_EQ(sim.safety_layer()->trips(), 0u) << "the plan's stop needs no HAL trip";
+  EXPECT_TRUE(o.all_finite);
+  return v_end;
+}
+
 // The safe sit's end state: held, the body on its casters, the joints at the sit pose.
 inline void ExpectSat(const Simulation& sim) {
   const SafetyLayer& layer = *sim.safety_layer();
