@@ -28,6 +28,10 @@
 #include "core/atomic_file.h"
 #include "core/config_error.h"
 #include "core/json.h"
+#include "runtime/process_controller.h"
+#include "runtime/process_estimator.h"
+#include "runtime/process_link.h"
+#include "runtime/process_mpc.h"
 #include "runtime/simulation.h"
 #include "teleop/monotonic_clock.h"
 #include "teleop/teleop_command_source.h"
@@ -53,6 +57,10 @@ const char* kHelp =
     "The loops run in one process; with runtime: {processes: true} the estimator, the MPC, the\n"
     "controller and the trajectory planner in their own; the teleop server always in its own.\n"
     "--teleop needs --realtime: teleop frames are timed on the wall clock.\n"
+    "--free-running (with --realtime and processes): the estimator's, the controller's and the\n"
+    "MPC's processes each keep their own rate on their own clock and read the latest input;\n"
+    "nothing waits for them, the safety layer's timeouts protect the robot; loops then gives\n"
+    "each child's own schedule (clock: own).\n"
     "\n"
     "Exit status: 0 the run ended (duration, or the operator's robot did not fall); 1 it fell\n"
     "or failed; 2 bad input; 128 + the signal when stopped by SIGINT / SIGTERM (outputs\n"
@@ -65,6 +73,7 @@ struct Options {
   std::string teleop;   // [ADDR:]PORT
   double duration_s = 0.0;
   bool processes = false;   // as runtime: {processes: true}
+  bool free_running = false;   // the children pace themselves (process_link::FreeRunning)
   int rt_priority = 0;   // SCHED_FIFO priority, 0: the default scheduler
   int cpu = -1;          // pin to this CPU, -1: no pinning
   std::string view;      // publish the simulation's state for `alphred view --attach NAME`
@@ -173,6 +182,16 @@ int Serve(Options o) {
     Scenario scenario = LoadScenario(o.scenario);
     if (o.duration_s > 0.0) scenario.duration_s = o.duration_s;
     if (o.processes) scenario.runtime.processes = true;
+    if (o.free_running) {   // before the proxies are made: the children inherit it
+      if (!o.realtime || !scenario.runtime.processes) {
+        std::fprintf(stderr,
+                     "alphred serve: --free-running needs --realtime and --processes (or runtime: {processes: true})\n");
+        return 2;
+      }
+      process_link::FreeRunning free;
+      free.enabled = true;   // the rates: the scenario's (Simulation)
+      process_link::SetFreeRunning(free);
+    }
     if (!o.teleop.empty()) {
       try {
         server = std::make_unique<TeleopServerProcess>(tcfg);
@@ -284,13 +303,24 @@ int Serve(Options o) {
   j["runtime"] = {{"processes", sim->process_estimator() != nullptr},
                   {"controller_process", sim->process_controller() != nullptr},
                   {"planner_process", sim->process_planner() != nullptr},
-                  {"realtime", o.realtime}, {"load_average_start", load_start},
+                  {"realtime", o.realtime}, {"free_running", o.free_running}, {"load_average_start", load_start},
                   {"load_average_end", LoadAverage()}, {"scheduling", realtime}};
   Json& L = j["loops"];
   L["hal"] = LoopJson(loops.hal.Stats());
   L["estimator"] = LoopJson(loops.estimator.Stats());
   L["controller"] = LoopJson(loops.controller.Stats());
   if (sim->controller_stats().solve_timings) L["mpc"] = LoopJson(loops.mpc.Stats());
+  if (o.free_running) {   // each child's own schedule (process_link::ServePaced), not the HAL tick's
+    LoopTimingStats own;
+    auto child = [&](const char* name, bool has) {
+      if (!has) return;
+      L[name] = LoopJson(own);
+      L[name]["clock"] = "own";
+    };
+    child("estimator", sim->process_estimator() && sim->process_estimator()->loop_stats(&own));
+    child("controller", sim->process_controller() && sim->process_controller()->loop_stats(&own));
+    child("mpc", sim->process_mpc() && sim->process_mpc()->loop_stats(&own));
+  }
   // The HAL's trips (SummaryJson) and the teleop rules' own.
   Json trips = j.contains("safety_trips") ? j["safety_trips"] : Json::array();
   if (source) {
@@ -351,6 +381,8 @@ CommandRunner SetUpServeCommand(Arguments& sub) {
       .TypeName("S")
       .Check(ValueCheck::PositiveNumber());
   sub.Flag("--processes", o->processes, "the estimator, the MPC, the controller and the planner in their own processes (as runtime: {processes: true})");
+  sub.Flag("--free-running", o->free_running,
+           "with --realtime --processes: each child process at its own rate on its own clock, reading the latest input");
   sub.Option("--rt-priority", o->rt_priority, "SCHED_FIFO priority 1..99 for the loops (root or CAP_SYS_NICE)")
       .TypeName("N")
       .Check(ValueCheck::Range(1, 99));

@@ -33,6 +33,9 @@ class MpcTrigger {
  public:
   virtual ~MpcTrigger() = default;
   virtual void RequestPosted() = 0;
+  // Each control cycle: an MPC that answers later (runtime/process_mpc.h free-running)
+  // delivers its latest solution here; nothing otherwise.
+  virtual void Poll() {}
 };
 
 // The controller's end of the MPC link.

@@ -25,6 +25,9 @@ class MpcUnit final : public MpcTrigger {
     if (remote_) remote_->RequestPosted();
     else Step();
   }
+  void Poll() override {
+    if (remote_) remote_->Poll();
+  }
 
   // The MPC in another process (runtime/process_mpc.h). With a remote set, a posted request
   // goes to it instead of being solved here; it answers through Deliver(), which publishes

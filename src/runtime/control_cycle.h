@@ -21,6 +21,12 @@
 
 namespace alphred {
 
+// The most mode requests (`commands:` entries with `mode:`) a scenario may hold, checked at
+// load (runtime/scenario_loader.cc): the mode machine keeps 2 records per request + 4
+// (Stack), and with the controller in its own process the whole record crosses back in
+// ControllerModesMessage (below), 256 of each kind.
+inline constexpr int kMaxModeRequests = 126;
+
 struct ControlCycleInput {
   std::uint64_t sequence = 0;   // UINT64_MAX: stop (the parent is done)
   double t_s = 0.0;             // the stack's time (the latest sensor frame's)
@@ -34,6 +40,11 @@ struct ControlCycleInput {
   // The behaviour layer's plan inbox's count in the HAL's process (planner: zmp_qp | nlp): a
   // change means a new plan, sent before this input on the topic "controller_plan".
   std::uint64_t plan_sequence = 0;
+  // The mode and gait requests sent so far: command.mode / command.gait are new requests when
+  // this count is not the one the child took last (ControlCycleOutput::requests_taken). They
+  // stay in every input until an output says they were taken, so a free-running child
+  // (process_link::FreeRunning) that never saw an input still takes them once.
+  std::uint64_t requests = 0;
 };
 
 // A plan the planner published in the HAL's process, for the controller's process's behaviour
@@ -71,16 +82,10 @@ struct ControlCycleOutput {
   // test's nominal height, Simulation::NominalHeightNow).
   MachineState machine_state = MachineState::kOmni;
   bool in_transition = false;
-  // The mode machine's record (ModeMachine::timeline / transitions), its first kModeRecords
-  // entries: the controller runs in its own process only when the machine's capacity (2 per
-  // mode request + 4, Stack) fits (ControllerProcessFits), so these hold all of it. `reason`
-  // points at a string literal of the same binary image: valid across the fork.
-  static constexpr int kModeRecords = 32;
-  int timeline_size = 0;
-  std::array<ModeInterval, kModeRecords> timeline{};
-  int transitions_size = 0;
-  std::array<TransitionRecord, kModeRecords> transitions{};
-  int dropped_records = 0;
+  // The count of the mode machine's records sent on the topic "controller_modes"
+  // (ControllerModesMessage: a change means a new record, written before this output).
+  std::uint64_t modes_sequence = 0;
+  std::uint64_t requests_taken = 0;   // ControlCycleInput::requests as this cycle took it
   // The scenario's tasks (`tasks:`): the running mode's task after the cycle (the task
   // scorer's, Stack::task_activity), and the count of the modes' task records sent on the
   // topic "controller_tasks" (ControllerTasksMessage: a change means new records, written
@@ -92,6 +97,22 @@ struct ControlCycleOutput {
   const char* controller_name = "";
 };
 
+// The mode machine's record (ModeMachine::timeline / transitions / dropped_records) after a
+// control cycle that changed it, for the HAL process's summary.json `modes` / `transitions`
+// and the fall test's open transition (Stack::ReportModes, open_transition). The machine
+// keeps 2 records per mode request + 4 (Stack) and a scenario holds at most
+// kMaxModeRequests (checked at load): all of it fits. `reason` points at a string literal of
+// the same binary image: valid across the fork. ~18 kB: sent only when it changes.
+struct ControllerModesMessage {
+  static constexpr int kCapacity = 2 * kMaxModeRequests + 4;
+  std::uint64_t sequence = 0;
+  int timeline_size = 0;
+  int transitions_size = 0;
+  int dropped_records = 0;
+  std::array<ModeInterval, kCapacity> timeline{};
+  std::array<TransitionRecord, kCapacity> transitions{};
+};
+
 // Every mode's task records (ModeBehavior::SaveTasks, by LocomotionMode) after a control cycle
 // that changed them, for the HAL process's copy of the modes (Stack::LoadTasks). ~30 kB:
 // sent only when they change.
@@ -100,9 +121,10 @@ struct ControllerTasksMessage {
   std::array<ModeTaskState, kNumLocomotionModes> modes{};
 };
 
-inline constexpr std::uint32_t kControlCycleInputLayout = 2;    // bump with SensorFrame / BodyState / ControlCommand / this
+inline constexpr std::uint32_t kControlCycleInputLayout = 3;    // bump with SensorFrame / BodyState / ControlCommand / this
 inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
-inline constexpr std::uint32_t kControlCycleOutputLayout = 3;   // bump with JointCommand / BodyReference / ContactReport / the records / this
+inline constexpr std::uint32_t kControlCycleOutputLayout = 4;   // bump with JointCommand / BodyReference / ContactReport / this
+inline constexpr std::uint32_t kControllerModesLayout = 1;      // bump with ModeInterval / TransitionRecord / this
 inline constexpr std::uint32_t kControllerTasksLayout = 2;      // bump with ModeTaskState / TaskRecord / the desk's results / this
 
 }  // namespace alphred
@@ -115,3 +137,5 @@ template <>
 struct alphred::ipc::ShmCopyable<alphred::ControllerPlanMessage> : std::true_type {};
 template <>
 struct alphred::ipc::ShmCopyable<alphred::ControllerTasksMessage> : std::true_type {};
+template <>
+struct alphred::ipc::ShmCopyable<alphred::ControllerModesMessage> : std::true_type {};

@@ -12,7 +12,9 @@
 //           first, to the topic "controller_plan" (SendPlan), and the input counts it.
 //   child   waits for a new input, takes a new plan over (Stack::ReceivePlan), runs
 //           Stack::RunControlCycle on its copy of the stack,
-//           publishes its heartbeat (topic "controller_heartbeat": one beat per control
+//           publishes the mode machine's record to "controller_modes" after a cycle that
+//           changed it (and the modes' task records to "controller_tasks", a scenario with
+//           tasks), its heartbeat (topic "controller_heartbeat": one beat per control
 //           cycle) and then the output. The MPC process (runtime/process_mpc.h), forked
 //           before this one, answers this child's requests: the child inherits its topics.
 // The HAL-side safety layer reads the heartbeat from shared memory: a real SIGKILL (`kill`
@@ -54,10 +56,15 @@ class ProcessController final : public RemoteControlCycle {
   // The task records the child sent with `sequence` (topic "controller_tasks", a scenario with
   // tasks); std::runtime_error when they are not there.
   const ControllerTasksMessage& tasks(std::uint64_t sequence) override;
+  // The mode machine's record the child sent with `sequence` (topic "controller_modes");
+  // std::runtime_error when it is not there.
+  const ControllerModesMessage& modes(std::uint64_t sequence) override;
   std::uint64_t beats() const override { return proxy_.beats(); }   // the child's counter, as last published
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
+  // Free-running: the child's own loop timing (topic "controller_loop"); false otherwise.
+  bool loop_stats(LoopTimingStats* s) const { return proxy_.loop_stats(s); }
 
   // Its process, for the faults (process_link::Child: Kill = SIGKILL and reap, `kill`;
   // Pause = SIGSTOP / SIGCONT, `stall`) and what summary.json reports of them (pid,
@@ -73,6 +80,10 @@ class ProcessController final : public RemoteControlCycle {
   std::unique_ptr<ControllerPlanMessage> plan_out_;                // heap: a WorldPlan is large
   std::unique_ptr<ipc::ShmReader<ControllerTasksMessage>> tasks_;   // a scenario with tasks only
   std::unique_ptr<ControllerTasksMessage> tasks_in_;                // heap: ~30 kB
+  std::unique_ptr<ControllerTasksMessage> tasks_scratch_;           // the next read, swapped in when whole
+  std::unique_ptr<ipc::ShmReader<ControllerModesMessage>> modes_;
+  std::unique_ptr<ControllerModesMessage> modes_in_;                // heap: ~18 kB
+  std::unique_ptr<ControllerModesMessage> modes_scratch_;
 };
 
 }  // namespace alphred

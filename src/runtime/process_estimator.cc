@@ -11,7 +11,7 @@ constexpr const char* kWhat = "estimator";
 
 const process_link::ProxySpec<EstimatorInputMessage, EstimateMessage> kSpec{
     kWhat, "est", "estimator_input", kEstimatorInputLayout, "EstimatorInputMessage", "estimate", kEstimateLayout,
-    "EstimateMessage", "estimator_heartbeat",
+    "EstimateMessage", "estimator_heartbeat", "estimator_loop",
     [](EstimatorInputMessage* m) {
       m->op = EstimatorOp::kStop;
       ++m->sequence;
@@ -47,6 +47,7 @@ bool ProcessEstimator::ReanchorHeight(double feet_z_W_m) {
   if (!proxy_.child().alive() || proxy_.child().paused()) return false;
   EstimatorInputMessage& out = proxy_.out();
   out.op = EstimatorOp::kReanchorHeight;
+  ++out.reanchors;
   out.feet_z_W_m = feet_z_W_m;
   Exchange();
   return true;
@@ -82,10 +83,14 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
     auto msg = std::make_unique<EstimatorInputMessage>();
     auto out = std::make_unique<EstimateMessage>();
     process_link::StartLoopAllocationCount();   // start-up done: the loop allocates nothing
-    process_link::ServeInputs(kSpec, inputs, seen, 0, msg.get(), [&](const EstimatorInputMessage& in) {
-      if (in.op == EstimatorOp::kReanchorHeight) {
+    std::uint64_t reanchors = 0;   // the re-anchors done (EstimatorInputMessage::reanchors)
+    const double rate_hz = process_link::free_running().estimator_hz;
+    auto serve = [&](const EstimatorInputMessage& in) {
+      if (in.reanchors != reanchors) {
+        reanchors = in.reanchors;
         estimator.ReanchorHeight(in.feet_z_W_m);
-      } else {
+      }
+      if (in.op == EstimatorOp::kUpdate) {
         ++beat.count;   // one per estimate published, as Stack::StepEstimator counts in one process
         EstimatorInput update;
         update.sensors = &in.sensors;
@@ -99,7 +104,8 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
       out->state = estimator.state();
       out->has_covariance = estimator.BodyCovariance(&out->P);
       estimates.Write(*out, out->state.t_s);
-    });
+    };
+    process_link::ServeInputsAt(kSpec, session, inputs, seen, 0, msg.get(), rate_hz, serve);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "alphred: estimator process: %s\n", e.what());
     code = 1;

@@ -41,7 +41,11 @@ struct EstimatorInputMessage {
   hal::SensorFrame sensors;
   hal::GroundTruth truth;
   std::array<double, kNumLimbs> contact_probability{};
-  double feet_z_W_m = 0.0;   // kReanchorHeight only
+  // The height re-anchors asked so far and the latest one's feet height: every message after
+  // a kReanchorHeight carries them, so a free-running child that never saw that message
+  // (overwritten by the next update) still re-anchors once.
+  std::uint64_t reanchors = 0;
+  double feet_z_W_m = 0.0;
 };
 
 struct EstimateMessage {
@@ -61,7 +65,7 @@ struct alphred::ipc::ShmCopyable<alphred::EstimateMessage> : std::true_type {};
 
 namespace alphred {
 
-inline constexpr std::uint32_t kEstimatorInputLayout = 1;   // bump with SensorFrame / GroundTruth / this
+inline constexpr std::uint32_t kEstimatorInputLayout = 2;   // bump with SensorFrame / GroundTruth / this
 inline constexpr std::uint32_t kEstimateLayout = 1;         // bump with BodyState / BodyCov / this
 
 class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
@@ -86,6 +90,8 @@ class ProcessEstimator final : public StateEstimator, public HeartbeatSource {
   // The child's loop's allocations after its start-up, with its last beat (-1: not counted;
   // process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
+  // Free-running: the child's own loop timing (topic "estimator_loop"); false otherwise.
+  bool loop_stats(LoopTimingStats* s) const { return proxy_.loop_stats(s); }
 
   // Its process, for the faults (process_link::Child: Kill = SIGKILL and reap, `kill`;
   // Pause = SIGSTOP / SIGCONT, `stall`) and what summary.json reports of them (pid,

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <stdexcept>
 
@@ -16,7 +17,23 @@ namespace alphred::process_link {
 
 namespace {
 AllocationProbe g_probe;   // set by a test before the fork, read in the children
+FreeRunning g_free_running;   // set before the forks (serve --free-running), read in the children
 }  // namespace
+
+void SetFreeRunning(const FreeRunning& f) { g_free_running = f; }
+const FreeRunning& free_running() { return g_free_running; }
+
+void SleepUntilS(double t_s) {
+  timespec ts;
+  ts.tv_sec = static_cast<time_t>(t_s);
+  ts.tv_nsec = static_cast<long>((t_s - static_cast<double>(ts.tv_sec)) * 1e9);
+  if (ts.tv_nsec >= 1000000000L) {
+    ts.tv_nsec -= 1000000000L;
+    ++ts.tv_sec;
+  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
 
 void SetChildAllocationProbe(AllocationProbe probe) { g_probe = probe; }
 
@@ -86,7 +103,7 @@ bool TopicExists(const std::string& topic) {
 }
 
 Child::Child(std::string session, std::initializer_list<const char*> child_topics) : session_(std::move(session)) {
-  if (child_topics.size() > topics_.size()) throw std::logic_error("process_link::Child: more than 4 topics");
+  if (child_topics.size() > topics_.size()) throw std::logic_error("process_link::Child: more than 5 topics");
   std::size_t i = 0;
   for (const char* t : child_topics) topics_[i++] = t;
 }

@@ -21,6 +21,21 @@ namespace alphred::process_link {
 
 double MonotonicNowS();
 void Nap();   // 20 us: the poll period once the spins are spent
+// clock_nanosleep to the absolute CLOCK_MONOTONIC time t_s (MonotonicNowS's clock).
+void SleepUntilS(double t_s);
+
+// Free-running loops (`alphred serve --realtime --processes --free-running`, docs/runtime.md
+// "Free-running loops"): each child paces itself to CLOCK_MONOTONIC at its own rate and
+// serves the latest input it finds (ServeInputsAt); the parent sends without waiting and
+// takes the latest answer (ChildProxy::Ask); the HAL-side safety layer's heartbeat and
+// staleness timeouts protect the robot. Set before the proxies are made (the children
+// inherit it); off (the default): every exchange in lockstep.
+struct FreeRunning {
+  bool enabled = false;
+  double estimator_hz = 0.0, controller_hz = 0.0, mpc_hz = 0.0;   // each child's own rate
+};
+void SetFreeRunning(const FreeRunning& f);
+const FreeRunning& free_running();
 
 // "<prefix><pid>_<n>": the session of one child's topics (ipc::TopicName), unique per run.
 std::string NewSession(const char* prefix);
@@ -67,7 +82,7 @@ bool ReapedDead(pid_t child);   // waitpid WNOHANG: the child has exited
 class Child {
  public:
   // `session`: its topics' session (ipc::TopicName); `child_topics`: the topics the child
-  // writes (string literals, at most 4), removed by Stop().
+  // writes (string literals, at most 5), removed by Stop().
   Child(std::string session, std::initializer_list<const char*> child_topics);
   ~Child();   // Stop(0): never leaves a process or a segment behind
   Child(const Child&) = delete;
@@ -91,7 +106,7 @@ class Child {
 
  private:
   std::string session_;
-  std::array<const char*, 4> topics_{};   // string literals (static storage); nullptr: none
+  std::array<const char*, 5> topics_{};   // string literals (static storage); nullptr: none
   pid_t pid_ = -1;
   pid_t killed_pid_ = -1;
   double killed_s_ = -1.0;

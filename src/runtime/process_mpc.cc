@@ -14,7 +14,7 @@ constexpr const char* kWhat = "MPC";
 
 const process_link::ProxySpec<MpcRequestMessage, MpcSolution> kSpec{
     kWhat, "mpc", "mpc_request", kMpcRequestLayout, "MpcRequestMessage", "mpc_solution", kMpcSolutionLayout,
-    "MpcSolution", "mpc_heartbeat", [](MpcRequestMessage* m) { m->sequence = kStop; },
+    "MpcSolution", "mpc_heartbeat", "mpc_loop", [](MpcRequestMessage* m) { m->sequence = kStop; },
     [](const MpcRequestMessage& m) { return m.sequence == kStop; },
     [](const MpcSolution& m) { return m.request_sequence; }};
 
@@ -36,7 +36,21 @@ void ProcessMpc::RequestPosted() {
   out.request = box.Latest();
   double stamp = 0.0;
   const MpcSolution& in = proxy_.Ask(out.sequence, box.stamp_s(), &stamp);
-  unit_.Deliver(in, stamp);
+  DeliverOnce(in, stamp);
+}
+
+void ProcessMpc::Poll() {
+  if (!proxy_.is_free_running() || !proxy_.child().alive() || proxy_.child().paused()) return;
+  double stamp = 0.0;
+  const MpcSolution& in = proxy_.Poll(&stamp);
+  DeliverOnce(in, stamp);
+}
+
+void ProcessMpc::DeliverOnce(const MpcSolution& in, double stamp_s) {
+  // Lockstep: always the request's answer. Free-running: the latest solution, delivered once.
+  if (in.request_sequence == 0 || in.request_sequence == delivered_) return;
+  delivered_ = in.request_sequence;
+  unit_.Deliver(in, stamp_s);
 }
 
 void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session) {
@@ -63,7 +77,8 @@ void ProcessMpc::ChildMain(MpcUnit& unit, const std::string& session) {
       solutions.Write(s, in.request.t_s);
     };
     // The request the fork already had is not solved again.
-    process_link::ServeInputs(kSpec, requests, seen, unit.request().sequence(), msg.get(), solve);
+    process_link::ServeInputsAt(kSpec, session, requests, seen, unit.request().sequence(), msg.get(),
+                                process_link::free_running().mpc_hz, solve);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "alphred: MPC process: %s\n", e.what());
     code = 1;

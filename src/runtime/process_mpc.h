@@ -59,6 +59,8 @@ class ProcessMpc final : public MpcTrigger {
   ProcessMpc& operator=(const ProcessMpc&) = delete;
 
   void RequestPosted() override;
+  // Free-running: delivers the child's latest solution if it is new (each control cycle).
+  void Poll() override;
   // Its process, for the faults (process_link::Child: Kill = SIGKILL and reap, `kill`;
   // Pause = SIGSTOP / SIGCONT, `stall`) and what summary.json reports of them (pid,
   // killed_pid, killed_s). The stack's gate sends no request while it is killed or stalled
@@ -68,12 +70,16 @@ class ProcessMpc final : public MpcTrigger {
   // The child's loop's allocations after its start-up, with its last solve (topic
   // "mpc_heartbeat"; -1: not counted, process_link::SetChildAllocationProbe).
   std::int64_t loop_allocations() const { return proxy_.loop_allocations(); }
+  // Free-running: the child's own loop timing (topic "mpc_loop"); false otherwise.
+  bool loop_stats(LoopTimingStats* s) const { return proxy_.loop_stats(s); }
 
  private:
   [[noreturn]] static void ChildMain(MpcUnit& unit, const std::string& session);
+  void DeliverOnce(const MpcSolution& solution, double stamp_s);
 
   MpcUnit& unit_;
   process_link::ChildProxy<MpcRequestMessage, MpcSolution> proxy_;
+  std::uint64_t delivered_ = 0;   // the request the last delivered solution answered
 };
 
 }  // namespace alphred

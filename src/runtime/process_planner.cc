@@ -18,7 +18,7 @@ constexpr std::uint64_t kStop = std::numeric_limits<std::uint64_t>::max();
 
 const process_link::ProxySpec<PlannerInputMessage, PlannerOutputMessage> kSpec{
     kWhat, "pln", "planner_input", kPlannerInputLayout, "PlannerInputMessage", "planner_output",
-    kPlannerOutputLayout, "PlannerOutputMessage", "planner_heartbeat",
+    kPlannerOutputLayout, "PlannerOutputMessage", "planner_heartbeat", nullptr,   // its exchange stays lockstep
     [](PlannerInputMessage* m) { m->sequence = kStop; }, [](const PlannerInputMessage& m) { return m.sequence == kStop; },
     [](const PlannerOutputMessage& m) { return m.input_sequence; }};
 

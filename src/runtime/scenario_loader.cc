@@ -21,6 +21,7 @@
 #include "core/yaml_reader.h"
 #include "core/yaml_values.h"
 #include "qp/ipopt_solver.h"
+#include "runtime/control_cycle.h"
 #include "runtime/scenario.h"
 #include "runtime/scenario_packages.h"
 
@@ -153,6 +154,10 @@ std::vector<Command> ReadCommands(const YamlMap& top, const GaitConfig& scenario
     held = c;
     held.has_mode = held.has_gait = false;
   }
+  const auto mode_requests = std::count_if(out.begin(), out.end(), [](const Command& c) { return c.has_mode; });
+  if (mode_requests > kMaxModeRequests)
+    top.Fail("commands", std::to_string(mode_requests) + " mode requests (entries with mode:); at most " +
+                             std::to_string(kMaxModeRequests) + " (the mode machine's record capacity)");
   return out;
 }
 

@@ -86,14 +86,21 @@ Simulation::Simulation(const Scenario& scenario, CommandSource* commands, const 
     safety_->WatchHeartbeats(&stack_->heartbeats());
   }
   if (scenario.runtime.processes) {
+    if (process_link::free_running().enabled) {   // serve --free-running: each child at its scenario rate
+      process_link::FreeRunning f = process_link::free_running();
+      f.estimator_hz = scenario.estimator_rate_hz;
+      f.controller_hz = stack_->controller_rate_hz();
+      f.mpc_hz = scenario.mpc.rate_hz;
+      process_link::SetFreeRunning(f);
+    }
     process_estimator_ =
         std::make_unique<ProcessEstimator>(stack_->local_estimator(), stack_->heartbeats().estimator);
     stack_->UseRemoteEstimator(process_estimator_.get(), process_estimator_.get());
     if (stack_->mpc()) process_mpc_ = std::make_unique<ProcessMpc>(*stack_->mpc());
-    if (ControllerProcessFits(scenario)) {   // an operator's mode requests cross in ControlCycleInput
-      process_controller_ = std::make_unique<ProcessController>(*stack_);
-      stack_->UseRemoteController(process_controller_.get());
-    }
+    // Every scenario: its mode requests fit the record that crosses back (kMaxModeRequests,
+    // checked at load); an operator's requests cross in ControlCycleInput.
+    process_controller_ = std::make_unique<ProcessController>(*stack_);
+    stack_->UseRemoteController(process_controller_.get());
     if (stack_->has_planner()) {   // planner: zmp_qp | nlp
       process_planner_ = std::make_unique<ProcessPlanner>(*stack_);
       stack_->UseRemotePlanner(process_planner_.get());
@@ -107,13 +114,6 @@ Simulation::~Simulation() {
     stack_->UseRemoteController(nullptr);
     stack_->UseRemoteEstimator(nullptr, nullptr);
   }
-}
-
-bool ControllerProcessFits(const Scenario& s) {
-  // The mode machine's capacity (Stack: 2 records per mode request + 4) within what a control
-  // cycle's output carries back; a trajectory planner's plans cross in ControllerPlanMessage.
-  const auto requests = std::count_if(s.commands.begin(), s.commands.end(), [](const Command& c) { return c.has_mode; });
-  return 2 * requests + 4 <= ControlCycleOutput::kModeRecords;
 }
 
 // The nominal base height of the machine's state now (DESIGN.md: "fell" is below half the

@@ -67,7 +67,7 @@ class Simulation final : private TickObserver {
   const LockstepDriver& driver() const { return driver_; }
   // The MPC's own process (`runtime: {processes: true}` with controller: mpc), else nullptr.
   const ProcessMpc* process_mpc() const { return process_mpc_.get(); }
-  // The controller's own process (`runtime: {processes: true}` where ControllerProcessFits), else nullptr.
+  // The controller's own process (`runtime: {processes: true}`: every scenario), else nullptr.
   const ProcessController* process_controller() const { return process_controller_.get(); }
   // The trajectory planner's own process (`runtime: {processes: true}` with planner: zmp_qp | nlp), else nullptr.
   const ProcessPlanner* process_planner() const { return process_planner_.get(); }
@@ -127,12 +127,5 @@ class Simulation final : private TickObserver {
   std::unique_ptr<ProcessController> process_controller_;   // forked after the MPC's: inherits its topics
   std::unique_ptr<ProcessPlanner> process_planner_;         // forked last, stopped first
 };
-
-// Whether the scenario's control cycle can run in its own process: at most 14 mode requests
-// (the mode machine's record, its state and open transition cross back in each
-// ControlCycleOutput, with the running task's activity; the modes' task records cross in
-// ControllerTasksMessage when they change; a trajectory planner's plans go to it in
-// ControllerPlanMessage). Otherwise the controller stays in the HAL's process.
-bool ControllerProcessFits(const Scenario& scenario);
 
 }  // namespace alphred

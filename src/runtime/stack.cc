@@ -299,6 +299,7 @@ void Stack::StepController(double t_s) {
 
 void Stack::ControlCycle(double t_s, double t_hal_s, bool estimator_settled) {
   cycle_t_hal_s_ = t_hal_s;
+  if (mpc_) mpc_->Poll();   // an MPC process free-running: its latest solution (else nothing)
   behavior_.AdvancePlan(t_s);
   machine_->Expect(t_s, &expectation_);
   const GroundPlaneEstimate ground = support_.Latest().ground;
@@ -341,8 +342,15 @@ void Stack::StepRemoteController(double t_s) {
   in.estimate = estimate();
   in.estimate_stamp_s = estimate_.stamp_s();
   in.command = command();
-  in.command.mode = pending_mode_;
-  in.command.gait = pending_gait_;
+  // Requests are edges: numbered, and sent with every input until the process took them (in
+  // lockstep that is this input's answer; free-running perhaps a later one).
+  if (pending_mode_.requested || pending_gait_.requested) {
+    if (pending_mode_.requested) remote_mode_sent_ = pending_mode_;
+    if (pending_gait_.requested) remote_gait_sent_ = pending_gait_;
+    ++in.requests;
+  }
+  in.command.mode = remote_mode_sent_;
+  in.command.gait = remote_gait_sent_;
   in.command_stamp_s = command_.stamp_s();
   in.estimator_settled = EstimatorSettled(t_s);
   pending_mode_ = ModeRequest{};
@@ -355,6 +363,10 @@ void Stack::StepRemoteController(double t_s) {
   in.plan_sequence = remote_plan_sent_;
   const ControlCycleOutput& out = remote_controller_->Run();
   remote_cycle_ = &out;
+  if (out.requests_taken == in.requests) {
+    remote_mode_sent_ = ModeRequest{};
+    remote_gait_sent_ = GaitRequest{};
+  }
   contacts_.Write(out.contacts, t_s);
   if (out.support_sequence != remote_support_seen_) {   // the controller reported its support anew
     remote_support_seen_ = out.support_sequence;
@@ -369,8 +381,15 @@ void Stack::StepRemoteController(double t_s) {
   joint_command_.Write(out.joint_command, t_s);
   while (remote_solve_timings_.count < out.solves) remote_solve_timings_.Record(out.last_solve_us);
   if (out.tasks_sequence != remote_tasks_seen_) {   // the modes' task records changed there
-    remote_tasks_seen_ = out.tasks_sequence;
-    LoadTasks(remote_controller_->tasks(remote_tasks_seen_));
+    // Free-running: perhaps a later one, or (a busy read) the previous one, read again next tick.
+    const ControllerTasksMessage& tasks = remote_controller_->tasks(out.tasks_sequence);
+    remote_tasks_seen_ = tasks.sequence;
+    if (tasks.sequence > 0) LoadTasks(tasks);
+  }
+  if (out.modes_sequence != remote_modes_seen_) {   // the mode machine's record changed there
+    const ControllerModesMessage& modes = remote_controller_->modes(out.modes_sequence);   // as the tasks
+    remote_modes_seen_ = modes.sequence;
+    if (modes.sequence > 0) remote_modes_ = &modes;
   }
   beats_.controller = remote_controller_->beats();
   if (mpc_) BeatMpc(out.mpc_requests, out.mpc_answered, out.mpc_solutions, in.t_hal_s);
@@ -380,10 +399,13 @@ void Stack::RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out
   sensors_.Write(in.sensors, in.sensors.t_s);
   estimate_.Write(in.estimate, in.estimate_stamp_s);
   command_.Write(in.command, in.command_stamp_s);
-  pending_mode_ = in.command.mode;
-  pending_gait_ = in.command.gait;
+  const bool new_requests = in.requests != requests_taken_;   // taken once (ControlCycleInput::requests)
+  pending_mode_ = new_requests ? in.command.mode : ModeRequest{};
+  pending_gait_ = new_requests ? in.command.gait : GaitRequest{};
+  requests_taken_ = in.requests;
   ControlCycle(in.t_s, in.t_hal_s, in.estimator_settled);
   out->input_sequence = in.sequence;
+  out->requests_taken = requests_taken_;
   out->joint_command = joint_command_.Latest();
   out->status = status_;
   const Controller& c = machine_->commanding();
@@ -406,13 +428,6 @@ void Stack::RunControlCycle(const ControlCycleInput& in, ControlCycleOutput* out
   out->last_solve_us = kept > 0 ? stats.solve_timings->us[kept - 1] : 0.0f;
   out->machine_state = machine_->state();
   out->in_transition = machine_->in_transition();
-  out->timeline_size = machine_->timeline_size();
-  for (int i = 0; i < std::min(out->timeline_size, ControlCycleOutput::kModeRecords); ++i)
-    out->timeline[i] = machine_->timeline()[i];
-  out->transitions_size = machine_->transitions_size();
-  for (int i = 0; i < std::min(out->transitions_size, ControlCycleOutput::kModeRecords); ++i)
-    out->transitions[i] = machine_->transitions()[i];
-  out->dropped_records = machine_->dropped_records();
   out->task_activity = task_activity();
   out->controller_name = c.name();
 }
@@ -430,6 +445,16 @@ void Stack::SaveTasks(ControllerTasksMessage* out) const {
   for (int m = 0; m < kNumLocomotionModes; ++m)
     if (const ModeBehavior* mode = machine_->mode_behavior(static_cast<LocomotionMode>(m)))
       mode->SaveTasks(&out->modes[m]);
+}
+
+void Stack::SaveModes(ControllerModesMessage* out) const {
+  out->timeline_size = machine_->timeline_size();
+  for (int i = 0; i < std::min(out->timeline_size, ControllerModesMessage::kCapacity); ++i)
+    out->timeline[i] = machine_->timeline()[i];
+  out->transitions_size = machine_->transitions_size();
+  for (int i = 0; i < std::min(out->transitions_size, ControllerModesMessage::kCapacity); ++i)
+    out->transitions[i] = machine_->transitions()[i];
+  out->dropped_records = machine_->dropped_records();
 }
 
 void Stack::LoadTasks(const ControllerTasksMessage& in) {
@@ -453,17 +478,17 @@ ControllerStats Stack::controller_stats() const {
 
 void Stack::ReportModes(double t_end_s, std::vector<ModeInterval>* timeline,
                         std::vector<TransitionRecord>* transitions) const {
-  if (!remote_cycle_) {
+  if (!remote_modes_) {   // the cycle runs here, or the process has not changed the fork's record
     machine_->Report(t_end_s, timeline, transitions);
     return;
   }
-  // ModeMachine::Report's closing of the open records, on the controller process's copy. (A
-  // goal still waiting needs a mode request, which keeps the controller here.)
-  const ControlCycleOutput& o = *remote_cycle_;
-  timeline->assign(o.timeline.begin(), o.timeline.begin() + std::min(o.timeline_size, ControlCycleOutput::kModeRecords));
+  // ModeMachine::Report's closing of the open records, on the controller process's copy.
+  const ControllerModesMessage& o = *remote_modes_;
+  timeline->assign(o.timeline.begin(),
+                   o.timeline.begin() + std::min(o.timeline_size, ControllerModesMessage::kCapacity));
   if (!timeline->empty() && std::isnan(timeline->back().t_exit_s)) timeline->back().t_exit_s = t_end_s;
   transitions->assign(o.transitions.begin(),
-                      o.transitions.begin() + std::min(o.transitions_size, ControlCycleOutput::kModeRecords));
+                      o.transitions.begin() + std::min(o.transitions_size, ControllerModesMessage::kCapacity));
   for (TransitionRecord& r : *transitions) {
     if (!std::isnan(r.t_end_s)) continue;
     r.t_end_s = t_end_s;
@@ -475,16 +500,17 @@ void Stack::ReportModes(double t_end_s, std::vector<ModeInterval>* timeline,
 MachineState Stack::machine_state() const { return remote_cycle_ ? remote_cycle_->machine_state : machine_->state(); }
 
 const TransitionRecord* Stack::open_transition() const {
-  if (remote_cycle_) {
-    const int n = std::min(remote_cycle_->transitions_size, ControlCycleOutput::kModeRecords);
-    return remote_cycle_->in_transition && n > 0 ? &remote_cycle_->transitions[n - 1] : nullptr;
+  const bool open = remote_cycle_ ? remote_cycle_->in_transition : machine_->in_transition();
+  if (remote_modes_) {
+    const int n = std::min(remote_modes_->transitions_size, ControllerModesMessage::kCapacity);
+    return open && n > 0 ? &remote_modes_->transitions[n - 1] : nullptr;
   }
   const int n = machine_->transitions_size();
-  return machine_->in_transition() && n > 0 ? &machine_->transitions()[n - 1] : nullptr;
+  return open && n > 0 ? &machine_->transitions()[n - 1] : nullptr;
 }
 
 int Stack::mode_records_dropped() const {
-  return remote_cycle_ ? remote_cycle_->dropped_records : machine_->dropped_records();
+  return remote_modes_ ? remote_modes_->dropped_records : machine_->dropped_records();
 }
 
 void Stack::StepHalWrite() {
@@ -530,8 +556,15 @@ void Stack::PublishSensors() {
 
 void Stack::BeatMpc(std::uint64_t asked, std::uint64_t answered, std::uint64_t solutions, double t_hal_s) {
   beats_.mpc_solutions = solutions;
+  // The HAL's time each request was first seen posted. The MPC is late by the age of its oldest
+  // unanswered request (answered + 1): in lockstep the first cycle that saw it, as before; a
+  // free-running MPC one request behind (its solution lands after the next post) is not late.
+  const std::uint64_t first_new = std::max(mpc_seen_asked_ + 1, asked >= kMpcPosts ? asked - kMpcPosts + 1 : 1);
+  for (std::uint64_t s = first_new; s <= asked; ++s) mpc_posted_s_[s % kMpcPosts] = t_hal_s;
+  mpc_seen_asked_ = std::max(mpc_seen_asked_, asked);
   if (asked == 0 || answered >= asked) beats_.mpc_waiting_since_s = -1.0;
-  else if (beats_.mpc_waiting_since_s < 0.0) beats_.mpc_waiting_since_s = t_hal_s;
+  else if (asked - answered <= kMpcPosts) beats_.mpc_waiting_since_s = mpc_posted_s_[(answered + 1) % kMpcPosts];
+  else if (beats_.mpc_waiting_since_s < 0.0) beats_.mpc_waiting_since_s = t_hal_s;   // older than the ring: kept
 }
 
 // In the control cycle: the HAL's time of that cycle (the controller's process has no HAL).

@@ -17,6 +17,7 @@
 // allocates everything; the units allocate nothing, except the planner when it makes a plan.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -53,6 +54,9 @@ class RemoteControlCycle : public HeartbeatSource {
   // The modes' task records the process sent with `sequence` (ControlCycleOutput::
   // tasks_sequence; written before the output that counts it).
   virtual const ControllerTasksMessage& tasks(std::uint64_t sequence) = 0;
+  // The mode machine's record the process sent with `sequence` (ControlCycleOutput::
+  // modes_sequence; written before the output that counts it).
+  virtual const ControllerModesMessage& modes(std::uint64_t sequence) = 0;
 };
 
 // The planning cycle run in another process (runtime/process_planner.h): Run() sends the
@@ -138,6 +142,8 @@ class Stack {
     remote_controller_ = remote;
     remote_cycle_ = nullptr;
     remote_tasks_seen_ = 0;
+    remote_modes_seen_ = 0;
+    remote_modes_ = nullptr;
     remote_support_seen_ = support_.sequence();
     remote_plan_sent_ = behavior_.plan_inbox() ? behavior_.plan_inbox()->sequence() : 0;
     if (const TimingBuffer* t = machine_->commanding().stats().solve_timings) remote_solve_timings_ = *t;
@@ -183,6 +189,9 @@ class Stack {
   // one; none: task -1), wherever the cycle ran.
   TaskActivity task_activity() const;
   void SaveTasks(ControllerTasksMessage* out) const;   // every mode's task records
+  // The mode machine's record (sizes, entries up to ControllerModesMessage::kCapacity, the
+  // dropped count), for the HAL's process; no allocation.
+  void SaveModes(ControllerModesMessage* out) const;
   void LoadTasks(const ControllerTasksMessage& in);    // into this stack's copy of the modes
   ControlStatus controller_status() const { return status_; }
   const Behavior& behavior() const { return behavior_; }
@@ -247,6 +256,17 @@ class Stack {
   std::uint64_t remote_support_seen_ = 0;             // its support report's sequence, as last copied
   std::uint64_t remote_plan_sent_ = 0;                // the plan inbox's count as last sent to it
   std::uint64_t remote_tasks_seen_ = 0;               // its task records' count, as last loaded
+  std::uint64_t remote_modes_seen_ = 0;               // its mode record's count, as last read
+  // The HAL's time each of the last kMpcPosts MPC requests was first seen posted (BeatMpc).
+  static constexpr std::uint64_t kMpcPosts = 64;
+  std::array<double, kMpcPosts> mpc_posted_s_{};
+  std::uint64_t mpc_seen_asked_ = 0;
+  ModeRequest remote_mode_sent_;                      // the requests sent until it takes them
+  GaitRequest remote_gait_sent_;
+  std::uint64_t requests_taken_ = 0;                  // in the controller's process: RunControlCycle's
+  // Its mode machine's record as last sent (nullptr: none sent yet, so still the fork's, which
+  // this stack's own machine holds: it runs no cycle while the process does).
+  const ControllerModesMessage* remote_modes_ = nullptr;
   TimingBuffer remote_solve_timings_;                 // its optimizer's solve times, as reported
   double cycle_t_hal_s_ = 0.0;                        // the HAL's time of the control cycle running
   ContactStage contact_stage_;

@@ -35,3 +35,8 @@ add_test(NAME fault_cli
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_cli_test.py $<TARGET_FILE:alphred>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fault_cli)
 set_tests_properties(fault_cli PROPERTIES TIMEOUT 600)
+# serve --free-running: the loops as processes at their own rates on their own clocks (runs, stays safe).
+add_test(NAME process_free_running
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process_free_running_test.py $<TARGET_FILE:alphred>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/process_free_running)
+set_tests_properties(process_free_running PROPERTIES TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include "control/mpc_stance.h"
 #include "core/mailbox.h"
 #include "runtime/lockstep_driver.h"
+#include "runtime/loop_timing.h"
 #include "runtime/process_link.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
@@ -229,6 +230,63 @@ TEST(ControlCycle, LoopsAsProcessesAndTheirFaultsAllocateNothing) {
               static_cast<long long>(before.mpc), static_cast<long long>(after.estimator - before.estimator),
               static_cast<long long>(after.controller - before.controller),
               static_cast<long long>(after.mpc - before.mpc));
+}
+
+TEST(ControlCycle, FreeRunningLoopsAllocateNothing) {
+  // serve --free-running's loops (process_link::FreeRunning): the estimator's, the controller's
+  // and the MPC's processes each paced on their own clock at the scenario's rates
+  // (process_link::ServePaced: absolute sleeps, the latest input, their own loop timing
+  // published), the HAL's ticks paced here to 1 ms of wall time and sending without waiting.
+  // Each child counts its loop from its own start-up (its timing topic and histogram made);
+  // this counts the HAL's ticks for 1 s after a 1 s start.
+  process_link::SetChildAllocationProbe({&StartCountingHere, &CountedHere});
+  process_link::FreeRunning free;
+  free.enabled = true;
+  process_link::SetFreeRunning(free);
+  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  s.runtime.processes = true;
+  auto sim = std::make_unique<Simulation>(s);
+  process_link::SetFreeRunning({});   // the proxies and children have it
+  process_link::SetChildAllocationProbe({});
+  ASSERT_NE(sim->process_estimator(), nullptr);
+  ASSERT_NE(sim->process_mpc(), nullptr);
+  ASSERT_NE(sim->process_controller(), nullptr);
+  double release_s = process_link::MonotonicNowS();
+  auto paced_ticks = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      release_s += 0.001;
+      process_link::SleepUntilS(release_s);
+      sim->Tick();
+    }
+  };
+  paced_ticks(1000);
+  const ChildAllocations before = ChildCounts(*sim);
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    paced_ticks(1000);
+    allocations = window.count();
+  }
+  const ChildAllocations after = ChildCounts(*sim);
+  LoopTimingStats est, ctl, mpc;
+  ASSERT_TRUE(sim->process_estimator()->loop_stats(&est)) << "the child publishes its own loop timing";
+  ASSERT_TRUE(sim->process_controller()->loop_stats(&ctl));
+  ASSERT_TRUE(sim->process_mpc()->loop_stats(&mpc));
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(before.estimator, 0) << "-1: not counted";
+  EXPECT_EQ(before.controller, 0);
+  EXPECT_EQ(before.mpc, 0);
+  EXPECT_EQ(after.estimator, 0);
+  EXPECT_EQ(after.controller, 0);
+  EXPECT_EQ(after.mpc, 0);
+  EXPECT_GT(est.runs, 0u);
+  EXPECT_GT(ctl.runs, 0u);
+  EXPECT_GT(mpc.runs, 0u);
+  std::printf("free-running: HAL ticks %ld allocations in 1 s; children's loops %lld, %lld, %lld; their own runs so far: "
+              "estimator %llu, controller %llu, MPC %llu\n",
+              allocations, static_cast<long long>(after.estimator), static_cast<long long>(after.controller),
+              static_cast<long long>(after.mpc), static_cast<unsigned long long>(est.runs),
+              static_cast<unsigned long long>(ctl.runs), static_cast<unsigned long long>(mpc.runs));
 }
 
 TEST(ControlCycle, ControllerProcessRunningTasksAllocatesNothing) {

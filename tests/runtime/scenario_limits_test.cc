@@ -13,6 +13,7 @@
 
 #include "core/config_error.h"
 #include "core/yaml_reader.h"
+#include "runtime/control_cycle.h"
 #include "runtime/scenario.h"
 
 namespace alphred {
@@ -37,8 +38,17 @@ std::string WriteTemp(const std::string& text) {
   return p.string();
 }
 
+// `commands:` with n entries, each a mode request (omni: always available), 0.01 s apart.
+std::string ModeRequests(int n) {
+  std::string yaml = "commands:\n";
+  for (int k = 0; k < n; ++k) yaml += "  - {t: " + std::to_string(0.01 * k) + ", mode: omni}\n";
+  return yaml;
+}
+
 std::vector<Case> Cases() {
   return {
+      {"more mode requests than the record holds", ModeRequests(kMaxModeRequests + 1), "commands",
+       "127 mode requests (entries with mode:); at most 126"},
       {"quoted number", "duration_s: \"1\"\n", "duration_s", "quoted string"},
       {"!!str tag", "duration_s: !!str 1\n", "duration_s", "tagged"},
       {"local tag", "duration_s: !foo 1\n", "duration_s", "tagged !foo"},
@@ -83,6 +93,17 @@ std::vector<Case> Cases() {
       {"mpc dt below a tick", "mpc: {dt_s: 1e-6}\n", "mpc.dt_s", "out of range"},
       {"gait phase 1e-9 s", "gait: {name: trot, stance_s: 1e-9}\n", "gait.stance_s", "out of range"},
   };
+}
+
+// The mode-request capacity is a limit, not an off-by-one: kMaxModeRequests load (the
+// hostile-input case above has one more).
+TEST(ScenarioLimits, AsManyModeRequestsAsTheRecordHoldsLoad) {
+  const std::string path = WriteTemp("robot: " + kRobot + "\n" + ModeRequests(kMaxModeRequests));
+  const Scenario s = LoadScenario(path);
+  int requests = 0;
+  for (const Command& c : s.commands) requests += c.has_mode ? 1 : 0;
+  EXPECT_EQ(requests, kMaxModeRequests);
+  fs::remove(path);
 }
 
 TEST(ScenarioLimits, EveryHostileInputFailsAtLoadWithItsKey) {
