@@ -142,6 +142,14 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
         for (int k = 0; mode && k < mode->task_count() && !rec; ++k)
           if (mode->task(k).index == index) rec = &mode->task(k);
       }
+      // carry_to outside the caster mode: the stack's carry (behavior/manip_carry.h).
+      const ManipCarry* carry = sim.stack().carry();
+      int carry_k = -1;
+      for (int k = 0; carry && !rec && k < carry->count(); ++k)
+        if (carry->record(k).index == index) {
+          rec = &carry->record(k);
+          carry_k = k;
+        }
       const TaskTruth& t = sim.task_scores().truth(index);
       Json truth = {{"max_stance_slip_m", t.seen ? Json(Sig9(t.max_stance_slip_m)) : Json()}};
       if (task.request.kind == TaskKind::kPress) {
@@ -217,6 +225,31 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                       {"estimate", estimate},
                       {"truth", truth}};
       if (!grasp.is_null()) entry["grasp"] = grasp;
+      if (carry_k >= 0) {
+        // The trot's tracking while carrying (from the estimate) and the body the MPC planned for.
+        const CarryTracking& t = carry->tracking(carry_k);
+        Json c = {{"payload_model", carry->config().payload_model},
+                  {"target_m", {Sig9(task.request.point_W_m.x()), Sig9(task.request.point_W_m.y())}},
+                  {"miss_m", Sig9(carry->miss_m(carry_k))},
+                  {"tracking",
+                   {{"samples", t.samples},
+                    {"velocity_rmse_mps", Sig9(t.velocity_rmse_mps)},
+                    {"height_mean_m", Sig9(t.height_mean_m)},
+                    {"height_std_m", Sig9(t.height_std_m)},
+                    {"roll_rmse_rad", Sig9(t.roll_rmse_rad)},
+                    {"pitch_rmse_rad", Sig9(t.pitch_rmse_rad)},
+                    {"max_abs_roll_rad", Sig9(t.max_abs_roll_rad)},
+                    {"max_abs_pitch_rad", Sig9(t.max_abs_pitch_rad)}}}};
+        if (carry->payload_applied()) {
+          const mpc::SrbBody& b = carry->body();
+          c["mpc_body"] = {{"mass_kg", Sig9(b.params.mass_kg)},
+                           {"com_B_m", {Sig9(b.p_BC_m.x()), Sig9(b.p_BC_m.y()), Sig9(b.p_BC_m.z())}},
+                           {"inertia_kgm2", {Sig9(b.params.inertia_kgm2.x()), Sig9(b.params.inertia_kgm2.y()), Sig9(b.params.inertia_kgm2.z())}},
+                           {"inertia_products_kgm2", {Sig9(b.params.inertia_products_kgm2.x()), Sig9(b.params.inertia_products_kgm2.y()),
+                                                      Sig9(b.params.inertia_products_kgm2.z())}}};
+        }
+        entry["carry"] = c;
+      }
       list.push_back(entry);
     }
     j["tasks"] = list;

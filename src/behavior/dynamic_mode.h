@@ -52,6 +52,8 @@ class DynamicMode final : public ModeBehavior {
   // The controller commanding the limbs now: the legged controller while it runs (active, or
   // standing down before the exit steps), this mode while it repositions the feet.
   const Controller& commanding() const { return Repositioning() ? static_cast<const Controller&>(*this) : *legged_; }
+  // The legged controller it runs, to reconfigure between cycles (e.g. the MPC's payload).
+  Controller& legged() { return *legged_; }
 
  private:
   enum class Stage : std::uint8_t { kEnter, kReturn, kActive, kWaitRest, kExit, kExitRetry, kDone, kFailed, kSafe };

@@ -93,7 +93,9 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   } else if (!at_rest) {
     rec.reason = "the robot is rolling: stop on the casters before a manipulation task";
   } else if (r.kind != TaskKind::kPick) {
-    rec.reason = holding_ ? "carry_to and drop are not in this build: the box stays latched on the back"
+    rec.reason = holding_ ? (r.kind == TaskKind::kCarryTo
+                                 ? "carry_to is taken trotting in the dynamic mode (behavior/manip_carry.h), not on the casters"
+                                 : "drop is not in this build: the box stays latched on the back")
                           : "no package is held (no pick-up has completed)";
   } else if (holding_) {
     rec.reason = "a package is already latched on the back";

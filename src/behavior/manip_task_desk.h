@@ -12,8 +12,9 @@
 //             that passes is scanned (behavior/manip_scan.h, D 5.2.3): the record runs, the
 //             scan's estimate is kept beside it; after the scan the task ends `failed`: the
 //             clamp and lift behaviours are not in this build, and the record says so.
-//   carry_to  refused: no package is held (no pick-up has completed).
-//   drop      refused: no package is held.
+//   carry_to  refused on the casters: it is taken trotting (behavior/manip_carry.h), which reads
+//             holding() and payload(held_record()) for the package on the back.
+//   drop      refused: no package is held, or (held) the reversed lift is not in this build.
 // Requests while the robot is rolling are refused ("stop on the casters first"). Fixed
 // storage, no allocation: Take() runs in the control cycle.
 #pragma once

@@ -133,6 +133,8 @@ class ModeMachine {
   // but the legged controller itself while the dynamic mode runs it (a scenario that starts
   // in dynamic sees its LocomotionController, as before the machine).
   const Controller& commanding() const;
+  // omni's hub controller, to reconfigure between cycles (e.g. the MPC's payload, behavior/manip_carry.h).
+  Controller& hub() { return *modes_.omni; }
   const std::vector<ModeInterval>& timeline() const { return timeline_; }
   int timeline_size() const { return timeline_count_; }
   const std::vector<TransitionRecord>& transitions() const { return transitions_; }

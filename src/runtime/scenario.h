@@ -63,6 +63,9 @@ struct MpcWeightOverrides {
 struct MpcConfig : mpc::MpcConfig {
   double rate_hz = 250.0;
   MpcWeightOverrides weight_overrides;   // `weights:`, over the robot's MPC weights
+  // `payload_model`: a package latched on the back (after a pick) goes into the MPC's body
+  // (behavior/manip_carry.h); false: the MPC plans for the robot alone, for comparison.
+  bool payload_model = true;
 };
 
 struct PdConfig {

@@ -83,6 +83,7 @@ MpcConfig ReadMpc(const YamlMap& m) {
                               c.swing_reaction);
   c.swing_prediction_delay_s = Bounded(m, "swing_prediction_delay_s", c.swing_prediction_delay_s, 0.0, 0.1);
   c.swing_force_reference = m.Bool("swing_force_reference", c.swing_force_reference);
+  c.payload_model = m.Bool("payload_model", c.payload_model);
   c.rate_hz = PositiveAtMost(m, "rate_hz", c.rate_hz, kMaxLoopRateHz);
   c.backend = ReadEnum(m, "backend",
                        {qp::QpBackendKind::kRiccati, qp::QpBackendKind::kDense, qp::QpBackendKind::kIpopt,

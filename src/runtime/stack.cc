@@ -9,6 +9,8 @@
 #include "control/mpc_stance.h"
 #include "control/pd_stance.h"
 #include "behavior/mode_factory.h"
+#include "behavior/caster_mode.h"
+#include "behavior/dynamic_mode.h"
 #include "control/stand_controller.h"
 #include "core/config_error.h"
 #include "estimate/ekf_estimator.h"
@@ -190,6 +192,23 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   machine_ = std::make_unique<ModeMachine>(std::move(modes), &behavior_, context, start);
   mode_requests_ = HasModeRequests(s);
   tasks_ = !s.tasks.empty();
+  if (tasks_) {
+    // After a pick: the payload to the legged controllers' MPCs, the magnet held, carry_to
+    // (behavior/manip_carry.h).
+    caster_ = dynamic_cast<const CasterMode*>(machine_->mode_behavior(LocomotionMode::kCaster));
+    const auto stance_of = [](Controller* c) -> MpcStance* {
+      auto* loco = dynamic_cast<LocomotionController*>(c);
+      return loco ? dynamic_cast<MpcStance*>(&loco->stance()) : nullptr;
+    };
+    auto* dynamic = dynamic_cast<DynamicMode*>(machine_->mode_behavior(LocomotionMode::kDynamic));
+    mpc::SrbBody robot_body;
+    if (s.controller == ControllerKind::kMpc) robot_body.params = mpc::RobotSrbParams(MakeMpcConfig(s, p));
+    ManipCarryConfig carry;
+    carry.payload_model = s.mpc.payload_model;
+    carry_ = std::make_unique<ManipCarry>(
+        robot_body, std::array<MpcStance*, ManipCarry::kMaxStances>{stance_of(&machine_->hub()), dynamic ? stance_of(&dynamic->legged()) : nullptr},
+        carry);
+  }
   if (behavior_.plan()) {
     if (s.controller == ControllerKind::kStand)
       throw ConfigError(s.file, "planner",
@@ -314,10 +333,21 @@ void Stack::ControlCycle(double t_s, double t_hal_s, bool estimator_settled) {
   in.command.gait = pending_gait_;
   pending_mode_ = ModeRequest{};
   pending_gait_ = GaitRequest{};
+  if (carry_) {
+    const task::PackageOnBody* held = nullptr;
+    if (caster_ && caster_->manipulation_tasks().holding())
+      held = &caster_->manipulation_tasks().payload(caster_->manipulation_tasks().held_record());
+    const MachineState state = machine_->state();
+    const bool trotting = state == MachineState::kDynamic && !machine_->in_transition() &&
+                          behavior_.schedule().gait() != GaitType::kStand;
+    carry_->Update(in, held, state == MachineState::kCaster, trotting, &in.command);
+  }
   MachineInput min;
   min.control = in;
   min.estimator_settled = estimator_settled;
-  status_ = machine_->Update(min, joint_command_.Loan());
+  hal::JointCommand& joints = joint_command_.Loan();
+  status_ = machine_->Update(min, joints);
+  if (carry_) carry_->After(joints);
   // A mode's legs hold the body on the ground again after no foot anchored the estimator
   // (the caster's rise): its height is re-anchored on them at the estimator's next tick.
   if (machine_->height_anchor_requests() != height_anchors_seen_) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "behavior/behavior.h"
+#include "behavior/manip_carry.h"
 #include "behavior/mode_machine.h"
 #include "control/controller.h"
 #include "control/mpc_messages.h"
@@ -44,6 +45,8 @@ namespace alphred {
 // A control cycle run in another process (runtime/process_controller.h): the stack fills
 // input(), Run() sends it and returns the cycle's output; beats() is that process's own
 // controller heartbeat, from shared memory. No allocation, no blocking but the lockstep wait.
+class CasterMode;   // behavior/caster_mode.h
+
 class RemoteControlCycle : public HeartbeatSource {
  public:
   virtual ControlCycleInput& input() = 0;
@@ -173,6 +176,8 @@ class Stack {
   }
   const Mailbox<WorldPlan>* plan_inbox() { return behavior_.plan_inbox(); }
   const ModeMachine& machine() const { return *machine_; }
+  // The carry after a pick (behavior/manip_carry.h); nullptr without tasks.
+  const ManipCarry* carry() const { return carry_.get(); }
   ModeMachine& machine() { return *machine_; }
   // Whether the scenario requests any mode (commands[].mode).
   bool mode_requests() const { return mode_requests_; }
@@ -255,6 +260,8 @@ class Stack {
   Mailbox<MpcSolution> mpc_solution_;
   std::unique_ptr<MpcUnit> mpc_;
   std::unique_ptr<ModeMachine> machine_;   // the hub, the modes and their controllers
+  std::unique_ptr<ManipCarry> carry_;      // with tasks: the payload after a pick, carry_to
+  const CasterMode* caster_ = nullptr;     // machine_'s caster mode, if built (its desk holds the package)
   std::unique_ptr<PlanningLoop> planning_;
 
   Mailbox<hal::SensorFrame> sensors_;

@@ -38,3 +38,7 @@ alphred_test(omni_refusal_test SOURCES omni_refusal_test.cc DEPS alphred::runtim
 alphred_test(caster_reanchor_test SOURCES caster_reanchor_test.cc DEPS alphred::runtime)
 # A run that starts in the biped mode (ActivateInMode), then back to omni.
 alphred_test(biped_start_test SOURCES biped_start_test.cc DEPS alphred::runtime)
+# Issue 13 after the latch: the payload handed to the MPC (against a point-mass grid and MuJoCo's
+# composite inertia), carry_to's command and ending; its allocation count in its own binary.
+alphred_test(manip_carry_test SOURCES manip_carry_test.cc DEPS alphred::behavior alphred::sim mujoco::mujoco)
+alphred_test(manip_carry_alloc_test SOURCES manip_carry_alloc_test.cc DEPS alphred::behavior alphred::runtime)

@@ -16,3 +16,5 @@ alphred_test(caster_scenario_test SOURCES caster_scenario_test.cc DEPS alphred::
 alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runtime)
 # Issue 13: scenarios/pick_box4.yaml, the pick's geometry check before contact, on the EKF.
 alphred_test(manip_pick_scenario_test SOURCES manip_pick_scenario_test.cc DEPS alphred::runtime)
+# scenarios/deliver_box4.yaml (issue 13 after the latch): pick, stand, trot carry_to 3 m, payload model on and off.
+alphred_test(deliver_scenario_test SOURCES deliver_scenario_test.cc DEPS alphred::runtime)

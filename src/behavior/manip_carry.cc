@@ -1,0 +1,134 @@
+#include "behavior/manip_carry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace alphred {
+
+namespace {
+bool SamePackage(const task::PackageOnBody& a, const task::PackageOnBody& b) {
+  return a.mass_kg == b.mass_kg && a.size_m == b.size_m && a.p_BK_m == b.p_BK_m && a.R_BK == b.R_BK;
+}
+}  // namespace
+
+ManipCarry::ManipCarry(const mpc::SrbBody& robot, const std::array<MpcStance*, kMaxStances>& stances,
+                       const ManipCarryConfig& config)
+    : robot_(robot), stances_(stances), config_(config) {}
+
+void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held, bool in_caster, bool trotting,
+                        ControlCommand* command) {
+  held_ = held != nullptr;
+  // The payload: composed once per new estimate (a later pick re-learns it), cleared on release.
+  const bool want = held_ && config_.payload_model;
+  if (want && (!applied_ || !SamePackage(*held, applied_box_))) {
+    const mpc::SrbBody body = task::AddPackage(robot_, *held);
+    if (mpc::IsValidSrbBody(body)) {
+      body_ = body;
+      applied_box_ = *held;
+      applied_ = true;
+      for (MpcStance* s : stances_)
+        if (s) s->SetBody(body_);
+    }
+  } else if (!want && applied_) {
+    applied_ = false;
+    for (MpcStance* s : stances_)
+      if (s) s->ClearBody();
+  }
+
+  // A new carry_to outside the caster mode (on the casters the desk takes it).
+  const TaskRequest& r = in.command.task;
+  if (r.kind == TaskKind::kCarryTo && r.index != last_index_ && !in_caster && count_ < kMaxTaskRecords) {
+    last_index_ = r.index;
+    TaskRecord& rec = records_[count_];
+    rec = TaskRecord{};
+    tracking_[count_] = CarryTracking{};
+    miss_m_[count_] = 0.0;
+    rec.index = r.index;
+    rec.kind = r.kind;
+    rec.t_request_s = rec.t_start_s = rec.t_end_s = in.t_s;
+    rec.status = TaskStatus::kRefused;
+    ++count_;
+    if (running_ >= 0)
+      rec.reason = "a carry_to is under way";
+    else if (!held_)
+      rec.reason = "no package is held (no pick-up has completed)";
+    else if (!trotting)
+      rec.reason = "not trotting: carry_to needs the dynamic mode with a trot gait";
+    else {
+      rec.status = TaskStatus::kRunning;
+      rec.reason = "trotting to the point";
+      rec.t_end_s = -1.0;
+      running_ = count_ - 1;
+      target_W_m_ = r.point_W_m;
+      sum_v2_ = sum_h_ = sum_h2_ = sum_roll2_ = sum_pitch2_ = 0.0;
+    }
+  }
+  if (running_ < 0) return;
+
+  const BodyState& x = *in.state;
+  const Vec3 e_W(target_W_m_.x() - x.p_WB_m.x(), target_W_m_.y() - x.p_WB_m.y(), 0.0);
+  const double dist = e_W.norm();
+  if (!held_) {
+    Finish(in.t_s, TaskStatus::kFailed, "the package was released during the carry", dist);
+    return;
+  }
+  if (!trotting) {
+    Finish(in.t_s, TaskStatus::kFailed, "the trot stopped before the point was reached", dist);
+    return;
+  }
+  if (dist < config_.arrive_tol_m) {
+    Finish(in.t_s, TaskStatus::kOk, "carried to the point at a trot with the package latched", dist);
+    command->velocity = VelocityCommand{};
+    return;
+  }
+  if (in.t_s - records_[running_].t_start_s > config_.timeout_s) {
+    Finish(in.t_s, TaskStatus::kFailed, "the point was not reached within the carry's timeout", dist);
+    command->velocity = VelocityCommand{};
+    return;
+  }
+  const Mat3 R_WB = x.q_WB.toRotationMatrix();
+  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+  const Vec3 v_W = std::min(config_.speed_mps, config_.gain_per_s * dist) / dist * e_W;
+  // Into the body's heading frame (the velocity command's, D 2.3).
+  const Vec3 v_ref(std::cos(yaw) * v_W.x() + std::sin(yaw) * v_W.y(), -std::sin(yaw) * v_W.x() + std::cos(yaw) * v_W.y(), 0.0);
+  command->velocity.vx_mps = v_ref.x();
+  command->velocity.vy_mps = v_ref.y();
+  command->velocity.yaw_rate_radps = 0.0;
+  Accumulate(in, v_ref);
+}
+
+void ManipCarry::Accumulate(const ControlInput& in, const Vec3& v_ref_H) {
+  const BodyState& x = *in.state;
+  const Mat3 R_WB = x.q_WB.toRotationMatrix();
+  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Vec3 v_H(c * x.v_WB_mps.x() + s * x.v_WB_mps.y(), -s * x.v_WB_mps.x() + c * x.v_WB_mps.y(), 0.0);
+  const double roll = std::atan2(R_WB(2, 1), R_WB(2, 2));
+  const double pitch = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
+  CarryTracking& t = tracking_[running_];
+  ++t.samples;
+  sum_v2_ += (v_H - v_ref_H).squaredNorm();
+  sum_h_ += x.p_WB_m.z();
+  sum_h2_ += x.p_WB_m.z() * x.p_WB_m.z();
+  sum_roll2_ += roll * roll;
+  sum_pitch2_ += pitch * pitch;
+  t.max_abs_roll_rad = std::max(t.max_abs_roll_rad, std::abs(roll));
+  t.max_abs_pitch_rad = std::max(t.max_abs_pitch_rad, std::abs(pitch));
+  const double n = t.samples;
+  t.velocity_rmse_mps = std::sqrt(sum_v2_ / n);
+  t.height_mean_m = sum_h_ / n;
+  t.height_std_m = std::sqrt(std::max(0.0, sum_h2_ / n - t.height_mean_m * t.height_mean_m));
+  t.roll_rmse_rad = std::sqrt(sum_roll2_ / n);
+  t.pitch_rmse_rad = std::sqrt(sum_pitch2_ / n);
+}
+
+void ManipCarry::Finish(double t_s, TaskStatus status, const char* reason, double miss_m) {
+  TaskRecord& rec = records_[running_];
+  rec.status = status;
+  rec.reason = reason;
+  rec.t_end_s = t_s;
+  miss_m_[running_] = miss_m;
+  running_ = -1;
+}
+
+}  // namespace alphred

@@ -1,0 +1,101 @@
+// ManipCarry: after the latch (D 5.3 step 6, D 5.2.4: the learned mass and inertia "passed to
+// the locomotion controller"), the package rides on the back while the robot stands up and
+// trots to a `carry_to` point.
+//
+//   payload  while a package is held (ManipTaskDesk::holding, the pick's estimate, never the
+//            truth) and payload_model is on, the legged controllers' MPCs plan for robot +
+//            box: task::AddPackage (parallel-axis theorem, D (5.2) for the box) handed to
+//            MpcStance::SetBody once per new estimate; off (or nothing held): the robot alone.
+//   magnet   on while a package is held, in every mode (the caster mode keeps it on itself).
+//   carry_to a request taken outside the caster mode with a package held and the robot
+//            trotting in the dynamic mode: the velocity command is replaced by
+//              v_W = min(speed, gain |e|) e / |e|,  e = p_target - p_WB (horizontal),
+//            turned into the body's heading (yaw rate 0), until |e| < arrive_tol_m (ok) or
+//            timeout_s (failed). While it runs the trot's tracking is accumulated from the
+//            estimate: velocity RMSE (command vs estimate, horizontal, body heading), base
+//            height mean and spread, roll and pitch RMSE and peaks.
+//
+// Fixed storage; Update() and After() never allocate. Records as the modes' (TaskRecord).
+#pragma once
+
+#include <array>
+
+#include "behavior/manip_task_desk.h"
+#include "behavior/task_activity.h"
+#include "control/controller.h"
+#include "control/mpc_stance.h"
+#include "mpc/srb_model.h"
+#include "task/payload.h"
+
+namespace alphred {
+
+struct ManipCarryConfig {
+  // The learned payload in the MPC (the scenario's mpc.payload_model): off runs the same
+  // scenario with the MPC planning for the robot alone, for the on/off comparison.
+  bool payload_model = true;
+  double speed_mps = 0.3;       // carry_to's trot speed (the trot scenarios run 0.3-0.4 m/s)
+  double gain_per_s = 1.0;      // the speed falls off linearly within speed / gain of the point
+  double arrive_tol_m = 0.05;   // the point is reached
+  double timeout_s = 40.0;      // 3 m at 0.3 m/s is 10 s
+};
+
+// The trot's tracking while a carry_to runs (from the estimate).
+struct CarryTracking {
+  int samples = 0;
+  double velocity_rmse_mps = 0.0;
+  double height_mean_m = 0.0;
+  double height_std_m = 0.0;
+  double roll_rmse_rad = 0.0, pitch_rmse_rad = 0.0;
+  double max_abs_roll_rad = 0.0, max_abs_pitch_rad = 0.0;
+};
+
+class ManipCarry {
+ public:
+  // robot: the MPC's body of the robot alone (mpc::RobotSrbParams, CoM at the body origin).
+  // stances: the legged controllers' MPC stances (nullptr entries ignored) the payload goes to.
+  static constexpr int kMaxStances = 2;
+  ManipCarry(const mpc::SrbBody& robot, const std::array<MpcStance*, kMaxStances>& stances,
+             const ManipCarryConfig& config = {});
+
+  // Before the mode machine's update: the payload to the MPCs, a carry_to request taken, and
+  // while one runs the velocity command in *command replaced. held: the package on the back
+  // (nullptr: none); state: the machine's now.
+  void Update(const ControlInput& in, const task::PackageOnBody* held, bool in_caster, bool trotting,
+              ControlCommand* command);
+  // After the machine's update: the magnet stays on while a package is held.
+  void After(hal::JointCommand& out) const { out.magnet_on = out.magnet_on || held_; }
+
+  // The body handed to the MPCs (valid while payload_applied()).
+  const mpc::SrbBody& body() const { return body_; }
+  bool payload_applied() const { return applied_; }
+  const ManipCarryConfig& config() const { return config_; }
+
+  int count() const { return count_; }
+  const TaskRecord& record(int k) const { return records_[k]; }
+  const CarryTracking& tracking(int k) const { return tracking_[k]; }
+  // Record k's final horizontal distance to its point (m).
+  double miss_m(int k) const { return miss_m_[k]; }
+
+ private:
+  void Accumulate(const ControlInput& in, const Vec3& v_ref_B);
+  void Finish(double t_s, TaskStatus status, const char* reason, double miss_m);
+
+  mpc::SrbBody robot_;
+  std::array<MpcStance*, kMaxStances> stances_{};
+  ManipCarryConfig config_;
+  bool held_ = false;
+  bool applied_ = false;
+  task::PackageOnBody applied_box_;
+  mpc::SrbBody body_;
+  int last_index_ = -1;
+  int count_ = 0;
+  int running_ = -1;
+  Vec3 target_W_m_ = Vec3::Zero();
+  std::array<TaskRecord, kMaxTaskRecords> records_{};
+  std::array<CarryTracking, kMaxTaskRecords> tracking_{};
+  std::array<double, kMaxTaskRecords> miss_m_{};
+  // Sums while a carry runs.
+  double sum_v2_ = 0.0, sum_h_ = 0.0, sum_h2_ = 0.0, sum_roll2_ = 0.0, sum_pitch2_ = 0.0;
+};
+
+}  // namespace alphred
