@@ -68,6 +68,11 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
   const BodyState& x = *in.state;
   const Vec3 e_W(target_W_m_.x() - x.p_WB_m.x(), target_W_m_.y() - x.p_WB_m.y(), 0.0);
   const double dist = e_W.norm();
+  if (!std::isfinite(dist)) {   // never a non-finite command: stop where the estimate failed
+    Finish(in.t_s, TaskStatus::kFailed, "the state estimate is not finite", 0.0);
+    command->velocity = VelocityCommand{};
+    return;
+  }
   if (!held_) {
     Finish(in.t_s, TaskStatus::kFailed, "the package was released during the carry", dist);
     return;

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -244,6 +245,25 @@ TEST(ManipCarry, ReleasedDuringTheCarryFails) {
   carry.Update(in, nullptr, false, true, &command);
   EXPECT_EQ(carry.record(0).status, TaskStatus::kFailed);
   EXPECT_NEAR(carry.miss_m(0), 3.0, 1e-12);
+}
+
+TEST(ManipCarry, NonFiniteEstimateStopsTheCarryWithAFiniteCommand) {
+  const RobotModel& robot = testing::DefaultRobot();
+  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
+  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
+  BodyState x;
+  x.p_WB_m.x() = std::numeric_limits<double>::quiet_NaN();
+  ControlInput in;
+  in.state = &x;
+  in.command.task.kind = TaskKind::kCarryTo;
+  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
+  in.command.task.index = 0;
+  ControlCommand command;
+  command.velocity.vx_mps = 0.4;
+  carry.Update(in, &box, false, true, &command);
+  EXPECT_EQ(carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_EQ(command.velocity.vx_mps, 0.0);
+  EXPECT_EQ(command.velocity.vy_mps, 0.0);
 }
 
 }  // namespace

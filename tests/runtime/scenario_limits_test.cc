@@ -45,6 +45,7 @@ std::vector<Case> Cases() {
       {"hex seed", "seed: 0x10\n", "seed", "expected an integer"},
       {"octal seed", "seed: 0o10\n", "seed", "expected an integer"},
       {"quoted bool", "sensors: {imu_noise: \"true\"}\n", "sensors.imu_noise", "expected true or false"},
+      {"payload model not a bool", "mpc: {payload_model: 3}\n", "mpc.payload_model", "expected true or false, got '3'"},
       {"list as key", "? [a]\n: 1\n", "", "a list used as a key (line 2"},
       {"map as key", "? {a: 1}\n: 1\n", "", "a mapping used as a key"},
       {"second document", "duration_s: 1\n---\nduration_s: 2\n", "", "2 YAML documents"},
