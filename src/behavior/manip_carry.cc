@@ -61,6 +61,7 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
       running_ = count_ - 1;
       target_W_m_ = r.point_W_m;
       sum_v2_ = sum_h_ = sum_h2_ = sum_roll2_ = sum_pitch2_ = 0.0;
+      live_ = CarryTracking{};
     }
   }
   if (running_ < 0) return;
@@ -110,7 +111,7 @@ void ManipCarry::Accumulate(const ControlInput& in, const Vec3& v_ref_H) {
   const Vec3 v_H(c * x.v_WB_mps.x() + s * x.v_WB_mps.y(), -s * x.v_WB_mps.x() + c * x.v_WB_mps.y(), 0.0);
   const double roll = std::atan2(R_WB(2, 1), R_WB(2, 2));
   const double pitch = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
-  CarryTracking& t = tracking_[running_];
+  CarryTracking& t = live_;
   ++t.samples;
   sum_v2_ += (v_H - v_ref_H).squaredNorm();
   sum_h_ += x.p_WB_m.z();
@@ -133,7 +134,26 @@ void ManipCarry::Finish(double t_s, TaskStatus status, const char* reason, doubl
   rec.reason = reason;
   rec.t_end_s = t_s;
   miss_m_[running_] = miss_m;
+  tracking_[running_] = live_;
   running_ = -1;
+}
+
+void ManipCarry::SaveResults(ManipCarryResults* out) const {
+  out->count = count_;
+  out->records = records_;
+  out->tracking = tracking_;
+  out->miss_m = miss_m_;
+  out->applied = applied_;
+  out->body = body_;
+}
+
+void ManipCarry::LoadResults(const ManipCarryResults& in) {
+  count_ = in.count;
+  records_ = in.records;
+  tracking_ = in.tracking;
+  miss_m_ = in.miss_m;
+  applied_ = in.applied;
+  body_ = in.body;
 }
 
 }  // namespace alphred

@@ -49,6 +49,18 @@ struct CarryTracking {
   double max_abs_roll_rad = 0.0, max_abs_pitch_rad = 0.0;
 };
 
+// ManipCarry's records and results as one value (the tasks message of a controller in its own
+// process, runtime/control_cycle.h ControllerTasksMessage): what its accessors report.
+// Changes only when a carry_to is taken or ends and when the payload is handed or cleared.
+struct ManipCarryResults {
+  int count = 0;
+  std::array<TaskRecord, kMaxTaskRecords> records{};
+  std::array<CarryTracking, kMaxTaskRecords> tracking{};   // final, when the record ended
+  std::array<double, kMaxTaskRecords> miss_m{};
+  bool applied = false;
+  mpc::SrbBody body;
+};
+
 class ManipCarry {
  public:
   // robot: the MPC's body of the robot alone (mpc::RobotSrbParams, CoM at the body origin).
@@ -72,7 +84,10 @@ class ManipCarry {
 
   int count() const { return count_; }
   const TaskRecord& record(int k) const { return records_[k]; }
-  const CarryTracking& tracking(int k) const { return tracking_[k]; }
+  // Record k's tracking: the running one's so far, an ended one's final.
+  const CarryTracking& tracking(int k) const { return k == running_ ? live_ : tracking_[k]; }
+  void SaveResults(ManipCarryResults* out) const;
+  void LoadResults(const ManipCarryResults& in);   // the records of a carry in another process
   // Record k's final horizontal distance to its point (m).
   double miss_m(int k) const { return miss_m_[k]; }
 
@@ -93,6 +108,7 @@ class ManipCarry {
   Vec3 target_W_m_ = Vec3::Zero();
   std::array<TaskRecord, kMaxTaskRecords> records_{};
   std::array<CarryTracking, kMaxTaskRecords> tracking_{};
+  CarryTracking live_;   // the running record's
   std::array<double, kMaxTaskRecords> miss_m_{};
   // Sums while a carry runs.
   double sum_v2_ = 0.0, sum_h_ = 0.0, sum_h2_ = 0.0, sum_roll2_ = 0.0, sum_pitch2_ = 0.0;

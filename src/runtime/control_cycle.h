@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "control/control_command.h"
+#include "behavior/manip_carry.h"
 #include "behavior/mode_machine.h"
 #include "behavior/mode_task_state.h"
 #include "behavior/task_activity.h"
@@ -98,12 +99,13 @@ struct ControlCycleOutput {
 struct ControllerTasksMessage {
   std::uint64_t sequence = 0;
   std::array<ModeTaskState, kNumLocomotionModes> modes{};
+  ManipCarryResults carry{};   // the stack's carry_to records (behavior/manip_carry.h)
 };
 
 inline constexpr std::uint32_t kControlCycleInputLayout = 2;    // bump with SensorFrame / BodyState / ControlCommand / this
 inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
 inline constexpr std::uint32_t kControlCycleOutputLayout = 3;   // bump with JointCommand / BodyReference / ContactReport / the records / this
-inline constexpr std::uint32_t kControllerTasksLayout = 2;      // bump with ModeTaskState / TaskRecord / the desk's results / this
+inline constexpr std::uint32_t kControllerTasksLayout = 3;      // bump with ModeTaskState / TaskRecord / the desk's results / the carry's / this
 
 }  // namespace alphred
 

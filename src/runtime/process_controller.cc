@@ -111,7 +111,8 @@ void ProcessController::ChildMain(Stack& stack, const std::string& session, std:
       stack.RunControlCycle(in, out.get());
       if (tasks) {
         stack.SaveTasks(tasks_now.get());
-        if (std::memcmp(&tasks_now->modes, &tasks_sent->modes, sizeof(tasks_now->modes)) != 0) {
+        if (std::memcmp(&tasks_now->modes, &tasks_sent->modes, sizeof(tasks_now->modes)) != 0 ||
+            std::memcmp(&tasks_now->carry, &tasks_sent->carry, sizeof(tasks_now->carry)) != 0) {
           tasks_now->sequence = tasks_sent->sequence + 1;
           std::memcpy(static_cast<void*>(tasks_sent.get()), tasks_now.get(), sizeof(ControllerTasksMessage));
           tasks->Write(*tasks_sent, in.t_s);   // before the output that counts it

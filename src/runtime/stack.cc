@@ -460,11 +460,13 @@ void Stack::SaveTasks(ControllerTasksMessage* out) const {
   for (int m = 0; m < kNumLocomotionModes; ++m)
     if (const ModeBehavior* mode = machine_->mode_behavior(static_cast<LocomotionMode>(m)))
       mode->SaveTasks(&out->modes[m]);
+  if (carry_) carry_->SaveResults(&out->carry);
 }
 
 void Stack::LoadTasks(const ControllerTasksMessage& in) {
   for (int m = 0; m < kNumLocomotionModes; ++m)
     if (ModeBehavior* mode = machine_->mode_behavior(static_cast<LocomotionMode>(m))) mode->LoadTasks(in.modes[m]);
+  if (carry_) carry_->LoadResults(in.carry);
 }
 
 const BodyReference& Stack::reference() const {
