@@ -36,26 +36,28 @@ void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   const ManipScan::Phase p = scan_.Update(in, out);
   if (p != ManipScan::Phase::kDone && p != ManipScan::Phase::kFailed) return;
   TaskRecord& rec = records_[running_];
-  scanned_[running_] = true;
-  scans_[running_] = scan_.result();
-  scan_widths_[running_] = scan_.width();
+  const int k = running_;
+  ManipDeskResults& r = results_;
+  r.scanned[k] = true;
+  r.scans[k] = scan_.result();
+  r.scan_widths[k] = scan_.width();
   rec.t_end_s = in.t_s;
   rec.status = TaskStatus::kFailed;
   const bool clamped = scan_.clamp().state() == task::AutoClampState::kClamped;
-  clamp_torque_nm_[running_] = clamped ? scan_.clamp().clamp_cap_nm() : 0.0;
-  clamp_force_n_[running_] = {scan_.clamp_force_n(0), scan_.clamp_force_n(1)};
-  clamp_slide_m_[running_] = scan_.clamp_slide_m();
+  r.clamp_torque_nm[k] = clamped ? scan_.clamp().clamp_cap_nm() : 0.0;
+  r.clamp_force_n[k] = {scan_.clamp_force_n(0), scan_.clamp_force_n(1)};
+  r.clamp_slide_m[k] = scan_.clamp_slide_m();
   if (clamped) rec.t_contact_s = scan_.clamp().t_contact_s();
-  lifted_[running_] = scan_.lift_off_time_s() >= 0.0;
-  mass_pitch_[running_] = scan_.mass_hip_pitch();
-  mass_ls_[running_] = scan_.mass_least_squares();
-  grip_n_[running_] = scan_.grip_force_n();
-  payload_[running_] = scan_.payload();
+  r.lifted[k] = scan_.lift_off_time_s() >= 0.0;
+  r.mass_hip_pitch[k] = scan_.mass_hip_pitch();
+  r.mass_least_squares[k] = scan_.mass_least_squares();
+  r.grip_force_n[k] = scan_.grip_force_n();
+  r.payload[k] = scan_.payload();
   if (p == ManipScan::Phase::kDone && scan_.latched()) {
     rec.status = TaskStatus::kOk;
     rec.reason = "scanned, clamped, lifted onto the back and latched; mass and inertia estimated";
-    holding_ = true;
-    held_ = running_;
+    r.holding = true;
+    r.held_record = k;
   } else {
     rec.reason = p == ManipScan::Phase::kFailed ? scan_.failure() : "the pick ended without the box latched on the back";
   }
@@ -68,20 +70,22 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   if (!manipulation || r.index == last_index_) return;
   last_index_ = r.index;
   if (count_ >= kMaxTaskRecords) return;   // the record is full: further tasks are not kept
-  TaskRecord& rec = records_[count_];
-  task::GraspChoice& grasp = grasps_[count_];
+  const int k = count_;
+  TaskRecord& rec = records_[k];
+  ManipDeskResults& res = results_;
+  task::GraspChoice& grasp = res.grasps[k];
   ++count_;
   rec = TaskRecord{};
   grasp = task::GraspChoice{};
-  placements_[count_ - 1] = Vec3::Zero();
-  scanned_[count_ - 1] = false;
-  clamp_torque_nm_[count_ - 1] = 0.0;
-  clamp_force_n_[count_ - 1] = {0.0, 0.0};
-  clamp_slide_m_[count_ - 1] = 0.0;
-  lifted_[count_ - 1] = false;
-  mass_pitch_[count_ - 1] = mass_ls_[count_ - 1] = task::MassEstimate{};
-  grip_n_[count_ - 1] = 0.0;
-  payload_[count_ - 1] = task::PackageOnBody{};
+  res.placements[k] = Vec3::Zero();
+  res.scanned[k] = false;
+  res.clamp_torque_nm[k] = 0.0;
+  res.clamp_force_n[k] = {0.0, 0.0};
+  res.clamp_slide_m[k] = 0.0;
+  res.lifted[k] = false;
+  res.mass_hip_pitch[k] = res.mass_least_squares[k] = task::MassEstimate{};
+  res.grip_force_n[k] = 0.0;
+  res.payload[k] = task::PackageOnBody{};
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
@@ -93,9 +97,9 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   } else if (!at_rest) {
     rec.reason = "the robot is rolling: stop on the casters before a manipulation task";
   } else if (r.kind != TaskKind::kPick) {
-    rec.reason = holding_ ? "carry_to and drop are not in this build: the box stays latched on the back"
+    rec.reason = res.holding ? "carry_to and drop are not in this build: the box stays latched on the back"
                           : "no package is held (no pick-up has completed)";
-  } else if (holding_) {
+  } else if (res.holding) {
     rec.reason = "a package is already latched on the back";
   } else {
     grasp = task::ChooseBellyGrasp(params_, r.package_size_m, study_);
@@ -114,7 +118,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
       const Vec3 n(std::cos(normal_yaw), std::sin(normal_yaw), 0.0);
       const double yaw_off = std::acos(std::min(1.0, std::abs(n.dot(y))));
       const Vec3 placement(c_B.dot(u), c_B.dot(y), yaw_off);
-      placements_[count_ - 1] = placement;
+      res.placements[k] = placement;
       if (std::abs(placement.y()) > kLateralTolM)
         rec.reason = "refused before contact: the box is not on the faced limb's heading (more than 5 cm off): position the robot first";
       else if (placement.x() < grasp.check.front_d_min_m - kReachTolM || placement.x() > grasp.check.front_d_max_m + kReachTolM)
@@ -133,7 +137,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
           rec.status = TaskStatus::kRunning;
           rec.reason = "scanning";
           rec.t_end_s = -1.0;
-          running_ = count_ - 1;
+          running_ = k;
         }
       }
     }

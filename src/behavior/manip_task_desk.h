@@ -21,14 +21,13 @@
 #include <array>
 
 #include "behavior/manip_scan.h"
+#include "behavior/mode_task_state.h"
 #include "behavior/task_activity.h"
 #include "control/controller.h"
 #include "model/robot_model.h"
 #include "task/grasp_feasibility.h"
 
 namespace alphred {
-
-struct ModeTaskState;   // behavior/mode_task_state.h
 
 class ManipTaskDesk {
  public:
@@ -61,32 +60,32 @@ class ManipTaskDesk {
   int count() const { return count_; }
   // Record k's box centre along the faced limb's heading and across it, and its yaw off the
   // orientation the grasp needs (rad), body frame at the request (a pick; 0 otherwise).
-  const Vec3& placement(int k) const { return placements_[k]; }
+  const Vec3& placement(int k) const { return results_.placements[k]; }
   const TaskRecord& record(int k) const { return records_[k]; }   // 0 <= k < count()
   // The grasp check of record k (a pick); check.verdict kInvalidInput for the other kinds.
-  const task::GraspChoice& grasp(int k) const { return grasps_[k]; }
+  const task::GraspChoice& grasp(int k) const { return results_.grasps[k]; }
   // Record k's scan (a pick that got to it; scanned(k) false otherwise): sizes along K (X the
   // approach, Y across the clamped faces, Z up) and the box's centre in K (scan geometry).
-  bool scanned(int k) const { return scanned_[k]; }
-  const task::BoxScan& scan(int k) const { return scans_[k]; }
-  const task::WidthScan& scan_width(int k) const { return scan_widths_[k]; }
+  bool scanned(int k) const { return results_.scanned[k]; }
+  const task::BoxScan& scan(int k) const { return results_.scans[k]; }
+  const task::WidthScan& scan_width(int k) const { return results_.scan_widths[k]; }
   // Record k's auto-clamp (D 5.2.1): the yaw torque cap at the flex (N m, 0: not clamped)
   // and each pad's clamping force by D (5.1), N (left, right of K).
-  double clamp_torque_nm(int k) const { return clamp_torque_nm_[k]; }
-  const std::array<double, 2>& clamp_force_n(int k) const { return clamp_force_n_[k]; }
-  double clamp_slide_m(int k) const { return clamp_slide_m_[k]; }   // ManipScan::clamp_slide_m
+  double clamp_torque_nm(int k) const { return results_.clamp_torque_nm[k]; }
+  const std::array<double, 2>& clamp_force_n(int k) const { return results_.clamp_force_n[k]; }
+  double clamp_slide_m(int k) const { return results_.clamp_slide_m[k]; }   // ManipScan::clamp_slide_m
   // Record k's lift (D 5.2.2, 5.2.4): lifted off at all; the mass estimates of the pause; the
   // grip force asked for the carry (N per pad); the payload on the back (B) when latched.
-  bool lifted(int k) const { return lifted_[k]; }
-  const task::MassEstimate& mass_hip_pitch(int k) const { return mass_pitch_[k]; }
-  const task::MassEstimate& mass_least_squares(int k) const { return mass_ls_[k]; }
-  double grip_force_n(int k) const { return grip_n_[k]; }
-  const task::PackageOnBody& payload(int k) const { return payload_[k]; }
+  bool lifted(int k) const { return results_.lifted[k]; }
+  const task::MassEstimate& mass_hip_pitch(int k) const { return results_.mass_hip_pitch[k]; }
+  const task::MassEstimate& mass_least_squares(int k) const { return results_.mass_least_squares[k]; }
+  double grip_force_n(int k) const { return results_.grip_force_n[k]; }
+  const task::PackageOnBody& payload(int k) const { return results_.payload[k]; }
   // A package rides latched on the back (a pick completed): the magnet stays on.
-  bool holding() const { return holding_; }
+  bool holding() const { return results_.holding; }
   // While a pick folds the faced limb out of the box's way (ManipScan::faced_limb_busy).
   bool faced_limb_busy() const { return running_ >= 0 && scan_.faced_limb_busy(); }
-  int held_record() const { return held_; }
+  int held_record() const { return results_.held_record; }
 
  private:
   const RobotModel& params_;
@@ -94,22 +93,9 @@ class ManipTaskDesk {
   int last_index_ = -1;
   int count_ = 0;
   std::array<TaskRecord, kMaxTaskRecords> records_{};
-  std::array<task::GraspChoice, kMaxTaskRecords> grasps_{};
-  std::array<Vec3, kMaxTaskRecords> placements_{};
-  std::array<bool, kMaxTaskRecords> scanned_{};
-  std::array<task::BoxScan, kMaxTaskRecords> scans_{};
-  std::array<task::WidthScan, kMaxTaskRecords> scan_widths_{};
-  std::array<double, kMaxTaskRecords> clamp_torque_nm_{};
-  std::array<std::array<double, 2>, kMaxTaskRecords> clamp_force_n_{};
-  std::array<double, kMaxTaskRecords> clamp_slide_m_{};
-  std::array<bool, kMaxTaskRecords> lifted_{};
-  std::array<task::MassEstimate, kMaxTaskRecords> mass_pitch_{}, mass_ls_{};
-  std::array<double, kMaxTaskRecords> grip_n_{};
-  std::array<task::PackageOnBody, kMaxTaskRecords> payload_{};
+  ManipDeskResults results_;   // record k's results in entry k; what SaveResults sends
   ManipScan scan_;
   int running_ = -1;   // the record the scan fills
-  bool holding_ = false;
-  int held_ = -1;
 };
 
 }  // namespace alphred

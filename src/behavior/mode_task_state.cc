@@ -21,43 +21,13 @@ void TripodMode::LoadTasks(const ModeTaskState& in) {
 void ManipTaskDesk::SaveResults(ModeTaskState* out) const {
   out->count = count_;
   out->records = records_;
-  ManipDeskResults& d = out->desk;
-  d.grasps = grasps_;
-  d.placements = placements_;
-  d.scanned = scanned_;
-  d.scans = scans_;
-  d.scan_widths = scan_widths_;
-  d.clamp_torque_nm = clamp_torque_nm_;
-  d.clamp_force_n = clamp_force_n_;
-  d.clamp_slide_m = clamp_slide_m_;
-  d.lifted = lifted_;
-  d.mass_hip_pitch = mass_pitch_;
-  d.mass_least_squares = mass_ls_;
-  d.grip_force_n = grip_n_;
-  d.payload = payload_;
-  d.holding = holding_;
-  d.held_record = held_;
+  out->desk = results_;
 }
 
 void ManipTaskDesk::LoadResults(const ModeTaskState& in) {
   count_ = std::clamp(in.count, 0, kMaxTaskRecords);
   records_ = in.records;
-  const ManipDeskResults& d = in.desk;
-  grasps_ = d.grasps;
-  placements_ = d.placements;
-  scanned_ = d.scanned;
-  scans_ = d.scans;
-  scan_widths_ = d.scan_widths;
-  clamp_torque_nm_ = d.clamp_torque_nm;
-  clamp_force_n_ = d.clamp_force_n;
-  clamp_slide_m_ = d.clamp_slide_m;
-  lifted_ = d.lifted;
-  mass_pitch_ = d.mass_hip_pitch;
-  mass_ls_ = d.mass_least_squares;
-  grip_n_ = d.grip_force_n;
-  payload_ = d.payload;
-  holding_ = d.holding;
-  held_ = d.held_record;
+  results_ = in.desk;
 }
 
 }  // namespace alphred

@@ -18,8 +18,9 @@
 
 namespace alphred {
 
-// The manipulation desk's per-record results beside its TaskRecords (ManipTaskDesk, the
-// caster mode's: grasp check, placement, scan, clamp, lift), record k in entry k.
+// The manipulation desk's per-record results beside its TaskRecords (the caster mode's
+// ManipTaskDesk: grasp check, placement, scan, clamp, lift), record k in entry k. The desk
+// keeps them as this one member, so saving and loading them is one assignment.
 struct ManipDeskResults {
   std::array<task::GraspChoice, kMaxTaskRecords> grasps{};
   std::array<Vec3, kMaxTaskRecords> placements{};
