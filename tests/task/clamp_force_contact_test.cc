@@ -15,7 +15,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <string>
 
@@ -23,6 +22,7 @@
 
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
+#include "../testing/mujoco_from_string.h"
 #include "task/clamp_force.h"
 
 namespace alphred::task {
@@ -62,10 +62,8 @@ std::string ModelXml(double lever_m, double pad_m, double alpha_rad, int condim)
 }
 
 Settled Settle(double lever_m, double pad_m, double alpha_rad, int condim, double tau_nm) {
-  const std::string path = ::testing::TempDir() + "clamp_force_contact.xml";
-  std::ofstream(path) << ModelXml(lever_m, pad_m, alpha_rad, condim);
-  char error[1000] = "";
-  test::ModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  std::string error;
+  test::ModelPtr m = test::LoadModelFromString(ModelXml(lever_m, pad_m, alpha_rad, condim), &error);
   EXPECT_NE(m, nullptr) << error;
   Settled s;
   if (!m) return s;

@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <string>
 
@@ -22,6 +21,7 @@
 
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
+#include "../testing/mujoco_from_string.h"
 #include "core/types.h"
 
 namespace alphred::task {
@@ -110,10 +110,8 @@ Settled Settle(const PadGeom& p, double side, double beta_rad, double force_n, d
 </mujoco>)",
                 p.stiffness, p.damping, p.armature, tilt_joint, type, p.pos[0], p.pos[1], p.pos[2], p.quat[0], p.quat[1], p.quat[2],
                 p.quat[3], p.size[0], p.size[1], p.size[2], p.condim, face_y, tilt_rad, beta_rad, dy, h, p.condim, side);
-  const std::string path = ::testing::TempDir() + "pad_contact.xml";
-  std::ofstream(path) << xml;
-  char error[1000] = "";
-  test::ModelPtr m(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  std::string error;
+  test::ModelPtr m = test::LoadModelFromString(xml, &error);
   EXPECT_NE(m, nullptr) << error;
   Settled s;
   if (!m) return s;
