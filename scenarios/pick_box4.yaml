@@ -8,10 +8,12 @@
 # casters, then the pick: the geometry check, the IR scan (D 5.2.3), the auto-clamp (D 5.2.1),
 # the lift-off and the pause that weighs it (D 5.2.4), the lift onto the back with the faced limb
 # folded out of the way (task/lift_path.h) and the magnet latch (D 6.1): the pick ends `ok` with
-# the box latched at 0-1 kg; at 2 kg and more the lift-off grip (14 N, under the faces' 15 N
-# yield so the box keeps the width the back needs) slips, the box is set down and the pick ends
-# `failed` (docs/manipulation.md "The lift"). The mass is a scenario override (packages[0].mass_kg:
-# 0.1, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
+# the box latched at 0-1 kg. The lift grips with 0.95 of the auto-clamp's flex force (D 5.2.1's
+# "appropriate clamping force"), under the faces' 15 N yield so that the box keeps the width the
+# back needs: at 2 kg and more it slips at the lift-off, the box is set down and the pick ends
+# `failed` (docs/manipulation.md "The lift"; with stiffer faces the box lifts off and is weighed,
+# and the tip check sets it down: scenarios/pick_box4_stiff.yaml). The mass is a scenario
+# override (packages[0].mass_kg: 0.1, 1, 2, 3 kg in tests/scenarios/manip_pick_scenario_test.cc).
 name: pick_box4
 robot: alphred2
 duration_s: 60.0

@@ -562,6 +562,12 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
     case Stage::kRoll:
     case Stage::kBrake: {
       const bool braking = stage_ == Stage::kBrake;
+      // Leaving the mode with a pick under way: the pick ends first, the box set down and the
+      // faced limb back down (ManipTaskDesk::Abort); the brake waits for it.
+      if (braking && desk_.active()) {
+        desk_.Abort(in, "aborted: the mode was left during the pick (the box set down and released, the legs back down)");
+        brake_t0_s_ = t;
+      }
       if (!braking) desk_.Take(in, v_ref_B_mps_.norm() < 1e-9 && std::abs(w_ref_radps_) < 1e-9 &&
                                    x.v_WB_mps.head<2>().norm() < config_.stop_speed_mps);
       if (desk_.active() || manip_busy_) {
@@ -620,7 +626,7 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
       if (faced_busy_)
         for (int i = 0; i < kNumLimbs; ++i) down[i] = std::min(down[i], config_.fold_press_force_n);
       if (n_stance > 0) accel_ff = a_ref_B_mps2_ * (params_.total_mass_kg / n_stance);
-      if (braking && Stopped()) {
+      if (braking && Stopped() && !desk_.active()) {
         for (int i = 0; i < kNumLimbs; ++i) {
           Vec3 target = omni_B_m_[i];
           target.z() = ground_z_B_m_ - config_.press_depth_m;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <span>
 #include <stdexcept>
@@ -157,12 +158,13 @@ void ManipScan::Start(const ControlInput& in, const Vec3& centre_K_m, const Vec3
   plan_ = task::LiftPlan{};
   lift_q_ = latched_ = set_down_ = tucked_ = faced_busy_ = false;
   faced_s_ = 0.0;
-  grip_n_ = weight_ff_kg_ = mass_kg_ = open_m_ = 0.0;
+  grip_n_ = weight_ff_kg_ = mass_kg_ = open_m_ = lift_grip_n_ = 0.0;
+  tip_margin_m_ = std::numeric_limits<double>::quiet_NaN();
   cap_nm_ = {0.0, 0.0};
   mass_pitch_ = mass_ls_ = task::MassEstimate{};
   payload_ = task::PackageOnBody{};
   slip_.Disarm();
-  t_lift_off_s_ = -1.0;
+  t_lift_off_s_ = t_slip_s_ = -1.0;
   const ManipulationTools& tools = *params_.tools();
   const double ray_dx = params_.ir_sensors()->offset_z_m;   // ray origin ahead of the pad's centre (T's z = e)
   const double mid_z = 0.5 * size_K_m.z() + tools.pad_up_m;  // pad centre: the ray at half height
@@ -374,6 +376,18 @@ void ManipScan::Weigh(const ControlInput& in) {
                                                                    : -1.0;
 }
 
+bool ManipScan::FoldKeepsTheBodyDown(const ControlInput& in) {
+  // The joints as they stand, the faced limb as the tuck will fold it; the box at the pads'
+  // centre (as at the latch) with the weighed mass.
+  std::array<Vec3, kNumLimbs> q;
+  for (int i = 0; i < kNumLimbs; ++i) q[i] = in.sensors->q_rad.segment<3>(3 * i);
+  q[params_.tools()->faced_limb] = config_.lift_path.tuck_q_rad;
+  const Vec3 a = PadFaceInK(0, in), b = PadFaceInK(1, in);
+  const Vec3 c_K(0.5 * (a.x() + b.x()) + scene_.centre_dx_m, 0.5 * (a.y() + b.y()), 0.5 * (a.z() + b.z()));
+  tip_margin_m_ = task::CasterTipMarginM(params_, q, R_KB_.transpose() * c_K + p_BK_m_, mass_kg_);
+  return tip_margin_m_ >= config_.tip_margin_min_m;
+}
+
 void ManipScan::BeginSetDown(const ControlInput& in, const char* why) {
   failure_ = why;
   set_down_ = true;
@@ -389,6 +403,27 @@ void ManipScan::BeginSetDown(const ControlInput& in, const char* why) {
   leg_ = std::max(0, leg_ - 1);
   leg_time_s_ = LegTime(plan_.w[leg_]);
   Begin(Phase::kSetDown, in.t_s);
+}
+
+void ManipScan::Abort(const ControlInput& in, const char* why) {
+  if (!active() || failure_[0] != '\0') return;   // idle, or already on its way out
+  switch (phase_) {
+    case Phase::kReach: case Phase::kWidth: case Phase::kRise: case Phase::kDescend: case Phase::kLength:
+    case Phase::kClampApproach:
+      failure_ = why;
+      BeginReturn(in);
+      break;
+    case Phase::kClose: case Phase::kHold:
+      failure_ = why;
+      c_from_K_m_ = c_K_m_;
+      Begin(Phase::kRelease, in.t_s);
+      break;
+    case Phase::kRegrip: case Phase::kLiftOff: case Phase::kWeigh: case Phase::kCarry: case Phase::kTuck:
+      BeginSetDown(in, why);
+      break;
+    default:   // latching over the back, or already releasing or returning: it ends by itself
+      break;
+  }
 }
 
 ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& out) {
@@ -536,7 +571,8 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
         at_ = plan_.w[0];
         leg_ = 0;
         grip_from_n_ = 0.5 * (clamp_force_n_[0] + clamp_force_n_[1]);
-        grip_to_n_ = config_.lift_off_grip_n;
+        lift_grip_n_ = config_.grip_of_flex * grip_from_n_;
+        grip_to_n_ = lift_grip_n_;
         after_regrip_ = Phase::kLiftOff;
         Begin(Phase::kRegrip, t);
       }
@@ -617,7 +653,7 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
             // D 5.2.2: the grip for the weight, weight / (2 mu) with a margin.
             const double need = config_.grip_margin * mass_kg_ * 9.81 / (2.0 * config_.assumed_friction);
             grip_from_n_ = grip_n_;
-            grip_to_n_ = std::clamp(need, 0.5 * config_.lift_off_grip_n, config_.grip_max_n);
+            grip_to_n_ = std::clamp(need, 0.5 * lift_grip_n_, lift_grip_n_);
             weight_ff_kg_ = mass_kg_;
             slip_.Disarm();
             after_regrip_ = Phase::kCarry;
@@ -625,7 +661,10 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
           }
         }
       } else if (phase_ == Phase::kCarry && arrived) {
-        if (leg_ == 2 && !tucked_) {
+        if (leg_ == 2 && !tucked_ && !FoldKeepsTheBodyDown(in)) {
+          BeginSetDown(in, "the weighed box held out in front would tip the body over its front casters once the faced limb "
+                           "folded (task/tip_margin.h): set down and released");
+        } else if (leg_ == 2 && !tucked_) {
           // The box lifted away: the faced limb folds out of its way (task/lift_path.h).
           BeginFacedMove(in, config_.lift_path.tuck_q_rad);
           tucked_ = true;
@@ -694,13 +733,13 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
         }
       } else if (phase_ == Phase::kSetDown && arrived) {
         if (leg_ == 0) {
-          for (int side = 0; side < 2; ++side) {
-            const double out_sign = side == 0 ? 1.0 : -1.0;
-            face_y_m_[side] = task::FaceY(scene_, plan_, side, at_.shift, at_.z_m);
-            c_K_m_[side] = Vec3(at_.x_m, face_y_m_[side] - out_sign * config_.inside_m, at_.z_m);
-          }
-          c_from_K_m_ = c_K_m_;
-          Begin(Phase::kRelease, t);
+          // On the support: the pads open off the faces in the lift's own pose (as after the
+          // latch), the pair goes home in joint space and the faced limb, already down, stays.
+          // (The scan's Cartesian release from here asked a pose out of the legs' reach once the
+          // grip had held the box past the lift-off.)
+          set_down_ = false;
+          weight_ff_kg_ = 0.0;   // the box rests on the support
+          Begin(Phase::kOpen, t);
           break;
         }
         if (leg_ == 2 && tucked_) {
@@ -724,8 +763,10 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
         // (the reading auto-clamp takes of D 5.2.1, task/auto_clamp.h).
         const double mean = 0.5 * (e[0] + e[1]);
         e = {mean, mean};
-        if (slip_.Update(t, e) == task::SlipState::kSlipped && !set_down_)
+        if (slip_.Update(t, e) == task::SlipState::kSlipped && !set_down_) {
+          t_slip_s_ = slip_.slip_time_s();
           BeginSetDown(in, "grip slip detected (the pads closed toward the commanded centimetre inside the faces): set down and released");
+        }
       }
       if (home || phase_ == Phase::kDone || phase_ == Phase::kFailed) break;
       // The pads' joints for the box's pose now; each pad's torque limit from its own lever

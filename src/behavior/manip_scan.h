@@ -63,6 +63,7 @@
 #include "task/payload.h"
 #include "task/scan_geometry.h"
 #include "task/slip_detector.h"
+#include "task/tip_margin.h"
 
 namespace alphred {
 
@@ -97,16 +98,26 @@ struct ManipScanConfig {
   // along task::PlanLift's path (the faced limb folded out of the way on it).
   bool lift = false;
   task::LiftPathConfig lift_path;
-  double lift_off_grip_n = 14.0;     // before the mass is known: under the faces' yield (no squeeze)
+  // The grip of the lift, D 5.2.1-5.2.2: the auto-clamp's flex force is "the appropriate
+  // clamping force" for the box, held constant through the transfer. Just under it (this
+  // fraction of the pads' mean D (5.1) force at the flex) the faces do not give: the box keeps
+  // the width the back needs (docs/manipulation.md "The lift"). It is the lift-off's grip (the
+  // mass not yet known) and the most the carry asks.
+  double grip_of_flex = 0.95;
   double grip_margin = 1.5;          // over weight / (2 mu) once the mass is known
   double assumed_friction = 0.5;     // mu of that rule (the low end D's boxes met)
-  double grip_max_n = 14.5;          // under the default faces' 15 N yield: the box keeps its width
   double regrip_s = 0.6;             // the cap ramps to the new force, the face reference follows
   double lift_off_time_s = 1.0;
   double weigh_settle_s = 0.5;       // then averaged for weigh_s
   double weigh_s = 1.0;
   double path_speed_mps = 0.08;      // along the box's path
   double tuck_time_s = 1.5;          // the faced limb folding (and unfolding), joint space
+  // The fold takes the faced foot off the front: only when the whole CoM (robot and weighed
+  // box, task/tip_margin.h) stays this far inside the casters' polygon; else the box is set
+  // down. What the check does not know: the body's tilt on its casters moves the CoM's ground
+  // point ~2 mm, and the mass estimate's 10 % band the box's share of it by 2.7 mm (1 kg 0.6 m
+  // out of 19.6 kg).
+  double tip_margin_min_m = 0.005;
   double latch_wait_s = 0.6;         // the magnet holds: then the pads open
   double carry_kp_nm_per_rad = 800.0;   // hip pitch and knee while the box is held
   double lift_yaw_kp_nm_per_rad = 5000.0;
@@ -134,6 +145,12 @@ class ManipScan {
   // the caller's). Returns the phase after the step.
   Phase Update(const ControlInput& in, hal::JointCommand& out);
 
+  // Ends the pick early (why: a string literal, the failure reported), safely: a scan or a
+  // clamp opens the pads and returns; a held box is set down the way it came, the faced limb
+  // unfolded on the way, and released (as after a slip); a box already over the back goes on
+  // to its latch (kLatch and later: the pads then open and the legs come home). The phase
+  // reaches kFailed only with both manipulation legs home and the faced limb back down.
+  void Abort(const ControlInput& in, const char* why);
   Phase phase() const { return phase_; }
   bool active() const { return phase_ != Phase::kIdle && phase_ != Phase::kDone && phase_ != Phase::kFailed; }
   const char* failure() const { return failure_; }   // string literal; "" unless kFailed
@@ -166,6 +183,9 @@ class ManipScan {
   const task::PackageOnBody& payload() const { return payload_; }
   const task::SlipDetector& slip() const { return slip_; }
   double lift_off_time_s() const { return t_lift_off_s_; }
+  double slip_time_s() const { return t_slip_s_; }   // when the slip watch tripped (-1: it did not)
+  // The caster polygon's margin checked before the fold (m; NaN until checked).
+  double tip_margin_m() const { return tip_margin_m_; }
   // The faced limb is the scan's (folded out of the box's way, task/lift_path.h): its stance
   // foot is off the ground and commanded here.
   bool faced_limb_busy() const { return faced_busy_; }
@@ -194,6 +214,8 @@ class ManipScan {
   task::LiftScene Scene() const;
   double LegTime(const task::LiftWaypoint& to) const;
   void BeginFacedMove(const ControlInput& in, const Vec3& to_q_rad);
+  // Before the fold: the casters' margin with the faced limb folded (sets tip_margin_m_).
+  bool FoldKeepsTheBodyDown(const ControlInput& in);
   Vec3 PadFaceInK(int side, const ControlInput& in) const;   // measured, from the joints
   void Weigh(const ControlInput& in);
   void BeginSetDown(const ControlInput& in, const char* why);
@@ -244,6 +266,9 @@ class ManipScan {
   std::array<double, 2> tool_lift_{}, cap_nm_{}, face_ref_y_m_{}, press_sign_{};
   std::array<task::ClampGeometry, 2> grip_geometry_{};
   double grip_n_ = 0.0, grip_from_n_ = 0.0, grip_to_n_ = 0.0;
+  double lift_grip_n_ = 0.0;              // grip_of_flex of the flex force: the lift's grip
+  double tip_margin_m_ = 0.0;
+
   double open_m_ = 0.0;                   // the pads' targets outside the faces (opening)
   double weight_ff_kg_ = 0.0;             // the box's weight fed forward to the legs
   // The faced limb, the scan's while it folds (kTuck) and unfolds (kUntuck): joint space.
@@ -251,7 +276,7 @@ class ManipScan {
   Vec3 faced_from_q_ = Vec3::Zero(), faced_to_q_ = Vec3::Zero(), faced_park_q_ = Vec3::Zero();
   double faced_s_ = 0.0;
   task::SlipDetector slip_;
-  double t_lift_off_s_ = -1.0;
+  double t_lift_off_s_ = -1.0, t_slip_s_ = -1.0;
   std::array<Vec3, 2> sum_q_{}, sum_tau_{};
   Vec3 sum_g_B_ = Vec3::Zero();
   int n_weigh_ = 0;

@@ -42,7 +42,16 @@ class ManipTaskDesk {
   // and tools into out each cycle while active(); the other limbs are the caller's.
   bool active() const { return scan_.active(); }
   void Step(const ControlInput& in, hal::JointCommand& out);
+  // Ends a pick under way early and safely (ManipScan::Abort; why: a string literal, the
+  // record's reason): it stays active() until the box is down, the pads are off it and the
+  // legs (the faced limb too) are back; the record reports `failed` then.
+  void Abort(const ControlInput& in, const char* why) {
+    if (running_ >= 0) scan_.Abort(in, why);
+  }
   const LimbPair& busy_limbs() const { return params_.roles.manipulation; }
+  // The last pick's scan, lift and slip watch as they ended (or stand, while active()): its
+  // lift-off and slip times, the tip check's margin.
+  const ManipScan& last_scan() const { return scan_; }
   void Reset();   // forgets the last request taken (the records stay)
   // The records and their results as one value and back (behavior/mode_task_state.h; defined
   // in mode_task_state.cc): what the accessors below report, nothing of a scan under way.

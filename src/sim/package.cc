@@ -89,7 +89,7 @@ std::string PackageXml(const PackageConfig& p, double tc_s, double damping_ratio
       << "        <joint name=\"" << f << "\" type=\"slide\" axis=\"0 " << side << " 0\" range=\"" << -kFaceTravelM
       << " 0\" stiffness=\"" << p.face_stiffness_npm << "\" springref=\"" << p.face_yield_n / p.face_stiffness_npm
       << "\" damping=\"" << parts.face_damping_nspm << "\" armature=\"0\" solreflimit=\"" << kFaceLimitTimeConstantS
-      << " 1\" solimplimit=\"0.95 " << kFaceLimitImpedanceMax << " 0.001\"/>\n"
+      << " 1\" solimplimit=\"" << kFaceLimitImpedanceMin << " " << kFaceLimitImpedanceMax << " 0.001\"/>\n"
       << "        <inertial pos=\"0 0 0\" mass=\"" << parts.plate_mass_kg << "\" diaginertia=\""
       << v3(parts.plate_inertia_kgm2) << "\"/>\n"
       << "        <geom name=\"" << f << "\" type=\"box\" size=\"" << v3(parts.plate_half_size_m) << "\"" << geom.str()

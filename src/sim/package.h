@@ -32,7 +32,11 @@ inline constexpr double kFaceLimitTimeConstantS = 0.002;
 // MuJoCo's limit force scales with the plate's mass: with the default impedance (dmax 0.95) an
 // empty box's 0.01 kg plate rested 0.5 mm out past its travel's end under the 15 N preload and
 // came back as the pads pressed, 1 mm of the pair below the yield, which auto-clamp read as the
-// flex (at 13.1 N). dmax 0.995 keeps it to a third of that: the flex is the yield's.
+// flex (at 13.1 N). dmax 0.995 keeps it to a third of that: the flex is the yield's. The same
+// impedance from the limit's first micrometre on (dmin = dmax; with dmin 0.95 over the first mm
+// of penetration the empty box with 32.7 N faces, scenarios/pick_box4_stiff.yaml's, had its
+// plates 2.5 mm out past the limit while clamped).
+inline constexpr double kFaceLimitImpedanceMin = 0.995;
 inline constexpr double kFaceLimitImpedanceMax = 0.995;
 // The package's contacts (with the pads above all): MuJoCo's soft friction lets a held box
 // creep down through a grip well inside the cone (1 kg between two 14 N pads at mu 0.6 slid
