@@ -403,7 +403,9 @@ void ExpectSlipCase(const char* file, double mass_kg, double friction) {
   EXPECT_FALSE(o.on_back);
   EXPECT_TRUE(o.upright);
   EXPECT_NEAR(o.box_z_m, 0.07, 0.01);
-  if (friction >= 0.5) EXPECT_LT(o.box_moved_m, 0.05);   // set down where it stood (the slippery box slides: a figure)
+  if (friction >= 0.5) {
+    EXPECT_LT(o.box_moved_m, 0.05);   // set down where it stood (the slippery box slides: a figure)
+  }
   EXPECT_LT(o.joint_over_limit_rad, 0.01);
   EXPECT_FALSE(o.fell);
 }

@@ -97,7 +97,9 @@ TEST(TipMarginClosedForm, ABoxOutInFrontMovesTheCoMToTheFrontEdge) {
     // The edge nearest the heading is the one between balls 0 and 1 whenever the CoM lies ahead.
     const double front = r * std::sqrt(0.5) - n.dot(all);
     EXPECT_LE(CasterTipMarginM(robot, q, p_box, box_kg), front + 1e-12);
-    if (box_kg > 0.0) EXPECT_NEAR(CasterTipMarginM(robot, q, p_box, box_kg), front, 1e-12);
+    if (box_kg > 0.0) {
+      EXPECT_NEAR(CasterTipMarginM(robot, q, p_box, box_kg), front, 1e-12);
+    }
   }
 }
 
