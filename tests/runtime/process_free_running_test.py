@@ -13,6 +13,7 @@ import glob
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -38,10 +39,16 @@ def scenario(name, extra=""):
     return path
 
 
+served_pids = set()   # the serve processes this test started: their segments are named by pid
+
+
 def serve(name, extra="", flags=("--realtime", "--processes", "--free-running"), duration=4.0):
     out = os.path.join(scratch, name)
     cmd = [alphred, "serve", scenario(name, extra), *flags, "--duration", str(duration), "--out", out]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    served_pids.add(p.pid)
+    stdout, stderr = p.communicate(timeout=120)
+    r = subprocess.CompletedProcess(cmd, p.returncode, stdout, stderr)
     print(" ".join(cmd), "->", r.returncode)
     print(r.stdout[-2000:], r.stderr[-2000:])
     return r, out
@@ -99,7 +106,10 @@ for flags, what in (((("--realtime", "--free-running")), "without --processes"),
     check(r.returncode == 2 and "--free-running needs --realtime and --processes" in r.stderr,
           f"{what}: exit {r.returncode}, {r.stderr.strip()}")
 
-left = set(glob.glob("/dev/shm/alphred.*")) - shm_before
+# Only this test's segments (alphred.<unit><serve pid>_<k>.<topic>): ctest runs other tests
+# with processes beside this one.
+left = {name for name in set(glob.glob("/dev/shm/alphred.*")) - shm_before
+        if (m := re.match(r"/dev/shm/alphred\.[a-z]+(\d+)_", name)) and int(m.group(1)) in served_pids}
 check(not left, f"no shared-memory name left: {sorted(left)}")
 print(f"{failures} failure(s)")
 sys.exit(1 if failures else 0)
