@@ -40,11 +40,10 @@ function(alphred_precompiled_headers target kind)
   if(NOT ALPHRED_PCH)
     return()
   endif()
-  # GCC 12 inlines libstdc++'s std::string differently when its headers come from a
-  # precompiled header, and then reports false -Wstringop-overflow / -Warray-bounds
-  # positives inside char_traits.h's memcpy (the GCC 12 family of bug 105329, as -Wrestrict
-  # in alphred_warnings): 15 warnings in 11 files of a full build, each in std::string code
-  # inlined into ours. Off only where the header is used: -DALPHRED_PCH=OFF keeps both.
+  # With a precompiled header GCC 12 reports false -Wstringop-overflow / -Warray-bounds
+  # positives in libstdc++'s std::string code (char_traits.h's memcpy; the GCC 12 family of
+  # bug 105329, as -Wrestrict in alphred_warnings): 15 in a full build, none without the
+  # header. Off only where the header is used: -DALPHRED_PCH=OFF keeps both.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
   endif()
