@@ -9,13 +9,16 @@ compile_commands.json; each is compiled twice, back to back, with its precompile
 without it (the same command less `-Winvalid-pch -include ...`), output to /dev/null. The CPU
 time (user + sys) of each pair is printed and summed. Pairs taken back to back see the same
 load, so the ratio holds on a shared machine where whole-build CPU times drift with the load.
+Last, each precompiled header's own compile is timed (the cost the build pays once per header).
 """
+import glob
 import json
 import os
 import random
 import re
 import subprocess
 import sys
+import tempfile
 
 
 def cpu_seconds(command, cwd):
@@ -53,6 +56,16 @@ def main():
               flush=True)
     print('%d of %d translation units: with the precompiled header %.1f s, without %.1f s, ratio %.3f' %
           (count, len(entries), total['pch'], total['plain'], total['pch'] / total['plain']))
+    # What the headers themselves cost: each host's header compiled once more, into a scratch
+    # file (writing the ~150 MB image is part of the cost, so not /dev/null).
+    for host in sorted(glob.glob(os.path.join(sys.argv[1], 'CMakeFiles', 'alphred_pch_*.dir'))):
+        flags = ' '.join(line.split(' = ', 1)[1].strip() for line in open(os.path.join(host, 'flags.make'))
+                         if line.startswith('CXX_') and ' = ' in line)
+        header = os.path.join(host, 'cmake_pch.hxx')
+        with tempfile.TemporaryDirectory() as scratch:
+            command = 'c++ %s -x c++-header -include %s -o %s/h.gch -c %s.cxx' % (flags, header, scratch, header)
+            seconds = cpu_seconds(command, sys.argv[1])
+        print('%s: the precompiled header itself %.2f s' % (os.path.basename(host), seconds))
 
 
 if __name__ == '__main__':
