@@ -40,12 +40,13 @@ function(alphred_precompiled_headers target kind)
   if(NOT ALPHRED_PCH)
     return()
   endif()
-  # With a precompiled header GCC 12 reports false -Wstringop-overflow / -Warray-bounds
-  # positives in libstdc++'s std::string code (char_traits.h's memcpy; the GCC 12 family of
-  # bug 105329, as -Wrestrict in alphred_warnings): 15 in a full build, none without the
-  # header. Off only where the header is used: -DALPHRED_PCH=OFF keeps both.
+  # With a precompiled header GCC 12 reports false -Wstringop-overflow / -Wstringop-overread /
+  # -Warray-bounds positives in libstdc++'s std::string and std::filesystem::path code
+  # (char_traits.h's memcpy; the GCC 12 family of bug 105329, as -Wrestrict in
+  # alphred_warnings): 16 in a full build, none without the header (CI's -Werror stopped on
+  # the overread one). Off only where the header is used: -DALPHRED_PCH=OFF keeps them.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+    target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-stringop-overread -Wno-array-bounds)
   endif()
   if(kind STREQUAL "TEST")
     target_precompile_headers(${target} REUSE_FROM alphred_pch_test)
