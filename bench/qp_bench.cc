@@ -4,8 +4,8 @@
 // Usage: qp_bench [--problems K] [--repeats R] [--no-ipopt] [--backend riccati|dense|ipopt|active_set]
 //                 [--disturbance D]   (initial velocity error scale; larger: more active rows)
 //                 [--mass-kg M --inertia-kgm2 IXX,IYY,IZZ]   (the rigid body; default robots/alphred2's.
-//                 82c521b's qp_bench used 17.55 and 0.845,1.296,0.75, D Table 4.1: pass these to
-//                 solve the same problems as that build)
+//                 82c521b's qp_bench used D Table 4.1's mass and inertia, as docs/performance.md
+//                 writes them out: pass those to solve the same problems as that build)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
