@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """The belly pick over a sweep's runs (issue 13): one row per run of `alphred sweep
 sweeps/manip_pick_box4*.yaml`, from each run's summary.json tasks[0] and packages[0]; the hold
-rate: the pick `ok` with the box latched on the back, upright, and no fall.
+rate: the pick `ok` with the box latched on the back, upright, and no fall. The slip watch
+(task/slip_detector.h) beside 2 mu F / m g, the most the lift's grip can hold over the box's weight
+(F the pads' mean D (5.1) force at the flex, of which the lift grips 0.95; m the truth's mass, mu
+the run's `packages[0].friction` where the sweep varies it): of the runs lifted off, a trip where it
+is at least 1.2 is a false alarm, none where it is at most 0.8 a missed slip.
 
 usage: scripts/manip_sweep_table.py out/sweeps/manip_pick_box4
 """
@@ -24,9 +28,10 @@ def main() -> int:
         print(f"{manifest}: not found (run the sweep first)", file=sys.stderr)
         return 2
     print("| run | seed | values | fell | status | reason | scan size (cm) | truth (cm) | clamp cap (N m) | D (5.1) force (N) | "
-          "mass estimate (kg) | held |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "mass estimate (kg) | 2 mu F / m g | slip watch | held |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     runs = scanned = clamped = held = 0
+    holds = slips = false_alarms = caught = 0
     for line in manifest.read_text().splitlines():
         entry = json.loads(line)
         values = ", ".join(f"{k} {v}" for k, v in entry["values"].items())
@@ -47,11 +52,27 @@ def main() -> int:
         box = (s.get("packages") or [{}])[0]
         ok = task["status"] == "ok" and box.get("on_back") and box.get("upright") and not s.get("fell")
         held += 1 if ok else 0
+        tripped = "grip slip detected" in task["reason"]
+        friction = entry["values"].get("packages[0].friction")
+        ratio = None
+        if cap and friction is not None and task["truth"].get("mass_kg"):
+            f_mean = sum(est["clamp_force_n"]) / len(est["clamp_force_n"])
+            ratio = 2.0 * friction * f_mean / (task["truth"]["mass_kg"] * 9.81)
+        lifted = "mass_kg_least_squares" in est   # the lift-off began (summary_json.cc)
+        if ratio is not None and lifted and ratio >= 1.2:
+            holds += 1
+            false_alarms += 1 if tripped else 0
+        elif ratio is not None and lifted and ratio <= 0.8:
+            slips += 1
+            caught += 1 if tripped else 0
         print(f"| {entry['run']} | {entry['seed']} | {values} | {s.get('fell')} | {task['status']} | {task['reason']} | "
               f"{cm(size)} | {cm(task['truth'].get('size_m'))} | {cap if cap else '-'} | {force} | "
-              f"{f'{mass:.3f}' if mass > 0 else '-'} | {'yes' if ok else 'no'} |")
+              f"{f'{mass:.3f}' if mass > 0 else '-'} | {f'{ratio:.2f}' if ratio is not None else '-'} | "
+              f"{'tripped' if tripped else '-'} | {'yes' if ok else 'no'} |")
     print(f"\nscanned {scanned} of {runs}, clamped {clamped} of {runs}, held {held} of {runs} "
           f"(hold rate {100.0 * held / max(1, runs):.0f} %: latched on the back, upright, no fall)")
+    print(f"slip watch, of the runs lifted off: tripped on {caught} of {slips} whose grip cannot hold the box "
+          f"(2 mu F / m g <= 0.8); no false alarm on {holds - false_alarms} of {holds} whose grip holds it (>= 1.2)")
     return 0
 
 

@@ -34,6 +34,25 @@ void SetPackage(Scenario* s, const Vec3& size_m, double mass_kg, const Vec3& pos
   r.point_W_m = pos_W_m;
 }
 
+// The candidate slip cues over the lift-off (the pads 3 cm straight up in 1 s, D 5.2.2): the
+// pair's closure toward the commanded centimetre (the slip watch's own signal); the two hip-pitch
+// torques (the load the legs carry: their sum at the lift-off's end less at its start, N m); the
+// IR readings and what MuJoCo's own ray from each IR site hits (sim/ir_range_sensor.cc casts the
+// same ray); the same ray from the site mirrored through the foot's centre (the other side of the
+// tool, where no sensor is): whether it meets the box and how far under the box's top the spot
+// stands at the lift-off's end; and the truth: how far the box rose with the pads.
+struct LiftOffProbe {
+  int samples = 0;
+  double closure_max_m = 0.0;
+  double pitch_sum_start_nm = 0.0, pitch_sum_end_nm = 0.0;
+  double ir_min_m = 1e9, ir_max_m = -1e9;
+  int ir_on_own_tibia = 0;            // samples whose both rays end on the limb's own tibia
+  int mirror_on_box = 0;              // samples whose both mirrored rays meet the box
+  double mirror_below_top_end_m = -1.0;
+  double box_rise_m = 0.0, pad_rise_m = 0.0;
+  double box_z0_m = 0.0, pad_z0_m = 0.0;
+};
+
 struct Outcome {
   TaskRecord record;
   task::GraspChoice grasp;
@@ -76,6 +95,10 @@ struct Outcome {
   bool faced_busy_at_report = false;
   double faced_foot_z_at_report_m = -1.0;
   double face_q_max_m = -1.0;     // the plates' slide at most (> 0: out past the travel's end, the soft limit)   // the deepest pad-box contact (MuJoCo's soft contact's penetration)
+
+  // The slip cues over the lift-off (docs/manipulation.md "The slip cases"), what the robot senses
+  // beside MuJoCo's truth, per 1 ms cycle of the scan's lift_off phase:
+  LiftOffProbe lift_off;
 };
 
 bool IsPadContactGeom(const mjModel* m, int g) {
@@ -141,6 +164,74 @@ void ProbePads(const sim::MujocoRobot& robot, const std::string& package_body, b
   o->box_tilt_deg = std::max(o->box_tilt_deg, tilt_deg);
 }
 
+// One cycle of LiftOffProbe while the scan lifts off.
+void ProbeLiftOff(const Simulation& sim, const CasterMode& caster, const std::string& package_body, double half_height_m,
+                  LiftOffProbe* o) {
+  const ManipScan& scan = caster.manipulation_tasks().last_scan();
+  if (scan.phase() != ManipScan::Phase::kLiftOff) return;
+  const mjModel* m = sim.robot_const().model();
+  const mjData* d = sim.robot_const().data();
+  const hal::SensorFrame& sensors = sim.robot_const().sensors();
+  const RobotModel& robot = sim.params();
+  const int box = mj_name2id(m, mjOBJ_BODY, package_body.c_str());
+  const double top_z = d->xpos[3 * box + 2] + half_height_m;
+  double pitch_sum = 0.0, pad_z = 0.0;
+  int on_tibia = 0, on_box = 0;
+  double below_top = 1e9;
+  for (const int limb : robot.roles.manipulation) {
+    const std::string name = robot.limbs[limb].name;
+    pitch_sum += sensors.tau_nm[3 * limb + 1];
+    const double r = sensors.ir_range_m[limb];
+    o->ir_min_m = std::min(o->ir_min_m, r);
+    o->ir_max_m = std::max(o->ir_max_m, r);
+    const int site = mj_name2id(m, mjOBJ_SITE, (name + "_ir").c_str());
+    const int foot = mj_name2id(m, mjOBJ_GEOM, (name + "_foot").c_str());
+    const int tibia = mj_name2id(m, mjOBJ_BODY, (name + "_tibia").c_str());
+    const int pad = mj_name2id(m, mjOBJ_GEOM, (name + "_pad_contact").c_str());
+    pad_z += 0.5 * d->geom_xpos[3 * pad + 2];
+    const mjtNum* R = d->site_xmat + 9 * site;
+    const Vec3 dir(R[2], R[5], R[8]), p(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
+    const Vec3 f(d->geom_xpos[3 * foot], d->geom_xpos[3 * foot + 1], d->geom_xpos[3 * foot + 2]);
+    Vec3 v = p - f;
+    v -= v.dot(dir) * dir;   // the site's offset from the foot's centre across the ray
+    const int tool = m->site_bodyid[site];
+    for (const bool mirrored : {false, true}) {
+      const Vec3 origin = mirrored ? Vec3(p - 2.0 * v) : p;
+      const mjtNum o3[3] = {origin.x(), origin.y(), origin.z()}, d3[3] = {dir.x(), dir.y(), dir.z()};
+      int geom = -1;
+      const double dist = mj_ray(m, d, o3, d3, nullptr, 1, tool, &geom);
+      if (geom < 0) continue;
+      if (!mirrored && m->geom_bodyid[geom] == tibia) ++on_tibia;
+      if (mirrored && m->body_rootid[m->geom_bodyid[geom]] == box) {
+        ++on_box;
+        below_top = std::min(below_top, top_z - (origin.z() + dist * dir.z()));
+      }
+    }
+  }
+  if (o->samples == 0) {
+    o->pitch_sum_start_nm = pitch_sum;
+    o->box_z0_m = d->xpos[3 * box + 2];
+    o->pad_z0_m = pad_z;
+  }
+  ++o->samples;
+  o->pitch_sum_end_nm = pitch_sum;
+  o->closure_max_m = std::max(o->closure_max_m, scan.slip().closure_m(0));
+  o->ir_on_own_tibia += on_tibia == 2 ? 1 : 0;
+  o->mirror_on_box += on_box == 2 ? 1 : 0;
+  o->mirror_below_top_end_m = on_box == 2 ? below_top : -1.0;
+  o->box_rise_m = d->xpos[3 * box + 2] - o->box_z0_m;
+  o->pad_rise_m = pad_z - o->pad_z0_m;
+}
+
+void PrintLiftOff(const char* what, const LiftOffProbe& p) {
+  std::printf("[figure] %s lift-off cues (%d cycles): pads rose %.4f m, box %.4f m (truth); pair's closure at most %.5f m; "
+              "hip-pitch torques' sum %.3f -> %.3f N m (%+.3f); IR readings %.4f .. %.4f m, both rays on their own tibia in %d "
+              "cycles; mirrored rays both on the box in %d, the spot %.4f m under its top at the end\n",
+              what, p.samples, p.pad_rise_m, p.box_rise_m, p.closure_max_m, p.pitch_sum_start_nm, p.pitch_sum_end_nm,
+              p.pitch_sum_end_nm - p.pitch_sum_start_nm, p.ir_min_m, p.ir_max_m, p.ir_on_own_tibia, p.mirror_on_box,
+              p.mirror_below_top_end_m);
+}
+
 Outcome RunPick(const Scenario& s) {
   Simulation sim(s);
   const Vec3 p0(s.packages[0].pos_W_m[0], s.packages[0].pos_W_m[1], s.packages[0].pos_W_m[2]);
@@ -154,6 +245,7 @@ Outcome RunPick(const Scenario& s) {
   while (!sim.Done()) {
     sim.Tick();
     ProbePads(sim.robot_const(), package_body, out.pad_samples < 300, &out);
+    if (caster_mode != nullptr) ProbeLiftOff(sim, *caster_mode, package_body, 0.5 * s.packages[0].size_m[2], &out.lift_off);
     if (caster_mode != nullptr && !reported) {
       const ManipTaskDesk& desk = caster_mode->manipulation_tasks();
       if (desk.count() > 0 && desk.record(0).status != TaskStatus::kRunning && desk.record(0).t_end_s >= 0.0 &&
@@ -228,6 +320,8 @@ void ExpectLift(const Outcome& o, double mass_kg) {
               mass_kg, ToString(o.record.status), o.record.reason, o.lifted ? 1 : 0, o.mass_ls.mass_kg, o.mass_pitch.mass_kg,
               o.tip_margin_m, o.latched ? 1 : 0, o.on_back ? 1 : 0, o.upright ? 1 : 0, o.box_z_m, o.joint_over_limit_rad,
               o.joint_over_limit.c_str());
+  const std::string what = "pick_box4 " + std::to_string(mass_kg).substr(0, 3) + " kg";
+  PrintLiftOff(what.c_str(), o.lift_off);
   EXPECT_TRUE(o.lifted);
   EXPECT_TRUE(o.upright);
   EXPECT_LT(o.joint_over_limit_rad, 0.01);
@@ -392,9 +486,17 @@ void ExpectSlipCase(const char* file, double mass_kg, double friction) {
               "at most\n",
               file, ToString(o.record.status), o.record.reason, o.lift_off_s, o.slip_s, o.slip_s - o.lift_off_s, o.box_z_m,
               o.box_moved_m, o.upright ? 1 : 0, o.on_back ? 1 : 0, o.fell ? 1 : 0, o.joint_over_limit_rad);
+  PrintLiftOff(file, o.lift_off);
   EXPECT_EQ(o.record.status, TaskStatus::kFailed);
   EXPECT_NE(std::string(o.record.reason).find("grip slip detected"), std::string::npos) << o.record.reason;
   ASSERT_GE(o.lift_off_s, 0.0);
+  // Why the watch is late (docs/manipulation.md "The slip cases"): the box stays down while the
+  // pads rise past it, the faces keep stopping the pads (no closure), and in the lift's pad pose
+  // (the servo turned by pi) each IR ray ends on the limb's own tibia, so no sensor sees the face.
+  EXPECT_LT(o.lift_off.box_rise_m, 0.005);
+  EXPECT_GT(o.lift_off.pad_rise_m, 0.02);
+  EXPECT_LT(o.lift_off.closure_max_m, ManipScanConfig{}.inside_m * 0.3);
+  EXPECT_GT(o.lift_off.ir_on_own_tibia, 0.9 * o.lift_off.samples);
   ASSERT_GE(o.slip_s, o.lift_off_s);
   // Not within 1 s (the bound): a box that stays on the ground lets the pads slide up its
   // faces unseen, and the closure D 5.2.2 watches for comes when they run off its top, on the way
