@@ -46,6 +46,11 @@
 // (D 5.2.3: "a side that cannot be scanned is deduced from known package information").
 //
 // Fixed storage: Update() never allocates; every command it writes is finite.
+//
+// One function a phase (ManipScan::Step*), in files by purpose: manip_scan_sweep.cc (reach to
+// length), manip_scan_clamp.cc (clamp_approach to release, retreat, return), manip_scan_lift.cc
+// (regrip to latch, the slip watch, the pads on the path), manip_scan_set_down.cc (open, clear,
+// untuck, set_down, Abort); manip_scan.cc the frame, Start, Update's dispatch and the command.
 #pragma once
 
 #include <array>
@@ -202,22 +207,73 @@ class ManipScan {
     std::array<task::RangeSample, kMaxSamples> s{};
     int n = 0;
   };
+  // What a phase's step asks of the manipulation pair this cycle: joint space from q_from_ to
+  // q_to_ at s; else the pads' Cartesian targets c_K_m_, or the held box's q_lift_ (lift_q_).
+  struct PairMotion {
+    bool joint_space = false;
+    double s = 0.0;
+  };
   void Begin(Phase p, double t_s);
   // K from the estimate's attitude and the stance feet: rotation R_KB and origin p_BK.
   void Frame(const ControlInput& in, Mat3* R_KB, Vec3* p_BK_m) const;
   bool PadJoints(int side, const Vec3& c_K_m, Vec3* q, double* tool) const;
+  Vec3 PadFaceInK(int side, const ControlInput& in) const;   // measured, from the joints
+  // The command of the pair (and of the faced limb while the scan holds it) from the step.
+  void WritePairCommand(const ControlInput& in, const PairMotion& motion, bool lifting, const Vec3& g_B,
+                        hal::JointCommand& out);
+  void WriteFacedLimbCommand(const ControlInput& in, const Vec3& g_B, hal::JointCommand& out) const;
+
+  // One function a phase: its step `elapsed` s after the phase began, and its way out (a
+  // Begin). Update writes the cycle's command after the step, for the phase the step leaves.
+  // The IR scan (manip_scan_sweep.cc).
+  PairMotion StepReach(const ControlInput& in, double elapsed);
+  PairMotion StepWidth(const ControlInput& in, double elapsed);
+  PairMotion StepRise(const ControlInput& in, double elapsed);
+  PairMotion StepDescend(const ControlInput& in, double elapsed);
+  PairMotion StepLength(const ControlInput& in, double elapsed);
+  double MidZ() const;           // the pads' centre with the IR ray at the box's half height, K
+  double TopZ() const;           // with the ray rise_above_m over the a-priori top
+  double LengthStartX() const;   // the length sweep's first pad centre X, K
   void Record(const ControlInput& in, std::array<Sweep, 2>& sweeps);
   void Finish();
-  void BeginReturn(const ControlInput& in);
+  // The auto-clamp, and the way back without the box (manip_scan_clamp.cc).
   void BeginClamp(const ControlInput& in);
+  PairMotion StepClampApproach(const ControlInput& in, double elapsed);
+  PairMotion StepClose(const ControlInput& in, double elapsed);
+  PairMotion StepHold(const ControlInput& in, double elapsed);
+  PairMotion StepRelease(const ControlInput& in, double elapsed);
+  void BeginReturn(const ControlInput& in);
+  PairMotion StepRetreat(const ControlInput& in, double elapsed);
+  PairMotion StepReturn(const ControlInput& in, double elapsed);
+  double FeetMeanX(const ControlInput& in) const;
+  // The lift onto the back (manip_scan_lift.cc). StepHeldBox runs every phase from kRegrip to
+  // kSetDown: the phase's own step, then the slip watch and the pads' joints on the path.
+  void BeginLift(const ControlInput& in);
+  PairMotion StepHeldBox(const ControlInput& in, double elapsed);
+  void StepRegrip(const ControlInput& in, double elapsed);
+  void StepLiftOff(const ControlInput& in, double elapsed);
+  void StepWeigh(const ControlInput& in, double elapsed);
+  void StepCarry(const ControlInput& in, double elapsed);
+  void StepTuck(const ControlInput& in, double elapsed);
+  void StepLatch(const ControlInput& in, double elapsed);
+  bool FollowPath(double elapsed);       // at_ along the leg from from_ to plan_.w[leg_]; true: arrived
+  bool FoldFacedLimb(double elapsed);    // faced_s_ of the faced limb's move; true: arrived
+  void WatchSlip(const ControlInput& in);
+  void PadJointsOnThePath();             // q_lift_, tool_lift_, the caps for at_ and grip_n_
   // The lift (task/lift_path.h): the scene as the pads hold the box now; a leg's time to `to`.
   task::LiftScene Scene() const;
   double LegTime(const task::LiftWaypoint& to) const;
   void BeginFacedMove(const ControlInput& in, const Vec3& to_q_rad);
   // Before the fold: the casters' margin with the faced limb folded (sets tip_margin_m_).
   bool FoldKeepsTheBodyDown(const ControlInput& in);
-  Vec3 PadFaceInK(int side, const ControlInput& in) const;   // measured, from the joints
-  void Weigh(const ControlInput& in);
+  void EstimateMass();   // from the weighing's sums (D 5.2.4)
+  // Letting go (manip_scan_set_down.cc): the pads open, the pair home, the faced limb down; the
+  // set-down of an abort. StepUntuck and StepSetDown return false where the box has left the
+  // pads this cycle (StepHeldBox then skips the slip watch and the path).
+  void StepOpen(const ControlInput& in, double elapsed);
+  PairMotion StepClear(const ControlInput& in, double elapsed);
+  bool StepUntuck(const ControlInput& in, double elapsed);
+  bool StepSetDown(const ControlInput& in, double elapsed);
   void BeginSetDown(const ControlInput& in, const char* why);
 
   const RobotModel& params_;
@@ -253,7 +309,6 @@ class ManipScan {
   double clamp_x0_m_ = 0.0;               // the feet's mean X in M when the cap began to rise
   double clamp_slide_max_m_ = 0.0;
   bool clamp_judging_ = false;
-  double FeetMeanX(const ControlInput& in) const;
   // The lift.
   task::PadPose pose_;                    // how PadJoints holds the pads (the scan's default)
   task::LiftScene scene_;
