@@ -3,14 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "../testing/allocation_counter.h"
-#include "../testing/still_robot.h"
+#include "../testing/still_stack.h"
 #include "../behavior/biped_driver.h"
 #include "../teleop/teleop_test_client.h"
 #include "app/serve_teleop_process.h"
-#include "control/locomotion_controller.h"
 #include "control/mpc_stance.h"
 #include "core/mailbox.h"
-#include "runtime/lockstep_driver.h"
 #include "runtime/loop_timing.h"
 #include "runtime/process_link.h"
 #include "runtime/scenario.h"
@@ -485,29 +483,17 @@ TEST(ControlCycle, PlannerProcessAllocatesNothingBetweenPlans) {
 TEST(ControlCycle, StackUnitsOnAFakeHalAllocateNothing) {
   // The stack's units alone (commands, estimator, behaviour, contact stage, controller, the
   // MPC unit through its mailboxes, HAL write and step) on a fake HAL, no simulator.
-  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
-  s.estimator = EstimatorKind::kGroundTruth;
-  const RobotModel params = LoadRobotModel(s.robot_dir);
-  testing::StillRobot robot(params, PoseOf(s.mode));
-  robot.recording = false;
-  ScenarioTimeline timeline(s.commands);
-  auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);   // large (the MPC's messages)
-  Stack& stack = *stack_owner;
-  LockstepRates rates;
-  rates.estimator_hz = s.estimator_rate_hz;
-  rates.controller_hz = stack.controller_rate_hz();
-  LockstepDriver driver(stack, robot.tick_s(), rates);
-  for (int k = 0; k < 100; ++k) driver.Tick(nullptr);
-  const std::size_t solves = stack.mpc()->timings().count;
+  testing::StillStack still(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  const std::size_t solves = still.stack().mpc()->timings().count;
   long allocations = 0;
   {
     testing::AllocationWindow window;
-    for (int k = 0; k < 1000; ++k) driver.Tick(nullptr);
+    still.Tick(1000);
     allocations = window.count();
   }
   EXPECT_EQ(allocations, 0);
-  EXPECT_GT(stack.mpc()->timings().count, solves + 200);   // the MPC unit ran in the window
-  EXPECT_EQ(robot.writes, 1100);                            // 1100 ticks, the MPC controller at 1 kHz
+  EXPECT_GT(still.stack().mpc()->timings().count, solves + 200);   // the MPC unit ran in the window
+  EXPECT_EQ(still.robot().writes, 1100);                            // 1100 ticks, the MPC controller at 1 kHz
 }
 
 TEST(ControlCycle, PayloadHandedToTheMpcMidRunAllocatesNothing) {
@@ -515,25 +501,11 @@ TEST(ControlCycle, PayloadHandedToTheMpcMidRunAllocatesNothing) {
   // controller running; mid-run a package's body is handed to its MPC (MpcStance::SetBody,
   // what the pick-up behaviour does after D 5.2.4's estimate) and later taken away again.
   // Nothing allocates, the requests carry the body, and their CoM moves by R_WB p_BC.
-  Scenario s = LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
-  s.estimator = EstimatorKind::kGroundTruth;
-  const RobotModel params = LoadRobotModel(s.robot_dir);
-  testing::StillRobot robot(params, PoseOf(s.mode));
-  robot.recording = false;
-  ScenarioTimeline timeline(s.commands);
-  auto stack_owner = std::make_unique<Stack>(s, params, robot, timeline);
-  Stack& stack = *stack_owner;
-  LockstepRates rates;
-  rates.estimator_hz = s.estimator_rate_hz;
-  rates.controller_hz = stack.controller_rate_hz();
-  LockstepDriver driver(stack, robot.tick_s(), rates);
-  for (int k = 0; k < 100; ++k) driver.Tick(nullptr);
-  // The stack hands out its controller read-only; the test owns the stack, so it may change it.
-  auto& loco = const_cast<LocomotionController&>(dynamic_cast<const LocomotionController&>(stack.controller()));
-  auto& stance = dynamic_cast<MpcStance&>(loco.stance());
+  testing::StillStack still(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/mpc_trot.yaml");
+  MpcStance& stance = still.mpc_stance();
   const mpc::StateVec x0_alone = stance.last_input().x0;
   mpc::SrbBody body;
-  body.params = mpc::RobotSrbParams(mpc::MakeMpcConfig(params));
+  body.params = mpc::RobotSrbParams(mpc::MakeMpcConfig(still.params()));
   body.params.mass_kg += 2.0;
   body.params.inertia_kgm2 += Vec3(0.06, 0.08, 0.04);
   body.params.inertia_products_kgm2 = Vec3(0.0, -0.01, 0.0);
@@ -543,13 +515,13 @@ TEST(ControlCycle, PayloadHandedToTheMpcMidRunAllocatesNothing) {
   mpc::StateVec x0_with_body;
   {
     testing::AllocationWindow window;
-    for (int k = 0; k < 300; ++k) driver.Tick(nullptr);
+    still.Tick(300);
     accepted = stance.SetBody(body);
-    for (int k = 0; k < 300; ++k) driver.Tick(nullptr);
+    still.Tick(300);
     x0_with_body = stance.last_input().x0;
     EXPECT_TRUE(stance.last_input().body_from_input);
     stance.ClearBody();
-    for (int k = 0; k < 300; ++k) driver.Tick(nullptr);
+    still.Tick(300);
     allocations = window.count();
   }
   EXPECT_TRUE(accepted);
