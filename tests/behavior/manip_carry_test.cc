@@ -180,19 +180,36 @@ TEST(ManipCarry, ModelOffOrNothingHeldLeavesTheRobotAlone) {
   EXPECT_FALSE(none.magnet_on);
 }
 
-TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
-  const RobotModel& robot = testing::DefaultRobot();
-  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
-  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
+// A carry_to (3, 0, 0) W of the latched box 4 (1 kg) on a scripted state x, the MPC's robot
+// body without stances: what the carry tests below drive.
+struct CarryTo {
+  CarryTo() : robot(testing::DefaultRobot()), box(LatchedBox4(robot, 1.0)), carry(RobotAlone(robot), {nullptr, nullptr}) {
+    in.state = &x;
+    in.command.task.kind = TaskKind::kCarryTo;
+    in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
+    in.command.task.index = 0;
+  }
+  CarryTo(const CarryTo&) = delete;
+  CarryTo& operator=(const CarryTo&) = delete;
+
+  const RobotModel& robot;
+  const task::PackageOnBody box;
+  ManipCarry carry;
   BodyState x;
-  x.q_WB = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));   // heading 0.5 rad off the world's x
   ControlInput in;
-  in.state = &x;
-  in.command.task.kind = TaskKind::kCarryTo;
-  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
+  ControlCommand command;
+};
+
+TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
+  CarryTo c;
+  ManipCarry& carry = c.carry;
+  BodyState& x = c.x;
+  ControlInput& in = c.in;
+  ControlCommand& command = c.command;
+  const task::PackageOnBody& box = c.box;
+  x.q_WB = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));   // heading 0.5 rad off the world's x
   // Not held: refused.
   in.command.task.index = 1;
-  ControlCommand command;
   carry.Update(in, nullptr, false, true, &command);
   ASSERT_EQ(carry.count(), 1);
   EXPECT_EQ(carry.record(0).status, TaskStatus::kRefused);
@@ -231,39 +248,21 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
 }
 
 TEST(ManipCarry, ReleasedDuringTheCarryFails) {
-  const RobotModel& robot = testing::DefaultRobot();
-  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
-  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
-  BodyState x;
-  ControlInput in;
-  in.state = &x;
-  in.command.task.kind = TaskKind::kCarryTo;
-  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
-  in.command.task.index = 0;
-  ControlCommand command;
-  carry.Update(in, &box, false, true, &command);
-  carry.Update(in, nullptr, false, true, &command);
-  EXPECT_EQ(carry.record(0).status, TaskStatus::kFailed);
-  EXPECT_NEAR(carry.miss_m(0), 3.0, 1e-12);
+  CarryTo c;
+  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.carry.Update(c.in, nullptr, false, true, &c.command);
+  EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_NEAR(c.carry.miss_m(0), 3.0, 1e-12);
 }
 
 TEST(ManipCarry, NonFiniteEstimateStopsTheCarryWithAFiniteCommand) {
-  const RobotModel& robot = testing::DefaultRobot();
-  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
-  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
-  BodyState x;
-  x.p_WB_m.x() = std::numeric_limits<double>::quiet_NaN();
-  ControlInput in;
-  in.state = &x;
-  in.command.task.kind = TaskKind::kCarryTo;
-  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
-  in.command.task.index = 0;
-  ControlCommand command;
-  command.velocity.vx_mps = 0.4;
-  carry.Update(in, &box, false, true, &command);
-  EXPECT_EQ(carry.record(0).status, TaskStatus::kFailed);
-  EXPECT_EQ(command.velocity.vx_mps, 0.0);
-  EXPECT_EQ(command.velocity.vy_mps, 0.0);
+  CarryTo c;
+  c.x.p_WB_m.x() = std::numeric_limits<double>::quiet_NaN();
+  c.command.velocity.vx_mps = 0.4;
+  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_EQ(c.command.velocity.vx_mps, 0.0);
+  EXPECT_EQ(c.command.velocity.vy_mps, 0.0);
 }
 
 }  // namespace
