@@ -8,14 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <memory>
-#include <sstream>
-#include <string>
 
-#include <mujoco/mujoco.h>
-
+#include "../testing/box_on_body_mjcf.h"
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "behavior/manip_carry.h"
@@ -106,52 +101,28 @@ TEST(ManipCarry, LatchedBox4IsTheGridOfPointMasses) {
   EXPECT_TRUE(mpc::IsValidSrbBody(b));
 }
 
-std::string Num(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
-}
-std::string Vec(const Vec3& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
-
 class ManipCarryMujoco : public testing::StrictMujocoTest {};
 
 TEST_F(ManipCarryMujoco, LatchedBox4IsMujocosCompositeInertia) {
   // A free body with the MPC's robot inertia (diagonal: its principal axes are the body's) and
-  // the box as a child body at its latched pose: MuJoCo's crb of the root (about the subtree's
-  // CoM, world axes = body axes at the identity pose) and its subtree CoM.
+  // the box as a child body at its latched pose (testing/box_on_body_mjcf.h): MuJoCo's crb of
+  // the root (about the subtree's CoM, world axes = body axes at the identity pose) and its
+  // subtree CoM.
   const RobotModel& robot = testing::DefaultRobot();
   for (const double mass_kg : {0.1, 1.0, 2.0, 3.0}) {
     const task::PackageOnBody box = LatchedBox4(robot, mass_kg);
     const mpc::SrbBody robot_alone = RobotAlone(robot);
-    const Eigen::Quaterniond q(box.R_BK);
-    const std::string xml =
-        "<mujoco><option gravity='0 0 0'/><worldbody><body name='torso'><freejoint/>"
-        "<inertial pos='0 0 0' mass='" + Num(robot_alone.params.mass_kg) + "' diaginertia='" +
-        Vec(robot_alone.params.inertia_kgm2) + "'/>"
-        "<body name='box' pos='" + Vec(box.p_BK_m) + "' quat='" + Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " +
-        Num(q.z()) + "'><geom type='box' size='" + Vec(0.5 * box.size_m) + "' mass='" + Num(mass_kg) +
-        "'/></body></body></worldbody></mujoco>";
-    auto vfs = std::make_unique<mjVFS>();
-    mj_defaultVFS(vfs.get());
-    ASSERT_EQ(mj_makeEmptyFileVFS(vfs.get(), "carry.xml", static_cast<int>(xml.size())), 0);
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "carry.xml")], xml.data(), xml.size());
-    char error[1000] = "";
-    testing::ModelPtr m(mj_loadXML("carry.xml", vfs.get(), error, sizeof(error)));
-    mj_deleteVFS(vfs.get());
-    ASSERT_NE(m, nullptr) << error;
-    testing::DataPtr d(mj_makeData(m.get()));
-    mj_forward(m.get(), d.get());
-    const int torso = mj_name2id(m.get(), mjOBJ_BODY, "torso");
-    const double* crb = d->crb + 10 * torso;
-    Mat3 I_mj;
-    I_mj << crb[0], crb[3], crb[4], crb[3], crb[1], crb[5], crb[4], crb[5], crb[2];
-    const Vec3 com_mj(d->subtree_com[3 * torso], d->subtree_com[3 * torso + 1], d->subtree_com[3 * torso + 2]);
+    const testing::BoxOnBody scene{Vec3::Zero(), Mat3::Identity(), robot_alone.params.mass_kg, Vec3::Zero(),
+                                   Mat3::Identity(), robot_alone.params.inertia_kgm2, mass_kg, box.size_m, box.p_BK_m,
+                                   box.R_BK};
+    const testing::MujocoComposite mj = testing::CompositeOf(scene);
+    ASSERT_TRUE(mj.ok) << mj.error;
     const mpc::SrbBody b = Handed(robot, box);
-    EXPECT_NEAR(b.params.mass_kg, crb[9], 1e-9) << mass_kg;
-    EXPECT_NEAR(m->body_subtreemass[torso], b.params.mass_kg, 1e-9);
-    EXPECT_LT((b.p_BC_m - com_mj).norm(), 1e-9) << mass_kg;
-    EXPECT_LT((InertiaOf(b.params) - I_mj).cwiseAbs().maxCoeff(), 1e-9) << mass_kg << "\n" << InertiaOf(b.params) << "\nvs\n" << I_mj;
+    EXPECT_NEAR(b.params.mass_kg, mj.crb_mass_kg, 1e-9) << mass_kg;
+    EXPECT_NEAR(mj.subtree_mass_kg, b.params.mass_kg, 1e-9);
+    EXPECT_LT((b.p_BC_m - mj.com_W_m).norm(), 1e-9) << mass_kg;
+    EXPECT_LT((InertiaOf(b.params) - mj.inertia_W_kgm2).cwiseAbs().maxCoeff(), 1e-9)
+        << mass_kg << "\n" << InertiaOf(b.params) << "\nvs\n" << mj.inertia_W_kgm2;
   }
 }
 

@@ -9,11 +9,11 @@
 #include <cstring>
 #include <memory>
 #include <random>
-#include <sstream>
 #include <string>
 
 #include <mujoco/mujoco.h>
 
+#include "../testing/box_on_body_mjcf.h"
 #include "../testing/mujoco_fixture.h"
 #include "task/box_inertia.h"
 #include "task/payload.h"
@@ -54,9 +54,6 @@ struct MujocoFromString {
     I << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
     return I;
   }
-  double CompositeMass(int b) const { return d->crb[10 * b + 9]; }
-  Vec3 SubtreeCom(int b) const { return Vec3(d->subtree_com[3 * b], d->subtree_com[3 * b + 1], d->subtree_com[3 * b + 2]); }
-  Vec3 Pos(int b) const { return Vec3(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]); }
   Mat3 Rot(int b) const {
     Mat3 R;
     for (int r = 0; r < 3; ++r)
@@ -67,17 +64,8 @@ struct MujocoFromString {
   mjData* d = nullptr;
 };
 
-std::string Num(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
-}
-std::string Vec(const Vec3& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
-std::string QuatOf(const Mat3& R) {
-  const Eigen::Quaterniond q(R);
-  return Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " + Num(q.z());
-}
+using testing::MjcfNumber;
+using testing::MjcfVec;
 
 class PayloadMujoco : public testing::StrictMujocoTest {};
 
@@ -86,7 +74,7 @@ TEST_F(PayloadMujoco, BoxInertiaIsMujocosBoxGeomInertia) {
   for (const auto& [mass, size] : {std::pair{2.0, Vec3(0.31, 0.215, 0.14)}, std::pair{0.4, Vec3(0.48, 0.345, 0.175)},
                                    std::pair{3.0, Vec3(0.16, 0.132, 0.11)}}) {
     const MujocoFromString mj("<mujoco><worldbody><body name='box'><freejoint/><geom type='box' size='" +
-                              Vec(0.5 * size) + "' mass='" + Num(mass) + "'/></body></worldbody></mujoco>");
+                              MjcfVec(0.5 * size) + "' mass='" + MjcfNumber(mass) + "'/></body></worldbody></mujoco>");
     ASSERT_NE(mj.m, nullptr);
     const int b = mj.Body("box");
     const Mat3 I_mj = mj.Rot(b).transpose() * mj.CompositeInertiaW(b) * mj.Rot(b);
@@ -125,20 +113,16 @@ TEST_F(PayloadMujoco, CombinedBodyIsMujocosCompositeInertia) {
                    .toRotationMatrix();
     const Mat3 R_WB = Eigen::AngleAxisd(u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
     const Vec3 p_WB(u(rng), u(rng), 0.5);
-    const MujocoFromString mj(
-        "<mujoco><worldbody><body name='robot' pos='" + Vec(p_WB) + "' quat='" + QuatOf(R_WB) +
-        "'><freejoint/><inertial pos='" + Vec(robot.p_BC_m) + "' quat='" + QuatOf(Q) + "' mass='" + Num(robot.params.mass_kg) +
-        "' diaginertia='" + Vec(I_principal) + "'/><body name='box' pos='" + Vec(box.p_BK_m) + "' quat='" + QuatOf(box.R_BK) +
-        "'><geom type='box' size='" + Vec(0.5 * box.size_m) + "' mass='" + Num(box.mass_kg) +
-        "'/></body></body></worldbody></mujoco>");
-    ASSERT_NE(mj.m, nullptr);
-    const int b = mj.Body("robot");
+    const testing::BoxOnBody scene{p_WB, R_WB, robot.params.mass_kg, robot.p_BC_m, Q, I_principal,
+                                   box.mass_kg, box.size_m, box.p_BK_m, box.R_BK};
+    const testing::MujocoComposite mj = testing::CompositeOf(scene);
+    ASSERT_TRUE(mj.ok) << mj.error;
     const mpc::SrbBody combined = AddPackage(robot, box);
-    EXPECT_NEAR(combined.params.mass_kg, mj.CompositeMass(b), kExactTol);
-    const Vec3 c_B_mj = R_WB.transpose() * (mj.SubtreeCom(b) - p_WB);
+    EXPECT_NEAR(combined.params.mass_kg, mj.crb_mass_kg, kExactTol);
+    const Vec3 c_B_mj = R_WB.transpose() * (mj.com_W_m - p_WB);
     EXPECT_TRUE((combined.p_BC_m - c_B_mj).cwiseAbs().maxCoeff() < kMujocoInertiaTol) << combined.p_BC_m.transpose()
                                                                                        << " vs " << c_B_mj.transpose();
-    const Mat3 I_B_mj = R_WB.transpose() * mj.CompositeInertiaW(b) * R_WB;
+    const Mat3 I_B_mj = R_WB.transpose() * mj.inertia_W_kgm2 * R_WB;
     const Mat3 I_B = combined.params.InertiaMatrix();
     EXPECT_LT((I_B - I_B_mj).cwiseAbs().maxCoeff(), kMujocoInertiaTol) << I_B << "\nvs MuJoCo\n" << I_B_mj;
     worst = std::max(worst, (I_B - I_B_mj).cwiseAbs().maxCoeff());
