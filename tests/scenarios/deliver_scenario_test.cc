@@ -1,12 +1,15 @@
 // scenarios/deliver_box4.yaml (issue 13, D 5.3) through the mode machine on the EKF: the belly
 // pick-up of box 4, the rise with the box on the back, the dynamic stance, a trot carry_to 3 m
 // with the learned payload in the MPC; then the same run with `mpc.payload_model: false`.
-// Checked against the truth: the pick latched the box, the carry reached the point (the
-// ground-truth body within 10 cm of it), the box is still on the back and upright, no fall;
-// with the model on the MPC planned for robot + learned box (its requests' mass), off for the
-// robot alone. The trot's tracking while carrying is printed for both, from the ground truth
-// (velocity against the controller's reference, height, roll and pitch) and from the estimate
-// (ManipCarry's, also in summary.json tasks[i].carry).
+// Checked: the pick latched the box; the carry reached the EKF's target (carry_to ends ok when
+// the estimate is within its 5 cm of the point; on the truth the body is within 0.10 m of it
+// plus the EKF's own position error then, which the carry cannot see); the box is still on the
+// back and upright, no fall (the truth); with the model on the MPC planned for robot + learned
+// box (its requests' mass), off for the robot alone. Not checked here: issue 13's "the box rests
+// within 10 cm of the target" (after a drop-off, on the truth). The trot's tracking while
+// carrying is printed for both, from the ground truth (velocity against the controller's
+// reference, height, roll and pitch) and from the estimate (ManipCarry's, also in summary.json
+// tasks[i].carry).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -122,12 +125,12 @@ void Print(const char* label, const Delivery& d) {
       d.estimate.max_abs_pitch_rad, d.on_back, d.upright, d.latched, d.fell);
 }
 
-void ExpectDelivered(const Delivery& d) {
+// The carry to the EKF's target, the box held: the carry steers on the EKF, whose yaw drifts
+// ~0.1 rad over the 50 s pick (unobservable from the legs), so the truth's miss is bounded by
+// 0.10 m plus the estimate's own position error at the carry's end, and no more.
+void ExpectCarriedToTheEkfsTarget(const Delivery& d) {
   EXPECT_EQ(d.pick.status, TaskStatus::kOk) << d.pick.reason;
   EXPECT_EQ(d.carry.status, TaskStatus::kOk) << d.carry.reason;
-  // The issue's 10 cm for what the carry controls: it steers on the EKF, whose yaw drifts
-  // ~0.1 rad over the 50 s pick (unobservable from the legs), so the truth's miss may exceed
-  // it by the estimate's own position error, and no more.
   EXPECT_LT(d.carry_miss_m, 0.10 + d.estimate_error_m);
   EXPECT_LT(d.estimate_error_m, 0.4);
   EXPECT_GT(d.samples, 1000);
@@ -137,13 +140,13 @@ void ExpectDelivered(const Delivery& d) {
   EXPECT_FALSE(d.fell);
 }
 
-TEST(DeliverScenario, Box4CarriedAtATrotWithThePayloadModelOnAndOff) {
+TEST(DeliverScenario, Box4CarriedToTheEkfsTargetWithThePayloadModelOnAndOff) {
   const Delivery on = RunDelivery(true);
   const Delivery off = RunDelivery(false);
   Print("on", on);
   Print("off", off);
-  ExpectDelivered(on);
-  ExpectDelivered(off);
+  ExpectCarriedToTheEkfsTarget(on);
+  ExpectCarriedToTheEkfsTarget(off);
   // On: the MPC's requests carry robot + the learned box (not the truth), off: the robot alone.
   const RobotModel robot = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
   const double robot_kg = mpc::RobotSrbParams(mpc::MakeMpcConfig(robot)).mass_kg;
