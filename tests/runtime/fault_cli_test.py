@@ -5,23 +5,24 @@ command counts the rejection in summary.json `safety_trips` (and no NaN reaches 
 process a real SIGKILL (the pid is gone afterwards) and the HAL-side safety layer trips on its
 heartbeat (the estimator's read from shared memory) and sits the robot down; the same for the
 controller's process; `serve --teleop` with the teleop loop killed SIGKILLs the teleop server's
-process.
+process. No shared-memory name of this test's runs is left behind (tests/runtime/shm_names.py).
 usage: fault_cli_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import csv
-import glob
 import json
 import math
 import os
 import shutil
 import socket
-import subprocess
 import sys
+
+from shm_names import OwnSegments
 
 alphred, source, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
 shutil.rmtree(scratch, ignore_errors=True)
 os.makedirs(scratch)
 TROT = open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read().replace("robot: alphred2", f"robot: {source}/robots/alphred2")
 failures, passes = 0, 0
+segments = OwnSegments()   # the alphred processes this test starts, and their segments
 
 
 def check(cond, message):
@@ -60,14 +61,13 @@ BAD = [
 ]
 for i, (extra, key, problem) in enumerate(BAD):
     path = scenario(f"bad{i}", extra)
-    r = subprocess.run([alphred, "run", path, "--out", os.path.join(scratch, f"bad{i}")], capture_output=True, text=True)
+    r = segments.run([alphred, "run", path, "--out", os.path.join(scratch, f"bad{i}")])
     check(r.returncode == 2 and path in r.stderr and key in r.stderr and problem in r.stderr,
           f"refused (exit {r.returncode}): {r.stderr.strip()}")
 
 # NaN into the command at 3 s: rejected, counted, tripped; the motors never see it.
 out = os.path.join(scratch, "nan")
-r = subprocess.run([alphred, "run", scenario("nan", "faults:\n  - {t: 3.0, type: nan, stream: command}\n"), "--out", out],
-                   capture_output=True, text=True)
+r = segments.run([alphred, "run", scenario("nan", "faults:\n  - {t: 3.0, type: nan, stream: command}\n"), "--out", out])
 print(r.stdout, r.stderr)
 s = json.load(open(os.path.join(out, "summary.json")))
 trips = [t for t in s["safety_trips"] if t["kind"] == "non_finite_command"]
@@ -87,9 +87,9 @@ check(all(math.isfinite(float(r[k])) for r in rows for k in taus), "every applie
 for process, kind, lo, hi in (("mpc", "mpc_heartbeat", 2.04, 2.05), ("estimator", "estimator_heartbeat", 2.0175, 2.0211),
                               ("controller", "controller_heartbeat", 2.0185, 2.0211)):
     out = os.path.join(scratch, f"serve_kill_{process}")
-    r = subprocess.run([alphred, "serve", scenario(f"serve_kill_{process}",
-                                                   f"faults:\n  - {{t: 2.0, type: kill, process: {process}}}\n", 5.0),
-                        "--processes", "--out", out], capture_output=True, text=True, timeout=300)
+    r = segments.run([alphred, "serve", scenario(f"serve_kill_{process}",
+                                                 f"faults:\n  - {{t: 2.0, type: kill, process: {process}}}\n", 5.0),
+                      "--processes", "--out", out], timeout=300)
     print(r.stdout, r.stderr)
     check(r.returncode == 0, f"serve ended (exit {r.returncode})")
     s = json.load(open(os.path.join(out, "summary.json")))
@@ -107,8 +107,8 @@ out = os.path.join(scratch, "serve_kill_teleop")
 with socket.socket() as sock:
     sock.bind(("127.0.0.1", 0))
     port = sock.getsockname()[1]
-r = subprocess.run([alphred, "serve", scenario("serve_kill_teleop", "faults:\n  - {t: 1.0, type: kill, process: teleop}\n", 2.0),
-                    "--realtime", "--teleop", str(port), "--out", out], capture_output=True, text=True, timeout=300)
+r = segments.run([alphred, "serve", scenario("serve_kill_teleop", "faults:\n  - {t: 1.0, type: kill, process: teleop}\n", 2.0),
+                  "--realtime", "--teleop", str(port), "--out", out], timeout=300)
 print(r.stdout, r.stderr)
 check(r.returncode == 0, f"serve --teleop ended (exit {r.returncode})")
 s = json.load(open(os.path.join(out, "summary.json")))
@@ -117,7 +117,7 @@ check(len(killed) == 1 and abs(killed[0]["t_s"] - 1.0) <= 0.0011, f"the teleop s
 if killed:
     check(pid_gone(killed[0]["pid"]), f"pid {killed[0]['pid']} no longer exists")
 check(not s["fell"] and "teleop" in s, "no fall; the teleop counters are in summary.json")
-left = glob.glob("/dev/shm/alphred.*")
-print("shared-memory names left (any run's):", len(left))
+left = segments.left()   # this test's runs' only (shm_names.py)
+check(not left, f"no shared-memory name of this test's runs left, the killed processes' included: {left}")
 print(f"{passes} passed, {failures} failed")
 sys.exit(1 if failures else 0)

@@ -25,7 +25,6 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -33,6 +32,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../testing/shm_names.h"
 #include "fault_test_util.h"
 
 namespace alphred {
@@ -58,17 +58,8 @@ HalTrip SingleProcessTrip(Scenario s) {
   return sim.safety_layer()->trips() ? sim.safety_layer()->trip(0) : HalTrip{};
 }
 
-// The shared-memory names of this test process's children ("/alphred.est<pid>_*", "mpc<pid>_*",
-// "ctl<pid>_*").
-std::set<std::string> SharedMemoryNamesOfOurPid() {
-  std::set<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = e.path().filename().string();
-    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl", "alphred.pln"})
-      if (name.rfind(prefix + std::to_string(getpid()) + "_", 0) == 0) names.insert(name);
-  }
-  return names;
-}
+// The shared-memory names of this test process's runs (their children's topics).
+std::set<std::string> SharedMemoryNamesOfOurPid() { return testing::SharedMemoryNamesOf(getpid()); }
 
 // Names of our pid that were there before this process made any: left by an earlier process
 // that had the same pid (pids are reused), not by this test's children.

@@ -16,13 +16,13 @@
 #include <unistd.h>
 
 #include <cstring>
-#include <filesystem>
 #include <set>
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "../testing/shm_names.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -53,17 +53,8 @@ extern "C" int shm_open(const char* name, int oflag, mode_t mode) {
 namespace alphred {
 namespace {
 
-// This process's children's names in /dev/shm ("alphred.<prefix><our pid>_*").
-std::set<std::string> NamesOfOurPid() {
-  std::set<std::string> names;
-  const std::string pid = std::to_string(getpid()) + "_";
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
-    const std::string name = e.path().filename().string();
-    for (const char* prefix : {"alphred.est", "alphred.mpc", "alphred.ctl", "alphred.pln"})
-      if (name.rfind(prefix + pid, 0) == 0) names.insert(name);
-  }
-  return names;
-}
+// This process's runs' names in /dev/shm (their children's topics).
+std::set<std::string> NamesOfOurPid() { return testing::SharedMemoryNamesOf(getpid()); }
 
 struct ChildCase {
   const char* process;       // in the error message: "runtime: the <process> process died"

@@ -9,14 +9,13 @@ its heartbeat (the pid gone) and sits the robot down without a fall; --free-runn
 --processes or --realtime is refused (exit 2); no shared-memory name is left behind.
 usage: process_free_running_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import csv
-import glob
 import json
 import math
 import os
-import re
 import shutil
-import subprocess
 import sys
+
+from shm_names import OwnSegments
 
 alphred, source, scratch = (os.path.abspath(a) for a in sys.argv[1:4])
 shutil.rmtree(scratch, ignore_errors=True)
@@ -39,16 +38,13 @@ def scenario(name, extra=""):
     return path
 
 
-served_pids = set()   # the serve processes this test started: their segments are named by pid
+segments = OwnSegments()   # the serve processes this test starts, and their segments
 
 
 def serve(name, extra="", flags=("--realtime", "--processes", "--free-running"), duration=4.0):
     out = os.path.join(scratch, name)
     cmd = [alphred, "serve", scenario(name, extra), *flags, "--duration", str(duration), "--out", out]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    served_pids.add(p.pid)
-    stdout, stderr = p.communicate(timeout=120)
-    r = subprocess.CompletedProcess(cmd, p.returncode, stdout, stderr)
+    r = segments.run(cmd, timeout=120)
     print(" ".join(cmd), "->", r.returncode)
     print(r.stdout[-2000:], r.stderr[-2000:])
     return r, out
@@ -60,8 +56,6 @@ def finite_log(out):
     cols = [k for k in rows[0] if k.startswith("tau_")]
     return len(rows) > 0 and cols and all(math.isfinite(float(row[k])) for row in rows for k in cols)
 
-
-shm_before = set(glob.glob("/dev/shm/alphred.*"))
 
 # The trot, free-running.
 r, out = serve("free_trot")
@@ -106,10 +100,7 @@ for flags, what in (((("--realtime", "--free-running")), "without --processes"),
     check(r.returncode == 2 and "--free-running needs --realtime and --processes" in r.stderr,
           f"{what}: exit {r.returncode}, {r.stderr.strip()}")
 
-# Only this test's segments (alphred.<unit><serve pid>_<k>.<topic>): ctest runs other tests
-# with processes beside this one.
-left = {name for name in set(glob.glob("/dev/shm/alphred.*")) - shm_before
-        if (m := re.match(r"/dev/shm/alphred\.[a-z]+(\d+)_", name)) and int(m.group(1)) in served_pids}
-check(not left, f"no shared-memory name left: {sorted(left)}")
+left = segments.left()   # this test's serve processes' only (shm_names.py)
+check(not left, f"no shared-memory name left: {left}")
 print(f"{failures} failure(s)")
 sys.exit(1 if failures else 0)

@@ -16,6 +16,8 @@ import shutil
 import subprocess
 import sys
 
+from shm_names import OwnSegments
+
 alphred, source, scratch = sys.argv[1:4]
 full = "--full" in sys.argv[4:]
 only = set(sys.argv[sys.argv.index("--only") + 1].split(",")) if "--only" in sys.argv[4:] else None
@@ -32,17 +34,15 @@ def strip(v):
     return v
 
 
+segments = OwnSegments()
+
+
 def run(scenario, out):
-    # Only segments the run made count: a pid is reused (pid_max 32768), and a segment left by an
-    # earlier process of the same pid (a killed test) must not be taken for this run's.
-    before = set(os.listdir("/dev/shm"))
-    p = subprocess.Popen([alphred, "run", scenario, "--out", out, "--quiet"], stdout=subprocess.PIPE,
-                         stderr=subprocess.STDOUT, text=True)
+    # Only the segments this run made count (shm_names.py).
+    p = segments.popen([alphred, "run", scenario, "--out", out, "--quiet"], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
     text, _ = p.communicate(timeout=900)
-    leftovers = [f for f in set(os.listdir("/dev/shm")) - before
-                 if f.startswith((f"alphred.mpc{p.pid}_", f"alphred.est{p.pid}_", f"alphred.ctl{p.pid}_",
-                                        f"alphred.pln{p.pid}_"))]
-    return p.returncode, text, leftovers
+    return p.returncode, text, segments.left(p.pid)
 
 
 shutil.rmtree(scratch, ignore_errors=True)
