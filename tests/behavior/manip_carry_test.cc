@@ -8,14 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <memory>
-#include <sstream>
-#include <string>
 
-#include <mujoco/mujoco.h>
-
+#include "../testing/box_on_body_mjcf.h"
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
 #include "behavior/manip_carry.h"
@@ -106,52 +101,28 @@ TEST(ManipCarry, LatchedBox4IsTheGridOfPointMasses) {
   EXPECT_TRUE(mpc::IsValidSrbBody(b));
 }
 
-std::string Num(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
-}
-std::string Vec(const Vec3& v) { return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z()); }
-
 class ManipCarryMujoco : public testing::StrictMujocoTest {};
 
 TEST_F(ManipCarryMujoco, LatchedBox4IsMujocosCompositeInertia) {
   // A free body with the MPC's robot inertia (diagonal: its principal axes are the body's) and
-  // the box as a child body at its latched pose: MuJoCo's crb of the root (about the subtree's
-  // CoM, world axes = body axes at the identity pose) and its subtree CoM.
+  // the box as a child body at its latched pose (testing/box_on_body_mjcf.h): MuJoCo's crb of
+  // the root (about the subtree's CoM, world axes = body axes at the identity pose) and its
+  // subtree CoM.
   const RobotModel& robot = testing::DefaultRobot();
   for (const double mass_kg : {0.1, 1.0, 2.0, 3.0}) {
     const task::PackageOnBody box = LatchedBox4(robot, mass_kg);
     const mpc::SrbBody robot_alone = RobotAlone(robot);
-    const Eigen::Quaterniond q(box.R_BK);
-    const std::string xml =
-        "<mujoco><option gravity='0 0 0'/><worldbody><body name='torso'><freejoint/>"
-        "<inertial pos='0 0 0' mass='" + Num(robot_alone.params.mass_kg) + "' diaginertia='" +
-        Vec(robot_alone.params.inertia_kgm2) + "'/>"
-        "<body name='box' pos='" + Vec(box.p_BK_m) + "' quat='" + Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " +
-        Num(q.z()) + "'><geom type='box' size='" + Vec(0.5 * box.size_m) + "' mass='" + Num(mass_kg) +
-        "'/></body></body></worldbody></mujoco>";
-    auto vfs = std::make_unique<mjVFS>();
-    mj_defaultVFS(vfs.get());
-    ASSERT_EQ(mj_makeEmptyFileVFS(vfs.get(), "carry.xml", static_cast<int>(xml.size())), 0);
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "carry.xml")], xml.data(), xml.size());
-    char error[1000] = "";
-    testing::ModelPtr m(mj_loadXML("carry.xml", vfs.get(), error, sizeof(error)));
-    mj_deleteVFS(vfs.get());
-    ASSERT_NE(m, nullptr) << error;
-    testing::DataPtr d(mj_makeData(m.get()));
-    mj_forward(m.get(), d.get());
-    const int torso = mj_name2id(m.get(), mjOBJ_BODY, "torso");
-    const double* crb = d->crb + 10 * torso;
-    Mat3 I_mj;
-    I_mj << crb[0], crb[3], crb[4], crb[3], crb[1], crb[5], crb[4], crb[5], crb[2];
-    const Vec3 com_mj(d->subtree_com[3 * torso], d->subtree_com[3 * torso + 1], d->subtree_com[3 * torso + 2]);
+    const testing::BoxOnBody scene{Vec3::Zero(), Mat3::Identity(), robot_alone.params.mass_kg, Vec3::Zero(),
+                                   Mat3::Identity(), robot_alone.params.inertia_kgm2, mass_kg, box.size_m, box.p_BK_m,
+                                   box.R_BK};
+    const testing::MujocoComposite mj = testing::CompositeOf(scene);
+    ASSERT_TRUE(mj.ok) << mj.error;
     const mpc::SrbBody b = Handed(robot, box);
-    EXPECT_NEAR(b.params.mass_kg, crb[9], 1e-9) << mass_kg;
-    EXPECT_NEAR(m->body_subtreemass[torso], b.params.mass_kg, 1e-9);
-    EXPECT_LT((b.p_BC_m - com_mj).norm(), 1e-9) << mass_kg;
-    EXPECT_LT((InertiaOf(b.params) - I_mj).cwiseAbs().maxCoeff(), 1e-9) << mass_kg << "\n" << InertiaOf(b.params) << "\nvs\n" << I_mj;
+    EXPECT_NEAR(b.params.mass_kg, mj.crb_mass_kg, 1e-9) << mass_kg;
+    EXPECT_NEAR(mj.subtree_mass_kg, b.params.mass_kg, 1e-9);
+    EXPECT_LT((b.p_BC_m - mj.com_W_m).norm(), 1e-9) << mass_kg;
+    EXPECT_LT((InertiaOf(b.params) - mj.inertia_W_kgm2).cwiseAbs().maxCoeff(), 1e-9)
+        << mass_kg << "\n" << InertiaOf(b.params) << "\nvs\n" << mj.inertia_W_kgm2;
   }
 }
 
@@ -180,19 +151,36 @@ TEST(ManipCarry, ModelOffOrNothingHeldLeavesTheRobotAlone) {
   EXPECT_FALSE(none.magnet_on);
 }
 
-TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
-  const RobotModel& robot = testing::DefaultRobot();
-  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
-  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
+// A carry_to (3, 0, 0) W of the latched box 4 (1 kg) on a scripted state x, the MPC's robot
+// body without stances: what the carry tests below drive.
+struct CarryTo {
+  CarryTo() : robot(testing::DefaultRobot()), box(LatchedBox4(robot, 1.0)), carry(RobotAlone(robot), {nullptr, nullptr}) {
+    in.state = &x;
+    in.command.task.kind = TaskKind::kCarryTo;
+    in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
+    in.command.task.index = 0;
+  }
+  CarryTo(const CarryTo&) = delete;
+  CarryTo& operator=(const CarryTo&) = delete;
+
+  const RobotModel& robot;
+  const task::PackageOnBody box;
+  ManipCarry carry;
   BodyState x;
-  x.q_WB = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));   // heading 0.5 rad off the world's x
   ControlInput in;
-  in.state = &x;
-  in.command.task.kind = TaskKind::kCarryTo;
-  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
+  ControlCommand command;
+};
+
+TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
+  CarryTo c;
+  ManipCarry& carry = c.carry;
+  BodyState& x = c.x;
+  ControlInput& in = c.in;
+  ControlCommand& command = c.command;
+  const task::PackageOnBody& box = c.box;
+  x.q_WB = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));   // heading 0.5 rad off the world's x
   // Not held: refused.
   in.command.task.index = 1;
-  ControlCommand command;
   carry.Update(in, nullptr, false, true, &command);
   ASSERT_EQ(carry.count(), 1);
   EXPECT_EQ(carry.record(0).status, TaskStatus::kRefused);
@@ -231,39 +219,21 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
 }
 
 TEST(ManipCarry, ReleasedDuringTheCarryFails) {
-  const RobotModel& robot = testing::DefaultRobot();
-  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
-  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
-  BodyState x;
-  ControlInput in;
-  in.state = &x;
-  in.command.task.kind = TaskKind::kCarryTo;
-  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
-  in.command.task.index = 0;
-  ControlCommand command;
-  carry.Update(in, &box, false, true, &command);
-  carry.Update(in, nullptr, false, true, &command);
-  EXPECT_EQ(carry.record(0).status, TaskStatus::kFailed);
-  EXPECT_NEAR(carry.miss_m(0), 3.0, 1e-12);
+  CarryTo c;
+  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.carry.Update(c.in, nullptr, false, true, &c.command);
+  EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_NEAR(c.carry.miss_m(0), 3.0, 1e-12);
 }
 
 TEST(ManipCarry, NonFiniteEstimateStopsTheCarryWithAFiniteCommand) {
-  const RobotModel& robot = testing::DefaultRobot();
-  const task::PackageOnBody box = LatchedBox4(robot, 1.0);
-  ManipCarry carry(RobotAlone(robot), {nullptr, nullptr});
-  BodyState x;
-  x.p_WB_m.x() = std::numeric_limits<double>::quiet_NaN();
-  ControlInput in;
-  in.state = &x;
-  in.command.task.kind = TaskKind::kCarryTo;
-  in.command.task.point_W_m = Vec3(3.0, 0.0, 0.0);
-  in.command.task.index = 0;
-  ControlCommand command;
-  command.velocity.vx_mps = 0.4;
-  carry.Update(in, &box, false, true, &command);
-  EXPECT_EQ(carry.record(0).status, TaskStatus::kFailed);
-  EXPECT_EQ(command.velocity.vx_mps, 0.0);
-  EXPECT_EQ(command.velocity.vy_mps, 0.0);
+  CarryTo c;
+  c.x.p_WB_m.x() = std::numeric_limits<double>::quiet_NaN();
+  c.command.velocity.vx_mps = 0.4;
+  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_EQ(c.command.velocity.vx_mps, 0.0);
+  EXPECT_EQ(c.command.velocity.vy_mps, 0.0);
 }
 
 }  // namespace
