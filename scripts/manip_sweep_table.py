@@ -5,9 +5,9 @@ rate: the pick `ok` with the box latched on the back, upright, and no fall.
 
 usage: scripts/manip_sweep_table.py out/sweeps/manip_pick_box4
 """
-import json
 import sys
-from pathlib import Path
+
+from sweep_runs import runs_or_exit
 
 
 def cm(v):
@@ -15,27 +15,16 @@ def cm(v):
 
 
 def main() -> int:
-    if len(sys.argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    root = Path(sys.argv[1])
-    manifest = root / "manifest.jsonl"
-    if not manifest.is_file():
-        print(f"{manifest}: not found (run the sweep first)", file=sys.stderr)
-        return 2
+    runs_list = runs_or_exit(__doc__)
     print("| run | seed | values | fell | status | reason | scan size (cm) | truth (cm) | clamp cap (N m) | D (5.1) force (N) | "
           "mass estimate (kg) | held |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     runs = scanned = clamped = held = 0
-    for line in manifest.read_text().splitlines():
-        entry = json.loads(line)
-        values = ", ".join(f"{k} {v}" for k, v in entry["values"].items())
-        summary = root / entry["dir"] / "summary.json"
+    for entry, values, s in runs_list:
         runs += 1
-        if not summary.is_file():
+        if s is None:
             print(f"| {entry['run']} | {entry['seed']} | {values} | - | no summary | | | | | | | |")
             continue
-        s = json.loads(summary.read_text())
         task = s["tasks"][0]
         est = task.get("estimate", {})
         size = est.get("size_m")

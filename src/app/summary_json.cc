@@ -178,6 +178,14 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
       if (const auto* caster = dynamic_cast<const CasterMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kCaster))) {
         const ManipTaskDesk& desk = caster->manipulation_tasks();
         for (int k = 0; k < desk.count(); ++k) {
+          if (desk.record(k).index == index && desk.record(k).kind == TaskKind::kDrop) {
+            // The drop-off: where the robot set the box down (estimate) and, below, where it came
+            // to rest on the truth beside the target.
+            const Vec3& c = desk.set_down_W_m(k);
+            if (c.allFinite()) estimate["set_down_m"] = {Sig9(c.x()), Sig9(c.y()), Sig9(c.z())};
+            const double margin = desk.drop_tip_margin_m(k);
+            if (std::isfinite(margin)) estimate["tip_margin_m"] = Sig9(margin);
+          }
           if (desk.record(k).index != index || desk.record(k).kind != TaskKind::kPick) continue;
           const task::GraspChoice& g = desk.grasp(k);
           grasp = {{"verdict", task::ToString(g.check.verdict)},
@@ -225,6 +233,18 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                       {"estimate", estimate},
                       {"truth", truth}};
       if (!grasp.is_null()) entry["grasp"] = grasp;
+      if (task.request.kind == TaskKind::kDrop && task.request.package >= 0) {
+        // The delivery (issue 13): the package's rest on the truth at the end of the run against
+        // the target (the last carry_to's point), horizontal.
+        const std::vector<sim::PackageState> packages = sim.robot_const().PackageStates();
+        const sim::PackageState& p = packages[task.request.package];
+        const Vec3& target = task.request.point_W_m;
+        entry["truth"]["target_m"] = {Sig9(target.x()), Sig9(target.y())};
+        entry["truth"]["rest_pos_m"] = {Sig9(p.pos_W_m.x()), Sig9(p.pos_W_m.y()), Sig9(p.pos_W_m.z())};
+        entry["truth"]["rest_miss_m"] = Sig9(std::hypot(p.pos_W_m.x() - target.x(), p.pos_W_m.y() - target.y()));
+        entry["truth"]["upright"] = p.upright;
+        entry["truth"]["on_back"] = p.on_back;
+      }
       if (carry_k >= 0) {
         // The trot's tracking while carrying (from the estimate) and the body the MPC planned for.
         const CarryTracking& t = carry->tracking(carry_k);

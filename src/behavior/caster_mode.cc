@@ -158,7 +158,7 @@ void CasterMode::Reset() {
   travel_dir_B_ = Vec2(1.0, 0.0);
   yaw_des_rad_ = 0.0;
   safe_ = false;
-  manip_busy_ = faced_busy_ = false;
+  manip_busy_ = faced_busy_ = still_ = false;
 }
 
 void CasterMode::RequestExit() {
@@ -568,8 +568,18 @@ ControlStatus CasterMode::Update(const ControlInput& in, hal::JointCommand& out)
         desk_.Abort(in, "aborted: the mode was left during the pick (the box set down and released, the legs back down)");
         brake_t0_s_ = t;
       }
-      if (!braking) desk_.Take(in, v_ref_B_mps_.norm() < 1e-9 && std::abs(w_ref_radps_) < 1e-9 &&
-                                   x.v_WB_mps.head<2>().norm() < config_.stop_speed_mps);
+      // At rest on the casters: no roll or turn commanded and stopped. The estimator takes the
+      // body as still then (SupportState::body_still: the gyro reads its bias).
+      still_ = !braking && v_ref_B_mps_.norm() < 1e-9 && std::abs(w_ref_radps_) < 1e-9 &&
+               x.v_WB_mps.head<2>().norm() < config_.stop_speed_mps;
+      // A task is taken at rest once the feet hold the body (after the sit they come down and
+      // the body settles first): a request that arrives before waits; one while a roll or a turn
+      // is commanded (the user's command) is refused.
+      bool feet_down = true;
+      for (const Foot& f : feet_) feet_down = feet_down && f.phase == FootPhase::kStance;
+      const VelocityCommand& cmd = in.command.velocity;
+      const bool commanded = std::abs(cmd.vx_mps) > 1e-3 || std::abs(cmd.vy_mps) > 1e-3 || std::abs(cmd.yaw_rate_radps) > 1e-3;
+      if (!braking && (commanded || (still_ && feet_down) || desk_.active())) desk_.Take(in, still_);
       if (desk_.active() || manip_busy_) {
         // A pick under way (D 5.3): the manipulation pair is the desk's, the other feet hold
         // where they are; back in stance where the pair left the ground once it is done.
@@ -766,6 +776,7 @@ void CasterMode::ReportSupport(double t_s) {
   SupportState& m = context_.support->Loan();
   for (int i = 0; i < kNumLimbs; ++i) m.stance_owned[i] = feet_[i].phase == FootPhase::kStance && stage_ != Stage::kSafeSit;
   m.ground = GroundPlaneEstimate{};
+  m.body_still = still_ && stage_ == Stage::kRoll && !desk_.moving_box();
   context_.support->Publish(t_s);
 }
 

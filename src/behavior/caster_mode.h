@@ -192,6 +192,7 @@ class CasterMode final : public ModeBehavior {
   double brake_t0_s_ = 0.0;
   bool safe_ = false;
   bool manip_busy_ = false;             // the desk's pick held the manipulation pair last cycle
+  bool still_ = false;                  // at rest on the casters (kRoll, nothing commanded, stopped)
   bool faced_busy_ = false;             // the pick held the faced limb (folded) last cycle
 
   BodyReference reference_;

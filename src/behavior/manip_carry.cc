@@ -67,7 +67,14 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
   if (running_ < 0) return;
 
   const BodyState& x = *in.state;
-  const Vec3 e_W(target_W_m_.x() - x.p_WB_m.x(), target_W_m_.y() - x.p_WB_m.y(), 0.0);
+  const Mat3 R_WB = x.q_WB.toRotationMatrix();
+  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
+  // The package's set-down point (where the pick found it, in B's heading) is what goes to the
+  // point: the drop-off puts the box down there (D 5.3 in reverse).
+  const Vec3 d_B = held_ ? held->p_B_set_down_m : Vec3::Zero();
+  const Vec3 p_W(x.p_WB_m.x() + std::cos(yaw) * d_B.x() - std::sin(yaw) * d_B.y(),
+                 x.p_WB_m.y() + std::sin(yaw) * d_B.x() + std::cos(yaw) * d_B.y(), 0.0);
+  const Vec3 e_W(target_W_m_.x() - p_W.x(), target_W_m_.y() - p_W.y(), 0.0);
   const double dist = e_W.norm();
   if (!std::isfinite(dist)) {   // never a non-finite command: stop where the estimate failed
     Finish(in.t_s, TaskStatus::kFailed, "the state estimate is not finite", 0.0);
@@ -92,8 +99,6 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
     command->velocity = VelocityCommand{};
     return;
   }
-  const Mat3 R_WB = x.q_WB.toRotationMatrix();
-  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
   const Vec3 v_W = std::min(config_.speed_mps, config_.gain_per_s * dist) / dist * e_W;
   // Into the body's heading frame (the velocity command's, D 2.3).
   const Vec3 v_ref(std::cos(yaw) * v_W.x() + std::sin(yaw) * v_W.y(), -std::sin(yaw) * v_W.x() + std::cos(yaw) * v_W.y(), 0.0);

@@ -9,7 +9,9 @@
 //   magnet   on while a package is held, in every mode (the caster mode keeps it on itself).
 //   carry_to a request taken outside the caster mode with a package held and the robot
 //            trotting in the dynamic mode: the velocity command is replaced by
-//              v_W = min(speed, gain |e|) e / |e|,  e = p_target - p_WB (horizontal),
+//              v_W = min(speed, gain |e|) e / |e|,  e = p_target - (p_WB + R_z(yaw) d_B)
+//            (horizontal; d_B the package's set-down point, task::PackageOnBody::p_B_set_down_m:
+//            the point is where the drop-off will set the box down),
 //            turned into the body's heading (yaw rate 0), until |e| < arrive_tol_m (ok) or
 //            timeout_s (failed). While it runs the trot's tracking is accumulated from the
 //            estimate: velocity RMSE (command vs estimate, horizontal, body heading), base

@@ -34,6 +34,10 @@ const char* ToString(ManipScan::Phase phase) {
     case ManipScan::Phase::kOpen: return "open";
     case ManipScan::Phase::kClear: return "clear";
     case ManipScan::Phase::kSetDown: return "set_down";
+    case ManipScan::Phase::kDropTuck: return "drop_tuck";
+    case ManipScan::Phase::kDropApproach: return "drop_approach";
+    case ManipScan::Phase::kDropGrip: return "drop_grip";
+    case ManipScan::Phase::kUnlatch: return "unlatch";
     case ManipScan::Phase::kRetreat: return "retreat";
     case ManipScan::Phase::kReturn: return "return";
     case ManipScan::Phase::kDone: return "done";
@@ -152,7 +156,7 @@ void ManipScan::Start(const ControlInput& in, const Vec3& centre_K_m, const Vec3
   pose_ = task::PadPose{};
   leg_ = 0;
   plan_ = task::LiftPlan{};
-  lift_q_ = latched_ = set_down_ = tucked_ = faced_busy_ = false;
+  lift_q_ = latched_ = set_down_ = tucked_ = faced_busy_ = dropping_ = false;
   faced_s_ = 0.0;
   grip_n_ = weight_ff_kg_ = mass_kg_ = open_m_ = lift_grip_n_ = 0.0;
   tip_margin_m_ = std::numeric_limits<double>::quiet_NaN();
@@ -207,8 +211,10 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     case Phase::kHold: motion = StepHold(in, elapsed); break;
     case Phase::kRegrip: case Phase::kLiftOff: case Phase::kWeigh: case Phase::kCarry: case Phase::kTuck:
     case Phase::kUntuck: case Phase::kLatch: case Phase::kOpen: case Phase::kSetDown:
+    case Phase::kDropGrip: case Phase::kUnlatch:
       motion = StepHeldBox(in, elapsed);
       break;
+    case Phase::kDropTuck: case Phase::kDropApproach: motion = StepDropJoint(in, elapsed); break;
     case Phase::kClear: motion = StepClear(in, elapsed); break;
     case Phase::kRelease: motion = StepRelease(in, elapsed); break;
     case Phase::kRetreat: motion = StepRetreat(in, elapsed); break;
@@ -222,7 +228,8 @@ ManipScan::Phase ManipScan::Update(const ControlInput& in, hal::JointCommand& ou
     BeginReturn(in);
   const bool lifting = lift_q_ && (phase_ == Phase::kRegrip || phase_ == Phase::kLiftOff || phase_ == Phase::kWeigh ||
                                    phase_ == Phase::kCarry || phase_ == Phase::kLatch || phase_ == Phase::kOpen ||
-                                   phase_ == Phase::kSetDown || phase_ == Phase::kTuck || phase_ == Phase::kUntuck);
+                                   phase_ == Phase::kSetDown || phase_ == Phase::kTuck || phase_ == Phase::kUntuck ||
+                                   phase_ == Phase::kDropGrip || phase_ == Phase::kUnlatch);
   lift_q_ = false;
   t_prev_s_ = in.t_s;
   const Vec3 g_B = GravityInBody(in.state->q_WB.toRotationMatrix());

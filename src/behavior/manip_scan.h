@@ -37,6 +37,14 @@
 //   latch    the magnet on (D 6.1); open: the pads off the faces; clear: the pair home; untuck:
 //            the faced limb back down; a slip or a path out of reach sets the box down the way
 //            it came (set_down, untuck on the way) and releases it
+// The drop-off (StartDrop, behavior/manip_drop.cc), after a pick that latched the box: D 5.3
+// "for the drop-off repeat in reverse with the parameters learned at the pick-up":
+//   drop_tuck      the faced limb folds out of the box's way (the pair's feet stay where they stand)
+//   drop_approach  joint space to the pads open beside the latched box (the pick's `open` pose)
+//   drop_grip      the pads close to 1 cm inside the faces with the pick's carry grip
+//   unlatch        the magnet off, the weighed box's weight fed forward to the pair
+//   then the pick's own set-down: rest, above, over, away (the faced limb unfolds), lift-off,
+//   the support; open, clear, done
 // The readings are expressed in K as it stands once the pads are out (the body on its casters
 // tilts by ~0.02 rad when the pair leaves the ground): the measurement frame M, taken at the
 // width's start; the targets stay in K of the start.
@@ -136,6 +144,7 @@ class ManipScan {
     kRegrip, kLiftOff, kWeigh, kCarry, kTuck, kLatch,  // the lift onto the back (config.lift)
     kOpen, kClear,                                     // the pads off the latched box
     kSetDown, kUntuck,                                 // an abort: back onto the support; the faced limb down
+    kDropTuck, kDropApproach, kDropGrip, kUnlatch,     // the drop-off (StartDrop), then kSetDown
     kRetreat, kReturn, kDone, kFailed,
   };
 
@@ -149,6 +158,20 @@ class ManipScan {
   // One cycle: writes the manipulation limbs' joints and tools into out (the others are
   // the caller's). Returns the phase after the step.
   Phase Update(const ControlInput& in, hal::JointCommand& out);
+
+  // The drop-off of the box the last pick latched (behavior/manip_drop.cc), from in.t_s: the
+  // pick's path run backwards from the back to the support, in the pick's frame K (its ground
+  // moved to the support the body sits on now), with the pick's grip and weighed mass. False,
+  // with *why (a string literal) and nothing moved, when it cannot start: no box latched by a
+  // pick, the support too far from the pick's, or the box held out in front with the faced limb
+  // folded would tip the body (task/tip_margin.h). Ends kDone with the box on the support and
+  // released, both manipulation legs home and the faced limb back down.
+  bool StartDrop(const ControlInput& in, const char** why);
+  bool dropping() const { return dropping_; }
+  bool unlatched() const { return dropping_ && !latched_; }   // the drop has switched the magnet off
+  // Where the drop sets the box down: its centre on the support at the path's start (where the
+  // pick clamped it), B as the body sat at the pick (NaN before a path is planned).
+  Vec3 SetDownCentreB() const;
 
   // Ends the pick early (why: a string literal, the failure reported), safely: a scan or a
   // clamp opens the pads and returns; a held box is set down the way it came, the faced limb
@@ -275,6 +298,12 @@ class ManipScan {
   bool StepUntuck(const ControlInput& in, double elapsed);
   bool StepSetDown(const ControlInput& in, double elapsed);
   void BeginSetDown(const ControlInput& in, const char* why);
+  // The drop-off's own phases (behavior/manip_drop.cc): drop_tuck and drop_approach in joint
+  // space; drop_grip and unlatch hold the box (StepHeldBox runs them, then the pads on the path).
+  PairMotion StepDropJoint(const ControlInput& in, double elapsed);
+  void StepDropGrip(const ControlInput& in, double elapsed);
+  // The box's centre in K at a point of the lift path.
+  Vec3 BoxCentreK(const task::LiftWaypoint& w) const;
 
   const RobotModel& params_;
   ManipScanConfig config_;
@@ -340,6 +369,7 @@ class ManipScan {
   task::PackageOnBody payload_;
   bool latched_ = false;
   bool set_down_ = false;                 // the path runs backwards to the support
+  bool dropping_ = false;                 // a drop-off (StartDrop) is under way or ended
   Phase after_regrip_ = Phase::kLiftOff;
 };
 

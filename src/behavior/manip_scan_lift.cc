@@ -60,6 +60,7 @@ ManipScan::PairMotion ManipScan::StepHeldBox(const ControlInput& in, double elap
     case Phase::kLatch: StepLatch(in, elapsed); break;
     case Phase::kOpen: StepOpen(in, elapsed); break;
     case Phase::kSetDown: held = StepSetDown(in, elapsed); break;
+    case Phase::kDropGrip: case Phase::kUnlatch: StepDropGrip(in, elapsed); break;   // manip_drop.cc
     default: break;   // Update calls this for the phases above only
   }
   if (!held) return motion;

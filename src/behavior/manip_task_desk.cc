@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace alphred {
@@ -31,9 +32,26 @@ ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params), scan_(
 
 void ManipTaskDesk::Reset() { last_index_ = -1; }
 
+bool ManipTaskDesk::moving_box() const {
+  if (!scan_.active()) return false;
+  switch (scan_.phase()) {
+    case ManipScan::Phase::kReach: case ManipScan::Phase::kWidth: case ManipScan::Phase::kRise:
+    case ManipScan::Phase::kDescend: case ManipScan::Phase::kLength: case ManipScan::Phase::kClampApproach:
+    case ManipScan::Phase::kClose: case ManipScan::Phase::kHold: case ManipScan::Phase::kRelease:
+    case ManipScan::Phase::kRetreat: case ManipScan::Phase::kReturn:
+      return false;   // the scan and the clamp: the box stays on the ground
+    default:
+      return true;
+  }
+}
+
 void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   if (running_ < 0) return;
   const ManipScan::Phase p = scan_.Update(in, out);
+  if (records_[running_].kind == TaskKind::kDrop) {
+    EndDrop(in, p);
+    return;
+  }
   if (p != ManipScan::Phase::kDone && p != ManipScan::Phase::kFailed) return;
   TaskRecord& rec = records_[running_];
   const int k = running_;
@@ -53,6 +71,8 @@ void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   r.mass_least_squares[k] = scan_.mass_least_squares();
   r.grip_force_n[k] = scan_.grip_force_n();
   r.payload[k] = scan_.payload();
+  const Vec3 set_down_B = scan_.SetDownCentreB();
+  r.payload[k].p_B_set_down_m = set_down_B.allFinite() ? set_down_B : Vec3::Zero();
   if (p == ManipScan::Phase::kDone && scan_.latched()) {
     rec.status = TaskStatus::kOk;
     rec.reason = "scanned, clamped, lifted onto the back and latched; mass and inertia estimated";
@@ -64,9 +84,32 @@ void ManipTaskDesk::Step(const ControlInput& in, hal::JointCommand& out) {
   running_ = -1;
 }
 
+void ManipTaskDesk::EndDrop(const ControlInput& in, ManipScan::Phase p) {
+  ManipDeskResults& r = results_;
+  // The magnet let go: nothing rides on the back any more (the MPC's payload and the magnet
+  // hold end with it, behavior/manip_carry.h).
+  if (scan_.unlatched()) r.holding = false;
+  if (p != ManipScan::Phase::kDone && p != ManipScan::Phase::kFailed) return;
+  TaskRecord& rec = records_[running_];
+  rec.t_end_s = in.t_s;
+  if (p == ManipScan::Phase::kDone && scan_.unlatched()) {
+    rec.status = TaskStatus::kOk;
+    rec.reason = "set down in front where the pick found it (its path in reverse), released; the legs back down";
+    const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
+    r.set_down_W_m[running_] = in.state->p_WB_m + R_WB * scan_.SetDownCentreB();
+  } else {
+    rec.status = TaskStatus::kFailed;
+    rec.reason = scan_.failure()[0] != '\0' ? scan_.failure() : "the drop ended without the box released";
+  }
+  if (!scan_.unlatched()) r.holding = true;   // still on the back: a later drop may try again
+  running_ = -1;
+}
+
 void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   const TaskRequest& r = in.command.task;
-  const bool manipulation = r.kind == TaskKind::kPick || r.kind == TaskKind::kCarryTo || r.kind == TaskKind::kDrop;
+  // carry_to is ManipCarry's (taken trotting, behavior/manip_carry.h): a request still standing
+  // from before the sit is not the desk's to refuse.
+  const bool manipulation = r.kind == TaskKind::kPick || r.kind == TaskKind::kDrop;
   if (!manipulation || r.index == last_index_) return;
   last_index_ = r.index;
   if (count_ >= kMaxTaskRecords) return;   // the record is full: further tasks are not kept
@@ -86,6 +129,8 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   res.mass_hip_pitch[k] = res.mass_least_squares[k] = task::MassEstimate{};
   res.grip_force_n[k] = 0.0;
   res.payload[k] = task::PackageOnBody{};
+  res.set_down_W_m[k] = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  res.drop_tip_margin_m[k] = std::numeric_limits<double>::quiet_NaN();
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
@@ -93,14 +138,23 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   rec.t_end_s = in.t_s;
   rec.status = TaskStatus::kRefused;
   if (running_ >= 0) {
-    rec.reason = "a pick is under way";
+    rec.reason = records_[running_].kind == TaskKind::kDrop ? "a drop is under way" : "a pick is under way";
   } else if (!at_rest) {
     rec.reason = "the robot is rolling: stop on the casters before a manipulation task";
-  } else if (r.kind != TaskKind::kPick) {
-    rec.reason = res.holding ? (r.kind == TaskKind::kCarryTo
-                                    ? "carry_to is taken trotting in the dynamic mode (behavior/manip_carry.h), not on the casters"
-                                    : "drop is not in this build: the box stays latched on the back")
-                          : "no package is held (no pick-up has completed)";
+  } else if (r.kind == TaskKind::kDrop && res.holding) {
+    // D 5.3: the pick-up in reverse with what it learned (ManipScan::StartDrop).
+    const char* why = "";
+    if (scan_.StartDrop(in, &why)) {
+      rec.status = TaskStatus::kRunning;
+      rec.reason = "setting the box down";
+      rec.t_end_s = -1.0;
+      running_ = k;
+    } else {
+      rec.reason = why;
+    }
+    res.drop_tip_margin_m[k] = scan_.tip_margin_m();
+  } else if (r.kind == TaskKind::kDrop) {
+    rec.reason = "no package is held (no pick-up has completed)";
   } else if (res.holding) {
     rec.reason = "a package is already latched on the back";
   } else {

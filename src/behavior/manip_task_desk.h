@@ -12,9 +12,12 @@
 //             that passes is scanned (behavior/manip_scan.h, D 5.2.3): the record runs, the
 //             scan's estimate is kept beside it; after the scan the task ends `failed`: the
 //             clamp and lift behaviours are not in this build, and the record says so.
-//   carry_to  refused on the casters: it is taken trotting (behavior/manip_carry.h), which reads
+//   carry_to  not the desk's: it is taken trotting (behavior/manip_carry.h), which reads
 //             holding() and payload(held_record()) for the package on the back.
-//   drop      refused: no package is held, or (held) the reversed lift is not in this build.
+//   drop      with a package held: the pick-up in reverse (ManipScan::StartDrop, D 5.3), the
+//             box set down where the pick found it relative to the body; refused with the reason
+//             when it cannot start (the tip check, the support moved), or no package is held.
+//             holding() ends when the magnet lets go.
 // Requests while the robot is rolling are refused ("stop on the casters first"). Fixed
 // storage, no allocation: Take() runs in the control cycle.
 #pragma once
@@ -36,16 +39,22 @@ class ManipTaskDesk {
   explicit ManipTaskDesk(const RobotModel& params);
   ManipTaskDesk(RobotModel&&) = delete;
 
-  // A new manipulation request in in.command (a new TaskRequest::index of kind pick,
-  // carry_to or drop) gets its record. at_rest: the robot sits still on its casters.
+  // A new manipulation request in in.command (a new TaskRequest::index of kind pick or drop)
+  // gets its record. at_rest: the robot sits still on its casters.
   void Take(const ControlInput& in, bool at_rest);
   // A pick under way (the scan) commands the manipulation pair: Step() writes their joints
   // and tools into out each cycle while active(); the other limbs are the caller's.
-  bool active() const { return scan_.active(); }
+  bool active() const { return scan_.active(); }   // a pick or a drop under way
+  // The pads hold the box off the support or move it (the lift, the set-down, the drop-off):
+  // their reactions turn the body on its casters (0.18 rad over pick_box4's lift, on the
+  // truth), so it is not still then (SupportState::body_still).
+  bool moving_box() const;
   void Step(const ControlInput& in, hal::JointCommand& out);
   // Ends a pick under way early and safely (ManipScan::Abort; why: a string literal, the
   // record's reason): it stays active() until the box is down, the pads are off it and the
-  // legs (the faced limb too) are back; the record reports `failed` then.
+  // legs (the faced limb too) are back; the record reports `failed` then. A drop under way is
+  // not cut short: it ends by itself with the box set down (or, before the magnet let go, back
+  // on the back).
   void Abort(const ControlInput& in, const char* why) {
     if (running_ >= 0) scan_.Abort(in, why);
   }
@@ -96,8 +105,14 @@ class ManipTaskDesk {
   // While a pick folds the faced limb out of the box's way (ManipScan::faced_limb_busy).
   bool faced_limb_busy() const { return running_ >= 0 && scan_.faced_limb_busy(); }
   int held_record() const { return results_.held_record; }
+  // Record k's drop: the box's centre where it was set down (world, the estimate; NaN before),
+  // and the tip check's margin with the box held out in front (m; NaN when not checked).
+  const Vec3& set_down_W_m(int k) const { return results_.set_down_W_m[k]; }
+  double drop_tip_margin_m(int k) const { return results_.drop_tip_margin_m[k]; }
 
  private:
+  void EndDrop(const ControlInput& in, ManipScan::Phase p);   // Step's end for a running drop
+
   const RobotModel& params_;
   task::GraspStudy study_;
   int last_index_ = -1;

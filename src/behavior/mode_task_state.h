@@ -34,6 +34,10 @@ struct ManipDeskResults {
   std::array<task::MassEstimate, kMaxTaskRecords> mass_hip_pitch{}, mass_least_squares{};
   std::array<double, kMaxTaskRecords> grip_force_n{};
   std::array<task::PackageOnBody, kMaxTaskRecords> payload{};
+  // A drop: the box's centre where the pads set it down (world, on the state estimate at the
+  // drop's end; NaN until it is down) and the tip check's margin before it (m).
+  std::array<Vec3, kMaxTaskRecords> set_down_W_m{};
+  std::array<double, kMaxTaskRecords> drop_tip_margin_m{};
   bool holding = false;   // a package rides latched on the back
   int held_record = -1;
 };

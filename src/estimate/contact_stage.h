@@ -57,6 +57,9 @@ struct GroundPlaneEstimate {
 struct SupportState {
   std::array<bool, kNumLimbs> stance_owned{true, true, true, true};
   GroundPlaneEstimate ground;
+  // The mode holds the body still (lying stopped on its casters): it does not turn, and the
+  // estimator may take that as a measurement (EstimatorInput::body_still).
+  bool body_still = false;
 };
 
 struct ContactReport {

@@ -52,6 +52,13 @@ struct FilterConfig {
   double ground_height_noise_m = 0.005;
   // A foot counts as in contact for p >= this.
   double contact_threshold = 0.5;
+  // Lying still (EstimatorInput::body_still): the yaw rate the body may still have (the pads'
+  // reactions turn it on its casters), std; the zero-rate update's variance is this squared
+  // plus the gyro's white noise squared. Leg kinematics alone pin the yaw-rate bias loosely
+  // (the feet's stance walk lets a slow turn pass), so lying still 50 s let the yaw drift ~0.1
+  // rad (docs/estimation.md "Lying still").
+  double still_yaw_rate_radps = 0.01;
+  bool still_update = true;   // off: EstimatorInput::body_still is ignored
   // Initial position std (the start is at the world origin x-y, height from the feet), m,
   // initial yaw std (the simulator starts at yaw 0), rad, and initial velocity std (the robot
   // starts at rest), m/s.

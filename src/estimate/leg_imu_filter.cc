@@ -26,8 +26,24 @@ void LegImuFilter::Update(const EstimatorInput& in) {
   ImuInput imu;
   imu.f_B_mps2 = s.imu.accel_B_mps2;
   imu.w_B_radps = s.imu.gyro_B_radps;
-  if (!initialized_) InitializeAtRest(s.t_s, imu, legs, in.contact_probability);
-  else Step(s.t_s, imu, legs, in.contact_probability);
+  if (!initialized_) {
+    InitializeAtRest(s.t_s, imu, legs, in.contact_probability);
+  } else {
+    Step(s.t_s, imu, legs, in.contact_probability);
+    if (in.body_still && config_.still_update) StillUpdate(imu.w_B_radps);
+  }
+}
+
+void LegImuFilter::StillUpdate(const Vec3& gyro_B_radps) {
+  const int j = kBw + 2;
+  const double var = config_.gyro_noise_radps * config_.gyro_noise_radps +
+                     config_.still_yaw_rate_radps * config_.still_yaw_rate_radps;
+  const double s = P_(j, j) + var;
+  if (!(s > 0.0)) return;
+  const ErrorVec p_j = P_.col(j);
+  x_ = BoxPlus(x_, p_j * ((gyro_B_radps.z() - x_.b_w_B_radps.z()) / s));
+  // P - P e_j e_j^T P / s, the Joseph form's value for a scalar measurement with K = P e_j / s.
+  P_.noalias() -= (p_j / s) * p_j.transpose();
 }
 
 bool LegImuFilter::BodyCovariance(BodyCov* P) const {

@@ -15,6 +15,9 @@ struct EstimatorInput {
   const hal::SensorFrame* sensors = nullptr;
   const hal::GroundTruth* truth = nullptr;            // null on a real robot
   std::array<double, kNumLimbs> contact_probability{};
+  // The behaviour holds the body still (SupportState::body_still: lying stopped on its casters):
+  // its angular velocity is zero, so the gyro reads its own bias (a filter's zero-rate update).
+  bool body_still = false;
 };
 
 // Covariance of the body estimate's error (r, v, th): dr = r - r_hat (W, m), dv = v - v_hat

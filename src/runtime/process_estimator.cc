@@ -40,6 +40,7 @@ void ProcessEstimator::Update(const EstimatorInput& in) {
   out.has_truth = in.truth != nullptr;
   if (in.truth) out.truth = *in.truth;
   out.contact_probability = in.contact_probability;
+  out.body_still = in.body_still;
   Exchange();
 }
 
@@ -96,6 +97,7 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
         update.sensors = &in.sensors;
         update.truth = in.has_truth ? &in.truth : nullptr;
         update.contact_probability = in.contact_probability;
+        update.body_still = in.body_still;
         estimator.Update(update);
         beat.loop_allocations = process_link::LoopAllocations();
         heartbeat.Write(beat, in.sensors.t_s);

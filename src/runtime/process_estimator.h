@@ -41,6 +41,7 @@ struct EstimatorInputMessage {
   hal::SensorFrame sensors;
   hal::GroundTruth truth;
   std::array<double, kNumLimbs> contact_probability{};
+  bool body_still = false;
   // The height re-anchors asked so far and the latest one's feet height: every message after
   // a kReanchorHeight carries them, so a free-running child that never saw that message
   // (overwritten by the next update) still re-anchors once.
@@ -65,7 +66,7 @@ struct alphred::ipc::ShmCopyable<alphred::EstimateMessage> : std::true_type {};
 
 namespace alphred {
 
-inline constexpr std::uint32_t kEstimatorInputLayout = 2;   // bump with SensorFrame / GroundTruth / this
+inline constexpr std::uint32_t kEstimatorInputLayout = 3;   // bump with SensorFrame / GroundTruth / this
 inline constexpr std::uint32_t kEstimateLayout = 1;         // bump with BodyState / BodyCov / this
 
 class ProcessEstimator final : public StateEstimator, public HeartbeatSource {

@@ -132,6 +132,9 @@ struct Scenario {
   double actuator_strength = 1.0;      // delivered / commanded torque of every leg actuator (sim only)
   std::vector<sim::PackageConfig> packages;   // `packages:` (runtime/scenario_packages.h)
   double estimator_rate_hz = 400.0;    // D 2.3
+  // The filters' zero-rate update while the body lies still on its casters
+  // (estimate::FilterConfig::still_update); false for the comparison without it.
+  bool estimator_still_update = true;
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log
   RuntimeConfig runtime;               // `runtime:` block

@@ -251,6 +251,22 @@ std::vector<ScenarioTask> ReadTasks(const YamlMap& top, const std::vector<sim::P
   for (const YamlMap& m : items) {
     out.push_back(ReadTask(m, t, static_cast<int>(out.size()), packages));
     t = out.back().t_s;
+    TaskRequest& r = out.back().request;
+    if (r.kind != TaskKind::kDrop) continue;
+    // A drop sets down the package of the last pick before it, at the last carry_to's point
+    // before it (none: where the robot stands); summary.json scores where it comes to rest.
+    bool have_point = false;
+    for (auto it = out.rbegin() + 1; it != out.rend(); ++it) {
+      if (it->request.kind == TaskKind::kCarryTo && !have_point) {
+        r.point_W_m = it->request.point_W_m;
+        have_point = true;
+      }
+      if (it->request.kind == TaskKind::kPick) {
+        r.package = it->request.package;
+        break;
+      }
+    }
+    if (r.package < 0) m.Fail("type", "drop needs a pick before it in tasks: (the package it sets down)");
   }
   return out;
 }
@@ -443,6 +459,7 @@ Scenario LoadScenario(const std::string& path) {
   s.actuator_strength = Bounded(top, "actuator_strength", s.actuator_strength, kMinActuatorStrength, kMaxActuatorStrength);
 
   s.estimator_rate_hz = PositiveAtMost(top, "estimator_rate_hz", s.estimator_rate_hz, kMaxLoopRateHz);
+  s.estimator_still_update = top.Bool("estimator_still_update", s.estimator_still_update);
   s.planner_rate_hz = PositiveAtMost(top, "planner_rate_hz", s.planner_rate_hz, kMaxLoopRateHz);
   s.log_rate_hz = PositiveAtMost(top, "log_rate_hz", s.log_rate_hz, kMaxLoopRateHz);
   if (const auto runtime = top.Map("runtime")) {

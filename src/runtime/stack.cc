@@ -52,6 +52,7 @@ std::unique_ptr<StateEstimator> MakeEstimator(const Scenario& s, const RobotMode
   estimate::FilterConfig filter = estimate::MakeFilterConfig(s.sensors);
   filter.flat_ground = s.terrain.empty();   // the plane z = 0 only; terrain is not a plane
   filter.ground_z_m = start_ground_z_m;     // where the world frame's z starts: the surface under the feet
+  filter.still_update = s.estimator_still_update;
   switch (s.estimator) {
     case EstimatorKind::kGroundTruth: return std::make_unique<GroundTruthEstimator>();
     case EstimatorKind::kEkf: return std::make_unique<estimate::EkfEstimator>(p, filter);
@@ -278,6 +279,7 @@ void Stack::UpdateEstimator() {
   in.sensors = &estimator_sensors();
   in.truth = robot_.ground_truth();
   in.contact_probability = AnchorProbabilities();
+  in.body_still = !support_.empty() && support_.Latest().body_still;
   StateEstimator& estimator = remote_estimator_ ? *remote_estimator_ : *estimator_;
   estimator.Update(in);
   if (reanchor_height_) {

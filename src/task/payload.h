@@ -22,6 +22,9 @@ struct PackageOnBody {
   Vec3 size_m = Vec3::Zero();           // full edge lengths along the box's axes
   Vec3 p_BK_m = Vec3::Zero();           // box centre in B
   Mat3 R_BK = Mat3::Identity();         // box axes in B
+  // Where the drop-off sets it down (ManipScan::SetDownCentreB): the box's centre where the pick
+  // clamped it on the ground, B as the body sat then (m). Zero: the body's own origin (unknown).
+  Vec3 p_B_set_down_m = Vec3::Zero();
 };
 
 // The combined body (see above). `robot`'s gravity is kept.

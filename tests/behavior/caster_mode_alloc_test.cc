@@ -47,7 +47,9 @@ TEST(CasterModeAllocation, EveryStageOfTheCycleAllocatesNothing) {
 }
 
 // The manipulation tasks taken while lying at rest (behavior/manip_task_desk.h): the pick's
-// grasp check and placement, carry_to and drop, all inside the cycle, allocate nothing.
+// grasp check and placement, carry_to (not the desk's: ManipCarry takes it trotting) and drop,
+// all inside the cycle, allocate nothing. A whole drop-off inside the cycle is counted in
+// tests/scenarios/deliver_scenario_test.cc (after a real pick).
 TEST(CasterModeAllocation, TakingManipulationTasksAllocatesNothing) {
   testing::CasterRig rig(alphred::testing::DefaultRobot(), testing::CasterRigConfig{});
   rig.RunFor(0.3, Velocity(0, 0));
@@ -78,13 +80,15 @@ TEST(CasterModeAllocation, TakingManipulationTasksAllocatesNothing) {
     allocations = window.count();
   }
   EXPECT_EQ(allocations, 0);
-  ASSERT_EQ(rig.mode().manipulation_tasks().count(), 3);
+  ASSERT_EQ(rig.mode().manipulation_tasks().count(), 2);
   EXPECT_EQ(rig.mode().manipulation_tasks().grasp(0).check.verdict, task::GraspVerdict::kGraspable);
-  // No box in the rig: the scan sees no face and says so; carry and drop: nothing is held.
+  // No box in the rig: the scan sees no face and says so; the drop: nothing is held.
   EXPECT_FALSE(rig.mode().manipulation_tasks().active());
   EXPECT_EQ(rig.mode().task(0).status, TaskStatus::kFailed);
   EXPECT_STREQ(rig.mode().task(0).reason, "the scan did not see both clamped faces");
-  for (int k = 1; k < 3; ++k) EXPECT_EQ(rig.mode().task(k).status, TaskStatus::kRefused) << k;
+  EXPECT_EQ(rig.mode().task(1).kind, TaskKind::kDrop);
+  EXPECT_EQ(rig.mode().task(1).status, TaskStatus::kRefused);
+  EXPECT_STREQ(rig.mode().task(1).reason, "no package is held (no pick-up has completed)");
 }
 
 }  // namespace

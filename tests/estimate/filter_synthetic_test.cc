@@ -3,6 +3,7 @@
 // force and rate plus white noise and constant biases, the legs read the exact body-frame
 // feet plus white noise. The filters' noise figures are the generator's.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <random>
@@ -310,6 +311,15 @@ TEST(EkfContacts, SwingFootFloatsAndTouchdownReseeds) {
 namespace alphred::estimate {
 namespace {
 
+// The body 0.40 m up at yaw 0 with its feet where omni's pose puts them, biases zero.
+NominalState OmniAtRest(const RobotModel& p) {
+  NominalState truth;
+  truth.r_W_m = Vec3(0, 0, 0.40);
+  const ModePose& pose = p.mode_pose(ModePoseId::kOmni);
+  for (int i = 0; i < kNumLimbs; ++i) truth.p_WF_m[i] = truth.r_W_m + pose.foot_pos_B_m[i];
+  return truth;
+}
+
 // ReanchorHeight moves the estimate along the one direction leg kinematics cannot see, the
 // body and every foot by the same dz: the mean of the feet in contact lands on the height
 // asked for, x-y, attitude, velocity, the feet relative to the body and the covariance stay.
@@ -317,10 +327,7 @@ template <typename Filter>
 void ExpectReanchorShiftsAlongZOnly() {
   const RobotModel& p = Params();
   const LegKinematics& kin = p.kinematics();
-  NominalState truth;
-  truth.r_W_m = Vec3(0, 0, 0.40);
-  const ModePose& pose = p.mode_pose(ModePoseId::kOmni);
-  for (int i = 0; i < kNumLimbs; ++i) truth.p_WF_m[i] = truth.r_W_m + pose.foot_pos_B_m[i];
+  NominalState truth = OmniAtRest(p);
   Filter f(p, MakeFilterConfig(hal::SensorConfig{}));
   std::mt19937 rng(6);
   EstimatorInput in;
@@ -357,6 +364,60 @@ void ExpectReanchorShiftsAlongZOnly() {
 
 TEST(EkfReanchor, HeightMovesBodyAndFeetTogether) { ExpectReanchorShiftsAlongZOnly<EkfEstimator>(); }
 TEST(UkfReanchor, HeightMovesBodyAndFeetTogether) { ExpectReanchorShiftsAlongZOnly<UkfEstimator>(); }
+
+}  // namespace
+}  // namespace alphred::estimate
+
+namespace alphred::estimate {
+namespace {
+
+// Lying still with no foot anchoring the filter (the belly pose on the casters): the yaw-rate
+// bias is invisible to the accelerometer and the legs, and the yaw drifts by the bias times the
+// time. EstimatorInput::body_still measures it (LegImuFilter::StillUpdate, h = b_w.z): against
+// the closed form of a constant measured N times with variance var, its variance is
+// 1 / (1 / P0 + N / var) (the bias constant: no walk), the estimate within 4 sigma of the
+// truth, and the yaw stays within a tenth of the drift without it.
+template <typename Filter>
+void ExpectStillUpdateMeasuresTheYawRateBias() {
+  const RobotModel& p = Params();
+  const LegKinematics& kin = p.kinematics();
+  NominalState truth = OmniAtRest(p);
+  truth.b_a_B_mps2 = kBiasA;
+  truth.b_w_B_radps = kBiasW;
+  FilterConfig c = MakeFilterConfig(hal::SensorConfig{});
+  c.gyro_bias_walk_radps = 0.0;
+  Filter still(p, c), plain(p, c);
+  std::mt19937 rng(7);
+  EstimatorInput in;
+  in.contact_probability = {0.0, 0.0, 0.0, 0.0};
+  hal::SensorFrame frame;
+  in.sensors = &frame;
+  constexpr int kSteps = 4000;   // 10 s at 400 Hz
+  for (int k = 0; k <= kSteps; ++k) {
+    frame = StandingFrame(kin, truth, k * kDt, rng);
+    in.body_still = false;
+    plain.Update(in);
+    in.body_still = true;
+    still.Update(in);
+  }
+  const int j = kBw + 2;
+  const double var = c.gyro_noise_radps * c.gyro_noise_radps + c.still_yaw_rate_radps * c.still_yaw_rate_radps;
+  const double p0 = c.gyro_bias_init_radps * c.gyro_bias_init_radps;
+  const double p_closed = 1.0 / (1.0 / p0 + kSteps / var);   // the first Update initialises
+  EXPECT_NEAR(still.P()(j, j) / p_closed, 1.0, 1e-6);
+  EXPECT_NEAR(plain.P()(j, j) / p0, 1.0, 1e-6);
+  EXPECT_NEAR(still.x().b_w_B_radps.z(), kBiasW.z(), 4.0 * std::sqrt(p_closed));
+  const double t = kSteps * kDt;
+  const double yaw_plain = YawOf(plain.state().q_WB.toRotationMatrix());
+  const double yaw_still = YawOf(still.state().q_WB.toRotationMatrix());
+  EXPECT_NEAR(yaw_plain, kBiasW.z() * t, 0.05 * kBiasW.z() * t);   // the drift: the bias times the time
+  EXPECT_LT(std::abs(yaw_still), 0.1 * kBiasW.z() * t);
+  std::printf("still update: yaw after %.0f s %.5f rad (without: %.5f), yaw-rate bias %.6f rad/s (truth %.6f)\n", t,
+              yaw_still, yaw_plain, still.x().b_w_B_radps.z(), kBiasW.z());
+}
+
+TEST(EkfStill, TheZeroRateUpdateMeasuresTheYawRateBias) { ExpectStillUpdateMeasuresTheYawRateBias<EkfEstimator>(); }
+TEST(UkfStill, TheZeroRateUpdateMeasuresTheYawRateBias) { ExpectStillUpdateMeasuresTheYawRateBias<UkfEstimator>(); }
 
 }  // namespace
 }  // namespace alphred::estimate

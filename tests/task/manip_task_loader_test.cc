@@ -39,6 +39,9 @@ TEST_F(ManipTaskLoader, PickCarryToAndDropLoadWithThePackagesFacts) {
   EXPECT_DOUBLE_EQ(s.tasks[1].t_s, 1.5);   // the previous entry's t
   EXPECT_EQ(s.tasks[2].request.kind, TaskKind::kDrop);
   EXPECT_EQ(s.tasks[2].request.index, 2);
+  // The drop sets down the last pick's package at the last carry_to's point.
+  EXPECT_EQ(s.tasks[2].request.package, 0);
+  EXPECT_EQ(s.tasks[2].request.point_W_m, Vec3(3.0, -0.5, 0.0));
 }
 
 TEST_F(ManipTaskLoader, BadEntriesNameTheKeyAndTheProblem) {
@@ -57,6 +60,14 @@ TEST_F(ManipTaskLoader, BadEntriesNameTheKeyAndTheProblem) {
   EXPECT_NE(drop.find("tasks[0].pos"), std::string::npos) << drop;
   const std::string nan = Error("  - {type: carry_to, pos: [.nan, 0]}\n");
   EXPECT_NE(nan.find("tasks[0].pos"), std::string::npos) << nan;
+  // drop takes no keys of its own (it sets down the last pick's package) and needs a pick before it.
+  const std::string drop_package = Error("  - {type: pick, package: box4}\n  - {type: drop, package: box4}\n");
+  EXPECT_NE(drop_package.find("tasks[1].package"), std::string::npos) << drop_package;
+  const std::string drop_limb = Error("  - {type: pick, package: box4}\n  - {type: drop, limb: 2}\n");
+  EXPECT_NE(drop_limb.find("tasks[1].limb"), std::string::npos) << drop_limb;
+  const std::string drop_first = Error("  - {type: carry_to, pos: [1, 0]}\n  - {t: 3, type: drop}\n");
+  EXPECT_NE(drop_first.find("tasks[1].type"), std::string::npos) << drop_first;
+  EXPECT_NE(drop_first.find("needs a pick before it"), std::string::npos) << drop_first;
 }
 
 }  // namespace
