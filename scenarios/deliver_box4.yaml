@@ -21,6 +21,7 @@ gait: {name: stand, stance_s: 0.25, swing_s: 0.25}
 controller: mpc
 mpc: {payload_model: true}
 estimator: ekf
+estimator_still_update: true   # the zero-rate update lying still (docs/estimation.md "Lying still")
 packages:
   - {name: box4, size: [0.215, 0.31, 0.14], mass_kg: 1.0, pos: [0.4452, 0.4604, 0.07], yaw_deg: 44.7, friction: 0.6}
 commands:

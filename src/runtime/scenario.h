@@ -133,8 +133,9 @@ struct Scenario {
   std::vector<sim::PackageConfig> packages;   // `packages:` (runtime/scenario_packages.h)
   double estimator_rate_hz = 400.0;    // D 2.3
   // The filters' zero-rate update while the body lies still on its casters
-  // (estimate::FilterConfig::still_update); false for the comparison without it.
-  bool estimator_still_update = true;
+  // (estimate::FilterConfig::still_update). Off unless asked: on it changed mode_tour's heading
+  // after its roll on the casters (docs/estimation.md "Lying still"), not yet understood.
+  bool estimator_still_update = false;
   double planner_rate_hz = 700.0;      // D 2.3
   double log_rate_hz = 200.0;          // rows per simulated second in the time-series log
   RuntimeConfig runtime;               // `runtime:` block
