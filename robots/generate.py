@@ -2,7 +2,7 @@
 """Writes robots/<variant>/<variant>.xml (MJCF) and robots/<variant>/robot.yaml from the one
 parameter set below, so the simulator's model and the controller's parameters cannot drift.
 
-    python3 robots/generate.py          # rewrite both variants
+    python3 robots/generate.py          # rewrite every variant (VARIANTS)
     python3 robots/generate.py --check  # exit 1 if the committed files differ (run by ctest)
 
 Standard library only. Numbers from D (reference/dissertation.txt) are marked "D"; the rest
@@ -285,19 +285,29 @@ def inward_sign(i):
     return -1.0 if math.sin(a_k - a_f) > 0 else 1.0
 
 
-def pad_centre_T(i):
-    return [-PAD_UP, inward_sign(i) * (PAD_OUT + PAD_THICKNESS / 2), 0.0]
+def pad_centre_T(i, pad_out=PAD_OUT):
+    return [-PAD_UP, inward_sign(i) * (pad_out + PAD_THICKNESS / 2), 0.0]
 
 
-def pad_face_T(i):
+def pad_face_T(i, pad_out=PAD_OUT):
     """Distance from the foot centre to the pad's contact face along the inward y."""
-    return PAD_OUT + PAD_THICKNESS
+    return pad_out + PAD_THICKNESS
 
 
-def tool_com_T(i):
+def tibia_link_inertia(tibia_mass, pad_out=PAD_OUT):
+    """The tibia link's principal inertia (robot.yaml links.tibia): D's tibia, foot and tools
+    included, scaled with its mass; a pad further inward than PAD_OUT adds its arm's share, the
+    pad's mass moved from PAD_OUT to pad_out about the tibia's x and z (else the tibia body of a
+    tool limb, the link less the tools, would have a negative inertia about its axis)."""
+    extra = PAD_MASS * ((pad_out + PAD_THICKNESS / 2) ** 2 - (PAD_OUT + PAD_THICKNESS / 2) ** 2)
+    t = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
+    return [t[0] + extra, t[1], t[2] + extra]
+
+
+def tool_com_T(i, pad_out=PAD_OUT):
     """The tool body's CoM in T: it balances the pad's in x so that their joint CoM lies on
     the hinge axis (T's y); along y it sits outward, by the hook and the sensor."""
-    c = pad_centre_T(i)
+    c = pad_centre_T(i, pad_out)
     return [-PAD_MASS * c[0] / TOOL_MASS, -inward_sign(i) * 0.02, 0.0]
 
 
@@ -316,10 +326,10 @@ def mat_add(a, b, sign=1.0):
     return [[a[r][c] + sign * b[r][c] for c in range(3)] for r in range(3)]
 
 
-def tool_composite(i):
+def tool_composite(i, pad_out=PAD_OUT):
     """(mass, com_T, inertia about the com in T's axes) of the tool and its pad at angles 0."""
     m = TOOL_MASS + PAD_MASS
-    ct, cp = tool_com_T(i), pad_centre_T(i)
+    ct, cp = tool_com_T(i, pad_out), pad_centre_T(i, pad_out)
     com = [(TOOL_MASS * ct[k] + PAD_MASS * cp[k]) / m for k in range(3)]
     inertia = mat_add(diag(TOOL_OWN_INERTIA), point_inertia(TOOL_MASS, [ct[k] - com[k] for k in range(3)]))
     inertia = mat_add(inertia, diag(pad_own_inertia()))
@@ -327,11 +337,11 @@ def tool_composite(i):
     return m, com, inertia
 
 
-def tibia_remainder(i, tibia_mass):
+def tibia_remainder(i, tibia_mass, pad_out=PAD_OUT):
     """The tibia body of a tool limb: D's tibia (foot and tools included) less the tools at
     angle 0, as (mass, com in the tibia frame, full inertia about it)."""
-    tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
-    mt, ct_T, it = tool_composite(i)
+    tib_inertia = tibia_link_inertia(tibia_mass, pad_out)
+    mt, ct_T, it = tool_composite(i, pad_out)
     ct = [L2 + ct_T[0], ct_T[1], ct_T[2]]   # T sits at the foot centre, the tibia's axes at 0
     m = tibia_mass - mt
     c_tib = [TIBIA_COM, 0.0, 0.0]
@@ -408,6 +418,16 @@ def fit_body_inertia():
     return (body[0][0], body[1][1], body[2][2], body[0][1], body[0][2], body[1][2])
 
 
+# The robots written: (folder, tibia mass, pad hinge inward of the foot centre). The third is
+# the Table 5.1 study's robot change (docs/manipulation.md): the pad's face 15 cm inward of the
+# foot instead of 4.3 cm (PAD_OUT 0.142 + PAD_THICKNESS), the IR sensor following it (IR_RECESS
+# behind the face), so that with the legs parallel (hip yaw +-90 deg) the pads stand
+# 0.40 - 2 x 0.15 = 10 cm apart, D 5.4's smallest width; everything else is alphred2's.
+INWARD_PAD_OUT = 0.142
+VARIANTS = (("alphred2", TIBIA_MASS, PAD_OUT), ("alphred2_heavy_feet", HEAVY_TIBIA_MASS, PAD_OUT),
+            ("alphred2_inward_pads", TIBIA_MASS, INWARD_PAD_OUT))
+
+
 # ---------------------------------------------------------------- writers
 def f(v):
     # 12 decimals: the MJCF and robot.yaml must agree far below the 1e-9 m the kinematics
@@ -420,32 +440,33 @@ def vec(v):
     return " ".join(f(x) for x in v)
 
 
-def tibia_inertial(i, tibia_mass, tib_inertia):
+def tibia_inertial(i, tibia_mass, tib_inertia, pad_out):
     if not has_tools(i):
         return '            <inertial pos="%s 0 0" mass="%s" diaginertia="%s"/>' % (f(TIBIA_COM), f(tibia_mass), vec(tib_inertia))
-    m, com, inertia = tibia_remainder(i, tibia_mass)
+    m, com, inertia = tibia_remainder(i, tibia_mass, pad_out)
     return '            <inertial pos="%s" mass="%s" fullinertia="%s"/>' % (vec(com), f(m), vec(full_inertia(inertia)))
 
 
-def tool_lines(i, n):
+def tool_lines(i, n, pad_out):
     """The manipulation end-effector of limb i: tool body on the actuated foot hinge, the pad
     on its passive hinge, the hook, the IR sensor's site."""
     s = inward_sign(i)
-    mt, ct, it = tool_composite(i)
-    tool_inertia = mat_add(mat_add(it, point_inertia(mt, [ct[k] - tool_com_T(i)[k] for k in range(3)])),
-                           mat_add(diag(pad_own_inertia()), point_inertia(PAD_MASS, [pad_centre_T(i)[k] - tool_com_T(i)[k] for k in range(3)])), -1.0)
+    mt, ct, it = tool_composite(i, pad_out)
+    c_tool, c_pad = tool_com_T(i, pad_out), pad_centre_T(i, pad_out)
+    tool_inertia = mat_add(mat_add(it, point_inertia(mt, [ct[k] - c_tool[k] for k in range(3)])),
+                           mat_add(diag(pad_own_inertia()), point_inertia(PAD_MASS, [c_pad[k] - c_tool[k] for k in range(3)])), -1.0)
     check_inertia(tool_inertia, "tool of limb %d" % (i + 1))
-    ir = [0.0, -s * (IR_RECESS - pad_face_T(i)), IR_OFFSET_Z]
+    ir = [0.0, -s * (IR_RECESS - pad_face_T(i, pad_out)), IR_OFFSET_Z]
     return [
         '            <body name="%s_tool" pos="%s 0 0">' % (n, f(L2)),
         '              <joint name="%s_tool" class="tool" type="hinge" axis="0 1 0"/>' % n,
-        '              <inertial pos="%s" mass="%s" fullinertia="%s"/>' % (vec(tool_com_T(i)), f(TOOL_MASS), vec(full_inertia(tool_inertia))),
+        '              <inertial pos="%s" mass="%s" fullinertia="%s"/>' % (vec(c_tool), f(TOOL_MASS), vec(full_inertia(tool_inertia))),
         '              <geom name="%s_hook_arm" type="capsule" fromto="%s %s 0 %s %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
         % (n, f(-HOOK_UP), f(-s * 0.016), f(-HOOK_UP), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
         '              <geom name="%s_hook" type="capsule" fromto="%s %s 0 %s %s 0" size="%s" rgba="0.7 0.7 0.75 1"/>'
         % (n, f(-HOOK_UP), f(-s * HOOK_OUT), f(-HOOK_UP - HOOK_FINGER), f(-s * HOOK_OUT), f(HOOK_RADIUS)),
         '              <site name="%s_ir" pos="%s" zaxis="0 %s 0"/>' % (n, vec(ir), f(s)),
-        '              <body name="%s_pad" pos="%s %s 0">' % (n, f(-PAD_UP), f(s * PAD_OUT)),
+        '              <body name="%s_pad" pos="%s %s 0">' % (n, f(-PAD_UP), f(s * pad_out)),
         '                <joint name="%s_pad" class="pad" type="hinge" axis="1 0 0"/>' % n,
         '                <joint name="%s_pad_tilt" class="pad_tilt" type="hinge" pos="0 %s 0" axis="0 0 1"/>' % (n, f(s * PAD_THICKNESS)),
         '                <inertial pos="0 %s 0" mass="%s" diaginertia="%s"/>' % (f(s * PAD_THICKNESS / 2), f(PAD_MASS), vec(pad_own_inertia())),
@@ -458,8 +479,8 @@ def tool_lines(i, n):
     ]
 
 
-def mjcf(name, tibia_mass, body_inertia):
-    tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
+def mjcf(name, tibia_mass, body_inertia, pad_out=PAD_OUT):
+    tib_inertia = tibia_link_inertia(tibia_mass, pad_out)
     jr = {k: math.radians(v) for k, v in JOINT_RANGE_DEG.items()}
     lines = [
         '<!-- Generated by robots/generate.py: edit that file, not this one. -->',
@@ -523,13 +544,13 @@ def mjcf(name, tibia_mass, body_inertia):
             '          <geom name="%s_femur" type="capsule" fromto="0 0 0 %s 0 0" size="0.025"/>' % (n, f(L1)),
             '          <body name="%s_tibia" pos="%s 0 0">' % (n, f(L1)),
             '            <joint name="%s_knee" type="hinge" axis="0 1 0" range="%s %s"/>' % (n, f(-jr["knee"]), f(jr["knee"])),
-            tibia_inertial(i, tibia_mass, tib_inertia),
+            tibia_inertial(i, tibia_mass, tib_inertia, pad_out),
             '            <geom name="%s_tibia" type="capsule" fromto="0.03 0 0 %s 0 0" size="0.015"/>' % (n, f(L2 - FOOT_RADIUS)),
             '            <geom name="%s_foot" type="sphere" pos="%s 0 0" size="%s" rgba="0.1 0.1 0.1 1"/>' % (n, f(L2), f(FOOT_RADIUS)),
             '            <site name="%s_foot" pos="%s 0 0" type="sphere" size="%s"/>' % (n, f(L2), f(FOOT_RADIUS * 1.1)),
         ]
         if has_tools(i):
-            lines += tool_lines(i, n)
+            lines += tool_lines(i, n, pad_out)
         for wing, sign in (("a", 1), ("b", -1)):
             if not has_wings(i):
                 break
@@ -584,8 +605,8 @@ def mjcf(name, tibia_mass, body_inertia):
     return "\n".join(l for l in lines if l != '')
 
 
-def robot_yaml(name, tibia_mass, body_inertia):
-    tib_inertia = [v * tibia_mass / TIBIA_MASS for v in TIBIA_INERTIA]
+def robot_yaml(name, tibia_mass, body_inertia, pad_out=PAD_OUT):
+    tib_inertia = tibia_link_inertia(tibia_mass, pad_out)
     total = body_mass() + sum(limb_mass(i, tibia_mass) for i in range(4)) + CASTER_COUNT * CASTER_BALL_MASS
     y = [
         "# Generated by robots/generate.py: edit that file, not this one.",
@@ -671,7 +692,7 @@ def robot_yaml(name, tibia_mass, body_inertia):
         "  manipulation_tools: {limbs: [%s], pad_side: [%s], faced_limb: %s, range_rad: [%s, %s], torque_nm: %s, mass_kg: %s, pad_radius_m: %s, pad_thickness_m: %s, pad_up_m: %s, pad_face_m: %s, pad_range_rad: [%s, %s], hook_out_m: %s, hook_finger_m: %s, hook_radius_m: %s}"
         % (", ".join(MANIPULATION_PAIR), ", ".join("%d" % inward_sign(LIMB_ROLES.index(r)) for r in MANIPULATION_PAIR), FACED_LIMB,
            f(TOOL_RANGE[0]), f(TOOL_RANGE[1]), f(WING_TORQUE), f(TOOL_MASS + PAD_MASS), f(PAD_RADIUS), f(PAD_THICKNESS), f(PAD_UP),
-           f(pad_face_T(0)), f(PAD_RANGE[0]), f(PAD_RANGE[1]), f(HOOK_OUT), f(HOOK_FINGER), f(HOOK_RADIUS)),
+           f(pad_face_T(0, pad_out)), f(PAD_RANGE[0]), f(PAD_RANGE[1]), f(HOOK_OUT), f(HOOK_FINGER), f(HOOK_RADIUS)),
         "  # Sharp GP2Y0A21YK on each tool (D 5.1), MJCF site <limb>_ir: its ray along the site's z, the",
         "  # inward y of T, starts recess_m behind the pad's face and offset_z_m along T's z (beside the",
         "  # pad). Datasheet: range window [min_range_m, max_range_m], one measurement every period_s.",
@@ -688,9 +709,9 @@ def robot_yaml(name, tibia_mass, body_inertia):
 def outputs():
     inertia = fit_body_inertia()
     files = {}
-    for name, tibia in (("alphred2", TIBIA_MASS), ("alphred2_heavy_feet", HEAVY_TIBIA_MASS)):
-        files[os.path.join(HERE, name, name + ".xml")] = mjcf(name, tibia, inertia)
-        files[os.path.join(HERE, name, "robot.yaml")] = robot_yaml(name, tibia, inertia)
+    for name, tibia, pad_out in VARIANTS:
+        files[os.path.join(HERE, name, name + ".xml")] = mjcf(name, tibia, inertia, pad_out)
+        files[os.path.join(HERE, name, "robot.yaml")] = robot_yaml(name, tibia, inertia, pad_out)
     return files
 
 

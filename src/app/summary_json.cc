@@ -189,7 +189,8 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
                    {"front_window_m", {Sig9(g.check.front_d_min_m), Sig9(g.check.front_d_max_m)}},
                    {"box_along_heading_m", Sig9(desk.placement(k).x())},
                    {"box_across_heading_m", Sig9(desk.placement(k).y())},
-                   {"box_yaw_off_deg", Sig9(desk.placement(k).z() * 180.0 / std::numbers::pi)}};
+                   {"box_yaw_off_deg", Sig9(desk.placement(k).z() * 180.0 / std::numbers::pi)},
+                   {"faced_foot_far_edge_m", Sig9(desk.faced_foot_far_u_m(k))}};
           if (desk.scanned(k)) {
             // The scan's sizes in the package's own axes (length, width, height: truth's
             // order); turned, K's Y (across the clamped faces) is the package's length.

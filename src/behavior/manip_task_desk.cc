@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace alphred {
@@ -14,20 +15,8 @@ ManipScanConfig LiftConfig() {
 }
 }  // namespace
 
-ManipTaskDesk::ManipTaskDesk(const RobotModel& params) : params_(params), scan_(params, LiftConfig()) {
-  // The belly pose: the support (the ground) lies the caster pose's base height below B; the
-  // box goes onto the body's top face at the magnet's site.
-  study_.ground_z_B_m = -params.mode_pose(ModePoseId::kCaster).base_height_m;
-  if (const Magnet* magnet = params.magnet()) {
-    study_.top_z_B_m = magnet->pos_B_m.z();
-    study_.magnet_radius_m = magnet->radius_m;
-    // The site along the faced limb's heading u (K's X): the back's search is centred on it.
-    if (const ManipulationTools* tools = params.tools()) {
-      const double a = params.limbs[tools->faced_limb].limb_angle_rad;
-      study_.magnet_x_m = magnet->pos_B_m.x() * std::cos(a) + magnet->pos_B_m.y() * std::sin(a);
-    }
-  }
-}
+ManipTaskDesk::ManipTaskDesk(const RobotModel& params)
+    : params_(params), study_(task::BellyGraspStudy(params)), scan_(params, LiftConfig()) {}
 
 void ManipTaskDesk::Reset() { last_index_ = -1; }
 
@@ -78,6 +67,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   rec = TaskRecord{};
   grasp = task::GraspChoice{};
   res.placements[k] = Vec3::Zero();
+  res.faced_foot_far_u_m[k] = 0.0;
   res.scanned[k] = false;
   res.clamp_torque_nm[k] = 0.0;
   res.clamp_force_n[k] = {0.0, 0.0};
@@ -104,7 +94,17 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   } else if (res.holding) {
     rec.reason = "a package is already latched on the back";
   } else {
-    grasp = task::ChooseBellyGrasp(params_, r.package_size_m, study_);
+    // The faced limb's foot as it stands (the encoders through the kinematics): its far edge
+    // along the heading bounds the box's near face (task::ChooseBellyGrasp with the foot).
+    double foot_far_u = -std::numeric_limits<double>::infinity();   // no tools: no faced limb
+    if (const ManipulationTools* tools = params_.tools(); tools != nullptr && tools->faced_limb >= 0) {
+      const int faced = tools->faced_limb;
+      const double a_f = params_.limbs[faced].limb_angle_rad;
+      const Vec3 p_BF = params_.kinematics().FootPosition(faced, in.sensors->q_rad.segment<3>(3 * faced));
+      foot_far_u = p_BF.x() * std::cos(a_f) + p_BF.y() * std::sin(a_f) + params_.foot_radius_m;
+    }
+    res.faced_foot_far_u_m[k] = foot_far_u;
+    grasp = task::ChooseBellyGrasp(params_, r.package_size_m, study_, foot_far_u);
     if (grasp.check.verdict != task::GraspVerdict::kGraspable) {
       rec.reason = grasp.check.reason;
     } else {

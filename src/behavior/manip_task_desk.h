@@ -4,7 +4,8 @@
 //   pick      the package's a-priori size (TaskRequest::package_size_m, D 5.2.3) through the
 //             geometry check task/grasp_feasibility.h, before any contact (D 5.4: boxes the
 //             limbs cannot transfer); refused with its reason when the manipulation pair
-//             cannot clamp the box in front or hold it on the back. Then where the box is
+//             cannot clamp the box in front or hold it on the back, or when the box would have
+//             to stand on the faced limb's parked foot to be reached. Then where the box is
 //             (its scenario pose seen from the state estimate): its centre on the faced
 //             limb's heading within lateral_tol_m, inside the reachable window of distances,
 //             its clamped faces across the heading within yaw_tol_rad; else refused with
@@ -50,6 +51,8 @@ class ManipTaskDesk {
     if (running_ >= 0) scan_.Abort(in, why);
   }
   const LimbPair& busy_limbs() const { return params_.roles.manipulation; }
+  // Where the geometry check places the box (the caster pose's support, the magnet's site).
+  const task::GraspStudy& study() const { return study_; }
   // The last pick's scan, lift and slip watch as they ended (or stand, while active()): its
   // lift-off and slip times, the tip check's margin.
   const ManipScan& last_scan() const { return scan_; }
@@ -71,6 +74,9 @@ class ManipTaskDesk {
   // Record k's box centre along the faced limb's heading and across it, and its yaw off the
   // orientation the grasp needs (rad), body frame at the request (a pick; 0 otherwise).
   const Vec3& placement(int k) const { return results_.placements[k]; }
+  // Record k's faced foot at the request (a pick): its far edge along the heading from the body
+  // centre (m), which bounds the box's near face (task::ChooseBellyGrasp).
+  double faced_foot_far_u_m(int k) const { return results_.faced_foot_far_u_m[k]; }
   const TaskRecord& record(int k) const { return records_[k]; }   // 0 <= k < count()
   // The grasp check of record k (a pick); check.verdict kInvalidInput for the other kinds.
   const task::GraspChoice& grasp(int k) const { return results_.grasps[k]; }

@@ -24,6 +24,7 @@ namespace alphred {
 struct ManipDeskResults {
   std::array<task::GraspChoice, kMaxTaskRecords> grasps{};
   std::array<Vec3, kMaxTaskRecords> placements{};
+  std::array<double, kMaxTaskRecords> faced_foot_far_u_m{};   // ManipTaskDesk::faced_foot_far_u_m
   std::array<bool, kMaxTaskRecords> scanned{};
   std::array<task::BoxScan, kMaxTaskRecords> scans{};
   std::array<task::WidthScan, kMaxTaskRecords> scan_widths{};

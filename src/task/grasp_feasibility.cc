@@ -71,6 +71,7 @@ const char* ToString(GraspVerdict verdict) {
     case GraspVerdict::kGraspable: return "graspable";
     case GraspVerdict::kNoFrontGrasp: return "no_front_grasp";
     case GraspVerdict::kNoBackPlacement: return "no_back_placement";
+    case GraspVerdict::kBlockedByFacedLimb: return "blocked_by_faced_limb";
     case GraspVerdict::kInvalidInput: return "invalid_input";
   }
   return "invalid_input";
@@ -166,6 +167,20 @@ PairResult SolvePair(const RobotModel& model, const Vec3& c_B, const Vec3& u, do
 
 }  // namespace
 
+GraspStudy BellyGraspStudy(const RobotModel& model) {
+  GraspStudy study;
+  study.ground_z_B_m = -model.mode_pose(ModePoseId::kCaster).base_height_m;
+  if (const Magnet* magnet = model.magnet()) {
+    study.top_z_B_m = magnet->pos_B_m.z();
+    study.magnet_radius_m = magnet->radius_m;
+    if (const ManipulationTools* tools = model.tools()) {
+      const double a = model.limbs[tools->faced_limb].limb_angle_rad;
+      study.magnet_x_m = magnet->pos_B_m.x() * std::cos(a) + magnet->pos_B_m.y() * std::sin(a);
+    }
+  }
+  return study;
+}
+
 GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study) {
   GraspCheck out;
   const ManipulationTools* tools = model.tools();
@@ -230,13 +245,37 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
 }
 
 GraspChoice ChooseBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study) {
+  return ChooseBellyGrasp(model, size_m, study, -std::numeric_limits<double>::infinity());
+}
+
+namespace {
+bool ClearsFacedFoot(const GraspCheck& c, double extent_u_m, double faced_foot_far_u_m) {
+  return c.verdict == GraspVerdict::kGraspable && c.front_d_max_m - 0.5 * extent_u_m >= faced_foot_far_u_m;
+}
+}  // namespace
+
+GraspChoice ChooseBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study,
+                             double faced_foot_far_u_m) {
   GraspChoice out;
   out.check = CheckBellyGrasp(model, size_m, study);
-  if (out.check.verdict == GraspVerdict::kGraspable || out.check.verdict == GraspVerdict::kInvalidInput) return out;
+  if (out.check.verdict == GraspVerdict::kInvalidInput || ClearsFacedFoot(out.check, size_m.x(), faced_foot_far_u_m))
+    return out;
   const GraspCheck turned = CheckBellyGrasp(model, Vec3(size_m.y(), size_m.x(), size_m.z()), study);
-  if (turned.verdict == GraspVerdict::kGraspable) {
+  if (ClearsFacedFoot(turned, size_m.y(), faced_foot_far_u_m)) {
     out.check = turned;
     out.turned = true;
+    return out;
+  }
+  if (out.check.verdict != GraspVerdict::kGraspable && turned.verdict == GraspVerdict::kGraspable) {
+    out.check = turned;
+    out.turned = true;
+  }
+  if (out.check.verdict == GraspVerdict::kGraspable) {
+    out.check.verdict = GraspVerdict::kBlockedByFacedLimb;
+    out.check.reason =
+        "refused before contact: wherever the pads reach the box's faces, its near end would stand on the faced "
+        "limb's parked foot (its extent along the heading does not fit between the foot and the pads' reach; the "
+        "front leg tucked before the pick, D Fig. 5.5 (a), is not in this build)";
   }
   return out;
 }

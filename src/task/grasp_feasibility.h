@@ -90,10 +90,16 @@ struct GraspStudy {
   double yaw_limit_scale = 1.0;
 };
 
+// The belly pick-up's study for `model`: the support (the ground) the caster pose's base height
+// below B, the box onto the body's top face at the magnet's site (robot.yaml extras.magnet), the
+// site's place along the faced limb's heading u; the defaults above where the robot has no magnet.
+GraspStudy BellyGraspStudy(const RobotModel& model);
+
 enum class GraspVerdict : std::uint8_t {
   kGraspable,        // a pad pose on both faces in front, and on the back
   kNoFrontGrasp,     // no distance in front where both pads reach the faces
   kNoBackPlacement,  // clamped in front, but the pads cannot hold it centred on the back
+  kBlockedByFacedLimb,  // graspable, but wherever the pads reach it the box would stand on the faced foot
   kInvalidInput,
 };
 const char* ToString(GraspVerdict verdict);
@@ -123,5 +129,19 @@ struct GraspChoice {
   bool turned = false;  // the pads clamp the box's length faces (its ends)
 };
 GraspChoice ChooseBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study = {});
+
+// The same with the faced limb's foot where it stands. In this build the faced limb stays down,
+// parked in front of the body, through the scan and the clamp (it folds out of the way only in
+// the lift, task/lift_path.h; D Fig. 5.5 (a)'s tucked front leg before the pick is not built), so
+// the box must stand beyond that foot: an orientation is taken only when at some centre d of its
+// front window the near face clears the foot,
+//   d_max - extent_u / 2 >= faced_foot_far_u_m,
+// extent_u the box's extent along u (its length as given, its width turned) and
+// faced_foot_far_u_m the foot's far edge along u from the body centre (the foot-sphere centre
+// plus its radius). A box graspable in some orientation but clear in none is kBlockedByFacedLimb
+// (the orientation reported: as given when it is graspable, else turned). With
+// faced_foot_far_u_m = -infinity this is ChooseBellyGrasp above.
+GraspChoice ChooseBellyGrasp(const RobotModel& model, const Vec3& size_m, const GraspStudy& study,
+                             double faced_foot_far_u_m);
 
 }  // namespace alphred::task

@@ -18,3 +18,9 @@ alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runt
 alphred_test(manip_pick_scenario_test SOURCES manip_pick_scenario_test.cc DEPS alphred::runtime)
 # scenarios/deliver_box4.yaml (issue 13 after the latch): pick, stand, trot carry_to 3 m, payload model on and off.
 alphred_test(deliver_scenario_test SOURCES deliver_scenario_test.cc DEPS alphred::runtime)
+# Issue 13, D Table 5.1: two of scenarios/table_5_1's boxes refused before any contact (MuJoCo's contact list).
+alphred_test(manip_table_5_1_test SOURCES manip_table_5_1_test.cc DEPS alphred::runtime)
+# The committed scenarios/table_5_1/ must be what scripts/manip_table_5_1.py writes.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME manip_table_5_1_scenarios_check
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/manip_table_5_1.py write --check)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <numbers>
 #include <random>
@@ -434,6 +435,23 @@ double PadGapInMujoco(MjRobot& mj, const RobotModel& robot, const Vec3& c_B, con
   return std::abs((faces[0] - faces[1]).dot(y));
 }
 
+// A graspable choice for the box of `size_m` (as given): MuJoCo's two pads stand its clamped
+// width apart at both ends of the front window and on the back.
+void ExpectMujocoPadsAWidthApart(MjRobot& mj, const RobotModel& robot, const GraspStudy& study, const GraspChoice& choice,
+                                 const Vec3& size_m, int number) {
+  const GraspCheck& c = choice.check;
+  const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
+  const Vec3 u(std::cos(a), std::sin(a), 0.0);
+  const Vec3 size = choice.turned ? Vec3(size_m.y(), size_m.x(), size_m.z()) : size_m;
+  for (const double d : {c.front_d_min_m, c.front_d_max_m})
+    EXPECT_NEAR(PadGapInMujoco(mj, robot, d * u + Vec3(0, 0, study.ground_z_B_m + 0.5 * size.z()), u, size.y()), size.y(),
+                1e-9)
+        << "box " << number << " d " << d;
+  EXPECT_NEAR(PadGapInMujoco(mj, robot, c.back_x_m * u + Vec3(0, 0, study.top_z_B_m + 0.5 * size.z()), u, size.y()),
+              size.y(), 1e-9)
+      << "box " << number << " on the back";
+}
+
 class GraspTable51 : public testing::StrictMujocoTest {};
 
 TEST_F(GraspTable51, EveryBoxHasAVerdictTheGraspableOnesHoldInMujoco) {
@@ -441,27 +459,17 @@ TEST_F(GraspTable51, EveryBoxHasAVerdictTheGraspableOnesHoldInMujoco) {
   MjRobot mj(robot);
   ASSERT_NE(mj.m, nullptr);
   const double limit_deg = robot.joint_limits.hip_yaw.hi_rad * 180 / kPi;
-  const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
-  const Vec3 u(std::cos(a), std::sin(a), 0.0);
   const GraspStudy study;
   int graspable = 0;
   for (const Box& b : kBoxes) {
     const GraspChoice choice = ChooseBellyGrasp(robot, b.size_m, study);
     const GraspCheck& c = choice.check;
     ASSERT_NE(c.verdict, GraspVerdict::kInvalidInput);
-    const Vec3 size = choice.turned ? Vec3(b.size_m.y(), b.size_m.x(), b.size_m.z()) : b.size_m;
     if (c.verdict == GraspVerdict::kGraspable) {
       ++graspable;
       EXPECT_STREQ(c.reason, "");
       ASSERT_LE(c.front_d_min_m, c.front_d_max_m);
-      // Both ends of the front window and the back placement: MuJoCo's pads a width apart.
-      for (const double d : {c.front_d_min_m, c.front_d_max_m})
-        EXPECT_NEAR(PadGapInMujoco(mj, robot, d * u + Vec3(0, 0, study.ground_z_B_m + 0.5 * size.z()), u, size.y()),
-                    size.y(), 1e-9)
-            << "box " << b.number << " d " << d;
-      EXPECT_NEAR(PadGapInMujoco(mj, robot, c.back_x_m * u + Vec3(0, 0, study.top_z_B_m + 0.5 * size.z()), u, size.y()),
-                  size.y(), 1e-9)
-          << "box " << b.number << " on the back";
+      ExpectMujocoPadsAWidthApart(mj, robot, study, choice, b.size_m, b.number);
     } else {
       EXPECT_GT(std::string(c.reason).size(), 10u);
       EXPECT_FALSE(choice.turned);
@@ -486,6 +494,83 @@ TEST_F(GraspTable51, EveryBoxHasAVerdictTheGraspableOnesHoldInMujoco) {
     wide.yaw_limit_scale = 1.1;
     if (CheckBellyGrasp(robot, b.size_m, study).verdict == GraspVerdict::kGraspable) {
       EXPECT_EQ(CheckBellyGrasp(robot, b.size_m, wide).verdict, GraspVerdict::kGraspable) << "box " << b.number;
+    }
+  }
+}
+
+// The Table 5.1 study's robot change, robots/alphred2_inward_pads (robots/generate.py VARIANTS:
+// the pad's face 15 cm inward of the foot instead of 4.3 cm, alphred2 otherwise), through the
+// pick's own study (task::BellyGraspStudy: the magnet's site 8 cm ahead): every box's verdict as
+// the pick takes it (as given, else turned), and for each graspable one MuJoCo's pads (the
+// variant's MJCF) stand the box's width apart at both ends of its front window and on the back.
+// Printed per box: the near face at the window's far end (d_max - extent / 2), which the faced
+// limb's parked foot bounds in the pick (ChooseBellyGrasp with the foot; its far edge 0.535 m out
+// on alphred2's belly, manip_table_5_1_test).
+TEST_F(GraspTable51, TheInwardPadsVariantGraspsWhereItsMujocoPadsStand) {
+  const RobotModel robot = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2_inward_pads");
+  ASSERT_NE(robot.tools(), nullptr);
+  EXPECT_NEAR(robot.tools()->pad_face_m, 0.15, 1e-12);
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  const GraspStudy study = task::BellyGraspStudy(robot);
+  int graspable = 0;
+  for (const Box& b : kBoxes) {
+    const GraspChoice choice = ChooseBellyGrasp(robot, b.size_m, study);
+    const GraspCheck& c = choice.check;
+    ASSERT_NE(c.verdict, GraspVerdict::kInvalidInput);
+    const Vec3 size = choice.turned ? Vec3(b.size_m.y(), b.size_m.x(), b.size_m.z()) : b.size_m;
+    if (c.verdict == GraspVerdict::kGraspable) {
+      ++graspable;
+      ExpectMujocoPadsAWidthApart(mj, robot, study, choice, b.size_m, b.number);
+    }
+    std::printf("[figure] inward pads, table 5.1 box %d %.1f x %.1f x %.1f cm: %s%s%s; front %s (hip yaw needed %.1f deg), "
+                "back %s (%.1f deg); centre %.3f-%.3f m in front, near face at the far end %.3f m; %.3f m on the back\n",
+                b.number, 100 * b.size_m.x(), 100 * b.size_m.y(), 100 * b.size_m.z(), ToString(c.verdict),
+                choice.turned ? " turned 90 deg" : "", c.verdict == GraspVerdict::kGraspable ? "" : (std::string(", \"") + c.reason + "\"").c_str(),
+                ToString(c.front_reason), c.front_yaw_needed_rad * 180 / kPi, ToString(c.back_reason),
+                c.back_yaw_needed_rad * 180 / kPi, c.front_d_min_m, c.front_d_max_m, c.front_d_max_m - 0.5 * size.x(),
+                c.back_x_m);
+  }
+  std::printf("[figure] inward pads, table 5.1: %d of 9 boxes graspable by the pads\n", graspable);
+  EXPECT_GE(graspable, 1);
+}
+
+// The faced limb's parked foot (ChooseBellyGrasp with the foot's far edge f along u): an
+// orientation is taken while its window's far end d_max leaves the near face beyond the foot,
+// d_max - extent_u / 2 >= f. For every box of Table 5.1 the verdict flips exactly there (1e-9 m
+// either side): below, the foot-free choice; above, the other orientation if it still clears,
+// else kBlockedByFacedLimb with its reason. Without a foot (-infinity) the choice is the three-
+// argument one's.
+TEST(GraspTable51FacedFoot, AnOrientationIsTakenOnlyWhileItsNearFaceClearsTheFoot) {
+  const RobotModel& robot = testing::DefaultRobot();
+  const GraspStudy study;
+  for (const Box& b : kBoxes) {
+    const GraspChoice free = ChooseBellyGrasp(robot, b.size_m, study);
+    const GraspChoice none = ChooseBellyGrasp(robot, b.size_m, study, -std::numeric_limits<double>::infinity());
+    EXPECT_EQ(none.check.verdict, free.check.verdict) << "box " << b.number;
+    EXPECT_EQ(none.turned, free.turned) << "box " << b.number;
+    const GraspCheck given = CheckBellyGrasp(robot, b.size_m, study);
+    const GraspCheck turned = CheckBellyGrasp(robot, Vec3(b.size_m.y(), b.size_m.x(), b.size_m.z()), study);
+    const double clear_given = given.verdict == GraspVerdict::kGraspable ? given.front_d_max_m - 0.5 * b.size_m.x() : -1.0;
+    const double clear_turned = turned.verdict == GraspVerdict::kGraspable ? turned.front_d_max_m - 0.5 * b.size_m.y() : -1.0;
+    for (const double f : {0.30, 0.45, 0.535, 0.55, clear_given - 1e-9, clear_given + 1e-9, clear_turned - 1e-9,
+                           clear_turned + 1e-9}) {
+      if (f <= 0.0) continue;   // the -1 of an orientation that is not graspable
+      const GraspChoice c = ChooseBellyGrasp(robot, b.size_m, study, f);
+      if (clear_given >= f) {
+        EXPECT_EQ(c.check.verdict, GraspVerdict::kGraspable) << "box " << b.number << " f " << f;
+        EXPECT_FALSE(c.turned);
+      } else if (clear_turned >= f) {
+        EXPECT_EQ(c.check.verdict, GraspVerdict::kGraspable) << "box " << b.number << " f " << f;
+        EXPECT_TRUE(c.turned);
+      } else if (clear_given > 0.0 || clear_turned > 0.0) {
+        EXPECT_EQ(c.check.verdict, GraspVerdict::kBlockedByFacedLimb) << "box " << b.number << " f " << f;
+        EXPECT_EQ(c.turned, clear_given <= 0.0);
+        EXPECT_NE(std::string(c.check.reason).find("faced limb's parked foot"), std::string::npos);
+      } else {
+        EXPECT_EQ(c.check.verdict, free.check.verdict) << "box " << b.number;
+        EXPECT_STREQ(c.check.reason, free.check.reason);
+      }
     }
   }
 }
