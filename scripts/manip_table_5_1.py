@@ -22,7 +22,8 @@ the pick at 4.5 s, on the EKF):
 - place: every box with its near face where box 4's is in pick_box4 (0.5475 m out on the heading
   as the body sits; box 4 at pick_box4's pose): clear of the faced limb's foot standing (0.46 m
   out at its far edge) and parked on the belly (0.535 m), where MuJoCo would otherwise start with
-  the box inside the leg, and as near as that allows to the pads.
+  the box inside the leg, and as near as that allows to the pads; a box taller than 18 cm (box 3)
+  0.65 m out, clear of the standing leg's knee and tibia.
 """
 import json
 import math
@@ -39,6 +40,9 @@ YAW_DEG = 44.7                      # pick_box4's: the box's x along the heading
 BOX4_POS_W = (0.4452, 0.4604)       # pick_box4's centre; 0.655 m out in the body's K after the sit
 BOX4_D_K = 0.655
 NEAR_FACE_K = BOX4_D_K - 0.5 * 0.215   # box 4's near face in pick_box4: 0.5475 m out
+# A box taller than this starts inside the standing faced leg at NEAR_FACE_K (box 3, 27 cm: its
+# knee and tibia, the box pushed 7.1 cm at the start): its near face goes to NEAR_FACE_TALL_K.
+TALL_M, NEAR_FACE_TALL_K = 0.18, 0.65
 # Per robot, the boxes the geometry check takes turned 90 deg (the pads on its ends), given
 # width x length here so that the clamped faces are the package's sprung y faces: alphred2's from
 # docs/manipulation.md "Which boxes the geometry can grasp", the variant's from task_test
@@ -68,11 +72,14 @@ def scenario_text(n, l, w, h, robot):
     size = (w, l, h) if turned else (l, w, h)
     ux, uy = BOX4_POS_W[0], BOX4_POS_W[1]
     r4 = math.hypot(ux, uy)
-    d_k = NEAR_FACE_K + 0.5 * size[0]
+    near = NEAR_FACE_TALL_K if h > TALL_M else NEAR_FACE_K
+    d_k = near + 0.5 * size[0]
     r = r4 + d_k - BOX4_D_K
     x, y = ux / r4 * r, uy / r4 * r
     m = mass_kg(l, w, h)
-    place = "with its near face %.4f m out on the heading as the body sits, as box 4's in pick_box4" % NEAR_FACE_K
+    place = ("with its near face %.4f m out on the heading as the body sits, as box 4's in pick_box4" % NEAR_FACE_K
+             if h <= TALL_M else "with its near face %.2f m out on the heading: nearer, the standing faced leg is inside it"
+             % NEAR_FACE_TALL_K)
     board = BOARD_KG_PER_M2 * 2.0 * (l * w + l * h + w * h)
     why_mass = ("%.1f kg/m^2 cardboard over its surface" % BOARD_KG_PER_M2 if m > MASS_FLOOR_KG
                 else "the face model's floor; %.1f kg/m^2 cardboard would be %.3f kg" % (BOARD_KG_PER_M2, board))
@@ -193,7 +200,9 @@ def table(args):
         if "size_m" in e:
             # Both in the package's own axes (summary.json's order: x, y, z as the scenario gives them).
             est, tru = e["size_m"], truth["size_m"]
-            scanned = " x ".join("%s (%s)" % (cm(a), cm(b)) for a, b in zip(est, tru))
+            src = e.get("size_source", ["measured"] * 3)
+            scanned = " x ".join("%s%s (%s)" % (cm(a), " deduced" if how == "deduced" else "", cm(b))
+                                 for a, b, how in zip(est, tru, src))
         else:
             scanned = "-"
         if "mass_kg_least_squares" in e:

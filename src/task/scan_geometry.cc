@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace alphred::task {
 namespace {
@@ -139,22 +140,29 @@ bool DeduceFromKnownSizes(std::span<const Vec3> known_sizes_m, double tol_m, Box
   }
   if (count != 2) return false;
   const int a = (missing + 1) % 3, b = (missing + 2) % 3;
+  // The closest match (the smaller of the two edges' larger deviation), not the first within
+  // tol_m: box 8's 21 x 13.5 cm lies within 1 cm of box 4's 21.5 x 14 too.
+  double best_dev = std::numeric_limits<double>::infinity();
+  double best_edge = 0.0;
   for (const Vec3& k : known_sizes_m) {
     // Which edge of k is left over when two match scan's a and b (in either order)?
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         if (i == j) continue;
-        if (std::abs(k[i] - scan->size_m[a]) <= tol_m && std::abs(k[j] - scan->size_m[b]) <= tol_m) {
-          scan->size_m[missing] = k[3 - i - j];
-          scan->deduced[missing] = true;
-          // The centre along the missing axis stays unknown unless it is the height.
-          if (missing == 2) scan->centre_K_m.z() = 0.5 * scan->size_m.z();
-          return true;
+        const double dev = std::max(std::abs(k[i] - scan->size_m[a]), std::abs(k[j] - scan->size_m[b]));
+        if (dev <= tol_m && dev < best_dev) {
+          best_dev = dev;
+          best_edge = k[3 - i - j];
         }
       }
     }
   }
-  return false;
+  if (!std::isfinite(best_dev)) return false;
+  scan->size_m[missing] = best_edge;
+  scan->deduced[missing] = true;
+  // The centre along the missing axis stays unknown unless it is the height.
+  if (missing == 2) scan->centre_K_m.z() = 0.5 * scan->size_m.z();
+  return true;
 }
 
 double EndEffectorStandoff(const ScanParams& params, double setback_m, double margin_m) {

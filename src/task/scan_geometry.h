@@ -96,9 +96,10 @@ struct BoxScan {
 // dimension unmeasured (measured[] false, size 0).
 BoxScan CombineScan(const WidthScan& width, const EdgeScan& top, const EdgeScan& front, const EdgeScan& back);
 
-// D 5.2.3's last paragraph: with exactly two dimensions measured, the third from the first
-// known package whose other two edges match them within tol_m (in any order). False when
-// none matches (or not exactly two were measured); scan unchanged then.
+// D 5.2.3's last paragraph: with exactly two dimensions measured, the third from the known
+// package whose other two edges match them best (the smallest larger deviation of the two, in
+// any order), within tol_m. False when none matches (or not exactly two were measured); scan
+// unchanged then.
 bool DeduceFromKnownSizes(std::span<const Vec3> known_sizes_m, double tol_m, BoxScan* scan);
 
 // The scan's standoff: the end-effector's distance from the face (m) that puts the beam's

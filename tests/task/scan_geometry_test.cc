@@ -154,6 +154,12 @@ TEST(ScanGeometry, AnUnscannableSideIsDeducedFromKnownPackages) {
   c.measured = {false, true, true};
   ASSERT_TRUE(DeduceFromKnownSizes(kTable51, 0.01, &c));
   EXPECT_DOUBLE_EQ(c.size_m.x(), 0.14);
+  // Box 8's 21 x 13.5 cm also lies within 1 cm of box 4's 21.5 x 14: the closer one is taken.
+  BoxScan e;
+  e.size_m = Vec3(0.0, 0.2102, 0.1341);
+  e.measured = {false, true, true};
+  ASSERT_TRUE(DeduceFromKnownSizes(kTable51, 0.01, &e));
+  EXPECT_DOUBLE_EQ(e.size_m.x(), 0.22);
   // Nothing matches; or not exactly two measured.
   BoxScan d;
   d.size_m = Vec3(0.6, 0.6, 0.0);
