@@ -1,6 +1,8 @@
 #include "app/report_manip.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "behavior/caster_mode.h"
@@ -27,12 +29,28 @@ std::string ManipulationSection(const RobotModel& robot, const Simulation* pick_
       "D Table 5.1's boxes through the belly pick-up's geometry check (src/task/grasp_feasibility.h,\n"
       "docs/manipulation.md): both pads flush on the clamped faces' centres with every joint in its\n"
       "range, the box in front of the faced limb and again on the back. A box not graspable across its\n"
-      "width is tried turned 90 deg (pads on its ends).\n\n"
-      "| box | size (cm) | verdict | front window (m) | hip yaw needed, front / back (deg) |\n"
-      "| --- | --- | --- | --- | --- |\n";
+      "width is tried turned 90 deg (pads on its ends).";
+  // The pick's own check: its study, and the faced limb's parked foot where pick_box4's pick
+  // found it (the box's near face must clear it); without that run, the pads alone.
+  const CasterMode* caster =
+      pick_run != nullptr
+          ? dynamic_cast<const CasterMode*>(pick_run->stack().machine().mode_behavior(LocomotionMode::kCaster))
+          : nullptr;
+  const bool have_foot = caster != nullptr && caster->manipulation_tasks().count() > 0 &&
+                         std::isfinite(caster->manipulation_tasks().faced_foot_far_u_m(0)) &&
+                         caster->manipulation_tasks().faced_foot_far_u_m(0) > 0.0;
+  const double foot_far_u_m =
+      have_foot ? caster->manipulation_tasks().faced_foot_far_u_m(0) : -std::numeric_limits<double>::infinity();
+  d += have_foot ? " The box's near face must also clear the faced limb's parked foot, whose far edge stood " +
+                       Fmt("%.3f", foot_far_u_m) + " m out in scenarios/pick_box4.yaml's pick.\n\n"
+                 : std::string("\n\n");
+  d += "| box | size (cm) | verdict | front window (m) | hip yaw needed, front / back (deg) |\n"
+       "| --- | --- | --- | --- | --- |\n";
   const double limit_deg = robot.joint_limits.hip_yaw.hi_rad * kDeg;
+  const task::GraspStudy study = task::BellyGraspStudy(robot);
   for (const task::Table51Box& b : task::kTable51) {
-    const task::GraspChoice c = task::ChooseBellyGrasp(robot, Vec3(b.length_m, b.width_m, b.height_m));
+    const task::GraspChoice c =
+        task::ChooseBellyGrasp(robot, Vec3(b.length_m, b.width_m, b.height_m), study, foot_far_u_m);
     const bool ok = c.check.verdict == task::GraspVerdict::kGraspable;
     d += "| " + std::to_string(b.number) + " | " + Fmt("%.1f", 100 * b.length_m) + " x " + Fmt("%.1f", 100 * b.width_m) +
          " x " + Fmt("%.1f", 100 * b.height_m) + " | " +
@@ -43,8 +61,6 @@ std::string ManipulationSection(const RobotModel& robot, const Simulation* pick_
   }
   d += "\nHip-yaw range: +-" + Fmt("%.0f", limit_deg) + " deg (D Table 2.1).\n";
   if (pick_run != nullptr) {
-    const auto* caster =
-        dynamic_cast<const CasterMode*>(pick_run->stack().machine().mode_behavior(LocomotionMode::kCaster));
     if (caster != nullptr && caster->manipulation_tasks().count() > 0) {
       const TaskRecord& r = caster->manipulation_tasks().record(0);
       d += "\nscenarios/pick_box4.yaml: the pick ended " + std::string(ToString(r.status)) + ": " + r.reason + " (" +
