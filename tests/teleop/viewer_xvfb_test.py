@@ -8,6 +8,7 @@ Then attached to a running serve (`alphred serve --realtime --view NAME`, `alphr
 the served run, moves on screen between two screenshots.
 Skips (exit 77, the reason printed) only when no display can be started.
 usage: viewer_xvfb_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
+import itertools
 import os
 import shutil
 import signal
@@ -164,15 +165,24 @@ try:
     end = time.monotonic() + 60
     while time.monotonic() < end and viewer.poll() is None and (not served_times() or served_times()[-1] < 1.5):
         time.sleep(0.2)
-    shot_a = shot(display, "attached_a")   # walking since 1 s at 0.4 m/s, still in view
+    def robot_on_screen(name):
+        # The window may not have drawn the attached robot yet when the log says attached (a CI
+        # run saw 0 robot pixels there): screenshots until the robot shows, for up to 15 s.
+        end = time.monotonic() + 15
+        for i in itertools.count():
+            found = robot_in(shot(display, f"{name}{i}"))
+            if found[0] > 100 or time.monotonic() > end or viewer.poll() is not None:
+                return found
+            time.sleep(0.3)
+
+    a = robot_on_screen("attached_a")   # walking since 1 s at 0.4 m/s, still in view
     t_a = served_times()[-1] if served_times() else -1
     time.sleep(1.5)
-    shot_b = shot(display, "attached_b")
+    b = robot_on_screen("attached_b")
     end = time.monotonic() + 15   # the served clock lags the wall clock on a loaded machine
     while time.monotonic() < end and (served_times() or [-1])[-1] < t_a + 0.5:
         time.sleep(0.2)
     t_b = served_times()[-1] if served_times() else -1
-    a, b = robot_in(shot_a), robot_in(shot_b)
     check(viewer.poll() is None and t_a >= 1.5 and t_b >= t_a + 0.5,
           f"attached: the viewer shows the served run's time advancing ({t_a:.2f} s, then {t_b:.2f} s)")
     moved = ((a[1][0] - b[1][0]) ** 2 + (a[1][1] - b[1][1]) ** 2) ** 0.5 if a[1] and b[1] else 0
