@@ -70,6 +70,15 @@ void ManipScan::Begin(Phase p, double t_s) {
   t0_s_ = t_s;
 }
 
+void ManipScan::BeginJointHome(const ControlInput& in) {
+  for (int side = 0; side < 2; ++side) {
+    q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+    tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
+    q_to_[side] = q_home_[side];
+    tool_to_[side] = 0.0;
+  }
+}
+
 void ManipScan::Frame(const ControlInput& in, Mat3* R_KB, Vec3* p_BK_m) const {
   const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
   const double yaw = YawOf(R_WB);

@@ -237,6 +237,9 @@ class ManipScan {
     double s = 0.0;
   };
   void Begin(Phase p, double t_s);
+  // The pair's joint-space move home (a PairMotion with joint_space): from the encoders now to
+  // q_home_ (the joints at Start), the tools to 0. The way back of a return and of a clear.
+  void BeginJointHome(const ControlInput& in);
   // K from the estimate's attitude and the stance feet: rotation R_KB and origin p_BK.
   void Frame(const ControlInput& in, Mat3* R_KB, Vec3* p_BK_m) const;
   bool PadJoints(int side, const Vec3& c_K_m, Vec3* q, double* tool) const;

@@ -163,12 +163,7 @@ ManipScan::PairMotion ManipScan::StepRetreat(const ControlInput& in, double elap
   for (int side = 0; side < 2; ++side)
     c_K_m_[side] = c_from_K_m_[side] + r * (c_start_K_m_[side] - c_from_K_m_[side]);
   if (elapsed >= config_.move_time_s + 0.2) {
-    for (int side = 0; side < 2; ++side) {
-      q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
-      tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
-      q_to_[side] = q_home_[side];
-      tool_to_[side] = 0.0;
-    }
+    BeginJointHome(in);
     Begin(Phase::kReturn, t);
   }
   return {};

@@ -14,12 +14,7 @@ void ManipScan::StepOpen(const ControlInput& in, double elapsed) {
   open_m_ = CosineRamp(elapsed / config_.close_time_s) * (config_.standoff_m + config_.inside_m);
   if (elapsed >= config_.close_time_s + 0.2) {
     // Joint space home with the pads open, then the faced limb back down.
-    for (int side = 0; side < 2; ++side) {
-      q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
-      tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
-      q_to_[side] = q_home_[side];
-      tool_to_[side] = 0.0;
-    }
+    BeginJointHome(in);
     Begin(Phase::kClear, in.t_s);
   }
 }
