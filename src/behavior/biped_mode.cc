@@ -8,6 +8,7 @@
 
 #include "behavior/whole_body_com.h"
 #include "core/config_error.h"
+#include "core/ramp.h"
 #include "core/so3.h"
 
 namespace alphred {
@@ -20,13 +21,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kStepShiftFraction = 0.9;
 // A winged foot counts as a bar once its wings are this close to deployed_rad.
 constexpr double kWingDownFraction = 0.95;
-
-// Smooth 0 -> 1 over s in [0, 1], zero slope at both ends.
-double Ramp(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return 0.5 * (1.0 - std::cos(kPi * s));
-}
 
 Mat3 Rz(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
 
@@ -244,7 +238,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
     return true;
   };
   auto move_com = [&](double duration) {
-    c_ref_W_m_.head<2>() = c_from_W_m_.head<2>() + Ramp(s / duration) * (c_to_W_m_ - c_from_W_m_).head<2>();
+    c_ref_W_m_.head<2>() = c_from_W_m_.head<2>() + CosineRamp(s / duration) * (c_to_W_m_ - c_from_W_m_).head<2>();
     return s >= duration;
   };
   // The height follows its reference at a bounded rate (all phases).
@@ -255,7 +249,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
   switch (phase_) {
     case Phase::kWingsDown:
       height_target_m_ = height_now_m_;
-      wing_ref_rad_ = deployed * Ramp(s / config_.wings_s);
+      wing_ref_rad_ = deployed * CosineRamp(s / config_.wings_s);
       if (s >= config_.wings_s && wings_down()) BeginStep(stance_pair_[0], true, t);
       else if (s > 3.0 * config_.wings_s) Fail("the wings did not come down", t);
       break;
@@ -263,7 +257,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       if (move_com(config_.shift_s)) Enter(Phase::kStepUnload, t);
       break;
     case Phase::kStepUnload:
-      load_[step_limb_] = 1.0 - Ramp(s / config_.load_s);
+      load_[step_limb_] = 1.0 - CosineRamp(s / config_.load_s);
       if (s >= config_.load_s) {
         load_[step_limb_] = 0.0;
         role_[step_limb_] = LegRole::kSwing;
@@ -274,8 +268,8 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       const double u = std::min(s / config_.swing_s, 1.0);
       const Vec3& a = p_WF_from_m_[step_limb_];
       const Vec3& b = p_WF_to_m_[step_limb_];
-      Vec3 p = a + Ramp(u) * (b - a);
-      p.z() = a.z() + Ramp(u) * (b.z() + 0.01 - a.z()) + config_.step_height_m * std::sin(kPi * u);
+      Vec3 p = a + CosineRamp(u) * (b - a);
+      p.z() = a.z() + CosineRamp(u) * (b.z() + 0.01 - a.z()) + config_.step_height_m * std::sin(kPi * u);
       p_WF_target_m_[step_limb_] = p;
       if (u >= 1.0) {
         place_z_m_ = p.z();
@@ -297,7 +291,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       }
       break;
     case Phase::kStepLoad:
-      load_[step_limb_] = Ramp(s / config_.load_s);
+      load_[step_limb_] = CosineRamp(s / config_.load_s);
       if (s >= config_.load_s) {
         load_[step_limb_] = 1.0;
         ++steps_done_;
@@ -309,7 +303,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       if (move_com(config_.shift_s)) Enter(Phase::kFreeUnload, t);
       break;
     case Phase::kFreeUnload:
-      for (int i : free_pair_) load_[i] = 1.0 - Ramp(s / (2.0 * config_.load_s));
+      for (int i : free_pair_) load_[i] = 1.0 - CosineRamp(s / (2.0 * config_.load_s));
       if (s >= 2.0 * config_.load_s) {
         for (int i : free_pair_) {
           load_[i] = 0.0;
@@ -325,7 +319,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       }
       break;
     case Phase::kFreeLift: {
-      const double u = Ramp(s / config_.lift_s);
+      const double u = CosineRamp(s / config_.lift_s);
       for (int i : free_pair_) {
         p_BF_free_target_m_[i] = p_BF_free_from_m_[i] + u * (biped_.foot_pos_B_m[i] - p_BF_free_from_m_[i]);
         p_BF_free_target_m_[i].z() += 0.04 * std::sin(kPi * std::min(s / config_.lift_s, 1.0));
@@ -339,7 +333,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
     }
     case Phase::kBalance: {
       height_target_m_ = height_ref_m_;
-      const double fade = config_.move_free_limbs ? Ramp((t - t_balance_start_s_) / 2.0) : 0.0;
+      const double fade = config_.move_free_limbs ? CosineRamp((t - t_balance_start_s_) / 2.0) : 0.0;
       const double tau = t - t_balance_start_s_;
       for (int k = 0; k < 2; ++k) {
         const int i = free_pair_[k];
@@ -365,7 +359,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       break;
     }
     case Phase::kFreeLower: {
-      const double u = Ramp(s / config_.lift_s);
+      const double u = CosineRamp(s / config_.lift_s);
       for (int i : free_pair_) {
         const Vec3 goal = omni_.foot_pos_B_m[i] + Vec3(0, 0, 0.03);
         p_BF_free_target_m_[i] = p_BF_free_from_m_[i] + u * (goal - p_BF_free_from_m_[i]);
@@ -395,7 +389,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       break;
     }
     case Phase::kFreeLoad:
-      for (int i : free_pair_) load_[i] = Ramp(s / (2.0 * config_.load_s));
+      for (int i : free_pair_) load_[i] = CosineRamp(s / (2.0 * config_.load_s));
       if (s >= 2.0 * config_.load_s) {
         for (int i : free_pair_) load_[i] = 1.0;
         steps_done_ = 0;
@@ -403,7 +397,7 @@ void BipedMode::UpdatePhase(const ControlInput& in) {
       }
       break;
     case Phase::kWingsUp:
-      wing_ref_rad_ = deployed * (1.0 - Ramp(s / config_.wings_s));
+      wing_ref_rad_ = deployed * (1.0 - CosineRamp(s / config_.wings_s));
       if (s >= config_.wings_s) {
         c_from_W_m_ = c_ref_W_m_;
         c_to_W_m_ = ContactPointsCentroid(-1);

@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "behavior/support_polygon.h"
+#include "core/ramp.h"
 #include "core/so3.h"
 
 namespace alphred {
@@ -15,10 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Smooth 0 -> 1 over [0, 1] with zero slope at both ends, and its slope.
-double CosineRamp(double s) { return s <= 0.0 ? 0.0 : (s >= 1.0 ? 1.0 : 0.5 * (1.0 - std::cos(kPi * s))); }
-double CosineRampRate(double s) { return s <= 0.0 || s >= 1.0 ? 0.0 : 0.5 * kPi * std::sin(kPi * s); }
 
 double Clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 

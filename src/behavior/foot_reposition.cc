@@ -3,21 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/ramp.h"
 #include "core/so3.h"
 
 namespace alphred {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kUnloadFraction = 0.4;   // of the lift phase: unload first, then rise
-
-// Smooth 0 -> 1 over [0, 1] with zero slope at both ends.
-double Ramp(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return 0.5 * (1.0 - std::cos(kPi * s));
-}
 
 Vec2 Lerp(const Vec2& a, const Vec2& b, double s) { return a + s * (b - a); }
 
@@ -281,7 +274,7 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
   const double since = t - t_phase_s_;
   switch (phase_) {
     case Phase::kShift: {
-      c_S_m_ = Lerp(c_from_S_m_, c_to_S_m_, Ramp(since / config_.shift_s));
+      c_S_m_ = Lerp(c_from_S_m_, c_to_S_m_, CosineRamp(since / config_.shift_s));
       if (since < config_.shift_s) break;
       // The measured CoM must be inside the triangle of the other three before the lift.
       SupportPoints tri;
@@ -305,10 +298,10 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
     }
     case Phase::kLift: {
       const double u = since / config_.lift_s;
-      share_ = 1.0 - Ramp(u / kUnloadFraction);
+      share_ = 1.0 - CosineRamp(u / kUnloadFraction);
       if (u >= kUnloadFraction) stance_[foot_] = false;
       swing_S_m_ = foot_S_m_[foot_];
-      swing_S_m_.z() += config_.step_height_m * Ramp((u - kUnloadFraction) / (1.0 - kUnloadFraction));
+      swing_S_m_.z() += config_.step_height_m * CosineRamp((u - kUnloadFraction) / (1.0 - kUnloadFraction));
       if (u >= 1.0) {
         stance_[foot_] = false;
         share_ = 0.0;
@@ -319,7 +312,7 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
       break;
     }
     case Phase::kMove: {
-      const double r = Ramp(since / config_.move_s);
+      const double r = CosineRamp(since / config_.move_s);
       const Vec3& to = target_S_m_[foot_];
       const double z_to = target_stance_[foot_] ? config_.step_height_m : to.z();
       swing_S_m_ << Lerp(swing_from_S_m_.head<2>(), to.head<2>(), r), swing_from_S_m_.z() + r * (z_to - swing_from_S_m_.z());
@@ -351,7 +344,7 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
       break;
     }
     case Phase::kLoad: {
-      share_ = Ramp(since / config_.load_s);
+      share_ = CosineRamp(since / config_.load_s);
       if (since >= config_.load_s) {
         done_[foot_] = true;
         NextStep(t);
@@ -359,7 +352,7 @@ RepositionStatus FootReposition::Update(const ControlInput& in, hal::JointComman
       break;
     }
     case Phase::kCentre: {
-      const double r = Ramp(since / config_.centre_s);
+      const double r = CosineRamp(since / config_.centre_s);
       c_S_m_ = Lerp(c_from_S_m_, c_to_S_m_, r);
       h_S_m_ = h_from_m_ + r * ((recovering_ ? h_from_m_ : height_target_m_) - h_from_m_);
       if (since >= config_.centre_s) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/check.h"
+#include "core/ramp.h"
 #include "core/so3.h"
 
 namespace alphred {
@@ -12,13 +13,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Smooth 0 -> 1 over [0, 1] with zero slope at both ends.
-double Ramp(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return 0.5 * (1.0 - std::cos(kPi * s));
-}
 
 bool IsTripodTask(TaskKind k) { return k == TaskKind::kPress || k == TaskKind::kStrike; }
 
@@ -259,7 +253,7 @@ SwingSample TripodMode::MoveSample(double t_s) const {
   SwingSample out;
   const double s = std::clamp((t_s - move_t0_s_) / move_T_s_, 0.0, 1.0);
   const Vec3 d = move_to_W_ - move_from_W_;
-  out.p_m = move_from_W_ + d * Ramp(s);
+  out.p_m = move_from_W_ + d * CosineRamp(s);
   if (s > 0.0 && s < 1.0) {
     out.v_mps = d * (0.5 * kPi / move_T_s_ * std::sin(kPi * s));
     out.a_mps2 = d * (0.5 * kPi * kPi / (move_T_s_ * move_T_s_) * std::cos(kPi * s));
@@ -351,7 +345,7 @@ bool TripodMode::TaskTarget(const ControlInput& in, const Vec3& p_WF, const Vec3
       const double tau = t - t_stage_s_;
       const double F = r->force_n;
       if (stage_ == TripodTaskStage::kRamp) {
-        force_cmd_n_ = F * Ramp(tau / config_.force_ramp_s);
+        force_cmd_n_ = F * CosineRamp(tau / config_.force_ramp_s);
         if (tau >= config_.force_ramp_s) {
           records_[current_].t_hold_start_s = t;
           next(TripodTaskStage::kPress);
@@ -363,7 +357,7 @@ bool TripodMode::TaskTarget(const ControlInput& in, const Vec3& p_WF, const Vec3
           next(TripodTaskStage::kRelease);
         }
       } else {
-        force_cmd_n_ = release_from_n_ * (1.0 - Ramp(tau / config_.force_ramp_s));
+        force_cmd_n_ = release_from_n_ * (1.0 - CosineRamp(tau / config_.force_ramp_s));
         if (tau >= config_.force_ramp_s) {
           force_cmd_n_ = 0.0;
           StartMove(p_WF, contact_W_ - config_.standoff_m * dir_W_, t);

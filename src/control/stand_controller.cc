@@ -3,20 +3,9 @@
 
 #include <cmath>
 
+#include "core/ramp.h"
+
 namespace alphred {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-// Smooth 0 -> 1 over [0, 1] with zero slope at both ends.
-double CosineRamp(double s) {
-  if (s <= 0.0) return 0.0;
-  if (s >= 1.0) return 1.0;
-  return 0.5 * (1.0 - std::cos(kPi * s));
-}
-
-
-}  // namespace
 
 StandController::StandController(const RobotModel& params, ModePoseId pose, const StandConfig& config)
     : params_(params),
