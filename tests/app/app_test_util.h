@@ -57,6 +57,11 @@ constexpr int kOrangeMinR = 150, kOrangeMinG = 80, kOrangeMaxG = 170, kOrangeMax
 constexpr double kOrangeMinFraction = 0.005;   // of all pixels
 // The orange cluster's centroid lies in the middle half of the image in x and in y.
 constexpr double kCentreBoxFraction = 0.25;    // max |centroid - centre| / size
+// `alphred report`'s Table 5.1 against the scenario files and summary.json: half a printed digit
+// (sizes %.1f cm, hip yaws %.1f deg, windows and the foot %.3f m) and a little for the rounding.
+constexpr double kTableCm = 0.05 + 1e-9;
+constexpr double kTableDeg = 0.05 + 1e-9;
+constexpr double kTableM = 0.0005 + 1e-9;
 }  // namespace tol
 
 // ---- Scratch folder -------------------------------------------------------------------------
