@@ -4,6 +4,7 @@
 // carry's grip force (D (5.1) inverted each cycle, D 5.2.2) and the weighed mass (fed forward to
 // the pair once the magnet lets go, the tip check of task/tip_margin.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -107,22 +108,22 @@ ManipScan::PairMotion ManipScan::StepDropJoint(const ControlInput& in, double el
     if (elapsed_s < config_.tuck_time_s + 0.3) return {true, 1.0};   // the pair holds where its feet stand
     // The pair to the pads open beside the box on the back: the pose the pick's `open` left them
     // in (the faces as held, standoff + inside outside them), the way the pick's `clear` came.
-    for (int side = 0; side < 2; ++side) {
+    // Both sides' targets first: where either is out of reach the pair keeps the tuck's hold.
+    std::array<Vec3, 2> q_pads_rad{};
+    std::array<double, 2> tool_pads_rad{};
+    for (int side = 0; side < 2 && dropping_; ++side) {
       const double out_sign = side == 0 ? 1.0 : -1.0;
       const double y_face = task::FaceY(scene_, plan_, side, at_.shift, at_.z_m) + out_sign * open_m_;
       task::ClampGeometry g;
-      q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
-      tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
-      if (!task::LiftPadJoints(params_, scene_, side, at_.x_m, at_.z_m, y_face, config_.lift_path.knee_sign, &q_to_[side],
-                               &tool_to_[side], &g)) {
+      if (!task::LiftPadJoints(params_, scene_, side, at_.x_m, at_.z_m, y_face, config_.lift_path.knee_sign,
+                               &q_pads_rad[side], &tool_pads_rad[side], &g)) {
         // The pick reached this pose to open; a support moved since can put it out of reach.
         failure_ = "the pads cannot reach the box on the back: not set down";
         dropping_ = false;
-        q_to_ = q_home_;
       } else {
         const JointRange& yr = params_.joint_limits.hip_yaw;
-        q_to_[side][0] = std::clamp(q_to_[side][0] + g.press_sign * config_.inside_m / g.lever_m, yr.lo_rad + 0.002,
-                                    yr.hi_rad - 0.002);
+        q_pads_rad[side][0] = std::clamp(q_pads_rad[side][0] + g.press_sign * config_.inside_m / g.lever_m,
+                                         yr.lo_rad + 0.002, yr.hi_rad - 0.002);
       }
     }
     if (!dropping_) {
@@ -130,6 +131,12 @@ ManipScan::PairMotion ManipScan::StepDropJoint(const ControlInput& in, double el
       tucked_ = false;
       Begin(Phase::kUntuck, in.t_s);   // the pair is home: the faced limb back down, then kFailed
       return {true, 1.0};
+    }
+    for (int side = 0; side < 2; ++side) {
+      q_from_[side] = in.sensors->q_rad.segment<3>(3 * limbs_[side]);
+      tool_from_[side] = in.sensors->tool_rad[limbs_[side]];
+      q_to_[side] = q_pads_rad[side];
+      tool_to_[side] = tool_pads_rad[side];
     }
     Begin(Phase::kDropApproach, in.t_s);
     return {true, 0.0};
