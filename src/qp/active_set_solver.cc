@@ -11,6 +11,7 @@
 
 #include "qp/mehrotra_ipm.h"
 #include "qp/pre_touch.h"
+#include "qp/schur_complement.h"
 #include "qp/stagewise_system.h"
 
 namespace alphred::qp {
@@ -21,6 +22,8 @@ using internal::IpmVector;
 using internal::kMaxIpmSize;
 using internal::StagewiseSystem;
 using SquareInput = CappedMatrix<kMaxNu, kMaxNu>;
+using InputsVector = CappedVector<kMaxDenseVars>;   // [u_0; ...; u_{N-1}]
+using internal::kMaxSchurColumns;
 
 // Working-set changes before the interior point takes over (measured on the recorded trot:
 // warm-started solves settle in 1-3).
@@ -29,6 +32,11 @@ constexpr int kMaxChanges = 12;
 // combination of the rows before it: it stays out of W.
 constexpr double kRankTolerance = 1e-8;
 constexpr double kEps = 2.220446049250313e-16;
+// A Schur step whose pivots of the scaled Schur matrix (schur_complement.h) are below this, or a
+// stationarity residual whose share of the error bound (|e| / sigma, active_set_solver.h)
+// exceeds this fraction of solution_tolerance, send the step to a refactorization.
+constexpr double kSchurPivotTolerance = 1e-10;
+constexpr double kSchurResidualShare = 1e-3;
 
 template <int NX>
 class Engine {
@@ -46,6 +54,7 @@ class Engine {
     }
     N_ = qp.horizon;
     m_ = full_.m();
+    base_valid_ = false;
     prepared_ = false;
     reduced_built_ = false;
     full_factored_ = false;
@@ -87,6 +96,13 @@ class Engine {
 
  private:
   enum class Outcome { kSolved, kNotSettled, kFailed };
+  // A row that entered or left the base working set W0 of a Schur step: its stage, its
+  // index among W0's rows of the stage (when it left), its response's slot in resp_.
+  struct Change {
+    int row, stage;
+    bool entered;
+    int pos, slot;
+  };
 
   // W empty: one recursion on the original stages, no null-space copy.
   bool SolveUnconstrained() {
@@ -99,7 +115,21 @@ class Engine {
     full_.Solve(g_, u_);
     full_.Gradient(u_, g_);   // caches x, pi; g_ = grad F: the residual e
     lam_.setZero(m_);
-    return u_.allFinite() && g_.allFinite();
+    if (!u_.allFinite() || !g_.allFinite()) return false;
+    SetBase(true);
+    return true;
+  }
+
+  // The working set active_ was just solved by a factorization (full_'s with W empty, or
+  // reduced_'s): it is the base W0 of the Schur steps that follow.
+  void SetBase(bool full) {
+    base_valid_ = true;
+    base_full_ = full;
+    std::copy(active_.begin(), active_.begin() + m_, base_active_.begin());
+    u_base_ = u_;
+    lam_base_ = lam_;
+    schur_.Clear();
+    used_slots_ = 0;
   }
 
   // The reduced problem's A, Q, q, x0 never change with W: copied once per solve.
@@ -146,6 +176,8 @@ class Engine {
   // Builds the null-space problem of the working set active_ (dropping rows that would make
   // a stage's rows dependent), solves it, and fills u_, lam_, x and pi.
   bool SolveEqp(const StagewiseQp& qp) {
+    if (opt_->schur_working_set_steps && base_valid_ && SchurStep(qp)) return true;
+    base_valid_ = false;
     PrepareReduced(qp);
     use_full_ = false;
     // Only stages whose working rows changed since the last solve in this Solve() are
@@ -289,7 +321,333 @@ class Engine {
       // u = u_p + Z v, r + R u + B' pi, Y' of it, T lam = -Y' g.
       own_work_.flops += 2.0 * nu * (nu - mk) + 2.0 * nu * nu + 2.0 * qp.nx * nu + 2.0 * nu * mk + mk * mk;
     }
-    return u_.allFinite() && lam_.allFinite();
+    if (!u_.allFinite() || !lam_.allFinite()) return false;
+    SetBase(false);
+    return true;
+  }
+
+  // Working-set steps against the base factorization (schur_complement.h). With
+  // K0 = [H G0'; G0 0] the KKT matrix of the base working set W0 (factorized: full_'s recursion
+  // when W0 is empty, else reduced_'s in W0's null space) and z0 = (u0, lam0) its solution, a
+  // row j that entered W0 since adds the column b_j = [g_j; 0] with right-hand side h_j, a row
+  // that left it b_j = [0; e_j] with 0 (its multiplier held at zero, its equation freed by the
+  // slack s_j). The current working set's KKT solution is
+  //   z = z0 - sum_j K0^{-1} b_j s_j,   S s = B' z0 - c,   S = B' K0^{-1} B,
+  // s_j the multiplier of an entered row. Each K0^{-1} b_j is one Riccati solve through the
+  // kept factors (a row that left adds a Hessian product for its particular part
+  // p = Y T^{-T} e_i), where a refactorization redoes the changed stage and every stage below
+  // it: the recorded trot's later passes change rows of the last stage, the top of the
+  // backward recursion, so they refactorized every stage.
+  //
+  // Returns false (the caller refactorizes) when the step would cost more flops than the
+  // refactorization, needs more than kMaxSchurColumns changes, or is numerically doubtful.
+  bool SchurStep(const StagewiseQp& qp) {
+    if (!(sigma_ > 0.0) || std::isinf(sigma_)) return false;
+    // Changes no longer wanted leave the set.
+    for (int j = schur_.size() - 1; j >= 0; --j) {
+      const Change& c = changes_[j];
+      if (c.entered == (active_[c.row] != 0)) continue;
+      schur_.Remove(j);
+      used_slots_ &= ~(1u << c.slot);
+      for (int i = j; i < schur_.size(); ++i) changes_[i] = changes_[i + 1];
+    }
+    // The new changes against W0 and the highest stage that differs from it.
+    int pending = 0, top = -1, left_total = 0;
+    for (int k = 0; k < N_; ++k) {
+      for (int r = full_.row_begin(k); r < full_.row_begin(k + 1); ++r) {
+        if (active_[r] == base_active_[r]) continue;
+        top = k;
+        if (!active_[r]) ++left_total;
+        if (InSchurSet(r)) continue;
+        if (schur_.size() + pending == kMaxSchurColumns) return false;
+        pending_[pending++] = Change{r, k, active_[r] != 0, active_[r] ? -1 : BasePosition(k, r), -1};
+      }
+    }
+    if (!SchurIsCheaper(qp, pending, left_total, top)) return false;
+    pending = RejectDependentEntering(qp, pending);
+
+    // The new columns: K0^{-1} b_j's u-part, and S's new row against the set and itself.
+    for (int p = 0; p < pending; ++p) {
+      Change c = pending_[p];
+      c.slot = 0;
+      while (used_slots_ & (1u << c.slot)) ++c.slot;
+      InputsVector& uj = resp_[c.slot];
+      if (!Response(qp, c, uj)) return false;
+      if (left_total > 0) full_.ApplyHessian(uj, hu_);   // for the left rows' multipliers
+      const int n = schur_.size();
+      for (int i = 0; i < n; ++i) scol_[i] = Entry(qp, changes_[i], c, uj);
+      const double diag = Entry(qp, c, c, uj);
+      schur_.Append(scol_.data(), diag);
+      changes_[n] = c;
+      used_slots_ |= 1u << c.slot;
+      ++own_work_.schur_columns;
+    }
+
+    // S s = B' z0 - c: an entered row's excess at u0, a left row's base multiplier.
+    const int n = schur_.size();
+    for (int i = 0; i < n; ++i) {
+      const Change& c = changes_[i];
+      srhs_[i] = c.entered ? RowTimes(qp, c.stage, c.row, u_base_, full_.u_begin(c.stage)) - full_.h()[c.row]
+                           : lam_base_[c.row];
+    }
+    own_work_.flops += n * n * n / 1.5 + 2.0 * n * n;
+    if (!schur_.Solve(srhs_.data(), sx_.data(), kSchurPivotTolerance)) return false;
+    u_ = u_base_;
+    for (int i = 0; i < n; ++i) u_.head(full_.n()) -= sx_[i] * resp_[changes_[i].slot].head(full_.n());
+    own_work_.flops += 2.0 * n * full_.n();
+
+    // x, pi and grad F at u; the multipliers: s_j for the entered rows, T lam = -Y' (grad F +
+    // the entered rows' G' lam) for W0's rows of each stage (the left ones held at zero).
+    use_full_ = true;
+    full_.Gradient(u_, grad_);
+    lam_.setZero(m_);
+    for (int i = 0; i < n; ++i) {
+      if (changes_[i].entered) lam_[changes_[i].row] = sx_[i];
+    }
+    if (!base_full_) {
+      for (int k = 0; k < N_; ++k) {
+        const int mk = mk_[k];
+        if (mk == 0) continue;
+        const QpStage& s = qp.stages[k];
+        const int nu = s.nu();
+        tmp_u_ = grad_.segment(full_.u_begin(k), nu);
+        for (int i = 0; i < n; ++i) {
+          const Change& c = changes_[i];
+          if (!c.entered || c.stage != k) continue;
+          gk_.resize(nu);
+          RowVector(s, k, c.row, gk_);
+          tmp_u_ += sx_[i] * gk_;
+        }
+        y_.resize(mk);
+        y_.noalias() = q_[k].leftCols(mk).transpose().lazyProduct(tmp_u_);
+        y_ = -y_;
+        BackSubstituteT(k);
+        for (int i = 0; i < mk; ++i) {
+          const int r = rows_[k][i];
+          if (active_[r]) lam_[r] = y_[i];
+        }
+        own_work_.flops += 2.0 * nu * mk + mk * mk;
+      }
+    }
+    // The stationarity residual e = grad F + G_W' lam (in full: the steps' rounding).
+    g_ = grad_;
+    full_.AddGtv(lam_, g_);
+    if (!u_.allFinite() || !lam_.allFinite() || !g_.allFinite()) return false;
+    return g_.norm() <= kSchurResidualShare * opt_->solution_tolerance * sigma_;
+  }
+
+  bool InSchurSet(int r) const {
+    for (int i = 0; i < schur_.size(); ++i) {
+      if (changes_[i].row == r) return true;
+    }
+    return false;
+  }
+
+  // Index of W0's row r among stage k's working rows (rows_[k], reduced_'s null space).
+  int BasePosition(int k, int r) const {
+    for (int i = 0; i < mk_[k]; ++i) {
+      if (rows_[k][i] == r) return i;
+    }
+    return -1;
+  }
+
+  // Flop estimates of qp_types.h (nnz of A taken as 2 nx, the MPC's 14 at nx = 13): the
+  // refactorization of stages top..0 with its solve and two rollouts, against one solve per
+  // new column (+ a Hessian product when rows left W0, + another for a left row's particular
+  // part) and the final rollout.
+  bool SchurIsCheaper(const StagewiseQp& qp, int pending, int left_total, int top) const {
+    const double nx = qp.nx, nnz = 2.0 * qp.nx;
+    double solve = 0.0, roll = 0.0, refactor = 0.0;
+    for (int k = 0; k < N_; ++k) {
+      const double nu = qp.stages[k].nu() - (base_full_ ? 0 : mk_[k]);   // the kept recursion's
+      solve += 8.0 * nx * nu + 2.0 * nu * nu + 4.0 * nnz;
+      roll += 4.0 * nx * nu + 2.0 * nx * nx + 2.0 * nu * nu + 4.0 * nnz + 2.0 * nx;
+      if (k <= top) {
+        refactor += 4.0 * nx * nx * nu + 3.0 * nx * nu * nu + nu * nu * nu / 3.0 + 4.0 * nx * nnz +
+                    3.0 * nx * nx;
+      }
+    }
+    refactor += solve + 2.0 * roll;
+    double schur = roll;
+    for (int p = 0; p < pending; ++p) {
+      schur += solve + (left_total > 0 ? roll : 0.0) + (pending_[p].entered ? 0.0 : roll);
+    }
+    return schur < refactor;
+  }
+
+  // An entering row that would make its stage's working rows (nearly) dependent stays out of
+  // W, as in SolveEqp: the stage's other working rows first, then its new ones, in one QR.
+  // Returns the pending count left.
+  int RejectDependentEntering(const StagewiseQp& qp, int pending) {
+    for (int k = 0; k < N_; ++k) {
+      int fresh = 0;
+      for (int p = 0; p < pending; ++p) fresh += pending_[p].entered && pending_[p].stage == k;
+      if (fresh == 0) continue;
+      const QpStage& s = qp.stages[k];
+      const int nu = s.nu();
+      bool retry = true;
+      while (retry) {
+        retry = false;
+        ct_.resize(nu, nu);
+        int cols = 0, kept = 0;
+        for (int r = full_.row_begin(k); r < full_.row_begin(k + 1); ++r) {
+          if (!active_[r] || IsPendingEntered(r, pending)) continue;
+          if (cols < nu) RowVector(s, k, r, ct_.col(cols++));
+        }
+        kept = cols;
+        int order[kMaxNu];
+        for (int p = 0; p < pending; ++p) {
+          const Change& c = pending_[p];
+          if (!c.entered || c.stage != k) continue;
+          if (cols == nu) {   // more rows than inputs: dependent
+            active_[c.row] = 0;
+            pending = DropPending(p--, pending);
+            continue;
+          }
+          order[cols - kept] = p;
+          RowVector(s, k, c.row, ct_.col(cols++));
+        }
+        if (cols == kept) break;
+        auto cc = ct_.leftCols(cols);
+        qr_.compute(cc);
+        for (int j = kept; j < cols; ++j) {
+          if (std::abs(qr_.matrixQR()(j, j)) > kRankTolerance * cc.col(j).norm()) continue;
+          active_[pending_[order[j - kept]].row] = 0;
+          pending = DropPending(order[j - kept], pending);
+          retry = true;
+          break;
+        }
+        own_work_.flops += 2.0 * cols * cols * (nu - cols / 3.0);
+      }
+    }
+    return pending;
+  }
+
+  bool IsPendingEntered(int r, int pending) const {
+    for (int p = 0; p < pending; ++p) {
+      if (pending_[p].entered && pending_[p].row == r) return true;
+    }
+    return false;
+  }
+
+  int DropPending(int p, int pending) {
+    for (int i = p; i + 1 < pending; ++i) pending_[i] = pending_[i + 1];
+    return pending - 1;
+  }
+
+  // uj = the u-part of K0^{-1} b_j (see SchurStep).
+  bool Response(const StagewiseQp& qp, const Change& c, InputsVector& uj) {
+    const QpStage& s = qp.stages[c.stage];
+    const int nu = s.nu();
+    const int ub = full_.u_begin(c.stage);
+    if (base_full_) {
+      // H u = g_j: u = -Solve(g_j).
+      rhs_.setZero(full_.n());
+      RowVector(s, c.stage, c.row, rhs_.segment(ub, nu));
+      full_.Solve(rhs_, sol_);
+      uj = -sol_;
+      own_work_.flops += full_.n();
+      return uj.allFinite();
+    }
+    rhs_.setZero(reduced_.n());
+    if (c.entered) {
+      // u = Z v, Z'H Z v = Z' g_j: v = -Solve(Z' g_j).
+      gk_.resize(nu);
+      RowVector(s, c.stage, c.row, gk_);
+      ProjectToV(c.stage, gk_);
+      reduced_.Solve(rhs_, sol_);
+      sol_ = -sol_;
+      ExpandV(qp, sol_, uj);
+      return uj.allFinite();
+    }
+    // p = Y T^{-T} e_i on stage k, u = p + Z v with Z'H Z v = -Z'H p: v = Solve(Z'H p).
+    const int mk = mk_[c.stage];
+    y_.setZero(mk);
+    y_[c.pos] = 1.0;
+    for (int i = 0; i < mk; ++i) {   // T' y = e_i (lower)
+      double v = y_[i];
+      for (int p = 0; p < i; ++p) v -= t_[c.stage](p, i) * y_[p];
+      y_[i] = v / t_[c.stage](i, i);
+    }
+    uj.setZero(full_.n());
+    uj.segment(ub, nu).noalias() = q_[c.stage].leftCols(mk).lazyProduct(y_);
+    full_.ApplyHessian(uj, hu_, c.stage);
+    for (int k = 0; k < N_; ++k) ProjectToV(k, hu_.segment(full_.u_begin(k), qp.stages[k].nu()));
+    reduced_.Solve(rhs_, sol_);
+    tmp_n_ = uj;
+    ExpandV(qp, sol_, uj);
+    uj += tmp_n_;
+    own_work_.flops += 2.0 * nu * mk + mk * mk + 2.0 * full_.n();
+    return uj.allFinite();
+  }
+
+  // rhs_'s stage k in v (reduced_'s inputs) += Z_k' g (g itself on stages without W0 rows).
+  template <class V>
+  void ProjectToV(int k, const V& g) {
+    const int mk = mk_[k];
+    const int nu = static_cast<int>(g.size());
+    auto out = rhs_.segment(reduced_.u_begin(k), nu - mk);
+    if (mk == 0) {
+      out += g;
+    } else {
+      out.noalias() += q_[k].rightCols(nu - mk).transpose().lazyProduct(g);
+      own_work_.flops += 2.0 * nu * (nu - mk);
+    }
+  }
+
+  // u = Z v stage by stage.
+  void ExpandV(const StagewiseQp& qp, const IpmVector& v, InputsVector& u) {
+    u.resize(full_.n());
+    for (int k = 0; k < N_; ++k) {
+      const int nu = qp.stages[k].nu(), mk = mk_[k];
+      auto uk = u.segment(full_.u_begin(k), nu);
+      const auto vk = v.segment(reduced_.u_begin(k), nu - mk);
+      if (mk == 0) {
+        uk = vk;
+      } else {
+        uk.noalias() = q_[k].rightCols(nu - mk).lazyProduct(vk);
+        own_work_.flops += 2.0 * nu * (nu - mk);
+      }
+    }
+  }
+
+  // S(i, j) = b_i' K0^{-1} b_j with uj the response's u-part (and hu_ = H uj when rows left):
+  // g_i' uj for an entered row i, its multiplier's component for a left one,
+  // T lam = Y'(g_b - H uj) on its stage (g_b: b_j's gradient part there).
+  double Entry(const StagewiseQp& qp, const Change& ci, const Change& cj, const InputsVector& uj) {
+    const int k = ci.stage;
+    const QpStage& s = qp.stages[k];
+    if (ci.entered) return RowTimes(qp, k, ci.row, uj, full_.u_begin(k));
+    const int mk = mk_[k];
+    tmp_u_ = -hu_.segment(full_.u_begin(k), s.nu());
+    if (cj.entered && cj.stage == k) {
+      gk_.resize(s.nu());
+      RowVector(s, k, cj.row, gk_);
+      tmp_u_ += gk_;
+    }
+    y_.resize(mk);
+    y_.noalias() = q_[k].leftCols(mk).transpose().lazyProduct(tmp_u_);
+    BackSubstituteT(k);
+    own_work_.flops += 2.0 * s.nu() * mk + mk * mk;
+    return y_[ci.pos];
+  }
+
+  // y_ <- T_k^{-1} y_ (upper triangular).
+  void BackSubstituteT(int k) {
+    const int mk = mk_[k];
+    for (int i = mk - 1; i >= 0; --i) {
+      double v = y_[i];
+      for (int p = i + 1; p < mk; ++p) v -= t_[k](i, p) * y_[p];
+      y_[i] = v / t_[k](i, i);
+    }
+  }
+
+  // g_r' u_k for row r of stage k (u_k at offset ub of u).
+  template <class V>
+  double RowTimes(const StagewiseQp& qp, int k, int r, const V& u, int ub) const {
+    if (r < full_.box_end(k)) return full_.row_sign(r) * u[ub + full_.row_index(r)];
+    const QpStage& s = qp.stages[k];
+    return s.D.row(full_.row_index(r)).dot(u.segment(ub, s.nu()));
   }
 
   // Row r of G as a vector in stage inputs.
@@ -446,6 +804,7 @@ class Engine {
   // The interior point, then the active-set method from its active rows.
   QpResult FallBack(const StagewiseQp& qp, StagewiseSolution& sol, int eqps) {
     full_factored_ = false;   // the interior point refactorizes full_ with its weights
+    base_valid_ = false;
     const internal::IpmOutcome out = internal::SolveIpm(full_, *opt_, ipm_);
     if (out.status == QpStatus::kNumericalFailure || out.status == QpStatus::kInfeasible) {
       QpResult result;
@@ -515,6 +874,19 @@ class Engine {
   int prev_N_ = 0;
   std::array<int, kMaxHorizon> prev_nu_{}, prev_ng_{}, prev_begin_{}, prev_box_{}, prev_end_{};
   std::array<std::uint8_t, kMaxIpmSize> prev_active_{};
+
+  // Schur steps (SchurStep): the base W0 and its solution, the changes since.
+  bool base_valid_ = false;   // a factorization of base_active_'s problem is kept
+  bool base_full_ = false;    // it is full_'s (W0 empty), else reduced_'s
+  std::array<std::uint8_t, kMaxIpmSize> base_active_{};
+  IpmVector u_base_, lam_base_, grad_, rhs_, sol_, hu_;
+  InputsVector tmp_n_;
+  internal::SchurSystem schur_;
+  std::array<Change, kMaxSchurColumns> changes_, pending_;
+  std::array<InputsVector, kMaxSchurColumns> resp_;   // K0^{-1} b_j's u-part, by slot
+  std::uint32_t used_slots_ = 0;
+  std::array<double, kMaxSchurColumns> scol_{}, srhs_{}, sx_{};
+  InputVector gk_;
 };
 
 }  // namespace

@@ -61,6 +61,11 @@ struct QpSolverOptions {
   // kActiveSet: largest accepted bound on |u - u*|_2 (input units, N for forces) of
   // QpResult::error_bound; a solution whose bound exceeds it is not kConverged.
   double solution_tolerance = 1e-4;
+  // kActiveSet: solve a working-set change against the factorization of an earlier working set
+  // of the same solve (a Schur complement: one Riccati solve per changed row) when that costs
+  // fewer flops than refactorizing the changed stages and every stage below them. Off: every
+  // change refactorizes (the method before issue 17's eleventh session, for comparisons).
+  bool schur_working_set_steps = true;
 };
 
 // Work of one solve that does not depend on the machine's load (issue 17): what the stagewise
@@ -72,11 +77,14 @@ struct QpSolverOptions {
 //   stage solve          8 nx nu + 2 nu^2 + 4 nnz (backward and forward sweep)
 //   stage rollout        4 nx nu + 2 nx^2 + 2 nu^2 + 4 nnz + 2 nx (x, pi and the gradient)
 //   stage rebuild        the working rows' QR and null-space products (active_set_solver.cc)
+//   Schur column         one stage solve per stage (+ one or two Hessian products, each a
+//                        stage rollout per stage, for rows that leave) and the small dense system
 struct QpWork {
   int factorized_stages = 0;   // stage steps of Riccati factorizations
   int solved_stages = 0;       // stage steps of Riccati solves (backward + forward sweep)
   int rollout_stages = 0;      // stage steps of state rollouts with adjoints (gradients)
   int rebuilt_stages = 0;      // kActiveSet: stages whose working rows' null space was rebuilt
+  int schur_columns = 0;       // kActiveSet: working-set changes solved against kept factors
   double flops = 0.0;          // estimated floating-point operations of the above
 };
 

@@ -253,6 +253,52 @@ class StagewiseSystem {
     }
   }
 
+  // out = H u, H the Hessian of the objective in the inputs (dynamics eliminated): the
+  // rollout from x_0 = 0 without b and the adjoint without q and r (Gradient()'s linear part,
+  // D (4.62)). u is zero on stages below `first` (their states stay zero: not rolled out).
+  // Caches nothing of Gradient()'s.
+  template <class V>
+  void ApplyHessian(const V& u, IpmVector& out, int first = 0) {
+    out.resize(n_);
+    first = std::max(first, 0);
+    hx_[first].setZero(nx_);
+    for (int k = first; k < N_; ++k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      const OffIdentity& a = a_[a_index_[k]];
+      if (a.sparse) {
+        ApplyA(a, hx_[k], hx_[k + 1]);
+      } else {
+        hx_[k + 1].noalias() = A(s).lazyProduct(hx_[k]);
+      }
+      if (nu > 0) hx_[k + 1].noalias() += B(s).lazyProduct(u.segment(u_begin_[k], nu));
+    }
+    hpi_.setZero(nx_);
+    for (int k = N_ - 1; k >= 0; --k) {
+      const QpStage& s = qp_->stages[k];
+      const int nu = s.nu();
+      ++work_.rollout_stages;
+      work_.flops += 4.0 * nx_ * nu + 2.0 * nx_ * nx_ + 2.0 * nu * nu + 4.0 * Nnz(a_[a_index_[k]]);
+      // pi_k = Q x_{k+1} + A_{k+1}' pi_{k+1} (x_{k+1} = 0 below first).
+      if (k + 1 < N_) {
+        const OffIdentity& a = a_[a_index_[k + 1]];
+        if (a.sparse) {
+          ApplyAT(a, hpi_, tmp_x_);
+        } else {
+          tmp_x_.noalias() = A(qp_->stages[k + 1]).transpose().lazyProduct(hpi_);
+        }
+      } else {
+        tmp_x_.setZero(nx_);
+      }
+      if (k >= first) tmp_x_.noalias() += MapX(s.Q.data(), nx_, nx_).lazyProduct(hx_[k + 1]);
+      hpi_ = tmp_x_;
+      if (nu == 0) continue;
+      auto o = out.segment(u_begin_[k], nu);
+      o.noalias() = B(s).transpose().lazyProduct(hpi_);
+      if (k >= first) o.noalias() += s.R * u.segment(u_begin_[k], nu);
+    }
+  }
+
   // Square-root form: with H_uu = L L' and Lbar = L^{-1} H_ux, K = -L^{-T} Lbar and
   // P_k = Q_k + A' P A - Lbar' Lbar: one triangular solve per stage, symmetric updates. Lbar is
   // kept as its transpose LbarT_ (nx x nu).
@@ -467,6 +513,8 @@ class StagewiseSystem {
 
   std::array<VecX, kMaxHorizon + 1> x_;
   std::array<VecX, kMaxHorizon> pi_;
+  std::array<VecX, kMaxHorizon + 1> hx_;   // ApplyHessian's states
+  VecX hpi_;                               // and its running adjoint
   std::array<SmallCholesky, kMaxHorizon> llt_;
   std::array<MatXU, kMaxHorizon> LbarT_;
   std::array<MatX, kMaxHorizon> p_next_;   // P_{k+1}, the input of stage k's factorization

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,6 +61,29 @@ INSTANTIATE_TEST_SUITE_P(OurBackends, QpAllocation,
                          ::testing::Values(QpBackendKind::kRiccati, QpBackendKind::kDense,
                                            QpBackendKind::kActiveSet),
                          [](const auto& info) { return std::string(ToString(info.param)); });
+
+// The active-set backend's Schur-complement working-set steps (rows entering and leaving
+// against a kept factorization): a recorded MPC problem (N = 16) and random neighbours, each
+// warm-started from the one before.
+TEST(QpAllocation, ActiveSetSchurStepsAllocateNothing) {
+  auto base = std::make_unique<StagewiseQp>(), qp = std::make_unique<StagewiseQp>();
+  LoadStagewiseQp(std::string(ALPHRED_SOURCE_DIR) + "/tests/qp/data/trot_n16_input261.qp", *base);
+  auto solver = MakeStagewiseQpSolver(QpBackendKind::kActiveSet);
+  auto sol = std::make_unique<StagewiseSolution>();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int schur_columns = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    *qp = *base;
+    for (int k = 0; k < qp->horizon; ++k) {
+      for (int i = 0; i < qp->stages[k].ng(); ++i) qp->stages[k].d[i] += 2.0 * noise(rng);
+    }
+    QpResult res;
+    EXPECT_EQ(CountAllocations(*solver, *qp, *sol, res), 0) << "trial " << trial;
+    schur_columns += res.work.schur_columns;
+  }
+  EXPECT_GT(schur_columns, 0);
+}
 
 TEST(QpAllocation, DenseSolveAndCondenseAllocateNothing) {
   auto dense = std::make_unique<DenseQp>();

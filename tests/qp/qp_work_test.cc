@@ -96,7 +96,9 @@ TEST(QpWork, ActiveSetWarmStartOnTheSameProblemIsOneRecursion) {
   // Unconstrained pass (N stages), then at most N per working-set solve.
   EXPECT_GE(cold.work.factorized_stages, N);
   EXPECT_LE(cold.work.factorized_stages, N * cold.active_set_iterations);
-  EXPECT_GT(cold.work.rebuilt_stages, 0);
+  // Each working-set change is a null-space rebuild (refactorized) or a Schur column (solved
+  // against the kept factors).
+  EXPECT_GT(cold.work.rebuilt_stages + cold.work.schur_columns, 0);
   // Started from its own final working set: one working-set solve, every stage once.
   const QpResult warm = solver.Solve(*qp, *sol);
   ASSERT_EQ(warm.status, QpStatus::kConverged);
