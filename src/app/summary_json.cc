@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "behavior/biped_mode.h"
 #include "behavior/caster_mode.h"
 #include "core/json.h"
 #include "core/order_stats.h"
@@ -220,6 +221,29 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
               estimate["grip_force_n"] = Sig9(desk.grip_force_n(k));
             }
           }
+        }
+      }
+      if (const auto* biped = dynamic_cast<const BipedMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kBiped))) {
+        // The biped's pick off a shelf (behavior/biped_pick_desk.h): its check before contact.
+        const BipedPickDesk& picks = biped->picks();
+        for (int k = 0; k < picks.count(); ++k) {
+          if (picks.record(k).index != index) continue;
+          const BipedShelfCheck& c = picks.check(k);
+          const Vec3& p = picks.placement(k);
+          grasp = {{"mode", "biped"},
+                   {"verdict", ToString(c.verdict)},
+                   {"pads", task::ToString(c.reach)},
+                   {"turned_90_deg", picks.turned(k)},
+                   {"body_height_m", Sig9(c.body_height_m)},
+                   {"face_centre_above_hips_m", Sig9(c.face_centre_z_B_m)},
+                   {"window_m", {Sig9(c.d_min_m), Sig9(c.d_max_m)}},
+                   {"near_face_max_m", Sig9(c.near_face_max_m)},
+                   {"faced_foot_far_edge_m", Sig9(c.faced_foot_far_m)},
+                   {"overhang_needed_m", Sig9(c.overhang_needed_m)},
+                   {"com_margin_planning_mass_m", Sig9(c.com_margin_m)},
+                   {"box_along_heading_m", Sig9(p.x())},
+                   {"box_across_heading_m", Sig9(p.y())},
+                   {"box_yaw_off_deg", Sig9(p.z() * 180.0 / std::numbers::pi)}};
         }
       }
       Json entry = {{"type", ToString(task.request.kind)},

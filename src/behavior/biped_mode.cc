@@ -62,6 +62,7 @@ BipedMode::BipedMode(const RobotModel& model, const BipedConfig& config)
       dynamics_(model),
       config_(config),
       balance_(model, config.balance),
+      picks_(model),
       omni_(model.mode_pose(ModePoseId::kOmni)),
       biped_(model.mode_pose(ModePoseId::kBiped)) {
   stance_pair_ = model.roles.biped_stance;
@@ -464,6 +465,7 @@ ControlStatus BipedMode::Update(const ControlInput& in, hal::JointCommand& out) 
 
   UpdatePhase(in);
   t_last_s_ = in.t_s;
+  if (phase_ == Phase::kBalance) picks_.Take(in, ground_z_m_, config_.max_height_m);
 
   // The reference: CoM over the support, at the body height; level, at the latched yaw.
   const Mat3 R_WD = Rz(yaw_ref_rad_);

@@ -26,11 +26,16 @@
 // The stance legs hold the foot targets that put the body at its reference pose (IK, joint
 // PD) and add the QP's contact wrench through J^T; the free and swinging legs track their
 // targets with joint PD plus the feedforward of D (4.10). Update() allocates nothing.
+//
+// While it balances the mode takes the scenario's `pick` (D 5.3's box on a shelf:
+// behavior/biped_pick_desk.h): the geometry and placement checks before any contact, each
+// request's record in task(k).
 #pragma once
 
 #include <array>
 
 #include "behavior/bar_balance.h"
+#include "behavior/biped_pick_desk.h"
 #include "behavior/mode_behavior.h"
 #include "behavior/support_polygon.h"
 #include "model/leg_dynamics.h"
@@ -79,6 +84,11 @@ class BipedMode final : public ModeBehavior {
   ControlStatus Update(const ControlInput& in, hal::JointCommand& out) override;
   const BodyReference& reference() const override { return reference_; }
   ControllerStats stats() const override;
+  int task_count() const override { return picks_.count(); }
+  const TaskRecord& task(int k) const override { return picks_.record(k); }
+  void SaveTasks(ModeTaskState* out) const override { picks_.SaveResults(out); }
+  void LoadTasks(const ModeTaskState& in) override { picks_.LoadResults(in); }
+  const BipedPickDesk& picks() const { return picks_; }
 
   // The body height to hold in the mode, clamped to [min_height_m, max_height_m].
   void SetBodyHeight(double height_m);
@@ -115,6 +125,7 @@ class BipedMode final : public ModeBehavior {
   LegDynamics dynamics_;
   BipedConfig config_;
   BarBalance balance_;
+  BipedPickDesk picks_;
   const ModePose& omni_;
   const ModePose& biped_;
   std::array<int, 2> stance_pair_{};

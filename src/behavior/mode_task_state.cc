@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "behavior/biped_pick_desk.h"
 #include "behavior/manip_task_desk.h"
 #include "behavior/tripod_mode.h"
 
@@ -28,6 +29,18 @@ void ManipTaskDesk::LoadResults(const ModeTaskState& in) {
   count_ = std::clamp(in.count, 0, kMaxTaskRecords);
   records_ = in.records;
   results_ = in.desk;
+}
+
+void BipedPickDesk::SaveResults(ModeTaskState* out) const {
+  out->count = count_;
+  out->records = records_;
+  out->biped = results_;
+}
+
+void BipedPickDesk::LoadResults(const ModeTaskState& in) {
+  count_ = std::clamp(in.count, 0, kMaxTaskRecords);
+  records_ = in.records;
+  results_ = in.biped;
 }
 
 }  // namespace alphred

@@ -9,6 +9,7 @@
 
 #include <array>
 
+#include "behavior/biped_shelf_grasp.h"
 #include "behavior/task_activity.h"
 #include "core/types.h"
 #include "task/grasp_feasibility.h"
@@ -43,10 +44,20 @@ struct ManipDeskResults {
   int held_record = -1;
 };
 
+// The biped's pick records' results (behavior/biped_pick_desk.h), record k in entry k: the
+// shelf check, where the box was (along the heading, across it, the faces' yaw off) and
+// whether the pads would clamp the package's x faces.
+struct BipedPickResults {
+  std::array<BipedShelfCheck, kMaxTaskRecords> checks{};
+  std::array<Vec3, kMaxTaskRecords> placements{};
+  std::array<bool, kMaxTaskRecords> turned{};
+};
+
 struct ModeTaskState {
   int count = 0;   // ModeBehavior::task_count()
   std::array<TaskRecord, kMaxTaskRecords> records{};   // task(k), k < count
   ManipDeskResults desk;   // the caster mode's; untouched by the other modes
+  BipedPickResults biped;  // the biped mode's
 };
 
 }  // namespace alphred

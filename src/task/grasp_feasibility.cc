@@ -12,20 +12,6 @@ constexpr double kPi = std::numbers::pi;
 
 double Wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 
-// How bad a failed branch is, to report the closest one's reason.
-int Rank(PadReach r) {
-  switch (r) {
-    case PadReach::kOk: return 0;
-    case PadReach::kToolLimit: return 1;
-    case PadReach::kLegJointLimit: return 2;
-    case PadReach::kOutOfReach: return 3;
-    case PadReach::kHipYawLimit: return 4;
-    case PadReach::kPadAngleLimit: return 5;
-    case PadReach::kInvalidInput: return 6;
-  }
-  return 6;
-}
-
 // The hip pitch and knee that put the foot at (rho, z) of the leg plane (FootPositionLimb's
 // rho = l0 + l1 c2 + l2 c23, z = -(l1 s2 + l2 s23)); both knee branches, the first inside the
 // limits taken. Returns the reach status.
@@ -52,6 +38,19 @@ PadReach PlanarLeg(const RobotModel& model, double rho, double z, Vec3* q, int k
 }
 
 }  // namespace
+
+int ReachRank(PadReach r) {
+  switch (r) {
+    case PadReach::kOk: return 0;
+    case PadReach::kToolLimit: return 1;
+    case PadReach::kLegJointLimit: return 2;
+    case PadReach::kOutOfReach: return 3;
+    case PadReach::kHipYawLimit: return 4;
+    case PadReach::kPadAngleLimit: return 5;
+    case PadReach::kInvalidInput: return 6;
+  }
+  return 6;
+}
 
 const char* ToString(PadReach reach) {
   switch (reach) {
@@ -130,7 +129,7 @@ PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_
     }
     // The yaw diagnosis counts only branches whose pad can turn flush.
     if (tools->pad_range.Contains(phi)) best_yaw = std::min(best_yaw, std::abs(q1));
-    if (Rank(r) < Rank(best)) {
+    if (ReachRank(r) < ReachRank(best)) {
       best = r;
       out.q_rad = q;
       out.tool_rad = tool;
@@ -143,29 +142,22 @@ PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_
   return out;
 }
 
-namespace {
-
-struct PairResult {
-  PadReach reach = PadReach::kInvalidInput;   // the worse of the two pads
-  double yaw_needed_rad = 0.0;                // the larger of the two
-};
-
-// Both pads on the side faces of a box centred at c_B (m), X along u, width w.
-PairResult SolvePair(const RobotModel& model, const Vec3& c_B, const Vec3& u, double width_m, double yaw_scale) {
-  const Vec3 y = Vec3::UnitZ().cross(u);
-  PairResult out{PadReach::kOk, 0.0};
-  for (const int limb : model.roles.manipulation) {
+PadPairSolution SolvePadPair(const RobotModel& model, const Vec3& c_B_m, const Vec3& u_B, double width_m,
+                             const PadPose& pose, double yaw_limit_scale) {
+  const Vec3 y = Vec3::UnitZ().cross(u_B);
+  PadPairSolution out;
+  out.reach = PadReach::kOk;
+  for (int k = 0; k < 2; ++k) {
+    const int limb = model.roles.manipulation[k];
     // The pad on the box's side that faces the limb's hip; the normal points into the box.
-    const double s = (model.limbs[limb].hip_pos_B_m - c_B).dot(y) >= 0.0 ? 1.0 : -1.0;
-    const Vec3 contact = c_B + s * 0.5 * width_m * y;
-    const PadSolution p = SolvePadContact(model, limb, contact, -s * y, yaw_scale);
-    if (Rank(p.status) > Rank(out.reach)) out.reach = p.status;
-    out.yaw_needed_rad = std::max(out.yaw_needed_rad, p.hip_yaw_needed_rad);
+    const double s = (model.limbs[limb].hip_pos_B_m - c_B_m).dot(y) >= 0.0 ? 1.0 : -1.0;
+    const Vec3 contact = c_B_m + s * 0.5 * width_m * y;
+    out.pads[k] = SolvePadContact(model, limb, contact, -s * y, pose, yaw_limit_scale);
+    if (ReachRank(out.pads[k].status) > ReachRank(out.reach)) out.reach = out.pads[k].status;
+    out.yaw_needed_rad = std::max(out.yaw_needed_rad, out.pads[k].hip_yaw_needed_rad);
   }
   return out;
 }
-
-}  // namespace
 
 GraspStudy BellyGraspStudy(const RobotModel& model) {
   GraspStudy study;
@@ -200,9 +192,9 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
   for (int k = 0; k < n_front; ++k) {
     const double d = front_min_m + k * study.step_m;
     const Vec3 c = d * u + Vec3(0.0, 0.0, study.ground_z_B_m + 0.5 * size_m.z());
-    const PairResult r = SolvePair(model, c, u, size_m.y(), study.yaw_limit_scale);
+    const PadPairSolution r = SolvePadPair(model, c, u, size_m.y(), PadPose{}, study.yaw_limit_scale);
     out.front_yaw_needed_rad = std::min(out.front_yaw_needed_rad, r.yaw_needed_rad);
-    if (Rank(r.reach) < Rank(out.front_reason)) out.front_reason = r.reach;
+    if (ReachRank(r.reach) < ReachRank(out.front_reason)) out.front_reason = r.reach;
     if (r.reach == PadReach::kOk) {
       if (!front) out.front_d_min_m = d;
       out.front_d_max_m = d;
@@ -218,9 +210,9 @@ GraspCheck CheckBellyGrasp(const RobotModel& model, const Vec3& size_m, const Gr
   for (int k = 0; k < n_back && !back; ++k) {
     const double x = study.magnet_x_m + (k % 2 == 0 ? 1.0 : -1.0) * ((k + 1) / 2) * study.step_m;
     const Vec3 c = x * u + Vec3(0.0, 0.0, study.top_z_B_m + 0.5 * size_m.z());
-    const PairResult r = SolvePair(model, c, u, size_m.y(), study.yaw_limit_scale);
+    const PadPairSolution r = SolvePadPair(model, c, u, size_m.y(), PadPose{}, study.yaw_limit_scale);
     out.back_yaw_needed_rad = std::min(out.back_yaw_needed_rad, r.yaw_needed_rad);
-    if (Rank(r.reach) < Rank(out.back_reason)) out.back_reason = r.reach;
+    if (ReachRank(r.reach) < ReachRank(out.back_reason)) out.back_reason = r.reach;
     if (r.reach == PadReach::kOk) {
       out.back_x_m = x;
       back = true;

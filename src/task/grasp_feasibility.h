@@ -76,6 +76,21 @@ struct PadPose {
 PadSolution SolvePadContact(const RobotModel& model, int limb, const Vec3& p_BC_m, const Vec3& n_B,
                             const PadPose& pose, double yaw_limit_scale = 1.0);
 
+// 0 (kOk) to 6 (kInvalidInput): how far a failed reach is from feasible, to report the closest.
+int ReachRank(PadReach reach);
+
+// Both pads of the manipulation pair (model.roles.manipulation's order) on a box's two side
+// faces, each at its face's centre: the box centred at c_B_m (B), its clamped faces across the
+// unit horizontal u_B, width_m apart, each pad on the face on its hip's side, normal into the
+// box. reach: the worse pad's status; yaw_needed_rad: the larger of the two.
+struct PadPairSolution {
+  PadReach reach = PadReach::kInvalidInput;
+  double yaw_needed_rad = 0.0;
+  std::array<PadSolution, 2> pads{};
+};
+PadPairSolution SolvePadPair(const RobotModel& model, const Vec3& c_B_m, const Vec3& u_B, double width_m,
+                             const PadPose& pose = {}, double yaw_limit_scale = 1.0);
+
 // Where the pick-up places the box (K: X along the faced limb's heading u, Y = z x X).
 struct GraspStudy {
   double ground_z_B_m = -0.095;   // the support under the box, B (the caster pose: -base height)

@@ -28,6 +28,8 @@ target_include_directories(alphred_biped_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 alphred_warnings(alphred_biped_driver)
 alphred_precompiled_headers(alphred_biped_driver SRC)
 alphred_test(biped_mode_test SOURCES biped_mode_test.cc DEPS alphred_biped_driver)
+# The biped's pick requests on hand-placed boxes (behavior/biped_pick_desk.h).
+alphred_test(biped_pick_desk_test SOURCES biped_pick_desk_test.cc DEPS alphred::behavior)
 # Hold rates over seeds, push directions and sizes, frictions (docs/modes.md):
 #   build/tests/behavior/biped_robustness [--quick]
 add_executable(biped_robustness biped_robustness.cc)

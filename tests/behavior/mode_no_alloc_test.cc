@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../testing/allocation_counter.h"
+#include "behavior/biped_mode.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 
@@ -66,6 +67,23 @@ TEST(ModeNoAlloc, TheWholeCasterRollAllocatesNothingAfterStartUp) {
   ASSERT_EQ(sim.stack().machine().transitions_size(), 2);
   EXPECT_TRUE(sim.stack().machine().transitions()[0].ok);
   EXPECT_TRUE(sim.stack().machine().transitions()[1].ok);
+}
+
+// The biped mode through the machine with a pick request while it balances (scenarios/
+// biped_shelf_pick.yaml): the entry, the shelf check and its refusal, the exit.
+TEST(ModeNoAlloc, TheBipedShelfPickRequestAllocatesNothing) {
+  Simulation sim(LoadScenario(std::string(ALPHRED_SOURCE_DIR) + "/scenarios/biped_shelf_pick.yaml"));
+  for (int k = 0; k < 50; ++k) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (!sim.Done()) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  const auto* biped = dynamic_cast<const BipedMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kBiped));
+  ASSERT_NE(biped, nullptr);
+  EXPECT_EQ(biped->picks().count(), 1);   // the window saw the request taken
 }
 
 }  // namespace

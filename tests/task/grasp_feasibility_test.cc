@@ -20,6 +20,7 @@
 
 #include "../testing/default_robot.h"
 #include "../testing/mujoco_fixture.h"
+#include "behavior/biped_shelf_grasp.h"
 #include "task/grasp_feasibility.h"
 #include "task/lift_path.h"
 #include "task/table_5_1.h"
@@ -332,7 +333,7 @@ TEST_F(GraspFeasibility, LiftPathHoldsBox4OverTheFoldedFacedLimbOntoTheMagnet) {
 // any angle of its range, the face's direction not even required: a superset of the
 // feasible ones) brings the pad's face centre to p: a random-restart local search through
 // MuJoCo's kinematics, each joint clamped to its range, the step shrinking on failure.
-double ClosestBySearch(MjRobot& mj, const RobotModel& robot, int limb, const Vec3& p) {
+double ClosestBySearch(MjRobot& mj, const RobotModel& robot, int limb, const Vec3& p, bool hinge_up = false) {
   const std::string name = robot.limbs[limb].name;
   const JointLimits& lim = robot.joint_limits;
   const ManipulationTools& t = *robot.tools();
@@ -341,7 +342,7 @@ double ClosestBySearch(MjRobot& mj, const RobotModel& robot, int limb, const Vec
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal(0.0, 1.0);
   auto distance = [&](const std::array<double, 4>& x) {
-    const double s = std::remainder(kPi / 2.0 - x[1] - x[2], 2.0 * kPi);
+    const double s = std::remainder((hinge_up ? -kPi / 2.0 : kPi / 2.0) - x[1] - x[2], 2.0 * kPi);
     if (!t.range.Contains(s)) return 1e9;
     Vec3 face, axis;
     mj.PadFace(name, Vec3(x[0], x[1], x[2]), s, x[3], &face, &axis);
@@ -582,6 +583,133 @@ TEST(GraspBadInput, IsInvalidNotANumber) {
             PadReach::kInvalidInput);
   EXPECT_EQ(SolvePadContact(robot, robot.tools()->faced_limb, Vec3(0.3, 0.1, 0.0), Vec3(0, 1, 0)).status,
             PadReach::kInvalidInput);   // no tool on the faced limb
+}
+
+// The biped shelf pick (behavior/biped_shelf_grasp.h, D 5.3, D 5.4): box 4 (31 cm across the
+// pads, 21.5 cm along the heading, 14 cm high) on D 5.4's 1.02 m shelf, the robot in biped at
+// its highest body (BipedConfig::max_height_m, 0.56 m). The window's ends put MuJoCo's pads on
+// the faces; 2 cm past its far end no in-limit configuration (either servo pose) brings a pad
+// to its face; the CoM with 1.5 kg at the pads is MuJoCo's subtree CoM with the box's point
+// mass added. docs/manipulation.md "The biped shelf pick" takes its figures from here.
+constexpr double kShelfTopM = 1.02;        // D 5.4
+constexpr double kBipedMaxHeightM = 0.56;  // BipedConfig::max_height_m
+const Vec3 kBox4Shelf(0.215, 0.31, 0.14);  // along the heading, across the pads, height
+
+class BipedShelf : public testing::StrictMujocoTest {};
+
+TEST_F(BipedShelf, Box4OnTheShelfIsReachableOnlyNearerThanTheFacedFoot) {
+  const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  BipedShelfStudy study;
+  study.body_height_m = kBipedMaxHeightM;
+  study.box_mass_kg = 1.5;
+  const BipedShelfCheck c = CheckBipedShelfGrasp(robot, kBox4Shelf, kShelfTopM, study);
+  ASSERT_NE(c.verdict, ShelfVerdict::kInvalidInput);
+  ASSERT_NE(c.verdict, ShelfVerdict::kOutOfReach);
+  EXPECT_EQ(c.verdict, ShelfVerdict::kOverFacedFoot);
+  std::printf("[figure] biped shelf: box 4 on %.2f m, body %.2f m: faces' centres %.3f m above the hips; centre window "
+              "%.3f-%.3f m along the heading, near face at most %.3f m; faced stance foot's far edge %.3f m: the shelf "
+              "must overhang it by %.3f m\n",
+              kShelfTopM, kBipedMaxHeightM, c.face_centre_z_B_m, c.d_min_m, c.d_max_m, c.near_face_max_m,
+              c.faced_foot_far_m, c.overhang_needed_m);
+  const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
+  const Vec3 u(std::cos(a), std::sin(a), 0.0), y = Vec3::UnitZ().cross(u);
+  // Both ends of the window: MuJoCo's pads on the faces.
+  for (const double d : {c.d_min_m, c.d_max_m}) {
+    BipedShelfStudy at = study;
+    at.d_search_max_m = d + 1e-9;   // the window's far end is then d
+    const BipedShelfCheck e = CheckBipedShelfGrasp(robot, kBox4Shelf, kShelfTopM, at);
+    ASSERT_NEAR(e.d_max_m, d, 1e-6);
+    const Vec3 centre = d * u + Vec3(0, 0, c.face_centre_z_B_m);
+    for (int k = 0; k < 2; ++k) {
+      const int limb = robot.roles.manipulation[k];
+      const double s = (robot.limbs[limb].hip_pos_B_m - centre).dot(y) >= 0.0 ? 1.0 : -1.0;
+      const PadSolution& p = e.pads[k];
+      ASSERT_EQ(p.status, PadReach::kOk);
+      Vec3 face, axis;
+      mj.PadFace(robot.limbs[limb].name, p.q_rad, p.tool_rad, p.pad_rad, &face, &axis);
+      EXPECT_LT((face - (centre + s * 0.5 * kBox4Shelf.y() * y)).norm(), 1e-9) << "d " << d << " limb " << limb;
+    }
+  }
+  // 2 cm beyond the far end: one pad's face centre cannot be reached in any in-limit pose.
+  {
+    const Vec3 centre = (c.d_max_m + 0.02) * u + Vec3(0, 0, c.face_centre_z_B_m);
+    double worst = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const int limb = robot.roles.manipulation[k];
+      const double s = (robot.limbs[limb].hip_pos_B_m - centre).dot(y) >= 0.0 ? 1.0 : -1.0;
+      const Vec3 p = centre + s * 0.5 * kBox4Shelf.y() * y;
+      worst = std::max(worst, std::min(ClosestBySearch(mj, robot, limb, p, false), ClosestBySearch(mj, robot, limb, p, true)));
+    }
+    std::printf("[figure] biped shelf: 2 cm past the window the closest in-limit pad face is %.1f mm from its face\n",
+                1000 * worst);
+    EXPECT_GT(worst, 0.002);
+  }
+  // The CoM with the box held at the far end: MuJoCo's subtree CoM plus the box's point mass.
+  mj_resetData(mj.m, mj.d);
+  const int root = mj.Qadr("root");
+  for (int k = 0; k < 7; ++k) mj.d->qpos[root + k] = k == 3 ? 1.0 : 0.0;   // B at the origin, level
+  for (int i = 0; i < kNumLimbs; ++i) {
+    const std::string& n = robot.limbs[i].name;
+    mj.d->qpos[mj.Qadr(n + "_hip_yaw")] = c.q_rad[3 * i];
+    mj.d->qpos[mj.Qadr(n + "_hip_pitch")] = c.q_rad[3 * i + 1];
+    mj.d->qpos[mj.Qadr(n + "_knee")] = c.q_rad[3 * i + 2];
+    if (robot.wings()->On(i))
+      for (const char* w : {"_wing_a", "_wing_b"}) mj.d->qpos[mj.Qadr(n + w)] = robot.wings()->deployed_rad;
+  }
+  for (int k = 0; k < 2; ++k) {
+    const std::string& n = robot.limbs[robot.roles.manipulation[k]].name;
+    mj.d->qpos[mj.Qadr(n + "_tool")] = c.pads[k].tool_rad;
+    mj.d->qpos[mj.Qadr(n + "_pad")] = c.pads[k].pad_rad;
+  }
+  mj_kinematics(mj.m, mj.d);
+  mj_comPos(mj.m, mj.d);
+  const int body = mj_name2id(mj.m, mjOBJ_BODY, "body");
+  const double M = mj.m->body_subtreemass[body];
+  const Vec3 c_mj(mj.d->subtree_com[3 * body], mj.d->subtree_com[3 * body + 1], mj.d->subtree_com[3 * body + 2]);
+  const Vec3 c_box = c.d_max_m * u + Vec3(0, 0, c.face_centre_z_B_m);
+  const Vec3 c_ref = (M * c_mj + 1.5 * c_box) / (M + 1.5);
+  EXPECT_LT((c.com_B_m - c_ref).norm(), 5e-4);   // the tools' pad hinges are outside LegDynamics' tibia link
+  EXPECT_GT(c.com_margin_m, 0.0);
+  std::printf("[figure] biped shelf: CoM with 1.5 kg at the pads (%.4f, %.4f) m in B (MuJoCo %.4f, %.4f; robot alone "
+              "%.4f, %.4f), %.3f m along the heading; margin inside the two bars %.3f m\n",
+              c.com_B_m.x(), c.com_B_m.y(), c_ref.x(), c_ref.y(), c_mj.x(), c_mj.y(), c.com_B_m.dot(u), c.com_margin_m);
+}
+
+// What would fix it: the body height at which box 4 on the 1.02 m shelf clears the faced foot,
+// and the highest shelf the biped at 0.56 m reaches over a shelf standing on the ground.
+TEST(BipedShelfFix, TheBodyHeightAndShelfHeightThatClearTheFoot) {
+  const RobotModel& robot = testing::DefaultRobot();
+  BipedShelfStudy study;
+  double h_needed = -1.0;
+  for (double h = kBipedMaxHeightM; h <= 1.2 && h_needed < 0.0; h += 0.005) {
+    study.body_height_m = h;
+    if (CheckBipedShelfGrasp(robot, kBox4Shelf, kShelfTopM, study).verdict == ShelfVerdict::kReachable) h_needed = h;
+  }
+  study.body_height_m = kBipedMaxHeightM;
+  double top_max = -1.0;
+  for (double z = kShelfTopM; z >= 0.0 && top_max < 0.0; z -= 0.005)
+    if (CheckBipedShelfGrasp(robot, kBox4Shelf, z, study).verdict == ShelfVerdict::kReachable) top_max = z;
+  std::printf("[figure] biped shelf: box 4 on %.2f m clears the faced foot from a body height of %.3f m; at %.2f m "
+              "the highest shelf top it does is %.3f m\n",
+              kShelfTopM, h_needed, kBipedMaxHeightM, top_max);
+  // The closed form for the straight-leg bound: the faces' centres a leg length above the hips
+  // can be no higher than the femur and tibia reach: a shelf near 1.02 m needs more body.
+  EXPECT_GT(h_needed, kBipedMaxHeightM);
+  EXPECT_GT(top_max, 0.0);
+  EXPECT_LT(top_max, kShelfTopM);
+  // A shelf at top_max is reachable, 1 cm higher is not (the search's step is 5 mm).
+  EXPECT_EQ(CheckBipedShelfGrasp(robot, kBox4Shelf, top_max + 0.01, study).verdict, ShelfVerdict::kOverFacedFoot);
+}
+
+TEST(BipedShelfBadInput, IsInvalid) {
+  const RobotModel& robot = testing::DefaultRobot();
+  EXPECT_EQ(CheckBipedShelfGrasp(robot, Vec3(0.2, -0.3, 0.1), 1.0).verdict, ShelfVerdict::kInvalidInput);
+  EXPECT_EQ(CheckBipedShelfGrasp(robot, kBox4Shelf, std::nan("")).verdict, ShelfVerdict::kInvalidInput);
+  BipedShelfStudy bad;
+  bad.step_m = 0.0;
+  EXPECT_EQ(CheckBipedShelfGrasp(robot, kBox4Shelf, 1.0, bad).verdict, ShelfVerdict::kInvalidInput);
 }
 
 }  // namespace
