@@ -4,7 +4,7 @@
 # refused before contact, the box where it was (within 2 mm), no fall:
 # scripts/biped_shelf_sweep_table.py, docs/manipulation.md "The biped shelf pick".
 scenario: scenarios/biped_shelf_pick.yaml
-seeds: [1]
+seeds: [1, 2]
 vary:
   - key: packages[0].yaw_deg
     values: [40.0, 45.0, 50.0]
