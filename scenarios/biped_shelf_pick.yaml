@@ -9,11 +9,12 @@
 # clamped 31 cm faces across the heading, its centre 0.74 m out, resting on the shelf's corner
 # (its CoM 0.12 m inside it).
 # From the biped at its highest body (0.56 m) the pads reach the faces' centres at 1.09 m only
-# with the box's centre within 0.15-0.31 m along the heading, its near face then inside the
-# faced stance foot (0.32 m): the pick is refused before contact with that reason, the
+# with the box's centre within 0.393 m along the heading, its near face then 0.285 m out at most,
+# inside the faced stance foot (0.32 m at the biped pose, 0.359 m as the body stands): a shelf
+# standing on the ground is out of reach. The pick is refused before contact with that reason, the
 # geometry in summary.json tasks[0].grasp; the robot keeps its balance on the two bars. (It stays
 # in biped: the biped's exit to omni on the EKF 6-36 s into the balance fails with "a stepping
-# foot found no ground" on main cb4cd06 too, with no shelf and no box; docs/manipulation.md.)
+# foot found no ground" on main cb4cd06 too, also with no shelf and no box; docs/manipulation.md.)
 name: biped_shelf_pick
 robot: alphred2
 duration_s: 22.0
