@@ -158,7 +158,7 @@ void CasterMode::Reset() {
   travel_dir_B_ = Vec2(1.0, 0.0);
   yaw_des_rad_ = 0.0;
   safe_ = false;
-  manip_busy_ = faced_busy_ = still_ = false;
+  manip_busy_ = faced_busy_ = still_ = resting_ = false;
 }
 
 void CasterMode::RequestExit() {
@@ -776,7 +776,11 @@ void CasterMode::ReportSupport(double t_s) {
   SupportState& m = context_.support->Loan();
   for (int i = 0; i < kNumLimbs; ++i) m.stance_owned[i] = feet_[i].phase == FootPhase::kStance && stage_ != Stage::kSafeSit;
   m.ground = GroundPlaneEstimate{};
-  m.body_still = still_ && stage_ == Stage::kRoll && !desk_.moving_box();
+  // Still for the estimator once at rest and the pads not moving a box, for still_settle_s.
+  const bool resting = still_ && stage_ == Stage::kRoll && !desk_.moving_box();
+  if (resting && !resting_) resting_since_s_ = t_s;
+  resting_ = resting;
+  m.body_still = resting && t_s - resting_since_s_ >= config_.still_settle_s;
   context_.support->Publish(t_s);
 }
 

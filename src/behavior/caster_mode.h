@@ -77,6 +77,10 @@ struct CasterModeConfig {
   double band_low_mps = 0.03;       // stroke again below vx - band_low
   double band_high_mps = 0.12;      // push up to vx + band_high, then coast
   double stop_speed_mps = 0.05;     // zero command: hold all feet below this speed
+  // At rest this long before the estimator is told the body is still (SupportState::body_still):
+  // after the sit and after a brake the body settles on its casters and still turns (mode_tour,
+  // 101.5-103 s: up to 0.067 rad/s on the truth at 0.04 m/s, under stop_speed_mps).
+  double still_settle_s = 1.5;
   double max_speed_mps = 2.5;       // command clamp
   double max_yaw_rate_radps = 1.0;
   double kp_nm_per_rad = 150.0;     // motor-level PD, per BEAR module
@@ -193,6 +197,8 @@ class CasterMode final : public ModeBehavior {
   bool safe_ = false;
   bool manip_busy_ = false;             // the desk's pick held the manipulation pair last cycle
   bool still_ = false;                  // at rest on the casters (kRoll, nothing commanded, stopped)
+  bool resting_ = false;                // still_, in kRoll, the pads not moving a box (ReportSupport)
+  double resting_since_s_ = 0.0;        // resting_ since then
   bool faced_busy_ = false;             // the pick held the faced limb (folded) last cycle
 
   BodyReference reference_;

@@ -59,6 +59,12 @@ struct FilterConfig {
   // rad (docs/estimation.md "Lying still").
   double still_yaw_rate_radps = 0.01;
   bool still_update = true;   // off: EstimatorInput::body_still is ignored
+  // The zero-rate update's innovation gate: a gyro z reading farther than this many standard
+  // deviations (sqrt(P_bz + var)) from the bias is a real turn, not the bias, and is not taken
+  // (with 0.01 rad/s the gate is 0.031 rad/s). Without it, mode_tour's settling turn after the
+  // sit (-0.067 rad/s on the truth, 102 s) went into the bias, and the heading took -0.056 rad
+  // in 0.5 s (docs/estimation.md "Lying still").
+  double still_gate_sigma = 3.0;
   // Initial position std (the start is at the world origin x-y, height from the feet), m,
   // initial yaw std (the simulator starts at yaw 0), rad, and initial velocity std (the robot
   // starts at rest), m/s.

@@ -40,8 +40,12 @@ void LegImuFilter::StillUpdate(const Vec3& gyro_B_radps) {
                      config_.still_yaw_rate_radps * config_.still_yaw_rate_radps;
   const double s = P_(j, j) + var;
   if (!(s > 0.0)) return;
+  const double innovation = gyro_B_radps.z() - x_.b_w_B_radps.z();
+  // The gate: a reading this far from the bias is the body turning (the sit's settling, a
+  // push), which the measurement's "no turn" would put into the bias and take off the heading.
+  if (!(innovation * innovation <= config_.still_gate_sigma * config_.still_gate_sigma * s)) return;
   const ErrorVec p_j = P_.col(j);
-  x_ = BoxPlus(x_, p_j * ((gyro_B_radps.z() - x_.b_w_B_radps.z()) / s));
+  x_ = BoxPlus(x_, p_j * (innovation / s));
   // P - P e_j e_j^T P / s, the Joseph form's value for a scalar measurement with K = P e_j / s.
   P_.noalias() -= (p_j / s) * p_j.transpose();
 }

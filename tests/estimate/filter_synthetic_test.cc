@@ -371,6 +371,21 @@ TEST(UkfReanchor, HeightMovesBodyAndFeetTogether) { ExpectReanchorShiftsAlongZOn
 namespace alphred::estimate {
 namespace {
 
+// The still tests' truth (at rest, the IMU biases kBiasA / kBiasW) and filter (the default
+// figures, the gyro bias constant: no walk, so the closed forms hold).
+NominalState BiasedAtRest(const RobotModel& p) {
+  NominalState truth = OmniAtRest(p);
+  truth.b_a_B_mps2 = kBiasA;
+  truth.b_w_B_radps = kBiasW;
+  return truth;
+}
+
+FilterConfig ConstantBiasConfig() {
+  FilterConfig c = MakeFilterConfig(hal::SensorConfig{});
+  c.gyro_bias_walk_radps = 0.0;
+  return c;
+}
+
 // Lying still with no foot anchoring the filter (the belly pose on the casters): the yaw-rate
 // bias is invisible to the accelerometer and the legs, and the yaw drifts by the bias times the
 // time. EstimatorInput::body_still measures it (LegImuFilter::StillUpdate, h = b_w.z): against
@@ -381,11 +396,8 @@ template <typename Filter>
 void ExpectStillUpdateMeasuresTheYawRateBias() {
   const RobotModel& p = Params();
   const LegKinematics& kin = p.kinematics();
-  NominalState truth = OmniAtRest(p);
-  truth.b_a_B_mps2 = kBiasA;
-  truth.b_w_B_radps = kBiasW;
-  FilterConfig c = MakeFilterConfig(hal::SensorConfig{});
-  c.gyro_bias_walk_radps = 0.0;
+  const NominalState truth = BiasedAtRest(p);
+  const FilterConfig c = ConstantBiasConfig();
   Filter still(p, c), plain(p, c);
   std::mt19937 rng(7);
   EstimatorInput in;
@@ -418,6 +430,49 @@ void ExpectStillUpdateMeasuresTheYawRateBias() {
 
 TEST(EkfStill, TheZeroRateUpdateMeasuresTheYawRateBias) { ExpectStillUpdateMeasuresTheYawRateBias<EkfEstimator>(); }
 TEST(UkfStill, TheZeroRateUpdateMeasuresTheYawRateBias) { ExpectStillUpdateMeasuresTheYawRateBias<UkfEstimator>(); }
+
+// A real turn while the behaviour says "still" (mode_tour's settling after the sit: the body
+// turns at up to 0.067 rad/s under the caster mode's stop speed): 4 s still (the bias learned),
+// 1 s at 0.06 rad/s, 4 s still, body_still throughout, no foot. The gate (FilterConfig::
+// still_gate_sigma) leaves the turn to the gyro: the yaw ends at the turn's integral, 0.06 rad,
+// within 10 %, and the bias within 4 sigma of the truth; with the gate open the update takes the
+// turn into the bias and the yaw misses more than half of it (what the gate fixes).
+template <typename Filter>
+void ExpectStillUpdateGatesARealTurn() {
+  const RobotModel& p = Params();
+  const LegKinematics& kin = p.kinematics();
+  const NominalState truth = BiasedAtRest(p);
+  const FilterConfig c = ConstantBiasConfig();
+  FilterConfig open = c;
+  open.still_gate_sigma = std::numeric_limits<double>::infinity();
+  Filter gated(p, c), ungated(p, open);
+  std::mt19937 rng(11);
+  EstimatorInput in;
+  in.contact_probability = {0.0, 0.0, 0.0, 0.0};
+  in.body_still = true;
+  hal::SensorFrame frame;
+  in.sensors = &frame;
+  constexpr int kSteps = 3600;   // 9 s at 400 Hz
+  constexpr double kTurnRadps = 0.06;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double t = k * kDt;
+    frame = StandingFrame(kin, truth, t, rng);
+    if (t >= 4.0 && t < 5.0) frame.imu.gyro_B_radps.z() += kTurnRadps;   // level: gravity in B unchanged
+    gated.Update(in);
+    ungated.Update(in);
+  }
+  const double turn = kTurnRadps * 1.0;
+  const double yaw_gated = YawOf(gated.state().q_WB.toRotationMatrix());
+  const double yaw_open = YawOf(ungated.state().q_WB.toRotationMatrix());
+  const int j = kBw + 2;
+  EXPECT_NEAR(yaw_gated, turn, 0.1 * turn);
+  EXPECT_NEAR(gated.x().b_w_B_radps.z(), kBiasW.z(), 4.0 * std::sqrt(gated.P()(j, j)));
+  EXPECT_LT(std::abs(yaw_open), 0.5 * turn);
+  std::printf("still update over a %.3f rad turn: yaw %.5f rad gated, %.5f rad ungated\n", turn, yaw_gated, yaw_open);
+}
+
+TEST(EkfStill, TheGateLeavesARealTurnToTheGyro) { ExpectStillUpdateGatesARealTurn<EkfEstimator>(); }
+TEST(UkfStill, TheGateLeavesARealTurnToTheGyro) { ExpectStillUpdateGatesARealTurn<UkfEstimator>(); }
 
 }  // namespace
 }  // namespace alphred::estimate
