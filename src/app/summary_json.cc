@@ -183,6 +183,13 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
             // to rest on the truth beside the target.
             const Vec3& c = desk.set_down_W_m(k);
             if (c.allFinite()) estimate["set_down_m"] = {Sig9(c.x()), Sig9(c.y()), Sig9(c.z())};
+            const Vec3& a = desk.aim_W_m(k);
+            if (a.allFinite()) {
+              estimate["aim_m"] = {Sig9(a.x()), Sig9(a.y()), Sig9(a.z())};
+              // Against the target (the last carry_to's point), horizontal: the miss on the estimate.
+              const Vec3& target = task.request.point_W_m;
+              estimate["aim_miss_m"] = Sig9(std::hypot(a.x() - target.x(), a.y() - target.y()));
+            }
             const double margin = desk.drop_tip_margin_m(k);
             if (std::isfinite(margin)) estimate["tip_margin_m"] = Sig9(margin);
           }

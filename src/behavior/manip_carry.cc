@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace alphred {
 
@@ -60,6 +61,9 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
       rec.t_end_s = -1.0;
       running_ = count_ - 1;
       target_W_m_ = r.point_W_m;
+      const Mat3 R = in.state->q_WB.toRotationMatrix();
+      yaw_hold_rad_ = std::atan2(R(1, 0), R(0, 0));
+      arrived_ = false;
       sum_v2_ = sum_h_ = sum_h2_ = sum_roll2_ = sum_pitch2_ = 0.0;
       live_ = CarryTracking{};
     }
@@ -86,26 +90,32 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
     return;
   }
   if (!trotting) {
-    Finish(in.t_s, TaskStatus::kFailed, "the trot stopped before the point was reached", dist);
+    if (!arrived_)
+      Finish(in.t_s, TaskStatus::kFailed, "the trot stopped before the point was reached", dist);
+    else if (dist <= config_.hold_tol_m)
+      Finish(in.t_s, TaskStatus::kOk, "carried to the point at a trot with the package latched, held there until the trot stopped", dist);
+    else
+      Finish(in.t_s, TaskStatus::kFailed, "the trot stopped with the set-down point off the point by more than the hold tolerance", dist);
     return;
   }
-  if (dist < config_.arrive_tol_m) {
-    Finish(in.t_s, TaskStatus::kOk, "carried to the point at a trot with the package latched", dist);
-    command->velocity = VelocityCommand{};
-    return;
+  if (!arrived_ && dist < config_.arrive_tol_m) {
+    arrived_ = true;
+    records_[running_].reason = "at the point: holding it until the trot stops";
   }
-  if (in.t_s - records_[running_].t_start_s > config_.timeout_s) {
+  if (!arrived_ && in.t_s - records_[running_].t_start_s > config_.timeout_s) {
     Finish(in.t_s, TaskStatus::kFailed, "the point was not reached within the carry's timeout", dist);
     command->velocity = VelocityCommand{};
     return;
   }
-  const Vec3 v_W = std::min(config_.speed_mps, config_.gain_per_s * dist) / dist * e_W;
+  const Vec3 v_W = dist > 0.0 ? Vec3(std::min(config_.speed_mps, config_.gain_per_s * dist) / dist * e_W) : Vec3::Zero();
   // Into the body's heading frame (the velocity command's, D 2.3).
   const Vec3 v_ref(std::cos(yaw) * v_W.x() + std::sin(yaw) * v_W.y(), -std::sin(yaw) * v_W.x() + std::cos(yaw) * v_W.y(), 0.0);
+  const double yaw_error = std::remainder(yaw_hold_rad_ - yaw, 2.0 * std::numbers::pi);
   command->velocity.vx_mps = v_ref.x();
   command->velocity.vy_mps = v_ref.y();
-  command->velocity.yaw_rate_radps = 0.0;
-  Accumulate(in, v_ref);
+  command->velocity.yaw_rate_radps =
+      std::clamp(config_.heading_gain_per_s * yaw_error, -config_.max_yaw_rate_radps, config_.max_yaw_rate_radps);
+  if (!arrived_) Accumulate(in, v_ref);
 }
 
 void ManipCarry::Accumulate(const ControlInput& in, const Vec3& v_ref_H) {

@@ -12,10 +12,15 @@
 //              v_W = min(speed, gain |e|) e / |e|,  e = p_target - (p_WB + R_z(yaw) d_B)
 //            (horizontal; d_B the package's set-down point, task::PackageOnBody::p_B_set_down_m:
 //            the point is where the drop-off will set the box down),
-//            turned into the body's heading (yaw rate 0), until |e| < arrive_tol_m (ok) or
-//            timeout_s (failed). While it runs the trot's tracking is accumulated from the
-//            estimate: velocity RMSE (command vs estimate, horizontal, body heading), base
-//            height mean and spread, roll and pitch RMSE and peaks.
+//            turned into the body's heading, with the heading held where the carry began
+//            (yaw rate = heading_gain * (yaw_0 - yaw)), until |e| < arrive_tol_m (arrived) or
+//            timeout_s (failed). Arrived, the same loop holds the point while the robot trots
+//            in place (a trot with a zero command wanders 0.1 m and turns 0.07 rad in 7 s,
+//            deliver_box4 at 73-80 s): the record ends when the trot stops, ok within
+//            hold_tol_m of the point then (miss_m its distance), failed beyond. Until arrival
+//            the trot's tracking is accumulated from the estimate: velocity RMSE (command vs
+//            estimate, horizontal, body heading), base height mean and spread, roll and pitch
+//            RMSE and peaks.
 //
 // Fixed storage; Update() and After() never allocate. Records as the modes' (TaskRecord).
 #pragma once
@@ -38,7 +43,10 @@ struct ManipCarryConfig {
   double speed_mps = 0.3;       // carry_to's trot speed (the trot scenarios run 0.3-0.4 m/s)
   double gain_per_s = 1.0;      // the speed falls off linearly within speed / gain of the point
   double arrive_tol_m = 0.05;   // the point is reached
-  double timeout_s = 40.0;      // 3 m at 0.3 m/s is 10 s
+  double hold_tol_m = 0.025;    // the trot stops within this of the point: ok
+  double heading_gain_per_s = 1.0;    // the heading held where the carry began
+  double max_yaw_rate_radps = 0.3;
+  double timeout_s = 40.0;      // 3 m at 0.3 m/s is 10 s, to the arrival
 };
 
 // The trot's tracking while a carry_to runs (from the estimate).
@@ -108,6 +116,8 @@ class ManipCarry {
   int count_ = 0;
   int running_ = -1;
   Vec3 target_W_m_ = Vec3::Zero();
+  double yaw_hold_rad_ = 0.0;   // the heading where the running carry began
+  bool arrived_ = false;        // the running carry reached the point: it holds it
   std::array<TaskRecord, kMaxTaskRecords> records_{};
   std::array<CarryTracking, kMaxTaskRecords> tracking_{};
   CarryTracking live_;   // the running record's

@@ -118,7 +118,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   res.mass_hip_pitch[k] = res.mass_least_squares[k] = task::MassEstimate{};
   res.grip_force_n[k] = 0.0;
   res.payload[k] = task::PackageOnBody{};
-  res.set_down_W_m[k] = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  res.set_down_W_m[k] = res.aim_W_m[k] = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   res.drop_tip_margin_m[k] = std::numeric_limits<double>::quiet_NaN();
   rec.index = r.index;
   rec.kind = r.kind;
@@ -136,6 +136,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
     if (scan_.StartDrop(in, &why)) {
       rec.status = TaskStatus::kRunning;
       rec.reason = "setting the box down";
+      res.aim_W_m[k] = in.state->p_WB_m + in.state->q_WB.toRotationMatrix() * scan_.SetDownCentreB();
       rec.t_end_s = -1.0;
       running_ = k;
     } else {

@@ -38,6 +38,9 @@ struct ManipDeskResults {
   // A drop: the box's centre where the pads set it down (world, on the state estimate at the
   // drop's end; NaN until it is down) and the tip check's margin before it (m).
   std::array<Vec3, kMaxTaskRecords> set_down_W_m{};
+  // A drop: where it aims the box's centre (world, on the state estimate as the drop starts,
+  // before anything moves: the body lying where the carry and the sit left it; NaN if refused).
+  std::array<Vec3, kMaxTaskRecords> aim_W_m{};
   std::array<double, kMaxTaskRecords> drop_tip_margin_m{};
   bool holding = false;   // a package rides latched on the back
   int held_record = -1;

@@ -206,16 +206,51 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
   x.p_WB_m = Vec3(2.9, 0.0, 0.3);
   carry.Update(in, &box, false, true, &command);
   EXPECT_NEAR(std::hypot(command.velocity.vx_mps, command.velocity.vy_mps), 0.1 * ManipCarryConfig{}.gain_per_s, 1e-12);
-  // Arrived: ok, the velocity zeroed, the miss recorded.
+  // Arrived (within arrive_tol_m): the carry holds the point while the trot goes on, the same
+  // law (gain * distance, toward the point) and the heading back to where it began (0.5 rad).
   x.p_WB_m = Vec3(2.97, 0.01, 0.3);
+  x.q_WB = Quat(Eigen::AngleAxisd(0.45, Vec3::UnitZ()));
   in.t_s = 11.0;
   carry.Update(in, &box, false, true, &command);
+  EXPECT_EQ(carry.record(2).status, TaskStatus::kRunning);
+  const ManipCarryConfig cfg;
+  const Vec2 v_W(cfg.gain_per_s * 0.03, -cfg.gain_per_s * 0.01);   // gain * e
+  EXPECT_NEAR(command.velocity.vx_mps, std::cos(0.45) * v_W.x() + std::sin(0.45) * v_W.y(), 1e-12);
+  EXPECT_NEAR(command.velocity.vy_mps, -std::sin(0.45) * v_W.x() + std::cos(0.45) * v_W.y(), 1e-12);
+  EXPECT_NEAR(command.velocity.yaw_rate_radps, cfg.heading_gain_per_s * 0.05, 1e-12);
+  // Pushed off again beyond arrive_tol_m while holding: still the hold, no timeout.
+  x.p_WB_m = Vec3(2.90, 0.0, 0.3);
+  in.t_s = 60.0;
+  carry.Update(in, &box, false, true, &command);
+  EXPECT_EQ(carry.record(2).status, TaskStatus::kRunning);
+  EXPECT_NEAR(std::hypot(command.velocity.vx_mps, command.velocity.vy_mps), 0.1 * cfg.gain_per_s, 1e-12);
+  // The trot stops within hold_tol_m: ok, the miss recorded; the tracking is the trot's to the
+  // point (before the arrival).
+  x.p_WB_m = Vec3(2.99, 0.01, 0.3);
+  in.t_s = 61.0;
+  carry.Update(in, &box, false, false, &command);
   EXPECT_EQ(carry.record(2).status, TaskStatus::kOk);
-  EXPECT_EQ(carry.record(2).t_end_s, 11.0);
-  EXPECT_NEAR(carry.miss_m(2), std::hypot(0.03, 0.01), 1e-12);
-  EXPECT_EQ(command.velocity.vx_mps, 0.0);
+  EXPECT_EQ(carry.record(2).t_end_s, 61.0);
+  EXPECT_NEAR(carry.miss_m(2), std::hypot(0.01, 0.01), 1e-12);
   EXPECT_EQ(carry.tracking(2).samples, 2);
   EXPECT_NEAR(carry.tracking(2).height_mean_m, 0.15, 1e-12);   // the samples at z 0 and 0.3
+}
+
+TEST(ManipCarry, TheTrotStoppingOffThePointFails) {
+  CarryTo c;
+  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.x.p_WB_m = Vec3(2.97, 0.0, 0.3);   // arrived: within arrive_tol_m
+  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.x.p_WB_m = Vec3(2.96, 0.0, 0.3);   // the trot stops 4 cm off: beyond hold_tol_m
+  c.carry.Update(c.in, &c.box, false, false, &c.command);
+  EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_NEAR(c.carry.miss_m(0), 0.04, 1e-12);
+  // Stopped before arriving: failed as well.
+  CarryTo d;
+  d.carry.Update(d.in, &d.box, false, true, &d.command);
+  d.carry.Update(d.in, &d.box, false, false, &d.command);
+  EXPECT_EQ(d.carry.record(0).status, TaskStatus::kFailed);
+  EXPECT_NEAR(d.carry.miss_m(0), 3.0, 1e-12);
 }
 
 TEST(ManipCarry, ReleasedDuringTheCarryFails) {
