@@ -189,6 +189,7 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
               // Against the target (the last carry_to's point), horizontal: the miss on the estimate.
               const Vec3& target = task.request.point_W_m;
               estimate["aim_miss_m"] = Sig9(std::hypot(a.x() - target.x(), a.y() - target.y()));
+              estimate["reaim_m"] = Sig9(desk.reaim_m(k));
             }
             const double margin = desk.drop_tip_margin_m(k);
             if (std::isfinite(margin)) estimate["tip_margin_m"] = Sig9(margin);

@@ -781,6 +781,9 @@ void CasterMode::ReportSupport(double t_s) {
   if (resting && !resting_) resting_since_s_ = t_s;
   resting_ = resting;
   m.body_still = resting && t_s - resting_since_s_ >= config_.still_settle_s;
+  // Parked: at rest on the casters, also while the pads move a box (the body turns on its
+  // casters then, by -0.18 rad over pick_box4's lift, but does not travel: 3 cm over 10 s).
+  m.body_parked = still_ && stage_ == Stage::kRoll;
   context_.support->Publish(t_s);
 }
 

@@ -56,11 +56,33 @@ bool ManipScan::StartDrop(const ControlInput& in, const char** why) {
   task::LiftPlan plan = plan_;
   plan.w[0].z_m += dz;
   plan.w[1].z_m += dz;
+  // Re-aimed at the target (the last carry_to's point): the carry and the sit leave the body a
+  // few cm off (deliver_box4: 7 cm on the estimate), so the set-down moves along K's X (the
+  // faced limb's heading) by the target's offset there, inside the pads' reach (else refused).
+  // Not toward the body: the faced limb unfolds back where it stood at the pick, just inside
+  // the box's near face. Across X the pads cannot move it: that part of the offset stays.
+  reaim_m_ = 0.0;
+  if (in.command.task.has_point) {
+    const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
+    const Vec3 aim_W = in.state->p_WB_m + R_WB * SetDownCentreB();
+    const Vec3 e_W(in.command.task.point_W_m.x() - aim_W.x(), in.command.task.point_W_m.y() - aim_W.y(), 0.0);
+    const double dx = (R_KB_ * R_WB.transpose() * e_W).x();
+    if (dx > 0.0 && std::isfinite(dx)) {
+      if (!task::ShiftSetDown(params_, scene_, config_.lift_path, dx, &plan)) {
+        *why = "the target lies beyond the pads' reach along the faced limb's heading from where the body lies: not set "
+               "down, the box stays latched";
+        return false;
+      }
+      reaim_m_ = dx;
+    }
+  }
   // The box held out in front (away) with the faced limb folded, as the pick's tip check
   // (ManipScan::FoldKeepsTheBodyDown), the pair's joints there from the plan.
   std::array<Vec3, kNumLimbs> q;
   for (int i = 0; i < kNumLimbs; ++i) q[i] = in.sensors->q_rad.segment<3>(3 * i);
   q[params_.tools()->faced_limb] = config_.lift_path.tuck_q_rad;
+  std::array<Vec3, kNumLimbs> q_lift_off = q;   // the faced limb unfolded by then (at `away`)
+  q_lift_off[params_.tools()->faced_limb] = faced_park_q_;
   for (const int leg : {0, 1, 2}) {
     const task::LiftWaypoint& w = plan.w[leg];
     for (int side = 0; side < 2; ++side) {
@@ -73,9 +95,14 @@ bool ManipScan::StartDrop(const ControlInput& in, const char** why) {
         return false;
       }
       if (leg == 2) q[limbs_[side]] = qs;
+      if (leg == 1) q_lift_off[limbs_[side]] = qs;
     }
   }
-  tip_margin_m_ = task::CasterTipMarginM(params_, q, R_KB_.transpose() * BoxCentreK(plan.w[2]) + p_BK_m_, mass_kg_);
+  // The tip check held out at `away` (the faced limb folded), and at the lift-off point with the
+  // faced limb unfolded back down (re-aimed, the box lies farther out there).
+  tip_margin_m_ = std::min(
+      task::CasterTipMarginM(params_, q, R_KB_.transpose() * BoxCentreK(plan.w[2]) + p_BK_m_, mass_kg_),
+      task::CasterTipMarginM(params_, q_lift_off, R_KB_.transpose() * BoxCentreK(plan.w[1]) + p_BK_m_, mass_kg_));
   if (!(tip_margin_m_ >= config_.tip_margin_min_m)) {
     *why = "the weighed box held out in front would tip the body over its front casters with the faced limb folded "
            "(task/tip_margin.h): not set down, the box stays latched";

@@ -214,6 +214,8 @@ class ManipScan {
   double slip_time_s() const { return t_slip_s_; }   // when the slip watch tripped (-1: it did not)
   // The caster polygon's margin checked before the fold (m; NaN until checked).
   double tip_margin_m() const { return tip_margin_m_; }
+  // The last drop's re-aim: the set-down moved this far along K's X toward the target (m, >= 0).
+  double reaim_m() const { return reaim_m_; }
   // The faced limb is the scan's (folded out of the box's way, task/lift_path.h): its stance
   // foot is off the ground and commanded here.
   bool faced_limb_busy() const { return faced_busy_; }
@@ -352,6 +354,7 @@ class ManipScan {
   double grip_n_ = 0.0, grip_from_n_ = 0.0, grip_to_n_ = 0.0;
   double lift_grip_n_ = 0.0;              // grip_of_flex of the flex force: the lift's grip
   double tip_margin_m_ = 0.0;
+  double reaim_m_ = 0.0;
 
   double open_m_ = 0.0;                   // the pads' targets outside the faces (opening)
   double weight_ff_kg_ = 0.0;             // the box's weight fed forward to the legs

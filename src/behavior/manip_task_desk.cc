@@ -120,6 +120,7 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
   res.payload[k] = task::PackageOnBody{};
   res.set_down_W_m[k] = res.aim_W_m[k] = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   res.drop_tip_margin_m[k] = std::numeric_limits<double>::quiet_NaN();
+  res.reaim_m[k] = 0.0;
   rec.index = r.index;
   rec.kind = r.kind;
   rec.t_request_s = in.t_s;
@@ -136,7 +137,8 @@ void ManipTaskDesk::Take(const ControlInput& in, bool at_rest) {
     if (scan_.StartDrop(in, &why)) {
       rec.status = TaskStatus::kRunning;
       rec.reason = "setting the box down";
-      res.aim_W_m[k] = in.state->p_WB_m + in.state->q_WB.toRotationMatrix() * scan_.SetDownCentreB();
+      res.aim_W_m[k] = in.state->p_WB_m + in.state->q_WB.toRotationMatrix() * scan_.SetDownCentreB();   // re-aimed
+      res.reaim_m[k] = scan_.reaim_m();
       rec.t_end_s = -1.0;
       running_ = k;
     } else {

@@ -115,6 +115,7 @@ class ManipTaskDesk {
   // and the tip check's margin with the box held out in front (m; NaN when not checked).
   const Vec3& set_down_W_m(int k) const { return results_.set_down_W_m[k]; }
   const Vec3& aim_W_m(int k) const { return results_.aim_W_m[k]; }
+  double reaim_m(int k) const { return results_.reaim_m[k]; }
   double drop_tip_margin_m(int k) const { return results_.drop_tip_margin_m[k]; }
 
  private:

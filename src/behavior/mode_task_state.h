@@ -39,8 +39,10 @@ struct ManipDeskResults {
   // drop's end; NaN until it is down) and the tip check's margin before it (m).
   std::array<Vec3, kMaxTaskRecords> set_down_W_m{};
   // A drop: where it aims the box's centre (world, on the state estimate as the drop starts,
-  // before anything moves: the body lying where the carry and the sit left it; NaN if refused).
+  // before anything moves, re-aimed along the heading at the target: ManipScan::StartDrop;
+  // NaN if refused).
   std::array<Vec3, kMaxTaskRecords> aim_W_m{};
+  std::array<double, kMaxTaskRecords> reaim_m{};   // the set-down moved toward the target (ManipScan::reaim_m)
   std::array<double, kMaxTaskRecords> drop_tip_margin_m{};
   bool holding = false;   // a package rides latched on the back
   int held_record = -1;

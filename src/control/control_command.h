@@ -67,6 +67,9 @@ struct TaskRequest {
   // task in the command until the next one, so a consumer slower than the timeline still
   // sees it: a new index is a new request.
   int index = -1;
+  // drop: point_W_m is the last carry_to's point before it (the drop re-aims the set-down at it,
+  // ManipScan::StartDrop); false: no carry_to, set down where the pick found it.
+  bool has_point = false;
 };
 
 struct ControlCommand {

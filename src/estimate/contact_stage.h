@@ -60,6 +60,9 @@ struct SupportState {
   // The mode holds the body still (lying stopped on its casters): it does not turn, and the
   // estimator may take that as a measurement (EstimatorInput::body_still).
   bool body_still = false;
+  // The mode holds the body parked on its casters (lying, no roll commanded, also while the pads
+  // move a box): it does not translate (EstimatorInput::body_parked).
+  bool body_parked = false;
 };
 
 struct ContactReport {

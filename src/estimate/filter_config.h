@@ -65,6 +65,11 @@ struct FilterConfig {
   // sit (-0.067 rad/s on the truth, 102 s) went into the bias, and the heading took -0.056 rad
   // in 0.5 s (docs/estimation.md "Lying still").
   double still_gate_sigma = 3.0;
+  // Parked on the casters (EstimatorInput::body_parked): the body's velocity is measured as zero
+  // with this std per axis (world). With no foot on the ground during a lift nothing else bounds
+  // it: deliver_box4 at seed 2 drifted 3.2 m in 5 s (35-40 s) on the accelerometer's bias alone.
+  // Taken with still_update (the scenario's estimator_still_update).
+  double parked_velocity_mps = 0.02;
   // Initial position std (the start is at the world origin x-y, height from the feet), m,
   // initial yaw std (the simulator starts at yaw 0), rad, and initial velocity std (the robot
   // starts at rest), m/s.

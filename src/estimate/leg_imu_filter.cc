@@ -30,6 +30,7 @@ void LegImuFilter::Update(const EstimatorInput& in) {
     InitializeAtRest(s.t_s, imu, legs, in.contact_probability);
   } else {
     Step(s.t_s, imu, legs, in.contact_probability);
+    if (in.body_parked && config_.still_update) ParkedUpdate();
     if (in.body_still && config_.still_update) StillUpdate(imu.w_B_radps);
   }
 }
@@ -48,6 +49,18 @@ void LegImuFilter::StillUpdate(const Vec3& gyro_B_radps) {
   x_ = BoxPlus(x_, p_j * (innovation / s));
   // P - P e_j e_j^T P / s, the Joseph form's value for a scalar measurement with K = P e_j / s.
   P_.noalias() -= (p_j / s) * p_j.transpose();
+}
+
+void LegImuFilter::ParkedUpdate() {
+  const double var = config_.parked_velocity_mps * config_.parked_velocity_mps;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int j = kV + axis;
+    const double s = P_(j, j) + var;
+    if (!(s > 0.0)) continue;
+    const ErrorVec p_j = P_.col(j);
+    x_ = BoxPlus(x_, p_j * ((0.0 - x_.v_W_mps[axis]) / s));
+    P_.noalias() -= (p_j / s) * p_j.transpose();
+  }
 }
 
 bool LegImuFilter::BodyCovariance(BodyCov* P) const {

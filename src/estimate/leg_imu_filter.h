@@ -101,6 +101,8 @@ class LegImuFilter : public StateEstimator {
   // The body still: the gyro's z reading measures the yaw-rate bias, h(x) = b_w.z (body z; the
   // body on its casters is level within ~0.02 rad), a scalar linear update for the EKF and the UKF.
   void StillUpdate(const Vec3& gyro_B_radps);
+  // Parked on the casters: h(x) = v_W (each axis a scalar linear update), measured as zero.
+  void ParkedUpdate();
   void WriteState(double t_s, const ImuInput& imu);
 
   const LegKinematics& kinematics_;   // the model's

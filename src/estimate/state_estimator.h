@@ -18,6 +18,10 @@ struct EstimatorInput {
   // The behaviour holds the body still (SupportState::body_still: lying stopped on its casters):
   // its angular velocity is zero, so the gyro reads its own bias (a filter's zero-rate update).
   bool body_still = false;
+  // The behaviour holds the body parked on its casters (SupportState::body_parked): its velocity
+  // is zero within FilterConfig::parked_velocity_mps, also with no foot on the ground (the pads
+  // holding a box lift the pair, the faced limb folds: nothing else bounds the velocity then).
+  bool body_parked = false;
 };
 
 // Covariance of the body estimate's error (r, v, th): dr = r - r_hat (W, m), dv = v - v_hat

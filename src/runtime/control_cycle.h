@@ -123,7 +123,7 @@ struct ControllerTasksMessage {
   ManipCarryResults carry{};   // the stack's carry_to records (behavior/manip_carry.h)
 };
 
-inline constexpr std::uint32_t kControlCycleInputLayout = 3;    // bump with SensorFrame / BodyState / ControlCommand / this
+inline constexpr std::uint32_t kControlCycleInputLayout = 4;    // bump with SensorFrame / BodyState / ControlCommand / this
 inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
 inline constexpr std::uint32_t kControlCycleOutputLayout = 5;   // bump with JointCommand / BodyReference / ContactReport / this
 inline constexpr std::uint32_t kControllerModesLayout = 1;      // bump with ModeInterval / TransitionRecord / this

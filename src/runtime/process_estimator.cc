@@ -41,6 +41,7 @@ void ProcessEstimator::Update(const EstimatorInput& in) {
   if (in.truth) out.truth = *in.truth;
   out.contact_probability = in.contact_probability;
   out.body_still = in.body_still;
+  out.body_parked = in.body_parked;
   Exchange();
 }
 
@@ -98,6 +99,7 @@ void ProcessEstimator::ChildMain(StateEstimator& estimator, const std::string& s
         update.truth = in.has_truth ? &in.truth : nullptr;
         update.contact_probability = in.contact_probability;
         update.body_still = in.body_still;
+        update.body_parked = in.body_parked;
         estimator.Update(update);
         beat.loop_allocations = process_link::LoopAllocations();
         heartbeat.Write(beat, in.sensors.t_s);

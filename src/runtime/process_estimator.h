@@ -42,6 +42,7 @@ struct EstimatorInputMessage {
   hal::GroundTruth truth;
   std::array<double, kNumLimbs> contact_probability{};
   bool body_still = false;
+  bool body_parked = false;
   // The height re-anchors asked so far and the latest one's feet height: every message after
   // a kReanchorHeight carries them, so a free-running child that never saw that message
   // (overwritten by the next update) still re-anchors once.
@@ -66,7 +67,7 @@ struct alphred::ipc::ShmCopyable<alphred::EstimateMessage> : std::true_type {};
 
 namespace alphred {
 
-inline constexpr std::uint32_t kEstimatorInputLayout = 3;   // bump with SensorFrame / GroundTruth / this
+inline constexpr std::uint32_t kEstimatorInputLayout = 4;   // bump with SensorFrame / GroundTruth / this
 inline constexpr std::uint32_t kEstimateLayout = 1;         // bump with BodyState / BodyCov / this
 
 class ProcessEstimator final : public StateEstimator, public HeartbeatSource {

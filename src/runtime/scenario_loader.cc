@@ -259,7 +259,7 @@ std::vector<ScenarioTask> ReadTasks(const YamlMap& top, const std::vector<sim::P
     for (auto it = out.rbegin() + 1; it != out.rend(); ++it) {
       if (it->request.kind == TaskKind::kCarryTo && !have_point) {
         r.point_W_m = it->request.point_W_m;
-        have_point = true;
+        r.has_point = have_point = true;
       }
       if (it->request.kind == TaskKind::kPick) {
         r.package = it->request.package;

@@ -280,6 +280,7 @@ void Stack::UpdateEstimator() {
   in.truth = robot_.ground_truth();
   in.contact_probability = AnchorProbabilities();
   in.body_still = !support_.empty() && support_.Latest().body_still;
+  in.body_parked = !support_.empty() && support_.Latest().body_parked;
   StateEstimator& estimator = remote_estimator_ ? *remote_estimator_ : *estimator_;
   estimator.Update(in);
   if (reanchor_height_) {

@@ -134,4 +134,17 @@ LiftPlan PlanLift(const RobotModel& model, const LiftScene& scene, const LiftPat
   return out;
 }
 
+bool ShiftSetDown(const RobotModel& model, const LiftScene& scene, const LiftPathConfig& config, double dx_m,
+                  LiftPlan* plan) {
+  LiftPlan moved = *plan;
+  moved.w[0].x_m += dx_m;
+  moved.w[1].x_m += dx_m;
+  LiftWaypoint fail;
+  if (!PairAt(model, scene, config, moved, moved.w[0]) || !LegOk(model, scene, config, moved, moved.w[0], moved.w[1], &fail) ||
+      !LegOk(model, scene, config, moved, moved.w[1], moved.w[2], &fail))
+    return false;
+  *plan = moved;
+  return true;
+}
+
 }  // namespace alphred::task

@@ -103,4 +103,11 @@ TuckedLeg TuckedFacedLeg(const RobotModel& model, const LiftScene& scene, const 
 // construction, its centre on the back within the magnet's radius of the site.
 LiftPlan PlanLift(const RobotModel& model, const LiftScene& scene, const LiftPathConfig& config = {});
 
+// The drop-off re-aimed (D 5.3 in reverse): the path's ground end (0 clamp, 1 lift-off) moved by
+// dx_m along X, `away` and above unchanged; true with *plan changed when the moved waypoints and
+// the legs 2 -> 1 -> 0 lie inside the pads' reach (sampled as PlanLift), else false with *plan
+// untouched.
+bool ShiftSetDown(const RobotModel& model, const LiftScene& scene, const LiftPathConfig& config, double dx_m,
+                  LiftPlan* plan);
+
 }  // namespace alphred::task
