@@ -58,22 +58,32 @@ bool ManipScan::StartDrop(const ControlInput& in, const char** why) {
   plan.w[1].z_m += dz;
   // Re-aimed at the target (the last carry_to's point): the carry and the sit leave the body a
   // few cm off (deliver_box4: 7 cm on the estimate), so the set-down moves along K's X (the
-  // faced limb's heading) by the target's offset there, inside the pads' reach (else refused).
+  // faced limb's heading) by the target's offset there, as far as the pads reach.
   // Not toward the body: the faced limb unfolds back where it stood at the pick, just inside
   // the box's near face. Across X the pads cannot move it: that part of the offset stays.
   reaim_m_ = 0.0;
+  const task::LiftPlan unshifted = plan;
   if (in.command.task.has_point) {
     const Mat3 R_WB = in.state->q_WB.toRotationMatrix();
     const Vec3 aim_W = in.state->p_WB_m + R_WB * SetDownCentreB();
     const Vec3 e_W(in.command.task.point_W_m.x() - aim_W.x(), in.command.task.point_W_m.y() - aim_W.y(), 0.0);
     const double dx = (R_KB_ * R_WB.transpose() * e_W).x();
+    // The largest shift up to dx the pads reach (bisection to 1/64 of dx): the lift path's
+    // ground end lies near the pads' outer reach, so the full offset is often out of it; the
+    // rest of the offset stays (summary.json estimate.reaim_m, aim_miss_m).
     if (dx > 0.0 && std::isfinite(dx)) {
-      if (!task::ShiftSetDown(params_, scene_, config_.lift_path, dx, &plan)) {
-        *why = "the target lies beyond the pads' reach along the faced limb's heading from where the body lies: not set "
-               "down, the box stays latched";
-        return false;
+      if (task::ShiftSetDown(params_, scene_, config_.lift_path, dx, &plan)) {
+        reaim_m_ = dx;
+      } else {
+        double lo = 0.0, hi = dx;
+        for (int k = 0; k < 6; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          task::LiftPlan trial = plan;
+          if (task::ShiftSetDown(params_, scene_, config_.lift_path, mid, &trial)) lo = mid; else hi = mid;
+        }
+        if (lo > 0.0) task::ShiftSetDown(params_, scene_, config_.lift_path, lo, &plan);
+        reaim_m_ = lo;
       }
-      reaim_m_ = dx;
     }
   }
   // The box held out in front (away) with the faced limb folded, as the pick's tip check
@@ -98,11 +108,16 @@ bool ManipScan::StartDrop(const ControlInput& in, const char** why) {
       if (leg == 1) q_lift_off[limbs_[side]] = qs;
     }
   }
-  // The tip check held out at `away` (the faced limb folded), and at the lift-off point with the
-  // faced limb unfolded back down (re-aimed, the box lies farther out there).
-  tip_margin_m_ = std::min(
-      task::CasterTipMarginM(params_, q, R_KB_.transpose() * BoxCentreK(plan.w[2]) + p_BK_m_, mass_kg_),
-      task::CasterTipMarginM(params_, q_lift_off, R_KB_.transpose() * BoxCentreK(plan.w[1]) + p_BK_m_, mass_kg_));
+  // The tip check held out at `away` (the faced limb folded, `away` is not moved by the re-aim);
+  // re-aimed, also at the moved lift-off point with the faced limb unfolded back down (the
+  // casters' polygon only): beyond the margin the drop sets down where the pick found it.
+  tip_margin_m_ = task::CasterTipMarginM(params_, q, R_KB_.transpose() * BoxCentreK(plan.w[2]) + p_BK_m_, mass_kg_);
+  if (reaim_m_ > 0.0 &&
+      !(task::CasterTipMarginM(params_, q_lift_off, R_KB_.transpose() * BoxCentreK(plan.w[1]) + p_BK_m_, mass_kg_) >=
+        config_.tip_margin_min_m)) {
+    plan = unshifted;
+    reaim_m_ = 0.0;
+  }
   if (!(tip_margin_m_ >= config_.tip_margin_min_m)) {
     *why = "the weighed box held out in front would tip the body over its front casters with the faced limb folded "
            "(task/tip_margin.h): not set down, the box stays latched";
