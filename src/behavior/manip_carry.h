@@ -43,7 +43,7 @@ struct ManipCarryConfig {
   double speed_mps = 0.3;       // carry_to's trot speed (the trot scenarios run 0.3-0.4 m/s)
   double gain_per_s = 1.0;      // the speed falls off linearly within speed / gain of the point
   double arrive_tol_m = 0.05;   // the point is reached
-  double hold_tol_m = 0.025;    // the trot stops within this of the point: ok
+  double hold_tol_m = 0.04;     // the trot stops within this of the point: ok (its sway in place: 2-3 cm)
   double heading_gain_per_s = 1.0;    // the heading held where the carry began
   double max_yaw_rate_radps = 0.3;
   double timeout_s = 40.0;      // 3 m at 0.3 m/s is 10 s, to the arrival

@@ -241,10 +241,10 @@ TEST(ManipCarry, TheTrotStoppingOffThePointFails) {
   c.carry.Update(c.in, &c.box, false, true, &c.command);
   c.x.p_WB_m = Vec3(2.97, 0.0, 0.3);   // arrived: within arrive_tol_m
   c.carry.Update(c.in, &c.box, false, true, &c.command);
-  c.x.p_WB_m = Vec3(2.96, 0.0, 0.3);   // the trot stops 4 cm off: beyond hold_tol_m
+  c.x.p_WB_m = Vec3(2.95, 0.0, 0.3);   // the trot stops 5 cm off: beyond hold_tol_m
   c.carry.Update(c.in, &c.box, false, false, &c.command);
   EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
-  EXPECT_NEAR(c.carry.miss_m(0), 0.04, 1e-12);
+  EXPECT_NEAR(c.carry.miss_m(0), 0.05, 1e-12);
   // Stopped before arriving: failed as well.
   CarryTo d;
   d.carry.Update(d.in, &d.box, false, true, &d.command);
