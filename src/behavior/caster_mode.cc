@@ -155,7 +155,7 @@ void CasterMode::Reset() {
   travel_dir_B_ = Vec2(1.0, 0.0);
   yaw_des_rad_ = 0.0;
   safe_ = false;
-  manip_busy_ = faced_busy_ = still_ = false;
+  manip_busy_ = faced_busy_ = still_ = resting_ = false;
 }
 
 void CasterMode::RequestExit() {
@@ -773,7 +773,14 @@ void CasterMode::ReportSupport(double t_s) {
   SupportState& m = context_.support->Loan();
   for (int i = 0; i < kNumLimbs; ++i) m.stance_owned[i] = feet_[i].phase == FootPhase::kStance && stage_ != Stage::kSafeSit;
   m.ground = GroundPlaneEstimate{};
-  m.body_still = still_ && stage_ == Stage::kRoll && !desk_.moving_box();
+  // Still for the estimator once at rest and the pads not moving a box, for still_settle_s.
+  const bool resting = still_ && stage_ == Stage::kRoll && !desk_.moving_box();
+  if (resting && !resting_) resting_since_s_ = t_s;
+  resting_ = resting;
+  m.body_still = resting && t_s - resting_since_s_ >= config_.still_settle_s;
+  // Parked: at rest on the casters, also while the pads move a box (the body turns on its
+  // casters then, by -0.18 rad over pick_box4's lift, but does not travel: 3 cm over 10 s).
+  m.body_parked = still_ && stage_ == Stage::kRoll;
   context_.support->Publish(t_s);
 }
 

@@ -39,6 +39,11 @@ struct ManipDeskResults {
   // A drop: the box's centre where the pads set it down (world, on the state estimate at the
   // drop's end; NaN until it is down) and the tip check's margin before it (m).
   std::array<Vec3, kMaxTaskRecords> set_down_W_m{};
+  // A drop: where it aims the box's centre (world, on the state estimate as the drop starts,
+  // before anything moves, re-aimed along the heading at the target: ManipScan::StartDrop;
+  // NaN if refused).
+  std::array<Vec3, kMaxTaskRecords> aim_W_m{};
+  std::array<double, kMaxTaskRecords> reaim_m{};   // the set-down moved toward the target (ManipScan::reaim_m)
   std::array<double, kMaxTaskRecords> drop_tip_margin_m{};
   bool holding = false;   // a package rides latched on the back
   int held_record = -1;
