@@ -474,5 +474,62 @@ void ExpectStillUpdateGatesARealTurn() {
 TEST(EkfStill, TheGateLeavesARealTurnToTheGyro) { ExpectStillUpdateGatesARealTurn<EkfEstimator>(); }
 TEST(UkfStill, TheGateLeavesARealTurnToTheGyro) { ExpectStillUpdateGatesARealTurn<UkfEstimator>(); }
 
+// Parked on the casters (EstimatorInput::body_parked, LegImuFilter::ParkedUpdate, h = v_W): one
+// cycle's update from the same prediction. Two filters see the same readings; the parked one
+// takes the zero-velocity measurement with variance var on each axis in turn: against three
+// sequential scalar Kalman updates of the unparked filter's velocity block and velocity,
+// computed here. Then 10 s parked with no foot down: the velocity stays within 3 sigma of zero and its
+// variance under var.
+template <typename Filter>
+void ExpectParkedUpdateMeasuresZeroVelocity() {
+  const RobotModel& p = Params();
+  const LegKinematics& kin = p.kinematics();
+  const NominalState truth = BiasedAtRest(p);
+  const FilterConfig c = ConstantBiasConfig();
+  Filter parked(p, c), plain(p, c);
+  std::mt19937 rng(5);
+  EstimatorInput in;
+  in.contact_probability = {0.0, 0.0, 0.0, 0.0};
+  hal::SensorFrame frame;
+  in.sensors = &frame;
+  frame = StandingFrame(kin, truth, 0.0, rng);   // the first Update initialises: no measurement
+  plain.Update(in);
+  parked.Update(in);
+  frame = StandingFrame(kin, truth, kDt, rng);
+  plain.Update(in);
+  in.body_parked = true;
+  parked.Update(in);
+  const double var = c.parked_velocity_mps * c.parked_velocity_mps;
+  // The reference: three sequential scalar updates on the velocity block alone (the other states
+  // do not enter the velocity block's update), from the unparked filter's prediction.
+  Eigen::Matrix3d M = plain.P().template block<3, 3>(kV, kV);
+  Vec3 v = plain.x().v_W_mps;
+  for (int a = 0; a < 3; ++a) {
+    const double s_a = M(a, a) + var;
+    const Vec3 m_a = M.col(a);
+    v -= m_a * (v[a] / s_a);
+    M -= m_a * m_a.transpose() / s_a;
+  }
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(parked.P()(kV + a, kV + a) / M(a, a), 1.0, 1e-6) << "axis " << a;
+    EXPECT_NEAR(parked.x().v_W_mps[a], v[a], 1e-9) << "axis " << a;
+    EXPECT_LT(M(a, a), var);   // the measurement bounds it
+  }
+  for (int k = 2; k <= 4000; ++k) {
+    frame = StandingFrame(kin, truth, k * kDt, rng);
+    parked.Update(in);
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double P = parked.P()(kV + a, kV + a);
+    EXPECT_LT(P, var) << "axis " << a;
+    EXPECT_LT(std::abs(parked.x().v_W_mps[a]), 3.0 * std::sqrt(P)) << "axis " << a;
+  }
+  std::printf("parked update: velocity after 10 s (%.5f, %.5f, %.5f) m/s, std %.5f m/s\n", parked.x().v_W_mps[0],
+              parked.x().v_W_mps[1], parked.x().v_W_mps[2], std::sqrt(parked.P()(kV, kV)));
+}
+
+TEST(EkfParked, TheZeroVelocityUpdateIsTheScalarClosedForm) { ExpectParkedUpdateMeasuresZeroVelocity<EkfEstimator>(); }
+TEST(UkfParked, TheZeroVelocityUpdateIsTheScalarClosedForm) { ExpectParkedUpdateMeasuresZeroVelocity<UkfEstimator>(); }
+
 }  // namespace
 }  // namespace alphred::estimate
