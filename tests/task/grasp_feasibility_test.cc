@@ -220,6 +220,23 @@ TEST(GraspFeasibilityLift, Box4ReachesTheMagnetUnlessSqueezed) {
   EXPECT_GT(nearest(0.145), 0.3);
 }
 
+// pick_box4's box 4 as the pick's scan sees it on the casters, the body rolled by `roll` (rad).
+LiftScene Box4LiftScene(const RobotModel& robot, double roll) {
+  const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
+  LiftScene sc;
+  sc.R_KB = (Eigen::AngleAxisd(roll, Vec3::UnitX()) * Eigen::AngleAxisd(-a, Vec3::UnitZ())).toRotationMatrix();
+  sc.p_BK_m = Vec3(0.0, 0.0, -0.098);   // the support 9.8 cm under B (the casters' pose)
+  sc.limbs = robot.roles.manipulation;
+  if ((sc.R_KB * robot.limbs[sc.limbs[0]].hip_pos_B_m).y() < 0.0) std::swap(sc.limbs[0], sc.limbs[1]);
+  sc.face_y_m = {0.1583, -0.1514};
+  sc.size_K_m = Vec3(0.215, 0.31, 0.14);
+  sc.clamp_x_m = 0.658;
+  sc.clamp_z_m = 0.07;
+  sc.magnet_K_m = sc.R_KB * (robot.magnet()->pos_B_m - sc.p_BK_m);
+  sc.magnet_radius_m = robot.magnet()->radius_m;
+  return sc;
+}
+
 // The lift's path (task/lift_path.h) for box 4 as pick_box4 holds it (faces 31.0 cm apart, 3.5
 // mm off centre), with the body level and rolled 0.0216 rad as it lies on its casters in that
 // run, checked through MuJoCo's own kinematics of the MJCF: at every sample (5 mm) both pads'
@@ -232,19 +249,8 @@ TEST_F(GraspFeasibility, LiftPathHoldsBox4OverTheFoldedFacedLimbOntoTheMagnet) {
   MjRobot mj(robot);
   ASSERT_NE(mj.m, nullptr);
   const int faced = robot.tools()->faced_limb;
-  const double a = robot.limbs[faced].limb_angle_rad;
   for (const double roll : {0.0, 0.0216}) {
-    LiftScene sc;
-    sc.R_KB = (Eigen::AngleAxisd(roll, Vec3::UnitX()) * Eigen::AngleAxisd(-a, Vec3::UnitZ())).toRotationMatrix();
-    sc.p_BK_m = Vec3(0.0, 0.0, -0.098);   // the support 9.8 cm under B (the casters' pose)
-    sc.limbs = robot.roles.manipulation;
-    if ((sc.R_KB * robot.limbs[sc.limbs[0]].hip_pos_B_m).y() < 0.0) std::swap(sc.limbs[0], sc.limbs[1]);
-    sc.face_y_m = {0.1583, -0.1514};
-    sc.size_K_m = Vec3(0.215, 0.31, 0.14);
-    sc.clamp_x_m = 0.658;
-    sc.clamp_z_m = 0.07;
-    sc.magnet_K_m = sc.R_KB * (robot.magnet()->pos_B_m - sc.p_BK_m);
-    sc.magnet_radius_m = robot.magnet()->radius_m;
+    const LiftScene sc = Box4LiftScene(robot, roll);
     const LiftPathConfig config;
     const LiftPlan plan = PlanLift(robot, sc, config);
     ASSERT_TRUE(plan.ok) << plan.reason << " at " << plan.fail_x_m << ", " << plan.fail_z_m;
@@ -327,6 +333,42 @@ TEST_F(GraspFeasibility, LiftPathHoldsBox4OverTheFoldedFacedLimbOntoTheMagnet) {
     EXPECT_NEAR(plan.tucked.x_max_m, x_max, 0.002);
     EXPECT_NEAR(plan.tucked.top_z_m, top, 0.002);
   }
+}
+
+// The drop's re-aim (task::ShiftSetDown): the set-down moved along the heading toward the body
+// by 3 cm is taken, only the clamp and lift-off waypoints move (by exactly dx), and MuJoCo's pad
+// faces sit on the box's faces at the moved clamp point to 1e-9 m; moved 20 cm out, beyond the
+// pads' reach, it is refused and the plan is left as it was.
+TEST_F(GraspFeasibility, ShiftSetDownMovesTheSetDownWithinThePadsReachOnly) {
+  const RobotModel& robot = testing::DefaultRobot();
+  MjRobot mj(robot);
+  ASSERT_NE(mj.m, nullptr);
+  const LiftScene sc = Box4LiftScene(robot, 0.0);
+  const LiftPathConfig config;
+  const LiftPlan plan = PlanLift(robot, sc, config);
+  ASSERT_TRUE(plan.ok) << plan.reason;
+  LiftPlan moved = plan;
+  constexpr double kDx = -0.03;
+  ASSERT_TRUE(ShiftSetDown(robot, sc, config, kDx, &moved));
+  for (int k = 0; k < LiftPlan::kWaypoints; ++k) {
+    EXPECT_NEAR(moved.w[k].x_m, plan.w[k].x_m + (k < 2 ? kDx : 0.0), 1e-15) << k;
+    EXPECT_EQ(moved.w[k].z_m, plan.w[k].z_m) << k;
+  }
+  const LiftWaypoint& p = moved.w[0];
+  for (int side = 0; side < 2; ++side) {
+    const double y = FaceY(sc, moved, side, p.shift, p.z_m);
+    const Vec3 c_B = sc.R_KB.transpose() * Vec3(p.x_m, y, p.z_m) + sc.p_BK_m;
+    Vec3 n_B = sc.R_KB.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);
+    n_B.z() = 0.0;
+    n_B.normalize();
+    const PadSolution s = SolvePadContact(robot, sc.limbs[side], c_B, n_B, PadPose{true, config.knee_sign, false});
+    Vec3 face, axis;
+    mj.PadFace(robot.limbs[sc.limbs[side]].name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
+    EXPECT_LT((face - c_B).norm(), 1e-9) << side;
+  }
+  LiftPlan far = plan;
+  EXPECT_FALSE(ShiftSetDown(robot, sc, config, 0.20, &far));
+  for (int k = 0; k < LiftPlan::kWaypoints; ++k) EXPECT_EQ(far.w[k].x_m, plan.w[k].x_m) << k;
 }
 
 // The closest any configuration inside the limits (servo keeping the hinge vertical, pad at
