@@ -161,6 +161,9 @@ void ExpectDelivered(const Delivery& d) {
   EXPECT_EQ(d.drop.status, TaskStatus::kOk) << d.drop.reason;
   // Where the drop put it, on the truth; upright on the ground (half its 14 cm height).
   EXPECT_LT(std::hypot(d.rest_W_m.x() - d.set_down_truth_W_m.x(), d.rest_W_m.y() - d.set_down_truth_W_m.y()), 0.06);
+  // Issue 13's "the box rests within 10 cm of the target", on the truth (here at 1 kg, not the
+  // acceptance's 2 kg: docs/manipulation.md): the carry's hold and the estimator's heading.
+  EXPECT_LT(d.rest_miss_m, 0.10);
   EXPECT_NEAR(d.rest_W_m.z(), 0.07, 0.01);
   EXPECT_FALSE(d.on_back);
   EXPECT_TRUE(d.upright);
