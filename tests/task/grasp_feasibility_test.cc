@@ -220,6 +220,24 @@ TEST(GraspFeasibilityLift, Box4ReachesTheMagnetUnlessSqueezed) {
   EXPECT_GT(nearest(0.145), 0.3);
 }
 
+// A side's pad solved onto the face point (x, y, z) of K with the lift's pad pose, placed by
+// MuJoCo's kinematics: how far its face centre lies from the point, and its axis against the
+// face's inward normal (level).
+struct PadOnFace {
+  double miss_m = 0.0, axis_dot_normal = 0.0;
+};
+PadOnFace MuJoCoPadOnFace(const RobotModel& robot, MjRobot& mj, const LiftScene& sc, const LiftPathConfig& config,
+                          int side, double x_m, double y_m, double z_m) {
+  const Vec3 c_B = sc.R_KB.transpose() * Vec3(x_m, y_m, z_m) + sc.p_BK_m;
+  Vec3 n_B = sc.R_KB.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);
+  n_B.z() = 0.0;
+  n_B.normalize();
+  const PadSolution s = SolvePadContact(robot, sc.limbs[side], c_B, n_B, PadPose{true, config.knee_sign, false});
+  Vec3 face, axis;
+  mj.PadFace(robot.limbs[sc.limbs[side]].name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
+  return {(face - c_B).norm(), axis.dot(n_B)};
+}
+
 // pick_box4's box 4 as the pick's scan sees it on the casters, the body rolled by `roll` (rad).
 LiftScene Box4LiftScene(const RobotModel& robot, double roll) {
   const double a = robot.limbs[robot.tools()->faced_limb].limb_angle_rad;
@@ -290,15 +308,9 @@ TEST_F(GraspFeasibility, LiftPathHoldsBox4OverTheFoldedFacedLimbOntoTheMagnet) {
           ClampGeometry g;
           const double y = FaceY(sc, plan, side, p.shift, p.z_m);
           ASSERT_TRUE(LiftPadJoints(robot, sc, side, p.x_m, p.z_m, y, config.knee_sign, &q, &tool, &g)) << k << " " << i;
-          const Vec3 c_B = sc.R_KB.transpose() * Vec3(p.x_m, y, p.z_m) + sc.p_BK_m;
-          Vec3 n_B = sc.R_KB.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);
-          n_B.z() = 0.0;
-          n_B.normalize();
-          const PadSolution s = SolvePadContact(robot, sc.limbs[side], c_B, n_B, PadPose{true, config.knee_sign, false});
-          Vec3 face, axis;
-          mj.PadFace(robot.limbs[sc.limbs[side]].name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
-          ASSERT_LT((face - c_B).norm(), 1e-9) << k << " " << i;
-          ASSERT_GT(axis.dot(n_B), 1.0 - 1e-9);
+          const PadOnFace on = MuJoCoPadOnFace(robot, mj, sc, config, side, p.x_m, y, p.z_m);
+          ASSERT_LT(on.miss_m, 1e-9) << k << " " << i;
+          ASSERT_GT(on.axis_dot_normal, 1.0 - 1e-9);
           if (samples > 1) joint_step = std::max(joint_step, (q - q_prev[side]).cwiseAbs().maxCoeff());
           q_prev[side] = q;
         }
@@ -357,14 +369,7 @@ TEST_F(GraspFeasibility, ShiftSetDownMovesTheSetDownWithinThePadsReachOnly) {
   const LiftWaypoint& p = moved.w[0];
   for (int side = 0; side < 2; ++side) {
     const double y = FaceY(sc, moved, side, p.shift, p.z_m);
-    const Vec3 c_B = sc.R_KB.transpose() * Vec3(p.x_m, y, p.z_m) + sc.p_BK_m;
-    Vec3 n_B = sc.R_KB.transpose() * Vec3(0.0, side == 0 ? -1.0 : 1.0, 0.0);
-    n_B.z() = 0.0;
-    n_B.normalize();
-    const PadSolution s = SolvePadContact(robot, sc.limbs[side], c_B, n_B, PadPose{true, config.knee_sign, false});
-    Vec3 face, axis;
-    mj.PadFace(robot.limbs[sc.limbs[side]].name, s.q_rad, s.tool_rad, s.pad_rad, &face, &axis);
-    EXPECT_LT((face - c_B).norm(), 1e-9) << side;
+    EXPECT_LT(MuJoCoPadOnFace(robot, mj, sc, config, side, p.x_m, y, p.z_m).miss_m, 1e-9) << side;
   }
   LiftPlan far = plan;
   EXPECT_FALSE(ShiftSetDown(robot, sc, config, 0.20, &far));
