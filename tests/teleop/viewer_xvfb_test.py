@@ -5,7 +5,10 @@ near the middle of the window, where the viewer's camera looks at the body. The 
 classifier on the display before the viewer starts finds none (the test can fail).
 Then attached to a running serve (`alphred serve --realtime --view NAME`, `alphred view
 --attach NAME`): the viewer reports the served time advancing, and the robot, walking in
-the served run, moves on screen between two screenshots.
+the served run, moves on screen between two screenshots. The served robot trots a circle of
+0.33 m radius about a point beside its start (vx 0.25 m/s, yaw rate 0.75 rad/s), so it stays
+near where the viewer's fixed camera looks however late a loaded machine takes the screenshots
+(a straight walk left the picture when a CI run's first shot came 3 s late).
 Skips (exit 77, the reason printed) only when no display can be started.
 usage: viewer_xvfb_test.py ALPHRED SOURCE_DIR SCRATCH_DIR"""
 import itertools
@@ -118,16 +121,16 @@ try:
     check(empty[0] == 0, f"no body-coloured pixel on the display before the viewer ({empty[0]})")
     env = dict(os.environ, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
     # The MPC trot, long enough for a slow machine's screenshots (the viewer ends with the run):
-    # trotting in place for the viewer alone (the robot stays where the camera looks), walking
-    # for the attached viewer (the robot must move on screen).
+    # trotting in place for the viewer alone (the robot stays where the camera looks), trotting
+    # a circle for the attached viewer (the robot must move on screen, and stay on it).
     trot = (open(os.path.join(source, "scenarios", "mpc_trot.yaml")).read()
             .replace("robot: alphred2", f"robot: {source}/robots/alphred2").replace("duration_s: 20.0", "duration_s: 120.0"))
     scenario = os.path.join(scratch, "mpc_trot_in_place.yaml")
     with open(scenario, "w") as f:
         f.write(trot.replace("{t: 1.0, vx: 0.4}", "{t: 1.0, vx: 0.0}"))
-    walking = os.path.join(scratch, "mpc_trot_long.yaml")
+    walking = os.path.join(scratch, "mpc_trot_circle.yaml")
     with open(walking, "w") as f:
-        f.write(trot)
+        f.write(trot.replace("{t: 1.0, vx: 0.4}", "{t: 1.0, vx: 0.25, yaw_rate: 0.75}"))
     log = open(os.path.join(scratch, "viewer.txt"), "w")
     viewer = subprocess.Popen([alphred, "view", scenario], env=env, stdout=log, stderr=subprocess.STDOUT)
     found = (0, None, None)
@@ -175,19 +178,29 @@ try:
                 return found
             time.sleep(0.3)
 
-    a = robot_on_screen("attached_a")   # walking since 1 s at 0.4 m/s, still in view
+    def served_after(t_s):
+        # The served clock, not the wall's: on a loaded machine the viewer's frames lag.
+        end = time.monotonic() + 15
+        while time.monotonic() < end and viewer.poll() is None and (served_times() or [-1])[-1] < t_s:
+            time.sleep(0.1)
+        return (served_times() or [-1])[-1]
+
+    a = robot_on_screen("attached_a")
     t_a = served_times()[-1] if served_times() else -1
-    time.sleep(1.5)
-    b = robot_on_screen("attached_b")
-    end = time.monotonic() + 15   # the served clock lags the wall clock on a loaded machine
-    while time.monotonic() < end and (served_times() or [-1])[-1] < t_a + 0.5:
-        time.sleep(0.2)
-    t_b = served_times()[-1] if served_times() else -1
-    check(viewer.poll() is None and t_a >= 1.5 and t_b >= t_a + 0.5,
+    # A second shot 1 s of served time later (0.25 m along the circle, tens of pixels); should
+    # that shot catch the robot back near where it was (a lag near the circle's 8.4 s period),
+    # one more each served second after, up to four.
+    b, t_b, moved = (0, None, None), -1, 0
+    for i in range(4):
+        t_b = served_after(t_a + 1.0 * (i + 1))
+        b = robot_on_screen(f"attached_b{i}_")
+        moved = ((a[1][0] - b[1][0]) ** 2 + (a[1][1] - b[1][1]) ** 2) ** 0.5 if a[1] and b[1] else 0
+        if moved > 20 or viewer.poll() is not None:
+            break
+    check(viewer.poll() is None and t_a >= 1.5 and t_b >= t_a + 1.0,
           f"attached: the viewer shows the served run's time advancing ({t_a:.2f} s, then {t_b:.2f} s)")
-    moved = ((a[1][0] - b[1][0]) ** 2 + (a[1][1] - b[1][1]) ** 2) ** 0.5 if a[1] and b[1] else 0
     check(a[0] > 100 and b[0] > 100 and moved > 20,
-          f"attached: the robot on screen ({a[0]} and {b[0]} pixels) moved {moved:.0f} px as the served robot walked")
+          f"attached: the robot on screen ({a[0]} and {b[0]} pixels) moved {moved:.0f} px as the served robot trotted")
 finally:
     if serve and serve.poll() is None:
         serve.send_signal(signal.SIGINT)
