@@ -20,7 +20,8 @@ namespace {
 
 const char* kHelp =
     "Runs the scenario in real time in the MuJoCo viewer (needs a display; GLFW). Mouse:\n"
-    "left drag rotates, right drag pans, scroll zooms; space pauses; Esc quits.\n"
+    "left drag rotates, right drag pans, scroll zooms; space pauses; F toggles the\n"
+    "camera's following the robot (on unless --fixed-camera); Esc quits.\n"
     "With --attach NAME it runs nothing itself: it shows the robot of a running\n"
     "`alphred serve SCENARIO --view NAME` (the same scenario), live, until Esc.\n";
 
@@ -28,6 +29,7 @@ struct ViewOptions {
   std::string scenario;
   std::string attach;   // the serve's --view NAME
   double attach_timeout_s = 30.0;
+  bool fixed_camera = false;   // the camera stays where the robot started
 };
 
 int View(const ViewOptions& o) {
@@ -50,6 +52,7 @@ int View(const ViewOptions& o) {
   double anchor_sim_s = sim->time_s();
   render::ViewerOptions options;
   options.title = "alphred: " + sim->scenario().name;
+  options.follow_body = !o.fixed_camera;
   options.on_pause = [&](bool paused) {
     if (!paused) {
       anchor = Clock::now();
@@ -83,7 +86,8 @@ int View(const ViewOptions& o) {
       d->time = state->t_s;
       mj_forward(m, d);
       if (state->t_s >= last_print + 0.25) {   // what the viewer shows, for a person or a test
-        std::printf("attached to %s: t = %.3f s, base x %.3f m\n", o.attach.c_str(), state->t_s, d->qpos[0]);
+        std::printf("attached to %s: t = %.3f s, base x %.3f m, y %.3f m\n", o.attach.c_str(), state->t_s,
+                    d->qpos[0], d->qpos[1]);
         std::fflush(stdout);
         last_print = state->t_s;
       }
@@ -111,6 +115,7 @@ CommandRunner SetUpViewCommand(Arguments& sub) {
   sub.Option("--attach-timeout", o->attach_timeout_s, "wait this long for the serve to publish")
       .TypeName("S")
       .Check(ValueCheck::PositiveNumber());
+  sub.Flag("--fixed-camera", o->fixed_camera, "the camera stays where the robot started (F toggles following)");
   sub.Footer(kHelp);
   return [o] { return View(*o); };
 }

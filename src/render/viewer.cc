@@ -18,6 +18,9 @@ struct ViewerState {
   mjvCamera camera;
   mjvOption option;
   bool paused = false;
+  bool follow = false;
+  int follow_body_id = -1;
+  double followed_xy[2] = {0.0, 0.0};   // the body's world x, y (m) when the camera last moved with it
   bool left = false;
   bool middle = false;
   bool right = false;
@@ -39,6 +42,9 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
     case GLFW_KEY_SPACE:
       s->paused = !s->paused;
       if (s->options->on_pause) s->options->on_pause(s->paused);
+      break;
+    case GLFW_KEY_F:
+      s->follow = !s->follow && s->follow_body_id >= 0;
       break;
     case GLFW_KEY_BACKSPACE:
       if (s->options->reset) {
@@ -99,6 +105,20 @@ bool HasDisplay() {
   const char* x11 = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   return (x11 != nullptr && *x11 != '\0') || (wayland != nullptr && *wayland != '\0');
+}
+
+// Moves the camera's look-at point by the followed body's horizontal displacement since the
+// last frame: the view keeps the user's pan, rotation and zoom, the height stays.
+void FollowBody(ViewerState* s) {
+  const int body = s->follow_body_id;
+  if (body < 0) return;
+  const double* xy = s->d->xpos + 3 * body;
+  if (s->follow) {
+    s->camera.lookat[0] += xy[0] - s->followed_xy[0];
+    s->camera.lookat[1] += xy[1] - s->followed_xy[1];
+  }
+  s->followed_xy[0] = xy[0];
+  s->followed_xy[1] = xy[1];
 }
 
 }  // namespace
@@ -166,6 +186,9 @@ int RunViewer(mjModel* m, mjData* d, std::function<bool(mjData*)> step_to_wall_t
     for (int i = 0; i < 3; ++i) {
       state.camera.lookat[i] = body >= 0 ? d->xpos[3 * body + i] : m->stat.center[i];
     }
+    state.follow_body_id = body;
+    state.follow = options.follow_body && body >= 0;
+    FollowBody(&state);
     glfwSetWindowUserPointer(window, &state);
     glfwSetKeyCallback(window, OnKey);
     glfwSetMouseButtonCallback(window, OnButton);
@@ -174,6 +197,7 @@ int RunViewer(mjModel* m, mjData* d, std::function<bool(mjData*)> step_to_wall_t
 
     while (glfwWindowShouldClose(window) == GLFW_FALSE) {
       if (!state.paused && !step_to_wall_time(d)) break;
+      FollowBody(&state);
       mjrRect viewport = {0, 0, 0, 0};
       glfwGetFramebufferSize(window, &viewport.width, &viewport.height);
       mjv_updateScene(m, d, &state.option, nullptr, &state.camera, mjCAT_ALL, &state.scene);

@@ -2,7 +2,8 @@
 //
 // Mouse: left drag rotates the camera, right drag pans it, middle drag or the wheel zooms;
 // with Shift the drags act in the horizontal plane. Space pauses and resumes, Backspace resets
-// (only when ViewerOptions::reset is given), Esc or closing the window quits.
+// (only when ViewerOptions::reset is given), F toggles following the body, Esc or closing the
+// window quits.
 //
 // Needs a display (X11 DISPLAY or WAYLAND_DISPLAY). MuJoCo binds its GL functions once per
 // process, so do not use an OffscreenRenderer in the same process before or after the viewer.
@@ -21,6 +22,10 @@ struct ViewerOptions {
   int height_px = 800;
   // Body the free camera initially looks at (by name); unknown or empty: the model's centre.
   std::string look_at_body = "body";
+  // The camera follows that body's horizontal motion (a walk, a roll on the casters leaves a
+  // fixed camera's picture within metres); a pan or zoom by the mouse is kept as an offset.
+  // F toggles it while the window is open.
+  bool follow_body = true;
   // Called on Backspace to put d back to the scenario's initial state; then mj_forward runs.
   std::function<void(mjData*)> reset;
   // Called with true when the user pauses and false when they resume: the step callback is

@@ -5,7 +5,8 @@ near the middle of the window, where the viewer's camera looks at the body. The 
 classifier on the display before the viewer starts finds none (the test can fail).
 Then attached to a running serve (`alphred serve --realtime --view NAME`, `alphred view
 --attach NAME`): the viewer reports the served time advancing, and the robot, walking in
-the served run, moves on screen between two screenshots. The served robot trots a circle of
+the served run, moves on screen between two screenshots with `--fixed-camera`, and stays where
+the in-place robot was on screen with the default camera, which follows it. The served robot trots a circle of
 0.33 m radius about a point beside its start (vx 0.25 m/s, yaw rate 0.75 rad/s), so it stays
 near where the viewer's fixed camera looks however late a loaded machine takes the screenshots
 (a straight walk left the picture when a CI run's first shot came 3 s late).
@@ -159,11 +160,22 @@ try:
                               "--out", os.path.join(scratch, "serve")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              text=True)
     log_path = os.path.join(scratch, "attached.txt")
-    viewer = subprocess.Popen([alphred, "view", walking, "--attach", name], env=env, stdout=open(log_path, "w"),
-                              stderr=subprocess.STDOUT)
+    viewer = subprocess.Popen([alphred, "view", walking, "--attach", name, "--fixed-camera"], env=env,
+                              stdout=open(log_path, "w"), stderr=subprocess.STDOUT)
+
+    def served():
+        """(t, base x, base y) of each frame the attached viewer reported drawing."""
+        out = []
+        for line in open(log_path):
+            if line.startswith("attached to"):
+                t = float(line.split("t = ")[1].split(" s")[0])
+                x = float(line.split("base x ")[1].split(" m")[0])
+                y = float(line.split(", y ")[1].split(" m")[0])
+                out.append((t, x, y))
+        return out
 
     def served_times():
-        return [float(line.split("t = ")[1].split(" s")[0]) for line in open(log_path) if line.startswith("attached to")]
+        return [f[0] for f in served()]
 
     end = time.monotonic() + 60
     while time.monotonic() < end and viewer.poll() is None and (not served_times() or served_times()[-1] < 1.5):
@@ -201,6 +213,31 @@ try:
           f"attached: the viewer shows the served run's time advancing ({t_a:.2f} s, then {t_b:.2f} s)")
     check(a[0] > 100 and b[0] > 100 and moved > 20,
           f"attached: the robot on screen ({a[0]} and {b[0]} pixels) moved {moved:.0f} px as the served robot trotted")
+    viewer.send_signal(signal.SIGTERM)
+    viewer.wait(timeout=10)
+
+    # The default camera follows the body: shots while the served robot is on the circle's far
+    # side (0.4-0.66 m from its start, 150-250 px off the fixed camera's centre) find it where
+    # the in-place robot was, within 60 px.
+    viewer = subprocess.Popen([alphred, "view", walking, "--attach", name], env=env, stdout=open(log_path, "w"),
+                              stderr=subprocess.STDOUT)
+    followed = []
+    end = time.monotonic() + 40
+    while time.monotonic() < end and viewer.poll() is None and len(followed) < 2:
+        frames = served()
+        if frames and frames[-1][0] > (followed[-1][0] + 1.0 if followed else 0.0) and \
+                (frames[-1][1] ** 2 + frames[-1][2] ** 2) ** 0.5 > 0.4:
+            f = robot_on_screen(f"follow{len(followed)}_")
+            after = served()[-1]
+            if (after[1] ** 2 + after[2] ** 2) ** 0.5 > 0.4:   # still far out when the shot was taken
+                followed.append((after[0], (after[1] ** 2 + after[2] ** 2) ** 0.5, f))
+        time.sleep(0.1)
+    offsets = [((f[1][0] - centre[0]) ** 2 + (f[1][1] - centre[1]) ** 2) ** 0.5 if f[1] and centre else 1e9
+               for _, _, f in followed]
+    check(len(followed) == 2 and max(offsets) < 60,
+          "attached, following: the robot " + ", ".join(f"{d:.2f} m from its start at t = {t:.2f} s is {o:.0f} px"
+                                                        for (t, d, _), o in zip(followed, offsets))
+          + " from where the in-place robot was on screen")
 finally:
     if serve and serve.poll() is None:
         serve.send_signal(signal.SIGINT)
@@ -217,5 +254,5 @@ finally:
     if xvfb and xvfb.poll() is None:
         xvfb.terminate()
         xvfb.wait(timeout=10)
-print(f"{max(0, 6 - failures)} passed, {failures} failed")
+print(f"{max(0, 7 - failures)} passed, {failures} failed")
 sys.exit(1 if failures else 0)
