@@ -70,6 +70,20 @@ struct FilterConfig {
   // it: deliver_box4 at seed 2 drifted 3.2 m in 5 s (35-40 s) on the accelerometer's bias alone.
   // Taken with still_update (the scenario's estimator_still_update).
   double parked_velocity_mps = 0.02;
+  // Slip gate: a foot taken as in contact (held since the previous tick) whose reading moves
+  // over the ground (FootSlipVelocityW, horizontal) farther than slip_gate_sigma standard
+  // deviations of sqrt(P_v + slip_speed_noise^2) per axis is sliding: this tick it is neither
+  // measured nor held (its walk is the swing's), and it is re-seeded when it holds again. Unless
+  // every held foot gates: then the body's velocity estimate is what is off (an impulse). The
+  // noise covers the encoders' rate (J(q) qd) and the stance foot's rocking on its sphere.
+  // 0 turns it off, the default: at 3 it removes mode_tour's +0.16 rad heading step at the
+  // biped's entry (a 5 cm slide of foot 1 flagged in contact, 64.45 s) and the mode tour's
+  // estimate over seeds 1-6 ends 0.009-0.38 m from the truth instead of 0.05-1.57 m, but then
+  // the biped's exit to omni fails in 2 of the 6 ("a stepping foot found no ground", the biped
+  // exit's open defect on the EKF, task biped12), so it stays off until that is fixed
+  // (docs/estimation.md "Slipping feet").
+  double slip_gate_sigma = 0.0;
+  double slip_speed_noise_mps = 0.03;
   // Initial position std (the start is at the world origin x-y, height from the feet), m,
   // initial yaw std (the simulator starts at yaw 0), rad, and initial velocity std (the robot
   // starts at rest), m/s.

@@ -22,7 +22,9 @@ void LegImuFilter::Update(const EstimatorInput& in) {
     legs.s_B_m[i] = kinematics_.FootPosition(i, q);
     const Vec3 pitch_axis_B = kinematics_.R_BL(i) * Vec3(-std::sin(q[0]), std::cos(q[0]), 0.0);   // Rz(q1) e_y
     legs.w_FB_B_radps[i] = qd[0] * Vec3::UnitZ() + (qd[1] + qd[2]) * pitch_axis_B;
+    legs.s_dot_B_mps[i] = kinematics_.Jacobian(i, q) * qd;
   }
+  legs.has_rates = true;
   ImuInput imu;
   imu.f_B_mps2 = s.imu.accel_B_mps2;
   imu.w_B_radps = s.imu.gyro_B_radps;
@@ -145,10 +147,10 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
     ProcessInput u;
     u.imu.f_B_mps2 = 0.5 * (imu_prev_.f_B_mps2 + imu.f_B_mps2);
     u.imu.w_B_radps = 0.5 * (imu_prev_.w_B_radps + imu.w_B_radps);
-    for (int i = 0; i < kNumLimbs; ++i) {
-      u.w_FB_B_radps[i] = 0.5 * (legs_prev_.w_FB_B_radps[i] + legs.w_FB_B_radps[i]);
+    for (int i = 0; i < kNumLimbs; ++i) u.w_FB_B_radps[i] = 0.5 * (legs_prev_.w_FB_B_radps[i] + legs.w_FB_B_radps[i]);
+    GateSlippingFeet(u, legs, &now);
+    for (int i = 0; i < kNumLimbs; ++i)
       u.rolling_radius_m[i] = c.foot_rolling && now[i] && contact_[i] ? foot_radius_m_ : 0.0;
-    }
     ProcessNoise q;
     q.accel_mps2 = std::sqrt(c.accel_noise_mps2 * c.accel_noise_mps2 +
                              c.accel_motion_noise_mps2 * c.accel_motion_noise_mps2);
@@ -188,6 +190,32 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
   imu_prev_ = imu;
   legs_prev_ = legs;
   WriteState(t_s, imu);
+}
+
+void LegImuFilter::GateSlippingFeet(const ProcessInput& u, const LegReadings& legs, std::array<bool, kNumLimbs>* now) {
+  const FilterConfig& c = config_;
+  if (!(c.slip_gate_sigma > 0.0) || !legs.has_rates || !legs_prev_.has_rates) return;
+  // Per axis (world x, y): the velocity's variance and the reading's rate noise.
+  const Mat2 S = P_.block<2, 2>(kV, kV) + c.slip_speed_noise_mps * c.slip_speed_noise_mps * Mat2::Identity();
+  const Mat2 S_inv = S.inverse();   // 2x2, S positive definite (noise^2 I + a covariance block)
+  const Vec3 w_B = u.imu.w_B_radps - x_.b_w_B_radps;
+  const double gate2 = c.slip_gate_sigma * c.slip_gate_sigma;
+  std::array<bool, kNumLimbs> slipping{};
+  int held = 0, slips = 0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!((*now)[i] && contact_[i])) continue;
+    ++held;
+    const Vec3 s_mid = 0.5 * (legs.s_B_m[i] + legs_prev_.s_B_m[i]);
+    const Vec3 s_dot = 0.5 * (legs.s_dot_B_mps[i] + legs_prev_.s_dot_B_mps[i]);
+    const double rho = c.foot_rolling ? foot_radius_m_ : 0.0;
+    const Vec2 v_slip = FootSlipVelocityW(x_, w_B, s_mid, s_dot, u.w_FB_B_radps[i], rho).head<2>();
+    slipping[i] = !(v_slip.dot(S_inv * v_slip) <= gate2);
+    slips += slipping[i];
+  }
+  // Every held foot moving alike is the body's velocity estimate off (an impulse), not slip.
+  if (slips == 0 || slips == held) return;
+  for (int i = 0; i < kNumLimbs; ++i)
+    if (slipping[i]) (*now)[i] = false;
 }
 
 bool LegImuFilter::ReanchorHeight(double feet_z_W_m) {

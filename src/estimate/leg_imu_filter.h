@@ -10,6 +10,7 @@
 //    walk, and s_i is measured with variance kinematics_noise^2 / p_i per axis;
 //  - not in contact: the foot's process noise is inflated (swing walk) and it is not measured,
 //    so it floats and does not pull the body;
+//  - in contact but sliding (the slip gate, GateSlippingFeet): as not in contact;
 //  - touchdown (in contact now, not before): the foot is re-seeded from the reading,
 //    p_i = r + R s_i, with the covariance of a new landmark (P_ii = J P J^T + R_s, P_ix = J P
 //    with J = FootSeedJacobian): no information is gained or lost, and from the next tick on
@@ -50,9 +51,13 @@ struct FootMeasurements {
 // What the legs' encoders say at one tick: each foot-sphere centre in B (forward kinematics,
 // m) and the tibia's angular velocity relative to the body, in B (rad/s):
 // w_FB = qd1 e_z + (qd2 + qd3) R_BL Rz(q1) e_y (leg_kinematics.h's joint axes).
+// With rates (has_rates), also each foot-sphere centre's rate in B, s_dot = J(q) qd (m/s), which
+// the slip gate reads; readings without them are not gated.
 struct LegReadings {
   LimbArray3 s_B_m = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   LimbArray3 w_FB_B_radps = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  LimbArray3 s_dot_B_mps = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  bool has_rates = false;
 };
 
 class LegImuFilter : public StateEstimator {
@@ -98,6 +103,11 @@ class LegImuFilter : public StateEstimator {
 
  private:
   void Reseed(int foot, const Vec3& s_B_m);
+  // The slip gate (FilterConfig::slip_gate_sigma): a foot held since the previous tick whose
+  // reading moves over the ground (FootSlipVelocityW at the prior, on the interval's mean
+  // rates) beyond the gate is taken out of contact in *now (not
+  // measured, floating; re-seeded when it holds again), unless every held foot gates.
+  void GateSlippingFeet(const ProcessInput& u, const LegReadings& legs, std::array<bool, kNumLimbs>* now);
   // The body still: the gyro's z reading measures the yaw-rate bias, h(x) = b_w.z (body z; the
   // body on its casters is level within ~0.02 rad), a scalar linear update for the EKF and the UKF.
   void StillUpdate(const Vec3& gyro_B_radps);

@@ -108,6 +108,13 @@ void FootMeasurementJacobian(const NominalState& x, int foot, Eigen::Matrix<doub
   H->block<3, 3>(0, FootIndex(foot)) = Rt;
 }
 
+Vec3 FootSlipVelocityW(const NominalState& x, const Vec3& w_B_radps, const Vec3& s_B_m, const Vec3& s_dot_B_mps,
+                       const Vec3& w_FB_B_radps, double rolling_radius_m) noexcept {
+  const Vec3 v_reading_W = x.v_W_mps + x.q_WB * (w_B_radps.cross(s_B_m) + s_dot_B_mps);
+  const Vec3 v_rolling_W = rolling_radius_m * (x.q_WB * (w_B_radps + w_FB_B_radps)).cross(Vec3::UnitZ());
+  return v_reading_W - v_rolling_W;
+}
+
 void FootSeedJacobian(const NominalState& x, const Vec3& s_B_m, Eigen::Matrix<double, 3, kErrorDim>* J) noexcept {
   J->setZero();
   J->block<3, 3>(0, kR) = Mat3::Identity();

@@ -109,6 +109,14 @@ void FootMeasurementJacobian(const NominalState& x, int foot, Eigen::Matrix<doub
 // state: the Jacobian is e_z^T at p_i.
 inline double FootHeight(const NominalState& x, int foot) noexcept { return x.p_WF_m[foot].z(); }
 
+// The velocity over the ground of a foot-sphere centre that the legs read, W (m/s): the centre
+// is r + R s (D (2.7) solved for p_i), so d/dt = v + R (w_B x s + s_dot) with w_B = w - b_w the
+// body rate and s_dot the reading's rate (B); less what the sphere's rolling moves it, D (2.4)
+// as above: rho (R (w_B + w_FB)) x e_z. Zero for a foot that holds; a foot that slides while
+// taken as in contact reads its slide (the filter's slip gate, leg_imu_filter.h).
+Vec3 FootSlipVelocityW(const NominalState& x, const Vec3& w_B_radps, const Vec3& s_B_m, const Vec3& s_dot_B_mps,
+                       const Vec3& w_FB_B_radps, double rolling_radius_m) noexcept;
+
 // The error-state Jacobian of re-seeding foot i from a body-frame reading s: p_i = r + R s,
 // dp_i = dr - R Hat(s) dth (3x27, zero elsewhere).
 void FootSeedJacobian(const NominalState& x, const Vec3& s_B_m, Eigen::Matrix<double, 3, kErrorDim>* J) noexcept;

@@ -265,6 +265,69 @@ TEST(EkfStanding, SkipsANonFiniteReading) {
   EXPECT_LT((f.x().r_W_m - truth.r_W_m).norm(), 0.01);
 }
 
+// The slip gate (FilterConfig::slip_gate_sigma). The body moves (synthetic_trajectory.h)
+// over four feet with a yaw known only to 0.1 rad (as after a minute of unobserved heading:
+// mode_tour's biped entry); from 1.0 to 1.1 s foot 0 slides 5 cm tangentially (0.5 m/s, about
+// the body's z axis) while reported in contact, then holds again. The truth's yaw is the
+// reference: gated, the slide is not read as a body turn (the yaw error moves by less than
+// 2 mrad; measured 1.2); with the gate off it moves the yaw by more than 5 mrad (measured 8.7;
+// in mode_tour, with a minute of heading error and the biped's feet, +0.16 rad at 64.45 s).
+template <typename Filter>
+double YawErrorChangeOverASlide(double slip_gate_sigma) {
+  test::Noise noise;
+  test::Motion m;
+  m.att_amp_rad = Vec3(0.05, 0.04, 0.05);
+  FilterConfig c = SyntheticConfig(noise);
+  c.foot_stance_walk_m_per_sqrt_s = FilterConfig{}.foot_stance_walk_m_per_sqrt_s;   // the robot's figure
+  c.slip_gate_sigma = slip_gate_sigma;
+  Filter f(Params(), c);
+  std::mt19937 rng(23);
+  const LimbArray3 feet = test::SquareFeet();
+  LimbArray3 feet_now = feet;
+  const Vec3 slide_dir = Vec3(-feet[0].y(), feet[0].x(), 0.0).normalized();   // about z
+  test::Sample s = test::Evaluate(m, 0.0, kBiasA, kBiasW, feet);
+  ImuInput imu;
+  LegReadings legs;
+  test::Read(s, noise, rng, &imu, &legs.s_B_m);
+  ErrorCov P0 = InitialCovariance();
+  P0(kTh + 2, kTh + 2) = 0.1 * 0.1;
+  f.Initialize(0.0, imu, legs, s.truth, P0);
+  auto yaw_error = [&] {
+    const Mat3 dR = s.truth.q_WB.toRotationMatrix().transpose() * f.x().q_WB.toRotationMatrix();
+    return Log(dR).z();
+  };
+  double before = 0.0;
+  for (int k = 1; k <= 600; ++k) {   // 1.5 s
+    const double t = k * kDt;
+    if (t > 1.0) feet_now[0] = feet[0] + std::min(t - 1.0, 0.1) * 0.5 * slide_dir;
+    s = test::Evaluate(m, t, kBiasA, kBiasW, feet_now);
+    test::Read(s, noise, rng, &imu, &legs.s_B_m);
+    // The encoders' rates, exact: s_dot = R^T (p_dot - v) - w_B x s.
+    const Mat3 R = s.truth.q_WB.toRotationMatrix();
+    for (int i = 0; i < kNumLimbs; ++i) {
+      const Vec3 p_dot = i == 0 && t > 1.0 && t <= 1.1 ? Vec3(0.5 * slide_dir) : Vec3::Zero();
+      const Vec3 s_B = R.transpose() * (s.truth.p_WF_m[i] - s.truth.r_W_m);
+      legs.s_dot_B_mps[i] = R.transpose() * (p_dot - s.truth.v_W_mps) - s.w_B_radps.cross(s_B);
+    }
+    legs.has_rates = true;
+    f.Step(t, imu, legs, kAllContact);
+    if (k == 400) before = yaw_error();
+  }
+  return yaw_error() - before;
+}
+
+template <typename Filter>
+void ExpectTheSlipGateKeepsASlideOffTheYaw() {
+  const double gated = YawErrorChangeOverASlide<Filter>(3.0);   // the figure docs/estimation.md measured
+  const double open = YawErrorChangeOverASlide<Filter>(0.0);
+  std::printf("yaw error change over a 5 cm slide of one foot: %.5f rad gated, %.5f rad ungated\n", gated, open);
+  EXPECT_LT(std::abs(gated), 0.002);
+  EXPECT_GT(std::abs(open), 0.005);
+}
+
+TEST(EkfSlip, TheGateKeepsASlidingFootOffTheYaw) { ExpectTheSlipGateKeepsASlideOffTheYaw<EkfEstimator>(); }
+TEST(UkfSlip, TheGateKeepsASlidingFootOffTheYaw) { ExpectTheSlipGateKeepsASlideOffTheYaw<UkfEstimator>(); }
+
 TEST(EkfContacts, SwingFootFloatsAndTouchdownReseeds) {
   // Foot 0 lifts at 1 s (contact 0) and its reading then moves 10 cm away and up, lands at a
   // new place at 2 s. While it is in the air it must not pull the body; after touchdown the

@@ -147,5 +147,35 @@ TEST(LegImuModel, RollingFootMovesWithTheTibia) {
   EXPECT_EQ(y.p_WF_m[1], x.p_WF_m[1]);
 }
 
+// FootSlipVelocityW against central differences of the foot-sphere centre the reading
+// implies, r(t) + R(t) s(t), on random states moving at constant v and w_B: a foot sliding at
+// a known velocity reads that velocity; a rolling foot whose centre moves by D (2.4)'s rolling
+// reads zero.
+TEST(LegImuModel, FootSlipVelocityIsTheReadFootsMotionOverTheGround) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const double h = test::kFdStep;
+  for (int trial = 0; trial < 20; ++trial) {
+    const NominalState x = RandomState(rng);
+    const Vec3 w_B(3.0 * U(rng), 3.0 * U(rng), 3.0 * U(rng));
+    const Vec3 w_FB(4.0 * U(rng), 4.0 * U(rng), 4.0 * U(rng));
+    const Vec3 v_slide_W(U(rng), U(rng), 0.0);
+    const double rho = trial % 2 ? 0.02 : 0.0;
+    const Vec3 v_roll_W = rho * (x.q_WB * (w_B + w_FB)).cross(Vec3::UnitZ());
+    const Vec3 p0 = x.p_WF_m[0];
+    // The reading at time t: s(t) = R(t)^T (p(t) - r(t)), body rate w_B (w = w_B + b_w).
+    auto reading = [&](double t) {
+      const Mat3 R = x.q_WB.toRotationMatrix() * Exp(t * w_B);
+      const Vec3 r = x.r_W_m + t * x.v_W_mps;
+      const Vec3 p = p0 + t * (v_slide_W + v_roll_W);
+      return Vec3(R.transpose() * (p - r));
+    };
+    const Vec3 s = reading(0.0);
+    const Vec3 s_dot = (reading(h) - reading(-h)) / (2.0 * h);
+    const Vec3 v = FootSlipVelocityW(x, w_B, s, s_dot, w_FB, rho);
+    EXPECT_LT((v - v_slide_W).norm(), test::kFdTol) << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace alphred::estimate
