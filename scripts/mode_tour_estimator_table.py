@@ -2,8 +2,10 @@
 """The state estimate over a sweep of the mode tour (sweeps/mode_tour_seeds.yaml): per run the
 EKF's final and largest horizontal position error and final yaw error against the truth
 (log.csv `est_base_x_m` / `base_x_m`, `est_yaw_rad` / `yaw_rad`, ...), summary.json's NEES mean
-and swing phases, and whether the run held (scripts/mode_sweep_table.py's verdict: no fall,
-every transition and task done). The last lines count the runs within the bounds given.
+and swing phases, whether the run held (scripts/mode_sweep_table.py's verdict: no fall, every
+transition and task done) with every failed transition (not the safe stand's refusals that follow one), and whether it reached the caster roll
+(a run left in a safe stand skips the rest of the tour, so its errors do not measure the whole
+tour). The last lines count the runs within the bounds given, of all and of those that rolled.
 
 usage: scripts/mode_tour_estimator_table.py SWEEP_DIR [POSITION_BOUND_M YAW_BOUND_RAD]
        (bounds default 0.05 m and 0.02 rad)
@@ -47,9 +49,11 @@ def main() -> int:
         print(f"{manifest}: not found (run the sweep first)", file=sys.stderr)
         return 2
     rows = [json.loads(line) for line in manifest.read_text().splitlines() if line.strip()]
-    print("| seed | held | final position error (m) | max position error (m) at t (s) | final yaw error (rad) | NEES mean (9) | swings |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    print("| seed | held | rolled on the casters | final position error (m) | max position error (m) at t (s) "
+          "| final yaw error (rad) | NEES mean (9) | swings |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     n_p = n_yaw = n_held = n = 0
+    r_p = r_yaw = n_rolled = 0
     for r in rows:
         run = folder / r["dir"]
         summary, log = run / "summary.json", run / "log.csv"
@@ -62,15 +66,25 @@ def main() -> int:
         est = s.get("estimation") or {}
         nees = est.get("nees_mean")
         swings = (s.get("contact_switch") or {}).get("swings")
-        held = "yes" if ok else "no: " + why
-        print(f"| {r['seed']} | {held} | {dp:.4f} | {dp_max:.4f} at {t_max:.1f} | {e_yaw:+.4f} | "
-              f"{'-' if nees is None else '%.2f' % nees} | {swings} |")
+        failed = ["%s -> %s at %.1f s: %s" % (t["from"], t["to"], t["t_start_s"], t.get("reason"))
+                  for t in s.get("transitions", []) if not t.get("ok")]
+        # The first failure of each mode change (a safe stand's later refusals follow from it).
+        first = [f for f in failed if "in a safe stand after a failed transition" not in f]
+        held = "yes" if ok else "no: " + ("; ".join(first or failed) if failed else why)
+        rolled = any(m.get("mode") == "caster" for m in s.get("modes", []))
+        print(f"| {r['seed']} | {held} | {'yes' if rolled else 'no'} | {dp:.4f} | {dp_max:.4f} at {t_max:.1f} | "
+              f"{e_yaw:+.4f} | {'-' if nees is None else '%.2f' % nees} | {swings} |")
         n += 1
         n_held += ok
         n_p += dp < bound_p
         n_yaw += abs(e_yaw) < bound_yaw
+        if rolled:
+            n_rolled += 1
+            r_p += dp < bound_p
+            r_yaw += abs(e_yaw) < bound_yaw
     print(f"\nheld {n_held} / {n}; final position error < {bound_p} m: {n_p} / {n}; "
           f"|final yaw error| < {bound_yaw} rad: {n_yaw} / {n}")
+    print(f"of the {n_rolled} that rolled on the casters: position < {bound_p} m {r_p}, |yaw| < {bound_yaw} rad {r_yaw}")
     return 0
 
 

@@ -77,11 +77,10 @@ struct FilterConfig {
   // every held foot gates: then the body's velocity estimate is what is off (an impulse). The
   // noise covers the encoders' rate (J(q) qd) and the stance foot's rocking on its sphere.
   // 0 turns it off, the default: at 3 it removes mode_tour's +0.16 rad heading step at the
-  // biped's entry (a 5 cm slide of foot 1 flagged in contact, 64.45 s) and the mode tour's
-  // estimate over seeds 1-6 ends 0.009-0.38 m from the truth instead of 0.05-1.57 m, but then
-  // the biped's exit to omni fails in 2 of the 6 ("a stepping foot found no ground", the biped
-  // exit's open defect on the EKF, task biped12), so it stays off until that is fixed
-  // (docs/estimation.md "Slipping feet").
+  // biped's entry (a 5 cm slide of foot 1 flagged in contact, 64.45 s) and brings the tour's
+  // NEES over seeds 1-6 from 6.8-50.7 to 0.8-4.7, but then the biped's exit to omni fails in 3
+  // of the 6 ("a stepping foot found no ground", the biped exit's open defect on the EKF, task
+  // biped12), so it stays off until that is fixed (docs/estimation.md "Slipping feet").
   double slip_gate_sigma = 0.0;
   double slip_speed_noise_mps = 0.03;
   // Initial position std (the start is at the world origin x-y, height from the feet), m,
