@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "behavior/hip_yaw_clearance.h"
 #include "behavior/whole_body_com.h"
 #include "core/config_error.h"
 #include "core/ramp.h"
@@ -213,6 +214,19 @@ void BipedMode::BeginStep(int limb, bool to_biped, double t_s) {
   const Vec3 tri = ContactPointsCentroid(limb), quad = ContactPointsCentroid(-1);
   c_to_W_m_ = c_ref_W_m_;
   c_to_W_m_.head<2>() = quad.head<2>() + kStepShiftFraction * (tri - quad).head<2>();
+  // The body travels with the CoM (p_WB_des = c_ref - R_WD c_B): stop the travel where a
+  // stance foot would come within min_hip_radial_m of its hip-yaw axis.
+  const Mat3 R_WD = Rz(yaw_ref_rad_);
+  Vec3 d_W = c_to_W_m_ - c_from_W_m_;
+  d_W.z() = 0.0;
+  const Vec3 d_B = R_WD.transpose() * d_W;
+  double fraction = 1.0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (i == limb || role_[i] != LegRole::kStance) continue;
+    const Vec3 p_BF = R_WD.transpose() * (p_WF_hold_m_[i] - reference_.p_WB_m);
+    fraction = std::min(fraction, MaxShiftFraction(kin_, i, p_BF, d_B, config_.min_hip_radial_m));
+  }
+  c_to_W_m_.head<2>() = c_from_W_m_.head<2>() + fraction * d_W.head<2>();
   Enter(Phase::kStepShift, t_s);
 }
 
@@ -498,7 +512,12 @@ ControlStatus BipedMode::Update(const ControlInput& in, hal::JointCommand& out) 
         kd = config_.kd_stance;
         break;
       case LegRole::kSwing:
-        target_B = R_WD.transpose() * (p_WF_target_m_[i] - p_WB_des);
+        // A foot in the air goes to its world target through the body's estimated pose: the
+        // body tilts by a few hundredths of a radian on three feet (the joint PD against the
+        // balance's attitude PD), and mapped through the level reference instead the foot came
+        // down 0.8 cm above its target 0.44 m out, leaving too little of place_depth_m to
+        // close the switch ("a stepping foot found no ground").
+        target_B = R_WB.transpose() * (p_WF_target_m_[i] - x.p_WB_m);
         dynamics_.FeedForwardTorque(i, q, qd, a_B, g_B, &tau, wing);
         break;
       case LegRole::kFree:

@@ -61,6 +61,13 @@ struct BipedConfig {
   Vec3 free_frequency_hz = Vec3(0.35, 0.25, 0.45);
   bool move_free_limbs = true;
   double min_entry_margin_m = 0.03;  // CanEnter: CoM this far inside the four feet's hull
+  // A step's CoM shift stops short where a stance foot would come nearer than this to its
+  // hip-yaw axis (behavior/hip_yaw_clearance.h): there the hip yaw's IK goes singular and a
+  // bar foot is twisted on the ground. 90 % of the way to the three feet's centroid put the
+  // hind bar 1.1 cm from its hip in the exit's first step (and the front one 0.5 cm behind
+  // its hip in the entry's second). 6 cm: a 1.2 cm error across the leg's plane (the EKF's
+  // heading drift over 36 s of balance, 0.04 rad at 0.3 m) is then 0.2 rad of hip yaw.
+  double min_hip_radial_m = 0.06;
   double kp_stance = 40.0, kd_stance = 1.0;   // joint PD, N m/rad, N m s/rad (motor level)
   double kp_free = 60.0, kd_free = 1.5;
   BarBalanceConfig balance;

@@ -1,4 +1,4 @@
-alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc foot_reposition_test.cc reposition_sequence_test.cc pronk_mode_test.cc bar_balance_test.cc DEPS alphred::behavior)
+alphred_test(behavior_test SOURCES support_polygon_test.cc mode_machine_test.cc foot_reposition_test.cc reposition_sequence_test.cc pronk_mode_test.cc bar_balance_test.cc hip_yaw_clearance_test.cc DEPS alphred::behavior)
 # Closed loop on MuJoCo: the quasi-static transitions against the simulator's own CoM and contacts.
 alphred_test(quasi_static_transition_test SOURCES quasi_static_transition_test.cc DEPS alphred::runtime)
 # Its own binary: it replaces the global operator new to count allocations.

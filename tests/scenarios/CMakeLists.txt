@@ -14,6 +14,8 @@ alphred_test(mode_tour_test SOURCES mode_tour_test.cc DEPS alphred::runtime)
 alphred_test(caster_scenario_test SOURCES caster_scenario_test.cc DEPS alphred::runtime)
 # Issue 12 item 4: the biped balance (scenarios/biped_balance.yaml) through the mode machine.
 alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runtime)
+# The biped's exit on the EKF after a short balance (scenarios/biped_exit_ekf.yaml).
+alphred_test(biped_exit_ekf_test SOURCES biped_exit_ekf_test.cc DEPS alphred::runtime)
 # Issue 13: scenarios/biped_shelf_pick.yaml, box 4 on D 5.4's 1.02 m shelf refused before contact in biped.
 alphred_test(biped_shelf_pick_test SOURCES biped_shelf_pick_test.cc DEPS alphred::runtime)
 # Issue 13: scenarios/pick_box4.yaml, the pick's geometry check before contact, on the EKF.
