@@ -13,8 +13,8 @@
 # inside the faced stance foot (0.32 m at the biped pose, 0.359 m as the body stands): a shelf
 # standing on the ground is out of reach. The pick is refused before contact with that reason, the
 # geometry in summary.json tasks[0].grasp; the robot keeps its balance on the two bars. (It stays
-# in biped: the biped's exit to omni on the EKF 6-36 s into the balance fails with "a stepping
-# foot found no ground" on main cb4cd06 too, also with no shelf and no box; docs/manipulation.md.)
+# in biped; the exit after it is biped_shelf_exit_ekf.yaml, which completes since the twelfth
+# session: docs/modes.md "The exit on the EKF".)
 name: biped_shelf_pick
 robot: alphred2
 duration_s: 22.0
