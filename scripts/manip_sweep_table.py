@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """The belly pick over a sweep's runs (issue 13): one row per run of `alphred sweep
-sweeps/manip_pick_box4*.yaml`, from each run's summary.json tasks[0] and packages[0]; the hold
-rate: the pick `ok` with the box latched on the back, upright, and no fall. The slip watch
+sweeps/manip_pick_box4*.yaml`, from each run's summary.json packages[0] and its first `pick` task
+(and the `approach` before it, if any: its status and the box's placement lying, from the estimate,
+off the pick's nominal one); the hold rate: the pick `ok` with the box latched on the back, upright,
+and no fall. The slip watch
 (task/slip_detector.h) beside 2 mu F / m g, the most the lift's grip can hold over the box's weight
 (F the pads' mean D (5.1) force at the flex, of which the lift grips 0.95; m the truth's mass, mu
 the run's `packages[0].friction` where the sweep varies it): of the runs lifted off, a trip where it
@@ -20,17 +22,25 @@ def cm(v):
 
 def main() -> int:
     runs_list = runs_or_exit(__doc__)
-    print("| run | seed | values | fell | status | reason | scan size (cm) | truth (cm) | clamp cap (N m) | D (5.1) force (N) | "
+    print("| run | seed | values | fell | approach | status | reason | scan size (cm) | truth (cm) | clamp cap (N m) | D (5.1) force (N) | "
           "mass estimate (kg) | 2 mu F / m g | slip watch | held |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     runs = scanned = clamped = held = 0
     holds = slips = false_alarms = caught = 0
     for entry, values, s in runs_list:
         runs += 1
         if s is None:
-            print(f"| {entry['run']} | {entry['seed']} | {values} | - | no summary | | | | | | | |")
+            print(f"| {entry['run']} | {entry['seed']} | {values} | - | - | no summary | | | | | | | | | |")
             continue
-        task = s["tasks"][0]
+        task = next((t for t in s["tasks"] if t["type"] == "pick"), s["tasks"][0])
+        approach = next((t for t in s["tasks"] if t["type"] == "approach"), None)
+        approached = "-"
+        if approach is not None:
+            a = approach.get("estimate", {})
+            approached = approach["status"]
+            if "placement_error_along_m" in a:
+                approached += (f" ({100 * a['placement_error_along_m']:+.1f} / {100 * a['placement_error_across_m']:+.1f} cm, "
+                               f"{a['placement_error_yaw_deg']:+.1f} deg, {a['stops']} stops)")
         est = task.get("estimate", {})
         size = est.get("size_m")
         cap = est.get("clamp_torque_cap_nm", 0.0)
@@ -54,7 +64,7 @@ def main() -> int:
         elif ratio is not None and lifted and ratio <= 0.8:
             slips += 1
             caught += 1 if tripped else 0
-        print(f"| {entry['run']} | {entry['seed']} | {values} | {s.get('fell')} | {task['status']} | {task['reason']} | "
+        print(f"| {entry['run']} | {entry['seed']} | {values} | {s.get('fell')} | {approached} | {task['status']} | {task['reason']} | "
               f"{cm(size)} | {cm(task['truth'].get('size_m'))} | {cap if cap else '-'} | {force} | "
               f"{f'{mass:.3f}' if mass > 0 else '-'} | {f'{ratio:.2f}' if ratio is not None else '-'} | "
               f"{'tripped' if tripped else '-'} | {'yes' if ok else 'no'} |")

@@ -278,7 +278,23 @@ std::string SummaryJson(const Simulation& sim, double wall_time_s, bool interrup
         entry["truth"]["upright"] = p.upright;
         entry["truth"]["on_back"] = p.on_back;
       }
-      if (carry_k >= 0) {
+      if (carry_k >= 0 && task.request.kind == TaskKind::kApproach) {
+        // The approach (behavior/manip_approach.h): where it aimed, its stops, and the box's
+        // placement lying (the estimate) from the pick's nominal one; beside it on the truth.
+        const ApproachResult& a = carry->approach(carry_k);
+        estimate["stand_target_m"] = {Sig9(a.p_stand_W_m.x()), Sig9(a.p_stand_W_m.y())};
+        estimate["stand_target_yaw_deg"] = Sig9(a.yaw_stand_rad * 180.0 / std::numbers::pi);
+        estimate["box_distance_nominal_m"] = Sig9(a.distance_m);
+        estimate["stops"] = a.tries;
+        estimate["stop_error_m"] = {Sig9(a.stop_error.x()), Sig9(a.stop_error.y())};
+        estimate["stop_error_yaw_deg"] = Sig9(a.stop_error.z() * 180.0 / std::numbers::pi);
+        if (a.lying) {
+          estimate["placement_error_along_m"] = Sig9(a.placement_error.x());
+          estimate["placement_error_across_m"] = Sig9(a.placement_error.y());
+          estimate["placement_error_yaw_deg"] = Sig9(a.placement_error.z() * 180.0 / std::numbers::pi);
+        }
+        entry["estimate"] = estimate;
+      } else if (carry_k >= 0) {
         // The trot's tracking while carrying (from the estimate) and the body the MPC planned for.
         const CarryTracking& t = carry->tracking(carry_k);
         Json c = {{"payload_model", carry->config().payload_model},

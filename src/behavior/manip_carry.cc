@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace alphred {
 
@@ -16,8 +15,23 @@ ManipCarry::ManipCarry(const mpc::SrbBody& robot, const std::array<MpcStance*, k
                        const ManipCarryConfig& config)
     : robot_(robot), stances_(stances), config_(config) {}
 
+void ManipCarry::EnableApproach(const RobotModel& model, const ManipApproachConfig& config) {
+  approach_ = std::make_unique<ManipApproach>(model, config);
+}
+
 void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held, bool in_caster, bool trotting,
                         ControlCommand* command) {
+  MachineView m;
+  m.state = in_caster ? MachineState::kCaster : (trotting ? MachineState::kDynamic : MachineState::kOmni);
+  m.gait = trotting ? GaitType::kTrot : GaitType::kStand;
+  Update(in, held, m, command);
+}
+
+void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held, const MachineView& machine,
+                        ControlCommand* command) {
+  const bool in_caster = machine.state == MachineState::kCaster;
+  const bool trotting =
+      machine.state == MachineState::kDynamic && !machine.in_transition && machine.gait != GaitType::kStand;
   held_ = held != nullptr;
   // The payload: composed once per new estimate (a later pick re-learns it), cleared on release.
   const bool want = held_ && config_.payload_model;
@@ -50,7 +64,7 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
     rec.status = TaskStatus::kRefused;
     ++count_;
     if (running_ >= 0)
-      rec.reason = "a carry_to is under way";
+      rec.reason = records_[running_].kind == TaskKind::kApproach ? "an approach is under way" : "a carry_to is under way";
     else if (!held_)
       rec.reason = "no package is held (no pick-up has completed)";
     else if (!trotting)
@@ -68,18 +82,18 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
       live_ = CarryTracking{};
     }
   }
+  if (r.kind == TaskKind::kApproach && r.index != last_index_ && count_ < kMaxTaskRecords) TakeApproach(in, machine);
   if (running_ < 0) return;
+  if (records_[running_].kind == TaskKind::kApproach) {
+    StepApproach(in, machine, command);
+    return;
+  }
 
-  const BodyState& x = *in.state;
-  const Mat3 R_WB = x.q_WB.toRotationMatrix();
-  const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
   // The package's set-down point (where the pick found it, in B's heading) is what goes to the
   // point: the drop-off puts the box down there (D 5.3 in reverse).
   const Vec3 d_B = held_ ? held->p_B_set_down_m : Vec3::Zero();
-  const Vec3 p_W(x.p_WB_m.x() + std::cos(yaw) * d_B.x() - std::sin(yaw) * d_B.y(),
-                 x.p_WB_m.y() + std::sin(yaw) * d_B.x() + std::cos(yaw) * d_B.y(), 0.0);
-  const Vec3 e_W(target_W_m_.x() - p_W.x(), target_W_m_.y() - p_W.y(), 0.0);
-  const double dist = e_W.norm();
+  const PointLoopError e = PointLoopErrorOf(*in.state, target_W_m_, d_B);
+  const double dist = e.dist_m;
   if (!std::isfinite(dist)) {   // never a non-finite command: stop where the estimate failed
     Finish(in.t_s, TaskStatus::kFailed, "the state estimate is not finite", 0.0);
     command->velocity = VelocityCommand{};
@@ -107,15 +121,52 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
     command->velocity = VelocityCommand{};
     return;
   }
-  const Vec3 v_W = dist > 0.0 ? Vec3(std::min(config_.speed_mps, config_.gain_per_s * dist) / dist * e_W) : Vec3::Zero();
-  // Into the body's heading frame (the velocity command's, D 2.3).
-  const Vec3 v_ref(std::cos(yaw) * v_W.x() + std::sin(yaw) * v_W.y(), -std::sin(yaw) * v_W.x() + std::cos(yaw) * v_W.y(), 0.0);
-  const double yaw_error = std::remainder(yaw_hold_rad_ - yaw, 2.0 * std::numbers::pi);
-  command->velocity.vx_mps = v_ref.x();
-  command->velocity.vy_mps = v_ref.y();
-  command->velocity.yaw_rate_radps =
-      std::clamp(config_.heading_gain_per_s * yaw_error, -config_.max_yaw_rate_radps, config_.max_yaw_rate_radps);
-  if (!arrived_) Accumulate(in, v_ref);
+  const PointLoopGains gains{config_.speed_mps, config_.gain_per_s, config_.heading_gain_per_s, config_.max_yaw_rate_radps};
+  command->velocity = PointLoopCommand(e, yaw_hold_rad_, gains);
+  if (!arrived_) Accumulate(in, Vec3(command->velocity.vx_mps, command->velocity.vy_mps, 0.0));
+}
+
+void ManipCarry::TakeApproach(const ControlInput& in, const MachineView& machine) {
+  const TaskRequest& r = in.command.task;
+  last_index_ = r.index;
+  TaskRecord& rec = records_[count_];
+  rec = TaskRecord{};
+  tracking_[count_] = CarryTracking{};
+  miss_m_[count_] = 0.0;
+  approach_results_[count_] = ApproachResult{};
+  rec.index = r.index;
+  rec.kind = r.kind;
+  rec.t_request_s = rec.t_start_s = rec.t_end_s = in.t_s;
+  rec.status = TaskStatus::kRefused;
+  ++count_;
+  const char* why = "";
+  if (running_ >= 0)
+    rec.reason = records_[running_].kind == TaskKind::kApproach ? "an approach is under way" : "a carry_to is under way";
+  else if (held_)
+    rec.reason = "a package is already latched on the back";
+  else if (!approach_)
+    rec.reason = "the approach is not enabled for this robot (no manipulation tools)";
+  else if (!approach_->Start(in, r, machine, &why))
+    rec.reason = why;
+  else {
+    rec.status = TaskStatus::kRunning;
+    rec.reason = approach_->reason();
+    rec.t_end_s = -1.0;
+    running_ = count_ - 1;
+    live_ = CarryTracking{};
+  }
+  approach_results_[count_ - 1] = approach_ ? approach_->result() : ApproachResult{};
+}
+
+void ManipCarry::StepApproach(const ControlInput& in, const MachineView& machine, ControlCommand* command) {
+  const ManipApproach::Phase p = approach_->Step(in, machine, command);
+  const ApproachResult& a = approach_->result();
+  approach_results_[running_] = a;
+  records_[running_].reason = approach_->reason();
+  if (p == ManipApproach::Phase::kDone)
+    Finish(in.t_s, TaskStatus::kOk, approach_->reason(), std::hypot(a.placement_error.x(), a.placement_error.y()));
+  else if (p == ManipApproach::Phase::kFailed)
+    Finish(in.t_s, TaskStatus::kFailed, approach_->reason(), std::hypot(a.stop_error.x(), a.stop_error.y()));
 }
 
 void ManipCarry::Accumulate(const ControlInput& in, const Vec3& v_ref_H) {
@@ -158,6 +209,7 @@ void ManipCarry::SaveResults(ManipCarryResults* out) const {
   out->records = records_;
   out->tracking = tracking_;
   out->miss_m = miss_m_;
+  out->approach = approach_results_;
   out->applied = applied_;
   out->body = body_;
 }
@@ -167,6 +219,7 @@ void ManipCarry::LoadResults(const ManipCarryResults& in) {
   records_ = in.records;
   tracking_ = in.tracking;
   miss_m_ = in.miss_m;
+  approach_results_ = in.approach;
   applied_ = in.applied;
   body_ = in.body;
 }

@@ -22,12 +22,21 @@
 //            estimate, horizontal, body heading), base height mean and spread, roll and pitch
 //            RMSE and peaks.
 //
+//   approach a request taken standing in the legged mode (omni or dynamic) with nothing held:
+//            ManipApproach (behavior/manip_approach.h) trots to the pose that faces the box
+//            with the same loop (behavior/point_heading_loop.h), stops and lies down; its
+//            record ends ok lying in front of the box (miss_m: the placement's horizontal
+//            error from the nominal one), failed otherwise. Only with EnableApproach().
+//
 // Fixed storage; Update() and After() never allocate. Records as the modes' (TaskRecord).
 #pragma once
 
 #include <array>
+#include <memory>
 
+#include "behavior/manip_approach.h"
 #include "behavior/manip_task_desk.h"
+#include "behavior/point_heading_loop.h"
 #include "behavior/task_activity.h"
 #include "control/controller.h"
 #include "control/mpc_stance.h"
@@ -67,6 +76,7 @@ struct ManipCarryResults {
   std::array<TaskRecord, kMaxTaskRecords> records{};
   std::array<CarryTracking, kMaxTaskRecords> tracking{};   // final, when the record ended
   std::array<double, kMaxTaskRecords> miss_m{};
+  std::array<ApproachResult, kMaxTaskRecords> approach{};   // an approach record's (else zero)
   bool applied = false;
   mpc::SrbBody body;
 };
@@ -79,9 +89,18 @@ class ManipCarry {
   ManipCarry(const mpc::SrbBody& robot, const std::array<MpcStance*, kMaxStances>& stances,
              const ManipCarryConfig& config = {});
 
-  // Before the mode machine's update: the payload to the MPCs, a carry_to request taken, and
-  // while one runs the velocity command in *command replaced. held: the package on the back
-  // (nullptr: none); state: the machine's now.
+  // The approach task for `model` (its manipulation tools); without it an approach is refused.
+  // Configuration: allocates.
+  void EnableApproach(const RobotModel& model, const ManipApproachConfig& config = {});
+
+  // Before the mode machine's update: the payload to the MPCs, a carry_to or approach request
+  // taken, and while one runs the velocity command in *command replaced (an approach also
+  // requests gaits and the caster mode there). held: the package on the back (nullptr: none);
+  // machine: the machine's state now.
+  void Update(const ControlInput& in, const task::PackageOnBody* held, const MachineView& machine,
+              ControlCommand* command);
+  // The same with the machine's state told as: on the casters, or trotting in the dynamic mode
+  // (neither: standing in omni).
   void Update(const ControlInput& in, const task::PackageOnBody* held, bool in_caster, bool trotting,
               ControlCommand* command);
   // After the machine's update: the magnet stays on while a package is held.
@@ -100,9 +119,13 @@ class ManipCarry {
   void LoadResults(const ManipCarryResults& in);   // the records of a carry in another process
   // Record k's final horizontal distance to its point (m).
   double miss_m(int k) const { return miss_m_[k]; }
+  // Record k's approach result (an approach record's; the running one's so far).
+  const ApproachResult& approach(int k) const { return approach_results_[k]; }
 
  private:
   void Accumulate(const ControlInput& in, const Vec3& v_ref_B);
+  void TakeApproach(const ControlInput& in, const MachineView& machine);
+  void StepApproach(const ControlInput& in, const MachineView& machine, ControlCommand* command);
   void Finish(double t_s, TaskStatus status, const char* reason, double miss_m);
 
   mpc::SrbBody robot_;
@@ -122,6 +145,8 @@ class ManipCarry {
   std::array<CarryTracking, kMaxTaskRecords> tracking_{};
   CarryTracking live_;   // the running record's
   std::array<double, kMaxTaskRecords> miss_m_{};
+  std::unique_ptr<ManipApproach> approach_;   // EnableApproach's
+  std::array<ApproachResult, kMaxTaskRecords> approach_results_{};
   // Sums while a carry runs.
   double sum_v2_ = 0.0, sum_h_ = 0.0, sum_h2_ = 0.0, sum_roll2_ = 0.0, sum_pitch2_ = 0.0;
 };

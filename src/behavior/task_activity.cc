@@ -21,6 +21,7 @@ const char* ToString(TaskKind k) {
     case TaskKind::kDrop: return "drop";
     case TaskKind::kPress: return "press";
     case TaskKind::kStrike: return "strike";
+    case TaskKind::kApproach: return "approach";
   }
   return "none";
 }

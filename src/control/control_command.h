@@ -46,7 +46,8 @@ struct GaitRequest {
 };
 
 // The scenario's `tasks:` kinds (DESIGN.md); kNone: no request this cycle.
-enum class TaskKind : std::uint8_t { kNone, kPick, kCarryTo, kDrop, kPress, kStrike };
+// kApproach: walk to the pose that faces a package and lie down before its pick (D 5.3 steps 1-2).
+enum class TaskKind : std::uint8_t { kNone, kPick, kCarryTo, kDrop, kPress, kStrike, kApproach };
 
 struct TaskRequest {
   TaskKind kind = TaskKind::kNone;
@@ -59,10 +60,10 @@ struct TaskRequest {
   // horizontal direction from the robot's CoM to the point.
   Vec3 direction_W = Vec3::Zero();
   double speed_mps = 0.0;              // strike: foot speed at the plate
-  // pick: the package's full sizes (length, width, height), m, as the scenario knows them
+  // pick / approach: the package's full sizes (length, width, height), m, as the scenario knows them
   // (D 5.2.3's a-priori package information); point_W_m its centre, world. Zero otherwise.
   Vec3 package_size_m = Vec3::Zero();
-  double package_yaw_rad = 0.0;        // pick: the package's x axis from the world's, about z
+  double package_yaw_rad = 0.0;        // pick / approach: the package's x axis from the world's, about z
   // The entry's index in the scenario's `tasks:` (-1: none). The timeline holds the latest
   // task in the command until the next one, so a consumer slower than the timeline still
   // sees it: a new index is a new request.

@@ -127,7 +127,7 @@ inline constexpr std::uint32_t kControlCycleInputLayout = 4;    // bump with Sen
 inline constexpr std::uint32_t kControllerPlanLayout = 1;       // bump with WorldPlan / ComPlan / this
 inline constexpr std::uint32_t kControlCycleOutputLayout = 5;   // bump with JointCommand / BodyReference / ContactReport / this
 inline constexpr std::uint32_t kControllerModesLayout = 1;      // bump with ModeInterval / TransitionRecord / this
-inline constexpr std::uint32_t kControllerTasksLayout = 7;      // bump with ModeTaskState / TaskRecord / the desk's results / the carry's / this
+inline constexpr std::uint32_t kControllerTasksLayout = 8;      // bump with ModeTaskState / TaskRecord / the desk's results / the carry's / this
 
 }  // namespace alphred
 

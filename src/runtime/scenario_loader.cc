@@ -168,14 +168,15 @@ constexpr double kMaxTaskForceN = 500.0;
 constexpr double kMaxStrikeSpeedMps = 5.0;
 constexpr int kMaxTasks = 1000;
 
-// The manipulation tasks of issue 13 (D 5.3): pick a named package, carry_to a point on the
-// ground, drop the package held. `package` names an entry of `packages:`; the request carries
-// its scenario size as the a-priori package information D 5.2.3 allows the robot to know.
+// The manipulation tasks of issue 13 (D 5.3): approach a named package (face it and lie down),
+// pick it, carry_to a point on the ground, drop the package held. `package` names an entry of
+// `packages:`; the request carries its scenario size and pose as the a-priori package
+// information D 5.2.3 allows the robot to know.
 void ReadManipulationTask(const YamlMap& m, const std::string& type,
                           const std::vector<sim::PackageConfig>& packages, TaskRequest* r) {
-  if (type == "pick") {
+  if (type == "pick" || type == "approach") {
     OnlyKeys(m, {"t", "type", "package"});
-    r->kind = TaskKind::kPick;
+    r->kind = type == "pick" ? TaskKind::kPick : TaskKind::kApproach;
     const std::string name = m.RequiredString("package");
     for (std::size_t k = 0; k < packages.size(); ++k)
       if (packages[k].name == name) {
@@ -203,9 +204,9 @@ ScenarioTask ReadTask(const YamlMap& m, double previous_t_s, int index, const st
   ScenarioTask task;
   TaskRequest& r = task.request;
   r.index = index;
-  if (!m.Has("type")) m.Fail("type", "missing required key (press | strike | pick | carry_to | drop)");
-  const std::string type = m.Choice("type", {"press", "strike", "pick", "carry_to", "drop"}, "");
-  if (type == "pick" || type == "carry_to" || type == "drop") {
+  if (!m.Has("type")) m.Fail("type", "missing required key (press | strike | approach | pick | carry_to | drop)");
+  const std::string type = m.Choice("type", {"press", "strike", "approach", "pick", "carry_to", "drop"}, "");
+  if (type == "approach" || type == "pick" || type == "carry_to" || type == "drop") {
     task.t_s = m.Has("t") ? m.RequiredDouble("t") : previous_t_s;
     ReadManipulationTask(m, type, packages, &r);
     return task;

@@ -101,12 +101,17 @@ std::array<bool, kNumLocomotionModes> WantedModes(const Scenario& s) {
   wanted[static_cast<int>(s.mode)] = true;
   for (const Command& c : s.commands)
     if (c.has_mode) wanted[static_cast<int>(c.mode)] = true;
+  // The approach lies down on the casters itself (behavior/manip_approach.h).
+  for (const ScenarioTask& t : s.tasks)
+    if (t.request.kind == TaskKind::kApproach) wanted[static_cast<int>(Mode::kCaster)] = true;
   return wanted;
 }
 
 bool HasModeRequests(const Scenario& s) {
   for (const Command& c : s.commands)
     if (c.has_mode) return true;
+  for (const ScenarioTask& t : s.tasks)
+    if (t.request.kind == TaskKind::kApproach) return true;   // its lie-down
   return false;
 }
 
@@ -124,6 +129,15 @@ void CheckModes(const Scenario& s, const ModeSet& set) {
       throw ConfigError(s.file, key,
                         std::string("mode changes need planner: straight_line (the ") + ToString(s.planner) +
                             " planner plans for one stance)");
+  }
+  for (std::size_t i = 0; i < s.tasks.size(); ++i) {
+    if (s.tasks[i].request.kind != TaskKind::kApproach) continue;
+    const std::string key = "tasks[" + std::to_string(i) + "].type";
+    if (missing(Mode::kCaster))
+      throw ConfigError(s.file, key, "approach lies down on the casters: mode 'caster' is not available in this build");
+    if (s.planner != PlannerKind::kStraightLine)
+      throw ConfigError(s.file, key, std::string("approach changes modes: it needs planner: straight_line (the ") +
+                                         ToString(s.planner) + " planner plans for one stance)");
   }
 }
 
@@ -188,6 +202,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   start.state = s.start == StartPose::kLying && s.mode != Mode::kCaster ? MachineState::kLying : StateOf(s.mode);
   std::size_t requests = 0;
   for (const Command& c : s.commands) requests += c.has_mode ? 1 : 0;
+  for (const ScenarioTask& t : s.tasks) requests += t.request.kind == TaskKind::kApproach ? 1 : 0;   // its lie-down
   // Each request makes at most two transitions (X -> omni -> Y), each a timeline entry.
   start.capacity = 2 * requests + 4;
   machine_ = std::make_unique<ModeMachine>(std::move(modes), &behavior_, context, start);
@@ -209,6 +224,8 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
     carry_ = std::make_unique<ManipCarry>(
         robot_body, std::array<MpcStance*, ManipCarry::kMaxStances>{stance_of(&machine_->hub()), dynamic ? stance_of(&dynamic->legged()) : nullptr},
         carry);
+    // The approach before a belly pick (behavior/manip_approach.h): on a robot with the tools.
+    if (p.tools() != nullptr && p.tools()->faced_limb >= 0) carry_->EnableApproach(p);
   }
   if (behavior_.plan()) {
     if (s.controller == ControllerKind::kStand)
@@ -341,10 +358,11 @@ void Stack::ControlCycle(double t_s, double t_hal_s, bool estimator_settled) {
     const task::PackageOnBody* held = nullptr;
     if (caster_ && caster_->manipulation_tasks().holding())
       held = &caster_->manipulation_tasks().payload(caster_->manipulation_tasks().held_record());
-    const MachineState state = machine_->state();
-    const bool trotting = state == MachineState::kDynamic && !machine_->in_transition() &&
-                          behavior_.schedule().gait() != GaitType::kStand;
-    carry_->Update(in, held, state == MachineState::kCaster, trotting, &in.command);
+    MachineView view;
+    view.state = machine_->state();
+    view.in_transition = machine_->in_transition();
+    view.gait = behavior_.schedule().gait();
+    carry_->Update(in, held, view, &in.command);
   }
   MachineInput min;
   min.control = in;

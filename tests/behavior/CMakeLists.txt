@@ -46,4 +46,5 @@ alphred_test(biped_start_test SOURCES biped_start_test.cc DEPS alphred::runtime)
 # Issue 13 after the latch: the payload handed to the MPC (against a point-mass grid and MuJoCo's
 # composite inertia), carry_to's command and ending; its allocation count in its own binary.
 alphred_test(manip_carry_test SOURCES manip_carry_test.cc DEPS alphred::behavior alphred::sim mujoco::mujoco)
+alphred_test(manip_approach_test SOURCES manip_approach_test.cc DEPS alphred::behavior)
 alphred_test(manip_carry_alloc_test SOURCES manip_carry_alloc_test.cc DEPS alphred::behavior alphred::runtime)
