@@ -69,7 +69,6 @@ bool ManipApproach::Start(const ControlInput& in, const TaskRequest& r, const Ma
   }
   t_start_s_ = t_phase_s_ = in.t_s;
   gait_asked_ = false;
-  t_arrived_s_ = -1.0;
   phase_ = Phase::kTrot;
   reason_ = "trotting to the pose that faces the box";
   return true;
@@ -122,9 +121,7 @@ ManipApproach::Phase ManipApproach::Step(const ControlInput& in, const MachineVi
         break;
       }
       if (m.in_transition) break;
-      const bool at_pose = e.dist_m < config_.arrive_tol_m && std::abs(yaw_error) < config_.arrive_yaw_tol_rad;
-      if (at_pose && t_arrived_s_ < 0.0) t_arrived_s_ = in.t_s;
-      if (at_pose && in.t_s - t_arrived_s_ >= config_.hold_s) {
+      if (e.dist_m < config_.arrive_tol_m && std::abs(yaw_error) < config_.arrive_yaw_tol_rad) {
         command->gait = GaitRequest{true, GaitType::kStand, config_.stance_s, config_.swing_s};
         phase_ = Phase::kStop;
         t_phase_s_ = in.t_s;
@@ -150,7 +147,6 @@ ManipApproach::Phase ManipApproach::Step(const ControlInput& in, const MachineVi
         phase_ = Phase::kTrot;
         t_phase_s_ = in.t_s;
         gait_asked_ = false;
-        t_arrived_s_ = -1.0;
         reason_ = "trotting to the pose that faces the box again (the stop drifted)";
       }
       break;

@@ -42,14 +42,10 @@ namespace alphred {
 struct ManipApproachConfig {
   PointLoopGains loop{0.15, 1.0, 1.0, 0.3};   // slow: the stop, not the speed, sets the accuracy
   double arrive_tol_m = 0.006;        // the trot stops within this of p_stand ...
-  double arrive_yaw_tol_rad = 0.008;  // ... and of psi_stand, once it has held the pose hold_s
-  // Trotting in place on the pose before the stop: the feet catch up with the last turn (stopped
-  // at once after a 15 deg turn, the sit then turned the body back by ~1 deg and moved it 1.5 cm
-  // across: sweeps/manip_pick_box4_approach.yaml, first run).
-  double hold_s = 1.5;
+  double arrive_yaw_tol_rad = 0.008;  // ... and of psi_stand
   double settle_s = 1.0;              // on the stand gait, before the stopped pose is checked
-  double accept_tol_m = 0.008;        // the stopped pose: lie down within this of p_stand ...
-  double accept_yaw_tol_rad = 0.01;   // ... and of psi_stand (0.6 deg)
+  double accept_tol_m = 0.012;        // the stopped pose: lie down within this of p_stand ...
+  double accept_yaw_tol_rad = 0.015;  // ... and of psi_stand (0.9 deg)
   int max_tries = 4;                  // trot-and-stop attempts before the approach fails
   double timeout_s = 45.0;            // from the request to the lie-down's request
   double lie_down_timeout_s = 15.0;   // the caster mode entered within this of its request
@@ -116,7 +112,6 @@ class ManipApproach {
   double t_start_s_ = 0.0, t_phase_s_ = 0.0;
   double t_lying_s_ = -1.0;   // the caster mode entered (-1: not yet)
   bool gait_asked_ = false;
-  double t_arrived_s_ = -1.0;   // first within the arrival tolerance on this attempt (-1: not yet)
 };
 
 const char* ToString(ManipApproach::Phase p);

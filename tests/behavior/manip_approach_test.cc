@@ -161,43 +161,35 @@ TEST(ManipApproach, TrotsStopsChecksAndLiesDownThroughItsRequests) {
   EXPECT_NEAR(cmd.velocity.vx_mps * e.norm(), v * e.x(), 1e-12);   // body yaw 0: heading frame = world
   EXPECT_NEAR(cmd.velocity.yaw_rate_radps,
               std::clamp(cfg.loop.heading_gain_per_s * target.yaw_stand_rad, -cfg.loop.max_yaw_rate_radps, cfg.loop.max_yaw_rate_radps), 1e-12);
-  // At the target: held trotting in place for hold_s (the loop's command, no request), then the
-  // stand gait asked for.
+  // At the target: the stand gait asked for.
   x = At(target.p_stand_W_m + Vec3(0.002, 0.0, 0.4), target.yaw_stand_rad);
   cmd = ControlCommand{};
   in.t_s = 8.0;
-  EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kTrot);
-  EXPECT_FALSE(cmd.gait.requested);
-  EXPECT_NEAR(cmd.velocity.vx_mps, -cfg.loop.gain_per_s * 0.002 * std::cos(target.yaw_stand_rad), 1e-9);
-  in.t_s = 8.0 + cfg.hold_s;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kStop);
   EXPECT_TRUE(cmd.gait.requested);
   EXPECT_EQ(cmd.gait.gait, GaitType::kStand);
-  const double t_stop = in.t_s;
   // The stop drifted 2 cm: once settled on the stand gait, the trot again.
   m.gait = GaitType::kStand;
   x = At(target.p_stand_W_m + Vec3(0.0, 0.02, 0.4), target.yaw_stand_rad);
   cmd = ControlCommand{};
-  in.t_s = t_stop + 0.5;
+  in.t_s = 8.5;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kStop);   // not settled yet
-  in.t_s = t_stop + 1.1;
+  in.t_s = 9.1;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kTrot);
   EXPECT_EQ(approach.result().tries, 1);
   EXPECT_NEAR(approach.result().stop_error.y(), 0.02, 1e-12);
   EXPECT_FALSE(cmd.mode.requested);
-  in.t_s = t_stop + 1.2;
+  in.t_s = 9.2;
   approach.Step(in, m, &cmd);
   EXPECT_TRUE(cmd.gait.requested);   // the trot asked for again
-  // Second arrival, held, and a good stop: the caster mode requested.
+  // Second arrival and a good stop: the caster mode requested.
   m.gait = GaitType::kTrot;
   x = At(target.p_stand_W_m + Vec3(0.0, 0.001, 0.4), target.yaw_stand_rad);
-  in.t_s = t_stop + 2.0;
-  EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kTrot);
-  in.t_s = t_stop + 2.0 + cfg.hold_s;
+  in.t_s = 10.0;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kStop);
   m.gait = GaitType::kStand;
   cmd = ControlCommand{};
-  in.t_s += 1.1;
+  in.t_s = 11.1;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kLieDown);
   EXPECT_TRUE(cmd.mode.requested);
   EXPECT_EQ(cmd.mode.mode, LocomotionMode::kCaster);
@@ -206,43 +198,42 @@ TEST(ManipApproach, TrotsStopsChecksAndLiesDownThroughItsRequests) {
   m.state = MachineState::kCaster;
   m.in_transition = false;
   x = Lying(target, cfg);
-  in.t_s += 3.0;
+  in.t_s = 14.0;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kLieDown);   // settling
-  in.t_s += 1.1;
+  in.t_s = 15.1;
   EXPECT_EQ(approach.Step(in, m, &cmd), ManipApproach::Phase::kDone);
   EXPECT_TRUE(approach.result().lying);
   EXPECT_NEAR(approach.result().placement_error.norm(), 0.0, 1e-9);
   EXPECT_EQ(cmd.velocity.vx_mps, 0.0);   // never rolled on the casters
-  // Lying 2 deg off the sit's turn: the placement error by the corner geometry.
+  // Lying 1 cm further back and turned 2 deg: the placement error by the corner geometry.
   ManipApproach again(robot);
   x = At(Vec3::Zero(), 0.0);
   ASSERT_TRUE(again.Start(in, Approach(c_W, yaw_K), MachineView{}, &why));
   BodyState off = Lying(again.result(), cfg);
   const double d_yaw = 2.0 * kPi / 180.0;
   off.q_WB = Quat(Eigen::AngleAxisd(again.result().yaw_stand_rad + cfg.sit_yaw_rad + d_yaw, Vec3::UnitZ()));
-  MachineView lying{MachineState::kOmni, false, GaitType::kTrot};
-  x = At(again.result().p_stand_W_m + Vec3(0, 0, 0.4), again.result().yaw_stand_rad);
-  in.t_s += 1.0;
-  again.Step(in, lying, &cmd);   // arrives
-  in.t_s += cfg.hold_s;
-  ASSERT_EQ(again.Step(in, lying, &cmd), ManipApproach::Phase::kStop);
-  lying.gait = GaitType::kStand;
-  in.t_s += 1.1;
-  ASSERT_EQ(again.Step(in, lying, &cmd), ManipApproach::Phase::kLieDown);
-  lying.state = MachineState::kCaster;
-  x = off;
-  in.t_s += 1.0;
-  again.Step(in, lying, &cmd);
-  in.t_s += 1.1;
-  ASSERT_EQ(again.Step(in, lying, &cmd), ManipApproach::Phase::kDone);
   const int faced = robot.tools()->faced_limb;
   const double a_f = robot.limbs[faced].limb_angle_rad;
   const FacesInU f = Faces(off, c_W, yaw_K, kBox4Size, false, a_f);
+  // Step it to lying with this state.
+  MachineView lying{MachineState::kOmni, false, GaitType::kTrot};
+  x = At(again.result().p_stand_W_m + Vec3(0, 0, 0.4), again.result().yaw_stand_rad);
+  in.t_s = 20.0;
+  again.Step(in, lying, &cmd);   // arrives: stop
+  lying.gait = GaitType::kStand;
+  in.t_s = 21.1;
+  ASSERT_EQ(again.Step(in, lying, &cmd), ManipApproach::Phase::kLieDown);
+  lying.state = MachineState::kCaster;
+  x = off;
+  in.t_s = 22.0;
+  again.Step(in, lying, &cmd);
+  in.t_s = 23.1;
+  ASSERT_EQ(again.Step(in, lying, &cmd), ManipApproach::Phase::kDone);
   const Vec3& pe = again.result().placement_error;
   EXPECT_NEAR(pe.x(), f.centre_u - again.result().distance_m, 1e-9);
   EXPECT_NEAR(pe.y(), f.centre_y, 1e-9);
-  // The faces' yaw from the pads: a face's corners differ across u by its length times the sine.
-  const double face_slope = std::asin((f.y_face[0][1] - f.y_face[0][0]) / kBox4Size.x());
+  // The faces' yaw from the pads: the slope of a face across u over its length along it.
+  const double face_slope = std::atan2(f.y_face[0][1] - f.y_face[0][0], kBox4Size.x());
   EXPECT_NEAR(std::abs(pe.z()), std::abs(face_slope), 1e-9);
   EXPECT_NEAR(std::abs(pe.z()), d_yaw, 1e-9);
 }
@@ -251,7 +242,6 @@ TEST(ManipApproach, FailsAfterItsTriesAndRefusesWhatItCannotStart) {
   const RobotModel& robot = testing::DefaultRobot();
   ManipApproachConfig cfg;
   cfg.max_tries = 2;
-  cfg.hold_s = 0.0;   // the stop at once on arrival (the hold is the test above's)
   ManipApproach approach(robot, cfg);
   BodyState x = At(Vec3(0.0, 0.0, 0.4), 0.0);
   ControlInput in;

@@ -92,10 +92,10 @@ TEST(ManipCarryAlloc, ApproachInTheCycleAllocatesNothing) {
   bool asked_trot = false, asked_stand = false, asked_caster = false;
   {
     testing::AllocationWindow window;
-    for (int k = 0; k < 1100; ++k) {   // 250 cycles a second (in.t_s)
-      if (k == 100) m.gait = GaitType::kTrot;    // then 1.5 s on the pose: the stand asked for
-      if (k == 500) m.gait = GaitType::kStand;   // 1 s later the stopped pose checked
-      if (k == 800) m.state = MachineState::kCaster;
+    for (int k = 0; k < 700; ++k) {   // 250 cycles a second (in.t_s)
+      if (k == 100) m.gait = GaitType::kTrot;
+      if (k == 200) m.gait = GaitType::kStand;
+      if (k == 400) m.state = MachineState::kCaster;
       command = ControlCommand{};
       in.t_s = 1.0 + 0.004 * k;
       carry.Update(in, nullptr, m, &command);
