@@ -232,8 +232,8 @@ TEST(ManipApproach, TrotsStopsChecksAndLiesDownThroughItsRequests) {
   const Vec3& pe = again.result().placement_error;
   EXPECT_NEAR(pe.x(), f.centre_u - again.result().distance_m, 1e-9);
   EXPECT_NEAR(pe.y(), f.centre_y, 1e-9);
-  // The faces' yaw from the pads: the slope of a face across u over its length along it.
-  const double face_slope = std::atan2(f.y_face[0][1] - f.y_face[0][0], kBox4Size.x());
+  // The faces' yaw from the pads: a face's corners differ across u by its length times the sine.
+  const double face_slope = std::asin((f.y_face[0][1] - f.y_face[0][0]) / kBox4Size.x());
   EXPECT_NEAR(std::abs(pe.z()), std::abs(face_slope), 1e-9);
   EXPECT_NEAR(std::abs(pe.z()), d_yaw, 1e-9);
 }

@@ -72,6 +72,26 @@ TEST_F(Tasks, ManipulationTasksNeedTheirOwnKeys) {
   EXPECT_EQ(ErrorOf("  - {t: 1.0, type: pick, package: nobox}\n").key(), "tasks[0].package");
   EXPECT_EQ(ErrorOf("  - {t: 1.0, type: carry_to}\n").key(), "tasks[0].pos");
   EXPECT_EQ(ErrorOf("  - {t: 1.0, type: drop, limb: 2}\n").key(), "tasks[0].limb");
+  // The approach (behavior/manip_approach.h): a package's name, nothing else.
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: approach}\n").key(), "tasks[0].package");
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: approach, package: nobox}\n").key(), "tasks[0].package");
+  EXPECT_EQ(ErrorOf("  - {t: 1.0, type: approach, package: nobox, pos: [1, 0]}\n").key(), "tasks[0].pos");
+}
+
+TEST_F(Tasks, AnApproachCarriesItsPackagesSizeAndPose) {
+  const fs::path p = dir_ / "a.yaml";
+  std::ofstream(p) << "robot: " ALPHRED_SOURCE_DIR "/robots/alphred2\nduration_s: 10\n"
+                      "packages:\n  - {name: box4, size: [0.215, 0.31, 0.14], mass_kg: 1.0, pos: [0.5, 0.4, 0.07], yaw_deg: 30}\n"
+                      "tasks:\n  - {t: 1.0, type: approach, package: box4}\n  - {t: 2.0, type: pick, package: box4}\n";
+  const Scenario s = LoadScenario(p.string());
+  ASSERT_EQ(s.tasks.size(), 2u);
+  const TaskRequest& a = s.tasks[0].request;
+  EXPECT_EQ(a.kind, TaskKind::kApproach);
+  EXPECT_EQ(a.package, 0);
+  EXPECT_EQ(a.package_size_m, Vec3(0.215, 0.31, 0.14));
+  EXPECT_EQ(a.point_W_m, Vec3(0.5, 0.4, 0.07));
+  EXPECT_NEAR(a.package_yaw_rad, 30.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_EQ(s.tasks[1].request.kind, TaskKind::kPick);
 }
 
 TEST_F(Tasks, BadEntriesNameTheirKey) {
