@@ -18,6 +18,8 @@ alphred_test(biped_balance_test SOURCES biped_balance_test.cc DEPS alphred::runt
 alphred_test(biped_shelf_pick_test SOURCES biped_shelf_pick_test.cc DEPS alphred::runtime)
 # Issue 13: scenarios/pick_box4.yaml, the pick's geometry check before contact, on the EKF.
 alphred_test(manip_pick_scenario_test SOURCES manip_pick_scenario_test.cc DEPS alphred::runtime)
+# scenarios/pick_box4_approach.yaml (issue 13, D 5.3 steps 1-2): the approach, the lie-down, the pick.
+alphred_test(manip_approach_scenario_test SOURCES manip_approach_scenario_test.cc DEPS alphred::runtime)
 # scenarios/deliver_box4.yaml (issue 13 after the latch): pick, stand, trot carry_to 3 m, payload model on and off.
 alphred_test(deliver_scenario_test SOURCES deliver_scenario_test.cc DEPS alphred::runtime)
 # Issue 13, D Table 5.1: two of scenarios/table_5_1's boxes refused before any contact (MuJoCo's contact list).
