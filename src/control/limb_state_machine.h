@@ -65,7 +65,7 @@
 // diagonal, or its block edge unloads it), and the held foot leaves its diagonal on one leg.
 // Such a foot reaches down where it stands (LTD), lands again (TD, ST) and carries its share;
 // on the level it is the same foot found again within millimetres. Only the slip test (a foot
-// moving over the ground) still lifts a stance foot (ELO). docs/robustness.md "Lost contacts".
+// moving over the ground) still lifts a stance foot (ELO). docs/limb_state_machine.md.
 // The ST/ETD contact-loss debounce (to ELO, and ETD to SW) is ours (D switches at once): a single low reading of a
 // 10 N switch under a lightly loaded stance foot should not drop it for the rest of the stance;
 // set it to 0 for D's behaviour.
