@@ -81,33 +81,26 @@ Vec3 FootReposition::FootInS(int i, const Vec3& q, const Vec3& p_WB, const Mat3&
   return R_WS_.transpose() * (p_WB + R_WB * kinematics_.FootPosition(i, q) - o_W_m_);
 }
 
-void FootReposition::Start(const ControlInput& in, const ModePose& target) {
+RepositionFrame FootReposition::Frame(const ControlInput& in, const ModePose& target) const {
+  RepositionFrame f;
   const BodyState& x = *in.state;
   const Mat3 R_WB = x.q_WB.toRotationMatrix();
-  yaw0_rad_ = YawOf(R_WB);
-  R_WS_ = RotationFromRollPitchYaw(0.0, 0.0, yaw0_rad_);
-  status_ = RepositionStatus::kRunning;
-  reason_ = "";
-  recovered_ = false;
-  recovering_ = false;
-  margin_m_ = min_margin_m_ = std::numeric_limits<double>::quiet_NaN();
+  f.yaw_rad = YawOf(R_WB);
+  const Mat3 R_WS = RotationFromRollPitchYaw(0.0, 0.0, f.yaw_rad);
   int n_stance = 0;
   double z_sum = 0.0;
   std::array<Vec3, kNumLimbs> p_WF{};
   for (int i = 0; i < kNumLimbs; ++i) {
     p_WF[i] = x.p_WB_m + R_WB * kinematics_.FootPosition(i, in.sensors->q_rad.segment<3>(3 * i));
-    stance_[i] = in.contacts->contact[i];
-    lost_s_[i] = 0.0;
-    if (stance_[i]) {
+    f.stance[i] = in.contacts->contact[i];
+    if (f.stance[i]) {
       ++n_stance;
       z_sum += p_WF[i].z();
     }
   }
-  o_W_m_ = Vec3(x.p_WB_m.x(), x.p_WB_m.y(), n_stance > 0 ? z_sum / n_stance : x.p_WB_m.z() - target.base_height_m);
-  for (int i = 0; i < kNumLimbs; ++i) foot_S_m_[i] = R_WS_.transpose() * (p_WF[i] - o_W_m_);
-  c_S_m_ = Vec2::Zero();
-  h_S_m_ = x.p_WB_m.z() - o_W_m_.z();
-  height_start_m_ = h_S_m_;
+  f.o_W_m = Vec3(x.p_WB_m.x(), x.p_WB_m.y(), n_stance > 0 ? z_sum / n_stance : x.p_WB_m.z() - target.base_height_m);
+  for (int i = 0; i < kNumLimbs; ++i) f.foot_S_m[i] = R_WS.transpose() * (p_WF[i] - f.o_W_m);
+  f.height_start_m = x.p_WB_m.z() - f.o_W_m.z();
   // The target's body height above its feet' centres.
   int n_target = 0;
   double depth = 0.0;
@@ -116,14 +109,41 @@ void FootReposition::Start(const ControlInput& in, const ModePose& target) {
     depth -= target.foot_pos_B_m[i].z();
     ++n_target;
   }
-  height_target_m_ = n_target > 0 ? depth / n_target : h_S_m_;
+  f.height_target_m = n_target > 0 ? depth / n_target : f.height_start_m;
   for (int i = 0; i < kNumLimbs; ++i) {
     const Vec3& p = target.foot_pos_B_m[i];
-    target_stance_[i] = target.stance[i];
-    target_S_m_[i] = Vec3(p.x(), p.y(), target.stance[i] ? 0.0 : height_target_m_ + p.z());
-    const bool there = (foot_S_m_[i] - target_S_m_[i]).head<2>().norm() < config_.skip_distance_m;
-    done_[i] = there && stance_[i] == target_stance_[i];
+    f.target_stance[i] = target.stance[i];
+    f.target_S_m[i] = Vec3(p.x(), p.y(), target.stance[i] ? 0.0 : f.height_target_m + p.z());
+    const bool there = (f.foot_S_m[i] - f.target_S_m[i]).head<2>().norm() < config_.skip_distance_m;
+    f.done[i] = there && f.stance[i] == f.target_stance[i];
   }
+  return f;
+}
+
+void FootReposition::Start(const ControlInput& in, const ModePose& target) {
+  const RepositionFrame f = Frame(in, target);
+  yaw0_rad_ = f.yaw_rad;
+  R_WS_ = RotationFromRollPitchYaw(0.0, 0.0, yaw0_rad_);
+  status_ = RepositionStatus::kRunning;
+  reason_ = "";
+  recovered_ = false;
+  recovering_ = false;
+  margin_m_ = min_margin_m_ = std::numeric_limits<double>::quiet_NaN();
+  int n_stance = 0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    stance_[i] = f.stance[i];
+    lost_s_[i] = 0.0;
+    n_stance += stance_[i] ? 1 : 0;
+  }
+  o_W_m_ = f.o_W_m;
+  foot_S_m_ = f.foot_S_m;
+  c_S_m_ = Vec2::Zero();
+  h_S_m_ = f.height_start_m;
+  height_start_m_ = h_S_m_;
+  height_target_m_ = f.height_target_m;
+  target_S_m_ = f.target_S_m;
+  target_stance_ = f.target_stance;
+  done_ = f.done;
   t_last_s_ = in.t_s;
   t_lift_s_ = in.t_s;
   share_ = 1.0;
@@ -135,34 +155,91 @@ void FootReposition::Start(const ControlInput& in, const ModePose& target) {
   NextStep(in.t_s);
 }
 
+int FootReposition::NextFoot(const std::array<bool, kNumLimbs>& done, const std::array<bool, kNumLimbs>& stance,
+                             const std::array<bool, kNumLimbs>& target_stance) {
+  int next = -1;
+  for (int pass = 0; pass < 3 && next < 0; ++pass) {
+    for (int i = 0; i < kNumLimbs && next < 0; ++i) {
+      if (done[i]) continue;
+      const bool up = !stance[i];
+      if ((pass == 0 && up) || (pass == 1 && !up && target_stance[i]) || (pass == 2 && !up && !target_stance[i]))
+        next = i;
+    }
+  }
+  return next;
+}
+
+double FootReposition::LiftMargin(const std::array<Vec2, 3>& tri) const {
+  const double sides = (tri[0] - tri[1]).norm() + (tri[1] - tri[2]).norm() + (tri[2] - tri[0]).norm();
+  const Vec2 e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
+  const double inradius = sides > 0.0 ? std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / sides : 0.0;
+  return std::max(config_.margin_m, config_.inradius_fraction * inradius);
+}
+
+int FootReposition::OtherFeet(const std::array<Vec3, kNumLimbs>& feet_S, const std::array<bool, kNumLimbs>& stance,
+                              int foot, std::array<Vec2, 3>* tri) {
+  int n = 0;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (i == foot || !stance[i]) continue;
+    if (n < 3) (*tri)[n] = feet_S[i].head<2>();
+    ++n;
+  }
+  return n;
+}
+
+bool FootReposition::CentreTarget(const std::array<Vec3, kNumLimbs>& feet_S, const std::array<bool, kNumLimbs>& stance,
+                                  Vec2* c_S) const {
+  std::array<Vec2, 3> tri;
+  const int n = OtherFeet(feet_S, stance, -1, &tri);
+  Vec2 mean = Vec2::Zero();
+  for (int i = 0; i < kNumLimbs; ++i)
+    if (stance[i]) mean += feet_S[i].head<2>();
+  if (n > 0) *c_S = Vec2(mean / n);
+  return n != 3 || ShiftTarget(tri, *c_S, config_.margin_m, c_S);
+}
+
+int FootReposition::Preview(const RepositionFrame& frame, std::array<RepositionStop, kMaxRepositionStops>* out) const {
+  std::array<Vec3, kNumLimbs> feet = frame.foot_S_m;
+  std::array<bool, kNumLimbs> stance = frame.stance, done = frame.done;
+  Vec2 c = Vec2::Zero();
+  int n_out = 0;
+  auto stop = [&](double h) {
+    RepositionStop& s = (*out)[n_out++];
+    s.c_S_m = c;
+    s.h_S_m = h;
+    s.feet_S_m = feet;
+    s.stance = stance;
+  };
+  for (int step = 0; step < kNumLimbs; ++step) {
+    const int next = NextFoot(done, stance, frame.target_stance);
+    if (next < 0) break;
+    std::array<Vec2, 3> tri;
+    const int n = OtherFeet(feet, stance, next, &tri);
+    if (n == 3) {
+      if (!ShiftTarget(tri, c, LiftMargin(tri), &c)) return 0;
+    } else if (stance[next]) {
+      return 0;   // a step would leave fewer than three feet down
+    }
+    stop(frame.height_start_m);
+    feet[next] = frame.target_S_m[next];
+    stance[next] = frame.target_stance[next];
+    done[next] = true;
+    stop(frame.height_start_m);
+  }
+  if (!CentreTarget(feet, stance, &c)) return 0;
+  stop(frame.height_target_m);
+  return n_out;
+}
+
 void FootReposition::NextStep(double t_s) {
   t_phase_s_ = t_s;
   c_from_S_m_ = c_S_m_;
   share_ = 1.0;
-  // First the feet that are up (more support), then the stance feet that move, last a foot
-  // that leaves the ground for good.
-  int next = -1;
-  for (int pass = 0; pass < 3 && next < 0; ++pass) {
-    for (int i = 0; i < kNumLimbs && next < 0; ++i) {
-      if (done_[i]) continue;
-      const bool up = !stance_[i];
-      if ((pass == 0 && up) || (pass == 1 && !up && target_stance_[i]) || (pass == 2 && !up && !target_stance_[i]))
-        next = i;
-    }
-  }
+  const int next = NextFoot(done_, stance_, target_stance_);
   foot_ = next;
   if (next < 0) {   // every foot stepped: centre over the new stance
-    std::array<Vec2, 3> tri;
-    int n = 0;
-    Vec2 mean = Vec2::Zero();
-    for (int i = 0; i < kNumLimbs; ++i) {
-      if (!stance_[i]) continue;
-      if (n < 3) tri[n] = foot_S_m_[i].head<2>();
-      mean += foot_S_m_[i].head<2>();
-      ++n;
-    }
-    c_to_S_m_ = n > 0 ? Vec2(mean / n) : c_S_m_;
-    if (n == 3 && !ShiftTarget(tri, c_to_S_m_, config_.margin_m, &c_to_S_m_)) {
+    c_to_S_m_ = c_S_m_;
+    if (!CentreTarget(foot_S_m_, stance_, &c_to_S_m_)) {
       Fail("the three-foot stance is too small for the support margin", t_s);
       return;
     }
@@ -171,12 +248,7 @@ void FootReposition::NextStep(double t_s) {
     return;
   }
   std::array<Vec2, 3> tri;
-  int n = 0;
-  for (int i = 0; i < kNumLimbs; ++i) {
-    if (i == next || !stance_[i]) continue;
-    if (n < 3) tri[n] = foot_S_m_[i].head<2>();
-    ++n;
-  }
+  const int n = OtherFeet(foot_S_m_, stance_, next, &tri);
   airborne_ = !stance_[next];
   if (airborne_) {   // already up: over to the target and down, the CoM first over the other three
     swing_from_S_m_ = foot_S_m_[next];
@@ -192,11 +264,7 @@ void FootReposition::NextStep(double t_s) {
     Fail("a step would leave fewer than three feet on the ground", t_s);
     return;
   }
-  const double sides = (tri[0] - tri[1]).norm() + (tri[1] - tri[2]).norm() + (tri[2] - tri[0]).norm();
-  const Vec2 e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
-  const double inradius = sides > 0.0 ? std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / sides : 0.0;
-  const double margin = std::max(config_.margin_m, config_.inradius_fraction * inradius);
-  if (!ShiftTarget(tri, c_S_m_, margin, &c_to_S_m_)) {
+  if (!ShiftTarget(tri, c_S_m_, LiftMargin(tri), &c_to_S_m_)) {
     Fail("the support triangle is too small for the margin", t_s);
     return;
   }

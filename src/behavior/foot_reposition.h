@@ -65,6 +65,30 @@ struct FootRepositionConfig {
 
 enum class RepositionStatus : std::uint8_t { kRunning, kDone, kFailed };
 
+// The support frame S of a change (see the top) and where it takes each foot, as Start()
+// latches them from the robot's state and the target.
+struct RepositionFrame {
+  Vec3 o_W_m = Vec3::Zero();    // S's origin, world
+  double yaw_rad = 0.0;         // S's heading (the body's at the start)
+  std::array<Vec3, kNumLimbs> foot_S_m{};     // where each foot stands now, S
+  std::array<bool, kNumLimbs> stance{};       // down now
+  std::array<Vec3, kNumLimbs> target_S_m{};   // where each foot goes, S
+  std::array<bool, kNumLimbs> target_stance{};
+  std::array<bool, kNumLimbs> done{};         // needs no step
+  double height_start_m = 0.38;   // body origin above S's origin now
+  double height_target_m = 0.38;  // ... in the target
+};
+
+// One stop of the body on the planned way (FootReposition::Preview): the body level with
+// S's heading at (c_S_m, h_S_m) in S while the feet in `stance` stand at feet_S_m.
+struct RepositionStop {
+  Vec2 c_S_m = Vec2::Zero();
+  double h_S_m = 0.38;
+  std::array<Vec3, kNumLimbs> feet_S_m{};
+  std::array<bool, kNumLimbs> stance{};
+};
+inline constexpr int kMaxRepositionStops = 2 * kNumLimbs + 1;
+
 class FootReposition {
  public:
   FootReposition(const RobotModel& model, const FootRepositionConfig& config = {});
@@ -99,6 +123,14 @@ class FootReposition {
   static std::array<double, kNumLimbs> LoadShares(const std::array<Vec2, kNumLimbs>& feet_xy,
                                                   const std::array<bool, kNumLimbs>& use, const Vec2& com_xy,
                                                   double weight_n);
+  // The frame Start() would latch for `target` from the robot's state now.
+  RepositionFrame Frame(const ControlInput& in, const ModePose& target) const;
+  // The body's stops on the way Start() would take from `frame`, in order: for each step the
+  // shift before the lift (the stepping foot still down where it stood), then the same body
+  // with that foot placed on its target; last the centring over the new stance at the
+  // target's height. Returns how many (0: a step would fail for its margin or support).
+  int Preview(const RepositionFrame& frame, std::array<RepositionStop, kMaxRepositionStops>* out) const;
+
   // The point on the segment from `from` towards the incentre of the triangle `tri` where the
   // margin first reaches `margin_m` (the incentre itself if it never does: then false).
   static bool ShiftTarget(const std::array<Vec2, 3>& tri, const Vec2& from, double margin_m, Vec2* out);
@@ -107,6 +139,19 @@ class FootReposition {
   enum class Phase : std::uint8_t { kShift, kLift, kMove, kPlace, kLoad, kCentre, kDone };
   // Picks the next foot to step (or the centring); sets the shift target.
   void NextStep(double t_s);
+  // The next foot to step: first the feet that are up (more support), then the stance feet
+  // that move, last a foot that leaves the ground for good; -1 when every foot stepped.
+  static int NextFoot(const std::array<bool, kNumLimbs>& done, const std::array<bool, kNumLimbs>& stance,
+                      const std::array<bool, kNumLimbs>& target_stance);
+  // The standing feet but `foot` (-1: none): the first three's x-y into tri; returns how many.
+  static int OtherFeet(const std::array<Vec3, kNumLimbs>& feet_S, const std::array<bool, kNumLimbs>& stance, int foot,
+                       std::array<Vec2, 3>* tri);
+  // The final centring's target: the standing feet's mean, moved inside a three-foot stance's
+  // triangle by margin_m; false (c_S the incentre) when the triangle is too small for it.
+  // c_S is kept without standing feet.
+  bool CentreTarget(const std::array<Vec3, kNumLimbs>& feet_S, const std::array<bool, kNumLimbs>& stance, Vec2* c_S) const;
+  // The margin the CoM keeps inside the triangle `tri` before a lift.
+  double LiftMargin(const std::array<Vec2, 3>& tri) const;
   void Fail(const char* why, double t_s);
   Vec3 FootInS(int i, const Vec3& q, const Vec3& p_WB, const Mat3& R_WB) const;
 

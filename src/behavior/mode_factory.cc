@@ -16,7 +16,7 @@ std::unique_ptr<ModeBehavior> MakeModeBehavior(LocomotionMode mode, const ModeFa
     case LocomotionMode::kOmni: return nullptr;   // the hub
     case LocomotionMode::kDynamic: return std::make_unique<DynamicMode>(model, in.legged(ModePoseId::kDynamic));
     // One line per mode helper: case LocomotionMode::kX: return std::make_unique<XMode>(...);
-    case LocomotionMode::kTripod: return std::make_unique<TripodMode>(model);
+    case LocomotionMode::kTripod: return std::make_unique<TripodMode>(model, TripodConfig{}, in.terrain);
     case LocomotionMode::kPronk: return std::make_unique<PronkMode>(model, in.legged(ModePoseId::kDynamic));
     case LocomotionMode::kCaster: return std::make_unique<CasterMode>(model);
     case LocomotionMode::kBiped: return std::make_unique<BipedMode>(model);

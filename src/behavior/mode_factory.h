@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "behavior/known_terrain.h"
 #include "behavior/mode_machine.h"
 #include "model/robot_model.h"
 
@@ -30,6 +31,9 @@ struct ModeFactoryInput {
   bool lying_start = false;        // start: lying
   // The modes the scenario uses (its `mode:` and every `commands[].mode`), by LocomotionMode.
   std::array<bool, kNumLocomotionModes> wanted{};
+  // The terrain the modes know before they meet it (the scenario's boxes and steps): the
+  // tripod's entry keeps its legs clear of it (behavior/tripod_placement.h).
+  KnownTerrain terrain;
 };
 
 // The ModeBehavior of `mode` in this build, nullptr when this build has none (omni is the

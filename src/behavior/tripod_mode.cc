@@ -16,6 +16,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool IsTripodTask(TaskKind k) { return k == TaskKind::kPress || k == TaskKind::kStrike; }
 
+TripodPlacementConfig WithComMargin(TripodPlacementConfig c, double min_margin_m) {
+  c.min_com_margin_m = min_margin_m;   // the turned pose passes CanEnter's test of the model pose
+  return c;
+}
+
 }  // namespace
 
 const char* ToString(TripodTaskStage s) {
@@ -35,11 +40,16 @@ const char* ToString(TripodTaskStage s) {
   return "idle";
 }
 
-TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config)
+TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config, const KnownTerrain& terrain)
     : model_(model),
       kin_(model.kinematics()),
       config_(config),
       pose_(model.mode_pose(ModePoseId::kTripod)),
+      placed_(pose_),
+      scratch_(pose_),
+      terrain_(terrain),
+      placement_(model, WithComMargin(config.placement, config.min_margin_m)),
+      placement_result_{},
       omni_(model.mode_pose(ModePoseId::kOmni)),
       com_(model),
       qp_(config.forces),
@@ -51,6 +61,7 @@ TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config)
   int n_stance = 0;
   for (bool st : pose_.stance) n_stance += st ? 1 : 0;
   ALPHRED_CHECK(n_stance == 3 && free_limb_ >= 0, "the tripod pose must stand on three feet");
+  placement_result_.pose_B_m = pose_.foot_pos_B_m;
   inertia_B_ = model.nominal_inertia_kgm2.asDiagonal();
 }
 
@@ -78,6 +89,12 @@ bool TripodMode::CanEnter(const ControlInput& in, const char** why) const {
     *why = "the tripod pose's CoM lies outside its triangle";
     return false;
   }
+  if (!terrain_.empty()) {
+    if (!placement_.Place(in, pose_, sequence_.reposition(), terrain_, &scratch_).ok) {
+      *why = "the tripod pose's legs cannot keep clear of the known terrain (turned up to max_turn_rad either way)";
+      return false;
+    }
+  }
   *why = "";
   return true;
 }
@@ -91,7 +108,8 @@ void TripodMode::Activate(const ControlInput& in) {
   stage_ = TripodTaskStage::kIdle;
   force_cmd_n_ = 0.0;
   ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
-  sequence_.Enter(in, pose_, omni_);
+  placement_result_ = placement_.Place(in, pose_, sequence_.reposition(), terrain_, &placed_);
+  sequence_.Enter(in, placed_, omni_);
   stage_main_ = Stage::kEnter;
 }
 
@@ -101,6 +119,9 @@ void TripodMode::ActivateInMode(const ControlInput& in) {
   next_queued_ = record_count_;
   exit_requested_ = false;
   reason_ = "";
+  placed_.foot_pos_B_m = pose_.foot_pos_B_m;   // the start pose is the model's
+  placement_result_ = TripodPlacementResult{};
+  placement_result_.pose_B_m = pose_.foot_pos_B_m;
   BeginHold(in);
 }
 
@@ -456,7 +477,7 @@ ControlStatus TripodMode::UpdateHold(const ControlInput& in, hal::JointCommand& 
   const Vec3 p_WC = x.p_WB_m + R * com_.InBody(s.q_rad);
   LimbArray3 p_WF{};
   for (int i = 0; i < kNumLimbs; ++i) p_WF[i] = x.p_WB_m + R * kin_.FootPosition(i, s.q_rad.segment<3>(3 * i));
-  const Vec3 free_pose_W = x.p_WB_m + R * pose_.foot_pos_B_m[free_limb_];
+  const Vec3 free_pose_W = x.p_WB_m + R * placement_result_.pose_B_m[free_limb_];
 
   // Safe stand: the free foot goes straight down; once its switch closes it stands too.
   if (stage_main_ == Stage::kSafe && !stance_[free_limb_] && s.contact[free_limb_]) stance_[free_limb_] = true;
@@ -523,7 +544,7 @@ ControlStatus TripodMode::UpdateHold(const ControlInput& in, hal::JointCommand& 
   if (world_target) {
     free_target.position = FootTargetInBody(target_W, x.p_WB_m, R, x.v_WB_mps, x.w_B_radps);
   } else {
-    free_target.position.p_m = pose_.foot_pos_B_m[free_limb_];
+    free_target.position.p_m = placement_result_.pose_B_m[free_limb_];
   }
   free_target.force_axis = force_axis;
   free_target.n_B = R.transpose() * dir_W_;

@@ -36,6 +36,8 @@
 #include <limits>
 
 #include "behavior/foot_reposition.h"
+#include "behavior/known_terrain.h"
+#include "behavior/tripod_placement.h"
 #include "behavior/reposition_sequence.h"
 #include "behavior/free_limb_control.h"
 #include "behavior/mode_behavior.h"
@@ -49,6 +51,7 @@ namespace alphred {
 
 struct TripodConfig {
   FootRepositionConfig reposition;   // entry and exit (behavior/foot_reposition.h)
+  TripodPlacementConfig placement;   // the entry's pose turned clear of known terrain (behavior/tripod_placement.h)
   // Balance (accelerations per unit error; the wrench is m a and I wdot).
   Vec3 kp_com_ps2 = Vec3(60.0, 60.0, 400.0);    // CoM x, y; body height z (1/s^2)
   Vec3 kd_com_ps = Vec3(16.0, 16.0, 40.0);      // 1/s
@@ -92,8 +95,9 @@ const char* ToString(TripodTaskStage stage);
 
 class TripodMode final : public ModeBehavior {
  public:
-  explicit TripodMode(const RobotModel& model, const TripodConfig& config = {});
-  TripodMode(RobotModel&&, const TripodConfig& = {}) = delete;   // keeps a reference
+  // `terrain`: the boxes the entry keeps its legs clear of (the scenario's, KnownTerrain).
+  explicit TripodMode(const RobotModel& model, const TripodConfig& config = {}, const KnownTerrain& terrain = {});
+  TripodMode(RobotModel&&, const TripodConfig& = {}, const KnownTerrain& = {}) = delete;   // keeps a reference
 
   const char* name() const override { return "tripod"; }
   LocomotionMode mode() const override { return LocomotionMode::kTripod; }
@@ -108,6 +112,8 @@ class TripodMode final : public ModeBehavior {
   const BodyReference& reference() const override;
 
   int free_limb() const { return free_limb_; }
+  // The last entry's placement: the pose's turn about the body and the legs' least clearance.
+  const TripodPlacementResult& placement() const { return placement_result_; }
   TripodTaskStage task_stage() const { return stage_; }
   // The press force commanded now (N, along the press direction; 0 outside a press).
   double commanded_force_n() const { return force_cmd_n_; }
@@ -147,6 +153,11 @@ class TripodMode final : public ModeBehavior {
   const LegKinematics& kin_;
   TripodConfig config_;
   ModePose pose_;                      // the robot model's "tripod" pose
+  ModePose placed_;                    // ... turned clear of the known terrain: the one entered and held
+  mutable ModePose scratch_;           // CanEnter's trial placement (a copy made at construction)
+  KnownTerrain terrain_;
+  TripodPlacement placement_;
+  TripodPlacementResult placement_result_;
   const ModePose& omni_;               // the hub's
   int free_limb_ = -1;
   WholeBodyCom com_;

@@ -107,6 +107,34 @@ std::array<bool, kNumLocomotionModes> WantedModes(const Scenario& s) {
   return wanted;
 }
 
+// The scenario's boxes and steps as the modes' a-priori map (behavior/known_terrain.h); slopes
+// and random blocks are not in it. Only for a scenario that uses the tripod (its entry is the
+// one reader): more items than the map holds is a load error.
+KnownTerrain KnownTerrainOf(const Scenario& s, const std::array<bool, kNumLocomotionModes>& wanted) {
+  KnownTerrain known;
+  if (!wanted[static_cast<int>(Mode::kTripod)]) return known;
+  for (std::size_t i = 0; i < s.terrain.size(); ++i) {
+    const sim::TerrainItem& t = s.terrain[i];
+    KnownBox b;
+    if (t.type == sim::TerrainType::kBox) {
+      for (int k = 0; k < 3; ++k) {
+        b.min_W_m[k] = t.pos_W_m[k] - 0.5 * t.size_m[k];
+        b.max_W_m[k] = t.pos_W_m[k] + 0.5 * t.size_m[k];
+      }
+    } else if (t.type == sim::TerrainType::kStep) {   // the plateau from x_m on
+      b.min_W_m = Vec3(t.x_m, -sim::kMaxArenaM, 0.0);
+      b.max_W_m = Vec3(2.0 * sim::kMaxArenaM, sim::kMaxArenaM, t.height_m);
+    } else {
+      continue;
+    }
+    if (!known.Add(b))
+      throw ConfigError(s.file, "terrain[" + std::to_string(i) + "]",
+                        "the tripod's a-priori map holds at most " + std::to_string(kMaxKnownBoxes) +
+                            " boxes and steps (behavior/known_terrain.h)");
+  }
+  return known;
+}
+
 bool HasModeRequests(const Scenario& s) {
   for (const Command& c : s.commands)
     if (c.has_mode) return true;
@@ -190,6 +218,7 @@ Stack::Stack(const Scenario& s, const RobotModel& p, hal::RobotInterface& robot,
   factory.stand_controller = s.controller == ControllerKind::kStand;
   factory.lying_start = s.start == StartPose::kLying;
   factory.wanted = WantedModes(s);
+  factory.terrain = KnownTerrainOf(s, factory.wanted);
   if (factory.lying_start) factory.wanted[static_cast<int>(Mode::kCaster)] = true;   // its rise, if built
   ModeSet modes = MakeModes(factory);
   CheckModes(s, modes);
