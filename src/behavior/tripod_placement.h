@@ -35,7 +35,11 @@
 namespace alphred {
 
 struct TripodPlacementConfig {
-  double margin_m = 0.05;            // a leg's least distance from a known box (estimate drift, the body's sway)
+  // A leg's least distance from a known box at the previewed stops. The preview is the plan,
+  // the body sways about it: tripod_press's model-pose entry previews 1.4 cm from its wall
+  // and passes 0.2 cm from it in MuJoCo's truth, without touching; mode_tour's model pose
+  // previews -2.5 cm (limb 1's femur in the wall, which rocks the body off limb 3).
+  double margin_m = 0.01;
   double max_turn_rad = 0.5236;      // 30 deg either way
   double turn_step_rad = 0.04363;    // 2.5 deg
   double max_back_off_m = 0.15;      // away from the nearest box

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "behavior/tripod_mode.h"
 #include "runtime/scenario.h"
 #include "runtime/simulation.h"
 #include "tripod_harness.h"
@@ -64,6 +65,35 @@ TEST(TripodNoAlloc, TheScenarioThroughTheModeMachineAllocatesNothing) {
   EXPECT_EQ(allocations, 0);
   EXPECT_FALSE(sim.metrics().fell);
   EXPECT_EQ(sim.stack().machine().transitions_size(), 2);
+}
+
+TEST(TripodNoAlloc, AnEntryTurnedClearOfTheWallAllocatesNothing) {
+  // scenarios/mode_tour.yaml at seed 2 up to the press: the trot ends with limb 1's pose in
+  // front of the wall, so the entry's placement (behavior/tripod_placement.h) searches and
+  // turns the pose; the request, the search, the entry and the press all in the window.
+  Scenario s = LoadScenario(ALPHRED_SOURCE_DIR "/scenarios/mode_tour.yaml");
+  s.seed = 2;
+  s.duration_s = 41.0;
+  std::vector<Command> kept;
+  for (const Command& c : s.commands)
+    if (c.t_s < 40.0) kept.push_back(c);
+  s.commands = kept;
+  Simulation sim(s);
+  while (sim.time_s() < 24.0) sim.Tick();
+  long allocations = 0;
+  {
+    testing::AllocationWindow window;
+    while (!sim.Done()) sim.Tick();
+    allocations = window.count();
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_FALSE(sim.metrics().fell);
+  const auto* tripod = dynamic_cast<const TripodMode*>(sim.stack().machine().mode_behavior(LocomotionMode::kTripod));
+  ASSERT_NE(tripod, nullptr);
+  EXPECT_TRUE(tripod->placement().ok);
+  EXPECT_NE(tripod->placement().turn_rad, 0.0);   // the search ran and turned the pose
+  ASSERT_EQ(tripod->task_count(), 1);
+  EXPECT_EQ(tripod->task(0).status, TaskStatus::kOk);
 }
 
 }  // namespace
