@@ -47,7 +47,6 @@ TripodMode::TripodMode(const RobotModel& model, const TripodConfig& config, cons
       pose_(model.mode_pose(ModePoseId::kTripod)),
       placed_(pose_),
       scratch_(pose_),
-      exit_placed_(model.mode_pose(ModePoseId::kOmni)),
       terrain_(terrain),
       placement_(model, WithComMargin(config.placement, config.min_margin_m)),
       placement_result_{},
@@ -434,8 +433,7 @@ ControlStatus TripodMode::Update(const ControlInput& in, hal::JointCommand& out)
     // Leave: the free foot down first, then the feet back to omni's stance (the reposition).
     RefuseQueued("the mode was left before the task ran", in.t_s);
     ground_ = context_.support && !context_.support->empty() ? context_.support->Latest().ground : GroundPlaneEstimate{};
-    exit_placement_ = placement_.Place(in, omni_, sequence_.reposition(), terrain_, &exit_placed_, false);
-    sequence_.Exit(in, exit_placement_.ok ? exit_placed_ : omni_);
+    sequence_.Exit(in, omni_);
     stage_main_ = Stage::kExit;
   }
   if (stage_main_ == Stage::kHold || stage_main_ == Stage::kSafe) return UpdateHold(in, out);

@@ -114,7 +114,6 @@ class TripodMode final : public ModeBehavior {
   int free_limb() const { return free_limb_; }
   // The last entry's placement: the pose's turn about the body and the legs' least clearance.
   const TripodPlacementResult& placement() const { return placement_result_; }
-  const TripodPlacementResult& exit_placement() const { return exit_placement_; }   // the last exit's (back-off only)
   TripodTaskStage task_stage() const { return stage_; }
   // The press force commanded now (N, along the press direction; 0 outside a press).
   double commanded_force_n() const { return force_cmd_n_; }
@@ -156,11 +155,9 @@ class TripodMode final : public ModeBehavior {
   ModePose pose_;                      // the robot model's "tripod" pose
   ModePose placed_;                    // ... turned clear of the known terrain: the one entered and held
   mutable ModePose scratch_;           // CanEnter's trial placement (a copy made at construction)
-  ModePose exit_placed_;               // omni's pose backed off clear of the known terrain: the exit's target
   KnownTerrain terrain_;
   TripodPlacement placement_;
   TripodPlacementResult placement_result_;
-  TripodPlacementResult exit_placement_;
   const ModePose& omni_;               // the hub's
   int free_limb_ = -1;
   WholeBodyCom com_;

@@ -57,7 +57,7 @@ TripodPlacement::EntryCheck TripodPlacement::CheckEntry(const RepositionFrame& f
 
 TripodPlacementResult TripodPlacement::Place(const ControlInput& in, const ModePose& pose,
                                              const FootReposition& reposition, const KnownTerrain& terrain,
-                                             ModePose* placed, bool turn) const {
+                                             ModePose* placed) const {
   TripodPlacementResult r;
   placed->foot_pos_B_m = pose.foot_pos_B_m;
   r.pose_B_m = pose.foot_pos_B_m;
@@ -85,7 +85,7 @@ TripodPlacementResult TripodPlacement::Place(const ControlInput& in, const ModeP
       away_S = from_S / from_S.norm();
     }
   }
-  const int n_turns = turn ? static_cast<int>(std::floor(config_.max_turn_rad / config_.turn_step_rad + 1e-9)) : 0;
+  const int n_turns = static_cast<int>(std::floor(config_.max_turn_rad / config_.turn_step_rad + 1e-9));
   const int n_backs = away_S.squaredNorm() > 0.0 ? static_cast<int>(std::floor(config_.max_back_off_m / config_.back_off_step_m + 1e-9)) : 0;
   ModePose& turned = *placed;   // the body-frame pose first, then its S-frame targets
   for (int j = 0; j <= n_backs; ++j) {

@@ -21,11 +21,7 @@
 //     moves the stance's triangles can make the entry's shifts carry the body over a foot
 //     (mode_tour seed 3 at psi = -17.5 deg: foot 4 crossed its hip axis and the robot fell);
 //     the model pose's own entry is the primitive's, swept without terrain.
-// The first candidate that passes is the pose; none: the entry is refused. The exit back to
-// omni's stance walks the same way out and meets the same box (mode_tour seed 3: limb 1's
-// femur on the wall while the body shifted for limb 3's step): it takes the omni pose backed
-// off the same way, never turned (omni's stance is the hub's), and the omni pose itself when
-// no back-off clears. Without a known
+// The first candidate that passes is the pose; none: the entry is refused. Without a known
 // box above the ground the model pose is taken untouched (psi = 0, no other test), so a
 // scenario without terrain near the robot enters exactly as before. Allocates nothing.
 #pragma once
@@ -72,9 +68,8 @@ class TripodPlacement {
   // targets p_S above, for FootReposition::Start (its other fields untouched; `placed` must be
   // a copy of `pose`).
   // `reposition` is the entry's primitive (its frame and preview).
-  // turn false: back-offs only (psi = 0), the pose's shape kept (the exit to omni's stance).
   TripodPlacementResult Place(const ControlInput& in, const ModePose& pose, const FootReposition& reposition,
-                              const KnownTerrain& terrain, ModePose* placed, bool turn = true) const;
+                              const KnownTerrain& terrain, ModePose* placed) const;
 
   // Over the entry's stops from `frame`: the legs' least clearance from `terrain` (+inf
   // without boxes; -inf when the preview finds no way), and the standing feet's least
