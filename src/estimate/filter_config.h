@@ -76,13 +76,29 @@ struct FilterConfig {
   // measured nor held (its walk is the swing's), and it is re-seeded when it holds again. Unless
   // every held foot gates: then the body's velocity estimate is what is off (an impulse). The
   // noise covers the encoders' rate (J(q) qd) and the stance foot's rocking on its sphere.
-  // 0 turns it off, the default: at 3 it removes mode_tour's +0.16 rad heading step at the
-  // biped's entry (a 5 cm slide of foot 1 flagged in contact, 64.45 s) and brings the tour's
-  // NEES over seeds 1-6 from 6.8-50.7 to 0.8-4.7, but then the biped's exit to omni fails in 3
-  // of the 6 ("a stepping foot found no ground", the biped exit's open defect on the EKF, task
-  // biped12), so it stays off until that is fixed (docs/estimation.md "Slipping feet").
-  double slip_gate_sigma = 0.0;
+  // 0 turns it off. 3 is the default since est13 (it was off while the biped's exit to omni
+  // failed on the EKF, fixed by biped12): it removes mode_tour's heading steps at the biped's
+  // entry (a 5 cm slide of foot 1 flagged in contact, 64.45 s) and exit (two feet at 0.2 m/s,
+  // 90 s); over seeds 1-6 on 03adb0a, alone, the final yaw error went from -0.25..+0.07 to
+  // -0.12..+0.02 rad, the same four runs holding (docs/estimation.md "Slipping feet").
+  double slip_gate_sigma = 3.0;
   double slip_speed_noise_mps = 0.03;
+  // Held feet read the body's turn (leg_imu_model.h FeetPairYawRate, LegImuFilter::
+  // FeetYawRateUpdate): two feet held since the previous tick whose readings are still in the
+  // body (each |s_dot| under feet_still_speed_mps: the body stands on them, not walking over
+  // them) and at least feet_yaw_rate_min_span_m apart across the vertical say the yaw rate the
+  // gyro should read, so the gyro's reading less it measures the yaw-rate bias; the widest such
+  // pair, once per tick, h = (w - b_w) . m_B, variance gyro_noise^2 |m_B|^2 + this noise^2 (the
+  // feet's rocking on their spheres, soft contact). Without it only the feet's positions observe
+  // the bias, and their stance walk lets it pass as a turn for ~200 s: mode_tour's biped balance
+  // turned at -2.4 to -2.9 mrad/s on still feet (docs/estimation.md "Held feet read the turn").
+  // The innovation gate (this many sigma) leaves out a pair that turns against the gyro: a foot
+  // sliding, or rocking, which the "holds" of the measurement does not describe.
+  bool feet_yaw_rate_update = true;
+  double feet_yaw_rate_noise_radps = 0.01;
+  double feet_still_speed_mps = 0.1;
+  double feet_yaw_rate_min_span_m = 0.2;
+  double feet_yaw_rate_gate_sigma = 3.0;
   // Initial position std (the start is at the world origin x-y, height from the feet), m,
   // initial yaw std (the simulator starts at yaw 0), rad, and initial velocity std (the robot
   // starts at rest), m/s.

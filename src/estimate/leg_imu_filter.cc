@@ -53,6 +53,37 @@ void LegImuFilter::StillUpdate(const Vec3& gyro_B_radps) {
   P_.noalias() -= (p_j / s) * p_j.transpose();
 }
 
+void LegImuFilter::FeetYawRateUpdate(const Vec3& gyro_B_radps, const LegReadings& legs,
+                                     const std::array<bool, kNumLimbs>& held) {
+  const FilterConfig& c = config_;
+  if (!legs.has_rates) return;
+  const Vec3 up_B = x_.q_WB.conjugate() * Vec3::UnitZ();
+  const double rho = c.foot_rolling ? foot_radius_m_ : 0.0;
+  auto still = [&](int i) { return held[i] && legs.s_dot_B_mps[i].norm() <= c.feet_still_speed_mps; };
+  PairYawRate pair;
+  for (int i = 0; i < kNumLimbs; ++i) {
+    if (!still(i)) continue;
+    for (int j = i + 1; j < kNumLimbs; ++j) {
+      if (!still(j)) continue;
+      const PairYawRate r = FeetPairYawRate(up_B, legs.s_B_m[i], legs.s_B_m[j], legs.s_dot_B_mps[i],
+                                            legs.s_dot_B_mps[j], legs.w_FB_B_radps[i], legs.w_FB_B_radps[j], rho);
+      if (r.span_m > pair.span_m) pair = r;
+    }
+  }
+  if (!(pair.span_m >= c.feet_yaw_rate_min_span_m)) return;
+  // h = (gyro - b_w) . m_B: H = -m_B^T at b_w.
+  const ErrorVec ph = -(P_.middleCols<3>(kBw) * pair.m_B);
+  const double var = c.gyro_noise_radps * c.gyro_noise_radps * pair.m_B.squaredNorm() +
+                     c.feet_yaw_rate_noise_radps * c.feet_yaw_rate_noise_radps;
+  const double s = pair.m_B.dot(P_.block<3, 3>(kBw, kBw) * pair.m_B) + var;
+  if (!(s > 0.0)) return;
+  const double innovation = pair.y_radps - (gyro_B_radps - x_.b_w_B_radps).dot(pair.m_B);
+  // The gate: a pair turning against the gyro is not two feet holding (a slide, a foot rocking).
+  if (!(innovation * innovation <= c.feet_yaw_rate_gate_sigma * c.feet_yaw_rate_gate_sigma * s)) return;
+  x_ = BoxPlus(x_, ph * (innovation / s));
+  P_.noalias() -= (ph / s) * ph.transpose();   // the scalar Joseph form's value, K = P H^T / s
+}
+
 void LegImuFilter::ParkedUpdate() {
   const double var = config_.parked_velocity_mps * config_.parked_velocity_mps;
   for (int axis = 0; axis < 3; ++axis) {
@@ -165,6 +196,8 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
     P_ = 0.5 * (P_ + P_.transpose());
   }
 
+  std::array<bool, kNumLimbs> held{};
+  for (int i = 0; i < kNumLimbs; ++i) held[i] = now[i] && contact_[i];
   FootMeasurements m;
   for (int i = 0; i < kNumLimbs; ++i) {
     if (now[i] && !contact_[i]) {
@@ -186,6 +219,7 @@ void LegImuFilter::Step(double t_s, const ImuInput& imu, const LegReadings& legs
     Correct(m);
     P_ = 0.5 * (P_ + P_.transpose());
   }
+  if (c.feet_yaw_rate_update) FeetYawRateUpdate(imu.w_B_radps, legs, held);
   t_prev_s_ = t_s;
   imu_prev_ = imu;
   legs_prev_ = legs;

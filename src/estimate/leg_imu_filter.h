@@ -11,6 +11,8 @@
 //  - not in contact: the foot's process noise is inflated (swing walk) and it is not measured,
 //    so it floats and does not pull the body;
 //  - in contact but sliding (the slip gate, GateSlippingFeet): as not in contact;
+//  - two held feet still in the body: their readings' rates measure the gyro's bias
+//    (FeetYawRateUpdate);
 //  - touchdown (in contact now, not before): the foot is re-seeded from the reading,
 //    p_i = r + R s_i, with the covariance of a new landmark (P_ii = J P J^T + R_s, P_ix = J P
 //    with J = FootSeedJacobian): no information is gained or lost, and from the next tick on
@@ -111,6 +113,11 @@ class LegImuFilter : public StateEstimator {
   // The body still: the gyro's z reading measures the yaw-rate bias, h(x) = b_w.z (body z; the
   // body on its casters is level within ~0.02 rad), a scalar linear update for the EKF and the UKF.
   void StillUpdate(const Vec3& gyro_B_radps);
+  // Held feet read the turn (FilterConfig::feet_yaw_rate_update): of the feet held since the
+  // previous tick (held) whose readings are still in the body, the widest pair's FeetPairYawRate
+  // is the rate the gyro should read, h(x) = (gyro - b_w) . m_B, a scalar linear update on b_w
+  // (EKF and UKF alike), innovation-gated.
+  void FeetYawRateUpdate(const Vec3& gyro_B_radps, const LegReadings& legs, const std::array<bool, kNumLimbs>& held);
   // Parked on the casters: h(x) = v_W (each axis a scalar linear update), measured as zero.
   void ParkedUpdate();
   void WriteState(double t_s, const ImuInput& imu);

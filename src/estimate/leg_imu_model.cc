@@ -115,6 +115,21 @@ Vec3 FootSlipVelocityW(const NominalState& x, const Vec3& w_B_radps, const Vec3&
   return v_reading_W - v_rolling_W;
 }
 
+PairYawRate FeetPairYawRate(const Vec3& up_B, const Vec3& s_i_B_m, const Vec3& s_j_B_m, const Vec3& s_dot_i_B_mps,
+                            const Vec3& s_dot_j_B_mps, const Vec3& w_FB_i_B_radps, const Vec3& w_FB_j_B_radps,
+                            double rolling_radius_m) noexcept {
+  PairYawRate r;
+  const Vec3 d = s_j_B_m - s_i_B_m;
+  const Vec3 e = (s_dot_j_B_mps - s_dot_i_B_mps) - rolling_radius_m * (w_FB_j_B_radps - w_FB_i_B_radps).cross(up_B);
+  const Vec3 n = up_B.cross(d);
+  const double L = n.squaredNorm();
+  r.span_m = std::sqrt(L);
+  if (!(L > 0.0)) return r;
+  r.y_radps = -e.dot(n) / L;
+  r.m_B = d.cross(n) / L;
+  return r;
+}
+
 void FootSeedJacobian(const NominalState& x, const Vec3& s_B_m, Eigen::Matrix<double, 3, kErrorDim>* J) noexcept {
   J->setZero();
   J->block<3, 3>(0, kR) = Mat3::Identity();

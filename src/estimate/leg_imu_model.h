@@ -117,6 +117,24 @@ inline double FootHeight(const NominalState& x, int foot) noexcept { return x.p_
 Vec3 FootSlipVelocityW(const NominalState& x, const Vec3& w_B_radps, const Vec3& s_B_m, const Vec3& s_dot_B_mps,
                        const Vec3& w_FB_B_radps, double rolling_radius_m) noexcept;
 
+// What two held feet say of the body's turn about the vertical. Feet i and j that hold keep
+// R d constant (d = s_j - s_i, B), so d/dt (R d) = 0 less the spheres' rolling, D (2.4)
+// differenced (the body's own rate cancels in it): w_B x d + e = 0 with
+// e = d_dot - rho (w_FB_j - w_FB_i) x u_B, u_B = R^T e_z (up, in B). Its component along
+// n = u_B x d (across the pair, horizontal) is, with (w x d).n = w.(d x n):
+//   y = -(e . n) / L = w_B . m_B,   m_B = (d x n) / L,   L = |n|^2 (the pair's horizontal span^2),
+// so y is the rate about the vertical the legs read (m_B = u_B for a pair at equal height), and
+// h(x) = (w - b_w) . m_B is linear in the gyro bias (Jacobian -m_B^T at b_w). Rates are the
+// readings' (s_dot = J(q) qd, w_FB from the encoders).
+struct PairYawRate {
+  double y_radps = 0.0;
+  Vec3 m_B = Vec3::Zero();
+  double span_m = 0.0;   // sqrt(L)
+};
+PairYawRate FeetPairYawRate(const Vec3& up_B, const Vec3& s_i_B_m, const Vec3& s_j_B_m, const Vec3& s_dot_i_B_mps,
+                            const Vec3& s_dot_j_B_mps, const Vec3& w_FB_i_B_radps, const Vec3& w_FB_j_B_radps,
+                            double rolling_radius_m) noexcept;
+
 // The error-state Jacobian of re-seeding foot i from a body-frame reading s: p_i = r + R s,
 // dp_i = dr - R Hat(s) dth (3x27, zero elsewhere).
 void FootSeedJacobian(const NominalState& x, const Vec3& s_B_m, Eigen::Matrix<double, 3, kErrorDim>* J) noexcept;

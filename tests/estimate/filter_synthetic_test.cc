@@ -280,6 +280,7 @@ double YawErrorChangeOverASlide(double slip_gate_sigma) {
   FilterConfig c = SyntheticConfig(noise);
   c.foot_stance_walk_m_per_sqrt_s = FilterConfig{}.foot_stance_walk_m_per_sqrt_s;   // the robot's figure
   c.slip_gate_sigma = slip_gate_sigma;
+  c.feet_yaw_rate_update = false;   // the gate alone (the feet's yaw-rate update also holds the yaw: 2.3 mrad ungated)
   Filter f(Params(), c);
   std::mt19937 rng(23);
   const LimbArray3 feet = test::SquareFeet();
@@ -593,6 +594,103 @@ void ExpectParkedUpdateMeasuresZeroVelocity() {
 
 TEST(EkfParked, TheZeroVelocityUpdateIsTheScalarClosedForm) { ExpectParkedUpdateMeasuresZeroVelocity<EkfEstimator>(); }
 TEST(UkfParked, TheZeroVelocityUpdateIsTheScalarClosedForm) { ExpectParkedUpdateMeasuresZeroVelocity<UkfEstimator>(); }
+
+// Held feet read the turn (FilterConfig::feet_yaw_rate_update, LegImuFilter::FeetYawRateUpdate):
+// standing on four still feet (the omni pose, the readings' rates zero) with a constant
+// yaw-rate bias of 0.004 rad/s, 30 s at 400 Hz, the robot's figures (stance walk 0.01 m/sqrt(s)).
+// The reference is the truth's bias and yaw, and the closed form of a constant measured N times
+// with variance var, 1 / (1/P0 + N/var): the feet's positions add a little information of
+// their own, so the bias's variance lies at or under it (and above half of it: they alone let
+// the bias pass for ~200 s, docs/estimation.md). Without the update the yaw takes over half the
+// bias times the time; with it, under a twentieth.
+template <typename Filter>
+void ExpectHeldFeetMeasureTheYawRateBias() {
+  const RobotModel& p = Params();
+  const LegKinematics& kin = p.kinematics();
+  const NominalState truth = BiasedAtRest(p);
+  const FilterConfig c = ConstantBiasConfig();
+  FilterConfig off = c;
+  off.feet_yaw_rate_update = false;
+  Filter feet(p, c), plain(p, off);
+  std::mt19937 rng(13);
+  EstimatorInput in;
+  in.contact_probability = kAllContact;
+  hal::SensorFrame frame;
+  in.sensors = &frame;
+  constexpr int kSteps = 12000;   // 30 s at 400 Hz
+  for (int k = 0; k <= kSteps; ++k) {
+    frame = StandingFrame(kin, truth, k * kDt, rng);
+    plain.Update(in);
+    feet.Update(in);
+  }
+  const int j = kBw + 2;
+  const double var = c.gyro_noise_radps * c.gyro_noise_radps + c.feet_yaw_rate_noise_radps * c.feet_yaw_rate_noise_radps;
+  const double p0 = c.gyro_bias_init_radps * c.gyro_bias_init_radps;
+  const double p_closed = 1.0 / (1.0 / p0 + kSteps / var);   // the first Update initialises
+  EXPECT_LE(feet.P()(j, j), p_closed * (1.0 + 1e-3));
+  EXPECT_GE(feet.P()(j, j), 0.5 * p_closed);
+  EXPECT_NEAR(feet.x().b_w_B_radps.z(), kBiasW.z(), 4.0 * std::sqrt(p_closed));
+  const double t = kSteps * kDt;
+  const double yaw_plain = YawOf(plain.state().q_WB.toRotationMatrix());
+  const double yaw_feet = YawOf(feet.state().q_WB.toRotationMatrix());
+  EXPECT_GT(std::abs(yaw_plain), 0.5 * kBiasW.z() * t);
+  EXPECT_LT(std::abs(yaw_feet), 0.05 * kBiasW.z() * t);
+  std::printf("held feet read the turn: yaw after %.0f s %.5f rad (without: %.5f), yaw-rate bias %.6f rad/s "
+              "(truth %.6f), std %.6f (closed form %.6f)\n",
+              t, yaw_feet, yaw_plain, feet.x().b_w_B_radps.z(), kBiasW.z(), std::sqrt(feet.P()(j, j)),
+              std::sqrt(p_closed));
+}
+
+TEST(EkfStill, HeldFeetMeasureTheYawRateBias) { ExpectHeldFeetMeasureTheYawRateBias<EkfEstimator>(); }
+TEST(UkfStill, HeldFeetMeasureTheYawRateBias) { ExpectHeldFeetMeasureTheYawRateBias<UkfEstimator>(); }
+
+// A foot that slides slowly while held (mode_tour's foot 3 at 91.3 s: 0.07-0.1 m/s, under the
+// slip gate): its reading moves 0.07 m/s across the widest pair (foot 0 against foot 2), so the
+// pair reads a turn of ~0.09 rad/s the gyro does not see. The update's gate
+// (feet_yaw_rate_gate_sigma) leaves it out: the bias stays within 4 sigma of the truth; with the
+// gate open it takes the slide as bias, over 0.02 rad/s off (what the gate is for).
+template <typename Filter>
+double BiasErrorUnderASlowSlide(double gate_sigma) {
+  const RobotModel& p = Params();
+  const LegKinematics& kin = p.kinematics();
+  NominalState truth = BiasedAtRest(p);
+  truth.p_WF_m[0] += 0.02 * Vec3(1.0, 1.0, 0.0).normalized();   // 0-2 the widest pair (the omni pose is square)
+  FilterConfig c = ConstantBiasConfig();
+  c.feet_yaw_rate_gate_sigma = gate_sigma;
+  Filter f(p, c);
+  std::mt19937 rng(17);
+  EstimatorInput in;
+  in.contact_probability = kAllContact;
+  hal::SensorFrame frame;
+  in.sensors = &frame;
+  const Vec3 d_W = truth.p_WF_m[2] - truth.p_WF_m[0];
+  const Vec3 across_W = Vec3(-d_W.y(), d_W.x(), 0.0).normalized();
+  for (int k = 0; k <= 4000; ++k) {   // 10 s: 5 s held, 5 s foot 0 reading a 0.07 m/s slide
+    frame = StandingFrame(kin, truth, k * kDt, rng);
+    if (k * kDt > 5.0) {
+      const Vec3 q = frame.q_rad.segment<3>(0);
+      frame.qd_radps.segment<3>(0) = kin.Jacobian(0, q).inverse() * (truth.q_WB.conjugate() * (0.07 * across_W));
+    }
+    f.Update(in);
+    if (k == 2000) {
+      EXPECT_NEAR(f.x().b_w_B_radps.z(), kBiasW.z(), 4.0 * std::sqrt(f.P()(kBw + 2, kBw + 2)));
+    }
+  }
+  return f.x().b_w_B_radps.z() - kBiasW.z();
+}
+
+template <typename Filter>
+void ExpectTheFeetUpdateGatesASlowSlide() {
+  const FilterConfig c = ConstantBiasConfig();
+  const double gated = BiasErrorUnderASlowSlide<Filter>(c.feet_yaw_rate_gate_sigma);
+  const double open = BiasErrorUnderASlowSlide<Filter>(std::numeric_limits<double>::infinity());
+  std::printf("held feet under a 0.07 m/s slide: yaw-rate bias error %.6f rad/s gated, %.6f ungated\n", gated, open);
+  EXPECT_LT(std::abs(gated), 0.001);
+  EXPECT_GT(std::abs(open), 0.02);
+}
+
+TEST(EkfStill, TheFeetUpdateGatesASlowSlide) { ExpectTheFeetUpdateGatesASlowSlide<EkfEstimator>(); }
+TEST(UkfStill, TheFeetUpdateGatesASlowSlide) { ExpectTheFeetUpdateGatesASlowSlide<UkfEstimator>(); }
 
 }  // namespace
 }  // namespace alphred::estimate

@@ -177,5 +177,45 @@ TEST(LegImuModel, FootSlipVelocityIsTheReadFootsMotionOverTheGround) {
   }
 }
 
+// FeetPairYawRate against central differences of two readings s(t) = R(t)^T (p(t) - r(t)) of
+// feet that hold (their centres move only by D (2.4)'s rolling) on random states turning at a
+// known body rate w_B: the pair reads y = w_B . m_B. Where the feet stand at one height in the
+// world, m_B is the body's up direction and y the world-vertical rate (R w_B).z, the yaw rate.
+TEST(LegImuModel, FeetPairYawRateIsTheBodysTurnAboutTheVertical) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const double h = test::kFdStep;
+  for (int trial = 0; trial < 20; ++trial) {
+    NominalState x = RandomState(rng);
+    const bool level_pair = trial % 4 < 2;
+    // The pair 0.2-0.8 m apart across the vertical (the filter takes pairs from 0.2 m).
+    x.p_WF_m[1] = x.p_WF_m[0] + Vec3(0.5 + 0.3 * U(rng), 0.3 * U(rng), level_pair ? 0.0 : 0.1 * U(rng));
+    const Vec3 w_B(3.0 * U(rng), 3.0 * U(rng), 3.0 * U(rng));
+    const LimbArray3 w_FB = {4.0 * Vec3(U(rng), U(rng), U(rng)), 4.0 * Vec3(U(rng), U(rng), U(rng)), Vec3::Zero(),
+                             Vec3::Zero()};
+    const double rho = trial % 2 ? 0.02 : 0.0;
+    auto reading = [&](int foot, double t) {
+      const Vec3 v_roll_W = rho * (x.q_WB * (w_B + w_FB[foot])).cross(Vec3::UnitZ());
+      const Mat3 R = x.q_WB.toRotationMatrix() * Exp(t * w_B);
+      const Vec3 r = x.r_W_m + t * x.v_W_mps;
+      return Vec3(R.transpose() * (x.p_WF_m[foot] + t * v_roll_W - r));
+    };
+    const Vec3 up_B = x.q_WB.conjugate() * Vec3::UnitZ();
+    std::array<Vec3, 2> s, s_dot;
+    for (int f = 0; f < 2; ++f) {
+      s[f] = reading(f, 0.0);
+      s_dot[f] = (reading(f, h) - reading(f, -h)) / (2.0 * h);
+    }
+    const PairYawRate pair = FeetPairYawRate(up_B, s[0], s[1], s_dot[0], s_dot[1], w_FB[0], w_FB[1], rho);
+    EXPECT_NEAR(pair.y_radps, w_B.dot(pair.m_B), test::kFdTol) << "trial " << trial;
+    const Vec3 d_W = x.p_WF_m[1] - x.p_WF_m[0];
+    EXPECT_NEAR(pair.span_m, d_W.head<2>().norm(), 1e-12) << "trial " << trial;
+    if (level_pair) {
+      EXPECT_LT((pair.m_B - up_B).norm(), 1e-12) << "trial " << trial;
+      EXPECT_NEAR(pair.y_radps, (x.q_WB * w_B).z(), test::kFdTol) << "trial " << trial;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace alphred::estimate

@@ -1,6 +1,7 @@
 // The slip gate (LegImuFilter::GateSlippingFeet) in the estimator's tick allocates nothing
 // (STYLE 11): EKF and UKF steps over a body moving on four feet, one of them sliding while
-// flagged in contact, gate on. Its own binary: tests/testing/allocation_counter.h replaces the
+// flagged in contact, gate on; and the held feet's yaw-rate update (LegImuFilter::
+// FeetYawRateUpdate) over a body standing on four still feet. Its own binary: tests/testing/allocation_counter.h replaces the
 // allocator.
 #include <random>
 
@@ -59,6 +60,44 @@ long AllocationsOverASlide() {
 
 TEST(SlipGateAlloc, EkfStepWithTheGateAllocatesNothing) { EXPECT_EQ(AllocationsOverASlide<EkfEstimator>(), 0); }
 TEST(SlipGateAlloc, UkfStepWithTheGateAllocatesNothing) { EXPECT_EQ(AllocationsOverASlide<UkfEstimator>(), 0); }
+
+// Standing on four still feet (the readings' rates zero): the held feet's yaw-rate update runs
+// every tick.
+template <typename Filter>
+long AllocationsStandingOnHeldFeet() {
+  static const RobotModel p = LoadRobotModel(std::string(ALPHRED_SOURCE_DIR) + "/robots/alphred2");
+  FilterConfig c;
+  c.flat_ground = false;
+  FilterConfig off = c;
+  off.feet_yaw_rate_update = false;
+  Filter f(p, c), plain(p, off);
+  const test::Motion still{Vec3(0.0, 0.0, 0.40), Vec3::Zero(), Vec3::Constant(1.0), Vec3::Zero(), Vec3::Constant(1.0)};
+  const test::Noise noise;
+  std::mt19937 rng(5);
+  const LimbArray3 feet = test::SquareFeet();
+  const Vec3 b_w(0.0, 0.0, 0.004);
+  test::Sample s = test::Evaluate(still, 0.0, Vec3::Zero(), b_w, feet);
+  ImuInput imu;
+  LegReadings legs;
+  test::Read(s, noise, rng, &imu, &legs.s_B_m);
+  legs.has_rates = true;   // s_dot zero: the feet still in the body
+  f.Initialize(0.0, imu, legs, s.truth, ErrorCov::Identity() * 1e-4);
+  plain.Initialize(0.0, imu, legs, s.truth, ErrorCov::Identity() * 1e-4);
+  const std::array<double, kNumLimbs> contact = {1.0, 1.0, 1.0, 1.0};
+  long allocations = 0;
+  for (int k = 1; k <= 200; ++k) {
+    test::Read(s, noise, rng, &imu, &legs.s_B_m);
+    plain.Step(k / 400.0, imu, legs, contact);
+    alphred::testing::AllocationWindow window;
+    f.Step(k / 400.0, imu, legs, contact);
+    allocations += window.count();
+  }
+  EXPECT_GT(std::abs(f.x().b_w_B_radps.z() - plain.x().b_w_B_radps.z()), 1e-4);   // the update ran
+  return allocations;
+}
+
+TEST(FeetYawRateAlloc, EkfStepOnHeldFeetAllocatesNothing) { EXPECT_EQ(AllocationsStandingOnHeldFeet<EkfEstimator>(), 0); }
+TEST(FeetYawRateAlloc, UkfStepOnHeldFeetAllocatesNothing) { EXPECT_EQ(AllocationsStandingOnHeldFeet<UkfEstimator>(), 0); }
 
 }  // namespace
 }  // namespace alphred::estimate
