@@ -76,12 +76,13 @@ struct FilterConfig {
   // measured nor held (its walk is the swing's), and it is re-seeded when it holds again. Unless
   // every held foot gates: then the body's velocity estimate is what is off (an impulse). The
   // noise covers the encoders' rate (J(q) qd) and the stance foot's rocking on its sphere.
-  // 0 turns it off. 3 is the default since est13 (it was off while the biped's exit to omni
-  // failed on the EKF, fixed by biped12): it removes mode_tour's heading steps at the biped's
-  // entry (a 5 cm slide of foot 1 flagged in contact, 64.45 s) and exit (two feet at 0.2 m/s,
-  // 90 s); over seeds 1-6 on 03adb0a, alone, the final yaw error went from -0.25..+0.07 to
-  // -0.12..+0.02 rad, the same four runs holding (docs/estimation.md "Slipping feet").
-  double slip_gate_sigma = 3.0;
+  // 0 turns it off, the default. At 3 on 03adb0a (est13; the biped's exit, which had failed
+  // with it, fixed by biped12) it removes mode_tour's heading steps (a 5 cm slide of foot 1 at
+  // the biped's entry, 64.45 s; two feet at 0.2 m/s at its exit, 90 s), the final yaw error over
+  // seeds 1-6 going from -0.25..+0.07 to -0.12..+0.02 rad, the same four runs holding; but
+  // pd_slope (the PD trot up 15 degrees) then falls at 7.8 s, so it stays off
+  // (docs/estimation.md "Slipping feet", "Held feet read the turn").
+  double slip_gate_sigma = 0.0;
   double slip_speed_noise_mps = 0.03;
   // Held feet read the body's turn (leg_imu_model.h FeetPairYawRate, LegImuFilter::
   // FeetYawRateUpdate): two feet held since the previous tick whose readings are still in the
