@@ -113,13 +113,9 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
   switch (out_.state) {
     case LimbState::kStance:
       if (!des) return LimbState::kLiftoff;                 // s2, s4
-      // s3 reaches down (reach_for_lost_contact, the header's "Lost contacts"); with D's
-      // early liftoff, a stance that never saw its switch (a robot started or set down in
-      // the air) or a foot dropping off an edge still reaches down.
-      if (lost) {
-        const bool reach = config_.reach_for_lost_contact || bounced || Dropping(in);
-        return reach ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
-      }
+      // s3 is an early liftoff only if the foot was on the ground in this stance; a stance
+      // that never saw its switch (a robot started or set down in the air) reaches down.
+      if (lost) return bounced || Dropping(in) ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
       if (SpeedTrips(in)) {   // slip
         if (Dropping(in)) return LimbState::kLateTouchdown;
         if (in.slip_liftoff_allowed) return LimbState::kEarlyLiftoff;
@@ -127,10 +123,7 @@ LimbState LimbStateMachine::Next(const LimbInput& in) {
       return LimbState::kStance;
     case LimbState::kEarlyTouchdown:
       if (des && sw) return LimbState::kStance;             // s1
-      if (des && lost) {                                    // s3
-        const bool reach = config_.reach_for_lost_contact || bounced;
-        return reach ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;
-      }
+      if (des && lost) return bounced ? LimbState::kLateTouchdown : LimbState::kEarlyLiftoff;   // s3
       if (!des && lost) return LimbState::kSwing;           // s4
       return LimbState::kEarlyTouchdown;
     case LimbState::kLiftoff:

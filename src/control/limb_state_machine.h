@@ -6,9 +6,8 @@
 //   s3 desired contact, switch low      s4 desired swing, switch low
 // plus the early-liftoff speed test (D 4.1.1) and time. Transitions (state --event--> state):
 //   ST  --s2, s4------------------------------> LO   the scheduled liftoff
-//   ST  --s3 for contact_loss_debounce_s------> LTD  the foot lost the ground: reach for it
-//                                                     (ELO with reach_for_lost_contact off,
-//                                                     D's, but LTD if it bounced or drops)
+//   ST  --s3 for contact_loss_debounce_s------> ELO  the foot lost the ground
+//                                                     (LTD if it bounced or drops, see below)
 //   ST  --|v_WF| > 2.5 max(|v_d|, floor)------> ELO  slipping (D 4.1.1; ST only, and only
 //                                                     when slip_liftoff_allowed; LTD if it
 //                                                     drops off an edge, see below)
@@ -21,8 +20,7 @@
 //   TD  --switch steady low for 5 ms----------> SW
 //   ETD --s1----------------------------------> ST   (D 4.1.4: the schedule caught up)
 //   ETD --s4 for contact_loss_debounce_s------> SW   (lifted again inside its swing time)
-//   ETD --s3 for contact_loss_debounce_s------> LTD  (ELO with reach_for_lost_contact off
-//                                                     and no bounce; no speed test:
+//   ETD --s3 for contact_loss_debounce_s------> ELO  (LTD if it bounced; no speed test:
 //                                                     D 4.1.1 gives it to ST alone, and a
 //                                                     foot that has just landed is still
 //                                                     decelerating from its swing)
@@ -59,13 +57,6 @@
 // floor; the slip test fires, and an early liftoff would leave its diagonal on one leg for
 // the rest of the stance. A foot that slips or loses contact while moving down faster than
 // drop_speed_mps goes to LTD instead and lands again where it fell.
-// Lost contacts (beyond D): D 4.1.7 keeps a stance foot that loses its switch up for the
-// rest of the stance. Trotting blind over scattered 2-6 cm blocks that is most falls: the
-// switch goes low on a foot that has not moved (the body rocks off it onto the other
-// diagonal, or its block edge unloads it), and the held foot leaves its diagonal on one leg.
-// Such a foot reaches down where it stands (LTD), lands again (TD, ST) and carries its share;
-// on the level it is the same foot found again within millimetres. Only the slip test (a foot
-// moving over the ground) still lifts a stance foot (ELO). docs/limb_state_machine.md.
 // The ST/ETD contact-loss debounce (to ELO, and ETD to SW) is ours (D switches at once): a single low reading of a
 // 10 N switch under a lightly loaded stance foot should not drop it for the rest of the stance;
 // set it to 0 for D's behaviour.
@@ -110,10 +101,6 @@ struct LimbStateMachineConfig {
   // A stance foot that slips or loses contact while moving down faster than this slid off an
   // edge (beyond D): it reaches down (LTD) to land again instead of lifting off (ELO).
   double drop_speed_mps = 0.3;
-  // A stance foot whose switch goes low without slipping reaches down (LTD) to regain the
-  // ground (beyond D, see the header); false: D 4.1.7's early liftoff (LTD only for bounces
-  // and drops).
-  bool reach_for_lost_contact = true;
 };
 
 struct LimbInput {

@@ -40,13 +40,6 @@ class LimbFsmTest : public ::testing::Test {
     ASSERT_EQ(Step(desired, true), LimbState::kTouchdown);
   }
 
-  // D 4.1.7's early liftoff on a lost contact (reach_for_lost_contact off).
-  static LimbStateMachineConfig DLostContact() {
-    LimbStateMachineConfig c;
-    c.reach_for_lost_contact = false;
-    return c;
-  }
-
   LimbStateMachine fsm_;
   LimbInput in_;
   Vec3 p_ = Vec3(0.4, 0.2, 0.02);
@@ -77,7 +70,6 @@ TEST_F(LimbFsmTest, StanceLiftsOffOnS4) {
   EXPECT_EQ(Step(kNo, kNo), LimbState::kLiftoff);
 }
 TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffOnASteadyS3) {
-  fsm_ = LimbStateMachine(DLostContact());
   Start(LimbState::kStance);
   EXPECT_EQ(StepFor(0.05, kDes, kSw), LimbState::kStance);    // past the bounce window
   EXPECT_EQ(StepFor(0.003, kDes, kNo), LimbState::kStance);   // a 3 ms blip is ignored
@@ -86,44 +78,12 @@ TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffOnASteadyS3) {
   EXPECT_EQ(Step(kDes, kNo), LimbState::kEarlyLiftoff);       // 5 ms
 }
 TEST_F(LimbFsmTest, StanceGoesToEarlyLiftoffAtOnceWithoutTheLossDebounce) {
-  LimbStateMachineConfig c = DLostContact();
+  LimbStateMachineConfig c;
   c.contact_loss_debounce_s = 0.0;   // D's behaviour
   fsm_ = LimbStateMachine(c);
   Start(LimbState::kStance);
   EXPECT_EQ(StepFor(0.05, kDes, kSw), LimbState::kStance);   // seen in this stance, past the bounce window
   EXPECT_EQ(Step(kDes, kNo), LimbState::kEarlyLiftoff);
-}
-// Beyond D (the default): a stance foot that loses its switch without slipping reaches down
-// where it stands, lands again and is the stance controller's once more.
-TEST_F(LimbFsmTest, StanceThatLosesItsSwitchReachesDownAndLandsAgain) {
-  Start(LimbState::kStance);
-  EXPECT_EQ(StepFor(0.05, kDes, kSw), LimbState::kStance);   // past the bounce window
-  p_ = Vec3(0.41, 0.2, 0.021);                                // unloaded where it stood
-  EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kStance);  // 4 ms low: debounced
-  ASSERT_EQ(Step(kDes, kNo), LimbState::kLateTouchdown);
-  EXPECT_FALSE(fsm_.output().stance_owned);
-  ASSERT_EQ(StepFor(0.01, kDes, kNo), LimbState::kLateTouchdown);
-  // The reach: down from where the loss was confirmed at 0.3 m/s, x-y held.
-  const SwingSample& tgt = fsm_.output().target_W;
-  EXPECT_NEAR(tgt.p_m.x(), 0.41, test::kExactTol);
-  EXPECT_NEAR(tgt.p_m.y(), 0.2, test::kExactTol);
-  EXPECT_NEAR(tgt.p_m.z(), 0.021 - 0.3 * 0.010, 1e-9);
-  EXPECT_EQ(Step(kDes, kSw), LimbState::kTouchdown);
-  EXPECT_EQ(StepFor(0.005, kDes, kSw), LimbState::kStance);
-  EXPECT_TRUE(fsm_.output().stance_owned);
-}
-TEST_F(LimbFsmTest, EarlyTouchdownThatLosesItsSwitchReachesDown) {
-  Start(LimbState::kEarlyTouchdown);
-  EXPECT_EQ(StepFor(0.05, kNo, kSw), LimbState::kEarlyTouchdown);   // loaded, past the bounce window
-  EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kEarlyTouchdown);
-  EXPECT_EQ(Step(kDes, kNo), LimbState::kLateTouchdown);
-}
-// The slip test still lifts a sliding foot: the reach is for a foot that did not move.
-TEST_F(LimbFsmTest, ASlipStillLiftsOffWhenLostContactsReachDown) {
-  Start(LimbState::kStance);
-  in_.desired_speed_mps = 0.4;                 // threshold 1.0 m/s
-  in_.v_WF_mps = Vec3(1.1, 0.0, 0.0);
-  EXPECT_EQ(Step(kDes, kSw), LimbState::kEarlyLiftoff);
 }
 TEST_F(LimbFsmTest, ResetStanceThatNeverSawItsSwitchReachesDown) {
   // A robot started (or set down) in the air: s3 before any contact is a late touchdown.
@@ -242,7 +202,6 @@ TEST_F(LimbFsmTest, EarlyTouchdownReturnsToSwingOnASteadyS4) {
   EXPECT_EQ(Step(kNo, kNo), LimbState::kSwing);
 }
 TEST_F(LimbFsmTest, EarlyTouchdownGoesToEarlyLiftoffOnASteadyS3) {
-  fsm_ = LimbStateMachine(DLostContact());
   Start(LimbState::kEarlyTouchdown);
   EXPECT_EQ(StepFor(0.05, kNo, kSw), LimbState::kEarlyTouchdown);   // loaded, past the bounce window
   EXPECT_EQ(StepFor(0.005, kDes, kNo), LimbState::kEarlyTouchdown);
@@ -291,7 +250,6 @@ TEST_F(LimbFsmTest, EarlyTouchdownThatBouncesOffReachesDownOnceContactIsDesired)
   EXPECT_EQ(StepFor(0.010, kDes, kNo), LimbState::kLateTouchdown);
 }
 TEST_F(LimbFsmTest, TheBounceWindowRunsFromTheTouchdownNotFromEtdToSt) {
-  fsm_ = LimbStateMachine(DLostContact());
   TouchDown(kNo);
   ASSERT_EQ(StepFor(0.005, kNo, kSw), LimbState::kEarlyTouchdown);   // landed at t = 6 ms
   ASSERT_EQ(StepFor(0.040, kNo, kSw), LimbState::kEarlyTouchdown);
@@ -301,7 +259,7 @@ TEST_F(LimbFsmTest, TheBounceWindowRunsFromTheTouchdownNotFromEtdToSt) {
   EXPECT_EQ(StepFor(0.006, kDes, kNo), LimbState::kEarlyLiftoff);
 }
 TEST_F(LimbFsmTest, WithoutTheBounceWindowALossAfterTouchdownIsAnEarlyLiftoff) {
-  LimbStateMachineConfig c = DLostContact();
+  LimbStateMachineConfig c;
   c.bounce_window_s = 0.0;   // D's behaviour
   fsm_ = LimbStateMachine(c);
   TouchDown(kDes);
