@@ -19,12 +19,8 @@ void ManipCarry::EnableApproach(const RobotModel& model, const ManipApproachConf
   approach_ = std::make_unique<ManipApproach>(model, config);
 }
 
-void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held, bool in_caster, bool trotting,
-                        ControlCommand* command) {
-  MachineView m;
-  m.state = in_caster ? MachineState::kCaster : (trotting ? MachineState::kDynamic : MachineState::kOmni);
-  m.gait = trotting ? GaitType::kTrot : GaitType::kStand;
-  Update(in, held, m, command);
+const char* ManipCarry::BusyReason() const {
+  return records_[running_].kind == TaskKind::kApproach ? "an approach is under way" : "a carry_to is under way";
 }
 
 void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held, const MachineView& machine,
@@ -64,7 +60,7 @@ void ManipCarry::Update(const ControlInput& in, const task::PackageOnBody* held,
     rec.status = TaskStatus::kRefused;
     ++count_;
     if (running_ >= 0)
-      rec.reason = records_[running_].kind == TaskKind::kApproach ? "an approach is under way" : "a carry_to is under way";
+      rec.reason = BusyReason();
     else if (!held_)
       rec.reason = "no package is held (no pick-up has completed)";
     else if (!trotting)
@@ -141,7 +137,7 @@ void ManipCarry::TakeApproach(const ControlInput& in, const MachineView& machine
   ++count_;
   const char* why = "";
   if (running_ >= 0)
-    rec.reason = records_[running_].kind == TaskKind::kApproach ? "an approach is under way" : "a carry_to is under way";
+    rec.reason = BusyReason();
   else if (held_)
     rec.reason = "a package is already latched on the back";
   else if (!approach_)

@@ -99,10 +99,6 @@ class ManipCarry {
   // machine: the machine's state now.
   void Update(const ControlInput& in, const task::PackageOnBody* held, const MachineView& machine,
               ControlCommand* command);
-  // The same with the machine's state told as: on the casters, or trotting in the dynamic mode
-  // (neither: standing in omni).
-  void Update(const ControlInput& in, const task::PackageOnBody* held, bool in_caster, bool trotting,
-              ControlCommand* command);
   // After the machine's update: the magnet stays on while a package is held.
   void After(hal::JointCommand& out) const { out.magnet_on = out.magnet_on || held_; }
 
@@ -123,6 +119,8 @@ class ManipCarry {
   const ApproachResult& approach(int k) const { return approach_results_[k]; }
 
  private:
+  // Why a carry_to or an approach is refused while another one runs.
+  const char* BusyReason() const;
   void Accumulate(const ControlInput& in, const Vec3& v_ref_B);
   void TakeApproach(const ControlInput& in, const MachineView& machine);
   void StepApproach(const ControlInput& in, const MachineView& machine, ControlCommand* command);

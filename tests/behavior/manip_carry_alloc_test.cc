@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../testing/allocation_counter.h"
+#include "../testing/machine_view_of.h"
 #include "../testing/still_stack.h"
 #include "behavior/manip_carry.h"
 #include "mpc/mpc_config.h"
@@ -42,12 +43,12 @@ TEST(ManipCarryAlloc, CarryToInTheCycleAllocatesNothing) {
   {
     testing::AllocationWindow window;
     for (int k = 0; k < 300; ++k) {
-      carry.Update(in, &box, false, true, &command);
+      carry.Update(in, &box, testing::MachineViewOf(false, true), &command);
       carry.After(joints);
       still.Tick(1);
     }
     while_held = carry.record(0).status;
-    carry.Update(in, nullptr, false, true, &command);   // released: the carry fails
+    carry.Update(in, nullptr, testing::MachineViewOf(false, true), &command);   // released: the carry fails
     still.Tick(300);
     allocations = window.count();
   }

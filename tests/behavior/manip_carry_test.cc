@@ -12,6 +12,7 @@
 
 #include "../testing/box_on_body_mjcf.h"
 #include "../testing/default_robot.h"
+#include "../testing/machine_view_of.h"
 #include "../testing/mujoco_fixture.h"
 #include "behavior/manip_carry.h"
 #include "mpc/mpc_config.h"
@@ -56,7 +57,7 @@ mpc::SrbBody Handed(const RobotModel& robot, const task::PackageOnBody& box) {
   ControlInput in;
   in.state = &x;
   ControlCommand command;
-  carry.Update(in, &box, true, false, &command);
+  carry.Update(in, &box, testing::MachineViewOf(true, false), &command);
   EXPECT_TRUE(carry.payload_applied());
   return carry.body();
 }
@@ -136,15 +137,15 @@ TEST(ManipCarry, ModelOffOrNothingHeldLeavesTheRobotAlone) {
   ControlInput in;
   in.state = &x;
   ControlCommand command;
-  carry.Update(in, &box, true, false, &command);
+  carry.Update(in, &box, testing::MachineViewOf(true, false), &command);
   EXPECT_FALSE(carry.payload_applied());
   hal::JointCommand out;
   carry.After(out);
   EXPECT_TRUE(out.magnet_on);   // the package stays latched whether the MPC models it or not
   ManipCarry on(RobotAlone(robot), {nullptr, nullptr});
-  on.Update(in, &box, true, false, &command);
+  on.Update(in, &box, testing::MachineViewOf(true, false), &command);
   EXPECT_TRUE(on.payload_applied());
-  on.Update(in, nullptr, true, false, &command);   // released
+  on.Update(in, nullptr, testing::MachineViewOf(true, false), &command);   // released
   EXPECT_FALSE(on.payload_applied());
   hal::JointCommand none;
   on.After(none);
@@ -181,21 +182,21 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
   x.q_WB = Quat(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));   // heading 0.5 rad off the world's x
   // Not held: refused.
   in.command.task.index = 1;
-  carry.Update(in, nullptr, false, true, &command);
+  carry.Update(in, nullptr, testing::MachineViewOf(false, true), &command);
   ASSERT_EQ(carry.count(), 1);
   EXPECT_EQ(carry.record(0).status, TaskStatus::kRefused);
   // Held but standing: refused.
   in.command.task.index = 2;
-  carry.Update(in, &box, false, false, &command);
+  carry.Update(in, &box, testing::MachineViewOf(false, false), &command);
   EXPECT_EQ(carry.record(1).status, TaskStatus::kRefused);
   // On the casters: the desk's (not taken here).
   in.command.task.index = 3;
-  carry.Update(in, &box, true, true, &command);
+  carry.Update(in, &box, testing::MachineViewOf(true, true), &command);
   EXPECT_EQ(carry.count(), 2);
   // Trotting with the box: the command points at the target in the heading frame at the speed.
   in.command.task.index = 4;
   in.t_s = 1.0;
-  carry.Update(in, &box, false, true, &command);
+  carry.Update(in, &box, testing::MachineViewOf(false, true), &command);
   ASSERT_EQ(carry.count(), 3);
   EXPECT_EQ(carry.record(2).status, TaskStatus::kRunning);
   const double speed = ManipCarryConfig{}.speed_mps;
@@ -204,14 +205,14 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
   EXPECT_EQ(command.velocity.yaw_rate_radps, 0.0);
   // Within speed / gain of the point the speed is gain * distance.
   x.p_WB_m = Vec3(2.9, 0.0, 0.3);
-  carry.Update(in, &box, false, true, &command);
+  carry.Update(in, &box, testing::MachineViewOf(false, true), &command);
   EXPECT_NEAR(std::hypot(command.velocity.vx_mps, command.velocity.vy_mps), 0.1 * ManipCarryConfig{}.gain_per_s, 1e-12);
   // Arrived (within arrive_tol_m): the carry holds the point while the trot goes on, the same
   // law (gain * distance, toward the point) and the heading back to where it began (0.5 rad).
   x.p_WB_m = Vec3(2.97, 0.01, 0.3);
   x.q_WB = Quat(Eigen::AngleAxisd(0.45, Vec3::UnitZ()));
   in.t_s = 11.0;
-  carry.Update(in, &box, false, true, &command);
+  carry.Update(in, &box, testing::MachineViewOf(false, true), &command);
   EXPECT_EQ(carry.record(2).status, TaskStatus::kRunning);
   const ManipCarryConfig cfg;
   const Vec2 v_W(cfg.gain_per_s * 0.03, -cfg.gain_per_s * 0.01);   // gain * e
@@ -221,14 +222,14 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
   // Pushed off again beyond arrive_tol_m while holding: still the hold, no timeout.
   x.p_WB_m = Vec3(2.90, 0.0, 0.3);
   in.t_s = 60.0;
-  carry.Update(in, &box, false, true, &command);
+  carry.Update(in, &box, testing::MachineViewOf(false, true), &command);
   EXPECT_EQ(carry.record(2).status, TaskStatus::kRunning);
   EXPECT_NEAR(std::hypot(command.velocity.vx_mps, command.velocity.vy_mps), 0.1 * cfg.gain_per_s, 1e-12);
   // The trot stops within hold_tol_m: ok, the miss recorded; the tracking is the trot's to the
   // point (before the arrival).
   x.p_WB_m = Vec3(2.99, 0.01, 0.3);
   in.t_s = 61.0;
-  carry.Update(in, &box, false, false, &command);
+  carry.Update(in, &box, testing::MachineViewOf(false, false), &command);
   EXPECT_EQ(carry.record(2).status, TaskStatus::kOk);
   EXPECT_EQ(carry.record(2).t_end_s, 61.0);
   EXPECT_NEAR(carry.miss_m(2), std::hypot(0.01, 0.01), 1e-12);
@@ -238,25 +239,25 @@ TEST(ManipCarry, CarryToDrivesTowardThePointAndEndsThere) {
 
 TEST(ManipCarry, TheTrotStoppingOffThePointFails) {
   CarryTo c;
-  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.carry.Update(c.in, &c.box, testing::MachineViewOf(false, true), &c.command);
   c.x.p_WB_m = Vec3(2.97, 0.0, 0.3);   // arrived: within arrive_tol_m
-  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.carry.Update(c.in, &c.box, testing::MachineViewOf(false, true), &c.command);
   c.x.p_WB_m = Vec3(2.95, 0.0, 0.3);   // the trot stops 5 cm off: beyond hold_tol_m
-  c.carry.Update(c.in, &c.box, false, false, &c.command);
+  c.carry.Update(c.in, &c.box, testing::MachineViewOf(false, false), &c.command);
   EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
   EXPECT_NEAR(c.carry.miss_m(0), 0.05, 1e-12);
   // Stopped before arriving: failed as well.
   CarryTo d;
-  d.carry.Update(d.in, &d.box, false, true, &d.command);
-  d.carry.Update(d.in, &d.box, false, false, &d.command);
+  d.carry.Update(d.in, &d.box, testing::MachineViewOf(false, true), &d.command);
+  d.carry.Update(d.in, &d.box, testing::MachineViewOf(false, false), &d.command);
   EXPECT_EQ(d.carry.record(0).status, TaskStatus::kFailed);
   EXPECT_NEAR(d.carry.miss_m(0), 3.0, 1e-12);
 }
 
 TEST(ManipCarry, ReleasedDuringTheCarryFails) {
   CarryTo c;
-  c.carry.Update(c.in, &c.box, false, true, &c.command);
-  c.carry.Update(c.in, nullptr, false, true, &c.command);
+  c.carry.Update(c.in, &c.box, testing::MachineViewOf(false, true), &c.command);
+  c.carry.Update(c.in, nullptr, testing::MachineViewOf(false, true), &c.command);
   EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
   EXPECT_NEAR(c.carry.miss_m(0), 3.0, 1e-12);
 }
@@ -265,7 +266,7 @@ TEST(ManipCarry, NonFiniteEstimateStopsTheCarryWithAFiniteCommand) {
   CarryTo c;
   c.x.p_WB_m.x() = std::numeric_limits<double>::quiet_NaN();
   c.command.velocity.vx_mps = 0.4;
-  c.carry.Update(c.in, &c.box, false, true, &c.command);
+  c.carry.Update(c.in, &c.box, testing::MachineViewOf(false, true), &c.command);
   EXPECT_EQ(c.carry.record(0).status, TaskStatus::kFailed);
   EXPECT_EQ(c.command.velocity.vx_mps, 0.0);
   EXPECT_EQ(c.command.velocity.vy_mps, 0.0);
